@@ -1,0 +1,21 @@
+//! rotlab: the lecture "Representing Rotations" as live, verified software.
+//!
+//! Layers point one way: [`math`] (glam, f64) ← [`spec`] (text forms) ← [`render`] (wgpu)
+//! ← [`ui`] / [`scenes`] (egui) ← entry points ([`cli`], `web`).
+
+pub mod math;
+pub mod spec;
+pub mod render;
+pub mod ui;
+
+#[cfg(not(target_arch = "wasm32"))]
+pub mod cli;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod headless;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod native;
+pub mod app;
+pub mod scenes;
+
+#[cfg(target_arch = "wasm32")]
+pub mod web;

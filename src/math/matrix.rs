@@ -1,0 +1,300 @@
+//! 3×3 rotation matrices (`f64`, column-vector convention `v' = R v`, active rotations).
+//!
+//! Text and arrays are **row-major** (`m00, m01, m02, m10, …`) in the column-vector convention.
+//! The lecture's quaternion→matrix slide is the row-vector form, i.e. the transpose
+//! ([`matrix_from_quat_row_vector`]). glam stores [`DMat3`] column-major; the helpers here hide
+//! that.
+
+use glam::{DMat3, DQuat, DVec3, Mat3, Vec3};
+
+use super::quat::{quat_normalize, to_canonical};
+
+/// Default tolerance for [`is_rotation_matrix`]: `‖MᵀM − I‖_F ≤ 1e-6` and `|det − 1| ≤ 1e-6`.
+pub const ROTATION_MATRIX_TOL: f64 = 1e-6;
+
+/// Builds a matrix from rows `m[r][c]` (row-major, column-vector convention).
+pub fn matrix_from_rows(m: [[f64; 3]; 3]) -> DMat3 {
+    DMat3::from_cols(
+        DVec3::new(m[0][0], m[1][0], m[2][0]),
+        DVec3::new(m[0][1], m[1][1], m[2][1]),
+        DVec3::new(m[0][2], m[1][2], m[2][2]),
+    )
+}
+
+/// Builds a matrix from 9 numbers in row-major order (`m00, m01, m02, m10, …, m22`).
+pub fn matrix_from_row_major(a: &[f64; 9]) -> DMat3 {
+    matrix_from_rows([[a[0], a[1], a[2]], [a[3], a[4], a[5]], [a[6], a[7], a[8]]])
+}
+
+/// Rows `m[r][c]` of `m` (row-major, column-vector convention).
+pub fn to_rows(m: DMat3) -> [[f64; 3]; 3] {
+    let r0 = m.row(0);
+    let r1 = m.row(1);
+    let r2 = m.row(2);
+    [r0.to_array(), r1.to_array(), r2.to_array()]
+}
+
+/// The 9 entries in row-major order.
+pub fn to_row_major(m: DMat3) -> [f64; 9] {
+    let r = to_rows(m);
+    [
+        r[0][0], r[0][1], r[0][2], r[1][0], r[1][1], r[1][2], r[2][0], r[2][1], r[2][2],
+    ]
+}
+
+/// Rotation matrix (column-vector form, `v' = R v`) of the unit quaternion `q`:
+/// `[[1−2(y²+z²), 2(xy−wz), 2(xz+wy)], [2(xy+wz), 1−2(x²+z²), 2(yz−wx)], [2(xz−wy), 2(yz+wx), 1−2(x²+y²)]]`.
+/// A non-unit `q` is normalized first; a zero `q` gives the identity.
+pub fn matrix_from_quat(q: DQuat) -> DMat3 {
+    let q = quat_normalize(q).unwrap_or(DQuat::IDENTITY);
+    let (w, x, y, z) = (q.w, q.x, q.y, q.z);
+    matrix_from_rows([
+        [
+            1.0 - 2.0 * (y * y + z * z),
+            2.0 * (x * y - w * z),
+            2.0 * (x * z + w * y),
+        ],
+        [
+            2.0 * (x * y + w * z),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z - w * x),
+        ],
+        [
+            2.0 * (x * z - w * y),
+            2.0 * (y * z + w * x),
+            1.0 - 2.0 * (x * x + y * y),
+        ],
+    ])
+}
+
+/// The lecture's slide form: the **row-vector** matrix (`v'ᵀ = vᵀ M`), the transpose of
+/// [`matrix_from_quat`]. Row 0 is `[1−2y²−2z², 2xy+2wz, 2xz−2wy]`.
+pub fn matrix_from_quat_row_vector(q: DQuat) -> DMat3 {
+    matrix_from_quat(q).transpose()
+}
+
+/// Unit quaternion (canonical sign) of a rotation matrix (column-vector form), stable for every
+/// trace: Shepperd/Markley — picks the largest of `4w², 4x², 4y², 4z²` to divide by. A slightly
+/// non-orthonormal input gives the normalized result; a non-finite one gives the identity.
+pub fn quat_from_matrix(m: DMat3) -> DQuat {
+    let r = to_rows(m);
+    let (m00, m01, m02) = (r[0][0], r[0][1], r[0][2]);
+    let (m10, m11, m12) = (r[1][0], r[1][1], r[1][2]);
+    let (m20, m21, m22) = (r[2][0], r[2][1], r[2][2]);
+    let tr = m00 + m11 + m22;
+    // Candidates proportional to 4w², 4x², 4y², 4z² (minus a common 1).
+    let q = if tr >= m00 && tr >= m11 && tr >= m22 {
+        let t = 1.0 + tr;
+        DQuat::from_xyzw(m21 - m12, m02 - m20, m10 - m01, t)
+    } else if m00 >= m11 && m00 >= m22 {
+        let t = 1.0 + m00 - m11 - m22;
+        DQuat::from_xyzw(t, m01 + m10, m02 + m20, m21 - m12)
+    } else if m11 >= m22 {
+        let t = 1.0 - m00 + m11 - m22;
+        DQuat::from_xyzw(m01 + m10, t, m12 + m21, m02 - m20)
+    } else {
+        let t = 1.0 - m00 - m11 + m22;
+        DQuat::from_xyzw(m02 + m20, m12 + m21, t, m10 - m01)
+    };
+    to_canonical(quat_normalize(q).unwrap_or(DQuat::IDENTITY))
+}
+
+/// Elementary rotation matrix about coordinate axis `axis` (0 = x, 1 = y, 2 = z) by `angle`
+/// radians (column-vector form; e.g. `Rz(θ) = [[c, −s, 0], [s, c, 0], [0, 0, 1]]`).
+pub fn matrix_from_elementary(axis: usize, angle: f64) -> DMat3 {
+    match axis % 3 {
+        0 => DMat3::from_rotation_x(angle),
+        1 => DMat3::from_rotation_y(angle),
+        _ => DMat3::from_rotation_z(angle),
+    }
+}
+
+/// Skew-symmetric cross-product matrix `[v]×` (so `[v]× r = v × r`).
+pub fn skew(v: DVec3) -> DMat3 {
+    matrix_from_rows([[0.0, -v.z, v.y], [v.z, 0.0, -v.x], [-v.y, v.x, 0.0]])
+}
+
+/// Frobenius norm `sqrt(Σ m_ij²)`.
+pub fn frobenius_norm(m: DMat3) -> f64 {
+    to_row_major(m).iter().map(|x| x * x).sum::<f64>().sqrt()
+}
+
+/// Orthonormality error `‖MᵀM − I‖_F` (Frobenius); 0 for an exact rotation or reflection.
+pub fn orthonormality_error(m: DMat3) -> f64 {
+    frobenius_norm(m.transpose() * m - DMat3::IDENTITY)
+}
+
+/// Determinant (`+1` for a rotation, `−1` for a reflection).
+pub fn determinant(m: DMat3) -> f64 {
+    m.determinant()
+}
+
+/// True when all entries are finite, `‖MᵀM − I‖_F ≤ tol` and `|det − 1| ≤ tol`.
+pub fn is_rotation_matrix(m: DMat3, tol: f64) -> bool {
+    let fin = to_row_major(m).iter().all(|x| x.is_finite());
+    fin && orthonormality_error(m) <= tol && (determinant(m) - 1.0).abs() <= tol
+}
+
+/// Re-orthonormalization methods (their results differ for a drifted matrix).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum OrthoMethod {
+    /// Polar decomposition `M = R S` (the closest orthogonal matrix in Frobenius norm).
+    Polar,
+    /// Gram–Schmidt on columns 0, 1, 2 in that order (the lecture's fix).
+    GramSchmidtColumns,
+    /// Gram–Schmidt on rows 0, 1, 2 in that order.
+    GramSchmidtRows,
+    /// Through a quaternion: Shepperd extraction, normalize, back to a matrix.
+    ViaQuat,
+}
+
+/// Re-orthonormalizes `m` with `method`; `None` if `m` is (near) singular or not finite.
+/// Polar and Gram–Schmidt keep the sign of `det` (a reflection stays a reflection);
+/// [`OrthoMethod::ViaQuat`] always returns a rotation.
+pub fn orthonormalize(m: DMat3, method: OrthoMethod) -> Option<DMat3> {
+    match method {
+        OrthoMethod::Polar => orthonormalize_polar(m),
+        OrthoMethod::GramSchmidtColumns => orthonormalize_gram_schmidt_columns(m),
+        OrthoMethod::GramSchmidtRows => orthonormalize_gram_schmidt_rows(m),
+        OrthoMethod::ViaQuat => {
+            if to_row_major(m).iter().all(|x| x.is_finite()) {
+                Some(matrix_from_quat(quat_from_matrix(m)))
+            } else {
+                None
+            }
+        }
+    }
+}
+
+fn gram_schmidt(c0: DVec3, c1: DVec3, c2: DVec3) -> Option<[DVec3; 3]> {
+    let n = |v: DVec3| -> Option<DVec3> {
+        let l = v.length();
+        if l.is_finite() && l > 1e-12 {
+            Some(v / l)
+        } else {
+            None
+        }
+    };
+    let e0 = n(c0)?;
+    let e1 = n(c1 - c1.dot(e0) * e0)?;
+    let e2 = n(c2 - c2.dot(e0) * e0 - c2.dot(e1) * e1)?;
+    Some([e0, e1, e2])
+}
+
+/// Classical Gram–Schmidt on the columns (column 0 keeps its direction, then 1, then 2).
+/// `None` if the columns are (near) linearly dependent.
+pub fn orthonormalize_gram_schmidt_columns(m: DMat3) -> Option<DMat3> {
+    let [a, b, c] = gram_schmidt(m.col(0), m.col(1), m.col(2))?;
+    Some(DMat3::from_cols(a, b, c))
+}
+
+/// Classical Gram–Schmidt on the rows (row 0 keeps its direction, then 1, then 2).
+/// `None` if the rows are (near) linearly dependent.
+pub fn orthonormalize_gram_schmidt_rows(m: DMat3) -> Option<DMat3> {
+    let [a, b, c] = gram_schmidt(m.row(0), m.row(1), m.row(2))?;
+    Some(DMat3::from_cols(a, b, c).transpose())
+}
+
+/// Orthogonal polar factor by Newton iteration `R ← (R + R⁻ᵀ)/2` until the step is below
+/// 1e-15 (at most 100 steps). `None` if `|det| < 1e-12` or not finite.
+pub fn orthonormalize_polar(m: DMat3) -> Option<DMat3> {
+    let mut r = m;
+    for _ in 0..100 {
+        let d = r.determinant();
+        if !d.is_finite() || d.abs() < 1e-12 {
+            return None;
+        }
+        let next = (r + r.inverse().transpose()) * 0.5;
+        let step = frobenius_norm(next - r);
+        r = next;
+        if step < 1e-15 {
+            break;
+        }
+    }
+    Some(r)
+}
+
+/// Element-wise matrix lerp `(1−t) a + t b` (shows why matrices don't interpolate: the result
+/// shears and shrinks; at `t = ½` between `I` and `Rz(π)` it is singular).
+pub fn matrix_lerp(a: DMat3, b: DMat3, t: f64) -> DMat3 {
+    a * (1.0 - t) + b * t
+}
+
+/// One drift step in f64: `R ← R + dt [ω]× R` (adding the derivative; ω in rad per unit time,
+/// world frame).
+pub fn drift_step_f64(r: DMat3, omega: DVec3, dt: f64) -> DMat3 {
+    r + skew(omega) * r * dt
+}
+
+/// One drift step in f32: `R ← R + dt [ω]× R` (ω in rad per unit time, world frame).
+pub fn drift_step_f32(r: Mat3, omega: Vec3, dt: f32) -> Mat3 {
+    let s = Mat3::from_cols(
+        Vec3::new(0.0, omega.z, -omega.y),
+        Vec3::new(-omega.z, 0.0, omega.x),
+        Vec3::new(omega.y, -omega.x, 0.0),
+    );
+    r + s * r * dt
+}
+
+/// One point of the drift series (errors measured in f64).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DriftSample {
+    /// Steps taken so far.
+    pub step: usize,
+    /// Time `step · dt` (same unit as `1/ω`).
+    pub t: f64,
+    /// `‖RᵀR − I‖_F` of the integrated matrix.
+    pub orthonormality_error: f64,
+    /// `det R` (starts at 1; grows as `(1 + dt²|ω|²)^(3·step/2)`).
+    pub det: f64,
+    /// `‖R − exp(t[ω]×)‖_F`, distance from the exact rotation.
+    pub deviation_from_exact: f64,
+}
+
+/// The lecture's drift experiment, in f32 and in f64 side by side.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DriftSeries {
+    /// Integrated in `f32` (glam `Mat3`).
+    pub f32: Vec<DriftSample>,
+    /// Integrated in `f64` (glam `DMat3`).
+    pub f64: Vec<DriftSample>,
+}
+
+/// Integrates constant angular velocity `omega` (rad per unit time) from `R = I` by adding the
+/// derivative `R += dt [ω]× R`, `steps` times, recording every `record_every` steps (and step 0).
+pub fn drift_experiment(omega: DVec3, dt: f64, steps: usize, record_every: usize) -> DriftSeries {
+    let every = record_every.max(1);
+    let exact = |t: f64| -> DMat3 {
+        let a = omega.length() * t;
+        if omega.length() < 1e-300 {
+            DMat3::IDENTITY
+        } else {
+            DMat3::from_axis_angle(omega.normalize(), a)
+        }
+    };
+    let sample = |step: usize, m: DMat3| -> DriftSample {
+        let t = step as f64 * dt;
+        DriftSample {
+            step,
+            t,
+            orthonormality_error: orthonormality_error(m),
+            det: m.determinant(),
+            deviation_from_exact: frobenius_norm(m - exact(t)),
+        }
+    };
+    let mut r64 = DMat3::IDENTITY;
+    let mut r32 = Mat3::IDENTITY;
+    let o32 = omega.as_vec3();
+    let dt32 = dt as f32;
+    let mut s64 = vec![sample(0, r64)];
+    let mut s32 = vec![sample(0, r32.as_dmat3())];
+    for step in 1..=steps {
+        r64 = drift_step_f64(r64, omega, dt);
+        r32 = drift_step_f32(r32, o32, dt32);
+        if step % every == 0 || step == steps {
+            s64.push(sample(step, r64));
+            s32.push(sample(step, r32.as_dmat3()));
+        }
+    }
+    DriftSeries { f32: s32, f64: s64 }
+}

@@ -1,0 +1,211 @@
+//! Quaternion algebra (Hamilton convention, `f64`).
+//!
+//! Conventions: right-handed frame, column vectors, **active** rotations `v' = q v q*`.
+//! A [`DQuat`] stores `(x, y, z, w)`; `w` is the scalar part. "Apply `a` then `b`" is
+//! `b * a` ([`quat_compose`]). Angles are radians.
+
+use glam::{DQuat, DVec3};
+
+/// Norms below this are treated as zero (zero quaternion / zero axis are errors).
+pub const ZERO_NORM_TOL: f64 = 1e-12;
+
+/// `sin(x)/x`, accurate near 0 (Taylor series below 1e-4). `x` in radians.
+pub fn sinc(x: f64) -> f64 {
+    if x.abs() < 1e-4 {
+        let x2 = x * x;
+        1.0 - x2 / 6.0 + x2 * x2 / 120.0
+    } else {
+        x.sin() / x
+    }
+}
+
+/// Hamilton product `a * b` (`ij = k`); as rotations: apply `b` first, then `a`.
+pub fn quat_mul(a: DQuat, b: DQuat) -> DQuat {
+    DQuat::from_xyzw(
+        a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+        a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+        a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w,
+        a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
+    )
+}
+
+/// "Apply `first`, then `second`": returns `second * first` (active, column-vector order).
+pub fn quat_compose(first: DQuat, second: DQuat) -> DQuat {
+    quat_mul(second, first)
+}
+
+/// Conjugate `q* = (w, −x, −y, −z)`; for a unit quaternion the inverse rotation.
+pub fn quat_conjugate(q: DQuat) -> DQuat {
+    DQuat::from_xyzw(-q.x, -q.y, -q.z, q.w)
+}
+
+/// Multiplicative inverse `q* / |q|²`; `None` if `|q| < 1e-12`.
+pub fn quat_inverse(q: DQuat) -> Option<DQuat> {
+    let n2 = quat_dot(q, q);
+    if n2.sqrt() < ZERO_NORM_TOL || !n2.is_finite() {
+        return None;
+    }
+    let c = quat_conjugate(q);
+    Some(DQuat::from_xyzw(c.x / n2, c.y / n2, c.z / n2, c.w / n2))
+}
+
+/// 4-D dot product `a·b = aw bw + ax bx + ay by + az bz` (cos of the half-angle on S³ for unit
+/// quaternions).
+pub fn quat_dot(a: DQuat, b: DQuat) -> f64 {
+    a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z
+}
+
+/// Euclidean norm `|q|` in R⁴.
+pub fn quat_norm(q: DQuat) -> f64 {
+    quat_dot(q, q).sqrt()
+}
+
+/// `q / |q|`, or `None` when `|q| < 1e-12` or not finite.
+pub fn quat_normalize(q: DQuat) -> Option<DQuat> {
+    let n = quat_norm(q);
+    if !n.is_finite() || n < ZERO_NORM_TOL {
+        return None;
+    }
+    Some(DQuat::from_xyzw(q.x / n, q.y / n, q.z / n, q.w / n))
+}
+
+/// Scales all four components by `s`.
+pub fn quat_scale(q: DQuat, s: f64) -> DQuat {
+    DQuat::from_xyzw(q.x * s, q.y * s, q.z * s, q.w * s)
+}
+
+/// Component-wise sum in R⁴.
+pub fn quat_add(a: DQuat, b: DQuat) -> DQuat {
+    DQuat::from_xyzw(a.x + b.x, a.y + b.y, a.z + b.z, a.w + b.w)
+}
+
+/// `−q` (same rotation, other sheet of the double cover).
+pub fn quat_neg(q: DQuat) -> DQuat {
+    quat_scale(q, -1.0)
+}
+
+/// Quaternion exponential of a general quaternion `(w, v)`:
+/// `e^w (cos|v|, sin|v| v/|v|)`. For a pure `(0, (θ/2) n)` this is the unit quaternion of a
+/// rotation by `θ` radians about `n`. Safe near `v = 0`.
+pub fn quat_exp(q: DQuat) -> DQuat {
+    let v = DVec3::new(q.x, q.y, q.z);
+    let a = v.length();
+    let ew = q.w.exp();
+    let s = ew * sinc(a);
+    DQuat::from_xyzw(v.x * s, v.y * s, v.z * s, ew * a.cos())
+}
+
+/// Quaternion logarithm: `(ln|q|, atan2(|v|, w) v/|v|)`. For a unit quaternion of a rotation by
+/// `θ` about `n` (with `w ≥ 0`) this is the pure `(0, (θ/2) n)`. The log of `0` is `None`.
+pub fn quat_log(q: DQuat) -> Option<DQuat> {
+    let n = quat_norm(q);
+    if !n.is_finite() || n < ZERO_NORM_TOL {
+        return None;
+    }
+    let v = DVec3::new(q.x, q.y, q.z);
+    let vn = v.length();
+    let half = vn.atan2(q.w); // in [0, π]
+    // half/vn stays well-conditioned for small vn when w > 0 (half ≈ vn/w).
+    let s = if vn < 1e-300 { 0.0 } else { half / vn };
+    Some(DQuat::from_xyzw(v.x * s, v.y * s, v.z * s, n.ln()))
+}
+
+/// `q^t = exp(t log q)` for a unit quaternion (rotation angle scaled by `t`).
+pub fn quat_pow(q: DQuat, t: f64) -> DQuat {
+    match quat_log(q) {
+        Some(l) => quat_exp(quat_scale(l, t)),
+        None => DQuat::IDENTITY,
+    }
+}
+
+/// Angle in radians, in `[0, π]`, of the rotation `a⁻¹ b` (the rotation distance; `q` and `−q`
+/// are at distance 0). Robust for nearby and for antipodal inputs (uses `atan2`).
+pub fn quat_angle_between(a: DQuat, b: DQuat) -> f64 {
+    let d = quat_mul(quat_conjugate(a), b);
+    let v = DVec3::new(d.x, d.y, d.z).length();
+    2.0 * v.atan2(d.w.abs())
+}
+
+/// Rotation angle of `q` in radians, in `[0, π]`.
+pub fn quat_rotation_angle(q: DQuat) -> f64 {
+    let v = DVec3::new(q.x, q.y, q.z).length();
+    2.0 * v.atan2(q.w.abs())
+}
+
+/// Rotates `v` by the unit quaternion `q`: `v' = q v q*` (active).
+pub fn quat_rotate_vector(q: DQuat, v: DVec3) -> DVec3 {
+    // v' = v + 2w (u×v) + 2 u×(u×v), u = vector part.
+    let u = DVec3::new(q.x, q.y, q.z);
+    let t = 2.0 * u.cross(v);
+    v + q.w * t + u.cross(t)
+}
+
+/// Canonical sign: `w > 0`; where `w == 0`, the first non-zero of `x, y, z` is positive.
+/// Also maps any `-0.0` component to `+0.0`.
+pub fn to_canonical(q: DQuat) -> DQuat {
+    let flip = if q.w != 0.0 {
+        q.w < 0.0
+    } else if q.x != 0.0 {
+        q.x < 0.0
+    } else if q.y != 0.0 {
+        q.y < 0.0
+    } else {
+        q.z < 0.0
+    };
+    let q = if flip { quat_neg(q) } else { q };
+    // `x + 0.0` turns -0.0 into +0.0 and leaves every other value unchanged.
+    DQuat::from_xyzw(q.x + 0.0, q.y + 0.0, q.z + 0.0, q.w + 0.0)
+}
+
+/// True when `q` already has the canonical sign (see [`to_canonical`]).
+pub fn is_canonical(q: DQuat) -> bool {
+    if q.w != 0.0 {
+        q.w > 0.0
+    } else if q.x != 0.0 {
+        q.x > 0.0
+    } else if q.y != 0.0 {
+        q.y > 0.0
+    } else {
+        q.z >= 0.0
+    }
+}
+
+/// True when `| |q| − 1 | ≤ tol` (and all components finite).
+pub fn is_unit_quat(q: DQuat, tol: f64) -> bool {
+    let n = quat_norm(q);
+    n.is_finite() && (n - 1.0).abs() <= tol
+}
+
+/// True when `a` and `b` are the same rotation within `tol` (compares up to sign:
+/// `min(|a − b|, |a + b|) ≤ tol` in R⁴).
+pub fn is_same_rotation(a: DQuat, b: DQuat, tol: f64) -> bool {
+    let d1 = quat_norm(quat_add(a, quat_neg(b)));
+    let d2 = quat_norm(quat_add(a, b));
+    d1.min(d2) <= tol
+}
+
+/// `[w, x, y, z]` (scalar first).
+pub fn to_wxyz(q: DQuat) -> [f64; 4] {
+    [q.w, q.x, q.y, q.z]
+}
+
+/// `[x, y, z, w]` (scalar last, scipy/glam/three.js order).
+pub fn to_xyzw(q: DQuat) -> [f64; 4] {
+    [q.x, q.y, q.z, q.w]
+}
+
+/// From `[w, x, y, z]` (scalar first); not normalized.
+pub fn quat_from_wxyz(a: [f64; 4]) -> DQuat {
+    DQuat::from_xyzw(a[1], a[2], a[3], a[0])
+}
+
+/// Unit quaternion of a rotation by `angle` radians about coordinate axis `axis`
+/// (0 = x, 1 = y, 2 = z; other values are taken modulo 3).
+pub fn quat_from_elementary(axis: usize, angle: f64) -> DQuat {
+    let (s, c) = (0.5 * angle).sin_cos();
+    match axis % 3 {
+        0 => DQuat::from_xyzw(s, 0.0, 0.0, c),
+        1 => DQuat::from_xyzw(0.0, s, 0.0, c),
+        _ => DQuat::from_xyzw(0.0, 0.0, s, c),
+    }
+}

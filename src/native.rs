@@ -1,0 +1,39 @@
+//! The desktop app (eframe on wgpu: Vulkan, Metal or DX12; lavapipe works under Xvfb).
+
+use crate::app::{Host, RotlabApp};
+
+/// Desktop host: the state starts from `ROTLAB_STATE` (URL-hash grammar) when set.
+struct NativeHost;
+
+impl Host for NativeHost {
+    fn initial_state(&mut self) -> String {
+        std::env::var("ROTLAB_STATE").unwrap_or_default()
+    }
+}
+
+/// Opens the desktop window; returns the process exit code.
+pub fn run_desktop() -> i32 {
+    let _ = env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("warn")).try_init();
+    let options = eframe::NativeOptions {
+        renderer: eframe::Renderer::Wgpu,
+        viewport: egui::ViewportBuilder::default()
+            .with_title("rotlab — representing rotations")
+            .with_inner_size([1280.0, 800.0])
+            .with_min_inner_size([360.0, 300.0]),
+        ..Default::default()
+    };
+    match eframe::run_native(
+        "rotlab",
+        options,
+        Box::new(|cc| Ok(Box::new(RotlabApp::new(cc, Box::new(NativeHost))))),
+    ) {
+        Ok(()) => 0,
+        Err(e) => {
+            eprintln!(
+                "rotlab: could not open the window: {e}\n\
+                 A GPU or a software renderer is needed (Debian: apt-get install mesa-vulkan-drivers libvulkan1)."
+            );
+            1
+        }
+    }
+}

@@ -1,0 +1,608 @@
+//! GPU side: pipelines and meshes built once ([`Renderer`]), per-view targets and buffers
+//! ([`ViewTarget`]), and the [`Blitter`] that shows a resolved view inside egui's pass.
+
+use super::draw::{DrawData, MeshInstance, Segment};
+use super::mesh::{MeshData, Vertex};
+use super::shaders;
+use glam::{DMat3, DVec3, Mat4};
+use wgpu::util::DeviceExt as _;
+
+/// Colour format of the 3-D views: sRGB storage, so lighting and blending happen in linear light.
+pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+/// Depth format (available on WebGPU, WebGL2 and every native backend).
+pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
+/// MSAA sample count: 4 is guaranteed for these formats by WebGPU and WebGL2.
+pub const SAMPLES: u32 = 4;
+
+/// Keep in sync with `Globals` in shaders/common.wgsl.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
+struct GpuGlobals {
+    clip_from_world: [[f32; 4]; 4],
+    view_from_world: [[f32; 4]; 4],
+    viewport_px: [f32; 2],
+    pixels_per_point: f32,
+    _pad0: f32,
+    light_dir_view: [f32; 4],
+}
+
+/// Keep in sync with the instance attributes of `VertexIn` in shaders/mesh.wgsl.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
+struct GpuInstance {
+    world_from_object: [[f32; 4]; 4],
+    normal_from_object: [[f32; 4]; 3],
+    color: [f32; 4],
+    accent: [f32; 4],
+    /// x: rim, y: unlit, z, w: unused.
+    params: [f32; 4],
+}
+
+/// Keep in sync with `SegmentIn` in shaders/line.wgsl.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
+struct GpuSegment {
+    p0: [f32; 4],
+    p1: [f32; 4],
+    color: [f32; 4],
+    extra: [f32; 4],
+}
+
+/// Keep in sync with `BlitParams` in shaders/blit.wgsl.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
+struct GpuBlitParams {
+    encode: f32,
+    _pad: [f32; 3],
+}
+
+fn finite(v: &[f32]) -> bool {
+    v.iter().all(|x| x.is_finite())
+}
+
+impl GpuInstance {
+    /// `None` when the transform or colour is not finite: NaN never reaches the GPU.
+    fn from_instance(m: &MeshInstance) -> Option<Self> {
+        let affine = m.world_from_object;
+        let linear = DMat3::from_mat4(affine);
+        // Normals transform by the inverse transpose (the drift scene's matrices shear).
+        let normal = if linear.determinant().abs() > 1e-12 { linear.inverse().transpose() } else { DMat3::IDENTITY };
+        let g = Self {
+            world_from_object: affine.as_mat4().to_cols_array_2d(),
+            normal_from_object: [0, 1, 2].map(|i| normal.col(i).as_vec3().extend(0.0).to_array()),
+            color: m.color.to_array(),
+            accent: m.accent.to_array(),
+            params: [m.rim, if m.unlit { 1.0 } else { 0.0 }, 0.0, 0.0],
+        };
+        let ok = finite(bytemuck::cast_slice(std::slice::from_ref(&g)));
+        debug_assert!(ok, "non-finite mesh instance {m:?}");
+        ok.then_some(g)
+    }
+}
+
+impl GpuSegment {
+    fn from_segment(s: &Segment) -> Option<Self> {
+        let g = Self {
+            p0: s.a.as_vec3().extend(s.width).to_array(),
+            p1: s.b.as_vec3().extend(s.dash).to_array(),
+            color: s.color.to_array(),
+            extra: [s.arc[0], s.arc[1], s.depth_bias, 0.0],
+        };
+        let ok = finite(bytemuck::cast_slice(std::slice::from_ref(&g)));
+        debug_assert!(ok, "non-finite segment {s:?}");
+        ok.then_some(g)
+    }
+}
+
+struct GpuMesh {
+    vertices: wgpu::Buffer,
+    indices: wgpu::Buffer,
+    index_count: u32,
+}
+
+/// A vertex/instance buffer that grows (doubling) and is otherwise reused every frame.
+struct GrowBuffer {
+    buffer: wgpu::Buffer,
+    capacity: u64,
+    label: &'static str,
+}
+
+impl GrowBuffer {
+    fn new(device: &wgpu::Device, label: &'static str) -> Self {
+        let capacity = 16 * 1024;
+        Self { buffer: Self::alloc(device, label, capacity), capacity, label }
+    }
+
+    fn alloc(device: &wgpu::Device, label: &str, size: u64) -> wgpu::Buffer {
+        device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some(label),
+            size,
+            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        })
+    }
+
+    fn write(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, bytes: &[u8]) {
+        let needed = bytes.len() as u64;
+        if needed > self.capacity {
+            self.capacity = needed.next_power_of_two();
+            self.buffer = Self::alloc(device, self.label, self.capacity);
+        }
+        if !bytes.is_empty() {
+            queue.write_buffer(&self.buffer, 0, bytes);
+        }
+    }
+}
+
+/// Pipelines and the mesh library, built once per device.
+pub struct Renderer {
+    globals_layout: wgpu::BindGroupLayout,
+    mesh_opaque: wgpu::RenderPipeline,
+    mesh_translucent: wgpu::RenderPipeline,
+    lines: wgpu::RenderPipeline,
+    meshes: Vec<GpuMesh>,
+}
+
+/// Where one view is drawn: MSAA colour + depth, resolved into a sampleable texture, with the
+/// per-view uniform and instance buffers (each view has its own, so two views can be
+/// prepared in one frame without overwriting each other's data).
+pub struct ViewTarget {
+    size: [u32; 2],
+    msaa: wgpu::TextureView,
+    depth: wgpu::TextureView,
+    resolved: wgpu::Texture,
+    resolved_view: wgpu::TextureView,
+    globals: wgpu::Buffer,
+    globals_bind: wgpu::BindGroup,
+    instances: GrowBuffer,
+    segments: GrowBuffer,
+    // Scratch kept between frames to avoid per-frame allocation.
+    instance_scratch: Vec<(bool, u32, f64, GpuInstance)>,
+    upload_scratch: Vec<GpuInstance>,
+    segment_scratch: Vec<GpuSegment>,
+}
+
+impl Renderer {
+    pub fn new(device: &wgpu::Device) -> Self {
+        let globals_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("rotlab globals"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: wgpu::BufferSize::new(std::mem::size_of::<GpuGlobals>() as u64),
+                },
+                count: None,
+            }],
+        });
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("rotlab 3d"),
+            bind_group_layouts: &[Some(&globals_layout)],
+            immediate_size: 0,
+        });
+        let mesh_module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("mesh.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(shaders::mesh().into()),
+        });
+        let line_module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("line.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(shaders::line().into()),
+        });
+
+        let vertex_attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32];
+        // The accent weight rides in location 2 of the vertex buffer; instance data follows.
+        let vertex_layout = wgpu::VertexBufferLayout {
+            array_stride: std::mem::size_of::<Vertex>() as u64,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &vertex_attrs,
+        };
+        let instance_attrs = wgpu::vertex_attr_array![
+            3 => Float32x4, 4 => Float32x4, 5 => Float32x4, 6 => Float32x4,
+            7 => Float32x4, 8 => Float32x4, 9 => Float32x4,
+            10 => Float32x4, 11 => Float32x4, 12 => Float32x4
+        ];
+        let instance_layout = wgpu::VertexBufferLayout {
+            array_stride: std::mem::size_of::<GpuInstance>() as u64,
+            step_mode: wgpu::VertexStepMode::Instance,
+            attributes: &instance_attrs,
+        };
+        let blend = Some(wgpu::BlendState::ALPHA_BLENDING);
+        let mesh_pipeline = |translucent: bool| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(if translucent { "mesh translucent" } else { "mesh opaque" }),
+                layout: Some(&layout),
+                vertex: wgpu::VertexState {
+                    module: &mesh_module,
+                    entry_point: Some("vs_main"),
+                    compilation_options: Default::default(),
+                    buffers: &[Some(vertex_layout.clone()), Some(instance_layout.clone())],
+                },
+                primitive: wgpu::PrimitiveState {
+                    cull_mode: Some(wgpu::Face::Back),
+                    ..Default::default()
+                },
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: DEPTH_FORMAT,
+                    depth_write_enabled: Some(!translucent),
+                    depth_compare: Some(wgpu::CompareFunction::LessEqual),
+                    stencil: Default::default(),
+                    bias: Default::default(),
+                }),
+                multisample: wgpu::MultisampleState { count: SAMPLES, ..Default::default() },
+                fragment: Some(wgpu::FragmentState {
+                    module: &mesh_module,
+                    entry_point: Some("fs_main"),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format: COLOR_FORMAT,
+                        blend,
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        let mesh_opaque = mesh_pipeline(false);
+        let mesh_translucent = mesh_pipeline(true);
+
+        let segment_attrs = wgpu::vertex_attr_array![0 => Float32x4, 1 => Float32x4, 2 => Float32x4, 3 => Float32x4];
+        let lines = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("lines"),
+            layout: Some(&layout),
+            vertex: wgpu::VertexState {
+                module: &line_module,
+                entry_point: Some("vs_main"),
+                compilation_options: Default::default(),
+                buffers: &[Some(wgpu::VertexBufferLayout {
+                    array_stride: std::mem::size_of::<GpuSegment>() as u64,
+                    step_mode: wgpu::VertexStepMode::Instance,
+                    attributes: &segment_attrs,
+                })],
+            },
+            primitive: Default::default(),
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: DEPTH_FORMAT,
+                // Lines blend at their soft edges, so they test depth but do not write it.
+                depth_write_enabled: Some(false),
+                depth_compare: Some(wgpu::CompareFunction::LessEqual),
+                stencil: Default::default(),
+                bias: Default::default(),
+            }),
+            multisample: wgpu::MultisampleState { count: SAMPLES, ..Default::default() },
+            fragment: Some(wgpu::FragmentState {
+                module: &line_module,
+                entry_point: Some("fs_main"),
+                compilation_options: Default::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: COLOR_FORMAT,
+                    blend,
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+
+        let meshes = MeshData::builtin()
+            .into_iter()
+            .map(|m| GpuMesh {
+                vertices: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                    label: Some("mesh vertices"),
+                    contents: bytemuck::cast_slice(&m.vertices),
+                    usage: wgpu::BufferUsages::VERTEX,
+                }),
+                indices: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                    label: Some("mesh indices"),
+                    contents: bytemuck::cast_slice(&m.indices),
+                    usage: wgpu::BufferUsages::INDEX,
+                }),
+                index_count: m.indices.len() as u32,
+            })
+            .collect();
+
+        Self { globals_layout, mesh_opaque, mesh_translucent, lines, meshes }
+    }
+
+    /// Draws `draw` into `target`: opaque meshes, then lines, then translucent meshes back to
+    /// front; the MSAA result is resolved into `target`'s texture.
+    pub fn render(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &mut ViewTarget,
+        draw: &DrawData,
+        pixels_per_point: f32,
+    ) {
+        let [w, h] = target.size;
+        let aspect = f64::from(w) / f64::from(h);
+        let view = draw.camera.view_from_world();
+        let clip = draw.camera.clip_from_world(aspect);
+        let light = (DVec3::new(0.45, 0.75, 0.6)).normalize();
+        let globals = GpuGlobals {
+            clip_from_world: clip.as_mat4().to_cols_array_2d(),
+            view_from_world: view.as_mat4().to_cols_array_2d(),
+            viewport_px: [w as f32, h as f32],
+            pixels_per_point: if pixels_per_point.is_finite() { pixels_per_point.clamp(0.25, 8.0) } else { 1.0 },
+            _pad0: 0.0,
+            light_dir_view: light.as_vec3().extend(0.0).to_array(),
+        };
+        if finite(bytemuck::cast_slice(std::slice::from_ref(&globals))) {
+            queue.write_buffer(&target.globals, 0, bytemuck::bytes_of(&globals));
+        } else {
+            debug_assert!(false, "non-finite camera {:?}", draw.camera);
+            queue.write_buffer(&target.globals, 0, bytemuck::bytes_of(&GpuGlobals { clip_from_world: Mat4::IDENTITY.to_cols_array_2d(), ..globals }));
+        }
+
+        // Sort instances: opaque first grouped by mesh, then translucent far to near.
+        let eye = draw.camera.eye();
+        target.instance_scratch.clear();
+        for m in &draw.meshes {
+            if (m.mesh.0 as usize) >= self.meshes.len() {
+                continue;
+            }
+            if let Some(g) = GpuInstance::from_instance(m) {
+                let translucent = m.color.a < 0.999;
+                let centre = m.world_from_object.w_axis.truncate();
+                let key = if translucent { -(centre - eye).length() } else { 0.0 };
+                target.instance_scratch.push((translucent, m.mesh.0, key, g));
+            }
+        }
+        target.instance_scratch.sort_by(|a, b| {
+            (a.0, if a.0 { 0 } else { a.1 }).cmp(&(b.0, if b.0 { 0 } else { b.1 })).then(a.2.total_cmp(&b.2))
+        });
+        target.upload_scratch.clear();
+        target.upload_scratch.extend(target.instance_scratch.iter().map(|x| x.3));
+        target.instances.write(device, queue, bytemuck::cast_slice(&target.upload_scratch));
+
+        target.segment_scratch.clear();
+        target.segment_scratch.extend(draw.segments.iter().filter_map(GpuSegment::from_segment));
+        target.segments.write(device, queue, bytemuck::cast_slice(&target.segment_scratch));
+
+        let clear = draw.clear.map_or(wgpu::Color::BLACK, |c| wgpu::Color {
+            r: f64::from(c.r),
+            g: f64::from(c.g),
+            b: f64::from(c.b),
+            a: 1.0,
+        });
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("rotlab view"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &target.msaa,
+                depth_slice: None,
+                resolve_target: Some(&target.resolved_view),
+                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(clear), store: wgpu::StoreOp::Discard },
+            })],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: &target.depth,
+                depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_bind_group(0, &target.globals_bind, &[]);
+        pass.set_vertex_buffer(1, target.instances.buffer.slice(..));
+
+        // Runs of equal (translucent, mesh) become one instanced draw.
+        let draw_runs = |pass: &mut wgpu::RenderPass<'_>, translucent: bool| {
+            let items = &target.instance_scratch;
+            let mut i = 0;
+            while i < items.len() {
+                let (t, mesh, _, _) = items[i];
+                let mut j = i + 1;
+                while j < items.len() && items[j].0 == t && items[j].1 == mesh {
+                    j += 1;
+                }
+                if t == translucent {
+                    let gm = &self.meshes[mesh as usize];
+                    pass.set_vertex_buffer(0, gm.vertices.slice(..));
+                    pass.set_index_buffer(gm.indices.slice(..), wgpu::IndexFormat::Uint32);
+                    pass.draw_indexed(0..gm.index_count, 0, i as u32..j as u32);
+                }
+                i = j;
+            }
+        };
+        pass.set_pipeline(&self.mesh_opaque);
+        draw_runs(&mut pass, false);
+        if !target.segment_scratch.is_empty() {
+            pass.set_pipeline(&self.lines);
+            pass.set_vertex_buffer(0, target.segments.buffer.slice(..));
+            pass.draw(0..6, 0..target.segment_scratch.len() as u32);
+        }
+        pass.set_pipeline(&self.mesh_translucent);
+        pass.set_vertex_buffer(1, target.instances.buffer.slice(..));
+        draw_runs(&mut pass, true);
+    }
+}
+
+impl ViewTarget {
+    /// A target of `size` physical pixels (each side clamped to 1..=8192).
+    pub fn new(device: &wgpu::Device, renderer: &Renderer, size: [u32; 2]) -> Self {
+        let size = size.map(|s| s.clamp(1, 8192));
+        let extent = wgpu::Extent3d { width: size[0], height: size[1], depth_or_array_layers: 1 };
+        let tex = |label, format, samples, usage| {
+            device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(label),
+                size: extent,
+                mip_level_count: 1,
+                sample_count: samples,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats: &[],
+            })
+        };
+        let msaa = tex("view msaa", COLOR_FORMAT, SAMPLES, wgpu::TextureUsages::RENDER_ATTACHMENT);
+        let depth = tex("view depth", DEPTH_FORMAT, SAMPLES, wgpu::TextureUsages::RENDER_ATTACHMENT);
+        let resolved = tex(
+            "view resolved",
+            COLOR_FORMAT,
+            1,
+            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_SRC,
+        );
+        let globals = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("view globals"),
+            size: std::mem::size_of::<GpuGlobals>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let globals_bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("view globals"),
+            layout: &renderer.globals_layout,
+            entries: &[wgpu::BindGroupEntry { binding: 0, resource: globals.as_entire_binding() }],
+        });
+        Self {
+            size,
+            msaa: msaa.create_view(&Default::default()),
+            depth: depth.create_view(&Default::default()),
+            resolved_view: resolved.create_view(&Default::default()),
+            resolved,
+            globals,
+            globals_bind,
+            instances: GrowBuffer::new(device, "view instances"),
+            segments: GrowBuffer::new(device, "view segments"),
+            instance_scratch: Vec::new(),
+            upload_scratch: Vec::new(),
+            segment_scratch: Vec::new(),
+        }
+    }
+
+    /// Size in physical pixels.
+    pub fn size(&self) -> [u32; 2] {
+        self.size
+    }
+
+    /// The resolved colour texture (`COLOR_FORMAT`, sRGB-encoded bytes).
+    pub fn texture(&self) -> &wgpu::Texture {
+        &self.resolved
+    }
+
+    pub fn texture_view(&self) -> &wgpu::TextureView {
+        &self.resolved_view
+    }
+}
+
+/// Draws a resolved view into another render pass (egui's) as a viewport-filling triangle.
+pub struct Blitter {
+    pipeline: wgpu::RenderPipeline,
+    layout: wgpu::BindGroupLayout,
+    sampler: wgpu::Sampler,
+    params: wgpu::Buffer,
+}
+
+impl Blitter {
+    /// For a pass whose colour target has `target_format` and one sample (egui's default).
+    pub fn new(device: &wgpu::Device, target_format: wgpu::TextureFormat) -> Self {
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("blit.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(shaders::blit().into()),
+        });
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("blit"),
+            entries: &[
+                wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 2,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: false,
+                        min_binding_size: None,
+                    },
+                    count: None,
+                },
+            ],
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("blit"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("blit"),
+            layout: Some(&pipeline_layout),
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs_main"),
+                compilation_options: Default::default(),
+                buffers: &[],
+            },
+            primitive: Default::default(),
+            depth_stencil: None,
+            multisample: Default::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some("fs_main"),
+                compilation_options: Default::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: target_format,
+                    blend: None,
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        // The view is drawn at its own pixel size, so nearest filtering is an exact copy.
+        let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("blit"),
+            mag_filter: wgpu::FilterMode::Nearest,
+            min_filter: wgpu::FilterMode::Nearest,
+            ..Default::default()
+        });
+        let params = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("blit params"),
+            contents: bytemuck::bytes_of(&GpuBlitParams {
+                encode: if target_format.is_srgb() { 0.0 } else { 1.0 },
+                _pad: [0.0; 3],
+            }),
+            usage: wgpu::BufferUsages::UNIFORM,
+        });
+        Self { pipeline, layout, sampler, params }
+    }
+
+    /// The bind group that shows `target`; make it again when the target is re-created.
+    pub fn bind(&self, device: &wgpu::Device, target: &ViewTarget) -> wgpu::BindGroup {
+        device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("blit view"),
+            layout: &self.layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(target.texture_view()) },
+                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::Sampler(&self.sampler) },
+                wgpu::BindGroupEntry { binding: 2, resource: self.params.as_entire_binding() },
+            ],
+        })
+    }
+
+    /// Draws the view bound by `bind` over the pass's current viewport.
+    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>, bind: &wgpu::BindGroup) {
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(0, bind, &[]);
+        pass.draw(0..3, 0..1);
+    }
+}
+
+// GPU structs match WGSL's 16-byte layout rules.
+const _: () = assert!(std::mem::size_of::<GpuGlobals>() % 16 == 0);
+const _: () = assert!(std::mem::size_of::<GpuInstance>() == 16 * 10);
+const _: () = assert!(std::mem::size_of::<GpuSegment>() == 64);

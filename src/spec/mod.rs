@@ -1,0 +1,13 @@
+//! Text forms of rotations and of the URL-hash state.
+//!
+//! - [`rotation`]: the rotation spec (`wxyz:`, `xyzw:`, `euler:SEQ:`, `euler-rad:SEQ:`,
+//!   `axis-angle:`, `rotvec:`, `matrix:`), its parser and printers.
+//! - [`hash`]: the URL-hash deep-link state `scene=NAME&key=value&…`.
+//!
+//! Both never panic on any input. Everything is re-exported here.
+
+pub mod hash;
+pub mod rotation;
+
+pub use hash::*;
+pub use rotation::*;

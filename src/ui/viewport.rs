@@ -1,0 +1,224 @@
+//! The 3-D viewport inside egui: GPU resources live in egui-wgpu's `CallbackResources`
+//! ([`GpuViews`], built once); each frame a [`View`] collects draw data and labels and adds a
+//! paint callback that carries only that frame's values.
+
+use crate::render::{Blitter, Camera, Color, DrawData, Renderer, ViewTarget};
+use eframe::egui_wgpu;
+use egui::{Align2, FontId, Id, Pos2, Rect, Response, Sense, Vec2};
+use glam::{DQuat, DVec2, DVec3};
+use std::collections::HashMap;
+
+/// Everything on the GPU that the 3-D views need, stored once in `CallbackResources`.
+pub struct GpuViews {
+    renderer: Renderer,
+    blitter: Blitter,
+    views: HashMap<Id, (ViewTarget, wgpu::BindGroup)>,
+}
+
+impl GpuViews {
+    /// For egui passes that draw into `target_format` (egui-wgpu's one-sample pass).
+    pub fn new(device: &wgpu::Device, target_format: wgpu::TextureFormat) -> Self {
+        Self {
+            renderer: Renderer::new(device),
+            blitter: Blitter::new(device, target_format),
+            views: HashMap::new(),
+        }
+    }
+
+    /// Stores the resources in an egui-wgpu renderer so paint callbacks can reach them.
+    pub fn install(device: &wgpu::Device, renderer: &mut egui_wgpu::Renderer, target_format: wgpu::TextureFormat) {
+        renderer.callback_resources.insert(Self::new(device, target_format));
+    }
+
+    fn prepare(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        encoder: &mut wgpu::CommandEncoder,
+        frame: &ViewFrame,
+    ) {
+        let slot = self.views.entry(frame.id);
+        let (target, _) = match slot {
+            std::collections::hash_map::Entry::Occupied(e) => {
+                let v = e.into_mut();
+                if v.0.size() != frame.size_px {
+                    let target = ViewTarget::new(device, &self.renderer, frame.size_px);
+                    let bind = self.blitter.bind(device, &target);
+                    *v = (target, bind);
+                }
+                v
+            }
+            std::collections::hash_map::Entry::Vacant(e) => {
+                let target = ViewTarget::new(device, &self.renderer, frame.size_px);
+                let bind = self.blitter.bind(device, &target);
+                e.insert((target, bind))
+            }
+        };
+        self.renderer.render(device, queue, encoder, target, &frame.draw, frame.pixels_per_point);
+    }
+}
+
+/// One view's values for one frame.
+struct ViewFrame {
+    id: Id,
+    size_px: [u32; 2],
+    pixels_per_point: f32,
+    draw: DrawData,
+}
+
+impl egui_wgpu::CallbackTrait for ViewFrame {
+    fn prepare(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        _screen: &egui_wgpu::ScreenDescriptor,
+        encoder: &mut wgpu::CommandEncoder,
+        resources: &mut egui_wgpu::CallbackResources,
+    ) -> Vec<wgpu::CommandBuffer> {
+        if let Some(views) = resources.get_mut::<GpuViews>() {
+            views.prepare(device, queue, encoder, self);
+        }
+        Vec::new()
+    }
+
+    fn paint(
+        &self,
+        _info: egui::PaintCallbackInfo,
+        pass: &mut wgpu::RenderPass<'static>,
+        resources: &egui_wgpu::CallbackResources,
+    ) {
+        if let Some(views) = resources.get::<GpuViews>()
+            && let Some((_, bind)) = views.views.get(&self.id)
+        {
+            views.blitter.draw(pass, bind);
+        }
+    }
+}
+
+/// A text label anchored to a 3-D point.
+struct Label {
+    at: DVec3,
+    text: String,
+    color: egui::Color32,
+    /// Offset from the projected point, in points.
+    offset: Vec2,
+    align: Align2,
+}
+
+/// One 3-D view being built this frame: fill `draw`, add labels, then [`View::finish`].
+pub struct View {
+    pub id: Id,
+    pub rect: Rect,
+    pub draw: DrawData,
+    pub response: Response,
+    labels: Vec<Label>,
+    label_size: f32,
+    halo: egui::Color32,
+}
+
+/// How the pointer may move the camera.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Orbit {
+    /// Drag orbits (arcball), wheel/pinch zooms, double-click resets.
+    Interactive,
+    /// Fixed camera (headless renders, small multiples).
+    Fixed,
+}
+
+impl View {
+    /// Starts a view over `rect`. With [`Orbit::Interactive`], dragging turns `camera` with
+    /// Shoemake's arcball (math core), the wheel or a pinch zooms, double-click resets.
+    /// The response senses drags, so scenes may use drags for their own handles instead.
+    pub fn begin(ui: &mut egui::Ui, id: Id, rect: Rect, camera: &mut Camera, orbit: Orbit, theme: &super::Theme) -> Self {
+        let response = ui.interact(rect, id, Sense::click_and_drag());
+        if orbit == Orbit::Interactive {
+            orbit_camera(ui, &response, rect, camera);
+        }
+        Self {
+            id,
+            rect,
+            draw: DrawData::new(*camera, theme.background()),
+            response,
+            labels: Vec::new(),
+            label_size: 16.0,
+            halo: theme.halo(),
+        }
+    }
+
+    /// Viewport size in points.
+    pub fn size(&self) -> DVec2 {
+        DVec2::new(f64::from(self.rect.width()), f64::from(self.rect.height()))
+    }
+
+    /// Where the world point `p` lands on screen (points), if in front of the camera.
+    pub fn project(&self, p: DVec3) -> Option<Pos2> {
+        let s = self.draw.camera.project(p, self.size())?;
+        Some(self.rect.min + Vec2::new(s.x as f32, s.y as f32))
+    }
+
+    /// A label centred on the world point `at`.
+    pub fn label(&mut self, at: DVec3, text: impl Into<String>, color: Color) {
+        self.label_offset(at, text, color, Vec2::ZERO, Align2::CENTER_CENTER);
+    }
+
+    /// A label at `at` moved by `offset` points, anchored by `align`.
+    pub fn label_offset(&mut self, at: DVec3, text: impl Into<String>, color: Color, offset: Vec2, align: Align2) {
+        self.labels.push(Label { at, text: text.into(), color: super::theme::to_egui(color), offset, align });
+    }
+
+    /// Adds the paint callback and then the labels over it.
+    pub fn finish(self, ui: &mut egui::Ui) {
+        let ppp = ui.ctx().pixels_per_point();
+        // The same rounding egui-wgpu uses for the callback's viewport, so the blit is 1:1.
+        let min = (self.rect.min.to_vec2() * ppp).round();
+        let max = (self.rect.max.to_vec2() * ppp).round();
+        let size = max - min;
+        if size.x < 1.0 || size.y < 1.0 {
+            return; // Minimised or collapsed: nothing to draw, and no zero-sized texture.
+        }
+        let painter = ui.painter_at(self.rect);
+        let frame = ViewFrame { id: self.id, size_px: [size.x as u32, size.y as u32], pixels_per_point: ppp, draw: self.draw };
+        let camera = frame.draw.camera;
+        painter.add(egui_wgpu::Callback::new_paint_callback(self.rect, frame));
+        let font = FontId::proportional(self.label_size);
+        let view_size = DVec2::new(f64::from(self.rect.width()), f64::from(self.rect.height()));
+        for l in &self.labels {
+            let Some(s) = camera.project(l.at, view_size) else { continue };
+            let pos = self.rect.min + Vec2::new(s.x as f32, s.y as f32) + l.offset;
+            let galley = painter.layout_no_wrap(l.text.clone(), font.clone(), l.color);
+            let r = l.align.anchor_size(pos, galley.size());
+            painter.rect_filled(r.expand(2.0), 3.0, self.halo);
+            painter.galley(r.min, galley, l.color);
+        }
+    }
+}
+
+/// Drag → arcball orbit, wheel/pinch → zoom, double-click → reset.
+fn orbit_camera(ui: &egui::Ui, response: &Response, rect: Rect, camera: &mut Camera) {
+    let radius = 0.5 * rect.width().min(rect.height()).max(1.0);
+    let to_ball = |p: Pos2| {
+        let d = (p - rect.center()) / radius;
+        DVec2::new(f64::from(d.x), -f64::from(d.y))
+    };
+    if response.dragged_by(egui::PointerButton::Primary)
+        && let Some(p1) = response.interact_pointer_pos()
+    {
+        let p0 = p1 - response.drag_delta();
+        let drag: DQuat = crate::math::quat_from_arcball_drag(to_ball(p0), to_ball(p1));
+        if drag.is_finite() {
+            // The drag turns the world in view space; the camera turns the other way.
+            camera.world_from_camera = (camera.world_from_camera * drag.inverse()).normalize();
+        }
+    }
+    if response.hovered() {
+        let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta().y, i.zoom_delta()));
+        let factor = (-f64::from(scroll) * 0.002).exp() / f64::from(zoom).max(1e-3);
+        if factor.is_finite() && (factor - 1.0).abs() > 1e-9 {
+            camera.distance = (camera.distance * factor).clamp(1.5, 40.0);
+        }
+    }
+    if response.double_clicked() {
+        let fov = camera.fov_y;
+        *camera = Camera { fov_y: fov, ..Camera::default() };
+    }
+}

@@ -1,0 +1,181 @@
+//! The browser entry point (wasm). `web/loader.js` calls [`start`] with the page's canvas.
+//!
+//! Page contract (tests rely on it): after the first rendered frame `body.dataset.appReady`
+//! is `webgpu` or `webgl2` and `performance.mark("rotlab:first-frame")` is set;
+//! `body.dataset.rotlabState` and `location.hash` always hold the current state; a
+//! `hashchange` or a `rotlab:set` message from the parent applies a new state; a panic sets
+//! `body.dataset.appPanic` and shows a message in `#rotlab-status`.
+
+use crate::app::{Host, RotlabApp};
+use std::cell::RefCell;
+use std::rc::Rc;
+use wasm_bindgen::JsCast as _;
+use wasm_bindgen::prelude::*;
+
+thread_local! {
+    // The runner must outlive `start`; the page has exactly one app.
+    static RUNNER: RefCell<Option<eframe::WebRunner>> = const { RefCell::new(None) };
+}
+
+/// Starts the app on `canvas`. Rejects with a readable message when neither WebGPU nor
+/// WebGL2 can be used.
+#[wasm_bindgen]
+pub async fn start(canvas: web_sys::HtmlCanvasElement) -> Result<(), JsValue> {
+    install_panic_hook();
+    let _ = eframe::WebLogger::init(log::LevelFilter::Warn);
+    let runner = eframe::WebRunner::new();
+    let host = WebHost::new();
+    let result = runner
+        .start(
+            canvas,
+            eframe::WebOptions::default(),
+            Box::new(move |cc| Ok(Box::new(RotlabApp::new(cc, Box::new(host))))),
+        )
+        .await;
+    RUNNER.with(|r| *r.borrow_mut() = Some(runner));
+    result.map_err(|e| {
+        let detail = e.as_string().unwrap_or_else(|| format!("{e:?}"));
+        JsValue::from_str(&format!(
+            "rotlab needs WebGPU or WebGL2, and this browser offered neither ({detail})."
+        ))
+    })
+}
+
+fn body() -> Option<web_sys::HtmlElement> {
+    web_sys::window()?.document()?.body()
+}
+
+fn install_panic_hook() {
+    std::panic::set_hook(Box::new(|info| {
+        let msg = info.to_string();
+        web_sys::console::error_1(&JsValue::from_str(&msg));
+        if let Some(body) = body() {
+            let _ = body.dataset().set("appPanic", &msg);
+        }
+        if let Some(el) = web_sys::window()
+            .and_then(|w| w.document())
+            .and_then(|d| d.get_element_by_id("rotlab-status"))
+        {
+            el.set_text_content(Some(&format!("rotlab stopped with an error: {msg}. Reload the page to try again.")));
+            let _ = el.set_attribute("data-kind", "error");
+            let _ = el.remove_attribute("hidden");
+        }
+    }));
+}
+
+/// Incoming state changes (hash edits, parent messages), shared with the JS listeners.
+#[derive(Default)]
+struct Inbox {
+    pending: Option<String>,
+    ctx: Option<egui::Context>,
+}
+
+struct WebHost {
+    inbox: Rc<RefCell<Inbox>>,
+    published: String,
+    in_iframe: bool,
+    _listeners: Vec<Closure<dyn FnMut(web_sys::Event)>>,
+}
+
+fn location_hash() -> String {
+    web_sys::window()
+        .and_then(|w| w.location().hash().ok())
+        .map(|h| h.trim_start_matches('#').to_owned())
+        .unwrap_or_default()
+}
+
+impl WebHost {
+    fn new() -> Self {
+        let inbox = Rc::new(RefCell::new(Inbox::default()));
+        let mut listeners = Vec::new();
+        let window = web_sys::window();
+        let in_iframe = window.as_ref().is_some_and(|w| w.parent().ok().flatten().is_some_and(|p| p != *w));
+        if let Some(w) = &window {
+            let ib = inbox.clone();
+            let on_hash = Closure::<dyn FnMut(web_sys::Event)>::new(move |_e: web_sys::Event| {
+                let mut ib = ib.borrow_mut();
+                ib.pending = Some(location_hash());
+                if let Some(ctx) = &ib.ctx {
+                    ctx.request_repaint();
+                }
+            });
+            let _ = w.add_event_listener_with_callback("hashchange", on_hash.as_ref().unchecked_ref());
+            listeners.push(on_hash);
+
+            let ib = inbox.clone();
+            let on_message = Closure::<dyn FnMut(web_sys::Event)>::new(move |e: web_sys::Event| {
+                let Some(e) = e.dyn_ref::<web_sys::MessageEvent>() else { return };
+                let data = e.data();
+                // Only {"type": "rotlab:set", "state": "…"} is ours; anything else is ignored.
+                let get = |k: &str| js_sys::Reflect::get(&data, &JsValue::from_str(k)).ok().and_then(|v| v.as_string());
+                if get("type").as_deref() == Some("rotlab:set")
+                    && let Some(state) = get("state")
+                {
+                    let mut ib = ib.borrow_mut();
+                    ib.pending = Some(state);
+                    if let Some(ctx) = &ib.ctx {
+                        ctx.request_repaint();
+                    }
+                }
+            });
+            let _ = w.add_event_listener_with_callback("message", on_message.as_ref().unchecked_ref());
+            listeners.push(on_message);
+        }
+        Self { inbox, published: String::new(), in_iframe, _listeners: listeners }
+    }
+}
+
+impl Host for WebHost {
+    fn initial_state(&mut self) -> String {
+        location_hash()
+    }
+
+    fn attach(&mut self, ctx: &egui::Context) {
+        self.inbox.borrow_mut().ctx = Some(ctx.clone());
+    }
+
+    fn take_incoming(&mut self) -> Option<String> {
+        self.inbox.borrow_mut().pending.take()
+    }
+
+    fn publish(&mut self, state: &str) {
+        if state == self.published {
+            return;
+        }
+        self.published = state.to_owned();
+        let Some(window) = web_sys::window() else { return };
+        if location_hash() != state
+            && let Ok(history) = window.history()
+        {
+            // replaceState does not fire `hashchange`, so this never loops back.
+            let _ = history.replace_state_with_url(&JsValue::NULL, "", Some(&format!("#{state}")));
+        }
+        if let Some(body) = body() {
+            let _ = body.dataset().set("rotlabState", state);
+        }
+        if self.in_iframe
+            && let Ok(Some(parent)) = window.parent()
+        {
+            let msg = js_sys::Object::new();
+            let _ = js_sys::Reflect::set(&msg, &"type".into(), &"rotlab:state".into());
+            let _ = js_sys::Reflect::set(&msg, &"state".into(), &state.into());
+            let _ = parent.post_message(&msg, "*");
+        }
+    }
+
+    fn first_frame(&mut self, backend: &str) {
+        if let Some(body) = body() {
+            let _ = body.dataset().set("appReady", backend);
+        }
+        if let Some(perf) = web_sys::window().and_then(|w| w.performance()) {
+            let _ = perf.mark("rotlab:first-frame");
+        }
+        if let Some(el) = web_sys::window()
+            .and_then(|w| w.document())
+            .and_then(|d| d.get_element_by_id("rotlab-status"))
+            && el.get_attribute("data-kind").as_deref() != Some("error")
+        {
+            let _ = el.set_attribute("hidden", "");
+        }
+    }
+}

@@ -1,0 +1,639 @@
+// End-to-end tests of the rotlab web build (dist/) in Debian's headless Chromium.
+//
+//   cd tests/e2e && npm ci && node --test --test-concurrency=1 e2e.test.mjs
+//   (or `bash tests/run.sh`, which builds dist/ first)
+//
+// Serves dist/ on 127.0.0.1 (a secure context, else WebGPU is refused) under a deep sub-path and
+// with the page's Content-Security-Policy, then drives two browsers: one with WebGPU on
+// SwiftShader and one without those flags (WebGL2 on ANGLE/SwiftShader). A missing dist/ fails
+// the run: nothing here skips.
+//
+// Environment: ROTLAB_DIST (default <repo>/dist), ROTLAB_ARTIFACTS (default <repo>/tests/artifacts),
+// CHROMIUM (default /usr/bin/chromium), ROTLAB_E2E_READY_TIMEOUT_MS (default 120000),
+// ROTLAB_E2E_CSP=0 to serve without the CSP header.
+
+import { after, before, describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import http from 'node:http';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+import { PNG } from 'pngjs';
+
+const HERE = path.dirname(fileURLToPath(import.meta.url));
+const ROOT = path.resolve(HERE, '..', '..');
+const DIST = path.resolve(process.env.ROTLAB_DIST || path.join(ROOT, 'dist'));
+const ARTIFACTS = path.resolve(process.env.ROTLAB_ARTIFACTS || path.join(ROOT, 'tests', 'artifacts'));
+const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+const READY_TIMEOUT_MS = Number(process.env.ROTLAB_E2E_READY_TIMEOUT_MS || 120_000);
+const CSP = process.env.ROTLAB_E2E_CSP === '0' ? null : "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'";
+const SUBPATH = '/course/week-3/rotlab/'; // the page must work from any sub-path
+const VIEWPORT = { width: 1024, height: 700 };
+
+// From shared/notes/platform.md.
+const BASE_ARGS = [
+  '--no-sandbox',
+  '--disable-quic',
+  '--no-first-run',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+];
+const WEBGPU_ARGS = ['--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-vulkan=swiftshader', '--use-angle=swiftshader'];
+const IGNORED_CONSOLE = [/GPU stall due to ReadPixels/];
+
+const HASH_STATE = 'scene=slerp&rot=euler:XYZ:30,40,50';
+
+const timings = {};
+
+// --- helpers ------------------------------------------------------------------------------------
+
+function log(...args) {
+  console.log('[e2e]', ...args);
+}
+
+function requireDist() {
+  const needed = ['index.html', 'rotlab.js', 'rotlab_bg.wasm', 'web/loader.js', 'web/style.css'];
+  const missing = needed.filter((f) => !fs.existsSync(path.join(DIST, f)));
+  if (missing.length) {
+    throw new Error(`${DIST} is missing ${missing.join(', ')}: build it first with \`bash web/build.sh\``);
+  }
+  const js = fs.readFileSync(path.join(DIST, 'rotlab.js'), 'utf8');
+  if (!/export\s+(async\s+)?function\s+start\b|export\s*\{[^}]*\bstart\b/.test(js)) {
+    throw new Error(`${DIST}/rotlab.js does not export start(): the wasm build has no web entry point (src/web.rs)`);
+  }
+  if (!fs.existsSync(CHROMIUM)) {
+    throw new Error(`${CHROMIUM} not found: install Debian's chromium (apt-get install chromium) or set CHROMIUM`);
+  }
+}
+
+const MIME = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript; charset=utf-8',
+  '.mjs': 'text/javascript; charset=utf-8',
+  '.css': 'text/css; charset=utf-8',
+  '.wasm': 'application/wasm',
+  '.json': 'application/json',
+  '.png': 'image/png',
+  '.svg': 'image/svg+xml',
+  '.txt': 'text/plain; charset=utf-8',
+};
+
+function startServer(root, prefix) {
+  const served = [];
+  const server = http.createServer((req, res) => {
+    const url = new URL(req.url, 'http://127.0.0.1');
+    let rel = null;
+    if (url.pathname.startsWith(prefix)) {
+      try {
+        rel = decodeURIComponent(url.pathname.slice(prefix.length));
+      } catch {
+        rel = null;
+      }
+    }
+    if (rel !== null && (rel === '' || rel.endsWith('/'))) rel += 'index.html';
+    const file = rel === null ? null : path.resolve(root, rel);
+    const inside = file && (file === root || file.startsWith(root + path.sep));
+    if (!inside || !fs.existsSync(file) || !fs.statSync(file).isFile()) {
+      served.push({ path: url.pathname, status: 404 });
+      res.writeHead(404, { 'Content-Type': 'text/plain; charset=utf-8' });
+      res.end('not found\n');
+      return;
+    }
+    const body = fs.readFileSync(file);
+    const headers = {
+      'Content-Type': MIME[path.extname(file)] || 'application/octet-stream',
+      'Content-Length': body.length,
+      'X-Content-Type-Options': 'nosniff',
+    };
+    if (CSP) headers['Content-Security-Policy'] = CSP;
+    served.push({ path: url.pathname, status: 200 });
+    res.writeHead(200, headers);
+    res.end(req.method === 'HEAD' ? undefined : body);
+  });
+  return new Promise((resolve, reject) => {
+    server.once('error', reject);
+    server.listen(0, '127.0.0.1', () => {
+      const { port } = server.address();
+      resolve({
+        url: `http://127.0.0.1:${port}${prefix}`,
+        served,
+        close: () => new Promise((r) => server.close(r)),
+      });
+    });
+  });
+}
+
+async function launch(extraArgs) {
+  return chromium.launch({
+    executablePath: CHROMIUM,
+    headless: true,
+    args: [...BASE_ARGS, ...extraArgs],
+    timeout: 60_000,
+  });
+}
+
+// Collects what the page says; `problems` are what fails a test.
+function watch(page) {
+  const problems = [];
+  const lines = [];
+  page.on('console', (msg) => {
+    const type = msg.type();
+    const text = msg.text();
+    lines.push(`[${type}] ${text}`);
+    if (IGNORED_CONSOLE.some((re) => re.test(text))) return;
+    if (type === 'error' || (type === 'warning' && text.startsWith('ERROR'))) {
+      problems.push(`console.${type === 'warning' ? 'warn' : type}: ${text}`);
+    }
+  });
+  page.on('pageerror', (err) => {
+    lines.push(`[pageerror] ${err.stack || err.message}`);
+    problems.push(`uncaught: ${err.message}`);
+  });
+  page.on('requestfailed', (req) => {
+    lines.push(`[requestfailed] ${req.url()} ${req.failure()?.errorText ?? ''}`);
+    problems.push(`request failed: ${req.url()} ${req.failure()?.errorText ?? ''}`);
+  });
+  page.on('response', (resp) => {
+    if (resp.status() >= 400) {
+      lines.push(`[http ${resp.status()}] ${resp.url()}`);
+      problems.push(`HTTP ${resp.status()}: ${resp.url()}`);
+    }
+  });
+  return { problems, lines };
+}
+
+function saveText(name, text) {
+  fs.mkdirSync(ARTIFACTS, { recursive: true });
+  fs.writeFileSync(path.join(ARTIFACTS, name), text);
+}
+
+async function screenshot(page, name) {
+  const buf = await page.screenshot({ type: 'png', animations: 'allow', caret: 'initial' });
+  fs.mkdirSync(ARTIFACTS, { recursive: true });
+  fs.writeFileSync(path.join(ARTIFACTS, name), buf);
+  return PNG.sync.read(buf);
+}
+
+function cropBox(png, box) {
+  const x0 = Math.max(0, Math.floor(box.x));
+  const y0 = Math.max(0, Math.floor(box.y));
+  const x1 = Math.min(png.width, Math.ceil(box.x + box.width));
+  const y1 = Math.min(png.height, Math.ceil(box.y + box.height));
+  return { x0, y0, x1, y1 };
+}
+
+// Colour statistics of the canvas area of a screenshot.
+function colourStats(png, box) {
+  const { x0, y0, x1, y1 } = cropBox(png, box);
+  const counts = new Map();
+  for (let y = y0; y < y1; y++) {
+    for (let x = x0; x < x1; x++) {
+      const i = (y * png.width + x) * 4;
+      const key = (png.data[i] << 16) | (png.data[i + 1] << 8) | png.data[i + 2];
+      counts.set(key, (counts.get(key) || 0) + 1);
+    }
+  }
+  const total = (x1 - x0) * (y1 - y0);
+  let dominant = 0;
+  for (const c of counts.values()) dominant = Math.max(dominant, c);
+  return { distinct: counts.size, dominantFraction: total ? dominant / total : 1, total };
+}
+
+function diffFraction(a, b, box) {
+  assert.equal(a.width, b.width);
+  assert.equal(a.height, b.height);
+  const { x0, y0, x1, y1 } = cropBox(a, box);
+  let changed = 0;
+  for (let y = y0; y < y1; y++) {
+    for (let x = x0; x < x1; x++) {
+      const i = (y * a.width + x) * 4;
+      const d =
+        Math.abs(a.data[i] - b.data[i]) + Math.abs(a.data[i + 1] - b.data[i + 1]) + Math.abs(a.data[i + 2] - b.data[i + 2]);
+      if (d > 24) changed++;
+    }
+  }
+  return changed / ((x1 - x0) * (y1 - y0));
+}
+
+async function settle(page, ms = 600) {
+  // A few frames plus a little time, so eframe repaints after the last change.
+  await page.evaluate(
+    (wait) =>
+      new Promise((resolve) => {
+        let n = 0;
+        const tick = () => (++n >= 4 ? setTimeout(resolve, wait) : requestAnimationFrame(tick));
+        requestAnimationFrame(tick);
+      }),
+    ms,
+  );
+}
+
+// --- rotation specs (shared/spec/rotations.md), to compare the app's state with what was set ----
+
+const DEG = Math.PI / 180;
+
+function numbers(text, count, what) {
+  const parts = text.split(',').map((s) => s.trim());
+  const values = parts.map(Number);
+  if (parts.length !== count || values.some((v, i) => parts[i] === '' || !Number.isFinite(v))) {
+    throw new Error(`${what}: expected ${count} numbers, got "${text}"`);
+  }
+  return values;
+}
+
+function matMul(a, b) {
+  const r = [0, 0, 0, 0, 0, 0, 0, 0, 0];
+  for (let i = 0; i < 3; i++) for (let j = 0; j < 3; j++) for (let k = 0; k < 3; k++) r[3 * i + j] += a[3 * i + k] * b[3 * k + j];
+  return r;
+}
+
+function axisAngleMatrix([x, y, z], angle) {
+  const n = Math.hypot(x, y, z);
+  if (!(n > 1e-12)) throw new Error('zero axis');
+  [x, y, z] = [x / n, y / n, z / n];
+  const c = Math.cos(angle);
+  const s = Math.sin(angle);
+  const t = 1 - c;
+  return [
+    t * x * x + c, t * x * y - s * z, t * x * z + s * y,
+    t * x * y + s * z, t * y * y + c, t * y * z - s * x,
+    t * x * z - s * y, t * y * z + s * x, t * z * z + c,
+  ];
+}
+
+function quatMatrix(w, x, y, z) {
+  const n = Math.hypot(w, x, y, z);
+  if (!(n > 1e-12)) throw new Error('zero quaternion');
+  [w, x, y, z] = [w / n, x / n, y / n, z / n];
+  return [
+    1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
+    2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
+    2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y),
+  ];
+}
+
+const AXES = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] };
+
+export function specMatrix(spec) {
+  const [kind, ...rest] = spec.trim().split(':');
+  switch (kind) {
+    case 'wxyz': {
+      const [w, x, y, z] = numbers(rest.join(':'), 4, spec);
+      return quatMatrix(w, x, y, z);
+    }
+    case 'xyzw': {
+      const [x, y, z, w] = numbers(rest.join(':'), 4, spec);
+      return quatMatrix(w, x, y, z);
+    }
+    case 'euler':
+    case 'euler-rad': {
+      const [seq, args] = rest;
+      if (!/^([xyz]{3}|[XYZ]{3})$/.test(seq ?? '')) throw new Error(`bad sequence in ${spec}`);
+      const k = kind === 'euler' ? DEG : 1;
+      const angles = numbers(args ?? '', 3, spec).map((a) => a * k);
+      const rs = [...seq].map((axis, i) => axisAngleMatrix(AXES[axis.toLowerCase()], angles[i]));
+      // intrinsic (UPPER): R = R1 R2 R3; extrinsic (lower): R = R3 R2 R1
+      return seq === seq.toUpperCase() ? matMul(matMul(rs[0], rs[1]), rs[2]) : matMul(matMul(rs[2], rs[1]), rs[0]);
+    }
+    case 'axis-angle': {
+      const [x, y, z, deg] = numbers(rest.join(':'), 4, spec);
+      return axisAngleMatrix([x, y, z], deg * DEG);
+    }
+    case 'rotvec': {
+      const v = numbers(rest.join(':'), 3, spec);
+      const angle = Math.hypot(...v);
+      return angle < 1e-12 ? [1, 0, 0, 0, 1, 0, 0, 0, 1] : axisAngleMatrix(v, angle);
+    }
+    case 'matrix':
+      return numbers(rest.join(':'), 9, spec);
+    default:
+      throw new Error(`unknown rotation spec "${spec}"`);
+  }
+}
+
+function parseState(state) {
+  const map = new Map();
+  for (const part of state.replace(/^#/, '').split('&')) {
+    if (!part) continue;
+    const eq = part.indexOf('=');
+    const key = eq < 0 ? part : part.slice(0, eq);
+    const value = eq < 0 ? '' : part.slice(eq + 1);
+    try {
+      map.set(decodeURIComponent(key), decodeURIComponent(value));
+    } catch {
+      map.set(key, value);
+    }
+  }
+  return map;
+}
+
+function sameRotation(specA, specB, tol = 2e-3) {
+  try {
+    const a = specMatrix(specA);
+    const b = specMatrix(specB);
+    return a.every((v, i) => Math.abs(v - b[i]) <= tol);
+  } catch {
+    return false;
+  }
+}
+
+async function pollUntil(fn, timeoutMs, what) {
+  const t0 = Date.now();
+  let last;
+  for (;;) {
+    last = await fn();
+    if (last.ok) return last;
+    if (Date.now() - t0 > timeoutMs) throw new Error(`timed out after ${timeoutMs} ms waiting for ${what}; last: ${JSON.stringify(last)}`);
+    await new Promise((r) => setTimeout(r, 100));
+  }
+}
+
+function bodySignals(page) {
+  return page.evaluate(() => {
+    const status = document.getElementById('rotlab-status');
+    return {
+      ...document.body.dataset,
+      hash: location.hash,
+      statusHidden: !status || status.hidden || getComputedStyle(status).display === 'none',
+      statusText: status ? status.innerText : null,
+    };
+  });
+}
+
+// --- the suite ----------------------------------------------------------------------------------
+
+let server;
+let distError = null;
+try {
+  requireDist();
+} catch (err) {
+  distError = err;
+}
+
+// Fails (never skips) when there is nothing to test.
+test('dist/ is built and has the web entry point', () => {
+  if (distError) throw distError;
+});
+
+before(async () => {
+  if (distError) throw distError;
+  fs.mkdirSync(ARTIFACTS, { recursive: true });
+  server = await startServer(DIST, SUBPATH);
+  log(`serving ${DIST} at ${server.url}${CSP ? ` with CSP "${CSP}"` : ''}`);
+});
+
+after(async () => {
+  if (server) await server.close();
+  saveText('e2e-timings.json', `${JSON.stringify(timings, null, 2)}\n`);
+});
+
+for (const { backend, args, colorScheme } of [
+  { backend: 'webgpu', args: WEBGPU_ARGS, colorScheme: 'light' },
+  { backend: 'webgl2', args: [], colorScheme: 'dark' },
+]) {
+  describe(`${backend} (${colorScheme} theme)`, () => {
+    let browser;
+    let page;
+    let watcher;
+    let box;
+
+    before(async () => {
+      browser = await launch(args);
+      const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1, colorScheme });
+      page = await context.newPage();
+      watcher = watch(page);
+    });
+
+    after(async () => {
+      if (watcher) saveText(`e2e-${backend}-console.txt`, `${watcher.lines.join('\n')}\n`);
+      if (page) await page.screenshot({ path: path.join(ARTIFACTS, `e2e-${backend}-final.png`) }).catch(() => {});
+      if (browser) await browser.close();
+    });
+
+    test(`starts on ${backend} and reports first-frame time`, async () => {
+      const t0 = Date.now();
+      await page.goto(`${server.url}index.html`, { waitUntil: 'load' });
+      try {
+        await page.waitForFunction(
+          () => {
+            const d = document.body.dataset;
+            return d.appReady || d.appPanic !== undefined || d.appError;
+          },
+          null,
+          { timeout: READY_TIMEOUT_MS, polling: 100 },
+        );
+      } catch (err) {
+        await screenshot(page, `e2e-${backend}-timeout.png`).catch(() => {});
+        const sig = await bodySignals(page).catch(() => ({}));
+        throw new Error(
+          `no appReady within ${READY_TIMEOUT_MS} ms (${err.message}); page signals: ${JSON.stringify(sig)}\n` +
+            `console:\n${watcher.lines.slice(-40).join('\n')}`,
+        );
+      }
+      const sig = await bodySignals(page);
+      assert.equal(sig.appPanic, undefined, `app panicked: ${sig.appPanic}`);
+      assert.equal(sig.appError, undefined, `loader reported ${sig.appError}: ${sig.statusText}`);
+      assert.equal(sig.appReady, backend, `expected backend ${backend}, app reports ${sig.appReady}`);
+
+      const firstFrame = await page.evaluate(() => {
+        const mark = performance.getEntriesByName('rotlab:first-frame', 'mark')[0];
+        return mark ? mark.startTime : null;
+      });
+      assert.ok(typeof firstFrame === 'number', 'no performance mark "rotlab:first-frame"');
+      timings[backend] = { firstFrameMs: Math.round(firstFrame), readySeenAfterMs: Date.now() - t0 };
+      log(`${backend}: first frame ${Math.round(firstFrame)} ms after navigation start`);
+
+      // The loader hides its status card once start() resolves.
+      await page.waitForFunction(
+        () => {
+          const s = document.getElementById('rotlab-status');
+          return s && (s.hidden || getComputedStyle(s).display === 'none');
+        },
+        null,
+        { timeout: 15_000 },
+      );
+
+      const geometry = await page.evaluate(() => {
+        const c = document.getElementById('rotlab-canvas');
+        const r = c.getBoundingClientRect();
+        return { x: r.x, y: r.y, width: r.width, height: r.height, bufW: c.width, bufH: c.height };
+      });
+      box = geometry;
+      assert.ok(
+        geometry.width >= VIEWPORT.width * 0.98 && geometry.height >= VIEWPORT.height * 0.98,
+        `canvas does not fill the page: ${JSON.stringify(geometry)}`,
+      );
+      assert.ok(geometry.bufW > 0 && geometry.bufH > 0, `canvas has no drawing buffer: ${JSON.stringify(geometry)}`);
+    });
+
+    test('canvas is not blank', async () => {
+      assert.ok(box, 'the app did not start');
+      await settle(page);
+      const png = await screenshot(page, `e2e-${backend}-initial.png`);
+      const stats = colourStats(png, box);
+      log(`${backend}: ${stats.distinct} distinct colours, dominant colour covers ${(100 * stats.dominantFraction).toFixed(1)} %`);
+      assert.ok(stats.distinct >= 32, `only ${stats.distinct} distinct colours in the canvas area: blank?`);
+      assert.ok(stats.dominantFraction < 0.98, `one colour covers ${(100 * stats.dominantFraction).toFixed(1)} % of the canvas`);
+    });
+
+    test('follows a hash change', async () => {
+      assert.ok(box, 'the app did not start');
+      const initial = await bodySignals(page);
+      assert.ok(initial.rotlabState, `no data-rotlab-state after start: ${JSON.stringify(initial)}`);
+      const target = parseState(HASH_STATE).get('rot');
+      assert.ok(
+        !sameRotation(parseState(initial.rotlabState).get('rot') ?? 'wxyz:1,0,0,0', target),
+        `the initial state already has the target rotation: ${initial.rotlabState}`,
+      );
+      await settle(page, 300);
+      const before = await screenshot(page, `e2e-${backend}-before-hash.png`);
+
+      await page.evaluate((h) => {
+        location.hash = h;
+      }, `#${HASH_STATE}`);
+
+      const seen = await pollUntil(
+        async () => {
+          const sig = await bodySignals(page);
+          const state = parseState(sig.rotlabState ?? '');
+          return {
+            ok: state.get('scene') === 'slerp' && state.has('rot') && sameRotation(state.get('rot'), target),
+            state: sig.rotlabState,
+            hash: sig.hash,
+          };
+        },
+        15_000,
+        `data-rotlab-state with scene=slerp and rot = ${target}`,
+      );
+      log(`${backend}: state after hash change: ${seen.state}`);
+
+      // location.hash stays in step with the state.
+      await pollUntil(
+        async () => {
+          const sig = await bodySignals(page);
+          let hash = sig.hash.replace(/^#/, '');
+          let state = sig.rotlabState ?? '';
+          try {
+            hash = decodeURIComponent(hash);
+            state = decodeURIComponent(state);
+          } catch {}
+          return { ok: hash === state, hash: sig.hash, state: sig.rotlabState };
+        },
+        5_000,
+        'location.hash to equal data-rotlab-state',
+      );
+
+      await settle(page);
+      const afterPng = await screenshot(page, `e2e-${backend}-after-hash.png`);
+      const changed = diffFraction(before, afterPng, box);
+      log(`${backend}: ${(100 * changed).toFixed(2)} % of canvas pixels changed after the hash change`);
+      assert.ok(changed > 0.002, `the picture did not change after the hash change (${(100 * changed).toFixed(3)} % of pixels)`);
+    });
+
+    test('no console errors, no panic', async () => {
+      const sig = await bodySignals(page);
+      assert.equal(sig.appPanic, undefined, `app panicked: ${sig.appPanic}`);
+      assert.deepEqual(watcher.problems, [], `page reported problems:\n${watcher.problems.join('\n')}`);
+    });
+  });
+}
+
+// The loader's messages when something is missing (never a blank canvas).
+describe('loader messages', () => {
+  let browser;
+
+  before(async () => {
+    browser = await launch([]);
+  });
+
+  after(async () => {
+    if (browser) await browser.close();
+  });
+
+  async function pageWith(initScript) {
+    const context = await browser.newContext({ viewport: { width: 400, height: 300 }, deviceScaleFactor: 1 });
+    await context.addInitScript(initScript);
+    const page = await context.newPage();
+    const watcher = watch(page);
+    return { context, page, watcher };
+  }
+
+  async function expectMessage(name, initScript, code, pattern) {
+    const { context, page, watcher } = await pageWith(initScript);
+    try {
+      await page.goto(`${server.url}index.html`, { waitUntil: 'load' });
+      await page.waitForFunction(
+        () => document.body.dataset.appError || document.body.dataset.appReady || document.body.dataset.appPanic !== undefined,
+        null,
+        { timeout: READY_TIMEOUT_MS, polling: 100 },
+      );
+      const sig = await bodySignals(page);
+      await screenshot(page, `e2e-message-${name}.png`);
+      saveText(`e2e-message-${name}-console.txt`, `${watcher.lines.join('\n')}\n`);
+      assert.equal(sig.appReady, undefined, `app started although it should not: ${JSON.stringify(sig)}`);
+      assert.equal(sig.appError, code, `loader error code: ${JSON.stringify(sig)}`);
+      assert.equal(sig.statusHidden, false, 'the status message is hidden');
+      assert.match(sig.statusText, pattern);
+      const uncaught = watcher.lines.filter((l) => l.startsWith('[pageerror]'));
+      assert.deepEqual(uncaught, [], 'uncaught errors');
+      return { sig, watcher };
+    } finally {
+      await context.close();
+    }
+  }
+
+  test('no WebAssembly', async () => {
+    await expectMessage(
+      'no-wasm',
+      () => {
+        delete globalThis.WebAssembly;
+      },
+      'no-wasm',
+      /WebAssembly/,
+    );
+  });
+
+  test('neither WebGPU nor WebGL2 (preflight: nothing downloaded)', async () => {
+    const before = server.served.length;
+    await expectMessage(
+      'no-gpu',
+      () => {
+        Object.defineProperty(Navigator.prototype, 'gpu', { get: () => undefined, configurable: true });
+        const getContext = HTMLCanvasElement.prototype.getContext;
+        HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
+          return /^(webgl|webgl2|experimental-webgl|webgpu)$/.test(type) ? null : getContext.call(this, type, ...rest);
+        };
+      },
+      'no-gpu',
+      /WebGPU or WebGL2/,
+    );
+    const wasmFetched = server.served.slice(before).some((r) => r.path.endsWith('.wasm'));
+    assert.equal(wasmFetched, false, 'the wasm was downloaded although nothing could draw it');
+  });
+
+  test('start() rejects when no adapter and no WebGL2 context', async () => {
+    const { sig } = await expectMessage(
+      'start-rejects',
+      () => {
+        if (navigator.gpu) {
+          GPU.prototype.requestAdapter = async () => null;
+        } else {
+          // Keep the loader's preflight passing, so that start() itself has to fail.
+          Object.defineProperty(Navigator.prototype, 'gpu', {
+            get: () => ({ requestAdapter: async () => null, getPreferredCanvasFormat: () => 'bgra8unorm' }),
+            configurable: true,
+          });
+        }
+        const getContext = HTMLCanvasElement.prototype.getContext;
+        HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
+          return /^(webgl|webgl2|experimental-webgl|webgpu)$/.test(type) ? null : getContext.call(this, type, ...rest);
+        };
+      },
+      'start',
+      /could not start/,
+    );
+    assert.equal(sig.appPanic, undefined, `start() should reject, not panic: ${sig.appPanic}`);
+  });
+});

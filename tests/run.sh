@@ -1,0 +1,216 @@
+#!/usr/bin/env bash
+# The rotlab test command:  bash tests/run.sh
+#
+# Installs what is missing, then runs these suites in order and prints one summary line each,
+# ending with exactly "N passed, N failed" (suites); exits non-zero if any suite failed.
+#
+#   fmt      cargo fmt --check
+#   clippy   cargo clippy --all-targets -- -D warnings
+#   test     cargo test (math, naga shader validation, lavapipe golden renders)
+#   wasm     bash web/build.sh (dist/)
+#   e2e      tests/e2e: headless Chromium, WebGPU and WebGL2 runs against dist/
+#   desktop  xvfb-run: target/debug/rotlab must keep its window up for 8 s; screenshot
+#
+# ROTLAB_SKIP=e2e,desktop skips suites (comma or space separated) for quick local runs.
+# Screenshots and per-suite logs go to tests/artifacts/ (gitignored).
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+
+ARTIFACTS="$ROOT/tests/artifacts"
+LOGS="$ARTIFACTS/logs"
+mkdir -p "$LOGS"
+
+ALL_SUITES=(fmt clippy test wasm e2e desktop)
+APT_PACKAGES_TEST=(mesa-vulkan-drivers libvulkan1)
+APT_PACKAGES_E2E=(chromium mesa-vulkan-drivers libvulkan1)
+APT_PACKAGES_DESKTOP=(xvfb xauth imagemagick mesa-vulkan-drivers libvulkan1)
+
+if [[ -t 1 ]]; then
+  say() { printf '\n\033[1m[tests/run] %s\033[0m\n' "$*"; }
+else
+  say() { printf '\n[tests/run] %s\n' "$*"; }
+fi
+
+[[ -d "$HOME/.cargo/bin" ]] && export PATH="$HOME/.cargo/bin:$PATH"
+
+# --- which suites -------------------------------------------------------------------------------
+declare -A SKIP=()
+for s in ${ROTLAB_SKIP//,/ }; do
+  known=0
+  for a in "${ALL_SUITES[@]}"; do [[ "$s" == "$a" ]] && known=1; done
+  if [[ $known -eq 0 ]]; then
+    echo "[tests/run] ROTLAB_SKIP: unknown suite '$s' (suites: ${ALL_SUITES[*]})" >&2
+    exit 2
+  fi
+  SKIP[$s]=1
+done
+wanted() { [[ -z "${SKIP[$1]:-}" ]]; }
+
+declare -A RESULT=() NOTE=() SECS=()
+ORDER=()
+record() { # suite, PASS|FAIL|SKIP, seconds, note
+  ORDER+=("$1")
+  RESULT[$1]="$2"
+  SECS[$1]="$3"
+  NOTE[$1]="${4:-}"
+}
+
+# Runs one suite: its output goes to the terminal and to tests/artifacts/logs/<suite>.log.
+run_suite() { # name, command...
+  local name="$1" t0=$SECONDS rc
+  shift
+  say "$name: $*"
+  set +e
+  (set -euo pipefail; "$@") 2>&1 | tee "$LOGS/$name.log"
+  rc=${PIPESTATUS[0]}
+  set -e
+  if [[ $rc -eq 0 ]]; then
+    record "$name" PASS $((SECONDS - t0))
+  else
+    record "$name" FAIL $((SECONDS - t0)) "exit $rc; log: ${LOGS#"$ROOT"/}/$name.log"
+  fi
+  return 0
+}
+
+T_START=$SECONDS
+
+# --- install what is missing --------------------------------------------------------------------
+setup() {
+  local -a need=() missing=()
+  wanted test && need+=("${APT_PACKAGES_TEST[@]}")
+  wanted e2e && need+=("${APT_PACKAGES_E2E[@]}")
+  wanted desktop && need+=("${APT_PACKAGES_DESKTOP[@]}")
+  local p
+  for p in $(printf '%s\n' "${need[@]}" | sort -u); do
+    dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
+  done
+  if [[ ${#missing[@]} -gt 0 ]]; then
+    local sudo=()
+    if [[ $EUID -ne 0 ]]; then
+      command -v sudo >/dev/null || { echo "need root or sudo to install: ${missing[*]}" >&2; return 1; }
+      sudo=(sudo -n)
+    fi
+    echo "installing: ${missing[*]}"
+    "${sudo[@]}" apt-get update
+    DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y "${missing[@]}"
+  fi
+
+  command -v cargo >/dev/null || { echo "cargo not found: install Rust with rustup" >&2; return 1; }
+  local comps=()
+  wanted fmt && ! cargo fmt --version >/dev/null 2>&1 && comps+=(rustfmt)
+  wanted clippy && ! cargo clippy --version >/dev/null 2>&1 && comps+=(clippy)
+  if [[ ${#comps[@]} -gt 0 ]]; then
+    echo "installing rustup components: ${comps[*]}"
+    rustup component add "${comps[@]}"
+  fi
+
+  if wanted e2e; then
+    command -v node >/dev/null || { echo "node (>= 20) not found: the e2e suite needs it" >&2; return 1; }
+    local major
+    major="$(node -p 'process.versions.node.split(".")[0]')"
+    [[ "$major" -ge 20 ]] || { echo "node $(node --version) is too old: the e2e suite needs node >= 20" >&2; return 1; }
+    local stamp_file="tests/e2e/node_modules/.rotlab-lock.sha256" stamp
+    stamp="$(cat tests/e2e/package.json tests/e2e/package-lock.json | sha256sum | cut -d' ' -f1)"
+    if [[ ! -f "$stamp_file" || "$(cat "$stamp_file")" != "$stamp" ]]; then
+      echo "npm ci in tests/e2e"
+      (cd tests/e2e && npm ci --no-audit --no-fund)
+      printf '%s\n' "$stamp" >"$stamp_file"
+    fi
+  fi
+  # The wasm target and wasm-bindgen-cli are installed by web/build.sh (the wasm suite).
+}
+
+say "setup: installing what is missing"
+t0=$SECONDS
+set +e
+(set -euo pipefail; setup) 2>&1 | tee "$LOGS/setup.log"
+setup_rc=${PIPESTATUS[0]}
+set -e
+if [[ $setup_rc -ne 0 ]]; then
+  record setup FAIL $((SECONDS - t0)) "exit $setup_rc; log: tests/artifacts/logs/setup.log"
+fi
+
+# Software GPUs and X want a private runtime dir (else "XDG_RUNTIME_DIR is invalid").
+XDG_RUNTIME_DIR="$(mktemp -d "${TMPDIR:-/tmp}/rotlab-xdg.XXXXXX")"
+chmod 0700 "$XDG_RUNTIME_DIR"
+export XDG_RUNTIME_DIR
+trap 'rm -rf "$XDG_RUNTIME_DIR"' EXIT
+
+TARGET_DIR="$(cargo metadata --format-version 1 --no-deps --offline 2>/dev/null |
+  sed -n 's/.*"target_directory":"\([^"]*\)".*/\1/p' || true)"
+TARGET_DIR="${TARGET_DIR:-${CARGO_TARGET_DIR:-$ROOT/target}}"
+
+# --- suites -------------------------------------------------------------------------------------
+skip_note() { record "$1" SKIP 0 "ROTLAB_SKIP"; }
+
+if wanted fmt; then run_suite fmt cargo fmt --all --check; else skip_note fmt; fi
+# clippy and test share the dev profile and the one target dir.
+if wanted clippy; then run_suite clippy cargo clippy --all-targets -- -D warnings; else skip_note clippy; fi
+if wanted test; then run_suite test cargo test; else skip_note test; fi
+if wanted wasm; then run_suite wasm bash web/build.sh; else skip_note wasm; fi
+
+e2e_suite() {
+  cd tests/e2e
+  node --test --test-concurrency=1 e2e.test.mjs
+}
+if wanted e2e; then
+  if [[ "${RESULT[wasm]}" == FAIL ]]; then
+    record e2e FAIL 0 "not run: the wasm build failed (dist/ would be stale)"
+  else
+    [[ "${RESULT[wasm]}" == SKIP ]] && echo "[tests/run] e2e: wasm suite skipped, testing the existing dist/"
+    run_suite e2e e2e_suite
+  fi
+else
+  skip_note e2e
+fi
+
+desktop_suite() {
+  local bin="$TARGET_DIR/debug/rotlab" shot="$ARTIFACTS/desktop.png" rc colours
+  cargo build --bin rotlab
+  rm -f "$shot"
+  # Exit 124 from timeout = the window was still up at 20 s and got killed: that is a pass.
+  set +e
+  # shellcheck disable=SC2016 # expanded by the inner bash
+  xvfb-run -a -s "-screen 0 1280x800x24" bash -c '
+    timeout -k 5 20 "$1" &
+    pid=$!
+    sleep 8
+    if kill -0 "$pid" 2>/dev/null; then
+      echo "rotlab is up after 8 s; screenshot"
+      import -window root "$2" || echo "screenshot failed"
+    else
+      echo "rotlab exited within 8 s"
+    fi
+    wait "$pid"
+  ' desktop-smoke "$bin" "$shot"
+  rc=$?
+  set -e
+  if [[ $rc -ne 124 ]]; then
+    echo "FAIL: rotlab exited with status $rc (timeout's 124 = window stayed up was expected)"
+    return 1
+  fi
+  [[ -f "$shot" ]] || { echo "FAIL: no screenshot"; return 1; }
+  colours="$(convert "$shot" -format '%k' info:)"
+  echo "screenshot ${shot#"$ROOT"/}: $colours distinct colours"
+  if [[ "$colours" -lt 16 ]]; then
+    echo "FAIL: the screen looks blank ($colours colours)"
+    return 1
+  fi
+}
+if wanted desktop; then run_suite desktop desktop_suite; else skip_note desktop; fi
+
+# --- summary ------------------------------------------------------------------------------------
+passed=0
+failed=0
+say "summary ($((SECONDS - T_START)) s)"
+for s in "${ORDER[@]}"; do
+  case "${RESULT[$s]}" in
+    PASS) passed=$((passed + 1)) ;;
+    FAIL) failed=$((failed + 1)) ;;
+  esac
+  printf '%-4s  %-8s %5ss  %s\n' "${RESULT[$s]}" "$s" "${SECS[$s]}" "${NOTE[$s]}"
+done
+echo "$passed passed, $failed failed"
+[[ $failed -eq 0 ]]

@@ -1,0 +1,316 @@
+// rotlab web loader (ES module, no inline code: the page runs under
+// CSP `default-src 'self'; script-src 'self' 'wasm-unsafe-eval'`).
+//
+// Owns #rotlab-status until the app has started: shows "Loading rotlab…" with download progress,
+// fetches rotlab_bg.wasm and imports rotlab.js (both next to index.html, resolved relative to this
+// file, so the page works from any sub-path), then `await init(); await start(canvas)`.
+// Whatever fails (no WebAssembly, neither WebGPU nor WebGL2, a failed download, `start`
+// rejecting, a crash later on), the page says so in words: never a blank canvas.
+//
+// Page signals (besides the app's own `data-app-ready` / `data-app-panic` / `data-rotlab-state`):
+//   document.body.dataset.appError = "no-wasm" | "no-gpu" | "download" | "start" | "crash"
+
+const APP_JS = new URL('../rotlab.js', import.meta.url);
+const APP_WASM = new URL('../rotlab_bg.wasm', import.meta.url);
+const SLOW_START_MS = 20000;
+
+const statusEl = document.getElementById('rotlab-status');
+const canvas = document.getElementById('rotlab-canvas');
+
+let started = false;
+
+function el(tag, className, text) {
+  const node = document.createElement(tag);
+  if (className) node.className = className;
+  if (text !== undefined) node.textContent = text;
+  return node;
+}
+
+function showStatus(kind, children) {
+  if (!statusEl) return;
+  statusEl.dataset.kind = kind;
+  statusEl.replaceChildren(...children);
+  statusEl.hidden = false;
+}
+
+let progressBar = null;
+let progressText = null;
+
+function showLoading(text, fraction) {
+  if (!statusEl || started || document.body.dataset.appError) return;
+  if (!progressText || !statusEl.contains(progressText)) {
+    progressText = el('p', 'rotlab-message rotlab-loading');
+    progressBar = el('progress');
+    progressBar.setAttribute('aria-label', 'Download progress');
+    showStatus('loading', [progressText, progressBar]);
+  }
+  progressText.textContent = text;
+  if (typeof fraction === 'number' && Number.isFinite(fraction)) {
+    progressBar.max = 1;
+    progressBar.value = Math.min(1, Math.max(0, fraction));
+  } else {
+    progressBar.removeAttribute('value'); // indeterminate
+  }
+}
+
+// `message`: one paragraph, or an array of paragraphs.
+function showError(code, title, message, detail) {
+  document.body.dataset.appError = code;
+  const paragraphs = Array.isArray(message) ? message : [message];
+  const children = [el('p', 'rotlab-title', title)];
+  for (const text of paragraphs) children.push(el('p', 'rotlab-message', text));
+  if (detail) children.push(el('p', 'rotlab-detail', detail));
+  showStatus('error', children);
+  console.error(`rotlab: ${title}: ${paragraphs.join(' ')}${detail ? `\n${detail}` : ''}`);
+}
+
+function hideStatus() {
+  if (!statusEl) return;
+  statusEl.hidden = true;
+  statusEl.replaceChildren();
+  delete statusEl.dataset.kind;
+}
+
+function describe(err) {
+  if (err === undefined || err === null) return 'unknown error';
+  if (typeof err === 'string') return err;
+  if (err instanceof Error) return err.message ? `${err.name}: ${err.message}` : err.name;
+  if (typeof err === 'object' && typeof err.message === 'string') return err.message;
+  try {
+    return JSON.stringify(err);
+  } catch {
+    return String(err);
+  }
+}
+
+function formatMB(bytes) {
+  return `${(bytes / 1e6).toFixed(1)} MB`;
+}
+
+// --- capability checks ---------------------------------------------------------------------
+
+function wasmSupport() {
+  if (typeof WebAssembly !== 'object' || typeof WebAssembly.instantiate !== 'function') {
+    return 'missing';
+  }
+  try {
+    // The smallest valid module: "\0asm", version 1. Compiling it fails when a CSP forbids wasm.
+    new WebAssembly.Module(Uint8Array.of(0x00, 0x61, 0x73, 0x6d, 0x01, 0x00, 0x00, 0x00));
+    return 'ok';
+  } catch {
+    return 'blocked';
+  }
+}
+
+function hasWebGPU() {
+  return typeof navigator !== 'undefined' && 'gpu' in navigator && !!navigator.gpu;
+}
+
+function hasWebGL2() {
+  try {
+    const probe = document.createElement('canvas');
+    return !!(window.WebGL2RenderingContext && probe.getContext('webgl2'));
+  } catch {
+    return false;
+  }
+}
+
+function capabilitySummary(webgpu, webgl2) {
+  const yn = (v) => (v === undefined ? 'not checked' : v ? 'yes' : 'no');
+  return `WebGPU: ${yn(webgpu)} · WebGL2: ${yn(webgl2)} · ${navigator.userAgent}`;
+}
+
+// --- download with progress ------------------------------------------------------------------
+
+class DownloadError extends Error {}
+
+async function fetchWasm(onProgress) {
+  let response;
+  try {
+    response = await fetch(APP_WASM);
+  } catch (err) {
+    throw new DownloadError(`${APP_WASM.pathname}: ${describe(err)}`);
+  }
+  if (!response.ok) {
+    throw new DownloadError(`${APP_WASM.pathname}: HTTP ${response.status} ${response.statusText}`.trim());
+  }
+  // Content-Length counts encoded bytes; with Content-Encoding the body we read is larger.
+  const length = Number(response.headers.get('Content-Length')) || 0;
+  const total = response.headers.get('Content-Encoding') ? 0 : length;
+  const streamingOk =
+    typeof WebAssembly.instantiateStreaming === 'function' &&
+    (response.headers.get('Content-Type') || '').split(';')[0].trim() === 'application/wasm';
+
+  if (!response.body || typeof response.body.getReader !== 'function') {
+    return streamingOk ? response : await response.arrayBuffer();
+  }
+
+  const reader = response.body.getReader();
+  let loaded = 0;
+  const count = (chunk) => {
+    loaded += chunk.byteLength;
+    onProgress(loaded, total);
+  };
+
+  if (!streamingOk) {
+    // Wrong MIME type (or no streaming compile): buffer it ourselves, then hand over bytes.
+    const chunks = [];
+    for (;;) {
+      const { done, value } = await reader.read();
+      if (done) break;
+      chunks.push(value);
+      count(value);
+    }
+    const bytes = new Uint8Array(loaded);
+    let offset = 0;
+    for (const chunk of chunks) {
+      bytes.set(chunk, offset);
+      offset += chunk.byteLength;
+    }
+    return bytes;
+  }
+
+  // Pass the bytes through a counting stream so the browser still compiles while downloading.
+  const counted = new ReadableStream({
+    async pull(controller) {
+      const { done, value } = await reader.read();
+      if (done) {
+        controller.close();
+        return;
+      }
+      count(value);
+      controller.enqueue(value);
+    },
+    cancel(reason) {
+      return reader.cancel(reason);
+    },
+  });
+  return new Response(counted, {
+    status: response.status,
+    statusText: response.statusText,
+    headers: response.headers,
+  });
+}
+
+// --- crash reporting after start --------------------------------------------------------------
+
+function onCrash(err) {
+  const body = document.body.dataset;
+  if (body.appError) return;
+  if (body.appPanic !== undefined) {
+    // The app wrote its own panic message into the status card; just make sure it is visible.
+    body.appError = 'crash';
+    if (statusEl) statusEl.hidden = false;
+    return;
+  }
+  if (!(err instanceof WebAssembly.RuntimeError)) return;
+  showError(
+    'crash',
+    'rotlab stopped',
+    'Something went wrong inside rotlab and it cannot go on. Reloading the page usually helps.',
+    describe(err),
+  );
+}
+
+window.addEventListener('error', (event) => {
+  if (started) onCrash(event.error);
+});
+window.addEventListener('unhandledrejection', (event) => {
+  if (started) onCrash(event.reason);
+});
+
+// --- main -------------------------------------------------------------------------------------
+
+async function main() {
+  if (!canvas || !(canvas instanceof HTMLCanvasElement)) {
+    showError('start', 'rotlab could not start', 'The page has no <canvas id="rotlab-canvas">.');
+    return;
+  }
+
+  const wasm = wasmSupport();
+  if (wasm !== 'ok') {
+    showError(
+      'no-wasm',
+      'rotlab cannot run here',
+      wasm === 'missing'
+        ? 'rotlab needs WebAssembly, which this browser does not provide or has switched off. ' +
+            'Please use a current version of Chrome, Edge, Firefox or Safari.'
+        : "This page blocks WebAssembly: its Content-Security-Policy needs 'wasm-unsafe-eval' in script-src.",
+      capabilitySummary(hasWebGPU(), undefined),
+    );
+    return;
+  }
+
+  const webgpu = hasWebGPU();
+  const webgl2 = webgpu ? undefined : hasWebGL2();
+  if (!webgpu && !webgl2) {
+    showError(
+      'no-gpu',
+      'rotlab cannot draw here',
+      'rotlab draws with WebGPU or WebGL2, and this browser offers neither right now. ' +
+        'Turning on hardware acceleration in the browser settings, updating the graphics driver, ' +
+        'or trying another browser usually helps.',
+      capabilitySummary(webgpu, webgl2),
+    );
+    return;
+  }
+
+  showLoading('Loading rotlab…');
+
+  let wasmSource;
+  let app;
+  try {
+    [wasmSource, app] = await Promise.all([
+      fetchWasm((loaded, total) => {
+        if (total > 0) {
+          showLoading(`Loading rotlab… ${Math.min(100, Math.floor((100 * loaded) / total))}%`, loaded / total);
+        } else {
+          showLoading(`Loading rotlab… ${formatMB(loaded)}`);
+        }
+      }),
+      import(APP_JS.href),
+    ]);
+  } catch (err) {
+    showError(
+      'download',
+      'rotlab could not be loaded',
+      'Downloading the app failed. Please check the connection and reload the page.',
+      describe(err),
+    );
+    return;
+  }
+
+  showLoading('Starting rotlab…');
+  const slow = setTimeout(() => {
+    showLoading('Starting rotlab… (this can take a while without a hardware GPU)');
+  }, SLOW_START_MS);
+
+  try {
+    await app.default({ module_or_path: wasmSource });
+    await app.start(canvas);
+  } catch (err) {
+    clearTimeout(slow);
+    if (document.body.dataset.appPanic !== undefined) {
+      onCrash(err);
+      return;
+    }
+    showError(
+      'start',
+      'rotlab could not start',
+      [
+        describe(err),
+        'rotlab needs WebGPU or WebGL2. Turning on hardware acceleration in the browser settings, ' +
+          'updating the graphics driver, or trying another browser usually helps.',
+      ],
+      capabilitySummary(webgpu, webgl2),
+    );
+    return;
+  }
+  clearTimeout(slow);
+  started = true;
+  if (document.body.dataset.appPanic === undefined) hideStatus();
+}
+
+main().catch((err) => {
+  showError('start', 'rotlab could not start', describe(err));
+});
