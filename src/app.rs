@@ -251,9 +251,7 @@ impl RotlabApp {
                     let name = self.scenes[i].info().name;
                     self.apply_state(&format!("scene={name}"), now);
                 }
-                ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
-                    egui::widgets::global_theme_preference_buttons(ui);
-                });
+                ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| theme_picker(ui));
             });
         });
     }
@@ -262,7 +260,7 @@ impl RotlabApp {
         let mut y = rect.top() + 34.0;
         for n in &self.notes {
             let galley = ui.painter().layout(
-                format!("⚠ {}", n.text),
+                n.text.clone(),
                 egui::FontId::proportional(14.0),
                 Color32::WHITE,
                 (rect.width() - 40.0).max(100.0),
@@ -272,6 +270,28 @@ impl RotlabApp {
             ui.painter().galley(r.min + egui::vec2(6.0, 6.0), galley, Color32::WHITE);
             y = r.bottom() + 6.0;
         }
+    }
+}
+
+/// Theme: follow the system (the default), or force light or dark. Plain words, no icon glyphs.
+fn theme_picker(ui: &mut Ui) {
+    use egui::ThemePreference as P;
+    let mut pref = ui.options(|o| o.theme_preference);
+    let name = |p: P| match p {
+        P::System => "System theme",
+        P::Light => "Light",
+        P::Dark => "Dark",
+    };
+    let before = pref;
+    egui::ComboBox::from_id_salt("theme")
+        .selected_text(name(pref))
+        .show_ui(ui, |ui| {
+            for p in [P::System, P::Light, P::Dark] {
+                ui.selectable_value(&mut pref, p, name(p));
+            }
+        });
+    if pref != before {
+        ui.ctx().set_theme(pref);
     }
 }
 

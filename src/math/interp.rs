@@ -12,7 +12,7 @@ use super::euler::{EulerSeq, quat_from_euler};
 use super::matrix::matrix_from_elementary;
 use super::quat::{
     quat_add, quat_angle_between, quat_conjugate, quat_dot, quat_exp, quat_log, quat_mul, quat_neg,
-    quat_norm, quat_normalize, quat_scale, sinc,
+    quat_norm, quat_normalize, quat_scale,
 };
 
 /// Interpolation methods offered by the CLI and scenes.
@@ -95,21 +95,31 @@ fn perpendicular(a: DQuat) -> DQuat {
     DQuat::from_xyzw(a.w, -a.z, a.y, -a.x)
 }
 
-/// Slerp along the great circle from `a` to `b` **as given** (no sign alignment):
-/// `sin((1−t)Ω)/sinΩ a + sin(tΩ)/sinΩ b`, sinc-safe for `Ω → 0`; for antipodal `b = −a` it
-/// turns through an arbitrary but fixed perpendicular direction (a 360° rotation).
+/// Slerp along the great circle from `a` to `b` **as given** (no sign alignment), written as
+/// `cos(tΩ) a + sin(tΩ) u` with `u` the unit direction of `b − (a·b) a` and
+/// `Ω = atan2(|b − (a·b) a|, a·b)`: equal to `sin((1−t)Ω)/sinΩ a + sin(tΩ)/sinΩ b` but stable
+/// (unit to rounding) for `Ω → 0` and `Ω → π`. For exactly antipodal `b = −a` it turns through a
+/// fixed perpendicular direction (a 360° rotation). Inputs should be unit.
 pub fn slerp_raw(a: DQuat, b: DQuat, t: f64) -> DQuat {
-    let om = s3_angle(a, b);
-    if PI - om < 1e-9 {
+    let d = quat_dot(a, b);
+    let perp = quat_add(b, quat_scale(a, -d));
+    // A second Gram–Schmidt pass removes the rounding left along `a`.
+    let perp = quat_add(perp, quat_scale(a, -quat_dot(perp, a)));
+    let pn = quat_norm(perp);
+    if !(pn > 1e-12) {
+        if d >= 0.0 {
+            // Ω < 1e-12: the normalized chord is exact to O(Ω³).
+            return quat_normalize(lerp_quat(a, b, t)).unwrap_or(a);
+        }
         // Antipodal: any great circle works; take a fixed perpendicular.
         let p = perpendicular(a);
         let (s, c) = (t * PI).sin_cos();
         return quat_add(quat_scale(a, c), quat_scale(p, s));
     }
-    let den = sinc(om);
-    let ca = (1.0 - t) * sinc((1.0 - t) * om) / den;
-    let cb = t * sinc(t * om) / den;
-    quat_add(quat_scale(a, ca), quat_scale(b, cb))
+    let om = pn.atan2(d);
+    let u = quat_scale(perp, 1.0 / pn);
+    let (s, c) = (t * om).sin_cos();
+    quat_add(quat_scale(a, c), quat_scale(u, s))
 }
 
 /// Slerp the short way (`b` sign-aligned to `a`).
@@ -283,10 +293,22 @@ impl SquadSpline {
         )
     }
 
-    /// Angular speed `|ω|` in rad per unit t at `t`, by central differences (one-sided,
-    /// second-order at the ends).
+    /// Angular speed `|ω|` in rad per unit t at `t`: 4th-order finite differences inside the
+    /// segment that holds `t` (each segment is smooth; at a key the segment to the right, which
+    /// agrees since squad is C¹), times `K − 1` for the global parameter. Ends included.
     pub fn angular_speed(&self, t: f64) -> f64 {
-        angular_speed_numeric(|u| self.eval(u), t)
+        let (i, h) = segment(self.keys.len(), t);
+        let (q0, q1, s0, s1) = (
+            self.keys[i],
+            self.keys[i + 1],
+            self.controls[i],
+            self.controls[i + 1],
+        );
+        let f = |u: f64| squad_segment(q0, q1, s0, s1, u);
+        let q = f(h);
+        let d = derivative4(&f, h, 1e-3, 0.0, 1.0);
+        let n = (self.keys.len() - 1) as f64;
+        2.0 * n * quat_norm(quat_add(d, quat_scale(q, -quat_dot(q, d))))
     }
 }
 
@@ -299,32 +321,34 @@ pub fn squad_segment(q0: DQuat, q1: DQuat, s0: DQuat, s1: DQuat, h: f64) -> DQua
     )
 }
 
-/// `|ω| = 2 |q' − q (q·q')|` for a unit path `q(t)` by finite differences on `[0, 1]`
-/// (central inside, second-order one-sided within `h` of the ends), rad per unit t.
+/// `|ω| = 2 |q' − q (q·q')|` for a unit path `q(t)` on `[0, 1]` by 4th-order finite differences
+/// (step 1e-4; central inside, one-sided near the ends), rad per unit t. For smooth paths.
 pub fn angular_speed_numeric(f: impl Fn(f64) -> DQuat, t: f64) -> f64 {
-    let h = 1e-5;
     let q = f(t);
-    let d = if t - h < 0.0 {
-        let (q1, q2) = (align_sign(q, f(t + h)), align_sign(q, f(t + 2.0 * h)));
-        quat_scale(
-            quat_add(
-                quat_add(quat_scale(q, -3.0), quat_scale(q1, 4.0)),
-                quat_neg(q2),
-            ),
-            0.5 / h,
-        )
-    } else if t + h > 1.0 {
-        let (q1, q2) = (align_sign(q, f(t - h)), align_sign(q, f(t - 2.0 * h)));
-        quat_scale(
-            quat_add(quat_add(quat_scale(q, 3.0), quat_scale(q1, -4.0)), q2),
-            0.5 / h,
-        )
-    } else {
-        let (qa, qb) = (align_sign(q, f(t - h)), align_sign(q, f(t + h)));
-        quat_scale(quat_add(qb, quat_neg(qa)), 0.5 / h)
+    let d = derivative4(&f, t, 1e-4, 0.0, 1.0);
+    2.0 * quat_norm(quat_add(d, quat_scale(q, -quat_dot(q, d))))
+}
+
+/// 4th-order finite-difference derivative in R⁴ of `f` at `t` with step `h`, staying inside
+/// `[lo, hi]` (needs `hi − lo ≥ 4h`); samples are sign-aligned to `f(t)`.
+fn derivative4(f: &dyn Fn(f64) -> DQuat, t: f64, h: f64, lo: f64, hi: f64) -> DQuat {
+    let q = f(t);
+    let at = |k: f64| align_sign(q, f(t + k * h));
+    let comb = |terms: &[(f64, f64)]| -> DQuat {
+        let mut acc = DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0);
+        for &(k, c) in terms {
+            let p = if k == 0.0 { q } else { at(k) };
+            acc = quat_add(acc, quat_scale(p, c));
+        }
+        quat_scale(acc, 1.0 / (12.0 * h))
     };
-    let tangential = quat_add(d, quat_scale(q, -quat_dot(q, d)));
-    2.0 * quat_norm(tangential)
+    if t - 2.0 * h >= lo && t + 2.0 * h <= hi {
+        comb(&[(-2.0, 1.0), (-1.0, -8.0), (1.0, 8.0), (2.0, -1.0)])
+    } else if t + 4.0 * h <= hi {
+        comb(&[(0.0, -25.0), (1.0, 48.0), (2.0, -36.0), (3.0, 16.0), (4.0, -3.0)])
+    } else {
+        comb(&[(0.0, 25.0), (-1.0, -48.0), (-2.0, 36.0), (-3.0, -16.0), (-4.0, 3.0)])
+    }
 }
 
 /// One sample of a path, radians inside.

@@ -15,6 +15,7 @@ pub mod interp;
 pub mod matrix;
 pub mod quat;
 pub mod trackball;
+pub mod gimbal;
 
 pub use axis_angle::*;
 pub use euler::*;
@@ -22,6 +23,7 @@ pub use interp::*;
 pub use matrix::*;
 pub use quat::*;
 pub use trackball::*;
+pub use gimbal::*;
 
 /// Converts all three angles from degrees to radians.
 pub fn to_radians3(a: [f64; 3]) -> [f64; 3] {

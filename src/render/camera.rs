@@ -20,7 +20,7 @@ impl Default for Camera {
     fn default() -> Self {
         Self {
             world_from_camera: Self::default_orientation(),
-            distance: 7.4,
+            distance: 8.0,
             target: DVec3::ZERO,
             fov_y: 35f64.to_radians(),
         }

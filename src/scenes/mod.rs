@@ -5,6 +5,7 @@ use crate::render::Camera;
 use crate::spec::hash::HashState;
 use crate::ui::{Theme, viewport::Orbit};
 
+pub mod gimbal;
 pub mod representations;
 
 /// What a scene's view gets from the app each frame.
@@ -55,7 +56,7 @@ pub trait Scene {
 
 /// Every scene, in lecture order.
 pub fn registry() -> Vec<Box<dyn Scene>> {
-    vec![Box::new(representations::Representations::default())]
+    vec![Box::new(representations::Representations::default()), Box::new(gimbal::Gimbal::default())]
 }
 
 /// Reads a rotation key, reporting a bad value and keeping `default`.

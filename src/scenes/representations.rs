@@ -83,7 +83,7 @@ impl Scene for Representations {
             && let Some((seq, angles)) = r.euler()
             && seq == self.seq
         {
-            self.euler_deg = angles;
+            self.euler_deg = math::to_degrees3(angles);
         }
     }
 
@@ -139,7 +139,7 @@ impl Scene for Representations {
         }
         let e = math::euler_from_quat_deg(self.seq, self.q);
         if e.gimbal_lock {
-            ui.label(RichText::new("⚠ gimbal lock: first and third axes align").color(crate::ui::theme::to_egui(theme.warning())));
+            ui.label(RichText::new("GIMBAL LOCK: the first and third axes are aligned").color(crate::ui::theme::to_egui(theme.warning())));
         }
 
         ui.separator();

@@ -557,7 +557,10 @@ fn join(v: &[f64]) -> String {
 
 /// `wxyz:W,X,Y,Z` of `q` with the canonical sign (normalized; zero → identity).
 pub fn format_quat_spec(q: DQuat) -> String {
-    let q = to_canonical(quat_normalize(q).unwrap_or(DQuat::IDENTITY));
+    let q = quat_normalize(q).unwrap_or(DQuat::IDENTITY);
+    // Zero the noise first so that a `w` of 1e-17 does not decide the sign.
+    let c = |x: f64| if x.abs() < 1e-12 { 0.0 } else { x };
+    let q = to_canonical(DQuat::from_xyzw(c(q.x), c(q.y), c(q.z), c(q.w)));
     format!("wxyz:{}", join(&[q.w, q.x, q.y, q.z]))
 }
 

@@ -13,3 +13,45 @@ pub fn number_row(ui: &mut Ui, values: &[f64], decimals: usize, unit: &str) {
     let text: Vec<String> = values.iter().map(|v| format!("{:>9}", fmt_num(*v, decimals) + unit)).collect();
     ui.label(RichText::new(text.join(" ")).monospace());
 }
+
+/// Every representation of `q`, read-only: quaternion (wxyz), matrix (column-vector form,
+/// row by row), axis-angle, rotation vector, and Euler angles in `seq` with the lock flag.
+pub fn representation_readout(ui: &mut Ui, q: glam::DQuat, seq: crate::math::EulerSeq, warning: egui::Color32) {
+    use crate::math;
+    egui::Grid::new(ui.next_auto_id()).num_columns(2).spacing([8.0, 4.0]).show(ui, |ui| {
+        ui.label("quaternion wxyz");
+        number_row(ui, &math::to_wxyz(q), 4, "");
+        ui.end_row();
+        let m = math::to_rows(math::matrix_from_quat(q));
+        for (i, row) in m.iter().enumerate() {
+            ui.label(if i == 0 { "matrix R" } else { "" });
+            number_row(ui, row, 4, "");
+            ui.end_row();
+        }
+        let aa = math::axis_angle_from_quat(q);
+        ui.label("axis, angle");
+        ui.label(
+            RichText::new(format!(
+                "({}, {}, {}), {}°",
+                fmt_num(aa.axis.x, 3),
+                fmt_num(aa.axis.y, 3),
+                fmt_num(aa.axis.z, 3),
+                fmt_num(aa.angle.to_degrees(), 2)
+            ))
+            .monospace(),
+        );
+        ui.end_row();
+        ui.label("rotation vector");
+        number_row(ui, &math::rotvec_from_quat(q).to_array(), 4, "");
+        ui.end_row();
+        let e = math::euler_from_quat_deg(seq, q);
+        ui.label(format!("Euler {}", seq.name()));
+        ui.horizontal(|ui| {
+            number_row(ui, &e.angles, 2, "°");
+            if e.gimbal_lock {
+                ui.label(RichText::new("gimbal lock").color(warning).strong());
+            }
+        });
+        ui.end_row();
+    });
+}
