@@ -58,7 +58,8 @@ fn vs_main(s: SegmentIn) -> SegmentOut {
     let ndc = vec2<f32>(corner.x / globals.viewport_px.x * 2.0 - 1.0, 1.0 - corner.y / globals.viewport_px.y * 2.0);
 
     var out: SegmentOut;
-    out.clip = vec4<f32>(ndc * c.w, (c.z / c.w - s.extra.z) * c.w, c.w);
+    // The bias pulls towards the eye but never past the near plane (that would clip it away).
+    out.clip = vec4<f32>(ndc * c.w, max(c.z / c.w - s.extra.z, 0.0) * c.w, c.w);
     out.ends = vec4<f32>(a, b);
     out.shape = vec4<f32>(half_width, s.p1.w, s.extra.x, s.extra.y);
     out.color = s.color;

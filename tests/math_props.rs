@@ -274,6 +274,21 @@ proptest! {
             let scale = 1.0 + left.length().max(right.length());
             prop_assert!((left - right).length() < 1e-3 * scale, "key {i}: {left:?} vs {right:?}");
         }
+        // Speed at a key: the right segment's value equals the left segment's limit.
+        for i in 1..k - 1 {
+            let t = i as f64 / (k - 1) as f64;
+            let (a, b) = (sq.angular_speed(t), sq.angular_speed(t - 1e-12));
+            prop_assert!((a - b).abs() < 1e-6 * (1.0 + a), "key {i}: {a} vs {b}");
+        }
+        // Speed agrees with a fine central difference inside segments (ends included).
+        for j in 0..=20 {
+            let t = j as f64 / 20.0;
+            let h = 1e-6;
+            let (lo, hi) = ((t - h).max(0.0), (t + h).min(1.0));
+            let fd = quat_angle_between(sq.eval(lo), sq.eval(hi)) / (hi - lo);
+            let sp = sq.angular_speed(t);
+            prop_assert!((sp - fd).abs() < 1e-4 * (1.0 + sp), "t={t}: {sp} vs {fd}");
+        }
         for j in 0..=20 {
             let t = j as f64 / 20.0;
             prop_assert!(is_unit_quat(sq.eval(t), 1e-12));

@@ -6,7 +6,7 @@
 #
 #   fmt      cargo fmt --check
 #   clippy   cargo clippy --all-targets -- -D warnings
-#   test     cargo test (math, naga shader validation, lavapipe golden renders)
+#   test     cargo test --no-fail-fast (math, naga shader validation, lavapipe golden renders)
 #   wasm     bash web/build.sh (dist/)
 #   e2e      tests/e2e: headless Chromium, WebGPU and WebGL2 runs against dist/
 #   desktop  xvfb-run: target/debug/rotlab must keep its window up for 8 s; screenshot
@@ -37,7 +37,8 @@ fi
 
 # --- which suites -------------------------------------------------------------------------------
 declare -A SKIP=()
-for s in ${ROTLAB_SKIP//,/ }; do
+skip_list="${ROTLAB_SKIP:-}"
+for s in ${skip_list//,/ }; do
   known=0
   for a in "${ALL_SUITES[@]}"; do [[ "$s" == "$a" ]] && known=1; done
   if [[ $known -eq 0 ]]; then
@@ -148,7 +149,7 @@ skip_note() { record "$1" SKIP 0 "ROTLAB_SKIP"; }
 if wanted fmt; then run_suite fmt cargo fmt --all --check; else skip_note fmt; fi
 # clippy and test share the dev profile and the one target dir.
 if wanted clippy; then run_suite clippy cargo clippy --all-targets -- -D warnings; else skip_note clippy; fi
-if wanted test; then run_suite test cargo test; else skip_note test; fi
+if wanted test; then run_suite test cargo test --no-fail-fast; else skip_note test; fi
 if wanted wasm; then run_suite wasm bash web/build.sh; else skip_note wasm; fi
 
 e2e_suite() {

@@ -5,6 +5,7 @@ use crate::render::Camera;
 use crate::spec::hash::HashState;
 use crate::ui::{Theme, viewport::Orbit};
 
+pub mod euler;
 pub mod gimbal;
 pub mod representations;
 
@@ -56,7 +57,11 @@ pub trait Scene {
 
 /// Every scene, in lecture order.
 pub fn registry() -> Vec<Box<dyn Scene>> {
-    vec![Box::new(representations::Representations::default()), Box::new(gimbal::Gimbal::default())]
+    vec![
+        Box::new(representations::Representations::default()),
+        Box::new(euler::Euler::default()),
+        Box::new(gimbal::Gimbal::default()),
+    ]
 }
 
 /// Reads a rotation key, reporting a bad value and keeping `default`.

@@ -222,3 +222,26 @@ fn orbit_camera(ui: &egui::Ui, response: &Response, rect: Rect, camera: &mut Cam
         *camera = Camera { fov_y: fov, ..Camera::default() };
     }
 }
+
+/// Splits `rect` into `n` equal views side by side, or stacked when `rect` is tall (phones),
+/// with a 2-point gap.
+pub fn split_rect(rect: Rect, n: usize) -> Vec<Rect> {
+    let n = n.max(1);
+    let stacked = rect.height() > rect.width() * 1.1;
+    let gap = 2.0;
+    (0..n)
+        .map(|i| {
+            let f0 = i as f32 / n as f32;
+            let f1 = (i + 1) as f32 / n as f32;
+            if stacked {
+                let y0 = rect.top() + rect.height() * f0 + if i > 0 { gap / 2.0 } else { 0.0 };
+                let y1 = rect.top() + rect.height() * f1 - if i + 1 < n { gap / 2.0 } else { 0.0 };
+                Rect::from_x_y_ranges(rect.x_range(), y0..=y1)
+            } else {
+                let x0 = rect.left() + rect.width() * f0 + if i > 0 { gap / 2.0 } else { 0.0 };
+                let x1 = rect.left() + rect.width() * f1 - if i + 1 < n { gap / 2.0 } else { 0.0 };
+                Rect::from_x_y_ranges(x0..=x1, rect.y_range())
+            }
+        })
+        .collect()
+}

@@ -1,0 +1,93 @@
+//! Criterion benchmarks of the math core over 1 M inputs each (`cargo bench --bench math`).
+//! Reported per batch of 1 M; divide by 1e6 for ns/op. Compare with
+//! `python3 benches/scipy_compare.py` (scipy's vectorized `from_euler(...).as_quat()`).
+
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use glam::DQuat;
+use rotlab::math::*;
+
+const N: usize = 1_000_000;
+
+/// Deterministic pseudo-random numbers in [-1, 1) (xorshift), no extra dependency.
+fn rand_vals(n: usize, seed: u64) -> Vec<f64> {
+    let mut s = seed;
+    (0..n)
+        .map(|_| {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+        })
+        .collect()
+}
+
+fn angles(n: usize) -> Vec<[f64; 3]> {
+    let v = rand_vals(3 * n, 0x9E37_79B9_7F4A_7C15);
+    v.chunks_exact(3)
+        .map(|c| [c[0] * 3.1, c[1] * 1.5, c[2] * 3.1])
+        .collect()
+}
+
+fn quats(n: usize) -> Vec<DQuat> {
+    let v = rand_vals(4 * n, 0xD1B5_4A32_D192_ED03);
+    v.chunks_exact(4)
+        .map(|c| {
+            quat_normalize(DQuat::from_xyzw(c[0], c[1], c[2], c[3])).unwrap_or(DQuat::IDENTITY)
+        })
+        .collect()
+}
+
+fn benches(c: &mut Criterion) {
+    let seq = EulerSeq::from_name("xyz").unwrap_or(EulerSeq::ALL[0]);
+    let a = angles(N);
+    let q = quats(N);
+    let m: Vec<_> = q.iter().map(|&q| matrix_from_quat(q)).collect();
+    let ts = rand_vals(N, 42);
+    let mut g = c.benchmark_group("math_1M");
+    g.sample_size(10);
+    g.bench_function("euler_to_quat_xyz", |b| {
+        b.iter(|| {
+            let mut acc = 0.0;
+            for x in &a {
+                acc += quat_from_euler(seq, *x).w;
+            }
+            black_box(acc)
+        })
+    });
+    g.bench_function("matrix_to_euler_xyz", |b| {
+        b.iter(|| {
+            let mut acc = 0.0;
+            for x in &m {
+                acc += euler_from_matrix(seq, *x).angles[0];
+            }
+            black_box(acc)
+        })
+    });
+    g.bench_function("slerp", |b| {
+        b.iter(|| {
+            let mut acc = 0.0;
+            for i in 0..N {
+                acc += slerp(q[i], q[(i + 1) % N], ts[i].abs()).w;
+            }
+            black_box(acc)
+        })
+    });
+    let spline = SquadSpline::new(&q[..64]);
+    g.bench_function("squad_sample_64_keys", |b| {
+        b.iter(|| {
+            let mut acc = 0.0;
+            if let Some(s) = &spline {
+                for t in &ts {
+                    acc += s.eval(t.abs()).w;
+                }
+            }
+            black_box(acc)
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(math, benches);
+criterion_main!(math);

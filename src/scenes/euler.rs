@@ -1,0 +1,344 @@
+//! `euler`: Euler angles are not unique (slide "Euler Angles": two triples that send +x to the
+//! same point) and interpolating them is not unique either (slide "Interpolation": two paths to
+//! one end orientation).
+
+use super::{Scene, SceneCx, SceneInfo};
+use crate::math::{self, EulerSeq};
+use crate::render::draw::Stroke;
+use crate::spec::hash::HashState;
+use crate::spec::rotation::{format_euler_spec, parse_rotation};
+use crate::ui::theme::to_egui;
+use crate::ui::viewport::split_rect;
+use crate::ui::widgets::fmt_num;
+use crate::ui::{Theme, View};
+use egui::{Align2, RichText, Ui, Vec2};
+use glam::{DQuat, DVec3};
+
+static INFO: SceneInfo = SceneInfo {
+    name: "euler",
+    title: "Euler angles are not unique",
+    slides: "Euler Angles (non-uniqueness) · Interpolation",
+    caption: "Left part: extrinsic zxy (90°, 45°, 45°) and (45°, 0°, −45°) both take the +x axis \
+              to the same point (the slide says (1, 1, 1); the true image is (0.5, 0.707, 0.5)), \
+              yet they are different rotations. Right part: (0,0,0)→(180,0,0) and \
+              (0,0,0)→(0,180,180) in xyz end at the same orientation by different paths, because \
+              interpolating each angle on its own is not interpolating the rotation.",
+    keys: &["part", "seq", "keys", "t", "play"],
+};
+
+/// Which half of the lecture's point is shown.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Part {
+    /// Two triples, one image of +x.
+    Same,
+    /// Two interpolation paths to one orientation.
+    Paths,
+}
+
+const SAME_SEQ: &str = "zxy";
+const SAME_KEYS: [[f64; 3]; 2] = [[90.0, 45.0, 45.0], [45.0, 0.0, -45.0]];
+const PATHS_SEQ: &str = "xyz";
+const PATHS_KEYS: [[f64; 3]; 3] = [[0.0, 0.0, 0.0], [180.0, 0.0, 0.0], [0.0, 180.0, 180.0]];
+/// The body-fixed point whose trail is drawn (object space, on the left wing's tip side).
+const TRACER: DVec3 = DVec3::new(0.35, 0.45, 0.85);
+
+pub struct Euler {
+    part: Part,
+    seq: EulerSeq,
+    /// Degrees. Same: the two triples. Paths: start, end A, end B.
+    keys: Vec<[f64; 3]>,
+    t: f64,
+    playing: bool,
+    last_time: Option<f64>,
+    edit_text: String,
+    edit_error: Option<String>,
+}
+
+impl Default for Euler {
+    fn default() -> Self {
+        Self::for_part(Part::Same)
+    }
+}
+
+impl Euler {
+    fn for_part(part: Part) -> Self {
+        let (seq, keys): (&str, Vec<[f64; 3]>) = match part {
+            Part::Same => (SAME_SEQ, SAME_KEYS.to_vec()),
+            Part::Paths => (PATHS_SEQ, PATHS_KEYS.to_vec()),
+        };
+        Self {
+            part,
+            seq: EulerSeq::from_name(seq).unwrap_or(EulerSeq::ALL[0]),
+            keys,
+            t: 0.5,
+            playing: false,
+            last_time: None,
+            edit_text: String::new(),
+            edit_error: None,
+        }
+    }
+
+    fn quat(&self, angles_deg: [f64; 3]) -> DQuat {
+        math::quat_from_euler_deg(self.seq, angles_deg)
+    }
+
+    fn needed_keys(&self) -> usize {
+        match self.part {
+            Part::Same => 2,
+            Part::Paths => 3,
+        }
+    }
+
+    /// Path `which` (0 or 1) at `t`: Euler lerp from the start to end `which`, as given.
+    fn path(&self, which: usize, t: f64) -> DQuat {
+        let a = math::to_radians3(self.keys[0]);
+        let b = math::to_radians3(self.keys[1 + which]);
+        math::euler_lerp(self.seq, a, b, t)
+    }
+
+    fn angle_row(ui: &mut Ui, theme: &Theme, seq: EulerSeq, angles: &mut [f64; 3]) -> bool {
+        let mut changed = false;
+        ui.horizontal(|ui| {
+            for (i, a) in angles.iter_mut().enumerate() {
+                let axis = seq.axes()[i];
+                ui.label(RichText::new(["x", "y", "z"][axis]).color(to_egui(theme.axis(axis))).strong());
+                changed |= ui.add(egui::DragValue::new(a).speed(0.5).range(-360.0..=360.0).suffix("°").max_decimals(2)).changed();
+            }
+        });
+        changed
+    }
+}
+
+impl Scene for Euler {
+    fn info(&self) -> &'static SceneInfo {
+        &INFO
+    }
+
+    fn read_state(&mut self, state: &HashState, notes: &mut Vec<String>) {
+        let part = match state.get_choice("part", &["same", "paths"]) {
+            Some(Ok("paths")) => Part::Paths,
+            Some(Err(e)) => {
+                notes.push(e.to_string());
+                Part::Same
+            }
+            _ => Part::Same,
+        };
+        *self = Self::for_part(part);
+        match state.get_euler_seq("seq") {
+            None => {}
+            Some(Ok(seq)) => self.seq = seq,
+            Some(Err(e)) => notes.push(e.to_string()),
+        }
+        match state.get_rotations("keys") {
+            None => {}
+            Some(Ok(list)) => {
+                // Keys must be Euler triples in this scene's sequence: the point is the angles.
+                let angles: Option<Vec<[f64; 3]>> = list
+                    .iter()
+                    .map(|r| r.euler().filter(|(s, _)| *s == self.seq).map(|(_, a)| math::to_degrees3(a)))
+                    .collect();
+                match angles {
+                    Some(a) if a.len() == self.needed_keys() => self.keys = a,
+                    _ => notes.push(format!(
+                        "keys: need {} euler:{}:… specs for this part (using the lecture's)",
+                        self.needed_keys(),
+                        self.seq.name()
+                    )),
+                }
+            }
+            Some(Err(e)) => notes.push(format!("keys: {e}")),
+        }
+        match state.get_f64_in("t", 0.0..=1.0) {
+            None => {}
+            Some(Ok(t)) => self.t = t,
+            Some(Err(e)) => notes.push(e.to_string()),
+        }
+        if let Some(Ok(true)) = state.get_bool("play") {
+            self.playing = self.part == Part::Paths;
+        }
+    }
+
+    fn write_state(&self, state: &mut HashState) {
+        state.set("part", if self.part == Part::Same { "same" } else { "paths" });
+        state.set("seq", self.seq.name());
+        let keys: Vec<String> = self.keys.iter().map(|k| format_euler_spec(self.seq, *k)).collect();
+        state.set("keys", &keys.join(";"));
+        if self.part == Part::Paths {
+            state.set_f64("t", self.t);
+            if self.playing {
+                state.set("play", "1");
+            }
+        }
+    }
+
+    fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
+        ui.horizontal(|ui| {
+            if ui.selectable_label(self.part == Part::Same, "Same image of +x").clicked() && self.part != Part::Same {
+                *self = Self::for_part(Part::Same);
+            }
+            if ui.selectable_label(self.part == Part::Paths, "Two interpolations").clicked() && self.part != Part::Paths {
+                *self = Self::for_part(Part::Paths);
+            }
+        });
+        ui.separator();
+        let seq = self.seq;
+        ui.label(format!("Sequence {} ({})", seq.name(), if seq.is_intrinsic() { "intrinsic" } else { "extrinsic: fixed axes" }));
+        let warn = to_egui(theme.warning());
+        match self.part {
+            Part::Same => {
+                for (i, name) in ["Left", "Right"].iter().enumerate() {
+                    ui.label(RichText::new(*name).strong());
+                    let mut k = self.keys[i];
+                    if Self::angle_row(ui, theme, seq, &mut k) {
+                        self.keys[i] = k;
+                    }
+                    let img = self.quat(self.keys[i]) * DVec3::X;
+                    ui.label(RichText::new(format!("+x goes to ({}, {}, {})", fmt_num(img.x, 4), fmt_num(img.y, 4), fmt_num(img.z, 4))).monospace());
+                }
+                let (qa, qb) = (self.quat(self.keys[0]), self.quat(self.keys[1]));
+                let apart = math::quat_angle_between(qa, qb).to_degrees();
+                let same_x = (qa * DVec3::X).distance(qb * DVec3::X) < 1e-9;
+                ui.add_space(4.0);
+                if same_x {
+                    ui.label(format!("Same image of +x, yet {}° apart as rotations: the other axes land in different places.", fmt_num(apart, 2)));
+                } else {
+                    ui.label(format!("These send +x to different points ({}° apart as rotations).", fmt_num(apart, 2)));
+                }
+                ui.separator();
+                ui.label(RichText::new("Every triple for the left rotation").strong());
+                match math::euler_second_solution(seq, qa) {
+                    Some(s) => {
+                        let p = math::euler_from_quat_deg(seq, qa).angles;
+                        ui.label(RichText::new(format!("principal: ({}°, {}°, {}°)", fmt_num(p[0], 2), fmt_num(p[1], 2), fmt_num(p[2], 2))).monospace());
+                        let s = math::to_degrees3(s);
+                        ui.label(RichText::new(format!("second:    ({}°, {}°, {}°)", fmt_num(s[0], 2), fmt_num(s[1], 2), fmt_num(s[2], 2))).monospace());
+                        ui.label(RichText::new("(plus multiples of 360° on any angle)").small());
+                    }
+                    None => {
+                        ui.label(RichText::new("At gimbal lock: a whole family of triples").color(warn));
+                        for first in [-90.0f64, 0.0, 90.0] {
+                            if let Some(f) = math::euler_lock_family(seq, qa, first.to_radians()) {
+                                let f = math::to_degrees3(f);
+                                ui.label(RichText::new(format!("({}°, {}°, {}°)", fmt_num(f[0], 1), fmt_num(f[1], 1), fmt_num(f[2], 1))).monospace());
+                            }
+                        }
+                    }
+                }
+            }
+            Part::Paths => {
+                for (i, name) in ["Start", "End, left path", "End, right path"].iter().enumerate() {
+                    ui.label(RichText::new(*name).strong());
+                    let mut k = self.keys[i];
+                    if Self::angle_row(ui, theme, seq, &mut k) {
+                        self.keys[i] = k;
+                    }
+                }
+                let apart = math::quat_angle_between(self.path(0, 1.0), self.path(1, 1.0)).to_degrees();
+                ui.label(format!("The two ends differ by {}° as rotations.", fmt_num(apart, 3)));
+                ui.separator();
+                ui.add(egui::Slider::new(&mut self.t, 0.0..=1.0).text("t").fixed_decimals(3));
+                if ui.button(if self.playing { "Pause" } else { "Play" }).clicked() {
+                    self.playing = !self.playing;
+                    self.last_time = None;
+                }
+            }
+        }
+        ui.separator();
+        ui.label("Set a key from text (euler:SEQ:a,b,c), then Enter:");
+        let resp = ui.add(egui::TextEdit::singleline(&mut self.edit_text).font(egui::TextStyle::Monospace).desired_width(f32::INFINITY));
+        if resp.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)) {
+            match parse_rotation(self.edit_text.trim()) {
+                Ok(r) => match r.euler() {
+                    Some((s, a)) if s == self.seq => {
+                        let last = self.keys.len() - 1;
+                        self.keys[last] = math::to_degrees3(a);
+                        self.edit_error = None;
+                    }
+                    _ => self.edit_error = Some(format!("give Euler angles in {} (euler:{}:a,b,c)", self.seq.name(), self.seq.name())),
+                },
+                Err(e) => self.edit_error = Some(e.to_string()),
+            }
+        }
+        if let Some(e) = &self.edit_error {
+            ui.label(RichText::new(e).color(warn));
+        }
+    }
+
+    fn view(&mut self, ui: &mut Ui, rect: egui::Rect, cx: &mut SceneCx<'_>) {
+        let theme = cx.theme;
+        if self.playing {
+            let last = self.last_time.replace(cx.time).unwrap_or(cx.time);
+            self.t = (self.t + (cx.time - last).clamp(0.0, 0.1) * 0.25) % 1.0;
+        }
+        let rects = split_rect(rect, 2);
+        for (i, r) in rects.iter().enumerate() {
+            let mut view = View::begin(ui, egui::Id::unique(("euler view", i)), *r, cx.camera, cx.orbit, &theme);
+            view.draw.world_axes(1.7, 0.012);
+            for (a, name) in ["x", "y", "z"].iter().enumerate() {
+                view.label(DVec3::AXES[a] * 1.85, *name, theme.axis(a));
+            }
+            let title;
+            match self.part {
+                Part::Same => {
+                    let q = self.quat(self.keys[i]);
+                    view.draw.airplane(q, 0.8, theme.foreground(), theme.accent());
+                    let img = q * DVec3::X;
+                    view.draw.line(DVec3::ZERO, img * 1.5, Stroke::new(theme.warning(), 3.0).on_top());
+                    view.draw.point(img * 1.5, theme.warning(), 12.0);
+                    view.label_offset(
+                        img * 1.5,
+                        format!("+x goes to ({}, {}, {})", fmt_num(img.x, 2), fmt_num(img.y, 2), fmt_num(img.z, 2)),
+                        theme.warning(),
+                        Vec2::new(10.0, -6.0),
+                        Align2::LEFT_BOTTOM,
+                    );
+                    // The object's own y axis shows that the rotations differ.
+                    let y = q * DVec3::Y;
+                    view.draw.line(DVec3::ZERO, y * 1.2, Stroke::new(theme.axis(1), 2.5).on_top());
+                    view.label_offset(y * 1.2, "y'", theme.axis(1), Vec2::new(6.0, -4.0), Align2::LEFT_BOTTOM);
+                    let k = self.keys[i];
+                    title = format!("{} ({}°, {}°, {}°)", self.seq.name(), fmt_num(k[0], 1), fmt_num(k[1], 1), fmt_num(k[2], 1));
+                }
+                Part::Paths => {
+                    let q = self.path(i, self.t);
+                    let full: Vec<DVec3> = (0..=96).map(|s| self.path(i, s as f64 / 96.0) * TRACER * 1.1).collect();
+                    let done = ((self.t * 96.0).round() as usize).min(96);
+                    view.draw.polyline(&full, Stroke::new(theme.faint(), 1.5).dashed(0.08));
+                    view.draw.trail(&full[..=done], Stroke::new(theme.foreground(), 3.0), 0.25);
+                    // Ghosts a touch smaller, so where they coincide with the object they hide
+                    // inside it instead of z-fighting.
+                    view.draw.airplane(self.path(i, 0.0), 0.79, theme.key_start().with_alpha(0.3), theme.key_start().with_alpha(0.3));
+                    view.draw.airplane(self.path(i, 1.0), 0.79, theme.key_end().with_alpha(0.3), theme.key_end().with_alpha(0.3));
+                    view.draw.airplane(q, 0.8, theme.foreground(), theme.accent());
+                    view.draw.point(q * TRACER * 1.1, theme.warning(), 10.0);
+                    let (a, b) = (self.keys[0], self.keys[1 + i]);
+                    let f = |k: [f64; 3]| format!("({},{},{})", fmt_num(k[0], 0), fmt_num(k[1], 0), fmt_num(k[2], 0));
+                    title = format!("{}→{}  t={}", f(a), f(b), fmt_num(self.t, 2));
+                }
+            }
+            view.finish(ui);
+            // Shrink the caption to fit narrow views (a 400×300 iframe holds two 200-wide views).
+            let size = (r.width() / (title.chars().count() as f32 * 0.62)).clamp(10.0, 15.0);
+            ui.painter_at(*r).text(
+                r.center_bottom() - Vec2::new(0.0, 10.0),
+                Align2::CENTER_BOTTOM,
+                title,
+                egui::FontId::monospace(size),
+                theme.text(),
+            );
+            if i == 1 {
+                let stroke = egui::Stroke::new(1.0, to_egui(theme.faint()));
+                let (a, b) = if r.left() > rect.left() + 1.0 {
+                    (r.left_top() - Vec2::new(1.0, 0.0), r.left_bottom() - Vec2::new(1.0, 0.0))
+                } else {
+                    (r.left_top() - Vec2::new(0.0, 1.0), r.right_top() - Vec2::new(0.0, 1.0))
+                };
+                ui.painter().line_segment([a, b], stroke);
+            }
+        }
+    }
+
+    fn is_animating(&self) -> bool {
+        self.playing
+    }
+}
