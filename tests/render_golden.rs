@@ -216,3 +216,43 @@ fn out_of_range_sizes_are_errors() {
         assert!(r.render("scene=representations", opts).is_err(), "{w}x{h}");
     }
 }
+
+#[test]
+fn golden_gimbal_locked() {
+    check_golden("gimbal-locked", "scene=gimbal&seq=XYZ&rot=euler:XYZ:30,90,10", 640, 360, false);
+}
+
+#[test]
+fn golden_gimbal_free_dark() {
+    check_golden("gimbal-free-dark", "scene=gimbal&seq=zxz&rot=euler:zxz:30,60,20", 640, 360, true);
+}
+
+#[test]
+fn golden_gimbal_demo_iframe_size() {
+    check_golden("gimbal-demo-400x300", "scene=gimbal&seq=xyz&rot=euler:xyz:20,90,0&demo=1", 400, 300, false);
+}
+
+#[test]
+fn golden_euler_same_image() {
+    check_golden("euler-same", "scene=euler", 640, 360, false);
+}
+
+#[test]
+fn golden_euler_paths() {
+    check_golden("euler-paths", "scene=euler&part=paths&t=0.6", 640, 360, true);
+}
+
+/// Pixels of the warning colour (#CC79A7, reddish purple), which only gimbal lock shows.
+fn warning_pixels(px: &[u8]) -> usize {
+    px.chunks_exact(4)
+        .filter(|p| p[0].abs_diff(0xCC) < 20 && p[1].abs_diff(0x79) < 20 && p[2].abs_diff(0xA7) < 20)
+        .count()
+}
+
+#[test]
+fn locked_gimbal_shows_the_lock_highlight() {
+    let locked = render("scene=gimbal&seq=XYZ&rot=euler:XYZ:30,90,10", 640, 360, false);
+    let free = render("scene=gimbal&seq=XYZ&rot=euler:XYZ:30,20,10", 640, 360, false);
+    let (l, f) = (warning_pixels(&locked), warning_pixels(&free));
+    assert!(l > 1000 && f < 50, "warning-coloured pixels: locked {l}, free {f}");
+}

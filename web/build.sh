@@ -112,8 +112,8 @@ else
 fi
 
 # --- assemble dist/ ---------------------------------------------------------------------------
-# Built next to dist/ and swapped in, so a failed build never leaves a half-written dist/.
-NEW="$ROOT/dist.new.$$"
+# Staged in the target dir and swapped in, so a failed build never leaves a half-written dist/.
+NEW="$TARGET_DIR/rotlab-web/dist.new.$$"
 trap 'rm -rf "$NEW"' EXIT
 rm -rf "$NEW"
 mkdir -p "$NEW/web"
@@ -138,10 +138,11 @@ if [[ -d "$DIST" ]] && diff -rq "$NEW" "$DIST" >/dev/null 2>&1; then
   rm -rf "$NEW"
   log "dist/ unchanged"
 else
-  rm -rf "$DIST.old"
-  [[ -d "$DIST" ]] && mv "$DIST" "$DIST.old"
+  OLD="$TARGET_DIR/rotlab-web/dist.old.$$"
+  rm -rf "$OLD"
+  [[ -d "$DIST" ]] && mv "$DIST" "$OLD"
   mv "$NEW" "$DIST"
-  rm -rf "$DIST.old"
+  rm -rf "$OLD"
   log "dist/ updated"
 fi
 trap - EXIT

@@ -2,7 +2,7 @@
 //! "Euler Angles", "Gimbal Lock", "A Gimbal"). Drag a ring to turn it; as the middle angle
 //! nears its singular value the outer and inner axes align and one way of turning is lost.
 
-use super::{Scene, SceneCx, SceneInfo, read_rotation};
+use super::{Scene, SceneCx, SceneInfo};
 use crate::math::{self, EulerSeq};
 use crate::render::{Color, DrawData, draw::Stroke};
 use crate::spec::hash::HashState;
@@ -263,10 +263,8 @@ impl Scene for Gimbal {
                     }
                     _ => self.angles_deg = math::euler_from_quat_deg(self.seq, r.quat).angles,
                 },
-                _ => {
-                    let q = read_rotation(state, "rot", self.rotation(), notes);
-                    self.angles_deg = math::euler_from_quat_deg(self.seq, q).angles;
-                }
+                Some(Err(e)) => notes.push(format!("rot: {e} (using the default)")),
+                None => {}
             }
         }
         match state.get_bool("demo") {
@@ -445,5 +443,115 @@ impl Scene for Gimbal {
 
     fn is_animating(&self) -> bool {
         self.playing || self.dragging.is_some()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::render::Camera;
+
+    fn scene(state: &str) -> Gimbal {
+        let mut g = Gimbal::default();
+        let mut notes = Vec::new();
+        g.read_state(&HashState::parse(state), &mut notes);
+        assert!(notes.is_empty(), "{notes:?}");
+        g
+    }
+
+    /// Runs one egui frame of the scene's view over a 800×600 screen with `events`.
+    fn frame(ctx: &egui::Context, g: &mut Gimbal, camera: &mut Camera, events: Vec<egui::Event>, time: f64) {
+        let input = egui::RawInput {
+            screen_rect: Some(egui::Rect::from_min_size(Pos2::ZERO, Vec2::new(800.0, 600.0))),
+            time: Some(time),
+            events,
+            ..Default::default()
+        };
+        let mut out = ctx.run_ui(input, |ui| {
+            let rect = ui.max_rect();
+            let mut cx = SceneCx { theme: Theme { dark: false }, camera, orbit: Orbit::Interactive, time };
+            g.view(ui, rect, &mut cx);
+        });
+        out.textures_delta.clear();
+    }
+
+    fn button(pos: Pos2, pressed: bool) -> egui::Event {
+        egui::Event::PointerButton { pos, button: egui::PointerButton::Primary, pressed, modifiers: Default::default() }
+    }
+
+    #[test]
+    fn dragging_a_ring_changes_exactly_its_angle() {
+        for ring in 0..3 {
+            let mut g = scene("seq=XYZ&rot=euler:XYZ:20,30,40");
+            let before = g.angles_deg;
+            let ctx = egui::Context::default();
+            let mut camera = Camera::default();
+            let size = DVec2::new(800.0, 600.0);
+            // A point on this ring's circle, on screen, where no other ring is closer.
+            let rings = g.rings();
+            let target = Gimbal::ring_samples(&rings[ring], 96)
+                .filter_map(|w| camera.project(w, size))
+                .find(|s| g.hit_ring(*s, &camera, size) == Some(ring))
+                .expect("a grabbable point on the ring");
+            let p0 = Pos2::new(target.x as f32, target.y as f32);
+            frame(&ctx, &mut g, &mut camera, vec![egui::Event::PointerMoved(p0)], 0.0);
+            frame(&ctx, &mut g, &mut camera, vec![button(p0, true)], 0.1);
+            let mut p = p0;
+            for k in 0..6 {
+                p += Vec2::new(6.0, 5.0);
+                frame(&ctx, &mut g, &mut camera, vec![egui::Event::PointerMoved(p)], 0.2 + 0.05 * k as f64);
+            }
+            frame(&ctx, &mut g, &mut camera, vec![button(p, false)], 0.6);
+            let idx = g.angle_index(ring);
+            for i in 0..3 {
+                let changed = (g.angles_deg[i] - before[i]).abs() > 1e-9;
+                assert_eq!(changed, i == idx, "ring {ring}: angle {i} {} → {}", before[i], g.angles_deg[i]);
+            }
+            assert_eq!(camera, Camera::default(), "a ring drag must not orbit the camera");
+        }
+    }
+
+    #[test]
+    fn state_round_trips() {
+        let g = scene("seq=zxz&rot=euler:zxz:10,20,30&demo=1");
+        let mut s = HashState::new();
+        g.write_state(&mut s);
+        let g2 = scene(&s.to_hash_string());
+        assert_eq!(g.seq, g2.seq);
+        assert_eq!(g.demo, g2.demo);
+        for i in 0..3 {
+            assert!((g.angles_deg[i] - g2.angles_deg[i]).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn locked_state_keeps_typed_angles_and_reports_lock() {
+        let g = scene("seq=XYZ&rot=euler:XYZ:30,90,10");
+        for (a, b) in g.angles_deg.iter().zip([30.0, 90.0, 10.0]) {
+            assert!((a - b).abs() < 1e-9, "{:?}", g.angles_deg);
+        }
+        assert!(g.freedom() < LOCKED);
+        // At lock, third + δ equals first ± δ, with the sign the panel reports.
+        let a = g.angles_rad();
+        let s = g.lock_sign();
+        let q3 = math::quat_from_euler(g.seq, [a[0], a[1], a[2] + 0.4]);
+        let q1 = math::quat_from_euler(g.seq, [a[0] + s * 0.4, a[1], a[2]]);
+        assert!(math::quat_angle_between(q3, q1) < 1e-9);
+    }
+
+    #[test]
+    fn lecture_slide_sign_for_extrinsic_xyz() {
+        // "If Rot y = 90°, Rot z == −Rot x" for the lecture's Rz Ry Rx (extrinsic xyz).
+        let g = scene("seq=xyz&rot=euler:xyz:30,90,10");
+        assert_eq!(g.lock_sign(), -1.0);
+    }
+
+    #[test]
+    fn bad_values_fall_back_with_notes() {
+        let mut g = Gimbal::default();
+        let mut notes = Vec::new();
+        g.read_state(&HashState::parse("seq=xxy&rot=euler:xyz:nan,0,0&demo=2"), &mut notes);
+        assert_eq!(notes.len(), 3, "{notes:?}");
+        assert_eq!(g.angles_deg, DEFAULT_ANGLES);
     }
 }

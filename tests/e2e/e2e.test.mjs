@@ -541,6 +541,38 @@ for (const { backend, args, colorScheme } of [
       assert.ok(changed > 0.002, `the picture did not change after the hash change (${(100 * changed).toFixed(3)} % of pixels)`);
     });
 
+    if (backend === 'webgl2') {
+      test('opens a deep link (state in the hash at load)', async () => {
+        assert.ok(box, 'the app did not start');
+        const rot = 'axis-angle:0,0,1,90';
+        const deep = await page.context().newPage();
+        const deepWatcher = watch(deep);
+        try {
+          await deep.goto(`${server.url}index.html#rot=${rot}`, { waitUntil: 'load' });
+          await deep.waitForFunction(
+            () => document.body.dataset.appReady || document.body.dataset.appPanic !== undefined,
+            null,
+            { timeout: READY_TIMEOUT_MS, polling: 100 },
+          );
+          const seen = await pollUntil(
+            async () => {
+              const sig = await bodySignals(deep);
+              const state = parseState(sig.rotlabState ?? '');
+              return { ok: state.has('rot') && sameRotation(state.get('rot'), rot), state: sig.rotlabState, panic: sig.appPanic };
+            },
+            10_000,
+            `data-rotlab-state with rot = ${rot}`,
+          );
+          log(`${backend}: deep link #rot=${rot} gives state ${seen.state}`);
+          await screenshot(deep, `e2e-${backend}-deep-link.png`);
+          assert.deepEqual(deepWatcher.problems, [], `deep-link page reported problems:\n${deepWatcher.problems.join('\n')}`);
+        } finally {
+          saveText(`e2e-${backend}-deep-link-console.txt`, `${deepWatcher.lines.join('\n')}\n`);
+          await deep.close();
+        }
+      });
+    }
+
     test('no console errors, no panic', async () => {
       const sig = await bodySignals(page);
       assert.equal(sig.appPanic, undefined, `app panicked: ${sig.appPanic}`);

@@ -1,0 +1,59 @@
+//! The app's URL-hash state: every scene loads from its deep link and writes back a state that
+//! loads to the same state; bad values never panic.
+
+use rotlab::app::{RotlabApp, StaticHost};
+use rotlab::ui::viewport::Orbit;
+
+const SCENES: [&str; 3] = ["representations", "euler", "gimbal"];
+
+fn app(state: &str) -> RotlabApp {
+    let ctx = egui::Context::default();
+    RotlabApp::with_host(&ctx, Box::new(StaticHost(state.to_owned())), Some("test".into()), Orbit::Fixed)
+}
+
+#[test]
+fn every_scene_round_trips_its_state() {
+    for s in SCENES {
+        let first = app(&format!("scene={s}")).state_string();
+        assert!(first.starts_with(&format!("scene={s}")), "{first}");
+        let second = app(&first).state_string();
+        assert_eq!(first, second, "scene {s}");
+    }
+}
+
+#[test]
+fn explicit_values_survive_a_round_trip() {
+    for state in [
+        "scene=gimbal&seq=XYZ&rot=euler:XYZ:30,90,10&demo=1",
+        "scene=euler&part=paths&seq=xyz&keys=euler:xyz:0,0,0;euler:xyz:90,0,0;euler:xyz:0,90,90&t=0.25",
+        "scene=representations&rot=wxyz:0.5,0.5,0.5,0.5&seq=ZYX",
+        "scene=representations&rot=axis-angle:0,0,1,90&cam=wxyz:0.9,0.1,0.3,0&embed=1",
+    ] {
+        let a = app(state).state_string();
+        let b = app(&a).state_string();
+        assert_eq!(a, b, "{state}");
+        for key in state.split('&').map(|kv| kv.split('=').next().unwrap_or("")) {
+            assert!(a.contains(&format!("{key}=")), "{key} lost from {state}: {a}");
+        }
+    }
+}
+
+#[test]
+fn hostile_states_never_panic() {
+    let long = "x".repeat(100_000);
+    for state in [
+        "",
+        "#",
+        "scene=",
+        "scene=%ZZ&rot=%",
+        "scene=gimbal&rot=euler:XYZ:1e308,1e308,-0",
+        "scene=gimbal&seq=XYZ&rot=euler:XYZ:inf,0,0",
+        "scene=euler&keys=;;;;&t=nan",
+        "scene=euler&t=2&play=yes",
+        "scene=representations&cam=matrix:1,0,0,0,1,0,0,0,2",
+        long.as_str(),
+    ] {
+        let s = app(state).state_string();
+        assert!(s.starts_with("scene="), "{state:?} gave {s}");
+    }
+}
