@@ -251,7 +251,7 @@ impl RotlabApp {
                     let name = self.scenes[i].info().name;
                     self.apply_state(&format!("scene={name}"), now);
                 }
-                ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| theme_picker(ui));
+                ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), theme_picker);
             });
         });
     }

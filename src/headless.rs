@@ -44,6 +44,34 @@ impl HeadlessRenderer {
 
     /// Renders `state` as the embed view and returns sRGB RGBA8 pixels, row-major.
     pub fn render(&mut self, state: &str, opts: RenderOptions) -> Result<Vec<u8>, String> {
+        let mut session = self.session(state, opts)?;
+        // Two passes: egui lays out text on the first and settles sizes on the second.
+        self.frame(&mut session, 0.0, 2)?;
+        self.gpu.read_rgba8(&session.target)
+    }
+
+    /// Renders `frames` frames of `state` (time advancing 1/60 s a frame, so playing scenes
+    /// animate) and returns per-frame CPU time (UI, tessellation, recording, submit) and GPU
+    /// wait, in that order.
+    pub fn bench(&mut self, state: &str, opts: RenderOptions, frames: usize) -> Result<Vec<(f64, f64)>, String> {
+        let mut session = self.session(state, opts)?;
+        self.frame(&mut session, 0.0, 2)?;
+        let mut out = Vec::with_capacity(frames);
+        for i in 0..frames {
+            let t0 = std::time::Instant::now();
+            self.frame(&mut session, (i + 1) as f64 / 60.0, 1)?;
+            let t1 = std::time::Instant::now();
+            self.gpu
+                .device
+                .poll(wgpu::PollType::wait_indefinitely())
+                .map_err(|e| format!("GPU wait failed: {e}"))?;
+            let t2 = std::time::Instant::now();
+            out.push(((t1 - t0).as_secs_f64() * 1e3, (t2 - t1).as_secs_f64() * 1e3));
+        }
+        Ok(out)
+    }
+
+    fn session(&mut self, state: &str, opts: RenderOptions) -> Result<Session, String> {
         let (w, h) = (opts.width, opts.height);
         if !(16..=8192).contains(&w) || !(16..=8192).contains(&h) {
             return Err(format!("size {w}x{h} is out of range (16..8192 per side)"));
@@ -59,31 +87,7 @@ impl HeadlessRenderer {
             Orbit::Fixed,
         );
         app.set_embed(true);
-
-        let screen = egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(w as f32 / ppp, h as f32 / ppp));
-        let mut textures = egui::TexturesDelta::default();
-        let mut output = None;
-        // Two passes: egui lays out text on the first and settles sizes on the second.
-        for pass in 0..2 {
-            let mut input = egui::RawInput {
-                screen_rect: Some(screen),
-                time: Some(0.0),
-                max_texture_side: Some(self.gpu.device.limits().max_texture_dimension_2d as usize),
-                ..Default::default()
-            };
-            input.viewports.entry(egui::ViewportId::ROOT).or_default().native_pixels_per_point = Some(ppp);
-            let mut out = ctx.run_ui(input, |ui| app.ui_root(ui));
-            textures.append(std::mem::take(&mut out.textures_delta));
-            if pass == 1 {
-                output = Some(out);
-            }
-        }
-        let output = output.ok_or("egui produced no frame")?;
-        let jobs = ctx.tessellate(output.shapes, output.pixels_per_point);
-
-        let device = &self.gpu.device;
-        let queue = &self.gpu.queue;
-        let target = device.create_texture(&wgpu::TextureDescriptor {
+        let target = self.gpu.device.create_texture(&wgpu::TextureDescriptor {
             label: Some("rotlab render"),
             size: wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
             mip_level_count: 1,
@@ -93,7 +97,34 @@ impl HeadlessRenderer {
             usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
             view_formats: &[],
         });
-        let view = target.create_view(&Default::default());
+        Ok(Session { ctx, app, target, size: [w, h], ppp })
+    }
+
+    /// Runs the UI `passes` times at app time `time` and draws the last pass into the target.
+    fn frame(&mut self, s: &mut Session, time: f64, passes: usize) -> Result<(), String> {
+        let [w, h] = s.size;
+        let screen = egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(w as f32 / s.ppp, h as f32 / s.ppp));
+        let mut textures = egui::TexturesDelta::default();
+        let mut output = None;
+        for _ in 0..passes.max(1) {
+            let mut input = egui::RawInput {
+                screen_rect: Some(screen),
+                time: Some(time),
+                max_texture_side: Some(self.gpu.device.limits().max_texture_dimension_2d as usize),
+                ..Default::default()
+            };
+            input.viewports.entry(egui::ViewportId::ROOT).or_default().native_pixels_per_point = Some(s.ppp);
+            let app = &mut s.app;
+            let mut out = s.ctx.run_ui(input, |ui| app.ui_root(ui));
+            textures.append(std::mem::take(&mut out.textures_delta));
+            output = Some(out);
+        }
+        let output = output.ok_or("egui produced no frame")?;
+        let jobs = s.ctx.tessellate(output.shapes, output.pixels_per_point);
+
+        let device = &self.gpu.device;
+        let queue = &self.gpu.queue;
+        let view = s.target.create_view(&Default::default());
         let screen_desc = egui_wgpu::ScreenDescriptor { size_in_pixels: [w, h], pixels_per_point: output.pixels_per_point };
         for (id, deltas) in &textures.set {
             for delta in deltas {
@@ -103,7 +134,7 @@ impl HeadlessRenderer {
         let mut encoder = device.create_command_encoder(&Default::default());
         let extra = self.egui.update_buffers(device, queue, &mut encoder, &jobs, &screen_desc);
         {
-            let bg = ctx.style_of(ctx.theme()).visuals.panel_fill;
+            let bg = s.ctx.style_of(s.ctx.theme()).visuals.panel_fill;
             let mut pass = encoder
                 .begin_render_pass(&wgpu::RenderPassDescriptor {
                     label: Some("egui"),
@@ -134,8 +165,17 @@ impl HeadlessRenderer {
             self.egui.free_texture(id);
         }
         textures.clear();
-        self.gpu.read_rgba8(&target)
+        Ok(())
     }
+}
+
+/// One app being rendered offscreen.
+struct Session {
+    ctx: egui::Context,
+    app: RotlabApp,
+    target: wgpu::Texture,
+    size: [u32; 2],
+    ppp: f32,
 }
 
 /// Renders the scene that `state` (URL-hash grammar) describes to a PNG of `width`×`height`

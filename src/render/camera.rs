@@ -68,7 +68,7 @@ impl Camera {
     /// `None` when the point is behind the eye or not finite.
     pub fn project(&self, world: DVec3, size: DVec2) -> Option<DVec2> {
         let clip = self.clip_from_world(size.x / size.y) * DVec4::from((world, 1.0));
-        if !(clip.w > 1e-9) || !clip.is_finite() {
+        if clip.w.is_nan() || clip.w <= 1e-9 || !clip.is_finite() {
             return None;
         }
         let ndc = clip.truncate() / clip.w;

@@ -125,7 +125,7 @@ impl DrawData {
     pub fn arrow(&mut self, from: DVec3, to: DVec3, radius: f64, color: Color) {
         let d = to - from;
         let len = d.length();
-        if !(len > 1e-9) {
+        if len.is_nan() || len <= 1e-9 {
             return;
         }
         let dir = d / len;

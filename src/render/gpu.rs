@@ -603,6 +603,6 @@ impl Blitter {
 }
 
 // GPU structs match WGSL's 16-byte layout rules.
-const _: () = assert!(std::mem::size_of::<GpuGlobals>() % 16 == 0);
+const _: () = assert!(std::mem::size_of::<GpuGlobals>().is_multiple_of(16));
 const _: () = assert!(std::mem::size_of::<GpuInstance>() == 16 * 10);
 const _: () = assert!(std::mem::size_of::<GpuSegment>() == 64);

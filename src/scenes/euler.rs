@@ -277,8 +277,7 @@ impl Scene for Euler {
             for (a, name) in ["x", "y", "z"].iter().enumerate() {
                 view.label(DVec3::AXES[a] * 1.85, *name, theme.axis(a));
             }
-            let title;
-            match self.part {
+            let title = match self.part {
                 Part::Same => {
                     let q = self.quat(self.keys[i]);
                     view.draw.airplane(q, 0.8, theme.foreground(), theme.accent());
@@ -297,7 +296,7 @@ impl Scene for Euler {
                     view.draw.line(DVec3::ZERO, y * 1.2, Stroke::new(theme.axis(1), 2.5).on_top());
                     view.label_offset(y * 1.2, "y'", theme.axis(1), Vec2::new(6.0, -4.0), Align2::LEFT_BOTTOM);
                     let k = self.keys[i];
-                    title = format!("{} ({}°, {}°, {}°)", self.seq.name(), fmt_num(k[0], 1), fmt_num(k[1], 1), fmt_num(k[2], 1));
+                    format!("{} ({}°, {}°, {}°)", self.seq.name(), fmt_num(k[0], 1), fmt_num(k[1], 1), fmt_num(k[2], 1))
                 }
                 Part::Paths => {
                     let q = self.path(i, self.t);
@@ -313,9 +312,9 @@ impl Scene for Euler {
                     view.draw.point(q * TRACER * 1.1, theme.warning(), 10.0);
                     let (a, b) = (self.keys[0], self.keys[1 + i]);
                     let f = |k: [f64; 3]| format!("({},{},{})", fmt_num(k[0], 0), fmt_num(k[1], 0), fmt_num(k[2], 0));
-                    title = format!("{}→{}  t={}", f(a), f(b), fmt_num(self.t, 2));
+                    format!("{}→{}  t={}", f(a), f(b), fmt_num(self.t, 2))
                 }
-            }
+            };
             view.finish(ui);
             // Shrink the caption to fit narrow views (a 400×300 iframe holds two 200-wide views).
             let size = (r.width() / (title.chars().count() as f32 * 0.62)).clamp(10.0, 15.0);

@@ -503,9 +503,9 @@ mod tests {
             }
             frame(&ctx, &mut g, &mut camera, vec![button(p, false)], 0.6);
             let idx = g.angle_index(ring);
-            for i in 0..3 {
-                let changed = (g.angles_deg[i] - before[i]).abs() > 1e-9;
-                assert_eq!(changed, i == idx, "ring {ring}: angle {i} {} → {}", before[i], g.angles_deg[i]);
+            for (i, (now, was)) in g.angles_deg.iter().zip(before).enumerate() {
+                let changed = (now - was).abs() > 1e-9;
+                assert_eq!(changed, i == idx, "ring {ring}: angle {i} {was} → {now}");
             }
             assert_eq!(camera, Camera::default(), "a ring drag must not orbit the camera");
         }
