@@ -25,17 +25,13 @@ fn rand_vals(n: usize, seed: u64) -> Vec<f64> {
 
 fn angles(n: usize) -> Vec<[f64; 3]> {
     let v = rand_vals(3 * n, 0x9E37_79B9_7F4A_7C15);
-    v.chunks_exact(3)
-        .map(|c| [c[0] * 3.1, c[1] * 1.5, c[2] * 3.1])
-        .collect()
+    v.chunks_exact(3).map(|c| [c[0] * 3.1, c[1] * 1.5, c[2] * 3.1]).collect()
 }
 
 fn quats(n: usize) -> Vec<DQuat> {
     let v = rand_vals(4 * n, 0xD1B5_4A32_D192_ED03);
     v.chunks_exact(4)
-        .map(|c| {
-            quat_normalize(DQuat::from_xyzw(c[0], c[1], c[2], c[3])).unwrap_or(DQuat::IDENTITY)
-        })
+        .map(|c| quat_normalize(DQuat::from_xyzw(c[0], c[1], c[2], c[3])).unwrap_or(DQuat::IDENTITY))
         .collect()
 }
 

@@ -16,9 +16,8 @@ use serde::Serialize;
 use serde::ser::SerializeMap;
 
 use crate::math::{
-    EulerSeq, InterpMethod, OrthoMethod, RotationPath, SquadSpline, axis_angle_from_quat,
-    euler_from_quat, matrix_from_quat, quat_compose, quat_normalize, rotvec_from_quat, sample_ts,
-    to_canonical, to_rows,
+    EulerSeq, InterpMethod, OrthoMethod, RotationPath, SquadSpline, axis_angle_from_quat, euler_from_quat,
+    matrix_from_quat, quat_compose, quat_normalize, rotvec_from_quat, sample_ts, to_canonical, to_rows,
 };
 use crate::spec::{ParseOptions, ParsedRotation, SpecError, parse_rotation_with};
 
@@ -195,15 +194,11 @@ enum Cmd {
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
-    let (w, h) = s
-        .split_once(['x', 'X'])
-        .ok_or_else(|| format!("expected WxH (e.g. 1280x720), got {s:?}"))?;
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(|| format!("expected WxH (e.g. 1280x720), got {s:?}"))?;
     let p = |v: &str| -> Result<u32, String> {
         match v.trim().parse::<u32>() {
             Ok(n) if (1..=16384).contains(&n) => Ok(n),
-            _ => Err(format!(
-                "size {v:?} must be a whole number of pixels in 1..=16384"
-            )),
+            _ => Err(format!("size {v:?} must be a whole number of pixels in 1..=16384")),
         }
     };
     Ok((p(w)?, p(h)?))
@@ -219,22 +214,12 @@ pub fn main() -> i32 {
     let stdin = io::stdin();
     let stdout = io::stdout();
     let stderr = io::stderr();
-    run(
-        args,
-        &mut stdin.lock(),
-        &mut stdout.lock(),
-        &mut stderr.lock(),
-    )
+    run(args, &mut stdin.lock(), &mut stdout.lock(), &mut stderr.lock())
 }
 
 /// Runs the CLI on `args` (including the program name) with the given streams; returns the exit
 /// code. Never opens the desktop app (no arguments → help, exit 2).
-pub fn run(
-    args: Vec<std::ffi::OsString>,
-    input: &mut dyn BufRead,
-    out: &mut dyn Write,
-    err: &mut dyn Write,
-) -> i32 {
+pub fn run(args: Vec<std::ffi::OsString>, input: &mut dyn BufRead, out: &mut dyn Write, err: &mut dyn Write) -> i32 {
     let cli = match Cli::try_parse_from(args) {
         Ok(c) => c,
         Err(e) => {
@@ -249,48 +234,26 @@ pub fn run(
         }
     };
     let Some(cmd) = cli.cmd else {
-        let _ = writeln!(
-            err,
-            "error: a subcommand is required (convert, compose, interpolate, render); see rotlab --help"
-        );
+        let _ =
+            writeln!(err, "error: a subcommand is required (convert, compose, interpolate, render); see rotlab --help");
         return 2;
     };
     let res = match cmd {
-        Cmd::Convert {
-            spec,
-            json,
-            orthonormalize,
-        } => {
-            let opts = ParseOptions {
-                orthonormalize: orthonormalize.map(OrthoArg::method),
-            };
+        Cmd::Convert { spec, json, orthonormalize } => {
+            let opts = ParseOptions { orthonormalize: orthonormalize.map(OrthoArg::method) };
             if spec == "-" {
                 return convert_batch(input, out, err, &opts);
             }
             cmd_convert(&spec, json, &opts, out, err)
         }
-        Cmd::Compose {
-            specs,
-            json,
-            orthonormalize,
-        } => {
-            let opts = ParseOptions {
-                orthonormalize: orthonormalize.map(OrthoArg::method),
-            };
+        Cmd::Compose { specs, json, orthonormalize } => {
+            let opts = ParseOptions { orthonormalize: orthonormalize.map(OrthoArg::method) };
             cmd_compose(&specs, json, &opts, out, err)
         }
-        Cmd::Interpolate {
-            method,
-            samples,
-            long_way,
-            json,
-            keys,
-        } => cmd_interpolate(method.method(), samples, long_way, json, &keys, out, err),
-        Cmd::Render {
-            state,
-            out: file,
-            size,
-        } => {
+        Cmd::Interpolate { method, samples, long_way, json, keys } => {
+            cmd_interpolate(method.method(), samples, long_way, json, &keys, out, err)
+        }
+        Cmd::Render { state, out: file, size } => {
             let r = crate::headless::render_state_to_png(&state, &file, size.0, size.1);
             match r {
                 Ok(()) => {
@@ -397,12 +360,7 @@ struct ErrorJson<'a> {
 /// decide the sign).
 fn clean_quat(q: DQuat) -> DQuat {
     let q = quat_normalize(q).unwrap_or(DQuat::IDENTITY);
-    to_canonical(DQuat::from_xyzw(
-        clean(q.x),
-        clean(q.y),
-        clean(q.z),
-        clean(q.w),
-    ))
+    to_canonical(DQuat::from_xyzw(clean(q.x), clean(q.y), clean(q.z), clean(q.w)))
 }
 
 fn convert_json(input: String, q: DQuat, warnings: Vec<String>) -> ConvertJson {
@@ -416,10 +374,7 @@ fn convert_json(input: String, q: DQuat, warnings: Vec<String>) -> ConvertJson {
             let e = euler_from_quat(seq, q);
             (
                 seq.name(),
-                EulerJson {
-                    angles_deg: e.angles.map(|a| clean_deg(a.to_degrees())),
-                    gimbal_lock: e.gimbal_lock,
-                },
+                EulerJson { angles_deg: e.angles.map(|a| clean_deg(a.to_degrees())), gimbal_lock: e.gimbal_lock },
             )
         })
         .collect();
@@ -428,10 +383,7 @@ fn convert_json(input: String, q: DQuat, warnings: Vec<String>) -> ConvertJson {
         wxyz: [q.w, q.x, q.y, q.z].map(clean),
         xyzw: [q.x, q.y, q.z, q.w].map(clean),
         matrix: rows.map(|r| r.map(clean)),
-        axis_angle: AxisAngleJson {
-            axis: aa.axis.to_array().map(clean),
-            angle_deg: clean_deg(aa.angle.to_degrees()),
-        },
+        axis_angle: AxisAngleJson { axis: aa.axis.to_array().map(clean), angle_deg: clean_deg(aa.angle.to_degrees()) },
         rotvec: rv.to_array().map(clean),
         euler: EulerMap(euler),
         warnings,
@@ -449,11 +401,7 @@ fn to_json_line<T: Serialize>(v: &T) -> String {
 /// Fixed-width number with `decimals` places; never prints `-0.000…`.
 fn fx(x: f64, width: usize, decimals: usize) -> String {
     let s = format!("{:.*}", decimals, x);
-    let s = if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
-        s[1..].to_owned()
-    } else {
-        s
-    };
+    let s = if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') { s[1..].to_owned() } else { s };
     format!("{s:>width$}")
 }
 
@@ -466,11 +414,7 @@ fn write_human(out: &mut dyn Write, input: &str, j: &ConvertJson) -> io::Result<
     writeln!(out, "input        {input}")?;
     writeln!(out, "quaternion   wxyz {}", vec_str(&j.wxyz, 10, 6))?;
     writeln!(out, "             xyzw {}", vec_str(&j.xyzw, 10, 6))?;
-    writeln!(
-        out,
-        "matrix       {}   (row-major, column vectors: v' = R v)",
-        vec_str(&j.matrix[0], 10, 6)
-    )?;
+    writeln!(out, "matrix       {}   (row-major, column vectors: v' = R v)", vec_str(&j.matrix[0], 10, 6))?;
     writeln!(out, "             {}", vec_str(&j.matrix[1], 10, 6))?;
     writeln!(out, "             {}", vec_str(&j.matrix[2], 10, 6))?;
     writeln!(
@@ -480,16 +424,8 @@ fn write_human(out: &mut dyn Write, input: &str, j: &ConvertJson) -> io::Result<
         fx(j.axis_angle.angle_deg, 0, 6)
     )?;
     let rv = glam::DVec3::from_array(j.rotvec).length();
-    writeln!(
-        out,
-        "rotvec       {} rad   (|r| = {} rad)",
-        vec_str(&j.rotvec, 10, 6),
-        fx(rv, 0, 6)
-    )?;
-    writeln!(
-        out,
-        "euler        degrees; lowercase = extrinsic (fixed axes), UPPERCASE = intrinsic (moving axes)"
-    )?;
+    writeln!(out, "rotvec       {} rad   (|r| = {} rad)", vec_str(&j.rotvec, 10, 6), fx(rv, 0, 6))?;
+    writeln!(out, "euler        degrees; lowercase = extrinsic (fixed axes), UPPERCASE = intrinsic (moving axes)")?;
     for (k, e) in &j.euler.0 {
         writeln!(
             out,
@@ -497,11 +433,7 @@ fn write_human(out: &mut dyn Write, input: &str, j: &ConvertJson) -> io::Result<
             fx(e.angles_deg[0], 11, 6),
             fx(e.angles_deg[1], 11, 6),
             fx(e.angles_deg[2], 11, 6),
-            if e.gimbal_lock {
-                "   gimbal lock (third angle set to 0)"
-            } else {
-                ""
-            }
+            if e.gimbal_lock { "   gimbal lock (third angle set to 0)" } else { "" }
         )?;
     }
     Ok(())
@@ -538,12 +470,7 @@ fn cmd_convert(
     print_result(spec.to_owned(), p.quat, p.warnings, json, out, err)
 }
 
-fn convert_batch(
-    input: &mut dyn BufRead,
-    out: &mut dyn Write,
-    err: &mut dyn Write,
-    opts: &ParseOptions,
-) -> i32 {
+fn convert_batch(input: &mut dyn BufRead, out: &mut dyn Write, err: &mut dyn Write, opts: &ParseOptions) -> i32 {
     let mut failed = false;
     let mut buf = Vec::new();
     loop {
@@ -565,10 +492,7 @@ fn convert_batch(
             Ok(p) => to_json_line(&convert_json(line.to_owned(), p.quat, p.warnings)),
             Err(e) => {
                 failed = true;
-                to_json_line(&ErrorJson {
-                    input: line,
-                    error: e.to_string(),
-                })
+                to_json_line(&ErrorJson { input: line, error: e.to_string() })
             }
         };
         if writeln!(out, "{text}").is_err() {
@@ -634,9 +558,7 @@ fn cmd_interpolate(
     err: &mut dyn Write,
 ) -> Result<(), CliError> {
     if !(1..=1_000_000).contains(&samples) {
-        return Err(CliError::Usage(format!(
-            "--samples {samples}: must be in 1..=1000000"
-        )));
+        return Err(CliError::Usage(format!("--samples {samples}: must be in 1..=1000000")));
     }
     let parsed = parse_all(keys, &ParseOptions::default())?;
     for (i, p) in parsed.iter().enumerate() {
@@ -647,29 +569,17 @@ fn cmd_interpolate(
     let path = match method {
         InterpMethod::Squad => {
             if parsed.len() < 2 {
-                return Err(CliError::Usage(format!(
-                    "squad needs at least 2 keys, got {}",
-                    parsed.len()
-                )));
+                return Err(CliError::Usage(format!("squad needs at least 2 keys, got {}", parsed.len())));
             }
             let qs: Vec<DQuat> = parsed.iter().map(|p| p.quat).collect();
-            RotationPath::Squad(
-                SquadSpline::new(&qs)
-                    .ok_or_else(|| CliError::Usage("squad: invalid keys".to_owned()))?,
-            )
+            RotationPath::Squad(SquadSpline::new(&qs).ok_or_else(|| CliError::Usage("squad: invalid keys".to_owned()))?)
         }
         _ if parsed.len() != 2 => {
-            return Err(CliError::Usage(format!(
-                "{} takes exactly 2 keys, got {}",
-                method.name(),
-                parsed.len()
-            )));
+            return Err(CliError::Usage(format!("{} takes exactly 2 keys, got {}", method.name(), parsed.len())));
         }
         InterpMethod::Euler => {
             let (Some((s0, a)), Some((s1, b))) = (parsed[0].euler(), parsed[1].euler()) else {
-                return Err(CliError::Usage(
-                    "euler interpolation needs two euler: (or euler-rad:) keys".to_owned(),
-                ));
+                return Err(CliError::Usage("euler interpolation needs two euler: (or euler-rad:) keys".to_owned()));
             };
             if s0 != s1 {
                 return Err(CliError::Usage(format!(
@@ -691,12 +601,7 @@ fn cmd_interpolate(
             let q = match s.norm {
                 Some(_) => {
                     let c = |x: f64| clean(x);
-                    to_canonical(DQuat::from_xyzw(
-                        c(s.quat.x),
-                        c(s.quat.y),
-                        c(s.quat.z),
-                        c(s.quat.w),
-                    ))
+                    to_canonical(DQuat::from_xyzw(c(s.quat.x), c(s.quat.y), c(s.quat.z), c(s.quat.w)))
                 }
                 None => clean_quat(s.quat),
             };
@@ -723,13 +628,7 @@ fn cmd_interpolate(
         }
         _ => "",
     };
-    writeln!(
-        out,
-        "method {}{way}, {} keys, {} samples; key i at t = i/(K-1)",
-        method.name(),
-        parsed.len(),
-        samples
-    )?;
+    writeln!(out, "method {}{way}, {} keys, {} samples; key i at t = i/(K-1)", method.name(), parsed.len(), samples)?;
     let lerp = method == InterpMethod::Lerp;
     writeln!(
         out,

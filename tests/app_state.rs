@@ -4,7 +4,7 @@
 use rotlab::app::{RotlabApp, StaticHost};
 use rotlab::ui::viewport::Orbit;
 
-const SCENES: [&str; 3] = ["representations", "euler", "gimbal"];
+const SCENES: [&str; 4] = ["representations", "euler", "gimbal", "slerp"];
 
 fn app(state: &str) -> RotlabApp {
     let ctx = egui::Context::default();

@@ -25,12 +25,7 @@ fn run_stdin(args: &[&str], input: &str) -> Output {
         .stderr(Stdio::piped())
         .spawn()
         .expect("spawn rotlab");
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(input.as_bytes())
-        .unwrap();
+    child.stdin.take().unwrap().write_all(input.as_bytes()).unwrap();
     child.wait_with_output().unwrap()
 }
 
@@ -43,9 +38,7 @@ fn stderr(o: &Output) -> String {
 }
 
 fn golden_path(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/golden/cli")
-        .join(format!("{name}.json"))
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/golden/cli").join(format!("{name}.json"))
 }
 
 /// Structural equality with a numeric tolerance (libm may differ in the last bits).
@@ -53,10 +46,7 @@ fn assert_json_close(got: &Value, want: &Value, path: &str) {
     match (got, want) {
         (Value::Number(a), Value::Number(b)) => {
             let (a, b) = (a.as_f64().unwrap(), b.as_f64().unwrap());
-            assert!(
-                (a - b).abs() <= 1e-9 * (1.0 + b.abs()),
-                "{path}: {a} vs {b}"
-            );
+            assert!((a - b).abs() <= 1e-9 * (1.0 + b.abs()), "{path}: {a} vs {b}");
         }
         (Value::Array(a), Value::Array(b)) => {
             assert_eq!(a.len(), b.len(), "{path}: length");
@@ -167,11 +157,7 @@ fn golden(name: &str, args: &[&str], stdin: Option<&str>, want_code: i32) {
     assert_eq!(o.status.code(), Some(want_code), "{args:?}: {}", stderr(&o));
     let text = stdout(&o);
     let got: Value = if stdin.is_some() {
-        Value::Array(
-            text.lines()
-                .map(|l| serde_json::from_str(l).expect("JSON line"))
-                .collect(),
-        )
+        Value::Array(text.lines().map(|l| serde_json::from_str(l).expect("JSON line")).collect())
     } else {
         serde_json::from_str(&text).expect("JSON output")
     };
@@ -188,8 +174,7 @@ fn golden(name: &str, args: &[&str], stdin: Option<&str>, want_code: i32) {
         return;
     }
     let want: Value = serde_json::from_str(
-        &std::fs::read_to_string(&path)
-            .unwrap_or_else(|_| panic!("missing {path:?}; run with UPDATE_GOLDEN=1")),
+        &std::fs::read_to_string(&path).unwrap_or_else(|_| panic!("missing {path:?}; run with UPDATE_GOLDEN=1")),
     )
     .unwrap();
     assert_json_close(&got, &want, name);
@@ -197,45 +182,14 @@ fn golden(name: &str, args: &[&str], stdin: Option<&str>, want_code: i32) {
 
 #[test]
 fn golden_convert() {
-    golden(
-        "convert_zxy_90_45_45",
-        &["convert", "--json", "euler:zxy:90,45,45"],
-        None,
-        0,
-    );
-    golden(
-        "convert_xyz_gimbal_lock",
-        &["convert", "--json", "euler:xyz:10,90,20"],
-        None,
-        0,
-    );
-    golden(
-        "convert_identity",
-        &["convert", "--json", "wxyz:1,0,0,0"],
-        None,
-        0,
-    );
-    golden(
-        "convert_x_roll_pi",
-        &["convert", "--json", "axis-angle:1,0,0,180"],
-        None,
-        0,
-    );
-    golden(
-        "convert_non_unit_quat",
-        &["convert", "--json", "xyzw:0,0,1,1"],
-        None,
-        0,
-    );
+    golden("convert_zxy_90_45_45", &["convert", "--json", "euler:zxy:90,45,45"], None, 0);
+    golden("convert_xyz_gimbal_lock", &["convert", "--json", "euler:xyz:10,90,20"], None, 0);
+    golden("convert_identity", &["convert", "--json", "wxyz:1,0,0,0"], None, 0);
+    golden("convert_x_roll_pi", &["convert", "--json", "axis-angle:1,0,0,180"], None, 0);
+    golden("convert_non_unit_quat", &["convert", "--json", "xyzw:0,0,1,1"], None, 0);
     golden(
         "convert_matrix_polar",
-        &[
-            "convert",
-            "--json",
-            "--orthonormalize",
-            "polar",
-            "matrix:1,0.01,0,0,1,0,0,0,1",
-        ],
+        &["convert", "--json", "--orthonormalize", "polar", "matrix:1,0.01,0,0,1,0,0,0,1"],
         None,
         0,
     );
@@ -243,23 +197,11 @@ fn golden_convert() {
 
 #[test]
 fn golden_compose_and_batch() {
-    golden(
-        "compose_ry_pi_then_rz_pi",
-        &[
-            "compose",
-            "--json",
-            "euler:xyz:0,180,0",
-            "euler:xyz:0,0,180",
-        ],
-        None,
-        0,
-    );
+    golden("compose_ry_pi_then_rz_pi", &["compose", "--json", "euler:xyz:0,180,0", "euler:xyz:0,0,180"], None, 0);
     golden(
         "convert_batch",
         &["convert", "-"],
-        Some(
-            "euler:XYZ:90,90,0\n\nwxyz:0,0,0,0\r\nrotvec:0,0,1.5707963267948966\neuler:xXy:1,2,3\n",
-        ),
+        Some("euler:XYZ:90,90,0\n\nwxyz:0,0,0,0\r\nrotvec:0,0,1.5707963267948966\neuler:xXy:1,2,3\n"),
         1,
     );
 }
@@ -269,77 +211,31 @@ fn golden_interpolate() {
     let z90 = "axis-angle:0,0,1,90";
     golden(
         "interpolate_slerp",
-        &[
-            "interpolate",
-            "--method",
-            "slerp",
-            "--samples",
-            "5",
-            "--json",
-            "wxyz:1,0,0,0",
-            z90,
-        ],
+        &["interpolate", "--method", "slerp", "--samples", "5", "--json", "wxyz:1,0,0,0", z90],
         None,
         0,
     );
     golden(
         "interpolate_slerp_long",
-        &[
-            "interpolate",
-            "--method",
-            "slerp",
-            "--samples",
-            "3",
-            "--long-way",
-            "--json",
-            "wxyz:1,0,0,0",
-            z90,
-        ],
+        &["interpolate", "--method", "slerp", "--samples", "3", "--long-way", "--json", "wxyz:1,0,0,0", z90],
         None,
         0,
     );
     golden(
         "interpolate_nlerp",
-        &[
-            "interpolate",
-            "--method",
-            "nlerp",
-            "--samples",
-            "5",
-            "--json",
-            "wxyz:1,0,0,0",
-            z90,
-        ],
+        &["interpolate", "--method", "nlerp", "--samples", "5", "--json", "wxyz:1,0,0,0", z90],
         None,
         0,
     );
     golden(
         "interpolate_lerp",
-        &[
-            "interpolate",
-            "--method",
-            "lerp",
-            "--samples",
-            "3",
-            "--json",
-            "wxyz:1,0,0,0",
-            "axis-angle:0,0,1,180",
-        ],
+        &["interpolate", "--method", "lerp", "--samples", "3", "--json", "wxyz:1,0,0,0", "axis-angle:0,0,1,180"],
         None,
         0,
     );
     golden(
         "interpolate_euler",
-        &[
-            "interpolate",
-            "--method",
-            "euler",
-            "--samples",
-            "3",
-            "--json",
-            "euler:xyz:0,0,0",
-            "euler:xyz:0,180,180",
-        ],
+        &["interpolate", "--method", "euler", "--samples", "3", "--json", "euler:xyz:0,0,0", "euler:xyz:0,180,180"],
         None,
         0,
     );
@@ -404,16 +300,11 @@ fn json_key_order_is_the_spec_order() {
     ];
     let mut at = 0;
     for k in order {
-        let i = s[at..]
-            .find(k)
-            .unwrap_or_else(|| panic!("{k} missing or out of order"));
+        let i = s[at..].find(k).unwrap_or_else(|| panic!("{k} missing or out of order"));
         at += i + k.len();
     }
     assert!(s.contains("\"zxy\":{\"angles_deg\":["), "{s}");
-    assert!(
-        !s.contains("-0.0,") && !s.contains("-0.0]"),
-        "no negative zeros: {s}"
-    );
+    assert!(!s.contains("-0.0,") && !s.contains("-0.0]"), "no negative zeros: {s}");
     let v: Value = serde_json::from_str(&s).unwrap();
     assert_eq!(v["euler"].as_object().unwrap().len(), 24);
     let zxy = &v["euler"]["zxy"];
@@ -425,68 +316,28 @@ fn json_key_order_is_the_spec_order() {
     let m = &v["matrix"];
     assert!((m[1][0].as_f64().unwrap() - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-12);
     // Interpolation samples: exactly the spec's keys, in order; lerp adds norm.
-    let o = run(&[
-        "interpolate",
-        "--method",
-        "lerp",
-        "--samples",
-        "2",
-        "--json",
-        "wxyz:1,0,0,0",
-        "euler:xyz:0,0,90",
-    ]);
+    let o = run(&["interpolate", "--method", "lerp", "--samples", "2", "--json", "wxyz:1,0,0,0", "euler:xyz:0,0,90"]);
     let s = stdout(&o);
-    let i: Vec<usize> = [
-        "\"t\"",
-        "\"wxyz\"",
-        "\"angle_from_start_deg\"",
-        "\"angular_speed_deg_per_t\"",
-        "\"norm\"",
-    ]
-    .iter()
-    .map(|k| s.find(k).unwrap())
-    .collect();
+    let i: Vec<usize> = ["\"t\"", "\"wxyz\"", "\"angle_from_start_deg\"", "\"angular_speed_deg_per_t\"", "\"norm\""]
+        .iter()
+        .map(|k| s.find(k).unwrap())
+        .collect();
     assert!(i.windows(2).all(|w| w[0] < w[1]), "{s}");
-    let o = run(&[
-        "interpolate",
-        "--method",
-        "slerp",
-        "--samples",
-        "2",
-        "--json",
-        "wxyz:1,0,0,0",
-        "euler:xyz:0,0,90",
-    ]);
+    let o = run(&["interpolate", "--method", "slerp", "--samples", "2", "--json", "wxyz:1,0,0,0", "euler:xyz:0,0,90"]);
     assert!(!stdout(&o).contains("norm"));
 }
 
 #[test]
 fn lecture_numbers_through_the_cli() {
-    let o = run(&[
-        "interpolate",
-        "--method",
-        "slerp",
-        "--samples",
-        "3",
-        "--json",
-        "wxyz:1,0,0,0",
-        "axis-angle:0,0,1,90",
-    ]);
+    let o =
+        run(&["interpolate", "--method", "slerp", "--samples", "3", "--json", "wxyz:1,0,0,0", "axis-angle:0,0,1,90"]);
     let v: Value = serde_json::from_str(&stdout(&o)).unwrap();
     let mid = &v[1]["wxyz"];
     assert!((mid[0].as_f64().unwrap() - 0.92388).abs() < 1e-5);
     assert!((mid[3].as_f64().unwrap() - 0.38268).abs() < 1e-5);
     assert!((v[1]["angular_speed_deg_per_t"].as_f64().unwrap() - 90.0).abs() < 1e-9);
-    let o = run(&[
-        "interpolate",
-        "--method",
-        "nlerp",
-        "--samples",
-        "5",
-        "--json",
-        "wxyz:1,0,0,0",
-        "axis-angle:0,0,1,90",
-    ]);
+    let o =
+        run(&["interpolate", "--method", "nlerp", "--samples", "5", "--json", "wxyz:1,0,0,0", "axis-angle:0,0,1,90"]);
     let v: Value = serde_json::from_str(&stdout(&o)).unwrap();
     assert!((v[1]["angle_from_start_deg"].as_f64().unwrap() - 21.598).abs() < 1e-3);
     let o = run(&["convert", "--json", "euler:XYZ:90,90,0"]);
@@ -497,12 +348,7 @@ fn lecture_numbers_through_the_cli() {
     assert_eq!(v["euler"]["XYZ"]["gimbal_lock"], Value::Bool(true));
     assert_eq!(v["euler"]["XYZ"]["angles_deg"][2].as_f64(), Some(0.0));
     // Ry(π) then Rz(π) is an x-roll of π, printed with the canonical sign.
-    let o = run(&[
-        "compose",
-        "--json",
-        "euler:xyz:0,180,0",
-        "euler:xyz:0,0,180",
-    ]);
+    let o = run(&["compose", "--json", "euler:xyz:0,180,0", "euler:xyz:0,0,180"]);
     let v: Value = serde_json::from_str(&stdout(&o)).unwrap();
     assert_eq!(v["wxyz"], serde_json::json!([0.0, 1.0, 0.0, 0.0]));
     assert_eq!(v["input"], "euler:xyz:0,180,0;euler:xyz:0,0,180");
@@ -533,20 +379,9 @@ fn human_output_is_labelled() {
     assert!(stdout(&o).contains("gimbal lock"));
     let o = run(&["convert", "wxyz:2,0,0,0"]);
     assert!(stderr(&o).contains("warning: quaternion norm 2"));
-    let o = run(&[
-        "interpolate",
-        "--method",
-        "lerp",
-        "--samples",
-        "3",
-        "wxyz:1,0,0,0",
-        "axis-angle:0,0,1,90",
-    ]);
+    let o = run(&["interpolate", "--method", "lerp", "--samples", "3", "wxyz:1,0,0,0", "axis-angle:0,0,1,90"]);
     let s = stdout(&o);
-    assert!(
-        s.contains("from start (°)") && s.contains("speed (°/t)") && s.contains("norm"),
-        "{s}"
-    );
+    assert!(s.contains("from start (°)") && s.contains("speed (°/t)") && s.contains("norm"), "{s}");
     assert_eq!(s.lines().count(), 5);
     let o = run(&["compose", "axis-angle:1,0,0,90", "axis-angle:0,1,0,90"]);
     assert_eq!(o.status.code(), Some(0));
@@ -557,14 +392,7 @@ fn help_has_examples() {
     let o = run(&["--help"]);
     assert_eq!(o.status.code(), Some(0));
     let s = stdout(&o);
-    for n in [
-        "convert",
-        "compose",
-        "interpolate",
-        "render",
-        "Examples",
-        "euler:SEQ:A,B,C",
-    ] {
+    for n in ["convert", "compose", "interpolate", "render", "Examples", "euler:SEQ:A,B,C"] {
         assert!(s.contains(n), "{n}");
     }
     for sub in ["convert", "compose", "interpolate", "render"] {
@@ -578,200 +406,48 @@ fn help_has_examples() {
 
 /// (args, exit code, substrings of stderr)
 const ERRORS: &[(&[&str], i32, &[&str])] = &[
-    (
-        &["convert", "euler:xyz:nan,0,0"],
-        2,
-        &["field 1 of 3", "NaN"],
-    ),
-    (
-        &["convert", "wxyz:inf,0,0,1"],
-        2,
-        &["field 1 of 4", "infinity"],
-    ),
+    (&["convert", "euler:xyz:nan,0,0"], 2, &["field 1 of 3", "NaN"]),
+    (&["convert", "wxyz:inf,0,0,1"], 2, &["field 1 of 4", "infinity"]),
     (&["convert", "wxyz:1,,0,0"], 2, &["field 2 of 4", "empty"]),
     (&["convert", ""], 2, &["empty"]),
-    (
-        &["convert", "quat:1,0,0,0"],
-        2,
-        &["form \"quat\"", "unknown"],
-    ),
+    (&["convert", "quat:1,0,0,0"], 2, &["form \"quat\"", "unknown"]),
     (&["convert", "axis-angle:0,0,0,45"], 2, &["zero axis"]),
     (&["convert", "wxyz:0,0,0,0"], 2, &["zero quaternion"]),
-    (
-        &["convert", "matrix:1,0,0,0,1,0,0,0,2"],
-        2,
-        &["not a rotation", "‖MᵀM − I‖ = 3", "det = 2"],
-    ),
-    (
-        &[
-            "convert",
-            "--orthonormalize",
-            "polar",
-            "matrix:-1,0,0,0,1,0,0,0,1",
-        ],
-        2,
-        &["reflection"],
-    ),
-    (
-        &["convert", "--orthonormalize", "svd", "wxyz:1,0,0,0"],
-        2,
-        &["svd"],
-    ),
-    (
-        &["convert", "euler:xYz:1,2,3"],
-        2,
-        &["euler sequence \"xYz\"", "mixed case"],
-    ),
-    (
-        &["convert", "euler:xxy:1,2,3"],
-        2,
-        &["euler sequence \"xxy\"", "neighbouring"],
-    ),
+    (&["convert", "matrix:1,0,0,0,1,0,0,0,2"], 2, &["not a rotation", "‖MᵀM − I‖ = 3", "det = 2"]),
+    (&["convert", "--orthonormalize", "polar", "matrix:-1,0,0,0,1,0,0,0,1"], 2, &["reflection"]),
+    (&["convert", "--orthonormalize", "svd", "wxyz:1,0,0,0"], 2, &["svd"]),
+    (&["convert", "euler:xYz:1,2,3"], 2, &["euler sequence \"xYz\"", "mixed case"]),
+    (&["convert", "euler:xxy:1,2,3"], 2, &["euler sequence \"xxy\"", "neighbouring"]),
     (&["convert", "euler:xyz:1,2"], 2, &["expected 3", "got 2"]),
     (&["convert"], 2, &["SPEC"]),
     (&["compose"], 2, &["SPEC"]),
-    (
-        &["compose", "wxyz:1,0,0,0", "bad"],
-        2,
-        &["spec 2 of 2", "missing ':'"],
-    ),
+    (&["compose", "wxyz:1,0,0,0", "bad"], 2, &["spec 2 of 2", "missing ':'"]),
     (&["frobnicate"], 2, &["frobnicate"]),
+    (&["interpolate", "--method", "slerp", "--samples", "3", "wxyz:1,0,0,0"], 2, &["exactly 2 keys", "got 1"]),
     (
-        &[
-            "interpolate",
-            "--method",
-            "slerp",
-            "--samples",
-            "3",
-            "wxyz:1,0,0,0",
-        ],
-        2,
-        &["exactly 2 keys", "got 1"],
-    ),
-    (
-        &[
-            "interpolate",
-            "--method",
-            "nlerp",
-            "--samples",
-            "3",
-            "wxyz:1,0,0,0",
-            "wxyz:1,0,0,0",
-            "wxyz:1,0,0,0",
-        ],
+        &["interpolate", "--method", "nlerp", "--samples", "3", "wxyz:1,0,0,0", "wxyz:1,0,0,0", "wxyz:1,0,0,0"],
         2,
         &["exactly 2 keys", "got 3"],
     ),
+    (&["interpolate", "--method", "squad", "--samples", "3", "wxyz:1,0,0,0"], 2, &["at least 2 keys"]),
+    (&["interpolate", "--method", "euler", "--samples", "3", "wxyz:1,0,0,0", "euler:xyz:1,2,3"], 2, &["two euler:"]),
     (
-        &[
-            "interpolate",
-            "--method",
-            "squad",
-            "--samples",
-            "3",
-            "wxyz:1,0,0,0",
-        ],
-        2,
-        &["at least 2 keys"],
-    ),
-    (
-        &[
-            "interpolate",
-            "--method",
-            "euler",
-            "--samples",
-            "3",
-            "wxyz:1,0,0,0",
-            "euler:xyz:1,2,3",
-        ],
-        2,
-        &["two euler:"],
-    ),
-    (
-        &[
-            "interpolate",
-            "--method",
-            "euler",
-            "--samples",
-            "3",
-            "euler:zyx:1,2,3",
-            "euler:xyz:1,2,3",
-        ],
+        &["interpolate", "--method", "euler", "--samples", "3", "euler:zyx:1,2,3", "euler:xyz:1,2,3"],
         2,
         &["one sequence", "zyx", "xyz"],
     ),
+    (&["interpolate", "--method", "slerp", "--samples", "0", "wxyz:1,0,0,0", "wxyz:1,0,0,0"], 2, &["--samples 0"]),
+    (&["interpolate", "--method", "cubic", "--samples", "3", "wxyz:1,0,0,0", "wxyz:1,0,0,0"], 2, &["cubic"]),
+    (&["interpolate", "--samples", "3", "wxyz:1,0,0,0", "wxyz:1,0,0,0"], 2, &["--method"]),
+    (&["interpolate", "--method", "slerp", "wxyz:1,0,0,0", "wxyz:1,0,0,0"], 2, &["--samples"]),
     (
-        &[
-            "interpolate",
-            "--method",
-            "slerp",
-            "--samples",
-            "0",
-            "wxyz:1,0,0,0",
-            "wxyz:1,0,0,0",
-        ],
-        2,
-        &["--samples 0"],
-    ),
-    (
-        &[
-            "interpolate",
-            "--method",
-            "cubic",
-            "--samples",
-            "3",
-            "wxyz:1,0,0,0",
-            "wxyz:1,0,0,0",
-        ],
-        2,
-        &["cubic"],
-    ),
-    (
-        &[
-            "interpolate",
-            "--samples",
-            "3",
-            "wxyz:1,0,0,0",
-            "wxyz:1,0,0,0",
-        ],
-        2,
-        &["--method"],
-    ),
-    (
-        &[
-            "interpolate",
-            "--method",
-            "slerp",
-            "wxyz:1,0,0,0",
-            "wxyz:1,0,0,0",
-        ],
-        2,
-        &["--samples"],
-    ),
-    (
-        &[
-            "interpolate",
-            "--method",
-            "slerp",
-            "--samples",
-            "3",
-            "wxyz:1,0,0,0",
-            "wxyz:nan,0,0,0",
-        ],
+        &["interpolate", "--method", "slerp", "--samples", "3", "wxyz:1,0,0,0", "wxyz:nan,0,0,0"],
         2,
         &["spec 2 of 2", "NaN"],
     ),
     (&["render", "scene=slerp"], 2, &["--out"]),
-    (
-        &["render", "scene=slerp", "--out", "x.png", "--size", "12"],
-        2,
-        &["WxH"],
-    ),
-    (
-        &["render", "scene=slerp", "--out", "x.png", "--size", "0x10"],
-        2,
-        &["1..=16384"],
-    ),
+    (&["render", "scene=slerp", "--out", "x.png", "--size", "12"], 2, &["WxH"]),
+    (&["render", "scene=slerp", "--out", "x.png", "--size", "0x10"], 2, &["1..=16384"]),
 ];
 
 #[test]
@@ -789,31 +465,20 @@ fn error_paths_exit_codes_and_messages() {
 
 #[test]
 fn batch_goes_on_after_a_bad_line() {
-    let input =
-        "wxyz:1,0,0,0\nnope\neuler:xyz:0,0,inf\nmatrix:2,0,0,0,1,0,0,0,1\naxis-angle:0,0,1,90\n";
+    let input = "wxyz:1,0,0,0\nnope\neuler:xyz:0,0,inf\nmatrix:2,0,0,0,1,0,0,0,1\naxis-angle:0,0,1,90\n";
     let o = run_stdin(&["convert", "-"], input);
     assert_eq!(o.status.code(), Some(1));
-    let lines: Vec<Value> = stdout(&o)
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect();
+    let lines: Vec<Value> = stdout(&o).lines().map(|l| serde_json::from_str(l).unwrap()).collect();
     assert_eq!(lines.len(), 5);
     assert!(lines[0].get("error").is_none() && lines[4].get("error").is_none());
     assert_eq!(lines[1]["input"], "nope");
     for (i, needle) in [(1, "missing ':'"), (2, "infinity"), (3, "det = 2")] {
         let e = lines[i]["error"].as_str().unwrap();
         assert!(e.contains(needle), "{e}");
-        assert_eq!(
-            lines[i].as_object().unwrap().len(),
-            2,
-            "only input and error"
-        );
+        assert_eq!(lines[i].as_object().unwrap().len(), 2, "only input and error");
     }
     // All good → exit 0; --orthonormalize applies to the batch.
-    let o = run_stdin(
-        &["convert", "-", "--orthonormalize", "gram-schmidt"],
-        "matrix:1,0.001,0,0,1,0,0,0,1\n",
-    );
+    let o = run_stdin(&["convert", "-", "--orthonormalize", "gram-schmidt"], "matrix:1,0.001,0,0,1,0,0,0,1\n");
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let v: Value = serde_json::from_str(stdout(&o).trim()).unwrap();
     assert_eq!(v["warnings"].as_array().unwrap().len(), 1);
@@ -827,12 +492,7 @@ fn batch_goes_on_after_a_bad_line() {
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(b"wxyz:1,0,0,\xff\n")
-        .unwrap();
+    child.stdin.take().unwrap().write_all(b"wxyz:1,0,0,\xff\n").unwrap();
     let o = child.wait_with_output().unwrap();
     assert_eq!(o.status.code(), Some(1));
     assert!(stdout(&o).contains("\"error\""));
@@ -840,14 +500,7 @@ fn batch_goes_on_after_a_bad_line() {
 
 #[test]
 fn render_failure_exits_1_with_a_message() {
-    let o = run(&[
-        "render",
-        "scene=slerp",
-        "--out",
-        "/nonexistent-dir/rotlab/x.png",
-        "--size",
-        "16x16",
-    ]);
+    let o = run(&["render", "scene=slerp", "--out", "/nonexistent-dir/rotlab/x.png", "--size", "16x16"]);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(!stderr(&o).trim().is_empty());
 }

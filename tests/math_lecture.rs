@@ -1,5 +1,7 @@
 //! Every worked example of lecture 21 ("Representing Rotations") as a test.
 
+#![allow(clippy::needless_range_loop)] // index loops read like the math
+
 use std::f64::consts::{FRAC_PI_2, PI};
 
 use glam::{DMat3, DQuat, DVec3};
@@ -26,10 +28,7 @@ fn zxy_90_45_45_and_45_0_m45_send_x_to_the_same_point_but_differ() {
     let want = DVec3::new(0.5, std::f64::consts::FRAC_1_SQRT_2, 0.5);
     assert!(close3(quat_rotate_vector(a, DVec3::X), want, 1e-12));
     assert!(close3(quat_rotate_vector(b, DVec3::X), want, 1e-12));
-    assert!(
-        !is_same_rotation(a, b, 1e-3),
-        "they are different rotations"
-    );
+    assert!(!is_same_rotation(a, b, 1e-3), "they are different rotations");
     // Same with matrices.
     let ma = matrix_from_quat(a);
     assert!(close3(ma * DVec3::X, want, 1e-12));
@@ -48,11 +47,7 @@ fn extrinsic_xyz_is_rz_ry_rx_and_intrinsic_xyz_is_rx_ry_rz() {
     // Duality: extrinsic xyz (a,b,c) == intrinsic ZYX (c,b,a).
     let dual = quat_from_euler(seq("xyz").to_dual(), [c, b, a]);
     assert_eq!(seq("xyz").to_dual().name(), "ZYX");
-    assert!(is_same_rotation(
-        dual,
-        quat_from_euler(seq("xyz"), [a, b, c]),
-        1e-12
-    ));
+    assert!(is_same_rotation(dual, quat_from_euler(seq("xyz"), [a, b, c]), 1e-12));
 }
 
 #[test]
@@ -70,12 +65,7 @@ fn gimbal_lock_xyz_y90_changing_z_equals_changing_x_negatively() {
     assert_eq!(e.angles[2], 0.0);
     assert!((e.angles[1] - 90.0).abs() < 1e-9);
     assert!((e.angles[0] - (-10.0)).abs() < 1e-9, "{:?}", e.angles);
-    assert!(is_euler_of(
-        s,
-        deg(e.angles),
-        quat_from_euler(s, deg([10.0, 90.0, 20.0])),
-        1e-12
-    ));
+    assert!(is_euler_of(s, deg(e.angles), quat_from_euler(s, deg([10.0, 90.0, 20.0])), 1e-12));
 }
 
 #[test]
@@ -102,11 +92,7 @@ fn pi_rolls_about_x_y_z() {
         assert!((aa.angle - PI).abs() < 1e-15);
         let e = [DVec3::X, DVec3::Y, DVec3::Z][axis];
         assert!(close3(aa.axis, e, 1e-15));
-        assert!(is_same_rotation(
-            quat_from_axis_angle(e, PI).unwrap(),
-            *w,
-            1e-15
-        ));
+        assert!(is_same_rotation(quat_from_axis_angle(e, PI).unwrap(), *w, 1e-15));
     }
 }
 
@@ -116,11 +102,7 @@ fn ry_pi_then_rz_pi_is_an_x_roll_of_pi() {
     let qz = quat_from_elementary(2, PI);
     // "Apply a then b" is b * a: y first, then z.
     let q = quat_compose(qy, qz);
-    assert!(is_same_rotation(
-        q,
-        DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0),
-        1e-15
-    ));
+    assert!(is_same_rotation(q, DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0), 1e-15));
     assert!(is_same_rotation(quat_mul(qz, qy), q, 0.0));
     // The slide multiplies j * k = i directly; Hamilton: j k = i, k j = −i (same rotation).
     let j = DQuat::from_xyzw(0.0, 1.0, 0.0, 0.0);
@@ -130,27 +112,15 @@ fn ry_pi_then_rz_pi_is_an_x_roll_of_pi() {
     // Per convention: extrinsic xyz (0,180,180) applies y then z about fixed axes; intrinsic
     // YZ… applies y then z about moving axes, which here is the same x-roll.
     let ext = quat_from_euler(seq("xyz"), deg([0.0, 180.0, 180.0]));
-    assert!(is_same_rotation(
-        ext,
-        DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0),
-        1e-12
-    ));
+    assert!(is_same_rotation(ext, DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0), 1e-12));
     let int = quat_from_euler(seq("YZY"), deg([180.0, 180.0, 0.0]));
-    assert!(is_same_rotation(
-        int,
-        DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0),
-        1e-12
-    ));
+    assert!(is_same_rotation(int, DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0), 1e-12));
     // Matrices agree: R = Rz(π) Ry(π) = Rx(π).
     let m = DMat3::from_rotation_z(PI) * DMat3::from_rotation_y(PI);
     assert!(frobenius_norm(m - DMat3::from_rotation_x(PI)) < 1e-12);
     // And the lecture's interpolation example: (0,0,0)→(180,0,0) vs (0,0,0)→(0,180,180)
     // end at the same rotation.
-    assert!(is_same_rotation(
-        quat_from_euler(seq("xyz"), deg([180.0, 0.0, 0.0])),
-        ext,
-        1e-12
-    ));
+    assert!(is_same_rotation(quat_from_euler(seq("xyz"), deg([180.0, 0.0, 0.0])), ext, 1e-12));
 }
 
 #[test]
@@ -159,11 +129,7 @@ fn euler_interpolation_between_equal_endpoints_is_not_unique() {
     let s = seq("xyz");
     let a = euler_lerp(s, [0.0; 3], deg([180.0, 0.0, 0.0]), 0.5);
     let b = euler_lerp(s, [0.0; 3], deg([0.0, 180.0, 180.0]), 0.5);
-    assert!(is_same_rotation(
-        a,
-        quat_from_elementary(0, FRAC_PI_2),
-        1e-12
-    ));
+    assert!(is_same_rotation(a, quat_from_elementary(0, FRAC_PI_2), 1e-12));
     assert!(quat_angle_between(a, b) > 1.0);
 }
 
@@ -196,11 +162,7 @@ fn quaternion_matrix_slide_is_the_row_vector_form() {
     let q = DQuat::from_xyzw(0.1, 0.2, 0.3, 1.0).normalize();
     let (x, y, z, w) = (q.x, q.y, q.z, q.w);
     let m = to_rows(matrix_from_quat_row_vector(q));
-    let row0 = [
-        1.0 - 2.0 * y * y - 2.0 * z * z,
-        2.0 * x * y + 2.0 * w * z,
-        2.0 * x * z - 2.0 * w * y,
-    ];
+    let row0 = [1.0 - 2.0 * y * y - 2.0 * z * z, 2.0 * x * y + 2.0 * w * z, 2.0 * x * z - 2.0 * w * y];
     for k in 0..3 {
         assert!((m[0][k] - row0[k]).abs() < 1e-15);
     }
@@ -312,10 +274,7 @@ fn euler_seq_parsing() {
     assert_eq!(EulerSeq::from_name("xXy"), Err(EulerSeqError::MixedCase));
     assert_eq!(EulerSeq::from_name("xxy"), Err(EulerSeqError::RepeatedAxis));
     assert_eq!(EulerSeq::from_name("xyy"), Err(EulerSeqError::RepeatedAxis));
-    assert_eq!(
-        EulerSeq::from_name("abc"),
-        Err(EulerSeqError::BadLetter('a'))
-    );
+    assert_eq!(EulerSeq::from_name("abc"), Err(EulerSeqError::BadLetter('a')));
     assert_eq!(EulerSeq::from_name("xy"), Err(EulerSeqError::Length(2)));
     assert_eq!(EulerSeq::from_name(""), Err(EulerSeqError::Length(0)));
     assert!(seq("zxz").is_proper() && seq("ZYX").is_tait_bryan() && seq("ZYX").is_intrinsic());

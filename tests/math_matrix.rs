@@ -1,6 +1,8 @@
 //! Matrices: orthonormality error, re-orthonormalization (Gram–Schmidt by columns vs rows,
 //! polar, via quaternion), the lecture's drift experiment, matrix lerp; trackballs; squad keys.
 
+#![allow(clippy::needless_range_loop)] // index loops read like the math
+
 use std::f64::consts::{FRAC_PI_2, PI};
 
 use glam::{DMat3, DQuat, DVec2, DVec3};
@@ -95,11 +97,7 @@ fn drift_experiment_grows_error_and_f32_is_worse() {
     let last = series.f64.last().unwrap();
     assert_eq!(last.step, 10_000);
     let expect_det = (1.0 + dt * dt).powi(10_000);
-    assert!(
-        (last.det - expect_det).abs() < 1e-9,
-        "{} vs {expect_det}",
-        last.det
-    );
+    assert!((last.det - expect_det).abs() < 1e-9, "{} vs {expect_det}", last.det);
     // Error grows monotonically.
     for w in series.f64.windows(2) {
         assert!(w[1].orthonormality_error > w[0].orthonormality_error);
@@ -127,10 +125,7 @@ fn matrix_lerp_shears_and_shrinks() {
     assert!(orthonormality_error(m) > 0.5);
     assert!((determinant(m) - 0.5).abs() < 1e-15);
     let half = matrix_lerp(a, DMat3::from_rotation_z(PI), 0.5);
-    assert!(
-        determinant(half).abs() < 1e-15,
-        "singular halfway to a half turn"
-    );
+    assert!(determinant(half).abs() < 1e-15, "singular halfway to a half turn");
     assert!(frobenius_norm(matrix_lerp(a, b, 1.0) - b) < 1e-15);
 }
 
@@ -146,11 +141,7 @@ fn arcball_is_twice_the_arc_and_path_independent() {
     // Drag from the centre to the right edge: p0 = (0,0,1), p1 = (1,0,0), arc 90° → 180° turn
     // about +y.
     let q = quat_from_arcball_drag(DVec2::ZERO, DVec2::new(1.0, 0.0));
-    assert!(is_same_rotation(
-        q,
-        quat_from_axis_angle(DVec3::Y, PI).unwrap(),
-        1e-15
-    ));
+    assert!(is_same_rotation(q, quat_from_axis_angle(DVec3::Y, PI).unwrap(), 1e-15));
     // Small drag right: rotation about +y (the ball's front moves right).
     let q = quat_from_arcball_drag(DVec2::ZERO, DVec2::new(0.1, 0.0));
     let aa = axis_angle_from_quat(q);
@@ -160,11 +151,7 @@ fn arcball_is_twice_the_arc_and_path_independent() {
     let aa = axis_angle_from_quat(quat_from_arcball_drag(DVec2::ZERO, DVec2::new(0.0, 0.2)));
     assert!((aa.axis + DVec3::X).length() < 1e-12);
     // Path independence: a → b → c equals a → c.
-    let (a, b, c) = (
-        DVec2::new(-0.3, 0.2),
-        DVec2::new(0.4, -0.1),
-        DVec2::new(0.1, 0.6),
-    );
+    let (a, b, c) = (DVec2::new(-0.3, 0.2), DVec2::new(0.4, -0.1), DVec2::new(0.1, 0.6));
     let two = quat_mul(quat_from_arcball_drag(b, c), quat_from_arcball_drag(a, b));
     // Not equal in general for rotations of the sphere points… but the arcball maps the
     // composed drag onto a rotation taking p(a) toward p(c):
@@ -192,10 +179,8 @@ fn gltb_trackball_angle_is_proportional_to_distance() {
     assert!((aa.angle - FRAC_PI_2 * (s1 - s0).length()).abs() < 1e-12);
     assert!((aa.axis - s0.cross(s1).normalize()).length() < 1e-12);
     // Hyperbolic sheet outside r = 1/√2, continuous at the seam.
-    let inside =
-        sphere_point_from_screen_gltb(DVec2::new(std::f64::consts::FRAC_1_SQRT_2 - 1e-12, 0.0));
-    let outside =
-        sphere_point_from_screen_gltb(DVec2::new(std::f64::consts::FRAC_1_SQRT_2 + 1e-12, 0.0));
+    let inside = sphere_point_from_screen_gltb(DVec2::new(std::f64::consts::FRAC_1_SQRT_2 - 1e-12, 0.0));
+    let outside = sphere_point_from_screen_gltb(DVec2::new(std::f64::consts::FRAC_1_SQRT_2 + 1e-12, 0.0));
     assert!((inside - outside).length() < 1e-9);
     let far = sphere_point_from_screen_gltb(DVec2::new(2.0, 0.0));
     assert!((far.z - 0.25).abs() < 1e-15);
@@ -213,10 +198,7 @@ fn squad_control_points_follow_the_spec() {
         DQuat::IDENTITY,
         quat_from_axis_angle(DVec3::Z, 1.0).unwrap(),
         // Deliberately on the far sheet: the chain gets sign-aligned.
-        quat_neg(quat_from_euler(
-            EulerSeq::from_name("xyz").unwrap(),
-            [0.5, 0.2, 1.4],
-        )),
+        quat_neg(quat_from_euler(EulerSeq::from_name("xyz").unwrap(), [0.5, 0.2, 1.4])),
         quat_from_axis_angle(DVec3::X, 0.3).unwrap(),
     ];
     let sq = SquadSpline::new(&keys).unwrap();
@@ -242,11 +224,7 @@ fn squad_control_points_follow_the_spec() {
     let two = SquadSpline::new(&keys[..2]).unwrap();
     for j in 0..=10 {
         let t = j as f64 / 10.0;
-        assert!(is_same_rotation(
-            two.eval(t),
-            slerp(keys[0], keys[1], t),
-            1e-12
-        ));
+        assert!(is_same_rotation(two.eval(t), slerp(keys[0], keys[1], t), 1e-12));
     }
 }
 
@@ -263,8 +241,7 @@ fn interp_method_names_and_samples() {
     assert_eq!(segment(3, 1.0), (1, 1.0));
     assert_eq!(segment(3, f64::NAN), (0, 0.0));
     // Slerp long way between identical keys is a full 360° turn.
-    let p = RotationPath::from_two(InterpMethod::Slerp, DQuat::IDENTITY, DQuat::IDENTITY, true)
-        .unwrap();
+    let p = RotationPath::from_two(InterpMethod::Slerp, DQuat::IDENTITY, DQuat::IDENTITY, true).unwrap();
     assert!((p.angular_speed(0.3) - 2.0 * PI).abs() < 1e-12);
     let mid = p.eval(0.5);
     assert!((quat_rotation_angle(mid) - PI).abs() < 1e-12);

@@ -1,6 +1,8 @@
 //! Property tests: round trips between every representation, for random rotations and for the
 //! hard cases (angles 0, ±90°, 180°, 1e-9 from gimbal lock, w ≈ 0, w ≈ −1, 2π − ε).
 
+#![allow(clippy::needless_range_loop)] // index loops read like the math
+
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 use glam::{DQuat, DVec3};
@@ -10,18 +12,13 @@ use rotlab::math::*;
 const TOL: f64 = 1e-12;
 
 fn cfg() -> ProptestConfig {
-    ProptestConfig {
-        cases: 256,
-        ..ProptestConfig::default()
-    }
+    ProptestConfig { cases: 256, ..ProptestConfig::default() }
 }
 
 /// Uniform-ish random unit quaternion (normalized 4-vector away from 0).
 fn random_quat() -> impl Strategy<Value = DQuat> {
     (-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0)
-        .prop_filter("non-zero", |(x, y, z, w)| {
-            x * x + y * y + z * z + w * w > 1e-3
-        })
+        .prop_filter("non-zero", |(x, y, z, w)| x * x + y * y + z * z + w * w > 1e-3)
         .prop_map(|(x, y, z, w)| DQuat::from_xyzw(x, y, z, w).normalize())
 }
 
@@ -53,24 +50,18 @@ fn hard_quat() -> impl Strategy<Value = DQuat> {
         (seq_strategy(), hard_angle(), hard_angle(), hard_angle())
             .prop_map(|(s, a, b, c)| quat_from_euler(s, [a, b, c])),
         // w ≈ 0 (rotations by ~π), both signs of w.
-        (
-            random_quat(),
-            prop_oneof![Just(0.0), Just(1e-9), Just(-1e-9), Just(1e-15)]
-        )
-            .prop_map(|(q, w): (DQuat, f64)| {
+        (random_quat(), prop_oneof![Just(0.0), Just(1e-9), Just(-1e-9), Just(1e-15)]).prop_map(
+            |(q, w): (DQuat, f64)| {
                 let v = DVec3::new(q.x, q.y, q.z).normalize_or(DVec3::X);
                 let s = (1.0 - w * w).sqrt();
                 DQuat::from_xyzw(v.x * s, v.y * s, v.z * s, w)
-            }),
+            }
+        ),
         // w ≈ −1 (near-identity on the other sheet).
-        (
-            random_quat(),
-            prop_oneof![Just(0.0), Just(1e-9), Just(1e-6)]
-        )
-            .prop_map(|(q, e): (DQuat, f64)| {
-                let v = DVec3::new(q.x, q.y, q.z).normalize_or(DVec3::X) * e;
-                DQuat::from_xyzw(v.x, v.y, v.z, -(1.0 - e * e).sqrt())
-            }),
+        (random_quat(), prop_oneof![Just(0.0), Just(1e-9), Just(1e-6)]).prop_map(|(q, e): (DQuat, f64)| {
+            let v = DVec3::new(q.x, q.y, q.z).normalize_or(DVec3::X) * e;
+            DQuat::from_xyzw(v.x, v.y, v.z, -(1.0 - e * e).sqrt())
+        }),
         Just(DQuat::IDENTITY),
         Just(DQuat::from_xyzw(0.0, 0.0, 0.0, -1.0)),
         Just(DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0)),
@@ -197,11 +188,11 @@ proptest! {
             prop_assert!(same(f(1.0), b) || (long && same(a, b)) || same(f(1.0), quat_neg(b)));
             let path = RotationPath::from_two(InterpMethod::Slerp, a, b, long).unwrap();
             let analytic = path.angular_speed(t);
-            let numeric = angular_speed_numeric(&f, t);
+            let numeric = angular_speed_numeric(f, t);
             prop_assert!((analytic - numeric).abs() < 1e-6 * (1.0 + analytic), "{analytic} vs {numeric}");
             // Constant: same speed at the ends.
-            prop_assert!((angular_speed_numeric(&f, 0.0) - analytic).abs() < 1e-6 * (1.0 + analytic));
-            prop_assert!((angular_speed_numeric(&f, 1.0) - analytic).abs() < 1e-6 * (1.0 + analytic));
+            prop_assert!((angular_speed_numeric(f, 0.0) - analytic).abs() < 1e-6 * (1.0 + analytic));
+            prop_assert!((angular_speed_numeric(f, 1.0) - analytic).abs() < 1e-6 * (1.0 + analytic));
             // Short way: total turn ≤ π; long way: ≥ π.
             if long { prop_assert!(analytic >= PI - 1e-9); } else { prop_assert!(analytic <= PI + 1e-9); }
         }

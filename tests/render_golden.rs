@@ -28,14 +28,8 @@ fn renderer() -> &'static Mutex<HeadlessRenderer> {
 
 fn render(state: &str, w: u32, h: u32, dark: bool) -> Vec<u8> {
     let mut r = renderer().lock().unwrap_or_else(|p| p.into_inner());
-    let opts = RenderOptions {
-        width: w,
-        height: h,
-        pixels_per_point: 1.0,
-        dark,
-    };
-    r.render(state, opts)
-        .unwrap_or_else(|e| panic!("render {state:?} failed: {e}"))
+    let opts = RenderOptions { width: w, height: h, pixels_per_point: 1.0, dark };
+    r.render(state, opts).unwrap_or_else(|e| panic!("render {state:?} failed: {e}"))
 }
 
 fn golden_dir() -> PathBuf {
@@ -53,19 +47,8 @@ fn diff(a: &[u8], b: &[u8]) -> Diff {
     let mut sum = 0u64;
     let mut image = Vec::with_capacity(a.len());
     for (pa, pb) in a.chunks_exact(4).zip(b.chunks_exact(4)) {
-        let d = pa
-            .iter()
-            .zip(pb)
-            .take(3)
-            .map(|(x, y)| x.abs_diff(*y))
-            .max()
-            .unwrap_or(0);
-        sum += pa
-            .iter()
-            .zip(pb)
-            .take(3)
-            .map(|(x, y)| u64::from(x.abs_diff(*y)))
-            .sum::<u64>();
+        let d = pa.iter().zip(pb).take(3).map(|(x, y)| x.abs_diff(*y)).max().unwrap_or(0);
+        sum += pa.iter().zip(pb).take(3).map(|(x, y)| u64::from(x.abs_diff(*y))).sum::<u64>();
         if d > CHANNEL_TOLERANCE {
             differing += 1;
             image.extend_from_slice(&[255, 0, 255, 255]);
@@ -74,11 +57,7 @@ fn diff(a: &[u8], b: &[u8]) -> Diff {
             image.extend_from_slice(&[g, g, g, 255]);
         }
     }
-    Diff {
-        differing,
-        mean_abs: sum as f64 / (a.len() as f64 / 4.0 * 3.0),
-        image,
-    }
+    Diff { differing, mean_abs: sum as f64 / (a.len() as f64 / 4.0 * 3.0), image }
 }
 
 fn check_golden(name: &str, state: &str, w: u32, h: u32, dark: bool) {
@@ -89,9 +68,8 @@ fn check_golden(name: &str, state: &str, w: u32, h: u32, dark: bool) {
         eprintln!("blessed {}", path.display());
         return;
     }
-    let (gw, gh, golden) = read_png(&path).unwrap_or_else(|e| {
-        panic!("missing golden {name} ({e}); run with UPDATE_GOLDEN=1 to create it")
-    });
+    let (gw, gh, golden) = read_png(&path)
+        .unwrap_or_else(|e| panic!("missing golden {name} ({e}); run with UPDATE_GOLDEN=1 to create it"));
     let out = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/golden-failures");
     if (gw, gh) != (w, h) {
         panic!("golden {name} is {gw}x{gh}, render is {w}x{h}");
@@ -115,68 +93,34 @@ fn check_golden(name: &str, state: &str, w: u32, h: u32, dark: bool) {
 
 #[test]
 fn golden_representations_light() {
-    check_golden(
-        "representations-light",
-        "scene=representations&rot=euler:xyz:20,30,40",
-        640,
-        360,
-        false,
-    );
+    check_golden("representations-light", "scene=representations&rot=euler:xyz:20,30,40", 640, 360, false);
 }
 
 #[test]
 fn golden_representations_dark() {
-    check_golden(
-        "representations-dark",
-        "scene=representations&rot=wxyz:0.5,0.5,0.5,0.5",
-        640,
-        360,
-        true,
-    );
+    check_golden("representations-dark", "scene=representations&rot=wxyz:0.5,0.5,0.5,0.5", 640, 360, true);
 }
 
 #[test]
 fn golden_representations_iframe_size() {
-    check_golden(
-        "representations-400x300",
-        "scene=representations&rot=axis-angle:0,1,0,90",
-        400,
-        300,
-        false,
-    );
+    check_golden("representations-400x300", "scene=representations&rot=axis-angle:0,1,0,90", 400, 300, false);
 }
 
 /// Fraction of pixels that are not the background colour of the top-left corner.
 fn coverage(px: &[u8]) -> f64 {
     let bg = &px[..3];
-    let n = px
-        .chunks_exact(4)
-        .filter(|p| p.iter().zip(bg).any(|(a, b)| a.abs_diff(*b) > 24))
-        .count();
+    let n = px.chunks_exact(4).filter(|p| p.iter().zip(bg).any(|(a, b)| a.abs_diff(*b) > 24)).count();
     n as f64 / (px.len() / 4) as f64
 }
 
 #[test]
 fn render_draws_the_object_and_follows_the_rotation() {
     let a = render("scene=representations&rot=euler:xyz:0,0,0", 320, 240, false);
-    let b = render(
-        "scene=representations&rot=euler:xyz:0,90,0",
-        320,
-        240,
-        false,
-    );
+    let b = render("scene=representations&rot=euler:xyz:0,90,0", 320, 240, false);
     let c = coverage(&a);
-    assert!(
-        c > 0.03,
-        "the view looks empty: only {:.1}% of pixels drawn",
-        c * 100.0
-    );
+    assert!(c > 0.03, "the view looks empty: only {:.1}% of pixels drawn", c * 100.0);
     let d = diff(&a, &b);
-    assert!(
-        d.differing > 500,
-        "turning the object by 90° changed only {} pixels",
-        d.differing
-    );
+    assert!(d.differing > 500, "turning the object by 90° changed only {} pixels", d.differing);
 }
 
 #[test]
@@ -207,12 +151,7 @@ fn hostile_states_render_with_defaults() {
 fn out_of_range_sizes_are_errors() {
     let mut r = renderer().lock().unwrap_or_else(|p| p.into_inner());
     for (w, h) in [(0, 10), (10, 0), (100_000, 10)] {
-        let opts = RenderOptions {
-            width: w,
-            height: h,
-            pixels_per_point: 1.0,
-            dark: false,
-        };
+        let opts = RenderOptions { width: w, height: h, pixels_per_point: 1.0, dark: false };
         assert!(r.render("scene=representations", opts).is_err(), "{w}x{h}");
     }
 }
@@ -255,4 +194,26 @@ fn locked_gimbal_shows_the_lock_highlight() {
     let free = render("scene=gimbal&seq=XYZ&rot=euler:XYZ:30,20,10", 640, 360, false);
     let (l, f) = (warning_pixels(&locked), warning_pixels(&free));
     assert!(l > 1000 && f < 50, "warning-coloured pixels: locked {l}, free {f}");
+}
+
+#[test]
+fn golden_slerp_stereo() {
+    check_golden("slerp-stereo", "scene=slerp", 640, 360, false);
+}
+
+#[test]
+fn golden_slerp_ortho_dark() {
+    check_golden("slerp-ortho-dark", "scene=slerp&proj=ortho&t=0.5", 640, 360, true);
+}
+
+#[test]
+fn golden_slerp_long_way_iframe_size() {
+    check_golden("slerp-long-400x300", "scene=slerp&long=1&t=0.7", 400, 300, false);
+}
+
+#[test]
+fn default_page_is_slerp() {
+    let default = render("", 320, 240, false);
+    let slerp = render("scene=slerp", 320, 240, false);
+    assert_eq!(diff(&default, &slerp).differing, 0, "an empty hash must open the slerp scene");
 }

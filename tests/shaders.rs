@@ -9,33 +9,16 @@ fn every_shader_module_validates() {
     let modules = shaders::all();
     assert!(!modules.is_empty(), "no shader modules listed");
     for m in &modules {
-        let module = naga::front::wgsl::parse_str(&m.source).unwrap_or_else(|e| {
-            panic!(
-                "{:?} does not parse:\n{}",
-                m.files,
-                e.emit_to_string(&m.source)
-            )
-        });
-        let mut validator = naga::valid::Validator::new(
-            naga::valid::ValidationFlags::all(),
-            naga::valid::Capabilities::default(),
-        );
+        let module = naga::front::wgsl::parse_str(&m.source)
+            .unwrap_or_else(|e| panic!("{:?} does not parse:\n{}", m.files, e.emit_to_string(&m.source)));
+        let mut validator =
+            naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::default());
         if let Err(e) = validator.validate(&module) {
-            panic!(
-                "{:?} does not validate:\n{}",
-                m.files,
-                e.emit_to_string(&m.source)
-            );
+            panic!("{:?} does not validate:\n{}", m.files, e.emit_to_string(&m.source));
         }
         assert!(
-            module
-                .entry_points
-                .iter()
-                .any(|e| e.stage == naga::ShaderStage::Vertex)
-                && module
-                    .entry_points
-                    .iter()
-                    .any(|e| e.stage == naga::ShaderStage::Fragment),
+            module.entry_points.iter().any(|e| e.stage == naga::ShaderStage::Vertex)
+                && module.entry_points.iter().any(|e| e.stage == naga::ShaderStage::Fragment),
             "{:?} lacks a vertex or fragment entry point",
             m.files
         );
@@ -51,18 +34,8 @@ fn every_file_in_shaders_dir_is_validated() {
         .map(|e| e.file_name().to_string_lossy().into_owned())
         .filter(|n| n.ends_with(".wgsl"))
         .collect();
-    assert!(
-        !on_disk.is_empty(),
-        "no .wgsl files found in {}",
-        dir.display()
-    );
-    let covered: BTreeSet<String> = shaders::all()
-        .iter()
-        .flat_map(|m| m.files.iter().map(|f| f.to_string()))
-        .collect();
+    assert!(!on_disk.is_empty(), "no .wgsl files found in {}", dir.display());
+    let covered: BTreeSet<String> = shaders::all().iter().flat_map(|m| m.files.iter().map(|f| f.to_string())).collect();
     let missing: Vec<_> = on_disk.difference(&covered).collect();
-    assert!(
-        missing.is_empty(),
-        "shaders not built into any validated module: {missing:?}"
-    );
+    assert!(missing.is_empty(), "shaders not built into any validated module: {missing:?}");
 }

@@ -12,46 +12,27 @@ fn parse_and_typed_accessors() {
     );
     assert!(h.issues.is_empty(), "{:?}", h.issues);
     assert_eq!(h.scene(), ("slerp", None));
-    assert_eq!(
-        h.get_rotation("from").unwrap().unwrap().quat,
-        DQuat::IDENTITY
-    );
+    assert_eq!(h.get_rotation("from").unwrap().unwrap().quat, DQuat::IDENTITY);
     let to = h.get_rotation("to").unwrap().unwrap();
     assert_eq!(to.euler().unwrap().0.name(), "zxy");
     assert_eq!(h.get_f64_in("t", 0.0..=1.0), Some(Ok(0.25)));
     assert_eq!(h.get_bool("embed"), Some(Ok(true)));
     assert_eq!(h.get_bool("play"), Some(Ok(false)));
-    assert_eq!(
-        h.get_choice("proj", &["stereo", "ortho"]),
-        Some(Ok("stereo"))
-    );
+    assert_eq!(h.get_choice("proj", &["stereo", "ortho"]), Some(Ok("stereo")));
     assert_eq!(h.get_method("method"), Some(Ok(InterpMethod::Squad)));
-    assert_eq!(
-        h.get_euler_seq("seq"),
-        Some(Ok(EulerSeq::from_name("ZXZ").unwrap()))
-    );
+    assert_eq!(h.get_euler_seq("seq"), Some(Ok(EulerSeq::from_name("ZXZ").unwrap())));
     assert!(h.get("cam").is_none() && h.get_rotation("cam").is_none());
-    assert_eq!(
-        h.keys().collect::<Vec<_>>(),
-        [
-            "scene", "from", "to", "t", "embed", "play", "proj", "method", "seq"
-        ]
-    );
+    assert_eq!(h.keys().collect::<Vec<_>>(), ["scene", "from", "to", "t", "embed", "play", "proj", "method", "seq"]);
     assert!(h.unknown_keys(&[]).is_empty());
 }
 
 #[test]
 fn bad_values_are_errors_naming_key_and_value() {
-    let h = HashState::parse(
-        "scene=nope&t=2&embed=yes&proj=fisheye&method=cubic&seq=xxy&rot=euler:xyz:1,2&n=abc",
-    );
+    let h = HashState::parse("scene=nope&t=2&embed=yes&proj=fisheye&method=cubic&seq=xxy&rot=euler:xyz:1,2&n=abc");
     let (scene, e) = h.scene();
     assert_eq!(scene, DEFAULT_SCENE);
     let e = e.unwrap().to_string();
-    assert!(
-        e.contains("scene=\"nope\"") && e.contains("unknown scene"),
-        "{e}"
-    );
+    assert!(e.contains("scene=\"nope\"") && e.contains("unknown scene"), "{e}");
     let e = h.get_f64_in("t", 0.0..=1.0).unwrap().unwrap_err();
     assert!(e.to_string().contains("outside 0..=1"), "{e}");
     assert!(h.get_bool("embed").unwrap().is_err());
@@ -90,10 +71,7 @@ fn percent_encoding_round_trip_and_plus_is_literal() {
     h.set("keys", "euler:xyz:0,0,0;euler:xyz:90,0,0");
     h.set("note", "a&b=c d#%+");
     let s = h.to_hash_string();
-    assert_eq!(
-        s,
-        "scene=paths&keys=euler:xyz:0,0,0;euler:xyz:90,0,0&note=a%26b%3Dc%20d%23%25%2B"
-    );
+    assert_eq!(s, "scene=paths&keys=euler:xyz:0,0,0;euler:xyz:90,0,0&note=a%26b%3Dc%20d%23%25%2B");
     assert_eq!(HashState::parse(&s), h);
     assert_eq!(HashState::parse(&h.to_url_hash()), h);
 }
@@ -108,10 +86,7 @@ fn ordering_duplicates_setters() {
     h.set_f64("t", 0.123_456_789);
     h.set_bool("embed", true);
     h.set_quat("rot", quat_neg(DQuat::IDENTITY));
-    assert_eq!(
-        h.to_hash_string(),
-        "scene=gimbal&t=0.123457&flag=&embed=1&rot=wxyz:1,0,0,0"
-    );
+    assert_eq!(h.to_hash_string(), "scene=gimbal&t=0.123457&flag=&embed=1&rot=wxyz:1,0,0,0");
     assert_eq!(h.remove("flag").as_deref(), Some(""));
     assert_eq!(h.len(), 4);
     assert!(!h.is_empty());

@@ -1,14 +1,14 @@
 //! The rotation spec parser and printers: every form, every error path, fuzzing.
 
+#![allow(clippy::needless_range_loop)] // index loops read like the math
+
 use glam::{DQuat, DVec3};
 use proptest::prelude::*;
 use rotlab::math::*;
 use rotlab::spec::*;
 
 fn q_of(s: &str) -> DQuat {
-    parse_rotation(s)
-        .unwrap_or_else(|e| panic!("{s}: {e}"))
-        .quat
+    parse_rotation(s).unwrap_or_else(|e| panic!("{s}: {e}")).quat
 }
 
 fn err_of(s: &str) -> String {
@@ -48,39 +48,15 @@ fn original_form_is_kept() {
     assert!((a[0] - 90f64.to_radians()).abs() < 1e-15);
     assert_eq!(p.to_spec_string(), "euler:zxy:90,45,45");
     let p = parse_rotation("xyzw:0, 0, 0, -2").unwrap();
-    assert_eq!(
-        p.form,
-        SpecForm::Quat {
-            order: QuatOrder::Xyzw,
-            raw: [-2.0, 0.0, 0.0, 0.0]
-        }
-    );
+    assert_eq!(p.form, SpecForm::Quat { order: QuatOrder::Xyzw, raw: [-2.0, 0.0, 0.0, 0.0] });
     assert_eq!(p.quat, DQuat::IDENTITY);
     assert_eq!(p.warnings.len(), 1, "{:?}", p.warnings);
     assert!(p.warnings[0].contains("norm 2"));
     assert_eq!(p.to_spec_string(), "xyzw:0,0,0,-2");
-    assert_eq!(
-        parse_rotation("euler-rad:ZXZ:1,2,3")
-            .unwrap()
-            .to_spec_string(),
-        "euler-rad:ZXZ:1,2,3"
-    );
-    assert_eq!(
-        parse_rotation("matrix:1,0,0,0,1,0,0,0,1")
-            .unwrap()
-            .to_spec_string(),
-        "matrix:1,0,0,0,1,0,0,0,1"
-    );
-    assert_eq!(
-        parse_rotation("axis-angle:0,0,2,30")
-            .unwrap()
-            .to_spec_string(),
-        "axis-angle:0,0,2,30"
-    );
-    assert_eq!(
-        parse_rotation("rotvec:0.5,0,0").unwrap().to_spec_string(),
-        "rotvec:0.5,0,0"
-    );
+    assert_eq!(parse_rotation("euler-rad:ZXZ:1,2,3").unwrap().to_spec_string(), "euler-rad:ZXZ:1,2,3");
+    assert_eq!(parse_rotation("matrix:1,0,0,0,1,0,0,0,1").unwrap().to_spec_string(), "matrix:1,0,0,0,1,0,0,0,1");
+    assert_eq!(parse_rotation("axis-angle:0,0,2,30").unwrap().to_spec_string(), "axis-angle:0,0,2,30");
+    assert_eq!(parse_rotation("rotvec:0.5,0,0").unwrap().to_spec_string(), "rotvec:0.5,0,0");
 }
 
 #[test]
@@ -104,31 +80,19 @@ fn errors_name_the_offending_part() {
         ("wxyz:0,0,0,0", &["zero quaternion"]),
         ("xyzw:1e-13,0,0,0", &["zero quaternion"]),
         ("euler:xyz", &["expected euler:SEQ:A,B,C"]),
-        (
-            "euler:xxy:1,2,3",
-            &["euler sequence \"xxy\"", "equal neighbouring"],
-        ),
+        ("euler:xxy:1,2,3", &["euler sequence \"xxy\"", "equal neighbouring"]),
         ("euler:xYz:1,2,3", &["euler sequence \"xYz\"", "mixed case"]),
         ("euler:abc:1,2,3", &["not one of x, y, z"]),
         ("euler:xyzx:1,2,3", &["expected 3 axis letters"]),
         ("euler:xyz:1,2", &["euler angles", "expected 3", "got 2"]),
         ("euler:xyz:1,2,z", &["euler angles field 3 of 3", "\"z\""]),
-        (
-            "euler-rad:xyz:1,2,nan",
-            &["euler-rad angles field 3", "NaN"],
-        ),
+        ("euler-rad:xyz:1,2,nan", &["euler-rad angles field 3", "NaN"]),
         ("axis-angle:0,0,0,90", &["axis-angle axis", "zero axis"]),
         ("axis-angle:0,0,1", &["axis-angle", "expected 4"]),
         ("axis-angle:0,0,1,inf", &["field 4 of 4", "infinity"]),
         ("rotvec:1,2", &["rotvec", "expected 3"]),
-        (
-            "matrix:1,0,0,0,1,0,0,0,2",
-            &["matrix", "not a rotation", "‖MᵀM − I‖ = 3", "det = 2"],
-        ),
-        (
-            "matrix:1,0,0,0,1,0,0,0,-1",
-            &["not a rotation", "‖MᵀM − I‖ = 0", "det = -1"],
-        ),
+        ("matrix:1,0,0,0,1,0,0,0,2", &["matrix", "not a rotation", "‖MᵀM − I‖ = 3", "det = 2"]),
+        ("matrix:1,0,0,0,1,0,0,0,-1", &["not a rotation", "‖MᵀM − I‖ = 0", "det = -1"]),
         ("matrix:1,0,0,0,1,0,0,0", &["expected 9", "got 8"]),
     ];
     for (spec, needles) in cases {
@@ -149,45 +113,29 @@ fn matrix_orthonormalize_option() {
     let m = "matrix:1,0.01,0,0,1,0,0,0,1";
     assert!(parse_rotation(m).is_err());
     for method in [OrthoMethod::Polar, OrthoMethod::GramSchmidtColumns] {
-        let opts = ParseOptions {
-            orthonormalize: Some(method),
-        };
+        let opts = ParseOptions { orthonormalize: Some(method) };
         let p = parse_rotation_with(m, &opts).unwrap();
         assert!(is_unit_quat(p.quat, 1e-15));
         assert_eq!(p.warnings.len(), 1);
-        assert!(
-            p.warnings[0].contains("re-orthonormalized"),
-            "{:?}",
-            p.warnings
-        );
+        assert!(p.warnings[0].contains("re-orthonormalized"), "{:?}", p.warnings);
         assert!(p.warnings[0].contains("‖MᵀM − I‖"));
     }
     // Reflections and singular matrices are refused even then.
-    let opts = ParseOptions {
-        orthonormalize: Some(OrthoMethod::Polar),
-    };
+    let opts = ParseOptions { orthonormalize: Some(OrthoMethod::Polar) };
     let e = parse_rotation_with("matrix:1,0,0,0,1,0,0,0,-1", &opts).unwrap_err();
     assert!(e.to_string().contains("reflection"), "{e}");
     let e = parse_rotation_with("matrix:0,0,0,0,0,0,0,0,0", &opts).unwrap_err();
     assert!(e.to_string().contains("det = 0"), "{e}");
     // Within 1e-6 it is accepted as is.
     assert!(parse_rotation("matrix:1,0,0,0,1,0,0,0,1.0000001").is_ok());
-    assert_eq!(
-        ortho_method_from_name("gram-schmidt"),
-        Some(OrthoMethod::GramSchmidtColumns)
-    );
+    assert_eq!(ortho_method_from_name("gram-schmidt"), Some(OrthoMethod::GramSchmidtColumns));
     assert_eq!(ortho_method_name(OrthoMethod::Polar), "polar");
 }
 
 #[test]
 fn unit_quaternions_are_silent_and_others_warn() {
     assert!(parse_rotation("wxyz:1,0,0,0").unwrap().warnings.is_empty());
-    assert!(
-        parse_rotation("wxyz:0.5,0.5,0.5,0.5")
-            .unwrap()
-            .warnings
-            .is_empty()
-    );
+    assert!(parse_rotation("wxyz:0.5,0.5,0.5,0.5").unwrap().warnings.is_empty());
     let p = parse_rotation("wxyz:-1,0,0,0").unwrap();
     assert_eq!(p.quat, DQuat::IDENTITY);
     assert!(p.warnings.is_empty());
@@ -219,28 +167,15 @@ fn spec_printers() {
     let q = quat_from_euler_deg(EulerSeq::from_name("XYZ").unwrap(), [90.0, 90.0, 0.0]);
     assert_eq!(format_quat_spec(q), "wxyz:0.5,0.5,0.5,0.5");
     assert_eq!(format_quat_spec(quat_neg(q)), "wxyz:0.5,0.5,0.5,0.5");
-    assert_eq!(
-        format_quat_spec(DQuat::from_xyzw(0.0, -1.0, 0.0, 1e-17)),
-        "wxyz:0,0,1,0"
-    );
-    assert_eq!(
-        format_quat_spec(DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0)),
-        "wxyz:1,0,0,0"
-    );
-    assert_eq!(
-        format_euler_spec(EulerSeq::from_name("zxy").unwrap(), [90.0, 45.0, -45.0]),
-        "euler:zxy:90,45,-45"
-    );
+    assert_eq!(format_quat_spec(DQuat::from_xyzw(0.0, -1.0, 0.0, 1e-17)), "wxyz:0,0,1,0");
+    assert_eq!(format_quat_spec(DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0)), "wxyz:1,0,0,0");
+    assert_eq!(format_euler_spec(EulerSeq::from_name("zxy").unwrap(), [90.0, 45.0, -45.0]), "euler:zxy:90,45,-45");
     let z90 = quat_from_axis_angle(DVec3::Z, std::f64::consts::FRAC_PI_2).unwrap();
     assert_eq!(format_axis_angle_spec(z90), "axis-angle:0,0,1,90");
     assert_eq!(format_rotvec_spec(z90), "rotvec:0,0,1.5708");
     assert_eq!(format_matrix_spec(z90), "matrix:0,-1,0,1,0,0,0,0,1");
     // Printed specs parse back to (about) the same rotation.
-    for s in [
-        format_quat_spec(q),
-        format_axis_angle_spec(q),
-        format_matrix_spec(z90),
-    ] {
+    for s in [format_quat_spec(q), format_axis_angle_spec(q), format_matrix_spec(z90)] {
         let p = parse_rotation(&s).unwrap();
         assert!(quat_angle_between(p.quat, if s.starts_with("matrix") { z90 } else { q }) < 1e-5);
     }
@@ -248,11 +183,9 @@ fn spec_printers() {
 
 #[test]
 fn rotation_lists() {
-    let l =
-        parse_rotation_list("wxyz:1,0,0,0;euler:xyz:0,0,90;;", &ParseOptions::default()).unwrap();
+    let l = parse_rotation_list("wxyz:1,0,0,0;euler:xyz:0,0,90;;", &ParseOptions::default()).unwrap();
     assert_eq!(l.len(), 2);
-    let e =
-        parse_rotation_list("wxyz:1,0,0,0;euler:xyz:0,0", &ParseOptions::default()).unwrap_err();
+    let e = parse_rotation_list("wxyz:1,0,0,0;euler:xyz:0,0", &ParseOptions::default()).unwrap_err();
     assert!(e.to_string().starts_with("key 2 euler angles"), "{e}");
 }
 
@@ -312,27 +245,10 @@ fn every_valid_form_of_random_rotations_agrees() {
         format!("wxyz:{},{},{},{}", q.w, q.x, q.y, q.z),
         format!("xyzw:{},{},{},{}", q.x, q.y, q.z, q.w),
         "euler:ZXZ:10,20,30".to_owned(),
-        format!(
-            "euler-rad:ZXZ:{},{},{}",
-            10f64.to_radians(),
-            20f64.to_radians(),
-            30f64.to_radians()
-        ),
-        format!(
-            "axis-angle:{},{},{},{}",
-            aa.axis.x,
-            aa.axis.y,
-            aa.axis.z,
-            aa.angle.to_degrees()
-        ),
+        format!("euler-rad:ZXZ:{},{},{}", 10f64.to_radians(), 20f64.to_radians(), 30f64.to_radians()),
+        format!("axis-angle:{},{},{},{}", aa.axis.x, aa.axis.y, aa.axis.z, aa.angle.to_degrees()),
         format!("rotvec:{},{},{}", rv.x, rv.y, rv.z),
-        format!(
-            "matrix:{}",
-            m.iter()
-                .map(|x| x.to_string())
-                .collect::<Vec<_>>()
-                .join(",")
-        ),
+        format!("matrix:{}", m.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(",")),
     ];
     for s in specs {
         assert!(is_same_rotation(q_of(&s), q, 1e-12), "{s}");

@@ -37,15 +37,9 @@ pub fn axis_angle_from_quat(q: DQuat) -> AxisAngle {
     let v = DVec3::new(q.x, q.y, q.z);
     let vn = v.length();
     if vn < 1e-300 {
-        return AxisAngle {
-            axis: DVec3::X,
-            angle: 0.0,
-        };
+        return AxisAngle { axis: DVec3::X, angle: 0.0 };
     }
-    AxisAngle {
-        axis: v / vn,
-        angle: 2.0 * vn.atan2(q.w),
-    }
+    AxisAngle { axis: v / vn, angle: 2.0 * vn.atan2(q.w) }
 }
 
 /// Unit quaternion of a rotation vector `r = θ n` (radians); exact near `r = 0`
@@ -56,12 +50,7 @@ pub fn quat_from_rotvec(r: DVec3) -> Option<DQuat> {
     }
     let theta = r.length();
     let s = 0.5 * sinc(0.5 * theta);
-    Some(DQuat::from_xyzw(
-        r.x * s,
-        r.y * s,
-        r.z * s,
-        (0.5 * theta).cos(),
-    ))
+    Some(DQuat::from_xyzw(r.x * s, r.y * s, r.z * s, (0.5 * theta).cos()))
 }
 
 /// Rotation vector `θ n` (radians, `θ ∈ [0, π]`) of a quaternion; zero for the identity.
@@ -71,11 +60,7 @@ pub fn rotvec_from_quat(q: DQuat) -> DVec3 {
     let vn = v.length();
     let half = vn.atan2(q.w);
     // 2·half/vn, with the sinc form near 0 (half/vn → 1/w).
-    let s = if vn < 1e-8 {
-        2.0 / q.w.max(1e-300)
-    } else {
-        2.0 * half / vn
-    };
+    let s = if vn < 1e-8 { 2.0 / q.w.max(1e-300) } else { 2.0 * half / vn };
     v * s
 }
 
@@ -90,21 +75,9 @@ pub fn matrix_from_axis_angle(axis: DVec3, angle: f64) -> Option<DMat3> {
     let (s, c) = angle.sin_cos();
     let k = 1.0 - c;
     Some(matrix_from_rows([
-        [
-            c + k * n.x * n.x,
-            k * n.x * n.y - s * n.z,
-            k * n.x * n.z + s * n.y,
-        ],
-        [
-            k * n.y * n.x + s * n.z,
-            c + k * n.y * n.y,
-            k * n.y * n.z - s * n.x,
-        ],
-        [
-            k * n.z * n.x - s * n.y,
-            k * n.z * n.y + s * n.x,
-            c + k * n.z * n.z,
-        ],
+        [c + k * n.x * n.x, k * n.x * n.y - s * n.z, k * n.x * n.z + s * n.y],
+        [k * n.y * n.x + s * n.z, c + k * n.y * n.y, k * n.y * n.z - s * n.x],
+        [k * n.z * n.x - s * n.y, k * n.z * n.y + s * n.x, c + k * n.z * n.z],
     ]))
 }
 
@@ -145,17 +118,7 @@ pub fn rodrigues_pieces(r: DVec3, axis: DVec3, theta: f64) -> Option<RodriguesPi
     let (s, c) = theta.sin_cos();
     let cos_term = c * r_perp;
     let sin_term = s * v;
-    Some(RodriguesPieces {
-        r,
-        n,
-        theta,
-        r_par,
-        r_perp,
-        v,
-        cos_term,
-        sin_term,
-        result: cos_term + sin_term + r_par,
-    })
+    Some(RodriguesPieces { r, n, theta, r_par, r_perp, v, cos_term, sin_term, result: cos_term + sin_term + r_par })
 }
 
 /// `r` rotated by `theta` radians about `axis` via Rodrigues; `None` for a zero axis.

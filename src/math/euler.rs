@@ -16,9 +16,7 @@ use std::fmt;
 use glam::DQuat;
 
 use super::matrix::quat_from_matrix;
-use super::quat::{
-    is_same_rotation, quat_dot, quat_from_elementary, quat_mul, quat_normalize, to_canonical,
-};
+use super::quat::{is_same_rotation, quat_dot, quat_from_elementary, quat_mul, quat_normalize, to_canonical};
 
 /// Gimbal-lock tolerance in radians on the middle angle's distance from its singular value
 /// (scipy's `1e-7`). Within it, the third angle is set to 0; no hysteresis band.
@@ -52,10 +50,9 @@ impl fmt::Display for EulerSeqError {
             EulerSeqError::BadLetter(c) => {
                 write!(f, "axis letter {c:?} is not one of x, y, z (or X, Y, Z)")
             }
-            EulerSeqError::MixedCase => write!(
-                f,
-                "mixed case: use all lowercase (extrinsic) or all UPPERCASE (intrinsic)"
-            ),
+            EulerSeqError::MixedCase => {
+                write!(f, "mixed case: use all lowercase (extrinsic) or all UPPERCASE (intrinsic)")
+            }
             EulerSeqError::RepeatedAxis => write!(f, "two equal neighbouring axes"),
         }
     }
@@ -79,24 +76,18 @@ const ORDER: [[u8; 3]; 12] = [
 ];
 
 const NAMES: [&str; 24] = [
-    "xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz", "XYZ",
-    "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ",
+    "xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz", "XYZ", "XZY", "YXZ", "YZX",
+    "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ",
 ];
 
 impl EulerSeq {
     /// All 24 in output order: lowercase (extrinsic) then UPPERCASE (intrinsic), each as
     /// `xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz`.
     pub const ALL: [EulerSeq; 24] = {
-        let mut out = [EulerSeq {
-            axes: [0, 1, 2],
-            intrinsic: false,
-        }; 24];
+        let mut out = [EulerSeq { axes: [0, 1, 2], intrinsic: false }; 24];
         let mut i = 0;
         while i < 24 {
-            out[i] = EulerSeq {
-                axes: ORDER[i % 12],
-                intrinsic: i >= 12,
-            };
+            out[i] = EulerSeq { axes: ORDER[i % 12], intrinsic: i >= 12 };
             i += 1;
         }
         out
@@ -129,10 +120,7 @@ impl EulerSeq {
         if axes[0] == axes[1] || axes[1] == axes[2] {
             return Err(EulerSeqError::RepeatedAxis);
         }
-        Ok(EulerSeq {
-            axes,
-            intrinsic: upper[0],
-        })
+        Ok(EulerSeq { axes, intrinsic: upper[0] })
     }
 
     /// Builds from axis indices (0 = x, 1 = y, 2 = z); `None` if out of range or neighbours equal.
@@ -140,10 +128,7 @@ impl EulerSeq {
         if axes.iter().any(|&a| a > 2) || axes[0] == axes[1] || axes[1] == axes[2] {
             return None;
         }
-        Some(EulerSeq {
-            axes: [axes[0] as u8, axes[1] as u8, axes[2] as u8],
-            intrinsic,
-        })
+        Some(EulerSeq { axes: [axes[0] as u8, axes[1] as u8, axes[2] as u8], intrinsic })
     }
 
     /// scipy's string, e.g. `"zxy"` or `"ZXY"`.
@@ -154,11 +139,7 @@ impl EulerSeq {
 
     /// Axis indices in the order they are written (0 = x, 1 = y, 2 = z).
     pub fn axes(self) -> [usize; 3] {
-        [
-            self.axes[0] as usize,
-            self.axes[1] as usize,
-            self.axes[2] as usize,
-        ]
+        [self.axes[0] as usize, self.axes[1] as usize, self.axes[2] as usize]
     }
 
     /// UPPERCASE: rotations about the moving (body) axes.
@@ -183,28 +164,18 @@ impl EulerSeq {
 
     /// The same axes with the other case (extrinsic `xyz` ↔ intrinsic `XYZ`).
     pub fn with_intrinsic(self, intrinsic: bool) -> EulerSeq {
-        EulerSeq {
-            axes: self.axes,
-            intrinsic,
-        }
+        EulerSeq { axes: self.axes, intrinsic }
     }
 
     /// Reversed axis order with the other case: extrinsic `xyz (a,b,c)` equals intrinsic
     /// `ZYX (c,b,a)`.
     pub fn to_dual(self) -> EulerSeq {
-        EulerSeq {
-            axes: [self.axes[2], self.axes[1], self.axes[0]],
-            intrinsic: !self.intrinsic,
-        }
+        EulerSeq { axes: [self.axes[2], self.axes[1], self.axes[0]], intrinsic: !self.intrinsic }
     }
 
     /// Singular values of the middle angle in radians: `±π/2` (Tait–Bryan) or `0, π` (proper).
     pub fn singular_middle_angles(self) -> [f64; 2] {
-        if self.is_proper() {
-            [0.0, PI]
-        } else {
-            [-FRAC_PI_2, FRAC_PI_2]
-        }
+        if self.is_proper() { [0.0, PI] } else { [-FRAC_PI_2, FRAC_PI_2] }
     }
 }
 
@@ -249,11 +220,7 @@ pub fn quat_from_euler(seq: EulerSeq, angles: [f64; 3]) -> DQuat {
     let q1 = quat_from_elementary(ax[0], angles[0]);
     let q2 = quat_from_elementary(ax[1], angles[1]);
     let q3 = quat_from_elementary(ax[2], angles[2]);
-    if seq.is_intrinsic() {
-        quat_mul(quat_mul(q1, q2), q3)
-    } else {
-        quat_mul(quat_mul(q3, q2), q1)
-    }
+    if seq.is_intrinsic() { quat_mul(quat_mul(q1, q2), q3) } else { quat_mul(quat_mul(q3, q2), q1) }
 }
 
 /// [`quat_from_euler`] with angles in degrees.
@@ -307,11 +274,7 @@ pub fn euler_from_quat_with_tol(seq: EulerSeq, q: DQuat, tol: f64) -> EulerAngle
     let (mut first, mut third) = if !locked {
         (half_sum - half_diff, half_sum + half_diff)
     } else {
-        let a0 = if case1 {
-            2.0 * half_sum
-        } else {
-            2.0 * half_diff * if extrinsic { -1.0 } else { 1.0 }
-        };
+        let a0 = if case1 { 2.0 * half_sum } else { 2.0 * half_diff * if extrinsic { -1.0 } else { 1.0 } };
         // Output angle 0 carries a0, output angle 2 is zero (scipy's layout).
         if extrinsic { (a0, 0.0) } else { (0.0, a0) }
     };
@@ -322,10 +285,7 @@ pub fn euler_from_quat_with_tol(seq: EulerSeq, q: DQuat, tol: f64) -> EulerAngle
     if !extrinsic {
         std::mem::swap(&mut first, &mut third);
     }
-    EulerAngles {
-        angles: [wrap_angle(first), wrap_angle(mid), wrap_angle(third)],
-        gimbal_lock: locked,
-    }
+    EulerAngles { angles: [wrap_angle(first), wrap_angle(mid), wrap_angle(third)], gimbal_lock: locked }
 }
 
 /// The other Euler solution away from gimbal lock (radians): `(θ1 + π, π − θ2, θ3 + π)` for
@@ -364,10 +324,7 @@ pub fn euler_lock_family(seq: EulerSeq, q: DQuat, first: f64) -> Option<[f64; 3]
 /// Euler angles in degrees (see [`euler_from_quat`]).
 pub fn euler_from_quat_deg(seq: EulerSeq, q: DQuat) -> EulerAngles {
     let e = euler_from_quat(seq, q);
-    EulerAngles {
-        angles: e.angles.map(f64::to_degrees),
-        gimbal_lock: e.gimbal_lock,
-    }
+    EulerAngles { angles: e.angles.map(f64::to_degrees), gimbal_lock: e.gimbal_lock }
 }
 
 /// True when Euler angles (radians) in `seq` reproduce `q` within `tol` (up to sign).

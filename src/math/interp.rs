@@ -11,8 +11,8 @@ use glam::{DMat3, DQuat, DVec3};
 use super::euler::{EulerSeq, quat_from_euler};
 use super::matrix::matrix_from_elementary;
 use super::quat::{
-    quat_add, quat_angle_between, quat_conjugate, quat_dot, quat_exp, quat_log, quat_mul, quat_neg,
-    quat_norm, quat_normalize, quat_scale,
+    quat_add, quat_angle_between, quat_conjugate, quat_dot, quat_exp, quat_log, quat_mul, quat_neg, quat_norm,
+    quat_normalize, quat_scale,
 };
 
 /// Interpolation methods offered by the CLI and scenes.
@@ -32,13 +32,8 @@ pub enum InterpMethod {
 
 impl InterpMethod {
     /// All methods, in CLI order.
-    pub const ALL: [InterpMethod; 5] = [
-        InterpMethod::Slerp,
-        InterpMethod::Nlerp,
-        InterpMethod::Lerp,
-        InterpMethod::Euler,
-        InterpMethod::Squad,
-    ];
+    pub const ALL: [InterpMethod; 5] =
+        [InterpMethod::Slerp, InterpMethod::Nlerp, InterpMethod::Lerp, InterpMethod::Euler, InterpMethod::Squad];
 
     /// Parses `slerp|nlerp|lerp|euler|squad`.
     pub fn from_name(s: &str) -> Option<InterpMethod> {
@@ -64,11 +59,7 @@ pub fn align_sign(a: DQuat, b: DQuat) -> DQuat {
 
 /// `b` or `−b`, whichever makes `a·b ≤ 0`: the long way (through `−q1`).
 pub fn align_sign_long(a: DQuat, b: DQuat) -> DQuat {
-    if quat_dot(a, b) >= 0.0 {
-        quat_neg(b)
-    } else {
-        b
-    }
+    if quat_dot(a, b) >= 0.0 { quat_neg(b) } else { b }
 }
 
 /// Raw chord `(1−t) a + t b` in R⁴ (no normalization, no sign alignment).
@@ -106,7 +97,7 @@ pub fn slerp_raw(a: DQuat, b: DQuat, t: f64) -> DQuat {
     // A second Gram–Schmidt pass removes the rounding left along `a`.
     let perp = quat_add(perp, quat_scale(a, -quat_dot(perp, a)));
     let pn = quat_norm(perp);
-    if !(pn > 1e-12) {
+    if pn.is_nan() || pn <= 1e-12 {
         if d >= 0.0 {
             // Ω < 1e-12: the normalized chord is exact to O(Ω³).
             return quat_normalize(lerp_quat(a, b, t)).unwrap_or(a);
@@ -139,11 +130,7 @@ pub fn euler_lerp(seq: EulerSeq, a: [f64; 3], b: [f64; 3], t: f64) -> DQuat {
 }
 
 fn lerp3(a: [f64; 3], b: [f64; 3], t: f64) -> [f64; 3] {
-    [
-        a[0] + (b[0] - a[0]) * t,
-        a[1] + (b[1] - a[1]) * t,
-        a[2] + (b[2] - a[2]) * t,
-    ]
+    [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t]
 }
 
 /// Angular velocity (rad per unit t, world frame) of Euler angles `angles` (radians) moving at
@@ -191,27 +178,13 @@ pub fn euler_catmull_rom_with_rate(keys: &[[f64; 3]], t: f64) -> ([f64; 3], [f64
         } else {
             (j - 1, j + 1, 0.5)
         };
-        [
-            (keys[hi][0] - keys[lo][0]) * s,
-            (keys[hi][1] - keys[lo][1]) * s,
-            (keys[hi][2] - keys[lo][2]) * s,
-        ]
+        [(keys[hi][0] - keys[lo][0]) * s, (keys[hi][1] - keys[lo][1]) * s, (keys[hi][2] - keys[lo][2]) * s]
     };
     let (p0, p1, m0, m1) = (keys[i], keys[i + 1], tangent(i), tangent(i + 1));
     let h2 = h * h;
     let h3 = h2 * h;
-    let (b00, b10, b01, b11) = (
-        2.0 * h3 - 3.0 * h2 + 1.0,
-        h3 - 2.0 * h2 + h,
-        -2.0 * h3 + 3.0 * h2,
-        h3 - h2,
-    );
-    let (d00, d10, d01, d11) = (
-        6.0 * h2 - 6.0 * h,
-        3.0 * h2 - 4.0 * h + 1.0,
-        -6.0 * h2 + 6.0 * h,
-        3.0 * h2 - 2.0 * h,
-    );
+    let (b00, b10, b01, b11) = (2.0 * h3 - 3.0 * h2 + 1.0, h3 - 2.0 * h2 + h, -2.0 * h3 + 3.0 * h2, h3 - h2);
+    let (d00, d10, d01, d11) = (6.0 * h2 - 6.0 * h, 3.0 * h2 - 4.0 * h + 1.0, -6.0 * h2 + 6.0 * h, 3.0 * h2 - 2.0 * h);
     let mut p = [0.0; 3];
     let mut dp = [0.0; 3];
     for c in 0..3 {
@@ -225,11 +198,7 @@ pub fn euler_catmull_rom_with_rate(keys: &[[f64; 3]], t: f64) -> ([f64; 3], [f64
 /// K ≥ 2 keys at `t = i/(K−1)`.
 pub fn segment(k: usize, t: f64) -> (usize, f64) {
     let n = (k.max(2) - 1) as f64;
-    let t = if t.is_finite() {
-        t.clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
+    let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 0.0 };
     let u = t * n;
     let i = (u.floor() as usize).min(k.max(2) - 2);
     (i, u - i as f64)
@@ -274,23 +243,14 @@ impl SquadSpline {
             let e = quat_exp(quat_scale(quat_add(l1, l0), -0.25));
             s.push(quat_mul(q[i], e));
         }
-        Some(SquadSpline {
-            keys: q,
-            controls: s,
-        })
+        Some(SquadSpline { keys: q, controls: s })
     }
 
     /// The rotation at global `t ∈ [0, 1]` (clamped):
     /// `slerp(slerp(q_i, q_{i+1}, h), slerp(s_i, s_{i+1}, h), 2h(1−h))`.
     pub fn eval(&self, t: f64) -> DQuat {
         let (i, h) = segment(self.keys.len(), t);
-        squad_segment(
-            self.keys[i],
-            self.keys[i + 1],
-            self.controls[i],
-            self.controls[i + 1],
-            h,
-        )
+        squad_segment(self.keys[i], self.keys[i + 1], self.controls[i], self.controls[i + 1], h)
     }
 
     /// Angular speed `|ω|` in rad per unit t at `t`: 4th-order finite differences inside the
@@ -298,12 +258,7 @@ impl SquadSpline {
     /// agrees since squad is C¹), times `K − 1` for the global parameter. Ends included.
     pub fn angular_speed(&self, t: f64) -> f64 {
         let (i, h) = segment(self.keys.len(), t);
-        let (q0, q1, s0, s1) = (
-            self.keys[i],
-            self.keys[i + 1],
-            self.controls[i],
-            self.controls[i + 1],
-        );
+        let (q0, q1, s0, s1) = (self.keys[i], self.keys[i + 1], self.controls[i], self.controls[i + 1]);
         let f = |u: f64| squad_segment(q0, q1, s0, s1, u);
         let q = f(h);
         let d = derivative4(&f, h, 1e-3, 0.0, 1.0);
@@ -314,11 +269,7 @@ impl SquadSpline {
 
 /// One squad segment at local `h ∈ [0, 1]` (no sign alignment inside).
 pub fn squad_segment(q0: DQuat, q1: DQuat, s0: DQuat, s1: DQuat, h: f64) -> DQuat {
-    slerp_raw(
-        slerp_raw(q0, q1, h),
-        slerp_raw(s0, s1, h),
-        2.0 * h * (1.0 - h),
-    )
+    slerp_raw(slerp_raw(q0, q1, h), slerp_raw(s0, s1, h), 2.0 * h * (1.0 - h))
 }
 
 /// `|ω| = 2 |q' − q (q·q')|` for a unit path `q(t)` on `[0, 1]` by 4th-order finite differences
@@ -370,19 +321,42 @@ pub struct PathSample {
 #[derive(Clone, Debug, PartialEq)]
 pub enum RotationPath {
     /// Raw chord between `a` and `b` (already sign-chosen by the constructor).
-    Lerp { a: DQuat, b: DQuat },
+    Lerp {
+        /// Start (unit).
+        a: DQuat,
+        /// End (unit, sign chosen).
+        b: DQuat,
+    },
     /// Normalized chord.
-    Nlerp { a: DQuat, b: DQuat },
+    Nlerp {
+        /// Start (unit).
+        a: DQuat,
+        /// End (unit, sign chosen).
+        b: DQuat,
+    },
     /// Great-circle arc from `a` to `b` as given (sign chosen by the constructor).
-    Slerp { a: DQuat, b: DQuat },
+    Slerp {
+        /// Start (unit).
+        a: DQuat,
+        /// End (unit, sign chosen: `−b` for the long way).
+        b: DQuat,
+    },
     /// Linear Euler angles (radians) in `seq`.
     Euler {
+        /// The convention of both keys.
         seq: EulerSeq,
+        /// Start angles, radians.
         a: [f64; 3],
+        /// End angles, radians.
         b: [f64; 3],
     },
     /// Catmull–Rom cubic on Euler angles (radians) through keys.
-    EulerCubic { seq: EulerSeq, keys: Vec<[f64; 3]> },
+    EulerCubic {
+        /// The convention of all keys.
+        seq: EulerSeq,
+        /// Key angles, radians; key `i` at `t = i/(K−1)`.
+        keys: Vec<[f64; 3]>,
+    },
     /// Squad through keys.
     Squad(SquadSpline),
 }
@@ -393,11 +367,7 @@ impl RotationPath {
     pub fn from_two(method: InterpMethod, a: DQuat, b: DQuat, long_way: bool) -> Option<Self> {
         let a = quat_normalize(a)?;
         let b = quat_normalize(b)?;
-        let b = if long_way {
-            align_sign_long(a, b)
-        } else {
-            align_sign(a, b)
-        };
+        let b = if long_way { align_sign_long(a, b) } else { align_sign(a, b) };
         match method {
             InterpMethod::Lerp => Some(RotationPath::Lerp { a, b }),
             InterpMethod::Nlerp => Some(RotationPath::Nlerp { a, b }),
@@ -413,9 +383,7 @@ impl RotationPath {
             RotationPath::Nlerp { a, b } => quat_normalize(lerp_quat(*a, *b, t)).unwrap_or(*a),
             RotationPath::Slerp { a, b } => slerp_raw(*a, *b, t),
             RotationPath::Euler { seq, a, b } => euler_lerp(*seq, *a, *b, t),
-            RotationPath::EulerCubic { seq, keys } => {
-                quat_from_euler(*seq, euler_catmull_rom(keys, t))
-            }
+            RotationPath::EulerCubic { seq, keys } => quat_from_euler(*seq, euler_catmull_rom(keys, t)),
             RotationPath::Squad(s) => s.eval(t),
         }
     }

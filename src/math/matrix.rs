@@ -37,9 +37,7 @@ pub fn to_rows(m: DMat3) -> [[f64; 3]; 3] {
 /// The 9 entries in row-major order.
 pub fn to_row_major(m: DMat3) -> [f64; 9] {
     let r = to_rows(m);
-    [
-        r[0][0], r[0][1], r[0][2], r[1][0], r[1][1], r[1][2], r[2][0], r[2][1], r[2][2],
-    ]
+    [r[0][0], r[0][1], r[0][2], r[1][0], r[1][1], r[1][2], r[2][0], r[2][1], r[2][2]]
 }
 
 /// Rotation matrix (column-vector form, `v' = R v`) of the unit quaternion `q`:
@@ -49,21 +47,9 @@ pub fn matrix_from_quat(q: DQuat) -> DMat3 {
     let q = quat_normalize(q).unwrap_or(DQuat::IDENTITY);
     let (w, x, y, z) = (q.w, q.x, q.y, q.z);
     matrix_from_rows([
-        [
-            1.0 - 2.0 * (y * y + z * z),
-            2.0 * (x * y - w * z),
-            2.0 * (x * z + w * y),
-        ],
-        [
-            2.0 * (x * y + w * z),
-            1.0 - 2.0 * (x * x + z * z),
-            2.0 * (y * z - w * x),
-        ],
-        [
-            2.0 * (x * z - w * y),
-            2.0 * (y * z + w * x),
-            1.0 - 2.0 * (x * x + y * y),
-        ],
+        [1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y)],
+        [2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x)],
+        [2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y)],
     ])
 }
 
@@ -169,11 +155,7 @@ pub fn orthonormalize(m: DMat3, method: OrthoMethod) -> Option<DMat3> {
 fn gram_schmidt(c0: DVec3, c1: DVec3, c2: DVec3) -> Option<[DVec3; 3]> {
     let n = |v: DVec3| -> Option<DVec3> {
         let l = v.length();
-        if l.is_finite() && l > 1e-12 {
-            Some(v / l)
-        } else {
-            None
-        }
+        if l.is_finite() && l > 1e-12 { Some(v / l) } else { None }
     };
     let e0 = n(c0)?;
     let e1 = n(c1 - c1.dot(e0) * e0)?;
@@ -266,11 +248,7 @@ pub fn drift_experiment(omega: DVec3, dt: f64, steps: usize, record_every: usize
     let every = record_every.max(1);
     let exact = |t: f64| -> DMat3 {
         let a = omega.length() * t;
-        if omega.length() < 1e-300 {
-            DMat3::IDENTITY
-        } else {
-            DMat3::from_axis_angle(omega.normalize(), a)
-        }
+        if omega.length() < 1e-300 { DMat3::IDENTITY } else { DMat3::from_axis_angle(omega.normalize(), a) }
     };
     let sample = |step: usize, m: DMat3| -> DriftSample {
         let t = step as f64 * dt;

@@ -11,19 +11,19 @@
 
 pub mod axis_angle;
 pub mod euler;
+pub mod gimbal;
 pub mod interp;
 pub mod matrix;
 pub mod quat;
 pub mod trackball;
-pub mod gimbal;
 
 pub use axis_angle::*;
 pub use euler::*;
+pub use gimbal::*;
 pub use interp::*;
 pub use matrix::*;
 pub use quat::*;
 pub use trackball::*;
-pub use gimbal::*;
 
 /// Converts all three angles from degrees to radians.
 pub fn to_radians3(a: [f64; 3]) -> [f64; 3] {

@@ -52,11 +52,7 @@ pub fn sphere_point_from_screen_gltb(p: DVec2) -> DVec3 {
         return DVec3::Z;
     }
     let d = p.length();
-    let z = if d < FRAC_1_SQRT_2 {
-        (1.0 - d * d).sqrt()
-    } else {
-        0.5 / d
-    };
+    let z = if d < FRAC_1_SQRT_2 { (1.0 - d * d).sqrt() } else { 0.5 / d };
     DVec3::new(p.x, p.y, z)
 }
 

@@ -81,6 +81,11 @@ struct Ring {
 }
 
 impl Gimbal {
+    /// A gimbal in `seq` holding the rotation `q` (for scenes that show it beside another view).
+    pub(crate) fn posed(seq: EulerSeq, q: DQuat) -> Self {
+        Self { seq, angles_deg: math::euler_from_quat_deg(seq, q).angles, ..Self::default() }
+    }
+
     fn angles_rad(&self) -> [f64; 3] {
         math::to_radians3(self.angles_deg)
     }
@@ -199,7 +204,7 @@ impl Gimbal {
         self.set_angle(idx, self.angles_deg[idx] + d_theta.to_degrees());
     }
 
-    fn draw_gimbal(&self, d: &mut DrawData, view_labels: &mut Vec<(DVec3, String, Color)>, theme: &Theme) {
+    pub(crate) fn draw_gimbal(&self, d: &mut DrawData, view_labels: &mut Vec<(DVec3, String, Color)>, theme: &Theme) {
         let rings = self.rings();
         let freedom = self.freedom();
         let lock_mix = ((NEAR_LOCK - freedom) / NEAR_LOCK).clamp(0.0, 1.0) as f32;

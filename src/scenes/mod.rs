@@ -8,6 +8,7 @@ use crate::ui::{Theme, viewport::Orbit};
 pub mod euler;
 pub mod gimbal;
 pub mod representations;
+pub mod slerp;
 
 /// What a scene's view gets from the app each frame.
 pub struct SceneCx<'a> {
@@ -61,6 +62,7 @@ pub fn registry() -> Vec<Box<dyn Scene>> {
         Box::new(representations::Representations::default()),
         Box::new(euler::Euler::default()),
         Box::new(gimbal::Gimbal::default()),
+        Box::new(slerp::Slerp::default()),
     ]
 }
 

@@ -14,8 +14,8 @@ use std::ops::RangeInclusive;
 use glam::DQuat;
 
 use super::rotation::{
-    ParseOptions, ParsedRotation, SpecError, excerpt, format_number, format_quat_spec,
-    parse_rotation, parse_rotation_list,
+    ParseOptions, ParsedRotation, SpecError, excerpt, format_number, format_quat_spec, parse_rotation,
+    parse_rotation_list,
 };
 use crate::math::{EulerSeq, InterpMethod};
 
@@ -37,9 +37,8 @@ pub const SCENES: [&str; 10] = [
 pub const DEFAULT_SCENE: &str = "slerp";
 
 /// The common keys of the spec; [`HashState::unknown_keys`] reports the others.
-pub const KNOWN_KEYS: [&str; 12] = [
-    "scene", "rot", "from", "to", "keys", "t", "seq", "method", "proj", "cam", "embed", "play",
-];
+pub const KNOWN_KEYS: [&str; 12] =
+    ["scene", "rot", "from", "to", "keys", "t", "seq", "method", "proj", "cam", "embed", "play"];
 
 /// Longest hash accepted, in bytes; beyond it the rest is ignored (and reported).
 pub const MAX_HASH_LEN: usize = 65536;
@@ -115,20 +114,7 @@ pub fn percent_encode(s: &str) -> String {
         let keep = c.is_ascii_alphanumeric()
             || matches!(
                 c,
-                b'-' | b'.'
-                    | b'_'
-                    | b'~'
-                    | b':'
-                    | b';'
-                    | b','
-                    | b'/'
-                    | b'!'
-                    | b'$'
-                    | b'\''
-                    | b'('
-                    | b')'
-                    | b'*'
-                    | b'@'
+                b'-' | b'.' | b'_' | b'~' | b':' | b';' | b',' | b'/' | b'!' | b'$' | b'\'' | b'(' | b')' | b'*' | b'@'
             );
         if keep {
             out.push(c as char);
@@ -156,9 +142,7 @@ impl HashState {
                 cut -= 1;
             }
             s = &s[..cut];
-            st.issues.push(format!(
-                "hash longer than {MAX_HASH_LEN} bytes; the rest is ignored"
-            ));
+            st.issues.push(format!("hash longer than {MAX_HASH_LEN} bytes; the rest is ignored"));
         }
         let s = s.strip_prefix('#').unwrap_or(s);
         for piece in s.split('&') {
@@ -169,18 +153,14 @@ impl HashState {
             let (k, bad_k) = percent_decode(k);
             let (v, bad_v) = percent_decode(v);
             if bad_k || bad_v {
-                st.issues
-                    .push(format!("malformed percent-encoding in {}", excerpt(piece)));
+                st.issues.push(format!("malformed percent-encoding in {}", excerpt(piece)));
             }
             if k.is_empty() {
                 st.issues.push(format!("empty key in {}", excerpt(piece)));
                 continue;
             }
             if st.get(&k).is_some() {
-                st.issues.push(format!(
-                    "key {} given more than once; the last value wins",
-                    excerpt(&k)
-                ));
+                st.issues.push(format!("key {} given more than once; the last value wins", excerpt(&k)));
             }
             st.set(&k, &v);
         }
@@ -203,10 +183,7 @@ impl HashState {
 
     /// The raw (decoded) value of `key`.
     pub fn get(&self, key: &str) -> Option<&str> {
-        self.entries
-            .iter()
-            .find(|(k, _)| k == key)
-            .map(|(_, v)| v.as_str())
+        self.entries.iter().find(|(k, _)| k == key).map(|(_, v)| v.as_str())
     }
 
     /// Sets `key` (keeps its position if present, else appends).
@@ -245,18 +222,11 @@ impl HashState {
 
     /// Keys that are neither in [`KNOWN_KEYS`] nor in `extra_known` (for a console warning).
     pub fn unknown_keys(&self, extra_known: &[&str]) -> Vec<String> {
-        self.keys()
-            .filter(|k| !KNOWN_KEYS.contains(k) && !extra_known.contains(k))
-            .map(str::to_owned)
-            .collect()
+        self.keys().filter(|k| !KNOWN_KEYS.contains(k) && !extra_known.contains(k)).map(str::to_owned).collect()
     }
 
     fn bad(&self, key: &str, value: &str, message: impl Into<String>) -> HashValueError {
-        HashValueError {
-            key: key.to_owned(),
-            value: value.to_owned(),
-            message: message.into(),
-        }
+        HashValueError { key: key.to_owned(), value: value.to_owned(), message: message.into() }
     }
 
     /// The scene, or [`DEFAULT_SCENE`] with an error when unknown; missing → default, no error.
@@ -267,11 +237,7 @@ impl HashState {
                 Some(s) => (s, None),
                 None => (
                     DEFAULT_SCENE,
-                    Some(self.bad(
-                        "scene",
-                        v,
-                        format!("unknown scene (expected one of {})", SCENES.join(", ")),
-                    )),
+                    Some(self.bad("scene", v, format!("unknown scene (expected one of {})", SCENES.join(", ")))),
                 ),
             },
         }
@@ -284,46 +250,29 @@ impl HashState {
 
     /// `key` parsed as specs joined by `;`; `None` when absent.
     pub fn get_rotations(&self, key: &str) -> Option<Result<Vec<ParsedRotation>, SpecError>> {
-        self.get(key)
-            .map(|v| parse_rotation_list(v, &ParseOptions::default()))
+        self.get(key).map(|v| parse_rotation_list(v, &ParseOptions::default()))
     }
 
     /// `key` as a finite number inside `range`; `None` when absent.
-    pub fn get_f64_in(
-        &self,
-        key: &str,
-        range: RangeInclusive<f64>,
-    ) -> Option<Result<f64, HashValueError>> {
+    pub fn get_f64_in(&self, key: &str, range: RangeInclusive<f64>) -> Option<Result<f64, HashValueError>> {
         let v = self.get(key)?;
         Some(match super::rotation::parse_number(v, key) {
             Ok(x) if range.contains(&x) => Ok(x),
             Ok(_) => Err(self.bad(
                 key,
                 v,
-                format!(
-                    "outside {}..={}",
-                    format_number(*range.start()),
-                    format_number(*range.end())
-                ),
+                format!("outside {}..={}", format_number(*range.start()), format_number(*range.end())),
             )),
             Err(e) => Err(self.bad(key, v, e.message)),
         })
     }
 
     /// `key` as a whole number inside `range`; `None` when absent.
-    pub fn get_usize_in(
-        &self,
-        key: &str,
-        range: RangeInclusive<usize>,
-    ) -> Option<Result<usize, HashValueError>> {
+    pub fn get_usize_in(&self, key: &str, range: RangeInclusive<usize>) -> Option<Result<usize, HashValueError>> {
         let v = self.get(key)?;
         Some(match v.trim().parse::<usize>() {
             Ok(x) if range.contains(&x) => Ok(x),
-            Ok(_) => Err(self.bad(
-                key,
-                v,
-                format!("outside {}..={}", range.start(), range.end()),
-            )),
+            Ok(_) => Err(self.bad(key, v, format!("outside {}..={}", range.start(), range.end()))),
             Err(_) => Err(self.bad(key, v, "not a whole number")),
         })
     }
@@ -339,11 +288,7 @@ impl HashState {
     }
 
     /// `key` as one of `choices` (e.g. `proj`: `stereo` | `ortho`); `None` when absent.
-    pub fn get_choice<'a>(
-        &self,
-        key: &str,
-        choices: &[&'a str],
-    ) -> Option<Result<&'a str, HashValueError>> {
+    pub fn get_choice<'a>(&self, key: &str, choices: &[&'a str]) -> Option<Result<&'a str, HashValueError>> {
         let v = self.get(key)?;
         Some(match choices.iter().find(|c| **c == v) {
             Some(c) => Ok(c),
@@ -360,10 +305,7 @@ impl HashState {
     /// `key` as an interpolation method (`slerp|nlerp|lerp|euler|squad`); `None` when absent.
     pub fn get_method(&self, key: &str) -> Option<Result<InterpMethod, HashValueError>> {
         let v = self.get(key)?;
-        Some(
-            InterpMethod::from_name(v)
-                .ok_or_else(|| self.bad(key, v, "expected slerp, nlerp, lerp, euler or squad")),
-        )
+        Some(InterpMethod::from_name(v).ok_or_else(|| self.bad(key, v, "expected slerp, nlerp, lerp, euler or squad")))
     }
 
     /// Sets `key` to the `wxyz:` spec of `q` (canonical sign, ~6 significant digits).

@@ -18,9 +18,9 @@ use std::fmt;
 use glam::{DMat3, DQuat, DVec3};
 
 use crate::math::{
-    EulerSeq, OrthoMethod, ZERO_NORM_TOL, determinant, is_rotation_matrix, matrix_from_row_major,
-    orthonormality_error, orthonormalize, quat_from_axis_angle, quat_from_euler, quat_from_matrix,
-    quat_from_rotvec, quat_norm, quat_normalize, to_canonical, to_row_major,
+    EulerSeq, OrthoMethod, ZERO_NORM_TOL, determinant, is_rotation_matrix, matrix_from_row_major, orthonormality_error,
+    orthonormalize, quat_from_axis_angle, quat_from_euler, quat_from_matrix, quat_from_rotvec, quat_norm,
+    quat_normalize, to_canonical, to_row_major,
 };
 
 /// Longest accepted spec, in bytes (longer input is an error, not a slow parse).
@@ -44,22 +44,39 @@ pub enum QuatOrder {
 /// How the rotation was written (kept so it can be shown and re-printed as given).
 #[derive(Clone, Debug, PartialEq)]
 pub enum SpecForm {
-    /// A quaternion; `raw` is `[w, x, y, z]` exactly as written (not normalized).
-    Quat { order: QuatOrder, raw: [f64; 4] },
-    /// Euler angles: `angles` in radians; `degrees` tells which unit the text used.
+    /// A quaternion as written.
+    Quat {
+        /// `wxyz:` or `xyzw:`.
+        order: QuatOrder,
+        /// `[w, x, y, z]` exactly as written (not normalized).
+        raw: [f64; 4],
+    },
+    /// Euler angles.
     Euler {
+        /// The convention (scipy string).
         seq: EulerSeq,
+        /// Angles in radians, in the order written.
         angles: [f64; 3],
+        /// True for `euler:` (degrees in the text), false for `euler-rad:`.
         degrees: bool,
     },
-    /// Axis (as written, non-zero) and angle in degrees.
-    AxisAngle { axis: DVec3, angle_deg: f64 },
-    /// Rotation vector, radians.
-    RotVec { rotvec: DVec3 },
-    /// The matrix as written (row-major, column-vector convention); `orthonormalized` says
-    /// whether (and how) it was repaired.
+    /// Axis-angle as written.
+    AxisAngle {
+        /// The axis as written (non-zero, not normalized).
+        axis: DVec3,
+        /// Angle in degrees.
+        angle_deg: f64,
+    },
+    /// Rotation vector.
+    RotVec {
+        /// Unit axis × angle, radians.
+        rotvec: DVec3,
+    },
+    /// A matrix (row-major, column-vector convention).
     Matrix {
+        /// Rows as written.
         rows: [[f64; 3]; 3],
+        /// Whether (and how) it was repaired by `--orthonormalize`.
         orthonormalized: Option<OrthoMethod>,
     },
 }
@@ -80,44 +97,21 @@ impl ParsedRotation {
     /// [`format_number`]); a repaired matrix prints as the repaired matrix.
     pub fn to_spec_string(&self) -> String {
         match &self.form {
-            SpecForm::Quat {
-                order: QuatOrder::Wxyz,
-                raw,
-            } => format!("wxyz:{}", join(raw)),
-            SpecForm::Quat {
-                order: QuatOrder::Xyzw,
-                raw,
-            } => format!("xyzw:{}", join(&[raw[1], raw[2], raw[3], raw[0]])),
-            SpecForm::Euler {
-                seq,
-                angles,
-                degrees: true,
-            } => format_euler_spec(*seq, angles.map(f64::to_degrees)),
-            SpecForm::Euler {
-                seq,
-                angles,
-                degrees: false,
-            } => format!("euler-rad:{}:{}", seq.name(), join(angles)),
+            SpecForm::Quat { order: QuatOrder::Wxyz, raw } => format!("wxyz:{}", join(raw)),
+            SpecForm::Quat { order: QuatOrder::Xyzw, raw } => {
+                format!("xyzw:{}", join(&[raw[1], raw[2], raw[3], raw[0]]))
+            }
+            SpecForm::Euler { seq, angles, degrees: true } => format_euler_spec(*seq, angles.map(f64::to_degrees)),
+            SpecForm::Euler { seq, angles, degrees: false } => format!("euler-rad:{}:{}", seq.name(), join(angles)),
             SpecForm::AxisAngle { axis, angle_deg } => {
-                format!(
-                    "axis-angle:{},{}",
-                    join(&axis.to_array()),
-                    format_number(*angle_deg)
-                )
+                format!("axis-angle:{},{}", join(&axis.to_array()), format_number(*angle_deg))
             }
             SpecForm::RotVec { rotvec } => format!("rotvec:{}", join(&rotvec.to_array())),
-            SpecForm::Matrix {
-                rows,
-                orthonormalized: None,
-            } => format!(
-                "matrix:{}",
-                join(&to_row_major(crate::math::matrix_from_rows(*rows)))
-            ),
+            SpecForm::Matrix { rows, orthonormalized: None } => {
+                format!("matrix:{}", join(&to_row_major(crate::math::matrix_from_rows(*rows))))
+            }
             SpecForm::Matrix { .. } => {
-                format!(
-                    "matrix:{}",
-                    join(&to_row_major(crate::math::matrix_from_quat(self.quat)))
-                )
+                format!("matrix:{}", join(&to_row_major(crate::math::matrix_from_quat(self.quat))))
             }
         }
     }
@@ -149,10 +143,7 @@ impl fmt::Display for SpecError {
 impl std::error::Error for SpecError {}
 
 fn err(part: impl Into<String>, message: impl Into<String>) -> SpecError {
-    SpecError {
-        part: part.into(),
-        message: message.into(),
-    }
+    SpecError { part: part.into(), message: message.into() }
 }
 
 /// Parser options.
@@ -173,15 +164,7 @@ pub fn excerpt(s: &str) -> String {
 }
 
 /// The form names, as written before the first `:`.
-pub const FORMS: [&str; 7] = [
-    "wxyz",
-    "xyzw",
-    "euler",
-    "euler-rad",
-    "axis-angle",
-    "rotvec",
-    "matrix",
-];
+pub const FORMS: [&str; 7] = ["wxyz", "xyzw", "euler", "euler-rad", "axis-angle", "rotvec", "matrix"];
 
 /// Parses one spec with default options (see the module docs).
 pub fn parse_rotation(s: &str) -> Result<ParsedRotation, SpecError> {
@@ -197,55 +180,29 @@ pub fn parse_number(field: &str, what: &str) -> Result<f64, SpecError> {
     let lower = f.to_ascii_lowercase();
     let stripped = lower.trim_start_matches(['+', '-']);
     if stripped.starts_with("nan") {
-        return Err(err(
-            format!("{what} ({})", excerpt(f)),
-            "NaN is not allowed",
-        ));
+        return Err(err(format!("{what} ({})", excerpt(f)), "NaN is not allowed"));
     }
     if stripped.starts_with("inf") {
-        return Err(err(
-            format!("{what} ({})", excerpt(f)),
-            "infinity is not allowed",
-        ));
+        return Err(err(format!("{what} ({})", excerpt(f)), "infinity is not allowed"));
     }
-    if !f
-        .chars()
-        .all(|c| c.is_ascii_digit() || matches!(c, '+' | '-' | '.' | 'e' | 'E'))
-    {
-        return Err(err(
-            format!("{what} ({})", excerpt(f)),
-            "not a decimal number",
-        ));
+    if !f.chars().all(|c| c.is_ascii_digit() || matches!(c, '+' | '-' | '.' | 'e' | 'E')) {
+        return Err(err(format!("{what} ({})", excerpt(f)), "not a decimal number"));
     }
     match f.parse::<f64>() {
         Ok(x) if x.is_finite() => Ok(x),
-        Ok(_) => Err(err(
-            format!("{what} ({})", excerpt(f)),
-            "out of range (not finite)",
-        )),
-        Err(_) => Err(err(
-            format!("{what} ({})", excerpt(f)),
-            "not a decimal number",
-        )),
+        Ok(_) => Err(err(format!("{what} ({})", excerpt(f)), "out of range (not finite)")),
+        Err(_) => Err(err(format!("{what} ({})", excerpt(f)), "not a decimal number")),
     }
 }
 
-fn parse_numbers<const N: usize>(
-    body: &str,
-    form: &str,
-    names: &str,
-) -> Result<[f64; N], SpecError> {
+fn parse_numbers<const N: usize>(body: &str, form: &str, names: &str) -> Result<[f64; N], SpecError> {
     let fields: Vec<&str> = body.split(',').collect();
     if fields.len() != N {
         return Err(err(
             form.to_owned(),
             format!(
                 "expected {N} comma-separated numbers ({names}), got {}",
-                if body.trim().is_empty() {
-                    0
-                } else {
-                    fields.len()
-                }
+                if body.trim().is_empty() { 0 } else { fields.len() }
             ),
         ));
     }
@@ -259,10 +216,7 @@ fn parse_numbers<const N: usize>(
 /// Parses one spec with `opts`. Never panics; every error names the offending part.
 pub fn parse_rotation_with(s: &str, opts: &ParseOptions) -> Result<ParsedRotation, SpecError> {
     if s.len() > MAX_SPEC_LEN {
-        return Err(err(
-            "spec",
-            format!("too long ({} bytes; at most {MAX_SPEC_LEN})", s.len()),
-        ));
+        return Err(err("spec", format!("too long ({} bytes; at most {MAX_SPEC_LEN})", s.len())));
     }
     let s = s.trim();
     if s.is_empty() {
@@ -278,42 +232,21 @@ pub fn parse_rotation_with(s: &str, opts: &ParseOptions) -> Result<ParsedRotatio
     let mut warnings = Vec::new();
     match prefix {
         "wxyz" | "xyzw" => {
-            let n: [f64; 4] = parse_numbers(
-                body,
-                prefix,
-                if prefix == "wxyz" {
-                    "W,X,Y,Z"
-                } else {
-                    "X,Y,Z,W"
-                },
-            )?;
-            let (order, raw) = if prefix == "wxyz" {
-                (QuatOrder::Wxyz, n)
-            } else {
-                (QuatOrder::Xyzw, [n[3], n[0], n[1], n[2]])
-            };
+            let n: [f64; 4] = parse_numbers(body, prefix, if prefix == "wxyz" { "W,X,Y,Z" } else { "X,Y,Z,W" })?;
+            let (order, raw) =
+                if prefix == "wxyz" { (QuatOrder::Wxyz, n) } else { (QuatOrder::Xyzw, [n[3], n[0], n[1], n[2]]) };
             let q = DQuat::from_xyzw(raw[1], raw[2], raw[3], raw[0]);
             let norm = quat_norm(q);
             let Some(u) = quat_normalize(q).filter(|_| norm >= ZERO_NORM_TOL) else {
                 return Err(err(
                     format!("{prefix} quaternion"),
-                    format!(
-                        "zero quaternion (norm {} < 1e-12) is not a rotation",
-                        format_number_sci(norm)
-                    ),
+                    format!("zero quaternion (norm {} < 1e-12) is not a rotation", format_number_sci(norm)),
                 ));
             };
             if (norm - 1.0).abs() > QUAT_NORM_WARN_TOL {
-                warnings.push(format!(
-                    "quaternion norm {} is not 1; normalized",
-                    format_number(norm)
-                ));
+                warnings.push(format!("quaternion norm {} is not 1; normalized", format_number(norm)));
             }
-            Ok(ParsedRotation {
-                quat: to_canonical(u),
-                form: SpecForm::Quat { order, raw },
-                warnings,
-            })
+            Ok(ParsedRotation { quat: to_canonical(u), form: SpecForm::Quat { order, raw }, warnings })
         }
         "euler" | "euler-rad" => {
             let Some((seq_s, nums)) = body.split_once(':') else {
@@ -334,26 +267,14 @@ pub fn parse_rotation_with(s: &str, opts: &ParseOptions) -> Result<ParsedRotatio
             let degrees = prefix == "euler";
             let a: [f64; 3] = parse_numbers(
                 nums,
-                if degrees {
-                    "euler angles"
-                } else {
-                    "euler-rad angles"
-                },
-                if degrees {
-                    "A,B,C in degrees"
-                } else {
-                    "A,B,C in radians"
-                },
+                if degrees { "euler angles" } else { "euler-rad angles" },
+                if degrees { "A,B,C in degrees" } else { "A,B,C in radians" },
             )?;
             let angles = if degrees { a.map(f64::to_radians) } else { a };
             let q = quat_from_euler(seq, angles);
             Ok(ParsedRotation {
                 quat: to_canonical(quat_normalize(q).unwrap_or(DQuat::IDENTITY)),
-                form: SpecForm::Euler {
-                    seq,
-                    angles,
-                    degrees,
-                },
+                form: SpecForm::Euler { seq, angles, degrees },
                 warnings,
             })
         }
@@ -364,39 +285,21 @@ pub fn parse_rotation_with(s: &str, opts: &ParseOptions) -> Result<ParsedRotatio
             if !l.is_finite() || l < ZERO_NORM_TOL {
                 return Err(err(
                     "axis-angle axis",
-                    format!(
-                        "zero axis (norm {} < 1e-12) has no direction",
-                        format_number_sci(l)
-                    ),
+                    format!("zero axis (norm {} < 1e-12) has no direction", format_number_sci(l)),
                 ));
             }
             let q = quat_from_axis_angle(axis, n[3].to_radians())
                 .ok_or_else(|| err("axis-angle axis", "zero or non-finite axis"))?;
-            Ok(ParsedRotation {
-                quat: to_canonical(q),
-                form: SpecForm::AxisAngle {
-                    axis,
-                    angle_deg: n[3],
-                },
-                warnings,
-            })
+            Ok(ParsedRotation { quat: to_canonical(q), form: SpecForm::AxisAngle { axis, angle_deg: n[3] }, warnings })
         }
         "rotvec" => {
             let n: [f64; 3] = parse_numbers(body, "rotvec", "X,Y,Z in radians")?;
             let v = DVec3::from_array(n);
             let q = quat_from_rotvec(v).ok_or_else(|| err("rotvec", "not finite"))?;
-            Ok(ParsedRotation {
-                quat: to_canonical(q),
-                form: SpecForm::RotVec { rotvec: v },
-                warnings,
-            })
+            Ok(ParsedRotation { quat: to_canonical(q), form: SpecForm::RotVec { rotvec: v }, warnings })
         }
         "matrix" => {
-            let n: [f64; 9] = parse_numbers(
-                body,
-                "matrix",
-                "M00,M01,M02,M10,M11,M12,M20,M21,M22 row-major",
-            )?;
+            let n: [f64; 9] = parse_numbers(body, "matrix", "M00,M01,M02,M10,M11,M12,M20,M21,M22 row-major")?;
             let m = matrix_from_row_major(&n);
             let rows = [[n[0], n[1], n[2]], [n[3], n[4], n[5]], [n[6], n[7], n[8]]];
             let e = orthonormality_error(m);
@@ -404,10 +307,7 @@ pub fn parse_rotation_with(s: &str, opts: &ParseOptions) -> Result<ParsedRotatio
             if is_rotation_matrix(m, MATRIX_TOL) {
                 return Ok(ParsedRotation {
                     quat: quat_from_matrix(m),
-                    form: SpecForm::Matrix {
-                        rows,
-                        orthonormalized: None,
-                    },
+                    form: SpecForm::Matrix { rows, orthonormalized: None },
                     warnings,
                 });
             }
@@ -450,10 +350,7 @@ pub fn parse_rotation_with(s: &str, opts: &ParseOptions) -> Result<ParsedRotatio
             ));
             Ok(ParsedRotation {
                 quat: quat_from_matrix(r),
-                form: SpecForm::Matrix {
-                    rows,
-                    orthonormalized: Some(method),
-                },
+                form: SpecForm::Matrix { rows, orthonormalized: Some(method) },
                 warnings,
             })
         }
@@ -496,10 +393,8 @@ pub fn parse_rotation_list(s: &str, opts: &ParseOptions) -> Result<Vec<ParsedRot
         if piece.trim().is_empty() {
             continue;
         }
-        let r = parse_rotation_with(piece, opts).map_err(|e| SpecError {
-            part: format!("key {} {}", i + 1, e.part),
-            message: e.message,
-        })?;
+        let r = parse_rotation_with(piece, opts)
+            .map_err(|e| SpecError { part: format!("key {} {}", i + 1, e.part), message: e.message })?;
         out.push(r);
     }
     Ok(out)
@@ -541,18 +436,11 @@ pub fn format_number_sci(x: f64) -> String {
 }
 
 fn trim_zeros(s: &str) -> String {
-    if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.').to_owned()
-    } else {
-        s.to_owned()
-    }
+    if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_owned() } else { s.to_owned() }
 }
 
 fn join(v: &[f64]) -> String {
-    v.iter()
-        .map(|x| format_number(*x))
-        .collect::<Vec<_>>()
-        .join(",")
+    v.iter().map(|x| format_number(*x)).collect::<Vec<_>>().join(",")
 }
 
 /// `wxyz:W,X,Y,Z` of `q` with the canonical sign (normalized; zero → identity).
@@ -572,25 +460,15 @@ pub fn format_euler_spec(seq: EulerSeq, angles_deg: [f64; 3]) -> String {
 /// `axis-angle:X,Y,Z,DEG` of `q` (unit axis, angle in `[0°, 180°]`).
 pub fn format_axis_angle_spec(q: DQuat) -> String {
     let aa = crate::math::axis_angle_from_quat(q);
-    format!(
-        "axis-angle:{},{}",
-        join(&aa.axis.to_array()),
-        format_number(aa.angle.to_degrees())
-    )
+    format!("axis-angle:{},{}", join(&aa.axis.to_array()), format_number(aa.angle.to_degrees()))
 }
 
 /// `rotvec:X,Y,Z` of `q` (radians).
 pub fn format_rotvec_spec(q: DQuat) -> String {
-    format!(
-        "rotvec:{}",
-        join(&crate::math::rotvec_from_quat(q).to_array())
-    )
+    format!("rotvec:{}", join(&crate::math::rotvec_from_quat(q).to_array()))
 }
 
 /// `matrix:M00,…,M22` (row-major, column-vector convention) of `q`.
 pub fn format_matrix_spec(q: DQuat) -> String {
-    format!(
-        "matrix:{}",
-        join(&to_row_major(crate::math::matrix_from_quat(q)))
-    )
+    format!("matrix:{}", join(&to_row_major(crate::math::matrix_from_quat(q))))
 }

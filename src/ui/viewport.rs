@@ -186,7 +186,13 @@ impl View {
             let Some(s) = camera.project(l.at, view_size) else { continue };
             let pos = self.rect.min + Vec2::new(s.x as f32, s.y as f32) + l.offset;
             let galley = painter.layout_no_wrap(l.text.clone(), font.clone(), l.color);
-            let r = l.align.anchor_size(pos, galley.size());
+            let mut r = l.align.anchor_size(pos, galley.size());
+            // Keep labels whole inside the view (small iframes, points near the edge).
+            let inner = self.rect.shrink(3.0);
+            r = r.translate(egui::vec2(
+                (inner.left() - r.left()).max(0.0) + (inner.right() - r.right()).min(0.0),
+                (inner.top() - r.top()).max(0.0) + (inner.bottom() - r.bottom()).min(0.0),
+            ));
             painter.rect_filled(r.expand(2.0), 3.0, self.halo);
             painter.galley(r.min, galley, l.color);
         }

@@ -1,0 +1,531 @@
+//! `slerp` (the default scene): unit quaternions live on the 4-D unit sphere S³; slerp moves
+//! along the great arc between two of them at constant speed (slides "Quaternion
+//! Interpolation", "SLERP"). Left: S³ projected to 3-D; right: the gimbal holding the object at
+//! the same interpolated rotation; below: angular speed against t.
+
+use super::gimbal::Gimbal;
+use super::{Scene, SceneCx, SceneInfo, read_rotation};
+use crate::math::{self, EulerSeq, InterpMethod, RotationPath};
+use crate::render::draw::Stroke;
+use crate::render::{Color, DrawData};
+use crate::spec::hash::HashState;
+use crate::spec::rotation::{format_quat_spec, parse_rotation};
+use crate::ui::theme::to_egui;
+use crate::ui::viewport::split_rect;
+use crate::ui::widgets::fmt_num;
+use crate::ui::{Theme, View};
+use egui::{Align2, Pos2, Rect, RichText, Ui, Vec2};
+use glam::{DQuat, DVec2, DVec3};
+
+static INFO: SceneInfo = SceneInfo {
+    name: "slerp",
+    title: "Slerp on the 4-D sphere of unit quaternions",
+    slides: "Quaternion Interpolation · SLERP",
+    caption: "Every rotation is a unit quaternion, a point on the 4-D sphere S³, and q and −q are \
+              the same rotation. Left: S³ squashed into 3-D (stereographic: the identity at the \
+              centre, 180° rotations on the shell, −1 at infinity; or orthographic: drop w). \
+              Slerp follows the great arc from q0 to q1 at constant speed (equal ticks); nlerp \
+              normalizes the straight chord and speeds up in the middle (uneven ticks). Right: the \
+              gimbal holds the object at the same rotation. Below: angular speed against t.",
+    keys: &["from", "to", "t", "method", "proj", "seq", "long", "play"],
+};
+
+const SAMPLES: usize = 128;
+const TICKS: usize = 10;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Projection {
+    Stereo,
+    Ortho,
+}
+
+/// What a drag in the gimbal view turns.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum DragTarget {
+    Camera,
+    From,
+    To,
+}
+
+pub struct Slerp {
+    from: DQuat,
+    to: DQuat,
+    t: f64,
+    method: InterpMethod,
+    proj: Projection,
+    seq: EulerSeq,
+    long_way: bool,
+    playing: bool,
+    last_time: Option<f64>,
+    drag: DragTarget,
+    from_text: String,
+    to_text: String,
+    text_error: Option<String>,
+}
+
+/// Default keys: 120° about y and 140° about a tilted x, far enough apart that the arc curves
+/// visibly and both antipodes stay in view.
+fn default_from() -> DQuat {
+    math::quat_from_axis_angle(DVec3::Y, 120f64.to_radians()).unwrap_or(DQuat::IDENTITY)
+}
+
+fn default_to() -> DQuat {
+    math::quat_from_axis_angle(DVec3::new(1.0, 0.0, 0.35), 140f64.to_radians()).unwrap_or(DQuat::IDENTITY)
+}
+
+impl Default for Slerp {
+    fn default() -> Self {
+        let (from, to) = (default_from(), default_to());
+        Self {
+            from,
+            to,
+            t: 0.35,
+            method: InterpMethod::Slerp,
+            proj: Projection::Stereo,
+            seq: EulerSeq::from_name("xyz").unwrap_or(EulerSeq::ALL[0]),
+            long_way: false,
+            playing: false,
+            last_time: None,
+            drag: DragTarget::Camera,
+            from_text: format_quat_spec(from),
+            to_text: format_quat_spec(to),
+            text_error: None,
+        }
+    }
+}
+
+/// Stereographic projection of unit `q` from −1: `v / (1 + w)`. The identity goes to the
+/// origin, 180° rotations to the unit sphere; `None` near −1 (at infinity).
+pub fn stereographic(q: DQuat) -> Option<DVec3> {
+    let d = 1.0 + q.w;
+    (d > 1e-3).then(|| DVec3::new(q.x, q.y, q.z) / d)
+}
+
+/// Orthographic projection of `q`: drop `w` (q and −q land at opposite points).
+pub fn orthographic(q: DQuat) -> DVec3 {
+    DVec3::new(q.x, q.y, q.z)
+}
+
+impl Slerp {
+    fn path(&self, method: InterpMethod) -> Option<RotationPath> {
+        RotationPath::from_two(method, self.from, self.to, self.long_way)
+    }
+
+    /// The rotation the object shows at `t` (the raw chord is normalized: it is nlerp's).
+    fn current(&self) -> DQuat {
+        self.path(self.method).map_or(self.from, |p| p.eval(self.t).normalize())
+    }
+
+    fn project(&self, q: DQuat) -> Option<DVec3> {
+        match self.proj {
+            Projection::Stereo => stereographic(q),
+            Projection::Ortho => Some(orthographic(q)),
+        }
+    }
+
+    /// Projected polyline of a path, split where it leaves for infinity.
+    fn projected_path(&self, path: &RotationPath) -> Vec<Vec<DVec3>> {
+        let mut runs = vec![Vec::new()];
+        for i in 0..=SAMPLES {
+            let q = path.eval(i as f64 / SAMPLES as f64);
+            let q = if matches!(path, RotationPath::Lerp { .. }) && self.proj == Projection::Ortho { q } else { q.normalize() };
+            match self.project(q).filter(|p| p.length() < 6.0) {
+                Some(p) => runs.last_mut().map_or((), |r| r.push(p)),
+                None => runs.push(Vec::new()),
+            }
+        }
+        runs.retain(|r| r.len() > 1);
+        runs
+    }
+
+    fn draw_s3(&self, d: &mut DrawData, labels: &mut Vec<(DVec3, String, Color)>, theme: &Theme) {
+        let fg = theme.foreground();
+        // The shell: 180° rotations (stereographic) or |v| = 1 where w = 0 (orthographic).
+        d.sphere(DVec3::ZERO, 1.0, theme.faint().with_alpha(0.08)).rim = 0.35;
+        d.circle(DVec3::ZERO, DVec3::Y, 1.0, 96, Stroke::new(theme.faint(), 1.5));
+        if self.proj == Projection::Stereo {
+            // 90° rotations lie on the sphere of radius tan(22.5°).
+            let r = 22.5f64.to_radians().tan();
+            d.circle(DVec3::ZERO, DVec3::Y, r, 64, Stroke::new(theme.faint().with_alpha(0.8), 1.0).dashed(0.05));
+            labels.push((DVec3::new(r * 0.72, 0.0, r * 0.72), "90°".into(), theme.faint()));
+            labels.push((DVec3::new(0.72, 0.0, 0.72), "180°".into(), theme.faint()));
+        }
+        // Rotations about x, y, z through the identity: great circles, drawn as axis lines.
+        for i in 0..3 {
+            let c = theme.axis(i).with_alpha(0.55);
+            let pts: Vec<DVec3> = (0..=64)
+                .filter_map(|k| {
+                    let a = -std::f64::consts::PI + k as f64 / 64.0 * std::f64::consts::TAU;
+                    self.project(math::quat_from_elementary(i, a * 2.0 * 0.999))
+                })
+                .filter(|p| p.length() < 1.001)
+                .collect();
+            d.polyline(&pts, Stroke::new(c, 1.5));
+        }
+        d.point(DVec3::ZERO, fg, 9.0);
+        labels.push((DVec3::ZERO, "1 (identity)".into(), fg));
+
+        // Keys and their antipodes (the double cover).
+        let to_drawn = if self.long_way { -math::align_sign(self.from, self.to) } else { math::align_sign(self.from, self.to) };
+        for (q, name, color) in [(self.from, "q0", theme.key_start()), (to_drawn, "q1", theme.key_end())] {
+            if let Some(p) = self.project(q) {
+                d.point(p, color, 14.0);
+                labels.push((p, name.into(), color));
+            }
+            if let Some(p) = self.project(-q).filter(|p| p.length() < 4.0) {
+                d.point(p, color.with_alpha(0.55), 10.0);
+                labels.push((p, format!("−{name}"), color));
+            }
+        }
+
+        // Slerp arc with equal-t ticks; nlerp's ticks on the same arc, uneven.
+        if let Some(slerp) = self.path(InterpMethod::Slerp) {
+            for run in self.projected_path(&slerp) {
+                d.polyline(&run, Stroke::new(fg, 3.0));
+            }
+            for k in 0..=TICKS {
+                if let Some(p) = self.project(slerp.eval(k as f64 / TICKS as f64)) {
+                    d.point(p, fg, 7.0);
+                }
+            }
+        }
+        if let Some(nlerp) = self.path(InterpMethod::Nlerp) {
+            for k in 1..TICKS {
+                if let Some(p) = self.project(nlerp.eval(k as f64 / TICKS as f64).normalize()) {
+                    d.point(p, theme.warning(), 6.0);
+                }
+            }
+        }
+        if self.proj == Projection::Ortho
+            && let Some(lerp) = self.path(InterpMethod::Lerp)
+        {
+            // The raw 4-D chord projects to a straight segment here.
+            let (a, b) = (orthographic(lerp.eval(0.0)), orthographic(lerp.eval(1.0)));
+            d.line(a, b, Stroke::new(fg.with_alpha(0.6), 2.0).dashed(0.06));
+            let mid = orthographic(lerp.eval(0.5));
+            labels.push((mid, format!("chord |q| = {}", fmt_num(lerp.eval(0.5).length(), 3)), fg));
+        }
+        let cur = self.current();
+        if let Some(p) = self.project(cur) {
+            d.point(p, fg, 16.0);
+            d.point(p, theme.background(), 7.0);
+        }
+    }
+
+    fn speed_plot(&self, ui: &Ui, rect: Rect, theme: &Theme) {
+        let painter = ui.painter_at(rect);
+        painter.rect_filled(rect, 0.0, to_egui(theme.background()));
+        let plot = Rect::from_min_max(rect.min + Vec2::new(54.0, 22.0), rect.max - Vec2::new(12.0, 20.0));
+        if plot.width() < 40.0 || plot.height() < 20.0 {
+            return;
+        }
+        let text = theme.text();
+        let font = egui::FontId::proportional(13.0);
+        let curves: Vec<(InterpMethod, Color, &str)> = vec![
+            (InterpMethod::Slerp, theme.foreground(), "slerp"),
+            (InterpMethod::Nlerp, theme.warning(), if rect.width() < 600.0 { "nlerp" } else { "nlerp (= lerp, normalized)" }),
+        ];
+        let speeds: Vec<Vec<f64>> = curves
+            .iter()
+            .map(|(m, _, _)| {
+                (0..=64)
+                    .map(|i| self.path(*m).map_or(0.0, |p| p.angular_speed(i as f64 / 64.0).to_degrees()))
+                    .collect()
+            })
+            .collect();
+        let max = speeds.iter().flatten().copied().filter(|v| v.is_finite()).fold(1.0f64, f64::max) * 1.1;
+        let to_screen = |t: f64, v: f64| {
+            Pos2::new(plot.left() + plot.width() * t as f32, plot.bottom() - plot.height() * (v / max).clamp(0.0, 1.0) as f32)
+        };
+        let axis = egui::Stroke::new(1.0, to_egui(theme.faint()));
+        painter.line_segment([plot.left_bottom(), plot.right_bottom()], axis);
+        painter.line_segment([plot.left_bottom(), plot.left_top()], axis);
+        painter.text(plot.left_top() - Vec2::new(6.0, 0.0), Align2::RIGHT_TOP, format!("{}°", fmt_num(max, 0)), font.clone(), text);
+        painter.text(plot.left_bottom() - Vec2::new(6.0, 0.0), Align2::RIGHT_BOTTOM, "0", font.clone(), text);
+        painter.text(plot.right_bottom() + Vec2::new(0.0, 3.0), Align2::RIGHT_TOP, "t = 1", font.clone(), text);
+        painter.text(plot.left_bottom() + Vec2::new(0.0, 3.0), Align2::LEFT_TOP, "t = 0", font.clone(), text);
+        let title = if rect.width() < 600.0 { "speed °/t" } else { "angular speed (° per unit t)" };
+        painter.text(rect.right_top() + Vec2::new(-8.0, 4.0), Align2::RIGHT_TOP, title, font.clone(), text);
+        let mut legend_x = rect.left() + if rect.width() < 600.0 { 8.0 } else { 230.0 };
+        for ((_, color, name), s) in curves.iter().zip(&speeds) {
+            let pts: Vec<Pos2> = s.iter().enumerate().map(|(i, v)| to_screen(i as f64 / 64.0, *v)).collect();
+            painter.add(egui::Shape::line(pts, egui::Stroke::new(2.5, to_egui(*color))));
+            painter.line_segment(
+                [Pos2::new(legend_x, rect.top() + 11.0), Pos2::new(legend_x + 18.0, rect.top() + 11.0)],
+                egui::Stroke::new(2.5, to_egui(*color)),
+            );
+            let g = painter.layout_no_wrap(name.to_string(), font.clone(), text);
+            let w = g.size().x;
+            painter.galley(Pos2::new(legend_x + 22.0, rect.top() + 4.0), g, text);
+            legend_x += w + 40.0;
+        }
+        let x = plot.left() + plot.width() * self.t as f32;
+        painter.line_segment([Pos2::new(x, plot.top()), Pos2::new(x, plot.bottom())], egui::Stroke::new(1.0, text));
+    }
+}
+
+impl Scene for Slerp {
+    fn info(&self) -> &'static SceneInfo {
+        &INFO
+    }
+
+    fn read_state(&mut self, state: &HashState, notes: &mut Vec<String>) {
+        *self = Self::default();
+        self.from = math::to_canonical(read_rotation(state, "from", default_from(), notes));
+        self.to = math::to_canonical(read_rotation(state, "to", default_to(), notes));
+        self.from_text = format_quat_spec(self.from);
+        self.to_text = format_quat_spec(self.to);
+        match state.get_f64_in("t", 0.0..=1.0) {
+            None => {}
+            Some(Ok(t)) => self.t = t,
+            Some(Err(e)) => notes.push(e.to_string()),
+        }
+        match state.get_method("method") {
+            None => {}
+            Some(Ok(m @ (InterpMethod::Slerp | InterpMethod::Nlerp | InterpMethod::Lerp))) => self.method = m,
+            Some(Ok(m)) => notes.push(format!("method={}: this scene shows slerp, nlerp or lerp", m.name())),
+            Some(Err(e)) => notes.push(e.to_string()),
+        }
+        match state.get_choice("proj", &["stereo", "ortho"]) {
+            None => {}
+            Some(Ok(p)) => self.proj = if p == "ortho" { Projection::Ortho } else { Projection::Stereo },
+            Some(Err(e)) => notes.push(e.to_string()),
+        }
+        match state.get_euler_seq("seq") {
+            None => {}
+            Some(Ok(s)) => self.seq = s,
+            Some(Err(e)) => notes.push(e.to_string()),
+        }
+        for (key, slot) in [("long", &mut self.long_way), ("play", &mut self.playing)] {
+            match state.get_bool(key) {
+                None => {}
+                Some(Ok(b)) => *slot = b,
+                Some(Err(e)) => notes.push(e.to_string()),
+            }
+        }
+    }
+
+    fn write_state(&self, state: &mut HashState) {
+        state.set("from", &format_quat_spec(self.from));
+        state.set("to", &format_quat_spec(self.to));
+        state.set_f64("t", self.t);
+        state.set("method", self.method.name());
+        state.set("proj", if self.proj == Projection::Stereo { "stereo" } else { "ortho" });
+        state.set("seq", self.seq.name());
+        if self.long_way {
+            state.set("long", "1");
+        }
+        if self.playing {
+            state.set("play", "1");
+        }
+    }
+
+    fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
+        let warn = to_egui(theme.warning());
+        ui.add(egui::Slider::new(&mut self.t, 0.0..=1.0).text("t").fixed_decimals(3));
+        ui.horizontal(|ui| {
+            if ui.button(if self.playing { "Pause" } else { "Play" }).clicked() {
+                self.playing = !self.playing;
+                self.last_time = None;
+            }
+            ui.label("The object follows:");
+            for m in [InterpMethod::Slerp, InterpMethod::Nlerp, InterpMethod::Lerp] {
+                ui.selectable_value(&mut self.method, m, m.name());
+            }
+        });
+        ui.horizontal(|ui| {
+            ui.label("Projection:");
+            ui.selectable_value(&mut self.proj, Projection::Stereo, "stereographic");
+            ui.selectable_value(&mut self.proj, Projection::Ortho, "orthographic (drop w)");
+        });
+        ui.checkbox(&mut self.long_way, "Long way (through −q1)");
+        let dot = self.from.dot(self.to);
+        let short = math::quat_angle_between(self.from, self.to).to_degrees();
+        ui.label(format!(
+            "q0·q1 = {}. Short way turns {}°, the long way {}°: slerp takes the short way by flipping q1 to the hemisphere of q0.",
+            fmt_num(dot, 3),
+            fmt_num(short, 1),
+            fmt_num(360.0 - short, 1)
+        ));
+
+        ui.separator();
+        ui.label(RichText::new("Keys (any spec, Enter to apply)").strong());
+        let mut apply = false;
+        for (name, text, color) in [("q0", &mut self.from_text, theme.key_start()), ("q1", &mut self.to_text, theme.key_end())] {
+            ui.horizontal(|ui| {
+                ui.label(RichText::new(name).color(to_egui(color)).strong());
+                let r = ui.add(egui::TextEdit::singleline(text).font(egui::TextStyle::Monospace).desired_width(f32::INFINITY));
+                apply |= r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+            });
+        }
+        if apply {
+            match (parse_rotation(self.from_text.trim()), parse_rotation(self.to_text.trim())) {
+                (Ok(a), Ok(b)) => {
+                    self.from = math::to_canonical(a.quat);
+                    self.to = math::to_canonical(b.quat);
+                    self.text_error = None;
+                }
+                (Err(e), _) => self.text_error = Some(format!("q0: {e}")),
+                (_, Err(e)) => self.text_error = Some(format!("q1: {e}")),
+            }
+        }
+        if let Some(e) = &self.text_error {
+            ui.label(RichText::new(e).color(warn));
+        }
+        ui.horizontal(|ui| {
+            ui.label("Drag in the gimbal view turns:");
+            ui.selectable_value(&mut self.drag, DragTarget::Camera, "camera");
+            ui.selectable_value(&mut self.drag, DragTarget::From, "q0");
+            ui.selectable_value(&mut self.drag, DragTarget::To, "q1");
+        });
+
+        ui.separator();
+        let cur = self.current();
+        let w = math::to_wxyz(cur);
+        ui.label(RichText::new(format!("q(t) = ({}, {}, {}, {})", fmt_num(w[0], 4), fmt_num(w[1], 4), fmt_num(w[2], 4), fmt_num(w[3], 4))).monospace());
+        if let Some(p) = self.path(self.method) {
+            let s = p.sample(self.t);
+            ui.label(
+                RichText::new(format!(
+                    "{}° from q0, {}°/t",
+                    fmt_num(s.angle_from_start.to_degrees(), 2),
+                    fmt_num(s.angular_speed.to_degrees(), 1)
+                ))
+                .monospace(),
+            );
+            if let Some(n) = s.norm {
+                ui.label(RichText::new(format!("raw chord |q| = {} (not a rotation until normalized)", fmt_num(n, 4))).color(warn));
+            }
+        }
+        crate::ui::widgets::representation_readout(ui, cur, self.seq, warn);
+    }
+
+    fn view(&mut self, ui: &mut Ui, rect: Rect, cx: &mut SceneCx<'_>) {
+        let theme = cx.theme;
+        if self.playing {
+            let last = self.last_time.replace(cx.time).unwrap_or(cx.time);
+            self.t = (self.t + (cx.time - last).clamp(0.0, 0.1) * 0.2) % 1.0;
+        }
+        let plot_h = (rect.height() * 0.24).clamp(64.0, 170.0);
+        let views_rect = Rect::from_min_max(rect.min, Pos2::new(rect.max.x, rect.max.y - plot_h));
+        let plot_rect = Rect::from_min_max(Pos2::new(rect.min.x, rect.max.y - plot_h), rect.max);
+        let rects = split_rect(views_rect, 2);
+
+        // Left: S³.
+        let mut s3 = View::begin(ui, egui::Id::unique("slerp s3"), rects[0], cx.camera, cx.orbit, &theme);
+        s3.draw.camera.distance = 5.2;
+        let mut labels = Vec::new();
+        self.draw_s3(&mut s3.draw, &mut labels, &theme);
+        for (at, text, color) in labels {
+            s3.label_offset(at, text, color, Vec2::new(8.0, -6.0), Align2::LEFT_BOTTOM);
+        }
+        s3.finish(ui);
+
+        // Right: the gimbal at q(t), with ghosts of the keys and a trail.
+        let drag_key = self.drag != DragTarget::Camera;
+        let orbit = if drag_key { crate::ui::viewport::Orbit::Fixed } else { cx.orbit };
+        let mut gv = View::begin(ui, egui::Id::unique("slerp gimbal"), rects[1], cx.camera, orbit, &theme);
+        if drag_key
+            && cx.orbit == crate::ui::viewport::Orbit::Interactive
+            && gv.response.dragged()
+            && let Some(p1) = gv.response.interact_pointer_pos()
+        {
+            let r = rects[1];
+            let radius = 0.5 * r.width().min(r.height()).max(1.0);
+            let ball = |p: Pos2| {
+                let d = (p - r.center()) / radius;
+                DVec2::new(f64::from(d.x), -f64::from(d.y))
+            };
+            let drag = math::quat_from_arcball_drag(ball(p1 - gv.response.drag_delta()), ball(p1));
+            let cam = gv.draw.camera.world_from_camera;
+            let world_drag = cam * drag * cam.inverse();
+            let key = if self.drag == DragTarget::From { &mut self.from } else { &mut self.to };
+            *key = math::to_canonical((world_drag * *key).normalize());
+            self.from_text = format_quat_spec(self.from);
+            self.to_text = format_quat_spec(self.to);
+        }
+        let cur = self.current();
+        let g = Gimbal::posed(self.seq, cur);
+        let mut glabels = Vec::new();
+        g.draw_gimbal(&mut gv.draw, &mut glabels, &theme);
+        for (q, c) in [(self.from, theme.key_start()), (self.to, theme.key_end())] {
+            gv.draw.airplane(q, 0.41, c.with_alpha(0.4), c.with_alpha(0.4));
+        }
+        let tracer = DVec3::new(0.9, 0.0, 0.0) * 0.42 * 1.15;
+        if let Some(path) = self.path(self.method) {
+            let pts: Vec<DVec3> = (0..=64).map(|i| path.eval(i as f64 / 64.0).normalize() * tracer).collect();
+            gv.draw.polyline(&pts, Stroke::new(theme.faint(), 1.5).dashed(0.05));
+            let done = ((self.t * 64.0).round() as usize).min(64);
+            gv.draw.trail(&pts[..=done], Stroke::new(theme.foreground(), 3.0).on_top(), 0.2);
+        }
+        for (at, text, color) in glabels {
+            gv.label_offset(at, text, color, Vec2::new(6.0, -6.0), Align2::LEFT_BOTTOM);
+        }
+        gv.finish(ui);
+        ui.painter().line_segment(
+            [rects[1].left_top() - Vec2::new(1.0, 0.0), rects[1].left_bottom() - Vec2::new(1.0, 0.0)],
+            egui::Stroke::new(1.0, to_egui(theme.faint())),
+        );
+        self.speed_plot(ui, plot_rect, &theme);
+    }
+
+    fn is_animating(&self) -> bool {
+        self.playing
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stereographic_known_values() {
+        let q = DQuat::from_rotation_z(90f64.to_radians());
+        let p = stereographic(q).expect("finite");
+        assert!((p - DVec3::new(0.0, 0.0, 22.5f64.to_radians().tan())).length() < 1e-12);
+        for axis in [DVec3::X, DVec3::new(1.0, 2.0, -3.0).normalize()] {
+            let half_turn = DQuat::from_axis_angle(axis, std::f64::consts::PI);
+            let p = stereographic(half_turn).expect("finite");
+            assert!((p.length() - 1.0).abs() < 1e-12, "180° rotations land on the unit sphere");
+        }
+        assert_eq!(stereographic(DQuat::IDENTITY), Some(DVec3::ZERO));
+        assert!(stereographic(-DQuat::IDENTITY).is_none(), "−1 is at infinity");
+    }
+
+    #[test]
+    fn drawn_arc_is_the_math_cores_slerp() {
+        let s = Slerp::default();
+        let path = s.path(InterpMethod::Slerp).expect("path");
+        for i in 0..=SAMPLES {
+            let t = i as f64 / SAMPLES as f64;
+            let q = math::slerp(s.from, s.to, t);
+            assert!(path.eval(t).dot(q) > 1.0 - 1e-12, "t = {t}");
+        }
+        let runs = s.projected_path(&path);
+        let drawn: usize = runs.iter().map(Vec::len).sum();
+        assert_eq!(drawn, SAMPLES + 1, "every sample of the short arc is drawn");
+        for (i, p) in runs[0].iter().enumerate() {
+            let t = i as f64 / SAMPLES as f64;
+            let expect = stereographic(math::slerp(s.from, s.to, t)).expect("finite");
+            assert!((*p - expect).length() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn state_round_trips_and_bad_values_fall_back() {
+        let mut s = Slerp::default();
+        let mut notes = Vec::new();
+        s.read_state(&HashState::parse("from=axis-angle:0,0,1,10&to=euler:xyz:0,0,170&t=0.8&proj=ortho&long=1&method=nlerp"), &mut notes);
+        assert!(notes.is_empty(), "{notes:?}");
+        let mut h = HashState::new();
+        s.write_state(&mut h);
+        let mut s2 = Slerp::default();
+        s2.read_state(&h, &mut notes);
+        assert!(notes.is_empty(), "{notes:?}");
+        assert!(s.from.dot(s2.from) > 1.0 - 1e-9 && s.to.dot(s2.to) > 1.0 - 1e-9);
+        assert_eq!((s2.t, s2.proj, s2.long_way, s2.method), (0.8, Projection::Ortho, true, InterpMethod::Nlerp));
+        s.read_state(&HashState::parse("t=7&proj=fisheye&method=squad&from=wxyz:0,0,0,0"), &mut notes);
+        assert_eq!(notes.len(), 4, "{notes:?}");
+        assert_eq!(s.t, 0.35);
+    }
+}
