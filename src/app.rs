@@ -169,15 +169,11 @@ impl RotlabApp {
 
         if !self.embed {
             self.top_bar(ui);
-            egui::Panel::left("scene panel")
-                .resizable(true)
-                .default_size(320.0)
-                .min_size(240.0)
-                .show(ui, |ui| {
-                    egui::ScrollArea::vertical().show(ui, |ui| {
-                        self.scenes[self.current].panel(ui, &theme);
-                    });
+            egui::Panel::left("scene panel").resizable(true).default_size(320.0).min_size(240.0).show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    self.scenes[self.current].panel(ui, &theme);
                 });
+            });
             let caption = self.scenes[self.current].info().caption;
             egui::Panel::bottom("caption").show(ui, |ui| {
                 ui.add_space(4.0);
@@ -283,13 +279,11 @@ fn theme_picker(ui: &mut Ui) {
         P::Dark => "Dark",
     };
     let before = pref;
-    egui::ComboBox::from_id_salt("theme")
-        .selected_text(name(pref))
-        .show_ui(ui, |ui| {
-            for p in [P::System, P::Light, P::Dark] {
-                ui.selectable_value(&mut pref, p, name(p));
-            }
-        });
+    egui::ComboBox::from_id_salt("theme").selected_text(name(pref)).show_ui(ui, |ui| {
+        for p in [P::System, P::Light, P::Dark] {
+            ui.selectable_value(&mut pref, p, name(p));
+        }
+    });
     if pref != before {
         ui.ctx().set_theme(pref);
     }

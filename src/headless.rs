@@ -61,10 +61,7 @@ impl HeadlessRenderer {
             let t0 = std::time::Instant::now();
             self.frame(&mut session, (i + 1) as f64 / 60.0, 1)?;
             let t1 = std::time::Instant::now();
-            self.gpu
-                .device
-                .poll(wgpu::PollType::wait_indefinitely())
-                .map_err(|e| format!("GPU wait failed: {e}"))?;
+            self.gpu.device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| format!("GPU wait failed: {e}"))?;
             let t2 = std::time::Instant::now();
             out.push(((t1 - t0).as_secs_f64() * 1e3, (t2 - t1).as_secs_f64() * 1e3));
         }
@@ -125,7 +122,8 @@ impl HeadlessRenderer {
         let device = &self.gpu.device;
         let queue = &self.gpu.queue;
         let view = s.target.create_view(&Default::default());
-        let screen_desc = egui_wgpu::ScreenDescriptor { size_in_pixels: [w, h], pixels_per_point: output.pixels_per_point };
+        let screen_desc =
+            egui_wgpu::ScreenDescriptor { size_in_pixels: [w, h], pixels_per_point: output.pixels_per_point };
         for (id, deltas) in &textures.set {
             for delta in deltas {
                 self.egui.update_texture(device, queue, *id, delta);

@@ -4,17 +4,17 @@
 //! ← [`ui`] / [`scenes`] (egui) ← entry points ([`cli`], `web`).
 
 pub mod math;
-pub mod spec;
 pub mod render;
+pub mod spec;
 pub mod ui;
 
+pub mod app;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod headless;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod native;
-pub mod app;
 pub mod scenes;
 
 #[cfg(target_arch = "wasm32")]

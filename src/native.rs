@@ -22,11 +22,7 @@ pub fn run_desktop() -> i32 {
             .with_min_inner_size([360.0, 300.0]),
         ..Default::default()
     };
-    match eframe::run_native(
-        "rotlab",
-        options,
-        Box::new(|cc| Ok(Box::new(RotlabApp::new(cc, Box::new(NativeHost))))),
-    ) {
+    match eframe::run_native("rotlab", options, Box::new(|cc| Ok(Box::new(RotlabApp::new(cc, Box::new(NativeHost)))))) {
         Ok(()) => 0,
         Err(e) => {
             eprintln!(

@@ -35,9 +35,7 @@ pub async fn start(canvas: web_sys::HtmlCanvasElement) -> Result<(), JsValue> {
     RUNNER.with(|r| *r.borrow_mut() = Some(runner));
     result.map_err(|e| {
         let detail = e.as_string().unwrap_or_else(|| format!("{e:?}"));
-        JsValue::from_str(&format!(
-            "rotlab needs WebGPU or WebGL2, and this browser offered neither ({detail})."
-        ))
+        JsValue::from_str(&format!("rotlab needs WebGPU or WebGL2, and this browser offered neither ({detail})."))
     })
 }
 
@@ -52,9 +50,8 @@ fn install_panic_hook() {
         if let Some(body) = body() {
             let _ = body.dataset().set("appPanic", &msg);
         }
-        if let Some(el) = web_sys::window()
-            .and_then(|w| w.document())
-            .and_then(|d| d.get_element_by_id("rotlab-status"))
+        if let Some(el) =
+            web_sys::window().and_then(|w| w.document()).and_then(|d| d.get_element_by_id("rotlab-status"))
         {
             el.set_text_content(Some(&format!("rotlab stopped with an error: {msg}. Reload the page to try again.")));
             let _ = el.set_attribute("data-kind", "error");
@@ -170,9 +167,8 @@ impl Host for WebHost {
         if let Some(perf) = web_sys::window().and_then(|w| w.performance()) {
             let _ = perf.mark("rotlab:first-frame");
         }
-        if let Some(el) = web_sys::window()
-            .and_then(|w| w.document())
-            .and_then(|d| d.get_element_by_id("rotlab-status"))
+        if let Some(el) =
+            web_sys::window().and_then(|w| w.document()).and_then(|d| d.get_element_by_id("rotlab-status"))
             && el.get_attribute("data-kind").as_deref() != Some("error")
         {
             let _ = el.set_attribute("hidden", "");

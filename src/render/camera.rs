@@ -51,11 +51,7 @@ impl Camera {
         let near = (self.distance * 0.05).max(1e-3);
         let far = self.distance * 10.0 + 10.0;
         // Keep the scene's unit-ish content in view in tall (portrait) viewports too.
-        let fov_y = if aspect < 1.0 {
-            2.0 * ((self.fov_y * 0.5).tan() / aspect).atan()
-        } else {
-            self.fov_y
-        };
+        let fov_y = if aspect < 1.0 { 2.0 * ((self.fov_y * 0.5).tan() / aspect).atan() } else { self.fov_y };
         glam::dcamera::rh::proj::directx::perspective(fov_y.min(3.0), aspect, near, far)
     }
 

@@ -11,11 +11,7 @@ pub struct Color {
 
 fn srgb_to_linear(c: u8) -> f32 {
     let c = f32::from(c) / 255.0;
-    if c <= 0.04045 {
-        c / 12.92
-    } else {
-        ((c + 0.055) / 1.055).powf(2.4)
-    }
+    if c <= 0.04045 { c / 12.92 } else { ((c + 0.055) / 1.055).powf(2.4) }
 }
 
 impl Color {
@@ -26,12 +22,7 @@ impl Color {
 
     /// From sRGB bytes, opaque.
     pub fn from_srgb(rgb: [u8; 3]) -> Self {
-        Self {
-            r: srgb_to_linear(rgb[0]),
-            g: srgb_to_linear(rgb[1]),
-            b: srgb_to_linear(rgb[2]),
-            a: 1.0,
-        }
+        Self { r: srgb_to_linear(rgb[0]), g: srgb_to_linear(rgb[1]), b: srgb_to_linear(rgb[2]), a: 1.0 }
     }
 
     /// The same colour with alpha `a` in `[0, 1]`.
@@ -42,12 +33,7 @@ impl Color {
     /// Linear interpolation in linear light; `t` in `[0, 1]`.
     pub fn lerp(self, other: Self, t: f32) -> Self {
         let m = |a: f32, b: f32| a + (b - a) * t;
-        Self {
-            r: m(self.r, other.r),
-            g: m(self.g, other.g),
-            b: m(self.b, other.b),
-            a: m(self.a, other.a),
-        }
+        Self { r: m(self.r, other.r), g: m(self.g, other.g), b: m(self.b, other.b), a: m(self.a, other.a) }
     }
 
     pub fn to_array(self) -> [f32; 4] {
@@ -58,11 +44,7 @@ impl Color {
     pub fn to_srgba_u8(self) -> [u8; 4] {
         let enc = |c: f32| {
             let c = c.clamp(0.0, 1.0);
-            let s = if c <= 0.003_130_8 {
-                c * 12.92
-            } else {
-                1.055 * c.powf(1.0 / 2.4) - 0.055
-            };
+            let s = if c <= 0.003_130_8 { c * 12.92 } else { 1.055 * c.powf(1.0 / 2.4) - 0.055 };
             (s * 255.0 + 0.5) as u8
         };
         [enc(self.r), enc(self.g), enc(self.b), (self.a.clamp(0.0, 1.0) * 255.0 + 0.5) as u8]

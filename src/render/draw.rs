@@ -91,14 +91,7 @@ impl DrawData {
 
     /// A lit, opaque (or translucent, if `color.a < 1`) mesh.
     pub fn mesh(&mut self, mesh: MeshId, world_from_object: DMat4, color: Color) -> &mut MeshInstance {
-        self.meshes.push(MeshInstance {
-            mesh,
-            world_from_object,
-            color,
-            accent: color,
-            rim: 0.0,
-            unlit: false,
-        });
+        self.meshes.push(MeshInstance { mesh, world_from_object, color, accent: color, rim: 0.0, unlit: false });
         let last = self.meshes.len() - 1;
         &mut self.meshes[last]
     }
@@ -132,7 +125,11 @@ impl DrawData {
         let head = (radius * 7.0).min(len * 0.45);
         let rot = rotation_y_to(dir);
         self.mesh(MeshId::CYLINDER, place(rot, DVec3::new(radius, len - head, radius), from), color);
-        self.mesh(MeshId::CONE, place(rot, DVec3::new(radius * 3.2, head, radius * 3.2), from + dir * (len - head)), color);
+        self.mesh(
+            MeshId::CONE,
+            place(rot, DVec3::new(radius * 3.2, head, radius * 3.2), from + dir * (len - head)),
+            color,
+        );
     }
 
     /// A flat disc of `radius` at `centre` with normal `normal`.

@@ -219,10 +219,7 @@ impl Renderer {
                     compilation_options: Default::default(),
                     buffers: &[Some(vertex_layout.clone()), Some(instance_layout.clone())],
                 },
-                primitive: wgpu::PrimitiveState {
-                    cull_mode: Some(wgpu::Face::Back),
-                    ..Default::default()
-                },
+                primitive: wgpu::PrimitiveState { cull_mode: Some(wgpu::Face::Back), ..Default::default() },
                 depth_stencil: Some(wgpu::DepthStencilState {
                     format: DEPTH_FORMAT,
                     depth_write_enabled: Some(!translucent),
@@ -334,7 +331,11 @@ impl Renderer {
             queue.write_buffer(&target.globals, 0, bytemuck::bytes_of(&globals));
         } else {
             debug_assert!(false, "non-finite camera {:?}", draw.camera);
-            queue.write_buffer(&target.globals, 0, bytemuck::bytes_of(&GpuGlobals { clip_from_world: Mat4::IDENTITY.to_cols_array_2d(), ..globals }));
+            queue.write_buffer(
+                &target.globals,
+                0,
+                bytemuck::bytes_of(&GpuGlobals { clip_from_world: Mat4::IDENTITY.to_cols_array_2d(), ..globals }),
+            );
         }
 
         // Sort instances: opaque first grouped by mesh, then translucent far to near.
@@ -443,7 +444,9 @@ impl ViewTarget {
             "view resolved",
             COLOR_FORMAT,
             1,
-            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_SRC,
+            wgpu::TextureUsages::RENDER_ATTACHMENT
+                | wgpu::TextureUsages::TEXTURE_BINDING
+                | wgpu::TextureUsages::COPY_SRC,
         );
         let globals = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("view globals"),
@@ -587,7 +590,10 @@ impl Blitter {
             label: Some("blit view"),
             layout: &self.layout,
             entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(target.texture_view()) },
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: wgpu::BindingResource::TextureView(target.texture_view()),
+                },
                 wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::Sampler(&self.sampler) },
                 wgpu::BindGroupEntry { binding: 2, resource: self.params.as_entire_binding() },
             ],

@@ -50,11 +50,7 @@ pub const TORUS_TUBE: f32 = 0.028;
 impl MeshData {
     fn push(&mut self, p: Vec3, n: Vec3, accent: f32) -> u32 {
         let i = self.vertices.len() as u32;
-        self.vertices.push(Vertex {
-            position: p.to_array(),
-            normal: n.normalize_or_zero().to_array(),
-            accent,
-        });
+        self.vertices.push(Vertex { position: p.to_array(), normal: n.normalize_or_zero().to_array(), accent });
         i
     }
 
@@ -271,7 +267,10 @@ impl MeshData {
         m.append(&body);
         // Canopy: a squashed sphere on top, towards the nose.
         let canopy = Self::sphere(24, 12)
-            .transformed(|p| Vec3::new(0.42, 0.13, 0.0) + p * Vec3::new(0.28, 0.11, 0.11), |n| n / Vec3::new(0.28, 0.11, 0.11))
+            .transformed(
+                |p| Vec3::new(0.42, 0.13, 0.0) + p * Vec3::new(0.28, 0.11, 0.11),
+                |n| n / Vec3::new(0.28, 0.11, 0.11),
+            )
             .with_accent(1.0);
         m.append(&canopy);
         // Main wings (swept), both sides in one outline along z.

@@ -102,7 +102,9 @@ impl Euler {
             for (i, a) in angles.iter_mut().enumerate() {
                 let axis = seq.axes()[i];
                 ui.label(RichText::new(["x", "y", "z"][axis]).color(to_egui(theme.axis(axis))).strong());
-                changed |= ui.add(egui::DragValue::new(a).speed(0.5).range(-360.0..=360.0).suffix("°").max_decimals(2)).changed();
+                changed |= ui
+                    .add(egui::DragValue::new(a).speed(0.5).range(-360.0..=360.0).suffix("°").max_decimals(2))
+                    .changed();
             }
         });
         changed
@@ -176,13 +178,18 @@ impl Scene for Euler {
             if ui.selectable_label(self.part == Part::Same, "Same image of +x").clicked() && self.part != Part::Same {
                 *self = Self::for_part(Part::Same);
             }
-            if ui.selectable_label(self.part == Part::Paths, "Two interpolations").clicked() && self.part != Part::Paths {
+            if ui.selectable_label(self.part == Part::Paths, "Two interpolations").clicked() && self.part != Part::Paths
+            {
                 *self = Self::for_part(Part::Paths);
             }
         });
         ui.separator();
         let seq = self.seq;
-        ui.label(format!("Sequence {} ({})", seq.name(), if seq.is_intrinsic() { "intrinsic" } else { "extrinsic: fixed axes" }));
+        ui.label(format!(
+            "Sequence {} ({})",
+            seq.name(),
+            if seq.is_intrinsic() { "intrinsic" } else { "extrinsic: fixed axes" }
+        ));
         let warn = to_egui(theme.warning());
         match self.part {
             Part::Same => {
@@ -193,14 +200,25 @@ impl Scene for Euler {
                         self.keys[i] = k;
                     }
                     let img = self.quat(self.keys[i]) * DVec3::X;
-                    ui.label(RichText::new(format!("+x goes to ({}, {}, {})", fmt_num(img.x, 4), fmt_num(img.y, 4), fmt_num(img.z, 4))).monospace());
+                    ui.label(
+                        RichText::new(format!(
+                            "+x goes to ({}, {}, {})",
+                            fmt_num(img.x, 4),
+                            fmt_num(img.y, 4),
+                            fmt_num(img.z, 4)
+                        ))
+                        .monospace(),
+                    );
                 }
                 let (qa, qb) = (self.quat(self.keys[0]), self.quat(self.keys[1]));
                 let apart = math::quat_angle_between(qa, qb).to_degrees();
                 let same_x = (qa * DVec3::X).distance(qb * DVec3::X) < 1e-9;
                 ui.add_space(4.0);
                 if same_x {
-                    ui.label(format!("Same image of +x, yet {}° apart as rotations: the other axes land in different places.", fmt_num(apart, 2)));
+                    ui.label(format!(
+                        "Same image of +x, yet {}° apart as rotations: the other axes land in different places.",
+                        fmt_num(apart, 2)
+                    ));
                 } else {
                     ui.label(format!("These send +x to different points ({}° apart as rotations).", fmt_num(apart, 2)));
                 }
@@ -209,9 +227,25 @@ impl Scene for Euler {
                 match math::euler_second_solution(seq, qa) {
                     Some(s) => {
                         let p = math::euler_from_quat_deg(seq, qa).angles;
-                        ui.label(RichText::new(format!("principal: ({}°, {}°, {}°)", fmt_num(p[0], 2), fmt_num(p[1], 2), fmt_num(p[2], 2))).monospace());
+                        ui.label(
+                            RichText::new(format!(
+                                "principal: ({}°, {}°, {}°)",
+                                fmt_num(p[0], 2),
+                                fmt_num(p[1], 2),
+                                fmt_num(p[2], 2)
+                            ))
+                            .monospace(),
+                        );
                         let s = math::to_degrees3(s);
-                        ui.label(RichText::new(format!("second:    ({}°, {}°, {}°)", fmt_num(s[0], 2), fmt_num(s[1], 2), fmt_num(s[2], 2))).monospace());
+                        ui.label(
+                            RichText::new(format!(
+                                "second:    ({}°, {}°, {}°)",
+                                fmt_num(s[0], 2),
+                                fmt_num(s[1], 2),
+                                fmt_num(s[2], 2)
+                            ))
+                            .monospace(),
+                        );
                         ui.label(RichText::new("(plus multiples of 360° on any angle)").small());
                     }
                     None => {
@@ -219,7 +253,15 @@ impl Scene for Euler {
                         for first in [-90.0f64, 0.0, 90.0] {
                             if let Some(f) = math::euler_lock_family(seq, qa, first.to_radians()) {
                                 let f = math::to_degrees3(f);
-                                ui.label(RichText::new(format!("({}°, {}°, {}°)", fmt_num(f[0], 1), fmt_num(f[1], 1), fmt_num(f[2], 1))).monospace());
+                                ui.label(
+                                    RichText::new(format!(
+                                        "({}°, {}°, {}°)",
+                                        fmt_num(f[0], 1),
+                                        fmt_num(f[1], 1),
+                                        fmt_num(f[2], 1)
+                                    ))
+                                    .monospace(),
+                                );
                             }
                         }
                     }
@@ -245,7 +287,11 @@ impl Scene for Euler {
         }
         ui.separator();
         ui.label("Set a key from text (euler:SEQ:a,b,c), then Enter:");
-        let resp = ui.add(egui::TextEdit::singleline(&mut self.edit_text).font(egui::TextStyle::Monospace).desired_width(f32::INFINITY));
+        let resp = ui.add(
+            egui::TextEdit::singleline(&mut self.edit_text)
+                .font(egui::TextStyle::Monospace)
+                .desired_width(f32::INFINITY),
+        );
         if resp.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)) {
             match parse_rotation(self.edit_text.trim()) {
                 Ok(r) => match r.euler() {
@@ -254,7 +300,10 @@ impl Scene for Euler {
                         self.keys[last] = math::to_degrees3(a);
                         self.edit_error = None;
                     }
-                    _ => self.edit_error = Some(format!("give Euler angles in {} (euler:{}:a,b,c)", self.seq.name(), self.seq.name())),
+                    _ => {
+                        self.edit_error =
+                            Some(format!("give Euler angles in {} (euler:{}:a,b,c)", self.seq.name(), self.seq.name()))
+                    }
                 },
                 Err(e) => self.edit_error = Some(e.to_string()),
             }
@@ -306,8 +355,18 @@ impl Scene for Euler {
                     view.draw.trail(&full[..=done], Stroke::new(theme.foreground(), 3.0), 0.25);
                     // Ghosts a touch smaller, so where they coincide with the object they hide
                     // inside it instead of z-fighting.
-                    view.draw.airplane(self.path(i, 0.0), 0.79, theme.key_start().with_alpha(0.3), theme.key_start().with_alpha(0.3));
-                    view.draw.airplane(self.path(i, 1.0), 0.79, theme.key_end().with_alpha(0.3), theme.key_end().with_alpha(0.3));
+                    view.draw.airplane(
+                        self.path(i, 0.0),
+                        0.79,
+                        theme.key_start().with_alpha(0.3),
+                        theme.key_start().with_alpha(0.3),
+                    );
+                    view.draw.airplane(
+                        self.path(i, 1.0),
+                        0.79,
+                        theme.key_end().with_alpha(0.3),
+                        theme.key_end().with_alpha(0.3),
+                    );
                     view.draw.airplane(q, 0.8, theme.foreground(), theme.accent());
                     view.draw.point(q * TRACER * 1.1, theme.warning(), 10.0);
                     let (a, b) = (self.keys[0], self.keys[1 + i]);

@@ -138,11 +138,7 @@ impl Gimbal {
     }
 
     fn range(&self, index: usize) -> std::ops::RangeInclusive<f64> {
-        if index == 1 {
-            if self.seq.is_tait_bryan() { -90.0..=90.0 } else { 0.0..=180.0 }
-        } else {
-            -180.0..=180.0
-        }
+        if index == 1 { if self.seq.is_tait_bryan() { -90.0..=90.0 } else { 0.0..=180.0 } } else { -180.0..=180.0 }
     }
 
     /// The singular middle angle the demonstration uses (degrees).
@@ -194,7 +190,8 @@ impl Gimbal {
             .min_by(|a, b| a.1.total_cmp(&b.1));
         let Some((w, _)) = nearest else { return };
         let eps = 0.01;
-        let (Some(s0), Some(s1)) = (camera.project(w, size), camera.project(w + ring.world_axis.cross(w) * eps, size)) else {
+        let (Some(s0), Some(s1)) = (camera.project(w, size), camera.project(w + ring.world_axis.cross(w) * eps, size))
+        else {
             return;
         };
         let tangent = (s1 - s0) / eps; // points per radian
@@ -297,11 +294,17 @@ impl Scene for Gimbal {
         let warn = to_egui(theme.warning());
         ui.heading("Euler sequence");
         egui::ComboBox::from_id_salt("gimbal seq")
-            .selected_text(format!("{} ({})", self.seq.name(), if self.seq.is_intrinsic() { "intrinsic" } else { "extrinsic" }))
+            .selected_text(format!(
+                "{} ({})",
+                self.seq.name(),
+                if self.seq.is_intrinsic() { "intrinsic" } else { "extrinsic" }
+            ))
             .show_ui(ui, |ui| {
                 for seq in EulerSeq::ALL {
                     let kind = if seq.is_intrinsic() { "intrinsic, moving axes" } else { "extrinsic, fixed axes" };
-                    if ui.selectable_label(self.seq == seq, format!("{}  {kind}", seq.name())).clicked() && seq != self.seq {
+                    if ui.selectable_label(self.seq == seq, format!("{}  {kind}", seq.name())).clicked()
+                        && seq != self.seq
+                    {
                         let q = self.rotation();
                         self.seq = seq;
                         self.angles_deg = math::euler_from_quat_deg(seq, q).angles;
@@ -346,7 +349,13 @@ impl Scene for Gimbal {
         }
 
         ui.separator();
-        if ui.button("Demonstrate gimbal lock").on_hover_text("Set the middle angle to its singular value and compare turning the first and the third ring").clicked() {
+        if ui
+            .button("Demonstrate gimbal lock")
+            .on_hover_text(
+                "Set the middle angle to its singular value and compare turning the first and the third ring",
+            )
+            .clicked()
+        {
             self.demo = true;
             self.angles_deg[1] = self.lock_angle();
         }
@@ -386,10 +395,12 @@ impl Scene for Gimbal {
     fn view(&mut self, ui: &mut Ui, rect: egui::Rect, cx: &mut SceneCx<'_>) {
         let theme = cx.theme;
         let size = DVec2::new(f64::from(rect.width()), f64::from(rect.height()));
-        let (pressed, down, pos, delta) =
-            ui.input(|i| (i.pointer.primary_pressed(), i.pointer.primary_down(), i.pointer.interact_pos(), i.pointer.delta()));
+        let (pressed, down, pos, delta) = ui.input(|i| {
+            (i.pointer.primary_pressed(), i.pointer.primary_down(), i.pointer.interact_pos(), i.pointer.delta())
+        });
         let rel = |p: Pos2| DVec2::new(f64::from(p.x - rect.min.x), f64::from(p.y - rect.min.y));
-        if cx.orbit == Orbit::Interactive && pressed
+        if cx.orbit == Orbit::Interactive
+            && pressed
             && let Some(p) = pos.filter(|p| rect.contains(*p))
         {
             self.dragging = self.hit_ring(rel(p), cx.camera, size);
@@ -428,7 +439,11 @@ impl Scene for Gimbal {
         let bar = egui::Rect::from_min_size(origin - Vec2::new(0.0, 10.0), Vec2::new(140.0, 10.0));
         painter.rect_filled(bar, 3.0, theme.halo());
         let fill = to_egui(if freedom < NEAR_LOCK { theme.warning() } else { theme.foreground() });
-        painter.rect_filled(egui::Rect::from_min_size(bar.min, Vec2::new(140.0 * freedom.clamp(0.0, 1.0) as f32, 10.0)), 3.0, fill);
+        painter.rect_filled(
+            egui::Rect::from_min_size(bar.min, Vec2::new(140.0 * freedom.clamp(0.0, 1.0) as f32, 10.0)),
+            3.0,
+            fill,
+        );
         painter.rect_stroke(bar, 3.0, egui::Stroke::new(1.0, theme.text()), egui::StrokeKind::Outside);
         let text = if freedom < LOCKED {
             "GIMBAL LOCK: 1 DOF lost".to_owned()
@@ -436,7 +451,13 @@ impl Scene for Gimbal {
             format!("freedom σmin = {}", fmt_num(freedom, 2))
         };
         let color = if freedom < NEAR_LOCK { to_egui(theme.warning()) } else { theme.text() };
-        painter.text(bar.left_top() - Vec2::new(0.0, 4.0), Align2::LEFT_BOTTOM, text, egui::FontId::proportional(15.0), color);
+        painter.text(
+            bar.left_top() - Vec2::new(0.0, 4.0),
+            Align2::LEFT_BOTTOM,
+            text,
+            egui::FontId::proportional(15.0),
+            color,
+        );
         painter.text(
             rect.right_top() + Vec2::new(-10.0, 8.0),
             Align2::RIGHT_TOP,

@@ -97,9 +97,7 @@ impl Scene for Representations {
         let mut wxyz = math::to_wxyz(self.q);
         let mut changed = false;
         for (i, name) in ["w", "x", "y", "z"].iter().enumerate() {
-            changed |= ui
-                .add(egui::Slider::new(&mut wxyz[i], -1.0..=1.0).text(*name).fixed_decimals(4))
-                .changed();
+            changed |= ui.add(egui::Slider::new(&mut wxyz[i], -1.0..=1.0).text(*name).fixed_decimals(4)).changed();
         }
         if changed {
             let q = DQuat::from_xyzw(wxyz[1], wxyz[2], wxyz[3], wxyz[0]);
@@ -111,17 +109,15 @@ impl Scene for Representations {
 
         ui.separator();
         ui.heading("Euler angles (3 numbers)");
-        egui::ComboBox::from_label("sequence")
-            .selected_text(self.seq.name())
-            .show_ui(ui, |ui| {
-                for seq in EulerSeq::ALL {
-                    let label = format!("{}  ({})", seq.name(), if seq.is_intrinsic() { "intrinsic" } else { "extrinsic" });
-                    if ui.selectable_label(self.seq == seq, label).clicked() {
-                        self.seq = seq;
-                        self.euler_deg = math::euler_from_quat_deg(seq, self.q).angles;
-                    }
+        egui::ComboBox::from_label("sequence").selected_text(self.seq.name()).show_ui(ui, |ui| {
+            for seq in EulerSeq::ALL {
+                let label = format!("{}  ({})", seq.name(), if seq.is_intrinsic() { "intrinsic" } else { "extrinsic" });
+                if ui.selectable_label(self.seq == seq, label).clicked() {
+                    self.seq = seq;
+                    self.euler_deg = math::euler_from_quat_deg(seq, self.q).angles;
                 }
-            });
+            }
+        });
         let axes = self.seq.axes();
         let mut angles = self.euler_deg;
         let mut changed = false;
@@ -139,7 +135,10 @@ impl Scene for Representations {
         }
         let e = math::euler_from_quat_deg(self.seq, self.q);
         if e.gimbal_lock {
-            ui.label(RichText::new("GIMBAL LOCK: the first and third axes are aligned").color(crate::ui::theme::to_egui(theme.warning())));
+            ui.label(
+                RichText::new("GIMBAL LOCK: the first and third axes are aligned")
+                    .color(crate::ui::theme::to_egui(theme.warning())),
+            );
         }
 
         ui.separator();
@@ -157,8 +156,14 @@ impl Scene for Representations {
 
         ui.separator();
         ui.label("Rotation as text (any spec form):");
-        let resp = ui.add(egui::TextEdit::singleline(&mut self.spec_text).font(egui::TextStyle::Monospace).desired_width(f32::INFINITY));
-        if resp.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)) || resp.changed() && self.spec_text.ends_with('\n') {
+        let resp = ui.add(
+            egui::TextEdit::singleline(&mut self.spec_text)
+                .font(egui::TextStyle::Monospace)
+                .desired_width(f32::INFINITY),
+        );
+        if resp.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter))
+            || resp.changed() && self.spec_text.ends_with('\n')
+        {
             match parse_rotation(self.spec_text.trim()) {
                 Ok(r) => {
                     self.spec_error = None;
@@ -187,7 +192,13 @@ impl Scene for Representations {
         d.circle(DVec3::ZERO, DVec3::Y, 1.9, 96, Stroke::new(theme.faint().with_alpha(0.6), 1.5));
         for (i, name) in ["x", "y", "z"].iter().enumerate() {
             view.label_offset(DVec3::AXES[i] * 2.05, *name, theme.axis(i), Vec2::ZERO, Align2::CENTER_CENTER);
-            view.label_offset(self.q * DVec3::AXES[i] * 1.35, format!("{name}'"), theme.axis(i), Vec2::new(8.0, -8.0), Align2::LEFT_BOTTOM);
+            view.label_offset(
+                self.q * DVec3::AXES[i] * 1.35,
+                format!("{name}'"),
+                theme.axis(i),
+                Vec2::new(8.0, -8.0),
+                Align2::LEFT_BOTTOM,
+            );
         }
         view.finish(ui);
     }

@@ -128,7 +128,11 @@ impl Slerp {
         let mut runs = vec![Vec::new()];
         for i in 0..=SAMPLES {
             let q = path.eval(i as f64 / SAMPLES as f64);
-            let q = if matches!(path, RotationPath::Lerp { .. }) && self.proj == Projection::Ortho { q } else { q.normalize() };
+            let q = if matches!(path, RotationPath::Lerp { .. }) && self.proj == Projection::Ortho {
+                q
+            } else {
+                q.normalize()
+            };
             match self.project(q).filter(|p| p.length() < 6.0) {
                 Some(p) => runs.last_mut().map_or((), |r| r.push(p)),
                 None => runs.push(Vec::new()),
@@ -166,7 +170,8 @@ impl Slerp {
         labels.push((DVec3::ZERO, "1 (identity)".into(), fg));
 
         // Keys and their antipodes (the double cover).
-        let to_drawn = if self.long_way { -math::align_sign(self.from, self.to) } else { math::align_sign(self.from, self.to) };
+        let to_drawn =
+            if self.long_way { -math::align_sign(self.from, self.to) } else { math::align_sign(self.from, self.to) };
         for (q, name, color) in [(self.from, "q0", theme.key_start()), (to_drawn, "q1", theme.key_end())] {
             if let Some(p) = self.project(q) {
                 d.point(p, color, 14.0);
@@ -223,24 +228,35 @@ impl Slerp {
         let font = egui::FontId::proportional(13.0);
         let curves: Vec<(InterpMethod, Color, &str)> = vec![
             (InterpMethod::Slerp, theme.foreground(), "slerp"),
-            (InterpMethod::Nlerp, theme.warning(), if rect.width() < 600.0 { "nlerp" } else { "nlerp (= lerp, normalized)" }),
+            (
+                InterpMethod::Nlerp,
+                theme.warning(),
+                if rect.width() < 600.0 { "nlerp" } else { "nlerp (= lerp, normalized)" },
+            ),
         ];
         let speeds: Vec<Vec<f64>> = curves
             .iter()
             .map(|(m, _, _)| {
-                (0..=64)
-                    .map(|i| self.path(*m).map_or(0.0, |p| p.angular_speed(i as f64 / 64.0).to_degrees()))
-                    .collect()
+                (0..=64).map(|i| self.path(*m).map_or(0.0, |p| p.angular_speed(i as f64 / 64.0).to_degrees())).collect()
             })
             .collect();
         let max = speeds.iter().flatten().copied().filter(|v| v.is_finite()).fold(1.0f64, f64::max) * 1.1;
         let to_screen = |t: f64, v: f64| {
-            Pos2::new(plot.left() + plot.width() * t as f32, plot.bottom() - plot.height() * (v / max).clamp(0.0, 1.0) as f32)
+            Pos2::new(
+                plot.left() + plot.width() * t as f32,
+                plot.bottom() - plot.height() * (v / max).clamp(0.0, 1.0) as f32,
+            )
         };
         let axis = egui::Stroke::new(1.0, to_egui(theme.faint()));
         painter.line_segment([plot.left_bottom(), plot.right_bottom()], axis);
         painter.line_segment([plot.left_bottom(), plot.left_top()], axis);
-        painter.text(plot.left_top() - Vec2::new(6.0, 0.0), Align2::RIGHT_TOP, format!("{}°", fmt_num(max, 0)), font.clone(), text);
+        painter.text(
+            plot.left_top() - Vec2::new(6.0, 0.0),
+            Align2::RIGHT_TOP,
+            format!("{}°", fmt_num(max, 0)),
+            font.clone(),
+            text,
+        );
         painter.text(plot.left_bottom() - Vec2::new(6.0, 0.0), Align2::RIGHT_BOTTOM, "0", font.clone(), text);
         painter.text(plot.right_bottom() + Vec2::new(0.0, 3.0), Align2::RIGHT_TOP, "t = 1", font.clone(), text);
         painter.text(plot.left_bottom() + Vec2::new(0.0, 3.0), Align2::LEFT_TOP, "t = 0", font.clone(), text);
@@ -351,10 +367,14 @@ impl Scene for Slerp {
         ui.separator();
         ui.label(RichText::new("Keys (any spec, Enter to apply)").strong());
         let mut apply = false;
-        for (name, text, color) in [("q0", &mut self.from_text, theme.key_start()), ("q1", &mut self.to_text, theme.key_end())] {
+        for (name, text, color) in
+            [("q0", &mut self.from_text, theme.key_start()), ("q1", &mut self.to_text, theme.key_end())]
+        {
             ui.horizontal(|ui| {
                 ui.label(RichText::new(name).color(to_egui(color)).strong());
-                let r = ui.add(egui::TextEdit::singleline(text).font(egui::TextStyle::Monospace).desired_width(f32::INFINITY));
+                let r = ui.add(
+                    egui::TextEdit::singleline(text).font(egui::TextStyle::Monospace).desired_width(f32::INFINITY),
+                );
                 apply |= r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
             });
         }
@@ -382,7 +402,16 @@ impl Scene for Slerp {
         ui.separator();
         let cur = self.current();
         let w = math::to_wxyz(cur);
-        ui.label(RichText::new(format!("q(t) = ({}, {}, {}, {})", fmt_num(w[0], 4), fmt_num(w[1], 4), fmt_num(w[2], 4), fmt_num(w[3], 4))).monospace());
+        ui.label(
+            RichText::new(format!(
+                "q(t) = ({}, {}, {}, {})",
+                fmt_num(w[0], 4),
+                fmt_num(w[1], 4),
+                fmt_num(w[2], 4),
+                fmt_num(w[3], 4)
+            ))
+            .monospace(),
+        );
         if let Some(p) = self.path(self.method) {
             let s = p.sample(self.t);
             ui.label(
@@ -394,7 +423,10 @@ impl Scene for Slerp {
                 .monospace(),
             );
             if let Some(n) = s.norm {
-                ui.label(RichText::new(format!("raw chord |q| = {} (not a rotation until normalized)", fmt_num(n, 4))).color(warn));
+                ui.label(
+                    RichText::new(format!("raw chord |q| = {} (not a rotation until normalized)", fmt_num(n, 4)))
+                        .color(warn),
+                );
             }
         }
         crate::ui::widgets::representation_readout(ui, cur, self.seq, warn);
@@ -515,7 +547,10 @@ mod tests {
     fn state_round_trips_and_bad_values_fall_back() {
         let mut s = Slerp::default();
         let mut notes = Vec::new();
-        s.read_state(&HashState::parse("from=axis-angle:0,0,1,10&to=euler:xyz:0,0,170&t=0.8&proj=ortho&long=1&method=nlerp"), &mut notes);
+        s.read_state(
+            &HashState::parse("from=axis-angle:0,0,1,10&to=euler:xyz:0,0,170&t=0.8&proj=ortho&long=1&method=nlerp"),
+            &mut notes,
+        );
         assert!(notes.is_empty(), "{notes:?}");
         let mut h = HashState::new();
         s.write_state(&mut h);

@@ -18,11 +18,7 @@ pub struct GpuViews {
 impl GpuViews {
     /// For egui passes that draw into `target_format` (egui-wgpu's one-sample pass).
     pub fn new(device: &wgpu::Device, target_format: wgpu::TextureFormat) -> Self {
-        Self {
-            renderer: Renderer::new(device),
-            blitter: Blitter::new(device, target_format),
-            views: HashMap::new(),
-        }
+        Self { renderer: Renderer::new(device), blitter: Blitter::new(device, target_format), views: HashMap::new() }
     }
 
     /// Stores the resources in an egui-wgpu renderer so paint callbacks can reach them.
@@ -129,7 +125,14 @@ impl View {
     /// Starts a view over `rect`. With [`Orbit::Interactive`], dragging turns `camera` with
     /// Shoemake's arcball (math core), the wheel or a pinch zooms, double-click resets.
     /// The response senses drags, so scenes may use drags for their own handles instead.
-    pub fn begin(ui: &mut egui::Ui, id: Id, rect: Rect, camera: &mut Camera, orbit: Orbit, theme: &super::Theme) -> Self {
+    pub fn begin(
+        ui: &mut egui::Ui,
+        id: Id,
+        rect: Rect,
+        camera: &mut Camera,
+        orbit: Orbit,
+        theme: &super::Theme,
+    ) -> Self {
         let response = ui.interact(rect, id, Sense::click_and_drag());
         if orbit == Orbit::Interactive {
             orbit_camera(ui, &response, rect, camera);
@@ -177,7 +180,8 @@ impl View {
             return; // Minimised or collapsed: nothing to draw, and no zero-sized texture.
         }
         let painter = ui.painter_at(self.rect);
-        let frame = ViewFrame { id: self.id, size_px: [size.x as u32, size.y as u32], pixels_per_point: ppp, draw: self.draw };
+        let frame =
+            ViewFrame { id: self.id, size_px: [size.x as u32, size.y as u32], pixels_per_point: ppp, draw: self.draw };
         let camera = frame.draw.camera;
         painter.add(egui_wgpu::Callback::new_paint_callback(self.rect, frame));
         let font = FontId::proportional(self.label_size);
