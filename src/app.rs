@@ -22,6 +22,18 @@ pub trait Host {
     fn publish(&mut self, _state: &str) {}
     /// The first frame has been drawn with `backend` (`webgpu`, `webgl2`, `vulkan`, …).
     fn first_frame(&mut self, _backend: &str) {}
+    /// Frame `n` (counting from 1) has been laid out; lets benchmarks count repaints.
+    fn frame_done(&mut self, _n: u64) {}
+    /// The address of the page without its hash (for Share and Embed), where there is one.
+    fn page_url(&self) -> Option<String> {
+        None
+    }
+    /// Mirrors the scene's key values as text for screen readers (a DOM live region on the web).
+    fn announce(&mut self, _text: &str) {}
+    /// True while the view is scrolled out of sight (an embed below the fold): animation pauses.
+    fn is_offscreen(&self) -> bool {
+        false
+    }
 }
 
 /// A host with a fixed start state and no outside world (headless renders, tests).
@@ -55,7 +67,14 @@ pub struct RotlabApp {
     /// Orbit control (off for headless renders).
     orbit: Orbit,
     start_time: Option<f64>,
+    /// The `<iframe>` snippet window, when open.
+    embed_snippet: Option<String>,
+    /// Last text given to [`Host::announce`], and when (app time, s).
+    announced: (String, f64),
 }
+
+/// Below this width (points) the side panel moves under the view (phones, narrow iframes).
+const NARROW: f32 = 700.0;
 
 fn backend_name(info: &wgpu::AdapterInfo) -> String {
     match info.backend {
@@ -91,6 +110,8 @@ impl RotlabApp {
             camera_moved: false,
             orbit,
             start_time: None,
+            embed_snippet: None,
+            announced: (String::new(), f64::NEG_INFINITY),
         };
         app.apply_state(&initial, 0.0);
         app
@@ -169,17 +190,33 @@ impl RotlabApp {
 
         if !self.embed {
             self.top_bar(ui);
-            egui::Panel::left("scene panel").resizable(true).default_size(320.0).min_size(240.0).show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    self.scenes[self.current].panel(ui, &theme);
-                });
-            });
             let caption = self.scenes[self.current].info().caption;
-            egui::Panel::bottom("caption").show(ui, |ui| {
-                ui.add_space(4.0);
-                ui.label(caption);
-                ui.add_space(4.0);
-            });
+            let narrow = ui.available_width() < NARROW;
+            if narrow {
+                // Phones: the view on top, controls and caption below, scrolling.
+                egui::Panel::bottom("scene panel").resizable(true).default_size(ui.available_height() * 0.45).show(
+                    ui,
+                    |ui| {
+                        egui::ScrollArea::vertical().show(ui, |ui| {
+                            ui.label(caption);
+                            ui.separator();
+                            self.scenes[self.current].panel(ui, &theme);
+                        });
+                    },
+                );
+            } else {
+                egui::Panel::left("scene panel").resizable(true).default_size(320.0).min_size(240.0).show(ui, |ui| {
+                    egui::ScrollArea::vertical().show(ui, |ui| {
+                        self.scenes[self.current].panel(ui, &theme);
+                    });
+                });
+                egui::Panel::bottom("caption").show(ui, |ui| {
+                    ui.add_space(4.0);
+                    ui.label(caption);
+                    ui.add_space(4.0);
+                });
+            }
+            self.snippet_window(ui);
         }
 
         egui::CentralPanel::no_frame().show(ui, |ui| {
@@ -209,6 +246,12 @@ impl RotlabApp {
                     egui::FontId::proportional(15.0),
                     theme.text(),
                 );
+                // The full view of the same state, in a new tab.
+                let full = self.full_view_url();
+                let link = egui::Hyperlink::from_label_and_url(RichText::new("open in rotlab").size(14.0), full)
+                    .open_in_new_tab(true);
+                let r = egui::Rect::from_min_size(rect.right_top() + egui::vec2(-118.0, 6.0), egui::vec2(112.0, 20.0));
+                ui.put(r, link);
             }
             self.show_notes(ui, rect, &theme);
         });
@@ -222,11 +265,75 @@ impl RotlabApp {
         {
             self.host.first_frame(backend);
         }
+        // Animation repaints only while visible: an embed scrolled out of sight goes idle (the
+        // host wakes it when it comes back).
         if self.scenes[self.current].is_animating() {
-            ui.ctx().request_repaint();
+            if self.host.is_offscreen() {
+                ui.ctx().request_repaint_after(std::time::Duration::from_millis(500));
+            } else {
+                ui.ctx().request_repaint();
+            }
         }
         let state = self.state_string();
         self.host.publish(&state);
+        self.announce(now);
+        self.host.frame_done(self.frames);
+    }
+
+    /// The address of this state without embed mode (relative when the host has no URL).
+    fn full_view_url(&self) -> String {
+        let mut state = HashState::parse(&self.state_string());
+        state.remove("embed");
+        format!("{}#{}", self.host.page_url().unwrap_or_default(), state.to_hash_string())
+    }
+
+    /// The link to this exact view (Share).
+    pub fn share_url(&self) -> String {
+        format!("{}#{}", self.host.page_url().unwrap_or_default(), self.state_string())
+    }
+
+    /// An `<iframe>` that shows this state in embed mode.
+    pub fn embed_snippet(&self) -> String {
+        let mut state = HashState::parse(&self.state_string());
+        state.set("embed", "1");
+        let title = self.scenes[self.current].info().title.replace('"', "&quot;");
+        format!(
+            "<iframe src=\"{}#{}\" width=\"640\" height=\"400\" title=\"rotlab: {title}\" \
+             style=\"border:0\" loading=\"lazy\" allow=\"fullscreen; clipboard-write\"></iframe>",
+            self.host.page_url().unwrap_or_else(|| "index.html".to_owned()),
+            state.to_hash_string().replace('&', "&amp;")
+        )
+    }
+
+    /// Keeps the screen-reader mirror current, at most twice a second.
+    fn announce(&mut self, now: f64) {
+        let scene = &self.scenes[self.current];
+        let mut text = format!("{}. ", scene.info().title);
+        text.push_str(&scene.describe());
+        if text != self.announced.0 && now - self.announced.1 > 0.5 {
+            self.host.announce(&text);
+            self.announced = (text, now);
+        }
+    }
+
+    fn snippet_window(&mut self, ui: &mut Ui) {
+        let Some(snippet) = self.embed_snippet.as_mut() else { return };
+        let mut open = true;
+        let mut copy = false;
+        egui::Window::new("Embed this view").open(&mut open).collapsible(false).default_width(420.0).show(
+            ui.ctx(),
+            |ui| {
+                ui.label("Paste this into a course page (plain HTML, Moodle, Canvas, a slide deck):");
+                ui.add(egui::TextEdit::multiline(snippet).font(egui::TextStyle::Monospace).desired_rows(4));
+                copy = ui.button("Copy snippet").clicked();
+            },
+        );
+        if copy {
+            ui.ctx().copy_text(snippet.clone());
+        }
+        if !open {
+            self.embed_snippet = None;
+        }
     }
 
     fn top_bar(&mut self, ui: &mut Ui) {
@@ -247,7 +354,17 @@ impl RotlabApp {
                     let name = self.scenes[i].info().name;
                     self.apply_state(&format!("scene={name}"), now);
                 }
-                ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), theme_picker);
+                ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+                    theme_picker(ui);
+                    if ui.button("Embed").on_hover_text("An <iframe> snippet for this view").clicked() {
+                        self.embed_snippet = Some(self.embed_snippet());
+                    }
+                    if ui.button("Share").on_hover_text("Copy a link to exactly this view").clicked() {
+                        ui.ctx().copy_text(self.share_url());
+                        let now = ui.input(|i| i.time);
+                        self.notes.push(Note { text: "Link to this view copied.".into(), until: now + 3.0 });
+                    }
+                });
             });
         });
     }

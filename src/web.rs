@@ -3,7 +3,8 @@
 //! Page contract (tests rely on it): after the first rendered frame `body.dataset.appReady`
 //! is `webgpu` or `webgl2` and `performance.mark("rotlab:first-frame")` is set;
 //! `body.dataset.rotlabState` and `location.hash` always hold the current state; a
-//! `hashchange` or a `rotlab:set` message from the parent applies a new state; a panic sets
+//! `hashchange` or a `rotlab:set` message from the parent applies a new state;
+//! `body.dataset.frames` counts frames laid out (idle benchmarks); a panic sets
 //! `body.dataset.appPanic` and shows a message in `#rotlab-status`.
 
 use crate::app::{Host, RotlabApp};
@@ -65,6 +66,7 @@ fn install_panic_hook() {
 struct Inbox {
     pending: Option<String>,
     ctx: Option<egui::Context>,
+    force_publish: bool,
 }
 
 struct WebHost {
@@ -110,6 +112,8 @@ impl WebHost {
                 {
                     let mut ib = ib.borrow_mut();
                     ib.pending = Some(state);
+                    // Answer every `rotlab:set`, even one that changes nothing.
+                    ib.force_publish = true;
                     if let Some(ctx) = &ib.ctx {
                         ctx.request_repaint();
                     }
@@ -136,7 +140,10 @@ impl Host for WebHost {
     }
 
     fn publish(&mut self, state: &str) {
-        if state == self.published {
+        let forced = std::mem::take(&mut self.inbox.borrow_mut().force_publish);
+        // A hash edit that the app rewrote (unknown keys dropped, values re-printed) must be
+        // written back too, so the address bar stays a true deep link.
+        if state == self.published && !forced && location_hash() == state {
             return;
         }
         self.published = state.to_owned();
@@ -157,6 +164,30 @@ impl Host for WebHost {
             let _ = js_sys::Reflect::set(&msg, &"type".into(), &"rotlab:state".into());
             let _ = js_sys::Reflect::set(&msg, &"state".into(), &state.into());
             let _ = parent.post_message(&msg, "*");
+        }
+    }
+
+    fn page_url(&self) -> Option<String> {
+        let href = web_sys::window()?.location().href().ok()?;
+        Some(href.split('#').next().unwrap_or_default().to_owned())
+    }
+
+    fn announce(&mut self, text: &str) {
+        if let Some(el) = web_sys::window()
+            .and_then(|w| w.document())
+            .and_then(|d| d.get_element_by_id("rotlab-live"))
+        {
+            el.set_text_content(Some(text));
+        }
+    }
+
+    fn is_offscreen(&self) -> bool {
+        body().is_some_and(|b| b.dataset().get("offscreen").as_deref() == Some("1"))
+    }
+
+    fn frame_done(&mut self, n: u64) {
+        if let Some(body) = body() {
+            let _ = body.dataset().set("frames", &n.to_string());
         }
     }
 

@@ -4,7 +4,6 @@
 use rotlab::app::{RotlabApp, StaticHost};
 use rotlab::ui::viewport::Orbit;
 
-const SCENES: [&str; 4] = ["representations", "euler", "gimbal", "slerp"];
 
 fn app(state: &str) -> RotlabApp {
     let ctx = egui::Context::default();
@@ -13,7 +12,9 @@ fn app(state: &str) -> RotlabApp {
 
 #[test]
 fn every_scene_round_trips_its_state() {
-    for s in SCENES {
+    let names: Vec<&str> = rotlab::scenes::registry().iter().map(|s| s.info().name).collect();
+    assert!(names.len() >= 4, "{names:?}");
+    for s in names {
         let first = app(&format!("scene={s}")).state_string();
         assert!(first.starts_with(&format!("scene={s}")), "{first}");
         let second = app(&first).state_string();

@@ -221,7 +221,37 @@ window.addEventListener('unhandledrejection', (event) => {
 
 // --- main -------------------------------------------------------------------------------------
 
+// Visibility. IntersectionObserver reports against the top-level viewport even inside an
+// iframe, so an embed knows when it is scrolled out of sight: it then sets
+// `data-offscreen="1"` (the app stops animating and polls slowly), and it starts the app only
+// when first near the viewport, so a course page with many embeds does not start them all at once.
+let markVisible;
+const firstVisible = new Promise((resolve) => {
+  markVisible = resolve;
+});
+function watchVisibility() {
+  if (typeof IntersectionObserver !== 'function' || !canvas) {
+    markVisible();
+    return;
+  }
+  const io = new IntersectionObserver(
+    (entries) => {
+      for (const entry of entries) {
+        if (entry.isIntersecting) {
+          delete document.body.dataset.offscreen;
+          markVisible();
+        } else {
+          document.body.dataset.offscreen = '1';
+        }
+      }
+    },
+    { rootMargin: '150px' },
+  );
+  io.observe(canvas);
+}
+
 async function main() {
+  watchVisibility();
   if (!canvas || !(canvas instanceof HTMLCanvasElement)) {
     showError('start', 'rotlab could not start', 'The page has no <canvas id="rotlab-canvas">.');
     return;
@@ -287,6 +317,7 @@ async function main() {
 
   try {
     await app.default({ module_or_path: wasmSource });
+    await firstVisible;
     await app.start(canvas);
   } catch (err) {
     clearTimeout(slow);

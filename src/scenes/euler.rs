@@ -173,6 +173,37 @@ impl Scene for Euler {
         }
     }
 
+    fn describe(&self) -> String {
+        let k: Vec<String> = self
+            .keys
+            .iter()
+            .map(|k| format!("({}°, {}°, {}°)", fmt_num(k[0], 1), fmt_num(k[1], 1), fmt_num(k[2], 1)))
+            .collect();
+        match self.part {
+            Part::Same => {
+                let img = self.quat(self.keys[0]) * DVec3::X;
+                format!(
+                    "Sequence {}: {} and {} both send +x to ({}, {}, {}), {}° apart as rotations.",
+                    self.seq.name(),
+                    k[0],
+                    k[1],
+                    fmt_num(img.x, 3),
+                    fmt_num(img.y, 3),
+                    fmt_num(img.z, 3),
+                    fmt_num(math::quat_angle_between(self.quat(self.keys[0]), self.quat(self.keys[1])).to_degrees(), 1)
+                )
+            }
+            Part::Paths => format!(
+                "Sequence {}: from {} to {} (left) and to {} (right), t = {}.",
+                self.seq.name(),
+                k[0],
+                k[1],
+                k[2],
+                fmt_num(self.t, 2)
+            ),
+        }
+    }
+
     fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
         ui.horizontal(|ui| {
             if ui.selectable_label(self.part == Part::Same, "Same image of +x").clicked() && self.part != Part::Same {

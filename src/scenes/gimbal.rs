@@ -290,6 +290,21 @@ impl Scene for Gimbal {
         }
     }
 
+    fn describe(&self) -> String {
+        let a = self.angles_deg;
+        let f = self.freedom();
+        format!(
+            "Gimbal in sequence {}: angles {}°, {}°, {}°. Freedom {}{}. Rotation {}.",
+            self.seq.name(),
+            fmt_num(a[0], 1),
+            fmt_num(a[1], 1),
+            fmt_num(a[2], 1),
+            fmt_num(f, 2),
+            if f < LOCKED { ": gimbal lock, one degree of freedom lost" } else { "" },
+            super::describe_rotation(self.rotation())
+        )
+    }
+
     fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
         let warn = to_egui(theme.warning());
         ui.heading("Euler sequence");

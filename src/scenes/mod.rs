@@ -5,10 +5,17 @@ use crate::render::Camera;
 use crate::spec::hash::HashState;
 use crate::ui::{Theme, viewport::Orbit};
 
+// One line per scene file (helpers add theirs at their marker).
 pub mod euler;
 pub mod gimbal;
 pub mod representations;
 pub mod slerp;
+// mod: matrix-drift
+// mod: axis-angle
+// mod: quaternion
+// mod: squad
+// mod: paths
+// mod: arcball
 
 /// What a scene's view gets from the app each frame.
 pub struct SceneCx<'a> {
@@ -54,15 +61,45 @@ pub trait Scene {
     fn is_animating(&self) -> bool {
         false
     }
+
+    /// The key values in words and numbers, for screen readers (mirrored into a DOM live region
+    /// on the web, where the canvas alone is invisible to them). One or two short sentences.
+    fn describe(&self) -> String {
+        String::new()
+    }
+}
+
+/// A rotation in words: "49.2° about (0.169, 0.713, 0.680); quaternion w x y z = (…)".
+pub fn describe_rotation(q: glam::DQuat) -> String {
+    use crate::ui::widgets::fmt_num;
+    let aa = crate::math::axis_angle_from_quat(q);
+    let w = crate::math::to_wxyz(q);
+    format!(
+        "{} degrees about ({}, {}, {}); quaternion w, x, y, z = ({}, {}, {}, {})",
+        fmt_num(aa.angle.to_degrees(), 1),
+        fmt_num(aa.axis.x, 3),
+        fmt_num(aa.axis.y, 3),
+        fmt_num(aa.axis.z, 3),
+        fmt_num(w[0], 4),
+        fmt_num(w[1], 4),
+        fmt_num(w[2], 4),
+        fmt_num(w[3], 4)
+    )
 }
 
 /// Every scene, in lecture order.
 pub fn registry() -> Vec<Box<dyn Scene>> {
     vec![
         Box::new(representations::Representations::default()),
+        // registry: matrix-drift
         Box::new(euler::Euler::default()),
         Box::new(gimbal::Gimbal::default()),
+        // registry: axis-angle
+        // registry: quaternion
         Box::new(slerp::Slerp::default()),
+        // registry: squad
+        // registry: paths
+        // registry: arcball
     ]
 }
 

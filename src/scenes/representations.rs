@@ -92,6 +92,19 @@ impl Scene for Representations {
         state.set("seq", self.seq.name());
     }
 
+    fn describe(&self) -> String {
+        let e = math::euler_from_quat_deg(self.seq, self.q);
+        format!(
+            "Rotation {}. Euler {} angles {}°, {}°, {}°{}.",
+            super::describe_rotation(self.q),
+            self.seq.name(),
+            fmt_num(e.angles[0], 1),
+            fmt_num(e.angles[1], 1),
+            fmt_num(e.angles[2], 1),
+            if e.gimbal_lock { ", at gimbal lock" } else { "" }
+        )
+    }
+
     fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
         ui.heading("Quaternion (4 numbers, unit length)");
         let mut wxyz = math::to_wxyz(self.q);

@@ -33,8 +33,9 @@ static INFO: SceneInfo = SceneInfo {
 const SAMPLES: usize = 128;
 const TICKS: usize = 10;
 
+/// How S³ is squashed into 3-D (`proj` in the URL; shared with the squad scene).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Projection {
+pub(crate) enum Projection {
     Stereo,
     Ortho,
 }
@@ -106,6 +107,49 @@ pub fn orthographic(q: DQuat) -> DVec3 {
     DVec3::new(q.x, q.y, q.z)
 }
 
+/// `q` projected to 3-D by `proj`; `None` at infinity (stereographic, near −1).
+pub(crate) fn project_s3(proj: Projection, q: DQuat) -> Option<DVec3> {
+    match proj {
+        Projection::Stereo => stereographic(q),
+        Projection::Ortho => Some(orthographic(q)),
+    }
+}
+
+/// The S³ reference picture under `proj` (shared with the squad scene): the shell (180°
+/// rotations, stereographic; or |v| = 1 where w = 0, orthographic) with the 90° shell, the
+/// rotations about x, y, z through the identity as axis lines, and the identity itself.
+pub(crate) fn draw_s3_reference(
+    d: &mut DrawData,
+    labels: &mut Vec<(DVec3, String, Color)>,
+    theme: &Theme,
+    proj: Projection,
+) {
+    let fg = theme.foreground();
+    d.sphere(DVec3::ZERO, 1.0, theme.faint().with_alpha(0.08)).rim = 0.35;
+    d.circle(DVec3::ZERO, DVec3::Y, 1.0, 96, Stroke::new(theme.faint(), 1.5));
+    if proj == Projection::Stereo {
+        // 90° rotations lie on the sphere of radius tan(22.5°).
+        let r = 22.5f64.to_radians().tan();
+        d.circle(DVec3::ZERO, DVec3::Y, r, 64, Stroke::new(theme.faint().with_alpha(0.8), 1.0).dashed(0.05));
+        labels.push((DVec3::new(r * 0.72, 0.0, r * 0.72), "90°".into(), theme.faint()));
+        labels.push((DVec3::new(0.72, 0.0, 0.72), "180°".into(), theme.faint()));
+    }
+    // Rotations about x, y, z through the identity: great circles, drawn as axis lines.
+    for i in 0..3 {
+        let c = theme.axis(i).with_alpha(0.55);
+        let pts: Vec<DVec3> = (0..=64)
+            .filter_map(|k| {
+                let a = -std::f64::consts::PI + k as f64 / 64.0 * std::f64::consts::TAU;
+                project_s3(proj, math::quat_from_elementary(i, a * 2.0 * 0.999))
+            })
+            .filter(|p| p.length() < 1.001)
+            .collect();
+        d.polyline(&pts, Stroke::new(c, 1.5));
+    }
+    d.point(DVec3::ZERO, fg, 9.0);
+    labels.push((DVec3::ZERO, "1 (identity)".into(), fg));
+}
+
 impl Slerp {
     fn path(&self, method: InterpMethod) -> Option<RotationPath> {
         RotationPath::from_two(method, self.from, self.to, self.long_way)
@@ -117,10 +161,7 @@ impl Slerp {
     }
 
     fn project(&self, q: DQuat) -> Option<DVec3> {
-        match self.proj {
-            Projection::Stereo => stereographic(q),
-            Projection::Ortho => Some(orthographic(q)),
-        }
+        project_s3(self.proj, q)
     }
 
     /// Projected polyline of a path, split where it leaves for infinity.
@@ -144,30 +185,7 @@ impl Slerp {
 
     fn draw_s3(&self, d: &mut DrawData, labels: &mut Vec<(DVec3, String, Color)>, theme: &Theme) {
         let fg = theme.foreground();
-        // The shell: 180° rotations (stereographic) or |v| = 1 where w = 0 (orthographic).
-        d.sphere(DVec3::ZERO, 1.0, theme.faint().with_alpha(0.08)).rim = 0.35;
-        d.circle(DVec3::ZERO, DVec3::Y, 1.0, 96, Stroke::new(theme.faint(), 1.5));
-        if self.proj == Projection::Stereo {
-            // 90° rotations lie on the sphere of radius tan(22.5°).
-            let r = 22.5f64.to_radians().tan();
-            d.circle(DVec3::ZERO, DVec3::Y, r, 64, Stroke::new(theme.faint().with_alpha(0.8), 1.0).dashed(0.05));
-            labels.push((DVec3::new(r * 0.72, 0.0, r * 0.72), "90°".into(), theme.faint()));
-            labels.push((DVec3::new(0.72, 0.0, 0.72), "180°".into(), theme.faint()));
-        }
-        // Rotations about x, y, z through the identity: great circles, drawn as axis lines.
-        for i in 0..3 {
-            let c = theme.axis(i).with_alpha(0.55);
-            let pts: Vec<DVec3> = (0..=64)
-                .filter_map(|k| {
-                    let a = -std::f64::consts::PI + k as f64 / 64.0 * std::f64::consts::TAU;
-                    self.project(math::quat_from_elementary(i, a * 2.0 * 0.999))
-                })
-                .filter(|p| p.length() < 1.001)
-                .collect();
-            d.polyline(&pts, Stroke::new(c, 1.5));
-        }
-        d.point(DVec3::ZERO, fg, 9.0);
-        labels.push((DVec3::ZERO, "1 (identity)".into(), fg));
+        draw_s3_reference(d, labels, theme, self.proj);
 
         // Keys and their antipodes (the double cover).
         let to_drawn =
@@ -336,6 +354,16 @@ impl Scene for Slerp {
         }
     }
 
+    fn describe(&self) -> String {
+        format!(
+            "{} from q0 to q1{}, t = {}: rotation {}.",
+            self.method.name(),
+            if self.long_way { " the long way" } else { "" },
+            fmt_num(self.t, 2),
+            super::describe_rotation(self.current())
+        )
+    }
+
     fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
         let warn = to_egui(theme.warning());
         ui.add(egui::Slider::new(&mut self.t, 0.0..=1.0).text("t").fixed_decimals(3));
@@ -357,8 +385,13 @@ impl Scene for Slerp {
         ui.checkbox(&mut self.long_way, "Long way (through −q1)");
         let dot = self.from.dot(self.to);
         let short = math::quat_angle_between(self.from, self.to).to_degrees();
+        let flip = if dot < 0.0 {
+            "q0·q1 < 0, so slerp flips q1 to −q1 (the same rotation) to take the short way."
+        } else {
+            "q0·q1 ≥ 0: q1 is already on q0's side, so slerp's arc is the short way."
+        };
         ui.label(format!(
-            "q0·q1 = {}. Short way turns {}°, the long way {}°: slerp takes the short way by flipping q1 to the hemisphere of q0.",
+            "q0·q1 = {}. The short way turns {}°, the long way {}°. {flip}",
             fmt_num(dot, 3),
             fmt_num(short, 1),
             fmt_num(360.0 - short, 1)

@@ -51,9 +51,21 @@ const GPU_ERROR_WARNINGS = [
   /\bDevice was lost\b|\bCONTEXT_LOST_WEBGL\b/,
 ];
 
-const HASH_STATE = 'scene=slerp&rot=euler:XYZ:30,40,50';
+const HASH_STATE = 'scene=representations&rot=euler:XYZ:30,40,50';
 
 const timings = {};
+
+const GIMBAL_LOCKED = 'scene=gimbal&seq=XYZ&rot=euler:XYZ:30,90,10';
+const GIMBAL_UNLOCKED = 'scene=gimbal&seq=XYZ&rot=euler:XYZ:30,20,10';
+// One deep link per scene; each must open on its scene and keep every key it names.
+const SCENE_LINKS = [
+  { name: 'representations', state: 'scene=representations&rot=euler:xyz:20,30,40' },
+  { name: 'euler', state: 'scene=euler&part=paths&t=0.6' },
+  { name: 'gimbal', state: GIMBAL_LOCKED },
+  { name: 'slerp', state: 'scene=slerp&proj=ortho&t=0.5' },
+];
+const WARNING_RGB = [0xcc, 0x79, 0xa7]; // palette::WARNING, the gimbal-lock highlight
+const WARNING_TOLERANCE = 24;
 
 // --- helpers ------------------------------------------------------------------------------------
 
@@ -226,6 +238,42 @@ function diffFraction(a, b, box) {
     }
   }
   return changed / ((x1 - x0) * (y1 - y0));
+}
+
+// Pixels of the canvas area within ±tol per channel of rgb.
+function countNear(png, box, rgb, tol) {
+  const { x0, y0, x1, y1 } = cropBox(png, box);
+  let n = 0;
+  for (let y = y0; y < y1; y++) {
+    for (let x = x0; x < x1; x++) {
+      const i = (y * png.width + x) * 4;
+      if (
+        Math.abs(png.data[i] - rgb[0]) <= tol &&
+        Math.abs(png.data[i + 1] - rgb[1]) <= tol &&
+        Math.abs(png.data[i + 2] - rgb[2]) <= tol
+      ) {
+        n++;
+      }
+    }
+  }
+  return n;
+}
+
+function assertNotBlank(png, box, what) {
+  const stats = colourStats(png, box);
+  assert.ok(stats.distinct >= 32, `${what}: only ${stats.distinct} distinct colours in the canvas area: blank?`);
+  assert.ok(stats.dominantFraction < 0.98, `${what}: one colour covers ${(100 * stats.dominantFraction).toFixed(1)} % of the canvas`);
+  return stats;
+}
+
+// Does the state's value for `key` say what the link gave (values may be re-printed)?
+function sameValue(key, given, seen) {
+  if (seen === undefined) return false;
+  if (given === seen) return true;
+  if (['rot', 'from', 'to', 'cam'].includes(key)) return sameRotation(given, seen);
+  const a = Number(given);
+  const b = Number(seen);
+  return given.trim() !== '' && Number.isFinite(a) && Number.isFinite(b) && Math.abs(a - b) <= 1e-6;
 }
 
 async function settle(page, ms = 600) {
@@ -409,6 +457,10 @@ for (const { backend, args, colorScheme } of [
     let page;
     let watcher;
     let box;
+    let scenePage; // a second tab, reloaded for every deep link below
+    let sceneWatcher;
+    const sceneStates = {}; // scene name -> data-rotlab-state after loading its link
+    const sceneShots = {}; // scene name -> decoded screenshot
 
     before(async () => {
       browser = await launch(args);
@@ -418,6 +470,8 @@ for (const { backend, args, colorScheme } of [
     });
 
     after(async () => {
+      if (sceneWatcher) saveText(`e2e-${backend}-scenes-console.txt`, `${sceneWatcher.lines.join('\n')}\n`);
+      if (scenePage) await scenePage.close().catch(() => {});
       if (watcher) saveText(`e2e-${backend}-console.txt`, `${watcher.lines.join('\n')}\n`);
       if (page) await page.screenshot({ path: path.join(ARTIFACTS, `e2e-${backend}-final.png`) }).catch(() => {});
       if (browser) await browser.close();
@@ -477,6 +531,14 @@ for (const { backend, args, colorScheme } of [
         `canvas does not fill the page: ${JSON.stringify(geometry)}`,
       );
       assert.ok(geometry.bufW > 0 && geometry.bufH > 0, `canvas has no drawing buffer: ${JSON.stringify(geometry)}`);
+    });
+
+    test('with no hash, opens on the slerp scene', async () => {
+      assert.ok(box, 'the app did not start');
+      const sig = await bodySignals(page);
+      log(`${backend}: state with no hash: ${sig.rotlabState}`);
+      assert.ok(sig.rotlabState, `no data-rotlab-state after start: ${JSON.stringify(sig)}`);
+      assert.ok(sig.rotlabState.startsWith('scene=slerp'), `default state does not start with scene=slerp: ${sig.rotlabState}`);
     });
 
     test('canvas is not blank', async () => {
@@ -548,7 +610,7 @@ for (const { backend, args, colorScheme } of [
         const deep = await page.context().newPage();
         const deepWatcher = watch(deep);
         try {
-          await deep.goto(`${server.url}index.html#rot=${rot}`, { waitUntil: 'load' });
+          await deep.goto(`${server.url}index.html#scene=gimbal&rot=${rot}`, { waitUntil: 'load' });
           await deep.waitForFunction(
             () => document.body.dataset.appReady || document.body.dataset.appPanic !== undefined,
             null,
@@ -577,6 +639,95 @@ for (const { backend, args, colorScheme } of [
       const sig = await bodySignals(page);
       assert.equal(sig.appPanic, undefined, `app panicked: ${sig.appPanic}`);
       assert.deepEqual(watcher.problems, [], `page reported problems:\n${watcher.problems.join('\n')}`);
+    });
+
+    // Loads index.html#state as a fresh document in the scene tab; resolves once the app is
+    // ready and has published its state. Returns the state, the canvas box and the problems
+    // (console errors etc.) reported during this load.
+    async function openState(state) {
+      if (!scenePage) {
+        scenePage = await page.context().newPage();
+        sceneWatcher = watch(scenePage);
+      }
+      const p = scenePage;
+      await p.goto('about:blank');
+      const firstProblem = sceneWatcher.problems.length;
+      const t0 = Date.now();
+      await p.goto(`${server.url}index.html#${state}`, { waitUntil: 'load' });
+      try {
+        await p.waitForFunction(
+          () => {
+            const d = document.body.dataset;
+            return d.appReady || d.appPanic !== undefined || d.appError;
+          },
+          null,
+          { timeout: READY_TIMEOUT_MS, polling: 100 },
+        );
+      } catch (err) {
+        const sig = await bodySignals(p).catch(() => ({}));
+        throw new Error(`#${state}: no appReady within ${READY_TIMEOUT_MS} ms (${err.message}); page signals: ${JSON.stringify(sig)}`);
+      }
+      let sig = await bodySignals(p);
+      assert.equal(sig.appPanic, undefined, `#${state}: app panicked: ${sig.appPanic}`);
+      assert.equal(sig.appError, undefined, `#${state}: loader reported ${sig.appError}: ${sig.statusText}`);
+      assert.equal(sig.appReady, backend, `#${state}: expected backend ${backend}, app reports ${sig.appReady}`);
+      await pollUntil(async () => ({ ok: !!(await bodySignals(p)).rotlabState }), 10_000, `data-rotlab-state after #${state}`);
+      await settle(p);
+      sig = await bodySignals(p);
+      const geometry = await p.evaluate(() => {
+        const r = document.getElementById('rotlab-canvas').getBoundingClientRect();
+        return { x: r.x, y: r.y, width: r.width, height: r.height };
+      });
+      return { state: sig.rotlabState, box: geometry, loadMs: Date.now() - t0, problems: sceneWatcher.problems.slice(firstProblem) };
+    }
+
+    for (const { name, state } of SCENE_LINKS) {
+      test(`scene ${name}: opens from its deep link and renders`, async () => {
+        assert.ok(box, 'the app did not start');
+        const seen = await openState(state);
+        log(`${backend}: #${state} -> ${seen.state} (${seen.loadMs} ms)`);
+        sceneStates[name] = seen.state;
+        const png = await screenshot(scenePage, `scene-${name}-${backend}.png`);
+        sceneShots[name] = png;
+        assert.ok(seen.state.startsWith(`scene=${name}`), `state does not start with scene=${name}: ${seen.state}`);
+        const given = parseState(state);
+        const got = parseState(seen.state);
+        for (const [key, value] of given) {
+          assert.ok(got.has(key), `key ${key} of #${state} is missing from the state ${seen.state}`);
+          assert.ok(sameValue(key, value, got.get(key)), `${key}=${value} became ${key}=${got.get(key)} (state ${seen.state})`);
+        }
+        const stats = assertNotBlank(png, seen.box, `scene ${name}`);
+        log(`${backend}: scene ${name}: ${stats.distinct} distinct colours, dominant ${(100 * stats.dominantFraction).toFixed(1)} %`);
+        assert.deepEqual(seen.problems, [], `#${state} reported problems:\n${seen.problems.join('\n')}`);
+      });
+
+      test(`scene ${name}: deep link round-trips`, async () => {
+        const first = sceneStates[name];
+        assert.ok(first, `scene ${name} did not load`);
+        const again = await openState(first);
+        log(`${backend}: round trip #${first} -> ${again.state}`);
+        assert.equal(again.state, first, 'reloading the page from its own state gives another state');
+        assert.deepEqual(again.problems, [], `#${first} reported problems:\n${again.problems.join('\n')}`);
+      });
+    }
+
+    test('gimbal lock is highlighted in the warning colour', async () => {
+      const locked = sceneShots.gimbal;
+      assert.ok(locked && sceneStates.gimbal, 'the gimbal scene did not load');
+      assert.equal(SCENE_LINKS.find((l) => l.name === 'gimbal').state, GIMBAL_LOCKED, 'the gimbal screenshot is not of the locked link');
+      const unlockedLoad = await openState(GIMBAL_UNLOCKED);
+      const unlocked = await screenshot(scenePage, `scene-gimbal-unlocked-${backend}.png`);
+      assert.deepEqual(unlockedLoad.problems, [], `#${GIMBAL_UNLOCKED} reported problems:\n${unlockedLoad.problems.join('\n')}`);
+      assertNotBlank(unlocked, unlockedLoad.box, 'unlocked gimbal');
+      const nLocked = countNear(locked, unlockedLoad.box, WARNING_RGB, WARNING_TOLERANCE);
+      const nUnlocked = countNear(unlocked, unlockedLoad.box, WARNING_RGB, WARNING_TOLERANCE);
+      timings[`${backend}-gimbal-warning-pixels`] = { locked: nLocked, unlocked: nUnlocked };
+      log(`${backend}: warning-coloured pixels: locked ${nLocked}, unlocked ${nUnlocked}`);
+      assert.ok(nLocked > 300, `only ${nLocked} warning-coloured pixels in the locked gimbal (#${GIMBAL_LOCKED})`);
+      assert.ok(
+        nLocked > 5 * nUnlocked,
+        `locked gimbal has ${nLocked} warning-coloured pixels, not > 5x the unlocked ${nUnlocked} (#${GIMBAL_UNLOCKED})`,
+      );
     });
   });
 }

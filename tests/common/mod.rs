@@ -1,0 +1,108 @@
+#![allow(dead_code)] // each test binary uses a different subset
+//! Golden-image machinery shared by the render tests: offscreen renders on the headless GPU
+//! (lavapipe in CI) compared with golden PNGs in `tests/golden/`. `UPDATE_GOLDEN=1 cargo test --test render_golden` re-blesses them; on a
+//! mismatch the actual image and a diff are written to `target/golden-failures/`.
+//!
+//! Tolerance: lavapipe is deterministic for one Mesa build, but other builds may differ in
+//! MSAA edge coverage and in the last bits of `pow`/`normalize`, which moves anti-aliased
+//! edge pixels by a few levels and rarely flips one. egui's text is tessellated on the CPU
+//! and identical everywhere. So: a pixel "differs" when a channel is off by more than
+//! 16/255, and at most 0.3 % of pixels may differ, with a mean absolute error under 0.6/255.
+
+use rotlab::headless::{HeadlessRenderer, RenderOptions};
+use rotlab::render::offscreen::{read_png, write_png};
+use std::path::{Path, PathBuf};
+use std::sync::{Mutex, OnceLock};
+
+const CHANNEL_TOLERANCE: u8 = 16;
+const MAX_DIFFERING_FRACTION: f64 = 0.003;
+const MAX_MEAN_ABS_ERROR: f64 = 0.6;
+
+pub fn renderer() -> &'static Mutex<HeadlessRenderer> {
+    static R: OnceLock<Mutex<HeadlessRenderer>> = OnceLock::new();
+    R.get_or_init(|| {
+        Mutex::new(HeadlessRenderer::new().unwrap_or_else(|e| {
+            panic!("golden renders need a GPU adapter (lavapipe: apt-get install mesa-vulkan-drivers): {e}")
+        }))
+    })
+}
+
+pub fn render(state: &str, w: u32, h: u32, dark: bool) -> Vec<u8> {
+    let mut r = renderer().lock().unwrap_or_else(|p| p.into_inner());
+    let opts = RenderOptions { width: w, height: h, pixels_per_point: 1.0, dark };
+    r.render(state, opts).unwrap_or_else(|e| panic!("render {state:?} failed: {e}"))
+}
+
+pub fn golden_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden")
+}
+
+pub struct Diff {
+    pub differing: usize,
+    pub mean_abs: f64,
+    pub image: Vec<u8>,
+}
+
+pub fn diff(a: &[u8], b: &[u8]) -> Diff {
+    let mut differing = 0;
+    let mut sum = 0u64;
+    let mut image = Vec::with_capacity(a.len());
+    for (pa, pb) in a.chunks_exact(4).zip(b.chunks_exact(4)) {
+        let d = pa.iter().zip(pb).take(3).map(|(x, y)| x.abs_diff(*y)).max().unwrap_or(0);
+        sum += pa.iter().zip(pb).take(3).map(|(x, y)| u64::from(x.abs_diff(*y))).sum::<u64>();
+        if d > CHANNEL_TOLERANCE {
+            differing += 1;
+            image.extend_from_slice(&[255, 0, 255, 255]);
+        } else {
+            let g = pa[1] / 3 + 170;
+            image.extend_from_slice(&[g, g, g, 255]);
+        }
+    }
+    Diff { differing, mean_abs: sum as f64 / (a.len() as f64 / 4.0 * 3.0), image }
+}
+
+pub fn check_golden(name: &str, state: &str, w: u32, h: u32, dark: bool) {
+    let actual = render(state, w, h, dark);
+    let path = golden_dir().join(format!("{name}.png"));
+    if std::env::var_os("UPDATE_GOLDEN").is_some() {
+        write_png(&path, w, h, &actual).expect("write golden");
+        eprintln!("blessed {}", path.display());
+        return;
+    }
+    let (gw, gh, golden) = read_png(&path)
+        .unwrap_or_else(|e| panic!("missing golden {name} ({e}); run with UPDATE_GOLDEN=1 to create it"));
+    let out = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/golden-failures");
+    if (gw, gh) != (w, h) {
+        panic!("golden {name} is {gw}x{gh}, render is {w}x{h}");
+    }
+    let d = diff(&actual, &golden);
+    let fraction = d.differing as f64 / f64::from(w * h);
+    if fraction > MAX_DIFFERING_FRACTION || d.mean_abs > MAX_MEAN_ABS_ERROR {
+        let _ = std::fs::create_dir_all(&out);
+        let _ = write_png(&out.join(format!("{name}.actual.png")), w, h, &actual);
+        let _ = write_png(&out.join(format!("{name}.diff.png")), w, h, &d.image);
+        panic!(
+            "{name}: {:.3}% of pixels differ by > {CHANNEL_TOLERANCE}/255 (allowed {:.3}%), mean abs error {:.3} \
+             (allowed {MAX_MEAN_ABS_ERROR}); wrote {}",
+            fraction * 100.0,
+            MAX_DIFFERING_FRACTION * 100.0,
+            d.mean_abs,
+            out.display()
+        );
+    }
+}
+
+
+/// Fraction of pixels that are not the background colour of the top-left corner.
+pub fn coverage(px: &[u8]) -> f64 {
+    let bg = &px[..3];
+    let n = px.chunks_exact(4).filter(|p| p.iter().zip(bg).any(|(a, b)| a.abs_diff(*b) > 24)).count();
+    n as f64 / (px.len() / 4) as f64
+}
+
+/// Pixels of the warning colour (#CC79A7, reddish purple), which only gimbal lock shows.
+pub fn warning_pixels(px: &[u8]) -> usize {
+    px.chunks_exact(4)
+        .filter(|p| p[0].abs_diff(0xCC) < 20 && p[1].abs_diff(0x79) < 20 && p[2].abs_diff(0xA7) < 20)
+        .count()
+}
