@@ -187,6 +187,7 @@ impl RotlabApp {
         }
         let theme = Theme::from_ctx(ui.ctx());
         self.notes.retain(|n| n.until > now);
+        self.presenter_keys(ui, now);
 
         if !self.embed {
             self.top_bar(ui);
@@ -278,6 +279,34 @@ impl RotlabApp {
         self.host.publish(&state);
         self.announce(now);
         self.host.frame_done(self.frames);
+    }
+
+    /// Presenter mode: PageDown / PageUp (and → / ← when no widget has keyboard focus) step
+    /// through each scene's preset steps, then on to the next scene in lecture order; the URL
+    /// follows. F2 toggles large type for the back of a lecture hall.
+    fn presenter_keys(&mut self, ui: &Ui, now: f64) {
+        let free = ui.ctx().memory(|m| m.focused().is_none());
+        let (next, prev, big) = ui.input(|i| {
+            (
+                i.key_pressed(egui::Key::PageDown) || (free && i.key_pressed(egui::Key::ArrowRight)),
+                i.key_pressed(egui::Key::PageUp) || (free && i.key_pressed(egui::Key::ArrowLeft)),
+                i.key_pressed(egui::Key::F2),
+            )
+        });
+        if big {
+            let zoom = ui.ctx().zoom_factor();
+            ui.ctx().set_zoom_factor(if zoom > 1.2 { 1.0 } else { 1.5 });
+        }
+        let delta = if next { 1 } else if prev { -1 } else { return };
+        if self.scenes[self.current].step(delta) {
+            return;
+        }
+        let n = self.scenes.len() as i64;
+        let target = (self.current as i64 + i64::from(delta)).rem_euclid(n) as usize;
+        let name = self.scenes[target].info().name;
+        let embed = self.embed;
+        self.apply_state(&format!("scene={name}"), now);
+        self.embed = embed;
     }
 
     /// The address of this state without embed mode (relative when the host has no URL).

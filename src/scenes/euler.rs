@@ -173,6 +173,16 @@ impl Scene for Euler {
         }
     }
 
+    /// Presenter steps: the same image of +x, then the two interpolation paths.
+    fn step(&mut self, delta: i32) -> bool {
+        match (self.part, delta > 0) {
+            (Part::Same, true) => *self = Self::for_part(Part::Paths),
+            (Part::Paths, false) => *self = Self::for_part(Part::Same),
+            _ => return false,
+        }
+        true
+    }
+
     fn describe(&self) -> String {
         let k: Vec<String> = self
             .keys

@@ -290,6 +290,24 @@ impl Scene for Gimbal {
         }
     }
 
+    /// Presenter steps: free → middle 60° → 85° → lock → the lock demonstration.
+    fn step(&mut self, delta: i32) -> bool {
+        let lock = self.lock_angle();
+        // Presets as distances of the middle angle from its singular value.
+        let presets: [(f64, bool); 5] = [(50.0, false), (30.0, false), (5.0, false), (0.0, false), (0.0, true)];
+        let dist = (self.angles_deg[1] - lock).abs();
+        let current = presets.iter().rposition(|(d, demo)| dist <= d + 1e-9 && (*demo == self.demo || !demo)).unwrap_or(0);
+        let next = current as i64 + i64::from(delta);
+        if next < 0 || next >= presets.len() as i64 {
+            return false;
+        }
+        let (d, demo) = presets[next as usize];
+        let sign = if self.seq.is_tait_bryan() { -1.0 } else { 1.0 };
+        self.angles_deg[1] = lock + sign * d;
+        self.demo = demo;
+        true
+    }
+
     fn describe(&self) -> String {
         let a = self.angles_deg;
         let f = self.freedom();

@@ -10,10 +10,10 @@ pub mod euler;
 pub mod gimbal;
 pub mod representations;
 pub mod slerp;
-// mod: matrix-drift
+pub mod matrix_drift;
 // mod: axis-angle
-// mod: quaternion
-// mod: squad
+pub mod quaternion;
+pub mod squad;
 // mod: paths
 // mod: arcball
 
@@ -62,6 +62,12 @@ pub trait Scene {
         false
     }
 
+    /// Presenter mode: moves through the scene's own preset steps by `delta` (±1). Returns false
+    /// when there is no further step that way, and the app moves to the next or previous scene.
+    fn step(&mut self, _delta: i32) -> bool {
+        false
+    }
+
     /// The key values in words and numbers, for screen readers (mirrored into a DOM live region
     /// on the web, where the canvas alone is invisible to them). One or two short sentences.
     fn describe(&self) -> String {
@@ -91,13 +97,13 @@ pub fn describe_rotation(q: glam::DQuat) -> String {
 pub fn registry() -> Vec<Box<dyn Scene>> {
     vec![
         Box::new(representations::Representations::default()),
-        // registry: matrix-drift
+        Box::new(matrix_drift::MatrixDrift::default()),
         Box::new(euler::Euler::default()),
         Box::new(gimbal::Gimbal::default()),
         // registry: axis-angle
-        // registry: quaternion
+        Box::new(quaternion::Quaternion::default()),
         Box::new(slerp::Slerp::default()),
-        // registry: squad
+        Box::new(squad::Squad::default()),
         // registry: paths
         // registry: arcball
     ]

@@ -354,6 +354,25 @@ impl Scene for Slerp {
         }
     }
 
+    /// Presenter steps: stereographic → orthographic (with the raw chord) → the long way.
+    fn step(&mut self, delta: i32) -> bool {
+        let now = match (self.proj, self.long_way) {
+            (Projection::Stereo, false) => 0,
+            (Projection::Ortho, false) => 1,
+            _ => 2,
+        };
+        let next = now + delta;
+        let (proj, long) = match next {
+            0 => (Projection::Stereo, false),
+            1 => (Projection::Ortho, false),
+            2 => (Projection::Ortho, true),
+            _ => return false,
+        };
+        self.proj = proj;
+        self.long_way = long;
+        true
+    }
+
     fn describe(&self) -> String {
         format!(
             "{} from q0 to q1{}, t = {}: rotation {}.",

@@ -3,9 +3,11 @@
 //! - [`rotation`]: the rotation spec (`wxyz:`, `xyzw:`, `euler:SEQ:`, `euler-rad:SEQ:`,
 //!   `axis-angle:`, `rotvec:`, `matrix:`), its parser and printers.
 //! - [`hash`]: the URL-hash deep-link state `scene=NAME&key=value&…`.
+//! - [`code`]: a rotation as a line of scipy, glam, three.js or Eigen code.
 //!
 //! Both never panic on any input. Everything is re-exported here.
 
+pub mod code;
 pub mod hash;
 pub mod rotation;
 

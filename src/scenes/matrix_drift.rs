@@ -1,0 +1,1348 @@
+//! `matrix-drift`: a rotation matrix has 9 numbers for 3 degrees of freedom, and spinning it by
+//! adding its derivative each frame (`R += dt [ω]× R`) makes it scale and shear (slide
+//! "Rotation Matrix": "drifting matrices is very bad", Gram–Schmidt, "difficult to interpolate
+//! between matrices"). Three parts: the drift itself (f32 beside f64, with live plots of
+//! `‖RᵀR − I‖` and `det R`), four repairs of the same drifted matrix that disagree, and the
+//! element-wise lerp between two rotation matrices.
+
+use super::{Scene, SceneCx, SceneInfo, read_rotation};
+use crate::math::{self, DriftSample, OrthoMethod};
+use crate::render::draw::Stroke;
+use crate::render::mesh::MeshId;
+use crate::render::{Color, DrawData};
+use crate::spec::hash::HashState;
+use crate::spec::rotation::{
+    format_number, format_number_sci, format_quat_spec, ortho_method_from_name, ortho_method_name, parse_number,
+    parse_rotation,
+};
+use crate::ui::theme::to_egui;
+use crate::ui::viewport::split_rect;
+use crate::ui::widgets::fmt_num;
+use crate::ui::{Theme, View};
+use egui::{Align2, Color32, FontId, Pos2, Rect, RichText, Ui, Vec2};
+use glam::{DMat3, DMat4, DQuat, DVec3, Mat3};
+
+static INFO: SceneInfo = SceneInfo {
+    name: "matrix-drift",
+    title: "Rotation matrices drift",
+    slides: "Rotation Matrix (drift, Gram–Schmidt, interpolation)",
+    caption: "Spinning a matrix by adding its derivative, R += dt [ω]× R, is a forward-Euler step: each \
+              step multiplies R by I + dt [ω]×, which is not a rotation: it stretches everything \
+              perpendicular to ω by √(1 + dt²|ω|²), so det R grows as (1 + dt²|ω|²)^n and the object \
+              scales and shears. That drift is the method, not rounding: f32 (left) and f64 (right) \
+              drift alike with big steps. Only with tiny steps does f32's rounding take over. \
+              Gram–Schmidt (columns or rows), polar decomposition and a trip through a quaternion each \
+              repair the matrix, into different rotations. Lerping two rotation matrices entry by entry \
+              gives a matrix that is no rotation either.",
+    keys: &["part", "axis", "rate", "dt", "spf", "steps", "play", "fix", "from", "to", "t"],
+};
+
+/// Which of the slide's three points is shown.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Part {
+    /// f32 and f64 drifting side by side, plots below.
+    Drift,
+    /// The drifted f64 matrix and four repairs of it.
+    Repair,
+    /// Element-wise lerp between two rotation matrices.
+    Lerp,
+}
+
+impl Part {
+    const NAMES: [&'static str; 3] = ["drift", "repair", "lerp"];
+
+    fn name(self) -> &'static str {
+        match self {
+            Part::Drift => "drift",
+            Part::Repair => "repair",
+            Part::Lerp => "lerp",
+        }
+    }
+
+    fn from_name(s: &str) -> Part {
+        match s {
+            "repair" => Part::Repair,
+            "lerp" => Part::Lerp,
+            _ => Part::Drift,
+        }
+    }
+}
+
+/// The repairs, in table order.
+pub(crate) const METHODS: [OrthoMethod; 4] =
+    [OrthoMethod::GramSchmidtColumns, OrthoMethod::GramSchmidtRows, OrthoMethod::Polar, OrthoMethod::ViaQuat];
+/// Short names for the table and labels.
+const SHORT: [&str; 4] = ["GS col", "GS row", "polar", "quat"];
+const LONG: [&str; 4] = ["Gram–Schmidt, columns", "Gram–Schmidt, rows", "Polar decomposition", "Via a quaternion"];
+
+const DEFAULT_AXIS: DVec3 = DVec3::new(0.4, 1.0, 0.25);
+const DEFAULT_RATE_DEG: f64 = 90.0;
+const DEFAULT_DT: f64 = 0.05;
+const DEFAULT_SPF: usize = 1;
+const DEFAULT_STEPS: usize = 80;
+const DT_RANGE: std::ops::RangeInclusive<f64> = 1e-7..=0.5;
+const RATE_RANGE: std::ops::RangeInclusive<f64> = -720.0..=720.0;
+const SPF_MAX: usize = 100_000;
+const STEPS_MAX: usize = 2_000_000;
+/// The integration stops when a column of R grows past this length (keeps the picture sane).
+const GROWTH_LIMIT: f64 = 2.5;
+/// Plot points kept (the stride doubles when exceeded).
+const MAX_SAMPLES: usize = 1024;
+/// Object scale in the views (the airplane is about 2 long).
+const OBJECT_SCALE: f64 = 0.62;
+
+fn default_from() -> DQuat {
+    math::quat_from_euler_deg(math::EulerSeq::from_name("xyz").unwrap_or(math::EulerSeq::ALL[0]), [-20.0, 10.0, 0.0])
+}
+
+fn default_to() -> DQuat {
+    math::quat_from_euler_deg(math::EulerSeq::from_name("xyz").unwrap_or(math::EulerSeq::ALL[0]), [120.0, -40.0, 60.0])
+}
+
+/// The integration so far: both precisions from `R = I`, plus plot samples.
+#[derive(Clone, Debug)]
+pub(crate) struct Sim {
+    omega: DVec3,
+    dt: f64,
+    pub(crate) step: usize,
+    pub(crate) r32: Mat3,
+    pub(crate) r64: DMat3,
+    /// Samples are kept at multiples of `stride` (a power of two).
+    stride: usize,
+    pub(crate) s32: Vec<DriftSample>,
+    pub(crate) s64: Vec<DriftSample>,
+    /// Stopped because a column grew past [`GROWTH_LIMIT`] (or went non-finite).
+    pub(crate) diverged: bool,
+}
+
+fn mat_finite(m: DMat3) -> bool {
+    math::to_row_major(m).iter().all(|x| x.is_finite())
+}
+
+fn max_column(m: DMat3) -> f64 {
+    (0..3).map(|i| m.col(i).length()).fold(0.0, f64::max)
+}
+
+impl Sim {
+    fn new(omega: DVec3, dt: f64) -> Self {
+        let mut s = Self {
+            omega,
+            dt,
+            step: 0,
+            r32: Mat3::IDENTITY,
+            r64: DMat3::IDENTITY,
+            stride: 1,
+            s32: Vec::new(),
+            s64: Vec::new(),
+            diverged: false,
+        };
+        s.record();
+        s
+    }
+
+    /// The exact rotation `exp(t [ω]×)`.
+    pub(crate) fn exact(&self, t: f64) -> DMat3 {
+        let w = self.omega.length();
+        if w < 1e-300 || !w.is_finite() { DMat3::IDENTITY } else { DMat3::from_axis_angle(self.omega.normalize(), w * t) }
+    }
+
+    fn sample(&self, m: DMat3) -> DriftSample {
+        let t = self.step as f64 * self.dt;
+        DriftSample {
+            step: self.step,
+            t,
+            orthonormality_error: math::orthonormality_error(m),
+            det: math::determinant(m),
+            deviation_from_exact: math::frobenius_norm(m - self.exact(t)),
+        }
+    }
+
+    fn record(&mut self) {
+        let (a, b) = (self.sample(self.r32.as_dmat3()), self.sample(self.r64));
+        self.s32.push(a);
+        self.s64.push(b);
+    }
+
+    /// Integrates on to step `n` (stopping early on divergence). Deterministic: the same
+    /// `(ω, dt, n)` always gives the same matrices and samples, however it got there.
+    fn advance_to(&mut self, n: usize) {
+        let (o32, dt32) = (self.omega.as_vec3(), self.dt as f32);
+        while self.step < n && !self.diverged {
+            self.r64 = math::drift_step_f64(self.r64, self.omega, self.dt);
+            self.r32 = math::drift_step_f32(self.r32, o32, dt32);
+            self.step += 1;
+            let (a, b) = (self.r64, self.r32.as_dmat3());
+            if !mat_finite(a) || !mat_finite(b) || max_column(a).max(max_column(b)) > GROWTH_LIMIT {
+                self.diverged = true;
+            }
+            if self.step.is_multiple_of(self.stride) {
+                self.record();
+                if self.s64.len() > MAX_SAMPLES {
+                    self.stride *= 2;
+                    let keep = |s: &DriftSample| s.step.is_multiple_of(self.stride);
+                    self.s32.retain(keep);
+                    self.s64.retain(keep);
+                }
+            }
+        }
+    }
+
+    /// Samples for the plots, ending at the current step.
+    fn series(&self, f64_series: bool) -> Vec<DriftSample> {
+        let (s, m) = if f64_series { (&self.s64, self.r64) } else { (&self.s32, self.r32.as_dmat3()) };
+        let mut v = s.clone();
+        if v.last().is_none_or(|l| l.step != self.step) {
+            v.push(self.sample(m));
+        }
+        v
+    }
+}
+
+/// Each repair of `m`, in [`METHODS`] order (`None` where a method fails).
+pub(crate) fn repairs(m: DMat3) -> [Option<DMat3>; 4] {
+    METHODS.map(|method| math::orthonormalize(m, method))
+}
+
+/// Rotation angle (radians) between two rotation matrices.
+pub(crate) fn matrix_angle(a: DMat3, b: DMat3) -> f64 {
+    math::quat_angle_between(math::quat_from_matrix(a), math::quat_from_matrix(b))
+}
+
+/// The table the scene prints: `[i][j]` = degrees between repair `i` and repair `j`
+/// (`j = 4`: the exact rotation). `None` where a repair failed.
+pub(crate) fn angle_table(fixed: &[Option<DMat3>; 4], exact: DMat3) -> [[Option<f64>; 5]; 4] {
+    let mut t = [[None; 5]; 4];
+    for i in 0..4 {
+        for j in 0..5 {
+            let other = if j < 4 { fixed[j] } else { Some(exact) };
+            t[i][j] = fixed[i].zip(other).map(|(a, b)| matrix_angle(a, b).to_degrees());
+        }
+    }
+    t
+}
+
+/// One table cell as printed.
+pub(crate) fn fmt_deg(x: Option<f64>) -> String {
+    match x {
+        Some(v) if v.is_finite() => format!("{}°", fmt_num(v, 2)),
+        _ => "—".to_owned(),
+    }
+}
+
+/// Angles (degrees) between the columns 0∠1, 1∠2, 0∠2 of `m` (90° each for a rotation).
+pub(crate) fn column_angles(m: DMat3) -> [f64; 3] {
+    let ang = |a: DVec3, b: DVec3| {
+        let d = (a.length() * b.length()).max(1e-300);
+        (a.dot(b) / d).clamp(-1.0, 1.0).acos().to_degrees()
+    };
+    [ang(m.col(0), m.col(1)), ang(m.col(1), m.col(2)), ang(m.col(0), m.col(2))]
+}
+
+pub struct MatrixDrift {
+    part: Part,
+    /// ω's axis as given (non-zero); ω = axis/|axis| · rate.
+    axis: DVec3,
+    /// Degrees per unit time.
+    rate_deg: f64,
+    dt: f64,
+    spf: usize,
+    /// Steps taken (the state shows `R` after this many).
+    steps: usize,
+    playing: bool,
+    /// Which repairs are ghosted, in [`METHODS`] order.
+    fix: [bool; 4],
+    from: DQuat,
+    to: DQuat,
+    t: f64,
+    sim: Sim,
+    jump_text: String,
+    from_text: String,
+    to_text: String,
+    text_error: Option<String>,
+}
+
+impl Default for MatrixDrift {
+    fn default() -> Self {
+        let mut s = Self {
+            part: Part::Drift,
+            axis: DEFAULT_AXIS,
+            rate_deg: DEFAULT_RATE_DEG,
+            dt: DEFAULT_DT,
+            spf: DEFAULT_SPF,
+            steps: DEFAULT_STEPS,
+            playing: false,
+            fix: [true; 4],
+            from: default_from(),
+            to: default_to(),
+            t: 0.5,
+            sim: Sim::new(DVec3::ZERO, DEFAULT_DT),
+            jump_text: DEFAULT_STEPS.to_string(),
+            from_text: format_quat_spec(default_from()),
+            to_text: format_quat_spec(default_to()),
+            text_error: None,
+        };
+        s.sync();
+        s
+    }
+}
+
+impl MatrixDrift {
+    pub(crate) fn omega(&self) -> DVec3 {
+        self.axis.normalize_or(DVec3::Y) * self.rate_deg.to_radians()
+    }
+
+    /// Brings the integration to `steps` (restarting if ω or dt changed or `steps` went back);
+    /// `steps` becomes the step actually reached (less on divergence).
+    fn sync(&mut self) {
+        let omega = self.omega();
+        if self.sim.omega != omega || self.sim.dt != self.dt || self.sim.step > self.steps {
+            self.sim = Sim::new(omega, self.dt);
+        }
+        self.sim.advance_to(self.steps);
+        if self.sim.step < self.steps {
+            self.steps = self.sim.step;
+            self.playing = false;
+        }
+    }
+
+    /// Resets the integration to `R = I`.
+    fn reset(&mut self) {
+        self.steps = 0;
+        self.playing = false;
+        self.sync();
+        self.jump_text = "0".into();
+    }
+
+    fn time(&self) -> f64 {
+        self.steps as f64 * self.dt
+    }
+
+    /// The lerp matrix at `t`.
+    pub(crate) fn lerp_matrix(&self, t: f64) -> DMat3 {
+        math::matrix_lerp(math::matrix_from_quat(self.from), math::matrix_from_quat(self.to), t)
+    }
+
+    fn set_preset(&mut self, dt: f64, steps: usize, spf: usize) {
+        self.dt = dt;
+        self.steps = steps;
+        self.spf = spf;
+        self.playing = false;
+        self.sync();
+        self.jump_text = self.steps.to_string();
+    }
+
+    // ----- drawing -----
+
+    fn draw_affine_object(d: &mut DrawData, m: DMat3, body: Color, accent: Color) {
+        if mat_finite(m) {
+            d.mesh(MeshId::AIRPLANE, DMat4::from_mat3(m * OBJECT_SCALE), body).accent = accent;
+        }
+    }
+
+    /// Columns of `m` as solid lines in the axis colours, `exact`'s dashed and faint.
+    fn draw_columns(view: &mut View, m: DMat3, exact: Option<DMat3>, theme: &Theme, names: [&str; 3]) {
+        let len = 1.45;
+        if let Some(e) = exact {
+            for i in 0..3 {
+                view.draw.line(DVec3::ZERO, e.col(i) * len, Stroke::new(theme.faint(), 1.5).dashed(0.08));
+            }
+        }
+        if !mat_finite(m) {
+            return;
+        }
+        for (i, name) in names.iter().enumerate() {
+            let tip = m.col(i) * len;
+            view.draw.line(DVec3::ZERO, tip, Stroke::new(theme.axis(i), 2.5).on_top());
+            view.draw.point(tip, theme.axis(i), 8.0);
+            view.label_offset(tip, *name, theme.axis(i), Vec2::new(5.0, -3.0), Align2::LEFT_BOTTOM);
+        }
+    }
+
+    fn view_drift(&mut self, ui: &mut Ui, rect: Rect, cx: &mut SceneCx<'_>) {
+        let theme = cx.theme;
+        let plot_h = (rect.height() * 0.32).clamp(70.0, 210.0);
+        let views_rect = Rect::from_min_max(rect.min, Pos2::new(rect.max.x, rect.max.y - plot_h));
+        let plot_rect = Rect::from_min_max(Pos2::new(rect.min.x, rect.max.y - plot_h), rect.max);
+        let rects = split_rect(views_rect, 2);
+        let exact = self.sim.exact(self.time());
+        let narrow = views_rect.width() < 560.0;
+        for (i, r) in rects.iter().enumerate() {
+            let (m, name, color) = if i == 0 {
+                (self.sim.r32.as_dmat3(), "f32", theme.key_start())
+            } else {
+                (self.sim.r64, "f64", theme.key_end())
+            };
+            let mut view =
+                View::begin(ui, egui::Id::unique(("matrix-drift view", i)), *r, cx.camera, cx.orbit, &theme);
+            view.draw.camera.distance = 7.5;
+            Self::draw_affine_object(&mut view.draw, m, theme.foreground(), color);
+            Self::draw_columns(&mut view, m, Some(exact), &theme, ["Rx", "Ry", "Rz"]);
+            let w = self.omega().normalize_or(DVec3::Y);
+            view.draw.line(-w * 1.9, w * 1.9, Stroke::new(theme.accent(), 1.5).dashed(0.12));
+            view.label_offset(w * 1.9, "ω", theme.foreground(), Vec2::new(4.0, 0.0), Align2::LEFT_CENTER);
+            view.finish(ui);
+            let painter = ui.painter_at(*r);
+            let ca = column_angles(m);
+            let worst = ca.iter().map(|a| (a - 90.0).abs()).fold(0.0, f64::max);
+            let lines = if narrow {
+                vec![
+                    format!("{name}  det {}", fmt_num(math::determinant(m), 3)),
+                    format!("||R^T R−I|| {}", fmt_small(math::orthonormality_error(m))),
+                ]
+            } else {
+                vec![
+                    format!("{name}: det R = {}", fmt_num(math::determinant(m), 4)),
+                    format!("||R^T R − I|| = {}", fmt_small(math::orthonormality_error(m))),
+                    format!("axes off 90° by {}°", fmt_num(worst, 2)),
+                ]
+            };
+            let size = if narrow { 12.0 } else { 14.0 };
+            let mut y = r.bottom() - 6.0;
+            for line in lines.iter().rev() {
+                painter.text(
+                    Pos2::new(r.left() + 8.0, y),
+                    Align2::LEFT_BOTTOM,
+                    line,
+                    FontId::monospace(size),
+                    if line.starts_with(name) { to_egui(color) } else { theme.text() },
+                );
+                y -= size + 3.0;
+            }
+            if i == 1 {
+                let stroke = egui::Stroke::new(1.0, to_egui(theme.faint()));
+                ui.painter().line_segment([r.left_top() - Vec2::new(1.0, 0.0), r.left_bottom() - Vec2::new(1.0, 0.0)], stroke);
+            }
+        }
+        // Step counter over the views (top right; the title sits top left in embed mode).
+        let status = format!(
+            "step {}  t = {}  dt = {}{}",
+            self.steps,
+            fmt_num(self.time(), 3),
+            format_number(self.dt),
+            if self.sim.diverged { "  (stopped: R grew 2.5×)" } else { "" }
+        );
+        ui.painter_at(views_rect).text(
+            views_rect.right_top() + Vec2::new(-8.0, 28.0),
+            Align2::RIGHT_TOP,
+            status,
+            FontId::monospace(if narrow { 11.0 } else { 13.0 }),
+            theme.text(),
+        );
+        self.drift_plots(ui, plot_rect, &theme);
+    }
+
+    fn drift_plots(&self, ui: &Ui, rect: Rect, theme: &Theme) {
+        let painter = ui.painter_at(rect);
+        painter.rect_filled(rect, 0.0, to_egui(theme.background()));
+        painter.line_segment([rect.left_top(), rect.right_top()], egui::Stroke::new(1.0, to_egui(theme.faint())));
+        let halves = [
+            Rect::from_min_max(rect.min, Pos2::new(rect.center().x, rect.max.y)),
+            Rect::from_min_max(Pos2::new(rect.center().x, rect.min.y), rect.max),
+        ];
+        let s32 = self.sim.series(false);
+        let s64 = self.sim.series(true);
+        let xs = |s: &[DriftSample], f: &dyn Fn(&DriftSample) -> f64| -> Vec<(f64, f64)> {
+            s.iter().map(|p| (p.step as f64, f(p))).collect()
+        };
+        let narrow = rect.width() < 560.0;
+        let (c32, c64) = (to_egui(theme.key_start()), to_egui(theme.key_end()));
+        let err32 = xs(&s32, &|p| p.orthonormality_error);
+        let err64 = xs(&s64, &|p| p.orthonormality_error);
+        plot(
+            &painter,
+            halves[0],
+            theme,
+            if narrow { "||R^T R−I|| (log)" } else { "||R^T R − I|| (log scale)" },
+            &[Series::new(&err32, c32, "f32").wide(), Series::new(&err64, c64, "f64")],
+            true,
+            "steps",
+        );
+        let det32 = xs(&s32, &|p| p.det);
+        let det64 = xs(&s64, &|p| p.det);
+        let k = 1.0 + self.dt * self.dt * self.omega().length_squared();
+        let predicted: Vec<(f64, f64)> = s64.iter().map(|p| (p.step as f64, k.powf(p.step as f64))).collect();
+        plot(
+            &painter,
+            halves[1],
+            theme,
+            "det R",
+            &[
+                Series::new(&det32, c32, "f32").wide(),
+                Series::new(&det64, c64, "f64"),
+                Series::new(&predicted, theme.text(), if narrow { "(1+dt²ω²)^n" } else { "(1 + dt²|ω|²)^n" })
+                    .dashed(),
+            ],
+            false,
+            "steps",
+        );
+        painter.line_segment(
+            [halves[1].left_top() + Vec2::new(0.0, 4.0), halves[1].left_bottom() - Vec2::new(0.0, 4.0)],
+            egui::Stroke::new(1.0, to_egui(theme.faint())),
+        );
+    }
+
+    fn view_repair(&mut self, ui: &mut Ui, rect: Rect, cx: &mut SceneCx<'_>) {
+        let theme = cx.theme;
+        let wide = rect.width() >= 560.0 && rect.width() > rect.height();
+        let (view_rect, table_rect) = if wide {
+            let x = rect.left() + rect.width() * 0.46;
+            (Rect::from_min_max(rect.min, Pos2::new(x, rect.max.y)), Rect::from_min_max(Pos2::new(x, rect.min.y), rect.max))
+        } else {
+            let y = rect.top() + rect.height() * 0.5;
+            (Rect::from_min_max(rect.min, Pos2::new(rect.max.x, y)), Rect::from_min_max(Pos2::new(rect.min.x, y), rect.max))
+        };
+        let m = self.sim.r64;
+        let exact = self.sim.exact(self.time());
+        let fixed = repairs(m);
+        let colors = repair_colors(&theme);
+        let mut view = View::begin(ui, egui::Id::unique("matrix-drift repair"), view_rect, cx.camera, cx.orbit, &theme);
+        view.draw.camera.distance = if wide { 6.5 } else { 7.5 };
+        Self::draw_affine_object(&mut view.draw, m, theme.foreground().with_alpha(0.22), theme.foreground().with_alpha(0.22));
+        let nose = DVec3::X * OBJECT_SCALE * 1.35;
+        for (i, f) in fixed.iter().enumerate() {
+            if let (true, Some(r)) = (self.fix[i], f) {
+                Self::draw_affine_object(&mut view.draw, *r, colors[i].with_alpha(0.55), colors[i].with_alpha(0.55));
+                let tip = *r * nose;
+                view.draw.line(DVec3::ZERO, tip, Stroke::new(colors[i], 2.0).on_top());
+                view.draw.point(tip, colors[i], 9.0);
+            }
+        }
+        if mat_finite(m) {
+            let tip = m * nose;
+            view.draw.line(DVec3::ZERO, tip, Stroke::new(theme.foreground(), 2.0).dashed(0.05).on_top());
+            view.draw.point(tip, theme.foreground(), 7.0);
+            view.label_offset(tip, "drifted", theme.foreground(), Vec2::new(6.0, -4.0), Align2::LEFT_BOTTOM);
+        }
+        view.finish(ui);
+        let painter = ui.painter_at(table_rect);
+        painter.rect_filled(table_rect, 0.0, to_egui(theme.background()));
+        let stroke = egui::Stroke::new(1.0, to_egui(theme.faint()));
+        if wide {
+            painter.line_segment([table_rect.left_top(), table_rect.left_bottom()], stroke);
+        } else {
+            painter.line_segment([table_rect.left_top(), table_rect.right_top()], stroke);
+        }
+        self.repair_table(&painter, table_rect, &fixed, exact, &theme);
+    }
+
+    fn repair_table(&self, painter: &egui::Painter, rect: Rect, fixed: &[Option<DMat3>; 4], exact: DMat3, theme: &Theme) {
+        let table = angle_table(fixed, exact);
+        let colors = repair_colors(theme);
+        let heads = ["", "GS col", "GS row", "polar", "quat", "exact"];
+        let col_w = 8usize;
+        let chars = 7 + col_w * 5;
+        let inner = rect.shrink2(Vec2::new(10.0, 8.0));
+        let size = (inner.width() / (chars as f32 * 0.62)).clamp(9.0, 15.0);
+        let line_h = size + 5.0;
+        let font = FontId::monospace(size);
+        let text = theme.text();
+        let m = self.sim.r64;
+        let mut y = inner.top() + if rect.top() < 40.0 { 24.0 } else { 0.0 };
+        let title = format!(
+            "Repairs of the drifted f64 R (step {}, det {})",
+            self.steps,
+            fmt_num(math::determinant(m), 3)
+        );
+        let tsize = (inner.width() / (title.chars().count() as f32 * 0.55)).clamp(9.0, 15.0);
+        painter.text(Pos2::new(inner.left(), y), Align2::LEFT_TOP, title, FontId::proportional(tsize), text);
+        y += tsize + 6.0;
+        painter.text(Pos2::new(inner.left(), y), Align2::LEFT_TOP, "angle apart (°)", FontId::proportional(size), text);
+        y += line_h;
+        let cw = size * 0.6;
+        let x0 = inner.left();
+        let col_x = |j: usize| x0 + cw * (7 + col_w * j) as f32;
+        for (j, h) in heads.iter().enumerate().skip(1) {
+            let c = if j <= 4 { to_egui(colors[j - 1]) } else { text };
+            painter.text(Pos2::new(col_x(j), y), Align2::RIGHT_TOP, *h, font.clone(), c);
+        }
+        y += line_h;
+        for i in 0..4 {
+            painter.text(Pos2::new(x0, y), Align2::LEFT_TOP, SHORT[i], font.clone(), to_egui(colors[i]));
+            for j in 0..5 {
+                let cell = if i == j { "·".to_owned() } else { fmt_deg(table[i][j]) };
+                painter.text(Pos2::new(col_x(j + 1), y), Align2::RIGHT_TOP, cell, font.clone(), text);
+            }
+            y += line_h;
+        }
+        y += 4.0;
+        let worst = fixed.iter().flatten().map(|r| math::orthonormality_error(*r)).fold(0.0, f64::max);
+        let detdev = fixed.iter().flatten().map(|r| (math::determinant(*r) - 1.0).abs()).fold(0.0, f64::max);
+        let notes = [
+            format!("all four: ||R^T R − I|| ≤ {}, |det − 1| ≤ {}", fmt_small(worst), fmt_small(detdev)),
+            "exact = exp(t[ω]×), the rotation without drift".to_owned(),
+        ];
+        for n in notes {
+            let s = (inner.width() / (n.chars().count() as f32 * 0.55)).clamp(8.0, size);
+            painter.text(Pos2::new(x0, y), Align2::LEFT_TOP, n, FontId::proportional(s), text);
+            y += s + 5.0;
+        }
+    }
+
+    fn view_lerp(&mut self, ui: &mut Ui, rect: Rect, cx: &mut SceneCx<'_>) {
+        let theme = cx.theme;
+        let wide = rect.width() > rect.height() * 1.2;
+        let (view_rect, plot_rect) = if wide {
+            let x = rect.left() + rect.width() * 0.55;
+            (Rect::from_min_max(rect.min, Pos2::new(x, rect.max.y)), Rect::from_min_max(Pos2::new(x, rect.min.y), rect.max))
+        } else {
+            let y = rect.top() + rect.height() * 0.55;
+            (Rect::from_min_max(rect.min, Pos2::new(rect.max.x, y)), Rect::from_min_max(Pos2::new(rect.min.x, y), rect.max))
+        };
+        let m = self.lerp_matrix(self.t);
+        let mut view = View::begin(ui, egui::Id::unique("matrix-drift lerp"), view_rect, cx.camera, cx.orbit, &theme);
+        view.draw.camera.distance = 7.0;
+        let (a, b) = (math::matrix_from_quat(self.from), math::matrix_from_quat(self.to));
+        Self::draw_affine_object(&mut view.draw, a, theme.key_start().with_alpha(0.3), theme.key_start().with_alpha(0.3));
+        Self::draw_affine_object(&mut view.draw, b, theme.key_end().with_alpha(0.3), theme.key_end().with_alpha(0.3));
+        Self::draw_affine_object(&mut view.draw, m, theme.foreground(), theme.accent());
+        let slerp = math::matrix_from_quat(math::slerp(self.from, self.to, self.t));
+        Self::draw_columns(&mut view, m, Some(slerp), &theme, ["Mx", "My", "Mz"]);
+        let nose = DVec3::X * OBJECT_SCALE * 1.3;
+        for (r, name, c) in [(a, "R0", theme.key_start()), (b, "R1", theme.key_end())] {
+            let tip = r * nose;
+            view.draw.point(tip, c, 9.0);
+            view.label_offset(tip, name, c, Vec2::new(6.0, -4.0), Align2::LEFT_BOTTOM);
+        }
+        view.finish(ui);
+        let painter = ui.painter_at(plot_rect);
+        painter.rect_filled(plot_rect, 0.0, to_egui(theme.background()));
+        let stroke = egui::Stroke::new(1.0, to_egui(theme.faint()));
+        if wide {
+            painter.line_segment([plot_rect.left_top(), plot_rect.left_bottom()], stroke);
+        } else {
+            painter.line_segment([plot_rect.left_top(), plot_rect.right_top()], stroke);
+        }
+        // Numbers at t, then the plot over t.
+        let ca = column_angles(m);
+        let lines = [
+            format!("M(t) = (1 − t) R0 + t R1,  t = {}", fmt_num(self.t, 3)),
+            format!("||M^T M − I|| = {}   det M = {}", fmt_num(math::orthonormality_error(m), 4), fmt_num(math::determinant(m), 4)),
+            format!(
+                "columns |Mx| {} |My| {} |Mz| {}",
+                fmt_num(m.col(0).length(), 3),
+                fmt_num(m.col(1).length(), 3),
+                fmt_num(m.col(2).length(), 3)
+            ),
+            format!("angles Mx∠My {}°  My∠Mz {}°  Mx∠Mz {}°", fmt_num(ca[0], 1), fmt_num(ca[1], 1), fmt_num(ca[2], 1)),
+        ];
+        let inner = plot_rect.shrink2(Vec2::new(10.0, 6.0));
+        let longest = lines.iter().map(|l| l.chars().count()).max().unwrap_or(1);
+        let size = (inner.width() / (longest as f32 * 0.62)).clamp(8.0, 14.0);
+        let mut y = inner.top() + if wide && plot_rect.top() < 40.0 { 24.0 } else { 0.0 };
+        for l in &lines {
+            painter.text(Pos2::new(inner.left(), y), Align2::LEFT_TOP, l, FontId::monospace(size), theme.text());
+            y += size + 4.0;
+        }
+        let graph = Rect::from_min_max(Pos2::new(plot_rect.left(), y + 2.0), plot_rect.max);
+        let n = 64;
+        let err: Vec<(f64, f64)> = (0..=n)
+            .map(|k| {
+                let t = k as f64 / n as f64;
+                (t, math::orthonormality_error(self.lerp_matrix(t)))
+            })
+            .collect();
+        let det: Vec<(f64, f64)> = (0..=n)
+            .map(|k| {
+                let t = k as f64 / n as f64;
+                (t, math::determinant(self.lerp_matrix(t)))
+            })
+            .collect();
+        if graph.height() > 50.0 {
+            plot_with_marker(
+                &painter,
+                graph,
+                &theme,
+                "over t",
+                &[
+                    Series::new(&err, to_egui(theme.warning()), "||M^T M − I||"),
+                    Series::new(&det, theme.text(), "det M"),
+                ],
+                false,
+                "t",
+                Some(self.t),
+            );
+        }
+    }
+}
+
+fn repair_colors(theme: &Theme) -> [Color; 4] {
+    [theme.key_start(), theme.key_end(), theme.axis(1), theme.axis(2)]
+}
+
+/// Small numbers in exponent form, others with 4 decimals.
+fn fmt_small(x: f64) -> String {
+    if x != 0.0 && x.abs() < 1e-3 { format_number_sci(x) } else { fmt_num(x, 4) }
+}
+
+/// One curve of a plot.
+struct Series<'a> {
+    pts: &'a [(f64, f64)],
+    color: Color32,
+    name: &'a str,
+    dashed: bool,
+    width: f32,
+}
+
+impl<'a> Series<'a> {
+    fn new(pts: &'a [(f64, f64)], color: Color32, name: &'a str) -> Self {
+        Self { pts, color, name, dashed: false, width: 2.0 }
+    }
+
+    fn dashed(self) -> Self {
+        Self { dashed: true, width: 1.5, ..self }
+    }
+
+    /// Thicker, for a curve drawn under another that may cover it.
+    fn wide(self) -> Self {
+        Self { width: 4.5, ..self }
+    }
+}
+
+fn plot(painter: &egui::Painter, rect: Rect, theme: &Theme, title: &str, series: &[Series], log_y: bool, x_name: &str) {
+    plot_with_marker(painter, rect, theme, title, series, log_y, x_name, None);
+}
+
+/// A small line plot painted with egui: `log_y` plots `log10` (floored at 1e-17); the x range
+/// is the data's; `marker` draws a vertical line at that x.
+#[allow(clippy::too_many_arguments)]
+fn plot_with_marker(
+    painter: &egui::Painter,
+    rect: Rect,
+    theme: &Theme,
+    title: &str,
+    series: &[Series],
+    log_y: bool,
+    x_name: &str,
+    marker: Option<f64>,
+) {
+    let text = theme.text();
+    let small = rect.width() < 300.0;
+    let fsize = if small { 11.0 } else { 13.0 };
+    let font = FontId::proportional(fsize);
+    let left_pad = if small { 44.0 } else { 58.0 };
+    let plot = Rect::from_min_max(rect.min + Vec2::new(left_pad, 24.0), rect.max - Vec2::new(10.0, 18.0));
+    if plot.width() < 30.0 || plot.height() < 16.0 {
+        return;
+    }
+    let fy = |v: f64| if log_y { v.abs().max(1e-16).log10() } else { v };
+    let all = series.iter().flat_map(|s| s.pts.iter()).filter(|p| p.0.is_finite() && p.1.is_finite());
+    let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+    for &(x, y) in all {
+        x0 = x0.min(x);
+        x1 = x1.max(x);
+        y0 = y0.min(fy(y));
+        y1 = y1.max(fy(y));
+    }
+    if !x0.is_finite() || !y0.is_finite() {
+        return;
+    }
+    if x1 - x0 < 1e-12 {
+        x1 = x0 + 1.0;
+    }
+    if log_y {
+        y0 = y0.floor();
+        y1 = y1.ceil().max(y0 + 1.0);
+    } else {
+        let span = (y1 - y0).max(1e-9 * y1.abs().max(1.0));
+        let mid = 0.5 * (y0 + y1);
+        y0 = mid - 0.55 * span;
+        y1 = mid + 0.55 * span;
+    }
+    let to_screen = |x: f64, y: f64| {
+        Pos2::new(
+            plot.left() + plot.width() * ((x - x0) / (x1 - x0)) as f32,
+            plot.bottom() - plot.height() * ((fy(y) - y0) / (y1 - y0)).clamp(0.0, 1.0) as f32,
+        )
+    };
+    let axis = egui::Stroke::new(1.0, to_egui(theme.faint()));
+    painter.line_segment([plot.left_bottom(), plot.right_bottom()], axis);
+    painter.line_segment([plot.left_bottom(), plot.left_top()], axis);
+    // Enough decimals to tell the two ends apart, no more.
+    let decimals = (2.0 - (y1 - y0).abs().max(1e-12).log10()).floor().clamp(0.0, 10.0) as usize;
+    let ylabel = |v: f64| if log_y { format!("1e{}", v.round() as i64) } else { fmt_num(v, decimals) };
+    painter.text(plot.left_top() - Vec2::new(4.0, 0.0), Align2::RIGHT_CENTER, ylabel(y1), font.clone(), text);
+    painter.text(plot.left_bottom() - Vec2::new(4.0, 0.0), Align2::RIGHT_CENTER, ylabel(y0), font.clone(), text);
+    painter.text(plot.left_bottom() + Vec2::new(0.0, 2.0), Align2::LEFT_TOP, format_number(x0), font.clone(), text);
+    painter.text(
+        plot.right_bottom() + Vec2::new(0.0, 2.0),
+        Align2::RIGHT_TOP,
+        format!("{x_name} {}", format_number(x1)),
+        font.clone(),
+        text,
+    );
+    // Title and legend on one line above the plot.
+    let mut x = rect.left() + 8.0;
+    let g = painter.layout_no_wrap(title.to_owned(), FontId::proportional(fsize), text);
+    let w = g.size().x;
+    painter.galley(Pos2::new(x, rect.top() + 5.0), g, text);
+    x += w + 12.0;
+    for s in series {
+        let pts: Vec<Pos2> = s.pts.iter().filter(|p| p.0.is_finite() && p.1.is_finite()).map(|p| to_screen(p.0, p.1)).collect();
+        let stroke = egui::Stroke::new(s.width, s.color);
+        if pts.len() >= 2 {
+            if s.dashed {
+                painter.extend(egui::Shape::dashed_line(&pts, stroke, 5.0, 4.0));
+            } else {
+                painter.add(egui::Shape::line(pts, stroke));
+            }
+        }
+        let ly = rect.top() + 5.0 + fsize * 0.6;
+        if x + 20.0 < rect.right() {
+            painter.line_segment([Pos2::new(x, ly), Pos2::new(x + 14.0, ly)], egui::Stroke::new(2.0, s.color));
+            let g = painter.layout_no_wrap(s.name.to_owned(), font.clone(), text);
+            let w = g.size().x;
+            painter.galley(Pos2::new(x + 17.0, rect.top() + 5.0), g, text);
+            x += w + 28.0;
+        }
+    }
+    if let Some(mx) = marker.filter(|m| m.is_finite()) {
+        let sx = plot.left() + plot.width() * ((mx - x0) / (x1 - x0)).clamp(0.0, 1.0) as f32;
+        painter.line_segment([Pos2::new(sx, plot.top()), Pos2::new(sx, plot.bottom())], egui::Stroke::new(1.0, text));
+    }
+}
+
+/// Parses `X,Y,Z` (finite, non-zero).
+pub(crate) fn parse_vec3(s: &str, what: &str) -> Result<DVec3, String> {
+    let parts: Vec<&str> = s.split(',').collect();
+    if parts.len() != 3 {
+        return Err(format!("{what}: expected 3 numbers X,Y,Z, got {}", parts.len()));
+    }
+    let mut v = [0.0; 3];
+    for (i, p) in parts.iter().enumerate() {
+        v[i] = parse_number(p.trim(), what).map_err(|e| format!("{what}: {}", e.message))?;
+    }
+    let v = DVec3::from_array(v);
+    if v.length() < math::ZERO_NORM_TOL {
+        return Err(format!("{what}: must not be zero"));
+    }
+    Ok(v)
+}
+
+fn format_vec3(v: DVec3) -> String {
+    format!("{},{},{}", format_number(v.x), format_number(v.y), format_number(v.z))
+}
+
+impl Scene for MatrixDrift {
+    fn info(&self) -> &'static SceneInfo {
+        &INFO
+    }
+
+    fn read_state(&mut self, state: &HashState, notes: &mut Vec<String>) {
+        *self = Self::default();
+        match state.get_choice("part", &Part::NAMES) {
+            None => {}
+            Some(Ok(p)) => self.part = Part::from_name(p),
+            Some(Err(e)) => notes.push(e.to_string()),
+        }
+        if let Some(v) = state.get("axis") {
+            match parse_vec3(v, "axis") {
+                Ok(a) => self.axis = a,
+                Err(e) => notes.push(format!("{e} (using the default)")),
+            }
+        }
+        match state.get_f64_in("rate", RATE_RANGE) {
+            None => {}
+            Some(Ok(r)) => self.rate_deg = r,
+            Some(Err(e)) => notes.push(e.to_string()),
+        }
+        match state.get_f64_in("dt", DT_RANGE) {
+            None => {}
+            Some(Ok(d)) => self.dt = d,
+            Some(Err(e)) => notes.push(e.to_string()),
+        }
+        match state.get_usize_in("spf", 1..=SPF_MAX) {
+            None => {}
+            Some(Ok(n)) => self.spf = n,
+            Some(Err(e)) => notes.push(e.to_string()),
+        }
+        match state.get_usize_in("steps", 0..=STEPS_MAX) {
+            None => {}
+            Some(Ok(n)) => self.steps = n,
+            Some(Err(e)) => notes.push(e.to_string()),
+        }
+        if let Some(v) = state.get("fix") {
+            let mut fix = [false; 4];
+            let mut ok = true;
+            if v != "none" {
+                for name in v.split(',') {
+                    match ortho_method_from_name(name.trim()).and_then(|m| METHODS.iter().position(|x| *x == m)) {
+                        Some(i) => fix[i] = true,
+                        None => ok = false,
+                    }
+                }
+            }
+            if ok {
+                self.fix = fix;
+            } else {
+                notes.push(format!(
+                    "fix={v}: expected none or a comma list of gram-schmidt, gram-schmidt-rows, polar, quaternion"
+                ));
+            }
+        }
+        self.from = math::to_canonical(read_rotation(state, "from", default_from(), notes));
+        self.to = math::to_canonical(read_rotation(state, "to", default_to(), notes));
+        self.from_text = format_quat_spec(self.from);
+        self.to_text = format_quat_spec(self.to);
+        match state.get_f64_in("t", 0.0..=1.0) {
+            None => {}
+            Some(Ok(t)) => self.t = t,
+            Some(Err(e)) => notes.push(e.to_string()),
+        }
+        match state.get_bool("play") {
+            None => {}
+            Some(Ok(b)) => self.playing = b && self.part != Part::Lerp,
+            Some(Err(e)) => notes.push(e.to_string()),
+        }
+        let asked = self.steps;
+        let playing = self.playing;
+        self.sync();
+        if self.steps < asked {
+            notes.push(format!(
+                "steps={asked}: R grew past {GROWTH_LIMIT}× at step {}, so it stops there",
+                self.steps
+            ));
+            self.playing = false;
+        } else {
+            self.playing = playing && !self.sim.diverged;
+        }
+        self.jump_text = self.steps.to_string();
+    }
+
+    fn write_state(&self, state: &mut HashState) {
+        state.set("part", self.part.name());
+        match self.part {
+            Part::Drift | Part::Repair => {
+                state.set("axis", &format_vec3(self.axis));
+                state.set_f64("rate", self.rate_deg);
+                state.set_f64("dt", self.dt);
+                state.set("spf", &self.spf.to_string());
+                state.set("steps", &self.steps.to_string());
+                if self.part == Part::Repair {
+                    let names: Vec<&str> =
+                        METHODS.iter().zip(self.fix).filter(|(_, on)| *on).map(|(m, _)| ortho_method_name(*m)).collect();
+                    let fix = if names.is_empty() { "none".to_owned() } else { names.join(",") };
+                    state.set("fix", &fix);
+                }
+                if self.playing {
+                    state.set("play", "1");
+                }
+            }
+            Part::Lerp => {
+                state.set("from", &format_quat_spec(self.from));
+                state.set("to", &format_quat_spec(self.to));
+                state.set_f64("t", self.t);
+            }
+        }
+    }
+
+    fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
+        let warn = to_egui(theme.warning());
+        ui.horizontal(|ui| {
+            for (p, label) in [(Part::Drift, "Drift"), (Part::Repair, "Repair"), (Part::Lerp, "Lerp")] {
+                if ui.selectable_label(self.part == p, label).clicked() {
+                    self.part = p;
+                    if p == Part::Lerp {
+                        self.playing = false;
+                    }
+                }
+            }
+        });
+        ui.separator();
+        match self.part {
+            Part::Drift | Part::Repair => {
+                ui.label(RichText::new("Angular velocity ω (world frame)").strong());
+                let mut axis = self.axis.to_array();
+                let mut changed = false;
+                ui.horizontal(|ui| {
+                    ui.label("axis");
+                    for (i, a) in axis.iter_mut().enumerate() {
+                        ui.label(RichText::new(["x", "y", "z"][i]).color(to_egui(theme.axis(i))).strong());
+                        changed |= ui.add(egui::DragValue::new(a).speed(0.02).range(-10.0..=10.0).max_decimals(3)).changed();
+                    }
+                });
+                let new_axis = DVec3::from_array(axis);
+                if changed && new_axis.is_finite() && new_axis.length() > 1e-6 {
+                    self.axis = new_axis;
+                }
+                ui.add(egui::Slider::new(&mut self.rate_deg, RATE_RANGE).text("rate").suffix("°/s"));
+                ui.add(
+                    egui::Slider::new(&mut self.dt, DT_RANGE)
+                        .logarithmic(true)
+                        .text("dt (s)")
+                        .custom_formatter(|v, _| format_number(v)),
+                );
+                ui.add(egui::Slider::new(&mut self.spf, 1..=SPF_MAX).logarithmic(true).text("steps per frame"));
+                ui.horizontal(|ui| {
+                    if ui.button(if self.playing { "Pause" } else { "Play" }).clicked() {
+                        self.playing = !self.playing && !self.sim.diverged;
+                    }
+                    if ui.button("Step").clicked() {
+                        self.steps = (self.steps + self.spf).min(STEPS_MAX);
+                    }
+                    if ui.button("Reset").clicked() {
+                        self.reset();
+                    }
+                });
+                ui.horizontal(|ui| {
+                    ui.label("Jump to step");
+                    let r = ui.add(egui::TextEdit::singleline(&mut self.jump_text).desired_width(90.0));
+                    let go = ui.button("Go").clicked() || (r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)));
+                    if go {
+                        match self.jump_text.trim().parse::<usize>() {
+                            Ok(n) if n <= STEPS_MAX => {
+                                self.steps = n;
+                                self.playing = false;
+                                self.text_error = None;
+                            }
+                            _ => self.text_error = Some(format!("a whole number of steps, 0..={STEPS_MAX}")),
+                        }
+                    }
+                });
+                ui.label("Presets:");
+                ui.horizontal_wrapped(|ui| {
+                    if ui.button("Big steps (dt = 0.05)").on_hover_text("f32 and f64 drift alike: the method's error").clicked() {
+                        self.set_preset(0.05, 80, 1);
+                    }
+                    if ui.button("Huge steps (dt = 0.1)").clicked() {
+                        self.set_preset(0.1, 60, 1);
+                    }
+                    if ui
+                        .button("Tiny steps (dt = 1e-6)")
+                        .on_hover_text("The method's error is tiny; f32 rounding now dominates")
+                        .clicked()
+                    {
+                        self.set_preset(1e-6, 100_000, 2000);
+                    }
+                });
+                self.sync();
+                if self.sim.diverged {
+                    ui.label(RichText::new(format!("Stopped at step {}: a column of R grew past {GROWTH_LIMIT}×.", self.steps)).color(warn));
+                }
+                if let Some(e) = &self.text_error {
+                    ui.label(RichText::new(e).color(warn));
+                }
+                let k = 1.0 + self.dt * self.dt * self.omega().length_squared();
+                ui.label(format!(
+                    "Each step multiplies R by I + dt[ω]×: det grows by (1 + dt²|ω|²) = {} per step, so after {} steps det R = {} (f64 shows {}).",
+                    format_number(k),
+                    self.steps,
+                    format_number(k.powf(self.steps as f64)),
+                    format_number(math::determinant(self.sim.r64))
+                ));
+                ui.separator();
+                if self.part == Part::Repair {
+                    ui.label(RichText::new("Repairs of the drifted f64 matrix (toggle the ghosts)").strong());
+                    let colors = repair_colors(theme);
+                    for i in 0..4 {
+                        let label = RichText::new(LONG[i]).color(to_egui(colors[i])).strong();
+                        if ui.selectable_label(self.fix[i], label).clicked() {
+                            self.fix[i] = !self.fix[i];
+                        }
+                    }
+                    let fixed = repairs(self.sim.r64);
+                    let table = angle_table(&fixed, self.sim.exact(self.time()));
+                    egui::Grid::new("repair table").striped(true).show(ui, |ui| {
+                        ui.label("°");
+                        for h in SHORT.iter().chain(["exact"].iter()) {
+                            ui.label(RichText::new(*h).monospace());
+                        }
+                        ui.end_row();
+                        for i in 0..4 {
+                            ui.label(RichText::new(SHORT[i]).color(to_egui(colors[i])).monospace());
+                            for j in 0..5 {
+                                let cell = if i == j { "·".to_owned() } else { fmt_deg(table[i][j]) };
+                                ui.label(RichText::new(cell).monospace());
+                            }
+                            ui.end_row();
+                        }
+                    });
+                    ui.label(
+                        RichText::new(
+                            "Gram–Schmidt keeps column (or row) 0's direction and bends the others; polar gives the \
+                             nearest rotation (Frobenius); the quaternion route depends on which diagonal Shepperd picks. \
+                             For a matrix with no drift all four agree.",
+                        )
+                        .small(),
+                    );
+                } else {
+                    if ui.button("Show the repairs").clicked() {
+                        self.part = Part::Repair;
+                    }
+                    let m = self.sim.r64;
+                    ui.label(RichText::new("f64 R (column-vector form)").strong());
+                    for row in math::to_rows(m) {
+                        crate::ui::widgets::number_row(ui, &row, 5, "");
+                    }
+                }
+            }
+            Part::Lerp => {
+                ui.add(egui::Slider::new(&mut self.t, 0.0..=1.0).text("t").fixed_decimals(3));
+                if ui.button("t = ½").clicked() {
+                    self.t = 0.5;
+                }
+                ui.label(RichText::new("Keys R0, R1 (any spec, Enter to apply)").strong());
+                let mut apply = false;
+                for (name, text, color) in
+                    [("R0", &mut self.from_text, theme.key_start()), ("R1", &mut self.to_text, theme.key_end())]
+                {
+                    ui.horizontal(|ui| {
+                        ui.label(RichText::new(name).color(to_egui(color)).strong());
+                        let r = ui.add(
+                            egui::TextEdit::singleline(text).font(egui::TextStyle::Monospace).desired_width(f32::INFINITY),
+                        );
+                        apply |= r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+                    });
+                }
+                if apply {
+                    match (parse_rotation(self.from_text.trim()), parse_rotation(self.to_text.trim())) {
+                        (Ok(a), Ok(b)) => {
+                            self.from = math::to_canonical(a.quat);
+                            self.to = math::to_canonical(b.quat);
+                            self.text_error = None;
+                        }
+                        (Err(e), _) => self.text_error = Some(format!("R0: {e}")),
+                        (_, Err(e)) => self.text_error = Some(format!("R1: {e}")),
+                    }
+                }
+                if let Some(e) = &self.text_error {
+                    ui.label(RichText::new(e).color(warn));
+                }
+                let m = self.lerp_matrix(self.t);
+                ui.label(RichText::new("M(t) = (1 − t) R0 + t R1").strong());
+                for row in math::to_rows(m) {
+                    crate::ui::widgets::number_row(ui, &row, 4, "");
+                }
+                ui.label(
+                    RichText::new(format!(
+                        "||M^T M − I|| = {}, det M = {}",
+                        fmt_num(math::orthonormality_error(m), 4),
+                        fmt_num(math::determinant(m), 4)
+                    ))
+                    .monospace(),
+                );
+                ui.label(
+                    "Entry-by-entry lerp cuts the chord between the two matrices: the object shrinks and shears \
+                     (the dashed axes are slerp's rotation at the same t). Between R and a half-turn from it, \
+                     M(½) is singular.",
+                );
+            }
+        }
+    }
+
+    fn view(&mut self, ui: &mut Ui, rect: Rect, cx: &mut SceneCx<'_>) {
+        if self.playing && self.part != Part::Lerp {
+            self.steps = (self.steps + self.spf).min(STEPS_MAX);
+            self.sync();
+            if self.steps >= STEPS_MAX {
+                self.playing = false;
+            }
+        }
+        self.sync();
+        match self.part {
+            Part::Drift => self.view_drift(ui, rect, cx),
+            Part::Repair => self.view_repair(ui, rect, cx),
+            Part::Lerp => self.view_lerp(ui, rect, cx),
+        }
+    }
+
+    fn is_animating(&self) -> bool {
+        self.playing
+    }
+
+    fn step(&mut self, delta: i32) -> bool {
+        let order = [Part::Drift, Part::Repair, Part::Lerp];
+        let i = order.iter().position(|p| *p == self.part).unwrap_or(0) as i32 + delta.signum();
+        match usize::try_from(i).ok().and_then(|i| order.get(i)) {
+            Some(p) => {
+                self.part = *p;
+                self.playing = false;
+                true
+            }
+            None => false,
+        }
+    }
+
+    fn describe(&self) -> String {
+        match self.part {
+            Part::Drift | Part::Repair => {
+                let (m32, m64) = (self.sim.r32.as_dmat3(), self.sim.r64);
+                format!(
+                    "After {} steps of R += dt [ω]× R with dt = {}: f32 det R = {}, error {}; f64 det R = {}, error {}.",
+                    self.steps,
+                    format_number(self.dt),
+                    fmt_num(math::determinant(m32), 4),
+                    fmt_small(math::orthonormality_error(m32)),
+                    fmt_num(math::determinant(m64), 4),
+                    fmt_small(math::orthonormality_error(m64))
+                )
+            }
+            Part::Lerp => {
+                let m = self.lerp_matrix(self.t);
+                format!(
+                    "Element-wise lerp of two rotation matrices at t = {}: ||M^T M − I|| = {}, det M = {}.",
+                    fmt_num(self.t, 3),
+                    fmt_num(math::orthonormality_error(m), 4),
+                    fmt_num(math::determinant(m), 4)
+                )
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scene(state: &str) -> MatrixDrift {
+        let mut s = MatrixDrift::default();
+        let mut notes = Vec::new();
+        s.read_state(&HashState::parse(state), &mut notes);
+        assert!(notes.is_empty(), "{notes:?}");
+        s
+    }
+
+    #[test]
+    fn integration_matches_the_math_cores_drift_experiment() {
+        let s = scene("axis=0.4,1,0.25&rate=90&dt=0.05&steps=80");
+        let series = math::drift_experiment(s.omega(), 0.05, 80, 1);
+        let (e32, e64) = (series.f32.last().expect("f32"), series.f64.last().expect("f64"));
+        assert_eq!(math::orthonormality_error(s.sim.r64), e64.orthonormality_error);
+        assert_eq!(math::determinant(s.sim.r64), e64.det);
+        assert_eq!(math::orthonormality_error(s.sim.r32.as_dmat3()), e32.orthonormality_error);
+        assert_eq!(math::determinant(s.sim.r32.as_dmat3()), e32.det);
+        // det grows as (1 + dt²|ω|²)^n: forward Euler, not rounding.
+        let k = 1.0 + 0.05f64.powi(2) * s.omega().length_squared();
+        assert!((e64.det - k.powi(80)).abs() < 1e-12, "{} vs {}", e64.det, k.powi(80));
+        assert!((e32.det - e64.det).abs() < 1e-5, "big steps: f32 and f64 drift alike");
+        assert!(e64.det > 1.5, "the default state has visibly drifted: det {}", e64.det);
+        // The plot samples are the math core's too.
+        let plotted = s.sim.series(true);
+        assert_eq!(plotted.len(), series.f64.len());
+        for (a, b) in plotted.iter().zip(&series.f64) {
+            assert_eq!(a, b);
+        }
+    }
+
+    #[test]
+    fn jumping_and_playing_reach_the_same_state() {
+        let jumped = scene("dt=0.01&steps=3000");
+        let mut played = scene("dt=0.01&steps=0&spf=7");
+        while played.steps < 3000 {
+            played.steps = (played.steps + played.spf).min(3000);
+            played.sync();
+        }
+        assert_eq!(jumped.sim.r64, played.sim.r64);
+        assert_eq!(jumped.sim.r32, played.sim.r32);
+        assert_eq!(jumped.sim.s64, played.sim.s64, "plot samples do not depend on the path");
+        assert!(jumped.sim.s64.len() <= MAX_SAMPLES + 1);
+    }
+
+    #[test]
+    fn tiny_steps_let_f32_rounding_dominate() {
+        let s = scene("dt=0.000001&steps=100000");
+        let e32 = math::orthonormality_error(s.sim.r32.as_dmat3());
+        let e64 = math::orthonormality_error(s.sim.r64);
+        assert!(e32 > 100.0 * e64, "f32 {e32} vs f64 {e64}");
+    }
+
+    #[test]
+    fn repairs_are_rotations_that_disagree_and_the_table_prints_their_angles() {
+        let s = MatrixDrift::default();
+        let m = s.sim.r64;
+        let fixed = repairs(m);
+        for (i, r) in fixed.iter().enumerate() {
+            let r = r.expect("repair succeeds");
+            assert!(math::orthonormality_error(r) < 1e-12, "{}", SHORT[i]);
+            assert!((math::determinant(r) - 1.0).abs() < 1e-12, "{}", SHORT[i]);
+        }
+        let exact = s.sim.exact(s.time());
+        let table = angle_table(&fixed, exact);
+        for i in 0..4 {
+            for j in 0..4 {
+                let a = fixed[i].zip(fixed[j]).map(|(a, b)| {
+                    // Independent check: the angle from the trace of AᵀB.
+                    let c = ((a.transpose() * b).to_cols_array()[0] + (a.transpose() * b).to_cols_array()[4]
+                        + (a.transpose() * b).to_cols_array()[8]
+                        - 1.0)
+                        / 2.0;
+                    c.clamp(-1.0, 1.0).acos().to_degrees()
+                });
+                let t = table[i][j].expect("cell");
+                assert!((t - a.expect("angle")).abs() < 1e-5, "[{i}][{j}] {t} vs {a:?}");
+                assert_eq!(fmt_deg(table[i][j]), format!("{}°", fmt_num(t, 2)));
+                assert!((t - table[j][i].expect("cell")).abs() < 1e-9);
+                if i != j {
+                    assert!(t > 0.05, "{} and {} should differ: {t}°", SHORT[i], SHORT[j]);
+                }
+            }
+        }
+        // Polar of a forward-Euler matrix is the rotation about ω by n·atan(dt|ω|).
+        let w = s.omega().length();
+        let polar = fixed[2].expect("polar");
+        let expect = DMat3::from_axis_angle(s.omega() / w, 80.0 * (0.05 * w).atan());
+        assert!(math::frobenius_norm(polar - expect) < 1e-9);
+    }
+
+    #[test]
+    fn lerp_at_half_is_sheared_and_measured() {
+        let s = scene("part=lerp");
+        let m = s.lerp_matrix(0.5);
+        assert!(math::orthonormality_error(m) > 0.3, "{}", math::orthonormality_error(m));
+        assert!(math::determinant(m) < 0.9);
+        let ca = column_angles(m);
+        assert!(ca.iter().any(|a| (a - 90.0).abs() > 3.0), "{ca:?}");
+        // Half-way between I and a half turn the lerp is singular.
+        let z = math::matrix_lerp(DMat3::IDENTITY, DMat3::from_rotation_z(std::f64::consts::PI), 0.5);
+        assert!(math::determinant(z).abs() < 1e-12);
+        assert_eq!(s.lerp_matrix(0.0), math::matrix_from_quat(s.from));
+    }
+
+    #[test]
+    fn state_round_trips() {
+        for st in [
+            "part=drift&axis=1,2,3&rate=45&dt=0.02&spf=5&steps=123",
+            "part=repair&fix=polar,quaternion&steps=50",
+            "part=repair&fix=none",
+            "part=lerp&from=axis-angle:0,0,1,10&to=euler:xyz:90,0,0&t=0.25",
+        ] {
+            let a = scene(st);
+            let mut h = HashState::new();
+            a.write_state(&mut h);
+            let b = scene(&h.to_hash_string());
+            let mut h2 = HashState::new();
+            b.write_state(&mut h2);
+            assert_eq!(h.to_hash_string(), h2.to_hash_string(), "{st}");
+            assert_eq!(a.fix, b.fix);
+            assert_eq!(a.steps, b.steps);
+        }
+        assert_eq!(scene("part=repair&fix=polar,quaternion").fix, [false, false, true, true]);
+    }
+
+    #[test]
+    fn bad_values_fall_back_with_notes() {
+        let mut s = MatrixDrift::default();
+        let mut notes = Vec::new();
+        s.read_state(
+            &HashState::parse("part=x&axis=0,0,0&rate=nan&dt=0&spf=0&steps=-1&fix=gs&t=2&from=wxyz:0,0,0,0&play=2"),
+            &mut notes,
+        );
+        assert_eq!(notes.len(), 10, "{notes:?}");
+        assert_eq!((s.axis, s.rate_deg, s.dt, s.steps), (DEFAULT_AXIS, DEFAULT_RATE_DEG, DEFAULT_DT, DEFAULT_STEPS));
+        notes.clear();
+        s.read_state(&HashState::parse("axis=1,nan,0"), &mut notes);
+        assert_eq!(notes.len(), 1, "{notes:?}");
+        notes.clear();
+        // Divergence stops the integration with a note; nothing non-finite remains.
+        s.read_state(&HashState::parse("dt=0.5&rate=720&steps=2000000&play=1"), &mut notes);
+        assert_eq!(notes.len(), 1, "{notes:?}");
+        assert!(s.sim.diverged && !s.playing && s.steps < 100);
+        assert!(mat_finite(s.sim.r64) && mat_finite(s.sim.r32.as_dmat3()));
+    }
+
+    #[test]
+    fn nothing_plays_on_load_unless_asked() {
+        assert!(!scene("").is_animating());
+        assert!(scene("play=1").is_animating());
+        assert!(!scene("part=lerp&play=1").is_animating());
+    }
+}
