@@ -1,11 +1,14 @@
 //! The app shell shared by the desktop, the browser and headless rendering: scene picker,
 //! side panel, viewport, caption, notes; the URL-hash state in and out.
 
+use crate::export::{OffscreenRenderer, RenderOptions};
 use crate::render::Camera;
+use crate::render::readback::{Readback, encode_png};
 use crate::scenes::{self, Scene, SceneCx};
 use crate::spec::hash::HashState;
 use crate::spec::rotation::format_quat_spec;
 use crate::ui::{GpuViews, Theme, viewport::Orbit};
+use eframe::egui_wgpu;
 use egui::{Align2, Color32, RichText, Ui};
 
 /// Where the app lives: the page, the desktop or a headless render.
@@ -33,6 +36,11 @@ pub trait Host {
     /// True while the view is scrolled out of sight (an embed below the fold): animation pauses.
     fn is_offscreen(&self) -> bool {
         false
+    }
+    /// Saves an exported file (the web downloads it; the desktop writes it to the working
+    /// directory). Returns where it went, in words.
+    fn save_file(&mut self, _name: &str, _bytes: &[u8]) -> Result<String, String> {
+        Err("saving files is not available here".to_owned())
     }
 }
 
@@ -71,7 +79,21 @@ pub struct RotlabApp {
     embed_snippet: Option<String>,
     /// Last text given to [`Host::announce`], and when (app time, s).
     announced: (String, f64),
+    /// The app's own GPU (for Export PNG), when running in eframe on wgpu.
+    render_state: Option<egui_wgpu::RenderState>,
+    export: Export,
 }
+
+/// Export PNG: the chosen size, the window, and a read-back in flight.
+struct Export {
+    window_open: bool,
+    size: [u32; 2],
+    offscreen: Option<OffscreenRenderer>,
+    pending: Option<(Readback, String)>,
+}
+
+/// Export sizes offered (physical pixels): projector, full HD, a course-page iframe, 4K.
+const EXPORT_SIZES: [[u32; 2]; 4] = [[1280, 720], [1920, 1080], [400, 300], [3840, 2160]];
 
 /// Below this width (points) the side panel moves under the view (phones, narrow iframes).
 const NARROW: f32 = 700.0;
@@ -91,7 +113,9 @@ impl RotlabApp {
             GpuViews::install(&rs.device, &mut rs.renderer.write(), rs.target_format);
             backend_name(&rs.adapter.get_info())
         });
-        Self::with_host(&cc.egui_ctx, host, backend, Orbit::Interactive)
+        let mut app = Self::with_host(&cc.egui_ctx, host, backend, Orbit::Interactive);
+        app.render_state = cc.wgpu_render_state.clone();
+        app
     }
 
     /// The app with an explicit backend name (headless renders install `GpuViews` themselves).
@@ -112,6 +136,8 @@ impl RotlabApp {
             start_time: None,
             embed_snippet: None,
             announced: (String::new(), f64::NEG_INFINITY),
+            render_state: None,
+            export: Export { window_open: false, size: EXPORT_SIZES[0], offscreen: None, pending: None },
         };
         app.apply_state(&initial, 0.0);
         app
@@ -218,7 +244,9 @@ impl RotlabApp {
                 });
             }
             self.snippet_window(ui);
+            self.export_window(ui, &theme, now);
         }
+        self.poll_export(ui, now);
 
         egui::CentralPanel::no_frame().show(ui, |ui| {
             let rect = ui.max_rect();
@@ -297,7 +325,13 @@ impl RotlabApp {
             let zoom = ui.ctx().zoom_factor();
             ui.ctx().set_zoom_factor(if zoom > 1.2 { 1.0 } else { 1.5 });
         }
-        let delta = if next { 1 } else if prev { -1 } else { return };
+        let delta = if next {
+            1
+        } else if prev {
+            -1
+        } else {
+            return;
+        };
         if self.scenes[self.current].step(delta) {
             return;
         }
@@ -345,6 +379,71 @@ impl RotlabApp {
         }
     }
 
+    fn export_window(&mut self, ui: &mut Ui, theme: &Theme, now: f64) {
+        if !self.export.window_open {
+            return;
+        }
+        let mut open = true;
+        let mut go = false;
+        egui::Window::new("Export PNG").open(&mut open).collapsible(false).show(ui.ctx(), |ui| {
+            ui.label("The view as the embed shows it (same pixels as `rotlab render`):");
+            for size in EXPORT_SIZES {
+                ui.radio_value(&mut self.export.size, size, format!("{} × {}", size[0], size[1]));
+            }
+            ui.add_enabled_ui(self.export.pending.is_none(), |ui| go = ui.button("Export").clicked());
+        });
+        if !open {
+            self.export.window_open = false;
+        }
+        if go && let Err(e) = self.request_export(self.export.size, theme.dark) {
+            self.notes.push(Note { text: format!("Export failed: {e}"), until: now + 8.0 });
+        }
+    }
+
+    /// Uses this GPU for Export PNG (eframe provides it; tests and other hosts may set one).
+    pub fn set_render_state(&mut self, rs: egui_wgpu::RenderState) {
+        self.render_state = Some(rs);
+    }
+
+    /// Renders the current state offscreen at `size` (embed view, the given theme) and starts
+    /// reading it back; a later frame encodes it and hands it to [`Host::save_file`].
+    pub fn request_export(&mut self, size: [u32; 2], dark: bool) -> Result<(), String> {
+        let rs = self.render_state.as_ref().ok_or("no GPU")?;
+        let mut state = HashState::parse(&self.state_string());
+        state.set("embed", "1");
+        let [w, h] = size;
+        let opts = RenderOptions { width: w, height: h, pixels_per_point: 1.0, dark };
+        let backend = self.backend.clone().unwrap_or_default();
+        let off = self.export.offscreen.get_or_insert_with(|| OffscreenRenderer::new(&rs.device));
+        let mut session = off.session(&rs.device, &state.to_hash_string(), opts, &backend)?;
+        off.frame(&rs.device, &rs.queue, &mut session, 0.0, 2)?;
+        let readback = Readback::start(&rs.device, &rs.queue, session.texture());
+        let name = format!("rotlab-{}-{w}x{h}.png", self.scenes[self.current].info().name);
+        self.export.pending = Some((readback, name));
+        Ok(())
+    }
+
+    /// Finishes an export once its pixels are back: encode, then save through the host.
+    fn poll_export(&mut self, ui: &Ui, now: f64) {
+        let Some((readback, name)) = &self.export.pending else { return };
+        #[cfg(not(target_arch = "wasm32"))]
+        if let Some(rs) = &self.render_state {
+            let _ = rs.device.poll(wgpu::PollType::Poll);
+        }
+        let Some(result) = readback.try_take() else {
+            ui.ctx().request_repaint();
+            return;
+        };
+        let [w, h] = readback.size();
+        let name = name.clone();
+        self.export.pending = None;
+        let text = match result.and_then(|px| encode_png(w, h, &px)).and_then(|png| self.host.save_file(&name, &png)) {
+            Ok(place) => format!("Exported {place}."),
+            Err(e) => format!("Export failed: {e}"),
+        };
+        self.notes.push(Note { text, until: now + 6.0 });
+    }
+
     fn snippet_window(&mut self, ui: &mut Ui) {
         let Some(snippet) = self.embed_snippet.as_mut() else { return };
         let mut open = true;
@@ -385,6 +484,14 @@ impl RotlabApp {
                 }
                 ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
                     theme_picker(ui);
+                    if self.render_state.is_some()
+                        && ui
+                            .button("Export PNG")
+                            .on_hover_text("This view as an image, at a size you choose")
+                            .clicked()
+                    {
+                        self.export.window_open = true;
+                    }
                     if ui.button("Embed").on_hover_text("An <iframe> snippet for this view").clicked() {
                         self.embed_snippet = Some(self.embed_snippet());
                     }

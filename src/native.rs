@@ -9,6 +9,12 @@ impl Host for NativeHost {
     fn initial_state(&mut self) -> String {
         std::env::var("ROTLAB_STATE").unwrap_or_default()
     }
+
+    fn save_file(&mut self, name: &str, bytes: &[u8]) -> Result<String, String> {
+        let path = std::env::current_dir().map_err(|e| e.to_string())?.join(name);
+        std::fs::write(&path, bytes).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        Ok(path.display().to_string())
+    }
 }
 
 /// Opens the desktop window; returns the process exit code.

@@ -173,12 +173,27 @@ impl Host for WebHost {
     }
 
     fn announce(&mut self, text: &str) {
-        if let Some(el) = web_sys::window()
-            .and_then(|w| w.document())
-            .and_then(|d| d.get_element_by_id("rotlab-live"))
+        if let Some(el) = web_sys::window().and_then(|w| w.document()).and_then(|d| d.get_element_by_id("rotlab-live"))
         {
             el.set_text_content(Some(text));
         }
+    }
+
+    fn save_file(&mut self, name: &str, bytes: &[u8]) -> Result<String, String> {
+        let js = |e: JsValue| format!("{e:?}");
+        let document = web_sys::window().and_then(|w| w.document()).ok_or("no document")?;
+        let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
+        let options = web_sys::BlobPropertyBag::new();
+        options.set_type("image/png");
+        let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options).map_err(js)?;
+        let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(js)?;
+        let a: web_sys::HtmlAnchorElement =
+            document.create_element("a").map_err(js)?.dyn_into().map_err(|_| "no anchor")?;
+        a.set_href(&url);
+        a.set_download(name);
+        a.click();
+        let _ = web_sys::Url::revoke_object_url(&url);
+        Ok(format!("{name} (downloaded)"))
     }
 
     fn is_offscreen(&self) -> bool {

@@ -4,7 +4,6 @@
 use rotlab::app::{RotlabApp, StaticHost};
 use rotlab::ui::viewport::Orbit;
 
-
 fn app(state: &str) -> RotlabApp {
     let ctx = egui::Context::default();
     RotlabApp::with_host(&ctx, Box::new(StaticHost(state.to_owned())), Some("test".into()), Orbit::Fixed)

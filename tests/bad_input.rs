@@ -11,20 +11,54 @@ use glam::DQuat;
 use proptest::prelude::*;
 use rotlab::app::{RotlabApp, StaticHost};
 use rotlab::math::{OrthoMethod, quat_mul, quat_normalize};
-use rotlab::spec::{FORMS, HashState, ParseOptions, ParsedRotation, parse_rotation, parse_rotation_list, parse_rotation_with};
+use rotlab::spec::{
+    FORMS, HashState, ParseOptions, ParsedRotation, parse_rotation, parse_rotation_list, parse_rotation_with,
+};
 use rotlab::ui::viewport::Orbit;
 
 // ------------------------------------------------------------------------------- helpers
 
 /// Numbers as text that must never turn into an accepted NaN/inf.
 const BAD_NUMBERS: [&str; 22] = [
-    "NaN", "nan", "-nan", "+NaN", "inf", "-inf", "+inf", "infinity", "-Infinity", "INF", "1e309", "-1e309",
-    "1e99999", "0x10", "1_000", "١", "1,5", "--1", "1e", "e5", ".", "",
+    "NaN",
+    "nan",
+    "-nan",
+    "+NaN",
+    "inf",
+    "-inf",
+    "+inf",
+    "infinity",
+    "-Infinity",
+    "INF",
+    "1e309",
+    "-1e309",
+    "1e99999",
+    "0x10",
+    "1_000",
+    "١",
+    "1,5",
+    "--1",
+    "1e",
+    "e5",
+    ".",
+    "",
 ];
 
 /// Numbers that are finite (some extreme): accepted or rejected, never a NaN result.
-const EDGE_NUMBERS: [&str; 12] =
-    ["1e308", "-1e308", "1.7976931348623157e308", "-0.0", "-0", "0", "5e-324", "1e-320", "1e-12", "360", "-720", "1e18"];
+const EDGE_NUMBERS: [&str; 12] = [
+    "1e308",
+    "-1e308",
+    "1.7976931348623157e308",
+    "-0.0",
+    "-0",
+    "0",
+    "5e-324",
+    "1e-320",
+    "1e-12",
+    "360",
+    "-720",
+    "1e18",
+];
 
 fn assert_unit(r: &ParsedRotation, input: &str) {
     let q = r.quat;
@@ -87,12 +121,48 @@ fn huge(c: &str) -> String {
 /// Text that every entry point gets besides the spec-shaped cases.
 fn hostile_strings() -> Vec<String> {
     let mut v: Vec<String> = [
-        "", " ", "\t", "\n", "\r\n", "\u{a0}", "\u{2003}", "\u{feff}", "\0", ":", "::", ",,,", ";", ";;;", "&", "=", "%",
-        "#", "wxyz:", "wxyz: , , , ", "euler:", "euler:xyz", "euler:xyz:", "euler:xxy:1,2,3", "euler:xYz:1,2,3",
-        "matrix:0,0,0,0,0,0,0,0,0", "matrix:-1,0,0,0,-1,0,0,0,-1", "matrix:1,0,0,0,1,0,0,0,-1", "wxyz:0,0,0,0",
-        "axis-angle:0,0,0,90", "rotvec:0,0,0", "wxyz:1e-13,0,0,0", "wxyz:1e308,1e308,1e308,1e308",
-        "axis-angle:1e308,1e308,1e308,90", "ωxyz:1,0,0,0", "wxyz:１,0,0,0", "euler:xyz:1٫5,0,0", "🙃:🙃",
-        "wxyz:1,0,0,0\u{0}", "\u{202e}wxyz:1,0,0,0", "e\u{301}uler:xyz:1,2,3", "WXYZ:1,0,0,0",
+        "",
+        " ",
+        "\t",
+        "\n",
+        "\r\n",
+        "\u{a0}",
+        "\u{2003}",
+        "\u{feff}",
+        "\0",
+        ":",
+        "::",
+        ",,,",
+        ";",
+        ";;;",
+        "&",
+        "=",
+        "%",
+        "#",
+        "wxyz:",
+        "wxyz: , , , ",
+        "euler:",
+        "euler:xyz",
+        "euler:xyz:",
+        "euler:xxy:1,2,3",
+        "euler:xYz:1,2,3",
+        "matrix:0,0,0,0,0,0,0,0,0",
+        "matrix:-1,0,0,0,-1,0,0,0,-1",
+        "matrix:1,0,0,0,1,0,0,0,-1",
+        "wxyz:0,0,0,0",
+        "axis-angle:0,0,0,90",
+        "rotvec:0,0,0",
+        "wxyz:1e-13,0,0,0",
+        "wxyz:1e308,1e308,1e308,1e308",
+        "axis-angle:1e308,1e308,1e308,90",
+        "ωxyz:1,0,0,0",
+        "wxyz:１,0,0,0",
+        "euler:xyz:1٫5,0,0",
+        "🙃:🙃",
+        "wxyz:1,0,0,0\u{0}",
+        "\u{202e}wxyz:1,0,0,0",
+        "e\u{301}uler:xyz:1,2,3",
+        "WXYZ:1,0,0,0",
     ]
     .map(str::to_owned)
     .to_vec();
@@ -396,8 +466,7 @@ fn app_state_application_rejects_non_finite_values() {
 #[test]
 fn app_survives_hostile_states_and_frames() {
     let ctx = egui::Context::default();
-    let mut a =
-        RotlabApp::with_host(&ctx, Box::new(StaticHost(String::new())), Some("test".into()), Orbit::Fixed);
+    let mut a = RotlabApp::with_host(&ctx, Box::new(StaticHost(String::new())), Some("test".into()), Orbit::Fixed);
     let mut all = hostile_strings();
     all.extend(FORMS.iter().map(|f| format!("scene=representations&rot={f}:")));
     for (i, s) in all.iter().enumerate() {
@@ -412,9 +481,8 @@ fn app_survives_hostile_states_and_frames() {
         None,
         Orbit::Fixed,
     );
-    for (i, s) in ["", "scene=gimbal&rot=euler:XYZ:1e308,90,-0.0", "scene=slerp&t=-inf&keys=;;;", &huge("é")]
-        .iter()
-        .enumerate()
+    for (i, s) in
+        ["", "scene=gimbal&rot=euler:XYZ:1e308,90,-0.0", "scene=slerp&t=-inf&keys=;;;", &huge("é")].iter().enumerate()
     {
         headless.apply_state(s, i as f64);
         let input = egui::RawInput {
@@ -439,8 +507,17 @@ fn spec_like() -> impl Strategy<Value = String> {
         "[-+0-9.eE ]{0,12}",
     ];
     let prefix = prop::sample::select(vec![
-        "wxyz:", "xyzw:", "euler:xyz:", "euler:ZYZ:", "euler-rad:yxz:", "axis-angle:", "rotvec:", "matrix:", "euler:",
-        "", "wxyz",
+        "wxyz:",
+        "xyzw:",
+        "euler:xyz:",
+        "euler:ZYZ:",
+        "euler-rad:yxz:",
+        "axis-angle:",
+        "rotvec:",
+        "matrix:",
+        "euler:",
+        "",
+        "wxyz",
     ]);
     (prefix, prop::collection::vec(number, 0..11), prop::sample::select(vec![",", ", ", " , ", ";", ":"]))
         .prop_map(|(p, n, sep)| format!("{p}{}", n.join(sep)))

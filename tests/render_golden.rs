@@ -21,7 +21,6 @@ fn golden_representations_iframe_size() {
     check_golden("representations-400x300", "scene=representations&rot=axis-angle:0,1,0,90", 400, 300, false);
 }
 
-
 #[test]
 fn render_draws_the_object_and_follows_the_rotation() {
     let a = render("scene=representations&rot=euler:xyz:0,0,0", 320, 240, false);
@@ -89,7 +88,6 @@ fn golden_euler_same_image() {
 fn golden_euler_paths() {
     check_golden("euler-paths", "scene=euler&part=paths&t=0.6", 640, 360, true);
 }
-
 
 #[test]
 fn locked_gimbal_shows_the_lock_highlight() {

@@ -10,6 +10,7 @@
 #   wasm     bash web/build.sh (dist/)
 #   e2e      tests/e2e: headless Chromium, WebGPU and WebGL2 runs against dist/
 #   desktop  xvfb-run: target/debug/rotlab must keep its window up for 8 s; screenshot
+#   fuzz     bash tests/fuzz.sh: cargo-fuzz, each target ROTLAB_FUZZ_SECONDS (30) s; any crash fails
 #
 # ROTLAB_SKIP=e2e,desktop skips suites (comma or space separated) for quick local runs.
 # Screenshots and per-suite logs go to tests/artifacts/ (gitignored).
@@ -22,7 +23,7 @@ ARTIFACTS="$ROOT/tests/artifacts"
 LOGS="$ARTIFACTS/logs"
 mkdir -p "$LOGS"
 
-ALL_SUITES=(fmt clippy test wasm e2e desktop)
+ALL_SUITES=(fmt clippy test wasm e2e desktop fuzz)
 APT_PACKAGES_TEST=(mesa-vulkan-drivers libvulkan1)
 APT_PACKAGES_E2E=(chromium mesa-vulkan-drivers libvulkan1)
 APT_PACKAGES_DESKTOP=(xvfb xauth imagemagick mesa-vulkan-drivers libvulkan1)
@@ -201,6 +202,8 @@ desktop_suite() {
   fi
 }
 if wanted desktop; then run_suite desktop desktop_suite; else skip_note desktop; fi
+# Nightly + cargo-fuzz (installed by the script if missing); builds into fuzz/target.
+if wanted fuzz; then run_suite fuzz bash tests/fuzz.sh; else skip_note fuzz; fi
 
 # --- summary ------------------------------------------------------------------------------------
 passed=0

@@ -40,7 +40,11 @@ fn render_soak_memory_stays_flat() {
     let per_chunk = frames / CHUNKS;
     let mut r = HeadlessRenderer::new().unwrap_or_else(|e| panic!("the soak needs a GPU adapter (lavapipe): {e}"));
     let opts = RenderOptions { width: 96, height: 64, pixels_per_point: 1.0, dark: false };
-    println!("soak: {STATE} at 96x64, {} frames in {CHUNKS} chunks of {per_chunk}; adapter {}", per_chunk * CHUNKS, r.gpu.describe());
+    println!(
+        "soak: {STATE} at 96x64, {} frames in {CHUNKS} chunks of {per_chunk}; adapter {}",
+        per_chunk * CHUNKS,
+        r.gpu.describe()
+    );
     println!("soak: start RSS {:.1} MB", rss_mb());
     let t0 = std::time::Instant::now();
     let mut samples = Vec::with_capacity(CHUNKS);

@@ -10,6 +10,7 @@ pub mod gpu;
 pub mod mesh;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod offscreen;
+pub mod readback;
 pub mod shaders;
 
 pub use camera::Camera;

@@ -3,6 +3,7 @@
 
 /// A device and queue with no surface.
 pub struct HeadlessGpu {
+    pub instance: wgpu::Instance,
     pub adapter: wgpu::Adapter,
     pub device: wgpu::Device,
     pub queue: wgpu::Queue,
@@ -33,7 +34,7 @@ impl HeadlessGpu {
             ..Default::default()
         }))
         .map_err(|e| format!("could not open the GPU device: {e}"))?;
-        Ok(Self { adapter, device, queue })
+        Ok(Self { instance, adapter, device, queue })
     }
 
     /// A one-line description, e.g. `llvmpipe (LLVM 15.0.6, 256 bits) (Vulkan)`.
@@ -42,63 +43,18 @@ impl HeadlessGpu {
         format!("{} ({:?})", info.name, info.backend)
     }
 
-    /// Reads an RGBA8 (or sRGB RGBA8) 2-D texture back as tightly packed rows.
+    /// Reads an RGBA8 (or sRGB RGBA8) 2-D texture back as tightly packed rows (blocking).
     pub fn read_rgba8(&self, texture: &wgpu::Texture) -> Result<Vec<u8>, String> {
-        let (w, h) = (texture.width(), texture.height());
-        let row = w * 4;
-        let padded = row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-        let buffer = self.device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("read back"),
-            size: u64::from(padded) * u64::from(h),
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
-        let mut encoder = self.device.create_command_encoder(&Default::default());
-        encoder.copy_texture_to_buffer(
-            wgpu::TexelCopyTextureInfo {
-                texture,
-                mip_level: 0,
-                origin: wgpu::Origin3d::ZERO,
-                aspect: wgpu::TextureAspect::All,
-            },
-            wgpu::TexelCopyBufferInfo {
-                buffer: &buffer,
-                layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(padded), rows_per_image: Some(h) },
-            },
-            wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
-        );
-        self.queue.submit([encoder.finish()]);
-        let slice = buffer.slice(..);
-        let (tx, rx) = std::sync::mpsc::channel();
-        slice.map_async(wgpu::MapMode::Read, move |r| {
-            let _ = tx.send(r);
-        });
+        let rb = super::readback::Readback::start(&self.device, &self.queue, texture);
         self.device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| format!("GPU wait failed: {e}"))?;
-        rx.recv()
-            .map_err(|_| "GPU read-back was cancelled".to_owned())?
-            .map_err(|e| format!("GPU read-back failed: {e}"))?;
-        let data = slice.get_mapped_range().map_err(|e| format!("GPU read-back mapping: {e:?}"))?;
-        let mut out = Vec::with_capacity((row * h) as usize);
-        for y in 0..h as usize {
-            let start = y * padded as usize;
-            out.extend_from_slice(&data[start..start + row as usize]);
-        }
-        drop(data);
-        buffer.unmap();
-        Ok(out)
+        rb.try_take().unwrap_or_else(|| Err("GPU read-back did not finish".to_owned()))
     }
 }
 
 /// Writes tightly packed sRGB RGBA8 pixels as a PNG file.
 pub fn write_png(path: &std::path::Path, width: u32, height: u32, rgba: &[u8]) -> Result<(), String> {
-    let file = std::fs::File::create(path).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-    let mut enc = png::Encoder::new(std::io::BufWriter::new(file), width, height);
-    enc.set_color(png::ColorType::Rgba);
-    enc.set_depth(png::BitDepth::Eight);
-    enc.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
-    let mut w = enc.write_header().map_err(|e| format!("PNG header: {e}"))?;
-    w.write_image_data(rgba).map_err(|e| format!("PNG data: {e}"))?;
-    Ok(())
+    let bytes = super::readback::encode_png(width, height, rgba)?;
+    std::fs::write(path, bytes).map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
 
 /// Reads a PNG as tightly packed RGBA8 pixels, for golden-image comparison.

@@ -296,7 +296,8 @@ impl Scene for Gimbal {
         // Presets as distances of the middle angle from its singular value.
         let presets: [(f64, bool); 5] = [(50.0, false), (30.0, false), (5.0, false), (0.0, false), (0.0, true)];
         let dist = (self.angles_deg[1] - lock).abs();
-        let current = presets.iter().rposition(|(d, demo)| dist <= d + 1e-9 && (*demo == self.demo || !demo)).unwrap_or(0);
+        let current =
+            presets.iter().rposition(|(d, demo)| dist <= d + 1e-9 && (*demo == self.demo || !demo)).unwrap_or(0);
         let next = current as i64 + i64::from(delta);
         if next < 0 || next >= presets.len() as i64 {
             return false;

@@ -95,8 +95,10 @@ fn default_from() -> DQuat {
     math::quat_from_euler_deg(math::EulerSeq::from_name("xyz").unwrap_or(math::EulerSeq::ALL[0]), [-20.0, 10.0, 0.0])
 }
 
+/// 110° from [`default_from`] about an axis oblique to the body, so the lerp shears visibly.
 fn default_to() -> DQuat {
-    math::quat_from_euler_deg(math::EulerSeq::from_name("xyz").unwrap_or(math::EulerSeq::ALL[0]), [120.0, -40.0, 60.0])
+    let turn = math::quat_from_axis_angle(DVec3::new(0.2, 1.0, 0.6), 110f64.to_radians()).unwrap_or(DQuat::IDENTITY);
+    math::to_canonical(default_from() * turn)
 }
 
 /// The integration so far: both precisions from `R = I`, plus plot samples.
@@ -143,7 +145,11 @@ impl Sim {
     /// The exact rotation `exp(t [ω]×)`.
     pub(crate) fn exact(&self, t: f64) -> DMat3 {
         let w = self.omega.length();
-        if w < 1e-300 || !w.is_finite() { DMat3::IDENTITY } else { DMat3::from_axis_angle(self.omega.normalize(), w * t) }
+        if w < 1e-300 || !w.is_finite() {
+            DMat3::IDENTITY
+        } else {
+            DMat3::from_axis_angle(self.omega.normalize(), w * t)
+        }
     }
 
     fn sample(&self, m: DMat3) -> DriftSample {
@@ -366,15 +372,16 @@ impl MatrixDrift {
         let rects = split_rect(views_rect, 2);
         let exact = self.sim.exact(self.time());
         let narrow = views_rect.width() < 560.0;
+        // Frame the larger of the two drifted objects.
+        let grown = max_column(self.sim.r64).max(max_column(self.sim.r32.as_dmat3())).max(1.0);
         for (i, r) in rects.iter().enumerate() {
             let (m, name, color) = if i == 0 {
                 (self.sim.r32.as_dmat3(), "f32", theme.key_start())
             } else {
                 (self.sim.r64, "f64", theme.key_end())
             };
-            let mut view =
-                View::begin(ui, egui::Id::unique(("matrix-drift view", i)), *r, cx.camera, cx.orbit, &theme);
-            view.draw.camera.distance = 7.5;
+            let mut view = View::begin(ui, egui::Id::unique(("matrix-drift view", i)), *r, cx.camera, cx.orbit, &theme);
+            view.draw.camera.distance = 5.5 + 2.5 * grown;
             Self::draw_affine_object(&mut view.draw, m, theme.foreground(), color);
             Self::draw_columns(&mut view, m, Some(exact), &theme, ["Rx", "Ry", "Rz"]);
             let w = self.omega().normalize_or(DVec3::Y);
@@ -410,7 +417,8 @@ impl MatrixDrift {
             }
             if i == 1 {
                 let stroke = egui::Stroke::new(1.0, to_egui(theme.faint()));
-                ui.painter().line_segment([r.left_top() - Vec2::new(1.0, 0.0), r.left_bottom() - Vec2::new(1.0, 0.0)], stroke);
+                ui.painter()
+                    .line_segment([r.left_top() - Vec2::new(1.0, 0.0), r.left_bottom() - Vec2::new(1.0, 0.0)], stroke);
             }
         }
         // Step counter over the views (top right; the title sits top left in embed mode).
@@ -421,13 +429,15 @@ impl MatrixDrift {
             format_number(self.dt),
             if self.sim.diverged { "  (stopped: R grew 2.5×)" } else { "" }
         );
-        ui.painter_at(views_rect).text(
-            views_rect.right_top() + Vec2::new(-8.0, 28.0),
-            Align2::RIGHT_TOP,
-            status,
-            FontId::monospace(if narrow { 11.0 } else { 13.0 }),
-            theme.text(),
-        );
+        if !narrow {
+            ui.painter_at(views_rect).text(
+                views_rect.right_top() + Vec2::new(-8.0, 28.0),
+                Align2::RIGHT_TOP,
+                status,
+                FontId::monospace(13.0),
+                theme.text(),
+            );
+        }
         self.drift_plots(ui, plot_rect, &theme);
     }
 
@@ -469,8 +479,7 @@ impl MatrixDrift {
             &[
                 Series::new(&det32, c32, "f32").wide(),
                 Series::new(&det64, c64, "f64"),
-                Series::new(&predicted, theme.text(), if narrow { "(1+dt²ω²)^n" } else { "(1 + dt²|ω|²)^n" })
-                    .dashed(),
+                Series::new(&predicted, theme.text(), if narrow { "predicted" } else { "(1 + dt²|ω|²)^n" }).dashed(),
             ],
             false,
             "steps",
@@ -486,32 +495,53 @@ impl MatrixDrift {
         let wide = rect.width() >= 560.0 && rect.width() > rect.height();
         let (view_rect, table_rect) = if wide {
             let x = rect.left() + rect.width() * 0.46;
-            (Rect::from_min_max(rect.min, Pos2::new(x, rect.max.y)), Rect::from_min_max(Pos2::new(x, rect.min.y), rect.max))
+            (
+                Rect::from_min_max(rect.min, Pos2::new(x, rect.max.y)),
+                Rect::from_min_max(Pos2::new(x, rect.min.y), rect.max),
+            )
         } else {
-            let y = rect.top() + rect.height() * 0.5;
-            (Rect::from_min_max(rect.min, Pos2::new(rect.max.x, y)), Rect::from_min_max(Pos2::new(rect.min.x, y), rect.max))
+            let y = rect.top() + rect.height() * 0.4;
+            (
+                Rect::from_min_max(rect.min, Pos2::new(rect.max.x, y)),
+                Rect::from_min_max(Pos2::new(rect.min.x, y), rect.max),
+            )
         };
         let m = self.sim.r64;
         let exact = self.sim.exact(self.time());
         let fixed = repairs(m);
         let colors = repair_colors(&theme);
         let mut view = View::begin(ui, egui::Id::unique("matrix-drift repair"), view_rect, cx.camera, cx.orbit, &theme);
-        view.draw.camera.distance = if wide { 6.5 } else { 7.5 };
-        Self::draw_affine_object(&mut view.draw, m, theme.foreground().with_alpha(0.22), theme.foreground().with_alpha(0.22));
-        let nose = DVec3::X * OBJECT_SCALE * 1.35;
+        view.draw.camera.distance = if wide { 5.2 } else { 6.0 };
+        Self::draw_affine_object(
+            &mut view.draw,
+            m,
+            theme.foreground().with_alpha(0.18),
+            theme.foreground().with_alpha(0.18),
+        );
+        let len = 1.5;
         for (i, f) in fixed.iter().enumerate() {
             if let (true, Some(r)) = (self.fix[i], f) {
-                Self::draw_affine_object(&mut view.draw, *r, colors[i].with_alpha(0.55), colors[i].with_alpha(0.55));
-                let tip = *r * nose;
-                view.draw.line(DVec3::ZERO, tip, Stroke::new(colors[i], 2.0).on_top());
-                view.draw.point(tip, colors[i], 9.0);
+                Self::draw_affine_object(&mut view.draw, *r, colors[i].with_alpha(0.35), colors[i].with_alpha(0.35));
+                for k in 0..3 {
+                    let tip = r.col(k) * len;
+                    view.draw.line(DVec3::ZERO, tip, Stroke::new(colors[i], 2.0).on_top());
+                    view.draw.point(tip, colors[i], 8.0);
+                }
             }
         }
         if mat_finite(m) {
-            let tip = m * nose;
-            view.draw.line(DVec3::ZERO, tip, Stroke::new(theme.foreground(), 2.0).dashed(0.05).on_top());
-            view.draw.point(tip, theme.foreground(), 7.0);
-            view.label_offset(tip, "drifted", theme.foreground(), Vec2::new(6.0, -4.0), Align2::LEFT_BOTTOM);
+            for (k, name) in ["Rx", "Ry", "Rz"].iter().enumerate() {
+                let tip = m.col(k) * len;
+                view.draw.line(DVec3::ZERO, tip, Stroke::new(theme.foreground(), 1.5).dashed(0.06).on_top());
+                view.draw.point(tip, theme.foreground(), 6.0);
+                view.label_offset(
+                    tip,
+                    format!("drifted {name}"),
+                    theme.foreground(),
+                    Vec2::new(7.0, -4.0),
+                    Align2::LEFT_BOTTOM,
+                );
+            }
         }
         view.finish(ui);
         let painter = ui.painter_at(table_rect);
@@ -525,7 +555,14 @@ impl MatrixDrift {
         self.repair_table(&painter, table_rect, &fixed, exact, &theme);
     }
 
-    fn repair_table(&self, painter: &egui::Painter, rect: Rect, fixed: &[Option<DMat3>; 4], exact: DMat3, theme: &Theme) {
+    fn repair_table(
+        &self,
+        painter: &egui::Painter,
+        rect: Rect,
+        fixed: &[Option<DMat3>; 4],
+        exact: DMat3,
+        theme: &Theme,
+    ) {
         let table = angle_table(fixed, exact);
         let colors = repair_colors(theme);
         let heads = ["", "GS col", "GS row", "polar", "quat", "exact"];
@@ -533,21 +570,17 @@ impl MatrixDrift {
         let chars = 7 + col_w * 5;
         let inner = rect.shrink2(Vec2::new(10.0, 8.0));
         let size = (inner.width() / (chars as f32 * 0.62)).clamp(9.0, 15.0);
-        let line_h = size + 5.0;
+        let line_h = size + if rect.height() < 220.0 { 3.0 } else { 5.0 };
         let font = FontId::monospace(size);
         let text = theme.text();
         let m = self.sim.r64;
         let mut y = inner.top() + if rect.top() < 40.0 { 24.0 } else { 0.0 };
-        let title = format!(
-            "Repairs of the drifted f64 R (step {}, det {})",
-            self.steps,
-            fmt_num(math::determinant(m), 3)
-        );
+        let title =
+            format!("Repairs of the drifted f64 R (step {}, det {})", self.steps, fmt_num(math::determinant(m), 3));
         let tsize = (inner.width() / (title.chars().count() as f32 * 0.55)).clamp(9.0, 15.0);
         painter.text(Pos2::new(inner.left(), y), Align2::LEFT_TOP, title, FontId::proportional(tsize), text);
-        y += tsize + 6.0;
-        painter.text(Pos2::new(inner.left(), y), Align2::LEFT_TOP, "angle apart (°)", FontId::proportional(size), text);
-        y += line_h;
+        y += tsize + 4.0;
+        painter.text(Pos2::new(inner.left(), y), Align2::LEFT_TOP, "angle apart", FontId::proportional(size), text);
         let cw = size * 0.6;
         let x0 = inner.left();
         let col_x = |j: usize| x0 + cw * (7 + col_w * j) as f32;
@@ -576,6 +609,16 @@ impl MatrixDrift {
             painter.text(Pos2::new(x0, y), Align2::LEFT_TOP, n, FontId::proportional(s), text);
             y += s + 5.0;
         }
+        let why = "Ghosts in the table's colours; dashed: the drifted matrix's columns. Gram–Schmidt keeps \
+                   column (or row) 0's direction and bends the others to fit; polar decomposition finds the \
+                   nearest rotation; the quaternion route reads mostly the skew part. Same input, four answers, \
+                   and none is the exact rotation: repairing removes the shear, not the error already made.";
+        if inner.bottom() - y > 3.0 * size {
+            let g = painter.layout(why.to_owned(), FontId::proportional(size.min(14.0)), text, inner.width());
+            if g.size().y <= inner.bottom() - y {
+                painter.galley(Pos2::new(x0, y + 4.0), g, text);
+            }
+        }
     }
 
     fn view_lerp(&mut self, ui: &mut Ui, rect: Rect, cx: &mut SceneCx<'_>) {
@@ -583,16 +626,27 @@ impl MatrixDrift {
         let wide = rect.width() > rect.height() * 1.2;
         let (view_rect, plot_rect) = if wide {
             let x = rect.left() + rect.width() * 0.55;
-            (Rect::from_min_max(rect.min, Pos2::new(x, rect.max.y)), Rect::from_min_max(Pos2::new(x, rect.min.y), rect.max))
+            (
+                Rect::from_min_max(rect.min, Pos2::new(x, rect.max.y)),
+                Rect::from_min_max(Pos2::new(x, rect.min.y), rect.max),
+            )
         } else {
             let y = rect.top() + rect.height() * 0.55;
-            (Rect::from_min_max(rect.min, Pos2::new(rect.max.x, y)), Rect::from_min_max(Pos2::new(rect.min.x, y), rect.max))
+            (
+                Rect::from_min_max(rect.min, Pos2::new(rect.max.x, y)),
+                Rect::from_min_max(Pos2::new(rect.min.x, y), rect.max),
+            )
         };
         let m = self.lerp_matrix(self.t);
         let mut view = View::begin(ui, egui::Id::unique("matrix-drift lerp"), view_rect, cx.camera, cx.orbit, &theme);
-        view.draw.camera.distance = 7.0;
+        view.draw.camera.distance = 5.5;
         let (a, b) = (math::matrix_from_quat(self.from), math::matrix_from_quat(self.to));
-        Self::draw_affine_object(&mut view.draw, a, theme.key_start().with_alpha(0.3), theme.key_start().with_alpha(0.3));
+        Self::draw_affine_object(
+            &mut view.draw,
+            a,
+            theme.key_start().with_alpha(0.3),
+            theme.key_start().with_alpha(0.3),
+        );
         Self::draw_affine_object(&mut view.draw, b, theme.key_end().with_alpha(0.3), theme.key_end().with_alpha(0.3));
         Self::draw_affine_object(&mut view.draw, m, theme.foreground(), theme.accent());
         let slerp = math::matrix_from_quat(math::slerp(self.from, self.to, self.t));
@@ -614,17 +668,37 @@ impl MatrixDrift {
         }
         // Numbers at t, then the plot over t.
         let ca = column_angles(m);
-        let lines = [
-            format!("M(t) = (1 − t) R0 + t R1,  t = {}", fmt_num(self.t, 3)),
-            format!("||M^T M − I|| = {}   det M = {}", fmt_num(math::orthonormality_error(m), 4), fmt_num(math::determinant(m), 4)),
-            format!(
-                "columns |Mx| {} |My| {} |Mz| {}",
-                fmt_num(m.col(0).length(), 3),
-                fmt_num(m.col(1).length(), 3),
-                fmt_num(m.col(2).length(), 3)
-            ),
-            format!("angles Mx∠My {}°  My∠Mz {}°  Mx∠Mz {}°", fmt_num(ca[0], 1), fmt_num(ca[1], 1), fmt_num(ca[2], 1)),
-        ];
+        let narrow = plot_rect.width() < 300.0;
+        let lines = if narrow {
+            vec![
+                format!("t = {}", fmt_num(self.t, 3)),
+                format!("||M^T M−I|| {}", fmt_num(math::orthonormality_error(m), 3)),
+                format!("det M {}", fmt_num(math::determinant(m), 3)),
+                format!("∠ {}° {}° {}°", fmt_num(ca[0], 1), fmt_num(ca[1], 1), fmt_num(ca[2], 1)),
+            ]
+        } else {
+            vec![
+                format!("M(t) = (1 − t) R0 + t R1,  t = {}", fmt_num(self.t, 3)),
+                format!(
+                    "||M^T M − I|| = {}   det M = {}",
+                    fmt_num(math::orthonormality_error(m), 4),
+                    fmt_num(math::determinant(m), 4)
+                ),
+                format!(
+                    "columns |Mx| {} |My| {} |Mz| {}",
+                    fmt_num(m.col(0).length(), 3),
+                    fmt_num(m.col(1).length(), 3),
+                    fmt_num(m.col(2).length(), 3)
+                ),
+                format!(
+                    "angles Mx∠My {}°  My∠Mz {}°  Mx∠Mz {}°",
+                    fmt_num(ca[0], 1),
+                    fmt_num(ca[1], 1),
+                    fmt_num(ca[2], 1)
+                ),
+                "dashed: slerp's rotation at the same t".to_owned(),
+            ]
+        };
         let inner = plot_rect.shrink2(Vec2::new(10.0, 6.0));
         let longest = lines.iter().map(|l| l.chars().count()).max().unwrap_or(1);
         let size = (inner.width() / (longest as f32 * 0.62)).clamp(8.0, 14.0);
@@ -652,10 +726,10 @@ impl MatrixDrift {
                 &painter,
                 graph,
                 &theme,
-                "over t",
+                if narrow { "" } else { "over t" },
                 &[
-                    Series::new(&err, to_egui(theme.warning()), "||M^T M − I||"),
-                    Series::new(&det, theme.text(), "det M"),
+                    Series::new(&err, to_egui(theme.warning()), if narrow { "||M^T M−I||" } else { "||M^T M − I||" }),
+                    Series::new(&det, theme.text(), if narrow { "det" } else { "det M" }),
                 ],
                 false,
                 "t",
@@ -739,14 +813,17 @@ fn plot_with_marker(
     if x1 - x0 < 1e-12 {
         x1 = x0 + 1.0;
     }
+    // Round the range out to a "nice" step; its decimals label the ends.
+    let mut decimals = 0;
     if log_y {
         y0 = y0.floor();
         y1 = y1.ceil().max(y0 + 1.0);
     } else {
         let span = (y1 - y0).max(1e-9 * y1.abs().max(1.0));
-        let mid = 0.5 * (y0 + y1);
-        y0 = mid - 0.55 * span;
-        y1 = mid + 0.55 * span;
+        let step = 10f64.powf(span.log10().floor()) * 0.2;
+        decimals = (-step.log10().floor()).clamp(0.0, 12.0) as usize;
+        y0 = (y0 / step).floor() * step;
+        y1 = ((y1 / step).ceil() * step).max(y0 + step);
     }
     let to_screen = |x: f64, y: f64| {
         Pos2::new(
@@ -757,8 +834,6 @@ fn plot_with_marker(
     let axis = egui::Stroke::new(1.0, to_egui(theme.faint()));
     painter.line_segment([plot.left_bottom(), plot.right_bottom()], axis);
     painter.line_segment([plot.left_bottom(), plot.left_top()], axis);
-    // Enough decimals to tell the two ends apart, no more.
-    let decimals = (2.0 - (y1 - y0).abs().max(1e-12).log10()).floor().clamp(0.0, 10.0) as usize;
     let ylabel = |v: f64| if log_y { format!("1e{}", v.round() as i64) } else { fmt_num(v, decimals) };
     painter.text(plot.left_top() - Vec2::new(4.0, 0.0), Align2::RIGHT_CENTER, ylabel(y1), font.clone(), text);
     painter.text(plot.left_bottom() - Vec2::new(4.0, 0.0), Align2::RIGHT_CENTER, ylabel(y0), font.clone(), text);
@@ -777,7 +852,8 @@ fn plot_with_marker(
     painter.galley(Pos2::new(x, rect.top() + 5.0), g, text);
     x += w + 12.0;
     for s in series {
-        let pts: Vec<Pos2> = s.pts.iter().filter(|p| p.0.is_finite() && p.1.is_finite()).map(|p| to_screen(p.0, p.1)).collect();
+        let pts: Vec<Pos2> =
+            s.pts.iter().filter(|p| p.0.is_finite() && p.1.is_finite()).map(|p| to_screen(p.0, p.1)).collect();
         let stroke = egui::Stroke::new(s.width, s.color);
         if pts.len() >= 2 {
             if s.dashed {
@@ -787,10 +863,10 @@ fn plot_with_marker(
             }
         }
         let ly = rect.top() + 5.0 + fsize * 0.6;
-        if x + 20.0 < rect.right() {
+        let g = painter.layout_no_wrap(s.name.to_owned(), font.clone(), text);
+        let w = g.size().x;
+        if x + 17.0 + w < rect.right() - 4.0 {
             painter.line_segment([Pos2::new(x, ly), Pos2::new(x + 14.0, ly)], egui::Stroke::new(2.0, s.color));
-            let g = painter.layout_no_wrap(s.name.to_owned(), font.clone(), text);
-            let w = g.size().x;
             painter.galley(Pos2::new(x + 17.0, rect.top() + 5.0), g, text);
             x += w + 28.0;
         }
@@ -897,10 +973,7 @@ impl Scene for MatrixDrift {
         let playing = self.playing;
         self.sync();
         if self.steps < asked {
-            notes.push(format!(
-                "steps={asked}: R grew past {GROWTH_LIMIT}× at step {}, so it stops there",
-                self.steps
-            ));
+            notes.push(format!("steps={asked}: R grew past {GROWTH_LIMIT}× at step {}, so it stops there", self.steps));
             self.playing = false;
         } else {
             self.playing = playing && !self.sim.diverged;
@@ -918,8 +991,12 @@ impl Scene for MatrixDrift {
                 state.set("spf", &self.spf.to_string());
                 state.set("steps", &self.steps.to_string());
                 if self.part == Part::Repair {
-                    let names: Vec<&str> =
-                        METHODS.iter().zip(self.fix).filter(|(_, on)| *on).map(|(m, _)| ortho_method_name(*m)).collect();
+                    let names: Vec<&str> = METHODS
+                        .iter()
+                        .zip(self.fix)
+                        .filter(|(_, on)| *on)
+                        .map(|(m, _)| ortho_method_name(*m))
+                        .collect();
                     let fix = if names.is_empty() { "none".to_owned() } else { names.join(",") };
                     state.set("fix", &fix);
                 }
@@ -957,7 +1034,8 @@ impl Scene for MatrixDrift {
                     ui.label("axis");
                     for (i, a) in axis.iter_mut().enumerate() {
                         ui.label(RichText::new(["x", "y", "z"][i]).color(to_egui(theme.axis(i))).strong());
-                        changed |= ui.add(egui::DragValue::new(a).speed(0.02).range(-10.0..=10.0).max_decimals(3)).changed();
+                        changed |=
+                            ui.add(egui::DragValue::new(a).speed(0.02).range(-10.0..=10.0).max_decimals(3)).changed();
                     }
                 });
                 let new_axis = DVec3::from_array(axis);
@@ -986,7 +1064,8 @@ impl Scene for MatrixDrift {
                 ui.horizontal(|ui| {
                     ui.label("Jump to step");
                     let r = ui.add(egui::TextEdit::singleline(&mut self.jump_text).desired_width(90.0));
-                    let go = ui.button("Go").clicked() || (r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)));
+                    let go =
+                        ui.button("Go").clicked() || (r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)));
                     if go {
                         match self.jump_text.trim().parse::<usize>() {
                             Ok(n) if n <= STEPS_MAX => {
@@ -1000,7 +1079,11 @@ impl Scene for MatrixDrift {
                 });
                 ui.label("Presets:");
                 ui.horizontal_wrapped(|ui| {
-                    if ui.button("Big steps (dt = 0.05)").on_hover_text("f32 and f64 drift alike: the method's error").clicked() {
+                    if ui
+                        .button("Big steps (dt = 0.05)")
+                        .on_hover_text("f32 and f64 drift alike: the method's error")
+                        .clicked()
+                    {
                         self.set_preset(0.05, 80, 1);
                     }
                     if ui.button("Huge steps (dt = 0.1)").clicked() {
@@ -1016,7 +1099,13 @@ impl Scene for MatrixDrift {
                 });
                 self.sync();
                 if self.sim.diverged {
-                    ui.label(RichText::new(format!("Stopped at step {}: a column of R grew past {GROWTH_LIMIT}×.", self.steps)).color(warn));
+                    ui.label(
+                        RichText::new(format!(
+                            "Stopped at step {}: a column of R grew past {GROWTH_LIMIT}×.",
+                            self.steps
+                        ))
+                        .color(warn),
+                    );
                 }
                 if let Some(e) = &self.text_error {
                     ui.label(RichText::new(e).color(warn));
@@ -1088,7 +1177,9 @@ impl Scene for MatrixDrift {
                     ui.horizontal(|ui| {
                         ui.label(RichText::new(name).color(to_egui(color)).strong());
                         let r = ui.add(
-                            egui::TextEdit::singleline(text).font(egui::TextStyle::Monospace).desired_width(f32::INFINITY),
+                            egui::TextEdit::singleline(text)
+                                .font(egui::TextStyle::Monospace)
+                                .desired_width(f32::INFINITY),
                         );
                         apply |= r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
                     });
@@ -1261,7 +1352,8 @@ mod tests {
             for j in 0..4 {
                 let a = fixed[i].zip(fixed[j]).map(|(a, b)| {
                     // Independent check: the angle from the trace of AᵀB.
-                    let c = ((a.transpose() * b).to_cols_array()[0] + (a.transpose() * b).to_cols_array()[4]
+                    let c = ((a.transpose() * b).to_cols_array()[0]
+                        + (a.transpose() * b).to_cols_array()[4]
                         + (a.transpose() * b).to_cols_array()[8]
                         - 1.0)
                         / 2.0;

@@ -6,16 +6,16 @@ use crate::spec::hash::HashState;
 use crate::ui::{Theme, viewport::Orbit};
 
 // One line per scene file (helpers add theirs at their marker).
+pub mod arcball;
+pub mod axis_angle;
 pub mod euler;
 pub mod gimbal;
+pub mod matrix_drift;
+pub mod paths;
+pub mod quaternion;
 pub mod representations;
 pub mod slerp;
-pub mod matrix_drift;
-// mod: axis-angle
-pub mod quaternion;
 pub mod squad;
-// mod: paths
-// mod: arcball
 
 /// What a scene's view gets from the app each frame.
 pub struct SceneCx<'a> {
@@ -100,12 +100,12 @@ pub fn registry() -> Vec<Box<dyn Scene>> {
         Box::new(matrix_drift::MatrixDrift::default()),
         Box::new(euler::Euler::default()),
         Box::new(gimbal::Gimbal::default()),
-        // registry: axis-angle
+        Box::new(axis_angle::AxisAngle::default()),
         Box::new(quaternion::Quaternion::default()),
         Box::new(slerp::Slerp::default()),
         Box::new(squad::Squad::default()),
-        // registry: paths
-        // registry: arcball
+        Box::new(paths::Paths::default()),
+        Box::new(arcball::Arcball::default()),
     ]
 }
 

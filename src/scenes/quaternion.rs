@@ -76,7 +76,8 @@ enum Preset {
 }
 
 impl Preset {
-    const ALL: [Preset; 6] = [Preset::XRoll, Preset::YRoll, Preset::ZRoll, Preset::YThenZ, Preset::ZThenY, Preset::XTwice];
+    const ALL: [Preset; 6] =
+        [Preset::XRoll, Preset::YRoll, Preset::ZRoll, Preset::YThenZ, Preset::ZThenY, Preset::XTwice];
 
     fn name(self) -> &'static str {
         match self {
@@ -199,11 +200,8 @@ fn order_relation(q12: DQuat, q21: DQuat) -> Order {
 /// The nine entries of the quaternion→matrix slide, symbolic, for `[x y z w]`. Index `[r][c]`
 /// of the **column-vector** form (`v' = R v`, math `matrix_from_quat`); the row-vector form (the
 /// slide) is its transpose.
-pub(crate) const SYMBOLIC_COLUMN_FORM: [[&str; 3]; 3] = [
-    ["1−2y²−2z²", "2xy−2wz", "2xz+2wy"],
-    ["2xy+2wz", "1−2x²−2z²", "2yz−2wx"],
-    ["2xz−2wy", "2yz+2wx", "1−2x²−2y²"],
-];
+pub(crate) const SYMBOLIC_COLUMN_FORM: [[&str; 3]; 3] =
+    [["1−2y²−2z²", "2xy−2wz", "2xz+2wy"], ["2xy+2wz", "1−2x²−2z²", "2yz−2wx"], ["2xz−2wy", "2yz+2wx", "1−2x²−2y²"]];
 
 /// Evaluates one symbolic entry of [`SYMBOLIC_COLUMN_FORM`] (kept beside the strings so the
 /// tests can check the labels against the math core).
@@ -353,10 +351,9 @@ impl Quaternion {
         match order_relation(q12, q21) {
             Order::Equal => format!("q2 * q1 = q1 * q2 = {}: these two commute", slide_form(q21)),
             Order::Negated if compact => format!("q1 then q2 = q2 * q1 = {} = −(q1 * q2)", slide_form(q21)),
-            Order::Negated => format!(
-                "apply q1, then q2: q2 * q1 = {} = −(q1 * q2): the same rotation, other sign",
-                slide_form(q21)
-            ),
+            Order::Negated => {
+                format!("apply q1, then q2: q2 * q1 = {} = −(q1 * q2): the same rotation, other sign", slide_form(q21))
+            }
             Order::Different(a) if compact => {
                 format!("q1 then q2 = q2 * q1 = {}, {} from q1 * q2", slide_form(q21), degrees(a))
             }
@@ -389,17 +386,19 @@ impl Quaternion {
                     out.push(line(format!("  w1w2 − v1·v2 = {} − {} = {}", num(t.w1w2), num(t.dot), num(t.scalar()))));
                     out.push(line(format!("  q1*q2 = {}", slide_form(t.quat()))));
                 } else {
-                    out.push(swatch_line(format!("q1 = [v1, w1] = {}   {}", slide_form(q1), about(q1)), theme.key_start()));
-                    out.push(swatch_line(format!("q2 = [v2, w2] = {}   {}", slide_form(q2), about(q2)), theme.key_end()));
+                    out.push(swatch_line(
+                        format!("q1 = [v1, w1] = {}   {}", slide_form(q1), about(q1)),
+                        theme.key_start(),
+                    ));
+                    out.push(swatch_line(
+                        format!("q2 = [v2, w2] = {}   {}", slide_form(q2), about(q2)),
+                        theme.key_end(),
+                    ));
                     out.push(line("q1 * q2 = [w1 v2 + w2 v1 + v1×v2,  w1 w2 − v1·v2]   (the slide's formula)"));
                     out.push(line(format!("  w1 v2  = {w1}·{v2} = {}", vec3(t.w1v2))));
                     out.push(line(format!("  w2 v1  = {w2}·{v1} = {}", vec3(t.w2v1))));
                     out.push(line(format!("  v1×v2  = {v1}×{v2} = {}", vec3(t.cross))));
-                    out.push(line(format!(
-                        "  w1 w2 − v1·v2 = {w1}·{w2} − {} = {}",
-                        num(t.dot),
-                        num(t.scalar())
-                    )));
+                    out.push(line(format!("  w1 w2 − v1·v2 = {w1}·{w2} − {} = {}", num(t.dot), num(t.scalar()))));
                     out.push(line(format!("  q1 * q2 = {}   {}", slide_form(t.quat()), about(t.quat()))));
                 }
                 out.push(swatch_line(self.order_line(compact), theme.foreground()));
@@ -419,14 +418,9 @@ impl Quaternion {
                     num(q.w)
                 ))];
                 let forms: [(&str, &str, [[f64; 3]; 3], bool); 2] = [
+                    ("column-vector form R, v' = R v", "(math matrix_from_quat)", col, false),
                     (
-                        "column-vector form R, v' = R v",
-                        "(math matrix_from_quat)",
-                        col,
-                        false,
-                    ),
-                    (
-                        "row-vector form M = R transposed, v'ᵀ = vᵀ M",
+                        "row-vector form M = R transposed, v' = v M (v a row)",
                         "(the slide; matrix_from_quat_row_vector)",
                         row,
                         true,
@@ -468,12 +462,7 @@ impl Quaternion {
                         num(q1.w),
                         num(math::quat_dot(q1, q1))
                     )),
-                    line(format!(
-                        "axis n = {}, θ = {}, so θ/2 = {}",
-                        vec3(h.axis),
-                        degrees(h.theta),
-                        degrees(half)
-                    )),
+                    line(format!("axis n = {}, θ = {}, so θ/2 = {}", vec3(h.axis), degrees(h.theta), degrees(half))),
                     line(format!("w = cos(θ/2) = cos({}) = {}", degrees(half), num(half.cos()))),
                     line(format!(
                         "[x y z] = sin(θ/2) n = {}·{} = {}",
@@ -702,9 +691,8 @@ impl Scene for Quaternion {
             ui.horizontal(|ui| {
                 ui.label(RichText::new(name).color(to_egui(color)).strong());
                 let text = if i == 0 { &mut self.text1 } else { &mut self.text2 };
-                let resp = ui.add(
-                    egui::TextEdit::singleline(text).font(egui::TextStyle::Monospace).desired_width(200.0),
-                );
+                let resp =
+                    ui.add(egui::TextEdit::singleline(text).font(egui::TextStyle::Monospace).desired_width(200.0));
                 if resp.lost_focus() && ui.input(|inp| inp.key_pressed(egui::Key::Enter)) {
                     changed = Some((i, text.trim().to_owned()));
                 }
@@ -766,10 +754,9 @@ impl Scene for Quaternion {
             Order::Negated => "Here the two orders give q and −q: opposite points of the 4-D sphere, one \
                                rotation (the views: q one way round, −q the other, to the same place)."
                 .to_owned(),
-            Order::Different(a) => format!(
-                "Order matters: the two products are different rotations, {} apart.",
-                degrees(a)
-            ),
+            Order::Different(a) => {
+                format!("Order matters: the two products are different rotations, {} apart.", degrees(a))
+            }
         });
         ui.separator();
         ui.heading("The object's rotation, every way");
@@ -793,8 +780,7 @@ impl Scene for Quaternion {
         let rects = split_rect(views_rect, 2);
         let titles = ["q1 (orange), then q2 (blue)", "as one rotation q = q2 * q1"];
         for (i, r) in rects.iter().enumerate() {
-            let mut view =
-                View::begin(ui, egui::Id::unique(("quaternion view", i)), *r, cx.camera, cx.orbit, &theme);
+            let mut view = View::begin(ui, egui::Id::unique(("quaternion view", i)), *r, cx.camera, cx.orbit, &theme);
             view.draw.camera.distance = 5.0;
             draw_axes(&mut view, &theme);
             if i == 0 {
@@ -824,6 +810,38 @@ impl Scene for Quaternion {
         }
         paint_card(ui, card_rect, &lines, &theme, max_size);
     }
+
+    /// Presenter steps: the slide's examples in order (x, y, z rolls, Ry(π) then Rz(π), …).
+    fn step(&mut self, delta: i32) -> bool {
+        let n = Preset::ALL.len() as i64;
+        let next = match self.current_preset().and_then(|p| Preset::ALL.iter().position(|x| *x == p)) {
+            Some(i) => i as i64 + i64::from(delta.signum()),
+            None if delta > 0 => 0,
+            None => n - 1,
+        };
+        if delta == 0 || !(0..n).contains(&next) {
+            return false;
+        }
+        self.apply_preset(Preset::ALL[next as usize]);
+        true
+    }
+
+    fn describe(&self) -> String {
+        let about = |q: DQuat| {
+            let h = half_angle(q);
+            format!("{} about {}", degrees(h.theta), vec3(h.axis))
+        };
+        format!(
+            "q1 = {} ({}), q2 = {} ({}). Slide's product q1 * q2 = {}; applying q1 then q2 gives q2 * q1 = {}, {}.",
+            slide_form(self.q1),
+            about(self.q1),
+            slide_form(self.q2),
+            about(self.q2),
+            slide_form(self.slide_product()),
+            slide_form(self.applied()),
+            about(self.applied())
+        )
+    }
 }
 
 #[cfg(test)]
@@ -848,9 +866,7 @@ mod tests {
             seed ^= seed << 17;
             (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
         };
-        (0..n)
-            .filter_map(|_| math::quat_normalize(DQuat::from_xyzw(next(), next(), next(), next())))
-            .collect()
+        (0..n).filter_map(|_| math::quat_normalize(DQuat::from_xyzw(next(), next(), next(), next()))).collect()
     }
 
     #[test]
@@ -971,7 +987,10 @@ mod tests {
         assert_eq!((p2.q1, p2.q2, p2.current_preset()), (p.q1, p.q2, Some(Preset::ZThenY)));
         // keys= sets both.
         let k = scene("keys=wxyz:0,0,0,1;wxyz:0,1,0,0");
-        assert_eq!(k.applied(), math::quat_mul(DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0), DQuat::from_xyzw(0.0, 0.0, 1.0, 0.0)));
+        assert_eq!(
+            k.applied(),
+            math::quat_mul(DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0), DQuat::from_xyzw(0.0, 0.0, 1.0, 0.0))
+        );
     }
 
     #[test]

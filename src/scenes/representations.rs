@@ -119,7 +119,10 @@ impl Representations {
 
     fn matrix_editor(&mut self, ui: &mut Ui, theme: &Theme) {
         header(ui, "Matrix", "9 numbers − 6 constraints = 3 DOF");
-        ui.label(RichText::new("Rows are unit length and mutually orthogonal; det = +1. Column-vector form: v' = R v.").small());
+        ui.label(
+            RichText::new("Rows are unit length and mutually orthogonal; det = +1. Column-vector form: v' = R v.")
+                .small(),
+        );
         let mut changed = false;
         egui::Grid::new("matrix editor").num_columns(3).show(ui, |ui| {
             for r in 0..3 {
@@ -158,7 +161,10 @@ impl Representations {
                     if ui.button(label).clicked() {
                         match math::orthonormalize(m, method).filter(|r| math::determinant(*r) > 0.0) {
                             Some(r) => self.set_quat(math::quat_from_matrix(r)),
-                            None => self.spec_error = Some("this matrix is singular or a reflection: no rotation is near it".into()),
+                            None => {
+                                self.spec_error =
+                                    Some("this matrix is singular or a reflection: no rotation is near it".into())
+                            }
                         }
                     }
                 }
@@ -194,7 +200,9 @@ impl Representations {
             self.set_quat_keeping(math::quat_from_euler_deg(self.seq, angles), Editor::Euler);
         }
         if math::euler_from_quat_deg(self.seq, self.q).gimbal_lock {
-            ui.label(RichText::new("GIMBAL LOCK: the first and third axes are aligned").color(to_egui(theme.warning())));
+            ui.label(
+                RichText::new("GIMBAL LOCK: the first and third axes are aligned").color(to_egui(theme.warning())),
+            );
         }
     }
 
@@ -209,7 +217,8 @@ impl Representations {
         });
         ui.horizontal(|ui| {
             ui.label("angle");
-            changed |= ui.add(egui::DragValue::new(&mut self.angle_deg).speed(0.5).suffix("°").max_decimals(2)).changed();
+            changed |=
+                ui.add(egui::DragValue::new(&mut self.angle_deg).speed(0.5).suffix("°").max_decimals(2)).changed();
         });
         let n = DVec3::from_array(self.axis);
         let len = n.length();
@@ -219,7 +228,10 @@ impl Representations {
         if len.is_nan() || len <= 1e-12 {
             ui.label(RichText::new("A zero axis has no direction: no rotation.").color(to_egui(theme.warning())));
         } else if (len - 1.0).abs() > 1e-9 {
-            ui.label(RichText::new(format!("|n| = {}: the axis is used normalized.", fmt_num(len, 4))).color(to_egui(theme.warning())));
+            ui.label(
+                RichText::new(format!("|n| = {}: the axis is used normalized.", fmt_num(len, 4)))
+                    .color(to_egui(theme.warning())),
+            );
         }
     }
 
@@ -327,7 +339,9 @@ impl Scene for Representations {
         ui.separator();
         ui.label("Paste a rotation (any spec form), then Enter:");
         let resp = ui.add(
-            egui::TextEdit::singleline(&mut self.spec_text).font(egui::TextStyle::Monospace).desired_width(f32::INFINITY),
+            egui::TextEdit::singleline(&mut self.spec_text)
+                .font(egui::TextStyle::Monospace)
+                .desired_width(f32::INFINITY),
         );
         if resp.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)) {
             match parse_rotation(self.spec_text.trim()) {
@@ -382,7 +396,13 @@ impl Scene for Representations {
         d.circle(DVec3::ZERO, DVec3::Y, 1.9, 96, Stroke::new(theme.faint().with_alpha(0.6), 1.5));
         for (i, name) in ["x", "y", "z"].iter().enumerate() {
             view.label(DVec3::AXES[i] * 2.05, *name, theme.axis(i));
-            view.label_offset(linear * DVec3::AXES[i] * 1.35, format!("{name}'"), theme.axis(i), Vec2::new(8.0, -8.0), Align2::LEFT_BOTTOM);
+            view.label_offset(
+                linear * DVec3::AXES[i] * 1.35,
+                format!("{name}'"),
+                theme.axis(i),
+                Vec2::new(8.0, -8.0),
+                Align2::LEFT_BOTTOM,
+            );
         }
         if self.matrix_broken {
             let m = self.typed_matrix();
@@ -408,8 +428,7 @@ mod tests {
 
     #[test]
     fn editing_one_representation_updates_the_others() {
-        let mut s = Representations::default();
-        s.euler_deg = [0.0, 0.0, 90.0];
+        let mut s = Representations { euler_deg: [0.0, 0.0, 90.0], ..Default::default() };
         s.set_quat_keeping(math::quat_from_euler_deg(s.seq, s.euler_deg), Editor::Euler);
         // 90° about z: axis-angle, quaternion and matrix agree.
         assert!((DVec3::from_array(s.axis) - DVec3::Z).length() < 1e-12);
@@ -423,8 +442,8 @@ mod tests {
 
     #[test]
     fn a_sheared_matrix_is_flagged_and_fixed_by_polar() {
-        let mut s = Representations::default();
-        s.matrix = [[1.0, 0.3, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+        let mut s =
+            Representations { matrix: [[1.0, 0.3, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]], ..Default::default() };
         let m = s.typed_matrix();
         assert!(math::orthonormality_error(m) > 0.1);
         s.matrix_broken = true;

@@ -21,7 +21,7 @@ use glam::{DQuat, DVec2, DVec3};
 
 static INFO: SceneInfo = SceneInfo {
     name: "squad",
-    title: "More than two keys: piecewise slerp vs squad",
+    title: "Many keys: slerp vs squad",
     slides: "To interpolate more than two points",
     caption: "Slerp from key to key (orange) is continuous but turns a corner at every interior key, \
               and its angular speed jumps there. Squad (dark) bends each arc towards control points \
@@ -52,7 +52,12 @@ fn default_keys() -> Vec<DQuat> {
     let aa = |x: f64, y: f64, z: f64, deg: f64| {
         math::quat_from_axis_angle(DVec3::new(x, y, z), deg.to_radians()).unwrap_or(DQuat::IDENTITY)
     };
-    vec![aa(-0.84, -0.47, 0.28, 113.0), aa(-0.9, 0.3, 0.3, 73.0), aa(0.74, 0.64, -0.21, 101.0), aa(0.81, -0.12, 0.58, 94.0)]
+    vec![
+        aa(-0.84, -0.47, 0.28, 113.0),
+        aa(-0.9, 0.3, 0.3, 73.0),
+        aa(0.74, 0.64, -0.21, 101.0),
+        aa(0.81, -0.12, 0.58, 94.0),
+    ]
 }
 
 /// Piecewise slerp at global `t` through `aligned` keys (sign-aligned along the chain, as in
@@ -286,7 +291,13 @@ impl Squad {
                 _ if i + 1 == self.keys.len() => Align2::RIGHT_TOP,
                 _ => Align2::CENTER_TOP,
             };
-            painter.text(Pos2::new(x, area.bottom() + 3.0), align, format!("q{i}"), font.clone(), to_egui(theme.key_end()));
+            painter.text(
+                Pos2::new(x, area.bottom() + 3.0),
+                align,
+                format!("q{i}"),
+                font.clone(),
+                to_egui(theme.key_end()),
+            );
         }
         painter.line_segment([area.left_bottom(), area.right_bottom()], egui::Stroke::new(1.0, faint));
         painter.line_segment([area.left_bottom(), area.left_top()], egui::Stroke::new(1.0, faint));
@@ -449,7 +460,9 @@ impl Scene for Squad {
         });
 
         ui.separator();
-        ui.label(RichText::new(format!("Keys ({} to {}; any spec, Enter to apply)", PANEL_MIN_KEYS, MAX_KEYS)).strong());
+        ui.label(
+            RichText::new(format!("Keys ({} to {}; any spec, Enter to apply)", PANEL_MIN_KEYS, MAX_KEYS)).strong(),
+        );
         let key_c = to_egui(theme.key_end());
         let mut apply = false;
         let mut remove = None;
@@ -524,7 +537,10 @@ impl Scene for Squad {
             .monospace(),
         );
         let gap = math::quat_angle_between(spline.eval(self.t), piecewise_slerp(&spline.keys, self.t));
-        ui.label(format!("Squad and slerp differ by {}° at this t (and agree at the keys).", fmt_num(gap.to_degrees(), 2)));
+        ui.label(format!(
+            "Squad and slerp differ by {}° at this t (and agree at the keys).",
+            fmt_num(gap.to_degrees(), 2)
+        ));
     }
 
     fn view(&mut self, ui: &mut Ui, rect: Rect, cx: &mut SceneCx<'_>) {
@@ -579,9 +595,11 @@ impl Scene for Squad {
         );
         let stroke = egui::Stroke::new(1.0, to_egui(theme.faint()));
         if r.left() > rect.left() + 1.0 {
-            ui.painter().line_segment([r.left_top() - Vec2::new(1.0, 0.0), r.left_bottom() - Vec2::new(1.0, 0.0)], stroke);
+            ui.painter()
+                .line_segment([r.left_top() - Vec2::new(1.0, 0.0), r.left_bottom() - Vec2::new(1.0, 0.0)], stroke);
         } else {
-            ui.painter().line_segment([r.left_top() - Vec2::new(0.0, 1.0), r.right_top() - Vec2::new(0.0, 1.0)], stroke);
+            ui.painter()
+                .line_segment([r.left_top() - Vec2::new(0.0, 1.0), r.right_top() - Vec2::new(0.0, 1.0)], stroke);
         }
         self.speed_plot(ui, Rect::from_min_max(Pos2::new(rect.min.x, split_y), rect.max), &theme);
     }
@@ -706,7 +724,10 @@ mod tests {
         let mut bad = Squad::default();
         for (state, count) in [
             ("keys=wxyz:1,0,0,0", 1),
-            ("keys=euler:xyz:1,2,3;euler:xyz:1,2,3;euler:xyz:1,2,3;euler:xyz:1,2,3;euler:xyz:1,2,3;euler:xyz:1,2,3;euler:xyz:1,2,3;euler:xyz:1,2,3;euler:xyz:1,2,3", 1),
+            (
+                "keys=euler:xyz:1,2,3;euler:xyz:1,2,3;euler:xyz:1,2,3;euler:xyz:1,2,3;euler:xyz:1,2,3;euler:xyz:1,2,3;euler:xyz:1,2,3;euler:xyz:1,2,3;euler:xyz:1,2,3",
+                1,
+            ),
             ("keys=wxyz:0,0,0,0;euler:xyz:0,0,0", 1),
             ("keys=wxyz:2,0,0,0;euler:xyz:nan,0,0", 1),
             ("t=1.5&method=nlerp&proj=fisheye&play=yes", 4),

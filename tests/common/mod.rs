@@ -92,7 +92,6 @@ pub fn check_golden(name: &str, state: &str, w: u32, h: u32, dark: bool) {
     }
 }
 
-
 /// Fraction of pixels that are not the background colour of the top-left corner.
 pub fn coverage(px: &[u8]) -> f64 {
     let bg = &px[..3];

@@ -1,0 +1,201 @@
+#!/usr/bin/env bash
+# rotlab benchmarks (not tests: tests/run.sh does not run this):  bash tests/bench.sh
+#
+# Prints one table: every figure with the command that produced it, and a summary last line.
+#   1 page weight   dist/ wasm + js, raw and gzip -9, against the budgets (1.2 MB gzip on the
+#                   WebGPU path, 1.8 MB with the WebGL2 fallback)
+#   2 first frame   headless Chromium, median of 5 loads, navigation start → rotlab:first-frame
+#   3 idle cost     repaints and page CPU over 5 s idle; frames/s of an animating link
+#   4 frame cost    cargo bench --bench render (lavapipe) and rAF deltas in Chromium
+#   5 math          cargo bench --bench math vs python3 benches/scipy_compare.py (ns/op)
+#   6 soak          cargo test --release --test soak -- --ignored (offscreen RSS) and 60 s in
+#                   Chromium (JS heap, wasm memory)
+#
+#   ROTLAB_BENCH_ONLY="1 5"   run only some sections
+#   ROTLAB_SOAK_FRAMES=N      offscreen soak frames (here default 10000; the test's own default
+#                             is 100000, ~10x longer)
+#   ROTLAB_BENCH_SOAK_S=60    browser soak seconds;  ROTLAB_BENCH_LOADS=5  loads per first-frame
+#   ROTLAB_BENCH_FRAMES=60    frames per scene in the render bench
+# Needs dist/ (bash web/build.sh; built here if missing), chromium, tests/e2e/node_modules
+# (npm ci in tests/e2e), lavapipe, python3 with scipy (pip-installed if missing).
+# Raw outputs: tests/artifacts/bench/.
+set -uo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+[[ -d "$HOME/.cargo/bin" ]] && export PATH="$HOME/.cargo/bin:$PATH"
+OUT="$ROOT/tests/artifacts/bench"
+mkdir -p "$OUT"
+if [[ -z "${XDG_RUNTIME_DIR:-}" || ! -d "${XDG_RUNTIME_DIR:-}" ]]; then
+  XDG_RUNTIME_DIR="$(mktemp -d "${TMPDIR:-/tmp}/rotlab-xdg.XXXXXX")"
+  chmod 0700 "$XDG_RUNTIME_DIR"
+  export XDG_RUNTIME_DIR
+fi
+export ROTLAB_SOAK_FRAMES="${ROTLAB_SOAK_FRAMES:-10000}"
+ONLY="${ROTLAB_BENCH_ONLY:-1 2 3 4 5 6}"
+want() { [[ " $ONLY " == *" $1 "* ]]; }
+
+ROWS=()    # section \t metric \t value \t command
+NOTES=()
+add() { ROWS+=("$1"$'\t'"$2"$'\t'"$3"$'\t'"$4"); }
+say() { printf '[bench] %s\n' "$*" >&2; }
+T0=$SECONDS
+
+# --- 1 page weight --------------------------------------------------------------------------------
+BUDGET_WEBGPU=1200000
+BUDGET_FALLBACK=1800000
+if want 1 || want 2 || want 3 || want 4 || want 6; then
+  if [[ ! -f dist/rotlab_bg.wasm || ! -f dist/rotlab.js ]]; then
+    say "dist/ is missing: bash web/build.sh"
+    bash web/build.sh >"$OUT/web-build.log" 2>&1 || say "web/build.sh failed (see $OUT/web-build.log)"
+  fi
+fi
+mb() { awk -v b="$1" 'BEGIN { printf "%.3f MB", b / 1e6 }'; }
+if want 1; then
+  say "1 page weight"
+  total_raw=0
+  total_gz=0
+  for f in dist/rotlab_bg.wasm dist/rotlab.js; do
+    if [[ ! -f "$f" ]]; then
+      add "1 page weight" "$f" "missing" "bash web/build.sh"
+      continue
+    fi
+    raw=$(stat -c %s "$f")
+    gz=$(gzip -9 -c "$f" | wc -c)
+    total_raw=$((total_raw + raw))
+    total_gz=$((total_gz + gz))
+    add "1 page weight" "$f raw / gzip" "$(mb "$raw") / $(mb "$gz")" "stat -c %s $f; gzip -9 -c $f | wc -c"
+  done
+  add "1 page weight" "wasm + js raw / gzip (one bundle: WebGPU + WebGL2)" "$(mb "$total_raw") / $(mb "$total_gz")" "sum of the two rows above"
+  verdict() { # budget label
+    local budget=$1 label=$2 d
+    d=$((total_gz - budget))
+    if [[ $d -gt 0 ]]; then
+      echo "MISS by $(mb "$d") ($(awk -v g="$total_gz" -v b="$budget" 'BEGIN { printf "%+.0f %%", 100 * (g - b) / b }'))"
+    else
+      echo "ok, $(mb $((-d))) under"
+    fi
+  }
+  v1="$(verdict $BUDGET_WEBGPU webgpu)"
+  v2="$(verdict $BUDGET_FALLBACK fallback)"
+  add "1 page weight" "gzip vs WebGPU-path budget 1.2 MB" "$v1" "same"
+  add "1 page weight" "gzip vs fallback-path budget 1.8 MB" "$v2" "same"
+  NOTES+=("page $(mb "$total_gz") gzip: WebGPU budget ${v1%% (*}, fallback budget ${v2%% (*}")
+fi
+
+# --- 2, 3, 4 (browser part), 6 (browser part): the Node script -------------------------------------
+node_sections=()
+want 2 && node_sections+=(first-frame)
+want 3 && node_sections+=(idle)
+want 4 && node_sections+=(frame)
+want 6 && node_sections+=(soak)
+if [[ ${#node_sections[@]} -gt 0 ]]; then
+  say "browser: node tests/bench/bench.mjs ${node_sections[*]} (~$((2 * ${#node_sections[@]} * 25 + ${ROTLAB_BENCH_SOAK_S:-60})) s)"
+  if [[ ! -d tests/e2e/node_modules/playwright-core ]]; then
+    say "npm ci in tests/e2e"
+    (cd tests/e2e && npm ci --no-audit --no-fund) >"$OUT/npm.log" 2>&1
+  fi
+  node tests/bench/bench.mjs "${node_sections[@]}" >"$OUT/browser.tsv" 2>"$OUT/browser.log"
+  rc=$?
+  while IFS=$'\t' read -r tag sec metric value cmd; do
+    [[ "$tag" == ROW ]] && add "$sec" "$metric" "$value" "$cmd"
+  done <"$OUT/browser.tsv"
+  [[ $rc -eq 0 ]] || add "browser" "node tests/bench/bench.mjs" "FAILED (exit $rc; $OUT/browser.log)" "node tests/bench/bench.mjs"
+  ff="$(awk -F'\t' '$2 == "2 first frame" && $3 ~ /^webgpu/ { split($4, a, " "); print a[1] " ms" }' "$OUT/browser.tsv")"
+  [[ -n "$ff" ]] && NOTES+=("first frame (WebGPU) $ff")
+  idle="$(awk -F'\t' '$2 == "3 idle" && $3 ~ /^webgpu.*repaints/ { print $4 }' "$OUT/browser.tsv")"
+  [[ -n "$idle" ]] && NOTES+=("idle repaints $idle/5 s")
+fi
+
+# --- 4 frame cost (offscreen) ----------------------------------------------------------------------
+if want 4; then
+  say "4 cargo bench --bench render"
+  cargo bench --bench render >"$OUT/render.txt" 2>"$OUT/render.log"
+  rc=$?
+  adapter="$(sed -n 's/^adapter: //p' "$OUT/render.txt")"
+  while read -r state cpu gpu; do
+    [[ "$state" == scene=* ]] || continue
+    add "4 frame cost" "lavapipe 1280x720 $state: cpu + gpu wait" "$cpu + $gpu ms/frame" "cargo bench --bench render"
+    [[ "$state" == "scene=euler&part=paths&play=1" ]] && NOTES+=("euler paths frame $cpu+$gpu ms offscreen")
+  done <"$OUT/render.txt"
+  [[ $rc -eq 0 ]] || add "4 frame cost" "cargo bench --bench render" "FAILED (exit $rc; $OUT/render.log)" "cargo bench --bench render"
+  [[ -n "$adapter" ]] && add "4 frame cost" "render bench adapter" "$adapter" "cargo bench --bench render"
+fi
+
+# --- 5 math throughput ---------------------------------------------------------------------------
+# criterion's "time: [lo mid hi] unit" per batch of 1 M inputs → ns/op.
+crit_ns() { # bench name → ns/op (mid estimate)
+  awk -v name="math_1M/$1" '
+    $1 == name { found = 1 }
+    found && /time:/ {
+      sub(/.*time: *\[/, ""); split($0, a, " ")
+      v = a[3]; u = a[4]
+      f = (u == "s") ? 1e9 : (u == "ms") ? 1e6 : (u == "µs" || u == "us") ? 1e3 : 1
+      printf "%.2f", v * f / 1e6; exit
+    }' "$OUT/math.txt"
+}
+if want 5; then
+  say "5 cargo bench --bench math -- --warm-up-time 1 --measurement-time 2"
+  cargo bench --bench math -- --warm-up-time 1 --measurement-time 2 >"$OUT/math.txt" 2>"$OUT/math.log"
+  rc=$?
+  [[ $rc -eq 0 ]] || add "5 math" "cargo bench --bench math" "FAILED (exit $rc; $OUT/math.log)" "cargo bench --bench math"
+  if ! python3 -c 'import scipy' 2>/dev/null; then
+    say "pip install scipy"
+    python3 -m pip install --quiet scipy >"$OUT/pip.log" 2>&1 || say "pip install scipy failed ($OUT/pip.log)"
+  fi
+  python3 benches/scipy_compare.py >"$OUT/scipy.txt" 2>"$OUT/scipy.log" ||
+    add "5 math" "python3 benches/scipy_compare.py" "FAILED ($OUT/scipy.log)" "python3 benches/scipy_compare.py"
+  scipy_ver="$(head -1 "$OUT/scipy.txt" | cut -d, -f1)"
+  scipy_ns() { awk -v k="$1" '$1 == k { print $2; exit }' "$OUT/scipy.txt"; }
+  for pair in "euler_to_quat_xyz:from_euler(xyz).as_quat" "matrix_to_euler_xyz:from_matrix().as_euler(xyz)"; do
+    ours="$(crit_ns "${pair%%:*}")"
+    theirs="$(scipy_ns "${pair#*:}")"
+    ratio="$(awk -v a="$ours" -v b="$theirs" 'BEGIN { if (a > 0 && b > 0) printf "%.1fx", b / a; else print "n/a" }')"
+    add "5 math" "rotlab ${pair%%:*}" "${ours:-n/a} ns/op" "cargo bench --bench math -- --warm-up-time 1 --measurement-time 2"
+    add "5 math" "${scipy_ver:-scipy} ${pair#*:}" "${theirs:-n/a} ns/op" "python3 benches/scipy_compare.py"
+    add "5 math" "ratio scipy / rotlab (${pair%%:*})" "$ratio" "the two rows above"
+    [[ "${pair%%:*}" == euler_to_quat_xyz ]] && NOTES+=("euler→quat ${ours:-?} ns/op, $ratio faster than scipy")
+  done
+  for b in slerp squad_sample_64_keys; do
+    add "5 math" "rotlab $b" "$(crit_ns "$b") ns/op" "cargo bench --bench math -- --warm-up-time 1 --measurement-time 2"
+  done
+fi
+
+# --- 6 soak (offscreen) ----------------------------------------------------------------------------
+if want 6; then
+  say "6 cargo test --release --test soak -- --ignored --nocapture (ROTLAB_SOAK_FRAMES=$ROTLAB_SOAK_FRAMES)"
+  cargo test --release --test soak -- --ignored --nocapture >"$OUT/soak.txt" 2>"$OUT/soak.log"
+  rc=$?
+  line="$(grep -E '^soak: RSS after warm-up' "$OUT/soak.txt" | sed 's/^soak: //')"
+  cmd="ROTLAB_SOAK_FRAMES=$ROTLAB_SOAK_FRAMES cargo test --release --test soak -- --ignored --nocapture"
+  if [[ $rc -eq 0 ]]; then
+    add "6 soak" "offscreen $ROTLAB_SOAK_FRAMES frames 96x64 euler paths: PASS" "${line:-?}" "$cmd"
+    NOTES+=("offscreen soak PASS ($(grep -oE 'growth [+-][0-9.]+ MB' <<<"$line"))")
+  else
+    add "6 soak" "offscreen $ROTLAB_SOAK_FRAMES frames 96x64 euler paths: FAIL (exit $rc)" "${line:-see $OUT/soak.txt}" "$cmd"
+    NOTES+=("offscreen soak FAIL")
+  fi
+  js="$(awk -F'\t' '$2 == "6 soak" && $3 ~ /JS heap/ { print $4 }' "$OUT/browser.tsv" 2>/dev/null | grep -oE '\([+-][0-9.]+ MB' | tr -d '(')"
+  [[ -n "$js" ]] && NOTES+=("browser soak JS heap $js")
+fi
+
+# --- the table -----------------------------------------------------------------------------------
+w1=0
+w2=0
+w3=0
+for r in "${ROWS[@]}"; do
+  IFS=$'\t' read -r s m v c <<<"$r"
+  ((${#s} > w1)) && w1=${#s}
+  ((${#m} > w2)) && w2=${#m}
+  ((${#v} > w3)) && w3=${#v}
+done
+echo
+printf '%-*s | %-*s | %-*s | %s\n' "$w1" "section" "$w2" "figure" "$w3" "value" "command"
+printf '%s\n' "$(printf '%*s' $((w1 + w2 + w3 + 40)) '' | tr ' ' '-')"
+for r in "${ROWS[@]}"; do
+  IFS=$'\t' read -r s m v c <<<"$r"
+  printf '%-*s | %-*s | %-*s | %s\n' "$w1" "$s" "$w2" "$m" "$w3" "$v" "$c"
+done
+echo
+summary="$(IFS=';'; echo "${NOTES[*]:-}")"
+echo "summary ($((SECONDS - T0)) s): ${summary//;/; }"

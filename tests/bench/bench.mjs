@@ -1,0 +1,281 @@
+// Browser benchmarks of the rotlab web build (dist/) in Debian's headless Chromium.
+// Run by tests/bench.sh (which prints the whole table); alone:
+//
+//   node tests/bench/bench.mjs [first-frame|idle|frame|soak ...]     (default: all)
+//
+// Prints one row per figure on stdout as `ROW<TAB>section<TAB>metric<TAB>value<TAB>command`;
+// everything else goes to stderr. Reuses playwright-core from tests/e2e/node_modules.
+//
+//   first-frame  median of ROTLAB_BENCH_LOADS (5) fresh loads: navigation start → the
+//                `rotlab:first-frame` mark, WebGPU (SwiftShader) and WebGL2
+//   idle         appReady + 1 s, then 5 s with nothing moving: repaints (dataset.frames) and
+//                the page's CPU time (CDP Performance.getMetrics TaskDuration); then the same
+//                for an animating link: frames/s
+//   frame        requestAnimationFrame deltas (median) while `scene=euler&part=paths&play=1` plays
+//   soak         ROTLAB_BENCH_SOAK_S (60) s animating: JS heap (performance.memory) and wasm
+//                memory growth
+//
+// Environment: ROTLAB_DIST (default <repo>/dist), CHROMIUM (default /usr/bin/chromium).
+
+import fs from 'node:fs';
+import http from 'node:http';
+import path from 'node:path';
+import { createRequire } from 'node:module';
+import { fileURLToPath } from 'node:url';
+
+const HERE = path.dirname(fileURLToPath(import.meta.url));
+const ROOT = path.resolve(HERE, '..', '..');
+const require = createRequire(path.join(ROOT, 'tests', 'e2e', 'package.json'));
+const { chromium } = require('playwright-core');
+
+const DIST = path.resolve(process.env.ROTLAB_DIST || path.join(ROOT, 'dist'));
+const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+const LOADS = Number(process.env.ROTLAB_BENCH_LOADS || 5);
+const SOAK_S = Number(process.env.ROTLAB_BENCH_SOAK_S || 60);
+const READY_TIMEOUT_MS = 120_000;
+const VIEWPORT = { width: 1024, height: 700 };
+const CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'";
+const ANIMATING = 'scene=euler&part=paths&play=1';
+const SELF = 'node tests/bench/bench.mjs';
+
+// From shared/notes/platform.md (and tests/e2e).
+const BASE_ARGS = [
+  '--no-sandbox',
+  '--disable-quic',
+  '--no-first-run',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--enable-precise-memory-info',
+];
+const MODES = {
+  webgpu: ['--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-vulkan=swiftshader', '--use-angle=swiftshader'],
+  webgl2: [],
+};
+
+const MIME = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript; charset=utf-8',
+  '.css': 'text/css; charset=utf-8',
+  '.wasm': 'application/wasm',
+  '.svg': 'image/svg+xml',
+  '.png': 'image/png',
+};
+
+const err = (...a) => console.error('[bench]', ...a);
+const row = (section, metric, value, command) => console.log(['ROW', section, metric, value, command].join('\t'));
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+const median = (v) => {
+  const s = [...v].sort((a, b) => a - b);
+  return s.length ? s[Math.floor(s.length / 2)] : NaN;
+};
+const fmt = (x, d = 1) => (Number.isFinite(x) ? x.toFixed(d) : 'n/a');
+
+function serve(root) {
+  const server = http.createServer((req, res) => {
+    const url = new URL(req.url, 'http://127.0.0.1');
+    let rel = decodeURIComponent(url.pathname).replace(/^\/+/, '');
+    if (rel === '' || rel.endsWith('/')) rel += 'index.html';
+    const file = path.resolve(root, rel);
+    if (!file.startsWith(root + path.sep) || !fs.existsSync(file) || !fs.statSync(file).isFile()) {
+      res.writeHead(404).end();
+      return;
+    }
+    const body = fs.readFileSync(file);
+    res.writeHead(200, {
+      'Content-Type': MIME[path.extname(file)] || 'application/octet-stream',
+      'Content-Length': body.length,
+      'Content-Security-Policy': CSP,
+      'Cache-Control': 'no-store',
+    });
+    res.end(body);
+  });
+  return new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve(server)));
+}
+
+// Captures the wasm instance's memory (wasm-bindgen's `--target web` does not expose it).
+function captureWasmMemory() {
+  const keep = (result) => {
+    const exports = result?.instance?.exports ?? result?.exports;
+    if (exports?.memory instanceof WebAssembly.Memory) window.__rotlabWasmMemory = exports.memory;
+    return result;
+  };
+  const is = WebAssembly.instantiateStreaming;
+  const i = WebAssembly.instantiate;
+  if (is) WebAssembly.instantiateStreaming = (...a) => is.apply(WebAssembly, a).then(keep);
+  WebAssembly.instantiate = (...a) => i.apply(WebAssembly, a).then(keep);
+}
+
+async function openPage(browser, base, hash) {
+  const context = await browser.newContext({ viewport: VIEWPORT });
+  const page = await context.newPage();
+  await page.addInitScript(captureWasmMemory);
+  page.on('pageerror', (e) => err('pageerror:', e.message));
+  await page.goto(`${base}index.html${hash ? `#${hash}` : ''}`, { waitUntil: 'load' });
+  await page.waitForFunction(() => document.body.dataset.appReady || document.body.dataset.appError, null, {
+    timeout: READY_TIMEOUT_MS,
+  });
+  const ready = await page.evaluate(() => document.body.dataset.appReady || `error:${document.body.dataset.appError}`);
+  return { context, page, ready };
+}
+
+async function metrics(cdp) {
+  const { metrics: m } = await cdp.send('Performance.getMetrics');
+  return Object.fromEntries(m.map((x) => [x.name, x.value]));
+}
+
+const frames = (page) => page.evaluate(() => Number(document.body.dataset.frames || 0));
+
+// --- sections ------------------------------------------------------------------------------------
+
+async function firstFrame(browser, base, mode) {
+  const times = [];
+  let backend = '?';
+  for (let i = 0; i < LOADS; i++) {
+    const { context, page, ready } = await openPage(browser, base, '');
+    backend = ready;
+    const t = await page.evaluate(() => performance.getEntriesByName('rotlab:first-frame')[0]?.startTime ?? NaN);
+    times.push(t);
+    await context.close();
+  }
+  err(`first frame ${mode} (${backend}): ${times.map((t) => fmt(t, 0)).join(', ')} ms`);
+  row('2 first frame', `${mode} (${backend}): median of ${LOADS} loads`, `${fmt(median(times), 0)} ms (min ${fmt(Math.min(...times), 0)}, max ${fmt(Math.max(...times), 0)})`, `${SELF} first-frame`);
+}
+
+// Frames and CPU over `ms` with the page as it is.
+async function window5s(page, cdp, ms = 5000) {
+  const f0 = await frames(page);
+  const m0 = await metrics(cdp);
+  const t0 = Date.now();
+  await sleep(ms);
+  const f1 = await frames(page);
+  const m1 = await metrics(cdp);
+  const secs = (Date.now() - t0) / 1000;
+  return {
+    frames: f1 - f0,
+    secs,
+    taskMs: (m1.TaskDuration - m0.TaskDuration) * 1000,
+    scriptMs: (m1.ScriptDuration - m0.ScriptDuration) * 1000,
+  };
+}
+
+async function idle(browser, base, mode) {
+  for (const [label, hash] of [
+    ['idle (default link)', ''],
+    [`animating (#${ANIMATING})`, ANIMATING],
+  ]) {
+    const { context, page, ready } = await openPage(browser, base, hash);
+    const cdp = await context.newCDPSession(page);
+    await cdp.send('Performance.enable', { timeMode: 'threadTicks' });
+    await sleep(1000);
+    const w = await window5s(page, cdp);
+    const cpu = `${fmt(w.taskMs, 0)} ms CPU in ${fmt(w.secs, 1)} s (${fmt((100 * w.taskMs) / (w.secs * 1000), 1)} % of a core; script ${fmt(w.scriptMs, 0)} ms)`;
+    if (hash === '') {
+      row('3 idle', `${mode} (${ready}) ${label}: repaints in 5 s (target 0)`, `${w.frames}`, `${SELF} idle`);
+      row('3 idle', `${mode} (${ready}) ${label}: page CPU (TaskDuration)`, cpu, `${SELF} idle`);
+    } else {
+      row('3 idle', `${mode} (${ready}) ${label}: frames/s`, fmt(w.frames / w.secs, 1), `${SELF} idle`);
+      row('3 idle', `${mode} (${ready}) ${label}: page CPU (TaskDuration)`, cpu, `${SELF} idle`);
+    }
+    await context.close();
+  }
+}
+
+async function frameCost(browser, base, mode) {
+  const { context, page, ready } = await openPage(browser, base, ANIMATING);
+  await sleep(1000);
+  const deltas = await page.evaluate(
+    (ms) =>
+      new Promise((resolve) => {
+        const out = [];
+        let last = null;
+        const end = performance.now() + ms;
+        const tick = (t) => {
+          if (last !== null) out.push(t - last);
+          last = t;
+          if (t < end) requestAnimationFrame(tick);
+          else resolve(out);
+        };
+        requestAnimationFrame(tick);
+      }),
+    4000,
+  );
+  const f = await frames(page);
+  row('4 frame cost', `${mode} (${ready}) ${ANIMATING}: rAF delta, median of ${deltas.length}`, `${fmt(median(deltas), 2)} ms (p90 ${fmt(deltas.sort((a, b) => a - b)[Math.floor(deltas.length * 0.9)], 2)} ms)`, `${SELF} frame`);
+  err(`frame ${mode}: ${deltas.length} rAF callbacks, dataset.frames = ${f}`);
+  await context.close();
+}
+
+async function soak(browser, base, mode) {
+  const { context, page, ready } = await openPage(browser, base, ANIMATING);
+  const sample = () =>
+    page.evaluate(() => ({
+      js: performance.memory?.usedJSHeapSize ?? NaN,
+      wasm: window.__rotlabWasmMemory?.buffer.byteLength ?? NaN,
+      frames: Number(document.body.dataset.frames || 0),
+    }));
+  await sleep(2000); // warm-up
+  const cdp = await context.newCDPSession(page);
+  const gc = async () => {
+    await cdp.send('HeapProfiler.collectGarbage').catch(() => {});
+  };
+  await gc();
+  const first = await sample();
+  const samples = [first];
+  const t0 = Date.now();
+  while (Date.now() - t0 < SOAK_S * 1000) {
+    await sleep(Math.min(10_000, SOAK_S * 100));
+    samples.push(await sample());
+  }
+  await gc();
+  const last = await sample();
+  const secs = (Date.now() - t0) / 1000;
+  const mb = (b) => b / 1e6;
+  const peakJs = Math.max(...samples.map((s) => s.js));
+  err(`soak ${mode}: ${samples.map((s) => `${fmt(mb(s.js), 2)}/${fmt(mb(s.wasm), 1)}`).join(' ')} MB (js/wasm)`);
+  row('6 soak', `browser ${mode} (${ready}) ${fmt(secs, 0)} s animating: JS heap (after GC)`, `${fmt(mb(first.js), 2)} → ${fmt(mb(last.js), 2)} MB (${last.js >= first.js ? '+' : ''}${fmt(mb(last.js - first.js), 2)} MB; peak ${fmt(mb(peakJs), 2)} MB)`, `ROTLAB_BENCH_SOAK_S=${SOAK_S} ${SELF} soak`);
+  row('6 soak', `browser ${mode} (${ready}) ${fmt(secs, 0)} s animating: wasm memory`, Number.isFinite(first.wasm) ? `${fmt(mb(first.wasm), 1)} → ${fmt(mb(last.wasm), 1)} MB (+${fmt(mb(last.wasm - first.wasm), 1)} MB), ${last.frames - first.frames} frames` : 'not reachable', `ROTLAB_BENCH_SOAK_S=${SOAK_S} ${SELF} soak`);
+  await context.close();
+}
+
+// --- main -------------------------------------------------------------------------------------------
+
+async function main() {
+  const wanted = process.argv.slice(2);
+  const all = ['first-frame', 'idle', 'frame', 'soak'];
+  const sections = wanted.length ? wanted : all;
+  for (const s of sections) if (!all.includes(s)) throw new Error(`unknown section ${s} (${all.join(', ')})`);
+  for (const f of ['index.html', 'rotlab.js', 'rotlab_bg.wasm']) {
+    if (!fs.existsSync(path.join(DIST, f))) throw new Error(`${DIST}/${f} is missing: build with bash web/build.sh`);
+  }
+  const server = await serve(DIST);
+  const base = `http://127.0.0.1:${server.address().port}/`;
+  try {
+    for (const [mode, args] of Object.entries(MODES)) {
+      const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args: [...BASE_ARGS, ...args] });
+      try {
+        for (const s of sections) {
+          const t0 = Date.now();
+          try {
+            if (s === 'first-frame') await firstFrame(browser, base, mode);
+            if (s === 'idle') await idle(browser, base, mode);
+            if (s === 'frame') await frameCost(browser, base, mode);
+            if (s === 'soak' && mode === 'webgpu') await soak(browser, base, mode);
+          } catch (e) {
+            row(s, `${mode}: FAILED`, String(e.message || e).split('\n')[0], `${SELF} ${s}`);
+          }
+          err(`${s} ${mode}: ${((Date.now() - t0) / 1000).toFixed(1)} s`);
+        }
+      } finally {
+        await browser.close();
+      }
+    }
+  } finally {
+    server.close();
+  }
+}
+
+main().catch((e) => {
+  console.error(e);
+  process.exit(1);
+});

@@ -1,0 +1,740 @@
+// End-to-end tests of rotlab as an embed and of its page contract, in Debian's headless Chromium:
+// many iframes on one page (lazy start, offscreen signal), the iframe message API, the
+// screen-reader live region, a phone-sized viewport, keyboard use of the egui UI, and embed mode.
+//
+//   cd tests/e2e && node --test --test-concurrency=1 embeds.test.mjs
+//   (or `bash tests/run.sh`, which builds dist/ first)
+//
+// Same setup as e2e.test.mjs (not imported: importing it would run its tests too): dist/ served on
+// 127.0.0.1 under a sub-path with the page's CSP; WebGPU on SwiftShader (flags from
+// shared/notes/platform.md), and WebGL2 for the ten-embed page. Environment: ROTLAB_DIST,
+// ROTLAB_ARTIFACTS, CHROMIUM, ROTLAB_E2E_READY_TIMEOUT_MS as in e2e.test.mjs.
+
+import { after, before, describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import http from 'node:http';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+import { PNG } from 'pngjs';
+
+const HERE = path.dirname(fileURLToPath(import.meta.url));
+const ROOT = path.resolve(HERE, '..', '..');
+const DIST = path.resolve(process.env.ROTLAB_DIST || path.join(ROOT, 'dist'));
+const ARTIFACTS = path.resolve(process.env.ROTLAB_ARTIFACTS || path.join(ROOT, 'tests', 'artifacts'));
+const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+const READY_TIMEOUT_MS = Number(process.env.ROTLAB_E2E_READY_TIMEOUT_MS || 120_000);
+const CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'";
+const SUBPATH = '/course/week-3/rotlab/';
+const BASE_ARGS = [
+  '--no-sandbox',
+  '--disable-quic',
+  '--no-first-run',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+];
+const WEBGPU_ARGS = ['--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-vulkan=swiftshader', '--use-angle=swiftshader'];
+const IGNORED_CONSOLE = [/GPU stall due to ReadPixels/];
+// WebGPU validation and WebGL errors come as console warnings; they mean dropped frames.
+const GPU_ERROR_WARNINGS = [
+  /\n - While (calling|encoding|finishing|validating|processing|creating)\b/,
+  /is invalid due to a previous error/,
+  /\bWebGL: INVALID_|\bGL_INVALID_|\bGL ERROR\b/,
+  /\bDevice was lost\b|\bCONTEXT_LOST_WEBGL\b|Too many active WebGL contexts/,
+];
+
+const timings = {};
+const log = (...args) => console.log('[embeds]', ...args);
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+// --- server, browser, page watching (as in e2e.test.mjs) ---------------------------------------
+
+const MIME = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript; charset=utf-8',
+  '.css': 'text/css; charset=utf-8',
+  '.wasm': 'application/wasm',
+  '.svg': 'image/svg+xml',
+  '.png': 'image/png',
+};
+
+function startServer(root, prefix) {
+  const server = http.createServer((req, res) => {
+    const url = new URL(req.url, 'http://127.0.0.1');
+    let rel = url.pathname.startsWith(prefix) ? decodeURIComponent(url.pathname.slice(prefix.length)) : null;
+    if (rel !== null && (rel === '' || rel.endsWith('/'))) rel += 'index.html';
+    const file = rel === null ? null : path.resolve(root, rel);
+    if (!file || !file.startsWith(root + path.sep) || !fs.existsSync(file) || !fs.statSync(file).isFile()) {
+      res.writeHead(404, { 'Content-Type': 'text/plain; charset=utf-8' });
+      res.end('not found\n');
+      return;
+    }
+    const body = fs.readFileSync(file);
+    res.writeHead(200, {
+      'Content-Type': MIME[path.extname(file)] || 'application/octet-stream',
+      'Content-Length': body.length,
+      'X-Content-Type-Options': 'nosniff',
+      'Content-Security-Policy': CSP,
+    });
+    res.end(body);
+  });
+  return new Promise((resolve, reject) => {
+    server.once('error', reject);
+    server.listen(0, '127.0.0.1', () =>
+      resolve({ url: `http://127.0.0.1:${server.address().port}${prefix}`, close: () => new Promise((r) => server.close(r)) }),
+    );
+  });
+}
+
+function launch(extraArgs) {
+  return chromium.launch({ executablePath: CHROMIUM, headless: true, args: [...BASE_ARGS, ...extraArgs], timeout: 60_000 });
+}
+
+// Console output of the page and all its frames; `problems` fail a test.
+function watch(page) {
+  const problems = [];
+  const lines = [];
+  page.on('console', (msg) => {
+    const type = msg.type();
+    const text = msg.text();
+    const where = (msg.location()?.url || '').replace(/^.*\//, '');
+    lines.push(`[${type}] (${where}) ${text}`);
+    if (IGNORED_CONSOLE.some((re) => re.test(text))) return;
+    if (type === 'error' || (type === 'warning' && (text.startsWith('ERROR') || GPU_ERROR_WARNINGS.some((re) => re.test(text))))) {
+      problems.push(`console.${type === 'warning' ? 'warn' : type} (${where}): ${text}`);
+    }
+  });
+  page.on('pageerror', (err) => {
+    lines.push(`[pageerror] ${err.stack || err.message}`);
+    problems.push(`uncaught: ${err.message}`);
+  });
+  page.on('requestfailed', (req) => problems.push(`request failed: ${req.url()} ${req.failure()?.errorText ?? ''}`));
+  page.on('response', (resp) => {
+    if (resp.status() >= 400) problems.push(`HTTP ${resp.status()}: ${resp.url()}`);
+  });
+  return { problems, lines };
+}
+
+function saveText(name, text) {
+  fs.mkdirSync(ARTIFACTS, { recursive: true });
+  fs.writeFileSync(path.join(ARTIFACTS, name), text);
+}
+
+async function screenshot(page, name) {
+  const buf = await page.screenshot({ type: 'png', animations: 'allow', caret: 'initial' });
+  if (name) {
+    fs.mkdirSync(ARTIFACTS, { recursive: true });
+    fs.writeFileSync(path.join(ARTIFACTS, name), buf);
+  }
+  return PNG.sync.read(buf);
+}
+
+function cropBox(png, box) {
+  return {
+    x0: Math.max(0, Math.floor(box.x)),
+    y0: Math.max(0, Math.floor(box.y)),
+    x1: Math.min(png.width, Math.ceil(box.x + box.width)),
+    y1: Math.min(png.height, Math.ceil(box.y + box.height)),
+  };
+}
+
+function colourStats(png, box) {
+  const { x0, y0, x1, y1 } = cropBox(png, box);
+  const counts = new Map();
+  for (let y = y0; y < y1; y++) {
+    for (let x = x0; x < x1; x++) {
+      const i = (y * png.width + x) * 4;
+      const key = (png.data[i] << 16) | (png.data[i + 1] << 8) | png.data[i + 2];
+      counts.set(key, (counts.get(key) || 0) + 1);
+    }
+  }
+  const total = Math.max(0, x1 - x0) * Math.max(0, y1 - y0);
+  let dominant = 0;
+  for (const c of counts.values()) dominant = Math.max(dominant, c);
+  return { distinct: counts.size, dominantFraction: total ? dominant / total : 1, total };
+}
+
+function assertNotBlank(png, box, what) {
+  const s = colourStats(png, box);
+  assert.ok(s.total > 0, `${what}: empty box ${JSON.stringify(box)}`);
+  assert.ok(s.distinct >= 32, `${what}: only ${s.distinct} distinct colours: blank?`);
+  assert.ok(s.dominantFraction < 0.98, `${what}: one colour covers ${(100 * s.dominantFraction).toFixed(1)} %`);
+  return s;
+}
+
+// Fraction of pixels in `box` that differ noticeably between two screenshots of one size.
+function diffFraction(a, b, box) {
+  const { x0, y0, x1, y1 } = cropBox(a, box);
+  let changed = 0;
+  for (let y = y0; y < y1; y++) {
+    for (let x = x0; x < x1; x++) {
+      const i = (y * a.width + x) * 4;
+      const d = Math.abs(a.data[i] - b.data[i]) + Math.abs(a.data[i + 1] - b.data[i + 1]) + Math.abs(a.data[i + 2] - b.data[i + 2]);
+      if (d > 24) changed++;
+    }
+  }
+  return changed / ((x1 - x0) * (y1 - y0));
+}
+
+// Like diffFraction, for the same element at two places: `boxA` in `a` against `boxB` in `b`.
+function diffMoved(a, boxA, b, boxB) {
+  const A = cropBox(a, boxA);
+  const B = cropBox(b, boxB);
+  const w = Math.min(A.x1 - A.x0, B.x1 - B.x0);
+  const h = Math.min(A.y1 - A.y0, B.y1 - B.y0);
+  let changed = 0;
+  for (let y = 0; y < h; y++) {
+    for (let x = 0; x < w; x++) {
+      const i = ((A.y0 + y) * a.width + A.x0 + x) * 4;
+      const k = ((B.y0 + y) * b.width + B.x0 + x) * 4;
+      const d = Math.abs(a.data[i] - b.data[k]) + Math.abs(a.data[i + 1] - b.data[k + 1]) + Math.abs(a.data[i + 2] - b.data[k + 2]);
+      if (d > 24) changed++;
+    }
+  }
+  return w > 0 && h > 0 ? changed / (w * h) : 1;
+}
+
+function parseState(state) {
+  const map = new Map();
+  for (const part of (state || '').replace(/^#/, '').split('&')) {
+    if (!part) continue;
+    const eq = part.indexOf('=');
+    const [k, v] = eq < 0 ? [part, ''] : [part.slice(0, eq), part.slice(eq + 1)];
+    try {
+      map.set(decodeURIComponent(k), decodeURIComponent(v));
+    } catch {
+      map.set(k, v);
+    }
+  }
+  return map;
+}
+
+async function pollUntil(fn, timeoutMs, what) {
+  const t0 = Date.now();
+  for (;;) {
+    const last = await fn();
+    if (last.ok) return last;
+    if (Date.now() - t0 > timeoutMs) throw new Error(`timed out after ${timeoutMs} ms waiting for ${what}; last: ${JSON.stringify(last)}`);
+    await sleep(100);
+  }
+}
+
+// Four animation frames plus `ms`, in the given page or frame.
+function settle(target, ms = 400) {
+  return target.evaluate(
+    (wait) =>
+      new Promise((resolve) => {
+        let n = 0;
+        const tick = () => (++n >= 4 ? setTimeout(resolve, wait) : requestAnimationFrame(tick));
+        requestAnimationFrame(tick);
+      }),
+    ms,
+  );
+}
+
+const dataset = (target) => target.evaluate(() => ({ ...document.body.dataset, hash: location.hash }));
+
+async function waitReady(target, what) {
+  try {
+    await target.waitForFunction(
+      () => {
+        const d = document.body?.dataset;
+        return d && (d.appReady || d.appPanic !== undefined || d.appError) && d.rotlabState;
+      },
+      null,
+      { timeout: READY_TIMEOUT_MS, polling: 100 },
+    );
+  } catch (err) {
+    throw new Error(`${what}: no appReady within ${READY_TIMEOUT_MS} ms (${err.message}); ${JSON.stringify(await dataset(target).catch(() => ({})))}`);
+  }
+  const d = await dataset(target);
+  assert.equal(d.appPanic, undefined, `${what}: app panicked: ${d.appPanic}`);
+  assert.equal(d.appError, undefined, `${what}: loader error ${d.appError}`);
+  return d;
+}
+
+async function canvasBox(page) {
+  return page.evaluate(() => {
+    const r = document.getElementById('rotlab-canvas').getBoundingClientRect();
+    return { x: r.x, y: r.y, width: r.width, height: r.height };
+  });
+}
+
+// --- suite --------------------------------------------------------------------------------------
+
+let server;
+const distMissing = ['index.html', 'rotlab.js', 'rotlab_bg.wasm', 'web/loader.js', 'web/embed-example.html', 'web/many-embeds.html'].filter(
+  (f) => !fs.existsSync(path.join(DIST, f)),
+);
+
+test('dist/ has the app and the embed example pages', () => {
+  assert.deepEqual(distMissing, [], `${DIST} lacks ${distMissing.join(', ')}: run \`bash web/build.sh\``);
+  assert.ok(fs.existsSync(CHROMIUM), `${CHROMIUM} not found`);
+});
+
+before(async () => {
+  if (distMissing.length) throw new Error(`dist/ incomplete: ${distMissing.join(', ')}`);
+  fs.mkdirSync(ARTIFACTS, { recursive: true });
+  server = await startServer(DIST, SUBPATH);
+});
+
+after(async () => {
+  if (server) await server.close();
+  saveText('embeds-timings.json', `${JSON.stringify(timings, null, 2)}\n`);
+});
+
+// Opens `url` in a fresh context; the context is closed by `done()`, which also saves the console.
+async function openPage(browser, name, url, contextOptions = {}) {
+  const context = await browser.newContext({ viewport: { width: 1024, height: 700 }, deviceScaleFactor: 1, ...contextOptions });
+  const page = await context.newPage();
+  const watcher = watch(page);
+  if (url) await page.goto(url, { waitUntil: 'load' });
+  const done = async () => {
+    saveText(`embeds-${name}-console.txt`, `${watcher.lines.join('\n')}\n`);
+    await context.close().catch(() => {});
+  };
+  return { context, page, watcher, done };
+}
+
+// Test 1: ten embeds on one page. Scrolls through them one by one; each must start, say
+// embed=1 and draw something; then, back at the top, the first must still draw and those out of
+// sight must say data-offscreen="1".
+async function tenEmbeds(browser, backend) {
+  const t0 = Date.now();
+  const { page, watcher, done } = await openPage(browser, `ten-${backend}`, `${server.url}web/many-embeds.html`, {
+    viewport: { width: 1000, height: 800 },
+  });
+  try {
+    const iframes = await page.$$('iframe');
+    assert.equal(iframes.length, 10, 'many-embeds.html should have 10 iframes');
+    const VIEW_H = 800;
+    const MARGIN = 150; // the loader's IntersectionObserver rootMargin
+    const readyMs = [];
+    const phases = [];
+    const firstShots = [];
+
+    // The embed documents that have loaded: index, rect in the viewport, dataset.
+    async function embedSignals() {
+      const rects = await page.evaluate(() =>
+        [...document.querySelectorAll('iframe')].map((e) => {
+          const r = e.getBoundingClientRect();
+          return { top: r.top, bottom: r.bottom };
+        }),
+      );
+      return Promise.all(
+        iframes.map(async (el, j) => {
+          const f = await el.contentFrame();
+          const d = f && f.url().includes('index.html') ? await dataset(f).catch(() => null) : null;
+          return { j, rect: rects[j], d };
+        }),
+      );
+    }
+
+    for (let i = 0; i < iframes.length; i++) {
+      const el = iframes[i];
+      const ts = Date.now();
+      await el.evaluate((e) => e.scrollIntoView({ block: 'center' }));
+      const d = (
+        await pollUntil(
+          async () => {
+            const f = await el.contentFrame();
+            if (!f || !f.url().includes('index.html')) return { ok: false, url: f?.url() };
+            const ds = await dataset(f).catch(() => null);
+            return { ok: !!(ds && (ds.appReady || ds.appPanic !== undefined || ds.appError) && ds.rotlabState), d: ds };
+          },
+          READY_TIMEOUT_MS,
+          `embed #${i + 1} to start`,
+        )
+      ).d;
+      readyMs.push(Date.now() - ts);
+      const tReady = Date.now();
+      const src = await el.getAttribute('src');
+      assert.equal(d.appPanic, undefined, `embed #${i + 1} (${src}) panicked: ${d.appPanic}`);
+      assert.equal(d.appError, undefined, `embed #${i + 1} (${src}): loader error ${d.appError}`);
+      assert.equal(d.appReady, backend, `embed #${i + 1} (${src}) runs on ${d.appReady}`);
+      assert.equal(parseState(d.rotlabState).get('embed'), '1', `embed #${i + 1} (${src}): state without embed=1: ${d.rotlabState}`);
+      const frame = await el.contentFrame();
+      await settle(frame, 150);
+      const box = await el.boundingBox();
+      const png = await screenshot(page, `ten-${backend}-${String(i + 1).padStart(2, '0')}.png`);
+      const stats = assertNotBlank(png, box, `embed #${i + 1} (${d.rotlabState})`);
+      firstShots.push({ png, box });
+      log(`${backend}: embed #${i + 1} ready ${readyMs[i]} ms after scrolling to it, ${stats.distinct} colours, state ${d.rotlabState}`);
+      const tShot = Date.now();
+      if (i === 5 || i === iframes.length - 1) {
+        const c = await checkOffscreen(`at embed #${i + 1}`);
+        assert.ok(c.far >= 3, `at embed #${i + 1}: only ${c.far} embeds far out of view`);
+      }
+      phases.push({ ready: readyMs[i], shot: tShot - tReady, check: Date.now() - tShot });
+    }
+
+    await page.evaluate(() => window.scrollTo(0, 0));
+    const back = await checkOffscreen('back at the top');
+    assert.ok(back.far >= 5, `only ${back.far} embeds far out of view at the top`);
+    const first = iframes[0];
+    await settle(await first.contentFrame(), 500);
+    const box = await first.boundingBox();
+    const png = await screenshot(page, `ten-${backend}-top-again.png`);
+    const stats = assertNotBlank(png, box, 'embed #1 after scrolling back');
+    const drift = diffMoved(firstShots[0].png, firstShots[0].box, png, box);
+    log(`${backend}: embed #1 after scrolling back: ${stats.distinct} colours, ${(100 * drift).toFixed(1)} % of pixels differ from its first picture`);
+    // Still the same scene (a lost or frozen-blank canvas would differ almost everywhere).
+    assert.ok(drift < 0.2, `embed #1 looks different after scrolling back (${(100 * drift).toFixed(1)} % of pixels differ)`);
+    const problems = [...watcher.problems];
+    const fromEmbeds = watcher.lines.filter((l) => l.includes('(index.html)') || l.includes('(loader.js)') || l.includes('(rotlab.js)')).length;
+    timings[`ten-embeds-${backend}`] = { totalMs: Date.now() - t0, phasesMs: phases, consoleLinesFromEmbeds: fromEmbeds };
+    log(`${backend}: ten embeds took ${Date.now() - t0} ms in all; ${watcher.lines.length} console lines (${fromEmbeds} from the embeds), ${problems.length} problems`);
+    assert.deepEqual(problems, [], `console errors on the ten-embed page:\n${problems.join('\n')}`);
+  } finally {
+    await done();
+  }
+}
+
+describe('webgpu', () => {
+  let browser;
+  before(async () => {
+    browser = await launch(WEBGPU_ARGS);
+  });
+  after(async () => {
+    if (browser) await browser.close();
+  });
+
+  test('ten embeds: each starts when scrolled to, draws, and goes offscreen when out of view', async () => {
+    await tenEmbeds(browser, 'webgpu');
+  });
+
+  test('message API: the example page drives the embed and sees its reports', async () => {
+    const t0 = Date.now();
+    const { context, page, watcher, done } = await openPage(browser, 'message-api', null);
+    try {
+      // Counts the embed's messages in the parent from the start (the init script runs in frames too).
+      await context.addInitScript(() => {
+        if (window !== window.top) return;
+        window.__rotlabMessages = [];
+        window.addEventListener('message', (e) => {
+          const frame = document.getElementById('scene');
+          if (frame && e.source === frame.contentWindow) window.__rotlabMessages.push(e.data);
+        });
+      });
+      await page.goto(`${server.url}web/embed-example.html`, { waitUntil: 'load' });
+      const frame = await (await page.$('#scene')).contentFrame();
+      const initial = await waitReady(frame, 'embed-example iframe');
+      const reportedOf = () => page.evaluate(() => document.body.dataset.reported);
+      const messages = () => page.evaluate(() => window.__rotlabMessages.slice());
+      const inStep = async (what) =>
+        pollUntil(
+          async () => {
+            const state = (await dataset(frame)).rotlabState;
+            const reported = await reportedOf();
+            const shown = await page.locator('#reported').textContent();
+            return { ok: state === reported && shown === state, state, reported, shown };
+          },
+          10_000,
+          `parent's reported state to equal the iframe's (${what})`,
+        );
+      await inStep('initial');
+      assert.equal(parseState(initial.rotlabState).get('rot'), 'euler:xyz:30,40,20', `initial state ${initial.rotlabState}`);
+
+      const expectRot = async (rot, what) => {
+        const seen = await pollUntil(
+          async () => {
+            const s = parseState((await dataset(frame)).rotlabState);
+            return { ok: s.get('rot') === rot, state: (await dataset(frame)).rotlabState };
+          },
+          10_000,
+          `iframe state rot=${rot} (${what})`,
+        );
+        const s = parseState(seen.state);
+        assert.equal(s.get('scene'), 'gimbal', seen.state);
+        assert.equal(s.get('embed'), '1', seen.state);
+        await inStep(what);
+        return seen.state;
+      };
+      const next = page.getByRole('button', { name: 'Next step' });
+      const prev = page.getByRole('button', { name: 'Previous step' });
+      await next.click();
+      await expectRot('euler:xyz:30,60,20', 'Next ×1');
+      await next.click();
+      await expectRot('euler:xyz:30,85,20', 'Next ×2');
+      await next.click();
+      const third = await expectRot('euler:xyz:30,90,20', 'Next ×3');
+      await prev.click();
+      await expectRot('euler:xyz:30,85,20', 'Previous');
+      await next.click();
+      const state = await expectRot('euler:xyz:30,90,20', 'Next again');
+      assert.equal(state, third);
+      await page.screenshot({ path: path.join(ARTIFACTS, 'embeds-message-api.png') });
+
+      // Messages of any other shape are ignored: no change, no answer, no error.
+      const before = (await messages()).length;
+      const problemsBefore = watcher.problems.length;
+      await page.evaluate(() => {
+        const w = document.getElementById('scene').contentWindow;
+        for (const m of [
+          { type: 'other', state: 'scene=slerp' },
+          'scene=slerp',
+          '{"type":"rotlab:set","state":"scene=slerp"}',
+          { type: 'rotlab:set' },
+          { type: 'rotlab:set', state: 42 },
+          { state: 'scene=slerp' },
+          null,
+          [1, 2],
+        ]) {
+          w.postMessage(m, '*');
+        }
+      });
+      await sleep(1200);
+      await settle(frame, 200);
+      const after = await dataset(frame);
+      assert.equal(after.rotlabState, state, 'a malformed message changed the state');
+      assert.equal(after.appPanic, undefined, `panic after malformed messages: ${after.appPanic}`);
+      assert.equal((await messages()).length, before, `malformed messages were answered: ${JSON.stringify((await messages()).slice(before))}`);
+      assert.deepEqual(watcher.problems.slice(problemsBefore), [], 'malformed messages caused console errors');
+
+      // The same state again still gets an answer.
+      await page.evaluate((s) => document.getElementById('scene').contentWindow.postMessage({ type: 'rotlab:set', state: s }, '*'), state);
+      const answer = await pollUntil(
+        async () => {
+          const m = (await messages()).slice(before);
+          return { ok: m.length > 0, m };
+        },
+        5_000,
+        'an answer to rotlab:set with the unchanged state',
+      );
+      assert.deepEqual(answer.m[answer.m.length - 1], { type: 'rotlab:state', state });
+      const all = await messages();
+      assert.ok(all.every((m) => m && m.type === 'rotlab:state' && typeof m.state === 'string'), JSON.stringify(all));
+      timings['message-api'] = { totalMs: Date.now() - t0, messagesSeen: all.length };
+      log(`message API: ${all.length} rotlab:state messages seen by the parent; ${Date.now() - t0} ms`);
+      assert.deepEqual(watcher.problems, [], `console errors:\n${watcher.problems.join('\n')}`);
+    } finally {
+      await done();
+    }
+  });
+
+  test('live region: #rotlab-live says gimbal lock and the angles, and follows a hash change', async () => {
+    const { page, watcher, done } = await openPage(browser, 'live', `${server.url}index.html#scene=gimbal&seq=XYZ&rot=euler:XYZ:30,90,10`);
+    try {
+      await waitReady(page, 'gimbal lock link');
+      const live = page.locator('#rotlab-live');
+      // The scene's title ("A gimbal, and gimbal lock.") always says it; this part only at lock.
+      const LOCKED = /gimbal lock, one degree of freedom lost/i;
+      assert.equal(await live.getAttribute('aria-live'), 'polite');
+      const first = await pollUntil(
+        async () => {
+          const text = (await live.textContent()) || '';
+          return { ok: LOCKED.test(text) && /\b30(\.0+)?°/.test(text) && /\b90(\.0+)?°/.test(text), text };
+        },
+        10_000,
+        '#rotlab-live to mention gimbal lock and 30°, 90°',
+      );
+      log(`live region at lock: "${first.text}"`);
+      const hidden = await live.evaluate((e) => {
+        const r = e.getBoundingClientRect();
+        return r.width <= 1 && r.height <= 1;
+      });
+      assert.ok(hidden, '#rotlab-live is visible on the page (should be visually hidden)');
+
+      // Change the hash right away (a quick second change is what a user does with the keyboard).
+      await page.evaluate(() => {
+        location.hash = 'scene=gimbal&seq=XYZ&rot=euler:XYZ:30,20,10';
+      });
+      const t0 = Date.now();
+      const second = await pollUntil(
+        async () => {
+          const text = (await live.textContent()) || '';
+          return { ok: text !== first.text && /\b20(\.0+)?°/.test(text), text, state: (await dataset(page)).rotlabState };
+        },
+        5_000,
+        '#rotlab-live to change after the hash change',
+      );
+      log(`live region after the hash change (${Date.now() - t0} ms): "${second.text}"`);
+      assert.ok(!LOCKED.test(second.text), `still says gimbal lock at 30,20,10: ${second.text}`);
+
+      // A further change right after (within the app's 0.5 s announce interval) must show too.
+      await page.evaluate(() => {
+        location.hash = 'scene=gimbal&seq=XYZ&rot=euler:XYZ:30,25,10';
+      });
+      const t1 = Date.now();
+      const third = await pollUntil(
+        async () => {
+          const text = (await live.textContent()) || '';
+          return { ok: /\b25(\.0+)?°/.test(text), text, state: (await dataset(page)).rotlabState };
+        },
+        5_000,
+        '#rotlab-live to follow a second hash change made 0.5 s after the first',
+      );
+      log(`live region after a quick second change (${Date.now() - t1} ms): "${third.text}"`);
+      assert.deepEqual(watcher.problems, [], `console errors:\n${watcher.problems.join('\n')}`);
+    } finally {
+      await done();
+    }
+  });
+
+  test('mobile 360×640: the page renders (view on top, controls below)', async () => {
+    const { page, watcher, done } = await openPage(browser, 'mobile', null, {
+      viewport: { width: 360, height: 640 },
+      deviceScaleFactor: 2,
+      hasTouch: true,
+      isMobile: true,
+    });
+    try {
+      await page.goto(`${server.url}index.html#scene=gimbal`, { waitUntil: 'load' });
+      await waitReady(page, 'mobile');
+      await settle(page, 600);
+      const png = await screenshot(page, 'mobile-360x640.png');
+      const box = await canvasBox(page);
+      log(`mobile: canvas ${JSON.stringify(box)}, screenshot ${png.width}×${png.height}`);
+      assert.ok(box.width >= 355 && box.width <= 365, `canvas is ${box.width} CSS px wide in a 360 px viewport`);
+      const scale = png.width / 360;
+      const s = assertNotBlank(png, { x: 0, y: 0, width: png.width, height: png.height }, 'mobile page');
+      // The view (top half) and the controls (bottom part) are both drawn.
+      assertNotBlank(png, { x: 0, y: 60 * scale, width: png.width, height: 240 * scale }, 'mobile: upper part (view)');
+      assertNotBlank(png, { x: 0, y: 400 * scale, width: png.width, height: 230 * scale }, 'mobile: lower part (controls)');
+      log(`mobile: ${s.distinct} colours`);
+      const overflow = await page.evaluate(() => document.documentElement.scrollWidth);
+      assert.ok(overflow <= 361, `the page scrolls sideways (${overflow} px wide)`);
+      assert.deepEqual(watcher.problems, [], `console errors:\n${watcher.problems.join('\n')}`);
+    } finally {
+      await done();
+    }
+  });
+
+  test('keyboard: Tab reaches the scene picker and a slider; Enter/Space and arrows act', async () => {
+    const t0 = Date.now();
+    const start = 'scene=gimbal&seq=xyz&rot=euler:xyz:30,40,20';
+    const { page, watcher, done } = await openPage(browser, 'keyboard', `${server.url}index.html#${start}`);
+    try {
+      await waitReady(page, 'keyboard');
+      // One key, then wait until egui has laid out a frame for it (text-edit keys may not repaint).
+      const press = async (key) => {
+        const before = Number((await dataset(page)).frames || 0);
+        await page.keyboard.press(key);
+        const t = Date.now();
+        while (Date.now() - t < 800 && Number((await dataset(page)).frames || 0) < before + 1) await sleep(20);
+        await sleep(50);
+        return (await dataset(page)).rotlabState;
+      };
+      const report = [];
+
+      // Scene picker: Tab until Enter on the focused widget switches scenes.
+      let tabs = 0;
+      let scene = 'gimbal';
+      for (; tabs < 40 && scene === 'gimbal'; ) {
+        await press('Tab');
+        tabs++;
+        scene = parseState(await press('Enter')).get('scene');
+      }
+      report.push(`Tab ×${tabs} then Enter: scene=${scene}`);
+      assert.notEqual(scene, 'gimbal', `40 Tabs + Enter never changed the scene (${report.join('; ')})`);
+      const focusedTag = await page.evaluate(() => document.activeElement?.id || document.activeElement?.tagName);
+      // Space on the next scene button.
+      await press('Tab');
+      const spaceScene = parseState(await press('Space')).get('scene');
+      report.push(`Tab then Space: scene=${spaceScene}`);
+      assert.notEqual(spaceScene, scene, `Space on the next widget after "${scene}" did not switch scenes`);
+      assert.equal(parseState((await dataset(page)).hash).get('scene'), spaceScene, 'location.hash does not follow the keyboard');
+
+      // A slider: back to the gimbal, Tab on; Shift+ArrowRight probes each focused widget without
+      // moving egui's focus (plain arrows move focus between widgets that do not take them).
+      await page.evaluate((s) => {
+        location.hash = s;
+      }, start);
+      await pollUntil(async () => ({ ok: (await dataset(page)).rotlabState === start }), 5_000, 'back to the gimbal');
+      let sliderTabs = 0;
+      let rot = parseState(start).get('rot');
+      let changed = null;
+      for (; sliderTabs < 40 && !changed; ) {
+        await press('Tab');
+        sliderTabs++;
+        const now = parseState(await press('Shift+ArrowRight')).get('rot');
+        if (now !== rot) changed = now;
+      }
+      report.push(`back on the gimbal, Tab ×${sliderTabs} then Shift+ArrowRight: rot ${rot} -> ${changed}`);
+      assert.ok(changed, `no slider reacted within 40 Tabs (${report.join('; ')})`);
+      rot = changed;
+      const right = parseState(await press('ArrowRight')).get('rot');
+      report.push(`ArrowRight: rot ${rot} -> ${right}`);
+      assert.notEqual(right, rot, 'ArrowRight on the focused slider did not change the value');
+      const left = parseState(await press('ArrowLeft')).get('rot');
+      report.push(`ArrowLeft: rot -> ${left}`);
+      assert.equal(left, rot, 'ArrowLeft did not undo ArrowRight');
+      await page.screenshot({ path: path.join(ARTIFACTS, 'embeds-keyboard.png') });
+      timings.keyboard = { totalMs: Date.now() - t0, tabsToSceneButton: tabs, tabsToSlider: sliderTabs };
+      log(`keyboard (browser focus on ${focusedTag}): ${report.join('; ')}; ${Date.now() - t0} ms`);
+      assert.deepEqual(watcher.problems, [], `console errors:\n${watcher.problems.join('\n')}`);
+    } finally {
+      await done();
+    }
+  });
+
+  test('embed mode: no side panel, an "open in rotlab" link to the full view', async () => {
+    const { context, page, watcher, done } = await openPage(browser, 'embed-mode', `${server.url}index.html#scene=gimbal&embed=1`);
+    try {
+      const d = await waitReady(page, 'embed mode');
+      assert.equal(parseState(d.rotlabState).get('embed'), '1', d.rotlabState);
+      await settle(page, 500);
+      const embedPng = await screenshot(page, 'embeds-gimbal-embed.png');
+      const box = await canvasBox(page);
+      assertNotBlank(embedPng, box, 'embed mode');
+
+      // The link (top right of the view) opens the same state without embed=1 in a new tab.
+      const popupPromise = context.waitForEvent('page', { timeout: 10_000 }).catch(() => null);
+      await page.mouse.click(box.x + box.width - 62, box.y + 16);
+      const popup = await popupPromise;
+      assert.ok(popup, 'clicking "open in rotlab" (top right) opened no new tab');
+      await popup.waitForURL(/index\.html#/, { timeout: 10_000 }).catch(() => {});
+      const popupUrl = popup.url();
+      await popup.close();
+      await page.bringToFront(); // the new tab hid this one (no animation frames while hidden)
+      log(`embed mode: "open in rotlab" opened ${popupUrl}`);
+      const linked = parseState(new URL(popupUrl).hash);
+      assert.ok(popupUrl.startsWith(`${server.url}index.html#`), `link goes to ${popupUrl}`);
+      assert.equal(linked.get('scene'), 'gimbal', popupUrl);
+      assert.equal(linked.get('embed'), undefined, `the full-view link keeps embed: ${popupUrl}`);
+      assert.equal(linked.get('rot'), parseState(d.rotlabState).get('rot'), popupUrl);
+
+      await page.evaluate(() => {
+        location.hash = 'scene=gimbal';
+      });
+      await pollUntil(async () => ({ ok: !parseState((await dataset(page)).rotlabState).has('embed') }), 5_000, 'full mode');
+      await settle(page, 500);
+      const fullPng = await screenshot(page, 'embeds-gimbal-full.png');
+      const leftColumn = { x: 0, y: 40, width: 300, height: box.height - 80 };
+      const left = diffFraction(embedPng, fullPng, leftColumn);
+      const rightEdge = diffFraction(embedPng, fullPng, { x: box.width - 200, y: 40, width: 200, height: box.height - 80 });
+      log(`embed vs full: ${(100 * left).toFixed(1)} % of the left 300 px differ (right edge ${(100 * rightEdge).toFixed(1)} %)`);
+      assert.ok(left > 0.15, `the left 300 px of embed and full mode are alike (${(100 * left).toFixed(1)} % differ): a side panel in embed mode?`);
+      // The embed's left column is part of the view: the same background as its right edge.
+      const bgAt = (png, x, y) => {
+        const i = (y * png.width + x) * 4;
+        return [png.data[i], png.data[i + 1], png.data[i + 2]];
+      };
+      const near = (a, b) => a.every((v, i) => Math.abs(v - b[i]) <= 6);
+      const midY = Math.floor(box.height / 2);
+      assert.ok(
+        near(bgAt(embedPng, 5, midY), bgAt(embedPng, box.width - 5, midY)),
+        `embed mode: left edge ${bgAt(embedPng, 5, midY)} differs from the right edge ${bgAt(embedPng, box.width - 5, midY)}`,
+      );
+      assert.deepEqual(watcher.problems, [], `console errors:\n${watcher.problems.join('\n')}`);
+    } finally {
+      await done();
+    }
+  });
+});
+
+describe('webgl2', () => {
+  let browser;
+  before(async () => {
+    browser = await launch([]);
+  });
+  after(async () => {
+    if (browser) await browser.close();
+  });
+
+  test('ten embeds on WebGL2: each starts, draws, and the first still draws at the end', async () => {
+    await tenEmbeds(browser, 'webgl2');
+  });
+});

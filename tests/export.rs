@@ -1,0 +1,65 @@
+//! Export PNG from inside the app has the same pixels as `rotlab render` for the same state
+//! and size (both go through `export::OffscreenRenderer`).
+
+mod common;
+
+use rotlab::app::{Host, RotlabApp};
+use rotlab::export::TARGET_FORMAT;
+use rotlab::render::offscreen::HeadlessGpu;
+use rotlab::ui::viewport::Orbit;
+use std::sync::{Arc, Mutex};
+
+/// A host that keeps what the app saves.
+struct Capture(String, Arc<Mutex<Vec<(String, Vec<u8>)>>>);
+
+impl Host for Capture {
+    fn initial_state(&mut self) -> String {
+        std::mem::take(&mut self.0)
+    }
+    fn save_file(&mut self, name: &str, bytes: &[u8]) -> Result<String, String> {
+        self.1.lock().map_err(|e| e.to_string())?.push((name.to_owned(), bytes.to_vec()));
+        Ok(name.to_owned())
+    }
+}
+
+#[test]
+fn export_matches_rotlab_render() {
+    let state = "scene=gimbal&seq=XYZ&rot=euler:XYZ:30,90,10";
+    let gpu = HeadlessGpu::new().expect("a GPU adapter (lavapipe)");
+    let renderer = egui_wgpu::Renderer::new(&gpu.device, TARGET_FORMAT, Default::default());
+    let rs = egui_wgpu::RenderState {
+        adapter: gpu.adapter.clone(),
+        available_adapters: vec![gpu.adapter.clone()],
+        instance: gpu.instance.clone(),
+        device: gpu.device.clone(),
+        queue: gpu.queue.clone(),
+        target_format: TARGET_FORMAT,
+        renderer: Arc::new(egui::mutex::RwLock::new(renderer)),
+    };
+    let saved = Arc::new(Mutex::new(Vec::new()));
+    let ctx = egui::Context::default();
+    ctx.set_theme(egui::Theme::Light);
+    let backend = format!("{:?}", gpu.adapter.get_info().backend).to_lowercase();
+    let mut app =
+        RotlabApp::with_host(&ctx, Box::new(Capture(state.into(), saved.clone())), Some(backend), Orbit::Fixed);
+    app.set_render_state(rs);
+    app.request_export([400, 300], false).expect("export starts");
+    for _ in 0..20 {
+        let _ = gpu.device.poll(wgpu::PollType::wait_indefinitely());
+        let mut out = ctx.run_ui(Default::default(), |ui| app.ui_root(ui));
+        out.textures_delta.clear();
+        if !saved.lock().unwrap_or_else(|p| p.into_inner()).is_empty() {
+            break;
+        }
+    }
+    let saved = saved.lock().unwrap_or_else(|p| p.into_inner());
+    let (name, png) = saved.first().expect("the export was saved");
+    assert_eq!(name, "rotlab-gimbal-400x300.png");
+    let path = std::env::temp_dir().join("rotlab-export-test.png");
+    std::fs::write(&path, png).expect("write");
+    let (w, h, exported) = rotlab::render::offscreen::read_png(&path).expect("a valid PNG");
+    assert_eq!((w, h), (400, 300));
+    let rendered = common::render(&format!("{state}&embed=1"), 400, 300, false);
+    let d = common::diff(&exported, &rendered);
+    assert_eq!(d.differing, 0, "export and `rotlab render` differ in {} pixels", d.differing);
+}

@@ -1,0 +1,137 @@
+#!/usr/bin/env bash
+# Fuzz rotlab's text entry points with cargo-fuzz (libFuzzer):  bash tests/fuzz.sh
+#
+# Targets (fuzz/fuzz_targets/): spec_rotation (the rotation-spec parser), hash_state (URL-hash
+# getters, round trip, the app's state application), jsonl_batch (`rotlab convert -` in-process).
+# Each runs for ROTLAB_FUZZ_SECONDS (default 30) and prints one result line; any crash, panic,
+# timeout or OOM fails the script (exit 1) and names the input that caused it.
+#
+#   ROTLAB_FUZZ_SECONDS=3600 bash tests/fuzz.sh          long run: an hour per target
+#   ROTLAB_FUZZ_TARGETS="spec_rotation" bash tests/fuzz.sh   only some targets
+#   ROTLAB_FUZZ_SANITIZER=address bash tests/fuzz.sh     ASan build (default: none; see below)
+#   ROTLAB_FUZZ_JOBS=2 ...                               libFuzzer -fork=N workers per target
+#
+# Reproduce a failure:   cargo +nightly fuzz run -s none TARGET fuzz/artifacts/TARGET/crash-…
+# Minimize it:           cargo +nightly fuzz tmin -s none TARGET fuzz/artifacts/TARGET/crash-…
+#
+# Installs what is missing: the nightly toolchain (minimal profile) and cargo-fuzz at a pinned
+# version. Builds into fuzz/target (a workspace of its own; the main target/ is not touched).
+# Seeds are committed in fuzz/corpus/<target>/seed-*; what libFuzzer adds next to them is
+# gitignored and kept between runs, so a warm machine starts from a better corpus.
+# Per-target libFuzzer logs: tests/artifacts/fuzz/<target>.log.
+#
+# The sanitizer defaults to none: the fuzzed code is safe Rust (panics are what we hunt), and
+# an ASan build of the whole eframe/wgpu tree is slower to build and ~2x slower per input.
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+
+CARGO_FUZZ_VERSION=0.13.2
+TOOLCHAIN=nightly
+SECONDS_PER_TARGET="${ROTLAB_FUZZ_SECONDS:-30}"
+SANITIZER="${ROTLAB_FUZZ_SANITIZER:-none}"
+JOBS="${ROTLAB_FUZZ_JOBS:-1}"
+ALL_TARGETS=(spec_rotation hash_state jsonl_batch)
+read -r -a TARGETS <<<"${ROTLAB_FUZZ_TARGETS:-${ALL_TARGETS[*]}}"
+LOG_DIR="$ROOT/tests/artifacts/fuzz"
+
+log() { printf '[fuzz] %s\n' "$*"; }
+die() { printf '[fuzz] error: %s\n' "$*" >&2; exit 2; }
+
+[[ "$SECONDS_PER_TARGET" =~ ^[0-9]+$ && "$SECONDS_PER_TARGET" -ge 1 ]] ||
+  die "ROTLAB_FUZZ_SECONDS must be a whole number of seconds >= 1, got '$SECONDS_PER_TARGET'"
+[[ "$JOBS" =~ ^[0-9]+$ && "$JOBS" -ge 1 ]] || die "ROTLAB_FUZZ_JOBS must be >= 1, got '$JOBS'"
+for t in "${TARGETS[@]}"; do
+  [[ -f "fuzz/fuzz_targets/$t.rs" ]] || die "unknown target '$t' (targets: ${ALL_TARGETS[*]})"
+done
+
+[[ -d "$HOME/.cargo/bin" ]] && export PATH="$HOME/.cargo/bin:$PATH"
+command -v cargo >/dev/null || die "cargo not found: install Rust with rustup"
+
+# --- install what is missing --------------------------------------------------------------------
+if ! cargo "+$TOOLCHAIN" --version >/dev/null 2>&1; then
+  command -v rustup >/dev/null || die "the $TOOLCHAIN toolchain is missing and rustup is not available"
+  log "installing the $TOOLCHAIN toolchain (minimal profile)"
+  rustup toolchain install "$TOOLCHAIN" --profile minimal
+fi
+have="$(cargo fuzz --version 2>/dev/null | awk '{ print $2 }' || true)"
+if [[ "$have" != "$CARGO_FUZZ_VERSION" ]]; then
+  log "installing cargo-fuzz $CARGO_FUZZ_VERSION (found: ${have:-none}); ~1 min"
+  cargo install cargo-fuzz --version "$CARGO_FUZZ_VERSION" --locked ||
+    cargo install cargo-fuzz --version "$CARGO_FUZZ_VERSION"
+fi
+
+# --- build ----------------------------------------------------------------------------------------
+# Release (cargo-fuzz's default) with debug assertions and overflow checks (its default too);
+# 16 codegen units instead of cargo-fuzz's 1 make a cold build of the eframe/wgpu tree much
+# faster on 2 cores for a small cost per input.
+FUZZ_FLAGS=(--release --debug-assertions --sanitizer "$SANITIZER" --codegen-units 16)
+export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d "${TMPDIR:-/tmp}/rotlab-xdg.XXXXXX")}"
+mkdir -p "$LOG_DIR"
+log "cargo +$TOOLCHAIN fuzz build ${FUZZ_FLAGS[*]}"
+t0=$SECONDS
+cargo "+$TOOLCHAIN" fuzz build "${FUZZ_FLAGS[@]}" || die "the fuzz build failed"
+log "build took $((SECONDS - t0)) s"
+
+# --- run ------------------------------------------------------------------------------------------
+failed=0
+results=()
+for t in "${TARGETS[@]}"; do
+  corpus="fuzz/corpus/$t"
+  artifacts="fuzz/artifacts/$t"
+  mkdir -p "$corpus" "$artifacts"
+  before_corpus=$(find "$corpus" -type f | wc -l)
+  before_art=$(find "$artifacts" -type f | wc -l)
+  tlog="$LOG_DIR/$t.log"
+  stamp="$LOG_DIR/.$t.start"
+  touch "$stamp"
+  lf_args=(-max_total_time="$SECONDS_PER_TARGET" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1)
+  [[ "$JOBS" -gt 1 ]] && lf_args+=(-fork="$JOBS" -ignore_crashes=0)
+  log "$t: ${SECONDS_PER_TARGET} s (libFuzzer log: ${tlog#"$ROOT"/})"
+  t1=$SECONDS
+  set +e
+  # A hard stop well past -max_total_time, in case the harness itself hangs.
+  timeout -k 10 $((SECONDS_PER_TARGET + 300)) \
+    cargo "+$TOOLCHAIN" fuzz run "${FUZZ_FLAGS[@]}" "$t" -- "${lf_args[@]}" >"$tlog" 2>&1
+  rc=$?
+  set -e
+  secs=$((SECONDS - t1))
+  runs="$(sed -n 's/^Done \([0-9]*\) runs in.*/\1/p' "$tlog" | tail -1)"
+  [[ -n "$runs" ]] || runs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$tlog" | tail -1)"
+  cov="$(grep -oE 'cov: [0-9]+' "$tlog" | tail -1 | awk '{ print $2 }')"
+  after_corpus=$(find "$corpus" -type f | wc -l)
+  new_art=()
+  while IFS= read -r f; do new_art+=("$f"); done < <(find "$artifacts" -type f -newer "$stamp" 2>/dev/null; true)
+  after_art=$(find "$artifacts" -type f | wc -l)
+  rate="?"
+  [[ -n "$runs" && $secs -gt 0 ]] && rate=$((runs / secs))
+  summary="runs ${runs:-?} in ${secs} s (${rate}/s), cov ${cov:-?}, corpus $after_corpus (+$((after_corpus - before_corpus)))"
+  if [[ $rc -eq 0 && $after_art -eq $before_art ]]; then
+    results+=("PASS  $t: $summary")
+  else
+    failed=1
+    crash="$(grep -oE "Test unit written to [^ ]+" "$tlog" | tail -1 | sed 's/Test unit written to //')"
+    [[ -n "$crash" ]] || crash="${new_art[0]:-none}"
+    why=""
+    for pat in "panicked at" "==ERROR: libFuzzer" "^SUMMARY:" "^ERROR:|^error:"; do
+      why="$(grep -m1 -E -A1 "$pat" "$tlog" | tr '\n' ' ' || true)"
+      [[ -n "$why" ]] && break
+    done
+    [[ -n "$why" ]] || why="exit $rc"
+    results+=("FAIL  $t: exit $rc; $summary; input: $crash")
+    echo "----- $t: last lines of ${tlog#"$ROOT"/} -----"
+    grep -v -E '^#[0-9]+\s+(NEW|REDUCE|pulse|INITED)' "$tlog" | tail -40
+    echo "-----"
+    log "$t: $why"
+    log "reproduce: cargo +$TOOLCHAIN fuzz run -s $SANITIZER $t $crash"
+  fi
+done
+
+echo
+for r in "${results[@]}"; do echo "[fuzz] $r"; done
+if [[ $failed -ne 0 ]]; then
+  echo "[fuzz] FAILED: a target crashed (inputs in fuzz/artifacts/; logs in tests/artifacts/fuzz/)"
+  exit 1
+fi
+echo "[fuzz] all ${#TARGETS[@]} targets ran ${SECONDS_PER_TARGET} s each without a crash"
