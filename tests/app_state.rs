@@ -57,3 +57,57 @@ fn hostile_states_never_panic() {
         assert!(s.starts_with("scene="), "{state:?} gave {s}");
     }
 }
+
+/// Window resized to 0×0 or tiny, minimised, DPI changes: every scene keeps running, no panic.
+#[test]
+fn degenerate_windows_and_dpi_changes_never_panic() {
+    let names: Vec<&str> = rotlab::scenes::registry().iter().map(|s| s.info().name).collect();
+    for name in names {
+        let ctx = egui::Context::default();
+        let mut app = RotlabApp::with_host(
+            &ctx,
+            Box::new(StaticHost(format!("scene={name}&play=1"))),
+            Some("test".into()),
+            Orbit::Interactive,
+        );
+        for (i, (w, h, ppp)) in
+            [(0.0, 0.0, 1.0), (1.0, 1.0, 1.0), (1280.0, 0.0, 2.0), (360.0, 640.0, 3.0), (800.0, 600.0, 0.5)]
+                .into_iter()
+                .enumerate()
+        {
+            let mut input = egui::RawInput {
+                screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(w, h))),
+                time: Some(i as f64 * 0.1),
+                ..Default::default()
+            };
+            input.viewports.entry(egui::ViewportId::ROOT).or_default().native_pixels_per_point = Some(ppp);
+            let mut out = ctx.run_ui(input, |ui| app.ui_root(ui));
+            out.textures_delta.clear();
+        }
+        assert!(app.state_string().starts_with(&format!("scene={name}")));
+    }
+}
+
+/// Presenter mode: PageDown walks through a scene's steps, then to the next scene.
+#[test]
+fn presenter_keys_step_through_the_lecture() {
+    let ctx = egui::Context::default();
+    let mut app = app("scene=euler");
+    let key = |k: egui::Key| egui::Event::Key {
+        key: k,
+        physical_key: None,
+        pressed: true,
+        repeat: false,
+        modifiers: Default::default(),
+    };
+    let mut seen = Vec::new();
+    for i in 0..4 {
+        let input = egui::RawInput { events: vec![key(egui::Key::PageDown)], time: Some(i as f64), ..Default::default() };
+        let mut out = ctx.run_ui(input, |ui| app.ui_root(ui));
+        out.textures_delta.clear();
+        seen.push(app.state_string());
+    }
+    assert!(seen[0].contains("part=paths"), "{seen:?}");
+    assert!(seen[1].starts_with("scene=gimbal"), "{seen:?}");
+    assert!(seen.iter().all(|s| !s.is_empty()));
+}

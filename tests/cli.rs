@@ -504,3 +504,21 @@ fn render_failure_exits_1_with_a_message() {
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(!stderr(&o).trim().is_empty());
 }
+
+/// No adapter (a backend this machine lacks) → exit 1 with a clear message, never a panic.
+#[test]
+fn render_without_an_adapter_says_so() {
+    let dir = std::env::temp_dir().join("rotlab-no-adapter");
+    let _ = std::fs::create_dir_all(&dir);
+    let backend = if cfg!(target_os = "macos") { "dx12" } else { "metal" };
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_rotlab"))
+        .args(["render", "scene=gimbal", "--out"])
+        .arg(dir.join("x.png"))
+        .env("WGPU_BACKEND", backend)
+        .output()
+        .expect("run rotlab");
+    assert_eq!(out.status.code(), Some(1), "stderr: {}", String::from_utf8_lossy(&out.stderr));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("no GPU adapter"), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+}

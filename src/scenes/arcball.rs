@@ -244,9 +244,9 @@ impl Default for Arcball {
     }
 }
 
-/// A slight turn so the airplane reads in three-quarter view through the default camera.
+/// The identity: through the default camera the airplane reads in three-quarter view.
 fn default_rot() -> DQuat {
-    math::quat_from_axis_angle(DVec3::new(0.5, 1.0, 0.2), -40f64.to_radians()).unwrap_or(DQuat::IDENTITY)
+    DQuat::IDENTITY
 }
 
 impl Arcball {
@@ -348,9 +348,9 @@ impl Arcball {
             let d = res[i].to_degrees();
             out.push((name.to_owned(), text));
             if i == ARCBALL {
-                out.push((format!("closed loop: back home, {}° off", fmt_num(d, 6)), text));
+                out.push((format!("loop: back home, {}° off", fmt_num(d, 6)), text));
             } else {
-                out.push((format!("closed loop: NOT home, {}° off", fmt_num(d, 1)), to_egui(theme.warning())));
+                out.push((format!("loop: NOT home, {}° off", fmt_num(d, 1)), to_egui(theme.warning())));
             }
             return out;
         }

@@ -847,7 +847,6 @@ impl Scene for Quaternion {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use glam::DMat3;
 
     fn scene(state: &str) -> Quaternion {
         let mut s = Quaternion::default();

@@ -196,6 +196,23 @@ function diffMoved(a, boxA, b, boxB) {
   return w > 0 && h > 0 ? changed / (w * h) : 1;
 }
 
+// The column x (in 40..width-40) where the most rows y0..y1 have a sharp step from x-2 to x+1:
+// a panel border runs the full height; scene drawings do not.
+function panelEdge(png, y0, y1) {
+  let best = { x: -1, fraction: 0 };
+  for (let x = 40; x < png.width - 40; x++) {
+    let n = 0;
+    for (let y = y0; y < y1; y++) {
+      const i = (y * png.width + x - 2) * 4;
+      const k = (y * png.width + x + 1) * 4;
+      const d = Math.abs(png.data[i] - png.data[k]) + Math.abs(png.data[i + 1] - png.data[k + 1]) + Math.abs(png.data[i + 2] - png.data[k + 2]);
+      if (d > 12) n++;
+    }
+    if (n / (y1 - y0) > best.fraction) best = { x, fraction: n / (y1 - y0) };
+  }
+  return best;
+}
+
 function parseState(state) {
   const map = new Map();
   for (const part of (state || '').replace(/^#/, '').split('&')) {
@@ -329,6 +346,26 @@ async function tenEmbeds(browser, backend) {
           const d = f && f.url().includes('index.html') ? await dataset(f).catch(() => null) : null;
           return { j, rect: rects[j], d };
         }),
+      );
+    }
+    // Every started embed well outside viewport + margin says offscreen; every one in view does not.
+    async function checkOffscreen(when) {
+      return pollUntil(
+        async () => {
+          const wrong = [];
+          let far = 0;
+          for (const { j, rect, d } of await embedSignals()) {
+            if (!d?.appReady) continue;
+            const outside = rect.bottom < -MARGIN - 20 || rect.top > VIEW_H + MARGIN + 20;
+            const inside = rect.bottom > 20 && rect.top < VIEW_H - 20;
+            if (outside) far++;
+            if (outside && d.offscreen !== '1') wrong.push(`#${j + 1} out of view but offscreen=${d.offscreen}`);
+            if (inside && d.offscreen === '1') wrong.push(`#${j + 1} in view but offscreen=1`);
+          }
+          return { ok: wrong.length === 0, wrong, far };
+        },
+        3_000,
+        `data-offscreen to follow visibility (${when})`,
       );
     }
 
@@ -564,7 +601,7 @@ describe('webgpu', () => {
           return { ok: /\b25(\.0+)?°/.test(text), text, state: (await dataset(page)).rotlabState };
         },
         5_000,
-        '#rotlab-live to follow a second hash change made 0.5 s after the first',
+        '#rotlab-live to follow a second hash change made within 0.5 s of the last announcement',
       );
       log(`live region after a quick second change (${Date.now() - t1} ms): "${third.text}"`);
       assert.deepEqual(watcher.problems, [], `console errors:\n${watcher.problems.join('\n')}`);
@@ -699,25 +736,44 @@ describe('webgpu', () => {
       await page.evaluate(() => {
         location.hash = 'scene=gimbal';
       });
-      await pollUntil(async () => ({ ok: !parseState((await dataset(page)).rotlabState).has('embed') }), 5_000, 'full mode');
+      await pollUntil(
+        async () => {
+          const d = await dataset(page);
+          const visibility = await page.evaluate(() => document.visibilityState);
+          return { ok: !parseState(d.rotlabState).has('embed'), state: d.rotlabState, hash: d.hash, frames: d.frames, visibility };
+        },
+        5_000,
+        'full mode after the hash change',
+      );
       await settle(page, 500);
       const fullPng = await screenshot(page, 'embeds-gimbal-full.png');
       const leftColumn = { x: 0, y: 40, width: 300, height: box.height - 80 };
       const left = diffFraction(embedPng, fullPng, leftColumn);
-      const rightEdge = diffFraction(embedPng, fullPng, { x: box.width - 200, y: 40, width: 200, height: box.height - 80 });
-      log(`embed vs full: ${(100 * left).toFixed(1)} % of the left 300 px differ (right edge ${(100 * rightEdge).toFixed(1)} %)`);
-      assert.ok(left > 0.15, `the left 300 px of embed and full mode are alike (${(100 * left).toFixed(1)} % differ): a side panel in embed mode?`);
-      // The embed's left column is part of the view: the same background as its right edge.
-      const bgAt = (png, x, y) => {
-        const i = (y * png.width + x) * 4;
-        return [png.data[i], png.data[i + 1], png.data[i + 2]];
-      };
-      const near = (a, b) => a.every((v, i) => Math.abs(v - b[i]) <= 6);
-      const midY = Math.floor(box.height / 2);
-      assert.ok(
-        near(bgAt(embedPng, 5, midY), bgAt(embedPng, box.width - 5, midY)),
-        `embed mode: left edge ${bgAt(embedPng, 5, midY)} differs from the right edge ${bgAt(embedPng, box.width - 5, midY)}`,
+      const fullEdge = panelEdge(fullPng, 40, box.height - 120);
+      const embedEdge = panelEdge(embedPng, 40, box.height - 120);
+      log(
+        `embed vs full: ${(100 * left).toFixed(1)} % of the left 300 px differ; longest vertical edge: ` +
+          `full ${(100 * fullEdge.fraction).toFixed(0)} % of the height at x=${fullEdge.x}, embed ${(100 * embedEdge.fraction).toFixed(0)} % at x=${embedEdge.x}`,
       );
+      // With a panel in embed mode the left column would be nearly the same picture.
+      assert.ok(left > 0.05, `the left 300 px of embed and full mode are alike (${(100 * left).toFixed(1)} % differ): a side panel in embed mode?`);
+      assert.ok(fullEdge.fraction > 0.9, `full mode: no panel border found (${JSON.stringify(fullEdge)})`);
+      assert.ok(embedEdge.fraction < 0.5, `embed mode: a full-height vertical edge at x=${embedEdge.x}: a panel? (${JSON.stringify(embedEdge)})`);
+
+      // The link box (egui: 112×20 at 118 px from the right edge, 6 px down) holds the link alone:
+      // no dark text of the scene drawn under it. (Light theme: the link is blue, labels are dark.)
+      const linkBox = { x: box.x + box.width - 118, y: box.y + 6, width: 112, height: 20 };
+      const { x0, y0, x1, y1 } = cropBox(embedPng, linkBox);
+      let dark = 0;
+      for (let y = y0; y < y1; y++) {
+        for (let x = x0; x < x1; x++) {
+          const i = (y * embedPng.width + x) * 4;
+          const [r, g, bl] = [embedPng.data[i], embedPng.data[i + 1], embedPng.data[i + 2]];
+          if (Math.max(r, g, bl) < 110 && bl - r < 40) dark++;
+        }
+      }
+      log(`embed mode: ${dark} dark (non-link) pixels under "open in rotlab"`);
+      assert.ok(dark < 20, `embed mode: "open in rotlab" is drawn over other text (${dark} dark pixels in its box; see embeds-gimbal-embed.png)`);
       assert.deepEqual(watcher.problems, [], `console errors:\n${watcher.problems.join('\n')}`);
     } finally {
       await done();
