@@ -37,6 +37,9 @@ pub trait Host {
     fn is_offscreen(&self) -> bool {
         false
     }
+    /// Watches the GPU device for loss (driver reset, tab in the background too long) so the
+    /// user is told instead of left with a dead canvas.
+    fn watch_device(&mut self, _device: &wgpu::Device) {}
     /// Saves an exported file (the web downloads it; the desktop writes it to the working
     /// directory). Returns where it went, in words.
     fn save_file(&mut self, _name: &str, _bytes: &[u8]) -> Result<String, String> {
@@ -114,6 +117,9 @@ impl RotlabApp {
             backend_name(&rs.adapter.get_info())
         });
         let mut app = Self::with_host(&cc.egui_ctx, host, backend, Orbit::Interactive);
+        if let Some(rs) = &cc.wgpu_render_state {
+            app.host.watch_device(&rs.device);
+        }
         app.render_state = cc.wgpu_render_state.clone();
         app
     }

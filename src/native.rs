@@ -10,6 +10,12 @@ impl Host for NativeHost {
         std::env::var("ROTLAB_STATE").unwrap_or_default()
     }
 
+    fn watch_device(&mut self, device: &wgpu::Device) {
+        device.set_device_lost_callback(|reason, message| {
+            eprintln!("rotlab: the GPU device was lost ({reason:?}): {message}. Restart rotlab to continue.");
+        });
+    }
+
     fn save_file(&mut self, name: &str, bytes: &[u8]) -> Result<String, String> {
         let path = std::env::current_dir().map_err(|e| e.to_string())?.join(name);
         std::fs::write(&path, bytes).map_err(|e| format!("cannot write {}: {e}", path.display()))?;

@@ -44,6 +44,15 @@ fn body() -> Option<web_sys::HtmlElement> {
     web_sys::window()?.document()?.body()
 }
 
+/// Shows `text` as an error in `#rotlab-status` (the page's message area).
+fn show_status_error(text: &str) {
+    if let Some(el) = web_sys::window().and_then(|w| w.document()).and_then(|d| d.get_element_by_id("rotlab-status")) {
+        el.set_text_content(Some(text));
+        let _ = el.set_attribute("data-kind", "error");
+        let _ = el.remove_attribute("hidden");
+    }
+}
+
 fn install_panic_hook() {
     std::panic::set_hook(Box::new(|info| {
         let msg = info.to_string();
@@ -177,6 +186,20 @@ impl Host for WebHost {
         {
             el.set_text_content(Some(text));
         }
+    }
+
+    fn watch_device(&mut self, device: &wgpu::Device) {
+        device.set_device_lost_callback(|reason, message| {
+            if reason == wgpu::DeviceLostReason::Destroyed {
+                return; // The page is going away.
+            }
+            if let Some(body) = body() {
+                let _ = body.dataset().set("gpuLost", &message);
+            }
+            show_status_error(&format!(
+                "The graphics device was lost ({message}). Reload the page to continue; the address keeps your view."
+            ));
+        });
     }
 
     fn save_file(&mut self, name: &str, bytes: &[u8]) -> Result<String, String> {

@@ -297,6 +297,7 @@ impl AxisAngle {
                     Role::CosTerm => (0.5 * (item.from + item.to), Vec2::new(0.0, 14.0), Align2::CENTER_TOP),
                     Role::SinTerm => (0.5 * (item.from + item.to), Vec2::new(8.0, 0.0), Align2::LEFT_CENTER),
                     Role::RPar => (0.5 * (item.from + item.to), Vec2::new(-8.0, 0.0), Align2::RIGHT_CENTER),
+                    Role::R => (item.to, Vec2::new(6.0, 4.0), Align2::LEFT_TOP),
                     _ => (item.to, Vec2::new(6.0, -4.0), Align2::LEFT_BOTTOM),
                 };
                 view.label_offset(at, item.role.label(), color, offset, align);
@@ -320,28 +321,26 @@ impl AxisAngle {
         let (title, formula) = self.step_text();
         let big = if narrow { 13.0 } else { 17.0 };
         let text = theme.text();
+        let halo_text = |pos: Pos2, s: String, font: FontId| {
+            let g = painter.layout_no_wrap(s, font, text);
+            let r = Align2::CENTER_BOTTOM.anchor_size(pos, g.size());
+            painter.rect_filled(r.expand(2.0), 3.0, theme.halo());
+            painter.galley(r.min, g, text);
+        };
         let mut y = rect.bottom() - 8.0;
-        painter.text(Pos2::new(rect.center().x, y), Align2::CENTER_BOTTOM, formula, FontId::monospace(big), text);
+        halo_text(Pos2::new(rect.center().x, y), formula.to_owned(), FontId::monospace(big));
         y -= big + 6.0;
-        painter.text(
-            Pos2::new(rect.center().x, y),
-            Align2::CENTER_BOTTOM,
-            format!("{title}  ({}/4)", self.step),
-            FontId::proportional(big - 2.0),
-            text,
-        );
-        if self.step == 3 && !narrow {
+        halo_text(Pos2::new(rect.center().x, y), format!("{title}  ({}/4)", self.step), FontId::proportional(big - 2.0));
+        if self.step == 3 {
             y -= big + 4.0;
-            painter.text(
+            halo_text(
                 Pos2::new(rect.center().x, y),
-                Align2::CENTER_BOTTOM,
-                "(the slide's \"v = r_k × r_?\" means n × r_perp)",
-                FontId::proportional(13.0),
-                text,
+                "(the slide's \"v = r_k × r_?\" means n × r_perp)".to_owned(),
+                FontId::proportional(if narrow { 11.0 } else { 13.0 }),
             );
         }
         // The numbers, top right (the title sits top left in embed mode).
-        if let Some(p) = self.pieces() {
+        if let Some(p) = self.pieces().filter(|_| !narrow) {
             let n_deg = format!("n = {}, θ = {}°", fmt_vec(p.n, 3), fmt_num(self.theta_deg, 1));
             let mut lines =
                 vec![(n_deg, theme.foreground()), (format!("r = {}", fmt_vec(p.r, 3)), Role::R.color(&theme))];
@@ -349,10 +348,8 @@ impl AxisAngle {
                 [(1, Role::RPar, p.r_par), (2, Role::RPerp, p.r_perp), (3, Role::V, p.v), (4, Role::Result, p.result)];
             for (s, role, v) in shown {
                 if self.step >= s {
-                    lines.push((
-                        format!("{} = {}", role.label().split(' ').next().unwrap_or(""), fmt_vec(v, 3)),
-                        role.color(&theme),
-                    ));
+                    let name = if role == Role::Result { "R r" } else { role.label().split(' ').next().unwrap_or("") };
+                    lines.push((format!("{name} = {}", fmt_vec(v, 3)), role.color(&theme)));
                 }
             }
             let size = if narrow { 10.0 } else { 13.0 };
@@ -383,7 +380,7 @@ impl AxisAngle {
         let (c1, c2, warn) = (theme.key_start(), theme.key_end(), theme.warning());
         for (i, r) in rects.iter().enumerate() {
             let mut view = View::begin(ui, egui::Id::unique(("axis-angle concat", i)), *r, cx.camera, cx.orbit, &theme);
-            view.draw.camera.distance = 5.6;
+            view.draw.camera.distance = if narrow { 6.8 } else { 5.6 };
             for j in 0..3 {
                 view.draw.line(DVec3::ZERO, DVec3::AXES[j] * 1.5, Stroke::new(theme.faint(), 1.5));
                 view.label(DVec3::AXES[j] * 1.62, ["x", "y", "z"][j], theme.faint());

@@ -533,7 +533,7 @@ impl Quaternion {
         }
         let solid = arc_points(h, TRACER);
         let dashed = arc_points(hn, TRACER);
-        d.polyline(&dashed, Stroke::new(theme.warning(), 2.5).dashed(0.09).on_top());
+        d.polyline(&dashed, Stroke::new(theme.foreground().with_alpha(0.6), 2.5).dashed(0.09).on_top());
         d.polyline(&solid, Stroke::new(theme.foreground(), 3.0).on_top());
         d.point(TRACER, theme.faint(), 10.0);
         d.point(q * TRACER, theme.foreground(), 12.0);
@@ -550,7 +550,7 @@ impl Quaternion {
             view.label_offset(
                 dashed[dashed.len() / 2],
                 format!("−q: {}", degrees(hn.theta)),
-                theme.warning(),
+                theme.foreground(),
                 Vec2::new(6.0, 4.0),
                 Align2::LEFT_TOP,
             );
