@@ -102,7 +102,8 @@ fn presenter_keys_step_through_the_lecture() {
     };
     let mut seen = Vec::new();
     for i in 0..4 {
-        let input = egui::RawInput { events: vec![key(egui::Key::PageDown)], time: Some(i as f64), ..Default::default() };
+        let input =
+            egui::RawInput { events: vec![key(egui::Key::PageDown)], time: Some(i as f64), ..Default::default() };
         let mut out = ctx.run_ui(input, |ui| app.ui_root(ui));
         out.textures_delta.clear();
         seen.push(app.state_string());

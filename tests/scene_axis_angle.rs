@@ -1,8 +1,8 @@
 mod common;
 use common::*;
 
-//! Golden renders and pixel checks of the `axis-angle` scene (see `tests/common/mod.rs`;
-//! `UPDATE_GOLDEN=1 cargo test --test scene_axis_angle` re-blesses).
+// Golden renders and pixel checks of the `axis-angle` scene (see `tests/common/mod.rs`;
+// `UPDATE_GOLDEN=1 cargo test --test scene_axis_angle` re-blesses).
 
 #[test]
 fn golden_axis_angle_light() {
@@ -11,7 +11,13 @@ fn golden_axis_angle_light() {
 
 #[test]
 fn golden_axis_angle_step2_dark() {
-    check_golden("axis-angle-step2-dark", "scene=axis-angle&step=2&rot=axis-angle:0,1,0.3,70&r=1,0.5,0.2", 640, 360, true);
+    check_golden(
+        "axis-angle-step2-dark",
+        "scene=axis-angle&step=2&rot=axis-angle:0,1,0.3,70&r=1,0.5,0.2",
+        640,
+        360,
+        true,
+    );
 }
 
 #[test]

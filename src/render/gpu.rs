@@ -208,33 +208,38 @@ impl Renderer {
             step_mode: wgpu::VertexStepMode::Instance,
             attributes: &instance_attrs,
         };
-        let blend = Some(wgpu::BlendState::ALPHA_BLENDING);
-        let mesh_pipeline = |translucent: bool| {
+        // Every 3-D pipeline: the globals layout, MSAA, depth-tested, alpha-blended into
+        // COLOR_FORMAT; they differ in shader, vertex buffers, culling and depth writes.
+        let pipeline = |label: &str,
+                        module: &wgpu::ShaderModule,
+                        buffers: &[Option<wgpu::VertexBufferLayout<'_>>],
+                        cull_mode: Option<wgpu::Face>,
+                        depth_write: bool| {
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some(if translucent { "mesh translucent" } else { "mesh opaque" }),
+                label: Some(label),
                 layout: Some(&layout),
                 vertex: wgpu::VertexState {
-                    module: &mesh_module,
+                    module,
                     entry_point: Some("vs_main"),
                     compilation_options: Default::default(),
-                    buffers: &[Some(vertex_layout.clone()), Some(instance_layout.clone())],
+                    buffers,
                 },
-                primitive: wgpu::PrimitiveState { cull_mode: Some(wgpu::Face::Back), ..Default::default() },
+                primitive: wgpu::PrimitiveState { cull_mode, ..Default::default() },
                 depth_stencil: Some(wgpu::DepthStencilState {
                     format: DEPTH_FORMAT,
-                    depth_write_enabled: Some(!translucent),
+                    depth_write_enabled: Some(depth_write),
                     depth_compare: Some(wgpu::CompareFunction::LessEqual),
                     stencil: Default::default(),
                     bias: Default::default(),
                 }),
                 multisample: wgpu::MultisampleState { count: SAMPLES, ..Default::default() },
                 fragment: Some(wgpu::FragmentState {
-                    module: &mesh_module,
+                    module,
                     entry_point: Some("fs_main"),
                     compilation_options: Default::default(),
                     targets: &[Some(wgpu::ColorTargetState {
                         format: COLOR_FORMAT,
-                        blend,
+                        blend: Some(wgpu::BlendState::ALPHA_BLENDING),
                         write_mask: wgpu::ColorWrites::ALL,
                     })],
                 }),
@@ -242,46 +247,19 @@ impl Renderer {
                 cache: None,
             })
         };
-        let mesh_opaque = mesh_pipeline(false);
-        let mesh_translucent = mesh_pipeline(true);
-
+        let mesh_buffers = [Some(vertex_layout), Some(instance_layout)];
+        let back = Some(wgpu::Face::Back);
+        let mesh_opaque = pipeline("mesh opaque", &mesh_module, &mesh_buffers, back, true);
+        // Translucent meshes are sorted far to near and do not write depth.
+        let mesh_translucent = pipeline("mesh translucent", &mesh_module, &mesh_buffers, back, false);
         let segment_attrs = wgpu::vertex_attr_array![0 => Float32x4, 1 => Float32x4, 2 => Float32x4, 3 => Float32x4];
-        let lines = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("lines"),
-            layout: Some(&layout),
-            vertex: wgpu::VertexState {
-                module: &line_module,
-                entry_point: Some("vs_main"),
-                compilation_options: Default::default(),
-                buffers: &[Some(wgpu::VertexBufferLayout {
-                    array_stride: std::mem::size_of::<GpuSegment>() as u64,
-                    step_mode: wgpu::VertexStepMode::Instance,
-                    attributes: &segment_attrs,
-                })],
-            },
-            primitive: Default::default(),
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: DEPTH_FORMAT,
-                // Lines blend at their soft edges, so they test depth but do not write it.
-                depth_write_enabled: Some(false),
-                depth_compare: Some(wgpu::CompareFunction::LessEqual),
-                stencil: Default::default(),
-                bias: Default::default(),
-            }),
-            multisample: wgpu::MultisampleState { count: SAMPLES, ..Default::default() },
-            fragment: Some(wgpu::FragmentState {
-                module: &line_module,
-                entry_point: Some("fs_main"),
-                compilation_options: Default::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format: COLOR_FORMAT,
-                    blend,
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+        let segment_buffers = [Some(wgpu::VertexBufferLayout {
+            array_stride: std::mem::size_of::<GpuSegment>() as u64,
+            step_mode: wgpu::VertexStepMode::Instance,
+            attributes: &segment_attrs,
+        })];
+        // Lines blend at their soft edges, so they test depth but do not write it.
+        let lines = pipeline("lines", &line_module, &segment_buffers, None, false);
 
         let meshes = MeshData::builtin()
             .into_iter()

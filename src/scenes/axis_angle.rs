@@ -330,7 +330,11 @@ impl AxisAngle {
         let mut y = rect.bottom() - 8.0;
         halo_text(Pos2::new(rect.center().x, y), formula.to_owned(), FontId::monospace(big));
         y -= big + 6.0;
-        halo_text(Pos2::new(rect.center().x, y), format!("{title}  ({}/4)", self.step), FontId::proportional(big - 2.0));
+        halo_text(
+            Pos2::new(rect.center().x, y),
+            format!("{title}  ({}/4)", self.step),
+            FontId::proportional(big - 2.0),
+        );
         if self.step == 3 {
             y -= big + 4.0;
             halo_text(

@@ -227,6 +227,11 @@ pub(crate) fn angle_table(fixed: &[Option<DMat3>; 4], exact: DMat3) -> [[Option<
     t
 }
 
+/// The table as printed (view and panel): `·` on the diagonal.
+pub(crate) fn table_cells(table: &[[Option<f64>; 5]; 4]) -> [[String; 5]; 4] {
+    std::array::from_fn(|i| std::array::from_fn(|j| if i == j { "·".to_owned() } else { fmt_deg(table[i][j]) }))
+}
+
 /// One table cell as printed.
 pub(crate) fn fmt_deg(x: Option<f64>) -> String {
     match x {
@@ -429,7 +434,7 @@ impl MatrixDrift {
             format_number(self.dt),
             if self.sim.diverged { "  (stopped: R grew 2.5×)" } else { "" }
         );
-        if !narrow {
+        if views_rect.width() >= 900.0 {
             ui.painter_at(views_rect).text(
                 views_rect.right_top() + Vec2::new(-8.0, 28.0),
                 Align2::RIGHT_TOP,
@@ -468,6 +473,7 @@ impl MatrixDrift {
             "steps",
         );
         let det32 = xs(&s32, &|p| p.det);
+        let det_x = format!("dt {} · steps", format_number(self.dt));
         let det64 = xs(&s64, &|p| p.det);
         let k = 1.0 + self.dt * self.dt * self.omega().length_squared();
         let predicted: Vec<(f64, f64)> = s64.iter().map(|p| (p.step as f64, k.powf(p.step as f64))).collect();
@@ -482,7 +488,7 @@ impl MatrixDrift {
                 Series::new(&predicted, theme.text(), if narrow { "predicted" } else { "(1 + dt²|ω|²)^n" }).dashed(),
             ],
             false,
-            "steps",
+            &det_x,
         );
         painter.line_segment(
             [halves[1].left_top() + Vec2::new(0.0, 4.0), halves[1].left_bottom() - Vec2::new(0.0, 4.0)],
@@ -563,7 +569,7 @@ impl MatrixDrift {
         exact: DMat3,
         theme: &Theme,
     ) {
-        let table = angle_table(fixed, exact);
+        let cells = table_cells(&angle_table(fixed, exact));
         let colors = repair_colors(theme);
         let heads = ["", "GS col", "GS row", "polar", "quat", "exact"];
         let col_w = 8usize;
@@ -591,8 +597,7 @@ impl MatrixDrift {
         y += line_h;
         for i in 0..4 {
             painter.text(Pos2::new(x0, y), Align2::LEFT_TOP, SHORT[i], font.clone(), to_egui(colors[i]));
-            for j in 0..5 {
-                let cell = if i == j { "·".to_owned() } else { fmt_deg(table[i][j]) };
+            for (j, cell) in cells[i].iter().enumerate() {
                 painter.text(Pos2::new(col_x(j + 1), y), Align2::RIGHT_TOP, cell, font.clone(), text);
             }
             y += line_h;
@@ -1129,7 +1134,7 @@ impl Scene for MatrixDrift {
                         }
                     }
                     let fixed = repairs(self.sim.r64);
-                    let table = angle_table(&fixed, self.sim.exact(self.time()));
+                    let cells = table_cells(&angle_table(&fixed, self.sim.exact(self.time())));
                     egui::Grid::new("repair table").striped(true).show(ui, |ui| {
                         ui.label("°");
                         for h in SHORT.iter().chain(["exact"].iter()) {
@@ -1138,8 +1143,7 @@ impl Scene for MatrixDrift {
                         ui.end_row();
                         for i in 0..4 {
                             ui.label(RichText::new(SHORT[i]).color(to_egui(colors[i])).monospace());
-                            for j in 0..5 {
-                                let cell = if i == j { "·".to_owned() } else { fmt_deg(table[i][j]) };
+                            for cell in &cells[i] {
                                 ui.label(RichText::new(cell).monospace());
                             }
                             ui.end_row();
@@ -1361,7 +1365,10 @@ mod tests {
                 });
                 let t = table[i][j].expect("cell");
                 assert!((t - a.expect("angle")).abs() < 1e-5, "[{i}][{j}] {t} vs {a:?}");
-                assert_eq!(fmt_deg(table[i][j]), format!("{}°", fmt_num(t, 2)));
+                let printed = &table_cells(&table)[i][j];
+                if i != j {
+                    assert_eq!(*printed, format!("{}°", fmt_num(t, 2)), "the printed cell is the angle");
+                }
                 assert!((t - table[j][i].expect("cell")).abs() < 1e-9);
                 if i != j {
                     assert!(t > 0.05, "{} and {} should differ: {t}°", SHORT[i], SHORT[j]);

@@ -409,7 +409,7 @@ impl Quaternion {
                 let col = math::to_rows(math::matrix_from_quat(q));
                 let row = math::to_rows(math::matrix_from_quat_row_vector(q));
                 let cell = |x: f64| format!("{:>6}", num(x));
-                let sym_width = if compact { 0 } else { 11 };
+                let sym_width = 11;
                 let mut out = vec![line(format!(
                     "q = q2 * q1 = [x y z w] = [{}, {}, {}, {}]",
                     num(q.x),
@@ -449,38 +449,53 @@ impl Quaternion {
                 let h = half_angle(q1);
                 let half = 0.5 * h.theta;
                 let neg = -q1;
-                let mut out = vec![
-                    swatch_line(
-                        format!("q1 = (s, v) = s + vx i + vy j + vz k = ({}, {})", num(q1.w), vec3(q1.xyz())),
-                        theme.key_start(),
-                    ),
-                    line(format!(
-                        "   = [x y z w] = [{}, {}, {}, {}],  x² + y² + z² + w² = {}",
-                        num(q1.x),
-                        num(q1.y),
-                        num(q1.z),
-                        num(q1.w),
-                        num(math::quat_dot(q1, q1))
-                    )),
-                    line(format!("axis n = {}, θ = {}, so θ/2 = {}", vec3(h.axis), degrees(h.theta), degrees(half))),
-                    line(format!("w = cos(θ/2) = cos({}) = {}", degrees(half), num(half.cos()))),
-                    line(format!(
-                        "[x y z] = sin(θ/2) n = {}·{} = {}",
-                        num(half.sin()),
-                        vec3(h.axis),
-                        vec3(h.axis * half.sin())
-                    )),
-                    line(format!(
-                        "θ + 360° → θ/2 + 180°: cos, sin flip → −q1 = ({}, {}), same rotation",
-                        num(neg.w),
-                        vec3(neg.xyz())
-                    )),
-                ];
+                let xyzw = format!("[{}, {}, {}, {}]", num(q1.x), num(q1.y), num(q1.z), num(q1.w));
+                let norm2 = num(math::quat_dot(q1, q1));
+                let mut out = if compact {
+                    vec![
+                        swatch_line(format!("q1 = (s, v) = ({}, {})", num(q1.w), vec3(q1.xyz())), theme.key_start()),
+                        line(format!("[x y z w] = {xyzw}, |q1|² = {norm2}")),
+                        line(format!("n = {}, θ = {}, θ/2 = {}", vec3(h.axis), degrees(h.theta), degrees(half))),
+                        line(format!("w = cos(θ/2) = {}", num(half.cos()))),
+                        line(format!("[x y z] = sin(θ/2) n = {}", vec3(h.axis * half.sin()))),
+                        line(format!("θ + 360°: −q1 = ({}, {}), same rotation", num(neg.w), vec3(neg.xyz()))),
+                    ]
+                } else {
+                    vec![
+                        swatch_line(
+                            format!("q1 = (s, v) = s + vx i + vy j + vz k = ({}, {})", num(q1.w), vec3(q1.xyz())),
+                            theme.key_start(),
+                        ),
+                        line(format!("   = [x y z w] = {xyzw},  x² + y² + z² + w² = {norm2}")),
+                        line(format!(
+                            "axis n = {}, θ = {}, so θ/2 = {}",
+                            vec3(h.axis),
+                            degrees(h.theta),
+                            degrees(half)
+                        )),
+                        line(format!("w = cos(θ/2) = cos({}) = {}", degrees(half), num(half.cos()))),
+                        line(format!(
+                            "[x y z] = sin(θ/2) n = {}·{} = {}",
+                            num(half.sin()),
+                            vec3(h.axis),
+                            vec3(h.axis * half.sin())
+                        )),
+                        line(format!(
+                            "θ + 360° → θ/2 + 180°: cos, sin flip → −q1 = ({}, {}), same rotation",
+                            num(neg.w),
+                            vec3(neg.xyz())
+                        )),
+                    ]
+                };
                 if (self.typed_norm1 - 1.0).abs() > 1e-9 {
-                    out.push(line(format!(
-                        "typed |q1| = {}: only a unit quaternion is a rotation, so q1 was normalized",
-                        num(self.typed_norm1)
-                    )));
+                    out.push(line(if compact {
+                        format!("typed |q1| = {}: normalized", num(self.typed_norm1))
+                    } else {
+                        format!(
+                            "typed |q1| = {}: only a unit quaternion is a rotation, so q1 was normalized",
+                            num(self.typed_norm1)
+                        )
+                    }));
                 }
                 out
             }

@@ -205,8 +205,20 @@ impl Squad {
         (theme.key_start(), theme.foreground())
     }
 
-    fn draw_s3(&self, d: &mut DrawData, labels: &mut Vec<(DVec3, String, Color)>, theme: &Theme) {
+    /// `labels` go above right of their point, `below` below left (the control points', so
+    /// they stay clear of the keys' labels).
+    fn draw_s3(
+        &self,
+        d: &mut DrawData,
+        labels: &mut Vec<(DVec3, String, Color)>,
+        below: &mut Vec<(DVec3, String, Color)>,
+        theme: &Theme,
+    ) {
         draw_s3_reference(d, labels, theme, self.proj);
+        // The keys crowd round the identity here: a short label keeps them readable.
+        for l in labels.iter_mut().filter(|l| l.1 == "1 (identity)") {
+            l.1 = "1".into();
+        }
         let Some(spline) = self.spline() else { return };
         let (slerp_c, squad_c) = Self::colors(theme);
         for run in self.s3_runs(InterpMethod::Slerp) {
@@ -218,7 +230,7 @@ impl Squad {
         let key_c = theme.key_end();
         for (i, q) in spline.keys.iter().enumerate() {
             if let Some(p) = project_s3(self.proj, *q).filter(|p| p.length() < FAR) {
-                d.point(p, key_c, if i == self.selected { 16.0 } else { 12.0 });
+                d.point(p, key_c, if i == self.selected && self.drag_key { 16.0 } else { 12.0 });
                 labels.push((p, format!("q{i}"), key_c));
             }
         }
@@ -226,7 +238,7 @@ impl Squad {
         for (i, s) in spline.controls.iter().enumerate().take(n.saturating_sub(1)).skip(1) {
             if let Some(p) = project_s3(self.proj, *s).filter(|p| p.length() < FAR) {
                 d.point(p, theme.accent(), 9.0);
-                labels.push((p, format!("s{i}"), theme.accent()));
+                below.push((p, format!("s{i}"), theme.foreground().with_alpha(0.7)));
             }
         }
         if let Some(p) = project_s3(self.proj, self.eval(&spline, self.method, self.t)) {
@@ -554,11 +566,14 @@ impl Scene for Squad {
         let rects = split_rect(Rect::from_min_max(rect.min, Pos2::new(rect.max.x, split_y)), 2);
 
         let mut s3 = View::begin(ui, egui::Id::unique("squad s3"), rects[0], cx.camera, cx.orbit, &theme);
-        s3.draw.camera.distance = 4.3;
-        let mut labels = Vec::new();
-        self.draw_s3(&mut s3.draw, &mut labels, &theme);
+        s3.draw.camera.distance = 4.0;
+        let (mut labels, mut below) = (Vec::new(), Vec::new());
+        self.draw_s3(&mut s3.draw, &mut labels, &mut below, &theme);
         for (at, text, color) in labels {
             s3.label_offset(at, text, color, Vec2::new(7.0, -5.0), Align2::LEFT_BOTTOM);
+        }
+        for (at, text, color) in below {
+            s3.label_offset(at, text, color, Vec2::new(-6.0, 5.0), Align2::RIGHT_TOP);
         }
         s3.finish(ui);
 

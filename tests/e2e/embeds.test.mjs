@@ -122,8 +122,8 @@ function saveText(name, text) {
   fs.writeFileSync(path.join(ARTIFACTS, name), text);
 }
 
-async function screenshot(page, name) {
-  const buf = await page.screenshot({ type: 'png', animations: 'allow', caret: 'initial' });
+async function screenshot(page, name, clip) {
+  const buf = await page.screenshot({ type: 'png', animations: 'allow', caret: 'initial', ...(clip ? { clip } : {}) });
   if (name) {
     fs.mkdirSync(ARTIFACTS, { recursive: true });
     fs.writeFileSync(path.join(ARTIFACTS, name), buf);
@@ -395,16 +395,19 @@ async function tenEmbeds(browser, backend) {
       const frame = await el.contentFrame();
       await settle(frame, 150);
       const box = await el.boundingBox();
-      const png = await screenshot(page, `ten-${backend}-${String(i + 1).padStart(2, '0')}.png`);
-      const stats = assertNotBlank(png, box, `embed #${i + 1} (${d.rotlabState})`);
-      firstShots.push({ png, box });
+      const tSettled = Date.now();
+      // Only the iframe's area (whole-page captures of ten GPU iframes are slow on SwiftShader).
+      const png = await screenshot(page, `ten-${backend}-${String(i + 1).padStart(2, '0')}.png`, box);
+      const whole = { x: 0, y: 0, width: png.width, height: png.height };
+      const stats = assertNotBlank(png, whole, `embed #${i + 1} (${d.rotlabState})`);
+      firstShots.push({ png, box: whole });
       log(`${backend}: embed #${i + 1} ready ${readyMs[i]} ms after scrolling to it, ${stats.distinct} colours, state ${d.rotlabState}`);
       const tShot = Date.now();
       if (i === 5 || i === iframes.length - 1) {
         const c = await checkOffscreen(`at embed #${i + 1}`);
         assert.ok(c.far >= 3, `at embed #${i + 1}: only ${c.far} embeds far out of view`);
       }
-      phases.push({ ready: readyMs[i], shot: tShot - tReady, check: Date.now() - tShot });
+      phases.push({ ready: readyMs[i], settle: tSettled - tReady, shot: tShot - tSettled, check: Date.now() - tShot });
     }
 
     await page.evaluate(() => window.scrollTo(0, 0));
@@ -413,9 +416,10 @@ async function tenEmbeds(browser, backend) {
     const first = iframes[0];
     await settle(await first.contentFrame(), 500);
     const box = await first.boundingBox();
-    const png = await screenshot(page, `ten-${backend}-top-again.png`);
-    const stats = assertNotBlank(png, box, 'embed #1 after scrolling back');
-    const drift = diffMoved(firstShots[0].png, firstShots[0].box, png, box);
+    const png = await screenshot(page, `ten-${backend}-top-again.png`, box);
+    const whole = { x: 0, y: 0, width: png.width, height: png.height };
+    const stats = assertNotBlank(png, whole, 'embed #1 after scrolling back');
+    const drift = diffMoved(firstShots[0].png, firstShots[0].box, png, whole);
     log(`${backend}: embed #1 after scrolling back: ${stats.distinct} colours, ${(100 * drift).toFixed(1)} % of pixels differ from its first picture`);
     // Still the same scene (a lost or frozen-blank canvas would differ almost everywhere).
     assert.ok(drift < 0.2, `embed #1 looks different after scrolling back (${(100 * drift).toFixed(1)} % of pixels differ)`);

@@ -1,0 +1,143 @@
+#!/usr/bin/env python3
+"""Regenerates the subset fonts in this directory (src/fonts/), which src/fonts.rs embeds.
+
+    pip install fonttools && python3 src/fonts/subset.py
+
+Inputs: egui's own copies of Ubuntu-Light and Hack (the epaint_default_fonts 0.37.0 crate in
+~/.cargo/registry: the fonts rotlab showed before the cut, so looks stay identical) and Debian's
+DejaVu Sans (fonts-dejavu-core) as the fallback for the few symbols neither has (ᵀ ᵢ ṫ ∥ ⊥ ← → …).
+
+Only glyphs are dropped: outlines, metrics, hinting and OpenType layout features stay as they are.
+Every non-ASCII character in src/ is checked against the result (the script fails on a gap), and
+src/fonts.rs has a test that lays all of them out with MissingGlyphPolicy::Panic.
+
+Names and licences:
+  * Ubuntu Font Licence 1.0 (UFL.txt), clause 2(c): a modified version that is not substantially
+    changed keeps the original name with "derivative X" appended, so the family is
+    "Ubuntu Light derivative rotlab"; the licence text goes into the font's name table (ID 13).
+  * Hack (Hack-LICENSE.txt: MIT + Bitstream Vera licence): modified versions must not be named
+    "Bitstream" or "Vera"; the family stays "Hack", the file says "subset-rotlab".
+  * DejaVu (DejaVu-LICENSE.txt: Bitstream Vera + Arev licences, DejaVu changes public domain): same
+    naming rule; the family stays "DejaVu Sans", the file says "subset-rotlab".
+"""
+import glob
+import os
+import re
+import subprocess
+import sys
+
+from fontTools import subset
+from fontTools.ttLib import TTFont
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SRC = os.path.dirname(HERE)
+EGUI_FONTS = sorted(glob.glob(os.path.expanduser(
+    os.path.join(os.environ.get("CARGO_HOME", "~/.cargo"), "registry/src/*/epaint_default_fonts-0.37.0/fonts"))))
+if not EGUI_FONTS:
+    sys.exit("epaint_default_fonts-0.37.0 not in the cargo registry: run `cargo fetch` first")
+EGUI_FONTS = EGUI_FONTS[0]
+DEJAVU = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"  # apt-get install fonts-dejavu-core
+
+# The safety margin (besides every non-ASCII character in src/): whole blocks where they are
+# small, the everyday symbols of the big ones; each font keeps whatever it has of them.
+RANGES = [
+    (0x0020, 0x007E),  # Basic Latin
+    (0x00A0, 0x00FF),  # Latin-1 Supplement
+    (0x0370, 0x03FF),  # Greek and Coptic
+    (0x2000, 0x206F),  # General Punctuation (– — ‖ … ′ ″ ‰ ⁄)
+    (0x2070, 0x209F),  # Superscripts and Subscripts
+    (0x1D2C, 0x1D6A),  # modifier letters: superscript capitals (ᵀ), subscripts (ᵢ ᵣ ᵦ)
+    (0x2190, 0x2199), (0x21A6, 0x21A6), (0x21BA, 0x21BB), (0x21C4, 0x21C6), (0x21D0, 0x21D5),  # Arrows: ← ↑ → ↓ ↔ ↕ ↖–↙ ↦ ↺ ↻ ⇄ ⇆ ⇐–⇕
+    (0x2200, 0x222B), (0x2234, 0x2237), (0x223C, 0x223C), (0x2243, 0x2243), (0x2245, 0x2245),
+    (0x2248, 0x2248), (0x2260, 0x2265), (0x226A, 0x226B), (0x2282, 0x2287), (0x2295, 0x2299),
+    (0x22A4, 0x22A5), (0x22C5, 0x22C5), (0x22EE, 0x22EF),  # Math Operators: ∀–∫ ∴ ∼ ≃ ≅ ≈ ≠ ≡ ≤ ≥ ≪ ≫ ⊂–⊇ ⊕–⊙ ⊤ ⊥ ⋅ ⋮ ⋯
+    (0x27C2, 0x27C2), (0x27E8, 0x27E9),  # ⟂ ⟨ ⟩
+]
+EXTRA = "\u1e6b\u2102\u2115\u211a\u211d\u2124\u25cb\u25cf\u25a0\u25a1\u25b2\u25bc\u25b6\u25c0\u23f5\u23f7\ufffd"
+# ṫ  ℂ ℕ ℚ ℝ ℤ  ○ ● ■ □ ▲ ▼ ▶ ◀  ⏵ ⏷ (egui's menu and key glyphs)  � (replacement)
+
+
+def app_chars():
+    """Every non-ASCII character anywhere in src/ (string literals, comments: a safe superset)."""
+    chars = set()
+    for root, _, files in os.walk(SRC):
+        for name in files:
+            if name.endswith((".rs", ".wgsl", ".txt", ".md")) and not root.startswith(HERE):
+                with open(os.path.join(root, name), encoding="utf-8") as f:
+                    chars |= {c for c in f.read() if ord(c) > 0x7F}
+    return chars
+
+
+def wanted():
+    cps = set()
+    for lo, hi in RANGES:
+        cps.update(range(lo, hi + 1))
+    cps.update(ord(c) for c in EXTRA)
+    cps.update(ord(c) for c in app_chars())
+    return cps
+
+
+def cut(src, dst, unicodes, names):
+    opts = subset.Options()
+    # fonttools' default feature list: every feature a shaper applies by default (kern, liga,
+    # calt, ccmp, locl, mark, …), so shaped text looks the same; opt-in ones (smcp, salt, …) go.
+    opts.name_IDs = ["*"]
+    opts.name_languages = [0x0409]
+    opts.notdef_outline = True  # a missing glyph stays a visible box, not a gap
+    opts.hinting = True  # egui hints glyphs (TextOptions::font_hinting): keep the instructions
+    # hdmx stays (skrifa's hinted advances read it); VDMX (GDI only), TTFA, DSIG go.
+    opts.drop_tables += ["TTFA", "DSIG", "VDMX", "FFTM"]
+    font = subset.load_font(src, opts)
+    s = subset.Subsetter(opts)
+    s.populate(unicodes=unicodes)
+    s.subset(font)
+    name = font["name"]
+    for nid, text in names.items():
+        name.removeNames(nameID=nid)
+        if text is not None:
+            name.setName(text, nid, 3, 1, 0x409)
+    # Only the Windows-platform names: egui reads none of them, they are for people and tools.
+    name.names = [n for n in name.names if n.platformID == 3]
+    font.save(dst)
+    return set(TTFont(dst).getBestCmap())
+
+
+def read(path):
+    with open(path, encoding="utf-8") as f:
+        return f.read().strip()
+
+
+def main():
+    cps = wanted()
+    ufl = read(os.path.join(HERE, "UFL.txt"))
+    note = "Subset for rotlab (glyphs the app can show; outlines, metrics and hinting unchanged)."
+    out = {}
+    ubuntu = "Ubuntu Light derivative rotlab"
+    out["ubuntu"] = cut(os.path.join(EGUI_FONTS, "Ubuntu-Light.ttf"),
+                        os.path.join(HERE, "Ubuntu-Light-derivative-rotlab.ttf"), cps, {
+        1: ubuntu, 4: ubuntu, 6: "UbuntuLight-derivative-rotlab",
+        3: "0.83;DAMA;Ubuntu-Light;derivative rotlab",
+        10: "Ubuntu Light 0.83 (Canonical Ltd.), modified: " + note,
+        13: ufl, 14: "https://ubuntu.com/legal/font-licence", 16: None, 17: None,
+    })
+    out["hack"] = cut(os.path.join(EGUI_FONTS, "Hack-Regular.ttf"),
+                      os.path.join(HERE, "Hack-Regular-subset-rotlab.ttf"), cps, {
+        10: "Hack 3.003, modified: " + note,
+    })
+    # DejaVu only fills in what the two main fonts lack.
+    rest = cps - out["ubuntu"] - out["hack"]
+    out["dejavu"] = cut(DEJAVU, os.path.join(HERE, "DejaVuSans-subset-rotlab.ttf"), rest, {
+        10: "DejaVu Sans, modified: " + note + " Only the symbols Ubuntu Light and Hack lack.",
+    })
+
+    covered = out["ubuntu"] | out["hack"] | out["dejavu"]
+    missing = sorted(c for c in app_chars() if ord(c) not in covered and not c.isspace())
+    for label, cmap in out.items():
+        print(f"{label:7} {len(cmap):4} code points")
+    if missing:
+        sys.exit("no font has: " + " ".join(f"{c} U+{ord(c):04X}" for c in missing))
+    print("every non-ASCII character in src/ is covered")
+
+
+if __name__ == "__main__":
+    main()

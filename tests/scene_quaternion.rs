@@ -1,0 +1,50 @@
+//! Golden renders of the `quaternion` scene (slides "Quaternion", "Quaternion Multiplication",
+//! "Quaternion Example"): the product term by term, the matrix in both forms, the half-angle.
+
+mod common;
+use common::*;
+
+#[test]
+fn golden_quaternion_product_light() {
+    // The slide's Ry(π) followed by Rz(π): q1 * q2 = (0, (1, 0, 0)), q2 * q1 = −that.
+    check_golden("quaternion-product-light", "scene=quaternion&preset=y-then-z", 640, 360, false);
+}
+
+#[test]
+fn golden_quaternion_matrix_dark() {
+    check_golden(
+        "quaternion-matrix-dark",
+        "scene=quaternion&from=axis-angle:1,1,0,120&to=wxyz:-0.8,0.2,0.3,0.1&part=matrix",
+        640,
+        360,
+        true,
+    );
+}
+
+#[test]
+fn golden_quaternion_iframe_size() {
+    check_golden("quaternion-angle-400x300", "scene=quaternion&preset=x-twice&part=angle", 400, 300, false);
+}
+
+#[test]
+fn every_preset_and_part_draws_something() {
+    for preset in ["x-roll", "y-roll", "z-roll", "y-then-z", "z-then-y", "x-twice"] {
+        for part in ["product", "matrix", "angle"] {
+            let px = render(&format!("scene=quaternion&preset={preset}&part={part}"), 320, 240, false);
+            assert!(coverage(&px) > 0.05, "{preset} {part}: nearly blank");
+        }
+    }
+}
+
+#[test]
+fn hostile_states_render_with_defaults() {
+    for s in [
+        "scene=quaternion&preset=w-roll&part=nope",
+        "scene=quaternion&from=wxyz:0,0,0,0&to=xyzw:nan,1,0,0",
+        "scene=quaternion&keys=wxyz:1,0,0,0&from=matrix:1,0,0,0,1,0,0,0,-1",
+        "scene=quaternion&from=wxyz:-1,0,0,0&to=wxyz:1e-300,0,0,1e-300",
+    ] {
+        let px = render(s, 200, 150, false);
+        assert_eq!(px.len(), 200 * 150 * 4, "{s}");
+    }
+}
