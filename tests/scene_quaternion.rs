@@ -14,7 +14,7 @@ fn golden_quaternion_product_light() {
 fn golden_quaternion_matrix_dark() {
     check_golden(
         "quaternion-matrix-dark",
-        "scene=quaternion&from=axis-angle:1,1,0,120&to=wxyz:-0.8,0.2,0.3,0.1&part=matrix",
+        "scene=quaternion&from=axis-angle:1,1,0,120&to=wxyz:-0.8,0.2,0.4,0.4&part=matrix",
         640,
         360,
         true,

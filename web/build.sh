@@ -1,6 +1,12 @@
 #!/usr/bin/env bash
 # Build the rotlab web page into a self-contained dist/ (relative paths: serve it from any
-# sub-path).
+# sub-path). Two bundles, as wgpu's own run-wasm does; web/loader.js downloads only one:
+#   rotlab.js / rotlab_bg.wasm                WebGPU only (`--no-default-features`: no wgpu-core,
+#                                             naga, glow), for browsers whose navigator.gpu
+#                                             gives an adapter
+#   rotlab-webgl.js / rotlab-webgl_bg.wasm    WebGPU + WebGL2 fallback (`--features webgl`)
+# Both build into the one target dir (the feature change rebuilds wgpu, egui-wgpu, eframe and
+# rotlab; each keeps its own artifacts, so a rebuild of an unchanged bundle is a no-op).
 #
 #   bash web/build.sh                 build dist/
 #   bash web/build.sh --serve [PORT]  build, then serve dist/ on http://127.0.0.1:PORT/ (default 8080)
@@ -30,7 +36,7 @@ while [[ $# -gt 0 ]]; do
       if [[ $# -gt 1 && "$2" =~ ^[0-9]+$ ]]; then port="$2"; shift; fi
       ;;
     -h|--help)
-      sed -n '2,12p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+      sed -n '2,17p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
       exit 0
       ;;
     *) die "unknown argument: $1 (try --help)" ;;
@@ -83,33 +89,49 @@ if [[ -z "$WASM_BINDGEN" ]]; then
     die "$WASM_BINDGEN is not version $WB_VERSION after cargo install"
 fi
 
-# --- cargo build ------------------------------------------------------------------------------
+# --- cargo build + wasm-bindgen, once per bundle ----------------------------------------------
 TARGET_DIR="$(cargo metadata --format-version 1 --no-deps --offline 2>/dev/null |
   sed -n 's/.*"target_directory":"\([^"]*\)".*/\1/p' || true)"
 TARGET_DIR="${TARGET_DIR:-${CARGO_TARGET_DIR:-$ROOT/target}}"
 CRATE="$(awk -F'"' '/^name = / { print $2; exit }' Cargo.toml)"
 WASM_IN="$TARGET_DIR/$TARGET/$PROFILE/${CRATE//-/_}.wasm"
 
-log "cargo build --lib --target $TARGET --profile $PROFILE"
-t0=$SECONDS
-cargo build --lib --target "$TARGET" --profile "$PROFILE"
-log "cargo build took $((SECONDS - t0)) s"
-[[ -f "$WASM_IN" ]] || die "cargo did not produce $WASM_IN"
+# name (wasm-bindgen --out-name) and cargo feature flags of each bundle.
+BUNDLES=(rotlab rotlab-webgl)
+declare -A BUNDLE_FEATURES=(
+  [rotlab]="--no-default-features"
+  [rotlab-webgl]="--no-default-features --features webgl"
+)
 
-# --- wasm-bindgen (skipped when its input and version are unchanged) --------------------------
-BG_OUT="$TARGET_DIR/rotlab-web/bindgen"
-STAMP="$BG_OUT/.stamp"
-BG_FLAGS=(--target web --out-name rotlab --remove-name-section --no-typescript)
-stamp="$(sha256sum "$WASM_IN" | cut -d' ' -f1) $WB_VERSION ${BG_FLAGS[*]}"
-if [[ -f "$STAMP" && "$(cat "$STAMP")" == "$stamp" && -f "$BG_OUT/rotlab.js" && -f "$BG_OUT/rotlab_bg.wasm" ]]; then
-  log "wasm-bindgen: up to date"
-else
-  log "wasm-bindgen ${BG_FLAGS[*]}"
-  rm -rf "$BG_OUT"
-  mkdir -p "$BG_OUT"
-  "$WASM_BINDGEN" "${BG_FLAGS[@]}" --out-dir "$BG_OUT" "$WASM_IN"
-  printf '%s' "$stamp" >"$STAMP"
-fi
+build_bundle() { # name: cargo build, then wasm-bindgen into $TARGET_DIR/rotlab-web/bindgen-<name>/
+  local name="$1" t0=$SECONDS
+  local -a features
+  read -r -a features <<<"${BUNDLE_FEATURES[$name]}"
+  log "$name: cargo build --lib --target $TARGET --profile $PROFILE ${features[*]}"
+  cargo build --lib --target "$TARGET" --profile "$PROFILE" "${features[@]}"
+  log "$name: cargo build took $((SECONDS - t0)) s"
+  # Both bundles share the uplifted $WASM_IN (cargo re-links it on every build, fresh or not):
+  # take it now, before the next bundle's build overwrites it.
+  [[ -f "$WASM_IN" ]] || die "cargo did not produce $WASM_IN"
+
+  # wasm-bindgen, skipped when its input, version and flags are unchanged.
+  local out="$TARGET_DIR/rotlab-web/bindgen-$name" stamp
+  local -a flags=(--target web --out-name "$name" --remove-name-section --no-typescript)
+  stamp="$(sha256sum "$WASM_IN" | cut -d' ' -f1) $WB_VERSION ${flags[*]}"
+  if [[ -f "$out/.stamp" && "$(cat "$out/.stamp")" == "$stamp" && -f "$out/$name.js" && -f "$out/${name}_bg.wasm" ]]; then
+    log "$name: wasm-bindgen up to date"
+  else
+    log "$name: wasm-bindgen ${flags[*]}"
+    rm -rf "$out"
+    mkdir -p "$out"
+    "$WASM_BINDGEN" "${flags[@]}" --out-dir "$out" "$WASM_IN"
+    printf '%s' "$stamp" >"$out/.stamp"
+  fi
+}
+
+t_all=$SECONDS
+for b in "${BUNDLES[@]}"; do build_bundle "$b"; done
+log "both bundles built in $((SECONDS - t_all)) s"
 
 # --- assemble dist/ ---------------------------------------------------------------------------
 # Staged in the target dir and swapped in, so a failed build never leaves a half-written dist/.
@@ -118,8 +140,12 @@ trap 'rm -rf "$NEW"' EXIT
 rm -rf "$NEW"
 mkdir -p "$NEW/web"
 cp index.html "$NEW/"
-cp "$BG_OUT/rotlab.js" "$BG_OUT/rotlab_bg.wasm" "$NEW/"
-[[ -d "$BG_OUT/snippets" ]] && cp -R "$BG_OUT/snippets" "$NEW/"
+for b in "${BUNDLES[@]}"; do
+  out="$TARGET_DIR/rotlab-web/bindgen-$b"
+  cp "$out/$b.js" "$out/${b}_bg.wasm" "$NEW/"
+  # Inline-JS snippets are named by content hash: the two bundles' trees merge without clashes.
+  if [[ -d "$out/snippets" ]]; then cp -R "$out/snippets" "$NEW/"; fi
+done
 # Page assets: everything in web/ except build tooling and docs.
 find web -maxdepth 1 -type f ! -name '*.sh' ! -name '*.md' ! -name '.*' -exec cp {} "$NEW/web/" \;
 
@@ -156,11 +182,25 @@ size_line() { # label, files...
     gz=$((gz + $(gzip -9 -c "$f" | wc -c)))
   done
   awk -v l="$label" -v r="$raw" -v g="$gz" \
-    'BEGIN { printf "[web/build] %-16s %10d bytes raw (%5.2f MB)  %10d bytes gzip (%5.2f MB)\n", l, r, r / 1e6, g, g / 1e6 }'
+    'BEGIN { printf "[web/build] %-22s %10d bytes raw (%5.2f MB)  %10d bytes gzip (%5.2f MB)\n", l, r, r / 1e6, g, g / 1e6 }'
+}
+budget_line() { # label, budget in MB (gzip), files...: what one browser path downloads
+  local label="$1" budget="$2" gz=0 f
+  shift 2
+  for f in "$@"; do gz=$((gz + $(gzip -9 -c "$f" | wc -c))); done
+  awk -v l="$label" -v g="$gz" -v b="$budget" 'BEGIN {
+    printf "[web/build] %-22s %5.2f MB gzip, budget %.1f MB: %s\n", l, g / 1e6, b, (g <= b * 1e6 ? "ok" : "OVER")
+  }'
 }
 mapfile -t all_files < <(find "$DIST" -type f | sort)
-size_line "rotlab_bg.wasm" "$DIST/rotlab_bg.wasm"
+for b in "${BUNDLES[@]}"; do
+  size_line "${b}_bg.wasm" "$DIST/${b}_bg.wasm"
+  size_line "$b.js" "$DIST/$b.js"
+  size_line "$b (js+wasm)" "$DIST/$b.js" "$DIST/${b}_bg.wasm"
+done
 size_line "dist/ total" "${all_files[@]}"
+budget_line "WebGPU path (js+wasm)" 1.2 "$DIST/rotlab.js" "$DIST/rotlab_bg.wasm"
+budget_line "WebGL2 path (js+wasm)" 1.8 "$DIST/rotlab-webgl.js" "$DIST/rotlab-webgl_bg.wasm"
 
 if [[ $serve -eq 1 ]]; then
   command -v python3 >/dev/null || die "python3 is needed for --serve"

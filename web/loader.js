@@ -2,17 +2,27 @@
 // CSP `default-src 'self'; script-src 'self' 'wasm-unsafe-eval'`).
 //
 // Owns #rotlab-status until the app has started: shows "Loading rotlab…" with download progress,
-// fetches rotlab_bg.wasm and imports rotlab.js (both next to index.html, resolved relative to this
-// file, so the page works from any sub-path), then `await init(); await start(canvas)`.
+// fetches the wasm and imports the JS of one of two bundles (next to index.html, resolved relative
+// to this file, so the page works from any sub-path), then `await init(); await start(canvas)`:
+//   rotlab.js / rotlab_bg.wasm               WebGPU only (smaller), when `navigator.gpu` gives an
+//                                            adapter: the same test wgpu makes before it picks
+//                                            WebGPU over WebGL2, so the choice is the one the
+//                                            WebGL2-capable bundle would make by itself
+//   rotlab-webgl.js / rotlab-webgl_bg.wasm   WebGPU + WebGL2, for everything else
 // Whatever fails (no WebAssembly, neither WebGPU nor WebGL2, a failed download, `start`
 // rejecting, a crash later on), the page says so in words: never a blank canvas.
 //
 // Page signals (besides the app's own `data-app-ready` / `data-app-panic` / `data-rotlab-state`):
 //   document.body.dataset.appError = "no-wasm" | "no-gpu" | "download" | "start" | "crash"
 
-const APP_JS = new URL('../rotlab.js', import.meta.url);
-const APP_WASM = new URL('../rotlab_bg.wasm', import.meta.url);
+const BUNDLES = {
+  webgpu: { js: new URL('../rotlab.js', import.meta.url), wasm: new URL('../rotlab_bg.wasm', import.meta.url) },
+  webgl: { js: new URL('../rotlab-webgl.js', import.meta.url), wasm: new URL('../rotlab-webgl_bg.wasm', import.meta.url) },
+};
 const SLOW_START_MS = 20000;
+// A browser whose adapter request never settles gets the WebGL2-capable bundle (which still tries
+// WebGPU first) rather than a page stuck before the download.
+const ADAPTER_TIMEOUT_MS = 5000;
 
 const statusEl = document.getElementById('rotlab-status');
 const canvas = document.getElementById('rotlab-canvas');
@@ -106,6 +116,26 @@ function hasWebGPU() {
   return typeof navigator !== 'undefined' && 'gpu' in navigator && !!navigator.gpu;
 }
 
+// 'yes' when navigator.gpu hands out an adapter, else 'no' or 'no adapter'. Like wgpu (and
+// egui-wgpu, which also skips WebGPU outside a secure context): requestAdapter() without options.
+async function webgpuAdapter() {
+  if (!hasWebGPU() || window.isSecureContext === false) return 'no';
+  let timer;
+  try {
+    const adapter = await Promise.race([
+      navigator.gpu.requestAdapter(),
+      new Promise((resolve) => {
+        timer = setTimeout(() => resolve(null), ADAPTER_TIMEOUT_MS);
+      }),
+    ]);
+    return adapter ? 'yes' : 'no adapter';
+  } catch {
+    return 'no adapter';
+  } finally {
+    clearTimeout(timer);
+  }
+}
+
 function hasWebGL2() {
   try {
     const probe = document.createElement('canvas');
@@ -115,24 +145,25 @@ function hasWebGL2() {
   }
 }
 
-function capabilitySummary(webgpu, webgl2) {
-  const yn = (v) => (v === undefined ? 'not checked' : v ? 'yes' : 'no');
-  return `WebGPU: ${yn(webgpu)} · WebGL2: ${yn(webgl2)} · ${navigator.userAgent}`;
+function capabilitySummary(webgpu, webgl2, bundle) {
+  const yn = (v) => (v === undefined ? 'not checked' : typeof v === 'string' ? v : v ? 'yes' : 'no');
+  const b = bundle ? ` · bundle: ${bundle}` : '';
+  return `WebGPU: ${yn(webgpu)} · WebGL2: ${yn(webgl2)}${b} · ${navigator.userAgent}`;
 }
 
 // --- download with progress ------------------------------------------------------------------
 
 class DownloadError extends Error {}
 
-async function fetchWasm(onProgress) {
+async function fetchWasm(url, onProgress) {
   let response;
   try {
-    response = await fetch(APP_WASM);
+    response = await fetch(url);
   } catch (err) {
-    throw new DownloadError(`${APP_WASM.pathname}: ${describe(err)}`);
+    throw new DownloadError(`${url.pathname}: ${describe(err)}`);
   }
   if (!response.ok) {
-    throw new DownloadError(`${APP_WASM.pathname}: HTTP ${response.status} ${response.statusText}`.trim());
+    throw new DownloadError(`${url.pathname}: HTTP ${response.status} ${response.statusText}`.trim());
   }
   // Content-Length counts encoded bytes; with Content-Encoding the body we read is larger.
   const length = Number(response.headers.get('Content-Length')) || 0;
@@ -271,9 +302,9 @@ async function main() {
     return;
   }
 
-  const webgpu = hasWebGPU();
-  const webgl2 = webgpu ? undefined : hasWebGL2();
-  if (!webgpu && !webgl2) {
+  const webgpu = await webgpuAdapter();
+  const webgl2 = webgpu === 'yes' ? undefined : hasWebGL2();
+  if (webgpu !== 'yes' && !webgl2) {
     showError(
       'no-gpu',
       'rotlab cannot draw here',
@@ -285,20 +316,22 @@ async function main() {
     return;
   }
 
+  const bundleName = webgpu === 'yes' ? 'webgpu' : 'webgl';
+  const bundle = BUNDLES[bundleName];
   showLoading('Loading rotlab…');
 
   let wasmSource;
   let app;
   try {
     [wasmSource, app] = await Promise.all([
-      fetchWasm((loaded, total) => {
+      fetchWasm(bundle.wasm, (loaded, total) => {
         if (total > 0) {
           showLoading(`Loading rotlab… ${Math.min(100, Math.floor((100 * loaded) / total))}%`, loaded / total);
         } else {
           showLoading(`Loading rotlab… ${formatMB(loaded)}`);
         }
       }),
-      import(APP_JS.href),
+      import(bundle.js.href),
     ]);
   } catch (err) {
     showError(
@@ -333,7 +366,7 @@ async function main() {
         'rotlab needs WebGPU or WebGL2. Turning on hardware acceleration in the browser settings, ' +
           'updating the graphics driver, or trying another browser usually helps.',
       ],
-      capabilitySummary(webgpu, webgl2),
+      capabilitySummary(webgpu, webgl2, bundleName),
     );
     return;
   }

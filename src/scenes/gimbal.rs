@@ -510,33 +510,13 @@ impl Scene for Gimbal {
 mod tests {
     use super::*;
     use crate::render::Camera;
+    use crate::scenes::testing;
 
     fn scene(state: &str) -> Gimbal {
         let mut g = Gimbal::default();
-        let mut notes = Vec::new();
-        g.read_state(&HashState::parse(state), &mut notes);
+        let notes = testing::read(&mut g, state);
         assert!(notes.is_empty(), "{notes:?}");
         g
-    }
-
-    /// Runs one egui frame of the scene's view over a 800×600 screen with `events`.
-    fn frame(ctx: &egui::Context, g: &mut Gimbal, camera: &mut Camera, events: Vec<egui::Event>, time: f64) {
-        let input = egui::RawInput {
-            screen_rect: Some(egui::Rect::from_min_size(Pos2::ZERO, Vec2::new(800.0, 600.0))),
-            time: Some(time),
-            events,
-            ..Default::default()
-        };
-        let mut out = ctx.run_ui(input, |ui| {
-            let rect = ui.max_rect();
-            let mut cx = SceneCx { theme: Theme { dark: false }, camera, orbit: Orbit::Interactive, time };
-            g.view(ui, rect, &mut cx);
-        });
-        out.textures_delta.clear();
-    }
-
-    fn button(pos: Pos2, pressed: bool) -> egui::Event {
-        egui::Event::PointerButton { pos, button: egui::PointerButton::Primary, pressed, modifiers: Default::default() }
     }
 
     #[test]
@@ -554,14 +534,7 @@ mod tests {
                 .find(|s| g.hit_ring(*s, &camera, size) == Some(ring))
                 .expect("a grabbable point on the ring");
             let p0 = Pos2::new(target.x as f32, target.y as f32);
-            frame(&ctx, &mut g, &mut camera, vec![egui::Event::PointerMoved(p0)], 0.0);
-            frame(&ctx, &mut g, &mut camera, vec![button(p0, true)], 0.1);
-            let mut p = p0;
-            for k in 0..6 {
-                p += Vec2::new(6.0, 5.0);
-                frame(&ctx, &mut g, &mut camera, vec![egui::Event::PointerMoved(p)], 0.2 + 0.05 * k as f64);
-            }
-            frame(&ctx, &mut g, &mut camera, vec![button(p, false)], 0.6);
+            testing::drag(&ctx, &mut g, &mut camera, p0, Vec2::new(6.0, 5.0), 6);
             let idx = g.angle_index(ring);
             for (i, (now, was)) in g.angles_deg.iter().zip(before).enumerate() {
                 let changed = (now - was).abs() > 1e-9;
@@ -609,8 +582,7 @@ mod tests {
     #[test]
     fn bad_values_fall_back_with_notes() {
         let mut g = Gimbal::default();
-        let mut notes = Vec::new();
-        g.read_state(&HashState::parse("seq=xxy&rot=euler:xyz:nan,0,0&demo=2"), &mut notes);
+        let notes = testing::read(&mut g, "seq=xxy&rot=euler:xyz:nan,0,0&demo=2");
         assert_eq!(notes.len(), 3, "{notes:?}");
         assert_eq!(g.angles_deg, DEFAULT_ANGLES);
     }

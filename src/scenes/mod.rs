@@ -5,6 +5,9 @@ use crate::render::Camera;
 use crate::spec::hash::HashState;
 use crate::ui::{Theme, viewport::Orbit};
 
+#[cfg(test)]
+pub mod testing;
+
 // One line per scene file (helpers add theirs at their marker).
 pub mod arcball;
 pub mod axis_angle;

@@ -408,7 +408,7 @@ impl Quaternion {
                 let q = self.applied();
                 let col = math::to_rows(math::matrix_from_quat(q));
                 let row = math::to_rows(math::matrix_from_quat_row_vector(q));
-                let cell = |x: f64| format!("{:>6}", num(x));
+                let cell = |x: f64| format!("{:>7}", num(x));
                 let sym_width = 11;
                 let mut out = vec![line(format!(
                     "q = q2 * q1 = [x y z w] = [{}, {}, {}, {}]",

@@ -51,6 +51,13 @@ const GPU_ERROR_WARNINGS = [
   /\bDevice was lost\b|\bCONTEXT_LOST_WEBGL\b/,
 ];
 
+// web/build.sh writes two bundles; web/loader.js downloads the WebGPU-only one when
+// navigator.gpu gives an adapter, else the WebGL2-capable one (see web/loader.js).
+const BUNDLES = {
+  webgpu: { js: 'rotlab.js', wasm: 'rotlab_bg.wasm' },
+  webgl2: { js: 'rotlab-webgl.js', wasm: 'rotlab-webgl_bg.wasm' },
+};
+
 const HASH_STATE = 'scene=representations&rot=euler:XYZ:30,40,50';
 
 const timings = {};
@@ -74,14 +81,17 @@ function log(...args) {
 }
 
 function requireDist() {
-  const needed = ['index.html', 'rotlab.js', 'rotlab_bg.wasm', 'web/loader.js', 'web/style.css'];
+  const needed = ['index.html', 'web/loader.js', 'web/style.css'];
+  for (const b of Object.values(BUNDLES)) needed.push(b.js, b.wasm);
   const missing = needed.filter((f) => !fs.existsSync(path.join(DIST, f)));
   if (missing.length) {
     throw new Error(`${DIST} is missing ${missing.join(', ')}: build it first with \`bash web/build.sh\``);
   }
-  const js = fs.readFileSync(path.join(DIST, 'rotlab.js'), 'utf8');
-  if (!/export\s+(async\s+)?function\s+start\b|export\s*\{[^}]*\bstart\b/.test(js)) {
-    throw new Error(`${DIST}/rotlab.js does not export start(): the wasm build has no web entry point (src/web.rs)`);
+  for (const { js: name } of Object.values(BUNDLES)) {
+    const js = fs.readFileSync(path.join(DIST, name), 'utf8');
+    if (!/export\s+(async\s+)?function\s+start\b|export\s*\{[^}]*\bstart\b/.test(js)) {
+      throw new Error(`${DIST}/${name} does not export start(): the wasm build has no web entry point (src/web.rs)`);
+    }
   }
   if (!fs.existsSync(CHROMIUM)) {
     throw new Error(`${CHROMIUM} not found: install Debian's chromium (apt-get install chromium) or set CHROMIUM`);
@@ -479,6 +489,7 @@ for (const { backend, args, colorScheme } of [
 
     test(`starts on ${backend} and reports first-frame time`, async () => {
       const t0 = Date.now();
+      const servedBefore = server.served.length;
       await page.goto(`${server.url}index.html`, { waitUntil: 'load' });
       try {
         await page.waitForFunction(
@@ -501,6 +512,13 @@ for (const { backend, args, colorScheme } of [
       assert.equal(sig.appPanic, undefined, `app panicked: ${sig.appPanic}`);
       assert.equal(sig.appError, undefined, `loader reported ${sig.appError}: ${sig.statusText}`);
       assert.equal(sig.appReady, backend, `expected backend ${backend}, app reports ${sig.appReady}`);
+      // Only this backend's bundle came down, not both.
+      const fetched = server.served
+        .slice(servedBefore)
+        .map((r) => r.path.slice(r.path.lastIndexOf('/') + 1))
+        .filter((f) => /^rotlab.*\.(js|wasm)$/.test(f))
+        .sort();
+      assert.deepEqual(fetched, [BUNDLES[backend].js, BUNDLES[backend].wasm].sort(), `${backend} downloaded ${fetched}`);
 
       const firstFrame = await page.evaluate(() => {
         const mark = performance.getEntriesByName('rotlab:first-frame', 'mark')[0];
@@ -812,15 +830,17 @@ describe('loader messages', () => {
         if (navigator.gpu) {
           GPU.prototype.requestAdapter = async () => null;
         } else {
-          // Keep the loader's preflight passing, so that start() itself has to fail.
           Object.defineProperty(Navigator.prototype, 'gpu', {
             get: () => ({ requestAdapter: async () => null, getPreferredCanvasFormat: () => 'bgra8unorm' }),
             configurable: true,
           });
         }
+        // Keep the loader's preflight passing (its probe canvas gets WebGL2, so it loads the
+        // WebGL2-capable bundle), so that start() itself has to fail on the app's canvas.
         const getContext = HTMLCanvasElement.prototype.getContext;
         HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
-          return /^(webgl|webgl2|experimental-webgl|webgpu)$/.test(type) ? null : getContext.call(this, type, ...rest);
+          const refused = this.id === 'rotlab-canvas' && /^(webgl|webgl2|experimental-webgl|webgpu)$/.test(type);
+          return refused ? null : getContext.call(this, type, ...rest);
         };
       },
       'start',

@@ -392,8 +392,8 @@ async function tenEmbeds(browser, backend) {
       assert.equal(d.appError, undefined, `embed #${i + 1} (${src}): loader error ${d.appError}`);
       assert.equal(d.appReady, backend, `embed #${i + 1} (${src}) runs on ${d.appReady}`);
       assert.equal(parseState(d.rotlabState).get('embed'), '1', `embed #${i + 1} (${src}): state without embed=1: ${d.rotlabState}`);
-      const frame = await el.contentFrame();
-      await settle(frame, 150);
+      // appReady comes after the second frame has been laid out and painted: capture right away.
+      await sleep(100);
       const box = await el.boundingBox();
       const tSettled = Date.now();
       // Only the iframe's area (whole-page captures of ten GPU iframes are slow on SwiftShader).
