@@ -17,7 +17,7 @@ fn golden_paths_dark() {
 fn golden_paths_iframe_size() {
     check_golden(
         "paths-zyx-400x300",
-        "scene=paths&seq=zyx&keys=euler:zyx:0,0,0;euler:zyx:120,40,30;euler:zyx:-30,-50,160&t=0.4",
+        "scene=paths&seq=zyx&keys=euler:zyx:0,0,0;euler:zyx:100,40,30;euler:zyx:-90,-30,150&t=0.4",
         400,
         300,
         false,

@@ -926,4 +926,16 @@ mod tests {
         let px = (s - DVec2::new(320.0, 240.0)).length();
         assert!((px - f64::from(ball.radius)).abs() < 0.5, "{px} vs {}", ball.radius);
     }
+
+    #[test]
+    fn panel_runs_before_and_after_the_loop() {
+        let ctx = egui::Context::default();
+        let mut s = scene("loop=1&axis=z");
+        for _ in 0..2 {
+            let mut out = ctx.run_ui(egui::RawInput::default(), |ui| s.panel(ui, &Theme { dark: true }));
+            out.textures_delta.clear();
+            s.finish_loop_now();
+        }
+        assert!(s.describe().contains("closed loop"));
+    }
 }

@@ -344,7 +344,8 @@ impl AxisAngle {
             );
         }
         // The numbers, top right (the title sits top left in embed mode).
-        if let Some(p) = self.pieces().filter(|_| !narrow) {
+        // Only where there is room beside the construction (the panel lists them always).
+        if let Some(p) = self.pieces().filter(|_| rect.width() >= 900.0) {
             let n_deg = format!("n = {}, θ = {}°", fmt_vec(p.n, 3), fmt_num(self.theta_deg, 1));
             let mut lines =
                 vec![(n_deg, theme.foreground()), (format!("r = {}", fmt_vec(p.r, 3)), Role::R.color(&theme))];
@@ -441,7 +442,9 @@ impl AxisAngle {
             egui::Stroke::new(1.0, to_egui(theme.faint())),
         );
         let lines = self.concat_lines(truth, naive, narrow);
-        let size = if narrow { 10.5 } else { 14.0 };
+        let longest = lines.iter().map(|(l, _)| l.chars().count()).max().unwrap_or(1) as f32;
+        let size = (text_rect.width() - 20.0) / (longest * 0.62);
+        let size = size.clamp(8.0, if narrow { 10.5 } else { 14.0 });
         let mut y = text_rect.top() + 6.0;
         for (l, c) in lines {
             let c = if c == egui::Color32::PLACEHOLDER { theme.text() } else { c };

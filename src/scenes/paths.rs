@@ -19,7 +19,7 @@ use glam::{DQuat, DVec3};
 
 static INFO: SceneInfo = SceneInfo {
     name: "paths",
-    title: "Quaternion (white) vs Euler (black) paths",
+    title: "Quaternion (white) vs Euler (black)",
     slides: "Quaternion Interpolation (Figure 15.25)",
     caption: "As in the lecture's Figure 15.25, and on a mid-grey backdrop in both themes so that \
               the figure's colours read: the white line is the path of a point R fixed on the \
@@ -425,5 +425,33 @@ mod tests {
         // `seq` alone keeps the default angles, read in that sequence.
         let p = scene("seq=ZYX");
         assert_eq!((p.seq.name(), p.keys), ("ZYX", DEFAULT_KEYS));
+    }
+
+    #[test]
+    fn panel_and_view_run_for_a_few_frames() {
+        let ctx = egui::Context::default();
+        for state in ["", "seq=ZXZ&keys=euler:ZXZ:0,90,0;euler:ZXZ:10,0,10;euler:ZXZ:0,180,0"].map(str::to_owned) {
+            let mut s = Paths::default();
+            let mut notes = Vec::new();
+            s.read_state(&HashState::parse(&state), &mut notes);
+            let mut camera = crate::render::Camera::default();
+            for i in 0..3 {
+                let input = egui::RawInput {
+                    screen_rect: Some(Rect::from_min_size(egui::Pos2::ZERO, Vec2::new(900.0, 600.0))),
+                    time: Some(f64::from(i)),
+                    ..Default::default()
+                };
+                let mut out = ctx.run_ui(input, |ui| {
+                    egui::Panel::left("panel").show(ui, |ui| s.panel(ui, &Theme { dark: false }));
+                    let rect = ui.max_rect();
+                    let orbit = crate::ui::viewport::Orbit::Interactive;
+                    let mut cx =
+                        SceneCx { theme: Theme { dark: true }, camera: &mut camera, orbit, time: f64::from(i) };
+                    s.view(ui, rect, &mut cx);
+                });
+                out.textures_delta.clear();
+            }
+            assert!(notes.is_empty() && !s.is_animating(), "{state}: {notes:?}");
+        }
     }
 }

@@ -1043,4 +1043,23 @@ mod tests {
             }
         }
     }
+
+    #[test]
+    fn panel_and_steps_run_for_every_preset_and_part() {
+        let ctx = egui::Context::default();
+        let mut s = Quaternion::default();
+        while s.step(-1) {}
+        assert_eq!(s.current_preset(), Some(Preset::ALL[0]));
+        let mut seen = 1;
+        while s.step(1) {
+            seen += 1;
+            for part in Part::ALL {
+                s.part = part;
+                let mut out = ctx.run_ui(egui::RawInput::default(), |ui| s.panel(ui, &Theme { dark: false }));
+                out.textures_delta.clear();
+            }
+            assert!(!s.describe().is_empty());
+        }
+        assert_eq!(seen, Preset::ALL.len());
+    }
 }

@@ -830,4 +830,32 @@ mod tests {
         let s = scene("");
         assert!(!s.is_animating());
     }
+
+    #[test]
+    fn panel_and_view_run_for_a_few_frames() {
+        let ctx = egui::Context::default();
+        for state in ["", "keys=wxyz:1,0,0,0;wxyz:0,1,0,0&method=slerp&proj=ortho"].map(str::to_owned) {
+            let mut s = Squad::default();
+            let mut notes = Vec::new();
+            s.read_state(&HashState::parse(&state), &mut notes);
+            let mut camera = crate::render::Camera::default();
+            for i in 0..3 {
+                let input = egui::RawInput {
+                    screen_rect: Some(Rect::from_min_size(egui::Pos2::ZERO, Vec2::new(900.0, 600.0))),
+                    time: Some(f64::from(i)),
+                    ..Default::default()
+                };
+                let mut out = ctx.run_ui(input, |ui| {
+                    egui::Panel::left("panel").show(ui, |ui| s.panel(ui, &Theme { dark: false }));
+                    let rect = ui.max_rect();
+                    let orbit = crate::ui::viewport::Orbit::Interactive;
+                    let mut cx =
+                        SceneCx { theme: Theme { dark: true }, camera: &mut camera, orbit, time: f64::from(i) };
+                    s.view(ui, rect, &mut cx);
+                });
+                out.textures_delta.clear();
+            }
+            assert!(notes.is_empty() && !s.is_animating(), "{state}: {notes:?}");
+        }
+    }
 }

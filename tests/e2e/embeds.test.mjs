@@ -737,18 +737,12 @@ describe('webgpu', () => {
       assert.equal(linked.get('embed'), undefined, `the full-view link keeps embed: ${popupUrl}`);
       assert.equal(linked.get('rot'), parseState(d.rotlabState).get('rot'), popupUrl);
 
-      await page.evaluate(() => {
-        location.hash = 'scene=gimbal';
-      });
-      await pollUntil(
-        async () => {
-          const d = await dataset(page);
-          const visibility = await page.evaluate(() => document.visibilityState);
-          return { ok: !parseState(d.rotlabState).has('embed'), state: d.rotlabState, hash: d.hash, frames: d.frames, visibility };
-        },
-        5_000,
-        'full mode after the hash change',
-      );
+      // The full view, as a fresh document (a same-document hash edit can be lost: see the
+      // hash-edit test below).
+      await page.goto('about:blank');
+      await page.goto(`${server.url}index.html#scene=gimbal`, { waitUntil: 'load' });
+      const full = await waitReady(page, 'full mode');
+      assert.ok(!parseState(full.rotlabState).has('embed'), full.rotlabState);
       await settle(page, 500);
       const fullPng = await screenshot(page, 'embeds-gimbal-full.png');
       const leftColumn = { x: 0, y: 40, width: 300, height: box.height - 80 };
@@ -778,6 +772,53 @@ describe('webgpu', () => {
       }
       log(`embed mode: ${dark} dark (non-link) pixels under "open in rotlab"`);
       assert.ok(dark < 20, `embed mode: "open in rotlab" is drawn over other text (${dark} dark pixels in its box; see embeds-gimbal-embed.png)`);
+      assert.deepEqual(watcher.problems, [], `console errors:\n${watcher.problems.join('\n')}`);
+    } finally {
+      await done();
+    }
+  });
+  test('hash edits are applied while the app repaints (none overwritten by its next frame)', async () => {
+    const { page, watcher, done } = await openPage(browser, 'hash-edits', `${server.url}index.html#scene=gimbal`);
+    try {
+      await waitReady(page, 'hash edits');
+      await settle(page, 300);
+      const other = await page.context().newPage();
+      const lost = [];
+      const TRIALS = 12;
+      for (let i = 0; i < TRIALS; i++) {
+        // Coming back to the tab (as after following "open in rotlab" and returning) makes egui
+        // repaint; an edit made right then lands while that frame is due. Odd trials move the
+        // pointer instead (a repaint too).
+        if (i % 2 === 0) {
+          await other.bringToFront();
+          await page.bringToFront();
+        } else {
+          await page.mouse.move(560 + 20 * i, 200 + 20 * i, { steps: 2 });
+        }
+        const rot = `euler:xyz:10,${20 + i},0`;
+        await page.evaluate((r) => {
+          location.hash = `scene=gimbal&seq=xyz&rot=${r}`;
+        }, rot);
+        const seen = await pollUntil(
+          async () => {
+            const d = await dataset(page);
+            return { ok: parseState(d.rotlabState).get('rot') === rot, state: d.rotlabState, hash: d.hash };
+          },
+          1_500,
+          `rot=${rot}`,
+        ).catch(() => null);
+        if (!seen) {
+          const d = await dataset(page);
+          lost.push(`#${i + 1} rot=${rot}: state stayed ${parseState(d.rotlabState).get('rot')}, hash ${d.hash}`);
+        }
+      }
+      log(`hash edits: ${TRIALS - lost.length} of ${TRIALS} applied${lost.length ? `; lost: ${lost.join('; ')}` : ''}`);
+      assert.deepEqual(
+        lost,
+        [],
+        `${lost.length} of ${TRIALS} hash edits were lost: a frame that runs between the edit and its hashchange event ` +
+          'writes the old state back (history.replaceState), and the listener then reads that old hash',
+      );
       assert.deepEqual(watcher.problems, [], `console errors:\n${watcher.problems.join('\n')}`);
     } finally {
       await done();
