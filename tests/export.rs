@@ -9,8 +9,11 @@ use rotlab::render::offscreen::HeadlessGpu;
 use rotlab::ui::viewport::Orbit;
 use std::sync::{Arc, Mutex};
 
+/// Files the app saved: (name, bytes).
+type Saved = Arc<Mutex<Vec<(String, Vec<u8>)>>>;
+
 /// A host that keeps what the app saves.
-struct Capture(String, Arc<Mutex<Vec<(String, Vec<u8>)>>>);
+struct Capture(String, Saved);
 
 impl Host for Capture {
     fn initial_state(&mut self) -> String {
