@@ -718,11 +718,7 @@ mod tests {
     use super::*;
 
     fn scene(state: &str) -> Arcball {
-        let mut s = Arcball::default();
-        let mut notes = Vec::new();
-        s.read_state(&HashState::parse(state), &mut notes);
-        assert!(notes.is_empty(), "{notes:?}");
-        s
+        crate::scenes::testing::scene(state)
     }
 
     /// Deterministic numbers in [−1, 1].
@@ -861,26 +857,6 @@ mod tests {
         assert_eq!(notes.len(), 1, "{notes:?}");
     }
 
-    /// Runs one egui frame of the view over an 800×600 screen with `events`.
-    fn frame(ctx: &egui::Context, s: &mut Arcball, camera: &mut Camera, events: Vec<egui::Event>, time: f64) {
-        let input = egui::RawInput {
-            screen_rect: Some(Rect::from_min_size(Pos2::ZERO, Vec2::new(800.0, 600.0))),
-            time: Some(time),
-            events,
-            ..Default::default()
-        };
-        let mut out = ctx.run_ui(input, |ui| {
-            let rect = ui.max_rect();
-            let mut cx = SceneCx { theme: Theme { dark: false }, camera, orbit: Orbit::Interactive, time };
-            s.view(ui, rect, &mut cx);
-        });
-        out.textures_delta.clear();
-    }
-
-    fn button(pos: Pos2, pressed: bool) -> egui::Event {
-        egui::Event::PointerButton { pos, button: egui::PointerButton::Primary, pressed, modifiers: Default::default() }
-    }
-
     #[test]
     fn a_drag_in_either_view_turns_both_objects_and_not_the_camera() {
         for start_x in [200.0f32, 600.0] {
@@ -888,14 +864,7 @@ mod tests {
             let ctx = egui::Context::default();
             let mut camera = Camera::default();
             let p0 = Pos2::new(start_x, 250.0);
-            frame(&ctx, &mut s, &mut camera, vec![egui::Event::PointerMoved(p0)], 0.0);
-            frame(&ctx, &mut s, &mut camera, vec![button(p0, true)], 0.1);
-            let mut p = p0;
-            for k in 0..8 {
-                p += Vec2::new(7.0, 4.0);
-                frame(&ctx, &mut s, &mut camera, vec![egui::Event::PointerMoved(p)], 0.2 + 0.05 * k as f64);
-            }
-            frame(&ctx, &mut s, &mut camera, vec![button(p, false)], 0.7);
+            crate::scenes::testing::drag(&ctx, &mut s, &mut camera, p0, Vec2::new(7.0, 4.0), 8);
             assert_eq!(camera, Camera::default(), "a drag must not orbit the camera");
             assert!(!s.dragging);
             let start = default_rot();

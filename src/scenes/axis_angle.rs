@@ -792,11 +792,7 @@ mod tests {
     use super::*;
 
     fn scene(state: &str) -> AxisAngle {
-        let mut s = AxisAngle::default();
-        let mut notes = Vec::new();
-        s.read_state(&HashState::parse(state), &mut notes);
-        assert!(notes.is_empty(), "{notes:?}");
-        s
+        crate::scenes::testing::scene(state)
     }
 
     #[test]

@@ -513,10 +513,7 @@ mod tests {
     use crate::scenes::testing;
 
     fn scene(state: &str) -> Gimbal {
-        let mut g = Gimbal::default();
-        let notes = testing::read(&mut g, state);
-        assert!(notes.is_empty(), "{notes:?}");
-        g
+        crate::scenes::testing::scene(state)
     }
 
     #[test]

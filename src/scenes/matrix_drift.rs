@@ -1289,11 +1289,7 @@ mod tests {
     use super::*;
 
     fn scene(state: &str) -> MatrixDrift {
-        let mut s = MatrixDrift::default();
-        let mut notes = Vec::new();
-        s.read_state(&HashState::parse(state), &mut notes);
-        assert!(notes.is_empty(), "{notes:?}");
-        s
+        crate::scenes::testing::scene(state)
     }
 
     #[test]

@@ -324,11 +324,7 @@ mod tests {
     use super::*;
 
     fn scene(state: &str) -> Paths {
-        let mut p = Paths::default();
-        let mut notes = Vec::new();
-        p.read_state(&HashState::parse(state), &mut notes);
-        assert!(notes.is_empty(), "{notes:?}");
-        p
+        crate::scenes::testing::scene(state)
     }
 
     #[test]
@@ -429,29 +425,9 @@ mod tests {
 
     #[test]
     fn panel_and_view_run_for_a_few_frames() {
-        let ctx = egui::Context::default();
-        for state in ["", "seq=ZXZ&keys=euler:ZXZ:0,90,0;euler:ZXZ:10,0,10;euler:ZXZ:0,180,0"].map(str::to_owned) {
-            let mut s = Paths::default();
-            let mut notes = Vec::new();
-            s.read_state(&HashState::parse(&state), &mut notes);
-            let mut camera = crate::render::Camera::default();
-            for i in 0..3 {
-                let input = egui::RawInput {
-                    screen_rect: Some(Rect::from_min_size(egui::Pos2::ZERO, Vec2::new(900.0, 600.0))),
-                    time: Some(f64::from(i)),
-                    ..Default::default()
-                };
-                let mut out = ctx.run_ui(input, |ui| {
-                    egui::Panel::left("panel").show(ui, |ui| s.panel(ui, &Theme { dark: false }));
-                    let rect = ui.max_rect();
-                    let orbit = crate::ui::viewport::Orbit::Interactive;
-                    let mut cx =
-                        SceneCx { theme: Theme { dark: true }, camera: &mut camera, orbit, time: f64::from(i) };
-                    s.view(ui, rect, &mut cx);
-                });
-                out.textures_delta.clear();
-            }
-            assert!(notes.is_empty() && !s.is_animating(), "{state}: {notes:?}");
-        }
+        crate::scenes::testing::panel_and_view_run::<Paths>(&[
+            "",
+            "seq=ZXZ&keys=euler:ZXZ:0,90,0;euler:ZXZ:10,0,10;euler:ZXZ:0,180,0",
+        ]);
     }
 }

@@ -864,11 +864,7 @@ mod tests {
     use super::*;
 
     fn scene(state: &str) -> Quaternion {
-        let mut s = Quaternion::default();
-        let mut notes = Vec::new();
-        s.read_state(&HashState::parse(state), &mut notes);
-        assert!(notes.is_empty(), "{notes:?}");
-        s
+        crate::scenes::testing::scene(state)
     }
 
     /// A small deterministic generator of unit quaternions (no dependency on `rand`).

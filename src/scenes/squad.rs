@@ -629,11 +629,7 @@ mod tests {
     use super::*;
 
     fn scene(state: &str) -> Squad {
-        let mut s = Squad::default();
-        let mut notes = Vec::new();
-        s.read_state(&HashState::parse(state), &mut notes);
-        assert!(notes.is_empty(), "{notes:?}");
-        s
+        crate::scenes::testing::scene(state)
     }
 
     #[test]
@@ -781,41 +777,13 @@ mod tests {
         assert!(s.text_error.as_deref().is_some_and(|e| e.starts_with("q2")), "{:?}", s.text_error);
     }
 
-    fn frame(ctx: &egui::Context, s: &mut Squad, camera: &mut Camera, events: Vec<egui::Event>, time: f64) {
-        let input = egui::RawInput {
-            screen_rect: Some(Rect::from_min_size(Pos2::ZERO, Vec2::new(800.0, 600.0))),
-            time: Some(time),
-            events,
-            ..Default::default()
-        };
-        let mut out = ctx.run_ui(input, |ui| {
-            let rect = ui.max_rect();
-            let mut cx = SceneCx { theme: Theme { dark: false }, camera, orbit: Orbit::Interactive, time };
-            s.view(ui, rect, &mut cx);
-        });
-        out.textures_delta.clear();
-    }
-
     #[test]
     fn dragging_in_the_right_view_turns_only_the_selected_key() {
         let mut s = Squad { drag_key: true, selected: 2, ..Squad::default() };
         let before = s.keys.clone();
         let ctx = egui::Context::default();
         let mut camera = Camera::default();
-        let button = |pos, pressed| egui::Event::PointerButton {
-            pos,
-            button: egui::PointerButton::Primary,
-            pressed,
-            modifiers: Default::default(),
-        };
-        let mut p = Pos2::new(560.0, 200.0);
-        frame(&ctx, &mut s, &mut camera, vec![egui::Event::PointerMoved(p)], 0.0);
-        frame(&ctx, &mut s, &mut camera, vec![button(p, true)], 0.1);
-        for k in 0..6 {
-            p += Vec2::new(8.0, 4.0);
-            frame(&ctx, &mut s, &mut camera, vec![egui::Event::PointerMoved(p)], 0.2 + 0.05 * f64::from(k));
-        }
-        frame(&ctx, &mut s, &mut camera, vec![button(p, false)], 0.6);
+        crate::scenes::testing::drag(&ctx, &mut s, &mut camera, Pos2::new(560.0, 200.0), Vec2::new(8.0, 4.0), 6);
         assert_eq!(camera, Camera::default(), "a key drag must not orbit the camera");
         for (i, (now, was)) in s.keys.iter().zip(&before).enumerate() {
             let moved = math::quat_angle_between(*now, *was) > 1e-6;
@@ -833,29 +801,9 @@ mod tests {
 
     #[test]
     fn panel_and_view_run_for_a_few_frames() {
-        let ctx = egui::Context::default();
-        for state in ["", "keys=wxyz:1,0,0,0;wxyz:0,1,0,0&method=slerp&proj=ortho"].map(str::to_owned) {
-            let mut s = Squad::default();
-            let mut notes = Vec::new();
-            s.read_state(&HashState::parse(&state), &mut notes);
-            let mut camera = crate::render::Camera::default();
-            for i in 0..3 {
-                let input = egui::RawInput {
-                    screen_rect: Some(Rect::from_min_size(egui::Pos2::ZERO, Vec2::new(900.0, 600.0))),
-                    time: Some(f64::from(i)),
-                    ..Default::default()
-                };
-                let mut out = ctx.run_ui(input, |ui| {
-                    egui::Panel::left("panel").show(ui, |ui| s.panel(ui, &Theme { dark: false }));
-                    let rect = ui.max_rect();
-                    let orbit = crate::ui::viewport::Orbit::Interactive;
-                    let mut cx =
-                        SceneCx { theme: Theme { dark: true }, camera: &mut camera, orbit, time: f64::from(i) };
-                    s.view(ui, rect, &mut cx);
-                });
-                out.textures_delta.clear();
-            }
-            assert!(notes.is_empty() && !s.is_animating(), "{state}: {notes:?}");
-        }
+        crate::scenes::testing::panel_and_view_run::<Squad>(&[
+            "",
+            "keys=wxyz:1,0,0,0;wxyz:0,1,0,0&method=slerp&proj=ortho",
+        ]);
     }
 }

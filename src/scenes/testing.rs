@@ -45,3 +45,41 @@ pub fn read(scene: &mut dyn Scene, state: &str) -> Vec<String> {
     scene.read_state(&HashState::parse(state), &mut notes);
     notes
 }
+
+/// A scene of type `T` read from `state`, asserting the state had no bad values.
+pub fn scene<T: Scene + Default>(state: &str) -> T {
+    let mut s = T::default();
+    let notes = read(&mut s, state);
+    assert!(notes.is_empty(), "{state}: {notes:?}");
+    s
+}
+
+/// Runs the panel (in a side panel) and the view of a scene read from each of `states` for a
+/// few frames: nothing panics, the states are valid, and nothing plays on load.
+pub fn panel_and_view_run<T: Scene + Default>(states: &[&str]) {
+    let ctx = egui::Context::default();
+    for state in states {
+        let mut s: T = scene(state);
+        let mut camera = Camera::default();
+        for i in 0..3 {
+            let input = egui::RawInput {
+                screen_rect: Some(egui::Rect::from_min_size(Pos2::ZERO, Vec2::new(900.0, 600.0))),
+                time: Some(f64::from(i)),
+                ..Default::default()
+            };
+            let mut out = ctx.run_ui(input, |ui| {
+                egui::Panel::left("panel").show(ui, |ui| s.panel(ui, &Theme { dark: false }));
+                let rect = ui.max_rect();
+                let mut cx = SceneCx {
+                    theme: Theme { dark: true },
+                    camera: &mut camera,
+                    orbit: Orbit::Interactive,
+                    time: f64::from(i),
+                };
+                s.view(ui, rect, &mut cx);
+            });
+            out.textures_delta.clear();
+        }
+        assert!(!s.is_animating(), "{state}: plays on load");
+    }
+}

@@ -594,18 +594,21 @@ describe('webgpu', () => {
       log(`live region after the hash change (${Date.now() - t0} ms): "${second.text}"`);
       assert.ok(!LOCKED.test(second.text), `still says gimbal lock at 30,20,10: ${second.text}`);
 
-      // A further change right after (within the app's 0.5 s announce interval) must show too.
-      await page.evaluate(() => {
+      // Two more edits 200 ms apart (a user stepping a value): the region must end on the last
+      // one (the app announces at most twice a second; a dropped update must come later).
+      await page.evaluate(async () => {
         location.hash = 'scene=gimbal&seq=XYZ&rot=euler:XYZ:30,25,10';
+        await new Promise((r) => setTimeout(r, 200));
+        location.hash = 'scene=gimbal&seq=XYZ&rot=euler:XYZ:30,35,10';
       });
       const t1 = Date.now();
       const third = await pollUntil(
         async () => {
           const text = (await live.textContent()) || '';
-          return { ok: /\b25(\.0+)?°/.test(text), text, state: (await dataset(page)).rotlabState };
+          return { ok: /\b35(\.0+)?°/.test(text), text, state: (await dataset(page)).rotlabState };
         },
-        5_000,
-        '#rotlab-live to follow a second hash change made within 0.5 s of the last announcement',
+        4_000,
+        '#rotlab-live to follow the last of two quick hash edits',
       );
       log(`live region after a quick second change (${Date.now() - t1} ms): "${third.text}"`);
       assert.deepEqual(watcher.problems, [], `console errors:\n${watcher.problems.join('\n')}`);
@@ -777,47 +780,41 @@ describe('webgpu', () => {
       await done();
     }
   });
-  test('hash edits are applied while the app repaints (none overwritten by its next frame)', async () => {
-    const { page, watcher, done } = await openPage(browser, 'hash-edits', `${server.url}index.html#scene=gimbal`);
+  test('a hash edit survives a frame drawn before its hashchange event', async () => {
+    // Browsers fire `hashchange` in a task after the URL has changed, and a frame can run in
+    // between (seen here after switching tabs: replaceState by the app, then the event). This
+    // replays that order deterministically: the URL changes, egui draws a frame, then the event.
+    const { page, watcher, done } = await openPage(browser, 'hash-edit', `${server.url}index.html#scene=gimbal`);
     try {
-      await waitReady(page, 'hash edits');
+      const d0 = await waitReady(page, 'hash edit');
       await settle(page, 300);
-      const other = await page.context().newPage();
-      const lost = [];
-      const TRIALS = 12;
-      for (let i = 0; i < TRIALS; i++) {
-        // Coming back to the tab (as after following "open in rotlab" and returning) makes egui
-        // repaint; an edit made right then lands while that frame is due. Odd trials move the
-        // pointer instead (a repaint too).
-        if (i % 2 === 0) {
-          await other.bringToFront();
-          await page.bringToFront();
-        } else {
-          await page.mouse.move(560 + 20 * i, 200 + 20 * i, { steps: 2 });
-        }
-        const rot = `euler:xyz:10,${20 + i},0`;
-        await page.evaluate((r) => {
-          location.hash = `scene=gimbal&seq=xyz&rot=${r}`;
-        }, rot);
-        const seen = await pollUntil(
-          async () => {
-            const d = await dataset(page);
-            return { ok: parseState(d.rotlabState).get('rot') === rot, state: d.rotlabState, hash: d.hash };
-          },
-          1_500,
-          `rot=${rot}`,
-        ).catch(() => null);
-        if (!seen) {
+      const target = 'scene=gimbal&seq=xyz&rot=euler:xyz:10,20,0';
+      const oldURL = await page.evaluate((t) => {
+        const old = location.href;
+        history.pushState(null, '', `#${t}`);
+        return old;
+      }, target);
+      const f0 = Number((await dataset(page)).frames);
+      await page.mouse.move(600, 300, { steps: 3 }); // egui repaints on pointer moves
+      await pollUntil(async () => ({ ok: Number((await dataset(page)).frames) > f0 }), 3_000, 'a frame after the URL change');
+      const between = await dataset(page);
+      await page.evaluate(
+        ([o, t]) => window.dispatchEvent(new HashChangeEvent('hashchange', { oldURL: o, newURL: `${o.split('#')[0]}#${t}` })),
+        [oldURL, target],
+      );
+      const seen = await pollUntil(
+        async () => {
           const d = await dataset(page);
-          lost.push(`#${i + 1} rot=${rot}: state stayed ${parseState(d.rotlabState).get('rot')}, hash ${d.hash}`);
-        }
-      }
-      log(`hash edits: ${TRIALS - lost.length} of ${TRIALS} applied${lost.length ? `; lost: ${lost.join('; ')}` : ''}`);
-      assert.deepEqual(
-        lost,
-        [],
-        `${lost.length} of ${TRIALS} hash edits were lost: a frame that runs between the edit and its hashchange event ` +
-          'writes the old state back (history.replaceState), and the listener then reads that old hash',
+          return { ok: d.rotlabState === target, state: d.rotlabState, hash: d.hash };
+        },
+        3_000,
+        'the edited state',
+      ).catch((err) => err);
+      log(`hash edit: before ${d0.rotlabState}; after the in-between frame the hash read ${between.hash}; then ${JSON.stringify(seen.state ?? seen.message)}`);
+      assert.ok(
+        !(seen instanceof Error),
+        `the hash edit to ${target} was lost: the frame drawn before the hashchange event wrote the old state back ` +
+          `(location.hash became ${between.hash}), and the listener then read that old hash (${seen.message})`,
       );
       assert.deepEqual(watcher.problems, [], `console errors:\n${watcher.problems.join('\n')}`);
     } finally {
