@@ -15,7 +15,7 @@ use crate::ui::viewport::split_rect;
 use crate::ui::widgets::fmt_num;
 use crate::ui::{Theme, View};
 use egui::{Align2, Pos2, Rect, RichText, Ui, Vec2};
-use glam::{DQuat, DVec2, DVec3};
+use glam::{DQuat, DVec3};
 
 static INFO: SceneInfo = SceneInfo {
     name: "slerp",
@@ -514,15 +514,8 @@ impl Scene for Slerp {
             && gv.response.dragged()
             && let Some(p1) = gv.response.interact_pointer_pos()
         {
-            let r = rects[1];
-            let radius = 0.5 * r.width().min(r.height()).max(1.0);
-            let ball = |p: Pos2| {
-                let d = (p - r.center()) / radius;
-                DVec2::new(f64::from(d.x), -f64::from(d.y))
-            };
-            let drag = math::quat_from_arcball_drag(ball(p1 - gv.response.drag_delta()), ball(p1));
-            let cam = gv.draw.camera.world_from_camera;
-            let world_drag = cam * drag * cam.inverse();
+            let p0 = p1 - gv.response.drag_delta();
+            let world_drag = crate::ui::viewport::world_drag_rotation(rects[1], &gv.draw.camera, p0, p1);
             let key = if self.drag == DragTarget::From { &mut self.from } else { &mut self.to };
             *key = math::to_canonical((world_drag * *key).normalize());
             self.from_text = format_quat_spec(self.from);

@@ -17,7 +17,7 @@ use crate::ui::viewport::{Orbit, split_rect};
 use crate::ui::widgets::fmt_num;
 use crate::ui::{Theme, View};
 use egui::{Align2, FontId, Pos2, Rect, RichText, Ui, Vec2};
-use glam::{DQuat, DVec2, DVec3};
+use glam::{DQuat, DVec3};
 
 static INFO: SceneInfo = SceneInfo {
     name: "squad",
@@ -376,11 +376,7 @@ impl Squad {
 
     /// Turns the selected key by the arcball drag `p0 → p1` over `rect` seen by `camera`.
     fn turn_selected(&mut self, rect: Rect, camera: &Camera, p0: Pos2, p1: Pos2) {
-        let radius = f64::from(0.5 * rect.width().min(rect.height()).max(1.0));
-        let c = rect.center();
-        let on_ball = |p: Pos2| DVec2::new(f64::from(p.x - c.x) / radius, f64::from(c.y - p.y) / radius);
-        let in_view = math::quat_from_arcball_drag(on_ball(p0), on_ball(p1));
-        let world = camera.world_from_camera * in_view * camera.world_from_camera.inverse();
+        let world = crate::ui::viewport::world_drag_rotation(rect, camera, p0, p1);
         if let Some(k) = self.keys.get_mut(self.selected)
             && world.is_finite()
         {

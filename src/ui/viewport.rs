@@ -203,18 +203,30 @@ impl View {
     }
 }
 
-/// Drag → arcball orbit, wheel/pinch → zoom, double-click → reset.
-fn orbit_camera(ui: &egui::Ui, response: &Response, rect: Rect, camera: &mut Camera) {
+/// Shoemake's arcball rotation for a pointer move `p0 → p1` over `rect` (the ball fills the
+/// shorter side), in the view frame (x right, y up, z towards the viewer).
+pub fn view_drag_rotation(rect: Rect, p0: Pos2, p1: Pos2) -> DQuat {
     let radius = 0.5 * rect.width().min(rect.height()).max(1.0);
     let to_ball = |p: Pos2| {
         let d = (p - rect.center()) / radius;
         DVec2::new(f64::from(d.x), -f64::from(d.y))
     };
+    crate::math::quat_from_arcball_drag(to_ball(p0), to_ball(p1))
+}
+
+/// The same drag as a world-frame rotation for an object seen through `camera`: apply it as
+/// `q_new = drag * q` to turn the object the way the pointer moved.
+pub fn world_drag_rotation(rect: Rect, camera: &Camera, p0: Pos2, p1: Pos2) -> DQuat {
+    let cam = camera.world_from_camera;
+    cam * view_drag_rotation(rect, p0, p1) * cam.inverse()
+}
+
+/// Drag → arcball orbit, wheel/pinch → zoom, double-click → reset.
+fn orbit_camera(ui: &egui::Ui, response: &Response, rect: Rect, camera: &mut Camera) {
     if response.dragged_by(egui::PointerButton::Primary)
         && let Some(p1) = response.interact_pointer_pos()
     {
-        let p0 = p1 - response.drag_delta();
-        let drag: DQuat = crate::math::quat_from_arcball_drag(to_ball(p0), to_ball(p1));
+        let drag = view_drag_rotation(rect, p1 - response.drag_delta(), p1);
         if drag.is_finite() {
             // The drag turns the world in view space; the camera turns the other way.
             camera.world_from_camera = (camera.world_from_camera * drag.inverse()).normalize();
