@@ -126,6 +126,7 @@ impl RotlabApp {
 
     /// The app with an explicit backend name (headless renders install `GpuViews` themselves).
     pub fn with_host(ctx: &egui::Context, mut host: Box<dyn Host>, backend: Option<String>, orbit: Orbit) -> Self {
+        crate::fonts::install(ctx);
         host.attach(ctx);
         let initial = host.initial_state();
         let mut app = Self {
@@ -273,20 +274,21 @@ impl RotlabApp {
                 );
             }
             if self.embed {
+                // Title and "open in rotlab" share the top-left corner; scenes keep the other
+                // corners for their own readouts.
                 let info = self.scenes[self.current].info();
-                ui.painter().text(
+                let title = ui.painter().text(
                     rect.left_top() + egui::vec2(10.0, 8.0),
                     Align2::LEFT_TOP,
                     info.title,
                     egui::FontId::proportional(15.0),
                     theme.text(),
                 );
-                // The full view of the same state, in a new tab.
                 let full = self.full_view_url();
-                let link = egui::Hyperlink::from_label_and_url(RichText::new("open in rotlab").size(14.0), full)
+                let link = egui::Hyperlink::from_label_and_url(RichText::new("open in rotlab").size(13.0), full)
                     .open_in_new_tab(true);
-                let r = egui::Rect::from_min_size(rect.right_top() + egui::vec2(-118.0, 6.0), egui::vec2(112.0, 20.0));
-                ui.put(r, link);
+                let r = egui::Rect::from_min_size(title.left_bottom() + egui::vec2(0.0, 2.0), egui::vec2(140.0, 18.0));
+                ui.scope_builder(egui::UiBuilder::new().max_rect(r), |ui| ui.add(link));
             }
             self.show_notes(ui, rect, &theme);
         });
@@ -311,7 +313,7 @@ impl RotlabApp {
         }
         let state = self.state_string();
         self.host.publish(&state);
-        self.announce(now);
+        self.announce(ui.ctx(), now);
         self.host.frame_done(self.frames);
     }
 
@@ -374,14 +376,21 @@ impl RotlabApp {
         )
     }
 
-    /// Keeps the screen-reader mirror current, at most twice a second.
-    fn announce(&mut self, now: f64) {
+    /// Keeps the screen-reader mirror current, at most twice a second; a change held back by
+    /// that limit is announced on a repaint scheduled for when the limit ends.
+    fn announce(&mut self, ctx: &egui::Context, now: f64) {
         let scene = &self.scenes[self.current];
         let mut text = format!("{}. ", scene.info().title);
         text.push_str(&scene.describe());
-        if text != self.announced.0 && now - self.announced.1 > 0.5 {
+        if text == self.announced.0 {
+            return;
+        }
+        let wait = 0.5 - (now - self.announced.1);
+        if wait <= 0.0 {
             self.host.announce(&text);
             self.announced = (text, now);
+        } else {
+            ctx.request_repaint_after(std::time::Duration::from_secs_f64(wait.min(0.5) + 0.01));
         }
     }
 
@@ -488,25 +497,23 @@ impl RotlabApp {
                     let name = self.scenes[i].info().name;
                     self.apply_state(&format!("scene={name}"), now);
                 }
-                ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
-                    theme_picker(ui);
-                    if self.render_state.is_some()
-                        && ui
-                            .button("Export PNG")
-                            .on_hover_text("This view as an image, at a size you choose")
-                            .clicked()
-                    {
-                        self.export.window_open = true;
-                    }
-                    if ui.button("Embed").on_hover_text("An <iframe> snippet for this view").clicked() {
-                        self.embed_snippet = Some(self.embed_snippet());
-                    }
-                    if ui.button("Share").on_hover_text("Copy a link to exactly this view").clicked() {
-                        ui.ctx().copy_text(self.share_url());
-                        let now = ui.input(|i| i.time);
-                        self.notes.push(Note { text: "Link to this view copied.".into(), until: now + 3.0 });
-                    }
-                });
+                // Actions flow after the scenes (and wrap with them), so nothing is ever drawn
+                // over a scene button, however narrow the window.
+                ui.separator();
+                if ui.button("Share").on_hover_text("Copy a link to exactly this view").clicked() {
+                    ui.ctx().copy_text(self.share_url());
+                    let now = ui.input(|i| i.time);
+                    self.notes.push(Note { text: "Link to this view copied.".into(), until: now + 3.0 });
+                }
+                if ui.button("Embed").on_hover_text("An <iframe> snippet for this view").clicked() {
+                    self.embed_snippet = Some(self.embed_snippet());
+                }
+                if self.render_state.is_some()
+                    && ui.button("Export PNG").on_hover_text("This view as an image, at a size you choose").clicked()
+                {
+                    self.export.window_open = true;
+                }
+                theme_picker(ui);
             });
         });
     }

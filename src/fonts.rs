@@ -3,10 +3,10 @@
 //! wasm bundle).
 //!
 //! Same families as egui's defaults, so text looks the same: proportional text in Ubuntu Light,
-//! monospace in Hack with Ubuntu Light behind it. DejaVu Sans comes last in both and only holds
-//! the symbols neither has (`ᵀ ᵢ ṫ ∥ ⊥ ← → ∈ …`), which egui used to draw as boxes natively and
-//! left to the browser's fonts on the web. Licences: `src/fonts/*.txt` (also in each font's name
-//! table).
+//! monospace in Hack with Ubuntu Light behind it. DejaVu Sans comes next in both and only holds
+//! the symbols Ubuntu Light lacks (`← → ∈ ‖ ᵀ ⊥ …`), which egui used to draw as boxes natively
+//! and left to the browser's fonts on the web; proportional text ends with Hack (for `⟂`).
+//! Licences: `src/fonts/*.txt` (also in each font's name table).
 
 use egui::{FontData, FontDefinitions, FontFamily};
 use std::sync::Arc;
@@ -15,7 +15,7 @@ use std::sync::Arc;
 pub const UBUNTU_LIGHT: &[u8] = include_bytes!("fonts/Ubuntu-Light-derivative-rotlab.ttf");
 /// Hack 3.003 Regular, cut to rotlab's glyphs (MIT + Bitstream Vera licence).
 pub const HACK: &[u8] = include_bytes!("fonts/Hack-Regular-subset-rotlab.ttf");
-/// DejaVu Sans 2.37, only the symbols the two above lack (Bitstream Vera + Arev licences).
+/// DejaVu Sans 2.37, only the symbols Ubuntu Light lacks (Bitstream Vera + Arev licences).
 pub const DEJAVU_SANS: &[u8] = include_bytes!("fonts/DejaVuSans-subset-rotlab.ttf");
 
 /// The font definitions [`install`] sets.
@@ -25,7 +25,8 @@ pub fn definitions() -> FontDefinitions {
         defs.font_data.insert(name.to_owned(), Arc::new(FontData::from_static(bytes)));
     }
     let family = |names: &[&str]| names.iter().map(|n| (*n).to_owned()).collect::<Vec<_>>();
-    defs.families.insert(FontFamily::Proportional, family(&["Ubuntu-Light", "DejaVuSans"]));
+    // Hack last: it alone has a few symbols (⟂).
+    defs.families.insert(FontFamily::Proportional, family(&["Ubuntu-Light", "DejaVuSans", "Hack"]));
     defs.families.insert(FontFamily::Monospace, family(&["Hack", "Ubuntu-Light", "DejaVuSans"]));
     defs
 }

@@ -81,6 +81,8 @@ struct Inbox {
 struct WebHost {
     inbox: Rc<RefCell<Inbox>>,
     published: String,
+    /// The last incoming state the app applied (its rewrite may differ from it).
+    applied: String,
     in_iframe: bool,
     _listeners: Vec<Closure<dyn FnMut(web_sys::Event)>>,
 }
@@ -131,13 +133,14 @@ impl WebHost {
             let _ = w.add_event_listener_with_callback("message", on_message.as_ref().unchecked_ref());
             listeners.push(on_message);
         }
-        Self { inbox, published: String::new(), in_iframe, _listeners: listeners }
+        Self { inbox, published: String::new(), applied: String::new(), in_iframe, _listeners: listeners }
     }
 }
 
 impl Host for WebHost {
     fn initial_state(&mut self) -> String {
-        location_hash()
+        self.applied = location_hash();
+        self.applied.clone()
     }
 
     fn attach(&mut self, ctx: &egui::Context) {
@@ -145,14 +148,29 @@ impl Host for WebHost {
     }
 
     fn take_incoming(&mut self) -> Option<String> {
-        self.inbox.borrow_mut().pending.take()
+        let incoming = self.inbox.borrow_mut().pending.take();
+        if let Some(s) = &incoming {
+            self.applied = s.clone();
+        }
+        incoming
     }
 
     fn publish(&mut self, state: &str) {
         let forced = std::mem::take(&mut self.inbox.borrow_mut().force_publish);
+        let hash = location_hash();
+        // A hash the user edited that the app has not applied yet (its `hashchange` is still
+        // queued): take it as incoming instead of writing the old state over it.
+        if hash != state && hash != self.published && hash != self.applied {
+            let mut ib = self.inbox.borrow_mut();
+            ib.pending = Some(hash);
+            if let Some(ctx) = &ib.ctx {
+                ctx.request_repaint();
+            }
+            return;
+        }
         // A hash edit that the app rewrote (unknown keys dropped, values re-printed) must be
         // written back too, so the address bar stays a true deep link.
-        if state == self.published && !forced && location_hash() == state {
+        if state == self.published && !forced && hash == state {
             return;
         }
         self.published = state.to_owned();

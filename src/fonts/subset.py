@@ -5,7 +5,7 @@
 
 Inputs: egui's own copies of Ubuntu-Light and Hack (the epaint_default_fonts 0.37.0 crate in
 ~/.cargo/registry: the fonts rotlab showed before the cut, so looks stay identical) and Debian's
-DejaVu Sans (fonts-dejavu-core) as the fallback for the few symbols neither has (ᵀ ᵢ ṫ ∥ ⊥ ← → …).
+DejaVu Sans (fonts-dejavu-core) as the fallback for the symbols Ubuntu Light lacks (← → ∈ ‖ ᵀ ⊥ …).
 
 Only glyphs are dropped: outlines, metrics, hinting and OpenType layout features stay as they are.
 Every non-ASCII character in src/ is checked against the result (the script fails on a gap), and
@@ -124,12 +124,14 @@ def main():
                       os.path.join(HERE, "Hack-Regular-subset-rotlab.ttf"), cps, {
         10: "Hack 3.003, modified: " + note,
     })
-    # DejaVu only fills in what the two main fonts lack.
-    rest = cps - out["ubuntu"] - out["hack"]
+    # DejaVu fills in what Ubuntu Light lacks: last in both families (proportional text must not
+    # fall back to monospaced Hack glyphs).
+    rest = cps - out["ubuntu"]
     out["dejavu"] = cut(DEJAVU, os.path.join(HERE, "DejaVuSans-subset-rotlab.ttf"), rest, {
-        10: "DejaVu Sans, modified: " + note + " Only the symbols Ubuntu Light and Hack lack.",
+        10: "DejaVu Sans, modified: " + note + " Only the symbols Ubuntu Light lacks.",
     })
 
+    # src/fonts.rs puts all three fonts in both families, so together they must cover everything.
     covered = out["ubuntu"] | out["hack"] | out["dejavu"]
     missing = sorted(c for c in app_chars() if ord(c) not in covered and not c.isspace())
     for label, cmap in out.items():

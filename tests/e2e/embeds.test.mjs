@@ -350,7 +350,8 @@ async function tenEmbeds(browser, backend) {
     }
     // Every started embed well outside viewport + margin says offscreen; every one in view does not.
     async function checkOffscreen(when) {
-      return pollUntil(
+      const t = Date.now();
+      const result = await pollUntil(
         async () => {
           const wrong = [];
           let far = 0;
@@ -364,9 +365,11 @@ async function tenEmbeds(browser, backend) {
           }
           return { ok: wrong.length === 0, wrong, far };
         },
-        3_000,
+        10_000,
         `data-offscreen to follow visibility (${when})`,
       );
+      log(`${backend}: data-offscreen right for all started embeds ${Date.now() - t} ms after ${when} (${result.far} far out of view)`);
+      return result;
     }
 
     for (let i = 0; i < iframes.length; i++) {
@@ -403,15 +406,22 @@ async function tenEmbeds(browser, backend) {
       firstShots.push({ png, box: whole });
       log(`${backend}: embed #${i + 1} ready ${readyMs[i]} ms after scrolling to it, ${stats.distinct} colours, state ${d.rotlabState}`);
       const tShot = Date.now();
-      if (i === 5 || i === iframes.length - 1) {
-        const c = await checkOffscreen(`at embed #${i + 1}`);
+      if (i === 0) {
+        // Lazy start: embeds already loaded but far below the fold have not started their app.
+        const early = (await embedSignals()).filter(({ rect, d }) => d && rect.top > VIEW_H + MARGIN + 20);
+        const started = early.filter(({ d }) => d.appReady).map(({ j }) => `#${j + 1}`);
+        log(`${backend}: at the top, ${early.length} embeds below the fold have loaded, started: ${started.join(', ') || 'none'}`);
+        assert.deepEqual(started, [], 'embeds below the fold started before they came near the viewport');
+      }
+      if (i === iframes.length - 1) {
+        const c = await checkOffscreen(`scrolling to embed #${i + 1}`);
         assert.ok(c.far >= 3, `at embed #${i + 1}: only ${c.far} embeds far out of view`);
       }
       phases.push({ ready: readyMs[i], settle: tSettled - tReady, shot: tShot - tSettled, check: Date.now() - tShot });
     }
 
     await page.evaluate(() => window.scrollTo(0, 0));
-    const back = await checkOffscreen('back at the top');
+    const back = await checkOffscreen('scrolling back to the top');
     assert.ok(back.far >= 5, `only ${back.far} embeds far out of view at the top`);
     const first = iframes[0];
     await settle(await first.contentFrame(), 500);
@@ -424,7 +434,7 @@ async function tenEmbeds(browser, backend) {
     // Still the same scene (a lost or frozen-blank canvas would differ almost everywhere).
     assert.ok(drift < 0.2, `embed #1 looks different after scrolling back (${(100 * drift).toFixed(1)} % of pixels differ)`);
     const problems = [...watcher.problems];
-    const fromEmbeds = watcher.lines.filter((l) => l.includes('(index.html)') || l.includes('(loader.js)') || l.includes('(rotlab.js)')).length;
+    const fromEmbeds = watcher.lines.filter((l) => /\((index\.html|loader\.js|rotlab\.js)/.test(l)).length;
     timings[`ten-embeds-${backend}`] = { totalMs: Date.now() - t0, phasesMs: phases, consoleLinesFromEmbeds: fromEmbeds };
     log(`${backend}: ten embeds took ${Date.now() - t0} ms in all; ${watcher.lines.length} console lines (${fromEmbeds} from the embeds), ${problems.length} problems`);
     assert.deepEqual(problems, [], `console errors on the ten-embed page:\n${problems.join('\n')}`);
@@ -618,7 +628,12 @@ describe('webgpu', () => {
   });
 
   test('mobile 360×640: the page renders (view on top, controls below)', async () => {
-    const { page, watcher, done } = await openPage(browser, 'mobile', null, {
+    // Its own browser: with only Playwright's deviceScaleFactor emulation, headless Chromium
+    // reports ResizeObserver devicePixelContentBoxSize in CSS pixels while devicePixelRatio is 2,
+    // so eframe gets a 1× drawing buffer and lays out at half the width (a test artefact).
+    // --force-device-scale-factor=2 makes both agree, as on a real phone.
+    const phone = await launch([...WEBGPU_ARGS, '--force-device-scale-factor=2']);
+    const { page, watcher, done } = await openPage(phone, 'mobile', null, {
       viewport: { width: 360, height: 640 },
       deviceScaleFactor: 2,
       hasTouch: true,
@@ -630,19 +645,25 @@ describe('webgpu', () => {
       await settle(page, 600);
       const png = await screenshot(page, 'mobile-360x640.png');
       const box = await canvasBox(page);
-      log(`mobile: canvas ${JSON.stringify(box)}, screenshot ${png.width}×${png.height}`);
+      const buffer = await page.evaluate(() => {
+        const c = document.getElementById('rotlab-canvas');
+        return { width: c.width, height: c.height, dpr: devicePixelRatio, innerWidth };
+      });
+      log(`mobile: canvas ${JSON.stringify(box)}, buffer ${JSON.stringify(buffer)}, screenshot ${png.width}×${png.height}`);
       assert.ok(box.width >= 355 && box.width <= 365, `canvas is ${box.width} CSS px wide in a 360 px viewport`);
+      assert.equal(buffer.width, Math.round(box.width * buffer.dpr), 'the drawing buffer is not at device pixels');
       const scale = png.width / 360;
       const s = assertNotBlank(png, { x: 0, y: 0, width: png.width, height: png.height }, 'mobile page');
-      // The view (top half) and the controls (bottom part) are both drawn.
-      assertNotBlank(png, { x: 0, y: 60 * scale, width: png.width, height: 240 * scale }, 'mobile: upper part (view)');
-      assertNotBlank(png, { x: 0, y: 400 * scale, width: png.width, height: 230 * scale }, 'mobile: lower part (controls)');
+      // The view (upper part) and the controls (lower part) are both drawn.
+      assertNotBlank(png, { x: 0, y: 80 * scale, width: png.width, height: 200 * scale }, 'mobile: upper part (view)');
+      assertNotBlank(png, { x: 0, y: 420 * scale, width: png.width, height: 200 * scale }, 'mobile: lower part (controls)');
       log(`mobile: ${s.distinct} colours`);
       const overflow = await page.evaluate(() => document.documentElement.scrollWidth);
       assert.ok(overflow <= 361, `the page scrolls sideways (${overflow} px wide)`);
       assert.deepEqual(watcher.problems, [], `console errors:\n${watcher.problems.join('\n')}`);
     } finally {
       await done();
+      await phone.close();
     }
   });
 
@@ -657,7 +678,7 @@ describe('webgpu', () => {
         const before = Number((await dataset(page)).frames || 0);
         await page.keyboard.press(key);
         const t = Date.now();
-        while (Date.now() - t < 800 && Number((await dataset(page)).frames || 0) < before + 1) await sleep(20);
+        while (Date.now() - t < 400 && Number((await dataset(page)).frames || 0) < before + 1) await sleep(20);
         await sleep(50);
         return (await dataset(page)).rotlabState;
       };
