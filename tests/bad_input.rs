@@ -44,6 +44,21 @@ const BAD_NUMBERS: [&str; 22] = [
     "",
 ];
 
+/// Specs that may be accepted or rejected (the spec leaves room, or overflow inside the math),
+/// but never as a non-finite or non-unit rotation.
+const EDGE_SPECS: [&str; 10] = [
+    "rotvec:0,0,0",
+    "rotvec:1e308,20,30",
+    "rotvec:1e200,0,0",
+    "rotvec:1e154,1e154,1e154",
+    "wxyz:1e308,1e308,1e308,1e308",
+    "wxyz:1e-300,0,0,0",
+    "xyzw:1e200,0,0,1e200",
+    "axis-angle:1e308,1e308,1e308,90",
+    "axis-angle:1e-300,0,0,1e308",
+    "matrix:1e308,0,0,0,1e308,0,0,0,1e308",
+];
+
 /// Numbers that are finite (some extreme): accepted or rejected, never a NaN result.
 const EDGE_NUMBERS: [&str; 12] = [
     "1e308",
@@ -151,10 +166,7 @@ fn hostile_strings() -> Vec<String> {
         "matrix:1,0,0,0,1,0,0,0,-1",
         "wxyz:0,0,0,0",
         "axis-angle:0,0,0,90",
-        "rotvec:0,0,0",
         "wxyz:1e-13,0,0,0",
-        "wxyz:1e308,1e308,1e308,1e308",
-        "axis-angle:1e308,1e308,1e308,90",
         "ωxyz:1,0,0,0",
         "wxyz:１,0,0,0",
         "euler:xyz:1٫5,0,0",
@@ -207,6 +219,9 @@ fn extreme_finite_numbers_give_unit_rotations_or_errors() {
         for s in specs_with(x) {
             parse_everywhere(&s);
         }
+    }
+    for s in EDGE_SPECS {
+        parse_everywhere(s);
     }
     // −0.0 is an ordinary zero.
     let r = parse_rotation("euler:xyz:-0.0,-0,0").unwrap();
@@ -296,10 +311,12 @@ fn hash_getters_survive_hostile_text() {
             exercise_hash(&format!("#{key}={s}"));
         }
     }
+    let mut specs: Vec<String> = EDGE_SPECS.map(str::to_owned).to_vec();
     for x in BAD_NUMBERS.iter().chain(EDGE_NUMBERS.iter()) {
-        for spec in specs_with(x) {
-            exercise_hash(&format!("rot={spec}&keys={spec};{spec}&cam={spec}"));
-        }
+        specs.extend(specs_with(x));
+    }
+    for spec in specs {
+        exercise_hash(&format!("rot={spec}&keys={spec};{spec}&cam={spec}"));
     }
 }
 
@@ -410,6 +427,14 @@ fn cli_batch_takes_hostile_lines_and_goes_on() {
         }
     }
     assert_eq!(ok, 2, "only wxyz:1,0,0,0 and the 1e308 euler line are valid");
+    for spec in EDGE_SPECS {
+        let (code, out, _) = cli(&["convert", "-"], format!("{spec}\n").as_bytes());
+        assert!(code == 0 || code == 1, "{spec}: exit {code}");
+        let v: serde_json::Value = serde_json::from_str(out.trim()).unwrap_or_else(|e| panic!("{spec}: {e}: {out}"));
+        assert!(v.get("wxyz").is_some() != v.get("error").is_some(), "{spec}: {v}");
+    }
+    let (code, out, _) = cli(&["convert", "-"], b"rotvec:0,0,0\n");
+    assert_eq!(code, 0, "the zero rotation vector is the identity: {out}");
 }
 
 // ------------------------------------------------------------------------------- the app
@@ -449,8 +474,31 @@ fn check_app_state(input: &str, written: &str, fixpoint: bool) {
         t.unwrap_or_else(|e| panic!("{shown}: the app wrote {e}"));
     }
     if fixpoint {
-        assert_eq!(app(written).state_string(), written, "{shown}: the written state does not load back");
+        let again = app(written).state_string();
+        assert!(same_state(written, &again), "{shown}: the written state does not load back:\n{written}\n{again}");
     }
+}
+
+/// Two written states name the same view: same keys in order; values equal, or the same
+/// rotations (within 1e-5, either sign) or numbers (within 1e-6) after the app re-prints them
+/// with 6 significant digits.
+fn same_state(a: &str, b: &str) -> bool {
+    let (a, b) = (HashState::parse(a), HashState::parse(b));
+    let (ka, kb): (Vec<&str>, Vec<&str>) = (a.keys().collect(), b.keys().collect());
+    ka == kb
+        && a.iter().zip(b.iter()).all(|((_, x), (_, y))| {
+            if x == y {
+                return true;
+            }
+            let opts = ParseOptions::default();
+            if let (Ok(p), Ok(q)) = (parse_rotation_list(x, &opts), parse_rotation_list(y, &opts))
+                && !p.is_empty()
+            {
+                return p.len() == q.len()
+                    && p.iter().zip(&q).all(|(p, q)| rotlab::math::is_same_rotation(p.quat, q.quat, 1e-5));
+            }
+            matches!((x.parse::<f64>(), y.parse::<f64>()), (Ok(u), Ok(v)) if (u - v).abs() <= 1e-6 * u.abs().max(1.0))
+        })
 }
 
 #[test]
@@ -458,6 +506,9 @@ fn app_state_application_rejects_non_finite_values() {
     let scenes: Vec<&str> = rotlab::scenes::registry().iter().map(|s| s.info().name).collect();
     let mut states = Vec::new();
     for scene in &scenes {
+        for spec in EDGE_SPECS {
+            states.push(format!("scene={scene}&rot={spec}&from={spec}&to={spec}&keys={spec};{spec}&cam={spec}"));
+        }
         for x in BAD_NUMBERS.iter().chain(EDGE_NUMBERS.iter()) {
             states.push(format!("scene={scene}&t={x}&embed={x}&play={x}&seq={x}&method={x}&proj={x}"));
             for spec in specs_with(x).iter().step_by(3) {
@@ -499,7 +550,8 @@ fn app_survives_hostile_states_and_frames() {
             time: Some(i as f64),
             ..Default::default()
         };
-        let _ = ctx.run_ui(input, |ui| headless.ui_root(ui));
+        let mut out = ctx.run_ui(input, |ui| headless.ui_root(ui));
+        out.textures_delta.clear(); // nothing renders them here
         check_app_state(s, &headless.state_string(), true);
     }
 }
@@ -533,7 +585,8 @@ fn spec_like() -> impl Strategy<Value = String> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 512, ..ProptestConfig::default() })]
+    // No failure-persistence files: a failing case is printed (shrunk) in the test output.
+    #![proptest_config(ProptestConfig { cases: 512, failure_persistence: None, ..ProptestConfig::default() })]
 
     #[test]
     fn random_text_never_panics_the_parser(s in any::<String>()) {

@@ -2,8 +2,9 @@
 # rotlab benchmarks (not tests: tests/run.sh does not run this):  bash tests/bench.sh
 #
 # Prints one table: every figure with the command that produced it, and a summary last line.
-#   1 page weight   dist/ wasm + js, raw and gzip -9, against the budgets (1.2 MB gzip on the
-#                   WebGPU path, 1.8 MB with the WebGL2 fallback)
+#   1 page weight   dist/ wasm + js of each bundle, raw and gzip -9, against the budgets
+#                   (1.2 MB gzip on the WebGPU path, 1.8 MB with the WebGL2 fallback; a single
+#                   bundle serving both paths is held to both)
 #   2 first frame   headless Chromium, median of 5 loads, navigation start → rotlab:first-frame
 #   3 idle cost     repaints and page CPU over 5 s idle; frames/s of an animating link
 #   4 frame cost    cargo bench --bench render (lavapipe) and rAF deltas in Chromium
@@ -45,42 +46,55 @@ T0=$SECONDS
 BUDGET_WEBGPU=1200000
 BUDGET_FALLBACK=1800000
 if want 1 || want 2 || want 3 || want 4 || want 6; then
-  if [[ ! -f dist/rotlab_bg.wasm || ! -f dist/rotlab.js ]]; then
+  if [[ ! -f dist/index.html ]] || ! compgen -G 'dist/*_bg.wasm' >/dev/null; then
     say "dist/ is missing: bash web/build.sh"
     bash web/build.sh >"$OUT/web-build.log" 2>&1 || say "web/build.sh failed (see $OUT/web-build.log)"
   fi
 fi
 mb() { awk -v b="$1" 'BEGIN { printf "%.3f MB", b / 1e6 }'; }
+verdict() { # gzip bytes, budget bytes
+  local d=$(($1 - $2))
+  if [[ $d -gt 0 ]]; then
+    echo "MISS by $(mb "$d") ($(awk -v g="$1" -v b="$2" 'BEGIN { printf "%+.0f %%", 100 * (g - b) / b }'))"
+  else
+    echo "ok, $(mb $((-d))) under"
+  fi
+}
 if want 1; then
   say "1 page weight"
-  total_raw=0
-  total_gz=0
-  for f in dist/rotlab_bg.wasm dist/rotlab.js; do
-    if [[ ! -f "$f" ]]; then
-      add "1 page weight" "$f" "missing" "bash web/build.sh"
-      continue
+  # Every bundle in dist/: NAME_bg.wasm + NAME.js (web/loader.js downloads one of them).
+  mapfile -t wasms < <(find dist -maxdepth 1 -name '*_bg.wasm' | sort)
+  [[ ${#wasms[@]} -gt 0 ]] || add "1 page weight" "dist/*_bg.wasm" "missing" "bash web/build.sh"
+  for w in "${wasms[@]}"; do
+    name="$(basename "$w" _bg.wasm)"
+    js="dist/$name.js"
+    raw=$(stat -c %s "$w")
+    gz=$(gzip -9 -c "$w" | wc -c)
+    if [[ -f "$js" ]]; then
+      raw=$((raw + $(stat -c %s "$js")))
+      gz=$((gz + $(gzip -9 -c "$js" | wc -c)))
     fi
-    raw=$(stat -c %s "$f")
-    gz=$(gzip -9 -c "$f" | wc -c)
-    total_raw=$((total_raw + raw))
-    total_gz=$((total_gz + gz))
-    add "1 page weight" "$f raw / gzip" "$(mb "$raw") / $(mb "$gz")" "stat -c %s $f; gzip -9 -c $f | wc -c"
-  done
-  add "1 page weight" "wasm + js raw / gzip (one bundle: WebGPU + WebGL2)" "$(mb "$total_raw") / $(mb "$total_gz")" "sum of the two rows above"
-  verdict() { # budget label
-    local budget=$1 label=$2 d
-    d=$((total_gz - budget))
-    if [[ $d -gt 0 ]]; then
-      echo "MISS by $(mb "$d") ($(awk -v g="$total_gz" -v b="$budget" 'BEGIN { printf "%+.0f %%", 100 * (g - b) / b }'))"
+    add "1 page weight" "$name: wasm + js raw / gzip" "$(mb "$raw") / $(mb "$gz")" "stat -c %s $w $js; gzip -9 -c FILE | wc -c"
+    if [[ ${#wasms[@]} -eq 1 ]]; then
+      # One bundle serves both paths: it has to meet both budgets.
+      v1="$(verdict "$gz" $BUDGET_WEBGPU)"
+      v2="$(verdict "$gz" $BUDGET_FALLBACK)"
+      add "1 page weight" "$name vs WebGPU-path budget 1.2 MB gzip" "$v1" "same"
+      add "1 page weight" "$name vs fallback-path budget 1.8 MB gzip" "$v2" "same"
+      NOTES+=("page $(mb "$gz") gzip (one bundle): WebGPU budget ${v1%% (*}, fallback budget ${v2%% (*}")
+    elif [[ "$name" == *webgl* ]]; then
+      v="$(verdict "$gz" $BUDGET_FALLBACK)"
+      add "1 page weight" "$name vs fallback-path budget 1.8 MB gzip" "$v" "same"
+      NOTES+=("$name $(mb "$gz") gzip: ${v%% (*}")
     else
-      echo "ok, $(mb $((-d))) under"
+      v="$(verdict "$gz" $BUDGET_WEBGPU)"
+      add "1 page weight" "$name vs WebGPU-path budget 1.2 MB gzip" "$v" "same"
+      NOTES+=("$name $(mb "$gz") gzip: ${v%% (*}")
     fi
-  }
-  v1="$(verdict $BUDGET_WEBGPU webgpu)"
-  v2="$(verdict $BUDGET_FALLBACK fallback)"
-  add "1 page weight" "gzip vs WebGPU-path budget 1.2 MB" "$v1" "same"
-  add "1 page weight" "gzip vs fallback-path budget 1.8 MB" "$v2" "same"
-  NOTES+=("page $(mb "$total_gz") gzip: WebGPU budget ${v1%% (*}, fallback budget ${v2%% (*}")
+  done
+  if [[ -f dist/web/loader.js ]]; then
+    add "1 page weight" "dist/web/loader.js (always loaded) raw / gzip" "$(mb "$(stat -c %s dist/web/loader.js)") / $(mb "$(gzip -9 -c dist/web/loader.js | wc -c)")" "stat -c %s dist/web/loader.js; gzip -9 -c dist/web/loader.js | wc -c"
+  fi
 fi
 
 # --- 2, 3, 4 (browser part), 6 (browser part): the Node script -------------------------------------
@@ -180,6 +194,8 @@ if want 6; then
 fi
 
 # --- the table -----------------------------------------------------------------------------------
+# Sections in order (stable: rows keep their order inside a section).
+mapfile -t ROWS < <(printf '%s\n' "${ROWS[@]}" | LC_ALL=C sort -s -t$'\t' -k1,1)
 w1=0
 w2=0
 w3=0

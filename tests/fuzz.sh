@@ -11,17 +11,21 @@
 #   ROTLAB_FUZZ_SANITIZER=address bash tests/fuzz.sh     ASan build (default: none; see below)
 #   ROTLAB_FUZZ_JOBS=2 ...                               libFuzzer -fork=N workers per target
 #
-# Reproduce a failure:   cargo +nightly fuzz run -s none TARGET fuzz/artifacts/TARGET/crash-…
-# Minimize it:           cargo +nightly fuzz tmin -s none TARGET fuzz/artifacts/TARGET/crash-…
+# Reproduce a failure (same flags as the build below, else cargo-fuzz rebuilds everything):
+#   cargo +nightly fuzz run -O -a -s none --codegen-units 16 TARGET fuzz/artifacts/TARGET/crash-…
+# Minimize it:  cargo +nightly fuzz tmin -O -a -s none --codegen-units 16 TARGET fuzz/artifacts/…
 #
 # Installs what is missing: the nightly toolchain (minimal profile) and cargo-fuzz at a pinned
 # version. Builds into fuzz/target (a workspace of its own; the main target/ is not touched).
-# Seeds are committed in fuzz/corpus/<target>/seed-*; what libFuzzer adds next to them is
+# Seeds are committed in fuzz/corpus/<target>/seed-*, and fuzz/dict/rotlab.dict lists the
+# formats' tokens (prefixes, keys, 1e155, nan, …); what libFuzzer adds next to the seeds is
 # gitignored and kept between runs, so a warm machine starts from a better corpus.
 # Per-target libFuzzer logs: tests/artifacts/fuzz/<target>.log.
 #
-# The sanitizer defaults to none: the fuzzed code is safe Rust (panics are what we hunt), and
-# an ASan build of the whole eframe/wgpu tree is slower to build and ~2x slower per input.
+# The sanitizer defaults to none: the fuzzed code is safe Rust (panics are what we hunt). Measured
+# on this project's 2-core machines: ASan made the cold build 23 min instead of 14 (both under
+# load), each input 3-10x slower (hash_state 440/s vs 4400/s) and the fuzzer's RSS 500 MB vs 80.
+# Warm (deps built, rotlab changed) the build takes ~30 s; with nothing changed, ~1 s.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -63,10 +67,10 @@ if [[ "$have" != "$CARGO_FUZZ_VERSION" ]]; then
 fi
 
 # --- build ----------------------------------------------------------------------------------------
-# Release (cargo-fuzz's default) with debug assertions and overflow checks (its default too);
-# 16 codegen units instead of cargo-fuzz's 1 make a cold build of the eframe/wgpu tree much
-# faster on 2 cores for a small cost per input.
-FUZZ_FLAGS=(--release --debug-assertions --sanitizer "$SANITIZER" --codegen-units 16)
+# Release (-O) with debug assertions and overflow checks (-a), as the debug-build tests see them;
+# 16 codegen units instead of cargo-fuzz's release default of 1 make a cold build of the
+# eframe/wgpu tree much faster on 2 cores, at some cost per input (less cross-crate inlining).
+FUZZ_FLAGS=(-O -a -s "$SANITIZER" --codegen-units 16)
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d "${TMPDIR:-/tmp}/rotlab-xdg.XXXXXX")}"
 mkdir -p "$LOG_DIR"
 log "cargo +$TOOLCHAIN fuzz build ${FUZZ_FLAGS[*]}"
@@ -86,7 +90,8 @@ for t in "${TARGETS[@]}"; do
   tlog="$LOG_DIR/$t.log"
   stamp="$LOG_DIR/.$t.start"
   touch "$stamp"
-  lf_args=(-max_total_time="$SECONDS_PER_TARGET" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1)
+  lf_args=(-max_total_time="$SECONDS_PER_TARGET" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
+    -dict="$ROOT/fuzz/dict/rotlab.dict")
   [[ "$JOBS" -gt 1 ]] && lf_args+=(-fork="$JOBS" -ignore_crashes=0)
   log "$t: ${SECONDS_PER_TARGET} s (libFuzzer log: ${tlog#"$ROOT"/})"
   t1=$SECONDS
@@ -124,7 +129,7 @@ for t in "${TARGETS[@]}"; do
     grep -v -E '^#[0-9]+\s+(NEW|REDUCE|pulse|INITED)' "$tlog" | tail -40
     echo "-----"
     log "$t: $why"
-    log "reproduce: cargo +$TOOLCHAIN fuzz run -s $SANITIZER $t $crash"
+    log "reproduce: cargo +$TOOLCHAIN fuzz run ${FUZZ_FLAGS[*]} $t ${crash#"$ROOT"/}"
   fi
 done
 

@@ -1,20 +1,26 @@
 #!/usr/bin/env bash
 # Build the rotlab web page into a self-contained dist/ (relative paths: serve it from any
-# sub-path). Two bundles, as wgpu's own run-wasm does; web/loader.js downloads only one:
-#   rotlab.js / rotlab_bg.wasm                WebGPU only (`--no-default-features`: no wgpu-core,
-#                                             naga, glow), for browsers whose navigator.gpu
-#                                             gives an adapter
-#   rotlab-webgl.js / rotlab-webgl_bg.wasm    WebGPU + WebGL2 fallback (`--features webgl`)
-# Both build into the one target dir (the feature change rebuilds wgpu, egui-wgpu, eframe and
-# rotlab; each keeps its own artifacts, so a rebuild of an unchanged bundle is a no-op).
+# sub-path). Three bundles (the first two as wgpu's own run-wasm does); web/loader.js downloads
+# only one:
+#   rotlab.js / rotlab_bg.wasm          WebGPU only (`--no-default-features`: no wgpu-core, naga,
+#                                       glow) with WebAssembly SIMD: navigator.gpu gives an adapter
+#   rotlab-webgl.js / …_bg.wasm         WebGPU + WebGL2 (`--features webgl`) with SIMD: the rest
+#   rotlab-webgl-nosimd.js / …_bg.wasm  the same without SIMD, for browsers without it (Safari <
+#                                       16.4): every browser that ran the page before still does
+# SIMD (`-Ctarget-feature=+simd128`) matters for size: without it epaint's glyph rasterizer
+# (vello_cpu on fearless_simd) compiles its wide-vector code as scalar fallbacks, ~2 MB of wasm.
+# All build into the one target dir: each feature/flag combination keeps its own dependency
+# artifacts, but the rotlab cdylib itself (one file name for all) is recompiled and re-linked
+# whenever the previous build was another bundle, so even a no-change run takes ~30 s.
 #
 #   bash web/build.sh                 build dist/
 #   bash web/build.sh --serve [PORT]  build, then serve dist/ on http://127.0.0.1:PORT/ (default 8080)
 #
 # Installs what is missing: the wasm32-unknown-unknown target, and wasm-bindgen-cli at exactly
 # the version of the `wasm-bindgen` crate in Cargo.lock (the two must match). No wasm-opt:
-# Debian's binaryen breaks the output (see shared/notes/platform.md).
-# Idempotent; quick when nothing changed (cargo's no-op build, wasm-bindgen skipped by a stamp).
+# Debian's binaryen breaks the output (see shared/notes/platform.md), and npm's binaryen 132
+# (-Oz, -Os) cuts raw size ~11 % but makes the gzip ~3 % larger (measured on the WebGPU bundle).
+# Idempotent (wasm-bindgen is skipped by a stamp when its input is unchanged).
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -36,7 +42,7 @@ while [[ $# -gt 0 ]]; do
       if [[ $# -gt 1 && "$2" =~ ^[0-9]+$ ]]; then port="$2"; shift; fi
       ;;
     -h|--help)
-      sed -n '2,17p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+      sed -n '2,22p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
       exit 0
       ;;
     *) die "unknown argument: $1 (try --help)" ;;
@@ -96,23 +102,38 @@ TARGET_DIR="${TARGET_DIR:-${CARGO_TARGET_DIR:-$ROOT/target}}"
 CRATE="$(awk -F'"' '/^name = / { print $2; exit }' Cargo.toml)"
 WASM_IN="$TARGET_DIR/$TARGET/$PROFILE/${CRATE//-/_}.wasm"
 
-# name (wasm-bindgen --out-name) and cargo feature flags of each bundle.
-BUNDLES=(rotlab rotlab-webgl)
+# Each bundle: name (wasm-bindgen --out-name), cargo feature flags, WebAssembly SIMD or not.
+BUNDLES=(rotlab rotlab-webgl rotlab-webgl-nosimd)
 declare -A BUNDLE_FEATURES=(
   [rotlab]="--no-default-features"
   [rotlab-webgl]="--no-default-features --features webgl"
+  [rotlab-webgl-nosimd]="--no-default-features --features webgl"
 )
+declare -A BUNDLE_SIMD=([rotlab]=1 [rotlab-webgl]=1 [rotlab-webgl-nosimd]=0)
+# The SIMD flag goes in through the wasm target's rustflags; RUSTFLAGS would override those.
+WASM_RUSTFLAGS_VAR=CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS
+[[ -z "${RUSTFLAGS:-}${CARGO_ENCODED_RUSTFLAGS:-}" ]] ||
+  die "unset RUSTFLAGS / CARGO_ENCODED_RUSTFLAGS (they would drop the per-bundle SIMD flag); use $WASM_RUSTFLAGS_VAR"
+has_simd() { # wasm file: does its target_features section list +simd128?
+  LC_ALL=C grep -qaP '\+\x07simd128' "$1"
+}
 
 build_bundle() { # name: cargo build, then wasm-bindgen into $TARGET_DIR/rotlab-web/bindgen-<name>/
-  local name="$1" t0=$SECONDS
+  local name="$1" t0=$SECONDS rustflags="${!WASM_RUSTFLAGS_VAR:-}"
   local -a features
   read -r -a features <<<"${BUNDLE_FEATURES[$name]}"
-  log "$name: cargo build --lib --target $TARGET --profile $PROFILE ${features[*]}"
-  cargo build --lib --target "$TARGET" --profile "$PROFILE" "${features[@]}"
+  if [[ ${BUNDLE_SIMD[$name]} -eq 1 ]]; then rustflags="${rustflags:+$rustflags }-Ctarget-feature=+simd128"; fi
+  log "$name: $WASM_RUSTFLAGS_VAR='$rustflags' cargo build --lib --target $TARGET --profile $PROFILE ${features[*]}"
+  env "$WASM_RUSTFLAGS_VAR=$rustflags" cargo build --lib --target "$TARGET" --profile "$PROFILE" "${features[@]}"
   log "$name: cargo build took $((SECONDS - t0)) s"
-  # Both bundles share the uplifted $WASM_IN (cargo re-links it on every build, fresh or not):
-  # take it now, before the next bundle's build overwrites it.
+  # All bundles share the uplifted $WASM_IN: take it now, before the next build overwrites it.
   [[ -f "$WASM_IN" ]] || die "cargo did not produce $WASM_IN"
+  if [[ ${BUNDLE_SIMD[$name]} -eq 1 ]] && ! has_simd "$WASM_IN"; then
+    die "$name: built without simd128 (are rustflags overridden in a .cargo/config?)"
+  fi
+  if [[ ${BUNDLE_SIMD[$name]} -eq 0 ]] && has_simd "$WASM_IN"; then
+    die "$name: built with simd128, but it is the bundle for browsers without SIMD ($WASM_RUSTFLAGS_VAR?)"
+  fi
 
   # wasm-bindgen, skipped when its input, version and flags are unchanged.
   local out="$TARGET_DIR/rotlab-web/bindgen-$name" stamp
@@ -131,7 +152,7 @@ build_bundle() { # name: cargo build, then wasm-bindgen into $TARGET_DIR/rotlab-
 
 t_all=$SECONDS
 for b in "${BUNDLES[@]}"; do build_bundle "$b"; done
-log "both bundles built in $((SECONDS - t_all)) s"
+log "${#BUNDLES[@]} bundles built in $((SECONDS - t_all)) s"
 
 # --- assemble dist/ ---------------------------------------------------------------------------
 # Staged in the target dir and swapped in, so a failed build never leaves a half-written dist/.
@@ -143,7 +164,7 @@ cp index.html "$NEW/"
 for b in "${BUNDLES[@]}"; do
   out="$TARGET_DIR/rotlab-web/bindgen-$b"
   cp "$out/$b.js" "$out/${b}_bg.wasm" "$NEW/"
-  # Inline-JS snippets are named by content hash: the two bundles' trees merge without clashes.
+  # Inline-JS snippets are named by content hash: the bundles' trees merge without clashes.
   if [[ -d "$out/snippets" ]]; then cp -R "$out/snippets" "$NEW/"; fi
 done
 # Page assets: everything in web/ except build tooling and docs.
@@ -182,14 +203,14 @@ size_line() { # label, files...
     gz=$((gz + $(gzip -9 -c "$f" | wc -c)))
   done
   awk -v l="$label" -v r="$raw" -v g="$gz" \
-    'BEGIN { printf "[web/build] %-22s %10d bytes raw (%5.2f MB)  %10d bytes gzip (%5.2f MB)\n", l, r, r / 1e6, g, g / 1e6 }'
+    'BEGIN { printf "[web/build] %-30s %10d bytes raw (%5.2f MB)  %10d bytes gzip (%5.2f MB)\n", l, r, r / 1e6, g, g / 1e6 }'
 }
 budget_line() { # label, budget in MB (gzip), files...: what one browser path downloads
   local label="$1" budget="$2" gz=0 f
   shift 2
   for f in "$@"; do gz=$((gz + $(gzip -9 -c "$f" | wc -c))); done
   awk -v l="$label" -v g="$gz" -v b="$budget" 'BEGIN {
-    printf "[web/build] %-22s %5.2f MB gzip, budget %.1f MB: %s\n", l, g / 1e6, b, (g <= b * 1e6 ? "ok" : "OVER")
+    printf "[web/build] %-30s %5.2f MB gzip, budget %.1f MB: %s\n", l, g / 1e6, b, (g <= b * 1e6 ? "ok" : "OVER")
   }'
 }
 mapfile -t all_files < <(find "$DIST" -type f | sort)
@@ -201,6 +222,7 @@ done
 size_line "dist/ total" "${all_files[@]}"
 budget_line "WebGPU path (js+wasm)" 1.2 "$DIST/rotlab.js" "$DIST/rotlab_bg.wasm"
 budget_line "WebGL2 path (js+wasm)" 1.8 "$DIST/rotlab-webgl.js" "$DIST/rotlab-webgl_bg.wasm"
+budget_line "no-SIMD path (js+wasm)" 1.8 "$DIST/rotlab-webgl-nosimd.js" "$DIST/rotlab-webgl-nosimd_bg.wasm"
 
 if [[ $serve -eq 1 ]]; then
   command -v python3 >/dev/null || die "python3 is needed for --serve"

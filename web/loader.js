@@ -2,22 +2,29 @@
 // CSP `default-src 'self'; script-src 'self' 'wasm-unsafe-eval'`).
 //
 // Owns #rotlab-status until the app has started: shows "Loading rotlab…" with download progress,
-// fetches the wasm and imports the JS of one of two bundles (next to index.html, resolved relative
-// to this file, so the page works from any sub-path), then `await init(); await start(canvas)`:
-//   rotlab.js / rotlab_bg.wasm               WebGPU only (smaller), when `navigator.gpu` gives an
-//                                            adapter: the same test wgpu makes before it picks
-//                                            WebGPU over WebGL2, so the choice is the one the
-//                                            WebGL2-capable bundle would make by itself
-//   rotlab-webgl.js / rotlab-webgl_bg.wasm   WebGPU + WebGL2, for everything else
+// fetches the wasm and imports the JS of one of three bundles (next to index.html, resolved
+// relative to this file, so the page works from any sub-path), then
+// `await init(); await start(canvas)`:
+//   rotlab.js / rotlab_bg.wasm                 WebGPU only (smallest), when `navigator.gpu` gives
+//                                              an adapter: the test wgpu itself makes before it
+//                                              picks WebGPU over WebGL2, so this is the choice the
+//                                              WebGL2-capable bundle would make by itself
+//   rotlab-webgl.js / rotlab-webgl_bg.wasm     WebGPU + WebGL2, for everything else
+//   rotlab-webgl-nosimd.js / …_bg.wasm         the same, built without WebAssembly SIMD, for
+//                                              browsers without it (the other two need it)
 // Whatever fails (no WebAssembly, neither WebGPU nor WebGL2, a failed download, `start`
 // rejecting, a crash later on), the page says so in words: never a blank canvas.
 //
 // Page signals (besides the app's own `data-app-ready` / `data-app-panic` / `data-rotlab-state`):
 //   document.body.dataset.appError = "no-wasm" | "no-gpu" | "download" | "start" | "crash"
 
+function bundleFiles(name) {
+  return { name, js: new URL(`../${name}.js`, import.meta.url), wasm: new URL(`../${name}_bg.wasm`, import.meta.url) };
+}
 const BUNDLES = {
-  webgpu: { js: new URL('../rotlab.js', import.meta.url), wasm: new URL('../rotlab_bg.wasm', import.meta.url) },
-  webgl: { js: new URL('../rotlab-webgl.js', import.meta.url), wasm: new URL('../rotlab-webgl_bg.wasm', import.meta.url) },
+  webgpu: bundleFiles('rotlab'),
+  webgl: bundleFiles('rotlab-webgl'),
+  webglNoSimd: bundleFiles('rotlab-webgl-nosimd'),
 };
 const SLOW_START_MS = 20000;
 // A browser whose adapter request never settles gets the WebGL2-capable bundle (which still tries
@@ -109,6 +116,21 @@ function wasmSupport() {
     return 'ok';
   } catch {
     return 'blocked';
+  }
+}
+
+// WebAssembly SIMD (128-bit): a module whose one function uses i8x16.splat and i8x16.popcnt.
+const SIMD_PROBE = Uint8Array.of(
+  0x00, 0x61, 0x73, 0x6d, 0x01, 0x00, 0x00, 0x00, // "\0asm", version 1
+  0x01, 0x05, 0x01, 0x60, 0x00, 0x01, 0x7b, // type section: () -> v128
+  0x03, 0x02, 0x01, 0x00, // function section: one function of type 0
+  0x0a, 0x0a, 0x01, 0x08, 0x00, 0x41, 0x00, 0xfd, 0x0f, 0xfd, 0x62, 0x0b, // code: i32.const 0, i8x16.splat, i8x16.popcnt
+);
+function hasWasmSimd() {
+  try {
+    return WebAssembly.validate(SIMD_PROBE);
+  } catch {
+    return false;
   }
 }
 
@@ -316,8 +338,9 @@ async function main() {
     return;
   }
 
-  const bundleName = webgpu === 'yes' ? 'webgpu' : 'webgl';
-  const bundle = BUNDLES[bundleName];
+  // Every browser with WebGPU has SIMD; the no-SIMD bundle still has WebGPU for any that has not.
+  const simd = hasWasmSimd();
+  const bundle = !simd ? BUNDLES.webglNoSimd : webgpu === 'yes' ? BUNDLES.webgpu : BUNDLES.webgl;
   showLoading('Loading rotlab…');
 
   let wasmSource;
@@ -366,7 +389,7 @@ async function main() {
         'rotlab needs WebGPU or WebGL2. Turning on hardware acceleration in the browser settings, ' +
           'updating the graphics driver, or trying another browser usually helps.',
       ],
-      capabilitySummary(webgpu, webgl2, bundleName),
+      capabilitySummary(webgpu, webgl2, bundle.name),
     );
     return;
   }

@@ -6,7 +6,7 @@
 // Prints one row per figure on stdout as `ROW<TAB>section<TAB>metric<TAB>value<TAB>command`;
 // everything else goes to stderr. Reuses playwright-core from tests/e2e/node_modules.
 //
-//   first-frame  median of ROTLAB_BENCH_LOADS (5) fresh loads: navigation start → the
+//   first-frame  median of ROTLAB_BENCH_LOADS (5) fresh loads: navigation start -> the
 //                `rotlab:first-frame` mark, WebGPU (SwiftShader) and WebGL2
 //   idle         appReady + 1 s, then 5 s with nothing moving: repaints (dataset.frames) and
 //                the page's CPU time (CDP Performance.getMetrics TaskDuration); then the same
@@ -233,8 +233,8 @@ async function soak(browser, base, mode) {
   const mb = (b) => b / 1e6;
   const peakJs = Math.max(...samples.map((s) => s.js));
   err(`soak ${mode}: ${samples.map((s) => `${fmt(mb(s.js), 2)}/${fmt(mb(s.wasm), 1)}`).join(' ')} MB (js/wasm)`);
-  row('6 soak', `browser ${mode} (${ready}) ${fmt(secs, 0)} s animating: JS heap (after GC)`, `${fmt(mb(first.js), 2)} → ${fmt(mb(last.js), 2)} MB (${last.js >= first.js ? '+' : ''}${fmt(mb(last.js - first.js), 2)} MB; peak ${fmt(mb(peakJs), 2)} MB)`, `ROTLAB_BENCH_SOAK_S=${SOAK_S} ${SELF} soak`);
-  row('6 soak', `browser ${mode} (${ready}) ${fmt(secs, 0)} s animating: wasm memory`, Number.isFinite(first.wasm) ? `${fmt(mb(first.wasm), 1)} → ${fmt(mb(last.wasm), 1)} MB (+${fmt(mb(last.wasm - first.wasm), 1)} MB), ${last.frames - first.frames} frames` : 'not reachable', `ROTLAB_BENCH_SOAK_S=${SOAK_S} ${SELF} soak`);
+  row('6 soak', `browser ${mode} (${ready}) ${fmt(secs, 0)} s animating: JS heap (after GC)`, `${fmt(mb(first.js), 2)} -> ${fmt(mb(last.js), 2)} MB (${last.js >= first.js ? '+' : ''}${fmt(mb(last.js - first.js), 2)} MB; peak ${fmt(mb(peakJs), 2)} MB)`, `ROTLAB_BENCH_SOAK_S=${SOAK_S} ${SELF} soak`);
+  row('6 soak', `browser ${mode} (${ready}) ${fmt(secs, 0)} s animating: wasm memory`, Number.isFinite(first.wasm) ? `${fmt(mb(first.wasm), 1)} -> ${fmt(mb(last.wasm), 1)} MB (+${fmt(mb(last.wasm - first.wasm), 1)} MB), ${last.frames - first.frames} frames` : 'not reachable', `ROTLAB_BENCH_SOAK_S=${SOAK_S} ${SELF} soak`);
   await context.close();
 }
 

@@ -51,12 +51,23 @@ const GPU_ERROR_WARNINGS = [
   /\bDevice was lost\b|\bCONTEXT_LOST_WEBGL\b/,
 ];
 
-// web/build.sh writes two bundles; web/loader.js downloads the WebGPU-only one when
-// navigator.gpu gives an adapter, else the WebGL2-capable one (see web/loader.js).
+// web/build.sh writes three bundles; web/loader.js downloads the WebGPU-only one when
+// navigator.gpu gives an adapter, else the WebGL2-capable one, and that one's no-SIMD build when
+// the browser lacks WebAssembly SIMD (see web/loader.js).
 const BUNDLES = {
   webgpu: { js: 'rotlab.js', wasm: 'rotlab_bg.wasm' },
   webgl2: { js: 'rotlab-webgl.js', wasm: 'rotlab-webgl_bg.wasm' },
+  nosimd: { js: 'rotlab-webgl-nosimd.js', wasm: 'rotlab-webgl-nosimd_bg.wasm' },
 };
+
+// The rotlab*.js / *.wasm files the server sent since `from` (an index into server.served).
+function bundleFilesServed(from) {
+  return server.served
+    .slice(from)
+    .map((r) => r.path.slice(r.path.lastIndexOf('/') + 1))
+    .filter((f) => /^rotlab.*\.(js|wasm)$/.test(f))
+    .sort();
+}
 
 const HASH_STATE = 'scene=representations&rot=euler:XYZ:30,40,50';
 
@@ -512,12 +523,8 @@ for (const { backend, args, colorScheme } of [
       assert.equal(sig.appPanic, undefined, `app panicked: ${sig.appPanic}`);
       assert.equal(sig.appError, undefined, `loader reported ${sig.appError}: ${sig.statusText}`);
       assert.equal(sig.appReady, backend, `expected backend ${backend}, app reports ${sig.appReady}`);
-      // Only this backend's bundle came down, not both.
-      const fetched = server.served
-        .slice(servedBefore)
-        .map((r) => r.path.slice(r.path.lastIndexOf('/') + 1))
-        .filter((f) => /^rotlab.*\.(js|wasm)$/.test(f))
-        .sort();
+      // Only this backend's bundle came down, no other.
+      const fetched = bundleFilesServed(servedBefore);
       assert.deepEqual(fetched, [BUNDLES[backend].js, BUNDLES[backend].wasm].sort(), `${backend} downloaded ${fetched}`);
 
       const firstFrame = await page.evaluate(() => {
@@ -821,6 +828,34 @@ describe('loader messages', () => {
     );
     const wasmFetched = server.served.slice(before).some((r) => r.path.endsWith('.wasm'));
     assert.equal(wasmFetched, false, 'the wasm was downloaded although nothing could draw it');
+  });
+
+  test('without WebAssembly SIMD: the no-SIMD bundle starts on WebGL2', async () => {
+    const context = await browser.newContext({ viewport: { width: 400, height: 300 }, deviceScaleFactor: 1 });
+    await context.addInitScript(() => {
+      WebAssembly.validate = () => false; // the loader's SIMD probe fails
+    });
+    const page = await context.newPage();
+    const watcher = watch(page);
+    const before = server.served.length;
+    try {
+      await page.goto(`${server.url}index.html`, { waitUntil: 'load' });
+      await page.waitForFunction(
+        () => document.body.dataset.appError || document.body.dataset.appReady || document.body.dataset.appPanic !== undefined,
+        null,
+        { timeout: READY_TIMEOUT_MS, polling: 100 },
+      );
+      const sig = await bodySignals(page);
+      saveText('e2e-nosimd-console.txt', `${watcher.lines.join('\n')}\n`);
+      assert.equal(sig.appPanic, undefined, `app panicked: ${sig.appPanic}`);
+      assert.equal(sig.appError, undefined, `loader reported ${sig.appError}: ${sig.statusText}`);
+      assert.equal(sig.appReady, 'webgl2');
+      const fetched = bundleFilesServed(before);
+      assert.deepEqual(fetched, [BUNDLES.nosimd.js, BUNDLES.nosimd.wasm].sort(), `downloaded ${fetched}`);
+      assert.deepEqual([...watcher.problems], [], 'console errors');
+    } finally {
+      await context.close();
+    }
   });
 
   test('start() rejects when no adapter and no WebGL2 context', async () => {
