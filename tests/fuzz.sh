@@ -124,6 +124,7 @@ for t in "${TARGETS[@]}"; do
       [[ -n "$why" ]] && break
     done
     [[ -n "$why" ]] || why="exit $rc"
+    why="${why:0:400}"
     results+=("FAIL  $t: exit $rc; $summary; input: $crash")
     echo "----- $t: last lines of ${tlog#"$ROOT"/} -----"
     grep -v -E '^#[0-9]+\s+(NEW|REDUCE|pulse|INITED)' "$tlog" | tail -40

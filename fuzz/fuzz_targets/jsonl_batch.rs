@@ -1,12 +1,16 @@
 //! Fuzzes `rotlab convert -` (JSON Lines batch) in-process with the input as stdin.
 //! Invariants: no panic; exit code 0 or 1 (1 iff some line failed); one output line per
 //! non-blank input line, each a JSON object with that line as "input" and either "wxyz"
-//! (four finite numbers, unit) or "error" (a string).
+//! (four finite numbers, unit, the rotation `parse_rotation` gives) or "error" (a string,
+//! exactly when `parse_rotation` fails).
 #![no_main]
 
 use std::io::Cursor;
 
+use glam::DQuat;
 use libfuzzer_sys::fuzz_target;
+use rotlab::math::is_same_rotation;
+use rotlab::spec::parse_rotation;
 use serde_json::Value;
 
 /// The lines `convert -` reads: split on `\n`, lossy UTF-8, `\r\n` trimmed, blanks skipped.
@@ -44,9 +48,15 @@ fuzz_target!(|data: &[u8]| {
                 assert_eq!(q.len(), 4, "{line}");
                 let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
                 assert!((n - 1.0).abs() < 1e-9, "|wxyz| = {n}: {line}");
+                // The batch agrees with the parser (it never prints a made-up rotation).
+                let p = parse_rotation(input)
+                    .unwrap_or_else(|e| panic!("CLI accepted what the parser rejects ({e}): {line}"));
+                let cli = DQuat::from_xyzw(q[1], q[2], q[3], q[0]);
+                assert!(is_same_rotation(cli, p.quat, 1e-9), "CLI {cli:?} vs parser {:?}: {line}", p.quat);
             }
             (None, Some(e)) => {
                 assert!(e.is_string(), "{line}");
+                assert!(parse_rotation(input).is_err(), "CLI rejected what the parser accepts: {line}");
                 any_error = true;
             }
             _ => panic!("neither wxyz nor error (or both): {line}"),

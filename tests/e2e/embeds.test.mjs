@@ -745,11 +745,11 @@ describe('webgpu', () => {
       const box = await canvasBox(page);
       assertNotBlank(embedPng, box, 'embed mode');
 
-      // The link (top right of the view) opens the same state without embed=1 in a new tab.
+      // The link (under the title, top left) opens the same state without embed=1 in a new tab.
       const popupPromise = context.waitForEvent('page', { timeout: 10_000 }).catch(() => null);
-      await page.mouse.click(box.x + box.width - 62, box.y + 16);
+      await page.mouse.click(box.x + 40, box.y + 36);
       const popup = await popupPromise;
-      assert.ok(popup, 'clicking "open in rotlab" (top right) opened no new tab');
+      assert.ok(popup, 'clicking "open in rotlab" (under the title) opened no new tab');
       await popup.waitForURL(/index\.html#/, { timeout: 10_000 }).catch(() => {});
       const popupUrl = popup.url();
       await popup.close();
@@ -782,9 +782,9 @@ describe('webgpu', () => {
       assert.ok(fullEdge.fraction > 0.9, `full mode: no panel border found (${JSON.stringify(fullEdge)})`);
       assert.ok(embedEdge.fraction < 0.5, `embed mode: a full-height vertical edge at x=${embedEdge.x}: a panel? (${JSON.stringify(embedEdge)})`);
 
-      // The link box (egui: 112×20 at 118 px from the right edge, 6 px down) holds the link alone:
+      // The link box (egui: under the 15 px title, 10 px from the left) holds the link alone:
       // no dark text of the scene drawn under it. (Light theme: the link is blue, labels are dark.)
-      const linkBox = { x: box.x + box.width - 118, y: box.y + 6, width: 112, height: 20 };
+      const linkBox = { x: box.x + 10, y: box.y + 29, width: 84, height: 15 };
       const { x0, y0, x1, y1 } = cropBox(embedPng, linkBox);
       let dark = 0;
       for (let y = y0; y < y1; y++) {
