@@ -48,9 +48,21 @@ pub fn quat_from_rotvec(r: DVec3) -> Option<DQuat> {
     if !r.is_finite() {
         return None;
     }
-    let theta = r.length();
-    let s = 0.5 * sinc(0.5 * theta);
-    Some(DQuat::from_xyzw(r.x * s, r.y * s, r.z * s, (0.5 * theta).cos()))
+    // Scaled length: |r|² overflows for components beyond ~1e154.
+    let m = r.abs().max_element();
+    let theta = if m > 0.0 { m * (r / m).length() } else { 0.0 };
+    if !theta.is_finite() {
+        return None;
+    }
+    if theta < 1.0 {
+        let s = 0.5 * sinc(0.5 * theta);
+        return Some(DQuat::from_xyzw(r.x * s, r.y * s, r.z * s, (0.5 * theta).cos()));
+    }
+    // Large angles: unit axis times sin(θ/2), which stays finite for any finite θ.
+    let n = r / theta;
+    let (sin, cos) = (0.5 * theta).sin_cos();
+    let q = DQuat::from_xyzw(n.x * sin, n.y * sin, n.z * sin, cos);
+    q.is_finite().then(|| q.normalize())
 }
 
 /// Rotation vector `θ n` (radians, `θ ∈ [0, π]`) of a quaternion; zero for the identity.
