@@ -672,16 +672,8 @@ impl Scene for Arcball {
                 );
                 y += size * 1.25;
             }
-            if i == 1 {
-                let stroke = egui::Stroke::new(1.0, to_egui(theme.faint()));
-                let (a, b) = if r.left() > rect.left() + 1.0 {
-                    (r.left_top() - Vec2::new(1.0, 0.0), r.left_bottom() - Vec2::new(1.0, 0.0))
-                } else {
-                    (r.left_top() - Vec2::new(0.0, 1.0), r.right_top() - Vec2::new(0.0, 1.0))
-                };
-                ui.painter().line_segment([a, b], stroke);
-            }
         }
+        crate::ui::viewport::paint_split_lines(ui, &rects, &theme);
         // The loop button, in the view too (embedded pages have no side panel).
         let button_rect =
             Rect::from_min_size(Pos2::new(rect.right() - 132.0, rect.top() + 30.0), Vec2::new(122.0, 22.0));

@@ -420,12 +420,8 @@ impl MatrixDrift {
                 );
                 y -= size + 3.0;
             }
-            if i == 1 {
-                let stroke = egui::Stroke::new(1.0, to_egui(theme.faint()));
-                ui.painter()
-                    .line_segment([r.left_top() - Vec2::new(1.0, 0.0), r.left_bottom() - Vec2::new(1.0, 0.0)], stroke);
-            }
         }
+        crate::ui::viewport::paint_split_lines(ui, &rects, &theme);
         // Step counter over the views (top right; the title sits top left in embed mode).
         let status = format!(
             "step {}  t = {}  dt = {}{}",

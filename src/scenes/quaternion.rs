@@ -813,16 +813,8 @@ impl Scene for Quaternion {
                 FontId::proportional(size),
                 theme.text(),
             );
-            if i == 1 {
-                let stroke = egui::Stroke::new(1.0, to_egui(theme.faint()));
-                let (a, b) = if r.left() > rect.left() + 1.0 {
-                    (r.left_top() - Vec2::new(1.0, 0.0), r.left_bottom() - Vec2::new(1.0, 0.0))
-                } else {
-                    (r.left_top() - Vec2::new(0.0, 1.0), r.right_top() - Vec2::new(0.0, 1.0))
-                };
-                ui.painter().line_segment([a, b], stroke);
-            }
         }
+        crate::ui::viewport::paint_split_lines(ui, &rects, &theme);
         paint_card(ui, card_rect, &lines, &theme, max_size);
     }
 

@@ -539,10 +539,7 @@ impl Scene for Slerp {
             gv.label_offset(at, text, color, Vec2::new(6.0, -6.0), Align2::LEFT_BOTTOM);
         }
         gv.finish(ui);
-        ui.painter().line_segment(
-            [rects[1].left_top() - Vec2::new(1.0, 0.0), rects[1].left_bottom() - Vec2::new(1.0, 0.0)],
-            egui::Stroke::new(1.0, to_egui(theme.faint())),
-        );
+        crate::ui::viewport::paint_split_lines(ui, &rects, &theme);
         self.speed_plot(ui, plot_rect, &theme);
     }
 

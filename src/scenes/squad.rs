@@ -604,14 +604,7 @@ impl Scene for Squad {
             FontId::proportional(if r.width() < 300.0 { 12.0 } else { 14.0 }),
             theme.text(),
         );
-        let stroke = egui::Stroke::new(1.0, to_egui(theme.faint()));
-        if r.left() > rect.left() + 1.0 {
-            ui.painter()
-                .line_segment([r.left_top() - Vec2::new(1.0, 0.0), r.left_bottom() - Vec2::new(1.0, 0.0)], stroke);
-        } else {
-            ui.painter()
-                .line_segment([r.left_top() - Vec2::new(0.0, 1.0), r.right_top() - Vec2::new(0.0, 1.0)], stroke);
-        }
+        crate::ui::viewport::paint_split_lines(ui, &rects, &theme);
         self.speed_plot(ui, Rect::from_min_max(Pos2::new(rect.min.x, split_y), rect.max), &theme);
     }
 

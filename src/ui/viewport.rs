@@ -267,3 +267,16 @@ pub fn split_rect(rect: Rect, n: usize) -> Vec<Rect> {
         })
         .collect()
 }
+
+/// Thin lines between the views of a [`split_rect`] (vertical side by side, horizontal stacked).
+pub fn paint_split_lines(ui: &egui::Ui, rects: &[Rect], theme: &super::Theme) {
+    let stroke = egui::Stroke::new(1.0, super::theme::to_egui(theme.faint()));
+    for w in rects.windows(2) {
+        let (a, b) = if w[1].left() > w[0].left() + 1.0 {
+            (w[1].left_top() - Vec2::new(1.0, 0.0), w[1].left_bottom() - Vec2::new(1.0, 0.0))
+        } else {
+            (w[1].left_top() - Vec2::new(0.0, 1.0), w[1].right_top() - Vec2::new(0.0, 1.0))
+        };
+        ui.painter().line_segment([a, b], stroke);
+    }
+}
