@@ -254,3 +254,13 @@ fn every_valid_form_of_random_rotations_agrees() {
         assert!(is_same_rotation(q_of(&s), q, 1e-12), "{s}");
     }
 }
+
+#[test]
+fn huge_finite_components_are_normalized_not_called_zero() {
+    for spec in ["wxyz:1e308,1e308,0,0", "xyzw:0,0,-1e300,1e300", "axis-angle:1e200,1e200,0,90", "rotvec:1e155,0,0"] {
+        let r = rotlab::spec::rotation::parse_rotation(spec).unwrap_or_else(|e| panic!("{spec}: {e}"));
+        assert!(r.quat.is_finite() && (r.quat.length() - 1.0).abs() < 1e-12, "{spec}: {:?}", r.quat);
+    }
+    let r = rotlab::spec::rotation::parse_rotation("wxyz:1e308,1e308,0,0").expect("parses");
+    assert!((r.quat.w - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-12 && !r.warnings.is_empty());
+}

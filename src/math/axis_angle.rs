@@ -21,11 +21,12 @@ pub struct AxisAngle {
 /// Unit quaternion `(cos(θ/2), sin(θ/2) n)` of a rotation by `angle` radians about `axis`
 /// (any non-zero length; normalized here). `None` if `|axis| < 1e-12` or not finite.
 pub fn quat_from_axis_angle(axis: DVec3, angle: f64) -> Option<DQuat> {
-    let l = axis.length();
+    let l = scaled_length(axis);
     if !l.is_finite() || l < ZERO_NORM_TOL || !angle.is_finite() {
         return None;
     }
-    let n = axis / l;
+    let m = axis.abs().max_element();
+    let n = (axis / m).normalize();
     let (s, c) = (0.5 * angle).sin_cos();
     Some(DQuat::from_xyzw(n.x * s, n.y * s, n.z * s, c))
 }
@@ -42,6 +43,16 @@ pub fn axis_angle_from_quat(q: DQuat) -> AxisAngle {
     AxisAngle { axis: v / vn, angle: 2.0 * vn.atan2(q.w) }
 }
 
+/// `|v|` without overflow for huge finite components (scaled by the largest one); inf only
+/// when the true length exceeds `f64::MAX`.
+pub fn scaled_length(v: DVec3) -> f64 {
+    let m = v.abs().max_element();
+    if m == 0.0 || !m.is_finite() {
+        return if m == 0.0 { 0.0 } else { f64::INFINITY };
+    }
+    m * (v / m).length()
+}
+
 /// Unit quaternion of a rotation vector `r = θ n` (radians); exact near `r = 0`
 /// (uses `sin(θ/2)/θ` in its sinc form). Non-finite input gives `None`.
 pub fn quat_from_rotvec(r: DVec3) -> Option<DQuat> {
@@ -49,8 +60,7 @@ pub fn quat_from_rotvec(r: DVec3) -> Option<DQuat> {
         return None;
     }
     // Scaled length: |r|² overflows for components beyond ~1e154.
-    let m = r.abs().max_element();
-    let theta = if m > 0.0 { m * (r / m).length() } else { 0.0 };
+    let theta = scaled_length(r);
     if !theta.is_finite() {
         return None;
     }

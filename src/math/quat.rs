@@ -57,16 +57,29 @@ pub fn quat_dot(a: DQuat, b: DQuat) -> f64 {
 
 /// Euclidean norm `|q|` in R⁴.
 pub fn quat_norm(q: DQuat) -> f64 {
-    quat_dot(q, q).sqrt()
+    // Scaled by the largest component, so huge finite components do not overflow to inf.
+    let m = q.x.abs().max(q.y.abs()).max(q.z.abs()).max(q.w.abs());
+    if m == 0.0 || !m.is_finite() {
+        return if m == 0.0 { 0.0 } else { f64::INFINITY };
+    }
+    let s = DQuat::from_xyzw(q.x / m, q.y / m, q.z / m, q.w / m);
+    m * quat_dot(s, s).sqrt()
 }
 
 /// `q / |q|`, or `None` when `|q| < 1e-12` or not finite.
 pub fn quat_normalize(q: DQuat) -> Option<DQuat> {
-    let n = quat_norm(q);
-    if !n.is_finite() || n < ZERO_NORM_TOL {
+    let m = q.x.abs().max(q.y.abs()).max(q.z.abs()).max(q.w.abs());
+    if !m.is_finite() || m == 0.0 {
         return None;
     }
-    Some(DQuat::from_xyzw(q.x / n, q.y / n, q.z / n, q.w / n))
+    // Divide by the largest component first: finite for any finite input (and 1/m would
+    // overflow for subnormal m).
+    let s = DQuat::from_xyzw(q.x / m, q.y / m, q.z / m, q.w / m);
+    let ns = quat_dot(s, s).sqrt();
+    if m * ns < ZERO_NORM_TOL {
+        return None;
+    }
+    Some(quat_scale(s, 1.0 / ns))
 }
 
 /// Scales all four components by `s`.

@@ -281,7 +281,7 @@ pub fn parse_rotation_with(s: &str, opts: &ParseOptions) -> Result<ParsedRotatio
         "axis-angle" => {
             let n: [f64; 4] = parse_numbers(body, "axis-angle", "X,Y,Z,DEG")?;
             let axis = DVec3::new(n[0], n[1], n[2]);
-            let l = axis.length();
+            let l = crate::math::scaled_length(axis);
             if !l.is_finite() || l < ZERO_NORM_TOL {
                 return Err(err(
                     "axis-angle axis",
@@ -411,7 +411,10 @@ pub fn format_number(x: f64) -> String {
     }
     let ax = x.abs();
     if !(1e-6..1e15).contains(&ax) {
-        return format_number_sci(x);
+        let short = format_number_sci(x);
+        // Rounding near f64::MAX can overflow on re-parse (1.79e308 → "1.8e308" = inf): fall
+        // back to Rust's shortest round-trip form there.
+        return if short.parse::<f64>().is_ok_and(f64::is_finite) { short } else { format!("{x:e}") };
     }
     let mag = ax.log10().floor() as i32;
     let prec = (5 - mag).max(0) as usize;
