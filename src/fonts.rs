@@ -1,6 +1,6 @@
 //! The app's fonts: subsets of the fonts egui shipped by default, cut to the glyphs rotlab can
-//! show (see `src/fonts/subset.py`), instead of egui's `default_fonts` (~0.7 MB of TTF in the
-//! wasm bundle).
+//! show, without hinting bytecode (see `src/fonts/subset.py`), instead of egui's `default_fonts`
+//! (~0.7 MB of TTF in the wasm bundle).
 //!
 //! Same families as egui's defaults, so text looks the same: proportional text in Ubuntu Light,
 //! monospace in Hack with Ubuntu Light behind it. DejaVu Sans comes next in both and only holds
@@ -13,7 +13,8 @@ use std::sync::Arc;
 
 /// Ubuntu Light 0.83, cut to rotlab's glyphs (Ubuntu Font Licence 1.0: renamed "derivative rotlab").
 pub const UBUNTU_LIGHT: &[u8] = include_bytes!("fonts/Ubuntu-Light-derivative-rotlab.ttf");
-/// Hack 3.003 Regular, cut to rotlab's glyphs (MIT + Bitstream Vera licence).
+/// Hack 3.003 Regular, cut to ASCII, Latin-1 and the app's own characters (MIT + Bitstream Vera
+/// licence); other symbols in monospace text come from the two fonts behind it.
 pub const HACK: &[u8] = include_bytes!("fonts/Hack-Regular-subset-rotlab.ttf");
 /// DejaVu Sans 2.37, only the symbols Ubuntu Light lacks (Bitstream Vera + Arev licences).
 pub const DEJAVU_SANS: &[u8] = include_bytes!("fonts/DejaVuSans-subset-rotlab.ttf");

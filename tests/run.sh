@@ -9,7 +9,8 @@
 #   test     cargo test --no-fail-fast (math, naga shader validation, lavapipe golden renders)
 #   wasm     bash web/build.sh (dist/)
 #   e2e      tests/e2e: headless Chromium, WebGPU and WebGL2 runs against dist/
-#   desktop  xvfb-run: target/debug/rotlab must keep its window up for 8 s; screenshot
+#   desktop  xvfb-run: target/debug/rotlab must keep its window up for 8 s; screenshot; with no
+#            GPU adapter it must exit 1 with a clear message
 #   fuzz     bash tests/fuzz.sh: cargo-fuzz, each target ROTLAB_FUZZ_SECONDS (30) s; any crash fails
 #
 # ROTLAB_SKIP=e2e,desktop skips suites (comma or space separated) for quick local runs.
@@ -200,6 +201,23 @@ desktop_suite() {
     echo "FAIL: the screen looks blank ($colours colours)"
     return 1
   fi
+
+  # Fault: no GPU adapter (a backend this build lacks, and Vulkan with no driver). The app must
+  # exit 1 with a message that says what to install, within seconds, and never panic.
+  local out
+  for env_case in "WGPU_BACKEND=dx12" "WGPU_BACKEND=vulkan VK_ICD_FILENAMES=/nonexistent/icd.json"; do
+    set +e
+    # shellcheck disable=SC2086 # env_case is a list of VAR=value words
+    out="$(env $env_case xvfb-run -a -s "-screen 0 640x480x24" timeout -k 5 30 "$bin" 2>&1)"
+    rc=$?
+    set -e
+    echo "no adapter ($env_case): exit $rc; $(grep '^rotlab:' <<<"$out" | head -1)"
+    if [[ $rc -ne 1 ]] || grep -q 'panicked' <<<"$out" || ! grep -q 'apt-get install mesa-vulkan-drivers' <<<"$out"; then
+      echo "FAIL: with no adapter ($env_case) rotlab should say what to install and exit 1:"
+      echo "$out" | tail -20
+      return 1
+    fi
+  done
 }
 if wanted desktop; then run_suite desktop desktop_suite; else skip_note desktop; fi
 # Nightly + cargo-fuzz (installed by the script if missing); builds into fuzz/target.

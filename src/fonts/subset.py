@@ -7,7 +7,10 @@ Inputs: egui's own copies of Ubuntu-Light and Hack (the epaint_default_fonts 0.3
 ~/.cargo/registry: the fonts rotlab showed before the cut, so looks stay identical) and Debian's
 DejaVu Sans (fonts-dejavu-core) as the fallback for the symbols Ubuntu Light lacks (← → ∈ ‖ ᵀ ⊥ …).
 
-Only glyphs are dropped: outlines, metrics, hinting and OpenType layout features stay as they are.
+Glyphs and the TrueType hinting instructions are dropped (about 58 KB gzip of the page's
+1.2 MB budget: Hack and Ubuntu carry heavy bytecode); outlines, metrics and OpenType layout
+features stay as they are. Without bytecode egui's rasterizer (skrifa) falls back to its
+autohinter, which rendered the scenes' text as legibly in the golden images.
 Every non-ASCII character in src/ is checked against the result (the script fails on a gap), and
 src/fonts.rs has a test that lays all of them out with MissingGlyphPolicy::Panic.
 
@@ -68,6 +71,16 @@ def app_chars():
     return chars
 
 
+def wanted_mono():
+    """Hack, the monospace face (numbers, matrices, code, spec fields: ASCII text), keeps Basic
+    Latin, Latin-1 and what the app prints; anything else falls back to Ubuntu / DejaVu glyphs
+    (src/fonts.rs lists all three in both families). About 9 KB gzip less than the full margin."""
+    cps = set(range(0x20, 0x7F)) | set(range(0xA0, 0x100))
+    cps.update(ord(c) for c in EXTRA)
+    cps.update(ord(c) for c in app_chars())
+    return cps
+
+
 def wanted():
     cps = set()
     for lo, hi in RANGES:
@@ -84,9 +97,10 @@ def cut(src, dst, unicodes, names):
     opts.name_IDs = ["*"]
     opts.name_languages = [0x0409]
     opts.notdef_outline = True  # a missing glyph stays a visible box, not a gap
-    opts.hinting = True  # egui hints glyphs (TextOptions::font_hinting): keep the instructions
-    # hdmx stays (skrifa's hinted advances read it); VDMX (GDI only), TTFA, DSIG go.
-    opts.drop_tables += ["TTFA", "DSIG", "VDMX", "FFTM"]
+    # No bytecode: skrifa autohints instead (see the top). hdmx, VDMX (hinted advances, GDI),
+    # TTFA, DSIG go too.
+    opts.hinting = False
+    opts.drop_tables += ["TTFA", "DSIG", "VDMX", "FFTM", "hdmx"]
     font = subset.load_font(src, opts)
     s = subset.Subsetter(opts)
     s.populate(unicodes=unicodes)
@@ -110,7 +124,7 @@ def read(path):
 def main():
     cps = wanted()
     ufl = read(os.path.join(HERE, "UFL.txt"))
-    note = "Subset for rotlab (glyphs the app can show; outlines, metrics and hinting unchanged)."
+    note = "Subset for rotlab (glyphs the app can show, no hinting bytecode; outlines and metrics unchanged)."
     out = {}
     ubuntu = "Ubuntu Light derivative rotlab"
     out["ubuntu"] = cut(os.path.join(EGUI_FONTS, "Ubuntu-Light.ttf"),
@@ -121,7 +135,7 @@ def main():
         13: ufl, 14: "https://ubuntu.com/legal/font-licence", 16: None, 17: None,
     })
     out["hack"] = cut(os.path.join(EGUI_FONTS, "Hack-Regular.ttf"),
-                      os.path.join(HERE, "Hack-Regular-subset-rotlab.ttf"), cps, {
+                      os.path.join(HERE, "Hack-Regular-subset-rotlab.ttf"), wanted_mono(), {
         10: "Hack 3.003, modified: " + note,
     })
     # DejaVu fills in what Ubuntu Light lacks: last in both families (proportional text must not

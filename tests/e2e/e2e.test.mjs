@@ -754,6 +754,103 @@ for (const { backend, args, colorScheme } of [
         `locked gimbal has ${nLocked} warning-coloured pixels, not > 5x the unlocked ${nUnlocked} (#${GIMBAL_UNLOCKED})`,
       );
     });
+
+    // Faults: the canvas squeezed to 0×0 and 1×1, and hidden and shown (as an iframe or a
+    // minimised window is): no panic, no GPU validation error, and the scene draws again after.
+    test('canvas 0x0, 1x1, hidden and shown: no panic, still draws', async () => {
+      assert.ok(box, 'the app did not start');
+      const firstProblem = watcher.problems.length;
+      const framesBefore = Number((await bodySignals(page)).frames ?? 0);
+      for (const css of ['width: 0px; height: 0px', 'display: none', 'width: 1px; height: 1px', '']) {
+        await page.evaluate((c) => {
+          document.getElementById('rotlab-canvas').style.cssText = c;
+        }, css);
+        await settle(page, 300);
+        const sig = await bodySignals(page);
+        assert.equal(sig.appPanic, undefined, `app panicked with canvas style "${css}": ${sig.appPanic}`);
+      }
+      await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+      await settle(page);
+      const sig = await bodySignals(page);
+      assert.ok(Number(sig.frames ?? 0) > framesBefore, `no frame drawn after the resizes (frames ${sig.frames})`);
+      const png = await screenshot(page, `e2e-${backend}-after-resizes.png`);
+      assertNotBlank(png, box, 'after 0x0, 1x1 and hide/show');
+      const problems = watcher.problems.slice(firstProblem);
+      assert.deepEqual(problems, [], `problems during the resizes:\n${problems.join('\n')}`);
+    });
+
+    // A high-DPI screen: the drawing buffer is 2x the CSS size and the scene draws. The browser
+    // runs at a real scale factor (--force-device-scale-factor, no viewport emulation): CDP's
+    // emulated DPR reports devicePixelContentBoxSize in CSS px, and its DPR changes do not fire
+    // the `(resolution)` media query that eframe listens to, so a DPR *change* is left to the
+    // egui-side test in tests/app_state.rs.
+    test('device pixel ratio 2: a 2x drawing buffer, and the scene draws', async () => {
+      assert.ok(box, 'the app did not start');
+      const hiBrowser = await launch([...args, '--force-device-scale-factor=2', `--window-size=${VIEWPORT.width},${VIEWPORT.height}`]);
+      try {
+        const hi = await (await hiBrowser.newContext({ viewport: null, colorScheme })).newPage();
+        const hiWatcher = watch(hi);
+        await hi.goto(`${server.url}index.html#${GIMBAL_LOCKED}`, { waitUntil: 'load' });
+        await hi.waitForFunction(
+          () => document.body.dataset.appReady || document.body.dataset.appPanic !== undefined,
+          null,
+          { timeout: READY_TIMEOUT_MS, polling: 100 },
+        );
+        const g = await pollUntil(
+          async () => {
+            const r = await hi.evaluate(() => {
+              const c = document.getElementById('rotlab-canvas');
+              const b = c.getBoundingClientRect();
+              return {
+                x: b.x,
+                y: b.y,
+                width: b.width,
+                height: b.height,
+                bufW: c.width,
+                bufH: c.height,
+                dpr: devicePixelRatio,
+                panic: document.body.dataset.appPanic,
+              };
+            });
+            return { ok: r.panic !== undefined || (r.dpr === 2 && Math.abs(r.bufW - 2 * r.width) <= 2), ...r };
+          },
+          10_000,
+          'a drawing buffer of twice the canvas CSS width',
+        );
+        assert.equal(g.panic, undefined, `app panicked at DPR 2: ${g.panic}`);
+        await settle(hi);
+        const png = await screenshot(hi, `e2e-${backend}-dpr2.png`);
+        const k = png.width / VIEWPORT.width; // screenshot pixels per CSS px
+        assertNotBlank(png, { x: k * g.x, y: k * g.y, width: k * g.width, height: k * g.height }, 'DPR 2');
+        log(`${backend}: DPR 2: buffer ${g.bufW}x${g.bufH} for a ${g.width}x${g.height} CSS px canvas`);
+        assert.deepEqual(hiWatcher.problems, [], `DPR 2 page reported problems:\n${hiWatcher.problems.join('\n')}`);
+      } finally {
+        await hiBrowser.close().catch(() => {});
+      }
+    });
+
+    if (backend === 'webgpu') {
+      // Fault: the GPU process dies (CDP Browser.crashGpuProcess, as chrome://gpucrash does), so the page's WebGPU device is lost.
+      // The page must say so in words (and never panic), not leave a dead canvas.
+      test('GPU device lost: the page says so', async () => {
+        assert.ok(box, 'the app did not start');
+        const cdp = await browser.newBrowserCDPSession();
+        await cdp.send('Browser.crashGpuProcess');
+        await cdp.detach().catch(() => {});
+        const seen = await pollUntil(
+          async () => {
+            const sig = await bodySignals(page);
+            const lost = sig.gpuLost !== undefined;
+            return { ok: lost && !sig.statusHidden, lost, status: sig.statusText, panic: sig.appPanic };
+          },
+          20_000,
+          'the device-lost message in #rotlab-status',
+        );
+        log(`${backend}: after a GPU process crash the page says: ${seen.status}`);
+        assert.match(seen.status ?? '', /graphics device was lost/i);
+        assert.equal(seen.panic, undefined, 'the app panicked on device loss');
+      });
+    }
   });
 }
 
