@@ -430,6 +430,14 @@ async function pollUntil(fn, timeoutMs, what) {
   }
 }
 
+// Resolves once the app in `page` has started (or panicked: callers check appPanic).
+function appStarted(page) {
+  return page.waitForFunction(() => document.body.dataset.appReady || document.body.dataset.appPanic !== undefined, null, {
+    timeout: READY_TIMEOUT_MS,
+    polling: 100,
+  });
+}
+
 function bodySignals(page) {
   return page.evaluate(() => {
     const status = document.getElementById('rotlab-status');
@@ -636,11 +644,7 @@ for (const { backend, args, colorScheme } of [
         const deepWatcher = watch(deep);
         try {
           await deep.goto(`${server.url}index.html#scene=gimbal&rot=${rot}`, { waitUntil: 'load' });
-          await deep.waitForFunction(
-            () => document.body.dataset.appReady || document.body.dataset.appPanic !== undefined,
-            null,
-            { timeout: READY_TIMEOUT_MS, polling: 100 },
-          );
+          await appStarted(deep);
           const seen = await pollUntil(
             async () => {
               const sig = await bodySignals(deep);
@@ -759,6 +763,8 @@ for (const { backend, args, colorScheme } of [
     // minimised window is): no panic, no GPU validation error, and the scene draws again after.
     test('canvas 0x0, 1x1, hidden and shown: no panic, still draws', async () => {
       assert.ok(box, 'the app did not start');
+      // The scene tab opened since is in front; a background tab gets no frames (nor screenshots).
+      await page.bringToFront();
       const firstProblem = watcher.problems.length;
       const framesBefore = Number((await bodySignals(page)).frames ?? 0);
       for (const css of ['width: 0px; height: 0px', 'display: none', 'width: 1px; height: 1px', '']) {
@@ -791,11 +797,7 @@ for (const { backend, args, colorScheme } of [
         const hi = await (await hiBrowser.newContext({ viewport: null, colorScheme })).newPage();
         const hiWatcher = watch(hi);
         await hi.goto(`${server.url}index.html#${GIMBAL_LOCKED}`, { waitUntil: 'load' });
-        await hi.waitForFunction(
-          () => document.body.dataset.appReady || document.body.dataset.appPanic !== undefined,
-          null,
-          { timeout: READY_TIMEOUT_MS, polling: 100 },
-        );
+        await appStarted(hi);
         const g = await pollUntil(
           async () => {
             const r = await hi.evaluate(() => {

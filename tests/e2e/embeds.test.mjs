@@ -673,13 +673,21 @@ describe('webgpu', () => {
     const { page, watcher, done } = await openPage(browser, 'keyboard', `${server.url}index.html#${start}`);
     try {
       await waitReady(page, 'keyboard');
-      // One key, then wait until egui has laid out a frame for it (text-edit keys may not repaint).
+      // One key, then wait until egui has laid out the frames for it: the first new frame (up to
+      // 3 s: software WebGPU in headless Chromium takes 0.2–0.7 s to show a frame after a key),
+      // then until no frame has come for 250 ms. A key that needs no repaint costs the 3 s.
+      const frames = async () => Number((await dataset(page)).frames || 0);
       const press = async (key) => {
-        const before = Number((await dataset(page)).frames || 0);
+        const before = await frames();
         await page.keyboard.press(key);
         const t = Date.now();
-        while (Date.now() - t < 400 && Number((await dataset(page)).frames || 0) < before + 1) await sleep(20);
-        await sleep(50);
+        let n = before;
+        while (Date.now() - t < 3_000 && (n = await frames()) === before) await sleep(20);
+        for (let quiet = Date.now(); n > before && Date.now() - quiet < 250 && Date.now() - t < 6_000; ) {
+          await sleep(25);
+          const m = await frames();
+          if (m !== n) [n, quiet] = [m, Date.now()];
+        }
         return (await dataset(page)).rotlabState;
       };
       const report = [];
