@@ -71,19 +71,16 @@ def app_chars():
     return chars
 
 
-def wanted_mono():
-    """Hack, the monospace face (numbers, matrices, code, spec fields: ASCII text), keeps Basic
-    Latin, Latin-1 and what the app prints; anything else falls back to Ubuntu / DejaVu glyphs
-    (src/fonts.rs lists all three in both families). About 9 KB gzip less than the full margin."""
-    cps = set(range(0x20, 0x7F)) | set(range(0xA0, 0x100))
-    cps.update(ord(c) for c in EXTRA)
-    cps.update(ord(c) for c in app_chars())
-    return cps
+# Hack, the monospace face (numbers, matrices, code, spec fields: ASCII text), keeps only Basic
+# Latin, Latin-1 and what the app prints; anything else falls back to Ubuntu / DejaVu glyphs
+# (src/fonts.rs lists all three in both families). About 9 KB gzip less than the full margin.
+MONO_RANGES = [(0x0020, 0x007E), (0x00A0, 0x00FF)]
 
 
-def wanted():
+def wanted(ranges=RANGES):
+    """The code points of `ranges`, EXTRA, and every non-ASCII character in src/."""
     cps = set()
-    for lo, hi in RANGES:
+    for lo, hi in ranges:
         cps.update(range(lo, hi + 1))
     cps.update(ord(c) for c in EXTRA)
     cps.update(ord(c) for c in app_chars())
@@ -135,7 +132,7 @@ def main():
         13: ufl, 14: "https://ubuntu.com/legal/font-licence", 16: None, 17: None,
     })
     out["hack"] = cut(os.path.join(EGUI_FONTS, "Hack-Regular.ttf"),
-                      os.path.join(HERE, "Hack-Regular-subset-rotlab.ttf"), wanted_mono(), {
+                      os.path.join(HERE, "Hack-Regular-subset-rotlab.ttf"), wanted(MONO_RANGES), {
         10: "Hack 3.003, modified: " + note,
     })
     # DejaVu fills in what Ubuntu Light lacks: last in both families (proportional text must not

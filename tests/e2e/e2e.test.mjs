@@ -832,8 +832,9 @@ for (const { backend, args, colorScheme } of [
     });
 
     if (backend === 'webgpu') {
-      // Fault: the GPU process dies (CDP Browser.crashGpuProcess, as chrome://gpucrash does), so the page's WebGPU device is lost.
-      // The page must say so in words (and never panic), not leave a dead canvas.
+      // Fault: the GPU process dies (CDP Browser.crashGpuProcess, as chrome://gpucrash does), so
+      // the page's WebGPU device is lost. The page must say so in words (and never panic), not
+      // leave a dead canvas.
       test('GPU device lost: the page says so', async () => {
         assert.ok(box, 'the app did not start');
         const cdp = await browser.newBrowserCDPSession();
