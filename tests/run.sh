@@ -12,6 +12,7 @@
 #   desktop  xvfb-run: target/debug/rotlab must keep its window up for 8 s; screenshot; with no
 #            GPU adapter it must exit 1 with a clear message
 #   fuzz     bash tests/fuzz.sh: cargo-fuzz, each target ROTLAB_FUZZ_SECONDS (30) s; any crash fails
+#   actions  actionlint on .github/workflows (go-installs actionlint v1.7.12 if missing)
 #
 # ROTLAB_SKIP=e2e,desktop skips suites (comma or space separated) for quick local runs.
 # Screenshots and per-suite logs go to tests/artifacts/ (gitignored).
@@ -24,7 +25,7 @@ ARTIFACTS="$ROOT/tests/artifacts"
 LOGS="$ARTIFACTS/logs"
 mkdir -p "$LOGS"
 
-ALL_SUITES=(fmt clippy test wasm e2e desktop fuzz)
+ALL_SUITES=(fmt clippy test wasm e2e desktop fuzz actions)
 APT_PACKAGES_TEST=(mesa-vulkan-drivers libvulkan1)
 APT_PACKAGES_E2E=(chromium mesa-vulkan-drivers libvulkan1)
 APT_PACKAGES_DESKTOP=(xvfb xauth imagemagick mesa-vulkan-drivers libvulkan1)
@@ -222,6 +223,36 @@ desktop_suite() {
 if wanted desktop; then run_suite desktop desktop_suite; else skip_note desktop; fi
 # Nightly + cargo-fuzz (installed by the script if missing); builds into fuzz/target.
 if wanted fuzz; then run_suite fuzz bash tests/fuzz.sh; else skip_note fuzz; fi
+
+# GitHub workflow lint. actionlint is a Go module: `go install` it (go from PATH or /usr/local/go)
+# into $(go env GOPATH)/bin when no actionlint of that version is found. shellcheck/pyflakes
+# checks of run: blocks only if those tools are installed.
+ACTIONLINT_VERSION=1.7.12
+actions_suite() {
+  local lint="" go_bin="" c
+  for c in "$(command -v actionlint || true)" "$HOME/go/bin/actionlint"; do
+    if [[ -n "$c" && -x "$c" ]] && "$c" -version 2>/dev/null | head -1 | grep -qx "v$ACTIONLINT_VERSION"; then
+      lint="$c"
+      break
+    fi
+  done
+  if [[ -z "$lint" ]]; then
+    for c in "$(command -v go || true)" /usr/local/go/bin/go; do
+      if [[ -n "$c" && -x "$c" ]]; then go_bin="$c"; break; fi
+    done
+    [[ -n "$go_bin" ]] || { echo "FAIL: actionlint is missing and so is Go (https://go.dev/dl/) to install it"; return 1; }
+    echo "installing actionlint v$ACTIONLINT_VERSION with $go_bin"
+    "$go_bin" install "github.com/rhysd/actionlint/cmd/actionlint@v$ACTIONLINT_VERSION"
+    lint="$("$go_bin" env GOPATH)/bin/actionlint"
+  fi
+  local -a opts=()
+  command -v shellcheck >/dev/null || opts+=(-shellcheck=)
+  command -v pyflakes >/dev/null || opts+=(-pyflakes=)
+  echo "$lint ${opts[*]}"
+  "$lint" "${opts[@]}" .github/workflows/*.yml
+  echo "actionlint: $(ls .github/workflows/*.yml | wc -l) workflows clean"
+}
+if wanted actions; then run_suite actions actions_suite; else skip_note actions; fi
 
 # --- summary ------------------------------------------------------------------------------------
 passed=0

@@ -1,0 +1,70 @@
+# The README's test command, `bash tests/run.sh`, on a fresh Debian 12 (what it is written for:
+# it apt-installs Chromium, lavapipe and Xvfb itself, and installs the wasm and fuzz tooling).
+name: ci
+
+on:
+  push:
+  pull_request:
+  workflow_dispatch:
+
+permissions:
+  contents: read
+
+concurrency:
+  group: ci-${{ github.ref }}
+  cancel-in-progress: true
+
+jobs:
+  test:
+    runs-on: ubuntu-24.04
+    container: debian:12
+    timeout-minutes: 120
+    env:
+      CARGO_TERM_COLOR: always
+    steps:
+      # What a bare debian:12 image lacks before tests/run.sh can take over (git for checkout,
+      # a C toolchain for linking, curl for rustup).
+      - name: Base packages
+        run: |
+          apt-get update
+          DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
+            ca-certificates curl git build-essential pkg-config python3 python3-pip python3-venv
+
+      - uses: actions/checkout@v6
+
+      - name: Rust (stable with rustfmt and clippy)
+        run: |
+          curl -sSf https://sh.rustup.rs | sh -s -- -y --profile minimal --component rustfmt,clippy
+          echo "$HOME/.cargo/bin" >>"$GITHUB_PATH"
+
+      # Debian 12's node is 18; the e2e suite needs >= 20. Go builds actionlint (the lint suite).
+      - uses: actions/setup-node@v6
+        with:
+          node-version: 22
+      - uses: actions/setup-go@v6
+        with:
+          go-version: stable
+          cache: false
+
+      - uses: actions/cache@v5
+        with:
+          path: |
+            ~/.cargo/bin/wasm-bindgen
+            ~/.cargo/bin/cargo-fuzz
+            ~/.cargo/registry/index
+            ~/.cargo/registry/cache
+            ~/go/bin/actionlint
+            target
+          key: ci-${{ runner.os }}-${{ hashFiles('Cargo.lock') }}
+          restore-keys: ci-${{ runner.os }}-
+
+      - name: bash tests/run.sh
+        run: bash tests/run.sh
+
+      - name: Test artifacts (logs, screenshots)
+        if: always()
+        uses: actions/upload-artifact@v6
+        with:
+          name: test-artifacts
+          path: tests/artifacts
+          if-no-files-found: ignore
