@@ -1,8 +1,11 @@
 //! Interpolation of rotations (`f64`, radians inside; "deg per unit t" only in
 //! [`PathSample::angular_speed_deg_per_t`]-style helpers at the edges).
 //!
-//! Parameter `t ∈ [0, 1]`; with K keys, key `i` sits at `t = i/(K−1)`. Angular speed is the
-//! magnitude of the angular velocity `|ω| = 2 |q'|` (for unit `q`), in radians per unit `t`.
+//! Parameter `t ∈ [0, 1]`; with K keys, key `i` sits at `t = i/(K−1)` unless key times are given
+//! ([`RotationPath::with_times`]; then `t` is in the times' unit). Angular speed is the magnitude
+//! of the angular velocity `|ω| = 2 |q'|` (for unit `q`), in radians per unit `t`; angular
+//! acceleration is `|dω/dt|`, radians per unit `t²`. Both are exact (closed forms, or the chain
+//! rule carried through the formulas by [`Jet`]s), never finite differences.
 
 use std::f64::consts::PI;
 
@@ -14,6 +17,7 @@ use super::quat::{
     quat_add, quat_angle_between, quat_conjugate, quat_dot, quat_exp, quat_log, quat_mul, quat_neg, quat_norm,
     quat_normalize, quat_scale,
 };
+use super::spline::{MinAccelSpline, RotationSpline, SplineError, check_times, locate};
 
 /// Interpolation methods offered by the CLI and scenes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -28,14 +32,25 @@ pub enum InterpMethod {
     Euler,
     /// Shoemake's spherical cubic through K keys.
     Squad,
+    /// The C² cubic rotation spline (scipy's `RotationSpline`).
+    Spline,
+    /// The minimum-angular-acceleration curve (a Riemannian cubic spline, natural ends).
+    MinAccel,
 }
 
 impl InterpMethod {
     /// All methods, in CLI order.
-    pub const ALL: [InterpMethod; 5] =
-        [InterpMethod::Slerp, InterpMethod::Nlerp, InterpMethod::Lerp, InterpMethod::Euler, InterpMethod::Squad];
+    pub const ALL: [InterpMethod; 7] = [
+        InterpMethod::Slerp,
+        InterpMethod::Nlerp,
+        InterpMethod::Lerp,
+        InterpMethod::Euler,
+        InterpMethod::Squad,
+        InterpMethod::Spline,
+        InterpMethod::MinAccel,
+    ];
 
-    /// Parses `slerp|nlerp|lerp|euler|squad`.
+    /// Parses `slerp|nlerp|lerp|euler|squad|spline|min-accel`.
     pub fn from_name(s: &str) -> Option<InterpMethod> {
         InterpMethod::ALL.into_iter().find(|m| m.name() == s)
     }
@@ -48,8 +63,260 @@ impl InterpMethod {
             InterpMethod::Lerp => "lerp",
             InterpMethod::Euler => "euler",
             InterpMethod::Squad => "squad",
+            InterpMethod::Spline => "spline",
+            InterpMethod::MinAccel => "min-accel",
         }
     }
+}
+
+/// A scalar with its first and second derivatives along the path parameter (`v`, `dv/dt`,
+/// `d²v/dt²`): forward-mode differentiation, so every rate below is the exact chain rule of the
+/// formula it is computed with.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Jet {
+    /// Value.
+    pub v: f64,
+    /// First derivative.
+    pub d1: f64,
+    /// Second derivative.
+    pub d2: f64,
+}
+
+impl Jet {
+    /// A constant (zero derivatives).
+    pub const fn constant(v: f64) -> Jet {
+        Jet { v, d1: 0.0, d2: 0.0 }
+    }
+
+    /// A parameter moving at constant `rate` (`d2 = 0`).
+    pub const fn var(v: f64, rate: f64) -> Jet {
+        Jet { v, d1: rate, d2: 0.0 }
+    }
+
+    /// `f(self)` given `f`, `f'` and `f''` at `self.v`.
+    pub fn chain(self, f: f64, f1: f64, f2: f64) -> Jet {
+        Jet { v: f, d1: f1 * self.d1, d2: f2 * self.d1 * self.d1 + f1 * self.d2 }
+    }
+
+    /// `sin`.
+    pub fn sin(self) -> Jet {
+        let (s, c) = self.v.sin_cos();
+        self.chain(s, c, -s)
+    }
+
+    /// `cos`.
+    pub fn cos(self) -> Jet {
+        let (s, c) = self.v.sin_cos();
+        self.chain(c, -s, -c)
+    }
+
+    /// `√self` (for `self.v > 0`).
+    pub fn sqrt(self) -> Jet {
+        let r = self.v.sqrt();
+        self.chain(r, 0.5 / r, -0.25 / (r * self.v))
+    }
+
+    /// `atan2(self, x)` (radians).
+    pub fn atan2(self, x: Jet) -> Jet {
+        let y = self;
+        let d = x.v * x.v + y.v * y.v;
+        let n = x.v * y.d1 - y.v * x.d1;
+        let n1 = x.v * y.d2 - y.v * x.d2;
+        let dd = 2.0 * (x.v * x.d1 + y.v * y.d1);
+        Jet { v: y.v.atan2(x.v), d1: n / d, d2: (n1 * d - n * dd) / (d * d) }
+    }
+}
+
+impl std::ops::Add for Jet {
+    type Output = Jet;
+    fn add(self, o: Jet) -> Jet {
+        Jet { v: self.v + o.v, d1: self.d1 + o.d1, d2: self.d2 + o.d2 }
+    }
+}
+
+impl std::ops::Sub for Jet {
+    type Output = Jet;
+    fn sub(self, o: Jet) -> Jet {
+        Jet { v: self.v - o.v, d1: self.d1 - o.d1, d2: self.d2 - o.d2 }
+    }
+}
+
+impl std::ops::Mul for Jet {
+    type Output = Jet;
+    fn mul(self, o: Jet) -> Jet {
+        Jet {
+            v: self.v * o.v,
+            d1: self.d1 * o.v + self.v * o.d1,
+            d2: self.d2 * o.v + 2.0 * self.d1 * o.d1 + self.v * o.d2,
+        }
+    }
+}
+
+impl std::ops::Mul<f64> for Jet {
+    type Output = Jet;
+    fn mul(self, k: f64) -> Jet {
+        Jet { v: self.v * k, d1: self.d1 * k, d2: self.d2 * k }
+    }
+}
+
+impl std::ops::Div for Jet {
+    type Output = Jet;
+    fn div(self, o: Jet) -> Jet {
+        let r = 1.0 / o.v;
+        self * o.chain(r, -r * r, 2.0 * r * r * r)
+    }
+}
+
+/// A quaternion path point with its first and second derivatives (R⁴), see [`Jet`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct QJet {
+    /// Value.
+    pub v: DQuat,
+    /// `dq/dt`.
+    pub d1: DQuat,
+    /// `d²q/dt²`.
+    pub d2: DQuat,
+}
+
+const QZERO: DQuat = DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0);
+
+impl QJet {
+    /// A fixed quaternion.
+    pub const fn constant(q: DQuat) -> QJet {
+        QJet { v: q, d1: QZERO, d2: QZERO }
+    }
+
+    fn comp(self, i: usize) -> Jet {
+        let c = |q: DQuat| match i {
+            0 => q.x,
+            1 => q.y,
+            2 => q.z,
+            _ => q.w,
+        };
+        Jet { v: c(self.v), d1: c(self.d1), d2: c(self.d2) }
+    }
+
+    fn from_comps(x: Jet, y: Jet, z: Jet, w: Jet) -> QJet {
+        QJet {
+            v: DQuat::from_xyzw(x.v, y.v, z.v, w.v),
+            d1: DQuat::from_xyzw(x.d1, y.d1, z.d1, w.d1),
+            d2: DQuat::from_xyzw(x.d2, y.d2, z.d2, w.d2),
+        }
+    }
+
+    /// Hamilton product (product rule).
+    pub fn mul(self, o: QJet) -> QJet {
+        let m = quat_mul;
+        QJet {
+            v: m(self.v, o.v),
+            d1: quat_add(m(self.d1, o.v), m(self.v, o.d1)),
+            d2: quat_add(quat_add(m(self.d2, o.v), quat_scale(m(self.d1, o.d1), 2.0)), m(self.v, o.d2)),
+        }
+    }
+
+    /// Conjugate.
+    pub fn conj(self) -> QJet {
+        QJet { v: quat_conjugate(self.v), d1: quat_conjugate(self.d1), d2: quat_conjugate(self.d2) }
+    }
+
+    /// `self / |self|`; non-finite where `|self| = 0`.
+    pub fn normalize(self) -> QJet {
+        let c = [self.comp(0), self.comp(1), self.comp(2), self.comp(3)];
+        let n2 = c.iter().fold(Jet::constant(0.0), |a, x| a + *x * *x);
+        let inv = Jet::constant(1.0) / n2.sqrt();
+        QJet::from_comps(c[0] * inv, c[1] * inv, c[2] * inv, c[3] * inv)
+    }
+
+    /// `self^u` for a unit `self` (the rotation angle scaled by `u`): `(cos uθ, sin uθ n)` with
+    /// `θ = atan2(|v|, w)`; below `|v|² = 1e-8` a series in `|v|²` keeps the derivatives exact
+    /// through the identity.
+    pub fn pow(self, u: Jet) -> QJet {
+        let (x, y, z, w) = (self.comp(0), self.comp(1), self.comp(2), self.comp(3));
+        let s = x * x + y * y + z * z;
+        let (cos_part, factor) = if s.v < 1e-8 && w.v > 0.0 {
+            // θ² = asin²|v| = s + s²/3 + …; cos uθ and sin uθ / sin θ as series in θ².
+            let th2 = s + s * s * (1.0 / 3.0);
+            let u2 = u * u;
+            let one = Jet::constant(1.0);
+            let c = one - u2 * th2 * 0.5 + u2 * u2 * th2 * th2 * (1.0 / 24.0);
+            let a = one - u2;
+            let f = u * (one + a * th2 * (1.0 / 6.0) + a * (Jet::constant(7.0) - u2 * 3.0) * th2 * th2 * (1.0 / 360.0));
+            (c, f)
+        } else {
+            let n = s.sqrt();
+            let ut = u * n.atan2(w);
+            (ut.cos(), ut.sin() / n)
+        };
+        QJet::from_comps(x * factor, y * factor, z * factor, cos_part)
+    }
+
+    /// World angular velocity `ω = 2 vec(q' q̄)` (per unit t) and its derivative
+    /// `dω/dt = 2 vec(q'' q̄ + q' q̄')` (per unit t²) of a unit path.
+    pub fn motion(self) -> Motion {
+        let vec = |q: DQuat| DVec3::new(q.x, q.y, q.z) * 2.0;
+        let omega = vec(quat_mul(self.d1, quat_conjugate(self.v)));
+        let alpha =
+            vec(quat_add(quat_mul(self.d2, quat_conjugate(self.v)), quat_mul(self.d1, quat_conjugate(self.d1))));
+        Motion { quat: self.v, omega, alpha }
+    }
+}
+
+/// `slerp_raw(a, b, u)` as `a (ā b)^u` on jets. Fixed ends equal to rounding (`|vec(ā b)| <
+/// 1e-15`) give the constant `a`, so equal keys have exactly zero rates.
+pub fn slerp_jet(a: QJet, b: QJet, u: Jet) -> QJet {
+    let c = a.conj().mul(b);
+    let fixed = [a.d1, a.d2, b.d1, b.d2].iter().all(|d| *d == QZERO);
+    if fixed && DVec3::new(c.v.x, c.v.y, c.v.z).length() < 1e-15 {
+        return QJet::constant(a.v);
+    }
+    a.mul(c.pow(u))
+}
+
+/// A rotation on a path with its world angular velocity and angular acceleration.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Motion {
+    /// The rotation (unit, except for the raw chord of [`RotationPath::Lerp`]).
+    pub quat: DQuat,
+    /// World angular velocity `ω` (`q' = ½ ω q`), radians per unit t.
+    pub omega: DVec3,
+    /// `dω/dt`, radians per unit t².
+    pub alpha: DVec3,
+}
+
+impl Motion {
+    /// `|ω|`, radians per unit t.
+    pub fn speed(&self) -> f64 {
+        self.omega.length()
+    }
+
+    /// `|dω/dt|`, radians per unit t².
+    pub fn accel(&self) -> f64 {
+        self.alpha.length()
+    }
+
+    /// Rates scaled for a parameter change `u = u(t)` with `du/dt = k` constant: `ω k`, `α k²`.
+    pub fn rescaled(self, k: f64) -> Motion {
+        Motion { quat: self.quat, omega: self.omega * k, alpha: self.alpha * (k * k) }
+    }
+}
+
+/// Unit quaternion jet of a rotation by angle jet `a` (radians) about coordinate axis `axis`.
+fn elementary_jet(axis: usize, a: Jet) -> QJet {
+    let half = a * 0.5;
+    let (s, c) = (half.sin(), half.cos());
+    let z = Jet::constant(0.0);
+    match axis % 3 {
+        0 => QJet::from_comps(s, z, z, c),
+        1 => QJet::from_comps(z, s, z, c),
+        _ => QJet::from_comps(z, z, s, c),
+    }
+}
+
+/// [`quat_from_euler`] on angle jets (radians).
+fn euler_jet(seq: EulerSeq, a: [Jet; 3]) -> QJet {
+    let ax = seq.axes();
+    let (q1, q2, q3) = (elementary_jet(ax[0], a[0]), elementary_jet(ax[1], a[1]), elementary_jet(ax[2], a[2]));
+    if seq.is_intrinsic() { q1.mul(q2).mul(q3) } else { q3.mul(q2).mul(q1) }
 }
 
 /// `b` or `−b`, whichever is on the same hemisphere as `a` (`a·b ≥ 0`): the short way.
@@ -111,6 +378,27 @@ pub fn slerp_raw(a: DQuat, b: DQuat, t: f64) -> DQuat {
     let u = quat_scale(perp, 1.0 / pn);
     let (s, c) = (t * om).sin_cos();
     quat_add(quat_scale(a, c), quat_scale(u, s))
+}
+
+/// `Ω vec(û ā)` for [`slerp_raw`]`(a, b, ·)`: half its (constant) world angular velocity per
+/// unit t, from the same Gram–Schmidt frame (`û` the unit tangent at `a`, `Ω` the S³ arc).
+fn slerp_velocity(a: DQuat, b: DQuat) -> DVec3 {
+    let d = quat_dot(a, b);
+    let perp = quat_add(b, quat_scale(a, -d));
+    let perp = quat_add(perp, quat_scale(a, -quat_dot(perp, a)));
+    let pn = quat_norm(perp);
+    let (om, u) = if pn.is_nan() || pn <= 1e-12 {
+        if d >= 0.0 {
+            // The chord: Ω û ≈ b − a.
+            (1.0, quat_add(b, quat_neg(a)))
+        } else {
+            (PI, perpendicular(a))
+        }
+    } else {
+        (pn.atan2(d), quat_scale(perp, 1.0 / pn))
+    };
+    let v = quat_mul(u, quat_conjugate(a));
+    DVec3::new(v.x, v.y, v.z) * om
 }
 
 /// Slerp the short way (`b` sign-aligned to `a`).
@@ -194,6 +482,35 @@ pub fn euler_catmull_rom_with_rate(keys: &[[f64; 3]], t: f64) -> ([f64; 3], [f64
     (p, dp)
 }
 
+/// [`euler_catmull_rom`] on segment `i` at the local parameter jet `h` (rates `dh/dt`): the
+/// angles (radians) as jets, for exact angular velocity and acceleration.
+fn euler_catmull_rom_jet(keys: &[[f64; 3]], i: usize, h: Jet) -> [Jet; 3] {
+    let k = keys.len();
+    if k < 2 {
+        return keys.first().copied().unwrap_or([0.0; 3]).map(Jet::constant);
+    }
+    let i = i.min(k - 2);
+    let tangent = |j: usize| -> [f64; 3] {
+        let (lo, hi, s) = if j == 0 {
+            (0, 1, 1.0)
+        } else if j == k - 1 {
+            (k - 2, k - 1, 1.0)
+        } else {
+            (j - 1, j + 1, 0.5)
+        };
+        [(keys[hi][0] - keys[lo][0]) * s, (keys[hi][1] - keys[lo][1]) * s, (keys[hi][2] - keys[lo][2]) * s]
+    };
+    let (p0, p1, m0, m1) = (keys[i], keys[i + 1], tangent(i), tangent(i + 1));
+    let one = Jet::constant(1.0);
+    let h2 = h * h;
+    let h3 = h2 * h;
+    let b00 = h3 * 2.0 - h2 * 3.0 + one;
+    let b10 = h3 - h2 * 2.0 + h;
+    let b01 = h3 * -2.0 + h2 * 3.0;
+    let b11 = h3 - h2;
+    std::array::from_fn(|c| b00 * p0[c] + b10 * m0[c] + b01 * p1[c] + b11 * m1[c])
+}
+
 /// Segment index `i ∈ [0, K−2]` and local parameter `h ∈ [0, 1]` of global `t` (clamped) for
 /// K ≥ 2 keys at `t = i/(K−1)`.
 pub fn segment(k: usize, t: f64) -> (usize, f64) {
@@ -253,17 +570,34 @@ impl SquadSpline {
         squad_segment(self.keys[i], self.keys[i + 1], self.controls[i], self.controls[i + 1], h)
     }
 
-    /// Angular speed `|ω|` in rad per unit t at `t`: 4th-order finite differences inside the
-    /// segment that holds `t` (each segment is smooth; at a key the segment to the right, which
-    /// agrees since squad is C¹), times `K − 1` for the global parameter. Ends included.
-    pub fn angular_speed(&self, t: f64) -> f64 {
+    /// Rotation, world `ω` (rad per unit t) and `dω/dt` (rad per unit t²) at global `t ∈ [0, 1]`
+    /// (clamped), exact. At a key, the segment to the right (the last segment at `t = 1`).
+    pub fn motion(&self, t: f64) -> Motion {
         let (i, h) = segment(self.keys.len(), t);
-        let (q0, q1, s0, s1) = (self.keys[i], self.keys[i + 1], self.controls[i], self.controls[i + 1]);
-        let f = |u: f64| squad_segment(q0, q1, s0, s1, u);
-        let q = f(h);
-        let d = derivative4(&f, h, 1e-3, 0.0, 1.0);
-        let n = (self.keys.len() - 1) as f64;
-        2.0 * n * quat_norm(quat_add(d, quat_scale(q, -quat_dot(q, d))))
+        self.motion_in_segment(i, Jet::var(h, (self.keys.len() - 1) as f64))
+    }
+
+    /// [`SquadSpline::motion`] on segment `i` at local parameter jet `h` (its rates are
+    /// `dh/dt`): `slerp(slerp(q_i, q_{i+1}, h), slerp(s_i, s_{i+1}, h), 2h(1−h))` on jets.
+    pub fn motion_in_segment(&self, i: usize, h: Jet) -> Motion {
+        let i = i.min(self.keys.len() - 2);
+        let c = QJet::constant;
+        let a = slerp_jet(c(self.keys[i]), c(self.keys[i + 1]), h);
+        let b = slerp_jet(c(self.controls[i]), c(self.controls[i + 1]), h);
+        let u = h * (Jet::constant(1.0) - h) * 2.0;
+        let m = slerp_jet(a, b, u).motion();
+        Motion { quat: squad_segment(self.keys[i], self.keys[i + 1], self.controls[i], self.controls[i + 1], h.v), ..m }
+    }
+
+    /// Angular speed `|ω|` in rad per unit t at `t` (exact; at a key, the segment to the right,
+    /// which agrees since squad is C¹).
+    pub fn angular_speed(&self, t: f64) -> f64 {
+        self.motion(t).speed()
+    }
+
+    /// `|dω/dt|` in rad per unit t² at `t` (exact; it jumps at the keys: squad is not C²).
+    pub fn angular_accel(&self, t: f64) -> f64 {
+        self.motion(t).accel()
     }
 }
 
@@ -305,7 +639,7 @@ fn derivative4(f: &dyn Fn(f64) -> DQuat, t: f64, h: f64, lo: f64, hi: f64) -> DQ
 /// One sample of a path, radians inside.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PathSample {
-    /// Parameter in `[0, 1]`.
+    /// Parameter: in `[0, 1]`, or in the key times' unit for a timed path.
     pub t: f64,
     /// The point: unit for every method except the raw chord of [`RotationPath::Lerp`].
     pub quat: DQuat,
@@ -315,9 +649,11 @@ pub struct PathSample {
     pub angle_from_start: f64,
     /// Angular speed `|ω|`, radians per unit `t`.
     pub angular_speed: f64,
+    /// Angular acceleration `|dω/dt|`, radians per unit `t²`.
+    pub angular_accel: f64,
 }
 
-/// A path of rotations over `t ∈ [0, 1]`.
+/// A path of rotations over `t ∈ [0, 1]`, or over its key times ([`RotationPath::domain`]).
 #[derive(Clone, Debug, PartialEq)]
 pub enum RotationPath {
     /// Raw chord between `a` and `b` (already sign-chosen by the constructor).
@@ -359,11 +695,24 @@ pub enum RotationPath {
     },
     /// Squad through keys.
     Squad(SquadSpline),
+    /// The C² rotation spline through keys at its own times (uniform `i/(K−1)` by default).
+    Spline(RotationSpline),
+    /// The minimum-acceleration curve through keys at its own times.
+    MinAccel(MinAccelSpline),
+    /// One of the `[0, 1]` paths above with its keys moved to `times` (one per key, strictly
+    /// increasing): `t ∈ [T_0, T_{K−1}]` maps linearly on each segment onto that segment's
+    /// `[i/(K−1), (i+1)/(K−1)]`, so the shape is kept and the rates are rescaled per segment.
+    Timed {
+        /// The path in its own parameter `[0, 1]`.
+        path: Box<RotationPath>,
+        /// Key times.
+        times: Vec<f64>,
+    },
 }
 
 impl RotationPath {
     /// A quaternion path between unit `a` and `b` (`Lerp`, `Nlerp`, `Slerp`): short way unless
-    /// `long_way` (then via `−b`). `None` for `Euler`/`Squad` or a zero quaternion.
+    /// `long_way` (then via `−b`). `None` for the other methods or a zero quaternion.
     pub fn from_two(method: InterpMethod, a: DQuat, b: DQuat, long_way: bool) -> Option<Self> {
         let a = quat_normalize(a)?;
         let b = quat_normalize(b)?;
@@ -376,7 +725,45 @@ impl RotationPath {
         }
     }
 
-    /// The (unit, except for `Lerp`) quaternion at `t`.
+    /// The same path with its keys at `times` (strictly increasing, one per key): spline and
+    /// min-accel are rebuilt at those times (their shape depends on them); the others are
+    /// reparametrised segment by segment ([`RotationPath::Timed`]).
+    pub fn with_times(self, times: &[f64]) -> Result<RotationPath, SplineError> {
+        check_times(times, self.key_count())?;
+        match self {
+            RotationPath::Spline(s) => Ok(RotationPath::Spline(RotationSpline::new(times, s.keys())?)),
+            RotationPath::MinAccel(m) => {
+                let keys: Vec<DQuat> = key_samples(&m);
+                Ok(RotationPath::MinAccel(MinAccelSpline::new(times, &keys)?))
+            }
+            RotationPath::Timed { path, .. } => Ok(RotationPath::Timed { path, times: times.to_vec() }),
+            p => Ok(RotationPath::Timed { path: Box::new(p), times: times.to_vec() }),
+        }
+    }
+
+    /// Number of keys (2 for the two-key paths).
+    pub fn key_count(&self) -> usize {
+        match self {
+            RotationPath::EulerCubic { keys, .. } => keys.len(),
+            RotationPath::Squad(s) => s.keys.len(),
+            RotationPath::Spline(s) => s.keys().len(),
+            RotationPath::MinAccel(m) => m.key_times().len(),
+            RotationPath::Timed { times, .. } => times.len(),
+            _ => 2,
+        }
+    }
+
+    /// The parameter range: `[0, 1]`, or the first and last key times.
+    pub fn domain(&self) -> (f64, f64) {
+        match self {
+            RotationPath::Spline(s) => s.domain(),
+            RotationPath::MinAccel(m) => m.domain(),
+            RotationPath::Timed { times, .. } => (times[0], times[times.len() - 1]),
+            _ => (0.0, 1.0),
+        }
+    }
+
+    /// The (unit, except for `Lerp`) quaternion at `t` (clamped to the domain).
     pub fn eval(&self, t: f64) -> DQuat {
         match self {
             RotationPath::Lerp { a, b } => lerp_quat(*a, *b, t),
@@ -385,63 +772,131 @@ impl RotationPath {
             RotationPath::Euler { seq, a, b } => euler_lerp(*seq, *a, *b, t),
             RotationPath::EulerCubic { seq, keys } => quat_from_euler(*seq, euler_catmull_rom(keys, t)),
             RotationPath::Squad(s) => s.eval(t),
+            RotationPath::Spline(s) => s.eval(t),
+            RotationPath::MinAccel(m) => m.eval(t),
+            RotationPath::Timed { path, times } => {
+                let (i, tau) = locate(times, t);
+                let h = tau / (times[i + 1] - times[i]);
+                path.eval((i as f64 + h.clamp(0.0, 1.0)) / (times.len() - 1) as f64)
+            }
         }
     }
 
-    /// Angular speed `|ω|` in radians per unit t at `t` (analytic for all but squad).
-    pub fn angular_speed(&self, t: f64) -> f64 {
+    /// Rotation (normalised for `Lerp`), world angular velocity (rad per unit t) and angular
+    /// acceleration (rad per unit t²) at `t`, exact. Where a path's rate jumps (at keys) this is
+    /// the segment to the right, the last segment at the end. A raw chord through zero (lerp
+    /// of antipodal keys at its middle) has infinite rates there.
+    pub fn motion(&self, t: f64) -> Motion {
+        match self {
+            RotationPath::Spline(s) => s.motion(t),
+            RotationPath::MinAccel(m) => m.motion(t),
+            RotationPath::Timed { path, times } => {
+                let (i, tau) = locate(times, t);
+                let dt = times[i + 1] - times[i];
+                path.segment_motion(i, Jet::var(tau / dt, 1.0 / dt))
+            }
+            p => {
+                let k = p.key_count();
+                let (i, h) = segment(k, t);
+                p.segment_motion(i, Jet::var(h, (k - 1) as f64))
+            }
+        }
+    }
+
+    /// Motion on key segment `i` at local parameter jet `h ∈ [0, 1]` (whose rates are `dh/dt`)
+    /// for the `[0, 1]`-parameter paths.
+    fn segment_motion(&self, i: usize, h: Jet) -> Motion {
+        let n = (self.key_count().max(2) - 1) as f64;
+        // The global parameter u = (i + h)/(K−1) as a jet.
+        let u = Jet { v: (i as f64 + h.v) / n, d1: h.d1 / n, d2: h.d2 / n };
         match self {
             RotationPath::Lerp { a, b } | RotationPath::Nlerp { a, b } => {
-                // n = p/|p|, n' = (p' − n (n·p'))/|p|, |ω| = 2|n'|.
-                let p = lerp_quat(*a, *b, t);
-                let dp = quat_add(*b, quat_neg(*a));
-                let np = quat_norm(p);
-                if np < 1e-12 {
-                    return f64::INFINITY;
+                let p = lerp_quat(*a, *b, u.v);
+                if quat_norm(p) < 1e-12 {
+                    let inf = DVec3::splat(f64::INFINITY);
+                    return Motion { quat: p, omega: inf, alpha: inf };
                 }
-                let n = quat_scale(p, 1.0 / np);
-                let tang = quat_add(dp, quat_scale(n, -quat_dot(n, dp)));
-                2.0 * quat_norm(tang) / np
+                let d = quat_add(*b, quat_neg(*a));
+                let pj = QJet { v: p, d1: quat_scale(d, u.d1), d2: quat_scale(d, u.d2) };
+                pj.normalize().motion()
             }
             RotationPath::Slerp { a, b } => {
-                let om = s3_angle(*a, *b);
-                2.0 * om
+                // ω is constant: 2Ω vec(û ā), û the arc's unit tangent at `a` (as in slerp_raw).
+                let q = slerp_raw(*a, *b, u.v);
+                let w = 2.0 * slerp_velocity(*a, *b);
+                Motion { quat: q, omega: w * u.d1, alpha: w * u.d2 }
             }
             RotationPath::Euler { seq, a, b } => {
-                let rates = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
-                euler_angular_velocity(*seq, lerp3(*a, *b, t), rates).length()
+                let ang: [Jet; 3] = std::array::from_fn(|c| Jet::constant(a[c]) + u * (b[c] - a[c]));
+                Motion { quat: euler_lerp(*seq, *a, *b, u.v), ..euler_jet(*seq, ang).motion() }
             }
             RotationPath::EulerCubic { seq, keys } => {
-                let (p, dp) = euler_catmull_rom_with_rate(keys, t);
-                euler_angular_velocity(*seq, p, dp).length()
+                let m = euler_jet(*seq, euler_catmull_rom_jet(keys, i, h)).motion();
+                Motion { quat: quat_from_euler(*seq, m_angles(keys, i, h.v)), ..m }
             }
-            RotationPath::Squad(s) => s.angular_speed(t),
+            RotationPath::Squad(s) => s.motion_in_segment(i, h),
+            RotationPath::Spline(_) | RotationPath::MinAccel(_) | RotationPath::Timed { .. } => {
+                let (lo, hi) = self.domain();
+                let t = lo + u.v * (hi - lo);
+                self.motion(t).rescaled(u.d1 * (hi - lo))
+            }
         }
     }
 
-    /// Sample at `t`: point, chord norm (Lerp), angle from the start, angular speed.
+    /// World angular velocity at `t`, radians per unit t.
+    pub fn angular_velocity(&self, t: f64) -> DVec3 {
+        self.motion(t).omega
+    }
+
+    /// Angular speed `|ω|` in radians per unit t at `t` (exact).
+    pub fn angular_speed(&self, t: f64) -> f64 {
+        self.motion(t).speed()
+    }
+
+    /// Angular acceleration `|dω/dt|` in radians per unit t² at `t` (exact).
+    pub fn angular_accel(&self, t: f64) -> f64 {
+        self.motion(t).accel()
+    }
+
+    /// Sample at `t`: point, chord norm (Lerp), angle from the start, angular speed and
+    /// acceleration.
     pub fn sample(&self, t: f64) -> PathSample {
         let q = self.eval(t);
-        let start = self.eval(0.0);
+        let start = self.eval(self.domain().0);
         let norm = match self {
             RotationPath::Lerp { .. } => Some(quat_norm(q)),
+            RotationPath::Timed { path, .. } if matches!(**path, RotationPath::Lerp { .. }) => Some(quat_norm(q)),
             _ => None,
         };
         let qn = quat_normalize(q).unwrap_or(DQuat::IDENTITY);
         let sn = quat_normalize(start).unwrap_or(DQuat::IDENTITY);
+        let m = self.motion(t);
         PathSample {
             t,
             quat: q,
             norm,
             angle_from_start: quat_angle_between(sn, qn),
-            angular_speed: self.angular_speed(t),
+            angular_speed: m.speed(),
+            angular_accel: m.accel(),
         }
     }
 
-    /// `n` samples uniform in `t ∈ [0, 1]`, both ends included (`n = 1` gives `t = 0`).
+    /// `n` samples uniform over the domain, both ends included (`n = 1` gives its start).
     pub fn samples(&self, n: usize) -> Vec<PathSample> {
-        sample_ts(n).into_iter().map(|t| self.sample(t)).collect()
+        let (lo, hi) = self.domain();
+        sample_ts(n).into_iter().map(|u| self.sample(if u >= 1.0 { hi } else { lo + (hi - lo) * u })).collect()
     }
+}
+
+/// The keys of a min-accel curve (its samples at the key times).
+fn key_samples(m: &MinAccelSpline) -> Vec<DQuat> {
+    let per = (m.samples().len() - 1) / (m.key_times().len() - 1);
+    m.samples().iter().step_by(per.max(1)).copied().collect()
+}
+
+/// Catmull–Rom angles on segment `i` at local `h` (radians).
+fn m_angles(keys: &[[f64; 3]], i: usize, h: f64) -> [f64; 3] {
+    euler_catmull_rom_jet(keys, i, Jet::constant(h)).map(|j| j.v)
 }
 
 /// `n` parameters uniform in `[0, 1]` including both ends (`n = 1` → `[0]`, `n = 0` → `[]`).

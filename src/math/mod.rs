@@ -15,6 +15,7 @@ pub mod gimbal;
 pub mod interp;
 pub mod matrix;
 pub mod quat;
+pub mod spline;
 pub mod trackball;
 
 pub use axis_angle::*;
@@ -23,6 +24,7 @@ pub use gimbal::*;
 pub use interp::*;
 pub use matrix::*;
 pub use quat::*;
+pub use spline::*;
 pub use trackball::*;
 
 /// Converts all three angles from degrees to radians.
