@@ -64,15 +64,19 @@ Examples:
   rotlab compose --json axis-angle:1,0,0,90 axis-angle:0,1,0,90";
 
 const INTERP_HELP: &str = "\
-Samples are uniform in t ∈ [0, 1], both ends included; with K keys key i sits at t = i/(K−1).
+Samples are uniform in t ∈ [0, 1], both ends included; with K keys key i sits at t = i/(K−1),
+or at the --times given (then samples are uniform over [T_0, T_last], t in those units).
 slerp, nlerp, lerp take two keys (the short way unless --long-way); euler takes two euler:
-keys of one SEQ and interpolates the angles as given; squad takes ≥ 2 keys.
-Each JSON sample: {t, wxyz, angle_from_start_deg, angular_speed_deg_per_t} (+ norm for lerp).
+keys of one SEQ and interpolates the angles as given; squad, spline (the C² rotation spline,
+scipy's RotationSpline) and min-accel (least ∫|dω/dt|² dt, natural ends) take ≥ 2 keys.
+Each JSON sample: {t, wxyz, angle_from_start_deg, angular_speed_deg_per_t,
+angular_accel_deg_per_t2} (+ norm for lerp); rates are exact, not finite differences.
 
 Examples:
   rotlab interpolate --method slerp --samples 5 wxyz:1,0,0,0 axis-angle:0,0,1,90
   rotlab interpolate --method euler --samples 9 euler:xyz:0,0,0 euler:xyz:180,0,0
-  rotlab interpolate --method squad --samples 21 --json euler:xyz:0,0,0 euler:xyz:90,0,0 euler:xyz:90,90,0";
+  rotlab interpolate --method squad --samples 21 --json euler:xyz:0,0,0 euler:xyz:90,0,0 euler:xyz:90,90,0
+  rotlab interpolate --method min-accel --samples 11 --times 0,1,3 euler:xyz:0,0,0 euler:xyz:90,0,0 euler:xyz:90,90,0";
 
 const RENDER_HELP: &str = "\
 STATE uses the URL-hash grammar (scene=NAME&key=value&…), as in index.html#STATE.
@@ -117,6 +121,8 @@ enum MethodArg {
     Lerp,
     Euler,
     Squad,
+    Spline,
+    MinAccel,
 }
 
 impl MethodArg {
@@ -127,6 +133,8 @@ impl MethodArg {
             MethodArg::Lerp => InterpMethod::Lerp,
             MethodArg::Euler => InterpMethod::Euler,
             MethodArg::Squad => InterpMethod::Squad,
+            MethodArg::Spline => InterpMethod::Spline,
+            MethodArg::MinAccel => InterpMethod::MinAccel,
         }
     }
 }
@@ -168,6 +176,9 @@ enum Cmd {
         /// Number of samples (uniform in t ∈ [0, 1], ends included), 1..=1000000.
         #[arg(long, value_name = "N")]
         samples: usize,
+        /// Key times, strictly increasing, one per key (default i/(K−1)).
+        #[arg(long, value_name = "T,T,…", allow_hyphen_values = true)]
+        times: Option<String>,
         /// Slerp/nlerp/lerp: go the long way round (via −q1).
         #[arg(long)]
         long_way: bool,
@@ -250,8 +261,8 @@ pub fn run(args: Vec<std::ffi::OsString>, input: &mut dyn BufRead, out: &mut dyn
             let opts = ParseOptions { orthonormalize: orthonormalize.map(OrthoArg::method) };
             cmd_compose(&specs, json, &opts, out, err)
         }
-        Cmd::Interpolate { method, samples, long_way, json, keys } => {
-            cmd_interpolate(method.method(), samples, long_way, json, &keys, out, err)
+        Cmd::Interpolate { method, samples, times, long_way, json, keys } => {
+            cmd_interpolate(method.method(), samples, times.as_deref(), long_way, json, &keys, out, err)
         }
         Cmd::Render { state, out: file, size } => {
             let r = crate::headless::render_state_to_png(&state, &file, size.0, size.1);
@@ -544,13 +555,29 @@ struct SampleJson {
     wxyz: [f64; 4],
     angle_from_start_deg: f64,
     angular_speed_deg_per_t: f64,
+    angular_accel_deg_per_t2: f64,
     #[serde(skip_serializing_if = "Option::is_none")]
     norm: Option<f64>,
 }
 
+/// `--times T,T,…`: finite numbers (checked for order and count by the path).
+fn parse_times(text: &str) -> Result<Vec<f64>, CliError> {
+    text.split(',')
+        .map(|p| {
+            let p = p.trim();
+            p.parse::<f64>()
+                .ok()
+                .filter(|t| t.is_finite())
+                .ok_or_else(|| CliError::Usage(format!("--times: '{p}' is not a finite number")))
+        })
+        .collect()
+}
+
+#[allow(clippy::too_many_arguments)] // one per CLI option
 fn cmd_interpolate(
     method: InterpMethod,
     samples: usize,
+    times: Option<&str>,
     long_way: bool,
     json: bool,
     keys: &[String],
@@ -566,14 +593,19 @@ fn cmd_interpolate(
             let _ = writeln!(err, "warning: key {}: {w}", i + 1);
         }
     }
+    let times = times.map(parse_times).transpose()?;
+    let many = matches!(method, InterpMethod::Squad | InterpMethod::Spline | InterpMethod::MinAccel);
+    if many && parsed.len() < 2 {
+        return Err(CliError::Usage(format!("{} needs at least 2 keys, got {}", method.name(), parsed.len())));
+    }
+    let qs: Vec<DQuat> = parsed.iter().map(|p| p.quat).collect();
+    let bad = |e: crate::math::SplineError| CliError::Usage(format!("{}: {e}", method.name()));
     let path = match method {
         InterpMethod::Squad => {
-            if parsed.len() < 2 {
-                return Err(CliError::Usage(format!("squad needs at least 2 keys, got {}", parsed.len())));
-            }
-            let qs: Vec<DQuat> = parsed.iter().map(|p| p.quat).collect();
             RotationPath::Squad(SquadSpline::new(&qs).ok_or_else(|| CliError::Usage("squad: invalid keys".to_owned()))?)
         }
+        InterpMethod::Spline => RotationPath::Spline(crate::math::RotationSpline::uniform(&qs).map_err(bad)?),
+        InterpMethod::MinAccel => RotationPath::MinAccel(crate::math::MinAccelSpline::uniform(&qs).map_err(bad)?),
         _ if parsed.len() != 2 => {
             return Err(CliError::Usage(format!("{} takes exactly 2 keys, got {}", method.name(), parsed.len())));
         }
@@ -593,9 +625,15 @@ fn cmd_interpolate(
         m => RotationPath::from_two(m, parsed[0].quat, parsed[1].quat, long_way)
             .ok_or_else(|| CliError::Usage("invalid keys".to_owned()))?,
     };
+    let path = match &times {
+        Some(ts) => path.with_times(ts).map_err(|e| CliError::Usage(format!("--times: {e}")))?,
+        None => path,
+    };
+    let (lo, hi) = path.domain();
     let rows: Vec<SampleJson> = sample_ts(samples)
         .into_iter()
-        .map(|t| {
+        .map(|u| {
+            let t = if u >= 1.0 { hi } else { lo + (hi - lo) * u };
             let s = path.sample(t);
             // The raw chord (lerp) keeps its length; every other path is unit.
             let q = match s.norm {
@@ -610,6 +648,7 @@ fn cmd_interpolate(
                 wxyz: [q.w, q.x, q.y, q.z].map(clean),
                 angle_from_start_deg: clean_deg(s.angle_from_start.to_degrees()),
                 angular_speed_deg_per_t: clean_deg(s.angular_speed.to_degrees()),
+                angular_accel_deg_per_t2: clean_deg(s.angular_accel.to_degrees()),
                 norm: s.norm.map(clean),
             }
         })
@@ -628,11 +667,12 @@ fn cmd_interpolate(
         }
         _ => "",
     };
-    writeln!(out, "method {}{way}, {} keys, {} samples; key i at t = i/(K-1)", method.name(), parsed.len(), samples)?;
+    let at = if times.is_some() { "key i at T_i (--times)" } else { "key i at t = i/(K-1)" };
+    writeln!(out, "method {}{way}, {} keys, {} samples; {at}", method.name(), parsed.len(), samples)?;
     let lerp = method == InterpMethod::Lerp;
     writeln!(
         out,
-        "{:>8}  {:>10} {:>10} {:>10} {:>10}  {:>16}  {:>16}{}",
+        "{:>8}  {:>10} {:>10} {:>10} {:>10}  {:>16}  {:>16}  {:>16}{}",
         "t",
         "w",
         "x",
@@ -640,12 +680,13 @@ fn cmd_interpolate(
         "z",
         "from start (°)",
         "speed (°/t)",
+        "accel (°/t²)",
         if lerp { "        norm" } else { "" }
     )?;
     for r in &rows {
         write!(
             out,
-            "{}  {} {} {} {}  {}  {}",
+            "{}  {} {} {} {}  {}  {}  {}",
             fx(r.t, 8, 4),
             fx(r.wxyz[0], 10, 6),
             fx(r.wxyz[1], 10, 6),
@@ -653,6 +694,7 @@ fn cmd_interpolate(
             fx(r.wxyz[3], 10, 6),
             fx(r.angle_from_start_deg, 16, 6),
             fx(r.angular_speed_deg_per_t, 16, 6),
+            fx(r.angular_accel_deg_per_t2, 16, 6),
         )?;
         if let Some(n) = r.norm {
             write!(out, "  {}", fx(n, 10, 6))?;

@@ -110,6 +110,11 @@ fn min_accel_has_less_acceleration_than_spline_and_squad() {
                 * (hi - lo)
                 / n as f64;
         assert!((dense - e_min).abs() < 1e-3 * e_min, "set {si}: dense {dense} vs {e_min}");
+        // Natural ends: no angular acceleration at the first and last key.
+        let peak = (0..200).map(|i| ma.motion(lo + (hi - lo) * i as f64 / 199.0).accel()).fold(0.0, f64::max);
+        for t in [lo, hi] {
+            assert!(ma.motion(t).accel() < 1e-6 * (1.0 + peak), "set {si}: |α({t})| = {}", ma.motion(t).accel());
+        }
         if times == uniform_times(keys.len()) {
             let squad = RotationPath::Squad(SquadSpline::new(&keys).expect("squad"));
             let e_squad = energy(&squad, &times);

@@ -225,6 +225,22 @@ impl RotationSpline {
         max_iter: usize,
         tol: f64,
     ) -> Result<RotationSpline, SplineError> {
+        Self::build(times, keys, max_iter, tol, false)
+    }
+
+    /// The same construction with natural ends instead of scipy's chord rates: `dω/dt = 0` at
+    /// the first and last key (the end rates are iterated with the interior ones, to `tol`).
+    pub fn natural(times: &[f64], keys: &[DQuat], max_iter: usize, tol: f64) -> Result<RotationSpline, SplineError> {
+        Self::build(times, keys, max_iter, tol, true)
+    }
+
+    fn build(
+        times: &[f64],
+        keys: &[DQuat],
+        max_iter: usize,
+        tol: f64,
+        natural: bool,
+    ) -> Result<RotationSpline, SplineError> {
         let k = keys.len();
         if k < 2 {
             return Err(SplineError::TooFewKeys(k));
@@ -240,7 +256,7 @@ impl RotationSpline {
         let rv: Vec<DVec3> = q.windows(2).map(|w| relative_rotvec(w[0], w[1])).collect();
         // rates[i]: body rate at key i + 1 while solving (the last one, at key K−1, stays fixed).
         let mut rates: Vec<DVec3> = rv.iter().zip(&dt).map(|(r, d)| *r / *d).collect();
-        let first = rates[0];
+        let mut first = rates[0];
         let a: Vec<DMat3> = rv.iter().map(|r| right_jacobian_inv(*r)).collect();
         if segs > 1 {
             let m = segs - 1;
@@ -250,20 +266,43 @@ impl RotationSpline {
             let diag: Vec<DMat3> = (0..m).map(|j| DMat3::IDENTITY * (4.0 * (1.0 / dt[j] + 1.0 / dt[j + 1]))).collect();
             let sup: Vec<DMat3> =
                 (0..m).map(|j| if j + 1 < m { a[j + 1] * (2.0 / dt[j + 1]) } else { DMat3::ZERO }).collect();
-            let mut b0: Vec<DVec3> =
+            let base: Vec<DVec3> =
                 (0..m).map(|j| (rv[j] / (dt[j] * dt[j]) + rv[j + 1] / (dt[j + 1] * dt[j + 1])) * 6.0).collect();
-            b0[0] -= ainv[0] * first * (2.0 / dt[0]);
-            b0[m - 1] -= a[segs - 1] * rates[segs - 1] * (2.0 / dt[segs - 1]);
-            for _ in 0..max_iter {
-                let b: Vec<DVec3> = (0..m).map(|j| b0[j] - accel_nonlinear(rv[j], a[j] * rates[j])).collect();
-                let new = solve_block_tridiagonal(&sub, &diag, &sup, &b).ok_or(SplineError::Singular)?;
-                let mut done = true;
-                for (old, n) in rates.iter_mut().zip(&new) {
-                    let d = (*n - *old).abs();
-                    done &= (0..3).all(|c| d[c] < tol * (1.0 + n[c].abs()));
-                    *old = *n;
+            // Natural ends: re-solve with end rates that zero the end accelerations, until they settle.
+            for _ in 0..if natural { max_iter } else { 1 } {
+                let mut b0 = base.clone();
+                b0[0] -= ainv[0] * first * (2.0 / dt[0]);
+                b0[m - 1] -= a[segs - 1] * rates[segs - 1] * (2.0 / dt[segs - 1]);
+                for _ in 0..max_iter {
+                    let b: Vec<DVec3> = (0..m).map(|j| b0[j] - accel_nonlinear(rv[j], a[j] * rates[j])).collect();
+                    let new = solve_block_tridiagonal(&sub, &diag, &sup, &b).ok_or(SplineError::Singular)?;
+                    let mut done = true;
+                    for (old, n) in rates.iter_mut().zip(&new) {
+                        let d = (*n - *old).abs();
+                        done &= (0..3).all(|c| d[c] < tol * (1.0 + n[c].abs()));
+                        *old = *n;
+                    }
+                    if done {
+                        break;
+                    }
                 }
-                if done {
+                if !natural {
+                    break;
+                }
+                // Start: r̈(0) = 2c₂ = 0. End: J_r r̈(h) + n(r, ṙ(h)) = 0 with
+                // r̈(h) = (−6r + 2hω_s + 4hṙ_e)/h², solved for ṙ_e at the current ṙ_e.
+                let (r0, h0) = (rv[0], dt[0]);
+                let new_first = (r0 * (3.0 / h0) - a[0] * rates[0]) * 0.5;
+                let (r, h, l) = (rv[segs - 1], dt[segs - 1], segs - 1);
+                let end = a[l] * rates[l];
+                let nl = a[l] * accel_nonlinear(r, end);
+                let new_end = (r * 6.0 - rates[l - 1] * (2.0 * h) - nl * (h * h)) / (4.0 * h);
+                let new_last = jr_apply(r, new_end);
+                let moved = (new_first - first).abs().max((new_last - rates[l]).abs());
+                let scale = 1.0 + new_first.abs().max(new_last.abs()).max_element();
+                first = new_first;
+                rates[l] = new_last;
+                if moved.max_element() < tol * scale {
                     break;
                 }
             }
@@ -375,7 +414,7 @@ pub struct MinAccelReport {
 /// natural end conditions. `E` is minimised by Gauss–Newton in right-perturbation charts
 /// `R_j exp([δ_j]×)` (block-banded normal equations, exact Jacobians `J_r⁻¹`), with a
 /// halving line search so `E` never rises; started from [`RotationSpline`]. The curve between
-/// samples is the C² spline through them ([`RotationSpline`] with the samples as keys), which
+/// samples is the C² spline through them ([`RotationSpline::natural`], the samples as keys), which
 /// gives `ω` and `dω/dt` in closed form and passes through every key exactly.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MinAccelSpline {
@@ -419,7 +458,7 @@ impl MinAccelSpline {
         }
         let report = gauss_newton(&ts, &mut q, &fixed, &opts);
         // Dense samples: the key-rate iteration converges in a few passes; let it finish.
-        let curve = RotationSpline::with_solver(&ts, &q, 100, 1e-14)?;
+        let curve = RotationSpline::natural(&ts, &q, 100, 1e-13)?;
         Ok(MinAccelSpline { curve, key_times: times.to_vec(), report })
     }
 
