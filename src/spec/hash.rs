@@ -302,10 +302,13 @@ impl HashState {
         Some(EulerSeq::from_name(v).map_err(|e| self.bad(key, v, e.to_string())))
     }
 
-    /// `key` as an interpolation method (`slerp|nlerp|lerp|euler|squad`); `None` when absent.
+    /// `key` as an interpolation method (`slerp|nlerp|lerp|euler|squad|spline|min-accel`); `None` when absent.
     pub fn get_method(&self, key: &str) -> Option<Result<InterpMethod, HashValueError>> {
         let v = self.get(key)?;
-        Some(InterpMethod::from_name(v).ok_or_else(|| self.bad(key, v, "expected slerp, nlerp, lerp, euler, squad, spline or min-accel")))
+        Some(
+            InterpMethod::from_name(v)
+                .ok_or_else(|| self.bad(key, v, "expected slerp, nlerp, lerp, euler, squad, spline or min-accel")),
+        )
     }
 
     /// Sets `key` to the `wxyz:` spec of `q` (canonical sign, ~6 significant digits).
