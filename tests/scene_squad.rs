@@ -1,4 +1,5 @@
-//! Golden renders of the `squad` scene (piecewise slerp vs squad through several keys).
+//! Golden renders of the `squad` scene (piecewise slerp, squad, the C² spline and min-accel
+//! through several keys, with speed and acceleration plots).
 
 mod common;
 use common::*;
@@ -25,12 +26,37 @@ fn golden_squad_iframe_size() {
 }
 
 #[test]
+fn golden_squad_four_curves_1280x720() {
+    check_golden("squad-four-1280x720", "scene=squad&method=min-accel&t=0.4", 1280, 720, false);
+}
+
+#[test]
+fn golden_squad_uneven_times_dark_1280x720() {
+    check_golden("squad-times-dark-1280x720", "scene=squad&method=spline&times=0,0.15,0.7,1&t=0.5", 1280, 720, true);
+}
+
+#[test]
+fn golden_squad_dark_400x300() {
+    check_golden("squad-dark-400x300", "scene=squad&method=spline&t=0.35", 400, 300, true);
+}
+
+#[test]
+fn hiding_curves_removes_them() {
+    let all = render("scene=squad&t=0.5", 480, 270, false);
+    let two = render("scene=squad&t=0.5&show=slerp,squad", 480, 270, false);
+    let d = diff(&all, &two);
+    assert!(d.differing > 200, "hiding spline and min-accel changed only {} pixels", d.differing);
+}
+
+#[test]
 fn the_object_follows_the_chosen_method() {
     let squad = render("scene=squad&t=0.6&method=squad", 480, 270, false);
     let slerp = render("scene=squad&t=0.6&method=slerp", 480, 270, false);
     assert!(coverage(&squad) > 0.05);
     let d = diff(&squad, &slerp);
     assert!(d.differing > 100, "switching the method changed only {} pixels", d.differing);
+    let min = render("scene=squad&t=0.6&method=min-accel", 480, 270, false);
+    assert!(diff(&squad, &min).differing > 50, "min-accel and squad should put the object apart");
 }
 
 #[test]

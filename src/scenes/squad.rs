@@ -1,13 +1,20 @@
-//! `squad`: through more than two keys (slide "To interpolate more than two points"). Piecewise
-//! slerp joins great arcs at the keys: continuous (C⁰) but with a kink, and its angular speed
-//! jumps at every interior key. Shoemake's squad bends each arc towards control points sᵢ so
-//! that the tangent, and with it the speed, is continuous (C¹). Left: both curves on S³
-//! (stereographic or orthographic); right: the object at q(t) with both trails of a body-fixed
-//! point; below: angular speed against t.
+//! `squad`: through more than two keys (slide "To interpolate more than two points"). Four curves
+//! through the same keys, from rough to smooth: piecewise slerp joins great arcs at the keys
+//! (C⁰: a corner at every interior key, its angular speed jumps there); Shoemake's squad bends
+//! each arc towards control points sᵢ so the speed is continuous (C¹) but its angular
+//! acceleration jumps at the keys; the C² rotation spline (scipy's `RotationSpline`) has
+//! continuous speed and acceleration; min-accel is the curve with the least `∫‖dω/dt‖² dt`
+//! (a Riemannian cubic, natural ends). Left: the curves on S³ (stereographic or orthographic);
+//! right: the object at q(t) with the trails of a body-fixed point; below: angular speed and
+//! angular acceleration against t, with each curve's `∫‖dω/dt‖²` in the panel.
+
+use std::cell::RefCell;
+use std::rc::Rc;
 
 use super::slerp::{Projection, draw_s3_reference, project_s3};
 use super::{Scene, SceneCx, SceneInfo};
-use crate::math::{self, InterpMethod, SquadSpline};
+use crate::math::{self, InterpMethod, MinAccelSpline, Motion, RotationPath, RotationSpline, SquadSpline};
+use crate::render::color::palette;
 use crate::render::draw::Stroke;
 use crate::render::{Camera, Color, DrawData};
 use crate::spec::hash::HashState;
@@ -21,16 +28,17 @@ use glam::{DQuat, DVec3};
 
 static INFO: SceneInfo = SceneInfo {
     name: "squad",
-    title: "Many keys: slerp vs squad",
+    title: "Many keys: slerp, squad, spline, min-accel",
     slides: "To interpolate more than two points",
-    caption: "Slerp from key to key (orange) is continuous but turns a corner at every interior key, \
-              and its angular speed jumps there. Squad (dark) bends each arc towards control points \
-              s1, s2, … (Shoemake: s = q·exp(−(log(q*·next) + log(q*·previous))/4) at each key q) so \
-              that direction and speed run on smoothly through the keys (C¹). Left: both curves on \
-              S³ with the keys (blue) and the control points (grey); right: the object at t, the \
-              paths of a point fixed on it under both methods, and ghosts of the keys; below: \
-              angular speed against t, with slerp's jumps at the keys.",
-    keys: &["keys", "t", "method", "proj", "play"],
+    caption: "Four curves through the same keys (blue). Slerp from key to key (orange) turns a corner \
+              at every interior key: its angular speed jumps there. Squad (dark) bends each arc \
+              towards control points s1, s2, … (Shoemake: s = q·exp(−(log(q*·next) + \
+              log(q*·previous))/4)) so speed runs on smoothly (C¹), but its angular acceleration \
+              jumps at the keys. The C² rotation spline (green, scipy's RotationSpline) keeps \
+              speed and acceleration continuous; min-accel (purple) is the curve with the least \
+              ∫|dω/dt|² dt through the keys. Left: the curves on S³; right: the object at t and \
+              the paths of a point fixed on it; below: angular speed and acceleration against t.",
+    keys: &["keys", "times", "t", "method", "show", "proj", "play"],
 };
 
 /// Keys a URL may give; the panel keeps at least [`PANEL_MIN_KEYS`].
@@ -45,6 +53,11 @@ const TRACER: DVec3 = DVec3::new(0.3, 1.0, 0.6);
 const OBJECT_SCALE: f64 = 0.6;
 /// Stereographic points farther out than this are treated as "at infinity" and not drawn.
 const FAR: f64 = 6.0;
+/// The closest two key times may come when dragged (units of t).
+const MIN_GAP: f64 = 0.03;
+/// The four curves, in drawing and legend order.
+const METHODS: [InterpMethod; 4] =
+    [InterpMethod::Slerp, InterpMethod::Squad, InterpMethod::Spline, InterpMethod::MinAccel];
 
 /// Default keys: spread around the identity so the stereographic picture reads, with segments
 /// of 75°, 150° and 97°, so piecewise slerp turns sharp corners and its speed steps up and down.
@@ -73,44 +86,150 @@ pub(crate) fn piecewise_slerp(aligned: &[DQuat], t: f64) -> DQuat {
     }
 }
 
-/// Angular speed (rad per unit t) of [`piecewise_slerp`] on segment `seg`: constant there,
-/// `2 Ω (K − 1)` with `Ω` the S³ angle between the segment's keys.
-pub(crate) fn piecewise_slerp_speed(aligned: &[DQuat], seg: usize) -> f64 {
-    match (aligned.get(seg), aligned.get(seg + 1)) {
-        (Some(a), Some(b)) => 2.0 * math::s3_angle(*a, *b) * (aligned.len() - 1) as f64,
-        _ => 0.0,
+/// The short name of a curve (legend, URL `show=`).
+fn short_name(m: InterpMethod) -> &'static str {
+    match m {
+        InterpMethod::Slerp => "slerp",
+        InterpMethod::Squad => "squad",
+        InterpMethod::Spline => "spline",
+        _ => "min-accel",
     }
 }
+
+/// Everything derived from the keys and times, rebuilt only when they change (min-accel is a
+/// solve).
+#[derive(Debug)]
+struct Curves {
+    keys: Vec<DQuat>,
+    times: Vec<f64>,
+    /// Squad's (sign-aligned keys, control points).
+    squad: SquadSpline,
+    /// Squad with its keys at `times`.
+    squad_path: RotationPath,
+    spline: Option<RotationSpline>,
+    min: Option<MinAccelSpline>,
+}
+
+impl Curves {
+    fn new(keys: &[DQuat], times: &[f64]) -> Option<Curves> {
+        let squad = SquadSpline::new(keys)?;
+        let uniform = times == math::uniform_times(keys.len()).as_slice();
+        let squad_path = if uniform {
+            RotationPath::Squad(squad.clone())
+        } else {
+            RotationPath::Squad(squad.clone()).with_times(times).ok()?
+        };
+        Some(Curves {
+            keys: keys.to_vec(),
+            times: times.to_vec(),
+            squad,
+            squad_path,
+            spline: RotationSpline::new(times, keys).ok(),
+            min: MinAccelSpline::new(times, keys).ok(),
+        })
+    }
+
+    /// Segment `i` and local `h ∈ [0, 1]` of `t` under the key times.
+    fn locate(&self, t: f64) -> (usize, f64) {
+        let (i, tau) = math::locate(&self.times, t);
+        (i, (tau / (self.times[i + 1] - self.times[i])).clamp(0.0, 1.0))
+    }
+
+    /// Rotation, world ω (rad/t) and dω/dt (rad/t²) of `method` at `t`. Slerp's rates are
+    /// constant on each segment (ω = 2Ω/Δt along the arc's axis); at a key, the segment to the
+    /// right.
+    fn motion(&self, method: InterpMethod, t: f64) -> Motion {
+        let fallback = || Motion { quat: self.squad.eval(t), omega: DVec3::ZERO, alpha: DVec3::ZERO };
+        match method {
+            InterpMethod::Slerp => {
+                let (i, h) = self.locate(t);
+                let k = &self.squad.keys;
+                let dt = self.times[i + 1] - self.times[i];
+                let path = RotationPath::Slerp { a: k[i], b: k[i + 1] };
+                let m = path.motion(h);
+                Motion { quat: math::slerp_raw(k[i], k[i + 1], h), omega: m.omega / dt, alpha: DVec3::ZERO }
+            }
+            InterpMethod::Squad => self.squad_path.motion(t),
+            InterpMethod::Spline => self.spline.as_ref().map_or_else(fallback, |s| s.motion(t)),
+            _ => self.min.as_ref().map_or_else(fallback, |m| m.motion(t)),
+        }
+    }
+
+    fn eval(&self, method: InterpMethod, t: f64) -> DQuat {
+        match method {
+            InterpMethod::Slerp => {
+                let (i, h) = self.locate(t);
+                math::slerp_raw(self.squad.keys[i], self.squad.keys[i + 1], h)
+            }
+            InterpMethod::Squad => self.squad_path.eval(t),
+            InterpMethod::Spline => self.spline.as_ref().map_or_else(|| self.squad.eval(t), |s| s.eval(t)),
+            _ => self.min.as_ref().map_or_else(|| self.squad.eval(t), |m| m.eval(t)),
+        }
+    }
+
+    /// `∫‖dω/dt‖² dt` (rad²/t³) of `method`; infinite where ω itself jumps at a key (slerp
+    /// always, squad with uneven key times), which is an impulse of acceleration.
+    fn energy(&self, method: InterpMethod) -> f64 {
+        let k = self.keys.len();
+        let jumps = (1..k - 1).any(|i| {
+            let t = self.times[i];
+            let (a, b) = (self.motion(method, t - 1e-9), self.motion(method, t));
+            (a.omega - b.omega).length() > 1e-5 * (1.0 + b.speed())
+        });
+        if jumps {
+            return f64::INFINITY;
+        }
+        let breaks = match (method, &self.min) {
+            (InterpMethod::MinAccel, Some(m)) => m.sample_times().to_vec(),
+            _ => self.times.clone(),
+        };
+        let per = if method == InterpMethod::MinAccel { 2 } else { 16 };
+        math::accel_energy(|t| self.motion(method, t).alpha, &breaks, per)
+    }
+}
+
+/// What the panel shows per curve, computed with the curves.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Energies([f64; 4]);
 
 pub struct Squad {
     /// Canonical unit keys as the user gave them (the spline aligns their signs).
     keys: Vec<DQuat>,
+    /// Key times in `[0, 1]`: first 0, last 1, strictly increasing.
+    times: Vec<f64>,
     texts: Vec<String>,
     text_error: Option<String>,
     selected: usize,
     t: f64,
-    /// What the object follows: `Slerp` (piecewise) or `Squad`.
+    /// What the object follows: one of [`METHODS`].
     method: InterpMethod,
+    /// Which curves are drawn, in [`METHODS`] order.
+    show: [bool; 4],
     proj: Projection,
     playing: bool,
     last_time: Option<f64>,
     /// Whether a drag in the right view turns the selected key (else it orbits the camera).
     drag_key: bool,
+    cache: RefCell<Option<(Rc<Curves>, Energies)>>,
 }
 
 impl Default for Squad {
     fn default() -> Self {
+        let keys = default_keys();
         let mut s = Self {
-            keys: default_keys(),
+            times: math::uniform_times(keys.len()),
+            keys,
             texts: Vec::new(),
             text_error: None,
             selected: 1,
             t: 0.55,
             method: InterpMethod::Squad,
+            show: [true; 4],
             proj: Projection::Stereo,
             playing: false,
             last_time: None,
             drag_key: false,
+            cache: RefCell::new(None),
         };
         s.sync_texts();
         s
@@ -122,35 +241,58 @@ impl Squad {
         self.texts = self.keys.iter().map(|q| format_quat_spec(*q)).collect();
     }
 
+    /// Uniform key times for the current key count (after adding or removing keys).
+    fn reset_times(&mut self) {
+        self.times = math::uniform_times(self.keys.len());
+    }
+
+    /// The curves for the current keys and times (rebuilt when those changed).
+    fn curves(&self) -> Option<(Rc<Curves>, Energies)> {
+        let mut cache = self.cache.borrow_mut();
+        if let Some((c, e)) = cache.as_ref()
+            && c.keys == self.keys
+            && c.times == self.times
+        {
+            return Some((c.clone(), *e));
+        }
+        let c = Rc::new(Curves::new(&self.keys, &self.times)?);
+        let e = Energies(METHODS.map(|m| c.energy(m)));
+        *cache = Some((c.clone(), e));
+        Some((c, e))
+    }
+
     fn spline(&self) -> Option<SquadSpline> {
-        SquadSpline::new(&self.keys)
+        self.curves().map(|(c, _)| c.squad.clone())
     }
 
     /// The rotation of `method` at `t`.
-    fn eval(&self, spline: &SquadSpline, method: InterpMethod, t: f64) -> DQuat {
-        if method == InterpMethod::Squad { spline.eval(t) } else { piecewise_slerp(&spline.keys, t) }
+    fn eval_method(&self, method: InterpMethod, t: f64) -> DQuat {
+        self.curves().map_or(DQuat::IDENTITY, |(c, _)| c.eval(method, t))
     }
 
     fn current(&self) -> DQuat {
-        self.spline().map_or(DQuat::IDENTITY, |s| self.eval(&s, self.method, self.t))
+        self.eval_method(self.method, self.t)
     }
 
-    /// Key `i`'s parameter.
+    /// Key `i`'s time.
     fn key_t(&self, i: usize) -> f64 {
-        i as f64 / (self.keys.len().max(2) - 1) as f64
+        self.times.get(i).copied().unwrap_or(1.0)
     }
 
     /// The drawn samples of `method`, segment by segment (`SEG_SAMPLES` steps each), as
     /// `(t, q)`; consecutive segments share their key.
     fn samples(&self, method: InterpMethod) -> Vec<(f64, DQuat)> {
-        let Some(spline) = self.spline() else { return Vec::new() };
-        let segs = spline.keys.len() - 1;
-        (0..=segs * SEG_SAMPLES)
-            .map(|j| {
-                let t = j as f64 / (segs * SEG_SAMPLES) as f64;
-                (t, self.eval(&spline, method, t))
-            })
-            .collect()
+        let Some((c, _)) = self.curves() else { return Vec::new() };
+        let segs = self.keys.len() - 1;
+        let mut out = Vec::with_capacity(segs * SEG_SAMPLES + 1);
+        for i in 0..segs {
+            let (t0, t1) = (self.times[i], self.times[i + 1]);
+            for j in 0..SEG_SAMPLES + usize::from(i + 1 == segs) {
+                let t = t0 + (t1 - t0) * j as f64 / SEG_SAMPLES as f64;
+                out.push((t, c.eval(method, t)));
+            }
+        }
+        out
     }
 
     /// `samples` projected to 3-D, split where the curve leaves for infinity.
@@ -170,39 +312,59 @@ impl Squad {
         runs
     }
 
-    /// Angular speed (degrees per unit t) against t: piecewise slerp as a step per segment
-    /// (the jumps are vertical pieces at the keys), squad sampled within each segment.
-    fn speed_curves(&self) -> (Vec<[f64; 2]>, Vec<[f64; 2]>) {
-        let Some(spline) = self.spline() else { return (Vec::new(), Vec::new()) };
-        let segs = spline.keys.len() - 1;
-        let mut slerp = Vec::with_capacity(2 * segs);
-        let mut squad = Vec::with_capacity(segs * (SEG_SAMPLES + 1));
+    /// Angular speed (°/t) or acceleration (°/t², `accel`) of `method` against t, sampled a
+    /// hair inside each segment so that a jump at a key is a vertical piece there.
+    fn rate_curve(&self, method: InterpMethod, accel: bool) -> Vec<[f64; 2]> {
+        let Some((c, _)) = self.curves() else { return Vec::new() };
+        let segs = self.keys.len() - 1;
+        let mut out = Vec::with_capacity(segs * (SEG_SAMPLES + 1));
         for i in 0..segs {
-            let (t0, t1) = (self.key_t(i), self.key_t(i + 1));
-            let v = piecewise_slerp_speed(&spline.keys, i).to_degrees();
-            slerp.push([t0, v]);
-            slerp.push([t1, v]);
+            let (t0, t1) = (self.times[i], self.times[i + 1]);
             for j in 0..=SEG_SAMPLES {
-                // Stay a hair inside the segment so the speed is this segment's at its ends.
                 let h = (j as f64 / SEG_SAMPLES as f64).clamp(1e-9, 1.0 - 1e-9);
                 let t = t0 + (t1 - t0) * h;
-                squad.push([t, spline.angular_speed(t).to_degrees()]);
+                let m = c.motion(method, t);
+                out.push([t, if accel { m.accel() } else { m.speed() }.to_degrees()]);
             }
         }
-        (slerp, squad)
+        out
+    }
+
+    /// Angular speed (degrees per unit t) against t for piecewise slerp and squad.
+    #[cfg(test)]
+    fn speed_curves(&self) -> (Vec<[f64; 2]>, Vec<[f64; 2]>) {
+        (self.rate_curve(InterpMethod::Slerp, false), self.rate_curve(InterpMethod::Squad, false))
     }
 
     /// Speeds (°/t) just before and just after interior key `i` for piecewise slerp and squad.
-    fn speeds_at_key(&self, spline: &SquadSpline, i: usize) -> ([f64; 2], [f64; 2]) {
+    fn speeds_at_key(&self, i: usize) -> ([f64; 2], [f64; 2]) {
         let t = self.key_t(i);
         let eps = 1e-7;
-        let slerp = [piecewise_slerp_speed(&spline.keys, i - 1), piecewise_slerp_speed(&spline.keys, i)];
-        let squad = [spline.angular_speed(t - eps), spline.angular_speed(t + eps)];
-        (slerp.map(f64::to_degrees), squad.map(f64::to_degrees))
+        let Some((c, _)) = self.curves() else { return ([0.0; 2], [0.0; 2]) };
+        let f = |m| [c.motion(m, t - eps).speed(), c.motion(m, t + eps).speed()].map(f64::to_degrees);
+        (f(InterpMethod::Slerp), f(InterpMethod::Squad))
     }
 
-    fn colors(theme: &Theme) -> (Color, Color) {
-        (theme.key_start(), theme.foreground())
+    fn color(theme: &Theme, m: InterpMethod) -> Color {
+        match m {
+            InterpMethod::Slerp => theme.key_start(),
+            InterpMethod::Squad => theme.foreground(),
+            InterpMethod::Spline => Color::from_srgb_hex(palette::AXIS_Y),
+            _ => Color::from_srgb_hex(palette::WARNING),
+        }
+    }
+
+    fn width(m: InterpMethod) -> f32 {
+        match m {
+            InterpMethod::Slerp => 2.0,
+            InterpMethod::Squad => 2.5,
+            InterpMethod::Spline => 2.5,
+            _ => 3.0,
+        }
+    }
+
+    fn shown(&self) -> impl Iterator<Item = InterpMethod> + '_ {
+        METHODS.into_iter().zip(self.show).filter(|(_, s)| *s).map(|(m, _)| m)
     }
 
     /// `labels` go above right of their point, `below` below left (the control points', so
@@ -220,12 +382,10 @@ impl Squad {
             l.1 = "1".into();
         }
         let Some(spline) = self.spline() else { return };
-        let (slerp_c, squad_c) = Self::colors(theme);
-        for run in self.s3_runs(InterpMethod::Slerp) {
-            d.polyline(&run, Stroke::new(slerp_c, 2.5));
-        }
-        for run in self.s3_runs(InterpMethod::Squad) {
-            d.polyline(&run, Stroke::new(squad_c, 3.0));
+        for m in self.shown() {
+            for run in self.s3_runs(m) {
+                d.polyline(&run, Stroke::new(Self::color(theme, m), Self::width(m)));
+            }
         }
         let key_c = theme.key_end();
         for (i, q) in spline.keys.iter().enumerate() {
@@ -234,14 +394,16 @@ impl Squad {
                 labels.push((p, format!("q{i}"), key_c));
             }
         }
-        let n = spline.controls.len();
-        for (i, s) in spline.controls.iter().enumerate().take(n.saturating_sub(1)).skip(1) {
-            if let Some(p) = project_s3(self.proj, *s).filter(|p| p.length() < FAR) {
-                d.point(p, theme.accent(), 9.0);
-                below.push((p, format!("s{i}"), theme.foreground().with_alpha(0.7)));
+        if self.show[1] {
+            let n = spline.controls.len();
+            for (i, s) in spline.controls.iter().enumerate().take(n.saturating_sub(1)).skip(1) {
+                if let Some(p) = project_s3(self.proj, *s).filter(|p| p.length() < FAR) {
+                    d.point(p, theme.accent(), 9.0);
+                    below.push((p, format!("s{i}"), theme.foreground().with_alpha(0.7)));
+                }
             }
         }
-        if let Some(p) = project_s3(self.proj, self.eval(&spline, self.method, self.t)) {
+        if let Some(p) = project_s3(self.proj, self.current()) {
             d.point(p, theme.foreground(), 16.0);
             d.point(p, theme.background(), 7.0);
         }
@@ -257,35 +419,45 @@ impl Squad {
             d.point(p, key_c, 11.0);
             labels.push((p, format!("q{i}"), key_c));
         }
-        let (slerp_c, squad_c) = Self::colors(theme);
-        for (m, c, w) in [(InterpMethod::Slerp, slerp_c, 2.5), (InterpMethod::Squad, squad_c, 3.0)] {
+        for m in self.shown() {
             let pts: Vec<DVec3> = self.samples(m).iter().map(|(_, q)| *q * TRACER).collect();
-            d.polyline(&pts, Stroke::new(c, w));
+            d.polyline(&pts, Stroke::new(Self::color(theme, m), Self::width(m)));
         }
-        let cur = self.eval(&spline, self.method, self.t);
+        let cur = self.current();
         d.airplane(cur, OBJECT_SCALE, theme.foreground(), theme.accent());
-        let follow = if self.method == InterpMethod::Squad { squad_c } else { slerp_c };
+        let follow = Self::color(theme, self.method);
         d.line(DVec3::ZERO, cur * TRACER, Stroke::new(follow.with_alpha(0.7), 1.5));
         d.point(cur * TRACER, follow, 14.0);
         d.point(cur * TRACER, theme.background(), 6.0);
     }
 
-    fn speed_plot(&self, ui: &Ui, rect: Rect, theme: &Theme) {
+    /// The plot area inside a plot's `rect` (room for the y labels, legend and key labels).
+    fn plot_area(rect: Rect) -> Rect {
+        let left = if rect.width() < 300.0 { 34.0 } else { 50.0 };
+        Rect::from_min_max(rect.min + Vec2::new(left, 24.0), rect.max - Vec2::new(10.0, 18.0))
+    }
+
+    /// A rate plot: speed (°/t) or, with `accel`, acceleration (°/t²) of every shown curve.
+    /// With `legend`, the curves' names go across the top.
+    fn rate_plot(&self, ui: &Ui, rect: Rect, theme: &Theme, accel: bool, legend: bool) {
         let painter = ui.painter_at(rect);
         painter.rect_filled(rect, 0.0, to_egui(theme.background()));
-        let narrow = rect.width() < 600.0;
-        let area = Rect::from_min_max(rect.min + Vec2::new(50.0, 24.0), rect.max - Vec2::new(14.0, 20.0));
+        let narrow = rect.width() < 420.0;
+        let area = Self::plot_area(rect);
         if area.width() < 40.0 || area.height() < 16.0 {
             return;
         }
-        let (slerp, squad) = self.speed_curves();
-        let top = slerp.iter().chain(&squad).map(|p| p[1]).filter(|v| v.is_finite()).fold(10.0, f64::max) * 1.12;
+        let curves: Vec<(InterpMethod, Vec<[f64; 2]>)> = self.shown().map(|m| (m, self.rate_curve(m, accel))).collect();
+        let floor = if accel { 100.0 } else { 10.0 };
+        let top =
+            curves.iter().flat_map(|(_, c)| c.iter()).map(|p| p[1]).filter(|v| v.is_finite()).fold(floor, f64::max)
+                * 1.12;
         let at = |p: [f64; 2]| -> Pos2 {
             let y = (p[1] / top).clamp(0.0, 1.0) as f32;
             Pos2::new(area.left() + area.width() * p[0] as f32, area.bottom() - area.height() * y)
         };
         let text = theme.text();
-        let font = FontId::proportional(13.0);
+        let font = FontId::proportional(if narrow { 11.0 } else { 13.0 });
         let faint = to_egui(theme.faint());
         // Keys: ticks and labels on the t axis, faint guides up through the plot.
         for i in 0..self.keys.len() {
@@ -313,29 +485,88 @@ impl Squad {
         }
         painter.line_segment([area.left_bottom(), area.right_bottom()], egui::Stroke::new(1.0, faint));
         painter.line_segment([area.left_bottom(), area.left_top()], egui::Stroke::new(1.0, faint));
-        let ylabel = |v: f64, align: Align2| {
-            painter.text(at([0.0, v]) - Vec2::new(6.0, 0.0), align, format!("{}°", fmt_num(v, 0)), font.clone(), text);
-        };
-        ylabel(top, Align2::RIGHT_TOP);
-        ylabel(0.0, Align2::RIGHT_BOTTOM);
-        let (slerp_c, squad_c) = Self::colors(theme);
-        let legend: [(&[[f64; 2]], Color, &str); 2] = [
-            (&slerp, slerp_c, if narrow { "slerp" } else { "piecewise slerp (jumps at keys)" }),
-            (&squad, squad_c, if narrow { "squad" } else { "squad (continuous)" }),
-        ];
-        let mut x = rect.left() + if narrow { 8.0 } else { 56.0 };
-        for (pts, c, name) in legend {
-            let stroke = egui::Stroke::new(2.5, to_egui(c));
+        let unit = if accel { "°/t²" } else { "°/t" };
+        painter.text(at([0.0, top]) - Vec2::new(4.0, 0.0), Align2::RIGHT_TOP, fmt_num(top, 0), font.clone(), text);
+        painter.text(at([0.0, top]) + Vec2::new(4.0, 0.0), Align2::LEFT_TOP, unit, font.clone(), text);
+        painter.text(at([0.0, 0.0]) - Vec2::new(4.0, 0.0), Align2::RIGHT_BOTTOM, "0", font.clone(), text);
+        for (m, pts) in &curves {
+            let stroke = egui::Stroke::new(Self::width(*m), to_egui(Self::color(theme, *m)));
             painter.add(egui::Shape::line(pts.iter().map(|p| at(*p)).collect(), stroke));
-            let y = rect.top() + 12.0;
-            painter.line_segment([Pos2::new(x, y), Pos2::new(x + 18.0, y)], stroke);
-            let r = painter.text(Pos2::new(x + 22.0, y), Align2::LEFT_CENTER, name, font.clone(), text);
-            x = r.right() + 18.0;
+            if accel && *m == InterpMethod::Slerp {
+                // Slerp's speed jumps at each interior key: an impulse of acceleration there.
+                for i in 1..self.keys.len() - 1 {
+                    let x = at([self.key_t(i), 0.0]).x;
+                    let tip = Pos2::new(x, area.top() + 2.0);
+                    painter.line_segment([Pos2::new(x, area.bottom()), tip], stroke);
+                    painter.text(
+                        tip + Vec2::new(3.0, 0.0),
+                        Align2::LEFT_TOP,
+                        "∞",
+                        font.clone(),
+                        to_egui(Self::color(theme, *m)),
+                    );
+                }
+            }
         }
-        let title = if narrow { "speed °/t" } else { "angular speed (° per unit t)" };
-        painter.text(rect.right_top() + Vec2::new(-8.0, 5.0), Align2::RIGHT_TOP, title, font, text);
+        if legend {
+            let mut x = rect.left() + if narrow { 4.0 } else { 56.0 };
+            for (m, _) in &curves {
+                let stroke = egui::Stroke::new(2.5, to_egui(Self::color(theme, *m)));
+                let y = rect.top() + 10.0;
+                let name = if narrow && *m == InterpMethod::MinAccel { "min-acc" } else { short_name(*m) };
+                painter.line_segment([Pos2::new(x, y), Pos2::new(x + if narrow { 8.0 } else { 18.0 }, y)], stroke);
+                let r = painter.text(
+                    Pos2::new(x + if narrow { 10.0 } else { 22.0 }, y),
+                    Align2::LEFT_CENTER,
+                    name,
+                    font.clone(),
+                    text,
+                );
+                x = r.right() + if narrow { 5.0 } else { 14.0 };
+            }
+        }
+        let title = match (accel, narrow) {
+            (false, true) => "speed",
+            (false, false) => "angular speed",
+            (true, true) => "accel",
+            (true, false) => "angular acceleration",
+        };
+        if !(legend && narrow) {
+            painter.text(rect.right_top() + Vec2::new(-8.0, 4.0), Align2::RIGHT_TOP, title, font, text);
+        }
         let now = at([self.t, 0.0]).x;
         painter.line_segment([Pos2::new(now, area.top()), Pos2::new(now, area.bottom())], egui::Stroke::new(1.0, text));
+    }
+
+    /// Drags of the interior key ticks on a plot's t axis move those keys' times.
+    fn drag_key_times(&mut self, ui: &Ui, rect: Rect, salt: &str) {
+        let area = Self::plot_area(rect);
+        if area.width() < 40.0 {
+            return;
+        }
+        for i in 1..self.keys.len().saturating_sub(1) {
+            let x = area.left() + area.width() * self.times[i] as f32;
+            let handle = Rect::from_center_size(Pos2::new(x, area.bottom() + 8.0), Vec2::new(22.0, 20.0));
+            let r = ui.interact(handle, egui::Id::unique(("squad key time", salt, i)), egui::Sense::drag());
+            if r.hovered() || r.dragged() {
+                ui.ctx().set_cursor_icon(egui::CursorIcon::ResizeHorizontal);
+            }
+            if r.dragged() {
+                let dt = f64::from(r.drag_delta().x / area.width());
+                self.move_key_time(i, self.times[i] + dt);
+            }
+        }
+    }
+
+    /// Sets interior key `i`'s time to `t`, kept [`MIN_GAP`] from its neighbours.
+    fn move_key_time(&mut self, i: usize, t: f64) {
+        if i == 0 || i + 1 >= self.times.len() || !t.is_finite() {
+            return;
+        }
+        let (lo, hi) = (self.times[i - 1] + MIN_GAP, self.times[i + 1] - MIN_GAP);
+        if lo < hi {
+            self.times[i] = t.clamp(lo, hi);
+        }
     }
 
     /// Applies the panel's key texts; an error names the key.
@@ -350,6 +581,9 @@ impl Squad {
                 }
             }
         }
+        if keys.len() != self.keys.len() {
+            self.times = math::uniform_times(keys.len());
+        }
         self.keys = keys;
         self.text_error = None;
         self.sync_texts();
@@ -362,6 +596,7 @@ impl Squad {
         let last = self.keys.last().copied().unwrap_or(DQuat::IDENTITY);
         let turn = math::quat_from_elementary(self.keys.len() % 3, 75f64.to_radians());
         self.keys.push(math::to_canonical((turn * last).normalize()));
+        self.reset_times();
         self.selected = self.keys.len() - 1;
         self.sync_texts();
     }
@@ -369,6 +604,7 @@ impl Squad {
     fn remove_key(&mut self, i: usize) {
         if self.keys.len() > PANEL_MIN_KEYS && i < self.keys.len() {
             self.keys.remove(i);
+            self.reset_times();
             self.selected = self.selected.min(self.keys.len() - 1);
             self.sync_texts();
         }
@@ -400,6 +636,7 @@ impl Scene for Squad {
                     notes.extend(r.warnings.iter().map(|w| format!("keys: q{i}: {w}")));
                 }
                 self.keys = list.iter().map(|r| math::to_canonical(r.quat)).collect();
+                self.reset_times();
                 self.selected = self.selected.min(self.keys.len() - 1);
                 self.sync_texts();
             }
@@ -411,16 +648,39 @@ impl Scene for Squad {
             )),
             Some(Err(e)) => notes.push(format!("keys: {e} (using the defaults)")),
         }
+        if let Some(text) = state.get("times") {
+            match parse_times(text, self.keys.len()) {
+                Ok(t) => self.times = t,
+                Err(e) => notes.push(format!("times={text}: {e} (using evenly spaced times)")),
+            }
+        }
         match state.get_f64_in("t", 0.0..=1.0) {
             Some(Ok(t)) => self.t = t,
             Some(Err(e)) => notes.push(e.to_string()),
             None => {}
         }
         match state.get_method("method") {
-            Some(Ok(m @ (InterpMethod::Slerp | InterpMethod::Squad))) => self.method = m,
-            Some(Ok(m)) => notes.push(format!("method={}: this scene compares slerp and squad", m.name())),
+            Some(Ok(m)) if METHODS.contains(&m) => self.method = m,
+            Some(Ok(m)) => {
+                notes.push(format!("method={}: this scene shows slerp, squad, spline and min-accel", m.name()))
+            }
             Some(Err(e)) => notes.push(e.to_string()),
             None => {}
+        }
+        if let Some(text) = state.get("show") {
+            let mut show = [false; 4];
+            let mut ok = true;
+            for name in text.split(',').filter(|n| !n.is_empty()) {
+                match METHODS.iter().position(|m| short_name(*m) == name) {
+                    Some(i) => show[i] = true,
+                    None => ok = false,
+                }
+            }
+            if ok {
+                self.show = show;
+            } else {
+                notes.push(format!("show={text}: expected names from slerp, squad, spline, min-accel"));
+            }
         }
         if let Some(p) = state.get_choice("proj", &["stereo", "ortho"]) {
             match p {
@@ -440,26 +700,51 @@ impl Scene for Squad {
     fn write_state(&self, state: &mut HashState) {
         let keys: Vec<String> = self.keys.iter().map(|q| format_quat_spec(*q)).collect();
         state.set("keys", &keys.join(";"));
+        if self.times != math::uniform_times(self.keys.len()) {
+            let t: Vec<String> = self.times.iter().map(|t| fmt_num(*t, 4)).collect();
+            state.set("times", &t.join(","));
+        }
         state.set_f64("t", self.t);
         state.set("method", self.method.name());
+        if self.show != [true; 4] {
+            let names: Vec<&str> = self.shown().map(short_name).collect();
+            state.set("show", &names.join(","));
+        }
         state.set("proj", if self.proj == Projection::Ortho { "ortho" } else { "stereo" });
         if self.playing {
             state.set("play", "1");
         }
     }
 
+    fn describe(&self) -> String {
+        format!(
+            "{} keys; the object follows {}, t = {}: rotation {}.",
+            self.keys.len(),
+            short_name(self.method),
+            fmt_num(self.t, 2),
+            super::describe_rotation(self.current())
+        )
+    }
+
     fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
         let warn = to_egui(theme.warning());
-        let (slerp_c, squad_c) = Self::colors(theme);
         ui.add(egui::Slider::new(&mut self.t, 0.0..=1.0).text("t").fixed_decimals(3));
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             if ui.button(if self.playing { "Pause" } else { "Play" }).clicked() {
                 self.playing = !self.playing;
                 self.last_time = None;
             }
             ui.label("The object follows:");
-            ui.selectable_value(&mut self.method, InterpMethod::Slerp, RichText::new("slerp").color(to_egui(slerp_c)));
-            ui.selectable_value(&mut self.method, InterpMethod::Squad, RichText::new("squad").color(to_egui(squad_c)));
+            for m in METHODS {
+                let label = RichText::new(short_name(m)).color(to_egui(Self::color(theme, m)));
+                ui.selectable_value(&mut self.method, m, label);
+            }
+        });
+        ui.horizontal_wrapped(|ui| {
+            ui.label("Draw:");
+            for (i, m) in METHODS.into_iter().enumerate() {
+                ui.checkbox(&mut self.show[i], RichText::new(short_name(m)).color(to_egui(Self::color(theme, m))));
+            }
         });
         ui.horizontal(|ui| {
             ui.label("Projection:");
@@ -502,6 +787,7 @@ impl Scene for Squad {
             }
             if ui.button("Defaults").clicked() {
                 self.keys = default_keys();
+                self.reset_times();
                 self.selected = self.selected.min(self.keys.len() - 1);
                 self.sync_texts();
             }
@@ -514,17 +800,42 @@ impl Scene for Squad {
             ui.selectable_value(&mut self.drag_key, false, "camera");
             ui.selectable_value(&mut self.drag_key, true, format!("key q{}", self.selected));
         });
+        ui.horizontal_wrapped(|ui| {
+            let t: Vec<String> = self.times.iter().map(|t| fmt_num(*t, 2)).collect();
+            ui.label(format!("Key times {} (drag the q ticks under the plots)", t.join(", ")));
+            if ui.add_enabled(self.times != math::uniform_times(self.keys.len()), egui::Button::new("Even")).clicked() {
+                self.reset_times();
+            }
+        });
 
         ui.separator();
-        let Some(spline) = self.spline() else { return };
+        let Some((curves, energies)) = self.curves() else { return };
+        ui.label(RichText::new("∫|dω/dt|² dt over t ∈ [0, 1] (rad²/t³)").strong());
+        egui::Grid::new("squad energies").num_columns(2).spacing([12.0, 2.0]).show(ui, |ui| {
+            for (m, e) in METHODS.into_iter().zip(energies.0) {
+                ui.label(RichText::new(short_name(m)).color(to_egui(Self::color(theme, m))));
+                let v = if e.is_finite() { fmt_num(e, 1) } else { "∞ (ω jumps at keys)".to_owned() };
+                ui.label(RichText::new(v).monospace());
+                ui.end_row();
+            }
+        });
+        if let Some(r) = curves.min.as_ref().map(|m| m.report()) {
+            ui.label(format!(
+                "min-accel: {} Gauss–Newton steps{}, last step {:.1e} rad.",
+                r.iterations,
+                if r.converged { "" } else { " (not converged)" },
+                r.last_step
+            ));
+        }
         ui.label(RichText::new("Angular speed at the interior keys (°/t, before → after)").strong());
+        let (slerp_c, squad_c) = (Self::color(theme, InterpMethod::Slerp), Self::color(theme, InterpMethod::Squad));
         egui::Grid::new("squad speeds").num_columns(3).spacing([12.0, 2.0]).show(ui, |ui| {
             ui.label("");
             ui.label(RichText::new("slerp").color(to_egui(slerp_c)));
             ui.label(RichText::new("squad").color(to_egui(squad_c)));
             ui.end_row();
             for i in 1..self.keys.len() - 1 {
-                let (a, b) = self.speeds_at_key(&spline, i);
+                let (a, b) = self.speeds_at_key(i);
                 let f = |s: [f64; 2]| format!("{:>6} → {:>6}", fmt_num(s[0], 1), fmt_num(s[1], 1));
                 ui.label(RichText::new(format!("q{i}")).color(key_c));
                 ui.label(RichText::new(f(a)).monospace());
@@ -532,8 +843,7 @@ impl Scene for Squad {
                 ui.end_row();
             }
         });
-        let cur = self.current();
-        let w = math::to_wxyz(cur);
+        let w = math::to_wxyz(self.current());
         ui.label(
             RichText::new(format!(
                 "q(t) = ({}, {}, {}, {})",
@@ -544,11 +854,6 @@ impl Scene for Squad {
             ))
             .monospace(),
         );
-        let gap = math::quat_angle_between(spline.eval(self.t), piecewise_slerp(&spline.keys, self.t));
-        ui.label(format!(
-            "Squad and slerp differ by {}° at this t (and agree at the keys).",
-            fmt_num(gap.to_degrees(), 2)
-        ));
     }
 
     fn view(&mut self, ui: &mut Ui, rect: Rect, cx: &mut SceneCx<'_>) {
@@ -557,8 +862,7 @@ impl Scene for Squad {
             let last = self.last_time.replace(cx.time).unwrap_or(cx.time);
             self.t = (self.t + (cx.time - last).clamp(0.0, 0.1) * 0.15) % 1.0;
         }
-        let plot_h = (rect.height() * 0.26).clamp(64.0, 180.0);
-        let split_y = rect.max.y - plot_h;
+        let split_y = plot_rects(rect).0.top();
         let rects = split_rect(Rect::from_min_max(rect.min, Pos2::new(rect.max.x, split_y)), 2);
 
         let mut s3 = View::begin(ui, egui::Id::unique("squad s3"), rects[0], cx.camera, cx.orbit, &theme);
@@ -596,21 +900,56 @@ impl Scene for Squad {
         }
         obj.finish(ui);
         let r = rects[1];
-        let follows = if self.method == InterpMethod::Squad { "squad" } else { "piecewise slerp" };
         ui.painter_at(r).text(
             r.center_bottom() - Vec2::new(0.0, 8.0),
             Align2::CENTER_BOTTOM,
-            format!("object follows {follows}, t = {}", fmt_num(self.t, 2)),
+            format!("object follows {}, t = {}", short_name(self.method), fmt_num(self.t, 2)),
             FontId::proportional(if r.width() < 300.0 { 12.0 } else { 14.0 }),
             theme.text(),
         );
         crate::ui::viewport::paint_split_lines(ui, &rects, &theme);
-        self.speed_plot(ui, Rect::from_min_max(Pos2::new(rect.min.x, split_y), rect.max), &theme);
+        let (speed, accel) = plot_rects(rect);
+        let (plots, mid) = (speed.union(accel), speed.max.x + 1.0);
+        if cx.orbit == Orbit::Interactive {
+            self.drag_key_times(ui, speed, "speed");
+            self.drag_key_times(ui, accel, "accel");
+        }
+        self.rate_plot(ui, speed, &theme, false, true);
+        self.rate_plot(ui, accel, &theme, true, false);
+        ui.painter().line_segment(
+            [Pos2::new(mid, plots.top()), Pos2::new(mid, plots.bottom())],
+            egui::Stroke::new(1.0, to_egui(theme.faint())),
+        );
     }
 
     fn is_animating(&self) -> bool {
         self.playing
     }
+}
+
+/// The speed and acceleration plots' rects at the bottom of the view `rect`, side by side.
+fn plot_rects(rect: Rect) -> (Rect, Rect) {
+    let plot_h = (rect.height() * 0.3).clamp(64.0, 220.0);
+    let top = rect.max.y - plot_h;
+    let mid = rect.center().x;
+    (
+        Rect::from_min_max(Pos2::new(rect.min.x, top), Pos2::new(mid - 1.0, rect.max.y)),
+        Rect::from_min_max(Pos2::new(mid + 1.0, top), rect.max),
+    )
+}
+
+/// `times=`: one number per key, strictly increasing, rescaled onto `[0, 1]`.
+fn parse_times(text: &str, keys: usize) -> Result<Vec<f64>, String> {
+    let t: Vec<f64> = text
+        .split(',')
+        .map(|p| p.trim().parse::<f64>().ok().filter(|t| t.is_finite()).ok_or_else(|| format!("'{p}' is not a number")))
+        .collect::<Result<_, _>>()?;
+    math::check_times(&t, keys).map_err(|e| e.to_string())?;
+    let (lo, hi) = (t[0], t[t.len() - 1]);
+    let mut out: Vec<f64> = t.iter().map(|x| (x - lo) / (hi - lo)).collect();
+    out[0] = 0.0;
+    out[keys - 1] = 1.0;
+    Ok(out)
 }
 
 #[cfg(test)]
@@ -621,13 +960,26 @@ mod tests {
         crate::scenes::testing::scene(state)
     }
 
+    fn math_stereo(q: DQuat) -> DVec3 {
+        DVec3::new(q.x, q.y, q.z) / (1.0 + q.w)
+    }
+
     #[test]
     fn drawn_curves_are_the_math_cores() {
         let s = Squad::default();
         let spline = SquadSpline::new(&s.keys).expect("spline");
+        let times = math::uniform_times(s.keys.len());
+        let c2 = RotationSpline::new(&times, &s.keys).expect("c2");
+        let min = MinAccelSpline::new(&times, &s.keys).expect("min");
         let segs = s.keys.len() - 1;
         for (t, q) in s.samples(InterpMethod::Squad) {
             assert!(q.dot(spline.eval(t)).abs() > 1.0 - 1e-12, "squad at t = {t}");
+        }
+        for (t, q) in s.samples(InterpMethod::Spline) {
+            assert!(q.dot(c2.eval(t)).abs() > 1.0 - 1e-12, "spline at t = {t}");
+        }
+        for (t, q) in s.samples(InterpMethod::MinAccel) {
+            assert!(q.dot(min.eval(t)).abs() > 1.0 - 1e-12, "min-accel at t = {t}");
         }
         for (t, q) in s.samples(InterpMethod::Slerp) {
             let (i, h) = math::segment(s.keys.len(), t);
@@ -635,9 +987,9 @@ mod tests {
             assert!(q.dot(expect).abs() > 1.0 - 1e-12, "slerp at t = {t}");
         }
         // The default keys stay well inside the stereographic picture: nothing is cut.
-        for m in [InterpMethod::Slerp, InterpMethod::Squad] {
+        for m in METHODS {
             let runs = s.s3_runs(m);
-            assert_eq!(runs.len(), 1);
+            assert_eq!(runs.len(), 1, "{}", m.name());
             assert_eq!(runs[0].len(), segs * SEG_SAMPLES + 1);
             for (p, (_, q)) in runs[0].iter().zip(s.samples(m)) {
                 assert!((*p - math_stereo(q)).length() < 1e-12);
@@ -645,52 +997,77 @@ mod tests {
         }
     }
 
-    fn math_stereo(q: DQuat) -> DVec3 {
-        DVec3::new(q.x, q.y, q.z) / (1.0 + q.w)
-    }
-
     #[test]
-    fn both_curves_pass_through_the_keys() {
-        for state in ["", "keys=euler:xyz:0,0,0;euler:xyz:170,0,0;wxyz:0,0,1,0;axis-angle:1,1,1,-120;rotvec:0,3,0"] {
+    fn all_four_curves_pass_through_the_keys() {
+        for state in [
+            "",
+            "keys=euler:xyz:0,0,0;euler:xyz:170,0,0;wxyz:0,0,1,0;axis-angle:1,1,1,-120;rotvec:0,3,0",
+            "keys=euler:xyz:0,0,0;euler:xyz:90,0,0;euler:xyz:90,90,0;euler:xyz:0,90,90&times=0,0.15,0.8,1",
+        ] {
             let s = if state.is_empty() { Squad::default() } else { scene(state) };
-            let spline = s.spline().expect("spline");
             for (i, k) in s.keys.iter().enumerate() {
                 let t = s.key_t(i);
-                for m in [InterpMethod::Slerp, InterpMethod::Squad] {
-                    let q = s.eval(&spline, m, t);
-                    assert!(math::quat_angle_between(q, *k) < 1e-9, "{} misses q{i}", m.name());
+                for m in METHODS {
+                    let q = s.eval_method(m, t);
+                    assert!(math::quat_angle_between(q, *k) < 1e-9, "{state}: {} misses q{i}", m.name());
                 }
             }
         }
     }
 
+    /// The plotted value of `method` just before and just after interior key `i`.
+    fn plotted_at_key(s: &Squad, m: InterpMethod, accel: bool, i: usize) -> (f64, f64) {
+        let c = s.rate_curve(m, accel);
+        let per = SEG_SAMPLES + 1;
+        (c[per * i - 1][1], c[per * i][1])
+    }
+
     #[test]
-    fn slerp_speed_jumps_at_interior_keys_and_squads_does_not() {
+    fn the_plots_show_slerps_speed_jumps_and_squads_acceleration_jumps() {
         let s = Squad::default();
-        let spline = s.spline().expect("spline");
         for i in 1..s.keys.len() - 1 {
-            let (slerp, squad) = s.speeds_at_key(&spline, i);
+            let (slerp, squad) = s.speeds_at_key(i);
             assert!((slerp[0] - slerp[1]).abs() > 20.0, "q{i}: slerp {slerp:?} should jump");
             let rel = (squad[0] - squad[1]).abs() / squad[0].max(squad[1]);
             assert!(rel < 1e-3, "q{i}: squad {squad:?} should be continuous");
+            // Speed plot: slerp jumps, the others are continuous.
+            let (a, b) = plotted_at_key(&s, InterpMethod::Slerp, false, i);
+            assert!((a - b).abs() > 20.0, "q{i}: plotted slerp speed {a} → {b}");
+            for m in [InterpMethod::Squad, InterpMethod::Spline, InterpMethod::MinAccel] {
+                let (a, b) = plotted_at_key(&s, m, false, i);
+                assert!((a - b).abs() < 1e-3 * a.max(1.0), "q{i}: {} speed {a} → {b}", m.name());
+            }
+            // Acceleration plot: squad jumps, spline and min-accel do not.
+            let (a, b) = plotted_at_key(&s, InterpMethod::Squad, true, i);
+            assert!((a - b).abs() > 50.0, "q{i}: squad accel {a} → {b}");
+            for m in [InterpMethod::Spline, InterpMethod::MinAccel] {
+                let (a, b) = plotted_at_key(&s, m, true, i);
+                assert!((a - b).abs() < 2e-3 * a.max(1.0), "q{i}: {} accel {a} → {b}", m.name());
+            }
         }
-        // The plotted curves say the same: the step has a vertical piece at each interior key,
-        // and squad's samples on both sides of a key agree.
-        let (slerp, squad) = s.speed_curves();
-        for i in 1..s.keys.len() - 1 {
-            let (l, r) = (slerp[2 * i - 1], slerp[2 * i]);
-            assert_eq!(l[0], r[0]);
-            assert!((l[1] - r[1]).abs() > 20.0);
-            let per = SEG_SAMPLES + 1;
-            let (l, r) = (squad[per * i - 1], squad[per * i]);
-            assert!((l[0] - r[0]).abs() < 1e-6 && (l[1] - r[1]).abs() < 0.05 * l[1].max(1.0), "{l:?} {r:?}");
-        }
-        // Slerp's steps are the math core's constant slerp speeds, 2Ω per segment.
+        // Slerp's speed on a segment is the math core's constant 2Ω per unit parameter.
+        let (slerp, _) = s.speed_curves();
         for (i, w) in s.keys.windows(2).enumerate() {
             let path = math::RotationPath::from_two(InterpMethod::Slerp, w[0], w[1], false).expect("path");
             let expect = path.angular_speed(0.5) * (s.keys.len() - 1) as f64;
-            assert!((slerp[2 * i][1] - expect.to_degrees()).abs() < 1e-9);
+            assert!((slerp[(SEG_SAMPLES + 1) * i + 3][1] - expect.to_degrees()).abs() < 1e-9);
         }
+    }
+
+    #[test]
+    fn min_accel_has_the_least_acceleration_and_slerp_an_infinite_amount() {
+        for state in
+            ["", "keys=euler:xyz:0,0,0;euler:xyz:90,0,0;euler:xyz:90,90,0;euler:xyz:0,90,90;euler:xyz:30,0,120"]
+        {
+            let s = if state.is_empty() { Squad::default() } else { scene(state) };
+            let (_, Energies([slerp, squad, spline, min])) = s.curves().expect("curves");
+            assert!(slerp.is_infinite(), "{state}");
+            assert!(min.is_finite() && min < spline && min < squad, "{state}: {min} {spline} {squad}");
+        }
+        // Uneven times: squad's speed jumps too (its shape is kept, its pace is not).
+        let s = scene("times=0,0.1,0.5,1");
+        let (_, Energies(e)) = s.curves().expect("curves");
+        assert!(e[1].is_infinite() && e[3] < e[2], "{e:?}");
     }
 
     #[test]
@@ -700,9 +1077,8 @@ mod tests {
             "keys=axis-angle:0,0,1,10;axis-angle:0,1,0,170;axis-angle:1,0,0,-150;axis-angle:1,1,0,60;wxyz:1,0,0,0",
         ] {
             let s = scene(state);
-            let spline = s.spline().expect("spline");
             for i in 1..s.keys.len() - 1 {
-                let (_, squad) = s.speeds_at_key(&spline, i);
+                let (_, squad) = s.speeds_at_key(i);
                 assert!((squad[0] - squad[1]).abs() < 1e-3 * squad[0].max(1.0), "{state}: q{i} {squad:?}");
             }
         }
@@ -710,8 +1086,12 @@ mod tests {
 
     #[test]
     fn state_round_trips_and_bad_values_fall_back() {
-        let s = scene("keys=euler:xyz:10,0,0;euler:xyz:0,80,0;euler:xyz:0,0,60&t=0.7&method=slerp&proj=ortho&play=1");
+        let s = scene(
+            "keys=euler:xyz:10,0,0;euler:xyz:0,80,0;euler:xyz:0,0,60&times=2,3,6&t=0.7&method=min-accel&show=squad,min-accel&proj=ortho&play=1",
+        );
         assert_eq!(s.keys.len(), 3);
+        assert_eq!(s.times, vec![0.0, 0.25, 1.0]);
+        assert_eq!(s.show, [false, true, false, true]);
         assert!(s.playing && s.is_animating());
         let mut h = HashState::new();
         s.write_state(&mut h);
@@ -719,7 +1099,13 @@ mod tests {
         for (a, b) in s.keys.iter().zip(&s2.keys) {
             assert!(a.dot(*b) > 1.0 - 1e-9);
         }
-        assert_eq!((s2.t, s2.method, s2.proj, s2.playing), (0.7, InterpMethod::Slerp, Projection::Ortho, true));
+        assert_eq!(s2.times, s.times);
+        assert_eq!(s2.show, s.show);
+        assert_eq!((s2.t, s2.method, s2.proj, s2.playing), (0.7, InterpMethod::MinAccel, Projection::Ortho, true));
+        // Defaults leave times and show out of the link.
+        let mut h = HashState::new();
+        Squad::default().write_state(&mut h);
+        assert!(h.get("times").is_none() && h.get("show").is_none());
 
         let mut bad = Squad::default();
         for (state, count) in [
@@ -732,12 +1118,17 @@ mod tests {
             ("keys=wxyz:2,0,0,0;euler:xyz:nan,0,0", 1),
             ("t=1.5&method=nlerp&proj=fisheye&play=yes", 4),
             ("method=warp", 1),
+            ("times=0,1", 1),
+            ("times=0,0.5,0.5,1", 1),
+            ("times=0,a,0.6,1", 1),
+            ("show=slerp,cubic", 1),
         ] {
             let mut notes = Vec::new();
             bad.read_state(&HashState::parse(state), &mut notes);
             assert_eq!(notes.len(), count, "{state}: {notes:?}");
             assert_eq!(bad.keys, default_keys(), "{state}");
-            assert!(!bad.playing && bad.t == 0.55 && bad.method == InterpMethod::Squad);
+            assert_eq!(bad.times, math::uniform_times(4), "{state}");
+            assert!(!bad.playing && bad.t == 0.55 && bad.method == InterpMethod::Squad && bad.show == [true; 4]);
         }
         // A non-unit key is normalized with a note, the rest is used.
         let mut notes = Vec::new();
@@ -748,15 +1139,17 @@ mod tests {
     #[test]
     fn panel_edits_keep_the_key_count_in_range() {
         let mut s = Squad::default();
+        s.move_key_time(1, 0.1);
         for _ in 0..10 {
             s.add_key();
         }
         assert_eq!(s.keys.len(), MAX_KEYS);
+        assert_eq!(s.times, math::uniform_times(MAX_KEYS), "adding a key spaces the times evenly again");
         for _ in 0..10 {
             s.remove_key(0);
         }
         assert_eq!(s.keys.len(), PANEL_MIN_KEYS);
-        assert_eq!(s.texts.len(), s.keys.len());
+        assert_eq!((s.texts.len(), s.times.len()), (s.keys.len(), s.keys.len()));
         s.texts[1] = "euler:xyz:0,0,45".into();
         s.apply_texts();
         assert!(s.text_error.is_none());
@@ -764,6 +1157,40 @@ mod tests {
         s.texts[2] = "euler:xyz:0,0".into();
         s.apply_texts();
         assert!(s.text_error.as_deref().is_some_and(|e| e.starts_with("q2")), "{:?}", s.text_error);
+    }
+
+    #[test]
+    fn key_times_move_between_their_neighbours() {
+        let mut s = Squad::default();
+        s.move_key_time(1, 0.9);
+        assert!((s.times[1] - (s.times[2] - MIN_GAP)).abs() < 1e-12);
+        s.move_key_time(2, -1.0);
+        assert!((s.times[2] - (s.times[1] + MIN_GAP)).abs() < 1e-12);
+        s.move_key_time(0, 0.5);
+        s.move_key_time(3, 0.5);
+        assert_eq!((s.times[0], s.times[3]), (0.0, 1.0), "the ends stay at 0 and 1");
+        assert!(s.times.windows(2).all(|w| w[1] > w[0]));
+    }
+
+    #[test]
+    fn dragging_a_key_tick_on_the_plot_moves_that_keys_time() {
+        let mut s = Squad::default();
+        let ctx = egui::Context::default();
+        let mut camera = Camera::default();
+        let (speed, _) = plot_rects(Rect::from_min_size(Pos2::ZERO, Vec2::new(800.0, 600.0)));
+        let area = Squad::plot_area(speed);
+        let x = area.left() + area.width() * s.times[1] as f32;
+        crate::scenes::testing::drag(
+            &ctx,
+            &mut s,
+            &mut camera,
+            Pos2::new(x, area.bottom() + 8.0),
+            Vec2::new(5.0, 0.0),
+            6,
+        );
+        assert!(s.times[1] > 1.0 / 3.0 + 0.05, "{:?}", s.times);
+        assert_eq!((s.times[0], s.times[2], s.times[3]), (0.0, 2.0 / 3.0, 1.0));
+        assert_eq!(camera, Camera::default(), "a tick drag must not orbit the camera");
     }
 
     #[test]
@@ -793,6 +1220,7 @@ mod tests {
         crate::scenes::testing::panel_and_view_run::<Squad>(&[
             "",
             "keys=wxyz:1,0,0,0;wxyz:0,1,0,0&method=slerp&proj=ortho",
+            "method=spline&show=spline&times=0,0.6,0.7,1",
         ]);
     }
 }
