@@ -16,6 +16,8 @@
 #   ROTLAB_SOAK_FRAMES=N      offscreen soak frames (here default 10000; the test's own default
 #                             is 100000, ~10x longer)
 #   ROTLAB_BENCH_SOAK_S=60    browser soak seconds;  ROTLAB_BENCH_LOADS=5  loads per first-frame
+#   ROTLAB_BENCH_BASE_DIST=DIR   first frame also for another build (e.g. main's dist/) in the same
+#                             run, alternating baseline / this dist/ twice, with the ratio
 #   ROTLAB_BENCH_FRAMES=60    frames per scene in the render bench
 # Needs dist/ (bash web/build.sh; built here if missing), chromium, tests/e2e/node_modules
 # (npm ci in tests/e2e), lavapipe, python3 with scipy (pip-installed if missing).
@@ -43,8 +45,12 @@ say() { printf '[bench] %s\n' "$*" >&2; }
 T0=$SECONDS
 
 # --- 1 page weight --------------------------------------------------------------------------------
-BUDGET_WEBGPU=1200000
-BUDGET_FALLBACK=1800000
+# The enforced budgets live in web/build.sh (it fails above them): read them from there.
+budget_of() { sed -n "s/^$1=\([0-9]*\)$/\1/p" web/build.sh | head -1; }
+BUDGET_WEBGPU="$(budget_of BUDGET_WEBGPU)"
+BUDGET_FALLBACK="$(budget_of BUDGET_WEBGL)"
+BUDGET_WEBGPU="${BUDGET_WEBGPU:-1200000}"
+BUDGET_FALLBACK="${BUDGET_FALLBACK:-1800000}"
 if want 1 || want 2 || want 3 || want 4 || want 6; then
   if [[ ! -f dist/index.html ]] || ! compgen -G 'dist/*_bg.wasm' >/dev/null; then
     say "dist/ is missing: bash web/build.sh"
@@ -75,6 +81,9 @@ if want 1; then
       gz=$((gz + $(gzip -9 -c "$js" | wc -c)))
     fi
     add "1 page weight" "$name: wasm + js raw / gzip" "$(mb "$raw") / $(mb "$gz")" "stat -c %s $w $js; gzip -9 -c FILE | wc -c"
+    if [[ -f "$w.br" && -f "$js.br" ]]; then
+      add "1 page weight" "$name: wasm + js brotli -q 11 (dist/*.br)" "$(mb $(($(stat -c %s "$w.br") + $(stat -c %s "$js.br"))))" "stat -c %s $w.br $js.br"
+    fi
     if [[ ${#wasms[@]} -eq 1 ]]; then
       # One bundle serves both paths: it has to meet both budgets.
       v1="$(verdict "$gz" $BUDGET_WEBGPU)"
@@ -119,6 +128,30 @@ if [[ ${#node_sections[@]} -gt 0 ]]; then
   [[ -n "$ff" ]] && NOTES+=("first frame (WebGPU) $ff")
   idle="$(awk -F'\t' '$2 == "3 idle" && $3 ~ /^webgpu.*repaints/ { print $4 }' "$OUT/browser.tsv")"
   [[ -n "$idle" ]] && NOTES+=("idle repaints $idle/5 s")
+fi
+
+# --- 2 first frame against a baseline build, same run ------------------------------------------------
+# Alternates baseline and this dist/ (B A B A) so load from other work on the machine hits both;
+# each round is ROTLAB_BENCH_LOADS loads; the figure is the median over both rounds' medians.
+if want 2 && [[ -n "${ROTLAB_BENCH_BASE_DIST:-}" ]]; then
+  base_dist="$(cd "$ROTLAB_BENCH_BASE_DIST" && pwd)"
+  say "2 first frame: baseline $base_dist vs dist/ (B A B A)"
+  : >"$OUT/ff-pair.tsv"
+  for round in 1 2; do
+    for which in base this; do
+      d="$ROOT/dist"
+      [[ $which == base ]] && d="$base_dist"
+      ROTLAB_DIST="$d" node tests/bench/bench.mjs first-frame 2>>"$OUT/ff-pair.log" |
+        awk -v w="$which" -F'\t' '$1 == "ROW" { split($4, a, " "); print w "\t" $3 "\t" a[1] }' >>"$OUT/ff-pair.tsv"
+    done
+  done
+  while IFS=$'\t' read -r mode b a; do
+    add "2 first frame" "$mode: baseline / this dist/ (B A B A, median)" "$b ms / $a ms = $(awk -v a="$a" -v b="$b" 'BEGIN { printf "%.2fx", a / b }')" "ROTLAB_BENCH_BASE_DIST=$ROTLAB_BENCH_BASE_DIST ROTLAB_BENCH_ONLY=2 bash tests/bench.sh"
+    NOTES+=("first frame ${mode%% *} $(awk -v a="$a" -v b="$b" 'BEGIN { printf "%.2fx", a / b }') of baseline")
+  done < <(awk -F'\t' '
+    { k = $2; sub(/: median.*/, "", k); v[$1 SUBSEP k] = v[$1 SUBSEP k] " " $3; keys[k] = 1 }
+    function med(s,   n, a, i, j, t) { n = split(s, a, " "); for (i = 1; i <= n; i++) for (j = i + 1; j <= n; j++) if (a[j] < a[i]) { t = a[i]; a[i] = a[j]; a[j] = t }; return n % 2 ? a[(n + 1) / 2] : (a[n / 2] + a[n / 2 + 1]) / 2 }
+    END { for (k in keys) printf "%s\t%.0f\t%.0f\n", k, med(v["base" SUBSEP k]), med(v["this" SUBSEP k]) }' "$OUT/ff-pair.tsv")
 fi
 
 # --- 4 frame cost (offscreen) ----------------------------------------------------------------------

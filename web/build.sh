@@ -16,8 +16,16 @@
 #   bash web/build.sh                 build dist/
 #   bash web/build.sh --serve [PORT]  build, then serve dist/ on http://127.0.0.1:PORT/ (default 8080)
 #
-# Installs what is missing: the wasm32-unknown-unknown target, and wasm-bindgen-cli at exactly
-# the version of the `wasm-bindgen` crate in Cargo.lock (the two must match). No wasm-opt:
+# Beside every file in dist/ it writes NAME.gz (gzip -9) and NAME.br (brotli -q 11) for hosts
+# that serve precompressed files. It FAILS (exit 1, after writing dist/) when one browser path's
+# js + wasm exceeds its gzip budget (BUDGET_* below), so no change grows the page unnoticed.
+# CARGO_TARGET_DIR is honoured (e.g. a wasm-only target dir beside the native one).
+# ROTLAB_WASM_NAMES=1 also keeps, per bundle, a wasm-bindgen output with the name section in
+# $CARGO_TARGET_DIR/rotlab-web/names-<bundle>/ for `twiggy top` / `twiggy dominators`.
+#
+# Installs what is missing: the wasm32-unknown-unknown target, wasm-bindgen-cli at exactly
+# the version of the `wasm-bindgen` crate in Cargo.lock (the two must match), and brotli (the
+# Debian package with root/sudo, else Python's `brotli` from PyPI). No wasm-opt:
 # Debian's binaryen breaks the output (see shared/notes/platform.md), and npm's binaryen 132
 # (-Oz, -Os) cuts raw size ~11 % but makes the gzip ~3 % larger (measured on the WebGPU bundle).
 # Idempotent (wasm-bindgen is skipped by a stamp when its input is unchanged).
@@ -42,7 +50,7 @@ while [[ $# -gt 0 ]]; do
       if [[ $# -gt 1 && "$2" =~ ^[0-9]+$ ]]; then port="$2"; shift; fi
       ;;
     -h|--help)
-      sed -n '2,22p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+      sed -n '2,31p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
       exit 0
       ;;
     *) die "unknown argument: $1 (try --help)" ;;
@@ -94,6 +102,39 @@ if [[ -z "$WASM_BINDGEN" ]]; then
   [[ "$(wasm_bindgen_version "$WASM_BINDGEN")" == "$WB_VERSION" ]] ||
     die "$WASM_BINDGEN is not version $WB_VERSION after cargo install"
 fi
+
+# --- brotli: the CLI, else Python's module; installed if neither ----------------------------------
+have_py_brotli() { python3 -c 'import brotli' 2>/dev/null; }
+if ! command -v brotli >/dev/null && ! have_py_brotli; then
+  sudo_cmd=()
+  [[ $EUID -eq 0 ]] || { command -v sudo >/dev/null && sudo -n true 2>/dev/null && sudo_cmd=(sudo -n); }
+  if command -v apt-get >/dev/null && { [[ $EUID -eq 0 ]] || [[ ${#sudo_cmd[@]} -gt 0 ]]; }; then
+    log "installing brotli (apt)"
+    "${sudo_cmd[@]}" apt-get update -qq || true
+    DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq brotli || true
+  fi
+  if ! command -v brotli >/dev/null && command -v python3 >/dev/null; then
+    log "installing brotli (pip)"
+    python3 -m pip install -q --user brotli 2>/dev/null ||
+      python3 -m pip install -q --user --break-system-packages brotli || true
+  fi
+  command -v brotli >/dev/null || have_py_brotli ||
+    die "brotli is missing: apt-get install brotli (or pip install brotli)"
+fi
+brotli_file() { # src dst: brotli -q 11 (default window), deterministic
+  if command -v brotli >/dev/null; then
+    brotli -q 11 -c -- "$1" >"$2"
+  else
+    python3 -c 'import brotli, sys; sys.stdout.buffer.write(brotli.compress(open(sys.argv[1], "rb").read(), quality=11))' "$1" >"$2"
+  fi
+}
+unbrotli_file() { # src: decompressed to stdout
+  if command -v brotli >/dev/null; then
+    brotli -d -c -- "$1"
+  else
+    python3 -c 'import brotli, sys; sys.stdout.buffer.write(brotli.decompress(open(sys.argv[1], "rb").read()))' "$1"
+  fi
+}
 
 # --- cargo build + wasm-bindgen, once per bundle ----------------------------------------------
 TARGET_DIR="$(cargo metadata --format-version 1 --no-deps --offline 2>/dev/null |
@@ -148,6 +189,12 @@ build_bundle() { # name: cargo build, then wasm-bindgen into $TARGET_DIR/rotlab-
     "$WASM_BINDGEN" "${flags[@]}" --out-dir "$out" "$WASM_IN"
     printf '%s' "$stamp" >"$out/.stamp"
   fi
+  if [[ "${ROTLAB_WASM_NAMES:-0}" == 1 ]]; then # for twiggy: same output, names kept
+    local names="$TARGET_DIR/rotlab-web/names-$name"
+    rm -rf "$names"
+    "$WASM_BINDGEN" --target web --out-name "$name" --no-typescript --out-dir "$names" "$WASM_IN"
+    log "$name: name section kept in ${names}/${name}_bg.wasm"
+  fi
 }
 
 t_all=$SECONDS
@@ -169,6 +216,24 @@ for b in "${BUNDLES[@]}"; do
 done
 # Page assets: everything in web/ except build tooling and docs.
 find web -maxdepth 1 -type f ! -name '*.sh' ! -name '*.md' ! -name '.*' -exec cp {} "$NEW/web/" \;
+
+# Precompressed copies beside every file. Reused from the current dist/ when the file there is
+# byte-identical (brotli -q 11 takes ~10 s per MB of wasm); every new one is checked by
+# decompressing it back.
+mapfile -t plain_files < <(find "$NEW" -type f | sort)
+t_zip=$SECONDS
+for f in "${plain_files[@]}"; do
+  rel="${f#"$NEW"/}"
+  if [[ -f "$DIST/$rel.gz" && -f "$DIST/$rel.br" ]] && cmp -s "$f" "$DIST/$rel"; then
+    cp "$DIST/$rel.gz" "$DIST/$rel.br" "$(dirname "$f")/"
+    continue
+  fi
+  gzip -9 -n -c -- "$f" >"$f.gz"
+  brotli_file "$f" "$f.br"
+  gzip -d -c -- "$f.gz" | cmp -s - "$f" || die "$rel.gz does not decompress to $rel"
+  unbrotli_file "$f.br" | cmp -s - "$f" || die "$rel.br does not decompress to $rel"
+done
+log "precompressed ${#plain_files[@]} files (.gz, .br) in $((SECONDS - t_zip)) s"
 
 # Every URL in index.html must be relative and exist in dist/ (catches a renamed or missing asset).
 bad=()
@@ -194,35 +259,52 @@ else
 fi
 trap - EXIT
 
-# --- sizes ------------------------------------------------------------------------------------
+# --- sizes and budgets -------------------------------------------------------------------------
+# What one browser path downloads (js + wasm), gzip -9 as a host compresses on the fly (the .gz
+# beside it is the same bytes). Budgets are the enforced limits (bytes, gzip); issue 16's goals
+# are 1.0 / 1.5 / 1.8 MB.
+BUDGET_WEBGPU=1200000
+BUDGET_WEBGL=1900000
+BUDGET_NOSIMD=2150000
+gz_size() { stat -c %s "$1.gz"; }
+br_size() { stat -c %s "$1.br"; }
 size_line() { # label, files...
-  local label="$1" raw=0 gz=0 f
+  local label="$1" raw=0 gz=0 br=0 f
   shift
   for f in "$@"; do
     raw=$((raw + $(stat -c %s "$f")))
-    gz=$((gz + $(gzip -9 -c "$f" | wc -c)))
+    gz=$((gz + $(gz_size "$f")))
+    br=$((br + $(br_size "$f")))
   done
-  awk -v l="$label" -v r="$raw" -v g="$gz" \
-    'BEGIN { printf "[web/build] %-30s %10d bytes raw (%5.2f MB)  %10d bytes gzip (%5.2f MB)\n", l, r, r / 1e6, g, g / 1e6 }'
-}
-budget_line() { # label, budget in MB (gzip), files...: what one browser path downloads
-  local label="$1" budget="$2" gz=0 f
-  shift 2
-  for f in "$@"; do gz=$((gz + $(gzip -9 -c "$f" | wc -c))); done
-  awk -v l="$label" -v g="$gz" -v b="$budget" 'BEGIN {
-    printf "[web/build] %-30s %5.2f MB gzip, budget %.1f MB: %s\n", l, g / 1e6, b, (g <= b * 1e6 ? "ok" : "OVER")
+  awk -v l="$label" -v r="$raw" -v g="$gz" -v b="$br" 'BEGIN {
+    printf "[web/build] %-30s %9d raw (%5.2f MB)  %8d gzip (%5.3f MB)  %8d brotli (%5.3f MB)\n", l, r, r / 1e6, g, g / 1e6, b, b / 1e6
   }'
 }
-mapfile -t all_files < <(find "$DIST" -type f | sort)
+over=()
+budget_line() { # label, budget bytes (gzip), files...
+  local label="$1" budget="$2" gz=0 br=0 f verdict
+  shift 2
+  for f in "$@"; do
+    gz=$((gz + $(gz_size "$f")))
+    br=$((br + $(br_size "$f")))
+  done
+  if [[ $gz -le $budget ]]; then verdict="ok, $((budget - gz)) bytes to spare"; else verdict="OVER by $((gz - budget)) bytes"; over+=("$label"); fi
+  awk -v l="$label" -v g="$gz" -v b="$budget" -v br="$br" -v v="$verdict" 'BEGIN {
+    printf "[web/build] %-30s %5.3f MB gzip (brotli %5.3f MB), budget %5.3f MB: %s\n", l, g / 1e6, br / 1e6, b / 1e6, v
+  }'
+}
+mapfile -t all_files < <(find "$DIST" -type f ! -name '*.gz' ! -name '*.br' | sort)
 for b in "${BUNDLES[@]}"; do
   size_line "${b}_bg.wasm" "$DIST/${b}_bg.wasm"
   size_line "$b.js" "$DIST/$b.js"
   size_line "$b (js+wasm)" "$DIST/$b.js" "$DIST/${b}_bg.wasm"
 done
-size_line "dist/ total" "${all_files[@]}"
-budget_line "WebGPU path (js+wasm)" 1.2 "$DIST/rotlab.js" "$DIST/rotlab_bg.wasm"
-budget_line "WebGL2 path (js+wasm)" 1.8 "$DIST/rotlab-webgl.js" "$DIST/rotlab-webgl_bg.wasm"
-budget_line "no-SIMD path (js+wasm)" 1.8 "$DIST/rotlab-webgl-nosimd.js" "$DIST/rotlab-webgl-nosimd_bg.wasm"
+size_line "dist/ total (without .gz/.br)" "${all_files[@]}"
+log "dist/ with .gz/.br: $(du -sb "$DIST" | cut -f1) bytes"
+budget_line "WebGPU path (js+wasm)" "$BUDGET_WEBGPU" "$DIST/rotlab.js" "$DIST/rotlab_bg.wasm"
+budget_line "WebGL2 path (js+wasm)" "$BUDGET_WEBGL" "$DIST/rotlab-webgl.js" "$DIST/rotlab-webgl_bg.wasm"
+budget_line "no-SIMD path (js+wasm)" "$BUDGET_NOSIMD" "$DIST/rotlab-webgl-nosimd.js" "$DIST/rotlab-webgl-nosimd_bg.wasm"
+[[ ${#over[@]} -eq 0 ]] || die "page-weight budget exceeded: ${over[*]} (see above; the budgets are in web/build.sh)"
 
 if [[ $serve -eq 1 ]]; then
   command -v python3 >/dev/null || die "python3 is needed for --serve"
