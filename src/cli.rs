@@ -7,19 +7,19 @@
 //! Conventions in all output: column vectors, active rotations, Hamilton quaternions with the
 //! canonical sign, matrices row-major, angles in degrees (`°`) except `rotvec` (radians).
 
+mod batch;
+mod ops;
+
 use std::io::{self, BufRead, Write};
 use std::path::PathBuf;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use glam::DQuat;
 use serde::Serialize;
-use serde::ser::SerializeMap;
 
-use crate::math::{
-    EulerSeq, InterpMethod, OrthoMethod, RotationPath, SquadSpline, axis_angle_from_quat, euler_from_quat,
-    matrix_from_quat, quat_compose, quat_normalize, rotvec_from_quat, sample_ts, to_canonical, to_rows,
-};
-use crate::spec::{ParseOptions, ParsedRotation, SpecError, parse_rotation_with};
+use crate::math::{InterpMethod, OrthoMethod, RotationPath, SquadSpline, quat_compose, sample_ts, to_canonical};
+use crate::spec::{Form, ParseOptions, ParsedRotation, SpecError, parse_rotation_with};
+use batch::{OutForm, Values, clean, clean_deg, clean_quat};
 
 const MAIN_HELP: &str = "\
 Conventions: right-handed, column vectors, active rotations (v' = R v = q v q*), Hamilton
@@ -39,6 +39,11 @@ Examples:
   rotlab convert euler:zxy:90,45,45
   rotlab convert --json axis-angle:0,0,1,90
   echo 'wxyz:1,0,0,0' | rotlab convert -
+  rotlab convert --from euler:xyz --to wxyz --format csv - < angles.csv > quats.csv
+  rotlab inverse euler:xyz:10,20,30
+  rotlab apply axis-angle:0,0,1,90 1,0,0
+  rotlab mean euler:xyz:0,0,10 euler:xyz:0,0,20
+  rotlab align '0,1,0;0,0,1' '1,0,0;0,1,0'
   rotlab compose euler:xyz:0,180,0 euler:xyz:0,0,180
   rotlab interpolate --method slerp --samples 5 wxyz:1,0,0,0 axis-angle:0,0,1,90
   rotlab render 'scene=slerp&t=0.5' --out slerp.png
@@ -50,11 +55,34 @@ const CONVERT_HELP: &str = "\
 Examples:
   rotlab convert euler:zxy:90,45,45
   rotlab convert --json 'wxyz:0.5, 0.5, 0.5, 0.5'
+  rotlab convert --to wxyz,euler:ZYX euler:xyz:10,20,30
   rotlab convert --orthonormalize polar matrix:1,0.01,0,0,1,0,0,0,1
   printf 'euler:XYZ:90,90,0\\nbad\\n' | rotlab convert -     # JSON Lines; exit 1 (a line failed)
+  rotlab convert --from euler:xyz --to wxyz --format csv - < angles.csv > quats.csv
 
+Batch: `-` reads one rotation per line from stdin: a full SPEC, or with --from FORM only that
+form's numbers, separated by commas and/or spaces (a CSV file; blank and # lines skipped, a
+first line without numbers is a header). --format csv writes a header, then one row per line
+in --to order; a bad line gives a row of empty fields and `line N: …` on stderr (exit 1).
+Numbers print in the shortest form that reads back to the same f64. Memory stays flat.
+
+--from / --to forms: wxyz, xyzw, euler:SEQ, euler-rad:SEQ, axis-angle, rotvec, matrix.
 JSON keys: input, wxyz, xyzw, matrix (rows), axis_angle {axis, angle_deg}, rotvec (rad),
-euler (all 24 sequences: {angles_deg, gimbal_lock}), warnings.";
+euler (all 24 sequences: {angles_deg, gimbal_lock, lock_distance_deg}), euler_rad (with
+--to euler-rad:SEQ), warnings. A matrix within 1e-6 of orthonormal is projected onto the
+nearest rotation (polar decomposition, as scipy's from_matrix).";
+
+const OPS_HELP: &str = "\
+Examples:
+  rotlab inverse euler:xyz:10,20,30
+  rotlab apply axis-angle:0,0,1,90 1,0,0          # prints the rotated vector 0,1,0
+  rotlab mean --weights 1,3 euler:xyz:0,0,0 euler:xyz:0,0,90
+  printf 'wxyz:1,0,0,0\\nrotvec:0,0,0.1\\n' | rotlab mean -
+  rotlab align --json '0,1,0;0,0,1' '1,0,0;0,1,0'  # R with a_i ≈ R b_i, plus rssd
+
+mean: the rotation minimising the weighted sum of squared chordal distances (scipy's
+Rotation.mean). align A B: the rotation R minimising Σ w_i |a_i − R b_i|² (scipy's
+align_vectors(a, b)); one pair gives the smallest rotation turning b onto a.";
 
 const COMPOSE_HELP: &str = "\
 \"Apply A, then B\" is q = B * A (R = R_B R_A). The result prints like `convert`.
@@ -115,6 +143,57 @@ impl OrthoArg {
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
+enum FormatArg {
+    /// One JSON object per line.
+    Jsonl,
+    /// A header row, then one row per rotation.
+    Csv,
+}
+
+/// How a result is printed, shared by every command that prints rotations.
+#[derive(Clone, Debug, clap::Args)]
+struct OutArgs {
+    /// Print JSON (one object; JSON Lines in a batch) instead of the labelled table.
+    #[arg(long)]
+    json: bool,
+    /// Output format (jsonl = --json).
+    #[arg(long, value_enum, value_name = "FORMAT")]
+    format: Option<FormatArg>,
+    /// Only these forms, comma-separated: wxyz,xyzw,matrix,axis-angle,rotvec,euler:SEQ,euler-rad:SEQ.
+    #[arg(long, value_name = "FORMS")]
+    to: Option<String>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Style {
+    Human,
+    Json,
+    Csv,
+}
+
+/// Parsed [`OutArgs`].
+struct Output {
+    forms: Vec<OutForm>,
+    style: Style,
+}
+
+impl OutArgs {
+    fn output(&self) -> Result<Output, CliError> {
+        let forms = match &self.to {
+            Some(t) => batch::parse_to(t).map_err(CliError::Usage)?,
+            None => batch::all_forms(),
+        };
+        let style = match (self.json, self.format) {
+            (true, Some(FormatArg::Csv)) => return Err(CliError::Usage("--json and --format csv disagree".to_owned())),
+            (_, Some(FormatArg::Csv)) => Style::Csv,
+            (true, _) | (_, Some(FormatArg::Jsonl)) => Style::Json,
+            _ => Style::Human,
+        };
+        Ok(Output { forms, style })
+    }
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
 enum MethodArg {
     Slerp,
     Nlerp,
@@ -144,15 +223,66 @@ enum Cmd {
     /// Print every representation of one rotation (`-` reads one SPEC per line: JSON Lines).
     #[command(after_help = CONVERT_HELP)]
     Convert {
-        /// A rotation spec, or `-` for one spec per line on stdin.
+        /// A rotation spec (with --from: that form's numbers), or `-` for one per line on stdin.
         #[arg(value_name = "SPEC", allow_hyphen_values = true)]
         spec: String,
-        /// Print one JSON object instead of the labelled table.
-        #[arg(long)]
-        json: bool,
+        #[command(flatten)]
+        out: OutArgs,
+        /// Input lines hold only this form's numbers (a CSV file), e.g. euler:xyz or wxyz.
+        #[arg(long, value_name = "FORM")]
+        from: Option<String>,
         /// Accept a non-orthonormal matrix by repairing it.
         #[arg(long, value_enum, value_name = "METHOD")]
         orthonormalize: Option<OrthoArg>,
+    },
+    /// Print the inverse rotation like `convert`.
+    #[command(after_help = OPS_HELP)]
+    Inverse {
+        /// A rotation spec.
+        #[arg(value_name = "SPEC", allow_hyphen_values = true)]
+        spec: String,
+        #[command(flatten)]
+        out: OutArgs,
+    },
+    /// Rotate a vector: prints R v.
+    #[command(after_help = OPS_HELP)]
+    Apply {
+        /// A rotation spec.
+        #[arg(value_name = "SPEC", allow_hyphen_values = true)]
+        spec: String,
+        /// The vector `x,y,z`.
+        #[arg(value_name = "X,Y,Z", allow_hyphen_values = true)]
+        vector: String,
+        /// Print `{"vector": [x, y, z]}`.
+        #[arg(long)]
+        json: bool,
+    },
+    /// The weighted mean rotation (scipy's Rotation.mean), printed like `convert`.
+    #[command(after_help = OPS_HELP)]
+    Mean {
+        /// Rotation specs, or `-` for one per line on stdin.
+        #[arg(value_name = "SPEC", required = true, num_args = 1.., allow_hyphen_values = true)]
+        specs: Vec<String>,
+        /// One non-negative weight per rotation, comma-separated.
+        #[arg(long, value_name = "W,W,…", allow_hyphen_values = true)]
+        weights: Option<String>,
+        #[command(flatten)]
+        out: OutArgs,
+    },
+    /// The rotation R with a_i ≈ R b_i in the least-squares sense (scipy's align_vectors).
+    #[command(after_help = OPS_HELP)]
+    Align {
+        /// Vectors a_i: `x,y,z;x,y,z;…`.
+        #[arg(value_name = "A", allow_hyphen_values = true)]
+        a: String,
+        /// Vectors b_i, as many as in A.
+        #[arg(value_name = "B", allow_hyphen_values = true)]
+        b: String,
+        /// One non-negative weight per pair, comma-separated.
+        #[arg(long, value_name = "W,W,…", allow_hyphen_values = true)]
+        weights: Option<String>,
+        #[command(flatten)]
+        out: OutArgs,
     },
     /// Apply rotations in the given order and print the result like `convert`.
     #[command(after_help = COMPOSE_HELP)]
@@ -250,13 +380,14 @@ pub fn run(args: Vec<std::ffi::OsString>, input: &mut dyn BufRead, out: &mut dyn
         return 2;
     };
     let res = match cmd {
-        Cmd::Convert { spec, json, orthonormalize } => {
+        Cmd::Convert { spec, out: o, from, orthonormalize } => {
             let opts = ParseOptions { orthonormalize: orthonormalize.map(OrthoArg::method) };
-            if spec == "-" {
-                return convert_batch(input, out, err, &opts);
-            }
-            cmd_convert(&spec, json, &opts, out, err)
+            cmd_convert(&spec, &o, from.as_deref(), &opts, input, out, err)
         }
+        Cmd::Inverse { spec, out: o } => ops::inverse(&spec, &o, out, err),
+        Cmd::Apply { spec, vector, json } => ops::apply(&spec, &vector, json, out),
+        Cmd::Mean { specs, weights, out: o } => ops::mean(&specs, weights.as_deref(), &o, input, out, err),
+        Cmd::Align { a, b, weights, out: o } => ops::align(&a, &b, weights.as_deref(), &o, out, err),
         Cmd::Compose { specs, json, orthonormalize } => {
             let opts = ParseOptions { orthonormalize: orthonormalize.map(OrthoArg::method) };
             cmd_compose(&specs, json, &opts, out, err)
@@ -284,6 +415,7 @@ pub fn run(args: Vec<std::ffi::OsString>, input: &mut dyn BufRead, out: &mut dyn
             let _ = writeln!(err, "rotlab: error: {m}");
             2
         }
+        Err(CliError::Failed(code)) => code,
         Err(CliError::Io(e)) => {
             if e.kind() != io::ErrorKind::BrokenPipe {
                 let _ = writeln!(err, "rotlab: error: writing output: {e}");
@@ -296,6 +428,8 @@ pub fn run(args: Vec<std::ffi::OsString>, input: &mut dyn BufRead, out: &mut dyn
 enum CliError {
     Usage(String),
     Io(io::Error),
+    /// A batch ran and reported its own errors; exit with this code.
+    Failed(i32),
 }
 
 impl From<io::Error> for CliError {
@@ -310,96 +444,7 @@ impl From<SpecError> for CliError {
     }
 }
 
-// ---------------------------------------------------------------- JSON output
-
-/// Cleans float noise for output: `|x| < eps` → 0 and never `-0`.
-fn clean_eps(x: f64, eps: f64) -> f64 {
-    if x.abs() < eps { 0.0 } else { x + 0.0 }
-}
-
-fn clean(x: f64) -> f64 {
-    clean_eps(x, 1e-15)
-}
-
-fn clean_deg(x: f64) -> f64 {
-    clean_eps(x, 1e-12)
-}
-
-#[derive(Serialize)]
-struct AxisAngleJson {
-    axis: [f64; 3],
-    angle_deg: f64,
-}
-
-#[derive(Serialize)]
-struct EulerJson {
-    angles_deg: [f64; 3],
-    gimbal_lock: bool,
-}
-
-struct EulerMap(Vec<(&'static str, EulerJson)>);
-
-impl Serialize for EulerMap {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let mut m = s.serialize_map(Some(self.0.len()))?;
-        for (k, v) in &self.0 {
-            m.serialize_entry(k, v)?;
-        }
-        m.end()
-    }
-}
-
-#[derive(Serialize)]
-struct ConvertJson {
-    input: String,
-    wxyz: [f64; 4],
-    xyzw: [f64; 4],
-    matrix: [[f64; 3]; 3],
-    axis_angle: AxisAngleJson,
-    rotvec: [f64; 3],
-    euler: EulerMap,
-    warnings: Vec<String>,
-}
-
-#[derive(Serialize)]
-struct ErrorJson<'a> {
-    input: &'a str,
-    error: String,
-}
-
-/// Unit quaternion with float noise cleaned, then the canonical sign (so a `w` of 1e-17 does not
-/// decide the sign).
-fn clean_quat(q: DQuat) -> DQuat {
-    let q = quat_normalize(q).unwrap_or(DQuat::IDENTITY);
-    to_canonical(DQuat::from_xyzw(clean(q.x), clean(q.y), clean(q.z), clean(q.w)))
-}
-
-fn convert_json(input: String, q: DQuat, warnings: Vec<String>) -> ConvertJson {
-    let q = clean_quat(q);
-    let rows = to_rows(matrix_from_quat(q));
-    let aa = axis_angle_from_quat(q);
-    let rv = rotvec_from_quat(q);
-    let euler = EulerSeq::ALL
-        .iter()
-        .map(|&seq| {
-            let e = euler_from_quat(seq, q);
-            (
-                seq.name(),
-                EulerJson { angles_deg: e.angles.map(|a| clean_deg(a.to_degrees())), gimbal_lock: e.gimbal_lock },
-            )
-        })
-        .collect();
-    ConvertJson {
-        input,
-        wxyz: [q.w, q.x, q.y, q.z].map(clean),
-        xyzw: [q.x, q.y, q.z, q.w].map(clean),
-        matrix: rows.map(|r| r.map(clean)),
-        axis_angle: AxisAngleJson { axis: aa.axis.to_array().map(clean), angle_deg: clean_deg(aa.angle.to_degrees()) },
-        rotvec: rv.to_array().map(clean),
-        euler: EulerMap(euler),
-        warnings,
-    }
-}
+// ---------------------------------------------------------------- output
 
 fn to_json_line<T: Serialize>(v: &T) -> String {
     // Serializing plain structs of finite f64s, strings and bools cannot fail; fall back to an
@@ -421,97 +466,123 @@ fn vec_str(v: &[f64], width: usize, decimals: usize) -> String {
     format!("[{}]", parts.join(", "))
 }
 
-fn write_human(out: &mut dyn Write, input: &str, j: &ConvertJson) -> io::Result<()> {
+/// The labelled table of `q` (cleaned) in `forms`.
+fn write_human(out: &mut dyn Write, input: &str, q: DQuat, forms: &[OutForm]) -> io::Result<()> {
     writeln!(out, "input        {input}")?;
-    writeln!(out, "quaternion   wxyz {}", vec_str(&j.wxyz, 10, 6))?;
-    writeln!(out, "             xyzw {}", vec_str(&j.xyzw, 10, 6))?;
-    writeln!(out, "matrix       {}   (row-major, column vectors: v' = R v)", vec_str(&j.matrix[0], 10, 6))?;
-    writeln!(out, "             {}", vec_str(&j.matrix[1], 10, 6))?;
-    writeln!(out, "             {}", vec_str(&j.matrix[2], 10, 6))?;
-    writeln!(
-        out,
-        "axis-angle   axis {}   angle {}°",
-        vec_str(&j.axis_angle.axis, 10, 6),
-        fx(j.axis_angle.angle_deg, 0, 6)
-    )?;
-    let rv = glam::DVec3::from_array(j.rotvec).length();
-    writeln!(out, "rotvec       {} rad   (|r| = {} rad)", vec_str(&j.rotvec, 10, 6), fx(rv, 0, 6))?;
-    writeln!(out, "euler        degrees; lowercase = extrinsic (fixed axes), UPPERCASE = intrinsic (moving axes)")?;
-    for (k, e) in &j.euler.0 {
-        writeln!(
-            out,
-            "  {k}        {}°  {}°  {}°{}",
-            fx(e.angles_deg[0], 11, 6),
-            fx(e.angles_deg[1], 11, 6),
-            fx(e.angles_deg[2], 11, 6),
-            if e.gimbal_lock { "   gimbal lock (third angle set to 0)" } else { "" }
-        )?;
+    let mut euler_note = false;
+    for f in forms {
+        match (f, batch::values(q, *f)) {
+            (OutForm::Wxyz, Values::Quat(v)) => writeln!(out, "quaternion   wxyz {}", vec_str(&v, 10, 6))?,
+            (OutForm::Xyzw, Values::Quat(v)) => writeln!(out, "quaternion   xyzw {}", vec_str(&v, 10, 6))?,
+            (_, Values::Matrix(m)) => {
+                writeln!(out, "matrix       {}   (row-major, column vectors: v' = R v)", vec_str(&m[0], 10, 6))?;
+                writeln!(out, "             {}", vec_str(&m[1], 10, 6))?;
+                writeln!(out, "             {}", vec_str(&m[2], 10, 6))?;
+            }
+            (_, Values::AxisAngle(axis, deg)) => {
+                writeln!(out, "axis-angle   axis {}   angle {}°", vec_str(&axis, 10, 6), fx(deg, 0, 6))?
+            }
+            (_, Values::RotVec(v)) => {
+                let len = glam::DVec3::from_array(v).length();
+                writeln!(out, "rotvec       {} rad   (|r| = {} rad)", vec_str(&v, 10, 6), fx(len, 0, 6))?
+            }
+            (OutForm::Euler { seq, degrees }, Values::Euler(a, lock, dist)) => {
+                if !euler_note {
+                    writeln!(
+                        out,
+                        "euler        lowercase = extrinsic (fixed axes), UPPERCASE = intrinsic (moving axes)"
+                    )?;
+                    euler_note = true;
+                }
+                let unit = if *degrees { "°" } else { " rad" };
+                let note = if lock {
+                    "   gimbal lock (third angle set to 0)".to_owned()
+                } else if dist < 0.01 {
+                    format!("   {}° from gimbal lock", crate::spec::format_number_sci(dist))
+                } else {
+                    String::new()
+                };
+                writeln!(
+                    out,
+                    "  {:<9}  {}{unit}  {}{unit}  {}{unit}{note}",
+                    if *degrees { seq.name().to_owned() } else { format!("{} rad", seq.name()) },
+                    fx(a[0], 11, 6),
+                    fx(a[1], 11, 6),
+                    fx(a[2], 11, 6),
+                )?;
+            }
+            _ => {}
+        }
     }
     Ok(())
 }
 
+/// Prints one result rotation (`input` names where it came from) in `o`'s style; `extra` are
+/// pre-rendered JSON members (e.g. `rssd`) that the table shows as `key value` lines.
 fn print_result(
-    input: String,
+    input: &str,
     q: DQuat,
-    warnings: Vec<String>,
-    json: bool,
+    warnings: &[String],
+    o: &Output,
+    extra: &[(&str, String)],
     out: &mut dyn Write,
     err: &mut dyn Write,
 ) -> Result<(), CliError> {
-    let j = convert_json(input.clone(), q, warnings);
-    if json {
-        writeln!(out, "{}", to_json_line(&j))?;
-    } else {
-        for w in &j.warnings {
+    let q = clean_quat(q);
+    let mut fmt = zmij::Buffer::new();
+    let mut buf = Vec::new();
+    match o.style {
+        Style::Json => batch::push_json_object(&mut buf, &mut fmt, input, q, &o.forms, extra, warnings),
+        Style::Csv => {
+            buf.extend_from_slice(batch::csv_header(&o.forms).as_bytes());
+            buf.push(b'\n');
+            batch::push_csv_row(&mut buf, &mut fmt, q, &o.forms);
+        }
+        Style::Human => {
+            for w in warnings {
+                let _ = writeln!(err, "warning: {w}");
+            }
+            write_human(out, input, q, &o.forms)?;
+            for (k, v) in extra {
+                writeln!(out, "{k:<12} {v}")?;
+            }
+            return Ok(());
+        }
+    }
+    buf.push(b'\n');
+    out.write_all(&buf)?;
+    if o.style == Style::Csv {
+        for w in warnings {
             let _ = writeln!(err, "warning: {w}");
         }
-        write_human(out, &input, &j)?;
     }
     Ok(())
 }
 
 fn cmd_convert(
     spec: &str,
-    json: bool,
+    o: &OutArgs,
+    from: Option<&str>,
     opts: &ParseOptions,
+    input: &mut dyn BufRead,
     out: &mut dyn Write,
     err: &mut dyn Write,
 ) -> Result<(), CliError> {
-    let p = parse_rotation_with(spec, opts)?;
-    print_result(spec.to_owned(), p.quat, p.warnings, json, out, err)
-}
-
-fn convert_batch(input: &mut dyn BufRead, out: &mut dyn Write, err: &mut dyn Write, opts: &ParseOptions) -> i32 {
-    let mut failed = false;
-    let mut buf = Vec::new();
-    loop {
-        buf.clear();
-        match input.read_until(b'\n', &mut buf) {
-            Ok(0) => break,
-            Ok(_) => {}
-            Err(e) => {
-                let _ = writeln!(err, "rotlab: error: reading stdin: {e}");
-                return 1;
-            }
-        }
-        let line = String::from_utf8_lossy(&buf);
-        let line = line.trim_end_matches(['\n', '\r']);
-        if line.trim().is_empty() {
-            continue;
-        }
-        let text = match parse_rotation_with(line, opts) {
-            Ok(p) => to_json_line(&convert_json(line.to_owned(), p.quat, p.warnings)),
-            Err(e) => {
-                failed = true;
-                to_json_line(&ErrorJson { input: line, error: e.to_string() })
-            }
+    let output = o.output()?;
+    let from = from.map(|f| Form::from_name(f).map_err(|e| CliError::Usage(format!("--from: {e}")))).transpose()?;
+    if spec == "-" {
+        let format = if output.style == Style::Csv { batch::Format::Csv } else { batch::Format::Jsonl };
+        let b = batch::Batch { from, to: output.forms, format, opts: *opts };
+        return match batch::run(&b, input, out, err) {
+            0 => Ok(()),
+            code => Err(CliError::Failed(code)),
         };
-        if writeln!(out, "{text}").is_err() {
-            return 1;
-        }
     }
-    let _ = out.flush();
-    i32::from(failed)
+    let p = match from {
+        Some(form) => batch::parse_row(spec, form, opts)?,
+        None => parse_rotation_with(spec, opts)?,
+    };
+    print_result(spec, p.quat, &p.warnings, &output, &[], out, err)
 }
 
 fn parse_all(specs: &[String], opts: &ParseOptions) -> Result<Vec<ParsedRotation>, CliError> {
@@ -546,7 +617,8 @@ fn cmd_compose(
             warnings.push(format!("spec {}: {w}", i + 1));
         }
     }
-    print_result(specs.join(";"), q, warnings, json, out, err)
+    let o = Output { forms: batch::all_forms(), style: if json { Style::Json } else { Style::Human } };
+    print_result(&specs.join(";"), q, &warnings, &o, &[], out, err)
 }
 
 #[derive(Serialize)]

@@ -398,7 +398,8 @@ fn cli_batch_takes_hostile_lines_and_goes_on() {
     let mut input = Vec::new();
     let mut lines = 0;
     for s in hostile_strings().into_iter().chain(BAD_NUMBERS.iter().flat_map(|x| specs_with(x))) {
-        if s.contains(['\n', '\r']) || s.trim().is_empty() {
+        // Blank lines and `#` comment lines are skipped by the batch reader (spec).
+        if s.contains(['\n', '\r']) || s.trim().is_empty() || s.trim().starts_with('#') {
             continue;
         }
         input.extend_from_slice(s.as_bytes());

@@ -124,6 +124,17 @@ setup() {
     fi
   fi
   # The wasm target and wasm-bindgen-cli are installed by web/build.sh (the wasm suite).
+
+  # scipy is the reference of tests/scipy_live.rs (numbers compared live on random inputs).
+  if wanted test && ! python3 -c 'import scipy.spatial.transform' >/dev/null 2>&1; then
+    echo "installing scipy (pip) for the scipy comparison tests"
+    if ! command -v python3 >/dev/null || ! python3 -m pip --version >/dev/null 2>&1; then
+      local as_root=()
+      [[ $EUID -ne 0 ]] && as_root=(sudo -n)
+      DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y python3 python3-pip
+    fi
+    python3 -m pip install --quiet scipy 2>/dev/null || python3 -m pip install --quiet --break-system-packages scipy
+  fi
 }
 
 say "setup: installing what is missing"

@@ -13,13 +13,15 @@ use rotlab::math::is_same_rotation;
 use rotlab::spec::parse_rotation;
 use serde_json::Value;
 
-/// The lines `convert -` reads: split on `\n`, lossy UTF-8, `\r\n` trimmed, blanks skipped.
+/// The lines `convert -` reads: split on `\n`, lossy UTF-8, `\r\n` trimmed, blank and `#`
+/// comment lines skipped.
 fn expected_lines(data: &[u8]) -> Vec<String> {
     let mut v = Vec::new();
     for chunk in data.split_inclusive(|&b| b == b'\n') {
         let line = String::from_utf8_lossy(chunk);
         let line = line.trim_end_matches(['\n', '\r']);
-        if !line.trim().is_empty() {
+        let t = line.trim();
+        if !t.is_empty() && !t.starts_with('#') {
             v.push(line.to_owned());
         }
     }

@@ -7,8 +7,11 @@
 //!
 //! Extraction follows scipy (Bernardes & Viollet 2022, quaternion based): first and third angles
 //! in `(−π, π]`, the middle in `[−π/2, π/2]` (Tait–Bryan) or `[0, π]` (proper Euler). At gimbal
-//! lock (middle within [`GIMBAL_LOCK_TOL`] of its singular value) the third angle is 0, the
-//! first carries the remaining rotation, and `gimbal_lock` is set.
+//! lock the third angle is 0, the first carries the remaining rotation, and `gimbal_lock` is set.
+//! Unlike scipy (which locks within 1e-7 rad and then reproduces the rotation only to ~1e-8),
+//! "at lock" here means that f64 cannot separate the first and third angles: the middle angle is
+//! within [`GIMBAL_LOCK_TOL`] (a few ulps) of its singular value. Anywhere else all three angles
+//! are returned and reproduce the rotation to ~1e-15, however close to lock.
 
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 use std::fmt;
@@ -18,9 +21,15 @@ use glam::DQuat;
 use super::matrix::quat_from_matrix;
 use super::quat::{is_same_rotation, quat_dot, quat_from_elementary, quat_mul, quat_normalize, to_canonical};
 
-/// Gimbal-lock tolerance in radians on the middle angle's distance from its singular value
-/// (scipy's `1e-7`). Within it, the third angle is set to 0; no hysteresis band.
-pub const GIMBAL_LOCK_TOL: f64 = 1e-7;
+/// Gimbal-lock tolerance in radians on the middle angle's distance from its singular value:
+/// `4 ε ≈ 8.9e-16` rad. Below it the half-angle difference (or sum) of the first and third
+/// angles is a ratio of two numbers at rounding level, so f64 cannot tell them apart; the third
+/// angle is then set to 0. (scipy uses 1e-7 rad.) No hysteresis band.
+pub const GIMBAL_LOCK_TOL: f64 = 4.0 * f64::EPSILON;
+
+/// Distance (radians) from gimbal lock below which the scenes say "gimbal lock": the readouts
+/// print angles to a few decimals, so closer than this the student cannot see a difference.
+pub const DISPLAY_LOCK_TOL: f64 = 1e-7;
 
 /// One of the 24 Euler conventions: three axes (0 = x, 1 = y, 2 = z, neighbours distinct) and
 /// intrinsic (UPPERCASE) or extrinsic (lowercase).
@@ -199,6 +208,9 @@ pub struct EulerAngles {
     pub angles: [f64; 3],
     /// True when the middle angle is at its singular value (then `angles[2] == 0`).
     pub gimbal_lock: bool,
+    /// Distance in radians of the middle angle from its nearest singular value (`±π/2` for
+    /// Tait–Bryan, `0` or `π` for proper Euler), computed to full relative precision.
+    pub lock_distance: f64,
 }
 
 /// Wraps an angle in radians into `(−π, π]`.
@@ -264,9 +276,15 @@ pub fn euler_from_quat_with_tol(seq: EulerSeq, q: DQuat, tol: f64) -> EulerAngle
     } else {
         (w - v[j], v[i] + v[k] * sign, v[j] + w, v[k] * sign - v[i])
     };
-    let mut mid = 2.0 * c.hypot(d).atan2(a.hypot(b));
-    let case1 = mid.abs() <= tol;
-    let case2 = (mid - PI).abs() <= tol;
+    let (hab, hcd) = (a.hypot(b), c.hypot(d));
+    let mut mid = 2.0 * hcd.atan2(hab);
+    // Both distances straight from the half-angle terms: `mid` and `π − mid` would lose the
+    // relative precision that a lock test at ulp level needs.
+    let dist0 = mid;
+    let dist_pi = 2.0 * hab.atan2(hcd);
+    let lock_distance = dist0.min(dist_pi);
+    let case1 = dist0 <= tol;
+    let case2 = !case1 && dist_pi <= tol;
     let locked = case1 || case2;
     let half_sum = b.atan2(a);
     let half_diff = d.atan2(c);
@@ -285,7 +303,7 @@ pub fn euler_from_quat_with_tol(seq: EulerSeq, q: DQuat, tol: f64) -> EulerAngle
     if !extrinsic {
         std::mem::swap(&mut first, &mut third);
     }
-    EulerAngles { angles: [wrap_angle(first), wrap_angle(mid), wrap_angle(third)], gimbal_lock: locked }
+    EulerAngles { angles: [wrap_angle(first), wrap_angle(mid), wrap_angle(third)], gimbal_lock: locked, lock_distance }
 }
 
 /// The other Euler solution away from gimbal lock (radians): `(θ1 + π, π − θ2, θ3 + π)` for
@@ -321,10 +339,10 @@ pub fn euler_lock_family(seq: EulerSeq, q: DQuat, first: f64) -> Option<[f64; 3]
     Some(if d1 >= d2 { c1 } else { c2 })
 }
 
-/// Euler angles in degrees (see [`euler_from_quat`]).
+/// Euler angles in degrees (see [`euler_from_quat`]); `lock_distance` stays in radians.
 pub fn euler_from_quat_deg(seq: EulerSeq, q: DQuat) -> EulerAngles {
     let e = euler_from_quat(seq, q);
-    EulerAngles { angles: e.angles.map(f64::to_degrees), gimbal_lock: e.gimbal_lock }
+    EulerAngles { angles: e.angles.map(f64::to_degrees), ..e }
 }
 
 /// True when Euler angles (radians) in `seq` reproduce `q` within `tol` (up to sign).

@@ -85,6 +85,18 @@ pub fn quat_from_matrix(m: DMat3) -> DQuat {
     to_canonical(quat_normalize(q).unwrap_or(DQuat::IDENTITY))
 }
 
+/// Unit quaternion (canonical sign) of the rotation **nearest** to `m` in Frobenius norm: the
+/// orthogonal polar factor of `m` ([`orthonormalize_polar`]), then [`quat_from_matrix`]. This is
+/// scipy's `Rotation.from_matrix` (SVD `U Vᵀ`); for an exact rotation it changes nothing beyond
+/// rounding. `None` when `m` is not finite, (near) singular, or its polar factor is a reflection
+/// (`det m < 0`).
+pub fn quat_from_matrix_nearest(m: DMat3) -> Option<DQuat> {
+    if !to_row_major(m).iter().all(|x| x.is_finite()) || m.determinant() <= 0.0 {
+        return None;
+    }
+    orthonormalize_polar(m).map(quat_from_matrix)
+}
+
 /// Elementary rotation matrix about coordinate axis `axis` (0 = x, 1 = y, 2 = z) by `angle`
 /// radians (column-vector form; e.g. `Rz(θ) = [[c, −s, 0], [s, c, 0], [0, 0, 1]]`).
 pub fn matrix_from_elementary(axis: usize, angle: f64) -> DMat3 {
@@ -177,21 +189,32 @@ pub fn orthonormalize_gram_schmidt_rows(m: DMat3) -> Option<DMat3> {
     Some(DMat3::from_cols(a, b, c).transpose())
 }
 
-/// Orthogonal polar factor by Newton iteration `R ← (R + R⁻ᵀ)/2` until the step is below
-/// 1e-15 (at most 100 steps). `None` if `|det| < 1e-12` or not finite.
+/// Orthogonal polar factor (the closest orthogonal matrix in Frobenius norm, `M = R S`) by
+/// Newton iteration `R ← (R + R⁻ᵀ)/2`, quadratically convergent. It stops when a step is at
+/// rounding level (`‖ΔR‖_F < 1e-15`) or no longer shrinks (after the first, every Newton step
+/// is smaller than the one before until rounding noise), at most 100 steps. `None` if
+/// `|det| < 1e-12` or not finite.
 pub fn orthonormalize_polar(m: DMat3) -> Option<DMat3> {
     let mut r = m;
-    for _ in 0..100 {
+    let mut last_step = f64::INFINITY;
+    for i in 0..100 {
         let d = r.determinant();
         if !d.is_finite() || d.abs() < 1e-12 {
             return None;
         }
         let next = (r + r.inverse().transpose()) * 0.5;
         let step = frobenius_norm(next - r);
+        if !step.is_finite() {
+            return None;
+        }
+        if i > 1 && step >= last_step {
+            break; // stagnating in rounding noise: keep the last iterate
+        }
         r = next;
         if step < 1e-15 {
             break;
         }
+        last_step = step;
     }
     Some(r)
 }

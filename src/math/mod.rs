@@ -11,6 +11,7 @@
 
 pub mod axis_angle;
 pub mod euler;
+pub mod fit;
 pub mod gimbal;
 pub mod interp;
 pub mod matrix;
@@ -20,6 +21,7 @@ pub mod trackball;
 
 pub use axis_angle::*;
 pub use euler::*;
+pub use fit::*;
 pub use gimbal::*;
 pub use interp::*;
 pub use matrix::*;

@@ -199,7 +199,7 @@ impl Representations {
             self.euler_deg = angles;
             self.set_quat_keeping(math::quat_from_euler_deg(self.seq, angles), Editor::Euler);
         }
-        if math::euler_from_quat_deg(self.seq, self.q).gimbal_lock {
+        if math::euler_from_quat_deg(self.seq, self.q).lock_distance < math::DISPLAY_LOCK_TOL {
             ui.label(
                 RichText::new("GIMBAL LOCK: the first and third axes are aligned").color(to_egui(theme.warning())),
             );
@@ -322,7 +322,7 @@ impl Scene for Representations {
             fmt_num(e.angles[0], 1),
             fmt_num(e.angles[1], 1),
             fmt_num(e.angles[2], 1),
-            if e.gimbal_lock { ", at gimbal lock" } else { "" },
+            if e.lock_distance < math::DISPLAY_LOCK_TOL { ", at gimbal lock" } else { "" },
             if self.matrix_broken { " The typed matrix is not a rotation." } else { "" }
         )
     }

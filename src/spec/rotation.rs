@@ -19,8 +19,8 @@ use glam::{DMat3, DQuat, DVec3};
 
 use crate::math::{
     EulerSeq, OrthoMethod, ZERO_NORM_TOL, determinant, is_rotation_matrix, matrix_from_row_major, orthonormality_error,
-    orthonormalize, quat_from_axis_angle, quat_from_euler, quat_from_matrix, quat_from_rotvec, quat_norm,
-    quat_normalize, to_canonical, to_row_major,
+    orthonormalize, quat_from_axis_angle, quat_from_euler, quat_from_matrix, quat_from_matrix_nearest,
+    quat_from_rotvec, quat_norm, quat_normalize, to_canonical, to_row_major,
 };
 
 /// Longest accepted spec, in bytes (longer input is an error, not a slow parse).
@@ -173,44 +173,169 @@ pub fn parse_rotation(s: &str) -> Result<ParsedRotation, SpecError> {
 
 /// Parses one finite decimal number; `what` names it in errors.
 pub fn parse_number(field: &str, what: &str) -> Result<f64, SpecError> {
+    parse_number_lazy(field, || what.to_owned())
+}
+
+/// [`parse_number`] that builds the field's name only for an error (the batch reader parses
+/// millions of fields; the success path allocates nothing).
+pub fn parse_number_lazy(field: &str, what: impl Fn() -> String) -> Result<f64, SpecError> {
     let f = field.trim();
     if f.is_empty() {
-        return Err(err(what.to_owned(), "empty field"));
+        return Err(err(what(), "empty field"));
     }
-    let lower = f.to_ascii_lowercase();
-    let stripped = lower.trim_start_matches(['+', '-']);
-    if stripped.starts_with("nan") {
-        return Err(err(format!("{what} ({})", excerpt(f)), "NaN is not allowed"));
+    let bytes = f.as_bytes();
+    if bytes.iter().all(|c| c.is_ascii_digit() || matches!(c, b'+' | b'-' | b'.' | b'e' | b'E')) {
+        // `str::parse` accepts exactly Rust's float grammar; anything else above is an error.
+        return match f.parse::<f64>() {
+            Ok(x) if x.is_finite() => Ok(x),
+            Ok(_) => Err(err(format!("{} ({})", what(), excerpt(f)), "out of range (not finite)")),
+            Err(_) => Err(err(format!("{} ({})", what(), excerpt(f)), "not a decimal number")),
+        };
     }
-    if stripped.starts_with("inf") {
-        return Err(err(format!("{what} ({})", excerpt(f)), "infinity is not allowed"));
+    let stripped = f.trim_start_matches(['+', '-']).as_bytes();
+    let starts = |w: &[u8]| stripped.len() >= w.len() && stripped[..w.len()].eq_ignore_ascii_case(w);
+    let why = if starts(b"nan") {
+        "NaN is not allowed"
+    } else if starts(b"inf") {
+        "infinity is not allowed"
+    } else {
+        "not a decimal number"
+    };
+    Err(err(format!("{} ({})", what(), excerpt(f)), why))
+}
+
+/// One rotation form with what precedes its numbers in a spec: `wxyz`, `euler:zxy`, `matrix`, …
+/// (the CLI's `--from FORM`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Form {
+    /// `wxyz`: quaternion, scalar first.
+    Wxyz,
+    /// `xyzw`: quaternion, scalar last.
+    Xyzw,
+    /// `euler:SEQ` (degrees) or `euler-rad:SEQ` (radians).
+    Euler {
+        /// The convention.
+        seq: EulerSeq,
+        /// True for degrees (`euler:`), false for radians (`euler-rad:`).
+        degrees: bool,
+    },
+    /// `axis-angle`: axis and angle in degrees.
+    AxisAngle,
+    /// `rotvec`: rotation vector in radians.
+    RotVec,
+    /// `matrix`: 9 numbers, row-major.
+    Matrix,
+}
+
+const FORM_LIST: &str = "wxyz, xyzw, euler, euler-rad, axis-angle, rotvec or matrix";
+
+impl Form {
+    /// How many numbers the form takes.
+    pub fn arity(self) -> usize {
+        match self {
+            Form::Wxyz | Form::Xyzw | Form::AxisAngle => 4,
+            Form::Euler { .. } | Form::RotVec => 3,
+            Form::Matrix => 9,
+        }
     }
-    if !f.chars().all(|c| c.is_ascii_digit() || matches!(c, '+' | '-' | '.' | 'e' | 'E')) {
-        return Err(err(format!("{what} ({})", excerpt(f)), "not a decimal number"));
+
+    /// The prefix as written (`euler-rad`, not the sequence).
+    pub fn prefix(self) -> &'static str {
+        match self {
+            Form::Wxyz => "wxyz",
+            Form::Xyzw => "xyzw",
+            Form::Euler { degrees: true, .. } => "euler",
+            Form::Euler { degrees: false, .. } => "euler-rad",
+            Form::AxisAngle => "axis-angle",
+            Form::RotVec => "rotvec",
+            Form::Matrix => "matrix",
+        }
     }
-    match f.parse::<f64>() {
-        Ok(x) if x.is_finite() => Ok(x),
-        Ok(_) => Err(err(format!("{what} ({})", excerpt(f)), "out of range (not finite)")),
-        Err(_) => Err(err(format!("{what} ({})", excerpt(f)), "not a decimal number")),
+
+    /// What the numbers are, for error messages.
+    fn field_names(self) -> &'static str {
+        match self {
+            Form::Wxyz => "W,X,Y,Z",
+            Form::Xyzw => "X,Y,Z,W",
+            Form::Euler { degrees: true, .. } => "A,B,C in degrees",
+            Form::Euler { degrees: false, .. } => "A,B,C in radians",
+            Form::AxisAngle => "X,Y,Z,DEG",
+            Form::RotVec => "X,Y,Z in radians",
+            Form::Matrix => "M00,M01,M02,M10,M11,M12,M20,M21,M22 row-major",
+        }
+    }
+
+    /// The name of the form's numbers in errors (`euler angles`, `matrix`, …).
+    fn what(self) -> &'static str {
+        match self {
+            Form::Euler { degrees: true, .. } => "euler angles",
+            Form::Euler { degrees: false, .. } => "euler-rad angles",
+            f => f.prefix(),
+        }
+    }
+
+    /// Parses a prefix and, for Euler forms, its sequence (`"euler:zxy"`, `"wxyz"`).
+    pub fn from_name(s: &str) -> Result<Form, SpecError> {
+        let s = s.trim();
+        let (prefix, seq) = match s.split_once(':') {
+            Some((p, q)) => (p.trim(), Some(q.trim())),
+            None => (s, None),
+        };
+        let simple = match prefix {
+            "wxyz" => Some(Form::Wxyz),
+            "xyzw" => Some(Form::Xyzw),
+            "axis-angle" => Some(Form::AxisAngle),
+            "rotvec" => Some(Form::RotVec),
+            "matrix" => Some(Form::Matrix),
+            "euler" | "euler-rad" => None,
+            other => return Err(err(format!("form {}", excerpt(other)), format!("unknown (expected {FORM_LIST})"))),
+        };
+        match (simple, seq) {
+            (Some(f), None) => Ok(f),
+            (Some(f), Some(_)) => Err(err(format!("form {}", excerpt(s)), format!("{} takes no sequence", f.prefix()))),
+            (None, None) => {
+                Err(err(format!("form {}", excerpt(s)), format!("expected {prefix}:SEQ (e.g. {prefix}:zxy)")))
+            }
+            (None, Some(q)) => Ok(Form::Euler { seq: parse_seq(q)?, degrees: prefix == "euler" }),
+        }
     }
 }
 
-fn parse_numbers<const N: usize>(body: &str, form: &str, names: &str) -> Result<[f64; N], SpecError> {
-    let fields: Vec<&str> = body.split(',').collect();
-    if fields.len() != N {
-        return Err(err(
-            form.to_owned(),
+fn parse_seq(seq_t: &str) -> Result<EulerSeq, SpecError> {
+    EulerSeq::from_name(seq_t).map_err(|e| {
+        err(
+            format!("euler sequence {}", excerpt(seq_t)),
             format!(
-                "expected {N} comma-separated numbers ({names}), got {}",
-                if body.trim().is_empty() { 0 } else { fields.len() }
+                "{e} (valid: xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz, lowercase = extrinsic, UPPERCASE = intrinsic)"
+            ),
+        )
+    })
+}
+
+fn parse_numbers<const N: usize>(body: &str, form: Form) -> Result<[f64; N], SpecError> {
+    let mut out = [0.0; N];
+    let mut count = 0;
+    let mut bad = None;
+    for (i, f) in body.split(',').enumerate() {
+        if i < N && bad.is_none() {
+            match parse_number_lazy(f, || format!("{} field {} of {N}", form.what(), i + 1)) {
+                Ok(x) => out[i] = x,
+                Err(e) => bad = Some(e),
+            }
+        }
+        count = i + 1;
+    }
+    if count != N {
+        return Err(err(
+            form.what().to_owned(),
+            format!(
+                "expected {N} comma-separated numbers ({}), got {}",
+                form.field_names(),
+                if body.trim().is_empty() { 0 } else { count }
             ),
         ));
     }
-    let mut out = [0.0; N];
-    for (i, f) in fields.iter().enumerate() {
-        out[i] = parse_number(f, &format!("{form} field {} of {N}", i + 1))?;
-    }
-    Ok(out)
+    bad.map_or(Ok(out), Err)
 }
 
 /// Parses one spec with `opts`. Never panics; every error names the offending part.
@@ -229,12 +354,44 @@ pub fn parse_rotation_with(s: &str, opts: &ParseOptions) -> Result<ParsedRotatio
         ));
     };
     let prefix = prefix.trim();
+    let (form, body) = match prefix {
+        "euler" | "euler-rad" => {
+            let Some((seq_s, nums)) = body.split_once(':') else {
+                return Err(err(
+                    format!("{prefix} {}", excerpt(body)),
+                    format!("expected {prefix}:SEQ:A,B,C (e.g. {prefix}:zxy:90,45,45)"),
+                ));
+            };
+            (Form::Euler { seq: parse_seq(seq_s.trim())?, degrees: prefix == "euler" }, nums)
+        }
+        p => (Form::from_name(p)?, body),
+    };
+    match form.arity() {
+        3 => rotation_from_numbers(form, &parse_numbers::<3>(body, form)?, opts),
+        4 => rotation_from_numbers(form, &parse_numbers::<4>(body, form)?, opts),
+        _ => rotation_from_numbers(form, &parse_numbers::<9>(body, form)?, opts),
+    }
+}
+
+/// The rotation that `form`'s numbers `n` describe (exactly [`Form::arity`] of them; as in a
+/// spec: degrees for `euler` and `axis-angle`, radians for `euler-rad` and `rotvec`). One
+/// construction for specs and for the CLI's batch rows (`--from FORM`).
+pub fn rotation_from_numbers(form: Form, n: &[f64], opts: &ParseOptions) -> Result<ParsedRotation, SpecError> {
+    if n.len() != form.arity() {
+        return Err(err(
+            form.what().to_owned(),
+            format!("expected {} numbers ({}), got {}", form.arity(), form.field_names(), n.len()),
+        ));
+    }
+    let prefix = form.prefix();
     let mut warnings = Vec::new();
-    match prefix {
-        "wxyz" | "xyzw" => {
-            let n: [f64; 4] = parse_numbers(body, prefix, if prefix == "wxyz" { "W,X,Y,Z" } else { "X,Y,Z,W" })?;
-            let (order, raw) =
-                if prefix == "wxyz" { (QuatOrder::Wxyz, n) } else { (QuatOrder::Xyzw, [n[3], n[0], n[1], n[2]]) };
+    match form {
+        Form::Wxyz | Form::Xyzw => {
+            let (order, raw) = if form == Form::Wxyz {
+                (QuatOrder::Wxyz, [n[0], n[1], n[2], n[3]])
+            } else {
+                (QuatOrder::Xyzw, [n[3], n[0], n[1], n[2]])
+            };
             let q = DQuat::from_xyzw(raw[1], raw[2], raw[3], raw[0]);
             let norm = quat_norm(q);
             let Some(u) = quat_normalize(q).filter(|_| norm >= ZERO_NORM_TOL) else {
@@ -248,28 +405,8 @@ pub fn parse_rotation_with(s: &str, opts: &ParseOptions) -> Result<ParsedRotatio
             }
             Ok(ParsedRotation { quat: to_canonical(u), form: SpecForm::Quat { order, raw }, warnings })
         }
-        "euler" | "euler-rad" => {
-            let Some((seq_s, nums)) = body.split_once(':') else {
-                return Err(err(
-                    format!("{prefix} {}", excerpt(body)),
-                    format!("expected {prefix}:SEQ:A,B,C (e.g. {prefix}:zxy:90,45,45)"),
-                ));
-            };
-            let seq_t = seq_s.trim();
-            let seq = EulerSeq::from_name(seq_t).map_err(|e| {
-                err(
-                    format!("euler sequence {}", excerpt(seq_t)),
-                    format!(
-                        "{e} (valid: xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz, lowercase = extrinsic, UPPERCASE = intrinsic)"
-                    ),
-                )
-            })?;
-            let degrees = prefix == "euler";
-            let a: [f64; 3] = parse_numbers(
-                nums,
-                if degrees { "euler angles" } else { "euler-rad angles" },
-                if degrees { "A,B,C in degrees" } else { "A,B,C in radians" },
-            )?;
+        Form::Euler { seq, degrees } => {
+            let a = [n[0], n[1], n[2]];
             let angles = if degrees { a.map(f64::to_radians) } else { a };
             let q = quat_from_euler(seq, angles);
             Ok(ParsedRotation {
@@ -278,8 +415,7 @@ pub fn parse_rotation_with(s: &str, opts: &ParseOptions) -> Result<ParsedRotatio
                 warnings,
             })
         }
-        "axis-angle" => {
-            let n: [f64; 4] = parse_numbers(body, "axis-angle", "X,Y,Z,DEG")?;
+        Form::AxisAngle => {
             let axis = DVec3::new(n[0], n[1], n[2]);
             let l = crate::math::scaled_length(axis);
             if !l.is_finite() || l < ZERO_NORM_TOL {
@@ -292,73 +428,69 @@ pub fn parse_rotation_with(s: &str, opts: &ParseOptions) -> Result<ParsedRotatio
                 .ok_or_else(|| err("axis-angle axis", "zero or non-finite axis"))?;
             Ok(ParsedRotation { quat: to_canonical(q), form: SpecForm::AxisAngle { axis, angle_deg: n[3] }, warnings })
         }
-        "rotvec" => {
-            let n: [f64; 3] = parse_numbers(body, "rotvec", "X,Y,Z in radians")?;
-            let v = DVec3::from_array(n);
+        Form::RotVec => {
+            let v = DVec3::new(n[0], n[1], n[2]);
             let q = quat_from_rotvec(v).ok_or_else(|| err("rotvec", "not finite"))?;
             Ok(ParsedRotation { quat: to_canonical(q), form: SpecForm::RotVec { rotvec: v }, warnings })
         }
-        "matrix" => {
-            let n: [f64; 9] = parse_numbers(body, "matrix", "M00,M01,M02,M10,M11,M12,M20,M21,M22 row-major")?;
-            let m = matrix_from_row_major(&n);
-            let rows = [[n[0], n[1], n[2]], [n[3], n[4], n[5]], [n[6], n[7], n[8]]];
-            let e = orthonormality_error(m);
-            let d = determinant(m);
-            if is_rotation_matrix(m, MATRIX_TOL) {
-                return Ok(ParsedRotation {
-                    quat: quat_from_matrix(m),
-                    form: SpecForm::Matrix { rows, orthonormalized: None },
-                    warnings,
-                });
-            }
-            let Some(method) = opts.orthonormalize else {
-                return Err(err(
-                    "matrix",
-                    format!(
-                        "not a rotation: ‖MᵀM − I‖ = {}, det = {} (must be orthonormal with det +1 within 1e-6; orthonormalize with polar or gram-schmidt to accept it)",
-                        format_number(e),
-                        format_number(d)
-                    ),
-                ));
-            };
-            if d <= 0.0 {
-                return Err(err(
-                    "matrix",
-                    format!(
-                        "det = {} ≤ 0 (‖MᵀM − I‖ = {}): a reflection or singular matrix cannot be orthonormalized into a rotation",
-                        format_number(d),
-                        format_number(e)
-                    ),
-                ));
-            }
-            let r: Option<DMat3> = orthonormalize(m, method);
-            let Some(r) = r.filter(|r| is_rotation_matrix(*r, 1e-9)) else {
-                return Err(err(
-                    "matrix",
-                    format!(
-                        "could not be orthonormalized (‖MᵀM − I‖ = {}, det = {})",
-                        format_number(e),
-                        format_number(d)
-                    ),
-                ));
-            };
-            warnings.push(format!(
-                "matrix was not orthonormal (‖MᵀM − I‖ = {}, det = {}); re-orthonormalized by {}",
-                format_number(e),
-                format_number(d),
-                ortho_method_name(method)
-            ));
-            Ok(ParsedRotation {
-                quat: quat_from_matrix(r),
-                form: SpecForm::Matrix { rows, orthonormalized: Some(method) },
-                warnings,
-            })
-        }
-        other => Err(err(
-            format!("form {}", excerpt(other)),
-            "unknown (expected wxyz, xyzw, euler, euler-rad, axis-angle, rotvec or matrix)",
-        )),
+        Form::Matrix => rotation_from_matrix(n, opts),
     }
+}
+
+fn rotation_from_matrix(n: &[f64], opts: &ParseOptions) -> Result<ParsedRotation, SpecError> {
+    let a: [f64; 9] = [n[0], n[1], n[2], n[3], n[4], n[5], n[6], n[7], n[8]];
+    let m = matrix_from_row_major(&a);
+    let rows = [[a[0], a[1], a[2]], [a[3], a[4], a[5]], [a[6], a[7], a[8]]];
+    if is_rotation_matrix(m, MATRIX_TOL) {
+        // Never used as given: the nearest rotation (polar factor, as scipy's from_matrix), so
+        // a 7-digit matrix gives scipy's quaternion and not one 0.2·‖MᵀM − I‖ away from it.
+        let quat = quat_from_matrix_nearest(m).ok_or_else(|| err("matrix", "could not be orthonormalized"))?;
+        return Ok(ParsedRotation {
+            quat,
+            form: SpecForm::Matrix { rows, orthonormalized: None },
+            warnings: Vec::new(),
+        });
+    }
+    let e = orthonormality_error(m);
+    let d = determinant(m);
+    let Some(method) = opts.orthonormalize else {
+        return Err(err(
+            "matrix",
+            format!(
+                "not a rotation: ‖MᵀM − I‖ = {}, det = {} (must be orthonormal with det +1 within 1e-6; orthonormalize with polar or gram-schmidt to accept it)",
+                format_number(e),
+                format_number(d)
+            ),
+        ));
+    };
+    if d <= 0.0 {
+        return Err(err(
+            "matrix",
+            format!(
+                "det = {} ≤ 0 (‖MᵀM − I‖ = {}): a reflection or singular matrix cannot be orthonormalized into a rotation",
+                format_number(d),
+                format_number(e)
+            ),
+        ));
+    }
+    let r: Option<DMat3> = orthonormalize(m, method);
+    let Some(r) = r.filter(|r| is_rotation_matrix(*r, 1e-9)) else {
+        return Err(err(
+            "matrix",
+            format!("could not be orthonormalized (‖MᵀM − I‖ = {}, det = {})", format_number(e), format_number(d)),
+        ));
+    };
+    let warnings = vec![format!(
+        "matrix was not orthonormal (‖MᵀM − I‖ = {}, det = {}); re-orthonormalized by {}",
+        format_number(e),
+        format_number(d),
+        ortho_method_name(method)
+    )];
+    Ok(ParsedRotation {
+        quat: quat_from_matrix(r),
+        form: SpecForm::Matrix { rows, orthonormalized: Some(method) },
+        warnings,
+    })
 }
 
 /// The CLI/user name of a re-orthonormalization method.

@@ -48,7 +48,7 @@ pub fn representation_readout(ui: &mut Ui, q: glam::DQuat, seq: crate::math::Eul
         ui.label(format!("Euler {}", seq.name()));
         ui.horizontal(|ui| {
             number_row(ui, &e.angles, 2, "°");
-            if e.gimbal_lock {
+            if e.lock_distance < math::DISPLAY_LOCK_TOL {
                 ui.label(RichText::new("gimbal lock").color(warning).strong());
             }
         });
