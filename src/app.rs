@@ -1,12 +1,12 @@
 //! The app shell shared by the desktop, the browser and headless rendering: scene picker,
 //! side panel, viewport, caption, notes; the URL-hash state in and out.
 
-use crate::export::{OffscreenRenderer, RenderOptions};
-use crate::render::Camera;
 use crate::render::readback::{Readback, encode_png};
+use crate::render::{Camera, RenderError};
 use crate::scenes::{self, Scene, SceneCx};
 use crate::spec::hash::HashState;
 use crate::spec::rotation::format_quat_spec;
+use crate::ui::offscreen::{OffscreenRenderer, OffscreenTarget, RenderOptions};
 use crate::ui::{GpuViews, Theme, viewport::Orbit};
 use eframe::egui_wgpu;
 use egui::{Align2, Color32, RichText, Ui};
@@ -33,7 +33,8 @@ pub trait Host {
     }
     /// Mirrors the scene's key values as text for screen readers (a DOM live region on the web).
     fn announce(&mut self, _text: &str) {}
-    /// True while the view is scrolled out of sight (an embed below the fold): animation pauses.
+    /// True while the view is scrolled out of sight (an embed below the fold): animation pauses,
+    /// and the host must request a repaint when this turns false again.
     fn is_offscreen(&self) -> bool {
         false
     }
@@ -42,8 +43,8 @@ pub trait Host {
     fn watch_device(&mut self, _device: &wgpu::Device) {}
     /// Saves an exported file (the web downloads it; the desktop writes it to the working
     /// directory). Returns where it went, in words.
-    fn save_file(&mut self, _name: &str, _bytes: &[u8]) -> Result<String, String> {
-        Err("saving files is not available here".to_owned())
+    fn save_file(&mut self, name: &str, _bytes: &[u8]) -> Result<String, RenderError> {
+        Err(RenderError::io(format_args!("save {name}"), std::io::ErrorKind::Unsupported.into()))
     }
 }
 
@@ -155,13 +156,12 @@ impl RotlabApp {
     pub fn apply_state(&mut self, text: &str, now: f64) {
         let state = HashState::parse(text);
         let mut notes: Vec<String> = state.issues.clone();
-        self.current = match state.get("scene") {
-            None => self.scene_index(crate::spec::hash::DEFAULT_SCENE).unwrap_or(0),
-            Some(name) => self.scene_index(name).unwrap_or_else(|| {
-                notes.push(format!("scene={name}: no such scene here (showing {})", self.scenes[0].info().name));
-                0
-            }),
-        };
+        // One rule for the scene (the spec's default, `slerp`, for a missing or unknown name).
+        let (name, issue) = state.scene();
+        if let Some(e) = issue {
+            notes.push(format!("{e} (showing {name})"));
+        }
+        self.current = self.scene_index(name).unwrap_or(0);
         let known: Vec<&str> = self.scenes[self.current].info().keys.to_vec();
         for key in state.unknown_keys(&known) {
             log::warn!("rotlab: ignoring unknown URL key {key:?}");
@@ -211,6 +211,17 @@ impl RotlabApp {
         self.embed = embed;
     }
 
+    /// An app that shows `state` as an iframe does (embed mode, fixed camera), on a fresh
+    /// context in the light or dark theme: what `rotlab render` and Export PNG draw.
+    pub fn offscreen(state: &str, backend: &str, dark: bool) -> (egui::Context, Self) {
+        let ctx = egui::Context::default();
+        ctx.set_theme(if dark { egui::Theme::Dark } else { egui::Theme::Light });
+        let mut app =
+            Self::with_host(&ctx, Box::new(StaticHost(state.to_owned())), Some(backend.to_owned()), Orbit::Fixed);
+        app.set_embed(true);
+        (ctx, app)
+    }
+
     /// The whole UI for one frame.
     pub fn ui_root(&mut self, ui: &mut Ui) {
         let now = ui.input(|i| i.time);
@@ -255,6 +266,9 @@ impl RotlabApp {
         }
         self.poll_export(ui, now);
 
+        if self.backend.is_some() {
+            crate::ui::viewport::mark_frame(ui);
+        }
         egui::CentralPanel::no_frame().show(ui, |ui| {
             let rect = ui.max_rect();
             if self.backend.is_some() {
@@ -302,14 +316,10 @@ impl RotlabApp {
         {
             self.host.first_frame(backend);
         }
-        // Animation repaints only while visible: an embed scrolled out of sight goes idle (the
-        // host wakes it when it comes back).
-        if self.scenes[self.current].is_animating() {
-            if self.host.is_offscreen() {
-                ui.ctx().request_repaint_after(std::time::Duration::from_millis(500));
-            } else {
-                ui.ctx().request_repaint();
-            }
+        // Animation repaints only while visible: an embed scrolled out of sight draws no frames
+        // at all (the host repaints it when it comes back into view).
+        if self.scenes[self.current].is_animating() && !self.host.is_offscreen() {
+            ui.ctx().request_repaint();
         }
         let state = self.state_string();
         self.host.publish(&state);
@@ -422,17 +432,20 @@ impl RotlabApp {
 
     /// Renders the current state offscreen at `size` (embed view, the given theme) and starts
     /// reading it back; a later frame encodes it and hands it to [`Host::save_file`].
-    pub fn request_export(&mut self, size: [u32; 2], dark: bool) -> Result<(), String> {
-        let rs = self.render_state.as_ref().ok_or("no GPU")?;
+    pub fn request_export(&mut self, size: [u32; 2], dark: bool) -> Result<(), RenderError> {
+        let rs = self.render_state.as_ref().ok_or_else(|| RenderError::NoAdapter("the app has no GPU".into()))?;
         let mut state = HashState::parse(&self.state_string());
         state.set("embed", "1");
         let [w, h] = size;
-        let opts = RenderOptions { width: w, height: h, pixels_per_point: 1.0, dark };
-        let backend = self.backend.clone().unwrap_or_default();
+        let target =
+            OffscreenTarget::new(&rs.device, &RenderOptions { width: w, height: h, pixels_per_point: 1.0, dark })?;
+        let (ctx, mut app) =
+            Self::offscreen(&state.to_hash_string(), self.backend.as_deref().unwrap_or_default(), dark);
         let off = self.export.offscreen.get_or_insert_with(|| OffscreenRenderer::new(&rs.device));
-        let mut session = off.session(&rs.device, &state.to_hash_string(), opts, &backend)?;
-        off.frame(&rs.device, &rs.queue, &mut session, 0.0, 2)?;
-        let readback = Readback::start(&rs.device, &rs.queue, session.texture());
+        off.frame(&rs.device, &rs.queue, &ctx, &target, 0.0, 2, |ui| app.ui_root(ui));
+        // An export is a one-off: its view targets (300 MB at 4K) go with it.
+        off.free_view_targets();
+        let readback = Readback::start(&rs.device, &rs.queue, target.texture());
         let name = format!("rotlab-{}-{w}x{h}.png", self.scenes[self.current].info().name);
         self.export.pending = Some((readback, name));
         Ok(())

@@ -336,10 +336,12 @@ enum Cmd {
 
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
     let (w, h) = s.split_once(['x', 'X']).ok_or_else(|| format!("expected WxH (e.g. 1280x720), got {s:?}"))?;
+    // Exactly the sides rendering accepts, so a bad size is a usage error (exit 2) here.
+    let range = crate::render::error::OUTPUT_SIDE;
     let p = |v: &str| -> Result<u32, String> {
         match v.trim().parse::<u32>() {
-            Ok(n) if (1..=16384).contains(&n) => Ok(n),
-            _ => Err(format!("size {v:?} must be a whole number of pixels in 1..=16384")),
+            Ok(n) if range.contains(&n) => Ok(n),
+            _ => Err(format!("size {v:?} must be a whole number of pixels in {}..={}", range.start(), range.end())),
         }
     };
     Ok((p(w)?, p(h)?))
@@ -404,7 +406,7 @@ pub fn run(args: Vec<std::ffi::OsString>, input: &mut dyn BufRead, out: &mut dyn
                 }
                 Err(e) => {
                     let _ = writeln!(err, "rotlab render: error: {e}");
-                    return 1;
+                    return if e.is_usage() { 2 } else { 1 };
                 }
             }
         }

@@ -11,7 +11,6 @@ pub mod ui;
 pub mod app;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
-pub mod export;
 pub mod fonts;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod headless;

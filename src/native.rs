@@ -1,6 +1,7 @@
 //! The desktop app (eframe on wgpu: Vulkan, Metal or DX12; lavapipe works under Xvfb).
 
 use crate::app::{Host, RotlabApp};
+use crate::render::RenderError;
 
 /// Desktop host: the state starts from `ROTLAB_STATE` (URL-hash grammar) when set.
 struct NativeHost;
@@ -16,9 +17,9 @@ impl Host for NativeHost {
         });
     }
 
-    fn save_file(&mut self, name: &str, bytes: &[u8]) -> Result<String, String> {
-        let path = std::env::current_dir().map_err(|e| e.to_string())?.join(name);
-        std::fs::write(&path, bytes).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    fn save_file(&mut self, name: &str, bytes: &[u8]) -> Result<String, RenderError> {
+        let path = std::env::current_dir().map_err(|e| RenderError::io(format_args!("save {name}"), e))?.join(name);
+        std::fs::write(&path, bytes).map_err(|e| RenderError::io(format_args!("write {}", path.display()), e))?;
         Ok(path.display().to_string())
     }
 }

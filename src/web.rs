@@ -8,6 +8,7 @@
 //! `body.dataset.appPanic` and shows a message in `#rotlab-status`.
 
 use crate::app::{Host, RotlabApp};
+use crate::render::RenderError;
 use std::cell::RefCell;
 use std::rc::Rc;
 use wasm_bindgen::JsCast as _;
@@ -111,6 +112,17 @@ impl WebHost {
             });
             let _ = w.add_event_listener_with_callback("hashchange", on_hash.as_ref().unchecked_ref());
             listeners.push(on_hash);
+
+            // The loader fires this when the embed scrolls into or out of view: an embed out of
+            // sight draws no frames (see `is_offscreen`), so coming back needs a repaint.
+            let ib = inbox.clone();
+            let on_visibility = Closure::<dyn FnMut(web_sys::Event)>::new(move |_e: web_sys::Event| {
+                if let Some(ctx) = &ib.borrow().ctx {
+                    ctx.request_repaint();
+                }
+            });
+            let _ = w.add_event_listener_with_callback("rotlab:visibility", on_visibility.as_ref().unchecked_ref());
+            listeners.push(on_visibility);
 
             let ib = inbox.clone();
             let on_message = Closure::<dyn FnMut(web_sys::Event)>::new(move |e: web_sys::Event| {
@@ -220,16 +232,19 @@ impl Host for WebHost {
         });
     }
 
-    fn save_file(&mut self, name: &str, bytes: &[u8]) -> Result<String, String> {
-        let js = |e: JsValue| format!("{e:?}");
-        let document = web_sys::window().and_then(|w| w.document()).ok_or("no document")?;
+    fn save_file(&mut self, name: &str, bytes: &[u8]) -> Result<String, RenderError> {
+        let fail = |e: &dyn std::fmt::Debug| {
+            RenderError::io(format_args!("download {name}"), std::io::Error::other(format!("{e:?}")))
+        };
+        let js = |e: JsValue| fail(&e);
+        let document = web_sys::window().and_then(|w| w.document()).ok_or_else(|| fail(&"no document"))?;
         let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
         let options = web_sys::BlobPropertyBag::new();
         options.set_type("image/png");
         let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options).map_err(js)?;
         let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(js)?;
         let a: web_sys::HtmlAnchorElement =
-            document.create_element("a").map_err(js)?.dyn_into().map_err(|_| "no anchor")?;
+            document.create_element("a").map_err(js)?.dyn_into().map_err(|_| fail(&"no anchor element"))?;
         a.set_href(&url);
         a.set_download(name);
         a.click();

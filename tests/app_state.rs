@@ -58,6 +58,20 @@ fn hostile_states_never_panic() {
     }
 }
 
+/// An unknown or missing scene opens the spec's default (`slerp`, as `HashState::scene` says),
+/// never whichever scene happens to be listed first.
+#[test]
+fn unknown_scene_falls_back_to_the_default_scene() {
+    assert_eq!(rotlab::spec::hash::DEFAULT_SCENE, "slerp");
+    for state in ["scene=nope", "scene=", "scene=SLERP&t=0.5", "", "t=0.5"] {
+        let s = app(state).state_string();
+        assert!(s.starts_with("scene=slerp"), "{state:?} opened {s}");
+    }
+    // The spec's list of scenes is the app's, in the same order.
+    let names: Vec<&str> = rotlab::scenes::registry().iter().map(|s| s.info().name).collect();
+    assert_eq!(names, rotlab::spec::hash::SCENES);
+}
+
 /// Window resized to 0×0 or tiny, minimised, DPI changes: every scene keeps running, no panic.
 #[test]
 fn degenerate_windows_and_dpi_changes_never_panic() {

@@ -447,7 +447,11 @@ const ERRORS: &[(&[&str], i32, &[&str])] = &[
     ),
     (&["render", "scene=slerp"], 2, &["--out"]),
     (&["render", "scene=slerp", "--out", "x.png", "--size", "12"], 2, &["WxH"]),
-    (&["render", "scene=slerp", "--out", "x.png", "--size", "0x10"], 2, &["1..=16384"]),
+    (&["render", "scene=slerp", "--out", "x.png", "--size", "0x10"], 2, &["16..=8192"]),
+    // Exactly what rendering accepts: too small or too large is a usage error, not a failed render.
+    (&["render", "scene=slerp", "--out", "x.png", "--size", "10x10"], 2, &["\"10\"", "16..=8192"]),
+    (&["render", "scene=slerp", "--out", "x.png", "--size", "640x8193"], 2, &["\"8193\"", "16..=8192"]),
+    (&["render", "scene=slerp", "--out", "x.png", "--size", "16384x16384"], 2, &["16..=8192"]),
 ];
 
 #[test]
@@ -503,6 +507,23 @@ fn render_failure_exits_1_with_a_message() {
     let o = run(&["render", "scene=slerp", "--out", "/nonexistent-dir/rotlab/x.png", "--size", "16x16"]);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(!stderr(&o).trim().is_empty());
+}
+
+/// The edges of the `--size` range render (what the CLI takes, rendering takes).
+#[test]
+fn render_accepts_the_edges_of_the_size_range() {
+    let dir = std::env::temp_dir().join("rotlab-size-edges");
+    let _ = std::fs::create_dir_all(&dir);
+    for (size, w, h) in [("16x16", 16, 16), ("8192x16", 8192, 16)] {
+        let file = dir.join(format!("{size}.png"));
+        let o = bin().args(["render", "scene=gimbal", "--size", size, "--out"]).arg(&file).output().expect("run");
+        assert_eq!(o.status.code(), Some(0), "{size}: {}", stderr(&o));
+        let bytes = std::fs::read(&file).expect("the PNG was written");
+        // The IHDR chunk holds width and height, big-endian, at bytes 16..24.
+        assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "{size}");
+        let side = |i: usize| u32::from_be_bytes([bytes[i], bytes[i + 1], bytes[i + 2], bytes[i + 3]]);
+        assert_eq!((side(16), side(20)), (w, h), "{size}");
+    }
 }
 
 /// No adapter (a backend this machine lacks) → exit 1 with a clear message, never a panic.

@@ -1,11 +1,12 @@
 //! Export PNG from inside the app has the same pixels as `rotlab render` for the same state
-//! and size (both go through `export::OffscreenRenderer`).
+//! and size (both go through `ui::offscreen::OffscreenRenderer`).
 
 mod common;
 
 use rotlab::app::{Host, RotlabApp};
-use rotlab::export::TARGET_FORMAT;
+use rotlab::render::RenderError;
 use rotlab::render::offscreen::HeadlessGpu;
+use rotlab::ui::offscreen::TARGET_FORMAT;
 use rotlab::ui::viewport::Orbit;
 use std::sync::{Arc, Mutex};
 
@@ -19,8 +20,8 @@ impl Host for Capture {
     fn initial_state(&mut self) -> String {
         std::mem::take(&mut self.0)
     }
-    fn save_file(&mut self, name: &str, bytes: &[u8]) -> Result<String, String> {
-        self.1.lock().map_err(|e| e.to_string())?.push((name.to_owned(), bytes.to_vec()));
+    fn save_file(&mut self, name: &str, bytes: &[u8]) -> Result<String, RenderError> {
+        self.1.lock().unwrap_or_else(|p| p.into_inner()).push((name.to_owned(), bytes.to_vec()));
         Ok(name.to_owned())
     }
 }

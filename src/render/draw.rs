@@ -74,7 +74,7 @@ impl Stroke {
     }
 }
 
-/// A rigid or affine transform with a uniform `scale`.
+/// Scale (per axis), then `rotation`, then `translation`.
 fn place(rotation: DQuat, scale: DVec3, translation: DVec3) -> DMat4 {
     DMat4::from_scale_rotation_translation(scale, rotation, translation)
 }
@@ -96,8 +96,8 @@ impl DrawData {
         &mut self.meshes[last]
     }
 
-    /// The airplane-like object at `world_from_object`, `scale` times its natural size
-    /// (about 2 long).
+    /// The airplane-like object turned by `rotation` about the origin, `scale` times its
+    /// natural size (about 2 long).
     pub fn airplane(&mut self, rotation: DQuat, scale: f64, body: Color, accent: Color) {
         self.mesh(MeshId::AIRPLANE, place(rotation, DVec3::splat(scale), DVec3::ZERO), body).accent = accent;
     }

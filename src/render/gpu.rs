@@ -14,6 +14,19 @@ pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
 /// MSAA sample count: 4 is guaranteed for these formats by WebGPU and WebGL2.
 pub const SAMPLES: u32 = 4;
 
+/// Mesh vertices (`Vertex`): `VertexIn` locations 0–2 in shaders/mesh.wgsl.
+const MESH_VERTEX_ATTRS: [wgpu::VertexAttribute; 3] =
+    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32];
+/// Mesh instances (`GpuInstance`): `VertexIn` locations 3–12 in shaders/mesh.wgsl.
+const MESH_INSTANCE_ATTRS: [wgpu::VertexAttribute; 10] = wgpu::vertex_attr_array![
+    3 => Float32x4, 4 => Float32x4, 5 => Float32x4, 6 => Float32x4,
+    7 => Float32x4, 8 => Float32x4, 9 => Float32x4,
+    10 => Float32x4, 11 => Float32x4, 12 => Float32x4
+];
+/// Line segments (`GpuSegment`): `SegmentIn` in shaders/line.wgsl.
+const SEGMENT_ATTRS: [wgpu::VertexAttribute; 4] =
+    wgpu::vertex_attr_array![0 => Float32x4, 1 => Float32x4, 2 => Float32x4, 3 => Float32x4];
+
 /// Keep in sync with `Globals` in shaders/common.wgsl.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
@@ -191,23 +204,7 @@ impl Renderer {
             source: wgpu::ShaderSource::Wgsl(shaders::line().into()),
         });
 
-        let vertex_attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32];
-        // The accent weight rides in location 2 of the vertex buffer; instance data follows.
-        let vertex_layout = wgpu::VertexBufferLayout {
-            array_stride: std::mem::size_of::<Vertex>() as u64,
-            step_mode: wgpu::VertexStepMode::Vertex,
-            attributes: &vertex_attrs,
-        };
-        let instance_attrs = wgpu::vertex_attr_array![
-            3 => Float32x4, 4 => Float32x4, 5 => Float32x4, 6 => Float32x4,
-            7 => Float32x4, 8 => Float32x4, 9 => Float32x4,
-            10 => Float32x4, 11 => Float32x4, 12 => Float32x4
-        ];
-        let instance_layout = wgpu::VertexBufferLayout {
-            array_stride: std::mem::size_of::<GpuInstance>() as u64,
-            step_mode: wgpu::VertexStepMode::Instance,
-            attributes: &instance_attrs,
-        };
+        let [vertex_layout, instance_layout] = layout::MESH_BUFFERS.map(|b| b.wgpu());
         // Every 3-D pipeline: the globals layout, MSAA, depth-tested, alpha-blended into
         // COLOR_FORMAT; they differ in shader, vertex buffers, culling and depth writes.
         let pipeline = |label: &str,
@@ -252,12 +249,7 @@ impl Renderer {
         let mesh_opaque = pipeline("mesh opaque", &mesh_module, &mesh_buffers, back, true);
         // Translucent meshes are sorted far to near and do not write depth.
         let mesh_translucent = pipeline("mesh translucent", &mesh_module, &mesh_buffers, back, false);
-        let segment_attrs = wgpu::vertex_attr_array![0 => Float32x4, 1 => Float32x4, 2 => Float32x4, 3 => Float32x4];
-        let segment_buffers = [Some(wgpu::VertexBufferLayout {
-            array_stride: std::mem::size_of::<GpuSegment>() as u64,
-            step_mode: wgpu::VertexStepMode::Instance,
-            attributes: &segment_attrs,
-        })];
+        let segment_buffers = layout::LINE_BUFFERS.map(|b| Some(b.wgpu()));
         // Lines blend at their soft edges, so they test depth but do not write it.
         let lines = pipeline("lines", &line_module, &segment_buffers, None, false);
 
@@ -393,8 +385,8 @@ impl Renderer {
             pass.set_vertex_buffer(0, target.segments.buffer.slice(..));
             pass.draw(0..6, 0..target.segment_scratch.len() as u32);
         }
+        // Slot 1 still holds the instances (the lines only rebound slot 0).
         pass.set_pipeline(&self.mesh_translucent);
-        pass.set_vertex_buffer(1, target.instances.buffer.slice(..));
         draw_runs(&mut pass, true);
     }
 }
@@ -590,3 +582,108 @@ impl Blitter {
 const _: () = assert!(std::mem::size_of::<GpuGlobals>().is_multiple_of(16));
 const _: () = assert!(std::mem::size_of::<GpuInstance>() == 16 * 10);
 const _: () = assert!(std::mem::size_of::<GpuSegment>() == 64);
+
+/// The Rust side of every CPU→GPU layout, one place the pipelines read and the layout test
+/// (tests/gpu_layout.rs) compares with the WGSL through naga: uniform structs by WGSL name,
+/// and the vertex buffers each vertex stage reads, with the `#[repr(C)]` structs behind them.
+pub mod layout {
+    use super::*;
+
+    /// A `#[repr(C)]` struct: its name, size, and each field's name, offset and size.
+    #[derive(Clone, Debug)]
+    pub struct RustStruct {
+        pub name: &'static str,
+        pub size: usize,
+        pub fields: Vec<(&'static str, usize, usize)>,
+    }
+
+    /// One vertex buffer slot: what the pipeline declares and the struct whose bytes it reads.
+    #[derive(Clone, Copy, Debug)]
+    pub struct VertexBuffer {
+        pub stride: u64,
+        pub step: wgpu::VertexStepMode,
+        pub attributes: &'static [wgpu::VertexAttribute],
+        pub rust: fn() -> RustStruct,
+    }
+
+    impl VertexBuffer {
+        pub fn wgpu(&self) -> wgpu::VertexBufferLayout<'static> {
+            wgpu::VertexBufferLayout { array_stride: self.stride, step_mode: self.step, attributes: self.attributes }
+        }
+    }
+
+    fn size_of_field<T, F>(_: fn(&T) -> &F) -> usize {
+        std::mem::size_of::<F>()
+    }
+
+    macro_rules! rust_struct {
+        ($t:ty { $($f:ident),* $(,)? }) => {
+            RustStruct {
+                name: stringify!($t),
+                size: std::mem::size_of::<$t>(),
+                fields: vec![$((stringify!($f), std::mem::offset_of!($t, $f), size_of_field(|s: &$t| &s.$f))),*],
+            }
+        };
+    }
+
+    fn vertex() -> RustStruct {
+        rust_struct!(Vertex { position, normal, accent })
+    }
+    fn instance() -> RustStruct {
+        rust_struct!(GpuInstance { world_from_object, normal_from_object, color, accent, params })
+    }
+    fn segment() -> RustStruct {
+        rust_struct!(GpuSegment { p0, p1, color, extra })
+    }
+
+    /// Slots 0 and 1 of the mesh pipelines (shaders/mesh.wgsl): vertices, then instances.
+    pub const MESH_BUFFERS: [VertexBuffer; 2] = [
+        VertexBuffer {
+            stride: std::mem::size_of::<Vertex>() as u64,
+            step: wgpu::VertexStepMode::Vertex,
+            attributes: &MESH_VERTEX_ATTRS,
+            rust: vertex,
+        },
+        VertexBuffer {
+            stride: std::mem::size_of::<GpuInstance>() as u64,
+            step: wgpu::VertexStepMode::Instance,
+            attributes: &MESH_INSTANCE_ATTRS,
+            rust: instance,
+        },
+    ];
+
+    /// Slot 0 of the line pipeline (shaders/line.wgsl): one instance per segment.
+    pub const LINE_BUFFERS: [VertexBuffer; 1] = [VertexBuffer {
+        stride: std::mem::size_of::<GpuSegment>() as u64,
+        step: wgpu::VertexStepMode::Instance,
+        attributes: &SEGMENT_ATTRS,
+        rust: segment,
+    }];
+
+    /// The vertex buffers of each module in [`super::shaders::all`], by its last file name.
+    pub fn vertex_buffers(module: &str) -> &'static [VertexBuffer] {
+        match module {
+            "mesh.wgsl" => &MESH_BUFFERS,
+            "line.wgsl" => &LINE_BUFFERS,
+            _ => &[],
+        }
+    }
+
+    /// Uniform structs: (WGSL struct name, Rust layout).
+    pub fn uniforms() -> Vec<(&'static str, RustStruct)> {
+        vec![
+            (
+                "Globals",
+                rust_struct!(GpuGlobals {
+                    clip_from_world,
+                    view_from_world,
+                    viewport_px,
+                    pixels_per_point,
+                    _pad0,
+                    light_dir_view
+                }),
+            ),
+            ("BlitParams", rust_struct!(GpuBlitParams { encode, _pad })),
+        ]
+    }
+}

@@ -76,8 +76,9 @@ impl MeshData {
         self
     }
 
-    /// Grid of `(u, v)` samples joined into quads; `f(u, v)` gives position and normal.
-    fn grid(nu: u32, nv: u32, wrap_u: bool, f: impl Fn(f32, f32) -> (Vec3, Vec3)) -> Self {
+    /// Grid of `(u, v)` samples joined into quads; `f(u, v)` gives position and normal. Closed
+    /// surfaces repeat their seam vertices (u = 0 and u = 1), which keeps normals right there.
+    fn grid(nu: u32, nv: u32, f: impl Fn(f32, f32) -> (Vec3, Vec3)) -> Self {
         let mut m = MeshData::default();
         for j in 0..=nv {
             for i in 0..=nu {
@@ -95,12 +96,11 @@ impl MeshData {
                 m.indices.extend_from_slice(&[a, b, d, a, d, c]);
             }
         }
-        let _ = wrap_u; // seams duplicate vertices, which keeps normals right at the seam
         m
     }
 
     pub fn sphere(segments: u32, rings: u32) -> Self {
-        Self::grid(segments, rings, true, |u, v| {
+        Self::grid(segments, rings, |u, v| {
             let theta = u * TAU;
             let phi = v * PI;
             let n = Vec3::new(phi.sin() * theta.cos(), phi.cos(), -phi.sin() * theta.sin());
@@ -110,7 +110,7 @@ impl MeshData {
 
     /// Ring in the xy-plane: centre-line radius 1, tube radius `tube`.
     pub fn torus(tube: f32, segments: u32, sides: u32) -> Self {
-        Self::grid(segments, sides, true, |u, v| {
+        Self::grid(segments, sides, |u, v| {
             let a = u * TAU;
             let b = v * TAU;
             let centre = Vec3::new(a.cos(), a.sin(), 0.0);
@@ -121,7 +121,7 @@ impl MeshData {
 
     /// Closed cylinder of radius 1 from y = 0 to y = 1.
     pub fn cylinder(segments: u32) -> Self {
-        let mut m = Self::grid(segments, 1, true, |u, v| {
+        let mut m = Self::grid(segments, 1, |u, v| {
             let a = u * TAU;
             let n = Vec3::new(a.cos(), 0.0, -a.sin());
             (n + Vec3::Y * v, n)
@@ -133,7 +133,7 @@ impl MeshData {
 
     /// Cone: base radius 1 at y = 0, tip at y = 1, with its base closed.
     pub fn cone(segments: u32) -> Self {
-        let mut m = Self::grid(segments, 1, true, |u, v| {
+        let mut m = Self::grid(segments, 1, |u, v| {
             let a = u * TAU;
             let radial = Vec3::new(a.cos(), 0.0, -a.sin());
             let n = (radial + Vec3::Y).normalize();
@@ -255,7 +255,7 @@ impl MeshData {
                 0.17
             }
         };
-        let body = Self::grid(40, 24, true, |u, v| {
+        let body = Self::grid(40, 24, |u, v| {
             let x = u * 2.0 - 1.0;
             let r = profile(u);
             let a = v * TAU;

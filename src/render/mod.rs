@@ -6,6 +6,7 @@
 pub mod camera;
 pub mod color;
 pub mod draw;
+pub mod error;
 pub mod gpu;
 pub mod mesh;
 #[cfg(not(target_arch = "wasm32"))]
@@ -16,5 +17,6 @@ pub mod shaders;
 pub use camera::Camera;
 pub use color::Color;
 pub use draw::{DrawData, MeshInstance};
+pub use error::RenderError;
 pub use gpu::{Blitter, Renderer, ViewTarget};
 pub use mesh::MeshId;

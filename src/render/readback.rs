@@ -1,6 +1,7 @@
 //! Texture read-back that works on every backend: native callers poll the device until it is
 //! done; the web's event loop resolves the mapping by itself, so callers check each frame.
 
+use super::RenderError;
 use std::sync::{Arc, Mutex};
 
 /// A texture copy on its way to the CPU.
@@ -9,7 +10,7 @@ pub struct Readback {
     width: u32,
     height: u32,
     padded_row: u32,
-    done: Arc<Mutex<Option<Result<(), String>>>>,
+    done: Arc<Mutex<Option<Result<(), wgpu::BufferAsyncError>>>>,
 }
 
 impl Readback {
@@ -47,18 +48,18 @@ impl Readback {
         let slot = done.clone();
         buffer.slice(..).map_async(wgpu::MapMode::Read, move |r| {
             if let Ok(mut s) = slot.lock() {
-                *s = Some(r.map_err(|e| format!("GPU read-back failed: {e}")));
+                *s = Some(r);
             }
         });
         Self { buffer, width, height, padded_row, done }
     }
 
     /// The pixels (tightly packed rows) once the GPU is done; `None` while still waiting.
-    pub fn try_take(&self) -> Option<Result<Vec<u8>, String>> {
+    pub fn try_take(&self) -> Option<Result<Vec<u8>, RenderError>> {
         let state = self.done.lock().ok()?.clone()?;
-        Some(state.and_then(|()| {
+        Some(state.map_err(|e| RenderError::Readback(e.to_string())).and_then(|()| {
             let slice = self.buffer.slice(..);
-            let data = slice.get_mapped_range().map_err(|e| format!("GPU read-back mapping: {e:?}"))?;
+            let data = slice.get_mapped_range().map_err(|e| RenderError::Readback(format!("mapping: {e:?}")))?;
             let row = (self.width * 4) as usize;
             let mut out = Vec::with_capacity(row * self.height as usize);
             for y in 0..self.height as usize {
@@ -78,15 +79,15 @@ impl Readback {
 }
 
 /// Encodes tightly packed sRGB RGBA8 pixels as PNG bytes.
-pub fn encode_png(width: u32, height: u32, rgba: &[u8]) -> Result<Vec<u8>, String> {
+pub fn encode_png(width: u32, height: u32, rgba: &[u8]) -> Result<Vec<u8>, RenderError> {
     let mut out = Vec::new();
     {
         let mut enc = png::Encoder::new(&mut out, width, height);
         enc.set_color(png::ColorType::Rgba);
         enc.set_depth(png::BitDepth::Eight);
         enc.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
-        let mut w = enc.write_header().map_err(|e| format!("PNG header: {e}"))?;
-        w.write_image_data(rgba).map_err(|e| format!("PNG data: {e}"))?;
+        let mut w = enc.write_header().map_err(|e| RenderError::Png(format!("header: {e}")))?;
+        w.write_image_data(rgba).map_err(|e| RenderError::Png(format!("data: {e}")))?;
     }
     Ok(out)
 }

@@ -227,7 +227,7 @@ impl Gimbal {
             let label_dir = ring.normal.cross(ring.world_axis).normalize_or(DVec3::Y);
             let idx = ring.angle_index;
             view_labels.push((
-                label_dir * ring.radius * 1.02 + ring.world_axis * 0.0,
+                label_dir * ring.radius * 1.02,
                 format!("θ{} {} = {}°", idx + 1, names[ring.axis], fmt_num(self.angles_deg[idx], 1)),
                 base,
             ));

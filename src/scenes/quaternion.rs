@@ -203,21 +203,38 @@ fn order_relation(q12: DQuat, q21: DQuat) -> Order {
 pub(crate) const SYMBOLIC_COLUMN_FORM: [[&str; 3]; 3] =
     [["1−2y²−2z²", "2xy−2wz", "2xz+2wy"], ["2xy+2wz", "1−2x²−2z²", "2yz−2wx"], ["2xz−2wy", "2yz+2wx", "1−2x²−2y²"]];
 
-/// Evaluates one symbolic entry of [`SYMBOLIC_COLUMN_FORM`] (kept beside the strings so the
-/// tests can check the labels against the math core).
+/// Evaluates a label of [`SYMBOLIC_COLUMN_FORM`] as written (`1−2y²−2z²`, `2xy−2wz`: terms
+/// joined by `+`/`−`, each an optional whole coefficient times `x y z w`, `²` squaring), so
+/// the tests check the strings on screen against the math core.
 #[cfg(test)]
-fn symbolic_entry(r: usize, c: usize, q: DQuat) -> f64 {
-    let (x, y, z, w) = (q.x, q.y, q.z, q.w);
-    match (r, c) {
-        (0, 0) => 1.0 - 2.0 * y * y - 2.0 * z * z,
-        (0, 1) => 2.0 * x * y - 2.0 * w * z,
-        (0, 2) => 2.0 * x * z + 2.0 * w * y,
-        (1, 0) => 2.0 * x * y + 2.0 * w * z,
-        (1, 1) => 1.0 - 2.0 * x * x - 2.0 * z * z,
-        (1, 2) => 2.0 * y * z - 2.0 * w * x,
-        (2, 0) => 2.0 * x * z - 2.0 * w * y,
-        (2, 1) => 2.0 * y * z + 2.0 * w * x,
-        _ => 1.0 - 2.0 * x * x - 2.0 * y * y,
+fn eval_symbolic(label: &str, q: DQuat) -> f64 {
+    let mut total = 0.0;
+    let mut sign = 1.0;
+    let mut rest = label;
+    loop {
+        let (term, tail) = rest.split_at(rest.find(['+', '−']).unwrap_or(rest.len()));
+        let digits = term.chars().take_while(char::is_ascii_digit).count();
+        let mut value: f64 = if digits == 0 { 1.0 } else { term[..digits].parse().unwrap_or(f64::NAN) };
+        let mut last = f64::NAN;
+        for ch in term[digits..].chars() {
+            last = match ch {
+                'x' => q.x,
+                'y' => q.y,
+                'z' => q.z,
+                'w' => q.w,
+                '²' => last,
+                _ => f64::NAN, // an unknown symbol fails every comparison
+            };
+            value *= last;
+        }
+        total += sign * value;
+        let mut next = tail.chars();
+        sign = match next.next() {
+            Some('+') => 1.0,
+            Some('−') => -1.0,
+            _ => return total,
+        };
+        rest = next.as_str();
     }
 }
 
@@ -409,7 +426,6 @@ impl Quaternion {
                 let col = math::to_rows(math::matrix_from_quat(q));
                 let row = math::to_rows(math::matrix_from_quat_row_vector(q));
                 let cell = |x: f64| format!("{:>7}", num(x));
-                let sym_width = 11;
                 let mut out = vec![line(format!(
                     "q = q2 * q1 = [x y z w] = [{}, {}, {}, {}]",
                     num(q.x),
@@ -430,13 +446,12 @@ impl Quaternion {
                     out.push(line(if compact { title.to_owned() } else { format!("{title}   {source}") }));
                     for (r, values) in m.iter().enumerate() {
                         let mut s = String::from("  ");
-                        if sym_width > 0 {
-                            for c in 0..3 {
-                                let (sr, sc) = if transposed { (c, r) } else { (r, c) };
-                                s.push_str(&format!("{:<w$}", SYMBOLIC_COLUMN_FORM[sr][sc], w = sym_width));
-                            }
-                            s.push_str("   ");
+                        for c in 0..3 {
+                            let (sr, sc) = if transposed { (c, r) } else { (r, c) };
+                            // 11: the longest label (`1−2x²−2z²`) and two spaces.
+                            s.push_str(&format!("{:<11}", SYMBOLIC_COLUMN_FORM[sr][sc]));
                         }
+                        s.push_str("   ");
                         for v in values {
                             s.push_str(&cell(*v));
                         }
@@ -878,9 +893,22 @@ mod tests {
             for b in qs.iter().take(16) {
                 let t = ProductTerms::new(*a, *b);
                 assert!(math::quat_norm(t.quat() - math::quat_mul(*a, *b)) < 1e-14);
-                assert!((t.vector() - (t.w1v2 + t.w2v1 + t.cross)).length() < 1e-15);
             }
         }
+    }
+
+    #[test]
+    fn product_terms_of_a_worked_example() {
+        // q1 = (4, (1, 2, 3)), q2 = (8, (5, 6, 7)), worked by hand: the textbook product
+        // (1,2,3,4)(5,6,7,8) = (24, 48, 48, −6) in [x y z w].
+        let t = ProductTerms::new(DQuat::from_xyzw(1.0, 2.0, 3.0, 4.0), DQuat::from_xyzw(5.0, 6.0, 7.0, 8.0));
+        assert_eq!(t.w1v2, DVec3::new(20.0, 24.0, 28.0));
+        assert_eq!(t.w2v1, DVec3::new(8.0, 16.0, 24.0));
+        assert_eq!(t.cross, DVec3::new(-4.0, 8.0, -4.0));
+        assert_eq!((t.w1w2, t.dot), (32.0, 38.0));
+        assert_eq!(t.vector(), DVec3::new(24.0, 48.0, 48.0));
+        assert_eq!(t.scalar(), -6.0);
+        assert_eq!(t.quat(), DQuat::from_xyzw(24.0, 48.0, 48.0, -6.0));
     }
 
     #[test]
@@ -952,8 +980,9 @@ mod tests {
             let (c, r) = (math::to_rows(col), math::to_rows(row));
             for i in 0..3 {
                 for j in 0..3 {
-                    assert!((symbolic_entry(i, j, q) - c[i][j]).abs() < 1e-12);
-                    assert!((symbolic_entry(j, i, q) - r[i][j]).abs() < 1e-12);
+                    let label = SYMBOLIC_COLUMN_FORM[i][j];
+                    assert!((eval_symbolic(label, q) - c[i][j]).abs() < 1e-12, "{label} at [{i}][{j}]");
+                    assert!((eval_symbolic(label, q) - r[j][i]).abs() < 1e-12, "{label} transposed");
                 }
             }
             // The slide's first row, row-vector form: [1−2y²−2z², 2xy+2wz, 2xz−2wy].
@@ -963,9 +992,11 @@ mod tests {
                 assert!((slide[j] - r[0][j]).abs() < 1e-12);
             }
         }
-        // And the labels say so.
-        assert_eq!(SYMBOLIC_COLUMN_FORM[0][1], "2xy−2wz");
-        assert_eq!(SYMBOLIC_COLUMN_FORM[1][0], "2xy+2wz");
+        // The evaluator reads what it is given (so the checks above could fail).
+        let q = DQuat::from_xyzw(0.1, 0.2, 0.3, 0.9);
+        assert!((eval_symbolic("1−2y²−2z²", q) - (1.0 - 0.08 - 0.18)).abs() < 1e-15);
+        assert!((eval_symbolic("2xy−2wz", q) - (0.04 - 0.54)).abs() < 1e-15);
+        assert!(eval_symbolic("2xq", q).is_nan());
     }
 
     #[test]

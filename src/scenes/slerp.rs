@@ -570,10 +570,19 @@ mod tests {
     fn drawn_arc_is_the_math_cores_slerp() {
         let s = Slerp::default();
         let path = s.path(InterpMethod::Slerp).expect("path");
+        // Against the textbook formula, written out here: (sin((1−t)Ω) q0 + sin(tΩ) q1) / sin Ω,
+        // Ω the angle between q0 and q1 on S³ (the default pair is less than 90° apart).
+        let (q0, q1) = (s.from, s.to);
+        let cos = q0.x * q1.x + q0.y * q1.y + q0.z * q1.z + q0.w * q1.w;
+        assert!(cos > 0.0 && cos < 0.999, "the default pair is a short arc, not a point: cos Ω = {cos}");
+        let omega = cos.acos();
         for i in 0..=SAMPLES {
             let t = i as f64 / SAMPLES as f64;
-            let q = math::slerp(s.from, s.to, t);
-            assert!(path.eval(t).dot(q) > 1.0 - 1e-12, "t = {t}");
+            let (a, b) = (((1.0 - t) * omega).sin() / omega.sin(), (t * omega).sin() / omega.sin());
+            let expect = [a * q0.x + b * q1.x, a * q0.y + b * q1.y, a * q0.z + b * q1.z, a * q0.w + b * q1.w];
+            let got = path.eval(t).to_array();
+            let err = got.iter().zip(expect).map(|(g, e)| (g - e).abs()).fold(0.0, f64::max);
+            assert!(err < 1e-12, "t = {t}: {got:?} vs {expect:?}");
         }
         let runs = s.projected_path(&path);
         let drawn: usize = runs.iter().map(Vec::len).sum();

@@ -8,22 +8,67 @@ use egui::{Align2, FontId, Id, Pos2, Rect, Response, Sense, Vec2};
 use glam::{DQuat, DVec2, DVec3};
 use std::collections::HashMap;
 
+/// Frames a view target may go undrawn before it is freed: a scene switch, a resize or a
+/// view that goes away leaves its 4×MSAA colour + depth + resolve textures behind, and
+/// without a lifetime they would pile up for every view id ever drawn.
+pub const KEEP_FRAMES: u64 = 2;
+
+/// One view's GPU target and the bind group that shows it, stamped with the pool frame that
+/// last drew it.
+struct PooledView {
+    target: ViewTarget,
+    bind: wgpu::BindGroup,
+    last_used: u64,
+}
+
 /// Everything on the GPU that the 3-D views need, stored once in `CallbackResources`.
+///
+/// View targets live in a pool (as re_renderer's resource pools do): each is stamped with the
+/// frame that last drew it and freed once unused for more than [`KEEP_FRAMES`] frames; a view
+/// drawn for the first time takes over a same-size target nobody drew this frame, so switching
+/// between scenes of the same layout allocates nothing.
 pub struct GpuViews {
     renderer: Renderer,
     blitter: Blitter,
-    views: HashMap<Id, (ViewTarget, wgpu::BindGroup)>,
+    views: HashMap<Id, PooledView>,
+    /// Frames this pool has drawn (a frame is the `prepare` calls between two `finish_prepare`s).
+    frame: u64,
+    /// Inside a frame: between its first `prepare` and its `finish_prepare`.
+    in_frame: bool,
 }
 
 impl GpuViews {
     /// For egui passes that draw into `target_format` (egui-wgpu's one-sample pass).
     pub fn new(device: &wgpu::Device, target_format: wgpu::TextureFormat) -> Self {
-        Self { renderer: Renderer::new(device), blitter: Blitter::new(device, target_format), views: HashMap::new() }
+        Self {
+            renderer: Renderer::new(device),
+            blitter: Blitter::new(device, target_format),
+            views: HashMap::new(),
+            frame: 0,
+            in_frame: false,
+        }
     }
 
     /// Stores the resources in an egui-wgpu renderer so paint callbacks can reach them.
     pub fn install(device: &wgpu::Device, renderer: &mut egui_wgpu::Renderer, target_format: wgpu::TextureFormat) {
         renderer.callback_resources.insert(Self::new(device, target_format));
+    }
+
+    /// View targets alive now (each is an MSAA colour, a depth and a resolved texture).
+    pub fn live_targets(&self) -> usize {
+        self.views.len()
+    }
+
+    /// Bytes of texture memory the live view targets hold (4 bytes a sample: colour, depth
+    /// and the one-sample resolve).
+    pub fn target_bytes(&self) -> u64 {
+        let per_pixel = 4 * u64::from(crate::render::gpu::SAMPLES) * 2 + 4;
+        self.views.values().map(|v| v.target.size().iter().map(|&s| u64::from(s)).product::<u64>() * per_pixel).sum()
+    }
+
+    /// Frees every view target (they are made again on the next frame that draws them).
+    pub fn free_targets(&mut self) {
+        self.views.clear();
     }
 
     fn prepare(
@@ -33,25 +78,93 @@ impl GpuViews {
         encoder: &mut wgpu::CommandEncoder,
         frame: &ViewFrame,
     ) {
-        let slot = self.views.entry(frame.id);
-        let (target, _) = match slot {
-            std::collections::hash_map::Entry::Occupied(e) => {
-                let v = e.into_mut();
-                if v.0.size() != frame.size_px {
-                    let target = ViewTarget::new(device, &self.renderer, frame.size_px);
-                    let bind = self.blitter.bind(device, &target);
-                    *v = (target, bind);
-                }
-                v
+        self.begin_frame();
+        let now = self.frame;
+        if !self.views.contains_key(&frame.id) {
+            // A same-size target that no view has drawn this frame (the scene before this one).
+            let spare = self
+                .views
+                .iter()
+                .find(|(_, v)| v.last_used != now && v.target.size() == frame.size_px)
+                .map(|(id, _)| *id);
+            if let Some(v) = spare.and_then(|id| self.views.remove(&id)) {
+                self.views.insert(frame.id, v);
             }
+        }
+        let view = match self.views.entry(frame.id) {
+            std::collections::hash_map::Entry::Occupied(e) => e.into_mut(),
             std::collections::hash_map::Entry::Vacant(e) => {
                 let target = ViewTarget::new(device, &self.renderer, frame.size_px);
                 let bind = self.blitter.bind(device, &target);
-                e.insert((target, bind))
+                e.insert(PooledView { target, bind, last_used: now })
             }
         };
-        self.renderer.render(device, queue, encoder, target, &frame.draw, frame.pixels_per_point);
+        if view.target.size() != frame.size_px {
+            view.target = ViewTarget::new(device, &self.renderer, frame.size_px);
+            view.bind = self.blitter.bind(device, &view.target);
+        }
+        view.last_used = now;
+        self.renderer.render(device, queue, encoder, &mut view.target, &frame.draw, frame.pixels_per_point);
     }
+
+    /// At the first `prepare` of a frame: the pool's clock moves on.
+    fn begin_frame(&mut self) {
+        if !self.in_frame {
+            self.in_frame = true;
+            self.frame += 1;
+        }
+    }
+
+    /// After the last `prepare` of a frame: frees the targets that have gone unused too long.
+    fn end_frame(&mut self) {
+        if std::mem::take(&mut self.in_frame) {
+            let now = self.frame;
+            self.views.retain(|_, v| now - v.last_used <= KEEP_FRAMES);
+        }
+    }
+}
+
+/// Ages the view pool: call once a frame (the app does), so the targets of views that went
+/// away are freed even in frames that draw no view at all (a scene whose views do not fit).
+pub fn mark_frame(ui: &egui::Ui) {
+    let painter = ui.ctx().layer_painter(egui::LayerId::background());
+    // An empty viewport: egui-wgpu runs `prepare`/`finish_prepare` for it but never paints it.
+    let rect = Rect::from_min_size(painter.clip_rect().min, Vec2::ZERO);
+    painter.add(egui_wgpu::Callback::new_paint_callback(rect, FrameClock));
+}
+
+/// The paint callback behind [`mark_frame`].
+struct FrameClock;
+
+impl egui_wgpu::CallbackTrait for FrameClock {
+    fn prepare(
+        &self,
+        _device: &wgpu::Device,
+        _queue: &wgpu::Queue,
+        _screen: &egui_wgpu::ScreenDescriptor,
+        _encoder: &mut wgpu::CommandEncoder,
+        resources: &mut egui_wgpu::CallbackResources,
+    ) -> Vec<wgpu::CommandBuffer> {
+        if let Some(views) = resources.get_mut::<GpuViews>() {
+            views.begin_frame();
+        }
+        Vec::new()
+    }
+
+    fn finish_prepare(
+        &self,
+        _device: &wgpu::Device,
+        _queue: &wgpu::Queue,
+        _encoder: &mut wgpu::CommandEncoder,
+        resources: &mut egui_wgpu::CallbackResources,
+    ) -> Vec<wgpu::CommandBuffer> {
+        if let Some(views) = resources.get_mut::<GpuViews>() {
+            views.end_frame();
+        }
+        Vec::new()
+    }
+
+    fn paint(&self, _: egui::PaintCallbackInfo, _: &mut wgpu::RenderPass<'static>, _: &egui_wgpu::CallbackResources) {}
 }
 
 /// One view's values for one frame.
@@ -77,6 +190,19 @@ impl egui_wgpu::CallbackTrait for ViewFrame {
         Vec::new()
     }
 
+    fn finish_prepare(
+        &self,
+        _device: &wgpu::Device,
+        _queue: &wgpu::Queue,
+        _encoder: &mut wgpu::CommandEncoder,
+        resources: &mut egui_wgpu::CallbackResources,
+    ) -> Vec<wgpu::CommandBuffer> {
+        if let Some(views) = resources.get_mut::<GpuViews>() {
+            views.end_frame();
+        }
+        Vec::new()
+    }
+
     fn paint(
         &self,
         _info: egui::PaintCallbackInfo,
@@ -84,9 +210,9 @@ impl egui_wgpu::CallbackTrait for ViewFrame {
         resources: &egui_wgpu::CallbackResources,
     ) {
         if let Some(views) = resources.get::<GpuViews>()
-            && let Some((_, bind)) = views.views.get(&self.id)
+            && let Some(view) = views.views.get(&self.id)
         {
-            views.blitter.draw(pass, bind);
+            views.blitter.draw(pass, &view.bind);
         }
     }
 }

@@ -1,0 +1,78 @@
+//! GPU view targets have a lifetime: a tour of every scene (twice, in the full app UI, at two
+//! window sizes and scales) leaves only the targets of the views on screen, and none piles up
+//! on the way (each target is a 4×MSAA colour + depth + resolve: 132 MB at 2560×1440).
+
+use rotlab::app::{RotlabApp, StaticHost};
+use rotlab::render::offscreen::HeadlessGpu;
+use rotlab::ui::offscreen::{OffscreenRenderer, OffscreenTarget, RenderOptions};
+use rotlab::ui::viewport::{KEEP_FRAMES, Orbit};
+
+fn live(off: &OffscreenRenderer) -> usize {
+    off.views().expect("the 3-D resources are installed").live_targets()
+}
+
+#[test]
+fn a_scene_tour_keeps_only_the_views_on_screen() {
+    let gpu = HeadlessGpu::new().expect("a GPU adapter (lavapipe: apt-get install mesa-vulkan-drivers)");
+    let mut off = OffscreenRenderer::new(&gpu.device);
+    let ctx = egui::Context::default();
+    ctx.set_theme(egui::Theme::Light);
+    let mut app =
+        RotlabApp::with_host(&ctx, Box::new(StaticHost(String::new())), Some("vulkan".into()), Orbit::Interactive);
+    let names: Vec<&str> = rotlab::scenes::registry().iter().map(|s| s.info().name).collect();
+    let windows = [
+        OffscreenTarget::new(
+            &gpu.device,
+            &RenderOptions { width: 800, height: 450, pixels_per_point: 1.0, dark: false },
+        ),
+        OffscreenTarget::new(
+            &gpu.device,
+            &RenderOptions { width: 1200, height: 900, pixels_per_point: 1.5, dark: false },
+        ),
+    ]
+    .map(|t| t.expect("a valid size"));
+
+    let mut time = 0.0;
+    // Views drawn in each frame so far: the pool may hold at most those of the last frames it keeps.
+    let mut drawn: Vec<usize> = Vec::new();
+    let mut views_seen = 0;
+    let tour = names.iter().chain(&names).chain(&names[..1]);
+    for (i, name) in tour.enumerate() {
+        let window = &windows[(i / names.len()).min(1)];
+        app.apply_state(&format!("scene={name}"), time);
+        for _ in 0..=KEEP_FRAMES {
+            time += 0.1;
+            drawn.push(off.frame(&gpu.device, &gpu.queue, &ctx, window, time, 1, |ui| app.ui_root(ui)));
+            gpu.wait().expect("the GPU finishes");
+            let recent: usize = drawn.iter().rev().take(KEEP_FRAMES as usize + 1).sum();
+            assert!(live(&off) <= recent, "{name}: {} targets alive, {recent} views drawn lately", live(&off));
+        }
+        let on_screen = drawn.last().copied().unwrap_or(0);
+        assert!(on_screen >= 1, "{name} drew no 3-D view");
+        assert_eq!(live(&off), on_screen, "{name}: targets alive after {} frames on it", KEEP_FRAMES + 1);
+        views_seen += on_screen;
+    }
+    // The tour drew many more views than it keeps (so a pool that never frees would fail above).
+    assert!(views_seen > 3 * live(&off), "{views_seen} views drawn, {} kept", live(&off));
+}
+
+#[test]
+fn one_off_frames_can_free_their_targets() {
+    let gpu = HeadlessGpu::new().expect("a GPU adapter (lavapipe)");
+    let mut off = OffscreenRenderer::new(&gpu.device);
+    let (ctx, mut app) = RotlabApp::offscreen("scene=euler", "vulkan", false);
+    let target = OffscreenTarget::new(
+        &gpu.device,
+        &RenderOptions { width: 640, height: 360, pixels_per_point: 1.0, dark: false },
+    )
+    .expect("a valid size");
+    let drawn = off.frame(&gpu.device, &gpu.queue, &ctx, &target, 0.0, 2, |ui| app.ui_root(ui));
+    let views = off.views().expect("installed");
+    assert_eq!(views.live_targets(), drawn);
+    assert!(drawn >= 2, "the euler scene shows two views, drew {drawn}");
+    // The views share the 640×360 window (36 bytes a pixel: 4×MSAA colour and depth, resolve).
+    let bytes = views.target_bytes();
+    assert!(bytes > 640 * 360 * 36 / 2 && bytes <= 640 * 360 * 36, "{bytes} bytes for {drawn} views");
+    off.free_view_targets();
+    assert_eq!(live(&off), 0);
+}
