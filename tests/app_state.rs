@@ -114,15 +114,20 @@ fn presenter_keys_step_through_the_lecture() {
         repeat: false,
         modifiers: Default::default(),
     };
-    let mut seen = Vec::new();
-    for i in 0..4 {
-        let input =
-            egui::RawInput { events: vec![key(egui::Key::PageDown)], time: Some(i as f64), ..Default::default() };
+    let mut press = |k: egui::Key, time: f64| {
+        let input = egui::RawInput { events: vec![key(k)], time: Some(time), ..Default::default() };
         let mut out = ctx.run_ui(input, |ui| app.ui_root(ui));
         out.textures_delta.clear();
-        seen.push(app.state_string());
-    }
-    assert!(seen[0].contains("part=paths"), "{seen:?}");
+        app.state_string()
+    };
+    let seen: Vec<String> = (0..4).map(|i| press(egui::Key::PageDown, f64::from(i))).collect();
+    assert!(seen[0].starts_with("scene=euler") && seen[0].contains("part=paths"), "{seen:?}");
     assert!(seen[1].starts_with("scene=gimbal"), "{seen:?}");
-    assert!(seen.iter().all(|s| !s.is_empty()));
+    // Then the gimbal's own steps: each press changes its rotation.
+    for w in seen.windows(2) {
+        assert_ne!(w[0], w[1], "a key press changed nothing: {seen:?}");
+    }
+    assert!(seen[2..].iter().all(|s| s.starts_with("scene=gimbal") && s.contains("rot=")), "{seen:?}");
+    // PageUp takes the last step back.
+    assert_eq!(press(egui::Key::PageUp, 4.0), seen[2], "{seen:?}");
 }

@@ -40,18 +40,20 @@ fn light_and_dark_themes_differ() {
     assert!(l > 600 && k < 150, "background light {l}, dark {k}");
 }
 
+/// A bad value shows its default, and a note says so: the picture is the default state's
+/// everywhere but under the notes.
 #[test]
 fn hostile_states_render_with_defaults() {
-    for s in [
-        "scene=representations&rot=wxyz:nan,0,0,0",
-        "scene=representations&rot=axis-angle:0,0,0,90",
-        "scene=nope&cam=wxyz:0,0,0,0",
-        "%%%&&==&rot=",
-        "scene=representations&rot=matrix:1,2,3,4,5,6,7,8,9",
-        "scene=representations&embed=maybe",
+    for (hostile, fallback) in [
+        ("scene=representations&rot=wxyz:nan,0,0,0", "scene=representations"),
+        ("scene=representations&rot=axis-angle:0,0,0,90", "scene=representations"),
+        ("scene=nope&cam=wxyz:0,0,0,0", "scene=slerp"),
+        ("%%%&&==&rot=", ""),
+        ("scene=representations&rot=matrix:1,2,3,4,5,6,7,8,9", "scene=representations"),
+        ("scene=representations&embed=maybe", "scene=representations"),
     ] {
-        let px = render(s, 160, 120, false);
-        assert_eq!(px.len(), 160 * 120 * 4, "{s}");
+        let notes = assert_renders_as(hostile, fallback, 320, 240);
+        assert!(notes > 1000, "{hostile:?}: no note about the bad value ({notes} warning pixels)");
     }
 }
 

@@ -36,15 +36,18 @@ fn every_preset_and_part_draws_something() {
     }
 }
 
+/// Bad values show the defaults with a note: the same picture as the defaults but for the note.
 #[test]
 fn hostile_states_render_with_defaults() {
-    for s in [
-        "scene=quaternion&preset=w-roll&part=nope",
-        "scene=quaternion&from=wxyz:0,0,0,0&to=xyzw:nan,1,0,0",
-        "scene=quaternion&keys=wxyz:1,0,0,0&from=matrix:1,0,0,0,1,0,0,0,-1",
-        "scene=quaternion&from=wxyz:-1,0,0,0&to=wxyz:1e-300,0,0,1e-300",
+    for (hostile, fallback) in [
+        ("scene=quaternion&preset=w-roll&part=nope", "scene=quaternion"),
+        ("scene=quaternion&from=wxyz:0,0,0,0&to=xyzw:nan,1,0,0", "scene=quaternion"),
+        // `keys` is not the quaternion scene's (a console warning only); the reflection is refused.
+        ("scene=quaternion&keys=wxyz:1,0,0,0&from=matrix:1,0,0,0,1,0,0,0,-1", "scene=quaternion"),
+        // Norm 1.4e-300 is below the zero-quaternion threshold (1e-12): refused, `from` kept.
+        ("scene=quaternion&from=wxyz:-1,0,0,0&to=wxyz:1e-300,0,0,1e-300", "scene=quaternion&from=wxyz:-1,0,0,0"),
     ] {
-        let px = render(s, 200, 150, false);
-        assert_eq!(px.len(), 200 * 150 * 4, "{s}");
+        let notes = assert_renders_as(hostile, fallback, 400, 300);
+        assert!(notes > 1000, "{hostile:?}: no note about the bad value ({notes} warning pixels)");
     }
 }

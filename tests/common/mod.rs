@@ -99,9 +99,40 @@ pub fn coverage(px: &[u8]) -> f64 {
     n as f64 / (px.len() / 4) as f64
 }
 
-/// Pixels of the warning colour (#CC79A7, reddish purple), which only gimbal lock shows.
+/// Pixels of the warning colour (#CC79A7, reddish purple): gimbal lock and notes on bad values.
 pub fn warning_pixels(px: &[u8]) -> usize {
     px.chunks_exact(4)
         .filter(|p| p[0].abs_diff(0xCC) < 20 && p[1].abs_diff(0x79) < 20 && p[2].abs_diff(0xA7) < 20)
         .count()
+}
+
+/// Renders `hostile` and `fallback` at `w`×`h` and checks that they are the same picture
+/// except inside the box of warning-coloured pixels (the notes that name the bad values, which
+/// may cover the "open in rotlab" link). Returns how many warning pixels `hostile` shows.
+pub fn assert_renders_as(hostile: &str, fallback: &str, w: u32, h: u32) -> usize {
+    let (a, b) = (render(hostile, w, h, false), render(fallback, w, h, false));
+    let (w, h) = (w as usize, h as usize);
+    let warn = |p: &[u8]| p[0].abs_diff(0xCC) < 20 && p[1].abs_diff(0x79) < 20 && p[2].abs_diff(0xA7) < 20;
+    let mut notes: Option<(usize, usize, usize, usize)> = None; // x0, y0, x1, y1 (inclusive)
+    let mut count = 0;
+    for (i, p) in a.chunks_exact(4).enumerate() {
+        if warn(p) {
+            count += 1;
+            let (x, y) = (i % w, i / w);
+            let r = notes.get_or_insert((x, y, x, y));
+            *r = (r.0.min(x), r.1.min(y), r.2.max(x), r.3.max(y));
+        }
+    }
+    // The notes' rounded corners and text edges blend into the background just outside the box.
+    let inside = |x: usize, y: usize| {
+        notes.is_some_and(|(x0, y0, x1, y1)| x + 2 >= x0 && x <= x1 + 2 && y + 2 >= y0 && y <= y1 + 2)
+    };
+    let outside_differs = (0..w * h)
+        .filter(|&i| !inside(i % w, i / w))
+        .filter(|&i| {
+            a[4 * i..4 * i + 3].iter().zip(&b[4 * i..4 * i + 3]).any(|(x, y)| x.abs_diff(*y) > CHANNEL_TOLERANCE)
+        })
+        .count();
+    assert_eq!(outside_differs, 0, "{hostile:?} differs from {fallback:?} outside its notes ({notes:?})");
+    count
 }
