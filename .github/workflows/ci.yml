@@ -17,7 +17,10 @@ concurrency:
 jobs:
   test:
     runs-on: ubuntu-24.04
-    container: debian:12
+    # Docker's default 64 MB /dev/shm is too small for Chromium (the e2e suite).
+    container:
+      image: debian:12
+      options: --shm-size=2g
     timeout-minutes: 120
     env:
       CARGO_TERM_COLOR: always

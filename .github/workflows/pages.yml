@@ -28,14 +28,15 @@ jobs:
           rustup toolchain install stable --profile minimal --target wasm32-unknown-unknown
           rustup default stable
 
-      # wasm-bindgen-cli takes ~5 min to build; the crate cache saves most of the wasm build.
+      # wasm-bindgen-cli takes ~5 min to build, the three bundles ~10 min from clean: keep both
+      # (all of target/: the host-side build scripts and proc-macros are part of the wasm build).
       - uses: actions/cache@v5
         with:
           path: |
             ~/.cargo/bin/wasm-bindgen
             ~/.cargo/registry/index
             ~/.cargo/registry/cache
-            target/wasm32-unknown-unknown
+            target
           key: pages-${{ runner.os }}-${{ hashFiles('Cargo.lock') }}
           restore-keys: pages-${{ runner.os }}-
 
