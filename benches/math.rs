@@ -1,5 +1,5 @@
 //! Criterion benchmarks of the math core over 1 M inputs each (`cargo bench --bench math`).
-//! Reported per batch of 1 M; divide by 1e6 for ns/op. Compare with
+//! Reported per batch of 1 M; divide by 1e6 for ns/op. `min_accel/*` are per single solve. Compare with
 //! `python3 benches/scipy_compare.py` (scipy's vectorized `from_euler(...).as_quat()`).
 
 use std::hint::black_box;
@@ -82,7 +82,47 @@ fn benches(c: &mut Criterion) {
             black_box(acc)
         })
     });
+    let ts01: Vec<f64> = ts.iter().map(|t| t.abs()).collect();
+    let spline = RotationSpline::uniform(&q[..64]);
+    g.bench_function("spline_sample_64_keys", |b| {
+        b.iter(|| {
+            let mut acc = 0.0;
+            if let Ok(s) = &spline {
+                for t in &ts01 {
+                    acc += s.eval(*t).w;
+                }
+            }
+            black_box(acc)
+        })
+    });
+    g.bench_function("spline_motion_64_keys", |b| {
+        b.iter(|| {
+            let mut acc = 0.0;
+            if let Ok(s) = &spline {
+                for t in &ts01 {
+                    acc += s.motion(*t).alpha.x;
+                }
+            }
+            black_box(acc)
+        })
+    });
     g.finish();
+
+    // One min-accel solve through 8 keys (the squad scene's maximum), per call: what a key drag
+    // recomputes each frame. Keys a random walk of up to ~100° steps.
+    let mut m = c.benchmark_group("min_accel");
+    let walk = rand_vals(24, 7);
+    let mut keys = vec![DQuat::IDENTITY];
+    for c in walk.chunks_exact(3).skip(1) {
+        let r = glam::DVec3::new(c[0], c[1], c[2]) * 1.2;
+        let last = keys[keys.len() - 1];
+        keys.push((last * quat_from_rotvec(r).unwrap_or(DQuat::IDENTITY)).normalize());
+    }
+    m.bench_function("solve_8_keys", |b| b.iter(|| black_box(MinAccelSpline::uniform(black_box(&keys)).is_ok())));
+    m.bench_function("spline_build_8_keys", |b| {
+        b.iter(|| black_box(RotationSpline::uniform(black_box(&keys)).is_ok()))
+    });
+    m.finish();
 }
 
 criterion_group!(math, benches);

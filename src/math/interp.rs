@@ -204,16 +204,6 @@ impl QJet {
         }
     }
 
-    /// Hamilton product (product rule).
-    pub fn mul(self, o: QJet) -> QJet {
-        let m = quat_mul;
-        QJet {
-            v: m(self.v, o.v),
-            d1: quat_add(m(self.d1, o.v), m(self.v, o.d1)),
-            d2: quat_add(quat_add(m(self.d2, o.v), quat_scale(m(self.d1, o.d1), 2.0)), m(self.v, o.d2)),
-        }
-    }
-
     /// Conjugate.
     pub fn conj(self) -> QJet {
         QJet { v: quat_conjugate(self.v), d1: quat_conjugate(self.d1), d2: quat_conjugate(self.d2) }
@@ -261,15 +251,28 @@ impl QJet {
     }
 }
 
+impl std::ops::Mul for QJet {
+    type Output = QJet;
+    /// Hamilton product (product rule).
+    fn mul(self, o: QJet) -> QJet {
+        let m = quat_mul;
+        QJet {
+            v: m(self.v, o.v),
+            d1: quat_add(m(self.d1, o.v), m(self.v, o.d1)),
+            d2: quat_add(quat_add(m(self.d2, o.v), quat_scale(m(self.d1, o.d1), 2.0)), m(self.v, o.d2)),
+        }
+    }
+}
+
 /// `slerp_raw(a, b, u)` as `a (ā b)^u` on jets. Fixed ends equal to rounding (`|vec(ā b)| <
 /// 1e-15`) give the constant `a`, so equal keys have exactly zero rates.
 pub fn slerp_jet(a: QJet, b: QJet, u: Jet) -> QJet {
-    let c = a.conj().mul(b);
+    let c = a.conj() * b;
     let fixed = [a.d1, a.d2, b.d1, b.d2].iter().all(|d| *d == QZERO);
     if fixed && DVec3::new(c.v.x, c.v.y, c.v.z).length() < 1e-15 {
         return QJet::constant(a.v);
     }
-    a.mul(c.pow(u))
+    a * c.pow(u)
 }
 
 /// A rotation on a path with its world angular velocity and angular acceleration.
@@ -316,7 +319,7 @@ fn elementary_jet(axis: usize, a: Jet) -> QJet {
 fn euler_jet(seq: EulerSeq, a: [Jet; 3]) -> QJet {
     let ax = seq.axes();
     let (q1, q2, q3) = (elementary_jet(ax[0], a[0]), elementary_jet(ax[1], a[1]), elementary_jet(ax[2], a[2]));
-    if seq.is_intrinsic() { q1.mul(q2).mul(q3) } else { q3.mul(q2).mul(q1) }
+    if seq.is_intrinsic() { q1 * q2 * q3 } else { q3 * q2 * q1 }
 }
 
 /// `b` or `−b`, whichever is on the same hemisphere as `a` (`a·b ≥ 0`): the short way.

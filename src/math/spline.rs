@@ -268,42 +268,53 @@ impl RotationSpline {
                 (0..m).map(|j| if j + 1 < m { a[j + 1] * (2.0 / dt[j + 1]) } else { DMat3::ZERO }).collect();
             let base: Vec<DVec3> =
                 (0..m).map(|j| (rv[j] / (dt[j] * dt[j]) + rv[j + 1] / (dt[j + 1] * dt[j + 1])) * 6.0).collect();
-            // Natural ends: re-solve with end rates that zero the end accelerations, until they settle.
-            for _ in 0..if natural { max_iter } else { 1 } {
+            let ends = |first: DVec3, last: DVec3| {
                 let mut b0 = base.clone();
                 b0[0] -= ainv[0] * first * (2.0 / dt[0]);
-                b0[m - 1] -= a[segs - 1] * rates[segs - 1] * (2.0 / dt[segs - 1]);
+                b0[m - 1] -= a[segs - 1] * last * (2.0 / dt[segs - 1]);
+                b0
+            };
+            // One pass of the fixed-point iteration: solve for the interior rates with the
+            // nonlinear term at the current ones; true when no component moved by tol·(1 + |ω|).
+            let pass = |rates: &mut [DVec3], b0: &[DVec3]| -> Result<bool, SplineError> {
+                let b: Vec<DVec3> = (0..m).map(|j| b0[j] - accel_nonlinear(rv[j], a[j] * rates[j])).collect();
+                let new = solve_block_tridiagonal(&sub, &diag, &sup, &b).ok_or(SplineError::Singular)?;
+                let mut done = true;
+                for (old, n) in rates.iter_mut().zip(&new) {
+                    let d = (*n - *old).abs();
+                    done &= (0..3).all(|c| d[c] < tol * (1.0 + n[c].abs()));
+                    *old = *n;
+                }
+                Ok(done)
+            };
+            if natural {
+                // The end rates join the iteration: each pass sets them so the end accelerations
+                // vanish. Start: r̈(0) = 2c₂ = 0. End: J_r r̈(h) + n(r, ṙ(h)) = 0 with
+                // r̈(h) = (−6r + 2hω_s + 4hṙ_e)/h², solved for ṙ_e at the current ṙ_e.
+                let l = segs - 1;
                 for _ in 0..max_iter {
-                    let b: Vec<DVec3> = (0..m).map(|j| b0[j] - accel_nonlinear(rv[j], a[j] * rates[j])).collect();
-                    let new = solve_block_tridiagonal(&sub, &diag, &sup, &b).ok_or(SplineError::Singular)?;
-                    let mut done = true;
-                    for (old, n) in rates.iter_mut().zip(&new) {
-                        let d = (*n - *old).abs();
-                        done &= (0..3).all(|c| d[c] < tol * (1.0 + n[c].abs()));
-                        *old = *n;
-                    }
-                    if done {
+                    let b0 = ends(first, rates[l]);
+                    let inner = pass(&mut rates, &b0)?;
+                    let (r0, h0) = (rv[0], dt[0]);
+                    let new_first = (r0 * (3.0 / h0) - a[0] * rates[0]) * 0.5;
+                    let (r, h) = (rv[l], dt[l]);
+                    let nl = a[l] * accel_nonlinear(r, a[l] * rates[l]);
+                    let new_end = (r * 6.0 - rates[l - 1] * (2.0 * h) - nl * (h * h)) / (4.0 * h);
+                    let new_last = jr_apply(r, new_end);
+                    let moved = (new_first - first).abs().max((new_last - rates[l]).abs());
+                    let scale = DVec3::ONE + new_first.abs().max(new_last.abs());
+                    first = new_first;
+                    rates[l] = new_last;
+                    if inner && (0..3).all(|c| moved[c] < tol * scale[c]) {
                         break;
                     }
                 }
-                if !natural {
-                    break;
-                }
-                // Start: r̈(0) = 2c₂ = 0. End: J_r r̈(h) + n(r, ṙ(h)) = 0 with
-                // r̈(h) = (−6r + 2hω_s + 4hṙ_e)/h², solved for ṙ_e at the current ṙ_e.
-                let (r0, h0) = (rv[0], dt[0]);
-                let new_first = (r0 * (3.0 / h0) - a[0] * rates[0]) * 0.5;
-                let (r, h, l) = (rv[segs - 1], dt[segs - 1], segs - 1);
-                let end = a[l] * rates[l];
-                let nl = a[l] * accel_nonlinear(r, end);
-                let new_end = (r * 6.0 - rates[l - 1] * (2.0 * h) - nl * (h * h)) / (4.0 * h);
-                let new_last = jr_apply(r, new_end);
-                let moved = (new_first - first).abs().max((new_last - rates[l]).abs());
-                let scale = 1.0 + new_first.abs().max(new_last.abs()).max_element();
-                first = new_first;
-                rates[l] = new_last;
-                if moved.max_element() < tol * scale {
-                    break;
+            } else {
+                let b0 = ends(first, rates[segs - 1]);
+                for _ in 0..max_iter {
+                    if pass(&mut rates, &b0)? {
+                        break;
+                    }
                 }
             }
         }
@@ -533,6 +544,7 @@ impl Band {
     }
 
     /// Solves `A x = b` by band Cholesky in place; `None` if not positive definite.
+    #[allow(clippy::needless_range_loop)] // index loops read like the factorisation
     fn solve(mut self, b: &mut [f64]) -> Option<()> {
         let (n, w) = (self.n, self.w);
         for p in 0..n {
@@ -544,7 +556,7 @@ impl Band {
                 }
                 let idx = p * (w + 1) + (p - q);
                 if p == q {
-                    if !(s > 0.0) {
+                    if s.is_nan() || s <= 0.0 {
                         return None;
                     }
                     self.l[idx] = s.sqrt();
@@ -572,6 +584,7 @@ impl Band {
 }
 
 /// Minimises the discrete energy over the samples not `fixed`, in place.
+#[allow(clippy::needless_range_loop)] // samples, their flags and unknowns share the index
 fn gauss_newton(ts: &[f64], q: &mut [DQuat], fixed: &[bool], opts: &MinAccelOptions) -> MinAccelReport {
     let n = q.len();
     let (mut phi, mut energy) = chords_and_energy(ts, q);
