@@ -218,22 +218,35 @@ done
 find web -maxdepth 1 -type f ! -name '*.sh' ! -name '*.md' ! -name '.*' -exec cp {} "$NEW/web/" \;
 
 # Precompressed copies beside every file. Reused from the current dist/ when the file there is
-# byte-identical (brotli -q 11 takes ~10 s per MB of wasm); every new one is checked by
-# decompressing it back.
+# byte-identical (brotli -q 11 takes ~5-10 s per MB of wasm here); new ones are made one job per
+# core, each checked by decompressing it back.
+precompress() { # file: writes file.gz and file.br, or fails
+  gzip -9 -n -c -- "$1" >"$1.gz"
+  brotli_file "$1" "$1.br"
+  gzip -d -c -- "$1.gz" | cmp -s - "$1" || { printf '%s.gz does not decompress to it\n' "$1" >&2; return 1; }
+  unbrotli_file "$1.br" | cmp -s - "$1" || { printf '%s.br does not decompress to it\n' "$1" >&2; return 1; }
+}
 mapfile -t plain_files < <(find "$NEW" -type f | sort)
 t_zip=$SECONDS
+zip_jobs="$(nproc 2>/dev/null || echo 2)"
+zip_pids=()
+made=0
 for f in "${plain_files[@]}"; do
   rel="${f#"$NEW"/}"
   if [[ -f "$DIST/$rel.gz" && -f "$DIST/$rel.br" ]] && cmp -s "$f" "$DIST/$rel"; then
     cp "$DIST/$rel.gz" "$DIST/$rel.br" "$(dirname "$f")/"
     continue
   fi
-  gzip -9 -n -c -- "$f" >"$f.gz"
-  brotli_file "$f" "$f.br"
-  gzip -d -c -- "$f.gz" | cmp -s - "$f" || die "$rel.gz does not decompress to $rel"
-  unbrotli_file "$f.br" | cmp -s - "$f" || die "$rel.br does not decompress to $rel"
+  precompress "$f" &
+  zip_pids+=($!)
+  made=$((made + 1))
+  if [[ ${#zip_pids[@]} -ge $zip_jobs ]]; then
+    wait "${zip_pids[0]}" || die "precompressing failed (see above)"
+    zip_pids=("${zip_pids[@]:1}")
+  fi
 done
-log "precompressed ${#plain_files[@]} files (.gz, .br) in $((SECONDS - t_zip)) s"
+for pid in "${zip_pids[@]}"; do wait "$pid" || die "precompressing failed (see above)"; done
+log "precompressed $made of ${#plain_files[@]} files (.gz, .br; the rest reused) in $((SECONDS - t_zip)) s"
 
 # Every URL in index.html must be relative and exist in dist/ (catches a renamed or missing asset).
 bad=()
