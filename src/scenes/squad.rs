@@ -538,6 +538,41 @@ impl Squad {
         painter.line_segment([Pos2::new(now, area.top()), Pos2::new(now, area.bottom())], egui::Stroke::new(1.0, text));
     }
 
+    /// Moves the selected key's point in the S³ picture by the screen drag `delta` (points), in
+    /// the view plane through the point, and takes the rotation it projects from: the inverse
+    /// stereographic map `(2p, 1 − |p|²)/(1 + |p|²)`, or orthographically `w = ±√(1 − |p|²)`.
+    fn drag_selected_on_s3(&mut self, rect: Rect, camera: &Camera, delta: Vec2) {
+        let Some(spline) = self.spline() else { return };
+        let Some(&key) = spline.keys.get(self.selected) else { return };
+        let Some(p) = project_s3(self.proj, key) else { return };
+        let size = glam::DVec2::new(f64::from(rect.width()), f64::from(rect.height()));
+        let right = camera.world_from_camera * DVec3::X;
+        let up = camera.world_from_camera * DVec3::Y;
+        // Points per world unit at the point's depth, measured through the camera itself.
+        let (Some(a), Some(b)) = (camera.project(p, size), camera.project(p + right * 1e-3, size)) else { return };
+        let per_unit = (b - a).length() / 1e-3;
+        if !(per_unit.is_finite() && per_unit > 1e-9) {
+            return;
+        }
+        let p = p + (right * f64::from(delta.x) - up * f64::from(delta.y)) / per_unit;
+        let q = match self.proj {
+            Projection::Stereo => {
+                let n2 = p.length_squared();
+                let v = p * (2.0 / (1.0 + n2));
+                DQuat::from_xyzw(v.x, v.y, v.z, (1.0 - n2) / (1.0 + n2))
+            }
+            Projection::Ortho => {
+                let p = if p.length() > 0.999 { p * (0.999 / p.length()) } else { p };
+                let w = (1.0 - p.length_squared()).sqrt();
+                DQuat::from_xyzw(p.x, p.y, p.z, if key.w < 0.0 { -w } else { w })
+            }
+        };
+        if let (Some(q), Some(k)) = (math::quat_normalize(q), self.keys.get_mut(self.selected)) {
+            *k = math::to_canonical(q);
+            self.sync_texts();
+        }
+    }
+
     /// Drags of the interior key ticks on a plot's t axis move those keys' times.
     fn drag_key_times(&mut self, ui: &Ui, rect: Rect, salt: &str) {
         let area = Self::plot_area(rect);
@@ -796,7 +831,7 @@ impl Scene for Squad {
             ui.label(RichText::new(e).color(warn));
         }
         ui.horizontal(|ui| {
-            ui.label("Drag in the right view turns:");
+            ui.label("Drags in the views move:");
             ui.selectable_value(&mut self.drag_key, false, "camera");
             ui.selectable_value(&mut self.drag_key, true, format!("key q{}", self.selected));
         });
@@ -865,8 +900,19 @@ impl Scene for Squad {
         let split_y = plot_rects(rect).0.top();
         let rects = split_rect(Rect::from_min_max(rect.min, Pos2::new(rect.max.x, split_y)), 2);
 
-        let mut s3 = View::begin(ui, egui::Id::unique("squad s3"), rects[0], cx.camera, cx.orbit, &theme);
+        let turning = self.drag_key && cx.orbit == Orbit::Interactive;
+        let orbit = if turning { Orbit::Fixed } else { cx.orbit };
+        let mut s3 = View::begin(ui, egui::Id::unique("squad s3"), rects[0], cx.camera, orbit, &theme);
         s3.draw.camera.distance = 4.0;
+        if turning && s3.response.dragged() {
+            if s3.response.drag_started() {
+                self.t = self.key_t(self.selected);
+                self.playing = false;
+            }
+            let camera = s3.draw.camera;
+            let delta = s3.response.drag_delta();
+            self.drag_selected_on_s3(rects[0], &camera, delta);
+        }
         let (mut labels, mut below) = (Vec::new(), Vec::new());
         self.draw_s3(&mut s3.draw, &mut labels, &mut below, &theme);
         for (at, text, color) in labels {
@@ -877,8 +923,6 @@ impl Scene for Squad {
         }
         s3.finish(ui);
 
-        let turning = self.drag_key && cx.orbit == Orbit::Interactive;
-        let orbit = if turning { Orbit::Fixed } else { cx.orbit };
         let mut obj = View::begin(ui, egui::Id::unique("squad object"), rects[1], cx.camera, orbit, &theme);
         obj.draw.camera.distance = 6.0;
         if turning
@@ -1207,6 +1251,31 @@ mod tests {
         }
         assert_eq!(s.t, s.key_t(2), "the object shows the key being turned");
         assert_eq!(s.texts[2], format_quat_spec(s.keys[2]));
+    }
+
+    #[test]
+    fn dragging_on_s3_moves_the_selected_keys_point_with_the_pointer() {
+        let mut s = Squad { drag_key: true, selected: 1, ..Squad::default() };
+        let before = s.keys.clone();
+        let ctx = egui::Context::default();
+        let mut camera = Camera::default();
+        let rect = Rect::from_min_size(Pos2::ZERO, Vec2::new(800.0, 600.0));
+        let s3_rect = split_rect(Rect::from_min_max(rect.min, Pos2::new(rect.max.x, plot_rects(rect).0.top())), 2)[0];
+        let cam = Camera { distance: 4.0, ..camera };
+        let size = glam::DVec2::new(f64::from(s3_rect.width()), f64::from(s3_rect.height()));
+        let screen = |q: DQuat| cam.project(project_s3(Projection::Stereo, q).expect("finite"), size).expect("visible");
+        let aligned = |s: &Squad| s.spline().expect("spline").keys[1];
+        let start = screen(aligned(&s));
+        let from = s3_rect.min + Vec2::new(start.x as f32, start.y as f32);
+        crate::scenes::testing::drag(&ctx, &mut s, &mut camera, from, Vec2::new(4.0, -3.0), 5);
+        assert_eq!(camera, Camera::default(), "a key drag must not orbit the camera");
+        let end = screen(aligned(&s));
+        // The first frame's movement only starts the drag; the point follows the rest.
+        let moved = end - start;
+        assert!(moved.x > 10.0 && moved.y < -7.0 && moved.x < 21.0 && moved.y > -16.0, "moved {moved:?}");
+        for (i, (now, was)) in s.keys.iter().zip(&before).enumerate() {
+            assert_eq!(math::quat_angle_between(*now, *was) > 1e-6, i == 1, "q{i}");
+        }
     }
 
     #[test]
