@@ -116,3 +116,16 @@ fn bad_times_and_key_counts_are_usage_errors() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("min-accel needs at least 2 keys"));
 }
+
+#[test]
+fn hostile_keys_and_times_never_crash() {
+    let k3 = ["wxyz:1,0,0,0", "axis-angle:0,0,1,180", "wxyz:-1,0,0,0"];
+    for times in ["0,1e-300,2e-300", "-1e300,0,1e300", "0,1,2"] {
+        for m in ["squad", "spline", "min-accel"] {
+            let mut args = vec!["interpolate", "--method", m, "--samples", "7", "--json", "--times", times];
+            args.extend(k3);
+            let o = run(&args);
+            assert!(matches!(o.status.code(), Some(0) | Some(2)), "{m} {times}: {:?}", o.status);
+        }
+    }
+}

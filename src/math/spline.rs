@@ -687,8 +687,9 @@ fn gauss_newton(ts: &[f64], q: &mut [DQuat], fixed: &[bool], opts: &MinAccelOpti
         report.last_step = max_step;
         report.energy = energy;
         if !accepted || max_step < opts.step_tol {
-            // No decrease possible along the Gauss–Newton direction: at the minimum to rounding.
-            report.converged = true;
+            // No decrease possible along the Gauss–Newton direction: at the minimum to rounding
+            // (unless the energy itself overflowed).
+            report.converged = energy.is_finite();
             break;
         }
     }
