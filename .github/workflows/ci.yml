@@ -35,9 +35,11 @@ jobs:
 
       - uses: actions/checkout@v6
 
-      - name: Rust (stable with rustfmt and clippy)
+      # 1.95.0: what the page-weight budgets (web/build.sh) and clippy's lint set were checked with.
+      - name: Rust 1.95.0 with rustfmt and clippy
         run: |
-          curl -sSf https://sh.rustup.rs | sh -s -- -y --profile minimal --component rustfmt,clippy
+          curl -sSf https://sh.rustup.rs |
+            sh -s -- -y --profile minimal --default-toolchain 1.95.0 --component rustfmt,clippy
           echo "$HOME/.cargo/bin" >>"$GITHUB_PATH"
 
       # Debian 12's node is 18; the e2e suite needs >= 20. Go builds actionlint (the lint suite).

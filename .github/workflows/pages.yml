@@ -23,10 +23,12 @@ jobs:
     steps:
       - uses: actions/checkout@v6
 
+      # The toolchain the page-weight budgets in web/build.sh were measured with: another
+      # rustc can move the wasm size by a few kB.
       - name: Rust toolchain with the wasm target
         run: |
-          rustup toolchain install stable --profile minimal --target wasm32-unknown-unknown
-          rustup default stable
+          rustup toolchain install 1.95.0 --profile minimal --target wasm32-unknown-unknown
+          rustup default 1.95.0
 
       # wasm-bindgen-cli takes ~5 min to build, the three bundles ~10 min from clean: keep both
       # (all of target/: the host-side build scripts and proc-macros are part of the wasm build).
