@@ -2,7 +2,7 @@
 # rotlab benchmarks (not tests: tests/run.sh does not run this):  bash tests/bench.sh
 #
 # Prints one table: every figure with the command that produced it, and a summary last line.
-#   1 page weight   dist/ wasm + js of each bundle, raw and gzip -9, against the budgets
+#   1 page weight   dist/ wasm + js of each bundle, raw, gzip -9 and brotli, against the budgets
 #                   (1.2 MB gzip on the WebGPU path, 1.8 MB with the WebGL2 fallback; a single
 #                   bundle serving both paths is held to both)
 #   2 first frame   headless Chromium, median of 5 loads, navigation start → rotlab:first-frame
@@ -49,8 +49,10 @@ T0=$SECONDS
 budget_of() { sed -n "s/^$1=\([0-9]*\)$/\1/p" web/build.sh | head -1; }
 BUDGET_WEBGPU="$(budget_of BUDGET_WEBGPU)"
 BUDGET_FALLBACK="$(budget_of BUDGET_WEBGL)"
+BUDGET_NOSIMD="$(budget_of BUDGET_NOSIMD)"
 BUDGET_WEBGPU="${BUDGET_WEBGPU:-1200000}"
 BUDGET_FALLBACK="${BUDGET_FALLBACK:-1800000}"
+BUDGET_NOSIMD="${BUDGET_NOSIMD:-$BUDGET_FALLBACK}"
 if want 1 || want 2 || want 3 || want 4 || want 6; then
   if [[ ! -f dist/index.html ]] || ! compgen -G 'dist/*_bg.wasm' >/dev/null; then
     say "dist/ is missing: bash web/build.sh"
@@ -88,16 +90,20 @@ if want 1; then
       # One bundle serves both paths: it has to meet both budgets.
       v1="$(verdict "$gz" $BUDGET_WEBGPU)"
       v2="$(verdict "$gz" $BUDGET_FALLBACK)"
-      add "1 page weight" "$name vs WebGPU-path budget 1.2 MB gzip" "$v1" "same"
-      add "1 page weight" "$name vs fallback-path budget 1.8 MB gzip" "$v2" "same"
+      add "1 page weight" "$name vs WebGPU-path budget $(mb "$BUDGET_WEBGPU") gzip" "$v1" "same"
+      add "1 page weight" "$name vs fallback-path budget $(mb "$BUDGET_FALLBACK") gzip" "$v2" "same"
       NOTES+=("page $(mb "$gz") gzip (one bundle): WebGPU budget ${v1%% (*}, fallback budget ${v2%% (*}")
+    elif [[ "$name" == *nosimd* ]]; then
+      v="$(verdict "$gz" "$BUDGET_NOSIMD")"
+      add "1 page weight" "$name vs no-SIMD budget $(mb "$BUDGET_NOSIMD") gzip" "$v" "same"
+      NOTES+=("$name $(mb "$gz") gzip: ${v%% (*}")
     elif [[ "$name" == *webgl* ]]; then
       v="$(verdict "$gz" $BUDGET_FALLBACK)"
-      add "1 page weight" "$name vs fallback-path budget 1.8 MB gzip" "$v" "same"
+      add "1 page weight" "$name vs fallback-path budget $(mb "$BUDGET_FALLBACK") gzip" "$v" "same"
       NOTES+=("$name $(mb "$gz") gzip: ${v%% (*}")
     else
       v="$(verdict "$gz" $BUDGET_WEBGPU)"
-      add "1 page weight" "$name vs WebGPU-path budget 1.2 MB gzip" "$v" "same"
+      add "1 page weight" "$name vs WebGPU-path budget $(mb "$BUDGET_WEBGPU") gzip" "$v" "same"
       NOTES+=("$name $(mb "$gz") gzip: ${v%% (*}")
     fi
   done
