@@ -3,8 +3,8 @@
 #
 # Prints one table: every figure with the command that produced it, and a summary last line.
 #   1 page weight   dist/ wasm + js of each bundle, raw, gzip -9 and brotli, against the budgets
-#                   (1.2 MB gzip on the WebGPU path, 1.8 MB with the WebGL2 fallback; a single
-#                   bundle serving both paths is held to both)
+#                   (the enforced ones, read from web/build.sh: WebGPU path, WebGL2 fallback,
+#                   no-SIMD; a single bundle serving both paths is held to both)
 #   2 first frame   headless Chromium, median of 5 loads, navigation start → rotlab:first-frame
 #   3 idle cost     repaints and page CPU over 5 s idle; frames/s of an animating link
 #   4 frame cost    cargo bench --bench render (lavapipe) and rAF deltas in Chromium
