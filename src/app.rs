@@ -85,6 +85,9 @@ pub struct RotlabApp {
     announced: (String, f64),
     /// The app's own GPU (for Export PNG), when running in eframe on wgpu.
     render_state: Option<egui_wgpu::RenderState>,
+    /// Frames still to draw after a scene switch, so the view pool frees the old scene's
+    /// targets now rather than at the next input (see `viewport::KEEP_FRAMES`).
+    settle_frames: u64,
     export: Export,
 }
 
@@ -145,6 +148,7 @@ impl RotlabApp {
             embed_snippet: None,
             announced: (String::new(), f64::NEG_INFINITY),
             render_state: None,
+            settle_frames: 0,
             export: Export { window_open: false, size: EXPORT_SIZES[0], offscreen: None, pending: None },
         };
         app.apply_state(&initial, 0.0);
@@ -161,7 +165,11 @@ impl RotlabApp {
         if let Some(e) = issue {
             notes.push(format!("{e} (showing {name})"));
         }
-        self.current = self.scene_index(name).unwrap_or(0);
+        let scene = self.scene_index(name).unwrap_or(0);
+        if scene != self.current {
+            self.settle_frames = crate::ui::viewport::KEEP_FRAMES + 1;
+        }
+        self.current = scene;
         let known: Vec<&str> = self.scenes[self.current].info().keys.to_vec();
         for key in state.unknown_keys(&known) {
             log::warn!("rotlab: ignoring unknown URL key {key:?}");
@@ -318,7 +326,9 @@ impl RotlabApp {
         }
         // Animation repaints only while visible: an embed scrolled out of sight draws no frames
         // at all (the host repaints it when it comes back into view).
-        if self.scenes[self.current].is_animating() && !self.host.is_offscreen() {
+        let settling = self.settle_frames > 0;
+        self.settle_frames = self.settle_frames.saturating_sub(1);
+        if (self.scenes[self.current].is_animating() || settling) && !self.host.is_offscreen() {
             ui.ctx().request_repaint();
         }
         let state = self.state_string();
@@ -399,7 +409,9 @@ impl RotlabApp {
         if wait <= 0.0 {
             self.host.announce(&text);
             self.announced = (text, now);
-        } else {
+        } else if !self.host.is_offscreen() {
+            // Out of sight it waits for the next frame (when the embed is back in view): a
+            // scheduled repaint would wake an embed that should draw nothing.
             ctx.request_repaint_after(std::time::Duration::from_secs_f64(wait.min(0.5) + 0.01));
         }
     }
