@@ -139,7 +139,8 @@ impl GrowBuffer {
         let needed = bytes.len() as u64;
         if needed > self.capacity {
             self.capacity = needed.next_power_of_two();
-            self.buffer = Self::alloc(device, self.label, self.capacity);
+            // The old buffer is used by submitted frames only; destroy frees it after them.
+            std::mem::replace(&mut self.buffer, Self::alloc(device, self.label, self.capacity)).destroy();
         }
         if !bytes.is_empty() {
             queue.write_buffer(&self.buffer, 0, bytes);
@@ -161,6 +162,9 @@ pub struct Renderer {
 /// prepared in one frame without overwriting each other's data).
 pub struct ViewTarget {
     size: [u32; 2],
+    // The textures are kept to destroy them on drop (see `Drop`); passes use the views.
+    msaa_texture: wgpu::Texture,
+    depth_texture: wgpu::Texture,
     msaa: wgpu::TextureView,
     depth: wgpu::TextureView,
     resolved: wgpu::Texture,
@@ -433,6 +437,8 @@ impl ViewTarget {
             size,
             msaa: msaa.create_view(&Default::default()),
             depth: depth.create_view(&Default::default()),
+            msaa_texture: msaa,
+            depth_texture: depth,
             resolved_view: resolved.create_view(&Default::default()),
             resolved,
             globals,
@@ -457,6 +463,20 @@ impl ViewTarget {
 
     pub fn texture_view(&self) -> &wgpu::TextureView {
         &self.resolved_view
+    }
+}
+
+/// Frees the GPU memory now. On WebGPU a dropped texture is only a JS object waiting for the
+/// garbage collector (hundreds of MB at DPR 2); `destroy` releases it once the work already
+/// submitted is done, and a target is dropped only when no unsubmitted work uses it.
+impl Drop for ViewTarget {
+    fn drop(&mut self) {
+        self.msaa_texture.destroy();
+        self.depth_texture.destroy();
+        self.resolved.destroy();
+        self.globals.destroy();
+        self.instances.buffer.destroy();
+        self.segments.buffer.destroy();
     }
 }
 
