@@ -117,7 +117,7 @@ node_sections=()
 want 2 && node_sections+=(first-frame)
 want 3 && node_sections+=(idle)
 want 4 && node_sections+=(frame)
-want 6 && node_sections+=(soak)
+want 6 && node_sections+=(soak gpu-memory)
 if [[ ${#node_sections[@]} -gt 0 ]]; then
   say "browser: node tests/bench/bench.mjs ${node_sections[*]} (~$((2 * ${#node_sections[@]} * 25 + ${ROTLAB_BENCH_SOAK_S:-60})) s)"
   if [[ ! -d tests/e2e/node_modules/playwright-core ]]; then

@@ -276,8 +276,9 @@ window.addEventListener('unhandledrejection', (event) => {
 
 // Visibility. IntersectionObserver reports against the top-level viewport even inside an
 // iframe, so an embed knows when it is scrolled out of sight: it then sets
-// `data-offscreen="1"` (the app stops animating and polls slowly), and it starts the app only
-// when first near the viewport, so a course page with many embeds does not start them all at once.
+// `data-offscreen="1"` (the app draws no frames until the `rotlab:visibility` event wakes it),
+// and it starts the app only when first near the viewport, so a course page with many embeds
+// does not start them all at once.
 let markVisible;
 const firstVisible = new Promise((resolve) => {
   markVisible = resolve;
@@ -293,6 +294,8 @@ function watchVisibility() {
         if (entry.isIntersecting) {
           delete document.body.dataset.offscreen;
           markVisible();
+          // Out of sight the app draws no frames; this wakes it.
+          window.dispatchEvent(new Event('rotlab:visibility'));
         } else {
           document.body.dataset.offscreen = '1';
         }

@@ -14,9 +14,13 @@
 //   frame        requestAnimationFrame deltas (median) while `scene=euler&part=paths&play=1` plays
 //   soak         ROTLAB_BENCH_SOAK_S (60) s animating: JS heap (performance.memory) and wasm
 //                memory growth
+//   gpu-memory   the full app, WebGPU at device-pixel-ratio 1 and 2: every scene twice, then
+//                back to the first; the GPU process's RSS (SwiftShader's GPU memory, see
+//                shared/notes/platform.md) at the start, its peak, and at the end
 //
 // Environment: ROTLAB_DIST (default <repo>/dist), CHROMIUM (default /usr/bin/chromium).
 
+import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import http from 'node:http';
 import path from 'node:path';
@@ -238,11 +242,63 @@ async function soak(browser, base, mode) {
   await context.close();
 }
 
+// RSS (bytes) of the GPU process of the browser launched with `--rotlab-bench=<marker>`.
+function gpuProcessRss(marker) {
+  const procs = execFileSync('ps', ['-eo', 'pid=,ppid=,rss=,args='], { encoding: 'utf8' })
+    .split('\n')
+    .map((l) => l.trim().match(/^(\d+)\s+(\d+)\s+(\d+)\s+(.*)$/))
+    .filter(Boolean)
+    .map(([, pid, ppid, rss, args]) => ({ pid, ppid, rss: Number(rss) * 1024, args }));
+  const browsers = new Set(procs.filter((p) => p.args.includes(`--rotlab-bench=${marker}`)).map((p) => p.pid));
+  // The GPU process is the browser's grandchild (through a zygote): walk up a few parents.
+  const parent = new Map(procs.map((p) => [p.pid, p.ppid]));
+  const ours = (pid) => {
+    for (let i = 0; i < 4 && pid; i++, pid = parent.get(pid)) if (browsers.has(pid)) return true;
+    return false;
+  };
+  const gpu = procs.filter((p) => p.args.includes('--type=gpu-process') && ours(p.ppid));
+  return gpu.reduce((sum, p) => sum + p.rss, 0) || NaN;
+}
+
+const SCENES = ['representations', 'matrix-drift', 'euler', 'gimbal', 'axis-angle', 'quaternion', 'slerp', 'squad', 'paths', 'arcball'];
+
+async function gpuMemory(base, dpr) {
+  const marker = `${process.pid}-${dpr}`;
+  const args = [...BASE_ARGS, ...MODES.webgpu, `--force-device-scale-factor=${dpr}`, `--rotlab-bench=${marker}`];
+  const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args });
+  try {
+    const { page, ready } = await openPage(browser, base, `scene=${SCENES[0]}`);
+    const show = async (scene) => {
+      await page.evaluate((s) => {
+        location.hash = `scene=${s}`;
+      }, scene);
+      await page.waitForFunction((s) => (document.body.dataset.rotlabState || '').startsWith(`scene=${s}`), scene, {
+        timeout: 30_000,
+      });
+      await sleep(1500); // the scene's frames (and the pool's few frames after a switch) are drawn
+    };
+    await sleep(2000);
+    const start = gpuProcessRss(marker);
+    let peak = start;
+    for (const scene of [...SCENES, ...SCENES, SCENES[0]]) {
+      await show(scene);
+      peak = Math.max(peak, gpuProcessRss(marker));
+    }
+    await sleep(3000);
+    const end = gpuProcessRss(marker);
+    const mb = (b) => fmt(b / 1e6, 0);
+    err(`gpu-memory DPR ${dpr}: start ${mb(start)} MB, peak ${mb(peak)} MB, end ${mb(end)} MB`);
+    row('6 soak', `browser webgpu (${ready}) DPR ${dpr}, every scene twice and back: GPU process RSS start / peak / end`, `${mb(start)} / ${mb(peak)} / ${mb(end)} MB (end ${end >= start ? '+' : ''}${mb(end - start)} MB)`, `${SELF} gpu-memory`);
+  } finally {
+    await browser.close();
+  }
+}
+
 // --- main -------------------------------------------------------------------------------------------
 
 async function main() {
   const wanted = process.argv.slice(2);
-  const all = ['first-frame', 'idle', 'frame', 'soak'];
+  const all = ['first-frame', 'idle', 'frame', 'soak', 'gpu-memory'];
   const sections = wanted.length ? wanted : all;
   for (const s of sections) if (!all.includes(s)) throw new Error(`unknown section ${s} (${all.join(', ')})`);
   for (const f of ['index.html', 'rotlab.js', 'rotlab_bg.wasm']) {
@@ -251,7 +307,17 @@ async function main() {
   const server = await serve(DIST);
   const base = `http://127.0.0.1:${server.address().port}/`;
   try {
+    if (sections.includes('gpu-memory')) {
+      for (const dpr of [1, 2]) {
+        try {
+          await gpuMemory(base, dpr);
+        } catch (e) {
+          row('6 soak', `gpu-memory DPR ${dpr}: FAILED`, String(e.message || e).split('\n')[0], `${SELF} gpu-memory`);
+        }
+      }
+    }
     for (const [mode, args] of Object.entries(MODES)) {
+      if (sections.every((s) => s === 'gpu-memory')) break;
       const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args: [...BASE_ARGS, ...args] });
       try {
         for (const s of sections) {

@@ -850,6 +850,54 @@ describe('webgpu', () => {
       await done();
     }
   });
+  test('an embed out of sight draws no frames, and draws again when scrolled back', async () => {
+    // Embed #3 plays (Euler paths, play=1): on screen it draws every frame; scrolled far away it
+    // must draw none at all (no slow polling), and coming back must wake it.
+    const { page, watcher, done } = await openPage(browser, 'offscreen-frames', `${server.url}web/many-embeds.html`, {
+      viewport: { width: 1000, height: 800 },
+    });
+    try {
+      const el = (await page.$$('iframe'))[2];
+      await el.evaluate((e) => e.scrollIntoView({ block: 'center' }));
+      await pollUntil(async () => ({ ok: !!(await el.contentFrame())?.url().includes('index.html') }), READY_TIMEOUT_MS, 'embed #3 to load');
+      const frame = await el.contentFrame();
+      await waitReady(frame, 'embed #3');
+      const frames = async () => Number((await dataset(frame)).frames);
+      const f0 = await frames();
+      await pollUntil(async () => ({ ok: (await frames()) > f0 + 3, frames: await frames() }), 10_000, 'embed #3 to animate in view');
+
+      await page.evaluate(() => window.scrollTo(0, document.body.scrollHeight));
+      await pollUntil(async () => ({ ok: (await dataset(frame)).offscreen === '1' }), 10_000, 'embed #3 to say offscreen');
+      await sleep(1_000); // a repaint already scheduled when it left (at most 0.5 s away) may still come
+      const f1 = await frames();
+      const t1 = Date.now();
+      const drawnAt = []; // ms after the start of the window, for the failure message
+      let last = f1;
+      while (Date.now() - t1 < 5_000) {
+        await sleep(250);
+        const f = await frames();
+        if (f !== last) drawnAt.push(`${Date.now() - t1} ms: +${f - last}`);
+        last = f;
+      }
+      const f2 = await frames();
+      log(`offscreen: embed #3 drew ${f2 - f1} frames in 5 s out of sight ${drawnAt.join(', ')}`);
+      assert.equal(f2 - f1, 0, `embed #3 drew ${f2 - f1} frames in 5 s while out of sight (${drawnAt.join(', ')})`);
+
+      await el.evaluate((e) => e.scrollIntoView({ block: 'center' }));
+      const back = await pollUntil(
+        async () => {
+          const d = await dataset(frame);
+          return { ok: d.offscreen === undefined && Number(d.frames) > f2 + 3, frames: Number(d.frames), offscreen: d.offscreen };
+        },
+        10_000,
+        'embed #3 to animate again after scrolling back',
+      );
+      log(`offscreen: embed #3 drew ${back.frames - f2} frames soon after scrolling back`);
+      assert.deepEqual(watcher.problems, [], `console errors:\n${watcher.problems.join('\n')}`);
+    } finally {
+      await done();
+    }
+  });
 });
 
 describe('webgl2', () => {
