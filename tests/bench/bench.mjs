@@ -267,7 +267,7 @@ async function gpuMemory(base, dpr) {
   const args = [...BASE_ARGS, ...MODES.webgpu, `--force-device-scale-factor=${dpr}`, `--rotlab-bench=${marker}`];
   const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args });
   try {
-    const { page, ready } = await openPage(browser, base, `scene=${SCENES[0]}`);
+    const { context, page, ready } = await openPage(browser, base, `scene=${SCENES[0]}`);
     const show = async (scene) => {
       await page.evaluate((s) => {
         location.hash = `scene=${s}`;
@@ -286,9 +286,14 @@ async function gpuMemory(base, dpr) {
     }
     await sleep(3000);
     const end = gpuProcessRss(marker);
+    // What only the JS garbage collector would free (GPU objects dropped but not destroyed).
+    const cdp = await context.newCDPSession(page);
+    await cdp.send('HeapProfiler.collectGarbage').catch(() => {});
+    await sleep(3000);
+    const gc = gpuProcessRss(marker);
     const mb = (b) => fmt(b / 1e6, 0);
-    err(`gpu-memory DPR ${dpr}: start ${mb(start)} MB, peak ${mb(peak)} MB, end ${mb(end)} MB`);
-    row('6 soak', `browser webgpu (${ready}) DPR ${dpr}, every scene twice and back: GPU process RSS start / peak / end`, `${mb(start)} / ${mb(peak)} / ${mb(end)} MB (end ${end >= start ? '+' : ''}${mb(end - start)} MB)`, `${SELF} gpu-memory`);
+    err(`gpu-memory DPR ${dpr}: start ${mb(start)} MB, peak ${mb(peak)} MB, end ${mb(end)} MB, after a JS GC ${mb(gc)} MB`);
+    row('6 soak', `browser webgpu (${ready}) DPR ${dpr}, every scene twice and back: GPU process RSS start / peak / end (after a JS GC)`, `${mb(start)} / ${mb(peak)} / ${mb(end)} (${mb(gc)}) MB (end ${end >= start ? '+' : ''}${mb(end - start)} MB)`, `${SELF} gpu-memory`);
   } finally {
     await browser.close();
   }
