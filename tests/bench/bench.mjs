@@ -280,10 +280,13 @@ async function gpuMemory(base, dpr) {
     await sleep(2000);
     const start = gpuProcessRss(marker);
     let peak = start;
-    for (const scene of [...SCENES, ...SCENES, SCENES[0]]) {
+    const afterRound = [];
+    for (const [i, scene] of [...SCENES, ...SCENES, SCENES[0]].entries()) {
       await show(scene);
       peak = Math.max(peak, gpuProcessRss(marker));
+      if (i % SCENES.length === SCENES.length - 1) afterRound.push(gpuProcessRss(marker));
     }
+    err(`gpu-memory DPR ${dpr}: after each round of ten scenes ${afterRound.map((b) => fmt(b / 1e6, 0)).join(', ')} MB`);
     await sleep(3000);
     const end = gpuProcessRss(marker);
     // What only the JS garbage collector would free (GPU objects dropped but not destroyed).
