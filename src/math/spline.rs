@@ -98,6 +98,16 @@ fn relative_rotvec(a: DQuat, b: DQuat) -> DVec3 {
     if r.length() < 1e-15 { DVec3::ZERO } else { r }
 }
 
+/// `exp` of a rotation vector `r` (radians) as a unit quaternion, for the bounded `r` of a
+/// spline segment (no overflow guard needed): `(cos(θ/2), sin(θ/2) r/θ)`, series below 1e-4.
+#[inline]
+fn exp_rotvec(r: DVec3) -> DQuat {
+    let th = r.length();
+    let (s, c) = (0.5 * th).sin_cos();
+    let k = if th < 1e-4 { 0.5 - th * th / 48.0 } else { s / th };
+    DQuat::from_xyzw(r.x * k, r.y * k, r.z * k, c)
+}
+
 /// `(1 − cos θ)/θ²` and `(θ − sin θ)/θ³` for `θ = |r|` (series below 1e-2, where the closed
 /// forms cancel).
 fn jr_coeffs(theta: f64) -> (f64, f64) {
@@ -203,6 +213,8 @@ pub struct RotationSpline {
     keys: Vec<DQuat>,
     /// Per segment, the rotation-vector cubic `r(τ) = ((c₃τ + c₂)τ + c₁)τ`, as `[c₃, c₂, c₁]`.
     coeffs: Vec<[DVec3; 3]>,
+    /// `1/Δt` when the keys are evenly spaced (to 1e-12), so a segment is found without a search.
+    inv_step: Option<f64>,
 }
 
 impl RotationSpline {
@@ -327,7 +339,9 @@ impl RotationSpline {
                 [(r * -2.0 + (start + end) * h) / (h * h * h), (r * 3.0 - (start * 2.0 + end) * h) / (h * h), start]
             })
             .collect();
-        Ok(RotationSpline { times: times.to_vec(), keys: q, coeffs })
+        let step = (times[segs] - times[0]) / segs as f64;
+        let even = dt.iter().all(|d| (d - step).abs() <= 1e-12 * step);
+        Ok(RotationSpline { times: times.to_vec(), keys: q, coeffs, inv_step: even.then(|| 1.0 / step) })
     }
 
     /// The key times.
@@ -345,9 +359,27 @@ impl RotationSpline {
         (self.times[0], self.times[self.times.len() - 1])
     }
 
+    /// [`locate`], with a direct guess for evenly spaced keys (then corrected by comparisons,
+    /// so the segment is exactly the searched one).
+    #[inline]
+    fn segment_of(&self, t: f64) -> (usize, f64) {
+        let Some(inv) = self.inv_step else { return locate(&self.times, t) };
+        let n = self.times.len();
+        let (lo, hi) = (self.times[0], self.times[n - 1]);
+        let t = if t.is_finite() { t.clamp(lo, hi) } else { lo };
+        let mut i = (((t - lo) * inv) as usize).min(n - 2);
+        while i > 0 && t < self.times[i] {
+            i -= 1;
+        }
+        while i + 2 < n && t >= self.times[i + 1] {
+            i += 1;
+        }
+        (i, t - self.times[i])
+    }
+
     /// Segment, rotation vector and its first and second `t`-derivatives at `t`.
     fn local(&self, t: f64) -> (usize, DVec3, DVec3, DVec3) {
-        let (i, tau) = locate(&self.times, t);
+        let (i, tau) = self.segment_of(t);
         let [c3, c2, c1] = self.coeffs[i];
         let r = ((c3 * tau + c2) * tau + c1) * tau;
         let rd = (c3 * (3.0 * tau) + c2 * 2.0) * tau + c1;
@@ -357,10 +389,10 @@ impl RotationSpline {
 
     /// The unit quaternion at `t` (clamped to the domain): `q_i · exp(r/2)`.
     pub fn eval(&self, t: f64) -> DQuat {
-        let (i, tau) = locate(&self.times, t);
+        let (i, tau) = self.segment_of(t);
         let [c3, c2, c1] = self.coeffs[i];
         let r = ((c3 * tau + c2) * tau + c1) * tau;
-        quat_mul(self.keys[i], quat_from_rotvec(r).unwrap_or(DQuat::IDENTITY))
+        quat_mul(self.keys[i], exp_rotvec(r))
     }
 
     /// scipy's `spline(t, 1)` and `spline(t, 2)`: body-frame angular rate (rad per unit t) and
@@ -374,7 +406,7 @@ impl RotationSpline {
     /// at `t`; `ω_world = R ω_b`, and `dω_world/dt = R dω_b/dt` because `ω_b × ω_b = 0`.
     pub fn motion(&self, t: f64) -> Motion {
         let (i, r, rd, rdd) = self.local(t);
-        let q = quat_mul(self.keys[i], quat_from_rotvec(r).unwrap_or(DQuat::IDENTITY));
+        let q = quat_mul(self.keys[i], exp_rotvec(r));
         let wb = jr_apply(r, rd);
         let ab = jr_apply(r, rdd) + accel_nonlinear(r, rd);
         Motion { quat: q, omega: q * wb, alpha: q * ab }
