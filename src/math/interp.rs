@@ -240,8 +240,8 @@ impl QJet {
         QJet::from_comps(x * factor, y * factor, z * factor, cos_part)
     }
 
-    /// World angular velocity `ω = 2 vec(q' q̄)` (per unit t) and its derivative
-    /// `dω/dt = 2 vec(q'' q̄ + q' q̄')` (per unit t²) of a unit path.
+    /// World angular velocity `ω = 2 vec(q' q*)` (per unit t) and its derivative
+    /// `dω/dt = 2 vec(q'' q* + q' q*')` (per unit t²) of a unit path.
     pub fn motion(self) -> Motion {
         let vec = |q: DQuat| DVec3::new(q.x, q.y, q.z) * 2.0;
         let omega = vec(quat_mul(self.d1, quat_conjugate(self.v)));
@@ -264,7 +264,7 @@ impl std::ops::Mul for QJet {
     }
 }
 
-/// `slerp_raw(a, b, u)` as `a (ā b)^u` on jets. Fixed ends equal to rounding (`|vec(ā b)| <
+/// `slerp_raw(a, b, u)` as `a (a* b)^u` on jets. Fixed ends equal to rounding (`|vec(a* b)| <
 /// 1e-15`) give the constant `a`, so equal keys have exactly zero rates.
 pub fn slerp_jet(a: QJet, b: QJet, u: Jet) -> QJet {
     let c = a.conj() * b;
@@ -383,7 +383,7 @@ pub fn slerp_raw(a: DQuat, b: DQuat, t: f64) -> DQuat {
     quat_add(quat_scale(a, c), quat_scale(u, s))
 }
 
-/// `Ω vec(û ā)` for [`slerp_raw`]`(a, b, ·)`: half its (constant) world angular velocity per
+/// `Ω vec(û a*)` for [`slerp_raw`]`(a, b, ·)`: half its (constant) world angular velocity per
 /// unit t, from the same Gram–Schmidt frame (`û` the unit tangent at `a`, `Ω` the S³ arc).
 fn slerp_velocity(a: DQuat, b: DQuat) -> DVec3 {
     let d = quat_dot(a, b);
@@ -824,7 +824,7 @@ impl RotationPath {
                 pj.normalize().motion()
             }
             RotationPath::Slerp { a, b } => {
-                // ω is constant: 2Ω vec(û ā), û the arc's unit tangent at `a` (as in slerp_raw).
+                // ω is constant: 2Ω vec(û a*), û the arc's unit tangent at `a` (as in slerp_raw).
                 let q = slerp_raw(*a, *b, u.v);
                 let w = 2.0 * slerp_velocity(*a, *b);
                 Motion { quat: q, omega: w * u.d1, alpha: w * u.d2 }

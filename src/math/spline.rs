@@ -131,14 +131,14 @@ fn jr_inv_coeff(theta: f64) -> f64 {
 }
 
 /// The right Jacobian `J_r(r) = I − k₁[r]× + k₂[r]×²` of `exp` on SO(3): body angular rate
-/// `ω_b = J_r(r) ṙ` of `R = exp([r]×)` (scipy's `_rotvec_dot_to_angular_rate_matrix`).
+/// `ω_b = J_r(r) r'` of `R = exp([r]×)` (scipy's `_rotvec_dot_to_angular_rate_matrix`).
 pub fn right_jacobian(r: DVec3) -> DMat3 {
     let (k1, k2) = jr_coeffs(r.length());
     let s = skew(r);
     DMat3::IDENTITY - s * k1 + s * s * k2
 }
 
-/// `J_r(r)⁻¹ = I + ½[r]× + k[r]×²`: `ṙ = J_r⁻¹ ω_b` (scipy's `_angular_rate_to_rotvec_dot_matrix`).
+/// `J_r(r)⁻¹ = I + ½[r]× + k[r]×²`: `r' = J_r⁻¹ ω_b` (scipy's `_angular_rate_to_rotvec_dot_matrix`).
 pub fn right_jacobian_inv(r: DVec3) -> DMat3 {
     let k = jr_inv_coeff(r.length());
     let s = skew(r);
@@ -152,7 +152,7 @@ fn jr_apply(r: DVec3, v: DVec3) -> DVec3 {
     v - c * k1 + r.cross(c) * k2
 }
 
-/// The part of `dω_b/dt` quadratic in `ṙ`: `dω_b/dt = J_r(r) r̈ + n(r, ṙ)` (scipy's
+/// The part of `dω_b/dt` quadratic in `r'`: `dω_b/dt = J_r(r) r'' + n(r, r')` (scipy's
 /// `_angular_acceleration_nonlinear_term`; its small-angle series is taken one order further
 /// and with the exact `x⁷/1260` coefficient).
 fn accel_nonlinear(r: DVec3, rd: DVec3) -> DVec3 {
@@ -301,8 +301,8 @@ impl RotationSpline {
             };
             if natural {
                 // The end rates join the iteration: each pass sets them so the end accelerations
-                // vanish. Start: r̈(0) = 2c₂ = 0. End: J_r r̈(h) + n(r, ṙ(h)) = 0 with
-                // r̈(h) = (−6r + 2hω_s + 4hṙ_e)/h², solved for ṙ_e at the current ṙ_e.
+                // vanish. Start: r''(0) = 2c₂ = 0. End: J_r r''(h) + n(r, r'(h)) = 0 with
+                // r''(h) = (−6r + 2hω_s + 4hr'_e)/h², solved for r'_e at the current r'_e.
                 let l = segs - 1;
                 for _ in 0..max_iter {
                     let b0 = ends(first, rates[l]);
@@ -437,7 +437,7 @@ pub struct MinAccelReport {
     pub iterations: usize,
     /// Whether the last step moved every sample by less than [`MinAccelOptions::step_tol`].
     pub converged: bool,
-    /// Discrete energy `Σ_j h̄_j ‖a_j‖²` of the start (the C² spline's samples), rad² per unit t³.
+    /// Discrete energy `Σ_j hm_j ‖a_j‖²` of the start (the C² spline's samples), rad² per unit t³.
     pub start_energy: f64,
     /// Discrete energy at the end, rad² per unit t³.
     pub energy: f64,
@@ -452,8 +452,8 @@ pub struct MinAccelReport {
 ///
 /// Discretisation: samples `R_j` at `t_j`, [`MinAccelOptions::substeps`] equal steps per key
 /// segment, keys held fixed. With `φ_j = log(R_jᵀR_{j+1})` (a vector equally in `R_j`'s and
-/// `R_{j+1}`'s body frame) the acceleration at `t_j` is `a_j = (φ_j/h_j − φ_{j−1}/h_{j−1})/h̄_j`,
-/// `h̄_j = (h_{j−1} + h_j)/2`, and `E = Σ_{interior j} h̄_j ‖a_j‖²`; no end terms, which gives the
+/// `R_{j+1}`'s body frame) the acceleration at `t_j` is `a_j = (φ_j/h_j − φ_{j−1}/h_{j−1})/hm_j`,
+/// `hm_j = (h_{j−1} + h_j)/2`, and `E = Σ_{interior j} hm_j ‖a_j‖²`; no end terms, which gives the
 /// natural end conditions. `E` is minimised by Gauss–Newton in right-perturbation charts
 /// `R_j exp([δ_j]×)` (block-banded normal equations, exact Jacobians `J_r⁻¹`), with a
 /// halving line search so `E` never rises; started from [`RotationSpline`]. The curve between
@@ -541,7 +541,7 @@ impl MinAccelSpline {
     }
 }
 
-/// Discrete chords `φ_j = log(R_jᵀR_{j+1})` and the energy `Σ h̄_j ‖a_j‖²`.
+/// Discrete chords `φ_j = log(R_jᵀR_{j+1})` and the energy `Σ hm_j ‖a_j‖²`.
 fn chords_and_energy(ts: &[f64], q: &[DQuat]) -> (Vec<DVec3>, f64) {
     let phi: Vec<DVec3> = q.windows(2).map(|w| relative_rotvec(w[0], w[1])).collect();
     let mut e = 0.0;
