@@ -9,9 +9,13 @@ Both run ROUNDS times, interleaved, in this one process; the table gives medians
 and rotlab's peak RSS (getrusage of the child). The outputs are compared so that speed is not
 bought with wrong numbers. Needs numpy + scipy and a release build:
     cargo build --release && python3 benches/csv_batch.py [ROWS]
+
+    python3 benches/csv_batch.py --hostile   # streams 10 M lines, a 100 MB line, binary garbage
+                                             # and CRLF into `convert -`: RSS, rows, exit code
 """
 import os
-import resource
+import re
+import threading
 import statistics
 import subprocess
 import sys
@@ -33,16 +37,45 @@ def rotlab_bin() -> str:
     return path
 
 
+class PeakRss:
+    """Polls /proc/PID/status VmHWM (the exec'd process's own peak RSS) while it runs: the
+    rusage of a child would include the pre-exec peak of this forked Python process."""
+
+    def __init__(self, pid: int):
+        self.pid, self.peak_kb, self.done = pid, 0, False
+        self.thread = threading.Thread(target=self._poll)
+        self.thread.start()
+
+    def _poll(self) -> None:
+        while not self.done:
+            try:
+                with open(f"/proc/{self.pid}/status") as f:
+                    m = re.search(r"VmHWM:\s+(\d+) kB", f.read())
+                if m:
+                    self.peak_kb = max(self.peak_kb, int(m.group(1)))
+            except OSError:
+                return
+            time.sleep(0.005)
+
+    def stop_mb(self) -> float:
+        self.done = True
+        self.thread.join()
+        return self.peak_kb / 1024.0
+
+
 def run_rotlab(exe: str, src: str, dst: str) -> tuple[float, float]:
     """Wall seconds and peak RSS (MB) of one rotlab run."""
-    before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
     with open(src, "rb") as fin, open(dst, "wb") as fout:
         t0 = time.perf_counter()
-        subprocess.run([exe, "convert", "--from", "euler:xyz", "--to", "wxyz", "--format", "csv", "-"],
-                       stdin=fin, stdout=fout, check=True)
+        p = subprocess.Popen([exe, "convert", "--from", "euler:xyz", "--to", "wxyz", "--format", "csv", "-"],
+                             stdin=fin, stdout=fout)
+        rss = PeakRss(p.pid)
+        code = p.wait()
         dt = time.perf_counter() - t0
-    rss = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss  # KB, max over children so far
-    return dt, max(rss, before) / 1024.0
+        peak = rss.stop_mb()
+    if code != 0:
+        raise SystemExit(f"rotlab exited {code}")
+    return dt, peak
 
 
 def run_scipy(src: str, dst: str) -> float:
@@ -53,7 +86,63 @@ def run_scipy(src: str, dst: str) -> float:
     return time.perf_counter() - t0
 
 
+def hostile(exe: str) -> None:
+    """Feeds generated streams through a pipe (never held in memory here) and reports rotlab's
+    peak RSS, its output rows and exit code for each."""
+    import random
+
+    def ten_million_lines(w):
+        chunk = b"".join(b"%d,%d,%d\n" % (i % 360, i % 89, -(i % 180)) for i in range(100_000))
+        for _ in range(100):
+            w.write(chunk)
+
+    def huge_line(w):
+        w.write(b"1,2,3\n")
+        block = b"1," * (1 << 19)
+        for _ in range(100):  # 100 MiB without a newline
+            w.write(block)
+        w.write(b"\n4,5,6\n")
+
+    def garbage(w):
+        rnd = random.Random(0)
+        for _ in range(200):
+            w.write(bytes(rnd.getrandbits(8) for _ in range(50_000)))
+
+    def crlf(w):
+        w.write(b"a,b,c\r\n" + b"10,20,30\r\n" * 1_000_000)
+
+    cases = [("10 M lines", ten_million_lines), ("a 100 MB line", huge_line), ("10 MB of binary garbage", garbage),
+             ("1 M CRLF lines", crlf)]
+    print("| input | seconds | rows out | exit | max RSS MB |")
+    print("|---|---|---|---|---|")
+    for name, gen in cases:
+        t0 = time.perf_counter()
+        p = subprocess.Popen([exe, "convert", "--from", "euler:xyz", "--to", "wxyz", "--format", "csv", "-"],
+                             stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
+
+        rows = [0]
+
+        def count():
+            for block in iter(lambda: p.stdout.read(1 << 20), b""):
+                rows[0] += block.count(b"\n")
+
+        t = threading.Thread(target=count)
+        t.start()
+        rss = PeakRss(p.pid)
+        try:
+            gen(p.stdin)
+        finally:
+            p.stdin.close()
+        t.join()
+        code = p.wait()
+        dt = time.perf_counter() - t0
+        print(f"| {name} | {dt:.2f} | {rows[0] - 1} | {code} | {rss.stop_mb():.1f} |")
+
+
 def main() -> None:
+    if len(sys.argv) > 1 and sys.argv[1] == "--hostile":
+        hostile(rotlab_bin())
+        return
     rows = int(sys.argv[1]) if len(sys.argv) > 1 else 1_000_000
     exe = rotlab_bin()
     rng = np.random.default_rng(0)

@@ -1,7 +1,7 @@
 //! `∫‖dω/dt‖² dt` of squad, the C² spline and min-accel on three key sets, and the min-accel
 //! solve time (median of 200 solves):
 //!
-//!     cargo run --release --example spline_energies
+//!     cargo bench --bench spline_energies
 //!
 //! Energies in rad²/t³ over t ∈ [0, 1] (keys at i/(K−1)), by 5-point Gauss–Legendre on 64
 //! pieces per key segment (2 per optimised sample interval for min-accel).
