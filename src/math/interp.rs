@@ -461,16 +461,7 @@ pub fn euler_catmull_rom_with_rate(keys: &[[f64; 3]], t: f64) -> ([f64; 3], [f64
     }
     let (i, h) = segment(k, t);
     let n = (k - 1) as f64;
-    let tangent = |j: usize| -> [f64; 3] {
-        let (lo, hi, s) = if j == 0 {
-            (0, 1, 1.0)
-        } else if j == k - 1 {
-            (k - 2, k - 1, 1.0)
-        } else {
-            (j - 1, j + 1, 0.5)
-        };
-        [(keys[hi][0] - keys[lo][0]) * s, (keys[hi][1] - keys[lo][1]) * s, (keys[hi][2] - keys[lo][2]) * s]
-    };
+    let tangent = |j: usize| catmull_rom_tangent(keys, j);
     let (p0, p1, m0, m1) = (keys[i], keys[i + 1], tangent(i), tangent(i + 1));
     let h2 = h * h;
     let h3 = h2 * h;
@@ -485,6 +476,20 @@ pub fn euler_catmull_rom_with_rate(keys: &[[f64; 3]], t: f64) -> ([f64; 3], [f64
     (p, dp)
 }
 
+/// Catmull–Rom tangent of the angle triples at key `j` (per unit of the local parameter): the
+/// central difference inside, the one-sided one at the ends. Needs at least 2 keys.
+fn catmull_rom_tangent(keys: &[[f64; 3]], j: usize) -> [f64; 3] {
+    let k = keys.len();
+    let (lo, hi, s) = if j == 0 {
+        (0, 1, 1.0)
+    } else if j == k - 1 {
+        (k - 2, k - 1, 1.0)
+    } else {
+        (j - 1, j + 1, 0.5)
+    };
+    [(keys[hi][0] - keys[lo][0]) * s, (keys[hi][1] - keys[lo][1]) * s, (keys[hi][2] - keys[lo][2]) * s]
+}
+
 /// [`euler_catmull_rom`] on segment `i` at the local parameter jet `h` (rates `dh/dt`): the
 /// angles (radians) as jets, for exact angular velocity and acceleration.
 fn euler_catmull_rom_jet(keys: &[[f64; 3]], i: usize, h: Jet) -> [Jet; 3] {
@@ -493,16 +498,7 @@ fn euler_catmull_rom_jet(keys: &[[f64; 3]], i: usize, h: Jet) -> [Jet; 3] {
         return keys.first().copied().unwrap_or([0.0; 3]).map(Jet::constant);
     }
     let i = i.min(k - 2);
-    let tangent = |j: usize| -> [f64; 3] {
-        let (lo, hi, s) = if j == 0 {
-            (0, 1, 1.0)
-        } else if j == k - 1 {
-            (k - 2, k - 1, 1.0)
-        } else {
-            (j - 1, j + 1, 0.5)
-        };
-        [(keys[hi][0] - keys[lo][0]) * s, (keys[hi][1] - keys[lo][1]) * s, (keys[hi][2] - keys[lo][2]) * s]
-    };
+    let tangent = |j: usize| catmull_rom_tangent(keys, j);
     let (p0, p1, m0, m1) = (keys[i], keys[i + 1], tangent(i), tangent(i + 1));
     let one = Jet::constant(1.0);
     let h2 = h * h;
