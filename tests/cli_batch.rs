@@ -172,6 +172,9 @@ fn inverse_apply_mean_align() {
     assert!((r[3] - 30.0).abs() < 1e-12, "{r:?}");
     let o = run(&["mean", "--weights", "1,3", "--json", "-"], "wxyz:1,0,0,0\naxis-angle:1,0,0,90\n");
     assert_eq!(o.code, 0, "{}", o.stderr);
+    let o = run_bytes(&["mean", "-"], b"wxyz:1,0,0,0\n\xff\n");
+    assert_eq!(o.code, 2);
+    assert!(o.stderr.contains("line 2: reading stdin"), "{}", o.stderr);
     let o = run(&["mean", "--weights", "1,-3", "wxyz:1,0,0,0", "wxyz:1,0,0,0"], "");
     assert_eq!(o.code, 2);
     assert!(o.stderr.contains("weight 2 is negative"), "{}", o.stderr);

@@ -79,7 +79,8 @@ pub(super) fn mean(
     let mut warnings = Vec::new();
     if specs.len() == 1 && specs[0] == "-" {
         for (i, line) in input.lines().enumerate() {
-            let line = line?;
+            // A read error here is the input's fault (e.g. not UTF-8), not the output's.
+            let line = line.map_err(|e| CliError::Usage(format!("line {}: reading stdin: {e}", i + 1)))?;
             let t = line.trim();
             if t.is_empty() || t.starts_with('#') {
                 continue;
