@@ -3,7 +3,7 @@
 
 use crate::render::readback::{Readback, encode_png};
 use crate::render::{Camera, RenderError};
-use crate::scenes::{self, Scene, SceneCx};
+use crate::scenes::{self, Scene, SceneCx, SceneInfo};
 use crate::spec::hash::HashState;
 use crate::spec::rotation::format_quat_spec;
 use crate::ui::offscreen::{OffscreenRenderer, OffscreenTarget, RenderOptions};
@@ -65,7 +65,8 @@ struct Note {
 }
 
 pub struct RotlabApp {
-    scenes: Vec<Box<dyn Scene>>,
+    /// One slot per registry entry, built when first shown.
+    scenes: Vec<Option<Box<dyn Scene>>>,
     current: usize,
     camera: Camera,
     embed: bool,
@@ -134,7 +135,7 @@ impl RotlabApp {
         host.attach(ctx);
         let initial = host.initial_state();
         let mut app = Self {
-            scenes: scenes::registry(),
+            scenes: scenes::REGISTRY.iter().map(|_| None).collect(),
             current: 0,
             camera: Camera::default(),
             embed: false,
@@ -170,7 +171,7 @@ impl RotlabApp {
             self.settle_frames = crate::ui::viewport::KEEP_FRAMES + 1;
         }
         self.current = scene;
-        let known: Vec<&str> = self.scenes[self.current].info().keys.to_vec();
+        let known: Vec<&str> = self.info().keys.to_vec();
         for key in state.unknown_keys(&known) {
             log::warn!("rotlab: ignoring unknown URL key {key:?}");
         }
@@ -189,7 +190,7 @@ impl RotlabApp {
             self.camera.world_from_camera = q;
             self.camera_moved = true;
         }
-        self.scenes[self.current].read_state(&state, &mut notes);
+        self.scene().read_state(&state, &mut notes);
         for n in notes {
             log::warn!("rotlab: {n}");
             self.notes.push(Note { text: n, until: now + 10.0 });
@@ -197,14 +198,28 @@ impl RotlabApp {
     }
 
     fn scene_index(&self, name: &str) -> Option<usize> {
-        self.scenes.iter().position(|s| s.info().name == name)
+        scenes::names().position(|n| n == name)
+    }
+
+    /// The current scene's description.
+    fn info(&self) -> &'static SceneInfo {
+        scenes::REGISTRY[self.current].info
+    }
+
+    /// The current scene, built on first use.
+    fn scene(&mut self) -> &mut dyn Scene {
+        let make = scenes::REGISTRY[self.current].make;
+        self.scenes[self.current].get_or_insert_with(make).as_mut()
     }
 
     /// The current state in URL-hash grammar (without `#`).
     pub fn state_string(&self) -> String {
         let mut state = HashState::new();
-        state.set("scene", self.scenes[self.current].info().name);
-        self.scenes[self.current].write_state(&mut state);
+        state.set("scene", self.info().name);
+        // `apply_state` always builds the current scene; an unbuilt one would write defaults.
+        if let Some(scene) = &self.scenes[self.current] {
+            scene.write_state(&mut state);
+        }
         if self.camera_moved {
             state.set("cam", &format_quat_spec(self.camera.world_from_camera));
         }
@@ -243,7 +258,7 @@ impl RotlabApp {
 
         if !self.embed {
             self.top_bar(ui);
-            let caption = self.scenes[self.current].info().caption;
+            let caption = self.info().caption;
             let narrow = ui.available_width() < NARROW;
             if narrow {
                 // Phones: the view on top, controls and caption below, scrolling.
@@ -253,14 +268,14 @@ impl RotlabApp {
                         egui::ScrollArea::vertical().show(ui, |ui| {
                             ui.label(caption);
                             ui.separator();
-                            self.scenes[self.current].panel(ui, &theme);
+                            self.scene().panel(ui, &theme);
                         });
                     },
                 );
             } else {
                 egui::Panel::left("scene panel").resizable(true).default_size(320.0).min_size(240.0).show(ui, |ui| {
                     egui::ScrollArea::vertical().show(ui, |ui| {
-                        self.scenes[self.current].panel(ui, &theme);
+                        self.scene().panel(ui, &theme);
                     });
                 });
                 egui::Panel::bottom("caption").show(ui, |ui| {
@@ -282,7 +297,8 @@ impl RotlabApp {
             if self.backend.is_some() {
                 let before = self.camera;
                 let mut cx = SceneCx { theme, camera: &mut self.camera, orbit: self.orbit, time: now - start };
-                self.scenes[self.current].view(ui, rect, &mut cx);
+                let scene = self.scenes[self.current].get_or_insert_with(scenes::REGISTRY[self.current].make);
+                scene.view(ui, rect, &mut cx);
                 if self.camera != before {
                     self.camera_moved = true;
                 }
@@ -298,7 +314,7 @@ impl RotlabApp {
             if self.embed {
                 // Title and "open in rotlab" share the top-left corner; scenes keep the other
                 // corners for their own readouts.
-                let info = self.scenes[self.current].info();
+                let info = self.info();
                 let title = ui.painter().text(
                     rect.left_top() + egui::vec2(10.0, 8.0),
                     Align2::LEFT_TOP,
@@ -328,7 +344,7 @@ impl RotlabApp {
         // at all (the host repaints it when it comes back into view).
         let settling = self.settle_frames > 0;
         self.settle_frames = self.settle_frames.saturating_sub(1);
-        if (self.scenes[self.current].is_animating() || settling) && !self.host.is_offscreen() {
+        if (self.scene().is_animating() || settling) && !self.host.is_offscreen() {
             ui.ctx().request_repaint();
         }
         let state = self.state_string();
@@ -360,12 +376,12 @@ impl RotlabApp {
         } else {
             return;
         };
-        if self.scenes[self.current].step(delta) {
+        if self.scene().step(delta) {
             return;
         }
         let n = self.scenes.len() as i64;
         let target = (self.current as i64 + i64::from(delta)).rem_euclid(n) as usize;
-        let name = self.scenes[target].info().name;
+        let name = scenes::REGISTRY[target].info.name;
         let embed = self.embed;
         self.apply_state(&format!("scene={name}"), now);
         self.embed = embed;
@@ -387,7 +403,7 @@ impl RotlabApp {
     pub fn embed_snippet(&self) -> String {
         let mut state = HashState::parse(&self.state_string());
         state.set("embed", "1");
-        let title = self.scenes[self.current].info().title.replace('"', "&quot;");
+        let title = self.info().title.replace('"', "&quot;");
         format!(
             "<iframe src=\"{}#{}\" width=\"640\" height=\"400\" title=\"rotlab: {title}\" \
              style=\"border:0\" loading=\"lazy\" allow=\"fullscreen; clipboard-write\"></iframe>",
@@ -399,9 +415,9 @@ impl RotlabApp {
     /// Keeps the screen-reader mirror current, at most twice a second; a change held back by
     /// that limit is announced on a repaint scheduled for when the limit ends.
     fn announce(&mut self, ctx: &egui::Context, now: f64) {
-        let scene = &self.scenes[self.current];
-        let mut text = format!("{}. ", scene.info().title);
-        text.push_str(&scene.describe());
+        let mut text = format!("{}. ", self.info().title);
+        let described = self.scene().describe();
+        text.push_str(&described);
         if text == self.announced.0 {
             return;
         }
@@ -458,7 +474,7 @@ impl RotlabApp {
         // An export is a one-off: its view targets (300 MB at 4K) go with it.
         off.free_view_targets();
         let readback = Readback::start(&rs.device, &rs.queue, target.texture());
-        let name = format!("rotlab-{}-{w}x{h}.png", self.scenes[self.current].info().name);
+        let name = format!("rotlab-{}-{w}x{h}.png", self.info().name);
         self.export.pending = Some((readback, name));
         Ok(())
     }
@@ -510,8 +526,8 @@ impl RotlabApp {
                 ui.label(RichText::new("rotlab").strong().size(18.0));
                 ui.separator();
                 let mut chosen = None;
-                for (i, s) in self.scenes.iter().enumerate() {
-                    if ui.selectable_label(i == self.current, s.info().name).on_hover_text(s.info().slides).clicked() {
+                for (i, e) in scenes::REGISTRY.iter().enumerate() {
+                    if ui.selectable_label(i == self.current, e.info.name).on_hover_text(e.info.slides).clicked() {
                         chosen = Some(i);
                     }
                 }
@@ -519,7 +535,7 @@ impl RotlabApp {
                     && i != self.current
                 {
                     let now = ui.input(|i| i.time);
-                    let name = self.scenes[i].info().name;
+                    let name = scenes::REGISTRY[i].info.name;
                     self.apply_state(&format!("scene={name}"), now);
                 }
                 // Actions flow after the scenes (and wrap with them), so nothing is ever drawn

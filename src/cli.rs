@@ -7,7 +7,8 @@
 //! Conventions in all output: column vectors, active rotations, Hamilton quaternions with the
 //! canonical sign, matrices row-major, angles in degrees (`°`) except `rotvec` (radians).
 
-mod batch;
+/// The streaming batch converter behind `convert -` (public for the fuzz target).
+pub mod batch;
 mod ops;
 
 use std::io::{self, BufRead, Write};

@@ -11,7 +11,7 @@ fn app(state: &str) -> RotlabApp {
 
 #[test]
 fn every_scene_round_trips_its_state() {
-    let names: Vec<&str> = rotlab::scenes::registry().iter().map(|s| s.info().name).collect();
+    let names: Vec<&str> = rotlab::scenes::names().collect();
     assert!(names.len() >= 4, "{names:?}");
     for s in names {
         let first = app(&format!("scene={s}")).state_string();
@@ -68,14 +68,14 @@ fn unknown_scene_falls_back_to_the_default_scene() {
         assert!(s.starts_with("scene=slerp"), "{state:?} opened {s}");
     }
     // The spec's list of scenes is the app's, in the same order.
-    let names: Vec<&str> = rotlab::scenes::registry().iter().map(|s| s.info().name).collect();
+    let names: Vec<&str> = rotlab::scenes::names().collect();
     assert_eq!(names, rotlab::spec::hash::SCENES);
 }
 
 /// Window resized to 0×0 or tiny, minimised, DPI changes: every scene keeps running, no panic.
 #[test]
 fn degenerate_windows_and_dpi_changes_never_panic() {
-    let names: Vec<&str> = rotlab::scenes::registry().iter().map(|s| s.info().name).collect();
+    let names: Vec<&str> = rotlab::scenes::names().collect();
     for name in names {
         let ctx = egui::Context::default();
         let mut app = RotlabApp::with_host(

@@ -504,7 +504,7 @@ fn same_state(a: &str, b: &str) -> bool {
 
 #[test]
 fn app_state_application_rejects_non_finite_values() {
-    let scenes: Vec<&str> = rotlab::scenes::registry().iter().map(|s| s.info().name).collect();
+    let scenes: Vec<&str> = rotlab::scenes::names().collect();
     let mut states = Vec::new();
     for scene in &scenes {
         for spec in EDGE_SPECS {

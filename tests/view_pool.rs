@@ -19,7 +19,7 @@ fn a_scene_tour_keeps_only_the_views_on_screen() {
     ctx.set_theme(egui::Theme::Light);
     let mut app =
         RotlabApp::with_host(&ctx, Box::new(StaticHost(String::new())), Some("vulkan".into()), Orbit::Interactive);
-    let names: Vec<&str> = rotlab::scenes::registry().iter().map(|s| s.info().name).collect();
+    let names: Vec<&str> = rotlab::scenes::names().collect();
     let windows = [
         OffscreenTarget::new(
             &gpu.device,

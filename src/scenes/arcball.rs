@@ -23,7 +23,7 @@ use egui::{Align2, Color32, FontId, Pos2, Rect, RichText, Ui, Vec2};
 use glam::{DQuat, DVec2, DVec3};
 use std::f64::consts::{FRAC_PI_2, TAU};
 
-static INFO: SceneInfo = SceneInfo {
+pub static INFO: SceneInfo = SceneInfo {
     name: "arcball",
     title: "Virtual trackballs: arcball and gltb.c",
     slides: "Quaternion Code (camera control, gltb.c)",

@@ -17,7 +17,7 @@ use crate::ui::{Theme, View};
 use egui::{Align2, FontId, Pos2, Rect, RichText, Ui, Vec2};
 use glam::{DQuat, DVec3};
 
-static INFO: SceneInfo = SceneInfo {
+pub static INFO: SceneInfo = SceneInfo {
     name: "axis-angle",
     title: "Axis-angle and Rodrigues' formula",
     slides: "Axis-angle Notation · Axis-angle Rotation (steps 1–3)",

@@ -14,7 +14,7 @@ use crate::ui::{Theme, View};
 use egui::{Align2, RichText, Ui, Vec2};
 use glam::{DQuat, DVec3};
 
-static INFO: SceneInfo = SceneInfo {
+pub static INFO: SceneInfo = SceneInfo {
     name: "euler",
     title: "Euler angles are not unique",
     slides: "Euler Angles (non-uniqueness) · Interpolation",

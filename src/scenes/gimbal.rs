@@ -13,7 +13,7 @@ use crate::ui::{Theme, View, viewport::Orbit};
 use egui::{Align2, Pos2, RichText, Ui, Vec2};
 use glam::{DQuat, DVec2, DVec3};
 
-static INFO: SceneInfo = SceneInfo {
+pub static INFO: SceneInfo = SceneInfo {
     name: "gimbal",
     title: "A gimbal, and gimbal lock",
     slides: "Euler Angles · Gimbal Lock · A Gimbal",

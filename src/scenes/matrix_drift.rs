@@ -22,7 +22,7 @@ use crate::ui::{Theme, View};
 use egui::{Align2, Color32, FontId, Pos2, Rect, RichText, Ui, Vec2};
 use glam::{DMat3, DMat4, DQuat, DVec3, Mat3};
 
-static INFO: SceneInfo = SceneInfo {
+pub static INFO: SceneInfo = SceneInfo {
     name: "matrix-drift",
     title: "Rotation matrices drift",
     slides: "Rotation Matrix (drift, Gram–Schmidt, interpolation)",

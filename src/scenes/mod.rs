@@ -96,20 +96,34 @@ pub fn describe_rotation(q: glam::DQuat) -> String {
     )
 }
 
+/// One registry line: a scene's description and how to build it. The app builds a scene only
+/// when it is first shown, so start-up (and the first frame) pays for one scene, not ten.
+pub struct Entry {
+    pub info: &'static SceneInfo,
+    pub make: fn() -> Box<dyn Scene>,
+}
+
+fn make<S: Scene + Default + 'static>() -> Box<dyn Scene> {
+    Box::new(S::default())
+}
+
 /// Every scene, in lecture order.
-pub fn registry() -> Vec<Box<dyn Scene>> {
-    vec![
-        Box::new(representations::Representations::default()),
-        Box::new(matrix_drift::MatrixDrift::default()),
-        Box::new(euler::Euler::default()),
-        Box::new(gimbal::Gimbal::default()),
-        Box::new(axis_angle::AxisAngle::default()),
-        Box::new(quaternion::Quaternion::default()),
-        Box::new(slerp::Slerp::default()),
-        Box::new(squad::Squad::default()),
-        Box::new(paths::Paths::default()),
-        Box::new(arcball::Arcball::default()),
-    ]
+pub static REGISTRY: &[Entry] = &[
+    Entry { info: &representations::INFO, make: make::<representations::Representations> },
+    Entry { info: &matrix_drift::INFO, make: make::<matrix_drift::MatrixDrift> },
+    Entry { info: &euler::INFO, make: make::<euler::Euler> },
+    Entry { info: &gimbal::INFO, make: make::<gimbal::Gimbal> },
+    Entry { info: &axis_angle::INFO, make: make::<axis_angle::AxisAngle> },
+    Entry { info: &quaternion::INFO, make: make::<quaternion::Quaternion> },
+    Entry { info: &slerp::INFO, make: make::<slerp::Slerp> },
+    Entry { info: &squad::INFO, make: make::<squad::Squad> },
+    Entry { info: &paths::INFO, make: make::<paths::Paths> },
+    Entry { info: &arcball::INFO, make: make::<arcball::Arcball> },
+];
+
+/// The scenes' URL names, in lecture order.
+pub fn names() -> impl Iterator<Item = &'static str> {
+    REGISTRY.iter().map(|e| e.info.name)
 }
 
 /// Reads a rotation key, reporting a bad value and keeping `default`.

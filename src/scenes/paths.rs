@@ -17,7 +17,7 @@ use crate::ui::{Theme, View};
 use egui::{Align2, FontId, Rect, RichText, Ui, Vec2};
 use glam::{DQuat, DVec3};
 
-static INFO: SceneInfo = SceneInfo {
+pub static INFO: SceneInfo = SceneInfo {
     name: "paths",
     title: "Quaternion (white) vs Euler (black)",
     slides: "Quaternion Interpolation (Figure 15.25)",

@@ -21,7 +21,7 @@ use crate::ui::{Theme, View};
 use egui::{Align2, Color32, FontId, Pos2, Rect, RichText, Ui, Vec2};
 use glam::{DQuat, DVec3};
 
-static INFO: SceneInfo = SceneInfo {
+pub static INFO: SceneInfo = SceneInfo {
     name: "quaternion",
     title: "Quaternions: half-angles, products, matrices",
     slides: "Quaternion · Quaternion Multiplication · Quaternion Example",

@@ -15,7 +15,7 @@ use crate::ui::{Theme, View};
 use egui::{Align2, RichText, Ui, Vec2};
 use glam::{DMat3, DMat4, DQuat, DVec3};
 
-static INFO: SceneInfo = SceneInfo {
+pub static INFO: SceneInfo = SceneInfo {
     name: "representations",
     title: "Four ways to write one rotation",
     slides: "Parameterizing Rotations · Representing 3 Rotational DOFs",

@@ -17,7 +17,7 @@ use crate::ui::{Theme, View};
 use egui::{Align2, Pos2, Rect, RichText, Ui, Vec2};
 use glam::{DQuat, DVec3};
 
-static INFO: SceneInfo = SceneInfo {
+pub static INFO: SceneInfo = SceneInfo {
     name: "slerp",
     title: "Slerp on the 4-D sphere of unit quaternions",
     slides: "Quaternion Interpolation · SLERP",

@@ -26,7 +26,7 @@ use crate::ui::{Theme, View};
 use egui::{Align2, FontId, Pos2, Rect, RichText, Ui, Vec2};
 use glam::{DQuat, DVec3};
 
-static INFO: SceneInfo = SceneInfo {
+pub static INFO: SceneInfo = SceneInfo {
     name: "squad",
     title: "Many keys: slerp, squad, spline, min-accel",
     slides: "To interpolate more than two points",
