@@ -10,7 +10,7 @@ use std::io::Cursor;
 use glam::DQuat;
 use proptest::prelude::*;
 use rotlab::app::{RotlabApp, StaticHost};
-use rotlab::math::{OrthoMethod, quat_mul, quat_normalize};
+use rotlab::math::{OrthoMethod, quat_normalize};
 use rotlab::spec::{
     FORMS, HashState, ParseOptions, ParsedRotation, parse_rotation, parse_rotation_list, parse_rotation_with,
 };
@@ -652,14 +652,14 @@ fn a_million_composed_small_rotations_stay_unit() {
     let (mut q, mut p) = (DQuat::IDENTITY, DQuat::IDENTITY);
     let (mut worst_q, mut worst_p): (f64, f64) = (0.0, 0.0);
     for _ in 0..N {
-        q = quat_normalize(quat_mul(step, q)).expect("stays non-zero");
-        p = quat_normalize(quat_mul(wobble, quat_mul(step, p))).expect("stays non-zero");
+        q = quat_normalize(step * q).expect("stays non-zero");
+        p = quat_normalize(wobble * (step * p)).expect("stays non-zero");
         assert!(q.is_finite() && p.is_finite());
         worst_q = worst_q.max((q.length() - 1.0).abs());
         worst_p = worst_p.max((p.length() - 1.0).abs());
     }
     assert!(worst_q < 1e-12 && worst_p < 1e-12, "|q| drifted by {worst_q:e}, {worst_p:e}");
     let expected = DQuat::from_axis_angle(axis, step_angle * f64::from(N));
-    let off = 2.0 * quat_mul(expected.conjugate(), q).w.abs().min(1.0).acos();
+    let off = 2.0 * (expected.conjugate() * q).w.abs().min(1.0).acos();
     assert!(off < 1e-6, "10⁶ steps drifted {off:e} rad from the closed form");
 }

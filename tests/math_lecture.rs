@@ -103,12 +103,12 @@ fn ry_pi_then_rz_pi_is_an_x_roll_of_pi() {
     // "Apply a then b" is b * a: y first, then z.
     let q = quat_compose(qy, qz);
     assert!(is_same_rotation(q, DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0), 1e-15));
-    assert!(is_same_rotation(quat_mul(qz, qy), q, 0.0));
+    assert!(is_same_rotation(qz * qy, q, 0.0));
     // The slide multiplies j * k = i directly; Hamilton: j k = i, k j = −i (same rotation).
     let j = DQuat::from_xyzw(0.0, 1.0, 0.0, 0.0);
     let k = DQuat::from_xyzw(0.0, 0.0, 1.0, 0.0);
-    assert_eq!(quat_mul(j, k), DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0));
-    assert_eq!(quat_mul(k, j), DQuat::from_xyzw(-1.0, 0.0, 0.0, 0.0));
+    assert_eq!(j * k, DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0));
+    assert_eq!(k * j, DQuat::from_xyzw(-1.0, 0.0, 0.0, 0.0));
     // Per convention: extrinsic xyz (0,180,180) applies y then z about fixed axes; intrinsic
     // YZ… applies y then z about moving axes, which here is the same x-roll.
     let ext = quat_from_euler(seq("xyz"), deg([0.0, 180.0, 180.0]));
@@ -182,12 +182,12 @@ fn quaternion_product_slide_formula() {
     let (va, vb) = (DVec3::new(a.x, a.y, a.z), DVec3::new(b.x, b.y, b.z));
     let v = a.w * vb + b.w * va + va.cross(vb);
     let w = a.w * b.w - va.dot(vb);
-    let p = quat_mul(a, b);
+    let p = a * b;
     assert!(close3(DVec3::new(p.x, p.y, p.z), v, 1e-15));
     assert!((p.w - w).abs() < 1e-15);
     // glam agrees (Hamilton).
     let g = a * b;
-    assert!((quat_norm(quat_add(g, quat_neg(p)))) < 1e-15);
+    assert!(quat_norm(g - p) < 1e-15);
 }
 
 #[test]
@@ -248,14 +248,14 @@ fn exp_log_inverse_and_angle_between() {
     assert!((DVec3::new(l.x, l.y, l.z).length() - 0.617).abs() < 1e-12);
     assert!(is_same_rotation(quat_exp(l), q, 1e-15));
     let inv = quat_inverse(q).unwrap();
-    assert!(is_same_rotation(quat_mul(q, inv), DQuat::IDENTITY, 1e-15));
+    assert!(is_same_rotation(q * inv, DQuat::IDENTITY, 1e-15));
     assert!(quat_inverse(DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0)).is_none());
     assert!((quat_angle_between(DQuat::IDENTITY, q) - 1.234).abs() < 1e-14);
-    assert!(quat_angle_between(q, quat_neg(q)) < 1e-15);
+    assert!(quat_angle_between(q, -q) < 1e-15);
     // Non-unit inverse.
     let p = DQuat::from_xyzw(1.0, 2.0, 3.0, 4.0);
     let pi = quat_inverse(p).unwrap();
-    assert!(is_same_rotation(quat_mul(p, pi), DQuat::IDENTITY, 1e-15));
+    assert!(is_same_rotation(p * pi, DQuat::IDENTITY, 1e-15));
     // pow: half the angle.
     assert!((quat_rotation_angle(quat_pow(q, 0.5)) - 0.617).abs() < 1e-14);
 }

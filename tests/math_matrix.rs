@@ -152,7 +152,7 @@ fn arcball_is_twice_the_arc_and_path_independent() {
     assert!((aa.axis + DVec3::X).length() < 1e-12);
     // Path independence: a → b → c equals a → c.
     let (a, b, c) = (DVec2::new(-0.3, 0.2), DVec2::new(0.4, -0.1), DVec2::new(0.1, 0.6));
-    let two = quat_mul(quat_from_arcball_drag(b, c), quat_from_arcball_drag(a, b));
+    let two = quat_from_arcball_drag(b, c) * quat_from_arcball_drag(a, b);
     // Not equal in general for rotations of the sphere points… but the arcball maps the
     // composed drag onto a rotation taking p(a) toward p(c):
     let pa = sphere_point_from_screen_arcball(a);
@@ -198,22 +198,22 @@ fn squad_control_points_follow_the_spec() {
         DQuat::IDENTITY,
         quat_from_axis_angle(DVec3::Z, 1.0).unwrap(),
         // Deliberately on the far sheet: the chain gets sign-aligned.
-        quat_neg(quat_from_euler(EulerSeq::from_name("xyz").unwrap(), [0.5, 0.2, 1.4])),
+        (-quat_from_euler(EulerSeq::from_name("xyz").unwrap(), [0.5, 0.2, 1.4])),
         quat_from_axis_angle(DVec3::X, 0.3).unwrap(),
     ];
     let sq = SquadSpline::new(&keys).unwrap();
     for w in sq.keys.windows(2) {
-        assert!(quat_dot(w[0], w[1]) >= 0.0);
+        assert!(w[0].dot(w[1]) >= 0.0);
     }
     assert_eq!(sq.controls[0], sq.keys[0]);
     assert_eq!(sq.controls[3], sq.keys[3]);
     for i in 1..3 {
         let q = sq.keys[i];
-        let inv = quat_conjugate(q);
-        let a = quat_log(quat_mul(inv, sq.keys[i + 1])).unwrap();
-        let b = quat_log(quat_mul(inv, sq.keys[i - 1])).unwrap();
-        let s = quat_mul(q, quat_exp(quat_scale(quat_add(a, b), -0.25)));
-        assert!(quat_norm(quat_add(s, quat_neg(sq.controls[i]))) < 1e-15);
+        let inv = q.conjugate();
+        let a = quat_log(inv * sq.keys[i + 1]).unwrap();
+        let b = quat_log(inv * sq.keys[i - 1]).unwrap();
+        let s = q * quat_exp((a + b) * -0.25);
+        assert!(quat_norm(s + (-sq.controls[i])) < 1e-15);
     }
     // Keys at t = i/(K−1).
     for (i, k) in keys.iter().enumerate() {

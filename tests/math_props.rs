@@ -157,22 +157,22 @@ proptest! {
 
     #[test]
     fn algebra_identities(a in any_quat(), b in any_quat()) {
-        let ab = quat_mul(a, b);
+        let ab = a * b;
         prop_assert!(is_unit_quat(ab, 1e-14));
         // R(ab) = R(a) R(b).
         let m = matrix_from_quat(a) * matrix_from_quat(b);
         prop_assert!(frobenius_norm(m - matrix_from_quat(ab)) < 1e-13);
         // (ab)* = b* a*.
-        let l = quat_conjugate(ab);
-        let r = quat_mul(quat_conjugate(b), quat_conjugate(a));
-        prop_assert!(quat_norm(quat_add(l, quat_neg(r))) < 1e-14);
+        let l = ab.conjugate();
+        let r = b.conjugate() * a.conjugate();
+        prop_assert!(quat_norm(l + (-r)) < 1e-14);
         // exp(log q) = q for w ≥ 0.
         let c = to_canonical(a);
         prop_assert!(same(quat_exp(quat_log(c).unwrap()), c));
         // Angle between is a metric-ish: symmetric, zero on itself, sign-blind.
         let d1 = quat_angle_between(a, b);
         prop_assert!((d1 - quat_angle_between(b, a)).abs() < 1e-12);
-        prop_assert!((d1 - quat_angle_between(a, quat_neg(b))).abs() < 1e-12);
+        prop_assert!((d1 - quat_angle_between(a, -b)).abs() < 1e-12);
         prop_assert!((0.0..=PI + 1e-15).contains(&d1));
         // Canonical form is the same rotation.
         prop_assert!(is_canonical(to_canonical(a)) && same(to_canonical(a), a));
@@ -185,7 +185,7 @@ proptest! {
             let q = f(t);
             prop_assert!(is_unit_quat(q, 1e-14));
             prop_assert!(same(f(0.0), a));
-            prop_assert!(same(f(1.0), b) || (long && same(a, b)) || same(f(1.0), quat_neg(b)));
+            prop_assert!(same(f(1.0), b) || (long && same(a, b)) || same(f(1.0), -b));
             let path = RotationPath::from_two(InterpMethod::Slerp, a, b, long).unwrap();
             let analytic = path.angular_speed(t);
             let numeric = angular_speed_numeric(f, t);
@@ -216,7 +216,7 @@ proptest! {
 
     #[test]
     fn nlerp_and_lerp_speeds_match_numeric(a in random_quat(), b in random_quat(), t in 0.01f64..0.99) {
-        prop_assume!(quat_dot(a, b).abs() > 0.05);
+        prop_assume!(a.dot(b).abs() > 0.05);
         let p = RotationPath::from_two(InterpMethod::Nlerp, a, b, false).unwrap();
         let n = angular_speed_numeric(|u| p.eval(u), t);
         prop_assert!((p.angular_speed(t) - n).abs() < 1e-5 * (1.0 + n));
@@ -254,7 +254,7 @@ proptest! {
         let h = 1e-6;
         let omega = |q0: DQuat, q1: DQuat| -> DVec3 {
             // ω ≈ 2 log(q1 q0*) / h (world frame), sign-aligned.
-            let d = quat_mul(align_sign(q0, q1), quat_conjugate(q0));
+            let d = align_sign(q0, q1) * q0.conjugate();
             let l = quat_log(to_canonical(d)).unwrap();
             DVec3::new(l.x, l.y, l.z) * (2.0 / h)
         };
@@ -299,7 +299,7 @@ proptest! {
         let arc = s0.dot(s1).clamp(-1.0, 1.0).acos();
         prop_assert!((quat_rotation_angle(a) - (2.0 * arc).min(TAU - 2.0 * arc)).abs() < 1e-6);
         let back = quat_from_arcball_drag(p1, p0);
-        prop_assert!(same(quat_mul(back, a), DQuat::IDENTITY));
+        prop_assert!(same(back * a, DQuat::IDENTITY));
         let g = quat_from_gltb_drag(p0, p1);
         prop_assert!(is_unit_quat(g, 1e-14));
     }

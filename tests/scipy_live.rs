@@ -196,7 +196,7 @@ fn inverse_and_apply_match_scipy() {
     let vl: Vec<[f64; 3]> = vs.iter().map(|v| v.to_array()).collect();
     let Some(s) = scipy(json!({"op": "inv_apply", "xyzw": list, "v": vl})) else { return };
     for i in 0..qs.len() {
-        assert!(quat_diff(quat_conjugate(qs[i]), xyzw(&s["inv"][i])) <= 1e-15);
+        assert!(quat_diff(qs[i].conjugate(), xyzw(&s["inv"][i])) <= 1e-15);
         let got = qs[i] * vs[i];
         let want: Vec<f64> = s["applied"][i].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
         assert!((got - DVec3::new(want[0], want[1], want[2])).length() <= 1e-10, "{i}");

@@ -85,7 +85,7 @@ fn ordering_duplicates_setters() {
     assert_eq!(h.issues.len(), 2, "{:?}", h.issues);
     h.set_f64("t", 0.123_456_789);
     h.set_bool("embed", true);
-    h.set_quat("rot", quat_neg(DQuat::IDENTITY));
+    h.set_quat("rot", -DQuat::IDENTITY);
     assert_eq!(h.to_hash_string(), "scene=gimbal&t=0.123457&flag=&embed=1&rot=wxyz:1,0,0,0");
     assert_eq!(h.remove("flag").as_deref(), Some(""));
     assert_eq!(h.len(), 4);

@@ -166,7 +166,7 @@ fn number_printer() {
 fn spec_printers() {
     let q = quat_from_euler_deg(EulerSeq::from_name("XYZ").unwrap(), [90.0, 90.0, 0.0]);
     assert_eq!(format_quat_spec(q), "wxyz:0.5,0.5,0.5,0.5");
-    assert_eq!(format_quat_spec(quat_neg(q)), "wxyz:0.5,0.5,0.5,0.5");
+    assert_eq!(format_quat_spec(-q), "wxyz:0.5,0.5,0.5,0.5");
     assert_eq!(format_quat_spec(DQuat::from_xyzw(0.0, -1.0, 0.0, 1e-17)), "wxyz:0,0,1,0");
     assert_eq!(format_quat_spec(DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0)), "wxyz:1,0,0,0");
     assert_eq!(format_euler_spec(EulerSeq::from_name("zxy").unwrap(), [90.0, 45.0, -45.0]), "euler:zxy:90,45,-45");

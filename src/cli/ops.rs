@@ -7,7 +7,7 @@ use std::io::{BufRead, Write};
 use glam::DVec3;
 
 use super::{CliError, OutArgs, parse_all, print_result};
-use crate::math::{align_vectors, quat_conjugate, quat_mean};
+use crate::math::{align_vectors, quat_mean};
 use crate::spec::{ParseOptions, excerpt, parse_number_lazy, parse_rotation_with};
 
 /// Longest list of rotations `mean -` reads from stdin (each is 32 bytes: 32 MB at most).
@@ -47,7 +47,7 @@ fn parse_vectors(s: &str, name: char) -> Result<Vec<DVec3>, CliError> {
 pub(super) fn inverse(spec: &str, o: &OutArgs, out: &mut dyn Write, err: &mut dyn Write) -> Result<(), CliError> {
     let output = o.output()?;
     let p = parse_rotation_with(spec, &ParseOptions::default())?;
-    print_result(spec, quat_conjugate(p.quat), &p.warnings, &output, &[], out, err)
+    print_result(spec, p.quat.conjugate(), &p.warnings, &output, &[], out, err)
 }
 
 /// `rotlab apply SPEC X,Y,Z`: the rotated vector `R v`.

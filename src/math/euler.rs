@@ -19,7 +19,7 @@ use std::fmt;
 use glam::DQuat;
 
 use super::matrix::quat_from_matrix;
-use super::quat::{is_same_rotation, quat_dot, quat_from_elementary, quat_mul, quat_normalize, to_canonical};
+use super::quat::{is_same_rotation, quat_from_elementary, quat_normalize, to_canonical};
 
 /// Gimbal-lock tolerance in radians on the middle angle's distance from its singular value:
 /// `4 ε ≈ 8.9e-16` rad. Below it the half-angle difference (or sum) of the first and third
@@ -232,7 +232,7 @@ pub fn quat_from_euler(seq: EulerSeq, angles: [f64; 3]) -> DQuat {
     let q1 = quat_from_elementary(ax[0], angles[0]);
     let q2 = quat_from_elementary(ax[1], angles[1]);
     let q3 = quat_from_elementary(ax[2], angles[2]);
-    if seq.is_intrinsic() { quat_mul(quat_mul(q1, q2), q3) } else { quat_mul(quat_mul(q3, q2), q1) }
+    if seq.is_intrinsic() { (q1 * q2) * q3 } else { (q3 * q2) * q1 }
 }
 
 /// [`quat_from_euler`] with angles in degrees.
@@ -334,8 +334,8 @@ pub fn euler_lock_family(seq: EulerSeq, q: DQuat, first: f64) -> Option<[f64; 3]
     // Either third = a0 − first (sum conserved) or third = first − a0 (difference conserved).
     let c1 = [first, mid, wrap_angle(a0 - first)];
     let c2 = [first, mid, wrap_angle(first - a0)];
-    let d1 = quat_dot(quat_from_euler(seq, c1), qn).abs();
-    let d2 = quat_dot(quat_from_euler(seq, c2), qn).abs();
+    let d1 = quat_from_euler(seq, c1).dot(qn).abs();
+    let d2 = quat_from_euler(seq, c2).dot(qn).abs();
     Some(if d1 >= d2 { c1 } else { c2 })
 }
 

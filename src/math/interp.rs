@@ -13,10 +13,7 @@ use glam::{DMat3, DQuat, DVec3};
 
 use super::euler::{EulerSeq, quat_from_euler};
 use super::matrix::matrix_from_elementary;
-use super::quat::{
-    quat_add, quat_angle_between, quat_conjugate, quat_dot, quat_exp, quat_log, quat_mul, quat_neg, quat_norm,
-    quat_normalize, quat_scale,
-};
+use super::quat::{quat_angle_between, quat_exp, quat_log, quat_norm, quat_normalize};
 use super::spline::{MinAccelSpline, RotationSpline, SplineError, check_times, locate};
 
 /// Interpolation methods offered by the CLI and scenes.
@@ -206,7 +203,7 @@ impl QJet {
 
     /// Conjugate.
     pub fn conj(self) -> QJet {
-        QJet { v: quat_conjugate(self.v), d1: quat_conjugate(self.d1), d2: quat_conjugate(self.d2) }
+        QJet { v: self.v.conjugate(), d1: self.d1.conjugate(), d2: self.d2.conjugate() }
     }
 
     /// `self / |self|`; non-finite where `|self| = 0`.
@@ -244,9 +241,8 @@ impl QJet {
     /// `dω/dt = 2 vec(q'' q* + q' q*')` (per unit t²) of a unit path.
     pub fn motion(self) -> Motion {
         let vec = |q: DQuat| DVec3::new(q.x, q.y, q.z) * 2.0;
-        let omega = vec(quat_mul(self.d1, quat_conjugate(self.v)));
-        let alpha =
-            vec(quat_add(quat_mul(self.d2, quat_conjugate(self.v)), quat_mul(self.d1, quat_conjugate(self.d1))));
+        let omega = vec(self.d1 * self.v.conjugate());
+        let alpha = vec(self.d2 * self.v.conjugate() + self.d1 * self.d1.conjugate());
         Motion { quat: self.v, omega, alpha }
     }
 }
@@ -255,11 +251,11 @@ impl std::ops::Mul for QJet {
     type Output = QJet;
     /// Hamilton product (product rule).
     fn mul(self, o: QJet) -> QJet {
-        let m = quat_mul;
+        let m = |a: DQuat, b: DQuat| a * b;
         QJet {
             v: m(self.v, o.v),
-            d1: quat_add(m(self.d1, o.v), m(self.v, o.d1)),
-            d2: quat_add(quat_add(m(self.d2, o.v), quat_scale(m(self.d1, o.d1), 2.0)), m(self.v, o.d2)),
+            d1: m(self.d1, o.v) + m(self.v, o.d1),
+            d2: m(self.d2, o.v) + m(self.d1, o.d1) * 2.0 + m(self.v, o.d2),
         }
     }
 }
@@ -324,17 +320,17 @@ fn euler_jet(seq: EulerSeq, a: [Jet; 3]) -> QJet {
 
 /// `b` or `−b`, whichever is on the same hemisphere as `a` (`a·b ≥ 0`): the short way.
 pub fn align_sign(a: DQuat, b: DQuat) -> DQuat {
-    if quat_dot(a, b) < 0.0 { quat_neg(b) } else { b }
+    if a.dot(b) < 0.0 { -b } else { b }
 }
 
 /// `b` or `−b`, whichever makes `a·b ≤ 0`: the long way (through `−q1`).
 pub fn align_sign_long(a: DQuat, b: DQuat) -> DQuat {
-    if quat_dot(a, b) >= 0.0 { quat_neg(b) } else { b }
+    if a.dot(b) >= 0.0 { -b } else { b }
 }
 
 /// Raw chord `(1−t) a + t b` in R⁴ (no normalization, no sign alignment).
 pub fn lerp_quat(a: DQuat, b: DQuat, t: f64) -> DQuat {
-    quat_add(quat_scale(a, 1.0 - t), quat_scale(b, t))
+    a * (1.0 - t) + b * t
 }
 
 /// Normalized chord between `a` and the short-way sign of `b`.
@@ -346,8 +342,8 @@ pub fn nlerp(a: DQuat, b: DQuat, t: f64) -> DQuat {
 /// Half the S³ arc between unit `a` and `b`: the angle `Ω ∈ [0, π]` with `cos Ω = a·b`
 /// (robust form `2 atan2(|a−b|, |a+b|)`).
 pub fn s3_angle(a: DQuat, b: DQuat) -> f64 {
-    let d = quat_norm(quat_add(a, quat_neg(b)));
-    let s = quat_norm(quat_add(a, b));
+    let d = quat_norm(a - b);
+    let s = quat_norm(a + b);
     2.0 * d.atan2(s)
 }
 
@@ -362,10 +358,10 @@ fn perpendicular(a: DQuat) -> DQuat {
 /// (unit to rounding) for `Ω → 0` and `Ω → π`. For exactly antipodal `b = −a` it turns through a
 /// fixed perpendicular direction (a 360° rotation). Inputs should be unit.
 pub fn slerp_raw(a: DQuat, b: DQuat, t: f64) -> DQuat {
-    let d = quat_dot(a, b);
-    let perp = quat_add(b, quat_scale(a, -d));
+    let d = a.dot(b);
+    let perp = b - a * d;
     // A second Gram–Schmidt pass removes the rounding left along `a`.
-    let perp = quat_add(perp, quat_scale(a, -quat_dot(perp, a)));
+    let perp = perp - a * perp.dot(a);
     let pn = quat_norm(perp);
     if pn.is_nan() || pn <= 1e-12 {
         if d >= 0.0 {
@@ -375,32 +371,32 @@ pub fn slerp_raw(a: DQuat, b: DQuat, t: f64) -> DQuat {
         // Antipodal: any great circle works; take a fixed perpendicular.
         let p = perpendicular(a);
         let (s, c) = (t * PI).sin_cos();
-        return quat_add(quat_scale(a, c), quat_scale(p, s));
+        return (a * c) + (p * s);
     }
     let om = pn.atan2(d);
-    let u = quat_scale(perp, 1.0 / pn);
+    let u = perp * (1.0 / pn);
     let (s, c) = (t * om).sin_cos();
-    quat_add(quat_scale(a, c), quat_scale(u, s))
+    (a * c) + (u * s)
 }
 
 /// `Ω vec(û a*)` for [`slerp_raw`]`(a, b, ·)`: half its (constant) world angular velocity per
 /// unit t, from the same Gram–Schmidt frame (`û` the unit tangent at `a`, `Ω` the S³ arc).
 fn slerp_velocity(a: DQuat, b: DQuat) -> DVec3 {
-    let d = quat_dot(a, b);
-    let perp = quat_add(b, quat_scale(a, -d));
-    let perp = quat_add(perp, quat_scale(a, -quat_dot(perp, a)));
+    let d = a.dot(b);
+    let perp = b - a * d;
+    let perp = perp - a * perp.dot(a);
     let pn = quat_norm(perp);
     let (om, u) = if pn.is_nan() || pn <= 1e-12 {
         if d >= 0.0 {
             // The chord: Ω û ≈ b − a.
-            (1.0, quat_add(b, quat_neg(a)))
+            (1.0, b - a)
         } else {
             (PI, perpendicular(a))
         }
     } else {
-        (pn.atan2(d), quat_scale(perp, 1.0 / pn))
+        (pn.atan2(d), (perp * (1.0 / pn)))
     };
-    let v = quat_mul(u, quat_conjugate(a));
+    let v = u * a.conjugate();
     DVec3::new(v.x, v.y, v.z) * om
 }
 
@@ -553,11 +549,11 @@ impl SquadSpline {
                 s.push(q[i]);
                 continue;
             }
-            let inv = quat_conjugate(q[i]);
-            let l1 = quat_log(quat_mul(inv, q[i + 1])).unwrap_or(DQuat::from_xyzw(0., 0., 0., 0.));
-            let l0 = quat_log(quat_mul(inv, q[i - 1])).unwrap_or(DQuat::from_xyzw(0., 0., 0., 0.));
-            let e = quat_exp(quat_scale(quat_add(l1, l0), -0.25));
-            s.push(quat_mul(q[i], e));
+            let inv = q[i].conjugate();
+            let l1 = quat_log(inv * q[i + 1]).unwrap_or(DQuat::from_xyzw(0., 0., 0., 0.));
+            let l0 = quat_log(inv * q[i - 1]).unwrap_or(DQuat::from_xyzw(0., 0., 0., 0.));
+            let e = quat_exp((l1 + l0) * -0.25);
+            s.push(q[i] * e);
         }
         Some(SquadSpline { keys: q, controls: s })
     }
@@ -610,7 +606,7 @@ pub fn squad_segment(q0: DQuat, q1: DQuat, s0: DQuat, s1: DQuat, h: f64) -> DQua
 pub fn angular_speed_numeric(f: impl Fn(f64) -> DQuat, t: f64) -> f64 {
     let q = f(t);
     let d = derivative4(&f, t, 1e-4, 0.0, 1.0);
-    2.0 * quat_norm(quat_add(d, quat_scale(q, -quat_dot(q, d))))
+    2.0 * quat_norm(d - q * q.dot(d))
 }
 
 /// 4th-order finite-difference derivative in R⁴ of `f` at `t` with step `h`, staying inside
@@ -622,9 +618,9 @@ fn derivative4(f: &dyn Fn(f64) -> DQuat, t: f64, h: f64, lo: f64, hi: f64) -> DQ
         let mut acc = DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0);
         for &(k, c) in terms {
             let p = if k == 0.0 { q } else { at(k) };
-            acc = quat_add(acc, quat_scale(p, c));
+            acc += p * c;
         }
-        quat_scale(acc, 1.0 / (12.0 * h))
+        acc * (1.0 / (12.0 * h))
     };
     if t - 2.0 * h >= lo && t + 2.0 * h <= hi {
         comb(&[(-2.0, 1.0), (-1.0, -8.0), (1.0, 8.0), (2.0, -1.0)])
@@ -815,8 +811,8 @@ impl RotationPath {
                     let inf = DVec3::splat(f64::INFINITY);
                     return Motion { quat: p, omega: inf, alpha: inf };
                 }
-                let d = quat_add(*b, quat_neg(*a));
-                let pj = QJet { v: p, d1: quat_scale(d, u.d1), d2: quat_scale(d, u.d2) };
+                let d = *b - *a;
+                let pj = QJet { v: p, d1: (d * u.d1), d2: (d * u.d2) };
                 pj.normalize().motion()
             }
             RotationPath::Slerp { a, b } => {

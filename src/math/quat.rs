@@ -2,7 +2,8 @@
 //!
 //! Conventions: right-handed frame, column vectors, **active** rotations `v' = q v q*`.
 //! A [`DQuat`] stores `(x, y, z, w)`; `w` is the scalar part. "Apply `a` then `b`" is
-//! `b * a` ([`quat_compose`]). Angles are radians.
+//! `b * a` ([`quat_compose`]; glam's `*` is the Hamilton product `a * b`, `ij = k`, and
+//! `+`, `-`, `* f64`, `dot`, `conjugate` are its R⁴ operations, used as they are). Angles are radians.
 
 use glam::{DQuat, DVec3};
 
@@ -19,40 +20,19 @@ pub fn sinc(x: f64) -> f64 {
     }
 }
 
-/// Hamilton product `a * b` (`ij = k`); as rotations: apply `b` first, then `a`.
-pub fn quat_mul(a: DQuat, b: DQuat) -> DQuat {
-    DQuat::from_xyzw(
-        a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-        a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
-        a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w,
-        a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
-    )
-}
-
 /// "Apply `first`, then `second`": returns `second * first` (active, column-vector order).
 pub fn quat_compose(first: DQuat, second: DQuat) -> DQuat {
-    quat_mul(second, first)
-}
-
-/// Conjugate `q* = (w, −x, −y, −z)`; for a unit quaternion the inverse rotation.
-pub fn quat_conjugate(q: DQuat) -> DQuat {
-    DQuat::from_xyzw(-q.x, -q.y, -q.z, q.w)
+    second * first
 }
 
 /// Multiplicative inverse `q* / |q|²`; `None` if `|q| < 1e-12`.
 pub fn quat_inverse(q: DQuat) -> Option<DQuat> {
-    let n2 = quat_dot(q, q);
+    let n2 = q.dot(q);
     if n2.sqrt() < ZERO_NORM_TOL || !n2.is_finite() {
         return None;
     }
-    let c = quat_conjugate(q);
+    let c = q.conjugate();
     Some(DQuat::from_xyzw(c.x / n2, c.y / n2, c.z / n2, c.w / n2))
-}
-
-/// 4-D dot product `a·b = aw bw + ax bx + ay by + az bz` (cos of the half-angle on S³ for unit
-/// quaternions).
-pub fn quat_dot(a: DQuat, b: DQuat) -> f64 {
-    a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z
 }
 
 /// Euclidean norm `|q|` in R⁴.
@@ -63,7 +43,7 @@ pub fn quat_norm(q: DQuat) -> f64 {
         return if m == 0.0 { 0.0 } else { f64::INFINITY };
     }
     let s = DQuat::from_xyzw(q.x / m, q.y / m, q.z / m, q.w / m);
-    m * quat_dot(s, s).sqrt()
+    m * s.dot(s).sqrt()
 }
 
 /// `q / |q|`, or `None` when `|q| < 1e-12` or not finite.
@@ -75,26 +55,11 @@ pub fn quat_normalize(q: DQuat) -> Option<DQuat> {
     // Divide by the largest component first: finite for any finite input (and 1/m would
     // overflow for subnormal m).
     let s = DQuat::from_xyzw(q.x / m, q.y / m, q.z / m, q.w / m);
-    let ns = quat_dot(s, s).sqrt();
+    let ns = s.dot(s).sqrt();
     if m * ns < ZERO_NORM_TOL {
         return None;
     }
-    Some(quat_scale(s, 1.0 / ns))
-}
-
-/// Scales all four components by `s`.
-pub fn quat_scale(q: DQuat, s: f64) -> DQuat {
-    DQuat::from_xyzw(q.x * s, q.y * s, q.z * s, q.w * s)
-}
-
-/// Component-wise sum in R⁴.
-pub fn quat_add(a: DQuat, b: DQuat) -> DQuat {
-    DQuat::from_xyzw(a.x + b.x, a.y + b.y, a.z + b.z, a.w + b.w)
-}
-
-/// `−q` (same rotation, other sheet of the double cover).
-pub fn quat_neg(q: DQuat) -> DQuat {
-    quat_scale(q, -1.0)
+    Some(s * (1.0 / ns))
 }
 
 /// Quaternion exponential of a general quaternion `(w, v)`:
@@ -126,7 +91,7 @@ pub fn quat_log(q: DQuat) -> Option<DQuat> {
 /// `q^t = exp(t log q)` for a unit quaternion (rotation angle scaled by `t`).
 pub fn quat_pow(q: DQuat, t: f64) -> DQuat {
     match quat_log(q) {
-        Some(l) => quat_exp(quat_scale(l, t)),
+        Some(l) => quat_exp(l * t),
         None => DQuat::IDENTITY,
     }
 }
@@ -134,7 +99,7 @@ pub fn quat_pow(q: DQuat, t: f64) -> DQuat {
 /// Angle in radians, in `[0, π]`, of the rotation `a⁻¹ b` (the rotation distance; `q` and `−q`
 /// are at distance 0). Robust for nearby and for antipodal inputs (uses `atan2`).
 pub fn quat_angle_between(a: DQuat, b: DQuat) -> f64 {
-    let d = quat_mul(quat_conjugate(a), b);
+    let d = a.conjugate() * b;
     let v = DVec3::new(d.x, d.y, d.z).length();
     2.0 * v.atan2(d.w.abs())
 }
@@ -165,7 +130,7 @@ pub fn to_canonical(q: DQuat) -> DQuat {
     } else {
         q.z < 0.0
     };
-    let q = if flip { quat_neg(q) } else { q };
+    let q = if flip { -q } else { q };
     // `x + 0.0` turns -0.0 into +0.0 and leaves every other value unchanged.
     DQuat::from_xyzw(q.x + 0.0, q.y + 0.0, q.z + 0.0, q.w + 0.0)
 }
@@ -192,8 +157,8 @@ pub fn is_unit_quat(q: DQuat, tol: f64) -> bool {
 /// True when `a` and `b` are the same rotation within `tol` (compares up to sign:
 /// `min(|a − b|, |a + b|) ≤ tol` in R⁴).
 pub fn is_same_rotation(a: DQuat, b: DQuat, tol: f64) -> bool {
-    let d1 = quat_norm(quat_add(a, quat_neg(b)));
-    let d2 = quat_norm(quat_add(a, b));
+    let d1 = quat_norm(a - b);
+    let d2 = quat_norm(a + b);
     d1.min(d2) <= tol
 }
 

@@ -20,7 +20,7 @@ use glam::{DMat3, DQuat, DVec3};
 use super::axis_angle::{quat_from_rotvec, rotvec_from_quat};
 use super::interp::Motion;
 use super::matrix::skew;
-use super::quat::{quat_conjugate, quat_mul, quat_normalize};
+use super::quat::quat_normalize;
 
 /// Why a spline could not be built.
 #[derive(Clone, Debug, PartialEq)]
@@ -94,7 +94,7 @@ pub fn locate(times: &[f64], t: f64) -> (usize, f64) {
 /// Rotation vector of `aᵀb` (radians, the short way); below 1e-15 rad, rounding of equal keys,
 /// exactly zero.
 fn relative_rotvec(a: DQuat, b: DQuat) -> DVec3 {
-    let r = rotvec_from_quat(quat_mul(quat_conjugate(a), b));
+    let r = rotvec_from_quat(a.conjugate() * b);
     if r.length() < 1e-15 { DVec3::ZERO } else { r }
 }
 
@@ -392,7 +392,7 @@ impl RotationSpline {
         let (i, tau) = self.segment_of(t);
         let [c3, c2, c1] = self.coeffs[i];
         let r = ((c3 * tau + c2) * tau + c1) * tau;
-        quat_mul(self.keys[i], exp_rotvec(r))
+        self.keys[i] * exp_rotvec(r)
     }
 
     /// scipy's `spline(t, 1)` and `spline(t, 2)`: body-frame angular rate (rad per unit t) and
@@ -406,7 +406,7 @@ impl RotationSpline {
     /// at `t`; `ω_world = R ω_b`, and `dω_world/dt = R dω_b/dt` because `ω_b × ω_b = 0`.
     pub fn motion(&self, t: f64) -> Motion {
         let (i, r, rd, rdd) = self.local(t);
-        let q = quat_mul(self.keys[i], exp_rotvec(r));
+        let q = self.keys[i] * exp_rotvec(r);
         let wb = jr_apply(r, rd);
         let ab = jr_apply(r, rdd) + accel_nonlinear(r, rd);
         Motion { quat: q, omega: q * wb, alpha: q * ab }
@@ -699,7 +699,7 @@ fn gauss_newton(ts: &[f64], q: &mut [DQuat], fixed: &[bool], opts: &MinAccelOpti
                         return q[j];
                     }
                     let d = DVec3::new(step[3 * j], step[3 * j + 1], step[3 * j + 2]) * scale;
-                    quat_mul(q[j], quat_from_rotvec(d).unwrap_or(DQuat::IDENTITY)).normalize()
+                    (q[j] * quat_from_rotvec(d).unwrap_or(DQuat::IDENTITY)).normalize()
                 })
                 .collect();
             let (p2, e2) = chords_and_energy(ts, &trial);

@@ -776,7 +776,7 @@ mod tests {
             assert!((signed_rotation_angle(DQuat::IDENTITY, q) - 2.0 * arc).abs() < 1e-9);
             // Path independence: via any middle point, the same rotation.
             let m = DVec2::new(next(), next()) * 0.7;
-            let via = math::quat_mul(math::quat_from_arcball_drag(m, p1), math::quat_from_arcball_drag(p0, m));
+            let via = math::quat_from_arcball_drag(m, p1) * math::quat_from_arcball_drag(p0, m);
             assert!(math::is_same_rotation(via, q, 1e-12));
         }
     }

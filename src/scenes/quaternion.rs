@@ -332,7 +332,7 @@ impl Default for Quaternion {
 impl Quaternion {
     /// The slide's written product `q1 * q2`.
     fn slide_product(&self) -> DQuat {
-        math::quat_mul(self.q1, self.q2)
+        self.q1 * self.q2
     }
 
     /// "Apply q1, then q2": `q2 * q1` (the spec's convention), what the object shows.
@@ -465,7 +465,7 @@ impl Quaternion {
                 let half = 0.5 * h.theta;
                 let neg = -q1;
                 let xyzw = format!("[{}, {}, {}, {}]", num(q1.x), num(q1.y), num(q1.z), num(q1.w));
-                let norm2 = num(math::quat_dot(q1, q1));
+                let norm2 = num(q1.dot(q1));
                 let mut out = if compact {
                     vec![
                         swatch_line(format!("q1 = (s, v) = ({}, {})", num(q1.w), vec3(q1.xyz())), theme.key_start()),
@@ -887,12 +887,12 @@ mod tests {
     }
 
     #[test]
-    fn product_term_by_term_is_the_math_cores_quat_mul() {
+    fn product_term_by_term_is_the_hamilton_product() {
         let qs = quats(64);
         for a in &qs {
             for b in qs.iter().take(16) {
                 let t = ProductTerms::new(*a, *b);
-                assert!(math::quat_norm(t.quat() - math::quat_mul(*a, *b)) < 1e-14);
+                assert!(math::quat_norm(t.quat() - *a * *b) < 1e-14);
             }
         }
     }
@@ -1020,10 +1020,7 @@ mod tests {
         assert_eq!((p2.q1, p2.q2, p2.current_preset()), (p.q1, p.q2, Some(Preset::ZThenY)));
         // keys= sets both.
         let k = scene("keys=wxyz:0,0,0,1;wxyz:0,1,0,0");
-        assert_eq!(
-            k.applied(),
-            math::quat_mul(DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0), DQuat::from_xyzw(0.0, 0.0, 1.0, 0.0))
-        );
+        assert_eq!(k.applied(), (DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0) * DQuat::from_xyzw(0.0, 0.0, 1.0, 0.0)));
     }
 
     #[test]
