@@ -1,5 +1,6 @@
 //! The `rotlab` CLI end to end: golden JSON (re-bless with `UPDATE_GOLDEN=1`), key order,
 //! human output, and every documented error path with its exit code.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test helpers: a failed unwrap is a failed test
 
 use std::io::Write;
 use std::path::PathBuf;

@@ -1,5 +1,6 @@
 //! The batch CLI (`convert --from/--to/--format csv`) and the operations `inverse`, `apply`,
 //! `mean`, `align`, run in-process through `rotlab::cli::run` with byte streams.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test helpers: a failed unwrap is a failed test
 
 use glam::DQuat;
 use rotlab::math::{EulerSeq, is_same_rotation, quat_from_axis_angle, quat_from_euler_deg};

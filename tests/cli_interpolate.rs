@@ -1,5 +1,6 @@
 //! `rotlab interpolate` with many keys: `--method spline|min-accel`, `--times`, and the exact
 //! `angular_speed_deg_per_t` / `angular_accel_deg_per_t2` of every method.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test helpers: a failed unwrap is a failed test
 
 use std::process::{Command, Output};
 

@@ -1,6 +1,7 @@
 //! The bytes the CPU writes are the bytes the shaders read: the WGSL structs and vertex inputs
 //! (read with naga) against the `#[repr(C)]` Rust structs and the pipelines' vertex buffers
 //! (`render::gpu::layout`): sizes, offsets, locations and formats.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test helpers: a failed unwrap is a failed test
 
 use naga::{Binding, Module, ScalarKind, TypeInner};
 use rotlab::render::gpu::layout::{self, RustStruct, VertexBuffer};

@@ -1,5 +1,5 @@
 //! Every worked example of lecture 21 ("Representing Rotations") as a test.
-
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test helpers: a failed unwrap is a failed test
 #![allow(clippy::needless_range_loop)] // index loops read like the math
 
 use std::f64::consts::{FRAC_PI_2, PI};

@@ -1,6 +1,6 @@
 //! Matrices: orthonormality error, re-orthonormalization (Gram–Schmidt by columns vs rows,
 //! polar, via quaternion), the lecture's drift experiment, matrix lerp; trackballs; squad keys.
-
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test helpers: a failed unwrap is a failed test
 #![allow(clippy::needless_range_loop)] // index loops read like the math
 
 use std::f64::consts::{FRAC_PI_2, PI};

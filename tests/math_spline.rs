@@ -1,6 +1,7 @@
 //! The C² rotation spline against scipy's `RotationSpline` (values generated once by
 //! `tests/gen_spline_scipy.py`, embedded; no Python needed), the minimum-acceleration curve's
 //! energy against spline and squad, and exact angular velocity/acceleration for every method.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test helpers: a failed unwrap is a failed test
 
 #[path = "data/spline_scipy.rs"]
 mod data;

@@ -2,6 +2,7 @@
 //! tests/scipy_ref.py computes each case with `scipy.spatial.transform.Rotation` as an engineer
 //! would call it. Without scipy these tests fail with a message saying how to install it
 //! (`ROTLAB_NO_SCIPY=1` skips them deliberately, for machines without Python).
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test helpers: a failed unwrap is a failed test
 
 use std::io::Write;
 use std::process::{Command, Stdio};

@@ -1,6 +1,7 @@
 //! GPU view targets have a lifetime: a tour of every scene (twice, in the full app UI, at two
 //! window sizes and scales) leaves only the targets of the views on screen, and none piles up
 //! on the way (each target is a 4×MSAA colour + depth + resolve: 132 MB at 2560×1440).
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test helpers: a failed unwrap is a failed test
 
 use rotlab::app::{RotlabApp, StaticHost};
 use rotlab::render::offscreen::HeadlessGpu;

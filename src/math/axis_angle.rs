@@ -20,6 +20,7 @@ pub struct AxisAngle {
 
 /// Unit quaternion `(cos(θ/2), sin(θ/2) n)` of a rotation by `angle` radians about `axis`
 /// (any non-zero length; normalized here). `None` if `|axis| < 1e-12` or not finite.
+#[must_use]
 pub fn quat_from_axis_angle(axis: DVec3, angle: f64) -> Option<DQuat> {
     let l = scaled_length(axis);
     if !l.is_finite() || l < ZERO_NORM_TOL || !angle.is_finite() {
@@ -33,6 +34,7 @@ pub fn quat_from_axis_angle(axis: DVec3, angle: f64) -> Option<DQuat> {
 
 /// Axis-angle of a quaternion: unit axis, angle in `[0, π]` radians (the canonical sign of `q`
 /// picks the axis direction at exactly π); identity → axis `[1, 0, 0]`, angle 0.
+#[must_use]
 pub fn axis_angle_from_quat(q: DQuat) -> AxisAngle {
     let q = to_canonical(quat_normalize(q).unwrap_or(DQuat::IDENTITY));
     let v = DVec3::new(q.x, q.y, q.z);
@@ -45,6 +47,7 @@ pub fn axis_angle_from_quat(q: DQuat) -> AxisAngle {
 
 /// `|v|` without overflow for huge finite components (scaled by the largest one); inf only
 /// when the true length exceeds `f64::MAX`.
+#[must_use]
 pub fn scaled_length(v: DVec3) -> f64 {
     let m = v.abs().max_element();
     if m == 0.0 || !m.is_finite() {
@@ -55,6 +58,7 @@ pub fn scaled_length(v: DVec3) -> f64 {
 
 /// Unit quaternion of a rotation vector `r = θ n` (radians); exact near `r = 0`
 /// (uses `sin(θ/2)/θ` in its sinc form). Non-finite input gives `None`.
+#[must_use]
 pub fn quat_from_rotvec(r: DVec3) -> Option<DQuat> {
     if !r.is_finite() {
         return None;
@@ -76,6 +80,7 @@ pub fn quat_from_rotvec(r: DVec3) -> Option<DQuat> {
 }
 
 /// Rotation vector `θ n` (radians, `θ ∈ [0, π]`) of a quaternion; zero for the identity.
+#[must_use]
 pub fn rotvec_from_quat(q: DQuat) -> DVec3 {
     let q = to_canonical(quat_normalize(q).unwrap_or(DQuat::IDENTITY));
     let v = DVec3::new(q.x, q.y, q.z);
@@ -88,6 +93,7 @@ pub fn rotvec_from_quat(q: DQuat) -> DVec3 {
 
 /// Rotation matrix (column-vector form) by Rodrigues' formula
 /// `R = cosθ I + (1 − cosθ) n nᵀ + sinθ [n]×`. `None` for a zero or non-finite axis.
+#[must_use]
 pub fn matrix_from_axis_angle(axis: DVec3, angle: f64) -> Option<DMat3> {
     let l = axis.length();
     if !l.is_finite() || l < ZERO_NORM_TOL || !angle.is_finite() {
@@ -128,6 +134,7 @@ pub struct RodriguesPieces {
 
 /// The Rodrigues construction for `r` rotated by `theta` radians about `axis` (normalized
 /// here). `None` for a zero or non-finite axis.
+#[must_use]
 pub fn rodrigues_pieces(r: DVec3, axis: DVec3, theta: f64) -> Option<RodriguesPieces> {
     let l = axis.length();
     if !l.is_finite() || l < ZERO_NORM_TOL {
@@ -144,6 +151,7 @@ pub fn rodrigues_pieces(r: DVec3, axis: DVec3, theta: f64) -> Option<RodriguesPi
 }
 
 /// `r` rotated by `theta` radians about `axis` via Rodrigues; `None` for a zero axis.
+#[must_use]
 pub fn rotate_rodrigues(r: DVec3, axis: DVec3, theta: f64) -> Option<DVec3> {
     rodrigues_pieces(r, axis, theta).map(|p| p.result)
 }

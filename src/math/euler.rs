@@ -133,6 +133,7 @@ impl EulerSeq {
     }
 
     /// Builds from axis indices (0 = x, 1 = y, 2 = z); `None` if out of range or neighbours equal.
+    #[must_use]
     pub fn from_axes(axes: [usize; 3], intrinsic: bool) -> Option<EulerSeq> {
         if axes.iter().any(|&a| a > 2) || axes[0] == axes[1] || axes[1] == axes[2] {
             return None;
@@ -141,48 +142,57 @@ impl EulerSeq {
     }
 
     /// scipy's string, e.g. `"zxy"` or `"ZXY"`.
+    #[must_use]
     pub fn name(self) -> &'static str {
         let i = ORDER.iter().position(|o| *o == self.axes).unwrap_or(0);
         NAMES[i + if self.intrinsic { 12 } else { 0 }]
     }
 
     /// Axis indices in the order they are written (0 = x, 1 = y, 2 = z).
+    #[must_use]
     pub fn axes(self) -> [usize; 3] {
         [self.axes[0] as usize, self.axes[1] as usize, self.axes[2] as usize]
     }
 
     /// UPPERCASE: rotations about the moving (body) axes.
+    #[must_use]
     pub fn is_intrinsic(self) -> bool {
         self.intrinsic
     }
 
     /// lowercase: rotations about the fixed (world) axes.
+    #[must_use]
     pub fn is_extrinsic(self) -> bool {
         !self.intrinsic
     }
 
     /// Proper Euler (first axis == third, e.g. `zxz`); middle angle in `[0, π]`.
+    #[must_use]
     pub fn is_proper(self) -> bool {
         self.axes[0] == self.axes[2]
     }
 
     /// Tait–Bryan (three distinct axes, e.g. `xyz`); middle angle in `[−π/2, π/2]`.
+    #[must_use]
     pub fn is_tait_bryan(self) -> bool {
         !self.is_proper()
     }
 
     /// The same axes with the other case (extrinsic `xyz` ↔ intrinsic `XYZ`).
+    #[must_use]
     pub fn with_intrinsic(self, intrinsic: bool) -> EulerSeq {
         EulerSeq { axes: self.axes, intrinsic }
     }
 
     /// Reversed axis order with the other case: extrinsic `xyz (a,b,c)` equals intrinsic
     /// `ZYX (c,b,a)`.
+    #[must_use]
     pub fn to_dual(self) -> EulerSeq {
         EulerSeq { axes: [self.axes[2], self.axes[1], self.axes[0]], intrinsic: !self.intrinsic }
     }
 
     /// Singular values of the middle angle in radians: `±π/2` (Tait–Bryan) or `0, π` (proper).
+    #[must_use]
     pub fn singular_middle_angles(self) -> [f64; 2] {
         if self.is_proper() { [0.0, PI] } else { [-FRAC_PI_2, FRAC_PI_2] }
     }
@@ -214,6 +224,7 @@ pub struct EulerAngles {
 }
 
 /// Wraps an angle in radians into `(−π, π]`.
+#[must_use]
 pub fn wrap_angle(a: f64) -> f64 {
     let mut y = a % TAU;
     if y <= -PI {
@@ -227,6 +238,7 @@ pub fn wrap_angle(a: f64) -> f64 {
 /// Unit quaternion of Euler angles `angles` (radians) in `seq`:
 /// extrinsic `abc`: `q = q_c(θ3) q_b(θ2) q_a(θ1)`; intrinsic `ABC`: `q = q_a(θ1) q_b(θ2) q_c(θ3)`.
 /// Not canonicalized (continuous in the angles).
+#[must_use]
 pub fn quat_from_euler(seq: EulerSeq, angles: [f64; 3]) -> DQuat {
     let ax = seq.axes();
     let q1 = quat_from_elementary(ax[0], angles[0]);
@@ -242,11 +254,13 @@ pub fn quat_from_euler_deg(seq: EulerSeq, angles_deg: [f64; 3]) -> DQuat {
 
 /// Euler angles of `q` in `seq` with scipy's ranges and lock rule (tolerance
 /// [`GIMBAL_LOCK_TOL`]). See the module docs. Radians.
+#[must_use]
 pub fn euler_from_quat(seq: EulerSeq, q: DQuat) -> EulerAngles {
     euler_from_quat_with_tol(seq, q, GIMBAL_LOCK_TOL)
 }
 
 /// Euler angles of a rotation matrix (column-vector form) via [`quat_from_matrix`]. Radians.
+#[must_use]
 pub fn euler_from_matrix(seq: EulerSeq, m: glam::DMat3) -> EulerAngles {
     euler_from_quat(seq, quat_from_matrix(m))
 }
@@ -254,6 +268,7 @@ pub fn euler_from_matrix(seq: EulerSeq, m: glam::DMat3) -> EulerAngles {
 /// [`euler_from_quat`] with an explicit lock tolerance `tol` (radians; `0` = lock only when
 /// exactly singular, which round-trips to ~1e-15 everywhere). A zero/non-finite `q` is treated as
 /// the identity.
+#[must_use]
 pub fn euler_from_quat_with_tol(seq: EulerSeq, q: DQuat, tol: f64) -> EulerAngles {
     let q = quat_normalize(q).unwrap_or(DQuat::IDENTITY);
     let extrinsic = seq.is_extrinsic();
@@ -310,6 +325,7 @@ pub fn euler_from_quat_with_tol(seq: EulerSeq, q: DQuat, tol: f64) -> EulerAngle
 /// Tait–Bryan, `(θ1 + π, −θ2, θ3 + π)` for proper Euler, first/middle/third wrapped into
 /// `(−π, π]` (so its middle is outside the principal range). `None` at gimbal lock (there the
 /// solutions form a one-parameter family: [`euler_lock_family`]).
+#[must_use]
 pub fn euler_second_solution(seq: EulerSeq, q: DQuat) -> Option<[f64; 3]> {
     let e = euler_from_quat(seq, q);
     if e.gimbal_lock {
@@ -324,6 +340,7 @@ pub fn euler_second_solution(seq: EulerSeq, q: DQuat) -> Option<[f64; 3]> {
 /// `first` (radians): returns `[first, middle, third]` with the third chosen so the rotation is
 /// still `q` (the first and third axes coincide there, so only their sum or difference
 /// matters). `None` when `q` is not at lock in `seq`.
+#[must_use]
 pub fn euler_lock_family(seq: EulerSeq, q: DQuat, first: f64) -> Option<[f64; 3]> {
     let e = euler_from_quat(seq, q);
     if !e.gimbal_lock {
@@ -346,6 +363,7 @@ pub fn euler_from_quat_deg(seq: EulerSeq, q: DQuat) -> EulerAngles {
 }
 
 /// True when Euler angles (radians) in `seq` reproduce `q` within `tol` (up to sign).
+#[must_use]
 pub fn is_euler_of(seq: EulerSeq, angles: [f64; 3], q: DQuat, tol: f64) -> bool {
     is_same_rotation(
         to_canonical(quat_from_euler(seq, angles)),

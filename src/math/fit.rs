@@ -18,6 +18,7 @@ use super::quat::{quat_normalize, to_canonical};
 /// below `1e-30` of the total (at most 64 sweeps; 6–10 are typical). Returns the eigenvalues in
 /// descending order and the matching unit eigenvectors.
 #[allow(clippy::needless_range_loop)] // index loops read like the textbook algorithm
+#[must_use]
 pub fn symmetric_eigen4(a: [[f64; 4]; 4]) -> ([f64; 4], [DVec4; 4]) {
     let mut m = a;
     for r in 0..4 {

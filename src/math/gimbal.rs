@@ -10,6 +10,7 @@ use glam::{DMat3, DQuat, DVec3};
 /// `seq` with `angles` (radians, in the order written). The gimbal is the intrinsic form: an
 /// extrinsic `seq` is realised as its dual (`xyz (a,b,c)` = `ZYX (c,b,a)`), so the outer ring
 /// turns about the *last* extrinsic axis. The inner frame equals the whole rotation.
+#[must_use]
 pub fn gimbal_frames(seq: EulerSeq, angles: [f64; 3]) -> [DQuat; 3] {
     let (axes, a) = gimbal_axes_angles(seq, angles);
     let f0 = quat_from_elementary(axes[0], a[0]);
@@ -20,6 +21,7 @@ pub fn gimbal_frames(seq: EulerSeq, angles: [f64; 3]) -> [DQuat; 3] {
 
 /// The gimbal's ring axes (0 = x, 1 = y, 2 = z; outer first, each in its parent's frame) and
 /// ring angles (radians) for `seq` with `angles` in the order written.
+#[must_use]
 pub fn gimbal_axes_angles(seq: EulerSeq, angles: [f64; 3]) -> ([usize; 3], [f64; 3]) {
     if seq.is_intrinsic() {
         (seq.axes(), angles)
@@ -31,6 +33,7 @@ pub fn gimbal_axes_angles(seq: EulerSeq, angles: [f64; 3]) -> ([usize; 3], [f64;
 
 /// The map from angle rates (rad/s, in the order written) to angular velocity (rad/s, world):
 /// column `i` is the world axis that angle `i` turns about at `angles` (radians).
+#[must_use]
 pub fn euler_rate_jacobian(seq: EulerSeq, angles: [f64; 3]) -> DMat3 {
     let e = |i: usize| {
         let mut r = [0.0; 3];
@@ -46,6 +49,7 @@ pub fn euler_rate_jacobian(seq: EulerSeq, angles: [f64; 3]) -> DMat3 {
 
 /// Singular values of `m`, largest first (square roots of the eigenvalues of `mᵀm`, by the
 /// closed-form trigonometric method for symmetric 3×3 matrices). Non-finite input gives zeros.
+#[must_use]
 pub fn singular_values(m: DMat3) -> [f64; 3] {
     if !m.is_finite() {
         return [0.0; 3];
@@ -74,6 +78,7 @@ pub fn singular_values(m: DMat3) -> [f64; 3] {
 /// How far the gimbal is from lock: the smallest singular value of [`euler_rate_jacobian`].
 /// 1 when the three ring axes are mutually perpendicular, 0 at gimbal lock (one direction of
 /// turning is lost).
+#[must_use]
 pub fn gimbal_freedom(seq: EulerSeq, angles: [f64; 3]) -> f64 {
     singular_values(euler_rate_jacobian(seq, angles))[2]
 }

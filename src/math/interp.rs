@@ -48,11 +48,13 @@ impl InterpMethod {
     ];
 
     /// Parses `slerp|nlerp|lerp|euler|squad|spline|min-accel`.
+    #[must_use]
     pub fn from_name(s: &str) -> Option<InterpMethod> {
         InterpMethod::ALL.into_iter().find(|m| m.name() == s)
     }
 
     /// The lowercase name used in the CLI and URL hash.
+    #[must_use]
     pub fn name(self) -> &'static str {
         match self {
             InterpMethod::Slerp => "slerp",
@@ -81,39 +83,46 @@ pub struct Jet {
 
 impl Jet {
     /// A constant (zero derivatives).
+    #[must_use]
     pub const fn constant(v: f64) -> Jet {
         Jet { v, d1: 0.0, d2: 0.0 }
     }
 
     /// A parameter moving at constant `rate` (`d2 = 0`).
+    #[must_use]
     pub const fn var(v: f64, rate: f64) -> Jet {
         Jet { v, d1: rate, d2: 0.0 }
     }
 
     /// `f(self)` given `f`, `f'` and `f''` at `self.v`.
+    #[must_use]
     pub fn chain(self, f: f64, f1: f64, f2: f64) -> Jet {
         Jet { v: f, d1: f1 * self.d1, d2: f2 * self.d1 * self.d1 + f1 * self.d2 }
     }
 
     /// `sin`.
+    #[must_use]
     pub fn sin(self) -> Jet {
         let (s, c) = self.v.sin_cos();
         self.chain(s, c, -s)
     }
 
     /// `cos`.
+    #[must_use]
     pub fn cos(self) -> Jet {
         let (s, c) = self.v.sin_cos();
         self.chain(c, -s, -c)
     }
 
     /// `√self` (for `self.v > 0`).
+    #[must_use]
     pub fn sqrt(self) -> Jet {
         let r = self.v.sqrt();
         self.chain(r, 0.5 / r, -0.25 / (r * self.v))
     }
 
     /// `atan2(self, x)` (radians).
+    #[must_use]
     pub fn atan2(self, x: Jet) -> Jet {
         let y = self;
         let d = x.v * x.v + y.v * y.v;
@@ -179,6 +188,7 @@ const QZERO: DQuat = DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0);
 
 impl QJet {
     /// A fixed quaternion.
+    #[must_use]
     pub const fn constant(q: DQuat) -> QJet {
         QJet { v: q, d1: QZERO, d2: QZERO }
     }
@@ -202,11 +212,13 @@ impl QJet {
     }
 
     /// Conjugate.
+    #[must_use]
     pub fn conj(self) -> QJet {
         QJet { v: self.v.conjugate(), d1: self.d1.conjugate(), d2: self.d2.conjugate() }
     }
 
     /// `self / |self|`; non-finite where `|self| = 0`.
+    #[must_use]
     pub fn normalize(self) -> QJet {
         let c = [self.comp(0), self.comp(1), self.comp(2), self.comp(3)];
         let n2 = c.iter().fold(Jet::constant(0.0), |a, x| a + *x * *x);
@@ -217,6 +229,7 @@ impl QJet {
     /// `self^u` for a unit `self` (the rotation angle scaled by `u`): `(cos uθ, sin uθ n)` with
     /// `θ = atan2(|v|, w)`; below `|v|² = 1e-8` a series in `|v|²` keeps the derivatives exact
     /// through the identity.
+    #[must_use]
     pub fn pow(self, u: Jet) -> QJet {
         let (x, y, z, w) = (self.comp(0), self.comp(1), self.comp(2), self.comp(3));
         let s = x * x + y * y + z * z;
@@ -239,6 +252,7 @@ impl QJet {
 
     /// World angular velocity `ω = 2 vec(q' q*)` (per unit t) and its derivative
     /// `dω/dt = 2 vec(q'' q* + q' q*')` (per unit t²) of a unit path.
+    #[must_use]
     pub fn motion(self) -> Motion {
         let vec = |q: DQuat| DVec3::new(q.x, q.y, q.z) * 2.0;
         let omega = vec(self.d1 * self.v.conjugate());
@@ -262,6 +276,7 @@ impl std::ops::Mul for QJet {
 
 /// `slerp_raw(a, b, u)` as `a (a* b)^u` on jets. Fixed ends equal to rounding (`|vec(a* b)| <
 /// 1e-15`) give the constant `a`, so equal keys have exactly zero rates.
+#[must_use]
 pub fn slerp_jet(a: QJet, b: QJet, u: Jet) -> QJet {
     let c = a.conj() * b;
     let fixed = [a.d1, a.d2, b.d1, b.d2].iter().all(|d| *d == QZERO);
@@ -284,16 +299,19 @@ pub struct Motion {
 
 impl Motion {
     /// `|ω|`, radians per unit t.
+    #[must_use]
     pub fn speed(&self) -> f64 {
         self.omega.length()
     }
 
     /// `|dω/dt|`, radians per unit t².
+    #[must_use]
     pub fn accel(&self) -> f64 {
         self.alpha.length()
     }
 
     /// Rates scaled for a parameter change `u = u(t)` with `du/dt = k` constant: `ω k`, `α k²`.
+    #[must_use]
     pub fn rescaled(self, k: f64) -> Motion {
         Motion { quat: self.quat, omega: self.omega * k, alpha: self.alpha * (k * k) }
     }
@@ -319,21 +337,25 @@ fn euler_jet(seq: EulerSeq, a: [Jet; 3]) -> QJet {
 }
 
 /// `b` or `−b`, whichever is on the same hemisphere as `a` (`a·b ≥ 0`): the short way.
+#[must_use]
 pub fn align_sign(a: DQuat, b: DQuat) -> DQuat {
     if a.dot(b) < 0.0 { -b } else { b }
 }
 
 /// `b` or `−b`, whichever makes `a·b ≤ 0`: the long way (through `−q1`).
+#[must_use]
 pub fn align_sign_long(a: DQuat, b: DQuat) -> DQuat {
     if a.dot(b) >= 0.0 { -b } else { b }
 }
 
 /// Raw chord `(1−t) a + t b` in R⁴ (no normalization, no sign alignment).
+#[must_use]
 pub fn lerp_quat(a: DQuat, b: DQuat, t: f64) -> DQuat {
     a * (1.0 - t) + b * t
 }
 
 /// Normalized chord between `a` and the short-way sign of `b`.
+#[must_use]
 pub fn nlerp(a: DQuat, b: DQuat, t: f64) -> DQuat {
     let b = align_sign(a, b);
     quat_normalize(lerp_quat(a, b, t)).unwrap_or(a)
@@ -341,6 +363,7 @@ pub fn nlerp(a: DQuat, b: DQuat, t: f64) -> DQuat {
 
 /// Half the S³ arc between unit `a` and `b`: the angle `Ω ∈ [0, π]` with `cos Ω = a·b`
 /// (robust form `2 atan2(|a−b|, |a+b|)`).
+#[must_use]
 pub fn s3_angle(a: DQuat, b: DQuat) -> f64 {
     let d = quat_norm(a - b);
     let s = quat_norm(a + b);
@@ -357,6 +380,7 @@ fn perpendicular(a: DQuat) -> DQuat {
 /// `Ω = atan2(|b − (a·b) a|, a·b)`: equal to `sin((1−t)Ω)/sinΩ a + sin(tΩ)/sinΩ b` but stable
 /// (unit to rounding) for `Ω → 0` and `Ω → π`. For exactly antipodal `b = −a` it turns through a
 /// fixed perpendicular direction (a 360° rotation). Inputs should be unit.
+#[must_use]
 pub fn slerp_raw(a: DQuat, b: DQuat, t: f64) -> DQuat {
     let d = a.dot(b);
     let perp = b - a * d;
@@ -401,17 +425,20 @@ fn slerp_velocity(a: DQuat, b: DQuat) -> DVec3 {
 }
 
 /// Slerp the short way (`b` sign-aligned to `a`).
+#[must_use]
 pub fn slerp(a: DQuat, b: DQuat, t: f64) -> DQuat {
     slerp_raw(a, align_sign(a, b), t)
 }
 
 /// Slerp the long way (through `−b`: the rotation turns more than 180°).
+#[must_use]
 pub fn slerp_long(a: DQuat, b: DQuat, t: f64) -> DQuat {
     slerp_raw(a, align_sign_long(a, b), t)
 }
 
 /// Linear interpolation of Euler angles (radians) exactly as given: `(1−t) a + t b` then
 /// [`quat_from_euler`].
+#[must_use]
 pub fn euler_lerp(seq: EulerSeq, a: [f64; 3], b: [f64; 3], t: f64) -> DQuat {
     quat_from_euler(seq, lerp3(a, b, t))
 }
@@ -423,6 +450,7 @@ fn lerp3(a: [f64; 3], b: [f64; 3], t: f64) -> [f64; 3] {
 /// Angular velocity (rad per unit t, world frame) of Euler angles `angles` (radians) moving at
 /// `rates` (rad per unit t) in `seq`. Extrinsic `abc`: `ω = ṫ3 e_c + ṫ2 R_c e_b + ṫ1 R_c R_b e_a`;
 /// intrinsic `ABC`: `ω = ṫ1 e_a + ṫ2 R_a e_b + ṫ3 R_a R_b e_c`.
+#[must_use]
 pub fn euler_angular_velocity(seq: EulerSeq, angles: [f64; 3], rates: [f64; 3]) -> DVec3 {
     let ax = seq.axes();
     let e = |i: usize| -> DVec3 {
@@ -442,11 +470,13 @@ pub fn euler_angular_velocity(seq: EulerSeq, angles: [f64; 3], rates: [f64; 3]) 
 
 /// Uniform Catmull–Rom spline through Euler-angle keys (radians, any count ≥ 1) at
 /// `t ∈ [0, 1]` (key `i` at `i/(K−1)`); end tangents are one-sided differences.
+#[must_use]
 pub fn euler_catmull_rom(keys: &[[f64; 3]], t: f64) -> [f64; 3] {
     euler_catmull_rom_with_rate(keys, t).0
 }
 
 /// [`euler_catmull_rom`] and its derivative `d angles / dt` (radians per unit t).
+#[must_use]
 pub fn euler_catmull_rom_with_rate(keys: &[[f64; 3]], t: f64) -> ([f64; 3], [f64; 3]) {
     let k = keys.len();
     if k == 0 {
@@ -508,6 +538,7 @@ fn euler_catmull_rom_jet(keys: &[[f64; 3]], i: usize, h: Jet) -> [Jet; 3] {
 
 /// Segment index `i ∈ [0, K−2]` and local parameter `h ∈ [0, 1]` of global `t` (clamped) for
 /// K ≥ 2 keys at `t = i/(K−1)`.
+#[must_use]
 pub fn segment(k: usize, t: f64) -> (usize, f64) {
     let n = (k.max(2) - 1) as f64;
     let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 0.0 };
@@ -529,6 +560,7 @@ pub struct SquadSpline {
 
 impl SquadSpline {
     /// Builds the spline; `None` with fewer than 2 keys or a zero key.
+    #[must_use]
     pub fn new(keys: &[DQuat]) -> Option<SquadSpline> {
         if keys.len() < 2 {
             return None;
@@ -560,6 +592,7 @@ impl SquadSpline {
 
     /// The rotation at global `t ∈ [0, 1]` (clamped):
     /// `slerp(slerp(q_i, q_{i+1}, h), slerp(s_i, s_{i+1}, h), 2h(1−h))`.
+    #[must_use]
     pub fn eval(&self, t: f64) -> DQuat {
         let (i, h) = segment(self.keys.len(), t);
         squad_segment(self.keys[i], self.keys[i + 1], self.controls[i], self.controls[i + 1], h)
@@ -567,6 +600,7 @@ impl SquadSpline {
 
     /// Rotation, world `ω` (rad per unit t) and `dω/dt` (rad per unit t²) at global `t ∈ [0, 1]`
     /// (clamped), exact. At a key, the segment to the right (the last segment at `t = 1`).
+    #[must_use]
     pub fn motion(&self, t: f64) -> Motion {
         let (i, h) = segment(self.keys.len(), t);
         self.motion_in_segment(i, Jet::var(h, (self.keys.len() - 1) as f64))
@@ -574,6 +608,7 @@ impl SquadSpline {
 
     /// [`SquadSpline::motion`] on segment `i` at local parameter jet `h` (its rates are
     /// `dh/dt`): `slerp(slerp(q_i, q_{i+1}, h), slerp(s_i, s_{i+1}, h), 2h(1−h))` on jets.
+    #[must_use]
     pub fn motion_in_segment(&self, i: usize, h: Jet) -> Motion {
         let i = i.min(self.keys.len() - 2);
         let c = QJet::constant;
@@ -586,17 +621,20 @@ impl SquadSpline {
 
     /// Angular speed `|ω|` in rad per unit t at `t` (exact; at a key, the segment to the right,
     /// which agrees since squad is C¹).
+    #[must_use]
     pub fn angular_speed(&self, t: f64) -> f64 {
         self.motion(t).speed()
     }
 
     /// `|dω/dt|` in rad per unit t² at `t` (exact; it jumps at the keys: squad is not C²).
+    #[must_use]
     pub fn angular_accel(&self, t: f64) -> f64 {
         self.motion(t).accel()
     }
 }
 
 /// One squad segment at local `h ∈ [0, 1]` (no sign alignment inside).
+#[must_use]
 pub fn squad_segment(q0: DQuat, q1: DQuat, s0: DQuat, s1: DQuat, h: f64) -> DQuat {
     slerp_raw(slerp_raw(q0, q1, h), slerp_raw(s0, s1, h), 2.0 * h * (1.0 - h))
 }
@@ -708,6 +746,7 @@ pub enum RotationPath {
 impl RotationPath {
     /// A quaternion path between unit `a` and `b` (`Lerp`, `Nlerp`, `Slerp`): short way unless
     /// `long_way` (then via `−b`). `None` for the other methods or a zero quaternion.
+    #[must_use]
     pub fn from_two(method: InterpMethod, a: DQuat, b: DQuat, long_way: bool) -> Option<Self> {
         let a = quat_normalize(a)?;
         let b = quat_normalize(b)?;
@@ -737,6 +776,7 @@ impl RotationPath {
     }
 
     /// Number of keys (2 for the two-key paths).
+    #[must_use]
     pub fn key_count(&self) -> usize {
         match self {
             RotationPath::EulerCubic { keys, .. } => keys.len(),
@@ -749,6 +789,7 @@ impl RotationPath {
     }
 
     /// The parameter range: `[0, 1]`, or the first and last key times.
+    #[must_use]
     pub fn domain(&self) -> (f64, f64) {
         match self {
             RotationPath::Spline(s) => s.domain(),
@@ -759,6 +800,7 @@ impl RotationPath {
     }
 
     /// The (unit, except for `Lerp`) quaternion at `t` (clamped to the domain).
+    #[must_use]
     pub fn eval(&self, t: f64) -> DQuat {
         match self {
             RotationPath::Lerp { a, b } => lerp_quat(*a, *b, t),
@@ -781,6 +823,7 @@ impl RotationPath {
     /// acceleration (rad per unit t²) at `t`, exact. Where a path's rate jumps (at keys) this is
     /// the segment to the right, the last segment at the end. A raw chord through zero (lerp
     /// of antipodal keys at its middle) has infinite rates there.
+    #[must_use]
     pub fn motion(&self, t: f64) -> Motion {
         match self {
             RotationPath::Spline(s) => s.motion(t),
@@ -839,22 +882,26 @@ impl RotationPath {
     }
 
     /// World angular velocity at `t`, radians per unit t.
+    #[must_use]
     pub fn angular_velocity(&self, t: f64) -> DVec3 {
         self.motion(t).omega
     }
 
     /// Angular speed `|ω|` in radians per unit t at `t` (exact).
+    #[must_use]
     pub fn angular_speed(&self, t: f64) -> f64 {
         self.motion(t).speed()
     }
 
     /// Angular acceleration `|dω/dt|` in radians per unit t² at `t` (exact).
+    #[must_use]
     pub fn angular_accel(&self, t: f64) -> f64 {
         self.motion(t).accel()
     }
 
     /// Sample at `t`: point, chord norm (Lerp), angle from the start, angular speed and
     /// acceleration.
+    #[must_use]
     pub fn sample(&self, t: f64) -> PathSample {
         let q = self.eval(t);
         let start = self.eval(self.domain().0);
@@ -877,6 +924,7 @@ impl RotationPath {
     }
 
     /// `n` samples uniform over the domain, both ends included (`n = 1` gives its start).
+    #[must_use]
     pub fn samples(&self, n: usize) -> Vec<PathSample> {
         let (lo, hi) = self.domain();
         sample_ts(n).into_iter().map(|u| self.sample(if u >= 1.0 { hi } else { lo + (hi - lo) * u })).collect()
@@ -895,6 +943,7 @@ fn m_angles(keys: &[[f64; 3]], i: usize, h: f64) -> [f64; 3] {
 }
 
 /// `n` parameters uniform in `[0, 1]` including both ends (`n = 1` → `[0]`, `n = 0` → `[]`).
+#[must_use]
 pub fn sample_ts(n: usize) -> Vec<f64> {
     match n {
         0 => Vec::new(),

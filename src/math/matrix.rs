@@ -13,6 +13,7 @@ use super::quat::{quat_normalize, to_canonical};
 pub const ROTATION_MATRIX_TOL: f64 = 1e-6;
 
 /// Builds a matrix from rows `m[r][c]` (row-major, column-vector convention).
+#[must_use]
 pub fn matrix_from_rows(m: [[f64; 3]; 3]) -> DMat3 {
     DMat3::from_cols(
         DVec3::new(m[0][0], m[1][0], m[2][0]),
@@ -22,11 +23,13 @@ pub fn matrix_from_rows(m: [[f64; 3]; 3]) -> DMat3 {
 }
 
 /// Builds a matrix from 9 numbers in row-major order (`m00, m01, m02, m10, …, m22`).
+#[must_use]
 pub fn matrix_from_row_major(a: &[f64; 9]) -> DMat3 {
     matrix_from_rows([[a[0], a[1], a[2]], [a[3], a[4], a[5]], [a[6], a[7], a[8]]])
 }
 
 /// Rows `m[r][c]` of `m` (row-major, column-vector convention).
+#[must_use]
 pub fn to_rows(m: DMat3) -> [[f64; 3]; 3] {
     let r0 = m.row(0);
     let r1 = m.row(1);
@@ -35,6 +38,7 @@ pub fn to_rows(m: DMat3) -> [[f64; 3]; 3] {
 }
 
 /// The 9 entries in row-major order.
+#[must_use]
 pub fn to_row_major(m: DMat3) -> [f64; 9] {
     let r = to_rows(m);
     [r[0][0], r[0][1], r[0][2], r[1][0], r[1][1], r[1][2], r[2][0], r[2][1], r[2][2]]
@@ -43,6 +47,7 @@ pub fn to_row_major(m: DMat3) -> [f64; 9] {
 /// Rotation matrix (column-vector form, `v' = R v`) of the unit quaternion `q`:
 /// `[[1−2(y²+z²), 2(xy−wz), 2(xz+wy)], [2(xy+wz), 1−2(x²+z²), 2(yz−wx)], [2(xz−wy), 2(yz+wx), 1−2(x²+y²)]]`.
 /// A non-unit `q` is normalized first; a zero `q` gives the identity.
+#[must_use]
 pub fn matrix_from_quat(q: DQuat) -> DMat3 {
     let q = quat_normalize(q).unwrap_or(DQuat::IDENTITY);
     let (w, x, y, z) = (q.w, q.x, q.y, q.z);
@@ -55,6 +60,7 @@ pub fn matrix_from_quat(q: DQuat) -> DMat3 {
 
 /// The lecture's slide form: the **row-vector** matrix (`v'ᵀ = vᵀ M`), the transpose of
 /// [`matrix_from_quat`]. Row 0 is `[1−2y²−2z², 2xy+2wz, 2xz−2wy]`.
+#[must_use]
 pub fn matrix_from_quat_row_vector(q: DQuat) -> DMat3 {
     matrix_from_quat(q).transpose()
 }
@@ -62,6 +68,7 @@ pub fn matrix_from_quat_row_vector(q: DQuat) -> DMat3 {
 /// Unit quaternion (canonical sign) of a rotation matrix (column-vector form), stable for every
 /// trace: Shepperd/Markley — picks the largest of `4w², 4x², 4y², 4z²` to divide by. A slightly
 /// non-orthonormal input gives the normalized result; a non-finite one gives the identity.
+#[must_use]
 pub fn quat_from_matrix(m: DMat3) -> DQuat {
     let r = to_rows(m);
     let (m00, m01, m02) = (r[0][0], r[0][1], r[0][2]);
@@ -99,6 +106,7 @@ pub fn quat_from_matrix_nearest(m: DMat3) -> Option<DQuat> {
 
 /// Elementary rotation matrix about coordinate axis `axis` (0 = x, 1 = y, 2 = z) by `angle`
 /// radians (column-vector form; e.g. `Rz(θ) = [[c, −s, 0], [s, c, 0], [0, 0, 1]]`).
+#[must_use]
 pub fn matrix_from_elementary(axis: usize, angle: f64) -> DMat3 {
     match axis % 3 {
         0 => DMat3::from_rotation_x(angle),
@@ -108,26 +116,31 @@ pub fn matrix_from_elementary(axis: usize, angle: f64) -> DMat3 {
 }
 
 /// Skew-symmetric cross-product matrix `[v]×` (so `[v]× r = v × r`).
+#[must_use]
 pub fn skew(v: DVec3) -> DMat3 {
     matrix_from_rows([[0.0, -v.z, v.y], [v.z, 0.0, -v.x], [-v.y, v.x, 0.0]])
 }
 
 /// Frobenius norm `sqrt(Σ m_ij²)`.
+#[must_use]
 pub fn frobenius_norm(m: DMat3) -> f64 {
     to_row_major(m).iter().map(|x| x * x).sum::<f64>().sqrt()
 }
 
 /// Orthonormality error `‖MᵀM − I‖_F` (Frobenius); 0 for an exact rotation or reflection.
+#[must_use]
 pub fn orthonormality_error(m: DMat3) -> f64 {
     frobenius_norm(m.transpose() * m - DMat3::IDENTITY)
 }
 
 /// Determinant (`+1` for a rotation, `−1` for a reflection).
+#[must_use]
 pub fn determinant(m: DMat3) -> f64 {
     m.determinant()
 }
 
 /// True when all entries are finite, `‖MᵀM − I‖_F ≤ tol` and `|det − 1| ≤ tol`.
+#[must_use]
 pub fn is_rotation_matrix(m: DMat3, tol: f64) -> bool {
     let fin = to_row_major(m).iter().all(|x| x.is_finite());
     fin && orthonormality_error(m) <= tol && (determinant(m) - 1.0).abs() <= tol
@@ -149,6 +162,7 @@ pub enum OrthoMethod {
 /// Re-orthonormalizes `m` with `method`; `None` if `m` is (near) singular or not finite.
 /// Polar and Gram–Schmidt keep the sign of `det` (a reflection stays a reflection);
 /// [`OrthoMethod::ViaQuat`] always returns a rotation.
+#[must_use]
 pub fn orthonormalize(m: DMat3, method: OrthoMethod) -> Option<DMat3> {
     match method {
         OrthoMethod::Polar => orthonormalize_polar(m),
@@ -177,6 +191,7 @@ fn gram_schmidt(c0: DVec3, c1: DVec3, c2: DVec3) -> Option<[DVec3; 3]> {
 
 /// Classical Gram–Schmidt on the columns (column 0 keeps its direction, then 1, then 2).
 /// `None` if the columns are (near) linearly dependent.
+#[must_use]
 pub fn orthonormalize_gram_schmidt_columns(m: DMat3) -> Option<DMat3> {
     let [a, b, c] = gram_schmidt(m.col(0), m.col(1), m.col(2))?;
     Some(DMat3::from_cols(a, b, c))
@@ -184,6 +199,7 @@ pub fn orthonormalize_gram_schmidt_columns(m: DMat3) -> Option<DMat3> {
 
 /// Classical Gram–Schmidt on the rows (row 0 keeps its direction, then 1, then 2).
 /// `None` if the rows are (near) linearly dependent.
+#[must_use]
 pub fn orthonormalize_gram_schmidt_rows(m: DMat3) -> Option<DMat3> {
     let [a, b, c] = gram_schmidt(m.row(0), m.row(1), m.row(2))?;
     Some(DMat3::from_cols(a, b, c).transpose())
@@ -194,6 +210,7 @@ pub fn orthonormalize_gram_schmidt_rows(m: DMat3) -> Option<DMat3> {
 /// rounding level (`‖ΔR‖_F < 1e-15`) or no longer shrinks (after the first, every Newton step
 /// is smaller than the one before until rounding noise), at most 100 steps. `None` if
 /// `|det| < 1e-12` or not finite.
+#[must_use]
 pub fn orthonormalize_polar(m: DMat3) -> Option<DMat3> {
     let mut r = m;
     let mut last_step = f64::INFINITY;
@@ -221,17 +238,20 @@ pub fn orthonormalize_polar(m: DMat3) -> Option<DMat3> {
 
 /// Element-wise matrix lerp `(1−t) a + t b` (shows why matrices don't interpolate: the result
 /// shears and shrinks; at `t = ½` between `I` and `Rz(π)` it is singular).
+#[must_use]
 pub fn matrix_lerp(a: DMat3, b: DMat3, t: f64) -> DMat3 {
     a * (1.0 - t) + b * t
 }
 
 /// One drift step in f64: `R ← R + dt [ω]× R` (adding the derivative; ω in rad per unit time,
 /// world frame).
+#[must_use]
 pub fn drift_step_f64(r: DMat3, omega: DVec3, dt: f64) -> DMat3 {
     r + skew(omega) * r * dt
 }
 
 /// One drift step in f32: `R ← R + dt [ω]× R` (ω in rad per unit time, world frame).
+#[must_use]
 pub fn drift_step_f32(r: Mat3, omega: Vec3, dt: f32) -> Mat3 {
     let s = Mat3::from_cols(
         Vec3::new(0.0, omega.z, -omega.y),
@@ -267,6 +287,7 @@ pub struct DriftSeries {
 
 /// Integrates constant angular velocity `omega` (rad per unit time) from `R = I` by adding the
 /// derivative `R += dt [ω]× R`, `steps` times, recording every `record_every` steps (and step 0).
+#[must_use]
 pub fn drift_experiment(omega: DVec3, dt: f64, steps: usize, record_every: usize) -> DriftSeries {
     let every = record_every.max(1);
     let exact = |t: f64| -> DMat3 {

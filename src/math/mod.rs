@@ -8,6 +8,10 @@
 //! strings (lowercase extrinsic, UPPERCASE intrinsic).
 //!
 //! Everything is re-exported flat, e.g. `rotlab::math::quat_from_euler`.
+//!
+//! Every pure function here is `#[must_use]` (enforced below): a result computed and dropped is
+//! always a bug.
+#![warn(clippy::must_use_candidate)]
 
 pub mod axis_angle;
 pub mod euler;

@@ -11,6 +11,7 @@ use glam::{DQuat, DVec3};
 pub const ZERO_NORM_TOL: f64 = 1e-12;
 
 /// `sin(x)/x`, accurate near 0 (Taylor series below 1e-4). `x` in radians.
+#[must_use]
 pub fn sinc(x: f64) -> f64 {
     if x.abs() < 1e-4 {
         let x2 = x * x;
@@ -21,11 +22,13 @@ pub fn sinc(x: f64) -> f64 {
 }
 
 /// "Apply `first`, then `second`": returns `second * first` (active, column-vector order).
+#[must_use]
 pub fn quat_compose(first: DQuat, second: DQuat) -> DQuat {
     second * first
 }
 
 /// Multiplicative inverse `q* / |q|²`; `None` if `|q| < 1e-12`.
+#[must_use]
 pub fn quat_inverse(q: DQuat) -> Option<DQuat> {
     let n2 = q.dot(q);
     if n2.sqrt() < ZERO_NORM_TOL || !n2.is_finite() {
@@ -36,6 +39,7 @@ pub fn quat_inverse(q: DQuat) -> Option<DQuat> {
 }
 
 /// Euclidean norm `|q|` in R⁴.
+#[must_use]
 pub fn quat_norm(q: DQuat) -> f64 {
     // Scaled by the largest component, so huge finite components do not overflow to inf.
     let m = q.x.abs().max(q.y.abs()).max(q.z.abs()).max(q.w.abs());
@@ -47,6 +51,7 @@ pub fn quat_norm(q: DQuat) -> f64 {
 }
 
 /// `q / |q|`, or `None` when `|q| < 1e-12` or not finite.
+#[must_use]
 pub fn quat_normalize(q: DQuat) -> Option<DQuat> {
     let m = q.x.abs().max(q.y.abs()).max(q.z.abs()).max(q.w.abs());
     if !m.is_finite() || m == 0.0 {
@@ -65,6 +70,7 @@ pub fn quat_normalize(q: DQuat) -> Option<DQuat> {
 /// Quaternion exponential of a general quaternion `(w, v)`:
 /// `e^w (cos|v|, sin|v| v/|v|)`. For a pure `(0, (θ/2) n)` this is the unit quaternion of a
 /// rotation by `θ` radians about `n`. Safe near `v = 0`.
+#[must_use]
 pub fn quat_exp(q: DQuat) -> DQuat {
     let v = DVec3::new(q.x, q.y, q.z);
     let a = v.length();
@@ -75,6 +81,7 @@ pub fn quat_exp(q: DQuat) -> DQuat {
 
 /// Quaternion logarithm: `(ln|q|, atan2(|v|, w) v/|v|)`. For a unit quaternion of a rotation by
 /// `θ` about `n` (with `w ≥ 0`) this is the pure `(0, (θ/2) n)`. The log of `0` is `None`.
+#[must_use]
 pub fn quat_log(q: DQuat) -> Option<DQuat> {
     let n = quat_norm(q);
     if !n.is_finite() || n < ZERO_NORM_TOL {
@@ -89,6 +96,7 @@ pub fn quat_log(q: DQuat) -> Option<DQuat> {
 }
 
 /// `q^t = exp(t log q)` for a unit quaternion (rotation angle scaled by `t`).
+#[must_use]
 pub fn quat_pow(q: DQuat, t: f64) -> DQuat {
     match quat_log(q) {
         Some(l) => quat_exp(l * t),
@@ -98,6 +106,7 @@ pub fn quat_pow(q: DQuat, t: f64) -> DQuat {
 
 /// Angle in radians, in `[0, π]`, of the rotation `a⁻¹ b` (the rotation distance; `q` and `−q`
 /// are at distance 0). Robust for nearby and for antipodal inputs (uses `atan2`).
+#[must_use]
 pub fn quat_angle_between(a: DQuat, b: DQuat) -> f64 {
     let d = a.conjugate() * b;
     let v = DVec3::new(d.x, d.y, d.z).length();
@@ -105,12 +114,14 @@ pub fn quat_angle_between(a: DQuat, b: DQuat) -> f64 {
 }
 
 /// Rotation angle of `q` in radians, in `[0, π]`.
+#[must_use]
 pub fn quat_rotation_angle(q: DQuat) -> f64 {
     let v = DVec3::new(q.x, q.y, q.z).length();
     2.0 * v.atan2(q.w.abs())
 }
 
 /// Rotates `v` by the unit quaternion `q`: `v' = q v q*` (active).
+#[must_use]
 pub fn quat_rotate_vector(q: DQuat, v: DVec3) -> DVec3 {
     // v' = v + 2w (u×v) + 2 u×(u×v), u = vector part.
     let u = DVec3::new(q.x, q.y, q.z);
@@ -120,6 +131,7 @@ pub fn quat_rotate_vector(q: DQuat, v: DVec3) -> DVec3 {
 
 /// Canonical sign: `w > 0`; where `w == 0`, the first non-zero of `x, y, z` is positive.
 /// Also maps any `-0.0` component to `+0.0`.
+#[must_use]
 pub fn to_canonical(q: DQuat) -> DQuat {
     let flip = if q.w != 0.0 {
         q.w < 0.0
@@ -136,6 +148,7 @@ pub fn to_canonical(q: DQuat) -> DQuat {
 }
 
 /// True when `q` already has the canonical sign (see [`to_canonical`]).
+#[must_use]
 pub fn is_canonical(q: DQuat) -> bool {
     if q.w != 0.0 {
         q.w > 0.0
@@ -149,6 +162,7 @@ pub fn is_canonical(q: DQuat) -> bool {
 }
 
 /// True when `| |q| − 1 | ≤ tol` (and all components finite).
+#[must_use]
 pub fn is_unit_quat(q: DQuat, tol: f64) -> bool {
     let n = quat_norm(q);
     n.is_finite() && (n - 1.0).abs() <= tol
@@ -156,6 +170,7 @@ pub fn is_unit_quat(q: DQuat, tol: f64) -> bool {
 
 /// True when `a` and `b` are the same rotation within `tol` (compares up to sign:
 /// `min(|a − b|, |a + b|) ≤ tol` in R⁴).
+#[must_use]
 pub fn is_same_rotation(a: DQuat, b: DQuat, tol: f64) -> bool {
     let d1 = quat_norm(a - b);
     let d2 = quat_norm(a + b);
@@ -163,22 +178,26 @@ pub fn is_same_rotation(a: DQuat, b: DQuat, tol: f64) -> bool {
 }
 
 /// `[w, x, y, z]` (scalar first).
+#[must_use]
 pub fn to_wxyz(q: DQuat) -> [f64; 4] {
     [q.w, q.x, q.y, q.z]
 }
 
 /// `[x, y, z, w]` (scalar last, scipy/glam/three.js order).
+#[must_use]
 pub fn to_xyzw(q: DQuat) -> [f64; 4] {
     [q.x, q.y, q.z, q.w]
 }
 
 /// From `[w, x, y, z]` (scalar first); not normalized.
+#[must_use]
 pub fn quat_from_wxyz(a: [f64; 4]) -> DQuat {
     DQuat::from_xyzw(a[1], a[2], a[3], a[0])
 }
 
 /// Unit quaternion of a rotation by `angle` radians about coordinate axis `axis`
 /// (0 = x, 1 = y, 2 = z; other values are taken modulo 3).
+#[must_use]
 pub fn quat_from_elementary(axis: usize, angle: f64) -> DQuat {
     let (s, c) = (0.5 * angle).sin_cos();
     match axis % 3 {

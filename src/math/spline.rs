@@ -59,6 +59,7 @@ impl fmt::Display for SplineError {
 impl std::error::Error for SplineError {}
 
 /// Key times `i/(K−1)`, `i = 0..K` (the default parameter `t ∈ [0, 1]`); `[0]` for one key.
+#[must_use]
 pub fn uniform_times(k: usize) -> Vec<f64> {
     match k {
         0 => Vec::new(),
@@ -82,6 +83,7 @@ pub fn check_times(times: &[f64], keys: usize) -> Result<(), SplineError> {
 
 /// Segment `i` (`t_i ≤ t < t_{i+1}`, the last segment for `t ≥ t_{K−2}`) and `τ = t − t_i`, for
 /// `t` clamped to `[t_0, t_{K−1}]`; `times` has ≥ 2 increasing entries.
+#[must_use]
 pub fn locate(times: &[f64], t: f64) -> (usize, f64) {
     let n = times.len();
     let (lo, hi) = (times[0], times[n - 1]);
@@ -132,6 +134,7 @@ fn jr_inv_coeff(theta: f64) -> f64 {
 
 /// The right Jacobian `J_r(r) = I − k₁[r]× + k₂[r]×²` of `exp` on SO(3): body angular rate
 /// `ω_b = J_r(r) r'` of `R = exp([r]×)` (scipy's `_rotvec_dot_to_angular_rate_matrix`).
+#[must_use]
 pub fn right_jacobian(r: DVec3) -> DMat3 {
     let (k1, k2) = jr_coeffs(r.length());
     let s = skew(r);
@@ -139,6 +142,7 @@ pub fn right_jacobian(r: DVec3) -> DMat3 {
 }
 
 /// `J_r(r)⁻¹ = I + ½[r]× + k[r]×²`: `r' = J_r⁻¹ ω_b` (scipy's `_angular_rate_to_rotvec_dot_matrix`).
+#[must_use]
 pub fn right_jacobian_inv(r: DVec3) -> DMat3 {
     let k = jr_inv_coeff(r.length());
     let s = skew(r);
@@ -345,16 +349,19 @@ impl RotationSpline {
     }
 
     /// The key times.
+    #[must_use]
     pub fn times(&self) -> &[f64] {
         &self.times
     }
 
     /// The unit keys.
+    #[must_use]
     pub fn keys(&self) -> &[DQuat] {
         &self.keys
     }
 
     /// `[t_0, t_{K−1}]`.
+    #[must_use]
     pub fn domain(&self) -> (f64, f64) {
         (self.times[0], self.times[self.times.len() - 1])
     }
@@ -388,6 +395,7 @@ impl RotationSpline {
     }
 
     /// The unit quaternion at `t` (clamped to the domain): `q_i · exp(r/2)`.
+    #[must_use]
     pub fn eval(&self, t: f64) -> DQuat {
         let (i, tau) = self.segment_of(t);
         let [c3, c2, c1] = self.coeffs[i];
@@ -397,6 +405,7 @@ impl RotationSpline {
 
     /// scipy's `spline(t, 1)` and `spline(t, 2)`: body-frame angular rate (rad per unit t) and
     /// its derivative (rad per unit t²).
+    #[must_use]
     pub fn body_rates(&self, t: f64) -> (DVec3, DVec3) {
         let (_, r, rd, rdd) = self.local(t);
         (jr_apply(r, rd), jr_apply(r, rdd) + accel_nonlinear(r, rd))
@@ -404,6 +413,7 @@ impl RotationSpline {
 
     /// Rotation, world angular velocity (rad per unit t) and its derivative (rad per unit t²)
     /// at `t`; `ω_world = R ω_b`, and `dω_world/dt = R dω_b/dt` because `ω_b × ω_b = 0`.
+    #[must_use]
     pub fn motion(&self, t: f64) -> Motion {
         let (i, r, rd, rdd) = self.local(t);
         let q = self.keys[i] * exp_rotvec(r);
@@ -506,36 +516,43 @@ impl MinAccelSpline {
     }
 
     /// The solve's outcome.
+    #[must_use]
     pub fn report(&self) -> MinAccelReport {
         self.report
     }
 
     /// The keys' times.
+    #[must_use]
     pub fn key_times(&self) -> &[f64] {
         &self.key_times
     }
 
     /// The optimised samples' times (keys included).
+    #[must_use]
     pub fn sample_times(&self) -> &[f64] {
         self.curve.times()
     }
 
     /// The optimised samples (unit; keys included, exactly as given up to normalisation).
+    #[must_use]
     pub fn samples(&self) -> &[DQuat] {
         self.curve.keys()
     }
 
     /// `[t_0, t_{K−1}]`.
+    #[must_use]
     pub fn domain(&self) -> (f64, f64) {
         self.curve.domain()
     }
 
     /// The rotation at `t` (clamped).
+    #[must_use]
     pub fn eval(&self, t: f64) -> DQuat {
         self.curve.eval(t)
     }
 
     /// Rotation, world `ω` (rad per unit t) and `dω/dt` (rad per unit t²) at `t`.
+    #[must_use]
     pub fn motion(&self, t: f64) -> Motion {
         self.curve.motion(t)
     }

@@ -21,6 +21,7 @@ use super::axis_angle::quat_from_axis_angle;
 
 /// Shoemake's arcball mapping of a screen point to the unit sphere: inside the unit disc
 /// `(x, y, √(1 − x² − y²))`, outside `(x, y, 0)/|(x, y)|`. Non-finite input → `(0, 0, 1)`.
+#[must_use]
 pub fn sphere_point_from_screen_arcball(p: DVec2) -> DVec3 {
     if !p.is_finite() {
         return DVec3::Z;
@@ -36,6 +37,7 @@ pub fn sphere_point_from_screen_arcball(p: DVec2) -> DVec3 {
 
 /// Arcball rotation for a drag from `p0` to `p1` (Shoemake): `q = p1 p0* = (p0·p1, p0 × p1)`,
 /// a rotation by twice the sphere arc about `p0 × p1`. Unit by construction.
+#[must_use]
 pub fn quat_from_arcball_drag(p0: DVec2, p1: DVec2) -> DQuat {
     let a = sphere_point_from_screen_arcball(p0);
     let b = sphere_point_from_screen_arcball(p1);
@@ -47,6 +49,7 @@ pub fn quat_from_arcball_drag(p0: DVec2, p1: DVec2) -> DQuat {
 
 /// gltb/SGI projection: sphere of radius 1 for `d < 1/√2`, else the hyperbolic sheet
 /// `z = 1/(2d)` (continuous at `d = 1/√2`). Non-finite input → `(0, 0, 1)`.
+#[must_use]
 pub fn sphere_point_from_screen_gltb(p: DVec2) -> DVec3 {
     if !p.is_finite() {
         return DVec3::Z;
@@ -58,6 +61,7 @@ pub fn sphere_point_from_screen_gltb(p: DVec2) -> DVec3 {
 
 /// gltb.c-style rotation for a drag from `p0` to `p1`: axis `p0 × p1` (projected points),
 /// angle `(π/2)·|p1 − p0|` radians. No motion (or parallel points) → identity.
+#[must_use]
 pub fn quat_from_gltb_drag(p0: DVec2, p1: DVec2) -> DQuat {
     let a = sphere_point_from_screen_gltb(p0);
     let b = sphere_point_from_screen_gltb(p1);

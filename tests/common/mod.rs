@@ -1,3 +1,4 @@
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test helpers: a failed unwrap is a failed test
 #![allow(dead_code)] // each test binary uses a different subset
 //! Golden-image machinery shared by the render tests: offscreen renders on the headless GPU
 //! (lavapipe in CI) compared with golden PNGs in `tests/golden/`. `UPDATE_GOLDEN=1 cargo test --test render_golden` re-blesses them; on a
