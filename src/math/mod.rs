@@ -20,6 +20,7 @@ pub mod gimbal;
 pub mod interp;
 pub mod matrix;
 pub mod quat;
+pub mod s3;
 pub mod spline;
 pub mod trackball;
 
@@ -30,6 +31,7 @@ pub use gimbal::*;
 pub use interp::*;
 pub use matrix::*;
 pub use quat::*;
+pub use s3::*;
 pub use spline::*;
 pub use trackball::*;
 

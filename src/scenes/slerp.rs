@@ -34,11 +34,7 @@ const SAMPLES: usize = 128;
 const TICKS: usize = 10;
 
 /// How S³ is squashed into 3-D (`proj` in the URL; shared with the squad scene).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum Projection {
-    Stereo,
-    Ortho,
-}
+pub(crate) use crate::math::{S3Projection as Projection, project_s3};
 
 /// What a drag in the gimbal view turns.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -95,26 +91,6 @@ impl Default for Slerp {
     }
 }
 
-/// Stereographic projection of unit `q` from −1: `v / (1 + w)`. The identity goes to the
-/// origin, 180° rotations to the unit sphere; `None` near −1 (at infinity).
-pub fn stereographic(q: DQuat) -> Option<DVec3> {
-    let d = 1.0 + q.w;
-    (d > 1e-3).then(|| DVec3::new(q.x, q.y, q.z) / d)
-}
-
-/// Orthographic projection of `q`: drop `w` (q and −q land at opposite points).
-pub fn orthographic(q: DQuat) -> DVec3 {
-    DVec3::new(q.x, q.y, q.z)
-}
-
-/// `q` projected to 3-D by `proj`; `None` at infinity (stereographic, near −1).
-pub(crate) fn project_s3(proj: Projection, q: DQuat) -> Option<DVec3> {
-    match proj {
-        Projection::Stereo => stereographic(q),
-        Projection::Ortho => Some(orthographic(q)),
-    }
-}
-
 /// The S³ reference picture under `proj` (shared with the squad scene): the shell (180°
 /// rotations, stereographic; or |v| = 1 where w = 0, orthographic) with the 90° shell, the
 /// rotations about x, y, z through the identity as axis lines, and the identity itself.
@@ -129,7 +105,7 @@ pub(crate) fn draw_s3_reference(
     d.circle(DVec3::ZERO, DVec3::Y, 1.0, 96, Stroke::new(theme.faint(), 1.5));
     if proj == Projection::Stereo {
         // 90° rotations lie on the sphere of radius tan(22.5°).
-        let r = 22.5f64.to_radians().tan();
+        let r = math::stereographic_shell_radius(std::f64::consts::FRAC_PI_2);
         d.circle(DVec3::ZERO, DVec3::Y, r, 64, Stroke::new(theme.faint().with_alpha(0.8), 1.0).dashed(0.05));
         labels.push((DVec3::new(r * 0.72, 0.0, r * 0.72), "90°".into(), theme.faint()));
         labels.push((DVec3::new(0.72, 0.0, 0.72), "180°".into(), theme.faint()));
@@ -223,9 +199,9 @@ impl Slerp {
             && let Some(lerp) = self.path(InterpMethod::Lerp)
         {
             // The raw 4-D chord projects to a straight segment here.
-            let (a, b) = (orthographic(lerp.eval(0.0)), orthographic(lerp.eval(1.0)));
+            let (a, b) = (math::orthographic_from_s3(lerp.eval(0.0)), math::orthographic_from_s3(lerp.eval(1.0)));
             d.line(a, b, Stroke::new(fg.with_alpha(0.6), 2.0).dashed(0.06));
-            let mid = orthographic(lerp.eval(0.5));
+            let mid = math::orthographic_from_s3(lerp.eval(0.5));
             labels.push((mid, format!("chord |q| = {}", fmt_num(lerp.eval(0.5).length(), 3)), fg));
         }
         let cur = self.current();
@@ -553,20 +529,6 @@ mod tests {
     use super::*;
 
     #[test]
-    fn stereographic_known_values() {
-        let q = DQuat::from_rotation_z(90f64.to_radians());
-        let p = stereographic(q).expect("finite");
-        assert!((p - DVec3::new(0.0, 0.0, 22.5f64.to_radians().tan())).length() < 1e-12);
-        for axis in [DVec3::X, DVec3::new(1.0, 2.0, -3.0).normalize()] {
-            let half_turn = DQuat::from_axis_angle(axis, std::f64::consts::PI);
-            let p = stereographic(half_turn).expect("finite");
-            assert!((p.length() - 1.0).abs() < 1e-12, "180° rotations land on the unit sphere");
-        }
-        assert_eq!(stereographic(DQuat::IDENTITY), Some(DVec3::ZERO));
-        assert!(stereographic(-DQuat::IDENTITY).is_none(), "−1 is at infinity");
-    }
-
-    #[test]
     fn drawn_arc_is_the_math_cores_slerp() {
         let s = Slerp::default();
         let path = s.path(InterpMethod::Slerp).expect("path");
@@ -589,7 +551,7 @@ mod tests {
         assert_eq!(drawn, SAMPLES + 1, "every sample of the short arc is drawn");
         for (i, p) in runs[0].iter().enumerate() {
             let t = i as f64 / SAMPLES as f64;
-            let expect = stereographic(math::slerp(s.from, s.to, t)).expect("finite");
+            let expect = math::stereographic_from_s3(math::slerp(s.from, s.to, t)).expect("finite");
             assert!((*p - expect).length() < 1e-12);
         }
     }

@@ -539,8 +539,8 @@ impl Squad {
     }
 
     /// Moves the selected key's point in the S³ picture by the screen drag `delta` (points), in
-    /// the view plane through the point, and takes the rotation it projects from: the inverse
-    /// stereographic map `(2p, 1 − |p|²)/(1 + |p|²)`, or orthographically `w = ±√(1 − |p|²)`.
+    /// the view plane through the point, and takes the rotation it projects from
+    /// ([`math::unproject_s3`]; orthographically on the key's own sheet).
     fn drag_selected_on_s3(&mut self, rect: Rect, camera: &Camera, delta: Vec2) {
         let Some(spline) = self.spline() else { return };
         let Some(&key) = spline.keys.get(self.selected) else { return };
@@ -555,19 +555,7 @@ impl Squad {
             return;
         }
         let p = p + (right * f64::from(delta.x) - up * f64::from(delta.y)) / per_unit;
-        let q = match self.proj {
-            Projection::Stereo => {
-                let n2 = p.length_squared();
-                let v = p * (2.0 / (1.0 + n2));
-                DQuat::from_xyzw(v.x, v.y, v.z, (1.0 - n2) / (1.0 + n2))
-            }
-            Projection::Ortho => {
-                let p = if p.length() > 0.999 { p * (0.999 / p.length()) } else { p };
-                let w = (1.0 - p.length_squared()).sqrt();
-                DQuat::from_xyzw(p.x, p.y, p.z, if key.w < 0.0 { -w } else { w })
-            }
-        };
-        if let (Some(q), Some(k)) = (math::quat_normalize(q), self.keys.get_mut(self.selected)) {
+        if let (Some(q), Some(k)) = (math::unproject_s3(self.proj, p, key), self.keys.get_mut(self.selected)) {
             *k = math::to_canonical(q);
             self.sync_texts();
         }
