@@ -206,3 +206,118 @@ pub fn quat_from_elementary(axis: usize, angle: f64) -> DQuat {
         _ => DQuat::from_xyzw(0.0, 0.0, s, c),
     }
 }
+
+/// The terms of the slide's product (the quaternion scene's card shows them one by one) `q1 * q2 = [w1 v2 + w2 v1 + v1×v2, w1 w2 − v1·v2]`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ProductTerms {
+    pub w1v2: DVec3,
+    pub w2v1: DVec3,
+    pub cross: DVec3,
+    pub w1w2: f64,
+    pub dot: f64,
+}
+
+impl ProductTerms {
+    #[must_use]
+    pub fn new(q1: DQuat, q2: DQuat) -> Self {
+        let (v1, v2) = (q1.xyz(), q2.xyz());
+        Self { w1v2: q1.w * v2, w2v1: q2.w * v1, cross: v1.cross(v2), w1w2: q1.w * q2.w, dot: v1.dot(v2) }
+    }
+
+    #[must_use]
+    pub fn vector(&self) -> DVec3 {
+        self.w1v2 + self.w2v1 + self.cross
+    }
+
+    #[must_use]
+    pub fn scalar(&self) -> f64 {
+        self.w1w2 - self.dot
+    }
+
+    #[must_use]
+    pub fn quat(&self) -> DQuat {
+        let v = self.vector();
+        DQuat::from_xyzw(v.x, v.y, v.z, self.scalar())
+    }
+}
+
+/// The axis / half-angle reading of a unit `q`, sign kept: `θ = 2 atan2(|v|, w) ∈ [0, 360°]`
+/// and `n = v/|v|`, so that `w = cos(θ/2)` and `v = sin(θ/2) n` exactly. `−q` reads as
+/// `360° − θ` about `−n`: the other way round to the same place.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HalfAngle {
+    pub axis: DVec3,
+    /// Radians, in `[0, 2π]`.
+    pub theta: f64,
+}
+
+#[must_use]
+pub fn half_angle_from_quat(q: DQuat) -> HalfAngle {
+    let v = q.xyz();
+    let s = v.length();
+    let theta = 2.0 * s.atan2(q.w);
+    let axis = if s > 1e-12 && s.is_finite() { v / s } else { DVec3::X };
+    HalfAngle { axis, theta: if theta.is_finite() { theta } else { 0.0 } }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn random_unit_quats(n: usize) -> Vec<DQuat> {
+        let mut s = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = move || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        (0..n).filter_map(|_| quat_normalize(DQuat::from_xyzw(next(), next(), next(), next()))).collect()
+    }
+
+    #[test]
+    fn product_term_by_term_is_the_hamilton_product() {
+        let qs = random_unit_quats(64);
+        for a in &qs {
+            for b in qs.iter().take(16) {
+                let t = ProductTerms::new(*a, *b);
+                assert!(quat_norm(t.quat() - *a * *b) < 1e-14);
+            }
+        }
+    }
+
+    #[test]
+    fn product_terms_of_a_worked_example() {
+        // q1 = (4, (1, 2, 3)), q2 = (8, (5, 6, 7)), worked by hand: the textbook product
+        // (1,2,3,4)(5,6,7,8) = (24, 48, 48, −6) in [x y z w].
+        let t = ProductTerms::new(DQuat::from_xyzw(1.0, 2.0, 3.0, 4.0), DQuat::from_xyzw(5.0, 6.0, 7.0, 8.0));
+        assert_eq!(t.w1v2, DVec3::new(20.0, 24.0, 28.0));
+        assert_eq!(t.w2v1, DVec3::new(8.0, 16.0, 24.0));
+        assert_eq!(t.cross, DVec3::new(-4.0, 8.0, -4.0));
+        assert_eq!((t.w1w2, t.dot), (32.0, 38.0));
+        assert_eq!(t.vector(), DVec3::new(24.0, 48.0, 48.0));
+        assert_eq!(t.scalar(), -6.0);
+        assert_eq!(t.quat(), DQuat::from_xyzw(24.0, 48.0, 48.0, -6.0));
+    }
+
+    #[test]
+    fn half_angle_reads_w_as_cos_and_v_as_sin_with_the_sign_kept() {
+        for q in random_unit_quats(200) {
+            for q in [q, -q] {
+                let h = half_angle_from_quat(q);
+                assert!((0.0..=std::f64::consts::TAU).contains(&h.theta), "{h:?}");
+                assert!(((h.theta / 2.0).cos() - q.w).abs() < 1e-12, "w = cos(θ/2): {q:?} {h:?}");
+                assert!((h.axis * (h.theta / 2.0).sin() - q.xyz()).length() < 1e-12, "v = sin(θ/2) n");
+                assert!((h.axis.length() - 1.0).abs() < 1e-12);
+            }
+            // −q: 360° − θ about −n.
+            let (h, hn) = (half_angle_from_quat(q), half_angle_from_quat(-q));
+            assert!((h.theta + hn.theta - std::f64::consts::TAU).abs() < 1e-12);
+            assert!((h.axis + hn.axis).length() < 1e-12);
+        }
+        let h = half_angle_from_quat(DQuat::IDENTITY);
+        assert_eq!((h.theta, h.axis), (0.0, DVec3::X), "no axis: x by convention");
+        assert_eq!(half_angle_from_quat(-DQuat::IDENTITY).theta, std::f64::consts::TAU);
+        assert_eq!(half_angle_from_quat(DQuat::from_xyzw(f64::NAN, 0.0, 0.0, 1.0)).theta, 0.0);
+    }
+}

@@ -9,7 +9,7 @@
 //! `xyzw:` key keeps its sign (so `−q` can be typed); other forms give the canonical sign.
 
 use super::{Scene, SceneCx, SceneInfo};
-use crate::math;
+use crate::math::{self, HalfAngle, ProductTerms, half_angle_from_quat as half_angle};
 use crate::render::Color;
 use crate::render::draw::Stroke;
 use crate::spec::hash::HashState;
@@ -126,54 +126,6 @@ const DEFAULT_PRESET: Preset = Preset::YThenZ;
 /// A body point (on the right of the nose, above the left wing) whose path the views trace.
 const TRACER: DVec3 = DVec3::new(0.62, 0.5, 0.72);
 const PLANE_SCALE: f64 = 0.6;
-
-/// The terms of the slide's product `q1 * q2 = [w1 v2 + w2 v1 + v1×v2, w1 w2 − v1·v2]`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct ProductTerms {
-    pub w1v2: DVec3,
-    pub w2v1: DVec3,
-    pub cross: DVec3,
-    pub w1w2: f64,
-    pub dot: f64,
-}
-
-impl ProductTerms {
-    pub(crate) fn new(q1: DQuat, q2: DQuat) -> Self {
-        let (v1, v2) = (q1.xyz(), q2.xyz());
-        Self { w1v2: q1.w * v2, w2v1: q2.w * v1, cross: v1.cross(v2), w1w2: q1.w * q2.w, dot: v1.dot(v2) }
-    }
-
-    pub(crate) fn vector(&self) -> DVec3 {
-        self.w1v2 + self.w2v1 + self.cross
-    }
-
-    pub(crate) fn scalar(&self) -> f64 {
-        self.w1w2 - self.dot
-    }
-
-    pub(crate) fn quat(&self) -> DQuat {
-        let v = self.vector();
-        DQuat::from_xyzw(v.x, v.y, v.z, self.scalar())
-    }
-}
-
-/// The axis / half-angle reading of a unit `q`, sign kept: `θ = 2 atan2(|v|, w) ∈ [0, 360°]`
-/// and `n = v/|v|`, so that `w = cos(θ/2)` and `v = sin(θ/2) n` exactly. `−q` reads as
-/// `360° − θ` about `−n`: the other way round to the same place.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct HalfAngle {
-    pub axis: DVec3,
-    /// Radians, in `[0, 2π]`.
-    pub theta: f64,
-}
-
-pub(crate) fn half_angle(q: DQuat) -> HalfAngle {
-    let v = q.xyz();
-    let s = v.length();
-    let theta = 2.0 * s.atan2(q.w);
-    let axis = if s > 1e-12 && s.is_finite() { v / s } else { DVec3::X };
-    HalfAngle { axis, theta: if theta.is_finite() { theta } else { 0.0 } }
-}
 
 /// How `q1 * q2` (the slide's written order) relates to `q2 * q1` (apply q1, then q2).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -884,31 +836,6 @@ mod tests {
             (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
         };
         (0..n).filter_map(|_| math::quat_normalize(DQuat::from_xyzw(next(), next(), next(), next()))).collect()
-    }
-
-    #[test]
-    fn product_term_by_term_is_the_hamilton_product() {
-        let qs = quats(64);
-        for a in &qs {
-            for b in qs.iter().take(16) {
-                let t = ProductTerms::new(*a, *b);
-                assert!(math::quat_norm(t.quat() - *a * *b) < 1e-14);
-            }
-        }
-    }
-
-    #[test]
-    fn product_terms_of_a_worked_example() {
-        // q1 = (4, (1, 2, 3)), q2 = (8, (5, 6, 7)), worked by hand: the textbook product
-        // (1,2,3,4)(5,6,7,8) = (24, 48, 48, −6) in [x y z w].
-        let t = ProductTerms::new(DQuat::from_xyzw(1.0, 2.0, 3.0, 4.0), DQuat::from_xyzw(5.0, 6.0, 7.0, 8.0));
-        assert_eq!(t.w1v2, DVec3::new(20.0, 24.0, 28.0));
-        assert_eq!(t.w2v1, DVec3::new(8.0, 16.0, 24.0));
-        assert_eq!(t.cross, DVec3::new(-4.0, 8.0, -4.0));
-        assert_eq!((t.w1w2, t.dot), (32.0, 38.0));
-        assert_eq!(t.vector(), DVec3::new(24.0, 48.0, 48.0));
-        assert_eq!(t.scalar(), -6.0);
-        assert_eq!(t.quat(), DQuat::from_xyzw(24.0, 48.0, 48.0, -6.0));
     }
 
     #[test]
