@@ -21,8 +21,10 @@ pub trait Host {
     fn take_incoming(&mut self) -> Option<String> {
         None
     }
-    /// The current state, after every frame (the host skips unchanged values).
-    fn publish(&mut self, _state: &str) {}
+    /// The current state, after every frame (the host skips unchanged values). `new_entry`: the
+    /// change is a navigation (a scene, a preset or step) that Back should return from; otherwise
+    /// (drags, slider runs) it replaces the current entry.
+    fn publish(&mut self, _state: &str, _new_entry: bool) {}
     /// The first frame has been drawn with `backend` (`webgpu`, `webgl2`, `vulkan`, …).
     fn first_frame(&mut self, _backend: &str) {}
     /// Frame `n` (counting from 1) has been laid out; lets benchmarks count repaints.
@@ -65,8 +67,15 @@ struct Note {
 }
 
 pub struct RotlabApp {
-    /// One slot per registry entry, built when first shown.
+    /// One slot per registry entry, built when first shown and kept for the session, so leaving
+    /// a scene and coming back finds it as it was.
     scenes: Vec<Option<Box<dyn Scene>>>,
+    /// Each scene's own camera (and whether it was moved), kept like the scene.
+    cameras: Vec<(Camera, bool)>,
+    /// The last change was a navigation: the next publish makes a new history entry.
+    new_entry: bool,
+    /// Presenter mode: the arrow keys (with no widget focused) step like PageUp/PageDown.
+    presenter: bool,
     current: usize,
     camera: Camera,
     embed: bool,
@@ -136,6 +145,9 @@ impl RotlabApp {
         let initial = host.initial_state();
         let mut app = Self {
             scenes: scenes::REGISTRY.iter().map(|_| None).collect(),
+            cameras: vec![(Camera::default(), false); scenes::REGISTRY.len()],
+            new_entry: false,
+            presenter: false,
             current: 0,
             camera: Camera::default(),
             embed: false,
@@ -169,6 +181,7 @@ impl RotlabApp {
         let scene = self.scene_index(name).unwrap_or(0);
         if scene != self.current {
             self.settle_frames = crate::ui::viewport::KEEP_FRAMES + 1;
+            self.cameras[self.current] = (self.camera, self.camera_moved);
         }
         self.current = scene;
         let known: Vec<&str> = self.info().keys.to_vec();
@@ -254,7 +267,7 @@ impl RotlabApp {
         }
         let theme = Theme::from_ctx(ui.ctx());
         self.notes.retain(|n| n.until > now);
-        self.presenter_keys(ui, now);
+        self.presenter_keys(ui);
 
         if !self.embed {
             self.top_bar(ui);
@@ -348,23 +361,29 @@ impl RotlabApp {
             ui.ctx().request_repaint();
         }
         let state = self.state_string();
-        self.host.publish(&state);
+        self.host.publish(&state, std::mem::take(&mut self.new_entry));
         self.announce(ui.ctx(), now);
         self.host.frame_done(self.frames);
     }
 
-    /// Presenter mode: PageDown / PageUp (and → / ← when no widget has keyboard focus) step
-    /// through each scene's preset steps, then on to the next scene in lecture order; the URL
-    /// follows. F2 toggles large type for the back of a lecture hall.
-    fn presenter_keys(&mut self, ui: &Ui, now: f64) {
+    /// Presenter mode: PageDown / PageUp step through each scene's preset steps, then on to the
+    /// next scene in lecture order (a new history entry each); in presenter mode (P or the
+    /// top-bar toggle) → / ← do the same while no widget has keyboard focus, so arrows on a
+    /// focused slider stay the slider's. F2 toggles large type for the back of a lecture hall.
+    fn presenter_keys(&mut self, ui: &Ui) {
         let free = ui.ctx().memory(|m| m.focused().is_none());
-        let (next, prev, big) = ui.input(|i| {
+        let arrows = free && self.presenter;
+        let (next, prev, big, toggle) = ui.input(|i| {
             (
-                i.key_pressed(egui::Key::PageDown) || (free && i.key_pressed(egui::Key::ArrowRight)),
-                i.key_pressed(egui::Key::PageUp) || (free && i.key_pressed(egui::Key::ArrowLeft)),
+                i.key_pressed(egui::Key::PageDown) || (arrows && i.key_pressed(egui::Key::ArrowRight)),
+                i.key_pressed(egui::Key::PageUp) || (arrows && i.key_pressed(egui::Key::ArrowLeft)),
                 i.key_pressed(egui::Key::F2),
+                free && i.key_pressed(egui::Key::P) && i.modifiers.is_none(),
             )
         });
+        if toggle {
+            self.presenter = !self.presenter;
+        }
         if big {
             let zoom = ui.ctx().zoom_factor();
             ui.ctx().set_zoom_factor(if zoom > 1.2 { 1.0 } else { 1.5 });
@@ -376,15 +395,30 @@ impl RotlabApp {
         } else {
             return;
         };
+        self.new_entry = true;
         if self.scene().step(delta) {
             return;
         }
-        let n = self.scenes.len() as i64;
+        let n = scenes::REGISTRY.len() as i64;
         let target = (self.current as i64 + i64::from(delta)).rem_euclid(n) as usize;
-        let name = scenes::REGISTRY[target].info.name;
-        let embed = self.embed;
-        self.apply_state(&format!("scene={name}"), now);
-        self.embed = embed;
+        self.switch_scene(target);
+    }
+
+    /// Shows scene `target` as the user left it (or fresh, the first time), with its own camera;
+    /// the change is a new history entry.
+    fn switch_scene(&mut self, target: usize) {
+        if target == self.current || target >= self.scenes.len() {
+            return;
+        }
+        self.cameras[self.current] = (self.camera, self.camera_moved);
+        self.current = target;
+        (self.camera, self.camera_moved) = self.cameras[target];
+        if self.scenes[target].is_none() {
+            let mut notes = Vec::new();
+            self.scene().read_state(&HashState::new(), &mut notes);
+        }
+        self.settle_frames = crate::ui::viewport::KEEP_FRAMES + 1;
+        self.new_entry = true;
     }
 
     /// The address of this state without embed mode (relative when the host has no URL).
@@ -531,16 +565,16 @@ impl RotlabApp {
                         chosen = Some(i);
                     }
                 }
-                if let Some(i) = chosen
-                    && i != self.current
-                {
-                    let now = ui.input(|i| i.time);
-                    let name = scenes::REGISTRY[i].info.name;
-                    self.apply_state(&format!("scene={name}"), now);
+                if let Some(i) = chosen {
+                    self.switch_scene(i);
                 }
                 // Actions flow after the scenes (and wrap with them), so nothing is ever drawn
                 // over a scene button, however narrow the window.
                 ui.separator();
+                ui.toggle_value(&mut self.presenter, "Presenter").on_hover_text(
+                    "Presenter mode (P): → / ← step through the presets and scenes like PageDown / PageUp; \
+                     F2: large type",
+                );
                 if ui.button("Share").on_hover_text("Copy a link to exactly this view").clicked() {
                     ui.ctx().copy_text(self.share_url());
                     let now = ui.input(|i| i.time);

@@ -167,7 +167,7 @@ impl Host for WebHost {
         incoming
     }
 
-    fn publish(&mut self, state: &str) {
+    fn publish(&mut self, state: &str, new_entry: bool) {
         let forced = std::mem::take(&mut self.inbox.borrow_mut().force_publish);
         let hash = location_hash();
         // A hash the user edited that the app has not applied yet (its `hashchange` is still
@@ -190,8 +190,15 @@ impl Host for WebHost {
         if location_hash() != state
             && let Ok(history) = window.history()
         {
-            // replaceState does not fire `hashchange`, so this never loops back.
-            let _ = history.replace_state_with_url(&JsValue::NULL, "", Some(&format!("#{state}")));
+            // Neither call fires `hashchange`, so this never loops back. A navigation (scene,
+            // preset, step) is a new entry that Back returns from; inside an iframe every
+            // change replaces, as an entry there would hijack the course page's Back button.
+            let url = format!("#{state}");
+            let _ = if new_entry && !self.in_iframe {
+                history.push_state_with_url(&JsValue::NULL, "", Some(&url))
+            } else {
+                history.replace_state_with_url(&JsValue::NULL, "", Some(&url))
+            };
         }
         if let Some(body) = body() {
             let _ = body.dataset().set("rotlabState", state);

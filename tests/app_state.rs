@@ -131,3 +131,76 @@ fn presenter_keys_step_through_the_lecture() {
     // PageUp takes the last step back.
     assert_eq!(press(egui::Key::PageUp, 4.0), seen[2], "{seen:?}");
 }
+
+/// A host that records every publish and whether it asked for a new history entry.
+struct Recorder(String, std::rc::Rc<std::cell::RefCell<Vec<(String, bool)>>>);
+
+impl rotlab::app::Host for Recorder {
+    fn initial_state(&mut self) -> String {
+        std::mem::take(&mut self.0)
+    }
+    fn publish(&mut self, state: &str, new_entry: bool) {
+        let mut log = self.1.borrow_mut();
+        if log.last().is_none_or(|(s, _)| s != state) {
+            log.push((state.to_owned(), new_entry));
+        }
+    }
+}
+
+/// Work is never lost: bare arrows step nothing outside presenter mode, a step is a new history
+/// entry, and a scene left and come back to is as it was (its state and its camera).
+#[test]
+fn arrows_history_entries_and_scenes_that_keep_their_state() {
+    let ctx = egui::Context::default();
+    let log = std::rc::Rc::new(std::cell::RefCell::new(Vec::new()));
+    let start = "scene=gimbal&seq=xyz&rot=euler:xyz:30,40,20&cam=euler:xyz:10,0,0";
+    let mut app =
+        RotlabApp::with_host(&ctx, Box::new(Recorder(start.into(), log.clone())), Some("test".into()), Orbit::Fixed);
+    let mut t = 0.0;
+    let mut press = |app: &mut RotlabApp, k: egui::Key| {
+        t += 1.0;
+        let ev = egui::Event::Key {
+            key: k,
+            physical_key: None,
+            pressed: true,
+            repeat: false,
+            modifiers: Default::default(),
+        };
+        let mut out =
+            ctx.run_ui(egui::RawInput { events: vec![ev], time: Some(t), ..Default::default() }, |ui| app.ui_root(ui));
+        out.textures_delta.clear();
+        app.state_string()
+    };
+    let s0 = press(&mut app, egui::Key::ArrowRight);
+    assert!(s0.starts_with("scene=gimbal") && s0.contains("rot=") && s0.contains("cam="), "{s0}");
+    assert_eq!(press(&mut app, egui::Key::ArrowRight), s0, "arrows outside presenter mode step nothing");
+    let s1 = press(&mut app, egui::Key::PageDown);
+    assert_ne!(s1, s0);
+    assert_eq!(log.borrow().last(), Some(&(s1.clone(), true)), "a step is a new history entry");
+    // Presenter mode: arrows step, until the next scene.
+    press(&mut app, egui::Key::P);
+    let mut before = s1.clone();
+    let mut now = s1;
+    for _ in 0..12 {
+        if !now.starts_with("scene=gimbal") {
+            break;
+        }
+        before = now;
+        now = press(&mut app, egui::Key::ArrowRight);
+    }
+    assert!(!now.starts_with("scene=gimbal"), "never left the gimbal: {now}");
+    assert!(!now.contains("cam="), "the next scene has its own (default) camera: {now}");
+    // Back through the next scene's own steps into the gimbal: exactly as it was left.
+    for _ in 0..8 {
+        if now.starts_with("scene=gimbal") {
+            break;
+        }
+        now = press(&mut app, egui::Key::ArrowLeft);
+    }
+    assert_eq!(now, before, "coming back restores the scene and its camera");
+    assert!(
+        log.borrow().iter().skip(1).all(|(_, new_entry)| *new_entry),
+        "every step was a navigation: {:?}",
+        log.borrow()
+    );
+}

@@ -253,6 +253,24 @@ function settle(target, ms = 400) {
 
 const dataset = (target) => target.evaluate(() => ({ ...document.body.dataset, hash: location.hash }));
 
+// One key, then wait until egui has laid out the frames for it: the first new frame (up to 3 s:
+// software WebGPU in headless Chromium takes 0.2–0.7 s to show a frame after a key), then until
+// no frame has come for 250 ms. A key that needs no repaint costs the 3 s. Returns the state.
+async function pressAndSettle(page, key) {
+  const frames = async () => Number((await dataset(page)).frames || 0);
+  const before = await frames();
+  await page.keyboard.press(key);
+  const t = Date.now();
+  let n = before;
+  while (Date.now() - t < 3_000 && (n = await frames()) === before) await sleep(20);
+  for (let quiet = Date.now(); n > before && Date.now() - quiet < 250 && Date.now() - t < 6_000; ) {
+    await sleep(25);
+    const m = await frames();
+    if (m !== n) [n, quiet] = [m, Date.now()];
+  }
+  return (await dataset(page)).rotlabState;
+}
+
 async function waitReady(target, what) {
   try {
     await target.waitForFunction(
@@ -673,23 +691,7 @@ describe('webgpu', () => {
     const { page, watcher, done } = await openPage(browser, 'keyboard', `${server.url}index.html#${start}`);
     try {
       await waitReady(page, 'keyboard');
-      // One key, then wait until egui has laid out the frames for it: the first new frame (up to
-      // 3 s: software WebGPU in headless Chromium takes 0.2–0.7 s to show a frame after a key),
-      // then until no frame has come for 250 ms. A key that needs no repaint costs the 3 s.
-      const frames = async () => Number((await dataset(page)).frames || 0);
-      const press = async (key) => {
-        const before = await frames();
-        await page.keyboard.press(key);
-        const t = Date.now();
-        let n = before;
-        while (Date.now() - t < 3_000 && (n = await frames()) === before) await sleep(20);
-        for (let quiet = Date.now(); n > before && Date.now() - quiet < 250 && Date.now() - t < 6_000; ) {
-          await sleep(25);
-          const m = await frames();
-          if (m !== n) [n, quiet] = [m, Date.now()];
-        }
-        return (await dataset(page)).rotlabState;
-      };
+      const press = (key) => pressAndSettle(page, key);
       const report = [];
 
       // Scene picker: Tab until Enter on the focused widget switches scenes.
@@ -737,6 +739,48 @@ describe('webgpu', () => {
       await page.screenshot({ path: path.join(ARTIFACTS, 'embeds-keyboard.png') });
       timings.keyboard = { totalMs: Date.now() - t0, tabsToSceneButton: tabs, tabsToSlider: sliderTabs };
       log(`keyboard (browser focus on ${focusedTag}): ${report.join('; ')}; ${Date.now() - t0} ms`);
+      assert.deepEqual(watcher.problems, [], `console errors:\n${watcher.problems.join('\n')}`);
+    } finally {
+      await done();
+    }
+  });
+
+  test('work is never lost: arrows belong to widgets, steps are history entries, scenes keep their state', async () => {
+    const start = 'scene=gimbal&seq=xyz&rot=euler:xyz:30,40,20';
+    const { page, watcher, done } = await openPage(browser, 'history', `${server.url}index.html#${start}`);
+    try {
+      await waitReady(page, 'history');
+      await settle(page, 300);
+      const press = (key) => pressAndSettle(page, key);
+      const s0 = (await dataset(page)).rotlabState;
+      const len0 = await page.evaluate(() => history.length);
+      // Presenter mode is off: a bare arrow key steps nothing (it used to walk the presets away).
+      assert.equal(await press('ArrowRight'), s0, 'ArrowRight outside presenter mode changed the state');
+      // PageDown steps, as a new history entry; Back returns to exactly the state before.
+      const s1 = await press('PageDown');
+      assert.notEqual(s1, s0, 'PageDown did not step');
+      assert.equal(await page.evaluate(() => history.length), len0 + 1, 'a step is a new history entry');
+      await page.goBack();
+      const back = await pollUntil(async () => {
+        const d = await dataset(page);
+        return { ok: d.rotlabState === s0 && d.hash === `#${s0}`, state: d.rotlabState, hash: d.hash };
+      }, 10_000, 'Back to the state before the step');
+      assert.equal(back.state, s0);
+      // Presenter mode (P): now the arrows step; walk on until the scene changes.
+      await press('p');
+      let state = s0;
+      let before = s0;
+      for (let i = 0; i < 12 && parseState(state).get('scene') === 'gimbal'; i++) {
+        before = state;
+        state = await press('ArrowRight');
+      }
+      const next = parseState(state).get('scene');
+      assert.notEqual(next, 'gimbal', `12 presenter steps never left the gimbal scene (${state})`);
+      // Step back (through the next scene's own steps) into the gimbal: as it was left, not reset.
+      let returned = state;
+      for (let i = 0; i < 8 && parseState(returned).get('scene') !== 'gimbal'; i++) returned = await press('ArrowLeft');
+      assert.equal(returned, before, `coming back to the gimbal did not restore its state`);
+      log(`history: ${s0} -> PageDown ${s1} -> Back; presenter steps to ${next} and back: ${returned}`);
       assert.deepEqual(watcher.problems, [], `console errors:\n${watcher.problems.join('\n')}`);
     } finally {
       await done();
