@@ -40,6 +40,11 @@ pub trait Host {
     fn is_offscreen(&self) -> bool {
         false
     }
+    /// Enters or leaves full screen (the page's element on the web, the window on the desktop).
+    fn toggle_fullscreen(&mut self, ctx: &egui::Context) {
+        let on = ctx.input(|i| i.viewport().fullscreen.unwrap_or(false));
+        ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(!on));
+    }
     /// Watches the GPU device for loss (driver reset, tab in the background too long) so the
     /// user is told instead of left with a dead canvas.
     fn watch_device(&mut self, _device: &wgpu::Device) {}
@@ -76,6 +81,10 @@ pub struct RotlabApp {
     new_entry: bool,
     /// Presenter mode: the arrow keys (with no widget focused) step like PageUp/PageDown.
     presenter: bool,
+    /// The help overlay ("?" / F1) is open.
+    help_open: bool,
+    /// The side panel is hidden (H), leaving the view the whole width for a projector.
+    panel_hidden: bool,
     current: usize,
     camera: Camera,
     embed: bool,
@@ -111,6 +120,21 @@ struct Export {
 
 /// Export sizes offered (physical pixels): projector, full HD, a course-page iframe, 4K.
 const EXPORT_SIZES: [[u32; 2]; 4] = [[1280, 720], [1920, 1080], [400, 300], [3840, 2160]];
+
+/// The help window's egui id (tests look for it).
+pub const HELP_WINDOW_ID: &str = "rotlab help";
+
+/// The help overlay's key table: key, what it does.
+const HELP_KEYS: &[(&str, &str)] = &[
+    ("PageDown / PageUp", "next / previous step of this scene, then the next / previous scene"),
+    ("P", "presenter mode on/off: then → / ← step too (when no control has focus)"),
+    ("F2", "large type, for the back of a lecture hall"),
+    ("H", "hide / show the side panel"),
+    ("F", "full screen on/off"),
+    ("? or F1", "this help"),
+    ("Tab, Enter, Space", "move between controls and press them; arrows move a focused slider"),
+    ("drag / wheel", "turn the camera / zoom; double-click resets it"),
+];
 
 /// Below this width (points) the side panel moves under the view (phones, narrow iframes).
 const NARROW: f32 = 700.0;
@@ -148,6 +172,8 @@ impl RotlabApp {
             cameras: vec![(Camera::default(), false); scenes::REGISTRY.len()],
             new_entry: false,
             presenter: false,
+            help_open: false,
+            panel_hidden: false,
             current: 0,
             camera: Camera::default(),
             embed: false,
@@ -273,7 +299,13 @@ impl RotlabApp {
             self.top_bar(ui);
             let caption = self.info().caption;
             let narrow = ui.available_width() < NARROW;
-            if narrow {
+            if self.panel_hidden {
+                egui::Panel::bottom("caption").show(ui, |ui| {
+                    ui.add_space(4.0);
+                    ui.label(caption);
+                    ui.add_space(4.0);
+                });
+            } else if narrow {
                 // Phones: the view on top, controls and caption below, scrolling.
                 egui::Panel::bottom("scene panel").resizable(true).default_size(ui.available_height() * 0.45).show(
                     ui,
@@ -298,6 +330,7 @@ impl RotlabApp {
                 });
             }
             self.snippet_window(ui);
+            self.help_window(ui);
             self.export_window(ui, &theme, now);
         }
         self.poll_export(ui, now);
@@ -373,16 +406,32 @@ impl RotlabApp {
     fn presenter_keys(&mut self, ui: &Ui) {
         let free = ui.ctx().memory(|m| m.focused().is_none());
         let arrows = free && self.presenter;
-        let (next, prev, big, toggle) = ui.input(|i| {
+        let (next, prev, big, [toggle, help, hide, full]) = ui.input(|i| {
+            // Letter keys only while no widget has focus (a text field takes them) and bare.
+            let bare = |k| free && i.key_pressed(k) && !i.modifiers.ctrl && !i.modifiers.alt && !i.modifiers.command;
             (
                 i.key_pressed(egui::Key::PageDown) || (arrows && i.key_pressed(egui::Key::ArrowRight)),
                 i.key_pressed(egui::Key::PageUp) || (arrows && i.key_pressed(egui::Key::ArrowLeft)),
                 i.key_pressed(egui::Key::F2),
-                free && i.key_pressed(egui::Key::P) && i.modifiers.is_none(),
+                [
+                    bare(egui::Key::P),
+                    i.key_pressed(egui::Key::F1) || bare(egui::Key::Questionmark),
+                    bare(egui::Key::H),
+                    bare(egui::Key::F),
+                ],
             )
         });
         if toggle {
             self.presenter = !self.presenter;
+        }
+        if help {
+            self.help_open = !self.help_open;
+        }
+        if hide && !self.embed {
+            self.panel_hidden = !self.panel_hidden;
+        }
+        if full {
+            self.host.toggle_fullscreen(ui.ctx());
         }
         if big {
             let zoom = ui.ctx().zoom_factor();
@@ -554,6 +603,47 @@ impl RotlabApp {
         }
     }
 
+    /// The help overlay: what the scene shows, the keys, presenter mode, sharing and embedding.
+    fn help_window(&mut self, ui: &mut Ui) {
+        if !self.help_open {
+            return;
+        }
+        let info = self.info();
+        let mut open = true;
+        egui::Window::new(format!("Help: {}", info.title))
+            .id(egui::Id::unique(HELP_WINDOW_ID))
+            .open(&mut open)
+            .collapsible(false)
+            .default_width(440.0)
+            .max_height(ui.available_height() * 0.9)
+            .show(ui.ctx(), |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    ui.label(RichText::new(format!("Slides: {}", info.slides)).strong());
+                    ui.label(info.caption);
+                    ui.add_space(6.0);
+                    ui.label(RichText::new("Keys").strong());
+                    egui::Grid::new("help keys").num_columns(2).spacing([12.0, 4.0]).striped(true).show(ui, |ui| {
+                        for (key, what) in HELP_KEYS {
+                            ui.label(RichText::new(*key).monospace());
+                            ui.label(*what);
+                            ui.end_row();
+                        }
+                    });
+                    ui.add_space(6.0);
+                    ui.label(RichText::new("Share and embed").strong());
+                    ui.label(
+                        "The address bar always links to exactly this view; Share copies it. Back and Forward \
+                         move between scenes and steps. Embed gives an <iframe> snippet for a course page \
+                         (plain HTML, Moodle, Canvas, Jupyter Book, Quarto, reveal.js); Export PNG saves \
+                         the view as an image.",
+                    );
+                });
+            });
+        if !open {
+            self.help_open = false;
+        }
+    }
+
     fn top_bar(&mut self, ui: &mut Ui) {
         egui::Panel::top("top bar").show(ui, |ui| {
             ui.horizontal_wrapped(|ui| {
@@ -571,10 +661,18 @@ impl RotlabApp {
                 // Actions flow after the scenes (and wrap with them), so nothing is ever drawn
                 // over a scene button, however narrow the window.
                 ui.separator();
+                ui.toggle_value(&mut self.help_open, " ? ")
+                    .on_hover_text("Help: this scene, its keys, sharing (? or F1)");
                 ui.toggle_value(&mut self.presenter, "Presenter").on_hover_text(
                     "Presenter mode (P): → / ← step through the presets and scenes like PageDown / PageUp; \
                      F2: large type",
                 );
+                if self.presenter {
+                    ui.toggle_value(&mut self.panel_hidden, "Hide panel").on_hover_text("The view the whole width (H)");
+                    if ui.button("Full screen").on_hover_text("Full screen on and off (F)").clicked() {
+                        self.host.toggle_fullscreen(ui.ctx());
+                    }
+                }
                 if ui.button("Share").on_hover_text("Copy a link to exactly this view").clicked() {
                     ui.ctx().copy_text(self.share_url());
                     let now = ui.input(|i| i.time);

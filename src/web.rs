@@ -213,6 +213,17 @@ impl Host for WebHost {
         }
     }
 
+    fn toggle_fullscreen(&mut self, _ctx: &egui::Context) {
+        // The whole page (canvas and live region); an iframe needs `allow="fullscreen"`, which
+        // the Embed snippet has. Refusals (no user gesture, not allowed) change nothing.
+        let Some(doc) = web_sys::window().and_then(|w| w.document()) else { return };
+        if doc.fullscreen_element().is_some() {
+            doc.exit_fullscreen();
+        } else if let Some(root) = doc.document_element() {
+            let _ = root.request_fullscreen();
+        }
+    }
+
     fn page_url(&self) -> Option<String> {
         let href = web_sys::window()?.location().href().ok()?;
         Some(href.split('#').next().unwrap_or_default().to_owned())

@@ -204,3 +204,45 @@ fn arrows_history_entries_and_scenes_that_keep_their_state() {
         log.borrow()
     );
 }
+
+/// F1 opens the help overlay, and F1 again closes it.
+#[test]
+fn help_opens_from_the_keyboard() {
+    let ctx = egui::Context::default();
+    let mut app = app("scene=slerp");
+    let frame = |app: &mut RotlabApp, events: Vec<egui::Event>, t: f64| {
+        let input = egui::RawInput {
+            events,
+            time: Some(t),
+            screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(1280.0, 720.0))),
+            ..Default::default()
+        };
+        let mut out = ctx.run_ui(input, |ui| app.ui_root(ui));
+        out.textures_delta.clear();
+    };
+    let f1 = || {
+        vec![egui::Event::Key {
+            key: egui::Key::F1,
+            physical_key: None,
+            pressed: true,
+            repeat: false,
+            modifiers: Default::default(),
+        }]
+    };
+    let help_shown = || {
+        ctx.memory(|m| {
+            m.areas().visible_last_frame(&egui::LayerId::new(
+                egui::Order::Middle,
+                egui::Id::unique(rotlab::app::HELP_WINDOW_ID),
+            ))
+        })
+    };
+    frame(&mut app, vec![], 0.0);
+    assert!(!help_shown(), "help is closed at start");
+    frame(&mut app, f1(), 1.0);
+    frame(&mut app, vec![], 1.1);
+    assert!(help_shown(), "F1 opens the help");
+    frame(&mut app, f1(), 2.0);
+    frame(&mut app, vec![], 2.1);
+    assert!(!help_shown(), "F1 again closes it");
+}
