@@ -83,6 +83,8 @@ pub struct RotlabApp {
     presenter: bool,
     /// The help overlay ("?" / F1) is open.
     help_open: bool,
+    /// Embed mode draws the "open in rotlab" link (not in exported images, where it is dead).
+    open_link: bool,
     /// The side panel is hidden (H), leaving the view the whole width for a projector.
     panel_hidden: bool,
     current: usize,
@@ -173,6 +175,7 @@ impl RotlabApp {
             new_entry: false,
             presenter: false,
             help_open: false,
+            open_link: true,
             panel_hidden: false,
             current: 0,
             camera: Camera::default(),
@@ -273,14 +276,16 @@ impl RotlabApp {
         self.embed = embed;
     }
 
-    /// An app that shows `state` as an iframe does (embed mode, fixed camera), on a fresh
-    /// context in the light or dark theme: what `rotlab render` and Export PNG draw.
+    /// An app that shows `state` as an iframe does (embed mode, fixed camera; without the
+    /// "open in rotlab" link, which is dead in an image), on a fresh context in the light or dark
+    /// theme: what `rotlab render` and Export PNG draw.
     pub fn offscreen(state: &str, backend: &str, dark: bool) -> (egui::Context, Self) {
         let ctx = egui::Context::default();
         ctx.set_theme(if dark { egui::Theme::Dark } else { egui::Theme::Light });
         let mut app =
             Self::with_host(&ctx, Box::new(StaticHost(state.to_owned())), Some(backend.to_owned()), Orbit::Fixed);
         app.set_embed(true);
+        app.open_link = false;
         (ctx, app)
     }
 
@@ -368,11 +373,14 @@ impl RotlabApp {
                     egui::FontId::proportional(15.0),
                     theme.text(),
                 );
-                let full = self.full_view_url();
-                let link = egui::Hyperlink::from_label_and_url(RichText::new("open in rotlab").size(13.0), full)
-                    .open_in_new_tab(true);
-                let r = egui::Rect::from_min_size(title.left_bottom() + egui::vec2(0.0, 2.0), egui::vec2(140.0, 18.0));
-                ui.scope_builder(egui::UiBuilder::new().max_rect(r), |ui| ui.add(link));
+                if self.open_link {
+                    let full = self.full_view_url();
+                    let link = egui::Hyperlink::from_label_and_url(RichText::new("open in rotlab").size(13.0), full)
+                        .open_in_new_tab(true);
+                    let r =
+                        egui::Rect::from_min_size(title.left_bottom() + egui::vec2(0.0, 2.0), egui::vec2(140.0, 18.0));
+                    ui.scope_builder(egui::UiBuilder::new().max_rect(r), |ui| ui.add(link));
+                }
             }
             self.show_notes(ui, rect, &theme);
         });
