@@ -32,7 +32,9 @@ fn only_the_loop_shows_the_warning_for_gltb() {
         let looped = render("scene=arcball&loop=1", 640, 360, dark);
         assert!(warning_pixels(&looped) > 40, "dark={dark}: no warning text after the loop");
         let still = render("scene=arcball", 640, 360, dark);
-        assert_eq!(warning_pixels(&still), 0, "dark={dark}");
+        // A few anti-aliased edge pixels can fall within the tolerance of the dark theme's
+        // lighter warning shade; words in it would be hundreds.
+        assert!(warning_pixels(&still) <= 5, "dark={dark}: {} warning pixels without the loop", warning_pixels(&still));
     }
 }
 

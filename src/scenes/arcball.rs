@@ -350,7 +350,7 @@ impl Arcball {
             if i == ARCBALL {
                 out.push((format!("loop: back home, {}° off", fmt_num(d, 6)), text));
             } else {
-                out.push((format!("loop: NOT home, {}° off", fmt_num(d, 1)), to_egui(theme.warning())));
+                out.push((format!("loop: NOT home, {}° off", fmt_num(d, 1)), theme.ink(theme.warning())));
             }
             return out;
         }
@@ -566,7 +566,7 @@ impl Scene for Arcball {
             let mut changed = false;
             changed |= ui.selectable_value(&mut self.axis, None, "free").changed();
             for (i, name) in ["x", "y", "z"].iter().enumerate() {
-                let text = RichText::new(*name).color(to_egui(theme.axis(i))).strong();
+                let text = RichText::new(*name).color(theme.ink(theme.axis(i))).strong();
                 changed |= ui.selectable_value(&mut self.axis, Some(i), text).changed();
             }
             if changed && self.loop_shown() {

@@ -360,10 +360,10 @@ impl AxisAngle {
             let size = if narrow { 10.0 } else { 13.0 };
             let mut y = rect.top() + 30.0;
             for (l, c) in lines {
-                let g = painter.layout_no_wrap(l, FontId::monospace(size), to_egui(c));
+                let g = painter.layout_no_wrap(l, FontId::monospace(size), theme.ink(c));
                 let r = Align2::RIGHT_TOP.anchor_size(Pos2::new(rect.right() - 8.0, y), g.size());
                 painter.rect_filled(r.expand(1.0), 2.0, theme.halo());
-                painter.galley(r.min, g, to_egui(c));
+                painter.galley(r.min, g, theme.ink(c));
                 y += size + 4.0;
             }
         }
@@ -611,7 +611,9 @@ impl Scene for AxisAngle {
                     changed = true;
                 }
                 ui.label(
-                    RichText::new("The vector r (X,Y,Z, Enter to apply)").color(to_egui(Role::R.color(theme))).strong(),
+                    RichText::new("The vector r (X,Y,Z, Enter to apply)")
+                        .color(theme.ink(Role::R.color(theme)))
+                        .strong(),
                 );
                 let r2 = ui.add(
                     egui::TextEdit::singleline(&mut self.r_text)
@@ -649,7 +651,7 @@ impl Scene for AxisAngle {
                         ];
                         for (role, v, s) in rows {
                             if self.step >= s {
-                                ui.label(RichText::new(role.label()).color(to_egui(role.color(theme))).strong());
+                                ui.label(RichText::new(role.label()).color(theme.ink(role.color(theme))).strong());
                                 crate::ui::widgets::number_row(ui, &v.to_array(), 4, "");
                                 ui.end_row();
                             }
@@ -680,7 +682,7 @@ impl Scene for AxisAngle {
                 let mut apply = false;
                 for (i, c) in [theme.key_start(), theme.key_end()].iter().enumerate() {
                     ui.horizontal(|ui| {
-                        ui.label(RichText::new(format!("{}", i + 1)).color(to_egui(*c)).strong());
+                        ui.label(RichText::new(format!("{}", i + 1)).color(theme.ink(*c)).strong());
                         let r = ui.add(
                             egui::TextEdit::singleline(&mut self.keys_text[i])
                                 .font(egui::TextStyle::Monospace)

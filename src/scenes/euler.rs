@@ -101,7 +101,7 @@ impl Euler {
         ui.horizontal(|ui| {
             for (i, a) in angles.iter_mut().enumerate() {
                 let axis = seq.axes()[i];
-                ui.label(RichText::new(["x", "y", "z"][axis]).color(to_egui(theme.axis(axis))).strong());
+                ui.label(RichText::new(["x", "y", "z"][axis]).color(theme.ink(theme.axis(axis))).strong());
                 changed |= ui
                     .add(egui::DragValue::new(a).speed(0.5).range(-360.0..=360.0).suffix("°").max_decimals(2))
                     .changed();

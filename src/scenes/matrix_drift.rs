@@ -587,12 +587,12 @@ impl MatrixDrift {
         let x0 = inner.left();
         let col_x = |j: usize| x0 + cw * (7 + col_w * j) as f32;
         for (j, h) in heads.iter().enumerate().skip(1) {
-            let c = if j <= 4 { to_egui(colors[j - 1]) } else { text };
+            let c = if j <= 4 { theme.ink(colors[j - 1]) } else { text };
             painter.text(Pos2::new(col_x(j), y), Align2::RIGHT_TOP, *h, font.clone(), c);
         }
         y += line_h;
         for i in 0..4 {
-            painter.text(Pos2::new(x0, y), Align2::LEFT_TOP, SHORT[i], font.clone(), to_egui(colors[i]));
+            painter.text(Pos2::new(x0, y), Align2::LEFT_TOP, SHORT[i], font.clone(), theme.ink(colors[i]));
             for (j, cell) in cells[i].iter().enumerate() {
                 painter.text(Pos2::new(col_x(j + 1), y), Align2::RIGHT_TOP, cell, font.clone(), text);
             }
@@ -1034,7 +1034,7 @@ impl Scene for MatrixDrift {
                 ui.horizontal(|ui| {
                     ui.label("axis");
                     for (i, a) in axis.iter_mut().enumerate() {
-                        ui.label(RichText::new(["x", "y", "z"][i]).color(to_egui(theme.axis(i))).strong());
+                        ui.label(RichText::new(["x", "y", "z"][i]).color(theme.ink(theme.axis(i))).strong());
                         changed |=
                             ui.add(egui::DragValue::new(a).speed(0.02).range(-10.0..=10.0).max_decimals(3)).changed();
                     }
@@ -1124,7 +1124,7 @@ impl Scene for MatrixDrift {
                     ui.label(RichText::new("Repairs of the drifted f64 matrix (toggle the ghosts)").strong());
                     let colors = repair_colors(theme);
                     for i in 0..4 {
-                        let label = RichText::new(LONG[i]).color(to_egui(colors[i])).strong();
+                        let label = RichText::new(LONG[i]).color(theme.ink(colors[i])).strong();
                         if ui.selectable_label(self.fix[i], label).clicked() {
                             self.fix[i] = !self.fix[i];
                         }
@@ -1138,7 +1138,7 @@ impl Scene for MatrixDrift {
                         }
                         ui.end_row();
                         for i in 0..4 {
-                            ui.label(RichText::new(SHORT[i]).color(to_egui(colors[i])).monospace());
+                            ui.label(RichText::new(SHORT[i]).color(theme.ink(colors[i])).monospace());
                             for cell in &cells[i] {
                                 ui.label(RichText::new(cell).monospace());
                             }
@@ -1175,7 +1175,7 @@ impl Scene for MatrixDrift {
                     [("R0", &mut self.from_text, theme.key_start()), ("R1", &mut self.to_text, theme.key_end())]
                 {
                     ui.horizontal(|ui| {
-                        ui.label(RichText::new(name).color(to_egui(color)).strong());
+                        ui.label(RichText::new(name).color(theme.ink(color)).strong());
                         let r = ui.add(
                             egui::TextEdit::singleline(text)
                                 .font(egui::TextStyle::Monospace)

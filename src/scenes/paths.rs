@@ -10,7 +10,6 @@ use crate::render::draw::Stroke;
 use crate::render::{Color, DrawData};
 use crate::spec::hash::HashState;
 use crate::spec::rotation::format_euler_spec;
-use crate::ui::theme::to_egui;
 use crate::ui::viewport::split_rect;
 use crate::ui::widgets::fmt_num;
 use crate::ui::{Theme, View};
@@ -161,11 +160,11 @@ impl Paths {
         egui::Grid::new("paths keys").num_columns(4).spacing([6.0, 4.0]).show(ui, |ui| {
             ui.label("");
             for a in axes {
-                ui.label(RichText::new(["x", "y", "z"][a]).color(to_egui(theme.axis(a))).strong());
+                ui.label(RichText::new(["x", "y", "z"][a]).color(theme.ink(theme.axis(a))).strong());
             }
             ui.end_row();
             for (i, key) in self.keys.iter_mut().enumerate() {
-                ui.label(RichText::new(format!("key {}", i + 1)).color(to_egui(theme.key_start())));
+                ui.label(RichText::new(format!("key {}", i + 1)).color(theme.ink(theme.key_start())));
                 for v in key.iter_mut() {
                     ui.add(egui::DragValue::new(v).speed(0.5).range(-360.0..=360.0).suffix("°").max_decimals(1));
                 }

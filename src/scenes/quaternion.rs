@@ -671,7 +671,7 @@ impl Scene for Quaternion {
         let mut changed = None;
         for (i, name, color) in [(0, "q1", theme.key_start()), (1, "q2", theme.key_end())] {
             ui.horizontal(|ui| {
-                ui.label(RichText::new(name).color(to_egui(color)).strong());
+                ui.label(RichText::new(name).color(theme.ink(color)).strong());
                 let text = if i == 0 { &mut self.text1 } else { &mut self.text2 };
                 let resp =
                     ui.add(egui::TextEdit::singleline(text).font(egui::TextStyle::Monospace).desired_width(200.0));

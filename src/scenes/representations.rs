@@ -201,7 +201,7 @@ impl Representations {
         }
         if math::euler_from_quat_deg(self.seq, self.q).lock_distance < math::DISPLAY_LOCK_TOL {
             ui.label(
-                RichText::new("GIMBAL LOCK: the first and third axes are aligned").color(to_egui(theme.warning())),
+                RichText::new("GIMBAL LOCK: the first and third axes are aligned").color(theme.ink(theme.warning())),
             );
         }
     }
@@ -226,11 +226,11 @@ impl Representations {
             self.set_quat_keeping(q, Editor::AxisAngle);
         }
         if len.is_nan() || len <= 1e-12 {
-            ui.label(RichText::new("A zero axis has no direction: no rotation.").color(to_egui(theme.warning())));
+            ui.label(RichText::new("A zero axis has no direction: no rotation.").color(theme.ink(theme.warning())));
         } else if (len - 1.0).abs() > 1e-9 {
             ui.label(
                 RichText::new(format!("|n| = {}: the axis is used normalized.", fmt_num(len, 4)))
-                    .color(to_egui(theme.warning())),
+                    .color(theme.ink(theme.warning())),
             );
         }
     }
@@ -262,12 +262,12 @@ impl Representations {
             .monospace(),
         );
         if len.is_nan() || len <= 1e-12 {
-            ui.label(RichText::new("The zero quaternion is no rotation.").color(to_egui(theme.warning())));
+            ui.label(RichText::new("The zero quaternion is no rotation.").color(theme.ink(theme.warning())));
         } else if (len - 1.0).abs() > 1e-9 {
             ui.horizontal(|ui| {
                 ui.label(
                     RichText::new(format!("|q| = {}: only a unit quaternion is a rotation.", fmt_num(len, 4)))
-                        .color(to_egui(theme.warning())),
+                        .color(theme.ink(theme.warning())),
                 );
                 if ui.button("Normalize").clicked() {
                     self.set_quat(q);
@@ -353,7 +353,7 @@ impl Scene for Representations {
             }
         }
         if let Some(err) = &self.spec_error {
-            ui.label(RichText::new(err).color(to_egui(theme.warning())));
+            ui.label(RichText::new(err).color(theme.ink(theme.warning())));
         }
         ui.horizontal_wrapped(|ui| {
             ui.label("Copy as:");

@@ -399,7 +399,7 @@ impl Scene for Slerp {
             [("q0", &mut self.from_text, theme.key_start()), ("q1", &mut self.to_text, theme.key_end())]
         {
             ui.horizontal(|ui| {
-                ui.label(RichText::new(name).color(to_egui(color)).strong());
+                ui.label(RichText::new(name).color(theme.ink(color)).strong());
                 let r = ui.add(
                     egui::TextEdit::singleline(text).font(egui::TextStyle::Monospace).desired_width(f32::INFINITY),
                 );

@@ -759,14 +759,14 @@ impl Scene for Squad {
             }
             ui.label("The object follows:");
             for m in METHODS {
-                let label = RichText::new(short_name(m)).color(to_egui(Self::color(theme, m)));
+                let label = RichText::new(short_name(m)).color(theme.ink(Self::color(theme, m)));
                 ui.selectable_value(&mut self.method, m, label);
             }
         });
         ui.horizontal_wrapped(|ui| {
             ui.label("Draw:");
             for (i, m) in METHODS.into_iter().enumerate() {
-                ui.checkbox(&mut self.show[i], RichText::new(short_name(m)).color(to_egui(Self::color(theme, m))));
+                ui.checkbox(&mut self.show[i], RichText::new(short_name(m)).color(theme.ink(Self::color(theme, m))));
             }
         });
         ui.horizontal(|ui| {
@@ -836,7 +836,7 @@ impl Scene for Squad {
         ui.label(RichText::new("∫|dω/dt|² dt over t ∈ [0, 1] (rad²/t³)").strong());
         egui::Grid::new("squad energies").num_columns(2).spacing([12.0, 2.0]).show(ui, |ui| {
             for (m, e) in METHODS.into_iter().zip(energies.0) {
-                ui.label(RichText::new(short_name(m)).color(to_egui(Self::color(theme, m))));
+                ui.label(RichText::new(short_name(m)).color(theme.ink(Self::color(theme, m))));
                 let v = if e.is_finite() { fmt_num(e, 1) } else { "∞ (ω jumps at keys)".to_owned() };
                 ui.label(RichText::new(v).monospace());
                 ui.end_row();
@@ -854,8 +854,8 @@ impl Scene for Squad {
         let (slerp_c, squad_c) = (Self::color(theme, InterpMethod::Slerp), Self::color(theme, InterpMethod::Squad));
         egui::Grid::new("squad speeds").num_columns(3).spacing([12.0, 2.0]).show(ui, |ui| {
             ui.label("");
-            ui.label(RichText::new("slerp").color(to_egui(slerp_c)));
-            ui.label(RichText::new("squad").color(to_egui(squad_c)));
+            ui.label(RichText::new("slerp").color(theme.ink(slerp_c)));
+            ui.label(RichText::new("squad").color(theme.ink(squad_c)));
             ui.end_row();
             for i in 1..self.keys.len() - 1 {
                 let (a, b) = self.speeds_at_key(i);

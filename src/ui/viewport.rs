@@ -236,6 +236,8 @@ pub struct View {
     labels: Vec<Label>,
     label_size: f32,
     halo: egui::Color32,
+    /// For label text shades.
+    theme: super::Theme,
 }
 
 /// How the pointer may move the camera.
@@ -271,6 +273,7 @@ impl View {
             labels: Vec::new(),
             label_size: 16.0,
             halo: theme.halo(),
+            theme: *theme,
         }
     }
 
@@ -292,7 +295,8 @@ impl View {
 
     /// A label at `at` moved by `offset` points, anchored by `align`.
     pub fn label_offset(&mut self, at: DVec3, text: impl Into<String>, color: Color, offset: Vec2, align: Align2) {
-        self.labels.push(Label { at, text: text.into(), color: super::theme::to_egui(color), offset, align });
+        // Labels are text: the role's colour in its legible shade (see `Theme::ink`).
+        self.labels.push(Label { at, text: text.into(), color: self.theme.ink(color), offset, align });
     }
 
     /// Adds the paint callback and then the labels over it.

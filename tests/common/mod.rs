@@ -100,11 +100,26 @@ pub fn coverage(px: &[u8]) -> f64 {
     n as f64 / (px.len() / 4) as f64
 }
 
-/// Pixels of the warning colour (#CC79A7, reddish purple): gimbal lock and notes on bad values.
+/// The warning colour (#CC79A7, reddish purple) and its text shades in both themes
+/// (`Theme::ink`: warning words are drawn in the shade that reads at 4.5:1).
+fn warning_colours() -> [[u8; 3]; 3] {
+    use rotlab::ui::Theme;
+    let shade = |dark| {
+        let t = Theme { dark };
+        let c = t.ink(t.warning());
+        [c.r(), c.g(), c.b()]
+    };
+    [[0xCC, 0x79, 0xA7], shade(false), shade(true)]
+}
+
+fn is_warning(p: &[u8], colours: &[[u8; 3]; 3]) -> bool {
+    colours.iter().any(|c| p[0].abs_diff(c[0]) < 20 && p[1].abs_diff(c[1]) < 20 && p[2].abs_diff(c[2]) < 20)
+}
+
+/// Pixels of the warning colour or its text shades: gimbal lock and notes on bad values.
 pub fn warning_pixels(px: &[u8]) -> usize {
-    px.chunks_exact(4)
-        .filter(|p| p[0].abs_diff(0xCC) < 20 && p[1].abs_diff(0x79) < 20 && p[2].abs_diff(0xA7) < 20)
-        .count()
+    let colours = warning_colours();
+    px.chunks_exact(4).filter(|p| is_warning(p, &colours)).count()
 }
 
 /// Renders `hostile` and `fallback` at `w`×`h` and checks that they are the same picture
@@ -113,7 +128,8 @@ pub fn warning_pixels(px: &[u8]) -> usize {
 pub fn assert_renders_as(hostile: &str, fallback: &str, w: u32, h: u32) -> usize {
     let (a, b) = (render(hostile, w, h, false), render(fallback, w, h, false));
     let (w, h) = (w as usize, h as usize);
-    let warn = |p: &[u8]| p[0].abs_diff(0xCC) < 20 && p[1].abs_diff(0x79) < 20 && p[2].abs_diff(0xA7) < 20;
+    let colours = warning_colours();
+    let warn = |p: &[u8]| is_warning(p, &colours);
     let mut notes: Option<(usize, usize, usize, usize)> = None; // x0, y0, x1, y1 (inclusive)
     let mut count = 0;
     for (i, p) in a.chunks_exact(4).enumerate() {
