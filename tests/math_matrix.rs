@@ -247,3 +247,48 @@ fn interp_method_names_and_samples() {
     assert!((quat_rotation_angle(mid) - PI).abs() < 1e-12);
     assert!(is_same_rotation(p.eval(1.0), DQuat::IDENTITY, 1e-12));
 }
+
+/// The scene's step-by-step integrator: the same matrices however it is advanced, the same as
+/// one drift step at a time, a bounded record, and a stop at the growth limit.
+#[test]
+fn drift_integrator_is_deterministic_bounded_and_stops_at_the_limit() {
+    let omega = DVec3::new(0.4, 1.0, 0.25) * 2.0;
+    let dt = 0.01;
+    let mut whole = DriftIntegrator::new(omega, dt, 2.5, 64);
+    whole.advance_to(5000);
+    let mut chunked = DriftIntegrator::new(omega, dt, 2.5, 64);
+    for n in (7..5000).step_by(7).chain([5000]) {
+        chunked.advance_to(n);
+    }
+    assert_eq!((whole.r64, whole.r32, whole.step), (chunked.r64, chunked.r32, chunked.step));
+    assert_eq!(whole.series(true), chunked.series(true));
+    // Step by step with the math core's single steps.
+    let (mut r64, mut r32) = (DMat3::IDENTITY, glam::Mat3::IDENTITY);
+    for _ in 0..whole.step {
+        r64 = drift_step_f64(r64, omega, dt);
+        r32 = drift_step_f32(r32, omega.as_vec3(), dt as f32);
+    }
+    assert_eq!((r64, r32), (whole.r64, whole.r32));
+    // The record stays bounded, evenly strided, and ends at the current step.
+    let s = whole.series(true);
+    assert!(s.len() <= 64 + 2, "{} samples", s.len());
+    let stride = s[1].step - s[0].step;
+    assert!(stride.is_power_of_two() && stride > 1);
+    assert!(s[..s.len() - 1].iter().all(|p| p.step % stride == 0));
+    assert_eq!(s.last().map(|p| p.step), Some(whole.step));
+    // det R grows as (1 + dt²|ω|²)^n.
+    let k = 1.0 + dt * dt * omega.length_squared();
+    assert!((determinant(whole.r64) - k.powi(whole.step as i32)).abs() < 1e-9);
+    // Big steps: stopped once a column passes 2.5 (and not before).
+    let mut fast = DriftIntegrator::new(omega, 0.3, 2.5, 64);
+    fast.advance_to(1_000_000);
+    assert!(fast.diverged && fast.step < 1_000_000);
+    assert!(fast.growth() > 2.5);
+    let mut prev = DriftIntegrator::new(omega, 0.3, 2.5, 64);
+    prev.advance_to(fast.step - 1);
+    assert!(!prev.diverged && prev.growth() <= 2.5);
+    // exp(t[ω]×) is the exact rotation: orthonormal, and turns by |ω| t.
+    let e = whole.exact(1.0);
+    assert!(orthonormality_error(e) < 1e-14);
+    assert!((quat_rotation_angle(quat_from_matrix(e)) - omega.length()).abs() < 1e-12);
+}

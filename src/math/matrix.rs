@@ -270,7 +270,7 @@ pub struct DriftSample {
     pub t: f64,
     /// `‖RᵀR − I‖_F` of the integrated matrix.
     pub orthonormality_error: f64,
-    /// `det R` (starts at 1; grows as `(1 + dt²|ω|²)^(3·step/2)`).
+    /// `det R` (starts at 1; grows as `(1 + dt²|ω|²)^step`: `det(I + dt [ω]×) = 1 + dt²|ω|²`).
     pub det: f64,
     /// `‖R − exp(t[ω]×)‖_F`, distance from the exact rotation.
     pub deviation_from_exact: f64,
@@ -285,38 +285,136 @@ pub struct DriftSeries {
     pub f64: Vec<DriftSample>,
 }
 
-/// Integrates constant angular velocity `omega` (rad per unit time) from `R = I` by adding the
-/// derivative `R += dt [ω]× R`, `steps` times, recording every `record_every` steps (and step 0).
-#[must_use]
-pub fn drift_experiment(omega: DVec3, dt: f64, steps: usize, record_every: usize) -> DriftSeries {
-    let every = record_every.max(1);
-    let exact = |t: f64| -> DMat3 {
-        let a = omega.length() * t;
-        if omega.length() < 1e-300 { DMat3::IDENTITY } else { DMat3::from_axis_angle(omega.normalize(), a) }
-    };
-    let sample = |step: usize, m: DMat3| -> DriftSample {
-        let t = step as f64 * dt;
+/// The lecture's drift experiment run step by step, in f32 and f64 side by side from `R = I`:
+/// `R += dt [ω]× R` (ω in rad per unit time, world frame). It keeps a bounded record for plots
+/// (samples at multiples of a stride that doubles when more than `max_samples` are kept), and
+/// stops when a column of either matrix grows past `growth_limit` or goes non-finite.
+/// Deterministic: the same `(ω, dt, n)` gives the same matrices and samples however it got there.
+#[derive(Clone, Debug)]
+pub struct DriftIntegrator {
+    pub omega: DVec3,
+    pub dt: f64,
+    /// Steps taken.
+    pub step: usize,
+    pub r32: Mat3,
+    pub r64: DMat3,
+    /// Stopped at [`Self::growth_limit`] (or on a non-finite entry).
+    pub diverged: bool,
+    growth_limit: f64,
+    max_samples: usize,
+    stride: usize,
+    s32: Vec<DriftSample>,
+    s64: Vec<DriftSample>,
+}
+
+fn max_column(m: DMat3) -> f64 {
+    (0..3).map(|i| m.col(i).length()).fold(0.0, f64::max)
+}
+
+impl DriftIntegrator {
+    /// Starts at `R = I`, step 0 recorded.
+    #[must_use]
+    pub fn new(omega: DVec3, dt: f64, growth_limit: f64, max_samples: usize) -> Self {
+        let mut d = Self {
+            omega,
+            dt,
+            step: 0,
+            r32: Mat3::IDENTITY,
+            r64: DMat3::IDENTITY,
+            diverged: false,
+            growth_limit,
+            max_samples: max_samples.max(2),
+            stride: 1,
+            s32: Vec::new(),
+            s64: Vec::new(),
+        };
+        d.record();
+        d
+    }
+
+    /// The exact rotation `exp(t [ω]×)`.
+    #[must_use]
+    pub fn exact(&self, t: f64) -> DMat3 {
+        let w = self.omega.length();
+        if w < 1e-300 || !w.is_finite() { DMat3::IDENTITY } else { DMat3::from_axis_angle(self.omega / w, w * t) }
+    }
+
+    /// The sample of matrix `m` at the current step (errors measured in f64).
+    #[must_use]
+    pub fn sample(&self, m: DMat3) -> DriftSample {
+        let t = self.step as f64 * self.dt;
         DriftSample {
-            step,
+            step: self.step,
             t,
             orthonormality_error: orthonormality_error(m),
             det: m.determinant(),
-            deviation_from_exact: frobenius_norm(m - exact(t)),
+            deviation_from_exact: frobenius_norm(m - self.exact(t)),
         }
-    };
-    let mut r64 = DMat3::IDENTITY;
-    let mut r32 = Mat3::IDENTITY;
-    let o32 = omega.as_vec3();
-    let dt32 = dt as f32;
-    let mut s64 = vec![sample(0, r64)];
-    let mut s32 = vec![sample(0, r32.as_dmat3())];
-    for step in 1..=steps {
-        r64 = drift_step_f64(r64, omega, dt);
-        r32 = drift_step_f32(r32, o32, dt32);
-        if step % every == 0 || step == steps {
-            s64.push(sample(step, r64));
-            s32.push(sample(step, r32.as_dmat3()));
+    }
+
+    fn record(&mut self) {
+        let (a, b) = (self.sample(self.r32.as_dmat3()), self.sample(self.r64));
+        self.s32.push(a);
+        self.s64.push(b);
+    }
+
+    /// The largest column length of either matrix (1 for a rotation).
+    #[must_use]
+    pub fn growth(&self) -> f64 {
+        max_column(self.r64).max(max_column(self.r32.as_dmat3()))
+    }
+
+    /// Integrates on to step `n` (stopping early on divergence).
+    pub fn advance_to(&mut self, n: usize) {
+        let (o32, dt32) = (self.omega.as_vec3(), self.dt as f32);
+        while self.step < n && !self.diverged {
+            self.r64 = drift_step_f64(self.r64, self.omega, self.dt);
+            self.r32 = drift_step_f32(self.r32, o32, dt32);
+            self.step += 1;
+            let (a, b) = (self.r64, self.r32.as_dmat3());
+            if !a.is_finite() || !b.is_finite() || self.growth() > self.growth_limit {
+                self.diverged = true;
+            }
+            if self.step.is_multiple_of(self.stride) {
+                self.record();
+                if self.s64.len() > self.max_samples {
+                    self.stride *= 2;
+                    let keep = |s: &DriftSample| s.step.is_multiple_of(self.stride);
+                    self.s32.retain(keep);
+                    self.s64.retain(keep);
+                }
+            }
         }
+    }
+
+    /// The recorded samples (f64 or f32), ending at the current step.
+    #[must_use]
+    pub fn series(&self, f64_series: bool) -> Vec<DriftSample> {
+        let (s, m) = if f64_series { (&self.s64, self.r64) } else { (&self.s32, self.r32.as_dmat3()) };
+        let mut v = s.clone();
+        if v.last().is_none_or(|l| l.step != self.step) {
+            v.push(self.sample(m));
+        }
+        v
+    }
+}
+
+/// Integrates constant angular velocity `omega` (rad per unit time) from `R = I` by adding the
+/// derivative `R += dt [ω]× R`, `steps` times, recording every `record_every` steps (and steps 0
+/// and `steps`); stops early only on a non-finite entry.
+#[must_use]
+pub fn drift_experiment(omega: DVec3, dt: f64, steps: usize, record_every: usize) -> DriftSeries {
+    let every = record_every.max(1);
+    let mut d = DriftIntegrator::new(omega, dt, f64::INFINITY, usize::MAX);
+    let mut s64 = vec![d.sample(d.r64)];
+    let mut s32 = vec![d.sample(d.r32.as_dmat3())];
+    for step in (every..steps).step_by(every).chain(std::iter::once(steps)).filter(|s| *s > 0) {
+        d.advance_to(step);
+        if d.step != step {
+            break;
+        }
+        s64.push(d.sample(d.r64));
+        s32.push(d.sample(d.r32.as_dmat3()));
     }
     DriftSeries { f32: s32, f64: s64 }
 }

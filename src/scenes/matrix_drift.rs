@@ -20,7 +20,7 @@ use crate::ui::viewport::split_rect;
 use crate::ui::widgets::fmt_num;
 use crate::ui::{Theme, View};
 use egui::{Align2, Color32, FontId, Pos2, Rect, RichText, Ui, Vec2};
-use glam::{DMat3, DMat4, DQuat, DVec3, Mat3};
+use glam::{DMat3, DMat4, DQuat, DVec3};
 
 pub static INFO: SceneInfo = SceneInfo {
     name: "matrix-drift",
@@ -102,106 +102,10 @@ fn default_to() -> DQuat {
 }
 
 /// The integration so far: both precisions from `R = I`, plus plot samples.
-#[derive(Clone, Debug)]
-pub(crate) struct Sim {
-    omega: DVec3,
-    dt: f64,
-    pub(crate) step: usize,
-    pub(crate) r32: Mat3,
-    pub(crate) r64: DMat3,
-    /// Samples are kept at multiples of `stride` (a power of two).
-    stride: usize,
-    pub(crate) s32: Vec<DriftSample>,
-    pub(crate) s64: Vec<DriftSample>,
-    /// Stopped because a column grew past [`GROWTH_LIMIT`] (or went non-finite).
-    pub(crate) diverged: bool,
-}
+pub(crate) type Sim = math::DriftIntegrator;
 
-fn mat_finite(m: DMat3) -> bool {
-    math::to_row_major(m).iter().all(|x| x.is_finite())
-}
-
-fn max_column(m: DMat3) -> f64 {
-    (0..3).map(|i| m.col(i).length()).fold(0.0, f64::max)
-}
-
-impl Sim {
-    fn new(omega: DVec3, dt: f64) -> Self {
-        let mut s = Self {
-            omega,
-            dt,
-            step: 0,
-            r32: Mat3::IDENTITY,
-            r64: DMat3::IDENTITY,
-            stride: 1,
-            s32: Vec::new(),
-            s64: Vec::new(),
-            diverged: false,
-        };
-        s.record();
-        s
-    }
-
-    /// The exact rotation `exp(t [ω]×)`.
-    pub(crate) fn exact(&self, t: f64) -> DMat3 {
-        let w = self.omega.length();
-        if w < 1e-300 || !w.is_finite() {
-            DMat3::IDENTITY
-        } else {
-            DMat3::from_axis_angle(self.omega.normalize(), w * t)
-        }
-    }
-
-    fn sample(&self, m: DMat3) -> DriftSample {
-        let t = self.step as f64 * self.dt;
-        DriftSample {
-            step: self.step,
-            t,
-            orthonormality_error: math::orthonormality_error(m),
-            det: math::determinant(m),
-            deviation_from_exact: math::frobenius_norm(m - self.exact(t)),
-        }
-    }
-
-    fn record(&mut self) {
-        let (a, b) = (self.sample(self.r32.as_dmat3()), self.sample(self.r64));
-        self.s32.push(a);
-        self.s64.push(b);
-    }
-
-    /// Integrates on to step `n` (stopping early on divergence). Deterministic: the same
-    /// `(ω, dt, n)` always gives the same matrices and samples, however it got there.
-    fn advance_to(&mut self, n: usize) {
-        let (o32, dt32) = (self.omega.as_vec3(), self.dt as f32);
-        while self.step < n && !self.diverged {
-            self.r64 = math::drift_step_f64(self.r64, self.omega, self.dt);
-            self.r32 = math::drift_step_f32(self.r32, o32, dt32);
-            self.step += 1;
-            let (a, b) = (self.r64, self.r32.as_dmat3());
-            if !mat_finite(a) || !mat_finite(b) || max_column(a).max(max_column(b)) > GROWTH_LIMIT {
-                self.diverged = true;
-            }
-            if self.step.is_multiple_of(self.stride) {
-                self.record();
-                if self.s64.len() > MAX_SAMPLES {
-                    self.stride *= 2;
-                    let keep = |s: &DriftSample| s.step.is_multiple_of(self.stride);
-                    self.s32.retain(keep);
-                    self.s64.retain(keep);
-                }
-            }
-        }
-    }
-
-    /// Samples for the plots, ending at the current step.
-    fn series(&self, f64_series: bool) -> Vec<DriftSample> {
-        let (s, m) = if f64_series { (&self.s64, self.r64) } else { (&self.s32, self.r32.as_dmat3()) };
-        let mut v = s.clone();
-        if v.last().is_none_or(|l| l.step != self.step) {
-            v.push(self.sample(m));
-        }
-        v
-    }
+fn new_sim(omega: DVec3, dt: f64) -> Sim {
+    Sim::new(omega, dt, GROWTH_LIMIT, MAX_SAMPLES)
 }
 
 /// Each repair of `m`, in [`METHODS`] order (`None` where a method fails).
@@ -286,7 +190,7 @@ impl Default for MatrixDrift {
             from: default_from(),
             to: default_to(),
             t: 0.5,
-            sim: Sim::new(DVec3::ZERO, DEFAULT_DT),
+            sim: new_sim(DVec3::ZERO, DEFAULT_DT),
             jump_text: DEFAULT_STEPS.to_string(),
             from_text: format_quat_spec(default_from()),
             to_text: format_quat_spec(default_to()),
@@ -307,7 +211,7 @@ impl MatrixDrift {
     fn sync(&mut self) {
         let omega = self.omega();
         if self.sim.omega != omega || self.sim.dt != self.dt || self.sim.step > self.steps {
-            self.sim = Sim::new(omega, self.dt);
+            self.sim = new_sim(omega, self.dt);
         }
         self.sim.advance_to(self.steps);
         if self.sim.step < self.steps {
@@ -345,7 +249,7 @@ impl MatrixDrift {
     // ----- drawing -----
 
     fn draw_affine_object(d: &mut DrawData, m: DMat3, body: Color, accent: Color) {
-        if mat_finite(m) {
+        if m.is_finite() {
             d.mesh(MeshId::AIRPLANE, DMat4::from_mat3(m * OBJECT_SCALE), body).accent = accent;
         }
     }
@@ -358,7 +262,7 @@ impl MatrixDrift {
                 view.draw.line(DVec3::ZERO, e.col(i) * len, Stroke::new(theme.faint(), 1.5).dashed(0.08));
             }
         }
-        if !mat_finite(m) {
+        if !m.is_finite() {
             return;
         }
         for (i, name) in names.iter().enumerate() {
@@ -378,7 +282,7 @@ impl MatrixDrift {
         let exact = self.sim.exact(self.time());
         let narrow = views_rect.width() < 560.0;
         // Frame the larger of the two drifted objects.
-        let grown = max_column(self.sim.r64).max(max_column(self.sim.r32.as_dmat3())).max(1.0);
+        let grown = self.sim.growth().max(1.0);
         for (i, r) in rects.iter().enumerate() {
             let (m, name, color) = if i == 0 {
                 (self.sim.r32.as_dmat3(), "f32", theme.key_start())
@@ -531,7 +435,7 @@ impl MatrixDrift {
                 }
             }
         }
-        if mat_finite(m) {
+        if m.is_finite() {
             for (k, name) in ["Rx", "Ry", "Rz"].iter().enumerate() {
                 let tip = m.col(k) * len;
                 view.draw.line(DVec3::ZERO, tip, Stroke::new(theme.foreground(), 1.5).dashed(0.06).on_top());
@@ -1320,8 +1224,8 @@ mod tests {
         }
         assert_eq!(jumped.sim.r64, played.sim.r64);
         assert_eq!(jumped.sim.r32, played.sim.r32);
-        assert_eq!(jumped.sim.s64, played.sim.s64, "plot samples do not depend on the path");
-        assert!(jumped.sim.s64.len() <= MAX_SAMPLES + 1);
+        assert_eq!(jumped.sim.series(true), played.sim.series(true), "plot samples do not depend on the path");
+        assert!(jumped.sim.series(true).len() <= MAX_SAMPLES + 2);
     }
 
     #[test]
@@ -1427,7 +1331,7 @@ mod tests {
         s.read_state(&HashState::parse("dt=0.5&rate=720&steps=2000000&play=1"), &mut notes);
         assert_eq!(notes.len(), 1, "{notes:?}");
         assert!(s.sim.diverged && !s.playing && s.steps < 100);
-        assert!(mat_finite(s.sim.r64) && mat_finite(s.sim.r32.as_dmat3()));
+        assert!(s.sim.r64.is_finite() && s.sim.r32.is_finite());
     }
 
     #[test]
