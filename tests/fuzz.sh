@@ -2,7 +2,8 @@
 # Fuzz rotlab's text entry points with cargo-fuzz (libFuzzer):  bash tests/fuzz.sh
 #
 # Targets (fuzz/fuzz_targets/): spec_rotation (the rotation-spec parser), hash_state (URL-hash
-# getters, round trip, the app's state application), jsonl_batch (`rotlab convert -` in-process).
+# getters, round trip, the app's state application), jsonl_batch (the batch CLI in-process:
+# JSON Lines with every form, `--to wxyz`, and CSV; the first input byte picks which).
 # Each runs for ROTLAB_FUZZ_SECONDS (default 30) and prints one result line; any crash, panic,
 # timeout or OOM fails the script (exit 1) and names the input that caused it.
 #
