@@ -21,7 +21,7 @@ use crate::ui::widgets::fmt_num;
 use crate::ui::{Theme, View};
 use egui::{Align2, Color32, FontId, Pos2, Rect, RichText, Ui, Vec2};
 use glam::{DQuat, DVec2, DVec3};
-use std::f64::consts::{FRAC_PI_2, TAU};
+use std::f64::consts::TAU;
 
 pub static INFO: SceneInfo = SceneInfo {
     name: "arcball",
@@ -65,57 +65,10 @@ pub(crate) fn loop_path() -> Vec<DVec2> {
     pts
 }
 
-/// Shoemake's constraint: `p` projected onto the plane ⟂ `axis` (unit), back onto the sphere.
-/// A point on the axis goes to any point of the circle.
-pub(crate) fn constrain_to_axis(p: DVec3, axis: DVec3) -> DVec3 {
-    let on_plane = p - axis * p.dot(axis);
-    let n = on_plane.length();
-    if n < 1e-9 || !n.is_finite() { axis.any_orthonormal_vector() } else { on_plane / n }
-}
-
-/// The arcball's sphere point for ball coordinates `p`, constrained when `axis` is given.
-fn arcball_point(p: DVec2, axis: Option<DVec3>) -> DVec3 {
-    let s = math::sphere_point_from_screen_arcball(p);
-    axis.map_or(s, |a| constrain_to_axis(s, a))
-}
-
-/// gltb's point for `p` (sphere, then hyperbolic sheet), projected onto the plane ⟂ `axis`.
-fn gltb_point(p: DVec2, axis: Option<DVec3>) -> DVec3 {
-    let s = math::sphere_point_from_screen_gltb(p);
-    axis.map_or(s, |a| s - a * s.dot(a))
-}
-
-/// Arcball increment for the pointer moving `p0 → p1` (view frame). Free: the math core's
-/// `quat_from_arcball_drag`; constrained: `q = p1' p0'*` of the constrained points.
-pub(crate) fn arcball_increment(p0: DVec2, p1: DVec2, axis: Option<DVec3>) -> DQuat {
-    match axis {
-        None => math::quat_from_arcball_drag(p0, p1),
-        Some(a) => {
-            let (u, v) = (arcball_point(p0, Some(a)), arcball_point(p1, Some(a)));
-            let c = u.cross(v);
-            math::quat_normalize(DQuat::from_xyzw(c.x, c.y, c.z, u.dot(v))).unwrap_or(DQuat::IDENTITY)
-        }
-    }
-}
-
-/// gltb increment for `p0 → p1` (view frame). Free: the math core's `quat_from_gltb_drag`.
-/// gltb has no constraint of its own; constrained, its points get the same projection onto the
-/// plane ⟂ the axis, so it turns about the axis by 90° per ball radius of projected motion.
-pub(crate) fn gltb_increment(p0: DVec2, p1: DVec2, axis: Option<DVec3>) -> DQuat {
-    match axis {
-        None => math::quat_from_gltb_drag(p0, p1),
-        Some(a) => {
-            let (u, v) = (gltb_point(p0, Some(a)), gltb_point(p1, Some(a)));
-            math::quat_from_axis_angle(u.cross(v), FRAC_PI_2 * (v - u).length()).unwrap_or(DQuat::IDENTITY)
-        }
-    }
-}
-
 /// Composes one view-frame increment `d` into the world orientation `q`: `q = (C d C⁻¹) q`,
-/// `C` = the camera's `world_from_camera`.
+/// `C` = the camera's `world_from_camera` (as the viewport's `world_drag_rotation`).
 fn compose(q: DQuat, d: DQuat, cam: DQuat) -> DQuat {
-    let world = cam * d * cam.inverse();
-    let n = (world * q).normalize();
+    let n = (math::quat_in_frame(cam, d) * q).normalize();
     if n.is_finite() { n } else { q }
 }
 
@@ -124,41 +77,10 @@ fn compose(q: DQuat, d: DQuat, cam: DQuat) -> DQuat {
 pub(crate) fn run_path(path: &[DVec2], start: [DQuat; 2], axis: Option<DVec3>, cam: DQuat) -> [DQuat; 2] {
     let mut q = start;
     for w in path.windows(2) {
-        q[ARCBALL] = compose(q[ARCBALL], arcball_increment(w[0], w[1], axis), cam);
-        q[GLTB] = compose(q[GLTB], gltb_increment(w[0], w[1], axis), cam);
+        q[ARCBALL] = compose(q[ARCBALL], math::quat_from_arcball_drag_about(w[0], w[1], axis), cam);
+        q[GLTB] = compose(q[GLTB], math::quat_from_gltb_drag_about(w[0], w[1], axis), cam);
     }
     q
-}
-
-/// The great arc between unit vectors `a` and `b`, `n + 1` points (empty when too short).
-fn great_arc(a: DVec3, b: DVec3, n: usize) -> Vec<DVec3> {
-    let omega = a.cross(b).length().atan2(a.dot(b));
-    if omega < 1e-6 || !omega.is_finite() {
-        return Vec::new();
-    }
-    let s = omega.sin();
-    (0..=n)
-        .map(|i| {
-            let t = i as f64 / n as f64;
-            if s < 1e-9 {
-                a.lerp(b, t).normalize_or(a)
-            } else {
-                (a * ((1.0 - t) * omega).sin() + b * (t * omega).sin()) / s
-            }
-        })
-        .collect()
-}
-
-/// Angle between unit vectors, radians (robust).
-fn arc_angle(a: DVec3, b: DVec3) -> f64 {
-    a.cross(b).length().atan2(a.dot(b))
-}
-
-/// Rotation angle of `now · start⁻¹` read with its sign, in `[0, 2π)`: `2·atan2(|v|, w)`.
-/// For the arcball this is exactly twice the arc.
-fn signed_rotation_angle(start: DQuat, now: DQuat) -> f64 {
-    let d = now * start.inverse();
-    2.0 * d.xyz().length().atan2(d.w)
 }
 
 /// The on-screen ball of one view: centre and radius in points.
@@ -296,8 +218,8 @@ impl Arcball {
             return;
         }
         let axis = self.axis_view();
-        self.rot[ARCBALL] = compose(self.rot[ARCBALL], arcball_increment(p0, p1, axis), self.cam);
-        self.rot[GLTB] = compose(self.rot[GLTB], gltb_increment(p0, p1, axis), self.cam);
+        self.rot[ARCBALL] = compose(self.rot[ARCBALL], math::quat_from_arcball_drag_about(p0, p1, axis), self.cam);
+        self.rot[GLTB] = compose(self.rot[GLTB], math::quat_from_gltb_drag_about(p0, p1, axis), self.cam);
         if self.trace.len() >= MAX_TRACE {
             self.trace.remove(1);
         }
@@ -327,16 +249,19 @@ impl Arcball {
         let (first, last) = (self.trace.first()?, self.trace.last()?);
         let axis = self.axis_view();
         let (a, b) = if i == ARCBALL {
-            (arcball_point(*first, axis), arcball_point(*last, axis))
+            (math::arcball_sphere_point(*first, axis), math::arcball_sphere_point(*last, axis))
         } else {
-            (gltb_point(*first, axis).normalize_or(DVec3::Z), gltb_point(*last, axis).normalize_or(DVec3::Z))
+            (
+                math::gltb_sphere_point(*first, axis).normalize_or(DVec3::Z),
+                math::gltb_sphere_point(*last, axis).normalize_or(DVec3::Z),
+            )
         };
         let rot = if i == ARCBALL {
-            signed_rotation_angle(self.trace_start[i], self.rot[i])
+            math::quat_signed_angle_between(self.trace_start[i], self.rot[i])
         } else {
             math::quat_angle_between(self.trace_start[i], self.rot[i])
         };
-        Some((arc_angle(a, b), rot))
+        Some((math::vec_angle_between(a, b), rot))
     }
 
     fn report(&self, i: usize, theme: &Theme) -> Vec<(String, Color32)> {
@@ -425,11 +350,14 @@ impl Arcball {
         // Each ball's points for the path's ends, and the great arc between them, on top.
         let (first, last) = (self.trace[0], self.trace[self.trace.len() - 1]);
         let (a, b) = if i == ARCBALL {
-            (arcball_point(first, axis), arcball_point(last, axis))
+            (math::arcball_sphere_point(first, axis), math::arcball_sphere_point(last, axis))
         } else {
-            (gltb_point(first, axis).normalize_or(DVec3::Z), gltb_point(last, axis).normalize_or(DVec3::Z))
+            (
+                math::gltb_sphere_point(first, axis).normalize_or(DVec3::Z),
+                math::gltb_sphere_point(last, axis).normalize_or(DVec3::Z),
+            )
         };
-        let arc: Vec<Pos2> = great_arc(a, b, 48).iter().map(|p| ball.to_screen(p.x, p.y)).collect();
+        let arc: Vec<Pos2> = math::great_arc_points(a, b, 48).iter().map(|p| ball.to_screen(p.x, p.y)).collect();
         if arc.len() > 1 {
             painter.add(egui::Shape::line(arc, egui::Stroke::new(3.0, to_egui(theme.foreground()))));
         }
@@ -762,37 +690,6 @@ mod tests {
             let end = run_path(&path, [q0, q0], axis, cam);
             let back = math::quat_angle_between(q0, end[ARCBALL]);
             assert!(back < 1e-9, "loop {k}: arcball {back} rad from home");
-        }
-    }
-
-    #[test]
-    fn arcball_turns_by_twice_the_arc() {
-        let mut next = rng(3);
-        for _ in 0..100 {
-            let (p0, p1) = (DVec2::new(next(), next()) * 0.7, DVec2::new(next(), next()) * 0.7);
-            let q = math::quat_from_arcball_drag(p0, p1);
-            let (a, b) = (arcball_point(p0, None), arcball_point(p1, None));
-            let arc = arc_angle(a, b);
-            assert!((signed_rotation_angle(DQuat::IDENTITY, q) - 2.0 * arc).abs() < 1e-9);
-            // Path independence: via any middle point, the same rotation.
-            let m = DVec2::new(next(), next()) * 0.7;
-            let via = math::quat_from_arcball_drag(m, p1) * math::quat_from_arcball_drag(p0, m);
-            assert!(math::is_same_rotation(via, q, 1e-12));
-        }
-    }
-
-    #[test]
-    fn constrained_drags_turn_about_the_axis_only() {
-        let cam = Camera::default_orientation();
-        let mut next = rng(11);
-        for a in 0..3 {
-            let axis_view = cam.inverse() * DVec3::AXES[a];
-            let (p0, p1) = (DVec2::new(next(), next()) * 0.6, DVec2::new(next(), next()) * 0.6);
-            for inc in [arcball_increment(p0, p1, Some(axis_view)), gltb_increment(p0, p1, Some(axis_view))] {
-                let world = cam * inc * cam.inverse();
-                // The vector part is parallel to the world axis.
-                assert!(world.xyz().cross(DVec3::AXES[a]).length() < 1e-12, "{world:?}");
-            }
         }
     }
 

@@ -347,8 +347,7 @@ pub fn view_drag_rotation(rect: Rect, p0: Pos2, p1: Pos2) -> DQuat {
 /// The same drag as a world-frame rotation for an object seen through `camera`: apply it as
 /// `q_new = drag * q` to turn the object the way the pointer moved.
 pub fn world_drag_rotation(rect: Rect, camera: &Camera, p0: Pos2, p1: Pos2) -> DQuat {
-    let cam = camera.world_from_camera;
-    cam * view_drag_rotation(rect, p0, p1) * cam.inverse()
+    crate::math::quat_in_frame(camera.world_from_camera, view_drag_rotation(rect, p0, p1))
 }
 
 /// Drag → arcball orbit, wheel/pinch → zoom, double-click → reset.
