@@ -448,7 +448,7 @@ impl Scene for Arcball {
     }
 
     fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
-        let warn = to_egui(theme.warning());
+        let warn = theme.ink(theme.warning());
         ui.label(
             "Drag in either view: the same pointer motion goes to both trackballs. Orange ghosts: \
              where the drag (or loop) began; the dark arc joins its first and last points on the ball.",

@@ -554,7 +554,7 @@ impl Scene for AxisAngle {
     }
 
     fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
-        let warn = to_egui(theme.warning());
+        let warn = theme.ink(theme.warning());
         ui.horizontal(|ui| {
             if ui.selectable_label(self.part == Part::Rodrigues, "Rodrigues, step by step").clicked() {
                 self.part = Part::Rodrigues;

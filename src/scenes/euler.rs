@@ -7,7 +7,6 @@ use crate::math::{self, EulerSeq};
 use crate::render::draw::Stroke;
 use crate::spec::hash::HashState;
 use crate::spec::rotation::{format_euler_spec, parse_rotation};
-use crate::ui::theme::to_egui;
 use crate::ui::viewport::split_rect;
 use crate::ui::widgets::fmt_num;
 use crate::ui::{Theme, View};
@@ -231,7 +230,7 @@ impl Scene for Euler {
             seq.name(),
             if seq.is_intrinsic() { "intrinsic" } else { "extrinsic: fixed axes" }
         ));
-        let warn = to_egui(theme.warning());
+        let warn = theme.ink(theme.warning());
         match self.part {
             Part::Same => {
                 for (i, name) in ["Left", "Right"].iter().enumerate() {

@@ -325,7 +325,7 @@ impl Scene for Gimbal {
     }
 
     fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
-        let warn = to_egui(theme.warning());
+        let warn = theme.ink(theme.warning());
         ui.heading("Euler sequence");
         egui::ComboBox::from_id_salt("gimbal seq")
             .selected_text(format!(
@@ -359,7 +359,7 @@ impl Scene for Gimbal {
         let axes = self.seq.axes();
         for i in 0..3 {
             let mut a = self.angles_deg[i];
-            let color = to_egui(theme.axis(axes[i]));
+            let color = theme.ink(theme.axis(axes[i]));
             ui.horizontal(|ui| {
                 ui.label(RichText::new(format!("θ{} about {}", i + 1, ["x", "y", "z"][axes[i]])).color(color).strong());
                 if ui.add(egui::Slider::new(&mut a, self.range(i)).suffix("°").fixed_decimals(1)).changed() {

@@ -918,7 +918,7 @@ impl Scene for MatrixDrift {
     }
 
     fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
-        let warn = to_egui(theme.warning());
+        let warn = theme.ink(theme.warning());
         ui.horizontal(|ui| {
             for (p, label) in [(Part::Drift, "Drift"), (Part::Repair, "Repair"), (Part::Lerp, "Lerp")] {
                 if ui.selectable_label(self.part == p, label).clicked() {

@@ -658,7 +658,7 @@ impl Scene for Quaternion {
     }
 
     fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
-        let warn = to_egui(theme.warning());
+        let warn = theme.ink(theme.warning());
         ui.heading("The slide's examples");
         let current = self.current_preset();
         for p in Preset::ALL {

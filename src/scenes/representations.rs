@@ -9,7 +9,6 @@ use crate::render::draw::Stroke;
 use crate::spec::code::{CodeTarget, rotation_code};
 use crate::spec::hash::HashState;
 use crate::spec::rotation::{format_quat_spec, parse_rotation};
-use crate::ui::theme::to_egui;
 use crate::ui::widgets::fmt_num;
 use crate::ui::{Theme, View};
 use egui::{Align2, RichText, Ui, Vec2};
@@ -143,7 +142,7 @@ impl Representations {
             }
         }
         if self.matrix_broken {
-            let warn = to_egui(theme.warning());
+            let warn = theme.ink(theme.warning());
             ui.label(
                 RichText::new(format!(
                     "Not a rotation: ‖RᵀR − I‖ = {}, det = {}. The object shows what these numbers do (scale and shear).",
@@ -187,7 +186,7 @@ impl Representations {
         let mut angles = self.euler_deg;
         let mut changed = false;
         for (i, a) in angles.iter_mut().enumerate() {
-            let color = to_egui(theme.axis(axes[i]));
+            let color = theme.ink(theme.axis(axes[i]));
             let name = ["x", "y", "z"][axes[i]];
             let range = if i == 1 && self.seq.is_tait_bryan() { -90.0..=90.0 } else { -180.0..=180.0 };
             ui.horizontal(|ui| {

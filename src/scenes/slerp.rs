@@ -360,7 +360,7 @@ impl Scene for Slerp {
     }
 
     fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
-        let warn = to_egui(theme.warning());
+        let warn = theme.ink(theme.warning());
         ui.add(egui::Slider::new(&mut self.t, 0.0..=1.0).text("t").fixed_decimals(3));
         ui.horizontal(|ui| {
             if ui.button(if self.playing { "Pause" } else { "Play" }).clicked() {

@@ -750,7 +750,7 @@ impl Scene for Squad {
     }
 
     fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
-        let warn = to_egui(theme.warning());
+        let warn = theme.ink(theme.warning());
         ui.add(egui::Slider::new(&mut self.t, 0.0..=1.0).text("t").fixed_decimals(3));
         ui.horizontal_wrapped(|ui| {
             if ui.button(if self.playing { "Pause" } else { "Play" }).clicked() {
