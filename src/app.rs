@@ -83,6 +83,8 @@ pub struct RotlabApp {
     presenter: bool,
     /// The help overlay ("?" / F1) is open.
     help_open: bool,
+    /// What an embed shows of the controls (`controls` in the URL).
+    controls: Controls,
     /// Embed mode draws the "open in rotlab" link (not in exported images, where it is dead).
     open_link: bool,
     /// The side panel is hidden (H), leaving the view the whole width for a projector.
@@ -110,6 +112,33 @@ pub struct RotlabApp {
     /// targets now rather than at the next input (see `viewport::KEEP_FRAMES`).
     settle_frames: u64,
     export: Export,
+}
+
+/// What an embed shows under its view (`controls=none|min|full`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Controls {
+    /// The view alone.
+    None,
+    /// The scene's essential controls and readout (the default).
+    Min,
+    /// The scene's whole panel.
+    Full,
+}
+
+impl Controls {
+    const NAMES: [&'static str; 3] = ["none", "min", "full"];
+
+    fn name(self) -> &'static str {
+        Self::NAMES[self as usize]
+    }
+
+    fn from_name(s: &str) -> Self {
+        match s {
+            "none" => Self::None,
+            "full" => Self::Full,
+            _ => Self::Min,
+        }
+    }
 }
 
 /// Export PNG: the chosen size, the window, and a read-back in flight.
@@ -175,6 +204,7 @@ impl RotlabApp {
             new_entry: false,
             presenter: false,
             help_open: false,
+            controls: Controls::Min,
             open_link: true,
             panel_hidden: false,
             current: 0,
@@ -225,6 +255,14 @@ impl RotlabApp {
             }
             None => false,
         };
+        self.controls = match state.get_choice("controls", &Controls::NAMES) {
+            Some(Ok(c)) => Controls::from_name(c),
+            Some(Err(e)) => {
+                notes.push(e.to_string());
+                Controls::Min
+            }
+            None => Controls::Min,
+        };
         self.camera = Camera::default();
         self.camera_moved = false;
         if state.get("cam").is_some() {
@@ -267,6 +305,9 @@ impl RotlabApp {
         }
         if self.embed {
             state.set("embed", "1");
+        }
+        if self.controls != Controls::Min {
+            state.set("controls", self.controls.name());
         }
         state.to_hash_string()
     }
@@ -337,6 +378,9 @@ impl RotlabApp {
             self.snippet_window(ui);
             self.help_window(ui);
             self.export_window(ui, &theme, now);
+        }
+        if self.embed {
+            self.embed_controls(ui, &theme);
         }
         self.poll_export(ui, now);
 
@@ -609,6 +653,30 @@ impl RotlabApp {
         if !open {
             self.embed_snippet = None;
         }
+    }
+
+    /// An embed's strip under the view: the scene's essentials (`controls=min`) or its whole
+    /// panel, scrolling (`controls=full`).
+    fn embed_controls(&mut self, ui: &mut Ui, theme: &Theme) {
+        let show = match self.controls {
+            Controls::None => false,
+            Controls::Min => self.scene().has_essentials(),
+            Controls::Full => true,
+        };
+        if !show {
+            return;
+        }
+        let full = self.controls == Controls::Full;
+        let max = ui.available_height() * 0.5;
+        egui::Panel::bottom("embed controls").resizable(false).show(ui, |ui| {
+            ui.add_space(2.0);
+            if full {
+                egui::ScrollArea::vertical().max_height(max).show(ui, |ui| self.scene().panel(ui, theme));
+            } else {
+                // A few rows: the strip takes their height (a scroll area would start too small).
+                self.scene().essentials(ui, theme);
+            }
+        });
     }
 
     /// The help overlay: what the scene shows, the keys, presenter mode, sharing and embedding.

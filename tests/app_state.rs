@@ -246,3 +246,19 @@ fn help_opens_from_the_keyboard() {
     frame(&mut app, vec![], 2.1);
     assert!(!help_shown(), "F1 again closes it");
 }
+
+/// `controls=none|min|full` (embeds): kept in the deep link when not the default, a bad value is
+/// a note and falls back to `min`.
+#[test]
+fn embed_controls_key_round_trips() {
+    for (state, written) in [
+        ("scene=slerp&embed=1&controls=full", Some("full")),
+        ("scene=slerp&embed=1&controls=none", Some("none")),
+        ("scene=slerp&embed=1&controls=min", None),
+        ("scene=slerp&embed=1&controls=most", None),
+    ] {
+        let out = app(state).state_string();
+        let got = out.split('&').find_map(|kv| kv.strip_prefix("controls="));
+        assert_eq!(got, written, "{state} -> {out}");
+    }
+}

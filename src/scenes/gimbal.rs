@@ -81,6 +81,27 @@ struct Ring {
 }
 
 impl Gimbal {
+    /// The three angle sliders, each labelled with its axis in that axis' colour.
+    fn angle_sliders(&mut self, ui: &mut Ui, theme: &Theme) {
+        let axes = self.seq.axes();
+        for i in 0..3 {
+            let mut a = self.angles_deg[i];
+            let color = theme.ink(theme.axis(axes[i]));
+            ui.horizontal(|ui| {
+                ui.label(RichText::new(format!("θ{} about {}", i + 1, ["x", "y", "z"][axes[i]])).color(color).strong());
+                if ui.add(egui::Slider::new(&mut a, self.range(i)).suffix("°").fixed_decimals(1)).changed() {
+                    self.set_angle(i, a);
+                }
+            });
+        }
+    }
+
+    /// The lock meter: σmin of the angle-rate map, 1 free, 0 locked.
+    fn freedom_bar(&self, ui: &mut Ui) {
+        let freedom = self.freedom();
+        ui.add(egui::ProgressBar::new(freedom as f32).text(format!("σmin = {}", fmt_num(freedom, 3))));
+    }
+
     /// A gimbal in `seq` holding the rotation `q` (for scenes that show it beside another view).
     pub(crate) fn posed(seq: EulerSeq, q: DQuat) -> Self {
         Self { seq, angles_deg: math::euler_from_quat_deg(seq, q).angles, ..Self::default() }
@@ -324,6 +345,19 @@ impl Scene for Gimbal {
         )
     }
 
+    fn essentials(&mut self, ui: &mut Ui, theme: &Theme) {
+        // The lock meter is already in the view; the embed adds the three angles (and, in the
+        // lock demonstration, its δ, without which the two ghosts cannot move).
+        self.angle_sliders(ui, theme);
+        if self.demo {
+            ui.add(egui::Slider::new(&mut self.demo_delta_deg, -90.0..=90.0).text("δ").suffix("°"));
+        }
+    }
+
+    fn has_essentials(&self) -> bool {
+        true
+    }
+
     fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
         let warn = theme.ink(theme.warning());
         ui.heading("Euler sequence");
@@ -356,22 +390,12 @@ impl Scene for Gimbal {
             );
         }
         ui.add_space(6.0);
-        let axes = self.seq.axes();
-        for i in 0..3 {
-            let mut a = self.angles_deg[i];
-            let color = theme.ink(theme.axis(axes[i]));
-            ui.horizontal(|ui| {
-                ui.label(RichText::new(format!("θ{} about {}", i + 1, ["x", "y", "z"][axes[i]])).color(color).strong());
-                if ui.add(egui::Slider::new(&mut a, self.range(i)).suffix("°").fixed_decimals(1)).changed() {
-                    self.set_angle(i, a);
-                }
-            });
-        }
+        self.angle_sliders(ui, theme);
 
         ui.separator();
         let freedom = self.freedom();
         ui.label(RichText::new("Freedom left").strong());
-        ui.add(egui::ProgressBar::new(freedom as f32).text(format!("σmin = {}", fmt_num(freedom, 3))));
+        self.freedom_bar(ui);
         ui.label(
             RichText::new("Smallest singular value of the map from angle rates to angular velocity: 1 when the three ring axes are perpendicular, 0 when two line up.")
                 .small(),
@@ -484,7 +508,7 @@ impl Scene for Gimbal {
         } else {
             format!("freedom σmin = {}", fmt_num(freedom, 2))
         };
-        let color = if freedom < NEAR_LOCK { to_egui(theme.warning()) } else { theme.text() };
+        let color = if freedom < NEAR_LOCK { theme.ink(theme.warning()) } else { theme.text() };
         painter.text(
             bar.left_top() - Vec2::new(0.0, 4.0),
             Align2::LEFT_BOTTOM,

@@ -57,6 +57,15 @@ pub trait Scene {
     /// The side panel's controls.
     fn panel(&mut self, ui: &mut egui::Ui, theme: &Theme);
 
+    /// The few controls and readouts that carry the lesson, for embeds (`controls=min`, the
+    /// embed default): drawn in a strip under the view. Scenes without any leave the default.
+    fn essentials(&mut self, _ui: &mut egui::Ui, _theme: &Theme) {}
+
+    /// Whether [`Scene::essentials`] draws anything (no strip otherwise).
+    fn has_essentials(&self) -> bool {
+        false
+    }
+
     /// The 3-D view(s) inside `rect`.
     fn view(&mut self, ui: &mut egui::Ui, rect: egui::Rect, cx: &mut SceneCx<'_>);
 

@@ -359,19 +359,23 @@ impl Scene for Slerp {
         )
     }
 
-    fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
-        let warn = theme.ink(theme.warning());
-        ui.add(egui::Slider::new(&mut self.t, 0.0..=1.0).text("t").fixed_decimals(3));
-        ui.horizontal(|ui| {
-            if ui.button(if self.playing { "Pause" } else { "Play" }).clicked() {
-                self.playing = !self.playing;
-                self.last_time = None;
-            }
+    fn essentials(&mut self, ui: &mut Ui, _theme: &Theme) {
+        let method = &mut self.method;
+        crate::ui::widgets::t_and_play(ui, &mut self.t, &mut self.playing, &mut self.last_time, |ui| {
             ui.label("The object follows:");
             for m in [InterpMethod::Slerp, InterpMethod::Nlerp, InterpMethod::Lerp] {
-                ui.selectable_value(&mut self.method, m, m.name());
+                ui.selectable_value(method, m, m.name());
             }
         });
+    }
+
+    fn has_essentials(&self) -> bool {
+        true
+    }
+
+    fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
+        let warn = theme.ink(theme.warning());
+        self.essentials(ui, theme);
         ui.horizontal(|ui| {
             ui.label("Projection:");
             ui.selectable_value(&mut self.proj, Projection::Stereo, "stereographic");

@@ -749,20 +749,24 @@ impl Scene for Squad {
         )
     }
 
-    fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
-        let warn = theme.ink(theme.warning());
-        ui.add(egui::Slider::new(&mut self.t, 0.0..=1.0).text("t").fixed_decimals(3));
-        ui.horizontal_wrapped(|ui| {
-            if ui.button(if self.playing { "Pause" } else { "Play" }).clicked() {
-                self.playing = !self.playing;
-                self.last_time = None;
-            }
+    fn essentials(&mut self, ui: &mut Ui, theme: &Theme) {
+        let method = &mut self.method;
+        crate::ui::widgets::t_and_play(ui, &mut self.t, &mut self.playing, &mut self.last_time, |ui| {
             ui.label("The object follows:");
             for m in METHODS {
                 let label = RichText::new(short_name(m)).color(theme.ink(Self::color(theme, m)));
-                ui.selectable_value(&mut self.method, m, label);
+                ui.selectable_value(method, m, label);
             }
         });
+    }
+
+    fn has_essentials(&self) -> bool {
+        true
+    }
+
+    fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
+        let warn = theme.ink(theme.warning());
+        self.essentials(ui, theme);
         ui.horizontal_wrapped(|ui| {
             ui.label("Draw:");
             for (i, m) in METHODS.into_iter().enumerate() {

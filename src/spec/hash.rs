@@ -37,8 +37,8 @@ pub const SCENES: [&str; 10] = [
 pub const DEFAULT_SCENE: &str = "slerp";
 
 /// The common keys of the spec; [`HashState::unknown_keys`] reports the others.
-pub const KNOWN_KEYS: [&str; 12] =
-    ["scene", "rot", "from", "to", "keys", "t", "seq", "method", "proj", "cam", "embed", "play"];
+pub const KNOWN_KEYS: [&str; 13] =
+    ["scene", "rot", "from", "to", "keys", "t", "seq", "method", "proj", "cam", "embed", "controls", "play"];
 
 /// Longest hash accepted, in bytes; beyond it the rest is ignored (and reported).
 pub const MAX_HASH_LEN: usize = 65536;

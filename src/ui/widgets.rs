@@ -55,3 +55,22 @@ pub fn representation_readout(ui: &mut Ui, q: glam::DQuat, seq: crate::math::Eul
         ui.end_row();
     });
 }
+
+/// The `t` slider (0..1) and Play/Pause button of an animated scene (slerp, squad), with `extra`
+/// (the method choice) on the button's row. Play restarts the animation clock (`last_time`).
+pub fn t_and_play(
+    ui: &mut Ui,
+    t: &mut f64,
+    playing: &mut bool,
+    last_time: &mut Option<f64>,
+    extra: impl FnOnce(&mut Ui),
+) {
+    ui.add(egui::Slider::new(t, 0.0..=1.0).text("t").fixed_decimals(3));
+    ui.horizontal_wrapped(|ui| {
+        if ui.button(if *playing { "Pause" } else { "Play" }).clicked() {
+            *playing = !*playing;
+            *last_time = None;
+        }
+        extra(ui);
+    });
+}
