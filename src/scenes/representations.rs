@@ -326,6 +326,14 @@ impl Scene for Representations {
         )
     }
 
+    fn essentials(&mut self, ui: &mut Ui, theme: &Theme) {
+        crate::ui::widgets::compact_representation_readout(ui, self.q, self.seq, theme.ink(theme.warning()));
+    }
+
+    fn has_essentials(&self) -> bool {
+        true
+    }
+
     fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
         self.matrix_editor(ui, theme);
         ui.separator();
