@@ -195,6 +195,37 @@ fn rotvec(k: (DVec3, f64)) -> DVec3 {
 }
 
 impl AxisAngle {
+    /// Rodrigues' four steps as buttons, with Back and Next.
+    fn step_row(&mut self, ui: &mut Ui) {
+        ui.horizontal(|ui| {
+            ui.label("Step");
+            for s in 1..=4u8 {
+                if ui.selectable_label(self.step == s, s.to_string()).clicked() {
+                    self.step = s;
+                }
+            }
+            if ui.button("Back").on_hover_text("previous step").clicked() {
+                self.step = self.step.saturating_sub(1).max(1);
+            }
+            if ui.button("Next").on_hover_text("next step").clicked() {
+                self.step = (self.step + 1).min(4);
+            }
+        });
+    }
+
+    /// The θ slider and Play; true when θ was moved.
+    fn theta_row(&mut self, ui: &mut Ui) -> bool {
+        let mut changed = false;
+        ui.horizontal(|ui| {
+            changed |= ui.add(egui::Slider::new(&mut self.theta_deg, -360.0..=360.0).text("θ").suffix("°")).changed();
+            if ui.button(if self.playing { "Pause" } else { "Play" }).clicked() {
+                self.playing = !self.playing;
+                self.last_time = None;
+            }
+        });
+        changed
+    }
+
     fn refresh_texts(&mut self) {
         self.rot_text = axis_angle_spec(self.axis, self.theta_deg);
         self.r_text = format_vec3(self.r);
@@ -553,6 +584,21 @@ impl Scene for AxisAngle {
         }
     }
 
+    fn essentials(&mut self, ui: &mut Ui, _theme: &Theme) {
+        // Rodrigues: the step and θ (the step's formula is in the view); the concatenation's
+        // readout is in the view already.
+        if self.part == Part::Rodrigues {
+            self.step_row(ui);
+            if self.theta_row(ui) {
+                self.refresh_texts();
+            }
+        }
+    }
+
+    fn has_essentials(&self) -> bool {
+        self.part == Part::Rodrigues
+    }
+
     fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
         let warn = theme.ink(theme.warning());
         ui.horizontal(|ui| {
@@ -567,32 +613,11 @@ impl Scene for AxisAngle {
         ui.separator();
         match self.part {
             Part::Rodrigues => {
-                ui.horizontal(|ui| {
-                    ui.label("Step");
-                    for s in 1..=4u8 {
-                        if ui.selectable_label(self.step == s, s.to_string()).clicked() {
-                            self.step = s;
-                        }
-                    }
-                    if ui.button("Back").on_hover_text("previous step").clicked() {
-                        self.step = self.step.saturating_sub(1).max(1);
-                    }
-                    if ui.button("Next").on_hover_text("next step").clicked() {
-                        self.step = (self.step + 1).min(4);
-                    }
-                });
+                self.step_row(ui);
                 let (title, formula) = self.step_text();
                 ui.label(RichText::new(title).strong());
                 ui.label(RichText::new(formula).monospace());
-                let mut changed = false;
-                ui.horizontal(|ui| {
-                    changed |=
-                        ui.add(egui::Slider::new(&mut self.theta_deg, -360.0..=360.0).text("θ").suffix("°")).changed();
-                    if ui.button(if self.playing { "Pause" } else { "Play" }).clicked() {
-                        self.playing = !self.playing;
-                        self.last_time = None;
-                    }
-                });
+                let mut changed = self.theta_row(ui);
                 ui.label(RichText::new("Axis and angle (any spec, Enter to apply)").strong());
                 let r1 = ui.add(
                     egui::TextEdit::singleline(&mut self.rot_text)
