@@ -22,6 +22,8 @@ pub mod matrix;
 pub mod quat;
 pub mod s3;
 pub mod spline;
+#[cfg(test)]
+pub(crate) mod testing;
 pub mod trackball;
 
 pub use axis_angle::*;

@@ -263,17 +263,7 @@ pub fn half_angle_from_quat(q: DQuat) -> HalfAngle {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn random_unit_quats(n: usize) -> Vec<DQuat> {
-        let mut s = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = move || {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            (s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-        };
-        (0..n).filter_map(|_| quat_normalize(DQuat::from_xyzw(next(), next(), next(), next()))).collect()
-    }
+    use crate::math::testing::random_unit_quats;
 
     #[test]
     fn product_term_by_term_is_the_hamilton_product() {

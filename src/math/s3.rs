@@ -121,17 +121,9 @@ pub fn hopf_fibre_point(base: DVec3, phi: f64) -> Option<DQuat> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::math::testing::unit_rng as rng;
     use crate::math::{quat_angle_between, quat_from_axis_angle, slerp};
     use std::f64::consts::{PI, TAU};
-
-    fn rng(mut s: u64) -> impl FnMut() -> f64 {
-        move || {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            (s >> 11) as f64 / (1u64 << 53) as f64
-        }
-    }
 
     fn random_quat(next: &mut impl FnMut() -> f64) -> DQuat {
         let v = DVec3::new(next() - 0.5, next() - 0.5, next() - 0.5);

@@ -168,16 +168,8 @@ pub fn quat_signed_angle_between(start: DQuat, now: DQuat) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::math::testing::signed_rng as rng;
     use crate::math::{is_same_rotation, quat_rotate_vector};
-
-    fn rng(mut s: u64) -> impl FnMut() -> f64 {
-        move || {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            (s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-        }
-    }
 
     #[test]
     fn arcball_turns_by_twice_the_arc() {

@@ -643,13 +643,7 @@ mod tests {
 
     /// Deterministic numbers in [−1, 1].
     fn rng(seed: u64) -> impl FnMut() -> f64 {
-        let mut s = seed | 1;
-        move || {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            (s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-        }
+        crate::math::testing::signed_rng(seed | 1)
     }
 
     /// A random closed loop inside the ball: a wobbly closed curve, last point = first.

@@ -826,18 +826,6 @@ mod tests {
         crate::scenes::testing::scene(state)
     }
 
-    /// A small deterministic generator of unit quaternions (no dependency on `rand`).
-    fn quats(n: usize) -> Vec<DQuat> {
-        let mut seed = 0x9E37_79B9_7F4A_7C15u64;
-        let mut next = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-        };
-        (0..n).filter_map(|_| math::quat_normalize(DQuat::from_xyzw(next(), next(), next(), next()))).collect()
-    }
-
     #[test]
     fn slide_example_y_then_z_is_pi_about_x_with_either_sign() {
         let s = scene("preset=y-then-z");
@@ -887,7 +875,7 @@ mod tests {
 
     #[test]
     fn a_further_full_turn_negates_q() {
-        for q in quats(32) {
+        for q in crate::math::testing::random_unit_quats(32) {
             let h = half_angle(q);
             let back = DQuat::from_axis_angle(h.axis, h.theta);
             assert!(math::quat_norm(back - q) < 1e-12, "the half-angle reading gives q back, sign included");
@@ -900,7 +888,7 @@ mod tests {
 
     #[test]
     fn row_vector_matrix_is_the_transpose_and_matches_the_slides_entries() {
-        for q in quats(32) {
+        for q in crate::math::testing::random_unit_quats(32) {
             let col = math::matrix_from_quat(q);
             let row = math::matrix_from_quat_row_vector(q);
             assert!((row - col.transpose()).to_cols_array().iter().all(|x| x.abs() < 1e-15));
