@@ -8,19 +8,15 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use glam::DQuat;
 use rotlab::math::*;
 
+#[path = "../tests/common/random.rs"]
+mod random;
+
 const N: usize = 1_000_000;
 
 /// Deterministic pseudo-random numbers in [-1, 1) (xorshift), no extra dependency.
 fn rand_vals(n: usize, seed: u64) -> Vec<f64> {
-    let mut s = seed;
-    (0..n)
-        .map(|_| {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            (s >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-        })
-        .collect()
+    let mut next = random::signed_rng(seed);
+    (0..n).map(|_| next()).collect()
 }
 
 fn angles(n: usize) -> Vec<[f64; 3]> {

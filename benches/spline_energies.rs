@@ -11,26 +11,12 @@ use std::time::Instant;
 use glam::{DQuat, DVec3};
 use rotlab::math::*;
 
+#[path = "../tests/common/random.rs"]
+mod random;
+use random::random_walk;
+
 fn aa(x: f64, y: f64, z: f64, deg: f64) -> DQuat {
     quat_from_axis_angle(DVec3::new(x, y, z), deg.to_radians()).unwrap_or(DQuat::IDENTITY)
-}
-
-/// A random walk of `n` keys, steps of up to `scale` radians per axis (xorshift, fixed seed).
-fn walk(n: usize, seed: u64, scale: f64) -> Vec<DQuat> {
-    let mut s = seed;
-    let mut next = move || {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        (s >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-    };
-    let mut keys = vec![DQuat::IDENTITY];
-    while keys.len() < n {
-        let r = DVec3::new(next(), next(), next()) * scale;
-        let last = keys[keys.len() - 1];
-        keys.push((last * quat_from_rotvec(r).unwrap_or(DQuat::IDENTITY)).normalize());
-    }
-    keys
 }
 
 fn main() -> Result<(), SplineError> {
@@ -50,7 +36,7 @@ fn main() -> Result<(), SplineError> {
             "B: euler xyz 0,0,0 / 90,0,0 / 90,90,0 / 0,90,90",
             vec![euler([0.0, 0.0, 0.0]), euler([90.0, 0.0, 0.0]), euler([90.0, 90.0, 0.0]), euler([0.0, 90.0, 90.0])],
         ),
-        ("C: random walk, 8 keys", walk(8, 0x5EED, 1.2)),
+        ("C: random walk, 8 keys", random_walk(8, 0x5EED, 1.2)),
     ];
     println!("{:<50} {:>12} {:>12} {:>12} {:>6} {:>10}", "key set", "squad", "spline", "min-accel", "iters", "solve");
     for (name, keys) in sets {

@@ -9,6 +9,10 @@ mod data;
 use glam::{DQuat, DVec3};
 use rotlab::math::*;
 
+#[path = "common/random.rs"]
+mod random;
+use random::random_walk;
+
 fn q(x: [f64; 4]) -> DQuat {
     DQuat::from_xyzw(x[0], x[1], x[2], x[3])
 }
@@ -42,24 +46,6 @@ fn spline_matches_scipy_rotation_spline() {
     assert!(checked > 100, "only {checked} samples");
 }
 
-/// Pseudo-random unit quaternions (xorshift), no extra dependency.
-fn random_keys(n: usize, seed: u64, scale: f64) -> Vec<DQuat> {
-    let mut s = seed;
-    let mut next = move || {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        (s >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-    };
-    let mut keys = vec![DQuat::IDENTITY];
-    while keys.len() < n {
-        let r = DVec3::new(next(), next(), next()) * scale;
-        let last = keys[keys.len() - 1];
-        keys.push((last * quat_from_rotvec(r).expect("finite")).normalize());
-    }
-    keys
-}
-
 /// `∫‖dω/dt‖²` of `path` by Gauss–Legendre between the given breaks, 64 pieces each.
 fn energy(path: &RotationPath, breaks: &[f64]) -> f64 {
     accel_energy(|t| path.motion(t).alpha, breaks, 64)
@@ -68,7 +54,7 @@ fn energy(path: &RotationPath, breaks: &[f64]) -> f64 {
 fn key_sets() -> Vec<(Vec<DQuat>, Vec<f64>)> {
     let mut sets = Vec::new();
     for (k, seed, scale) in [(3, 1, 1.0), (4, 2, 1.5), (5, 3, 0.8), (8, 4, 1.2), (6, 5, 2.0), (8, 6, 0.4)] {
-        sets.push((random_keys(k, seed, scale), uniform_times(k)));
+        sets.push((random_walk(k, seed, scale), uniform_times(k)));
     }
     // The squad scene's defaults and a set with uneven times.
     let aa = |x: f64, y: f64, z: f64, d: f64| quat_from_axis_angle(DVec3::new(x, y, z), d.to_radians()).expect("axis");
@@ -81,7 +67,7 @@ fn key_sets() -> Vec<(Vec<DQuat>, Vec<f64>)> {
         ],
         uniform_times(4),
     ));
-    sets.push((random_keys(5, 7, 1.0), vec![0.0, 0.2, 1.1, 1.5, 3.0]));
+    sets.push((random_walk(5, 7, 1.0), vec![0.0, 0.2, 1.1, 1.5, 3.0]));
     sets
 }
 
@@ -126,7 +112,7 @@ fn min_accel_has_less_acceleration_than_spline_and_squad() {
 
 #[test]
 fn min_accel_refines_towards_a_limit_and_beats_perturbations() {
-    let keys = random_keys(5, 11, 1.0);
+    let keys = random_walk(5, 11, 1.0);
     let times = uniform_times(5);
     let e = |sub: usize| {
         let opts = MinAccelOptions { substeps: sub, ..MinAccelOptions::default() };
@@ -174,7 +160,7 @@ fn numeric(path: &RotationPath, t: f64) -> (DVec3, DVec3) {
 
 #[test]
 fn every_method_has_exact_rates_matching_finite_differences() {
-    let keys = random_keys(4, 21, 1.0);
+    let keys = random_walk(4, 21, 1.0);
     let seq = EulerSeq::from_name("ZXZ").expect("seq");
     let two = |m| RotationPath::from_two(m, keys[0], keys[1], false).expect("two");
     let paths = vec![
@@ -265,7 +251,7 @@ fn spline_is_c2_and_squad_is_only_c1() {
 
 #[test]
 fn timed_paths_keep_their_shape_and_hit_keys_at_their_times() {
-    let keys = random_keys(4, 31, 1.0);
+    let keys = random_walk(4, 31, 1.0);
     let times = [0.0, 0.5, 2.0, 2.2];
     let squad = RotationPath::Squad(SquadSpline::new(&keys).expect("squad"));
     let timed = squad.clone().with_times(&times).expect("times");
