@@ -56,9 +56,9 @@ pub fn representation_readout(ui: &mut Ui, q: glam::DQuat, seq: crate::math::Eul
     });
 }
 
-/// The four forms of `q` in short monospace rows, for small embeds: the quaternion, the axis and
-/// angle and the Euler angles in `seq` (with the lock flag), then the matrix rows (column-vector
-/// form) beside them, or below them on a phone.
+/// The four forms of `q` in three short monospace rows, for small embeds: the quaternion, the
+/// axis and angle and the Euler angles in `seq` (with the lock flag) on the left, the matrix rows
+/// (column-vector form) on the right.
 pub fn compact_representation_readout(ui: &mut Ui, q: glam::DQuat, seq: crate::math::EulerSeq, warning: egui::Color32) {
     use crate::math;
     let mono = |s: String| RichText::new(s).monospace().size(12.0);
@@ -66,37 +66,22 @@ pub fn compact_representation_readout(ui: &mut Ui, q: glam::DQuat, seq: crate::m
     let aa = math::axis_angle_from_quat(q);
     let e = math::euler_from_quat_deg(seq, q);
     let m = math::to_rows(math::matrix_from_quat(q));
-    let forms = |ui: &mut Ui| {
-        ui.spacing_mut().item_spacing.y = 1.0;
-        ui.label(mono(format!("q {}", join(&math::to_wxyz(q), 3))));
-        ui.label(mono(format!("{}° ({})", fmt_num(aa.angle.to_degrees(), 1), join(&aa.axis.to_array(), 2))));
-        ui.horizontal(|ui| {
+    ui.columns(2, |c| {
+        c[0].spacing_mut().item_spacing.y = 1.0;
+        c[1].spacing_mut().item_spacing.y = 1.0;
+        c[0].label(mono(format!("q {}", join(&math::to_wxyz(q), 3))));
+        c[0].label(mono(format!("{}° ({})", fmt_num(aa.angle.to_degrees(), 1), join(&aa.axis.to_array(), 2))));
+        c[0].horizontal(|ui| {
             ui.label(mono(format!("{} {}°", seq.name(), join(&e.angles, 1))));
             if e.lock_distance < math::DISPLAY_LOCK_TOL {
                 ui.label(RichText::new("lock").color(warning).strong().size(12.0));
             }
         });
-    };
-    let matrix = |ui: &mut Ui| {
-        ui.spacing_mut().item_spacing.y = 1.0;
         for row in &m {
-            ui.label(mono(format!("R {}", join(row, 3))));
+            c[1].label(mono(format!("R {}", join(row, 3))));
         }
-    };
-    // Side by side where a row of four numbers fits in half the width; stacked on phones.
-    if ui.available_width() < COMPACT_TWO_COLUMNS {
-        forms(ui);
-        matrix(ui);
-    } else {
-        ui.columns(2, |c| {
-            forms(&mut c[0]);
-            matrix(&mut c[1]);
-        });
-    }
+    });
 }
-
-/// Width (points) from which the compact readout puts its two blocks side by side.
-const COMPACT_TWO_COLUMNS: f32 = 370.0;
 
 /// The `t` slider (0..1) and Play/Pause button of an animated scene (slerp, squad), with `extra`
 /// (the method choice) on the button's row. Play restarts the animation clock (`last_time`).
