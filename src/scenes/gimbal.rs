@@ -96,6 +96,12 @@ impl Gimbal {
         }
     }
 
+    /// The lock meter: σmin of the angle-rate map, 1 free, 0 locked.
+    fn freedom_bar(&self, ui: &mut Ui) {
+        let freedom = self.freedom();
+        ui.add(egui::ProgressBar::new(freedom as f32).text(format!("σmin = {}", fmt_num(freedom, 3))));
+    }
+
     /// A gimbal in `seq` holding the rotation `q` (for scenes that show it beside another view).
     pub(crate) fn posed(seq: EulerSeq, q: DQuat) -> Self {
         Self { seq, angles_deg: math::euler_from_quat_deg(seq, q).angles, ..Self::default() }
@@ -389,7 +395,7 @@ impl Scene for Gimbal {
         ui.separator();
         let freedom = self.freedom();
         ui.label(RichText::new("Freedom left").strong());
-        ui.add(egui::ProgressBar::new(freedom as f32).text(format!("σmin = {}", fmt_num(freedom, 3))));
+        self.freedom_bar(ui);
         ui.label(
             RichText::new("Smallest singular value of the map from angle rates to angular velocity: 1 when the three ring axes are perpendicular, 0 when two line up.")
                 .small(),
