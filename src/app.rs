@@ -114,11 +114,6 @@ pub struct RotlabApp {
     export: Export,
 }
 
-/// Scene `i` from its slot, built on first use.
-fn scene_slot(slots: &mut [Option<Box<dyn Scene>>], i: usize) -> &mut dyn Scene {
-    slots[i].get_or_insert_with(scenes::REGISTRY[i].make).as_mut()
-}
-
 /// What an embed shows under its view (`controls=none|min|full`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Controls {
@@ -293,7 +288,8 @@ impl RotlabApp {
 
     /// The current scene, built on first use.
     fn scene(&mut self) -> &mut dyn Scene {
-        scene_slot(&mut self.scenes, self.current)
+        let make = scenes::REGISTRY[self.current].make;
+        self.scenes[self.current].get_or_insert_with(make).as_mut()
     }
 
     /// The current state in URL-hash grammar (without `#`).
@@ -349,7 +345,13 @@ impl RotlabApp {
             self.top_bar(ui);
             let caption = self.info().caption;
             let narrow = ui.available_width() < NARROW;
-            if narrow && !self.panel_hidden {
+            if self.panel_hidden {
+                egui::Panel::bottom("caption").show(ui, |ui| {
+                    ui.add_space(4.0);
+                    ui.label(caption);
+                    ui.add_space(4.0);
+                });
+            } else if narrow {
                 // Phones: the view on top, controls and caption below, scrolling.
                 egui::Panel::bottom("scene panel").resizable(true).default_size(ui.available_height() * 0.45).show(
                     ui,
@@ -362,17 +364,11 @@ impl RotlabApp {
                     },
                 );
             } else {
-                // Hidden (H), the panel leaves the view the whole width; the caption stays.
-                if !self.panel_hidden {
-                    egui::Panel::left("scene panel").resizable(true).default_size(320.0).min_size(240.0).show(
-                        ui,
-                        |ui| {
-                            egui::ScrollArea::vertical().show(ui, |ui| {
-                                self.scene().panel(ui, &theme);
-                            });
-                        },
-                    );
-                }
+                egui::Panel::left("scene panel").resizable(true).default_size(320.0).min_size(240.0).show(ui, |ui| {
+                    egui::ScrollArea::vertical().show(ui, |ui| {
+                        self.scene().panel(ui, &theme);
+                    });
+                });
                 egui::Panel::bottom("caption").show(ui, |ui| {
                     ui.add_space(4.0);
                     ui.label(caption);
@@ -396,8 +392,8 @@ impl RotlabApp {
             if self.backend.is_some() {
                 let before = self.camera;
                 let mut cx = SceneCx { theme, camera: &mut self.camera, orbit: self.orbit, time: now - start };
-                // The slot, not `self.scene()`: `cx` holds the camera borrowed from `self`.
-                scene_slot(&mut self.scenes, self.current).view(ui, rect, &mut cx);
+                let scene = self.scenes[self.current].get_or_insert_with(scenes::REGISTRY[self.current].make);
+                scene.view(ui, rect, &mut cx);
                 if self.camera != before {
                     self.camera_moved = true;
                 }

@@ -76,12 +76,8 @@ impl Theme {
     pub fn ink(&self, c: Color) -> Color32 {
         let c = to_egui(c);
         let toward = if self.dark { Color32::WHITE } else { Color32::BLACK };
-        // The backdrops' luminances once, not once per candidate shade (labels call this each frame).
-        let backdrops = self.text_backdrops().map(relative_luminance);
-        let passes = |x: Color32| {
-            let l = relative_luminance(x);
-            backdrops.iter().all(|b| contrast_of_luminances(l, *b) >= TEXT_CONTRAST)
-        };
+        let backdrops = self.text_backdrops();
+        let passes = |x: Color32| backdrops.iter().all(|b| contrast_ratio(x, *b) >= TEXT_CONTRAST);
         (0..=50).map(|k| blend(c, toward, k as f32 / 50.0)).find(|x| passes(*x)).unwrap_or(toward)
     }
 }
@@ -109,10 +105,7 @@ pub fn relative_luminance(c: Color32) -> f64 {
 
 /// WCAG contrast ratio of two colours, in `[1, 21]`.
 pub fn contrast_ratio(a: Color32, b: Color32) -> f64 {
-    contrast_of_luminances(relative_luminance(a), relative_luminance(b))
-}
-
-fn contrast_of_luminances(la: f64, lb: f64) -> f64 {
+    let (la, lb) = (relative_luminance(a), relative_luminance(b));
     (la.max(lb) + 0.05) / (la.min(lb) + 0.05)
 }
 

@@ -235,7 +235,8 @@ pub struct View {
     pub response: Response,
     labels: Vec<Label>,
     label_size: f32,
-    /// For the label halo and the label text shades.
+    halo: egui::Color32,
+    /// For label text shades.
     theme: super::Theme,
 }
 
@@ -271,6 +272,7 @@ impl View {
             response,
             labels: Vec::new(),
             label_size: 16.0,
+            halo: theme.halo(),
             theme: *theme,
         }
     }
@@ -314,7 +316,6 @@ impl View {
         painter.add(egui_wgpu::Callback::new_paint_callback(self.rect, frame));
         let font = FontId::proportional(self.label_size);
         let view_size = DVec2::new(f64::from(self.rect.width()), f64::from(self.rect.height()));
-        let halo = self.theme.halo();
         for l in &self.labels {
             let Some(s) = camera.project(l.at, view_size) else { continue };
             let pos = self.rect.min + Vec2::new(s.x as f32, s.y as f32) + l.offset;
@@ -326,7 +327,7 @@ impl View {
                 (inner.left() - r.left()).max(0.0) + (inner.right() - r.right()).min(0.0),
                 (inner.top() - r.top()).max(0.0) + (inner.bottom() - r.bottom()).min(0.0),
             ));
-            painter.rect_filled(r.expand(2.0), 3.0, halo);
+            painter.rect_filled(r.expand(2.0), 3.0, self.halo);
             painter.galley(r.min, galley, l.color);
         }
     }
