@@ -100,22 +100,108 @@ pub fn hopf_base(q: DQuat) -> DVec3 {
     quat_rotate_vector(q, DVec3::Z)
 }
 
+/// Which side a unit quaternion multiplies on: `p q` (left) or `q p` (right). Each side, with an
+/// axis `u`, has its family of Hopf fibres: the circles `exp(uφ) q` (left) or `q exp(uφ)` (right).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum S3Side {
+    Left,
+    Right,
+}
+
+/// `exp(uφ) = cos φ + u sin φ` for the unit pure quaternion `u` (a rotation by `2φ` about `u`).
+/// `None` for a zero or non-finite `axis`.
+#[must_use]
+pub fn quat_exp_axis(axis: DVec3, phi: f64) -> Option<DQuat> {
+    let u = axis.try_normalize()?;
+    let s = phi.sin();
+    phi.is_finite().then(|| DQuat::from_xyzw(u.x * s, u.y * s, u.z * s, phi.cos()))
+}
+
+/// The shortest rotation taking the direction `from` to the direction `to` (any lengths but 0);
+/// when they are opposite, a half-turn about an axis perpendicular to both. `None` for zero or
+/// non-finite input.
+#[must_use]
+pub fn quat_from_arc(from: DVec3, to: DVec3) -> Option<DQuat> {
+    let (a, b) = (from.try_normalize()?, to.try_normalize()?);
+    if a.dot(b) < -1.0 + 1e-12 {
+        let n = a.any_orthonormal_vector();
+        return Some(DQuat::from_xyzw(n.x, n.y, n.z, 0.0));
+    }
+    // The half-way direction h: the rotation by twice the angle a→h is (a·h, a × h).
+    let h = (a + b).normalize();
+    let c = a.cross(h);
+    Some(DQuat::from_xyzw(c.x, c.y, c.z, a.dot(h)))
+}
+
+/// The point at `phi` (radians, period 2π) of the great circle that `side` multiplication by
+/// `exp(axis φ)` traces from `through`: `exp(uφ) q` (left) or `q exp(uφ)` (right). Each such circle
+/// is a Hopf fibre of its side's family. `None` for a zero `axis`.
+#[must_use]
+pub fn s3_fibre_point(side: S3Side, axis: DVec3, through: DQuat, phi: f64) -> Option<DQuat> {
+    let e = quat_exp_axis(axis, phi)?;
+    Some(match side {
+        S3Side::Left => e * through,
+        S3Side::Right => through * e,
+    })
+}
+
+/// A point on the fibre of `side`'s family for `axis` labelled by the unit vector `base`: right
+/// fibres `q exp(uφ)` are the points with `q u q* = base` (where `q` sends `u`), left fibres
+/// `exp(uφ) q` those with `q* u q = base` (what `q` pulls back to `u`). `None` for zero input.
+#[must_use]
+pub fn s3_fibre_seed(side: S3Side, axis: DVec3, base: DVec3) -> Option<DQuat> {
+    match side {
+        S3Side::Right => quat_from_arc(axis, base),
+        S3Side::Left => quat_from_arc(base, axis),
+    }
+}
+
 /// The point at parameter `phi` (radians, period 2π) on the Hopf fibre over the unit vector
 /// `base`: `q₀ (cos φ + k sin φ)`, `q₀` the shortest rotation taking z to `base`. Every fibre is a
 /// great circle of S³ (right multiplication by the circle through 1 and k), and all of its points
 /// send z to `base`. `None` for a zero or non-finite `base`.
 #[must_use]
 pub fn hopf_fibre_point(base: DVec3, phi: f64) -> Option<DQuat> {
-    let b = base.try_normalize()?;
-    // Shortest arc z → b; at b = −z any half-turn about a horizontal axis does it.
-    let q0 = if b.z < -1.0 + 1e-12 {
-        DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0)
-    } else {
-        let h = (DVec3::Z + b).normalize();
-        let c = DVec3::Z.cross(h);
-        DQuat::from_xyzw(c.x, c.y, c.z, DVec3::Z.dot(h))
-    };
-    Some(q0 * DQuat::from_xyzw(0.0, 0.0, phi.sin(), phi.cos()))
+    let q0 = s3_fibre_seed(S3Side::Right, DVec3::Z, base)?;
+    s3_fibre_point(S3Side::Right, DVec3::Z, q0, phi)
+}
+
+/// The point at `phi` (radians) on the great circle of S³ from unit `a` towards unit `b`:
+/// `cos φ a + sin φ b⊥`, `b⊥` the unit part of `b` orthogonal to `a`. `phi` = the angle between
+/// them reaches `b`, `π` reaches `−a`. `None` when `b = ±a` (no single circle).
+#[must_use]
+pub fn great_circle_point(a: DQuat, b: DQuat, phi: f64) -> Option<DQuat> {
+    let perp = b - a * a.dot(b);
+    let n = perp.length();
+    (n > 1e-9 && phi.is_finite()).then(|| a * phi.cos() + perp * (phi.sin() / n))
+}
+
+/// `n` directions spread evenly over the unit sphere (a Fibonacci spiral from near +z to near
+/// −z), for choosing fibres to draw; one point is +x.
+#[must_use]
+pub fn sphere_spread(n: usize) -> Vec<DVec3> {
+    if n == 1 {
+        return vec![DVec3::X];
+    }
+    let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
+    (0..n)
+        .map(|i| {
+            let z = 1.0 - (i as f64 + 0.5) * 2.0 / n as f64;
+            let r = (1.0 - z * z).max(0.0).sqrt();
+            let a = golden * i as f64;
+            DVec3::new(r * a.cos(), r * a.sin(), z)
+        })
+        .collect()
+}
+
+/// The picture of `q` part-way between stereographic (`ortho = 0`, from `−1`) and orthographic
+/// (`ortho = 1`, drop `w`): `v / (1 + (1 − ortho) w)`, for animating from one to the other (every
+/// step in between is finite except at `−1` when `ortho` is 0). `None` at infinity.
+#[must_use]
+pub fn blended_from_s3(q: DQuat, ortho: f64) -> Option<DVec3> {
+    let m = ortho.clamp(0.0, 1.0);
+    let d = 1.0 + (1.0 - m) * q.w;
+    (d > STEREO_INFINITY_TOL && q.is_finite()).then(|| DVec3::new(q.x, q.y, q.z) / d)
 }
 
 #[cfg(test)]
@@ -240,6 +326,173 @@ mod tests {
                 let p = hopf_fibre_point(a, f64::from(i) * 0.17).expect("a");
                 let q = hopf_fibre_point(c, f64::from(j) * 0.17).expect("c");
                 assert!((p - q).length() > 0.5);
+            }
+        }
+    }
+
+    /// The 4-D points lie on one great circle: unit, and in the plane of the first two (orthonormal).
+    fn assert_great_circle(points: &[DQuat], what: &str) {
+        let a = points[0];
+        let b = points.iter().map(|p| *p - a * a.dot(*p)).find(|p| p.length() > 1e-3).expect("not all one point");
+        let b = b.normalize();
+        for p in points {
+            assert!((p.length() - 1.0).abs() < 1e-12, "{what}: not unit");
+            let in_plane = a * a.dot(*p) + b * b.dot(*p);
+            assert!((*p - in_plane).length() < 1e-12, "{what}: off the plane through 0 of the first points");
+        }
+    }
+
+    #[test]
+    fn fibres_of_both_sides_are_great_circles_and_multiplication_slides_along_its_own() {
+        let mut next = rng(21);
+        for _ in 0..30 {
+            let axis = DVec3::new(next() - 0.5, next() - 0.5, next() - 0.5);
+            let u = axis.normalize();
+            let base = DVec3::new(next() - 0.5, next() - 0.5, next() - 0.5).normalize();
+            for side in [S3Side::Left, S3Side::Right] {
+                let seed = s3_fibre_seed(side, axis, base).expect("seed");
+                let fibre: Vec<DQuat> = (0..48)
+                    .map(|k| s3_fibre_point(side, axis, seed, f64::from(k) / 48.0 * TAU).expect("point"))
+                    .collect();
+                assert_great_circle(&fibre, "fibre");
+                // Every point carries the same label: the base point.
+                for q in &fibre {
+                    let label = match side {
+                        S3Side::Right => quat_rotate_vector(*q, u),
+                        S3Side::Left => quat_rotate_vector(q.conjugate(), u),
+                    };
+                    assert!((label - base).length() < 1e-9, "{side:?}: label {label:?} vs {base:?}");
+                }
+                // Multiplying by exp(uα) on this side maps the fibre to itself (slides along it).
+                let alpha = next() * TAU;
+                let e = quat_exp_axis(axis, alpha).expect("axis");
+                for q in &fibre {
+                    let moved = if side == S3Side::Left { e * *q } else { *q * e };
+                    let on = fibre.iter().map(|p| p.dot(moved)).fold(f64::MIN, f64::max);
+                    // The nearest sample is within half a step of 2π/48: cos ≥ cos(π/48).
+                    assert!(on > (PI / 48.0).cos() - 1e-12, "{side:?}: moved off its fibre ({on})");
+                    let label = match side {
+                        S3Side::Right => quat_rotate_vector(moved, u),
+                        S3Side::Left => quat_rotate_vector(moved.conjugate(), u),
+                    };
+                    assert!((label - base).length() < 1e-9, "{side:?}: moved to another fibre");
+                }
+                // The other side's multiplication moves it to another fibre (u not parallel to the label).
+                let moved = if side == S3Side::Left { seed * e } else { e * seed };
+                let label = match side {
+                    S3Side::Right => quat_rotate_vector(moved, u),
+                    S3Side::Left => quat_rotate_vector(moved.conjugate(), u),
+                };
+                let expect_fixed = (alpha.sin()).abs() < 1e-6 || base.cross(u).length() < 1e-6;
+                assert!(expect_fixed || (label - base).length() > 1e-6, "{side:?}: other side kept the fibre");
+            }
+        }
+        assert_eq!(quat_exp_axis(DVec3::ZERO, 1.0), None);
+        assert_eq!(s3_fibre_seed(S3Side::Left, DVec3::Z, DVec3::ZERO), None);
+    }
+
+    #[test]
+    fn arc_rotation_takes_one_direction_to_the_other() {
+        let mut next = rng(4);
+        let mut cases: Vec<(DVec3, DVec3)> =
+            vec![(DVec3::Z, -DVec3::Z), (DVec3::X, DVec3::X), (DVec3::Y, -DVec3::Y * 3.0)];
+        cases.extend((0..50).map(|_| {
+            (DVec3::new(next() - 0.5, next() - 0.5, next() - 0.5), DVec3::new(next() - 0.5, next() - 0.5, next() - 0.5))
+        }));
+        for (a, b) in cases {
+            let q = quat_from_arc(a, b).expect("arc");
+            assert!((q.length() - 1.0).abs() < 1e-12);
+            assert!((quat_rotate_vector(q, a.normalize()) - b.normalize()).length() < 1e-9, "{a:?} → {b:?}");
+            // Shortest: the angle turned is the angle between them.
+            let turned = crate::math::quat_rotation_angle(q);
+            assert!((turned - a.angle_between(b)).abs() < 1e-6, "{turned} vs {}", a.angle_between(b));
+        }
+        assert_eq!(quat_from_arc(DVec3::ZERO, DVec3::X), None);
+        assert_eq!(quat_from_arc(DVec3::X, DVec3::NAN), None);
+    }
+
+    #[test]
+    fn great_circle_through_two_points_reaches_them_and_their_antipodes() {
+        let mut next = rng(8);
+        for _ in 0..50 {
+            let (a, b) = (random_quat(&mut next), random_quat(&mut next));
+            let omega = a.dot(b).clamp(-1.0, 1.0).acos();
+            let at = |phi: f64| great_circle_point(a, b, phi).expect("circle");
+            assert!((at(0.0) - a).length() < 1e-12);
+            assert!((at(omega) - b).length() < 1e-9, "φ = Ω reaches b");
+            assert!((at(PI) + a).length() < 1e-12, "φ = π reaches −a");
+            assert!((at(omega + PI) + b).length() < 1e-9, "φ = Ω + π reaches −b");
+            let pts: Vec<DQuat> = (0..40).map(|k| at(f64::from(k) * 0.157)).collect();
+            assert_great_circle(&pts, "great circle");
+            // Its short arc is slerp's.
+            assert!((at(omega * 0.3) - slerp(a, b, 0.3)).length() < 1e-9 || a.dot(b) < 0.0);
+        }
+        assert_eq!(great_circle_point(DQuat::IDENTITY, -DQuat::IDENTITY, 1.0), None);
+    }
+
+    #[test]
+    fn antipodes_project_by_inversion_and_circles_through_minus_one_are_lines() {
+        let mut next = rng(13);
+        for _ in 0..200 {
+            let q = random_quat(&mut next);
+            // q ↦ −q is p ↦ −p / |p|² stereographically (inversion in the 180° shell, then negation).
+            let (Some(p), Some(m)) = (stereographic_from_s3(q), stereographic_from_s3(-q)) else { continue };
+            if p.length() < 1e-6 {
+                continue;
+            }
+            assert!((m + p / p.length_squared()).length() < 1e-9 * (1.0 + m.length()), "{p:?} vs {m:?}");
+            // Orthographically, the antipode is the opposite point.
+            assert!((orthographic_from_s3(-q) + orthographic_from_s3(q)).length() < 1e-15);
+        }
+        // A great circle through −pole, seen from pole: a straight line (not through 0 in general).
+        for _ in 0..50 {
+            let (pole, other) = (random_quat(&mut next), random_quat(&mut next));
+            let pts: Vec<DVec3> = (1..30)
+                .filter_map(|k| great_circle_point(-pole, other, f64::from(k) * 0.2))
+                .filter_map(|q| stereographic_from_s3(s3_from_pole(pole, q)))
+                .filter(|p| p.length() < 1e3)
+                .collect();
+            let dir = (pts[1] - pts[0]).normalize();
+            for p in &pts[2..] {
+                let off = (*p - pts[0]).cross(dir).length();
+                assert!(off < 1e-7 * (1.0 + p.length()), "off the line by {off}");
+            }
+        }
+    }
+
+    #[test]
+    fn blended_projection_runs_from_stereographic_to_orthographic() {
+        let mut next = rng(17);
+        for _ in 0..100 {
+            let q = random_quat(&mut next);
+            let q = if next() < 0.5 { -q } else { q };
+            if let Some(p) = stereographic_from_s3(q) {
+                assert!((blended_from_s3(q, 0.0).expect("finite") - p).length() < 1e-12);
+            }
+            assert!((blended_from_s3(q, 1.0).expect("finite") - orthographic_from_s3(q)).length() < 1e-15);
+            for k in 1..10 {
+                let m = f64::from(k) / 10.0;
+                let p = blended_from_s3(q, m).expect("finite part-way");
+                // The same direction as v: the blend only changes how far out a point sits.
+                assert!(p.cross(orthographic_from_s3(q)).length() < 1e-12);
+                assert!(p.length() <= 1.0 / m + 1e-12);
+            }
+        }
+        assert!(blended_from_s3(-DQuat::IDENTITY, 0.0).is_none());
+        assert_eq!(blended_from_s3(-DQuat::IDENTITY, 0.5), Some(DVec3::ZERO));
+    }
+
+    #[test]
+    fn spread_points_are_unit_and_apart() {
+        for n in [1usize, 2, 8, 24] {
+            let pts = sphere_spread(n);
+            assert_eq!(pts.len(), n);
+            for (i, a) in pts.iter().enumerate() {
+                assert!((a.length() - 1.0).abs() < 1e-12);
+                for b in &pts[i + 1..] {
+                    // Roughly the spacing of n equal caps: angle > 1.5 / √n.
+                    assert!(a.angle_between(*b) > 1.5 / (n as f64).sqrt(), "n = {n}: {a:?} {b:?}");
+                }
             }
         }
     }

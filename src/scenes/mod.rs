@@ -13,6 +13,7 @@ pub mod arcball;
 pub mod axis_angle;
 pub mod euler;
 pub mod gimbal;
+pub mod hypersphere;
 pub mod matrix_drift;
 pub mod paths;
 pub mod quaternion;
@@ -124,6 +125,7 @@ pub static REGISTRY: &[Entry] = &[
     Entry { info: &gimbal::INFO, make: make::<gimbal::Gimbal> },
     Entry { info: &axis_angle::INFO, make: make::<axis_angle::AxisAngle> },
     Entry { info: &quaternion::INFO, make: make::<quaternion::Quaternion> },
+    Entry { info: &hypersphere::INFO, make: make::<hypersphere::Hypersphere> },
     Entry { info: &slerp::INFO, make: make::<slerp::Slerp> },
     Entry { info: &squad::INFO, make: make::<squad::Squad> },
     Entry { info: &paths::INFO, make: make::<paths::Paths> },

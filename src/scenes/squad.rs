@@ -544,18 +544,9 @@ impl Squad {
     fn drag_selected_on_s3(&mut self, rect: Rect, camera: &Camera, delta: Vec2) {
         let Some(spline) = self.spline() else { return };
         let Some(&key) = spline.keys.get(self.selected) else { return };
-        let Some(p) = project_s3(self.proj, key) else { return };
         let size = glam::DVec2::new(f64::from(rect.width()), f64::from(rect.height()));
-        let right = camera.world_from_camera * DVec3::X;
-        let up = camera.world_from_camera * DVec3::Y;
-        // Points per world unit at the point's depth, measured through the camera itself.
-        let (Some(a), Some(b)) = (camera.project(p, size), camera.project(p + right * 1e-3, size)) else { return };
-        let per_unit = (b - a).length() / 1e-3;
-        if !(per_unit.is_finite() && per_unit > 1e-9) {
-            return;
-        }
-        let p = p + (right * f64::from(delta.x) - up * f64::from(delta.y)) / per_unit;
-        if let (Some(q), Some(k)) = (math::unproject_s3(self.proj, p, key), self.keys.get_mut(self.selected)) {
+        let moved = crate::ui::s3::S3Picture::of(self.proj).dragged(camera, size, key, delta);
+        if let (Some(q), Some(k)) = (moved, self.keys.get_mut(self.selected)) {
             *k = math::to_canonical(q);
             self.sync_texts();
         }

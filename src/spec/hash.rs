@@ -20,13 +20,14 @@ use super::rotation::{
 use crate::math::{EulerSeq, InterpMethod};
 
 /// Scene names, in menu order (`slerp` is the default).
-pub const SCENES: [&str; 10] = [
+pub const SCENES: [&str; 11] = [
     "representations",
     "matrix-drift",
     "euler",
     "gimbal",
     "axis-angle",
     "quaternion",
+    "hypersphere",
     "slerp",
     "squad",
     "paths",

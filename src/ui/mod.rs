@@ -2,6 +2,7 @@
 //! shared widgets. Scenes build on these.
 
 pub mod offscreen;
+pub mod s3;
 pub mod theme;
 pub mod viewport;
 pub mod widgets;

@@ -316,21 +316,58 @@ impl View {
         painter.add(egui_wgpu::Callback::new_paint_callback(self.rect, frame));
         let font = FontId::proportional(self.label_size);
         let view_size = DVec2::new(f64::from(self.rect.width()), f64::from(self.rect.height()));
+        let inner = self.rect.shrink(3.0);
+        let mut placed: Vec<Rect> = Vec::with_capacity(self.labels.len());
         for l in &self.labels {
             let Some(s) = camera.project(l.at, view_size) else { continue };
-            let pos = self.rect.min + Vec2::new(s.x as f32, s.y as f32) + l.offset;
+            let anchor = self.rect.min + Vec2::new(s.x as f32, s.y as f32);
             let galley = painter.layout_no_wrap(l.text.clone(), font.clone(), l.color);
-            let mut r = l.align.anchor_size(pos, galley.size());
-            // Keep labels whole inside the view (small iframes, points near the edge).
-            let inner = self.rect.shrink(3.0);
-            r = r.translate(egui::vec2(
-                (inner.left() - r.left()).max(0.0) + (inner.right() - r.right()).min(0.0),
-                (inner.top() - r.top()).max(0.0) + (inner.bottom() - r.bottom()).min(0.0),
-            ));
+            let r = place_label(anchor, l.offset, l.align, galley.size(), inner, &placed);
+            placed.push(r);
             painter.rect_filled(r.expand(2.0), 3.0, self.halo);
             painter.galley(r.min, galley, l.color);
         }
     }
+}
+
+/// Where a label of `size` goes: at `anchor + offset` aligned by `align` if that is free, else
+/// the first free spot among the same place mirrored to the other side of the anchor and moved
+/// up or down by whole line heights; else the spot overlapping the labels already `placed` least.
+/// Always kept whole inside `inner` (small iframes, points near the edge).
+pub fn place_label(anchor: Pos2, offset: Vec2, align: Align2, size: Vec2, inner: Rect, placed: &[Rect]) -> Rect {
+    let keep_inside = |r: Rect| {
+        r.translate(egui::vec2(
+            (inner.left() - r.left()).max(0.0) + (inner.right() - r.right()).min(0.0),
+            (inner.top() - r.top()).max(0.0) + (inner.bottom() - r.bottom()).min(0.0),
+        ))
+    };
+    let first = align.anchor_size(anchor + offset, size);
+    // The mirror image through the anchor (a label right of its point goes left of it).
+    let mirrored = Rect::from_center_size(anchor - (first.center() - anchor), size);
+    let step = size.y + 4.0;
+    let overlap = |r: Rect| -> f32 {
+        placed
+            .iter()
+            .map(|p| {
+                let i = p.expand(2.0).intersect(r.expand(2.0));
+                if i.is_positive() { i.area() } else { 0.0 }
+            })
+            .sum()
+    };
+    let mut best = (f32::INFINITY, keep_inside(first));
+    for k in [0.0f32, -1.0, 1.0, -2.0, 2.0, -3.0, 3.0] {
+        for base in [first, mirrored] {
+            let r = keep_inside(base.translate(egui::vec2(0.0, k * step)));
+            let o = overlap(r);
+            if o <= 0.0 {
+                return r;
+            }
+            if o < best.0 {
+                best = (o, r);
+            }
+        }
+    }
+    best.1
 }
 
 /// Shoemake's arcball rotation for a pointer move `p0 → p1` over `rect` (the ball fills the
@@ -407,5 +444,34 @@ pub fn paint_split_lines(ui: &egui::Ui, rects: &[Rect], theme: &super::Theme) {
             (w[1].left_top() - Vec2::new(0.0, 1.0), w[1].right_top() - Vec2::new(0.0, 1.0))
         };
         ui.painter().line_segment([a, b], stroke);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn labels_keep_their_place_when_free_and_move_apart_when_not() {
+        let inner = Rect::from_min_size(Pos2::ZERO, Vec2::new(400.0, 300.0));
+        let size = Vec2::new(60.0, 16.0);
+        let (offset, align) = (Vec2::new(8.0, -6.0), Align2::LEFT_BOTTOM);
+        let a = place_label(Pos2::new(200.0, 150.0), offset, align, size, inner, &[]);
+        assert_eq!(a, align.anchor_size(Pos2::new(208.0, 144.0), size), "a free label is where it was asked");
+        // Ten labels on (nearly) one point: all placed, none overlapping another.
+        let mut placed = Vec::new();
+        for k in 0..10 {
+            let r = place_label(Pos2::new(200.0 + k as f32, 150.0), offset, align, size, inner, &placed);
+            assert!(inner.contains_rect(r), "{r:?} leaves the view");
+            placed.push(r);
+        }
+        for (i, a) in placed.iter().enumerate() {
+            for b in &placed[i + 1..] {
+                assert!(!a.intersects(*b), "{a:?} overlaps {b:?}");
+            }
+        }
+        // Near the edge it stays whole inside.
+        let r = place_label(Pos2::new(398.0, 2.0), offset, align, size, inner, &[]);
+        assert!(inner.contains_rect(r));
     }
 }
