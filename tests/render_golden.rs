@@ -115,6 +115,12 @@ fn golden_slerp_long_way_iframe_size() {
 }
 
 #[test]
+fn golden_slerp_pole_at_q0_with_shells() {
+    // Seen from q0, slerp is a straight line out of the centre; the shells are about q0.
+    check_golden("slerp-pole-q0-light", "scene=slerp&pole=axis-angle:0,1,0,120&shells=1&t=0.6", 640, 360, false);
+}
+
+#[test]
 fn default_page_is_slerp() {
     let default = render("", 320, 240, false);
     let slerp = render("scene=slerp", 320, 240, false);

@@ -491,12 +491,14 @@ impl Hypersphere {
         let distance = if matches!(self.step, 3 | 5) { 7.0 } else { 5.2 };
         if draggable && cx.orbit == Orbit::Interactive {
             // A press on q or −q grabs it (and the view does not orbit while it is held).
-            let (pressed, origin, down) =
-                ui.input(|i| (i.pointer.primary_pressed(), i.pointer.press_origin(), i.pointer.primary_down()));
-            if pressed && let Some(at) = origin.filter(|p| rects[0].contains(*p)) {
+            if let Some(at) = crate::ui::s3::pressed_in(ui, rects[0]) {
                 let cam = Camera { distance, ..*cx.camera };
-                self.grab = self.pick(&pic, &cam, rects[0], at);
-            } else if !down {
+                self.grab = match pic.pick(&cam, rects[0], at, &[self.rot, -self.rot], GRAB_RADIUS) {
+                    Some(0) => Some(Grab::Q),
+                    Some(_) => Some(Grab::MinusQ),
+                    None => None,
+                };
+            } else if !crate::ui::s3::primary_down(ui) {
                 self.grab = None;
             }
         } else {
@@ -616,24 +618,6 @@ impl Hypersphere {
         }
         v.label_offset(nose, "q's nose (z)", theme.foreground(), Vec2::new(8.0, -6.0), Align2::LEFT_BOTTOM);
         v.label_offset(DVec3::new(0.0, -1.15, 0.0), "S²: where z goes", theme.faint(), Vec2::ZERO, Align2::CENTER_TOP);
-    }
-
-    /// Which marked point (q or −q) a press at `at` lands on, within reach; the nearer.
-    fn pick(&self, pic: &S3Picture, camera: &Camera, rect: Rect, at: Pos2) -> Option<Grab> {
-        let size = glam::DVec2::new(f64::from(rect.width()), f64::from(rect.height()));
-        let near = |q: DQuat| {
-            pic.project(q)
-                .and_then(|p| camera.project(p, size))
-                .map_or(f32::INFINITY, |s| (rect.min + Vec2::new(s.x as f32, s.y as f32)).distance(at))
-        };
-        let (dq, dm) = (near(self.rot), near(-self.rot));
-        if dq.min(dm) > GRAB_RADIUS {
-            None
-        } else if dq <= dm {
-            Some(Grab::Q)
-        } else {
-            Some(Grab::MinusQ)
-        }
     }
 
     /// Moves the grabbed point with the pointer, in the screen plane through it.

@@ -7,9 +7,10 @@ use super::gimbal::Gimbal;
 use super::{Scene, SceneCx, SceneInfo, read_rotation};
 use crate::math::{self, EulerSeq, InterpMethod, RotationPath};
 use crate::render::draw::Stroke;
-use crate::render::{Color, DrawData};
+use crate::render::{Camera, Color, DrawData};
 use crate::spec::hash::HashState;
 use crate::spec::rotation::{format_quat_spec, parse_rotation};
+use crate::ui::s3::{S3Picture, pressed_in, primary_down};
 use crate::ui::theme::to_egui;
 use crate::ui::viewport::split_rect;
 use crate::ui::widgets::fmt_num;
@@ -27,7 +28,7 @@ pub static INFO: SceneInfo = SceneInfo {
               Slerp follows the great arc from q0 to q1 at constant speed (equal ticks); nlerp \
               normalizes the straight chord and speeds up in the middle (uneven ticks). Right: the \
               gimbal holds the object at the same rotation. Below: angular speed against t.",
-    keys: &["from", "to", "t", "method", "proj", "seq", "long", "play"],
+    keys: &["from", "to", "t", "method", "proj", "seq", "long", "play", "pole", "shells", "fibres"],
 };
 
 const SAMPLES: usize = 128;
@@ -35,6 +36,20 @@ const TICKS: usize = 10;
 
 /// How S³ is squashed into 3-D (`proj` in the URL; shared with the squad scene).
 pub(crate) use crate::math::{S3Projection as Projection, project_s3};
+
+/// What a press in the S³ view grabbed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum S3Grab {
+    /// The q(t) marker: moves `t` along the arc.
+    Marker,
+    From,
+    To,
+    /// Shift + drag: the picture turns in 4-D (the pole moves).
+    Turn,
+}
+
+/// Presses this close to a point grab it (points).
+const GRAB_RADIUS: f32 = 22.0;
 
 /// What a drag in the gimbal view turns.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -58,6 +73,11 @@ pub struct Slerp {
     from_text: String,
     to_text: String,
     text_error: Option<String>,
+    /// The rotation at the centre of the S³ picture (`pole`).
+    pole: DQuat,
+    shells: bool,
+    fibres: usize,
+    s3_grab: Option<S3Grab>,
 }
 
 /// Default keys: 120° about y and 140° about a tilted x, far enough apart that the arc curves
@@ -87,6 +107,10 @@ impl Default for Slerp {
             from_text: format_quat_spec(from),
             to_text: format_quat_spec(to),
             text_error: None,
+            pole: DQuat::IDENTITY,
+            shells: false,
+            fibres: 0,
+            s3_grab: None,
         }
     }
 }
@@ -136,8 +160,22 @@ impl Slerp {
         self.path(self.method).map_or(self.from, |p| p.eval(self.t).normalize())
     }
 
+    fn picture(&self) -> S3Picture {
+        S3Picture { pole: self.pole, ..S3Picture::of(self.proj) }
+    }
+
     fn project(&self, q: DQuat) -> Option<DVec3> {
-        project_s3(self.proj, q)
+        self.picture().project(q)
+    }
+
+    fn has_pole(&self) -> bool {
+        self.pole.dot(DQuat::IDENTITY).abs() < 1.0 - 1e-12
+    }
+
+    /// q1 as drawn: on q0's side of S³ (the short way), or opposite for the long way.
+    fn to_drawn(&self) -> DQuat {
+        let aligned = math::align_sign(self.from, self.to);
+        if self.long_way { -aligned } else { aligned }
     }
 
     /// Projected polyline of a path, split where it leaves for infinity.
@@ -161,11 +199,35 @@ impl Slerp {
 
     fn draw_s3(&self, d: &mut DrawData, labels: &mut Vec<(DVec3, String, Color)>, theme: &Theme) {
         let fg = theme.foreground();
-        draw_s3_reference(d, labels, theme, self.proj);
+        let pic = self.picture();
+        if self.has_pole() {
+            // Seen from another pole: the shells are about the pole; the identity is a point.
+            pic.shells(d, labels, theme, if self.shells { &[45.0, 90.0, 135.0, 180.0] } else { &[180.0] });
+            d.point(DVec3::ZERO, fg, 7.0);
+            if self.pole.dot(self.from).abs() < 1.0 - 1e-9 {
+                labels.push((DVec3::ZERO, "pole".into(), fg));
+            }
+            if let Some(p) = pic.project(DQuat::IDENTITY).filter(|p| p.length() < 4.0) {
+                d.point(p, fg, 9.0);
+                labels.push((p, "1 (identity)".into(), fg));
+            }
+        } else {
+            draw_s3_reference(d, labels, theme, self.proj);
+            if self.shells && self.proj == Projection::Stereo {
+                pic.shells(d, labels, theme, &[45.0, 135.0]);
+            }
+        }
+        if self.fibres > 0 {
+            pic.fibres(d, theme, self.fibres, math::S3Side::Right, DVec3::Z);
+        }
 
         // Keys and their antipodes (the double cover).
-        let to_drawn =
-            if self.long_way { -math::align_sign(self.from, self.to) } else { math::align_sign(self.from, self.to) };
+        let to_drawn = self.to_drawn();
+        // The whole great circle: the rest of it (through −q0 and −q1) dashed.
+        let (_, rest) = pic.great_circle(self.from, to_drawn);
+        for run in rest {
+            d.polyline(&run, Stroke::new(fg.with_alpha(0.45), 1.5).dashed(0.06));
+        }
         for (q, name, color) in [(self.from, "q0", theme.key_start()), (to_drawn, "q1", theme.key_end())] {
             if let Some(p) = self.project(q) {
                 d.point(p, color, 14.0);
@@ -199,15 +261,49 @@ impl Slerp {
             && let Some(lerp) = self.path(InterpMethod::Lerp)
         {
             // The raw 4-D chord projects to a straight segment here.
-            let (a, b) = (math::orthographic_from_s3(lerp.eval(0.0)), math::orthographic_from_s3(lerp.eval(1.0)));
-            d.line(a, b, Stroke::new(fg.with_alpha(0.6), 2.0).dashed(0.06));
-            let mid = math::orthographic_from_s3(lerp.eval(0.5));
-            labels.push((mid, format!("chord |q| = {}", fmt_num(lerp.eval(0.5).length(), 3)), fg));
+            // (Orthographic keeps straight lines straight, from any pole.)
+            let ends = (self.project(lerp.eval(0.0)), self.project(lerp.eval(1.0)), self.project(lerp.eval(0.5)));
+            if let (Some(a), Some(b), Some(mid)) = ends {
+                d.line(a, b, Stroke::new(fg.with_alpha(0.6), 2.0).dashed(0.06));
+                labels.push((mid, format!("chord |q| = {}", fmt_num(lerp.eval(0.5).length(), 3)), fg));
+            }
         }
         let cur = self.current();
         if let Some(p) = self.project(cur) {
             d.point(p, fg, 16.0);
             d.point(p, theme.background(), 7.0);
+        }
+    }
+
+    /// A drag in the S³ view: moves the grabbed key or the marker, or turns the picture.
+    fn drag_on_s3(&mut self, grab: S3Grab, v: &View) {
+        let pic = self.picture();
+        let delta = v.response.drag_delta();
+        match grab {
+            S3Grab::Turn => self.pole = pic.turned_by_drag(&v.draw.camera, delta),
+            S3Grab::From | S3Grab::To => {
+                let held = if grab == S3Grab::From { self.from } else { self.to_drawn() };
+                if let Some(q) = pic.dragged(&v.draw.camera, v.size(), held, delta) {
+                    *(if grab == S3Grab::From { &mut self.from } else { &mut self.to }) = math::to_canonical(q);
+                    self.from_text = format_quat_spec(self.from);
+                    self.to_text = format_quat_spec(self.to);
+                }
+            }
+            S3Grab::Marker => {
+                // t of the arc sample drawn nearest the pointer.
+                let (Some(at), Some(path)) = (v.response.interact_pointer_pos(), self.path(self.method)) else {
+                    return;
+                };
+                let near = (0..=SAMPLES)
+                    .filter_map(|i| {
+                        let t = i as f64 / SAMPLES as f64;
+                        Some((t, pic.screen(&v.draw.camera, v.rect, path.eval(t).normalize())?.distance(at)))
+                    })
+                    .min_by(|a, b| a.1.total_cmp(&b.1));
+                if let Some((t, _)) = near {
+                    self.t = t;
+                }
+            }
         }
     }
 
@@ -306,7 +402,13 @@ impl Scene for Slerp {
             Some(Ok(s)) => self.seq = s,
             Some(Err(e)) => notes.push(e.to_string()),
         }
-        for (key, slot) in [("long", &mut self.long_way), ("play", &mut self.playing)] {
+        self.pole = read_rotation(state, "pole", DQuat::IDENTITY, notes);
+        match state.get_usize_in("fibres", 0..=24) {
+            None => {}
+            Some(Ok(n)) => self.fibres = n,
+            Some(Err(e)) => notes.push(e.to_string()),
+        }
+        for (key, slot) in [("long", &mut self.long_way), ("play", &mut self.playing), ("shells", &mut self.shells)] {
             match state.get_bool(key) {
                 None => {}
                 Some(Ok(b)) => *slot = b,
@@ -327,6 +429,15 @@ impl Scene for Slerp {
         }
         if self.playing {
             state.set("play", "1");
+        }
+        if self.has_pole() {
+            state.set("pole", &format_quat_spec(self.pole));
+        }
+        if self.shells {
+            state.set("shells", "1");
+        }
+        if self.fibres > 0 {
+            state.set("fibres", &self.fibres.to_string());
         }
     }
 
@@ -382,6 +493,28 @@ impl Scene for Slerp {
             ui.selectable_value(&mut self.proj, Projection::Ortho, "orthographic (drop w)");
         });
         ui.checkbox(&mut self.long_way, "Long way (through −q1)");
+        ui.horizontal_wrapped(|ui| {
+            ui.checkbox(&mut self.shells, "Shells");
+            ui.add(egui::Slider::new(&mut self.fibres, 0..=24).text("Hopf fibres"));
+        });
+        ui.horizontal_wrapped(|ui| {
+            ui.label("Centre of the picture:");
+            if ui.selectable_label(!self.has_pole(), "1").clicked() {
+                self.pole = DQuat::IDENTITY;
+            }
+            let at_q0 = self.pole.dot(self.from).abs() > 1.0 - 1e-12;
+            if ui
+                .selectable_label(at_q0, "q0")
+                .on_hover_text("every great circle through q0, slerp's included, is then a straight line")
+                .clicked()
+            {
+                self.pole = self.from;
+            }
+        });
+        ui.label(
+            RichText::new("In the S³ view: drag q0, q1 or the q(t) marker; Shift+drag turns the picture in 4-D.")
+                .small(),
+        );
         let dot = self.from.dot(self.to);
         let short = math::quat_angle_between(self.from, self.to).to_degrees();
         let flip = if dot < 0.0 {
@@ -462,6 +595,17 @@ impl Scene for Slerp {
             }
         }
         crate::ui::widgets::representation_readout(ui, cur, self.seq, warn);
+        egui::CollapsingHeader::new("q0 and q1 as w, x, y, z (kept unit as you slide)").show(ui, |ui| {
+            let mut changed = false;
+            for (name, key) in [("q0", &mut self.from), ("q1", &mut self.to)] {
+                ui.label(RichText::new(name).strong());
+                changed |= unit_quat_sliders(ui, key);
+            }
+            if changed {
+                self.from_text = format_quat_spec(self.from);
+                self.to_text = format_quat_spec(self.to);
+            }
+        });
     }
 
     fn view(&mut self, ui: &mut Ui, rect: Rect, cx: &mut SceneCx<'_>) {
@@ -475,9 +619,34 @@ impl Scene for Slerp {
         let plot_rect = Rect::from_min_max(Pos2::new(rect.min.x, rect.max.y - plot_h), rect.max);
         let rects = split_rect(views_rect, 2);
 
-        // Left: S³.
-        let mut s3 = View::begin(ui, egui::Id::unique("slerp s3"), rects[0], cx.camera, cx.orbit, &theme);
+        // Left: S³. A press on q0, q1 or the marker grabs it; Shift + drag turns the picture in 4-D.
+        let pic = self.picture();
+        let s3_camera = Camera { distance: 5.2, ..*cx.camera };
+        if cx.orbit != crate::ui::viewport::Orbit::Interactive {
+            self.s3_grab = None;
+        } else if let Some(at) = pressed_in(ui, rects[0]) {
+            let points = [self.current(), self.from, self.to_drawn()];
+            self.s3_grab = if ui.input(|i| i.modifiers.shift) {
+                Some(S3Grab::Turn)
+            } else {
+                match pic.pick(&s3_camera, rects[0], at, &points, GRAB_RADIUS) {
+                    Some(0) => Some(S3Grab::Marker),
+                    Some(1) => Some(S3Grab::From),
+                    Some(_) => Some(S3Grab::To),
+                    None => None,
+                }
+            };
+        } else if !primary_down(ui) {
+            self.s3_grab = None;
+        }
+        let s3_orbit = if self.s3_grab.is_some() { crate::ui::viewport::Orbit::Fixed } else { cx.orbit };
+        let mut s3 = View::begin(ui, egui::Id::unique("slerp s3"), rects[0], cx.camera, s3_orbit, &theme);
         s3.draw.camera.distance = 5.2;
+        if let Some(grab) = self.s3_grab
+            && s3.response.dragged()
+        {
+            self.drag_on_s3(grab, &s3);
+        }
         let mut labels = Vec::new();
         self.draw_s3(&mut s3.draw, &mut labels, &theme);
         for (at, text, color) in labels {
@@ -526,6 +695,23 @@ impl Scene for Slerp {
     fn is_animating(&self) -> bool {
         self.playing
     }
+}
+
+/// Four sliders for the components w, x, y, z of a unit quaternion; after each change the
+/// quaternion is normalised again (all four zero keeps the old one). True when it changed.
+fn unit_quat_sliders(ui: &mut Ui, q: &mut DQuat) -> bool {
+    let mut c = math::to_wxyz(*q);
+    let mut changed = false;
+    ui.horizontal_wrapped(|ui| {
+        for (v, name) in c.iter_mut().zip(["w", "x", "y", "z"]) {
+            changed |= ui.add(egui::Slider::new(v, -1.0..=1.0).text(name).fixed_decimals(3)).changed();
+        }
+    });
+    if changed && let Some(n) = math::quat_normalize(math::quat_from_wxyz(c)) {
+        *q = n;
+        return true;
+    }
+    false
 }
 
 #[cfg(test)]
@@ -579,5 +765,97 @@ mod tests {
         s.read_state(&HashState::parse("t=7&proj=fisheye&method=squad&from=wxyz:0,0,0,0"), &mut notes);
         assert_eq!(notes.len(), 4, "{notes:?}");
         assert_eq!(s.t, 0.35);
+    }
+
+    #[test]
+    fn s3_keys_round_trip_and_default_off() {
+        let mut s = Slerp::default();
+        let mut h = HashState::new();
+        s.write_state(&mut h);
+        let text = h.to_hash_string();
+        assert!(!text.contains("pole") && !text.contains("shells") && !text.contains("fibres"), "{text}");
+        let mut notes = Vec::new();
+        s.read_state(&HashState::parse("pole=axis-angle:0,1,0,120&shells=1&fibres=7"), &mut notes);
+        assert!(notes.is_empty(), "{notes:?}");
+        let mut h = HashState::new();
+        s.write_state(&mut h);
+        let mut s2 = Slerp::default();
+        s2.read_state(&h, &mut notes);
+        assert!(math::is_same_rotation(s2.pole, s.pole, 1e-6) && s2.shells && s2.fibres == 7, "{notes:?}");
+        s.read_state(&HashState::parse("pole=wxyz:0,0,0,0&fibres=30&shells=2"), &mut notes);
+        assert_eq!(notes.len(), 3, "{notes:?}");
+    }
+
+    #[test]
+    fn with_the_pole_at_q0_slerp_is_a_straight_line_from_the_centre() {
+        let s = Slerp { pole: default_from(), ..Slerp::default() };
+        let path = s.path(InterpMethod::Slerp).expect("path");
+        let runs = s.projected_path(&path);
+        let pts: Vec<DVec3> = runs.into_iter().flatten().collect();
+        assert!(pts[0].length() < 1e-12, "q0 at the centre");
+        let dir = pts[pts.len() - 1].normalize();
+        for p in &pts {
+            assert!(p.cross(dir).length() < 1e-9, "{p:?} off the line");
+        }
+    }
+
+    /// The S³ view's rect in the test harness's 800×600 frame.
+    fn s3_rect() -> Rect {
+        let rect = Rect::from_min_size(Pos2::ZERO, Vec2::new(800.0, 600.0));
+        let plot_h = (rect.height() * 0.24).clamp(64.0, 170.0);
+        split_rect(Rect::from_min_max(rect.min, Pos2::new(rect.max.x, rect.max.y - plot_h)), 2)[0]
+    }
+
+    #[test]
+    fn dragging_q0_on_s3_moves_it_and_shift_drag_turns_the_picture() {
+        use crate::scenes::testing::drag;
+        let ctx = egui::Context::default();
+        let mut s = Slerp { t: 0.6, ..Slerp::default() };
+        let mut camera = Camera::default();
+        let cam = Camera { distance: 5.2, ..camera };
+        let from = s.picture().screen(&cam, s3_rect(), s.from).expect("visible");
+        let (q0, q1) = (s.from, s.to);
+        drag(&ctx, &mut s, &mut camera, from, Vec2::new(5.0, 4.0), 5);
+        assert_eq!(camera, Camera::default(), "a key drag must not orbit the camera");
+        let moved = s.picture().screen(&cam, s3_rect(), s.from).expect("visible") - from;
+        assert!(moved.x > 12.0 && moved.x < 26.0 && moved.y > 9.0 && moved.y < 21.0, "moved {moved:?}");
+        assert!(math::is_same_rotation(s.to, q1, 1e-12) && !math::is_same_rotation(s.from, q0, 1e-4));
+
+        // The marker: dragging it along the arc changes t only.
+        let ctx = egui::Context::default();
+        let mut s = Slerp { t: 0.5, ..Slerp::default() };
+        let at = s.picture().screen(&cam, s3_rect(), s.current()).expect("visible");
+        let towards = s.picture().screen(&cam, s3_rect(), s.from).expect("visible") - at;
+        drag(&ctx, &mut s, &mut camera, at, towards / 6.0, 5);
+        assert!(s.t < 0.3, "t = {}", s.t);
+        assert!(math::is_same_rotation(s.from, q0, 1e-12));
+
+        // Shift + drag anywhere: the pole moves, the keys stay.
+        let ctx = egui::Context::default();
+        let mut s = Slerp::default();
+        let shift = egui::Modifiers { shift: true, ..Default::default() };
+        let p = s3_rect().min + Vec2::new(30.0, 30.0);
+        // Modifiers stay held from the event that changes them.
+        let first = vec![egui::Event::ModifiersChanged(shift), egui::Event::PointerMoved(p)];
+        crate::scenes::testing::frame(&ctx, &mut s, &mut camera, first, 0.0);
+        let press = egui::Event::PointerButton {
+            pos: p,
+            button: egui::PointerButton::Primary,
+            pressed: true,
+            modifiers: shift,
+        };
+        crate::scenes::testing::frame(&ctx, &mut s, &mut camera, vec![press], 0.1);
+        for k in 0..5 {
+            let m = p + Vec2::new(6.0 * (k + 1) as f32, 0.0);
+            crate::scenes::testing::frame(
+                &ctx,
+                &mut s,
+                &mut camera,
+                vec![egui::Event::PointerMoved(m)],
+                0.2 + 0.05 * f64::from(k),
+            );
+        }
+        assert!(s.has_pole(), "the picture turned in 4-D");
+        assert!(math::is_same_rotation(s.from, q0, 1e-12) && math::is_same_rotation(s.to, q1, 1e-12));
     }
 }

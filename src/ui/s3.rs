@@ -136,6 +136,45 @@ impl S3Picture {
         math::quat_normalize(self.pole * seen)
     }
 
+    /// Where `q` is on screen in a view over `rect` seen by `camera`.
+    pub fn screen(&self, camera: &Camera, rect: egui::Rect, q: DQuat) -> Option<egui::Pos2> {
+        let size = DVec2::new(f64::from(rect.width()), f64::from(rect.height()));
+        let s = camera.project(self.project(q)?, size)?;
+        Some(rect.min + egui::vec2(s.x as f32, s.y as f32))
+    }
+
+    /// The index of the point of `points` drawn nearest to `at`, if within `radius` (points).
+    pub fn pick(
+        &self,
+        camera: &Camera,
+        rect: egui::Rect,
+        at: egui::Pos2,
+        points: &[DQuat],
+        radius: f32,
+    ) -> Option<usize> {
+        points
+            .iter()
+            .enumerate()
+            .filter_map(|(i, q)| Some((i, self.screen(camera, rect, *q)?.distance(at))))
+            .filter(|(_, d)| *d <= radius)
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(i, _)| i)
+    }
+
+    /// The picture turned in 4-D by a screen drag `delta` (points): the pole moves so that what
+    /// was at the centre follows the pointer (right multiplication of the pole, a rotation of
+    /// S³ that moves every point), 0.6° per point.
+    pub fn turned_by_drag(&self, camera: &Camera, delta: egui::Vec2) -> DQuat {
+        let right = camera.world_from_camera * DVec3::X;
+        let up = camera.world_from_camera * DVec3::Y;
+        let d = right * f64::from(delta.x) - up * f64::from(delta.y);
+        let angle = d.length() * 0.6f64.to_radians() * 0.5;
+        match math::quat_exp_axis(-d, angle) {
+            Some(r) => math::quat_normalize(self.pole * r).unwrap_or(self.pole),
+            None => self.pole,
+        }
+    }
+
     /// The great circle through `a` and `b` (the short arc is slerp's), as `(short, long)` runs:
     /// the short arc from `a` to `b` and the rest of the circle through `−a` and `−b`.
     pub fn great_circle(&self, a: DQuat, b: DQuat) -> (Vec<Vec<DVec3>>, Vec<Vec<DVec3>>) {
@@ -188,6 +227,17 @@ fn hsl_to_srgb(hue: f64, s: f64, l: f64) -> [u8; 3] {
     };
     let m = l - c / 2.0;
     [r, g, b].map(|v| ((v + m).clamp(0.0, 1.0) * 255.0).round() as u8)
+}
+
+/// Where the primary button went down this frame inside `rect`, if it did.
+pub fn pressed_in(ui: &egui::Ui, rect: egui::Rect) -> Option<egui::Pos2> {
+    ui.input(|i| if i.pointer.primary_pressed() { i.pointer.press_origin() } else { None })
+        .filter(|p| rect.contains(*p))
+}
+
+/// Whether the primary button is held.
+pub fn primary_down(ui: &egui::Ui) -> bool {
+    ui.input(|i| i.pointer.primary_down())
 }
 
 #[cfg(test)]

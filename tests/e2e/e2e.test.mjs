@@ -80,7 +80,9 @@ const SCENE_LINKS = [
   { name: 'representations', state: 'scene=representations&rot=euler:xyz:20,30,40' },
   { name: 'euler', state: 'scene=euler&part=paths&t=0.6' },
   { name: 'gimbal', state: GIMBAL_LOCKED },
-  { name: 'slerp', state: 'scene=slerp&proj=ortho&t=0.5' },
+  { name: 'slerp', state: 'scene=slerp&proj=ortho&t=0.5&shells=1&fibres=4&pole=axis-angle:0,1,0,40' },
+  // S³'s keys: the multiplication step, seen from a pole, with a dozen fibres and no shells.
+  { name: 'hypersphere', state: 'scene=hypersphere&step=5&act=right&fibres=12&shells=0&pole=axis-angle:1,0,0,30&t=0.4' },
 ];
 const WARNING_RGB = [0xcc, 0x79, 0xa7]; // palette::WARNING, the gimbal-lock highlight
 const WARNING_TOLERANCE = 24;
@@ -291,7 +293,7 @@ function assertNotBlank(png, box, what) {
 function sameValue(key, given, seen) {
   if (seen === undefined) return false;
   if (given === seen) return true;
-  if (['rot', 'from', 'to', 'cam'].includes(key)) return sameRotation(given, seen);
+  if (['rot', 'from', 'to', 'cam', 'pole'].includes(key)) return sameRotation(given, seen);
   const a = Number(given);
   const b = Number(seen);
   return given.trim() !== '' && Number.isFinite(a) && Number.isFinite(b) && Math.abs(a - b) <= 1e-6;
