@@ -25,6 +25,10 @@ fn main() {
         "scene=gimbal&seq=XYZ&rot=euler:XYZ:30,40,10",
         "scene=euler&part=paths&play=1",
         "scene=representations",
+        // S³ with 24 fibres and the shells, animating (dots sliding along the fibres).
+        "scene=hypersphere&step=5&act=left&fibres=24&play=1",
+        "scene=hypersphere&step=3&fibres=24&play=1",
+        "scene=slerp&shells=1&fibres=24&play=1",
     ] {
         match r.bench(state, RenderOptions { width: 1280, height: 720, pixels_per_point: 1.0, dark: false }, frames) {
             Ok(t) => {

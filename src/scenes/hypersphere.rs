@@ -11,10 +11,10 @@
 use super::{Scene, SceneCx, SceneInfo, read_rotation};
 use crate::math::{self, S3Projection, S3Side};
 use crate::render::draw::Stroke;
-use crate::render::{Camera, Color, DrawData};
+use crate::render::{Camera, DrawData};
 use crate::spec::hash::HashState;
 use crate::spec::rotation::{format_quat_spec, parse_rotation};
-use crate::ui::s3::{Labels, S3Picture};
+use crate::ui::s3::{FibreCache, Labels, S3Picture};
 use crate::ui::viewport::{Orbit, split_rect};
 use crate::ui::widgets::fmt_num;
 use crate::ui::{Theme, View};
@@ -109,6 +109,7 @@ pub struct Hypersphere {
     grab: Option<Grab>,
     /// The view is a small embed (fewer labels, the companion as an inset).
     compact: bool,
+    fibre_cache: FibreCache,
     /// Recent points of a drag on S³ (a fading trail; not state).
     trail: Vec<DQuat>,
 }
@@ -133,6 +134,7 @@ impl Default for Hypersphere {
             text_error: None,
             grab: None,
             compact: false,
+            fibre_cache: FibreCache::default(),
             trail: Vec::new(),
         }
     }
@@ -261,7 +263,7 @@ impl Hypersphere {
     }
 
     /// The S³ view's picture for steps 2–6.
-    fn draw_s3(&self, d: &mut DrawData, labels: &mut Labels, theme: &Theme) {
+    fn draw_s3(&mut self, d: &mut DrawData, labels: &mut Labels, theme: &Theme) {
         let pic = self.picture();
         let fg = theme.foreground();
         if self.shells {
@@ -278,7 +280,7 @@ impl Hypersphere {
         }
         match self.step {
             3 => {
-                pic.fibres(d, theme, self.fibres, S3Side::Right, DVec3::Z);
+                self.fibre_cache.draw(&pic, d, theme, self.fibres, S3Side::Right, DVec3::Z);
                 // q's own fibre: every rotation that points the nose where q does.
                 let own = (0..=crate::ui::s3::CIRCLE_SAMPLES).filter_map(|k| {
                     let phi = k as f64 / crate::ui::s3::CIRCLE_SAMPLES as f64 * TAU;
@@ -360,11 +362,11 @@ impl Hypersphere {
         }
     }
 
-    fn draw_act(&self, d: &mut DrawData, labels: &mut Labels, theme: &Theme, pic: &S3Picture) {
+    fn draw_act(&mut self, d: &mut DrawData, labels: &mut Labels, theme: &Theme, pic: &S3Picture) {
         let side = self.act.side();
         let axis = self.act_axis();
         let by = self.acting();
-        let fibres = pic.fibres(d, theme, self.fibres.max(1), side, axis);
+        let fibres = self.fibre_cache.draw(pic, d, theme, self.fibres.max(1), side, axis).to_vec();
         // Dots on every fibre, multiplied by q(t): they slide along their own circles.
         const DOTS: usize = 6;
         for (base, color) in &fibres {
@@ -419,8 +421,8 @@ impl Hypersphere {
             Vec2::new(0.0, 10.0),
             Align2::CENTER_TOP,
         );
-        caption_in(&mut v, "circle → line", fg);
         v.finish(ui);
+        caption_in(ui, rects[0], "circle → line", &theme, true);
 
         // The sphere onto its equatorial plane.
         let mut cam = fixed(Camera::default_orientation());
@@ -434,8 +436,8 @@ impl Hypersphere {
         self.ray(&mut v, -DVec3::Y, p, hit, &theme);
         v.label_offset(DVec3::Y, "1", fg, Vec2::new(0.0, -8.0), Align2::CENTER_BOTTOM);
         v.label_offset(-DVec3::Y, "−1 → ∞", fg, Vec2::new(0.0, 8.0), Align2::CENTER_TOP);
-        caption_in(&mut v, "sphere → plane", fg);
         v.finish(ui);
+        caption_in(ui, rects[1], "sphere → plane", &theme, false);
 
         // S³ into space: the same rule, one dimension up.
         let mut v = View::begin(ui, egui::Id::unique("hypersphere S3 down"), rects[2], cx.camera, cx.orbit, &theme);
@@ -455,8 +457,8 @@ impl Hypersphere {
         for (at, text, color) in labels {
             v.label_offset(at, text, color, Vec2::new(8.0, -6.0), Align2::LEFT_BOTTOM);
         }
-        caption_in(&mut v, "S³ → space: v / (1 + w)", fg);
         v.finish(ui);
+        caption_in(ui, rects[2], "S³ → space: v / (1 + w)", &theme, false);
         crate::ui::viewport::paint_split_lines(ui, &rects, &theme);
     }
 
@@ -681,9 +683,19 @@ fn draw_object(v: &mut View, q: DQuat, theme: &Theme) {
     v.draw.airplane(q, OBJECT_SCALE, theme.foreground(), theme.accent());
 }
 
-/// The name of one of step 1's views, under its figure.
-fn caption_in(v: &mut View, text: &str, fg: Color) {
-    v.label_offset(DVec3::new(0.0, -1.45, 0.0), text, fg, Vec2::new(0.0, 14.0), Align2::CENTER_TOP);
+/// The name of one of step 1's views, in its top right corner; in a narrow first view, under
+/// the embed's title (top left) instead.
+fn caption_in(ui: &Ui, rect: Rect, text: &str, theme: &Theme, first: bool) {
+    let painter = ui.painter_at(rect);
+    let g = painter.layout_no_wrap(text.to_owned(), FontId::proportional(15.0), theme.text());
+    let under_title = first && rect.width() < 440.0;
+    let r = if under_title {
+        Align2::LEFT_TOP.anchor_size(rect.left_top() + Vec2::new(10.0, 32.0), g.size())
+    } else {
+        Align2::RIGHT_TOP.anchor_size(rect.right_top() + Vec2::new(-8.0, 6.0), g.size())
+    };
+    painter.rect_filled(r.expand(2.0), 3.0, theme.halo());
+    painter.galley(r.min, g, theme.text());
 }
 
 impl Scene for Hypersphere {

@@ -10,7 +10,7 @@ use crate::render::draw::Stroke;
 use crate::render::{Camera, Color, DrawData};
 use crate::spec::hash::HashState;
 use crate::spec::rotation::{format_quat_spec, parse_rotation};
-use crate::ui::s3::{S3Picture, pressed_in, primary_down};
+use crate::ui::s3::{FibreCache, S3Picture, pressed_in, primary_down};
 use crate::ui::theme::to_egui;
 use crate::ui::viewport::split_rect;
 use crate::ui::widgets::fmt_num;
@@ -78,6 +78,7 @@ pub struct Slerp {
     shells: bool,
     fibres: usize,
     s3_grab: Option<S3Grab>,
+    fibre_cache: FibreCache,
 }
 
 /// Default keys: 120° about y and 140° about a tilted x, far enough apart that the arc curves
@@ -111,6 +112,7 @@ impl Default for Slerp {
             shells: false,
             fibres: 0,
             s3_grab: None,
+            fibre_cache: FibreCache::default(),
         }
     }
 }
@@ -197,7 +199,7 @@ impl Slerp {
         runs
     }
 
-    fn draw_s3(&self, d: &mut DrawData, labels: &mut Vec<(DVec3, String, Color)>, theme: &Theme) {
+    fn draw_s3(&mut self, d: &mut DrawData, labels: &mut Vec<(DVec3, String, Color)>, theme: &Theme) {
         let fg = theme.foreground();
         let pic = self.picture();
         if self.has_pole() {
@@ -218,7 +220,7 @@ impl Slerp {
             }
         }
         if self.fibres > 0 {
-            pic.fibres(d, theme, self.fibres, math::S3Side::Right, DVec3::Z);
+            self.fibre_cache.draw(&pic, d, theme, self.fibres, math::S3Side::Right, DVec3::Z);
         }
 
         // Keys and their antipodes (the double cover).

@@ -97,21 +97,6 @@ impl S3Picture {
         }
     }
 
-    /// `n` Hopf fibres of `side`'s family for `axis`, one over each of [`fibre_labels`], each a
-    /// coloured great circle (its colour as its label's dot on the base sphere). Returns the
-    /// labels and colours.
-    pub fn fibres(&self, d: &mut DrawData, theme: &Theme, n: usize, side: S3Side, axis: DVec3) -> Vec<(DVec3, Color)> {
-        let labels = fibre_labels(n, axis, theme);
-        for (base, color) in &labels {
-            let Some(seed) = math::s3_fibre_seed(side, axis, *base) else { continue };
-            let pts = (0..=CIRCLE_SAMPLES).filter_map(|k| {
-                math::s3_fibre_point(side, axis, seed, k as f64 / CIRCLE_SAMPLES as f64 * std::f64::consts::TAU)
-            });
-            self.curve(d, pts, Stroke::new(*color, 2.0));
-        }
-        labels
-    }
-
     /// The picture of one projection, fully stereographic or orthographic, pole at 1.
     pub fn of(proj: S3Projection) -> Self {
         Self { ortho: if proj == S3Projection::Ortho { 1.0 } else { 0.0 }, pole: DQuat::IDENTITY }
@@ -229,6 +214,72 @@ fn hsl_to_srgb(hue: f64, s: f64, l: f64) -> [u8; 3] {
     [r, g, b].map(|v| ((v + m).clamp(0.0, 1.0) * 255.0).round() as u8)
 }
 
+/// What a set of drawn fibres depends on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct FibreKey {
+    picture: S3Picture,
+    n: usize,
+    side: S3Side,
+    axis: DVec3,
+    dark: bool,
+}
+
+/// Hopf fibres projected once and redrawn from the cache until what they depend on changes
+/// (the projection, the pole, their number, family, axis or the theme): 24 fibres are ~4000
+/// projected points, and an animation that moves points along them leaves them as they are.
+#[derive(Default)]
+pub struct FibreCache {
+    key: Option<FibreKey>,
+    labels: Vec<(DVec3, Color)>,
+    runs: Vec<(Vec<Vec<DVec3>>, Color)>,
+    /// How many times the fibres were projected (for tests).
+    builds: usize,
+}
+
+impl FibreCache {
+    /// Draws `n` Hopf fibres of `side`'s family for `axis`, one over each of [`fibre_labels`],
+    /// each a coloured great circle (its colour as its label's dot on the base sphere). Returns
+    /// the labels and colours.
+    pub fn draw(
+        &mut self,
+        pic: &S3Picture,
+        d: &mut DrawData,
+        theme: &Theme,
+        n: usize,
+        side: S3Side,
+        axis: DVec3,
+    ) -> &[(DVec3, Color)] {
+        let key = FibreKey { picture: *pic, n, side, axis, dark: theme.dark };
+        if self.key != Some(key) {
+            self.labels = fibre_labels(n, axis, theme);
+            self.runs = self
+                .labels
+                .iter()
+                .filter_map(|(base, color)| {
+                    let seed = math::s3_fibre_seed(side, axis, *base)?;
+                    let pts = (0..=CIRCLE_SAMPLES).filter_map(|k| {
+                        math::s3_fibre_point(side, axis, seed, k as f64 / CIRCLE_SAMPLES as f64 * std::f64::consts::TAU)
+                    });
+                    Some((pic.runs(pts), *color))
+                })
+                .collect();
+            self.key = Some(key);
+            self.builds += 1;
+        }
+        for (runs, color) in &self.runs {
+            for run in runs {
+                d.polyline(run, Stroke::new(*color, 2.0));
+            }
+        }
+        &self.labels
+    }
+
+    /// How many times the fibres were projected since this cache was made.
+    pub fn builds(&self) -> usize {
+        self.builds
+    }
+}
+
 /// Where the primary button went down this frame inside `rect`, if it did.
 pub fn pressed_in(ui: &egui::Ui, rect: egui::Rect) -> Option<egui::Pos2> {
     ui.input(|i| if i.pointer.primary_pressed() { i.pointer.press_origin() } else { None })
@@ -277,5 +328,28 @@ mod tests {
         let (short, long) = pic.great_circle(DQuat::IDENTITY, DQuat::from_rotation_z(1.0));
         assert_eq!(short.len(), 1);
         assert!(!long.is_empty());
+    }
+
+    #[test]
+    fn fibres_are_projected_again_only_when_their_inputs_change() {
+        let mut cache = FibreCache::default();
+        let theme = Theme { dark: false };
+        let mut pic = S3Picture::default();
+        let frame = |cache: &mut FibreCache, pic: &S3Picture, n: usize| {
+            let mut d = DrawData::new(Camera::default(), theme.background());
+            let drawn = cache.draw(pic, &mut d, &theme, n, S3Side::Left, DVec3::Y).len();
+            (drawn, d.segments.len())
+        };
+        let (n, segments) = frame(&mut cache, &pic, 24);
+        assert_eq!(n, 24);
+        assert!(segments > 24 * 100, "{segments} segments");
+        for _ in 0..10 {
+            assert_eq!(frame(&mut cache, &pic, 24), (24, segments), "the same lines every frame");
+        }
+        assert_eq!(cache.builds(), 1);
+        pic.ortho = 0.5;
+        frame(&mut cache, &pic, 24);
+        frame(&mut cache, &pic, 12);
+        assert_eq!(cache.builds(), 3);
     }
 }
