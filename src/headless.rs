@@ -49,6 +49,17 @@ impl HeadlessRenderer {
         self.gpu.read_rgba8(session.target.texture())
     }
 
+    /// Lays out `state` as [`Self::render`] does and returns where each view put its labels.
+    pub fn placed_labels(
+        &mut self,
+        state: &str,
+        opts: RenderOptions,
+    ) -> Result<crate::ui::viewport::LabelReport, RenderError> {
+        let mut session = self.session(state, opts)?;
+        self.frame(&mut session, 0.0, 2);
+        Ok(crate::ui::viewport::placed_labels(&session.ctx))
+    }
+
     /// Renders `frames` frames of `state` (time advancing 1/60 s a frame, so playing scenes
     /// animate) and returns per-frame CPU time (UI, tessellation, recording, submit) and GPU
     /// wait, in that order.

@@ -317,24 +317,79 @@ impl View {
         let font = FontId::proportional(self.label_size);
         let view_size = DVec2::new(f64::from(self.rect.width()), f64::from(self.rect.height()));
         let inner = self.rect.shrink(3.0);
-        let mut placed: Vec<Rect> = Vec::with_capacity(self.labels.len());
-        for l in &self.labels {
+        // Reference labels (the faint shade: shells, axis names) give way to the others.
+        let faint = self.theme.ink(self.theme.faint());
+        let mut order: Vec<&Label> = self.labels.iter().collect();
+        order.sort_by_key(|l| l.color == faint);
+        let mut placed: Vec<Rect> = Vec::with_capacity(order.len());
+        let mut dropped = 0;
+        for l in order {
             let Some(s) = camera.project(l.at, view_size) else { continue };
             let anchor = self.rect.min + Vec2::new(s.x as f32, s.y as f32);
             let galley = painter.layout_no_wrap(l.text.clone(), font.clone(), l.color);
-            let r = place_label(anchor, l.offset, l.align, galley.size(), inner, &placed);
+            let Some(r) = place_label(anchor, l.offset, l.align, galley.size(), inner, &placed) else {
+                dropped += 1;
+                continue;
+            };
             placed.push(r);
+            // Moved away from its point: a thin leader line says whose label it is.
+            let wanted = l.align.anchor_size(anchor + l.offset, galley.size());
+            if r.center().distance(wanted.center()) > galley.size().y * 1.5 {
+                let end = r.expand(2.0).clamp(anchor);
+                painter.line_segment([anchor, end], egui::Stroke::new(1.0, l.color.gamma_multiply(0.7)));
+            }
             painter.rect_filled(r.expand(2.0), 3.0, self.halo);
             painter.galley(r.min, galley, l.color);
         }
+        let report = PlacedLabels { view: self.id, rects: placed, dropped };
+        let pass = ui.ctx().cumulative_pass_nr();
+        ui.ctx().data_mut(|d| {
+            let all: &mut LabelReport = d.get_temp_mut_or_default(label_report_id());
+            if all.pass != pass {
+                *all = LabelReport { pass, views: Vec::new() };
+            }
+            all.views.push(report);
+        });
     }
 }
 
+/// The labels one view placed in a pass: their rectangles (points) and how many found no room.
+#[derive(Clone, Debug)]
+pub struct PlacedLabels {
+    pub view: Id,
+    pub rects: Vec<Rect>,
+    pub dropped: usize,
+}
+
+/// Every view's [`PlacedLabels`] of the latest pass (kept in the egui context's temp data).
+#[derive(Clone, Debug, Default)]
+pub struct LabelReport {
+    pub pass: u64,
+    pub views: Vec<PlacedLabels>,
+}
+
+fn label_report_id() -> Id {
+    Id::unique("rotlab placed labels")
+}
+
+/// The labels placed in the latest pass of `ctx`, per view (for tests of label overlap).
+pub fn placed_labels(ctx: &egui::Context) -> LabelReport {
+    ctx.data(|d| d.get_temp::<LabelReport>(label_report_id())).unwrap_or_default()
+}
+
 /// Where a label of `size` goes: at `anchor + offset` aligned by `align` if that is free, else
-/// the first free spot among the same place mirrored to the other side of the anchor and moved
-/// up or down by whole line heights; else the spot overlapping the labels already `placed` least.
-/// Always kept whole inside `inner` (small iframes, points near the edge).
-pub fn place_label(anchor: Pos2, offset: Vec2, align: Align2, size: Vec2, inner: Rect, placed: &[Rect]) -> Rect {
+/// the first free spot among the same place mirrored to the other side of the anchor and each of
+/// them moved up or down by whole line heights; `None` when all are taken (the label is left
+/// out rather than drawn over another). Always kept whole inside `inner` (small iframes, points
+/// near the edge).
+pub fn place_label(
+    anchor: Pos2,
+    offset: Vec2,
+    align: Align2,
+    size: Vec2,
+    inner: Rect,
+    placed: &[Rect],
+) -> Option<Rect> {
     let keep_inside = |r: Rect| {
         r.translate(egui::vec2(
             (inner.left() - r.left()).max(0.0) + (inner.right() - r.right()).min(0.0),
@@ -345,29 +400,11 @@ pub fn place_label(anchor: Pos2, offset: Vec2, align: Align2, size: Vec2, inner:
     // The mirror image through the anchor (a label right of its point goes left of it).
     let mirrored = Rect::from_center_size(anchor - (first.center() - anchor), size);
     let step = size.y + 4.0;
-    let overlap = |r: Rect| -> f32 {
-        placed
-            .iter()
-            .map(|p| {
-                let i = p.expand(2.0).intersect(r.expand(2.0));
-                if i.is_positive() { i.area() } else { 0.0 }
-            })
-            .sum()
-    };
-    let mut best = (f32::INFINITY, keep_inside(first));
-    for k in [0.0f32, -1.0, 1.0, -2.0, 2.0, -3.0, 3.0] {
-        for base in [first, mirrored] {
-            let r = keep_inside(base.translate(egui::vec2(0.0, k * step)));
-            let o = overlap(r);
-            if o <= 0.0 {
-                return r;
-            }
-            if o < best.0 {
-                best = (o, r);
-            }
-        }
-    }
-    best.1
+    let free = |r: &Rect| placed.iter().all(|p| !p.expand(2.0).intersects(r.expand(2.0)));
+    [0.0f32, -1.0, 1.0, -2.0, 2.0, -3.0, 3.0, -4.0, 4.0]
+        .into_iter()
+        .flat_map(|k| [first, mirrored].map(|base| keep_inside(base.translate(egui::vec2(0.0, k * step)))))
+        .find(free)
 }
 
 /// Shoemake's arcball rotation for a pointer move `p0 → p1` over `rect` (the ball fills the
@@ -456,12 +493,12 @@ mod tests {
         let inner = Rect::from_min_size(Pos2::ZERO, Vec2::new(400.0, 300.0));
         let size = Vec2::new(60.0, 16.0);
         let (offset, align) = (Vec2::new(8.0, -6.0), Align2::LEFT_BOTTOM);
-        let a = place_label(Pos2::new(200.0, 150.0), offset, align, size, inner, &[]);
+        let a = place_label(Pos2::new(200.0, 150.0), offset, align, size, inner, &[]).expect("room");
         assert_eq!(a, align.anchor_size(Pos2::new(208.0, 144.0), size), "a free label is where it was asked");
         // Ten labels on (nearly) one point: all placed, none overlapping another.
         let mut placed = Vec::new();
         for k in 0..10 {
-            let r = place_label(Pos2::new(200.0 + k as f32, 150.0), offset, align, size, inner, &placed);
+            let r = place_label(Pos2::new(200.0 + k as f32, 150.0), offset, align, size, inner, &placed).expect("room");
             assert!(inner.contains_rect(r), "{r:?} leaves the view");
             placed.push(r);
         }
@@ -471,7 +508,10 @@ mod tests {
             }
         }
         // Near the edge it stays whole inside.
-        let r = place_label(Pos2::new(398.0, 2.0), offset, align, size, inner, &[]);
+        let r = place_label(Pos2::new(398.0, 2.0), offset, align, size, inner, &[]).expect("room");
         assert!(inner.contains_rect(r));
+        // No room at all: left out.
+        let full = vec![inner.expand(10.0)];
+        assert_eq!(place_label(Pos2::new(200.0, 150.0), offset, align, size, inner, &full), None);
     }
 }
