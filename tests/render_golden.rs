@@ -96,7 +96,9 @@ fn locked_gimbal_shows_the_lock_highlight() {
     let locked = render("scene=gimbal&seq=XYZ&rot=euler:XYZ:30,90,10", 640, 360, false);
     let free = render("scene=gimbal&seq=XYZ&rot=euler:XYZ:30,20,10", 640, 360, false);
     let (l, f) = (warning_pixels(&locked), warning_pixels(&free));
-    assert!(l > 1000 && f < 50, "warning-coloured pixels: locked {l}, free {f}");
+    // (The locked pair also carries dashes of its own axis colours over part of the pink: a
+    // cue that is not colour alone.)
+    assert!(l > 600 && f < 50, "warning-coloured pixels: locked {l}, free {f}");
 }
 
 #[test]

@@ -239,6 +239,12 @@ impl Gimbal {
             // Outer and inner rings turn warning-coloured as their axes align.
             let color = if i != 1 { base.lerp(theme.warning(), lock_mix) } else { base };
             d.ring(DVec3::ZERO, ring.normal, ring.radius, color);
+            if i != 1 && lock_mix > 0.0 {
+                // Colour is not the only cue: as they align, the two rings keep a dashed band of
+                // their own axis colour, so the warning-pink pair can still be told apart.
+                let dash = if i == 0 { 0.16 } else { 0.07 };
+                d.circle(DVec3::ZERO, ring.normal, ring.radius, 128, Stroke::new(base, 2.5).dashed(dash).on_top());
+            }
             // Pivot pins to the parent (or the posts).
             let parent_r = if i == 0 { RADII[0] + 0.02 } else { RADII[i - 1] };
             for s in [-1.0, 1.0] {
@@ -416,12 +422,15 @@ impl Scene for Gimbal {
         {
             self.demo = true;
             self.angles_deg[1] = self.lock_angle();
+            // The demonstration moves at once: the two ghosts turn together.
+            self.playing = true;
+            self.play_started = None;
         }
         if self.demo {
             let sign = self.lock_sign();
             let s = if sign > 0.0 { "+" } else { "−" };
             ui.add(egui::Slider::new(&mut self.demo_delta_deg, -90.0..=90.0).text("δ").suffix("°"));
-            ui.label(format!("Orange: θ3 + δ.   Sky blue: θ1 {s} δ."));
+            ui.label(format!("Ghosts, labelled in the view: orange \"θ3 + δ\", sky blue \"θ1 {s} δ\"."));
             let a = self.angles_rad();
             let dl = self.demo_delta_deg.to_radians();
             let q3 = math::quat_from_euler(self.seq, [a[0], a[1], a[2] + dl]);
@@ -485,6 +494,11 @@ impl Scene for Gimbal {
             let q1 = math::quat_from_euler(self.seq, [a[0] + sign * dl, a[1], a[2]]);
             view.draw.airplane(q3, 0.42, theme.key_start().with_alpha(0.45), theme.key_start().with_alpha(0.45));
             view.draw.airplane(q1, 0.4, theme.key_end().with_alpha(0.45), theme.key_end().with_alpha(0.45));
+            // Each ghost named at its nose, so colour is not the only cue.
+            let s = if sign > 0.0 { "+" } else { "−" };
+            let nose = DVec3::new(0.5, 0.0, 0.0);
+            labels.push((math::quat_rotate_vector(q3, nose), "θ3 + δ".to_owned(), theme.key_start()));
+            labels.push((math::quat_rotate_vector(q1, nose), format!("θ1 {s} δ"), theme.key_end()));
         }
         for (at, text, color) in labels {
             view.label_offset(at, text, color, Vec2::new(6.0, -6.0), Align2::LEFT_BOTTOM);
@@ -504,7 +518,11 @@ impl Scene for Gimbal {
         );
         painter.rect_stroke(bar, 3.0, egui::Stroke::new(1.0, theme.text()), egui::StrokeKind::Outside);
         let text = if freedom < LOCKED {
-            "GIMBAL LOCK: 1 DOF lost".to_owned()
+            // In words too: which two turns have become the same.
+            let rings = self.rings();
+            let names = ["x", "y", "z"];
+            let sign = if self.lock_sign() > 0.0 { "" } else { "−" };
+            format!("GIMBAL LOCK: {} ≡ {sign}{}", names[rings[2].axis], names[rings[0].axis])
         } else {
             format!("freedom σmin = {}", fmt_num(freedom, 2))
         };

@@ -50,6 +50,8 @@ const BLEND_SECONDS: f64 = 0.6;
 const TURN_START: DQuat = DQuat::from_xyzw(0.965_925_826_289_068_3, 0.0, 0.0, 0.258_819_045_102_520_8);
 /// Drag the point on S³ when the press lands this close to it (points).
 const GRAB_RADIUS: f32 = 22.0;
+/// The object's nose (body x): the fibres of step 3 are the rotations that point it one way.
+const NOSE: DVec3 = DVec3::X;
 /// The object's size in its view (world units).
 const OBJECT_SCALE: f64 = 0.85;
 
@@ -158,7 +160,7 @@ fn step_text(step: u8, act: Act) -> (&'static str, &'static str) {
         3 => (
             "Shells and Hopf fibres",
             "Shells hold rotations by one angle. Each coloured circle is a great circle of S³: all the \
-             rotations that point the nose (z) at the dot of its colour on the right. Any two circles \
+             rotations that point the nose at the dot of its colour on the right. Any two circles \
              are linked.",
         ),
         4 => (
@@ -280,11 +282,11 @@ impl Hypersphere {
         }
         match self.step {
             3 => {
-                self.fibre_cache.draw(&pic, d, theme, self.fibres, S3Side::Right, DVec3::Z);
+                self.fibre_cache.draw(&pic, d, theme, self.fibres, S3Side::Right, NOSE);
                 // q's own fibre: every rotation that points the nose where q does.
                 let own = (0..=crate::ui::s3::CIRCLE_SAMPLES).filter_map(|k| {
                     let phi = k as f64 / crate::ui::s3::CIRCLE_SAMPLES as f64 * TAU;
-                    math::s3_fibre_point(S3Side::Right, DVec3::Z, self.rot, phi)
+                    math::s3_fibre_point(S3Side::Right, NOSE, self.rot, phi)
                 });
                 pic.curve(d, own, Stroke::new(fg, 2.5).dashed(0.07));
                 self.draw_pair(d, labels, theme, &pic, self.rot, "q", "−q");
@@ -605,21 +607,27 @@ impl Hypersphere {
         }
     }
 
-    /// Step 3's right view: the sphere the fibres are labelled by, with a dot of each colour,
-    /// and where the object's nose points (its own fibre's label).
+    /// Step 3's right view: the sphere the fibres are labelled by (where the nose points), with
+    /// a dot of each colour, and where q points the nose (its own fibre's label).
     fn draw_base(&self, v: &mut View, theme: &Theme) {
         v.draw.sphere(DVec3::ZERO, 1.0, theme.faint().with_alpha(0.12)).rim = 0.35;
-        for (base, color) in crate::ui::s3::fibre_labels(self.fibres, DVec3::Z, theme) {
+        for (base, color) in crate::ui::s3::fibre_labels(self.fibres, NOSE, theme) {
             v.draw.point(base, color, 13.0);
         }
-        let nose = math::hopf_base(self.rot);
+        let nose = math::quat_rotate_vector(self.rot, NOSE);
         v.draw.arrow(DVec3::ZERO, nose, 0.015, theme.foreground());
         v.draw.point(nose, theme.foreground(), 13.0);
         if self.compact {
             return;
         }
-        v.label_offset(nose, "q's nose (z)", theme.foreground(), Vec2::new(8.0, -6.0), Align2::LEFT_BOTTOM);
-        v.label_offset(DVec3::new(0.0, -1.15, 0.0), "S²: where z goes", theme.faint(), Vec2::ZERO, Align2::CENTER_TOP);
+        v.label_offset(nose, "q's nose", theme.foreground(), Vec2::new(8.0, -6.0), Align2::LEFT_BOTTOM);
+        v.label_offset(
+            DVec3::new(0.0, -1.15, 0.0),
+            "S²: where the nose points",
+            theme.faint(),
+            Vec2::ZERO,
+            Align2::CENTER_TOP,
+        );
     }
 
     /// Moves the grabbed point with the pointer, in the screen plane through it.
