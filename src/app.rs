@@ -574,7 +574,7 @@ impl RotlabApp {
         let mut open = true;
         let mut go = false;
         egui::Window::new("Export PNG").open(&mut open).collapsible(false).show(ui.ctx(), |ui| {
-            ui.label("The view as the embed shows it (same pixels as `rotlab render`):");
+            ui.label("The view as an embed shows it, as a picture of this size:");
             for size in EXPORT_SIZES {
                 ui.radio_value(&mut self.export.size, size, format!("{} × {}", size[0], size[1]));
             }

@@ -20,8 +20,8 @@ pub static INFO: SceneInfo = SceneInfo {
     name: "paths",
     title: "Quaternion (white) vs Euler (black)",
     slides: "Quaternion Interpolation (Figure 15.25)",
-    caption: "As in the lecture's Figure 15.25, and on a mid-grey backdrop in both themes so that \
-              the figure's colours read: the white line is the path of a point R fixed on the \
+    caption: "As in the lecture's Figure 15.25 (drawn on grey, so that both white and black \
+              show): the white line is the path of a point R fixed on the \
               object when the rotation is interpolated with quaternions, the black line when its \
               Euler angles are. Left: linear (slerp from key to key vs the angles lerped from key \
               to key); right: cubic (squad vs a Catmull–Rom spline through the angles). Both \
@@ -237,12 +237,8 @@ impl Scene for Paths {
     }
 
     fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
-        ui.label("White: quaternion interpolation. Black: Euler-angle interpolation. Grey backdrop in both themes.");
-        ui.add(egui::Slider::new(&mut self.t, 0.0..=1.0).text("t").fixed_decimals(3));
-        if ui.button(if self.playing { "Pause" } else { "Play" }).clicked() {
-            self.playing = !self.playing;
-            self.last_time = None;
-        }
+        ui.label("White: quaternion interpolation. Black: Euler-angle interpolation.");
+        self.essentials(ui, theme);
         ui.separator();
         ui.horizontal(|ui| {
             ui.label("Euler sequence");
@@ -315,6 +311,30 @@ impl Scene for Paths {
 
     fn is_animating(&self) -> bool {
         self.playing
+    }
+
+    fn essentials(&mut self, ui: &mut Ui, _theme: &Theme) {
+        let gaps = [Kind::Linear, Kind::Cubic]
+            .map(|k| math::quat_angle_between(self.quat_at(k, self.t), self.euler_at(k, self.t)).to_degrees());
+        crate::ui::widgets::t_and_play(ui, &mut self.t, &mut self.playing, &mut self.last_time, |ui| {
+            ui.label(format!("apart at t: linear {}°, cubic {}°", fmt_num(gaps[0], 1), fmt_num(gaps[1], 1)));
+        });
+    }
+
+    fn has_essentials(&self) -> bool {
+        true
+    }
+
+    fn describe(&self) -> String {
+        let gap = |k: Kind| math::quat_angle_between(self.quat_at(k, self.t), self.euler_at(k, self.t)).to_degrees();
+        format!(
+            "Point R traced through three keys at t = {}: the quaternion and Euler-angle paths are {} degrees apart (linear) and {} degrees apart (cubic) here, at most {} and {} degrees.",
+            fmt_num(self.t, 2),
+            fmt_num(gap(Kind::Linear), 1),
+            fmt_num(gap(Kind::Cubic), 1),
+            fmt_num(self.max_gap_deg(Kind::Linear), 1),
+            fmt_num(self.max_gap_deg(Kind::Cubic), 1)
+        )
     }
 }
 
