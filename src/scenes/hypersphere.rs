@@ -90,6 +90,8 @@ impl Act {
 enum Grab {
     Q,
     MinusQ,
+    /// Shift + drag: the picture turns in 4-D (the pole moves).
+    Turn,
 }
 
 pub struct Hypersphere {
@@ -182,7 +184,7 @@ fn step_text(step: u8, act: Act) -> (&'static str, &'static str) {
         _ => (
             "Your rotation in 4-D",
             "Drag the object on the right, or drag its point on S³: q and −q move together, always \
-             on opposite sides.",
+             on opposite sides. Shift + drag turns the whole picture in 4-D.",
         ),
     }
 }
@@ -493,14 +495,21 @@ impl Hypersphere {
 
         // Fibres reach out to radius ~2: step back to keep them in view.
         let distance = if matches!(self.step, 3 | 5) { 7.0 } else { 5.2 };
-        if draggable && cx.orbit == Orbit::Interactive {
-            // A press on q or −q grabs it (and the view does not orbit while it is held).
+        if cx.orbit == Orbit::Interactive {
+            // A press on q or −q grabs it (and the view does not orbit while it is held);
+            // Shift + drag anywhere turns the picture in 4-D.
             if let Some(at) = crate::ui::s3::pressed_in(ui, rects[0]) {
                 let cam = Camera { distance, ..*cx.camera };
-                self.grab = match pic.pick(&cam, rects[0], at, &[self.rot, -self.rot], GRAB_RADIUS) {
-                    Some(0) => Some(Grab::Q),
-                    Some(_) => Some(Grab::MinusQ),
-                    None => None,
+                self.grab = if ui.input(|i| i.modifiers.shift) {
+                    Some(Grab::Turn)
+                } else if draggable {
+                    match pic.pick(&cam, rects[0], at, &[self.rot, -self.rot], GRAB_RADIUS) {
+                        Some(0) => Some(Grab::Q),
+                        Some(_) => Some(Grab::MinusQ),
+                        None => None,
+                    }
+                } else {
+                    None
                 };
             } else if !crate::ui::s3::primary_down(ui) {
                 self.grab = None;
@@ -634,6 +643,11 @@ impl Hypersphere {
     fn drag_on_s3(&mut self, v: &View, pic: &S3Picture) {
         let Some(grab) = self.grab else { return };
         if !v.response.dragged() {
+            return;
+        }
+        if grab == Grab::Turn {
+            self.pole = pic.turned_by_drag(&v.draw.camera, v.response.drag_delta());
+            self.pole_text = format_quat_spec(self.pole);
             return;
         }
         let held = if grab == Grab::Q { self.rot } else { -self.rot };
