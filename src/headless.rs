@@ -49,15 +49,16 @@ impl HeadlessRenderer {
         self.gpu.read_rgba8(session.target.texture())
     }
 
-    /// Lays out `state` as [`Self::render`] does and returns where each view put its labels.
-    pub fn placed_labels(
+    /// [`Self::render`], and where each view put its labels (points) in the picture.
+    pub fn render_with_labels(
         &mut self,
         state: &str,
         opts: RenderOptions,
-    ) -> Result<crate::ui::viewport::LabelReport, RenderError> {
+    ) -> Result<(Vec<u8>, crate::ui::viewport::LabelReport), RenderError> {
         let mut session = self.session(state, opts)?;
         self.frame(&mut session, 0.0, 2);
-        Ok(crate::ui::viewport::placed_labels(&session.ctx))
+        let report = crate::ui::viewport::placed_labels(&session.ctx);
+        Ok((self.gpu.read_rgba8(session.target.texture())?, report))
     }
 
     /// Renders `frames` frames of `state` (time advancing 1/60 s a frame, so playing scenes

@@ -1,6 +1,8 @@
 //! Labels in the 3-D views never overlap, in every scene and its presets/steps, at the
 //! projector size and the 400×300 iframe size; at 1280×720 every label finds room (at 400×300
-//! a few reference labels may be left out: they are dropped, never drawn over another).
+//! a few reference labels may be left out: they are dropped, never drawn over another). And in
+//! the rendered pictures, every label's text reads at WCAG AA (4.5:1) against what is drawn
+//! behind it, in both themes.
 
 use rotlab::headless::{HeadlessRenderer, RenderOptions};
 
@@ -50,7 +52,7 @@ fn labels_never_overlap_and_find_room_on_a_projector() {
     let mut placed = 0;
     for state in STATES {
         for (w, h) in [(1280, 720), (400, 300)] {
-            let report = r.placed_labels(state, RenderOptions::new(w, h)).expect("renders");
+            let (_, report) = r.render_with_labels(state, RenderOptions::new(w, h)).expect("renders");
             assert!(!report.views.is_empty(), "{state} at {w}x{h}: no 3-D view reported");
             for v in &report.views {
                 placed += v.rects.len();
@@ -71,4 +73,49 @@ fn labels_never_overlap_and_find_room_on_a_projector() {
     // Small iframes: left-out labels stay rare (each is a reference label or a crowded key).
     assert!(dropped_small.len() <= 4, "labels left out at 400x300: {dropped_small:?}");
     println!("labels left out at 400x300: {dropped_small:?}");
+}
+
+/// sRGB pixel at (x, y) of an RGBA8 picture `width` wide.
+fn pixel(px: &[u8], width: usize, x: usize, y: usize) -> egui::Color32 {
+    let i = 4 * (y * width + x);
+    egui::Color32::from_rgb(px[i], px[i + 1], px[i + 2])
+}
+
+#[test]
+fn label_text_contrasts_with_what_is_behind_it_in_the_rendered_picture() {
+    use rotlab::ui::theme::contrast_ratio;
+    let mut r = match HeadlessRenderer::new() {
+        Ok(r) => r,
+        Err(e) => panic!("no headless GPU: {e}"),
+    };
+    let (w, h) = (640usize, 400usize);
+    let mut checked = 0;
+    let mut worst = (f64::INFINITY, String::new());
+    for state in STATES {
+        for dark in [false, true] {
+            let opts = RenderOptions { dark, ..RenderOptions::new(w as u32, h as u32) };
+            let (px, report) = r.render_with_labels(state, opts).expect("renders");
+            for v in &report.views {
+                for (rect, text) in v.rects.iter().zip(&v.colors) {
+                    // What is behind the text: the label's backdrop just outside the glyphs (its
+                    // halo, 2 points wider than the text and drawn over whatever geometry is
+                    // there), along the row above the text, clear of the rounded corners.
+                    let (x0, x1) =
+                        (rect.left().ceil().max(0.0) as usize + 1, (rect.right().floor() as usize).min(w - 1) - 1);
+                    let y = (rect.top().floor() as usize).saturating_sub(1).min(h - 1);
+                    for x in (x0..=x1).step_by(3) {
+                        let behind = pixel(&px, w, x, y);
+                        let c = contrast_ratio(*text, behind);
+                        checked += 1;
+                        if c < worst.0 {
+                            worst = (c, format!("{state} (dark {dark}): {text:?} on {behind:?} at ({x}, {y})"));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert!(checked > 2000, "only {checked} samples: are labels reported?");
+    println!("{checked} samples; lowest {:.2}:1 for {}", worst.0, worst.1);
+    assert!(worst.0 >= 4.5, "label text below 4.5:1: {:.2}:1 for {}", worst.0, worst.1);
 }

@@ -322,6 +322,7 @@ impl View {
         let mut order: Vec<&Label> = self.labels.iter().collect();
         order.sort_by_key(|l| l.color == faint);
         let mut placed: Vec<Rect> = Vec::with_capacity(order.len());
+        let mut colors = Vec::with_capacity(order.len());
         let mut dropped = 0;
         for l in order {
             let Some(s) = camera.project(l.at, view_size) else { continue };
@@ -332,6 +333,7 @@ impl View {
                 continue;
             };
             placed.push(r);
+            colors.push(l.color);
             // Moved away from its point: a thin leader line says whose label it is.
             let wanted = l.align.anchor_size(anchor + l.offset, galley.size());
             if r.center().distance(wanted.center()) > galley.size().y * 1.5 {
@@ -341,7 +343,7 @@ impl View {
             painter.rect_filled(r.expand(2.0), 3.0, self.halo);
             painter.galley(r.min, galley, l.color);
         }
-        let report = PlacedLabels { view: self.id, rects: placed, dropped };
+        let report = PlacedLabels { view: self.id, rects: placed, colors, dropped };
         let pass = ui.ctx().cumulative_pass_nr();
         ui.ctx().data_mut(|d| {
             let all: &mut LabelReport = d.get_temp_mut_or_default(label_report_id());
@@ -353,11 +355,14 @@ impl View {
     }
 }
 
-/// The labels one view placed in a pass: their rectangles (points) and how many found no room.
+/// The labels one view placed in a pass: their rectangles (points), text colours, and how many
+/// found no room.
 #[derive(Clone, Debug)]
 pub struct PlacedLabels {
     pub view: Id,
     pub rects: Vec<Rect>,
+    /// Each placed label's text colour, in the order of `rects`.
+    pub colors: Vec<egui::Color32>,
     pub dropped: usize,
 }
 
