@@ -84,6 +84,9 @@ struct WebHost {
     published: String,
     /// The last incoming state the app applied (its rewrite may differ from it).
     applied: String,
+    /// The address bar's hash as the app last left it (written by it, or applied from it). A
+    /// different hash is the user's (an edit, or Back/Forward) that the app has not applied yet.
+    seen: String,
     in_iframe: bool,
     _listeners: Vec<Closure<dyn FnMut(web_sys::Event)>>,
 }
@@ -145,13 +148,21 @@ impl WebHost {
             let _ = w.add_event_listener_with_callback("message", on_message.as_ref().unchecked_ref());
             listeners.push(on_message);
         }
-        Self { inbox, published: String::new(), applied: String::new(), in_iframe, _listeners: listeners }
+        Self {
+            inbox,
+            published: String::new(),
+            applied: String::new(),
+            seen: String::new(),
+            in_iframe,
+            _listeners: listeners,
+        }
     }
 }
 
 impl Host for WebHost {
     fn initial_state(&mut self) -> String {
         self.applied = location_hash();
+        self.seen = self.applied.clone();
         self.applied.clone()
     }
 
@@ -163,6 +174,7 @@ impl Host for WebHost {
         let incoming = self.inbox.borrow_mut().pending.take();
         if let Some(s) = &incoming {
             self.applied = s.clone();
+            self.seen = location_hash();
         }
         incoming
     }
@@ -170,9 +182,10 @@ impl Host for WebHost {
     fn publish(&mut self, state: &str, new_entry: bool) {
         let forced = std::mem::take(&mut self.inbox.borrow_mut().force_publish);
         let hash = location_hash();
-        // A hash the user edited that the app has not applied yet (its `hashchange` is still
-        // queued): take it as incoming instead of writing the old state over it.
-        if hash != state && hash != self.published && hash != self.applied {
+        // A hash the user edited, or went Back or Forward to, that the app has not applied yet
+        // (its `hashchange` is still queued): take it as incoming instead of writing the old
+        // state over it.
+        if hash != state && hash != self.seen {
             let mut ib = self.inbox.borrow_mut();
             ib.pending = Some(hash);
             if let Some(ctx) = &ib.ctx {
@@ -183,6 +196,7 @@ impl Host for WebHost {
         // A hash edit that the app rewrote (unknown keys dropped, values re-printed) must be
         // written back too, so the address bar stays a true deep link.
         if state == self.published && !forced && hash == state {
+            self.seen = hash;
             return;
         }
         self.published = state.to_owned();
@@ -200,6 +214,7 @@ impl Host for WebHost {
                 history.replace_state_with_url(&JsValue::NULL, "", Some(&url))
             };
         }
+        self.seen = location_hash();
         if let Some(body) = body() {
             let _ = body.dataset().set("rotlabState", state);
         }

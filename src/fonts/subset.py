@@ -41,21 +41,20 @@ if not EGUI_FONTS:
 EGUI_FONTS = EGUI_FONTS[0]
 DEJAVU = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"  # apt-get install fonts-dejavu-core
 
-# The safety margin (besides every non-ASCII character in src/): whole blocks where they are
-# small, the everyday symbols of the big ones; each font keeps whatever it has of them.
+# The safety margin besides every non-ASCII character in src/ (which covers every symbol the
+# app prints): Latin-1, the Greek alphabet, the everyday punctuation and math symbols, for what
+# students type into the spec fields and see echoed back. Anything else shows as a box. (Whole
+# Coptic, superscript, arrow and math-operator blocks were in the margin once: ~15 KB gzip of the
+# page for glyphs no screen shows.)
 RANGES = [
     (0x0020, 0x007E),  # Basic Latin
     (0x00A0, 0x00FF),  # Latin-1 Supplement
-    (0x0370, 0x03FF),  # Greek and Coptic
-    (0x2000, 0x206F),  # General Punctuation (– — ‖ … ′ ″ ‰ ⁄)
-    (0x2070, 0x209F),  # Superscripts and Subscripts
-    (0x1D2C, 0x1D6A),  # modifier letters: superscript capitals (ᵀ), subscripts (ᵢ ᵣ ᵦ)
-    (0x2190, 0x2199), (0x21A6, 0x21A6), (0x21BA, 0x21BB), (0x21C4, 0x21C6), (0x21D0, 0x21D5),  # Arrows: ← ↑ → ↓ ↔ ↕ ↖–↙ ↦ ↺ ↻ ⇄ ⇆ ⇐–⇕
-    (0x2200, 0x222B), (0x2234, 0x2237), (0x223C, 0x223C), (0x2243, 0x2243), (0x2245, 0x2245),
-    (0x2248, 0x2248), (0x2260, 0x2265), (0x226A, 0x226B), (0x2282, 0x2287), (0x2295, 0x2299),
-    (0x22A4, 0x22A5), (0x22C5, 0x22C5), (0x22EE, 0x22EF),  # Math Operators: ∀–∫ ∴ ∼ ≃ ≅ ≈ ≠ ≡ ≤ ≥ ≪ ≫ ⊂–⊇ ⊕–⊙ ⊤ ⊥ ⋅ ⋮ ⋯
-    (0x27C2, 0x27C2), (0x27E8, 0x27E9),  # ⟂ ⟨ ⟩
+    (0x0391, 0x03A9), (0x03B1, 0x03C9),  # the Greek alphabet
+    (0x2010, 0x2027), (0x2032, 0x2033),  # dashes, quotes, bullets, dots (– — ‘ ’ “ ” • …), ′ ″
+    (0x2080, 0x2083),  # ₀ ₁ ₂ ₃
 ]
+# The everyday math symbols (src/fonts.rs tests this margin as well).
+MARGIN_SYMBOLS = "←↑→↓↔⇒∈∉∞∑∏√∫≈≠≤≥±×÷·°²³‖"
 EXTRA = "\u1e6b\u2102\u2115\u211a\u211d\u2124\u25cb\u25cf\u25a0\u25a1\u25b2\u25bc\u25b6\u25c0\u23f5\u23f7\ufffd"
 # ṫ  ℂ ℕ ℚ ℝ ℤ  ○ ● ■ □ ▲ ▼ ▶ ◀  ⏵ ⏷ (egui's menu and key glyphs)  � (replacement)
 
@@ -82,7 +81,7 @@ def wanted(ranges=RANGES):
     cps = set()
     for lo, hi in ranges:
         cps.update(range(lo, hi + 1))
-    cps.update(ord(c) for c in EXTRA)
+    cps.update(ord(c) for c in EXTRA + MARGIN_SYMBOLS)
     cps.update(ord(c) for c in app_chars())
     return cps
 
