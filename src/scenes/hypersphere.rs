@@ -371,12 +371,19 @@ impl Hypersphere {
         let axis = self.act_axis();
         let by = self.acting();
         let fibres = self.fibre_cache.draw(pic, d, theme, self.fibres.max(1), side, axis).to_vec();
-        // Dots on every fibre, multiplied by q(t): they slide along their own circles.
+        // Dots on every fibre, multiplied by q(t): they slide along their own circles, each
+        // with a trail of where it has been since t = 0 (q(t) = exp(u θt/2): the arc θt/2 long).
         const DOTS: usize = 6;
+        const TRAIL: usize = 12;
+        let turn = math::axis_angle_from_quat(math::align_sign(DQuat::IDENTITY, self.rot));
+        let travelled = turn.angle * 0.5 * self.t;
         for (base, color) in &fibres {
             let Some(seed) = math::s3_fibre_seed(side, axis, *base) else { continue };
             for j in 0..DOTS {
                 let Some(x) = math::s3_fibre_point(side, axis, seed, j as f64 / DOTS as f64 * TAU) else { continue };
+                let trail = (0..=TRAIL)
+                    .filter_map(|k| math::s3_fibre_point(side, turn.axis, x, travelled * k as f64 / TRAIL as f64));
+                pic.curve(d, trail, Stroke::new(color.with_alpha(0.55), 5.0));
                 let moved = if side == S3Side::Left { by * x } else { x * by };
                 if let Some(p) = pic.project(moved).filter(|p| p.length() < 4.0) {
                     d.point(p, *color, 9.0);
