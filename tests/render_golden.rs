@@ -123,6 +123,11 @@ fn golden_slerp_pole_at_q0_with_shells() {
 }
 
 #[test]
+fn golden_slerp_fibres_dark_iframe_size() {
+    check_golden("slerp-fibres-dark-400x300", "scene=slerp&fibres=4&proj=stereo&t=0.5", 400, 300, true);
+}
+
+#[test]
 fn default_page_is_slerp() {
     let default = render("", 320, 240, false);
     let slerp = render("scene=slerp", 320, 240, false);
