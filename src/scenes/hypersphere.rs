@@ -83,6 +83,11 @@ impl Act {
     fn side(self) -> S3Side {
         if self == Act::Right { S3Side::Right } else { S3Side::Left }
     }
+
+    /// That side in words.
+    fn side_name(self) -> &'static str {
+        if self == Act::Right { "right" } else { "left" }
+    }
 }
 
 /// Which marked point a drag in the S³ view moves.
@@ -305,8 +310,8 @@ impl Hypersphere {
         }
     }
 
-    /// `q` and `−q`, with names.
-    #[allow(clippy::too_many_arguments)]
+    /// `q` and `−q`, with names (`a`, `b`); one line through the centre joins them.
+    #[allow(clippy::too_many_arguments)] // (the drawing targets, the picture, the pair and its names)
     fn draw_pair(
         &self,
         d: &mut DrawData,
@@ -923,12 +928,6 @@ impl Scene for Hypersphere {
 
     fn is_animating(&self) -> bool {
         self.playing || self.blending()
-    }
-}
-
-impl Act {
-    fn side_name(self) -> &'static str {
-        if self == Act::Right { "right" } else { "left" }
     }
 }
 
