@@ -122,15 +122,7 @@ pub fn quat_exp_axis(axis: DVec3, phi: f64) -> Option<DQuat> {
 /// non-finite input.
 #[must_use]
 pub fn quat_from_arc(from: DVec3, to: DVec3) -> Option<DQuat> {
-    let (a, b) = (from.try_normalize()?, to.try_normalize()?);
-    if a.dot(b) < -1.0 + 1e-12 {
-        let n = a.any_orthonormal_vector();
-        return Some(DQuat::from_xyzw(n.x, n.y, n.z, 0.0));
-    }
-    // The half-way direction h: the rotation by twice the angle a→h is (a·h, a × h).
-    let h = (a + b).normalize();
-    let c = a.cross(h);
-    Some(DQuat::from_xyzw(c.x, c.y, c.z, a.dot(h)))
+    Some(DQuat::from_rotation_arc(from.try_normalize()?, to.try_normalize()?))
 }
 
 /// The point at `phi` (radians, period 2π) of the great circle that `side` multiplication by
@@ -174,24 +166,6 @@ pub fn great_circle_point(a: DQuat, b: DQuat, phi: f64) -> Option<DQuat> {
     let perp = b - a * a.dot(b);
     let n = perp.length();
     (n > 1e-9 && phi.is_finite()).then(|| a * phi.cos() + perp * (phi.sin() / n))
-}
-
-/// `n` directions spread evenly over the unit sphere (a Fibonacci spiral from near +z to near
-/// −z), for choosing fibres to draw; one point is +x.
-#[must_use]
-pub fn sphere_spread(n: usize) -> Vec<DVec3> {
-    if n == 1 {
-        return vec![DVec3::X];
-    }
-    let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
-    (0..n)
-        .map(|i| {
-            let z = 1.0 - (i as f64 + 0.5) * 2.0 / n as f64;
-            let r = (1.0 - z * z).max(0.0).sqrt();
-            let a = golden * i as f64;
-            DVec3::new(r * a.cos(), r * a.sin(), z)
-        })
-        .collect()
 }
 
 /// The picture of `q` part-way between stereographic (`ortho = 0`, from `−1`) and orthographic
@@ -480,20 +454,5 @@ mod tests {
         }
         assert!(blended_from_s3(-DQuat::IDENTITY, 0.0).is_none());
         assert_eq!(blended_from_s3(-DQuat::IDENTITY, 0.5), Some(DVec3::ZERO));
-    }
-
-    #[test]
-    fn spread_points_are_unit_and_apart() {
-        for n in [1usize, 2, 8, 24] {
-            let pts = sphere_spread(n);
-            assert_eq!(pts.len(), n);
-            for (i, a) in pts.iter().enumerate() {
-                assert!((a.length() - 1.0).abs() < 1e-12);
-                for b in &pts[i + 1..] {
-                    // Roughly the spacing of n equal caps: angle > 1.5 / √n.
-                    assert!(a.angle_between(*b) > 1.5 / (n as f64).sqrt(), "n = {n}: {a:?} {b:?}");
-                }
-            }
-        }
     }
 }
