@@ -632,8 +632,9 @@ impl Hypersphere {
     /// a dot of each colour, and where q points the nose (its own fibre's label).
     fn draw_base(&self, v: &mut View, theme: &Theme) {
         v.draw.sphere(DVec3::ZERO, 1.0, theme.faint().with_alpha(0.12)).rim = 0.35;
-        for (base, color) in crate::ui::s3::fibre_labels(self.fibres, NOSE, theme) {
-            v.draw.point(base, color, 13.0);
+        // The S³ view drew these fibres just before (the same cache, no new labels per frame).
+        for (base, color) in self.fibre_cache.labels() {
+            v.draw.point(*base, *color, 13.0);
         }
         let nose = math::quat_rotate_vector(self.rot, NOSE);
         v.draw.arrow(DVec3::ZERO, nose, 0.015, theme.foreground());

@@ -274,6 +274,11 @@ impl FibreCache {
         &self.labels
     }
 
+    /// The labels and colours of the fibres last drawn.
+    pub fn labels(&self) -> &[(DVec3, Color)] {
+        &self.labels
+    }
+
     /// How many times the fibres were projected since this cache was made.
     pub fn builds(&self) -> usize {
         self.builds
