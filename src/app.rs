@@ -342,9 +342,13 @@ impl RotlabApp {
         self.presenter_keys(ui);
 
         if !self.embed {
-            self.top_bar(ui);
-            let caption = self.info().caption;
             let narrow = ui.available_width() < NARROW;
+            if narrow {
+                // Phones: every control a 44-point target, as spec/visual.md asks for touch.
+                touch_style(ui.style_mut());
+            }
+            self.top_bar(ui, narrow);
+            let caption = self.scene().caption();
             if self.panel_hidden {
                 egui::Panel::bottom("caption").show(ui, |ui| {
                     ui.add_space(4.0);
@@ -352,14 +356,14 @@ impl RotlabApp {
                     ui.add_space(4.0);
                 });
             } else if narrow {
-                // Phones: the view on top, controls and caption below, scrolling.
+                // Phones: the view on top, controls and then the caption below, scrolling.
                 egui::Panel::bottom("scene panel").resizable(true).default_size(ui.available_height() * 0.45).show(
                     ui,
                     |ui| {
                         egui::ScrollArea::vertical().show(ui, |ui| {
-                            ui.label(caption);
-                            ui.separator();
                             self.scene().panel(ui, &theme);
+                            ui.separator();
+                            ui.label(caption);
                         });
                     },
                 );
@@ -389,6 +393,22 @@ impl RotlabApp {
         }
         egui::CentralPanel::no_frame().show(ui, |ui| {
             let rect = ui.max_rect();
+            // An embed's title and link sit over the view: the scene's labels keep out of them.
+            let embed_title = self.embed.then(|| {
+                let galley = ui.painter().layout_no_wrap(
+                    self.info().title.to_owned(),
+                    egui::FontId::proportional(15.0),
+                    theme.text(),
+                );
+                let title = egui::Rect::from_min_size(rect.left_top() + egui::vec2(10.0, 8.0), galley.size());
+                let link =
+                    egui::Rect::from_min_size(title.left_bottom() + egui::vec2(0.0, 2.0), egui::vec2(140.0, 18.0));
+                crate::ui::viewport::keep_clear(ui.ctx(), title);
+                if self.open_link {
+                    crate::ui::viewport::keep_clear(ui.ctx(), link);
+                }
+                (galley, title, link)
+            });
             if self.backend.is_some() {
                 let before = self.camera;
                 let mut cx = SceneCx { theme, camera: &mut self.camera, orbit: self.orbit, time: now - start };
@@ -406,24 +426,17 @@ impl RotlabApp {
                     theme.text(),
                 );
             }
-            if self.embed {
+            if let Some((galley, title, link_rect)) = embed_title {
                 // Title and "open in rotlab" share the top-left corner; scenes keep the other
                 // corners for their own readouts.
-                let info = self.info();
-                let title = ui.painter().text(
-                    rect.left_top() + egui::vec2(10.0, 8.0),
-                    Align2::LEFT_TOP,
-                    info.title,
-                    egui::FontId::proportional(15.0),
-                    theme.text(),
-                );
+                // On its own backplate: in a narrow embed it may run over a split line or a curve.
+                ui.painter().rect_filled(title.expand(3.0), 3.0, theme.halo());
+                ui.painter().galley(title.min, galley, theme.text());
                 if self.open_link {
                     let full = self.full_view_url();
                     let link = egui::Hyperlink::from_label_and_url(RichText::new("open in rotlab").size(13.0), full)
                         .open_in_new_tab(true);
-                    let r =
-                        egui::Rect::from_min_size(title.left_bottom() + egui::vec2(0.0, 2.0), egui::vec2(140.0, 18.0));
-                    ui.scope_builder(egui::UiBuilder::new().max_rect(r), |ui| ui.add(link));
+                    ui.scope_builder(egui::UiBuilder::new().max_rect(link_rect), |ui| ui.add(link));
                 }
             }
             self.show_notes(ui, rect, &theme);
@@ -695,7 +708,7 @@ impl RotlabApp {
             .show(ui.ctx(), |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     ui.label(RichText::new(format!("Slides: {}", info.slides)).strong());
-                    ui.label(info.caption);
+                    ui.label(self.scene().caption());
                     ui.add_space(6.0);
                     ui.label(RichText::new("Keys").strong());
                     egui::Grid::new("help keys").num_columns(2).spacing([12.0, 4.0]).striped(true).show(ui, |ui| {
@@ -720,51 +733,73 @@ impl RotlabApp {
         }
     }
 
-    fn top_bar(&mut self, ui: &mut Ui) {
+    /// The scene picker and the actions; on a phone (`narrow`) a scene menu and one "Menu"
+    /// button, so the bar stays one row and the view keeps the screen.
+    fn top_bar(&mut self, ui: &mut Ui, narrow: bool) {
         egui::Panel::top("top bar").show(ui, |ui| {
             ui.horizontal_wrapped(|ui| {
                 ui.label(RichText::new("rotlab").strong().size(18.0));
                 ui.separator();
                 let mut chosen = None;
-                for (i, e) in scenes::REGISTRY.iter().enumerate() {
-                    if ui.selectable_label(i == self.current, e.info.name).on_hover_text(e.info.slides).clicked() {
-                        chosen = Some(i);
+                if narrow {
+                    let current = scenes::REGISTRY[self.current].info;
+                    // The scene's title, cut to what leaves room for "Menu" on the same row.
+                    let width = (ui.available_width() - 140.0).clamp(100.0, 320.0);
+                    let shown = fit_text(ui, current.title, width);
+                    egui::ComboBox::from_id_salt("scene menu").selected_text(shown).width(width).show_ui(ui, |ui| {
+                        for (i, e) in scenes::REGISTRY.iter().enumerate() {
+                            if ui.selectable_label(i == self.current, e.info.title).clicked() {
+                                chosen = Some(i);
+                            }
+                        }
+                    });
+                    ui.menu_button("Menu", |ui| self.actions(ui));
+                } else {
+                    for (i, e) in scenes::REGISTRY.iter().enumerate() {
+                        if ui.selectable_label(i == self.current, e.info.name).on_hover_text(e.info.slides).clicked() {
+                            chosen = Some(i);
+                        }
                     }
+                    // Actions flow after the scenes (and wrap with them), so nothing is ever drawn
+                    // over a scene button, however narrow the window.
+                    ui.separator();
+                    self.actions(ui);
                 }
                 if let Some(i) = chosen {
                     self.switch_scene(i);
                 }
-                // Actions flow after the scenes (and wrap with them), so nothing is ever drawn
-                // over a scene button, however narrow the window.
-                ui.separator();
-                ui.toggle_value(&mut self.help_open, " ? ")
-                    .on_hover_text("Help: this scene, its keys, sharing (? or F1)");
-                ui.toggle_value(&mut self.presenter, "Presenter").on_hover_text(
-                    "Presenter mode (P): → / ← step through the presets and scenes like PageDown / PageUp; \
-                     F2: large type",
-                );
-                if self.presenter {
-                    ui.toggle_value(&mut self.panel_hidden, "Hide panel").on_hover_text("The view the whole width (H)");
-                    if ui.button("Full screen").on_hover_text("Full screen on and off (F)").clicked() {
-                        self.host.toggle_fullscreen(ui.ctx());
-                    }
-                }
-                if ui.button("Share").on_hover_text("Copy a link to exactly this view").clicked() {
-                    ui.ctx().copy_text(self.share_url());
-                    let now = ui.input(|i| i.time);
-                    self.notes.push(Note { text: "Link to this view copied.".into(), until: now + 3.0 });
-                }
-                if ui.button("Embed").on_hover_text("An <iframe> snippet for this view").clicked() {
-                    self.embed_snippet = Some(self.embed_snippet());
-                }
-                if self.render_state.is_some()
-                    && ui.button("Export PNG").on_hover_text("This view as an image, at a size you choose").clicked()
-                {
-                    self.export.window_open = true;
-                }
-                theme_picker(ui);
             });
         });
+    }
+
+    /// Help, presenter mode, sharing, embedding, export and the theme: the top bar's actions
+    /// (in a row on wide screens, in the menu on phones).
+    fn actions(&mut self, ui: &mut Ui) {
+        ui.toggle_value(&mut self.help_open, " ? ").on_hover_text("Help: this scene, its keys, sharing (? or F1)");
+        ui.toggle_value(&mut self.presenter, "Presenter").on_hover_text(
+            "Presenter mode (P): → / ← step through the presets and scenes like PageDown / PageUp; \
+             F2: large type",
+        );
+        if self.presenter {
+            ui.toggle_value(&mut self.panel_hidden, "Hide panel").on_hover_text("The view the whole width (H)");
+            if ui.button("Full screen").on_hover_text("Full screen on and off (F)").clicked() {
+                self.host.toggle_fullscreen(ui.ctx());
+            }
+        }
+        if ui.button("Share").on_hover_text("Copy a link to exactly this view").clicked() {
+            ui.ctx().copy_text(self.share_url());
+            let now = ui.input(|i| i.time);
+            self.notes.push(Note { text: "Link to this view copied.".into(), until: now + 3.0 });
+        }
+        if ui.button("Embed").on_hover_text("An <iframe> snippet for this view").clicked() {
+            self.embed_snippet = Some(self.embed_snippet());
+        }
+        if self.render_state.is_some()
+            && ui.button("Export PNG").on_hover_text("This view as an image, at a size you choose").clicked()
+        {
+            self.export.window_open = true;
+        }
+        theme_picker(ui);
     }
 
     fn show_notes(&self, ui: &Ui, rect: egui::Rect, theme: &Theme) {
@@ -781,6 +816,34 @@ impl RotlabApp {
             ui.painter().galley(r.min + egui::vec2(6.0, 6.0), galley, Color32::WHITE);
             y = r.bottom() + 6.0;
         }
+    }
+}
+
+/// `text` cut with "…" to fit `width` points in the body font.
+fn fit_text(ui: &Ui, text: &str, width: f32) -> String {
+    let font = egui::TextStyle::Button.resolve(ui.style());
+    let fits = |t: &str| ui.painter().layout_no_wrap(t.to_owned(), font.clone(), Color32::WHITE).size().x <= width;
+    if fits(text) {
+        return text.to_owned();
+    }
+    let chars: Vec<char> = text.chars().collect();
+    (1..chars.len())
+        .rev()
+        .map(|n| format!("{}…", chars[..n].iter().collect::<String>().trim_end()))
+        .find(|t| fits(t))
+        .unwrap_or_else(|| "…".to_owned())
+}
+
+/// Style for touch: every button, slider and checkbox at least 44 points tall, and small
+/// print no smaller than 12 points (a phone is held further off than its size suggests).
+fn touch_style(style: &mut egui::Style) {
+    let spacing = &mut style.spacing;
+    spacing.interact_size.y = spacing.interact_size.y.max(44.0);
+    spacing.button_padding.y = spacing.button_padding.y.max(12.0);
+    spacing.icon_width = spacing.icon_width.max(24.0);
+    spacing.slider_width = spacing.slider_width.max(150.0);
+    if let Some(small) = style.text_styles.get_mut(&egui::TextStyle::Small) {
+        small.size = small.size.max(12.0);
     }
 }
 

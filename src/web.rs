@@ -6,6 +6,11 @@
 //! `hashchange` or a `rotlab:set` message from the parent applies a new state;
 //! `body.dataset.frames` counts frames laid out (idle benchmarks); a panic sets
 //! `body.dataset.appPanic` and shows a message in `#rotlab-status`.
+//!
+//! Start-up marks before that one, for `tests/bench/ffprobe.mjs` (after the loader's own, see
+//! `web/loader.js`): `rotlab:start` ([`start`] called), `rotlab:gpu` (adapter and device ready,
+//! the app not yet made), `rotlab:app` (app made), `rotlab:frame-1` (first frame laid out, not
+//! yet painted).
 
 use crate::app::{Host, RotlabApp};
 use crate::render::RenderError;
@@ -21,17 +26,31 @@ thread_local! {
 
 /// Starts the app on `canvas`. Rejects with a readable message when neither WebGPU nor
 /// WebGL2 can be used.
+///
+/// `gpu` is what `web/loader.js` found out before it picked this bundle: `"webgpu"` when
+/// `navigator.gpu` gave it an adapter, `"none"` when it gave none (or there is no
+/// `navigator.gpu`), anything else or nothing when it does not know (its adapter request timed
+/// out). It only saves work before the first frame: egui-wgpu would otherwise ask for a WebGPU
+/// adapter once more just to find out whether WebGPU works (see [`wgpu_setup`]).
 #[wasm_bindgen]
-pub async fn start(canvas: web_sys::HtmlCanvasElement) -> Result<(), JsValue> {
+pub async fn start(canvas: web_sys::HtmlCanvasElement, gpu: Option<String>) -> Result<(), JsValue> {
+    mark("rotlab:start");
     install_panic_hook();
     let _ = eframe::WebLogger::init(log::LevelFilter::Warn);
     let runner = eframe::WebRunner::new();
     let host = WebHost::new();
+    let mut options = eframe::WebOptions::default();
+    options.wgpu_options.wgpu_setup = wgpu_setup(gpu.as_deref()).await;
     let result = runner
         .start(
             canvas,
-            eframe::WebOptions::default(),
-            Box::new(move |cc| Ok(Box::new(RotlabApp::new(cc, Box::new(host))))),
+            options,
+            Box::new(move |cc| {
+                mark("rotlab:gpu");
+                let app = RotlabApp::new(cc, Box::new(host));
+                mark("rotlab:app");
+                Ok(Box::new(app))
+            }),
         )
         .await;
     RUNNER.with(|r| *r.borrow_mut() = Some(runner));
@@ -39,6 +58,58 @@ pub async fn start(canvas: web_sys::HtmlCanvasElement) -> Result<(), JsValue> {
         let detail = e.as_string().unwrap_or_else(|| format!("{e:?}"));
         JsValue::from_str(&format!("rotlab needs WebGPU or WebGL2, and this browser offered neither ({detail})."))
     })
+}
+
+/// egui-wgpu's default setup, less the probe the loader already made: by default it creates
+/// its instance with `new_instance_with_webgpu_detection`, one `requestAdapter()` only to see
+/// whether WebGPU works, before the `requestAdapter()` it uses.
+///
+/// - `"webgpu"`: instance, adapter and device are made here as egui-wgpu would make them (its
+///   power preference and device descriptor), WebGPU only; if that fails, the default setup.
+/// - `"none"`: no WebGPU in the instance, so straight to WebGL2 (the bundles with it).
+/// - else: the default setup.
+async fn wgpu_setup(gpu: Option<&str>) -> egui_wgpu::WgpuSetup {
+    let mut create_new = egui_wgpu::WgpuSetupCreateNew::without_display_handle();
+    match gpu {
+        Some("webgpu") => {
+            if let Some(existing) = webgpu_device(&create_new).await {
+                return existing.into();
+            }
+        }
+        // Only where WebGL2 is built in: without it there would be no backend left.
+        Some("none") if cfg!(feature = "webgl") => {
+            create_new.instance_descriptor.backends.remove(wgpu::Backends::BROWSER_WEBGPU);
+        }
+        _ => {}
+    }
+    create_new.into()
+}
+
+async fn webgpu_device(create_new: &egui_wgpu::WgpuSetupCreateNew) -> Option<egui_wgpu::WgpuSetupExisting> {
+    let mut descriptor = wgpu::InstanceDescriptor::new_without_display_handle();
+    descriptor.backends = wgpu::Backends::BROWSER_WEBGPU;
+    let instance = wgpu::Instance::new(descriptor);
+    let adapter = instance
+        .request_adapter(&wgpu::RequestAdapterOptions {
+            power_preference: create_new.power_preference,
+            force_fallback_adapter: false,
+            compatible_surface: None,
+            apply_limit_buckets: false,
+        })
+        .await
+        .ok()?;
+    if adapter.get_info().backend != wgpu::Backend::BrowserWebGpu {
+        return None;
+    }
+    let (device, queue) = adapter.request_device(&(create_new.device_descriptor)(&adapter)).await.ok()?;
+    Some(egui_wgpu::WgpuSetupExisting { instance, adapter, device, queue })
+}
+
+/// `performance.mark(name)`.
+fn mark(name: &str) {
+    if let Some(perf) = web_sys::window().and_then(|w| w.performance()) {
+        let _ = perf.mark(name);
+    }
 }
 
 fn body() -> Option<web_sys::HtmlElement> {
@@ -290,6 +361,9 @@ impl Host for WebHost {
     }
 
     fn frame_done(&mut self, n: u64) {
+        if n == 1 {
+            mark("rotlab:frame-1");
+        }
         if let Some(body) = body() {
             let _ = body.dataset().set("frames", &n.to_string());
         }
@@ -299,9 +373,7 @@ impl Host for WebHost {
         if let Some(body) = body() {
             let _ = body.dataset().set("appReady", backend);
         }
-        if let Some(perf) = web_sys::window().and_then(|w| w.performance()) {
-            let _ = perf.mark("rotlab:first-frame");
-        }
+        mark("rotlab:first-frame");
         if let Some(el) =
             web_sys::window().and_then(|w| w.document()).and_then(|d| d.get_element_by_id("rotlab-status"))
             && el.get_attribute("data-kind").as_deref() != Some("error")

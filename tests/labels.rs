@@ -1,6 +1,7 @@
 //! Labels in the 3-D views never overlap, in every scene and its presets/steps, at the
 //! projector size and the 400×300 iframe size; at 1280×720 every label finds room (at 400×300
-//! a few reference labels may be left out: they are dropped, never drawn over another). And in
+//! a few reference labels may be left out: they are dropped, never drawn over another), and no
+//! label sits on a title drawn over the view (the embed's, the quaternion views'). And in
 //! the rendered pictures, every label's text reads at WCAG AA (4.5:1) against what is drawn
 //! behind it, in both themes.
 
@@ -50,6 +51,7 @@ fn labels_never_overlap_and_find_room_on_a_projector() {
     };
     let mut dropped_small = Vec::new();
     let mut placed = 0;
+    let mut kept_clear = 0;
     for state in STATES {
         for (w, h) in [(1280, 720), (400, 300)] {
             let (_, report) = r.render_with_labels(state, RenderOptions::new(w, h)).expect("renders");
@@ -60,7 +62,11 @@ fn labels_never_overlap_and_find_room_on_a_projector() {
                     for b in &v.rects[i + 1..] {
                         assert!(!a.intersects(*b), "{state} at {w}x{h}: labels overlap: {a:?} and {b:?}");
                     }
+                    for c in &v.kept_clear {
+                        assert!(!a.intersects(*c), "{state} at {w}x{h}: a label {a:?} is over a title {c:?}");
+                    }
                 }
+                kept_clear += v.kept_clear.len();
                 if w == 1280 {
                     assert_eq!(v.dropped, 0, "{state} at 1280x720: {} label(s) found no room", v.dropped);
                 } else if v.dropped > 0 {
@@ -70,6 +76,8 @@ fn labels_never_overlap_and_find_room_on_a_projector() {
         }
     }
     assert!(placed > 300, "only {placed} labels placed in all: is the report wired up?");
+    // Every render is an embed: its title (and the quaternion views' titles) are kept clear.
+    assert!(kept_clear >= STATES.len() * 2, "only {kept_clear} kept-clear areas: are the titles registered?");
     // Small iframes: left-out labels stay rare (each is a reference label or a crowded key).
     assert!(dropped_small.len() <= 4, "labels left out at 400x300: {dropped_small:?}");
     println!("labels left out at 400x300: {dropped_small:?}");
@@ -98,8 +106,9 @@ fn label_text_contrasts_with_what_is_behind_it_in_the_rendered_picture() {
             for v in &report.views {
                 for (rect, text) in v.rects.iter().zip(&v.colors) {
                     // What is behind the text: the label's backdrop just outside the glyphs (its
-                    // halo, 2 points wider than the text and drawn over whatever geometry is
-                    // there), along the row above the text, clear of the rounded corners.
+                    // halo, 3 points wider than the text and drawn over whatever geometry is
+                    // there), along the row above the text, clear of the rounded corners and of
+                    // the halo's soft edge.
                     let (x0, x1) =
                         (rect.left().ceil().max(0.0) as usize + 1, (rect.right().floor() as usize).min(w - 1) - 1);
                     let y = (rect.top().floor() as usize).saturating_sub(1).min(h - 1);

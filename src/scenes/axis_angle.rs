@@ -13,6 +13,7 @@ use crate::spec::rotation::{SpecForm, format_number, parse_rotation};
 use crate::ui::theme::to_egui;
 use crate::ui::viewport::split_rect;
 use crate::ui::widgets::fmt_num;
+use crate::ui::widgets::slider;
 use crate::ui::{Theme, View};
 use egui::{Align2, FontId, Pos2, Rect, RichText, Ui, Vec2};
 use glam::{DQuat, DVec3};
@@ -217,7 +218,7 @@ impl AxisAngle {
     fn theta_row(&mut self, ui: &mut Ui) -> bool {
         let mut changed = false;
         ui.horizontal(|ui| {
-            changed |= ui.add(egui::Slider::new(&mut self.theta_deg, -360.0..=360.0).text("θ").suffix("°")).changed();
+            changed |= slider(ui, &mut self.theta_deg, -360.0..=360.0, false, |s| s.text("θ").suffix("°")).changed();
             if ui.button(if self.playing { "Pause" } else { "Play" }).clicked() {
                 self.playing = !self.playing;
                 self.last_time = None;
@@ -519,6 +520,23 @@ impl Scene for AxisAngle {
         &INFO
     }
 
+    fn caption(&self) -> &'static str {
+        match self.part {
+            Part::Rodrigues => {
+                "An axis-angle rotation turns r by θ about the unit axis n (4 numbers for 3 degrees of \
+                 freedom: n must have length 1). Rodrigues' construction: split r into r_par = (n·r) n along \
+                 the axis, which does not move, and r_perp = r − r_par, which sweeps a circle about n; \
+                 v = n × r is r_perp turned 90° about n; then R r = cosθ r_perp + sinθ v + r_par. (The \
+                 slide's \"v = r_k × r_?\" is garbled: it is n × r_perp, which equals n × r.)"
+            }
+            Part::Concat => {
+                "Two axis-angle rotations compose into a third, but there is no easy rule for it: adding \
+                 θ1 n1 + θ2 n2 (right) is wrong, and the true axis and angle come out of the \
+                 matrices or, far more simply, from multiplying quaternions."
+            }
+        }
+    }
+
     fn read_state(&mut self, state: &HashState, notes: &mut Vec<String>) {
         *self = Self::default();
         match state.get_choice("part", &["rodrigues", "concat"]) {
@@ -733,7 +751,7 @@ impl Scene for AxisAngle {
                 for (i, k) in self.keys.iter_mut().enumerate() {
                     ui.horizontal(|ui| {
                         ui.label(format!("θ{}", i + 1));
-                        ui.add(egui::Slider::new(&mut k.1, -360.0..=360.0).suffix("°"));
+                        slider(ui, &mut k.1, -360.0..=360.0, false, |s| s.suffix("°"));
                     });
                 }
                 if let Some((truth, naive)) = concat(&self.keys) {

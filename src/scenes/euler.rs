@@ -9,6 +9,7 @@ use crate::spec::hash::HashState;
 use crate::spec::rotation::{format_euler_spec, parse_rotation};
 use crate::ui::viewport::split_rect;
 use crate::ui::widgets::fmt_num;
+use crate::ui::widgets::slider;
 use crate::ui::{Theme, View};
 use egui::{Align2, RichText, Ui, Vec2};
 use glam::{DQuat, DVec3};
@@ -95,6 +96,38 @@ impl Euler {
         math::euler_lerp(self.seq, a, b, t)
     }
 
+    /// All 24 conventions; choosing one re-expresses the keys in it, so the rotations (and
+    /// the lesson) stay and the triples show how the new convention writes them.
+    fn sequence_picker(&mut self, ui: &mut Ui) {
+        let describe = |s: EulerSeq| {
+            let kind = if s.is_tait_bryan() { "Tait–Bryan" } else { "proper Euler" };
+            let frame =
+                if s.is_intrinsic() { "intrinsic: about the turning axes" } else { "extrinsic: about fixed axes" };
+            format!("{} ({kind}, {frame})", s.name())
+        };
+        let mut chosen = self.seq;
+        ui.horizontal_wrapped(|ui| {
+            ui.label("Sequence");
+            egui::ComboBox::from_id_salt("euler sequence").selected_text(describe(self.seq)).show_ui(ui, |ui| {
+                for s in EulerSeq::ALL {
+                    ui.selectable_value(&mut chosen, s, describe(s));
+                }
+            });
+        });
+        self.set_seq(chosen);
+    }
+
+    /// Switches the convention to `seq`, writing every key's rotation in it.
+    fn set_seq(&mut self, seq: EulerSeq) {
+        if seq == self.seq {
+            return;
+        }
+        for k in &mut self.keys {
+            *k = math::euler_from_quat_deg(seq, math::quat_from_euler_deg(self.seq, *k)).angles;
+        }
+        self.seq = seq;
+    }
+
     fn angle_row(ui: &mut Ui, theme: &Theme, seq: EulerSeq, angles: &mut [f64; 3]) -> bool {
         let mut changed = false;
         ui.horizontal(|ui| {
@@ -113,6 +146,23 @@ impl Euler {
 impl Scene for Euler {
     fn info(&self) -> &'static SceneInfo {
         &INFO
+    }
+
+    fn caption(&self) -> &'static str {
+        match self.part {
+            Part::Same => {
+                "Two Euler triples can take the +x axis to the same point and still be different \
+                 rotations: look at where y and z go. The slide's example is extrinsic zxy (90°, 45°, 45°) \
+                 and (45°, 0°, −45°); the slide says +x lands on (1, 1, 1), the true image is \
+                 (0.5, 0.707, 0.5). Try another sequence: the rotations stay, their triples change."
+            }
+            Part::Paths => {
+                "Interpolating each Euler angle on its own is not interpolating the rotation: \
+                 (0,0,0)→(180,0,0) and (0,0,0)→(0,180,180) in xyz end at the same orientation, by \
+                 different paths: the faint ghosts are the start and the shared end, the curve is where the \
+                 nose goes on the way."
+            }
+        }
     }
 
     fn read_state(&mut self, state: &HashState, notes: &mut Vec<String>) {
@@ -224,12 +274,8 @@ impl Scene for Euler {
             }
         });
         ui.separator();
+        self.sequence_picker(ui);
         let seq = self.seq;
-        ui.label(format!(
-            "Sequence {} ({})",
-            seq.name(),
-            if seq.is_intrinsic() { "intrinsic" } else { "extrinsic: fixed axes" }
-        ));
         let warn = theme.ink(theme.warning());
         match self.part {
             Part::Same => {
@@ -318,7 +364,7 @@ impl Scene for Euler {
                 let apart = math::quat_angle_between(self.path(0, 1.0), self.path(1, 1.0)).to_degrees();
                 ui.label(format!("The two ends differ by {}° as rotations.", fmt_num(apart, 3)));
                 ui.separator();
-                ui.add(egui::Slider::new(&mut self.t, 0.0..=1.0).text("t").fixed_decimals(3));
+                slider(ui, &mut self.t, 0.0..=1.0, false, |s| s.text("t").fixed_decimals(3));
                 if ui.button(if self.playing { "Pause" } else { "Play" }).clicked() {
                     self.playing = !self.playing;
                     self.last_time = None;
@@ -373,9 +419,11 @@ impl Scene for Euler {
                     let img = q * DVec3::X;
                     view.draw.line(DVec3::ZERO, img * 1.5, Stroke::new(theme.warning(), 3.0).on_top());
                     view.draw.point(img * 1.5, theme.warning(), 12.0);
+                    // Narrow views (an iframe's halves) get the short form.
+                    let goes = if view.rect.width() < 320.0 { "+x →" } else { "+x goes to" };
                     view.label_offset(
                         img * 1.5,
-                        format!("+x goes to ({}, {}, {})", fmt_num(img.x, 2), fmt_num(img.y, 2), fmt_num(img.z, 2)),
+                        format!("{goes} ({}, {}, {})", fmt_num(img.x, 2), fmt_num(img.y, 2), fmt_num(img.z, 2)),
                         theme.warning(),
                         Vec2::new(10.0, -6.0),
                         Align2::LEFT_BOTTOM,
@@ -430,5 +478,34 @@ impl Scene for Euler {
 
     fn is_animating(&self) -> bool {
         self.playing
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_new_sequence_keeps_the_rotations_and_rewrites_the_triples() {
+        for part in [Part::Same, Part::Paths] {
+            let mut s = Euler::for_part(part);
+            let before: Vec<DQuat> = s.keys.iter().map(|k| s.quat(*k)).collect();
+            let old_keys = s.keys.clone();
+            for seq in EulerSeq::ALL {
+                s.set_seq(seq);
+                assert_eq!(s.seq, seq);
+                for (k, q) in s.keys.iter().zip(&before) {
+                    let angle = math::quat_angle_between(s.quat(*k), *q);
+                    assert!(angle < 1e-9, "{part:?} in {}: key {k:?} is {angle} rad off", seq.name());
+                }
+            }
+            let other = EulerSeq::ALL.iter().copied().find(|q| q.name() == "ZYX").expect("ZYX");
+            s.set_seq(other);
+            assert_ne!(s.keys, old_keys, "{part:?}: the triples should change with the convention");
+            // The new sequence is in the URL.
+            let mut state = HashState::default();
+            s.write_state(&mut state);
+            assert_eq!(state.get("seq"), Some("ZYX"));
+        }
     }
 }

@@ -8,6 +8,7 @@ use crate::render::{Color, DrawData, draw::Stroke};
 use crate::spec::hash::HashState;
 use crate::spec::rotation::format_euler_spec;
 use crate::ui::theme::to_egui;
+use crate::ui::widgets::slider;
 use crate::ui::widgets::{fmt_num, representation_readout};
 use crate::ui::{Theme, View, viewport::Orbit};
 use egui::{Align2, Pos2, RichText, Ui, Vec2};
@@ -89,7 +90,7 @@ impl Gimbal {
             let color = theme.ink(theme.axis(axes[i]));
             ui.horizontal(|ui| {
                 ui.label(RichText::new(format!("θ{} about {}", i + 1, ["x", "y", "z"][axes[i]])).color(color).strong());
-                if ui.add(egui::Slider::new(&mut a, self.range(i)).suffix("°").fixed_decimals(1)).changed() {
+                if slider(ui, &mut a, self.range(i), false, |s| s.suffix("°").fixed_decimals(1)).changed() {
                     self.set_angle(i, a);
                 }
             });
@@ -99,7 +100,7 @@ impl Gimbal {
     /// The lock meter: σmin of the angle-rate map, 1 free, 0 locked.
     fn freedom_bar(&self, ui: &mut Ui) {
         let freedom = self.freedom();
-        ui.add(egui::ProgressBar::new(freedom as f32).text(format!("σmin = {}", fmt_num(freedom, 3))));
+        ui.add(egui::ProgressBar::new(freedom as f32).text(format!("freedom {} (σmin)", fmt_num(freedom, 3))));
     }
 
     /// A gimbal in `seq` holding the rotation `q` (for scenes that show it beside another view).
@@ -356,7 +357,7 @@ impl Scene for Gimbal {
         // lock demonstration, its δ, without which the two ghosts cannot move).
         self.angle_sliders(ui, theme);
         if self.demo {
-            ui.add(egui::Slider::new(&mut self.demo_delta_deg, -90.0..=90.0).text("δ").suffix("°"));
+            slider(ui, &mut self.demo_delta_deg, -90.0..=90.0, false, |s| s.text("δ").suffix("°"));
         }
     }
 
@@ -403,8 +404,13 @@ impl Scene for Gimbal {
         ui.label(RichText::new("Freedom left").strong());
         self.freedom_bar(ui);
         ui.label(
-            RichText::new("Smallest singular value of the map from angle rates to angular velocity: 1 when the three ring axes are perpendicular, 0 when two line up.")
-                .small(),
+            RichText::new(
+                "How freely the three rings can still turn the object: 1 when their axes are perpendicular \
+                 (a small turn any way is a small change of angles), 0 when two rings line up and one way \
+                 of turning is lost. (σmin: the smallest singular value of the map from angle rates to \
+                 angular velocity.)",
+            )
+            .small(),
         );
         if freedom < LOCKED {
             ui.label(RichText::new("GIMBAL LOCK: one degree of freedom is lost").color(warn).strong());
@@ -429,7 +435,7 @@ impl Scene for Gimbal {
         if self.demo {
             let sign = self.lock_sign();
             let s = if sign > 0.0 { "+" } else { "−" };
-            ui.add(egui::Slider::new(&mut self.demo_delta_deg, -90.0..=90.0).text("δ").suffix("°"));
+            slider(ui, &mut self.demo_delta_deg, -90.0..=90.0, false, |s| s.text("δ").suffix("°"));
             ui.label(format!("Ghosts, labelled in the view: orange \"θ3 + δ\", sky blue \"θ1 {s} δ\"."));
             let a = self.angles_rad();
             let dl = self.demo_delta_deg.to_radians();
@@ -524,7 +530,7 @@ impl Scene for Gimbal {
             let sign = if self.lock_sign() > 0.0 { "" } else { "−" };
             format!("GIMBAL LOCK: {} ≡ {sign}{}", names[rings[2].axis], names[rings[0].axis])
         } else {
-            format!("freedom σmin = {}", fmt_num(freedom, 2))
+            format!("freedom to turn {} (1 any way, 0 locked)", fmt_num(freedom, 2))
         };
         let color = if freedom < NEAR_LOCK { theme.ink(theme.warning()) } else { theme.text() };
         painter.text(

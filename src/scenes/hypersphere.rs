@@ -17,6 +17,7 @@ use crate::spec::rotation::{format_quat_spec, parse_rotation};
 use crate::ui::s3::{FibreCache, Labels, S3Picture};
 use crate::ui::viewport::{Orbit, split_rect};
 use crate::ui::widgets::fmt_num;
+use crate::ui::widgets::slider;
 use crate::ui::{Theme, View};
 use egui::{Align2, FontId, Pos2, Rect, RichText, Ui, Vec2};
 use glam::{DQuat, DVec3};
@@ -862,7 +863,7 @@ impl Scene for Hypersphere {
             ui.selectable_value(&mut self.proj, S3Projection::Ortho, "orthographic (drop w)");
         });
         ui.checkbox(&mut self.shells, "Shells of equal rotation angle");
-        ui.add(egui::Slider::new(&mut self.fibres, 0..=MAX_FIBRES).text("Hopf fibres (steps 3, 5)"));
+        slider(ui, &mut self.fibres, 0..=MAX_FIBRES, false, |s| s.text("Hopf fibres (steps 3, 5)"));
         ui.separator();
         ui.label(RichText::new("Rotation and pole (any spec, Enter to apply)").strong());
         let mut apply = false;

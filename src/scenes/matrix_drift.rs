@@ -18,6 +18,7 @@ use crate::spec::rotation::{
 use crate::ui::theme::to_egui;
 use crate::ui::viewport::split_rect;
 use crate::ui::widgets::fmt_num;
+use crate::ui::widgets::slider;
 use crate::ui::{Theme, View};
 use egui::{Align2, Color32, FontId, Pos2, Rect, RichText, Ui, Vec2};
 use glam::{DMat3, DMat4, DQuat, DVec3};
@@ -803,9 +804,74 @@ fn format_vec3(v: DVec3) -> String {
     format!("{},{},{}", format_number(v.x), format_number(v.y), format_number(v.z))
 }
 
+impl MatrixDrift {
+    /// Play / Pause, one Step and Reset of the integration.
+    fn play_row(&mut self, ui: &mut Ui) {
+        ui.horizontal(|ui| {
+            if ui.button(if self.playing { "Pause" } else { "Play" }).clicked() {
+                self.playing = !self.playing && !self.sim.diverged;
+            }
+            if ui.button("Step").clicked() {
+                self.steps = (self.steps + self.spf).min(STEPS_MAX);
+            }
+            if ui.button("Reset").clicked() {
+                self.reset();
+            }
+        });
+    }
+
+    /// The lerp parameter and its midpoint.
+    fn t_row(&mut self, ui: &mut Ui) {
+        ui.horizontal(|ui| {
+            slider(ui, &mut self.t, 0.0..=1.0, false, |s| s.text("t").fixed_decimals(3));
+            if ui.button("t = ½").clicked() {
+                self.t = 0.5;
+            }
+        });
+    }
+}
+
 impl Scene for MatrixDrift {
     fn info(&self) -> &'static SceneInfo {
         &INFO
+    }
+
+    fn caption(&self) -> &'static str {
+        match self.part {
+            Part::Drift => {
+                "Spinning a matrix by adding its derivative, R += dt [ω]× R, is a forward-Euler step: each \
+                 step multiplies R by I + dt [ω]×, which is not a rotation: it stretches everything \
+                 perpendicular to ω by √(1 + dt²|ω|²), so det R grows as (1 + dt²|ω|²)^n and the object \
+                 scales and shears. That drift is the method, not rounding: f32 (left) and f64 (right) \
+                 drift alike with big steps. Only with tiny steps does f32's rounding take over."
+            }
+            Part::Repair => {
+                "A drifted matrix is no rotation, and there is more than one way back: Gram–Schmidt \
+                 (on the columns or on the rows), polar decomposition (the nearest rotation) and a trip \
+                 through a quaternion each repair it, into different rotations. The table gives how far \
+                 apart they land, in degrees."
+            }
+            Part::Lerp => {
+                "Lerping two rotation matrices entry by entry, (1 − t) R0 + t R1, gives a matrix that is \
+                 no rotation: half way between two 180°-apart rotations it can even collapse to a \
+                 squashed, singular matrix. Rotations need their own interpolation (slerp)."
+            }
+        }
+    }
+
+    fn essentials(&mut self, ui: &mut Ui, _theme: &Theme) {
+        // det R and ‖RᵀR − I‖ are in the view; the embed adds what makes them move.
+        match self.part {
+            Part::Drift | Part::Repair => {
+                self.play_row(ui);
+                self.sync();
+            }
+            Part::Lerp => self.t_row(ui),
+        }
+    }
+
+    fn has_essentials(&self) -> bool {
+        true
     }
 
     fn read_state(&mut self, state: &HashState, notes: &mut Vec<String>) {
@@ -947,25 +1013,12 @@ impl Scene for MatrixDrift {
                 if changed && new_axis.is_finite() && new_axis.length() > 1e-6 {
                     self.axis = new_axis;
                 }
-                ui.add(egui::Slider::new(&mut self.rate_deg, RATE_RANGE).text("rate").suffix("°/s"));
-                ui.add(
-                    egui::Slider::new(&mut self.dt, DT_RANGE)
-                        .logarithmic(true)
-                        .text("dt (s)")
-                        .custom_formatter(|v, _| format_number(v)),
-                );
-                ui.add(egui::Slider::new(&mut self.spf, 1..=SPF_MAX).logarithmic(true).text("steps per frame"));
-                ui.horizontal(|ui| {
-                    if ui.button(if self.playing { "Pause" } else { "Play" }).clicked() {
-                        self.playing = !self.playing && !self.sim.diverged;
-                    }
-                    if ui.button("Step").clicked() {
-                        self.steps = (self.steps + self.spf).min(STEPS_MAX);
-                    }
-                    if ui.button("Reset").clicked() {
-                        self.reset();
-                    }
+                slider(ui, &mut self.rate_deg, RATE_RANGE, false, |s| s.text("rate").suffix("°/s"));
+                slider(ui, &mut self.dt, DT_RANGE, true, |s| {
+                    s.text("dt (s)").custom_formatter(|v, _| format_number(v))
                 });
+                slider(ui, &mut self.spf, 1..=SPF_MAX, true, |s| s.text("steps per frame"));
+                self.play_row(ui);
                 ui.horizontal(|ui| {
                     ui.label("Jump to step");
                     let r = ui.add(egui::TextEdit::singleline(&mut self.jump_text).desired_width(90.0));
@@ -1069,10 +1122,7 @@ impl Scene for MatrixDrift {
                 }
             }
             Part::Lerp => {
-                ui.add(egui::Slider::new(&mut self.t, 0.0..=1.0).text("t").fixed_decimals(3));
-                if ui.button("t = ½").clicked() {
-                    self.t = 0.5;
-                }
+                self.t_row(ui);
                 ui.label(RichText::new("Keys R0, R1 (any spec, Enter to apply)").strong());
                 let mut apply = false;
                 for (name, text, color) in

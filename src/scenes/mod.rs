@@ -55,6 +55,12 @@ pub trait Scene {
     /// Writes this scene's keys (not `scene`, `cam`, `embed`).
     fn write_state(&self, state: &mut HashState);
 
+    /// The paragraph under the view: the scene's caption, or the part of it about the chosen
+    /// part, preset or step where the scene has them.
+    fn caption(&self) -> &'static str {
+        self.info().caption
+    }
+
     /// The side panel's controls.
     fn panel(&mut self, ui: &mut egui::Ui, theme: &Theme);
 

@@ -710,6 +710,17 @@ impl Scene for Quaternion {
         if let Some(e) = &self.text_error {
             ui.label(RichText::new(e).color(warn));
         }
+        egui::CollapsingHeader::new("q1 and q2 as w, x, y, z (kept unit as you slide)").show(ui, |ui| {
+            let (mut a, mut b) = (self.q1, self.q2);
+            let mut changed = false;
+            for (name, color, key) in [("q1", theme.key_start(), &mut a), ("q2", theme.key_end(), &mut b)] {
+                ui.label(RichText::new(name).color(theme.ink(color)).strong());
+                changed |= crate::ui::widgets::unit_quat_sliders(ui, key);
+            }
+            if changed {
+                self.set_keys(a, b);
+            }
+        });
         ui.separator();
         ui.label(RichText::new("The card under the views explains:").strong());
         ui.horizontal_wrapped(|ui| {
@@ -770,16 +781,13 @@ impl Scene for Quaternion {
             } else {
                 self.draw_product(&mut view, &theme);
             }
-            view.finish(ui);
             let title = titles[i];
             let size = (r.width() / (title.chars().count() as f32 * 0.55)).clamp(10.0, 15.0);
-            ui.painter_at(*r).text(
-                r.center_bottom() - Vec2::new(0.0, 6.0),
-                Align2::CENTER_BOTTOM,
-                title,
-                FontId::proportional(size),
-                theme.text(),
-            );
+            let galley = ui.painter().layout_no_wrap(title.to_owned(), FontId::proportional(size), theme.text());
+            let title_rect = Align2::CENTER_BOTTOM.anchor_size(r.center_bottom() - Vec2::new(0.0, 6.0), galley.size());
+            crate::ui::viewport::keep_clear(ui.ctx(), title_rect);
+            view.finish(ui);
+            ui.painter_at(*r).galley(title_rect.min, galley, theme.text());
         }
         crate::ui::viewport::paint_split_lines(ui, &rects, &theme);
         paint_card(ui, card_rect, &lines, &theme, max_size);

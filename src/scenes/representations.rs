@@ -10,6 +10,7 @@ use crate::spec::code::{CodeTarget, rotation_code};
 use crate::spec::hash::HashState;
 use crate::spec::rotation::{format_quat_spec, parse_rotation};
 use crate::ui::widgets::fmt_num;
+use crate::ui::widgets::slider;
 use crate::ui::{Theme, View};
 use egui::{Align2, RichText, Ui, Vec2};
 use glam::{DMat3, DMat4, DQuat, DVec3};
@@ -191,7 +192,7 @@ impl Representations {
             let range = if i == 1 && self.seq.is_tait_bryan() { -90.0..=90.0 } else { -180.0..=180.0 };
             ui.horizontal(|ui| {
                 ui.label(RichText::new(format!("θ{} ({name})", i + 1)).color(color).strong());
-                changed |= ui.add(egui::Slider::new(a, range).suffix("°").fixed_decimals(1)).changed();
+                changed |= slider(ui, a, range, false, |s| s.suffix("°").fixed_decimals(1)).changed();
             });
         }
         if changed {

@@ -497,7 +497,7 @@ impl Scene for Slerp {
         ui.checkbox(&mut self.long_way, "Long way (through −q1)");
         ui.horizontal_wrapped(|ui| {
             ui.checkbox(&mut self.shells, "Shells");
-            ui.add(egui::Slider::new(&mut self.fibres, 0..=24).text("Hopf fibres"));
+            crate::ui::widgets::slider(ui, &mut self.fibres, 0..=24, false, |s| s.text("Hopf fibres"));
         });
         ui.horizontal_wrapped(|ui| {
             ui.label("Centre of the picture:");
@@ -601,7 +601,7 @@ impl Scene for Slerp {
             let mut changed = false;
             for (name, key) in [("q0", &mut self.from), ("q1", &mut self.to)] {
                 ui.label(RichText::new(name).strong());
-                changed |= unit_quat_sliders(ui, key);
+                changed |= crate::ui::widgets::unit_quat_sliders(ui, key);
             }
             if changed {
                 self.from_text = format_quat_spec(self.from);
@@ -697,23 +697,6 @@ impl Scene for Slerp {
     fn is_animating(&self) -> bool {
         self.playing
     }
-}
-
-/// Four sliders for the components w, x, y, z of a unit quaternion; after each change the
-/// quaternion is normalised again (all four zero keeps the old one). True when it changed.
-fn unit_quat_sliders(ui: &mut Ui, q: &mut DQuat) -> bool {
-    let mut c = math::to_wxyz(*q);
-    let mut changed = false;
-    ui.horizontal_wrapped(|ui| {
-        for (v, name) in c.iter_mut().zip(["w", "x", "y", "z"]) {
-            changed |= ui.add(egui::Slider::new(v, -1.0..=1.0).text(name).fixed_decimals(3)).changed();
-        }
-    });
-    if changed && let Some(n) = math::quat_normalize(math::quat_from_wxyz(c)) {
-        *q = n;
-        return true;
-    }
-    false
 }
 
 #[cfg(test)]

@@ -321,7 +321,15 @@ impl View {
         let faint = self.theme.ink(self.theme.faint());
         let mut order: Vec<&Label> = self.labels.iter().collect();
         order.sort_by_key(|l| l.color == faint);
-        let mut placed: Vec<Rect> = Vec::with_capacity(order.len());
+        // Text the scene or the app draws over the view (titles, captions) is no place for a label.
+        let pass = ui.ctx().cumulative_pass_nr();
+        let clear: Vec<Rect> = ui.ctx().data(|d| {
+            d.get_temp::<KeepClear>(keep_clear_id())
+                .filter(|k| k.pass == pass)
+                .map(|k| k.rects.into_iter().filter(|r| r.intersects(self.rect)).collect())
+                .unwrap_or_default()
+        });
+        let mut placed: Vec<Rect> = clear.clone();
         let mut colors = Vec::with_capacity(order.len());
         let mut dropped = 0;
         for l in order {
@@ -337,14 +345,15 @@ impl View {
             // Moved away from its point: a thin leader line says whose label it is.
             let wanted = l.align.anchor_size(anchor + l.offset, galley.size());
             if r.center().distance(wanted.center()) > galley.size().y * 1.5 {
-                let end = r.expand(2.0).clamp(anchor);
+                let end = r.expand(3.0).clamp(anchor);
                 painter.line_segment([anchor, end], egui::Stroke::new(1.0, l.color.gamma_multiply(0.7)));
             }
-            painter.rect_filled(r.expand(2.0), 3.0, self.halo);
+            // 3 points round the text: the glyphs' edge sits on the solid halo, not its soft rim.
+            painter.rect_filled(r.expand(3.0), 3.0, self.halo);
             painter.galley(r.min, galley, l.color);
         }
-        let report = PlacedLabels { view: self.id, rects: placed, colors, dropped };
-        let pass = ui.ctx().cumulative_pass_nr();
+        let rects = placed.split_off(clear.len());
+        let report = PlacedLabels { view: self.id, rects, colors, dropped, kept_clear: clear };
         ui.ctx().data_mut(|d| {
             let all: &mut LabelReport = d.get_temp_mut_or_default(label_report_id());
             if all.pass != pass {
@@ -364,6 +373,32 @@ pub struct PlacedLabels {
     /// Each placed label's text colour, in the order of `rects`.
     pub colors: Vec<egui::Color32>,
     pub dropped: usize,
+    /// The areas it kept its labels out of (see [`keep_clear`]).
+    pub kept_clear: Vec<Rect>,
+}
+
+/// Areas of this pass that labels must stay out of.
+#[derive(Clone, Debug, Default)]
+struct KeepClear {
+    pass: u64,
+    rects: Vec<Rect>,
+}
+
+fn keep_clear_id() -> Id {
+    Id::unique("rotlab keep clear")
+}
+
+/// Keeps the labels of views finished later in this pass out of `rect` (points): for text drawn
+/// over a view after it, such as a view's title or an embed's title and link.
+pub fn keep_clear(ctx: &egui::Context, rect: Rect) {
+    let pass = ctx.cumulative_pass_nr();
+    ctx.data_mut(|d| {
+        let k: &mut KeepClear = d.get_temp_mut_or_default(keep_clear_id());
+        if k.pass != pass {
+            *k = KeepClear { pass, rects: Vec::new() };
+        }
+        k.rects.push(rect);
+    });
 }
 
 /// Every view's [`PlacedLabels`] of the latest pass (kept in the egui context's temp data).

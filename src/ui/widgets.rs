@@ -1,6 +1,122 @@
-//! Small shared widgets: aligned monospace number readouts.
+//! Small shared widgets: aligned monospace number readouts, sliders that are safe to scroll
+//! past on a touch screen.
 
-use egui::{RichText, Ui};
+use std::ops::RangeInclusive;
+
+use egui::{RichText, Ui, emath::Numeric};
+
+/// Half the width (points) of the zone around a slider's handle that a finger may grab:
+/// 44 px targets, as `spec/visual.md` asks for touch.
+const TOUCH_HANDLE_HALF_WIDTH: f32 = 22.0;
+
+/// An `egui::Slider` over `range` (linear or `log`arithmic), styled by `style` (text, suffix,
+/// decimals), that a touch screen cannot change by accident: a finger that lands on the rail
+/// away from the handle, or on the number field, and moves scrolls the panel instead and
+/// leaves the value as it was. Only a drag that starts on the handle moves it (a mouse still
+/// jumps to where it clicks, and keyboard arrows on the focused slider still step it).
+pub fn slider<T: Numeric>(
+    ui: &mut Ui,
+    value: &mut T,
+    range: RangeInclusive<T>,
+    log: bool,
+    style: impl FnOnce(egui::Slider<'_>) -> egui::Slider<'_>,
+) -> egui::Response {
+    let before = *value;
+    let (lo, hi) = (range.start().to_f64(), range.end().to_f64());
+    // Whether the finger's gesture scrolls, decided when it lands: once the panel scrolls
+    // under it, the finger is no longer over the slider.
+    let gesture = ui.next_auto_id().with("touch scroll");
+    let rail_width = ui.spacing().slider_width;
+    let thickness = ui.text_style_height(&egui::TextStyle::Body).max(ui.spacing().interact_size.y);
+    let mut response = ui.add(style(egui::Slider::new(value, range).logarithmic(log)));
+    let (touch, origin, delta) = ui.input(|i| {
+        let touch = i.any_touches() || i.events.iter().any(|e| matches!(e, egui::Event::Touch { .. }));
+        (touch, i.pointer.press_origin(), i.pointer.delta())
+    });
+    let held = response.dragged() || response.is_pointer_button_down_on();
+    let known = ui.data(|d| d.get_temp::<Gesture>(gesture));
+    let scroll_to = match (held, origin, known) {
+        // The release frame still sets the value where the finger left: undo that too.
+        (false, ..) | (_, None, _) => {
+            ui.data_mut(|d| d.remove::<Gesture>(gesture));
+            known.filter(|g| g.scroll).map(|g| g.press_value)
+        }
+        (true, Some(origin), known) => {
+            let mut g = known.unwrap_or_else(|| {
+                // The rail is the first thing the slider lays out: `slider_width` wide, at the left.
+                let left = response.rect.left();
+                let radius = thickness / 2.5;
+                let frac = slider_fraction(before.to_f64(), lo, hi, log) as f32;
+                let handle_x = egui::lerp(left + radius..=left + rail_width - radius, frac);
+                let on_handle =
+                    origin.x <= left + rail_width && (origin.x - handle_x).abs() <= TOUCH_HANDLE_HALF_WIDTH.max(radius);
+                Gesture {
+                    scroll: false,
+                    // (egui decided the press is this slider's, with its margin round the rect.)
+                    off_handle: !on_handle,
+                    press_value: before.to_f64(),
+                }
+            });
+            // A browser reports the press (pointerdown) a frame before the touch itself, so a
+            // press that turns out to be a finger becomes a scroll when the touch arrives.
+            g.scroll |= touch && g.off_handle;
+            ui.data_mut(|d| d.insert_temp(gesture, g));
+            g.scroll.then_some(g.press_value)
+        }
+    };
+    if let Some(v) = scroll_to {
+        *value = T::from_f64(v);
+        // The press may have moved it a frame ago (see above): then this is a change back.
+        if value.to_f64() != before.to_f64() {
+            response.mark_changed();
+        }
+        ui.scroll_with_delta(egui::vec2(0.0, delta.y));
+    }
+    response
+}
+
+/// A press on a slider, remembered while it is held.
+#[derive(Clone, Copy)]
+struct Gesture {
+    /// A finger that landed off the handle: the panel scrolls, the value stays.
+    scroll: bool,
+    /// Landed on the rail away from the handle, or on the number field or label.
+    off_handle: bool,
+    /// The value when it landed.
+    press_value: f64,
+}
+
+/// Where `v` sits along a slider over `lo..=hi`, 0 to 1 (log: in log10, for positive ranges,
+/// as egui draws it).
+fn slider_fraction(v: f64, lo: f64, hi: f64, log: bool) -> f64 {
+    let f = if log && lo > 0.0 && hi > lo && v > 0.0 {
+        (v.log10() - lo.log10()) / (hi.log10() - lo.log10())
+    } else if hi != lo {
+        (v - lo) / (hi - lo)
+    } else {
+        0.5
+    };
+    if f.is_finite() { f.clamp(0.0, 1.0) } else { 0.5 }
+}
+
+/// Four sliders for the components w, x, y, z of a unit quaternion; after each change the
+/// quaternion is normalised again, so the others follow (all four zero keeps the old one).
+/// True when it changed.
+pub fn unit_quat_sliders(ui: &mut Ui, q: &mut glam::DQuat) -> bool {
+    use crate::math;
+    let mut c = math::to_wxyz(*q);
+    let mut changed = false;
+    ui.horizontal_wrapped(|ui| {
+        for (v, name) in c.iter_mut().zip(["w", "x", "y", "z"]) {
+            changed |= slider(ui, v, -1.0..=1.0, false, |s| s.text(name).fixed_decimals(3)).changed();
+        }
+    });
+    if changed && let Some(n) = math::quat_normalize(math::quat_from_wxyz(c)) {
+        *q = n;
+        return true;
+    }
+    false
+}
 
 /// Formats `x` with `decimals` places, never printing `-0`.
 pub fn fmt_num(x: f64, decimals: usize) -> String {
@@ -16,42 +132,62 @@ pub fn number_row(ui: &mut Ui, values: &[f64], decimals: usize, unit: &str) {
 
 /// Every representation of `q`, read-only: quaternion (wxyz), matrix (column-vector form,
 /// row by row), axis-angle, rotation vector, and Euler angles in `seq` with the lock flag.
+/// Labels sit beside the numbers, or above them where the panel is phone-narrow.
 pub fn representation_readout(ui: &mut Ui, q: glam::DQuat, seq: crate::math::EulerSeq, warning: egui::Color32) {
     use crate::math;
+    let aa = math::axis_angle_from_quat(q);
+    let e = math::euler_from_quat_deg(seq, q);
+    let m = math::to_rows(math::matrix_from_quat(q));
+    let axis_angle = format!(
+        "({}, {}, {}), {}°",
+        fmt_num(aa.axis.x, 3),
+        fmt_num(aa.axis.y, 3),
+        fmt_num(aa.axis.z, 3),
+        fmt_num(aa.angle.to_degrees(), 2)
+    );
+    let euler = format!("Euler {}", seq.name());
+    let lock = e.lock_distance < math::DISPLAY_LOCK_TOL;
+    let euler_row = |ui: &mut Ui| {
+        ui.horizontal(|ui| {
+            number_row(ui, &e.angles, 2, "°");
+            if lock {
+                ui.label(RichText::new("gimbal lock").color(warning).strong());
+            }
+        });
+    };
+    if ui.available_width() < 370.0 {
+        let head = |ui: &mut Ui, s: &str| ui.label(RichText::new(s).strong());
+        head(ui, "quaternion w x y z");
+        number_row(ui, &math::to_wxyz(q), 4, "");
+        head(ui, "matrix R");
+        for row in &m {
+            number_row(ui, row, 4, "");
+        }
+        head(ui, "axis, angle");
+        ui.label(RichText::new(axis_angle).monospace());
+        head(ui, "rotation vector");
+        number_row(ui, &math::rotvec_from_quat(q).to_array(), 4, "");
+        head(ui, &euler);
+        euler_row(ui);
+        return;
+    }
     egui::Grid::new(ui.next_auto_id()).num_columns(2).spacing([8.0, 4.0]).show(ui, |ui| {
         ui.label("quaternion wxyz");
         number_row(ui, &math::to_wxyz(q), 4, "");
         ui.end_row();
-        let m = math::to_rows(math::matrix_from_quat(q));
         for (i, row) in m.iter().enumerate() {
             ui.label(if i == 0 { "matrix R" } else { "" });
             number_row(ui, row, 4, "");
             ui.end_row();
         }
-        let aa = math::axis_angle_from_quat(q);
         ui.label("axis, angle");
-        ui.label(
-            RichText::new(format!(
-                "({}, {}, {}), {}°",
-                fmt_num(aa.axis.x, 3),
-                fmt_num(aa.axis.y, 3),
-                fmt_num(aa.axis.z, 3),
-                fmt_num(aa.angle.to_degrees(), 2)
-            ))
-            .monospace(),
-        );
+        ui.label(RichText::new(axis_angle).monospace());
         ui.end_row();
         ui.label("rotation vector");
         number_row(ui, &math::rotvec_from_quat(q).to_array(), 4, "");
         ui.end_row();
-        let e = math::euler_from_quat_deg(seq, q);
-        ui.label(format!("Euler {}", seq.name()));
-        ui.horizontal(|ui| {
-            number_row(ui, &e.angles, 2, "°");
-            if e.lock_distance < math::DISPLAY_LOCK_TOL {
-                ui.label(RichText::new("gimbal lock").color(warning).strong());
-            }
-        });
+        ui.label(euler);
+        euler_row(ui);
         ui.end_row();
     });
 }
@@ -92,7 +228,7 @@ pub fn t_and_play(
     last_time: &mut Option<f64>,
     extra: impl FnOnce(&mut Ui),
 ) {
-    ui.add(egui::Slider::new(t, 0.0..=1.0).text("t").fixed_decimals(3));
+    slider(ui, t, 0.0..=1.0, false, |s| s.text("t").fixed_decimals(3));
     ui.horizontal_wrapped(|ui| {
         if ui.button(if *playing { "Pause" } else { "Play" }).clicked() {
             *playing = !*playing;
@@ -100,4 +236,129 @@ pub fn t_and_play(
         }
         extra(ui);
     });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A tall scrolling panel with one slider at the top; returns the value and the scroll
+    /// offset after a gesture from `from` to `to` (points), by touch or by mouse.
+    fn gesture(from: egui::Pos2, to: egui::Pos2, touch: bool) -> (f64, f32, egui::Rect) {
+        gesture_with(from, to, touch, false)
+    }
+
+    /// As [`gesture`]; `late`: the press comes a frame before its touch, as in a browser
+    /// (pointerdown runs a frame before touchstart).
+    fn gesture_with(from: egui::Pos2, to: egui::Pos2, touch: bool, late: bool) -> (f64, f32, egui::Rect) {
+        let ctx = egui::Context::default();
+        let mut value = 30.0_f64;
+        let mut offset = 0.0;
+        let mut rail = egui::Rect::NOTHING;
+        let steps = 8;
+        let at = |k: usize| from + (to - from) * (k as f32 / steps as f32);
+        for frame in 0..steps + 4 {
+            let mut events = Vec::new();
+            let phase = match frame {
+                0 | 1 => None,
+                2 => Some((egui::TouchPhase::Start, at(0))),
+                f if f < 3 + steps => Some((egui::TouchPhase::Move, at(f - 2))),
+                f if f == 3 + steps => Some((egui::TouchPhase::End, to)),
+                _ => None,
+            };
+            if let Some((phase, pos)) = phase {
+                let touch_now = touch && !(late && frame == 2);
+                let touch_phase = if late && frame == 3 { egui::TouchPhase::Start } else { phase };
+                if touch_now {
+                    events.push(egui::Event::Touch {
+                        device_id: egui::TouchDeviceId(1),
+                        id: egui::TouchId(0),
+                        phase: touch_phase,
+                        pos,
+                        force: None,
+                    });
+                }
+                events.push(egui::Event::PointerMoved(pos));
+                let pressed = match phase {
+                    egui::TouchPhase::Start => Some(true),
+                    egui::TouchPhase::End => Some(false),
+                    _ => None,
+                };
+                if let Some(pressed) = pressed {
+                    events.push(egui::Event::PointerButton {
+                        pos,
+                        button: egui::PointerButton::Primary,
+                        pressed,
+                        modifiers: Default::default(),
+                    });
+                }
+            }
+            let input = egui::RawInput {
+                screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(360.0, 300.0))),
+                time: Some(frame as f64 / 60.0),
+                events,
+                ..Default::default()
+            };
+            let mut out = ctx.run_ui(input, |ui| {
+                let out = egui::ScrollArea::vertical().show(ui, |ui| {
+                    // As the scenes use it: a copy of the model, written back only on `changed`.
+                    let mut v = value;
+                    let r = slider(ui, &mut v, -180.0..=180.0, false, |s| s.suffix("°"));
+                    if r.changed() {
+                        value = v;
+                    }
+                    rail = r.rect;
+                    ui.add_space(2000.0);
+                });
+                offset = out.state.clamped_offset().y;
+            });
+            out.textures_delta.clear();
+        }
+        (value, offset, rail)
+    }
+
+    #[test]
+    fn a_touch_swipe_from_the_rail_scrolls_and_keeps_the_value() {
+        let (_, _, rail) = gesture(egui::Pos2::ZERO, egui::Pos2::ZERO, false);
+        // 30° on -180..180 sits at 58 % of the rail; start near its left end instead.
+        let start = egui::pos2(rail.left() + 10.0, rail.center().y);
+        let up = start - egui::vec2(0.0, 150.0);
+        let (value, offset, _) = gesture(start, up, true);
+        assert_eq!(value, 30.0, "a swipe that starts off the handle moved the slider");
+        assert!(offset > 50.0, "the panel did not scroll with the finger (offset {offset})");
+        // The same movement with a mouse is a slider drag, as it always was.
+        let (value, _, _) = gesture(start, up, false);
+        assert_ne!(value, 30.0, "a mouse press on the rail should jump the slider");
+        // The number field also takes no swipe.
+        let field = egui::pos2(rail.left() + egui::Spacing::default().slider_width + 25.0, rail.center().y);
+        let (value, _, _) = gesture(field, field - egui::vec2(0.0, 150.0), true);
+        assert_eq!(value, 30.0, "a swipe over the number field changed the value");
+        // A finger just above the rail still belongs to the slider (egui's margin): a scroll.
+        let edge = egui::pos2(rail.left() + 10.0, rail.top() - 1.5);
+        let (value, _, _) = gesture(edge, edge - egui::vec2(0.0, 150.0), true);
+        assert_eq!(value, 30.0, "a swipe from the rail's top edge moved the slider");
+        // In a browser the press comes a frame before the touch: still a scroll.
+        let (value, offset, _) = gesture_with(start, up, true, true);
+        assert_eq!(value, 30.0, "a browser-ordered swipe moved the slider");
+        assert!(offset > 50.0, "a browser-ordered swipe did not scroll (offset {offset})");
+    }
+
+    #[test]
+    fn a_touch_drag_that_starts_on_the_handle_moves_it() {
+        let (_, _, rail) = gesture(egui::Pos2::ZERO, egui::Pos2::ZERO, false);
+        let width = egui::Spacing::default().slider_width;
+        let radius = rail.height().max(18.0) / 2.5;
+        let frac = slider_fraction(30.0, -180.0, 180.0, false) as f32;
+        let handle = egui::pos2(rail.left() + radius + frac * (width - 2.0 * radius), rail.center().y);
+        let (value, _, _) = gesture(handle, handle + egui::vec2(40.0, 0.0), true);
+        assert!(value > 40.0, "dragging the handle right by 40 points left it at {value}");
+    }
+
+    #[test]
+    fn slider_fraction_matches_linear_and_log_rails() {
+        assert_eq!(slider_fraction(0.0, -1.0, 1.0, false), 0.5);
+        assert!((slider_fraction(0.01, 0.001, 0.1, true) - 0.5).abs() < 1e-12);
+        assert_eq!(slider_fraction(f64::NAN, 0.0, 1.0, false), 0.5);
+        assert_eq!(slider_fraction(5.0, 0.0, 1.0, false), 1.0);
+    }
 }

@@ -678,11 +678,97 @@ describe('webgpu', () => {
       log(`mobile: ${s.distinct} colours`);
       const overflow = await page.evaluate(() => document.documentElement.scrollWidth);
       assert.ok(overflow <= 361, `the page scrolls sideways (${overflow} px wide)`);
+
+      // Controls above the fold: the θ1 number field is on screen without scrolling. Find it by
+      // tapping down its column and typing; the first row that takes the text is θ1's.
+      const cdp = await page.context().newCDPSession(page);
+      const touch = (type, x, y) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y }] });
+      const state0 = (await dataset(page)).rotlabState;
+      let typedAt = null;
+      for (let y = 400; y <= 630 && typedAt === null; y += 8) {
+        await touch('touchStart', 262, y);
+        await touch('touchEnd');
+        await settle(page, 150);
+        await page.keyboard.press('Control+A');
+        await page.keyboard.type('55');
+        await pressAndSettle(page, 'Enter');
+        const rot = parseState((await dataset(page)).rotlabState).get('rot') || '';
+        if (/euler:xyz:55,40,20/.test(rot)) typedAt = y;
+        else assert.equal((await dataset(page)).rotlabState, state0, `a tap at (262, ${y}) changed the state`);
+      }
+      assert.ok(typedAt !== null, 'no θ1 number field in the lower 240 px of a 360×640 phone (controls below the fold?)');
+      log(`mobile: θ1 typed at y=${typedAt} of 640`);
+
+      // Touch: a vertical swipe that starts on a slider's rail (off its handle) or on its number
+      // field scrolls the panel and never changes a value (it used to jump θ1 to 180°).
+      const state1 = (await dataset(page)).rotlabState;
+      const swipe = async (x, y, dy) => {
+        await touch('touchStart', x, y);
+        for (let k = 1; k <= 6; k++) {
+          await touch('touchMove', x, y + (dy * k) / 6);
+          await sleep(30);
+        }
+        await touch('touchEnd');
+        await settle(page, 150);
+      };
+      const panelBox = { x: 0, y: 420 * scale, width: png.width, height: 200 * scale };
+      let scrolled = 0;
+      let swipes = 0;
+      for (let y = 420; y <= 620; y += 20) {
+        for (const x of [100, 262]) {
+          const before = await screenshot(page, 'mobile-swipe.png');
+          await swipe(x, y, -60);
+          const after = await screenshot(page, 'mobile-swipe.png');
+          if (diffFraction(before, after, panelBox) > 0.01) scrolled++;
+          await swipe(x, y, 60);
+          swipes += 2;
+          const now = (await dataset(page)).rotlabState;
+          assert.equal(now, state1, `a vertical swipe at (${x}, ${y}) changed the state`);
+        }
+      }
+      log(`mobile: ${swipes} swipes over the panel, ${scrolled} scrolled it, state kept`);
+      assert.ok(scrolled > 0, 'no swipe scrolled the panel');
       assert.deepEqual(watcher.problems, [], `console errors:\n${watcher.problems.join('\n')}`);
     } finally {
       await done();
       await phone.close();
     }
+  });
+
+  test('embeds at 640×400 and 400×300 show each scene with its essential readout', async () => {
+    const names = ['representations', 'matrix-drift', 'euler', 'gimbal', 'axis-angle', 'quaternion', 'hypersphere', 'slerp', 'squad', 'paths', 'arcball'];
+    const report = [];
+    for (const [w, h] of [[640, 400], [400, 300]]) {
+      const { page, watcher, done } = await openPage(browser, `essentials-${w}x${h}`, null, { viewport: { width: w, height: h } });
+      try {
+        for (const name of names) {
+          const shot = async (controls) => {
+            await page.goto(`${server.url}index.html#scene=${name}&embed=1&controls=${controls}`, { waitUntil: 'load' });
+            await waitReady(page, `${name} ${w}×${h}`);
+            await settle(page, 500);
+            return screenshot(page, `essentials-${name}-${w}x${h}-${controls}.png`);
+          };
+          const min = await shot('min');
+          const none = await shot('none');
+          assertNotBlank(min, { x: 0, y: 0, width: min.width, height: min.height }, `${name} at ${w}×${h}`);
+          // The strip (or the readout drawn in the view) is in the lower part: with controls=min
+          // the embed's lower third shows more than the bare view does, or the view carries it.
+          const lower = { x: 0, y: Math.round(min.height * 0.66), width: min.width, height: Math.round(min.height * 0.34) };
+          const stats = colourStats(min, lower);
+          const diff = diffFraction(min, none, lower);
+          report.push(`${name} ${w}×${h}: lower third ${stats.distinct} colours, differs from controls=none by ${(diff * 100).toFixed(1)} %`);
+          assert.ok(stats.distinct > 8, `${name} at ${w}×${h}: the lower third is empty`);
+          if (['representations', 'matrix-drift', 'gimbal', 'slerp', 'squad', 'paths', 'axis-angle', 'hypersphere'].includes(name)) {
+            assert.ok(diff > 0.02, `${name} at ${w}×${h}: controls=min shows no strip of essentials (${(diff * 100).toFixed(1)} % differs)`);
+          }
+        }
+        assert.deepEqual(watcher.problems, [], `console errors:\n${watcher.problems.join('\n')}`);
+      } finally {
+        await done();
+      }
+    }
+    log(`essentials:\n  ${report.join('\n  ')}`);
+    saveText('essentials-report.txt', `${report.join('\n')}\n`);
   });
 
   test('keyboard: Tab reaches the scene picker and a slider; Enter/Space and arrows act', async () => {
@@ -766,6 +852,20 @@ describe('webgpu', () => {
         return { ok: d.rotlabState === s0 && d.hash === `#${s0}`, state: d.rotlabState, hash: d.hash };
       }, 10_000, 'Back to the state before the step');
       assert.equal(back.state, s0);
+      // A scene tab (Tab to it, then Enter: what a click does) is a new entry too; Back returns.
+      let tabbed = s0;
+      for (let i = 0; i < 40 && parseState(tabbed).get('scene') === 'gimbal'; i++) {
+        await press('Tab');
+        tabbed = await press('Enter');
+      }
+      assert.notEqual(parseState(tabbed).get('scene'), 'gimbal', 'no scene tab reached with Tab + Enter');
+      await page.goBack();
+      await pollUntil(async () => {
+        const d = await dataset(page);
+        return { ok: d.rotlabState === s0, state: d.rotlabState };
+      }, 10_000, `Back after the ${parseState(tabbed).get('scene')} tab`);
+      // Escape leaves the focused tab, so the arrows below are the presenter's again.
+      await press('Escape');
       // Presenter mode (P): now the arrows step; walk on until the scene changes.
       await press('p');
       let state = s0;
