@@ -243,7 +243,7 @@ impl RotlabApp {
             self.cameras[self.current] = (self.camera, self.camera_moved);
         }
         self.current = scene;
-        let known: Vec<&str> = self.info().keys.to_vec();
+        let known: Vec<&str> = (self.info().keys)();
         for key in state.unknown_keys(&known) {
             log::warn!("rotlab: ignoring unknown URL key {key:?}");
         }

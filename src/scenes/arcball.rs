@@ -10,11 +10,12 @@
 //! axis); `axis=none` is free. `cam` is the app's camera: the views look through it but never
 //! orbit here (drags turn the objects).
 
+use super::state::{self, Key};
 use super::{Scene, SceneCx, SceneInfo};
 use crate::math;
 use crate::render::Camera;
 use crate::spec::hash::HashState;
-use crate::spec::rotation::{format_quat_spec, parse_rotation_list};
+use crate::spec::rotation::format_quat_spec;
 use crate::ui::theme::to_egui;
 use crate::ui::viewport::{Orbit, split_rect};
 use crate::ui::widgets::fmt_num;
@@ -34,8 +35,55 @@ pub static INFO: SceneInfo = SceneInfo {
               SGI's trackball.c): axis p0 × p1, 90° per ball radius of motion, summed step by \
               step: a closed loop leaves it turned. Run the closed loop to compare; constrain to \
               x, y or z to turn about one world axis only.",
-    keys: &["rot", "axis", "loop", "play"],
+    keys: || state::names(KEYS),
 };
+
+/// The scene's URL keys (spec/rotations.md), each declared once, in the order they are read.
+static KEYS: &[Key<Arcball>] = &[
+    Key {
+        name: "rot",
+        read: |s, v, w| {
+            let list = state::rotation_list(v, w)?;
+            if !(1..=2).contains(&list.len()) {
+                return Err(format!("one spec (both views) or two joined by ';' (arcball;gltb), got {}", list.len()));
+            }
+            let (a, b) = (math::to_canonical(list[0].quat), math::to_canonical(list[list.len() - 1].quat));
+            s.rot = [a, b];
+            s.trace_start = s.rot;
+            s.loop_start = s.rot;
+            Ok(())
+        },
+        write: |s| Some(Arcball::set_rot_spec(if s.loop_shown() { s.loop_start } else { s.rot })),
+    },
+    Key {
+        name: "axis",
+        read: |s, v, _| {
+            let a = state::choice(v, &["none", "x", "y", "z"])?;
+            state::set(&mut s.axis, ["x", "y", "z"].iter().position(|n| *n == a))
+        },
+        write: |s| Some(s.axis.map_or("none", |i| ["x", "y", "z"][i]).to_owned()),
+    },
+    Key {
+        name: "loop",
+        read: |s, v, _| {
+            if state::flag(v)? {
+                s.run = LoopRun::Pending;
+            }
+            Ok(())
+        },
+        write: |s| state::write_flag(s.loop_shown()),
+    },
+    // Plays the loop (with `loop=1`).
+    Key {
+        name: "play",
+        read: |s, v, _| state::set(&mut s.play_requested, state::flag(v)? && s.run == LoopRun::Pending),
+        write: |s| {
+            state::write_flag(
+                matches!(s.run, LoopRun::Playing { .. }) || (s.run == LoopRun::Pending && s.play_requested),
+            )
+        },
+    },
+];
 
 /// The scripted closed loop, in ball coordinates (unit = ball radius, y up).
 const LOOP_CENTRE: DVec2 = DVec2::new(0.25, 0.1);
@@ -394,57 +442,13 @@ impl Scene for Arcball {
         &INFO
     }
 
-    fn read_state(&mut self, state: &HashState, notes: &mut Vec<String>) {
+    fn read_state(&mut self, hash: &HashState, notes: &mut Vec<String>) {
         *self = Self::default();
-        if let Some(v) = state.get("rot") {
-            match parse_rotation_list(v, &Default::default()) {
-                Ok(list) if list.len() == 1 || list.len() == 2 => {
-                    for r in &list {
-                        notes.extend(r.warnings.iter().map(|w| format!("rot: {w}")));
-                    }
-                    let a = math::to_canonical(list[0].quat);
-                    let b = math::to_canonical(list[list.len() - 1].quat);
-                    self.rot = [a, b];
-                }
-                Ok(list) => notes.push(format!(
-                    "rot: one spec (both views) or two joined by ';' (arcball;gltb), got {} (using the default)",
-                    list.len()
-                )),
-                Err(e) => notes.push(format!("rot: {e} (using the default)")),
-            }
-        }
-        self.trace_start = self.rot;
-        self.loop_start = self.rot;
-        match state.get_choice("axis", &["none", "x", "y", "z"]) {
-            None => {}
-            Some(Ok(a)) => self.axis = ["x", "y", "z"].iter().position(|n| *n == a),
-            Some(Err(e)) => notes.push(e.to_string()),
-        }
-        let [run_loop, play] = ["loop", "play"].map(|key| match state.get_bool(key) {
-            None => false,
-            Some(Ok(b)) => b,
-            Some(Err(e)) => {
-                notes.push(e.to_string());
-                false
-            }
-        });
-        if run_loop {
-            self.play_requested = play;
-            self.run = LoopRun::Pending;
-        }
+        state::read(KEYS, self, hash, notes);
     }
 
-    fn write_state(&self, state: &mut HashState) {
-        if self.loop_shown() {
-            state.set("rot", &Self::set_rot_spec(self.loop_start));
-            state.set("loop", "1");
-            if matches!(self.run, LoopRun::Playing { .. }) || (self.run == LoopRun::Pending && self.play_requested) {
-                state.set("play", "1");
-            }
-        } else {
-            state.set("rot", &Self::set_rot_spec(self.rot));
-        }
-        state.set("axis", self.axis.map_or("none", |i| ["x", "y", "z"][i]));
+    fn write_state(&self, hash: &mut HashState) {
+        state::write(KEYS, self, hash);
     }
 
     fn panel(&mut self, ui: &mut Ui, theme: &Theme) {

@@ -4,6 +4,7 @@
 //! Part `concat` composes two axis-angle rotations (through quaternions) and shows that adding
 //! the rotation vectors `θ1 n1 + θ2 n2` does not give the composition.
 
+use super::state::{self, Key};
 use super::{Scene, SceneCx, SceneInfo};
 use crate::math::{self, RodriguesPieces};
 use crate::render::draw::Stroke;
@@ -29,8 +30,59 @@ pub static INFO: SceneInfo = SceneInfo {
               slide's \"v = r_k × r_?\" is garbled: it is n × r_perp, which equals n × r.) Two axis-angle \
               rotations compose into a third, but there is no easy rule for it: adding θ1 n1 + θ2 n2 is \
               wrong; quaternions multiply.",
-    keys: &["part", "rot", "r", "step", "keys", "play"],
+    keys: || state::names(KEYS),
 };
+
+/// The scene's URL keys (spec/rotations.md), each declared once, in the order they are read.
+static KEYS: &[Key<AxisAngle>] = &[
+    Key {
+        name: "part",
+        read: |s, v, _| {
+            let concat = state::choice(v, &["rodrigues", "concat"])? == "concat";
+            state::set(&mut s.part, if concat { Part::Concat } else { Part::Rodrigues })
+        },
+        write: |s| Some(if s.part == Part::Concat { "concat" } else { "rodrigues" }.to_owned()),
+    },
+    Key {
+        name: "rot",
+        read: |s, v, _| {
+            (s.axis, s.theta_deg) = axis_angle_of(v)?;
+            Ok(())
+        },
+        write: |s| (s.part == Part::Rodrigues).then(|| axis_angle_spec(s.axis, s.theta_deg)),
+    },
+    Key {
+        name: "r",
+        read: |s, v, _| state::set(&mut s.r, parse_vector(v)?),
+        write: |s| (s.part == Part::Rodrigues).then(|| format_vec3(s.r)),
+    },
+    Key {
+        name: "step",
+        read: |s, v, _| state::set(&mut s.step, state::usize_in(v, 1..=4)? as u8),
+        write: |s| (s.part == Part::Rodrigues).then(|| s.step.to_string()),
+    },
+    Key {
+        name: "keys",
+        read: |s, v, _| {
+            let pieces: Vec<&str> = v.split(';').filter(|p| !p.trim().is_empty()).collect();
+            let k = pieces.iter().map(|p| axis_angle_of(p)).collect::<Result<Vec<(DVec3, f64)>, String>>()?;
+            match k[..] {
+                [a, b] => state::set(&mut s.keys, [a, b]),
+                _ => Err(format!("need 2 rotations joined by ';', got {}", k.len())),
+            }
+        },
+        write: |s| {
+            (s.part == Part::Concat)
+                .then(|| s.keys.iter().map(|(a, d)| axis_angle_spec(*a, *d)).collect::<Vec<_>>().join(";"))
+        },
+    },
+    // Only Rodrigues' construction plays.
+    Key {
+        name: "play",
+        read: |s, v, _| state::set(&mut s.playing, state::flag(v)? && s.part == Part::Rodrigues),
+        write: |s| state::write_flag(s.part == Part::Rodrigues && s.playing),
+    },
+];
 
 const DEFAULT_AXIS: DVec3 = DVec3::new(0.2, 1.0, 0.1);
 const DEFAULT_THETA_DEG: f64 = 110.0;
@@ -537,69 +589,14 @@ impl Scene for AxisAngle {
         }
     }
 
-    fn read_state(&mut self, state: &HashState, notes: &mut Vec<String>) {
+    fn read_state(&mut self, hash: &HashState, notes: &mut Vec<String>) {
         *self = Self::default();
-        match state.get_choice("part", &["rodrigues", "concat"]) {
-            None => {}
-            Some(Ok(p)) => self.part = if p == "concat" { Part::Concat } else { Part::Rodrigues },
-            Some(Err(e)) => notes.push(e.to_string()),
-        }
-        if let Some(v) = state.get("rot") {
-            match axis_angle_of(v) {
-                Ok((a, d)) => {
-                    self.axis = a;
-                    self.theta_deg = d;
-                }
-                Err(e) => notes.push(format!("rot: {e} (using the default)")),
-            }
-        }
-        if let Some(v) = state.get("r") {
-            match parse_vector(v) {
-                Ok(r) => self.r = r,
-                Err(e) => notes.push(format!("{e} (using the default)")),
-            }
-        }
-        match state.get_usize_in("step", 1..=4) {
-            None => {}
-            Some(Ok(s)) => self.step = s as u8,
-            Some(Err(e)) => notes.push(e.to_string()),
-        }
-        if let Some(v) = state.get("keys") {
-            let pieces: Vec<&str> = v.split(';').filter(|p| !p.trim().is_empty()).collect();
-            let parsed: Result<Vec<(DVec3, f64)>, String> = pieces.iter().map(|p| axis_angle_of(p)).collect();
-            match parsed {
-                Ok(k) if k.len() == 2 => self.keys = [k[0], k[1]],
-                Ok(k) => {
-                    notes.push(format!("keys: need 2 rotations joined by ';', got {} (using the default)", k.len()))
-                }
-                Err(e) => notes.push(format!("keys: {e} (using the default)")),
-            }
-        }
-        match state.get_bool("play") {
-            None => {}
-            Some(Ok(b)) => self.playing = b && self.part == Part::Rodrigues,
-            Some(Err(e)) => notes.push(e.to_string()),
-        }
+        state::read(KEYS, self, hash, notes);
         self.refresh_texts();
     }
 
-    fn write_state(&self, state: &mut HashState) {
-        match self.part {
-            Part::Rodrigues => {
-                state.set("part", "rodrigues");
-                state.set("rot", &axis_angle_spec(self.axis, self.theta_deg));
-                state.set("r", &format_vec3(self.r));
-                state.set("step", &self.step.to_string());
-                if self.playing {
-                    state.set("play", "1");
-                }
-            }
-            Part::Concat => {
-                state.set("part", "concat");
-                let k: Vec<String> = self.keys.iter().map(|(a, d)| axis_angle_spec(*a, *d)).collect();
-                state.set("keys", &k.join(";"));
-            }
-        }
+    fn write_state(&self, hash: &mut HashState) {
+        state::write(KEYS, self, hash);
     }
 
     fn essentials(&mut self, ui: &mut Ui, _theme: &Theme) {

@@ -2,11 +2,12 @@
 //! same point) and interpolating them is not unique either (slide "Interpolation": two paths to
 //! one end orientation).
 
+use super::state::{self, Key};
 use super::{Scene, SceneCx, SceneInfo};
 use crate::math::{self, EulerSeq};
 use crate::render::draw::Stroke;
 use crate::spec::hash::HashState;
-use crate::spec::rotation::{format_euler_spec, parse_rotation};
+use crate::spec::rotation::{format_euler_spec, format_number, parse_rotation};
 use crate::ui::viewport::split_rect;
 use crate::ui::widgets::fmt_num;
 use crate::ui::widgets::slider;
@@ -23,8 +24,57 @@ pub static INFO: SceneInfo = SceneInfo {
               yet they are different rotations. Right part: (0,0,0)→(180,0,0) and \
               (0,0,0)→(0,180,180) in xyz end at the same orientation by different paths, because \
               interpolating each angle on its own is not interpolating the rotation.",
-    keys: &["part", "seq", "keys", "t", "play"],
+    keys: || state::names(KEYS),
 };
+
+/// The scene's URL keys (spec/rotations.md), each declared once, in the order they are read.
+static KEYS: &[Key<Euler>] = &[
+    // The part picks the lecture's sequence and keys, so it is read first.
+    Key {
+        name: "part",
+        read: |s, v, _| {
+            *s = Euler::for_part(if state::choice(v, &["same", "paths"])? == "paths" {
+                Part::Paths
+            } else {
+                Part::Same
+            });
+            Ok(())
+        },
+        write: |s| Some(if s.part == Part::Same { "same" } else { "paths" }.to_owned()),
+    },
+    Key {
+        name: "seq",
+        read: |s, v, _| state::set(&mut s.seq, state::seq(v)?),
+        write: |s| Some(s.seq.name().to_owned()),
+    },
+    Key {
+        name: "keys",
+        read: |s, v, w| {
+            // Keys must be Euler triples in this scene's sequence: the point is the angles.
+            let list = state::rotation_list(v, w)?;
+            let angles: Option<Vec<[f64; 3]>> = list
+                .iter()
+                .map(|r| r.euler().filter(|(q, _)| *q == s.seq).map(|(_, a)| math::to_degrees3(a)))
+                .collect();
+            match angles {
+                Some(a) if a.len() == s.needed_keys() => state::set(&mut s.keys, a),
+                _ => Err(format!("need {} euler:{}:… specs for this part", s.needed_keys(), s.seq.name())),
+            }
+        },
+        write: |s| Some(s.keys.iter().map(|k| format_euler_spec(s.seq, *k)).collect::<Vec<_>>().join(";")),
+    },
+    Key {
+        name: "t",
+        read: |s, v, _| state::set(&mut s.t, state::f64_in(v, 0.0..=1.0)?),
+        write: |s| (s.part == Part::Paths).then(|| format_number(s.t)),
+    },
+    // Only the interpolation part plays.
+    Key {
+        name: "play",
+        read: |s, v, _| state::set(&mut s.playing, state::flag(v)? && s.part == Part::Paths),
+        write: |s| state::write_flag(s.part == Part::Paths && s.playing),
+    },
+];
 
 /// Which half of the lecture's point is shown.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -165,61 +215,13 @@ impl Scene for Euler {
         }
     }
 
-    fn read_state(&mut self, state: &HashState, notes: &mut Vec<String>) {
-        let part = match state.get_choice("part", &["same", "paths"]) {
-            Some(Ok("paths")) => Part::Paths,
-            Some(Err(e)) => {
-                notes.push(e.to_string());
-                Part::Same
-            }
-            _ => Part::Same,
-        };
-        *self = Self::for_part(part);
-        match state.get_euler_seq("seq") {
-            None => {}
-            Some(Ok(seq)) => self.seq = seq,
-            Some(Err(e)) => notes.push(e.to_string()),
-        }
-        match state.get_rotations("keys") {
-            None => {}
-            Some(Ok(list)) => {
-                // Keys must be Euler triples in this scene's sequence: the point is the angles.
-                let angles: Option<Vec<[f64; 3]>> = list
-                    .iter()
-                    .map(|r| r.euler().filter(|(s, _)| *s == self.seq).map(|(_, a)| math::to_degrees3(a)))
-                    .collect();
-                match angles {
-                    Some(a) if a.len() == self.needed_keys() => self.keys = a,
-                    _ => notes.push(format!(
-                        "keys: need {} euler:{}:… specs for this part (using the lecture's)",
-                        self.needed_keys(),
-                        self.seq.name()
-                    )),
-                }
-            }
-            Some(Err(e)) => notes.push(format!("keys: {e}")),
-        }
-        match state.get_f64_in("t", 0.0..=1.0) {
-            None => {}
-            Some(Ok(t)) => self.t = t,
-            Some(Err(e)) => notes.push(e.to_string()),
-        }
-        if let Some(Ok(true)) = state.get_bool("play") {
-            self.playing = self.part == Part::Paths;
-        }
+    fn read_state(&mut self, hash: &HashState, notes: &mut Vec<String>) {
+        *self = Self::for_part(Part::Same);
+        state::read(KEYS, self, hash, notes);
     }
 
-    fn write_state(&self, state: &mut HashState) {
-        state.set("part", if self.part == Part::Same { "same" } else { "paths" });
-        state.set("seq", self.seq.name());
-        let keys: Vec<String> = self.keys.iter().map(|k| format_euler_spec(self.seq, *k)).collect();
-        state.set("keys", &keys.join(";"));
-        if self.part == Part::Paths {
-            state.set_f64("t", self.t);
-            if self.playing {
-                state.set("play", "1");
-            }
-        }
+    fn write_state(&self, hash: &mut HashState) {
+        state::write(KEYS, self, hash);
     }
 
     /// Presenter steps: the same image of +x, then the two interpolation paths.

@@ -2,6 +2,7 @@
 //! "Euler Angles", "Gimbal Lock", "A Gimbal"). Drag a ring to turn it; as the middle angle
 //! nears its singular value the outer and inner axes align and one way of turning is lost.
 
+use super::state::{self, Key};
 use super::{Scene, SceneCx, SceneInfo};
 use crate::math::{self, EulerSeq};
 use crate::render::{Color, DrawData, draw::Stroke};
@@ -23,8 +24,46 @@ pub static INFO: SceneInfo = SceneInfo {
               reaches its singular value (90° for Tait–Bryan orders, 0° or 180° for proper Euler \
               orders) the outer and inner axes line up, and turning either ring does the same \
               thing: one degree of freedom is lost. Drag a ring to turn it.",
-    keys: &["rot", "seq", "demo", "play"],
+    keys: || state::names(KEYS),
 };
+
+/// The scene's URL keys (spec/rotations.md), each declared once, in the order they are read.
+static KEYS: &[Key<Gimbal>] = &[
+    Key {
+        name: "seq",
+        read: |s, v, _| state::set(&mut s.seq, state::seq(v)?),
+        write: |s| Some(s.seq.name().to_owned()),
+    },
+    Key {
+        name: "rot",
+        read: |s, v, w| {
+            let r = state::parsed_rotation(v, w)?;
+            // Angles typed in this very sequence are kept as given (30, 90, 10 stays so, at
+            // lock); any other form is converted.
+            match r.euler() {
+                Some((seq, angles)) if seq == s.seq => {
+                    for (i, a) in angles.iter().enumerate() {
+                        s.set_angle(i, a.to_degrees());
+                    }
+                }
+                _ => s.angles_deg = math::euler_from_quat_deg(s.seq, r.quat).angles,
+            }
+            Ok(())
+        },
+        write: |s| Some(format_euler_spec(s.seq, s.angles_deg)),
+    },
+    Key {
+        name: "demo",
+        read: |s, v, _| state::set(&mut s.demo, state::flag(v)?),
+        write: |s| state::write_flag(s.demo),
+    },
+    // Only the lock demonstration plays.
+    Key {
+        name: "play",
+        read: |s, v, _| state::set(&mut s.playing, state::flag(v)? && s.demo),
+        write: |s| state::write_flag(s.playing),
+    },
+];
 
 /// Ring centre-line radii, outer to inner (world units).
 const RADII: [f64; 3] = [1.6, 1.33, 1.06];
@@ -274,48 +313,13 @@ impl Scene for Gimbal {
         &INFO
     }
 
-    fn read_state(&mut self, state: &HashState, notes: &mut Vec<String>) {
+    fn read_state(&mut self, hash: &HashState, notes: &mut Vec<String>) {
         *self = Self::default();
-        match state.get_euler_seq("seq") {
-            None => {}
-            Some(Ok(seq)) => self.seq = seq,
-            Some(Err(e)) => notes.push(format!("{e} (using {DEFAULT_SEQ})")),
-        }
-        if state.get("rot").is_some() {
-            // Angles typed in this very sequence are kept as given (30, 90, 10 stays so, at
-            // lock); any other form is converted.
-            match state.get_rotation("rot") {
-                Some(Ok(r)) => match r.euler() {
-                    Some((seq, angles)) if seq == self.seq => {
-                        for (i, a) in angles.iter().enumerate() {
-                            self.set_angle(i, a.to_degrees());
-                        }
-                    }
-                    _ => self.angles_deg = math::euler_from_quat_deg(self.seq, r.quat).angles,
-                },
-                Some(Err(e)) => notes.push(format!("rot: {e} (using the default)")),
-                None => {}
-            }
-        }
-        match state.get_bool("demo") {
-            Some(Ok(b)) => self.demo = b,
-            Some(Err(e)) => notes.push(e.to_string()),
-            None => {}
-        }
-        if let Some(Ok(true)) = state.get_bool("play") {
-            self.playing = self.demo;
-        }
+        state::read(KEYS, self, hash, notes);
     }
 
-    fn write_state(&self, state: &mut HashState) {
-        state.set("seq", self.seq.name());
-        state.set("rot", &format_euler_spec(self.seq, self.angles_deg));
-        if self.demo {
-            state.set("demo", "1");
-        }
-        if self.playing {
-            state.set("play", "1");
-        }
+    fn write_state(&self, hash: &mut HashState) {
+        state::write(KEYS, self, hash);
     }
 
     /// Presenter steps: free → middle 60° → 85° → lock → the lock demonstration.

@@ -8,12 +8,13 @@
 //! `act` multiplies by it in step 5), `t` and `play` (the animation), `proj`, `pole`, `fibres`
 //! (0–24), `shells`, `act` (`none|left|right`).
 
-use super::{Scene, SceneCx, SceneInfo, read_rotation};
+use super::state::{self, Key};
+use super::{Scene, SceneCx, SceneInfo};
 use crate::math::{self, S3Projection, S3Side};
 use crate::render::draw::Stroke;
 use crate::render::{Camera, DrawData};
 use crate::spec::hash::HashState;
-use crate::spec::rotation::{format_quat_spec, parse_rotation};
+use crate::spec::rotation::{format_number, format_quat_spec, parse_rotation};
 use crate::ui::s3::{FibreCache, Labels, S3Picture};
 use crate::ui::viewport::{Orbit, split_rect};
 use crate::ui::widgets::fmt_num;
@@ -34,8 +35,66 @@ pub static INFO: SceneInfo = SceneInfo {
               dimension down, the shells, Hopf fibres (every circle a great circle of S³), the \
               double cover (a 720° turn goes once round a great circle, through −q at 360°), and \
               multiplication by a unit quaternion as a rotation of S³ itself.",
-    keys: &["step", "rot", "t", "play", "proj", "pole", "fibres", "shells", "act"],
+    keys: || state::names(KEYS),
 };
+
+/// The scene's URL keys (spec/rotations.md), each declared once, in the order they are read.
+static KEYS: &[Key<Hypersphere>] = &[
+    Key {
+        name: "step",
+        read: |s, v, _| state::set(&mut s.step, state::usize_in(v, 1..=usize::from(STEPS))? as u8),
+        write: |s| Some(s.step.to_string()),
+    },
+    Key {
+        name: "rot",
+        read: |s, v, w| {
+            s.set_rot(state::rotation(v, w)?);
+            Ok(())
+        },
+        write: |s| Some(format_quat_spec(s.rot)),
+    },
+    Key {
+        name: "t",
+        read: |s, v, _| state::set(&mut s.t, state::f64_in(v, 0.0..=1.0)?),
+        write: |s| Some(format_number(s.t)),
+    },
+    Key {
+        name: "proj",
+        read: |s, v, _| {
+            let ortho = state::choice(v, &["stereo", "ortho"])? == "ortho";
+            state::set(&mut s.proj, if ortho { S3Projection::Ortho } else { S3Projection::Stereo })
+        },
+        write: |s| Some(if s.proj == S3Projection::Ortho { "ortho" } else { "stereo" }.to_owned()),
+    },
+    Key {
+        name: "pole",
+        read: |s, v, w| state::set(&mut s.pole, state::rotation(v, w)?),
+        write: |s| (s.pole.dot(DQuat::IDENTITY).abs() < 1.0 - 1e-12).then(|| format_quat_spec(s.pole)),
+    },
+    Key {
+        name: "fibres",
+        read: |s, v, _| state::set(&mut s.fibres, state::usize_in(v, 0..=MAX_FIBRES)?),
+        write: |s| Some(s.fibres.to_string()),
+    },
+    Key {
+        name: "shells",
+        read: |s, v, _| state::set(&mut s.shells, state::flag(v)?),
+        write: |s| Some(if s.shells { "1" } else { "0" }.to_owned()),
+    },
+    Key {
+        name: "act",
+        read: |s, v, _| {
+            let a = state::choice(v, &["none", "left", "right"])?;
+            state::set(&mut s.act, Act::ALL.into_iter().find(|x| x.name() == a).unwrap_or(Act::None))
+        },
+        write: |s| (s.act != Act::None).then(|| s.act.name().to_owned()),
+    },
+    Key {
+        name: "play",
+        read: |s, v, _| state::set(&mut s.playing, state::flag(v)?),
+        write: |s| state::write_flag(s.playing),
+    },
+];
 
 const STEPS: u8 = 6;
 const DEFAULT_STEP: u8 = 2;
@@ -739,63 +798,15 @@ impl Scene for Hypersphere {
         &INFO
     }
 
-    fn read_state(&mut self, state: &HashState, notes: &mut Vec<String>) {
+    fn read_state(&mut self, hash: &HashState, notes: &mut Vec<String>) {
         *self = Self::default();
-        match state.get_usize_in("step", 1..=usize::from(STEPS)) {
-            None => {}
-            Some(Ok(s)) => self.step = s as u8,
-            Some(Err(e)) => notes.push(e.to_string()),
-        }
-        let rot = read_rotation(state, "rot", default_rot(), notes);
-        self.set_rot(rot);
-        self.pole = read_rotation(state, "pole", DQuat::IDENTITY, notes);
+        state::read(KEYS, self, hash, notes);
         self.pole_text = format_quat_spec(self.pole);
-        match state.get_f64_in("t", 0.0..=1.0) {
-            None => {}
-            Some(Ok(t)) => self.t = t,
-            Some(Err(e)) => notes.push(e.to_string()),
-        }
-        match state.get_choice("proj", &["stereo", "ortho"]) {
-            None => {}
-            Some(Ok(p)) => self.proj = if p == "ortho" { S3Projection::Ortho } else { S3Projection::Stereo },
-            Some(Err(e)) => notes.push(e.to_string()),
-        }
         self.ortho = if self.proj == S3Projection::Ortho { 1.0 } else { 0.0 };
-        match state.get_usize_in("fibres", 0..=MAX_FIBRES) {
-            None => {}
-            Some(Ok(n)) => self.fibres = n,
-            Some(Err(e)) => notes.push(e.to_string()),
-        }
-        match state.get_choice("act", &["none", "left", "right"]) {
-            None => {}
-            Some(Ok(a)) => self.act = Act::ALL.into_iter().find(|x| x.name() == a).unwrap_or(Act::None),
-            Some(Err(e)) => notes.push(e.to_string()),
-        }
-        for (key, slot) in [("shells", &mut self.shells), ("play", &mut self.playing)] {
-            match state.get_bool(key) {
-                None => {}
-                Some(Ok(b)) => *slot = b,
-                Some(Err(e)) => notes.push(e.to_string()),
-            }
-        }
     }
 
-    fn write_state(&self, state: &mut HashState) {
-        state.set("step", &self.step.to_string());
-        state.set("rot", &format_quat_spec(self.rot));
-        state.set_f64("t", self.t);
-        state.set("proj", if self.proj == S3Projection::Ortho { "ortho" } else { "stereo" });
-        if self.pole.dot(DQuat::IDENTITY).abs() < 1.0 - 1e-12 {
-            state.set("pole", &format_quat_spec(self.pole));
-        }
-        state.set("fibres", &self.fibres.to_string());
-        state.set_bool("shells", self.shells);
-        if self.act != Act::None {
-            state.set("act", self.act.name());
-        }
-        if self.playing {
-            state.set("play", "1");
-        }
+    fn write_state(&self, hash: &mut HashState) {
+        state::write(KEYS, self, hash);
     }
 
     fn step(&mut self, delta: i32) -> bool {

@@ -5,7 +5,8 @@
 //! `‖RᵀR − I‖` and `det R`), four repairs of the same drifted matrix that disagree, and the
 //! element-wise lerp between two rotation matrices.
 
-use super::{Scene, SceneCx, SceneInfo, read_rotation};
+use super::state::{self, Key};
+use super::{Scene, SceneCx, SceneInfo};
 use crate::math::{self, DriftSample, OrthoMethod};
 use crate::render::draw::Stroke;
 use crate::render::mesh::MeshId;
@@ -35,8 +36,83 @@ pub static INFO: SceneInfo = SceneInfo {
               Gram–Schmidt (columns or rows), polar decomposition and a trip through a quaternion each \
               repair the matrix, into different rotations. Lerping two rotation matrices entry by entry \
               gives a matrix that is no rotation either.",
-    keys: &["part", "axis", "rate", "dt", "spf", "steps", "play", "fix", "from", "to", "t"],
+    keys: || state::names(KEYS),
 };
+
+/// The scene's URL keys (spec/rotations.md), each declared once, in the order they are read.
+static KEYS: &[Key<MatrixDrift>] = &[
+    Key {
+        name: "part",
+        read: |s, v, _| state::set(&mut s.part, Part::from_name(state::choice(v, &Part::NAMES)?)),
+        write: |s| Some(s.part.name().to_owned()),
+    },
+    Key {
+        name: "axis",
+        read: |s, v, _| state::set(&mut s.axis, parse_vec3(v, "axis").map_err(|e| e.to_string())?),
+        write: |s| s.drifting().then(|| format_vec3(s.axis)),
+    },
+    Key {
+        name: "rate",
+        read: |s, v, _| state::set(&mut s.rate_deg, state::f64_in(v, RATE_RANGE)?),
+        write: |s| s.drifting().then(|| format_number(s.rate_deg)),
+    },
+    Key {
+        name: "dt",
+        read: |s, v, _| state::set(&mut s.dt, state::f64_in(v, DT_RANGE)?),
+        write: |s| s.drifting().then(|| format_number(s.dt)),
+    },
+    Key {
+        name: "spf",
+        read: |s, v, _| state::set(&mut s.spf, state::usize_in(v, 1..=SPF_MAX)?),
+        write: |s| s.drifting().then(|| s.spf.to_string()),
+    },
+    Key {
+        name: "steps",
+        read: |s, v, _| state::set(&mut s.steps, state::usize_in(v, 0..=STEPS_MAX)?),
+        write: |s| s.drifting().then(|| s.steps.to_string()),
+    },
+    Key {
+        name: "fix",
+        read: |s, v, _| {
+            let mut fix = [false; 4];
+            if v != "none" {
+                for name in v.split(',') {
+                    let i = ortho_method_from_name(name.trim())
+                        .and_then(|m| METHODS.iter().position(|x| *x == m))
+                        .ok_or("expected none or a comma list of gram-schmidt, gram-schmidt-rows, polar, quaternion")?;
+                    fix[i] = true;
+                }
+            }
+            state::set(&mut s.fix, fix)
+        },
+        write: |s| {
+            let names: Vec<&str> =
+                METHODS.iter().zip(s.fix).filter(|(_, on)| *on).map(|(m, _)| ortho_method_name(*m)).collect();
+            (s.part == Part::Repair).then(|| if names.is_empty() { "none".to_owned() } else { names.join(",") })
+        },
+    },
+    // The integration plays; a lerp does not.
+    Key {
+        name: "play",
+        read: |s, v, _| state::set(&mut s.playing, state::flag(v)? && s.part != Part::Lerp),
+        write: |s| state::write_flag(s.drifting() && s.playing),
+    },
+    Key {
+        name: "from",
+        read: |s, v, w| state::set(&mut s.from, math::to_canonical(state::rotation(v, w)?)),
+        write: |s| (s.part == Part::Lerp).then(|| format_quat_spec(s.from)),
+    },
+    Key {
+        name: "to",
+        read: |s, v, w| state::set(&mut s.to, math::to_canonical(state::rotation(v, w)?)),
+        write: |s| (s.part == Part::Lerp).then(|| format_quat_spec(s.to)),
+    },
+    Key {
+        name: "t",
+        read: |s, v, _| state::set(&mut s.t, state::f64_in(v, 0.0..=1.0)?),
+        write: |s| (s.part == Part::Lerp).then(|| format_number(s.t)),
+    },
+];
 
 /// Which of the slide's three points is shown.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -805,6 +881,11 @@ fn format_vec3(v: DVec3) -> String {
 }
 
 impl MatrixDrift {
+    /// Whether the part integrates (drift, and the repairs of the drifted matrix).
+    fn drifting(&self) -> bool {
+        self.part != Part::Lerp
+    }
+
     /// Play / Pause, one Step and Reset of the integration.
     fn play_row(&mut self, ui: &mut Ui) {
         ui.horizontal(|ui| {
@@ -874,72 +955,11 @@ impl Scene for MatrixDrift {
         true
     }
 
-    fn read_state(&mut self, state: &HashState, notes: &mut Vec<String>) {
+    fn read_state(&mut self, hash: &HashState, notes: &mut Vec<String>) {
         *self = Self::default();
-        match state.get_choice("part", &Part::NAMES) {
-            None => {}
-            Some(Ok(p)) => self.part = Part::from_name(p),
-            Some(Err(e)) => notes.push(e.to_string()),
-        }
-        if let Some(v) = state.get("axis") {
-            match parse_vec3(v, "axis") {
-                Ok(a) => self.axis = a,
-                Err(e) => notes.push(format!("{e} (using the default)")),
-            }
-        }
-        match state.get_f64_in("rate", RATE_RANGE) {
-            None => {}
-            Some(Ok(r)) => self.rate_deg = r,
-            Some(Err(e)) => notes.push(e.to_string()),
-        }
-        match state.get_f64_in("dt", DT_RANGE) {
-            None => {}
-            Some(Ok(d)) => self.dt = d,
-            Some(Err(e)) => notes.push(e.to_string()),
-        }
-        match state.get_usize_in("spf", 1..=SPF_MAX) {
-            None => {}
-            Some(Ok(n)) => self.spf = n,
-            Some(Err(e)) => notes.push(e.to_string()),
-        }
-        match state.get_usize_in("steps", 0..=STEPS_MAX) {
-            None => {}
-            Some(Ok(n)) => self.steps = n,
-            Some(Err(e)) => notes.push(e.to_string()),
-        }
-        if let Some(v) = state.get("fix") {
-            let mut fix = [false; 4];
-            let mut ok = true;
-            if v != "none" {
-                for name in v.split(',') {
-                    match ortho_method_from_name(name.trim()).and_then(|m| METHODS.iter().position(|x| *x == m)) {
-                        Some(i) => fix[i] = true,
-                        None => ok = false,
-                    }
-                }
-            }
-            if ok {
-                self.fix = fix;
-            } else {
-                notes.push(format!(
-                    "fix={v}: expected none or a comma list of gram-schmidt, gram-schmidt-rows, polar, quaternion"
-                ));
-            }
-        }
-        self.from = math::to_canonical(read_rotation(state, "from", default_from(), notes));
-        self.to = math::to_canonical(read_rotation(state, "to", default_to(), notes));
+        state::read(KEYS, self, hash, notes);
         self.from_text = format_quat_spec(self.from);
         self.to_text = format_quat_spec(self.to);
-        match state.get_f64_in("t", 0.0..=1.0) {
-            None => {}
-            Some(Ok(t)) => self.t = t,
-            Some(Err(e)) => notes.push(e.to_string()),
-        }
-        match state.get_bool("play") {
-            None => {}
-            Some(Ok(b)) => self.playing = b && self.part != Part::Lerp,
-            Some(Err(e)) => notes.push(e.to_string()),
-        }
         let asked = self.steps;
         let playing = self.playing;
         self.sync();
@@ -952,35 +972,8 @@ impl Scene for MatrixDrift {
         self.jump_text = self.steps.to_string();
     }
 
-    fn write_state(&self, state: &mut HashState) {
-        state.set("part", self.part.name());
-        match self.part {
-            Part::Drift | Part::Repair => {
-                state.set("axis", &format_vec3(self.axis));
-                state.set_f64("rate", self.rate_deg);
-                state.set_f64("dt", self.dt);
-                state.set("spf", &self.spf.to_string());
-                state.set("steps", &self.steps.to_string());
-                if self.part == Part::Repair {
-                    let names: Vec<&str> = METHODS
-                        .iter()
-                        .zip(self.fix)
-                        .filter(|(_, on)| *on)
-                        .map(|(m, _)| ortho_method_name(*m))
-                        .collect();
-                    let fix = if names.is_empty() { "none".to_owned() } else { names.join(",") };
-                    state.set("fix", &fix);
-                }
-                if self.playing {
-                    state.set("play", "1");
-                }
-            }
-            Part::Lerp => {
-                state.set("from", &format_quat_spec(self.from));
-                state.set("to", &format_quat_spec(self.to));
-                state.set_f64("t", self.t);
-            }
-        }
+    fn write_state(&self, hash: &mut HashState) {
+        state::write(KEYS, self, hash);
     }
 
     fn panel(&mut self, ui: &mut Ui, theme: &Theme) {

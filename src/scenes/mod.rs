@@ -1,10 +1,27 @@
-//! Scenes, one file each, listed in lecture order by [`registry`]. A scene owns its state
+//! Scenes, one file each, listed in lecture order by [`REGISTRY`]. A scene owns its state
 //! (read from and written to the URL hash), its side panel and its 3-D view.
+//!
+//! Adding a scene is one file plus one registry line:
+//! 1. `src/scenes/NAME.rs` with `pub static INFO: SceneInfo` (URL name, title, slides, caption,
+//!    `keys: || state::names(KEYS)`) and a `static KEYS: &[state::Key<YourScene>]` table that
+//!    declares each URL key once: its name, how its value is read (with the shared readers in
+//!    [`state`]: rotations, numbers in a range, flags, choices, sequences, methods) and how it is
+//!    written (`None` leaves it out). `read_state` is `*self = Self::default()` and
+//!    [`state::read`]; `write_state` is [`state::write`]. Bad values are then reported the same
+//!    way in every scene, and the tests check every key of every table.
+//! 2. `impl Scene` for it: the panel (shared widgets from `ui::widgets`: sliders that are safe on
+//!    touch, `t_and_play`, rotation readouts; plots and views from `ui`), the view (`ui::View`:
+//!    draw data, labels through the label placer), and where the scene has them its steps,
+//!    caption per part, essentials for embeds and `describe` for screen readers.
+//! 3. One line in [`REGISTRY`] (and a `pub mod` line above it), in lecture order; the scene name
+//!    goes into `spec/rotations.md`'s list (tied to the registry by a test). Math it needs lives
+//!    in `crate::math`, with its tests there; the scene file keeps only its lesson.
 
 use crate::render::Camera;
 use crate::spec::hash::HashState;
 use crate::ui::{Theme, viewport::Orbit};
 
+pub mod state;
 #[cfg(test)]
 pub mod testing;
 
@@ -41,8 +58,8 @@ pub struct SceneInfo {
     pub slides: &'static str,
     /// One short paragraph shown under the view.
     pub caption: &'static str,
-    /// The URL keys it reads besides the common ones.
-    pub keys: &'static [&'static str],
+    /// The URL keys it reads besides the common ones (from its key table, [`state::Key`]).
+    pub keys: fn() -> Vec<&'static str>,
 }
 
 pub trait Scene {

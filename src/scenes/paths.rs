@@ -4,12 +4,13 @@
 //! right panel cubic (squad vs a Catmull–Rom spline through the Euler angles).
 
 use super::squad::piecewise_slerp;
+use super::state::{self, Key};
 use super::{Scene, SceneCx, SceneInfo};
 use crate::math::{self, EulerSeq, SquadSpline};
 use crate::render::draw::Stroke;
 use crate::render::{Color, DrawData};
 use crate::spec::hash::HashState;
-use crate::spec::rotation::format_euler_spec;
+use crate::spec::rotation::{format_euler_spec, format_number};
 use crate::ui::viewport::split_rect;
 use crate::ui::widgets::fmt_num;
 use crate::ui::{Theme, View};
@@ -27,8 +28,54 @@ pub static INFO: SceneInfo = SceneInfo {
               to key); right: cubic (squad vs a Catmull–Rom spline through the angles). Both \
               pass through R at the three keys (orange rings) but take different routes between \
               them; the dots mark t.",
-    keys: &["keys", "seq", "t", "play"],
+    keys: || state::names(KEYS),
 };
+
+/// The scene's URL keys (spec/rotations.md), each declared once, in the order they are read.
+static KEYS: &[Key<Paths>] = &[
+    Key {
+        name: "seq",
+        read: |s, v, _| state::set(&mut s.seq, state::seq(v)?),
+        write: |s| Some(s.seq.name().to_owned()),
+    },
+    Key {
+        name: "keys",
+        read: |s, v, w| {
+            let list = state::rotation_list(v, w)?;
+            let euler: Option<Vec<(EulerSeq, [f64; 3])>> = list.iter().map(|r| r.euler()).collect();
+            // Without `seq`, the keys' own (common) sequence is taken.
+            let seq = if w.hash.get("seq").is_some() {
+                Some(s.seq)
+            } else {
+                euler.as_ref().and_then(|e| e.first()).map(|e| e.0)
+            };
+            match (euler, seq) {
+                (Some(e), Some(seq)) if e.len() == 3 && e.iter().all(|(q, _)| *q == seq) => {
+                    s.seq = seq;
+                    for (slot, (_, a)) in s.keys.iter_mut().zip(e) {
+                        *slot = math::to_degrees3(a);
+                    }
+                    Ok(())
+                }
+                _ => Err(format!(
+                    "need 3 euler:{}:a,b,c specs (one sequence for all, so both interpolations are defined)",
+                    s.seq.name()
+                )),
+            }
+        },
+        write: |s| Some(s.keys.iter().map(|k| format_euler_spec(s.seq, *k)).collect::<Vec<_>>().join(";")),
+    },
+    Key {
+        name: "t",
+        read: |s, v, _| state::set(&mut s.t, state::f64_in(v, 0.0..=1.0)?),
+        write: |s| Some(format_number(s.t)),
+    },
+    Key {
+        name: "play",
+        read: |s, v, _| state::set(&mut s.playing, state::flag(v)?),
+        write: |s| state::write_flag(s.playing),
+    },
+];
 
 const DEFAULT_SEQ: &str = "xyz";
 /// Degrees: every angle changes a lot between keys, so the two interpolations part ways.
@@ -179,61 +226,13 @@ impl Scene for Paths {
         &INFO
     }
 
-    fn read_state(&mut self, state: &HashState, notes: &mut Vec<String>) {
+    fn read_state(&mut self, hash: &HashState, notes: &mut Vec<String>) {
         *self = Self::default();
-        let seq_given = match state.get_euler_seq("seq") {
-            Some(Ok(s)) => {
-                self.seq = s;
-                true
-            }
-            Some(Err(e)) => {
-                notes.push(e.to_string());
-                false
-            }
-            None => false,
-        };
-        match state.get_rotations("keys") {
-            Some(Ok(list)) => {
-                let euler: Option<Vec<(EulerSeq, [f64; 3])>> = list.iter().map(|r| r.euler()).collect();
-                // Without `seq`, the keys' own (common) sequence is taken.
-                let seq = if seq_given { Some(self.seq) } else { euler.as_ref().and_then(|e| e.first()).map(|e| e.0) };
-                match (euler, seq) {
-                    (Some(e), Some(seq)) if e.len() == 3 && e.iter().all(|(s, _)| *s == seq) => {
-                        self.seq = seq;
-                        for (slot, (_, a)) in self.keys.iter_mut().zip(e) {
-                            *slot = math::to_degrees3(a);
-                        }
-                    }
-                    _ => notes.push(format!(
-                        "keys: need 3 euler:{}:a,b,c specs (one sequence for all, so both interpolations \
-                         are defined); using the defaults",
-                        self.seq.name()
-                    )),
-                }
-            }
-            Some(Err(e)) => notes.push(format!("keys: {e} (using the defaults)")),
-            None => {}
-        }
-        match state.get_f64_in("t", 0.0..=1.0) {
-            Some(Ok(t)) => self.t = t,
-            Some(Err(e)) => notes.push(e.to_string()),
-            None => {}
-        }
-        match state.get_bool("play") {
-            Some(Ok(b)) => self.playing = b,
-            Some(Err(e)) => notes.push(e.to_string()),
-            None => {}
-        }
+        state::read(KEYS, self, hash, notes);
     }
 
-    fn write_state(&self, state: &mut HashState) {
-        let keys: Vec<String> = self.keys.iter().map(|k| format_euler_spec(self.seq, *k)).collect();
-        state.set("keys", &keys.join(";"));
-        state.set("seq", self.seq.name());
-        state.set_f64("t", self.t);
-        if self.playing {
-            state.set("play", "1");
-        }
+    fn write_state(&self, hash: &mut HashState) {
+        state::write(KEYS, self, hash);
     }
 
     fn panel(&mut self, ui: &mut Ui, theme: &Theme) {

@@ -8,6 +8,7 @@
 //! `part` (what the card under the views explains: `product`, `matrix` or `angle`). A `wxyz:` or
 //! `xyzw:` key keeps its sign (so `−q` can be typed); other forms give the canonical sign.
 
+use super::state::{self, Key};
 use super::{Scene, SceneCx, SceneInfo};
 use crate::math::{self, HalfAngle, ProductTerms, half_angle_from_quat as half_angle};
 use crate::render::Color;
@@ -33,8 +34,57 @@ pub static INFO: SceneInfo = SceneInfo {
               then q2 is q2 * q1 here (column vectors, v' = q v q*); the slide writes q1 * q2. For \
               the slide's Ry(π) then Rz(π) the two orders give (0, (−1, 0, 0)) and (0, (1, 0, 0)): \
               q and −q, both 180° about x.",
-    keys: &["from", "to", "keys", "preset", "part"],
+    keys: || state::names(KEYS),
 };
+
+/// The scene's URL keys (spec/rotations.md), each declared once, in the order they are read.
+static KEYS: &[Key<Quaternion>] = &[
+    // A preset sets both keys; `keys`, `from` and `to` then override them.
+    Key {
+        name: "preset",
+        read: |s, v, _| match Preset::from_name(v) {
+            Some(p) => {
+                s.apply_preset(p);
+                Ok(())
+            }
+            None => Err(format!("expected one of {}", Preset::ALL.map(Preset::name).join(", "))),
+        },
+        write: |s| s.current_preset().map(|p| p.name().to_owned()),
+    },
+    Key {
+        name: "keys",
+        read: |s, v, w| match &state::rotation_list(v, w)?[..] {
+            [a, b] => {
+                (s.q1, s.typed_norm1) = signed_quat(a);
+                s.q2 = signed_quat(b).0;
+                Ok(())
+            }
+            list => Err(format!("need 2 specs (q1;q2), got {}", list.len())),
+        },
+        write: |_| None,
+    },
+    Key {
+        name: "from",
+        read: |s, v, w| {
+            (s.q1, s.typed_norm1) = signed_quat(&state::parsed_rotation(v, w)?);
+            Ok(())
+        },
+        write: |s| Some(format_signed(s.q1)),
+    },
+    Key {
+        name: "to",
+        read: |s, v, w| state::set(&mut s.q2, signed_quat(&state::parsed_rotation(v, w)?).0),
+        write: |s| Some(format_signed(s.q2)),
+    },
+    Key {
+        name: "part",
+        read: |s, v, _| {
+            let p = state::choice(v, &["product", "matrix", "angle"])?;
+            state::set(&mut s.part, Part::ALL.into_iter().find(|x| x.name() == p).unwrap_or(Part::Product))
+        },
+        write: |s| Some(s.part.name().to_owned()),
+    },
+];
 
 /// What the card under the views explains.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -598,63 +648,18 @@ impl Scene for Quaternion {
         &INFO
     }
 
-    fn read_state(&mut self, state: &HashState, notes: &mut Vec<String>) {
+    fn read_state(&mut self, hash: &HashState, notes: &mut Vec<String>) {
         *self = Self::default();
-        if let Some(v) = state.get("preset") {
-            match Preset::from_name(v) {
-                Some(p) => self.apply_preset(p),
-                None => notes.push(format!(
-                    "preset={v}: expected one of {} (using {})",
-                    Preset::ALL.map(Preset::name).join(", "),
-                    DEFAULT_PRESET.name()
-                )),
-            }
-        }
-        let (mut q1, mut q2, mut norm1) = (self.q1, self.q2, 1.0);
-        match state.get_rotations("keys") {
-            None => {}
-            Some(Ok(list)) if list.len() == 2 => {
-                (q1, norm1) = signed_quat(&list[0]);
-                q2 = signed_quat(&list[1]).0;
-                for (i, r) in list.iter().enumerate() {
-                    notes.extend(r.warnings.iter().map(|w| format!("keys ({}): {w}", i + 1)));
-                }
-            }
-            Some(Ok(list)) => notes.push(format!("keys: need 2 specs (q1;q2), got {} (using the default)", list.len())),
-            Some(Err(e)) => notes.push(format!("keys: {e} (using the default)")),
-        }
-        for (key, slot, norm) in [("from", &mut q1, Some(&mut norm1)), ("to", &mut q2, None)] {
-            match state.get_rotation(key) {
-                None => {}
-                Some(Ok(r)) => {
-                    notes.extend(r.warnings.iter().map(|w| format!("{key}: {w}")));
-                    let (q, n) = signed_quat(&r);
-                    *slot = q;
-                    if let Some(norm) = norm {
-                        *norm = n;
-                    }
-                }
-                Some(Err(e)) => notes.push(format!("{key}: {e} (using the default)")),
-            }
-        }
-        let preset = self.preset;
-        self.set_keys(q1, q2);
-        self.typed_norm1 = norm1;
-        self.preset = preset;
-        match state.get_choice("part", &["product", "matrix", "angle"]) {
-            None => {}
-            Some(Ok(p)) => self.part = Part::ALL.into_iter().find(|x| x.name() == p).unwrap_or(Part::Product),
-            Some(Err(e)) => notes.push(e.to_string()),
-        }
+        self.typed_norm1 = 1.0;
+        state::read(KEYS, self, hash, notes);
+        // The texts follow the keys as read; the preset and the typed norm stay as given.
+        let (preset, norm) = (self.preset, self.typed_norm1);
+        self.set_keys(self.q1, self.q2);
+        (self.preset, self.typed_norm1) = (preset, norm);
     }
 
-    fn write_state(&self, state: &mut HashState) {
-        if let Some(p) = self.current_preset() {
-            state.set("preset", p.name());
-        }
-        state.set("from", &format_signed(self.q1));
-        state.set("to", &format_signed(self.q2));
-        state.set("part", self.part.name());
+    fn write_state(&self, hash: &mut HashState) {
+        state::write(KEYS, self, hash);
     }
 
     fn panel(&mut self, ui: &mut Ui, theme: &Theme) {

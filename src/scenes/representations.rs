@@ -3,7 +3,8 @@
 //! angles (3), axis-angle (4) or quaternion (4); the others and the object follow. Each editor
 //! shows its DOF count and constraint, and what breaking the constraint does.
 
-use super::{Scene, SceneCx, SceneInfo, read_rotation};
+use super::state::{self, Key};
+use super::{Scene, SceneCx, SceneInfo};
 use crate::math::{self, EulerSeq, OrthoMethod};
 use crate::render::draw::Stroke;
 use crate::spec::code::{CodeTarget, rotation_code};
@@ -24,8 +25,32 @@ pub static INFO: SceneInfo = SceneInfo {
               numbers, no constraint), axis-angle (4 numbers, unit axis) and a unit quaternion (4 \
               numbers, unit length). Edit any of them; type a matrix that breaks its constraints \
               and the object shears. Drag to orbit the camera.",
-    keys: &["rot", "seq"],
+    keys: || state::names(KEYS),
 };
+
+/// The scene's URL keys (spec/rotations.md), each declared once, in the order they are read.
+static KEYS: &[Key<Representations>] = &[
+    Key {
+        name: "seq",
+        read: |s, v, _| state::set(&mut s.seq, state::seq(v)?),
+        write: |s| Some(s.seq.name().to_owned()),
+    },
+    Key {
+        name: "rot",
+        read: |s, v, w| {
+            let r = state::parsed_rotation(v, w)?;
+            s.set_quat(r.quat);
+            // Keep Euler angles exactly as typed when the spec was given in this sequence.
+            if let Some((seq, angles)) = r.euler()
+                && seq == s.seq
+            {
+                s.euler_deg = math::to_degrees3(angles);
+            }
+            Ok(())
+        },
+        write: |s| Some(format_quat_spec(s.q)),
+    },
+];
 
 const DEFAULT_SEQ: &str = "xyz";
 /// A typed matrix within this of orthonormal (and det +1) counts as a rotation.
@@ -290,27 +315,13 @@ impl Scene for Representations {
         &INFO
     }
 
-    fn read_state(&mut self, state: &HashState, notes: &mut Vec<String>) {
+    fn read_state(&mut self, hash: &HashState, notes: &mut Vec<String>) {
         *self = Self::default();
-        match state.get_euler_seq("seq") {
-            None => {}
-            Some(Ok(seq)) => self.seq = seq,
-            Some(Err(e)) => notes.push(format!("{e} (using {DEFAULT_SEQ})")),
-        }
-        let q = read_rotation(state, "rot", Self::default_rotation(), notes);
-        self.set_quat(q);
-        // Keep Euler angles exactly as typed when the spec was given in this sequence.
-        if let Some(Ok(r)) = state.get_rotation("rot")
-            && let Some((seq, angles)) = r.euler()
-            && seq == self.seq
-        {
-            self.euler_deg = math::to_degrees3(angles);
-        }
+        state::read(KEYS, self, hash, notes);
     }
 
-    fn write_state(&self, state: &mut HashState) {
-        state.set("rot", &format_quat_spec(self.q));
-        state.set("seq", self.seq.name());
+    fn write_state(&self, hash: &mut HashState) {
+        state::write(KEYS, self, hash);
     }
 
     fn describe(&self) -> String {

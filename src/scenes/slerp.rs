@@ -4,12 +4,13 @@
 //! the same interpolated rotation; below: angular speed against t.
 
 use super::gimbal::Gimbal;
-use super::{Scene, SceneCx, SceneInfo, read_rotation};
+use super::state::{self, Key};
+use super::{Scene, SceneCx, SceneInfo};
 use crate::math::{self, EulerSeq, InterpMethod, RotationPath};
 use crate::render::draw::Stroke;
 use crate::render::{Camera, Color, DrawData};
 use crate::spec::hash::HashState;
-use crate::spec::rotation::{format_quat_spec, parse_rotation};
+use crate::spec::rotation::{format_number, format_quat_spec, parse_rotation};
 use crate::ui::s3::{FibreCache, S3Picture, pressed_in, primary_down};
 use crate::ui::theme::to_egui;
 use crate::ui::viewport::split_rect;
@@ -28,8 +29,75 @@ pub static INFO: SceneInfo = SceneInfo {
               Slerp follows the great arc from q0 to q1 at constant speed (equal ticks); nlerp \
               normalizes the straight chord and speeds up in the middle (uneven ticks). Right: the \
               gimbal holds the object at the same rotation. Below: angular speed against t.",
-    keys: &["from", "to", "t", "method", "proj", "seq", "long", "play", "pole", "shells", "fibres"],
+    keys: || state::names(KEYS),
 };
+
+/// The scene's URL keys (spec/rotations.md), each declared once.
+static KEYS: &[Key<Slerp>] = &[
+    Key {
+        name: "from",
+        read: |s, v, w| state::set(&mut s.from, math::to_canonical(state::rotation(v, w)?)),
+        write: |s| Some(format_quat_spec(s.from)),
+    },
+    Key {
+        name: "to",
+        read: |s, v, w| state::set(&mut s.to, math::to_canonical(state::rotation(v, w)?)),
+        write: |s| Some(format_quat_spec(s.to)),
+    },
+    Key {
+        name: "t",
+        read: |s, v, _| state::set(&mut s.t, state::f64_in(v, 0.0..=1.0)?),
+        write: |s| Some(format_number(s.t)),
+    },
+    Key {
+        name: "method",
+        read: |s, v, _| match state::method(v)? {
+            m @ (InterpMethod::Slerp | InterpMethod::Nlerp | InterpMethod::Lerp) => state::set(&mut s.method, m),
+            m => Err(format!("this scene shows slerp, nlerp or lerp, not {}", m.name())),
+        },
+        write: |s| Some(s.method.name().to_owned()),
+    },
+    Key {
+        name: "proj",
+        read: |s, v, _| {
+            state::set(
+                &mut s.proj,
+                if state::choice(v, &["stereo", "ortho"])? == "ortho" { Projection::Ortho } else { Projection::Stereo },
+            )
+        },
+        write: |s| Some(if s.proj == Projection::Stereo { "stereo" } else { "ortho" }.to_owned()),
+    },
+    Key {
+        name: "seq",
+        read: |s, v, _| state::set(&mut s.seq, state::seq(v)?),
+        write: |s| Some(s.seq.name().to_owned()),
+    },
+    Key {
+        name: "long",
+        read: |s, v, _| state::set(&mut s.long_way, state::flag(v)?),
+        write: |s| state::write_flag(s.long_way),
+    },
+    Key {
+        name: "play",
+        read: |s, v, _| state::set(&mut s.playing, state::flag(v)?),
+        write: |s| state::write_flag(s.playing),
+    },
+    Key {
+        name: "pole",
+        read: |s, v, w| state::set(&mut s.pole, state::rotation(v, w)?),
+        write: |s| s.has_pole().then(|| format_quat_spec(s.pole)),
+    },
+    Key {
+        name: "shells",
+        read: |s, v, _| state::set(&mut s.shells, state::flag(v)?),
+        write: |s| state::write_flag(s.shells),
+    },
+    Key {
+        name: "fibres",
+        read: |s, v, _| state::set(&mut s.fibres, state::usize_in(v, 0..=24)?),
+        write: |s| (s.fibres > 0).then(|| s.fibres.to_string()),
+    },
+];
 
 const SAMPLES: usize = 128;
 const TICKS: usize = 10;
@@ -377,70 +445,15 @@ impl Scene for Slerp {
         &INFO
     }
 
-    fn read_state(&mut self, state: &HashState, notes: &mut Vec<String>) {
+    fn read_state(&mut self, hash: &HashState, notes: &mut Vec<String>) {
         *self = Self::default();
-        self.from = math::to_canonical(read_rotation(state, "from", default_from(), notes));
-        self.to = math::to_canonical(read_rotation(state, "to", default_to(), notes));
+        state::read(KEYS, self, hash, notes);
         self.from_text = format_quat_spec(self.from);
         self.to_text = format_quat_spec(self.to);
-        match state.get_f64_in("t", 0.0..=1.0) {
-            None => {}
-            Some(Ok(t)) => self.t = t,
-            Some(Err(e)) => notes.push(e.to_string()),
-        }
-        match state.get_method("method") {
-            None => {}
-            Some(Ok(m @ (InterpMethod::Slerp | InterpMethod::Nlerp | InterpMethod::Lerp))) => self.method = m,
-            Some(Ok(m)) => notes.push(format!("method={}: this scene shows slerp, nlerp or lerp", m.name())),
-            Some(Err(e)) => notes.push(e.to_string()),
-        }
-        match state.get_choice("proj", &["stereo", "ortho"]) {
-            None => {}
-            Some(Ok(p)) => self.proj = if p == "ortho" { Projection::Ortho } else { Projection::Stereo },
-            Some(Err(e)) => notes.push(e.to_string()),
-        }
-        match state.get_euler_seq("seq") {
-            None => {}
-            Some(Ok(s)) => self.seq = s,
-            Some(Err(e)) => notes.push(e.to_string()),
-        }
-        self.pole = read_rotation(state, "pole", DQuat::IDENTITY, notes);
-        match state.get_usize_in("fibres", 0..=24) {
-            None => {}
-            Some(Ok(n)) => self.fibres = n,
-            Some(Err(e)) => notes.push(e.to_string()),
-        }
-        for (key, slot) in [("long", &mut self.long_way), ("play", &mut self.playing), ("shells", &mut self.shells)] {
-            match state.get_bool(key) {
-                None => {}
-                Some(Ok(b)) => *slot = b,
-                Some(Err(e)) => notes.push(e.to_string()),
-            }
-        }
     }
 
-    fn write_state(&self, state: &mut HashState) {
-        state.set("from", &format_quat_spec(self.from));
-        state.set("to", &format_quat_spec(self.to));
-        state.set_f64("t", self.t);
-        state.set("method", self.method.name());
-        state.set("proj", if self.proj == Projection::Stereo { "stereo" } else { "ortho" });
-        state.set("seq", self.seq.name());
-        if self.long_way {
-            state.set("long", "1");
-        }
-        if self.playing {
-            state.set("play", "1");
-        }
-        if self.has_pole() {
-            state.set("pole", &format_quat_spec(self.pole));
-        }
-        if self.shells {
-            state.set("shells", "1");
-        }
-        if self.fibres > 0 {
-            state.set("fibres", &self.fibres.to_string());
-        }
+    fn write_state(&self, hash: &mut HashState) {
+        state::write(KEYS, self, hash);
     }
 
     /// Presenter steps: stereographic → orthographic (with the raw chord) → the long way.

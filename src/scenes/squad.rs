@@ -12,13 +12,14 @@ use std::cell::RefCell;
 use std::rc::Rc;
 
 use super::slerp::{Projection, draw_s3_reference, project_s3};
+use super::state::{self, Key};
 use super::{Scene, SceneCx, SceneInfo};
 use crate::math::{self, InterpMethod, MinAccelSpline, Motion, RotationPath, RotationSpline, SquadSpline};
 use crate::render::color::palette;
 use crate::render::draw::Stroke;
 use crate::render::{Camera, Color, DrawData};
 use crate::spec::hash::HashState;
-use crate::spec::rotation::{format_quat_spec, parse_rotation};
+use crate::spec::rotation::{format_number, format_quat_spec, parse_rotation};
 use crate::ui::theme::to_egui;
 use crate::ui::viewport::{Orbit, split_rect};
 use crate::ui::widgets::fmt_num;
@@ -38,8 +39,82 @@ pub static INFO: SceneInfo = SceneInfo {
               speed and acceleration continuous; min-accel (purple) is the curve with the least \
               ∫|dω/dt|² dt through the keys. Left: the curves on S³; right: the object at t and \
               the paths of a point fixed on it; below: angular speed and acceleration against t.",
-    keys: &["keys", "times", "t", "method", "show", "proj", "play"],
+    keys: || state::names(KEYS),
 };
+
+/// The scene's URL keys (spec/rotations.md), each declared once, in the order they are read.
+static KEYS: &[Key<Squad>] = &[
+    Key {
+        name: "keys",
+        read: |s, v, w| {
+            let list = state::rotation_list(v, w)?;
+            if !URL_KEYS.contains(&list.len()) {
+                return Err(format!(
+                    "{} given, this scene takes {} to {}",
+                    list.len(),
+                    URL_KEYS.start(),
+                    URL_KEYS.end()
+                ));
+            }
+            s.keys = list.iter().map(|r| math::to_canonical(r.quat)).collect();
+            s.reset_times();
+            s.selected = s.selected.min(s.keys.len() - 1);
+            s.sync_texts();
+            Ok(())
+        },
+        write: |s| Some(s.keys.iter().map(|q| format_quat_spec(*q)).collect::<Vec<_>>().join(";")),
+    },
+    // After `keys`: one time per key.
+    Key {
+        name: "times",
+        read: |s, v, _| state::set(&mut s.times, parse_times(v, s.keys.len())?),
+        write: |s| {
+            (s.times != math::uniform_times(s.keys.len()))
+                .then(|| s.times.iter().map(|t| fmt_num(*t, 4)).collect::<Vec<_>>().join(","))
+        },
+    },
+    Key {
+        name: "t",
+        read: |s, v, _| state::set(&mut s.t, state::f64_in(v, 0.0..=1.0)?),
+        write: |s| Some(format_number(s.t)),
+    },
+    Key {
+        name: "method",
+        read: |s, v, _| match state::method(v)? {
+            m if METHODS.contains(&m) => state::set(&mut s.method, m),
+            m => Err(format!("this scene shows slerp, squad, spline and min-accel, not {}", m.name())),
+        },
+        write: |s| Some(s.method.name().to_owned()),
+    },
+    Key {
+        name: "show",
+        read: |s, v, _| {
+            let mut show = [false; 4];
+            for name in v.split(',').filter(|n| !n.is_empty()) {
+                let i = METHODS
+                    .iter()
+                    .position(|m| short_name(*m) == name)
+                    .ok_or("expected names from slerp, squad, spline, min-accel")?;
+                show[i] = true;
+            }
+            state::set(&mut s.show, show)
+        },
+        write: |s| (s.show != [true; 4]).then(|| s.shown().map(short_name).collect::<Vec<_>>().join(",")),
+    },
+    Key {
+        name: "proj",
+        read: |s, v, _| {
+            let ortho = state::choice(v, &["stereo", "ortho"])? == "ortho";
+            state::set(&mut s.proj, if ortho { Projection::Ortho } else { Projection::Stereo })
+        },
+        write: |s| Some(if s.proj == Projection::Ortho { "ortho" } else { "stereo" }.to_owned()),
+    },
+    Key {
+        name: "play",
+        read: |s, v, _| state::set(&mut s.playing, state::flag(v)?),
+        write: |s| state::write_flag(s.playing),
+    },
+];
 
 /// Keys a URL may give; the panel keeps at least [`PANEL_MIN_KEYS`].
 const URL_KEYS: std::ops::RangeInclusive<usize> = 2..=8;
@@ -641,93 +716,13 @@ impl Scene for Squad {
         &INFO
     }
 
-    fn read_state(&mut self, state: &HashState, notes: &mut Vec<String>) {
+    fn read_state(&mut self, hash: &HashState, notes: &mut Vec<String>) {
         *self = Self::default();
-        match state.get_rotations("keys") {
-            None => {}
-            Some(Ok(list)) if URL_KEYS.contains(&list.len()) => {
-                for (i, r) in list.iter().enumerate() {
-                    notes.extend(r.warnings.iter().map(|w| format!("keys: q{i}: {w}")));
-                }
-                self.keys = list.iter().map(|r| math::to_canonical(r.quat)).collect();
-                self.reset_times();
-                self.selected = self.selected.min(self.keys.len() - 1);
-                self.sync_texts();
-            }
-            Some(Ok(list)) => notes.push(format!(
-                "keys: {} given, this scene takes {} to {} (using the defaults)",
-                list.len(),
-                URL_KEYS.start(),
-                URL_KEYS.end()
-            )),
-            Some(Err(e)) => notes.push(format!("keys: {e} (using the defaults)")),
-        }
-        if let Some(text) = state.get("times") {
-            match parse_times(text, self.keys.len()) {
-                Ok(t) => self.times = t,
-                Err(e) => notes.push(format!("times={text}: {e} (using evenly spaced times)")),
-            }
-        }
-        match state.get_f64_in("t", 0.0..=1.0) {
-            Some(Ok(t)) => self.t = t,
-            Some(Err(e)) => notes.push(e.to_string()),
-            None => {}
-        }
-        match state.get_method("method") {
-            Some(Ok(m)) if METHODS.contains(&m) => self.method = m,
-            Some(Ok(m)) => {
-                notes.push(format!("method={}: this scene shows slerp, squad, spline and min-accel", m.name()))
-            }
-            Some(Err(e)) => notes.push(e.to_string()),
-            None => {}
-        }
-        if let Some(text) = state.get("show") {
-            let mut show = [false; 4];
-            let mut ok = true;
-            for name in text.split(',').filter(|n| !n.is_empty()) {
-                match METHODS.iter().position(|m| short_name(*m) == name) {
-                    Some(i) => show[i] = true,
-                    None => ok = false,
-                }
-            }
-            if ok {
-                self.show = show;
-            } else {
-                notes.push(format!("show={text}: expected names from slerp, squad, spline, min-accel"));
-            }
-        }
-        if let Some(p) = state.get_choice("proj", &["stereo", "ortho"]) {
-            match p {
-                Ok("ortho") => self.proj = Projection::Ortho,
-                Ok(_) => self.proj = Projection::Stereo,
-                Err(e) => notes.push(e.to_string()),
-            }
-        }
-        if let Some(p) = state.get_bool("play") {
-            match p {
-                Ok(b) => self.playing = b,
-                Err(e) => notes.push(e.to_string()),
-            }
-        }
+        state::read(KEYS, self, hash, notes);
     }
 
-    fn write_state(&self, state: &mut HashState) {
-        let keys: Vec<String> = self.keys.iter().map(|q| format_quat_spec(*q)).collect();
-        state.set("keys", &keys.join(";"));
-        if self.times != math::uniform_times(self.keys.len()) {
-            let t: Vec<String> = self.times.iter().map(|t| fmt_num(*t, 4)).collect();
-            state.set("times", &t.join(","));
-        }
-        state.set_f64("t", self.t);
-        state.set("method", self.method.name());
-        if self.show != [true; 4] {
-            let names: Vec<&str> = self.shown().map(short_name).collect();
-            state.set("show", &names.join(","));
-        }
-        state.set("proj", if self.proj == Projection::Ortho { "ortho" } else { "stereo" });
-        if self.playing {
-            state.set("play", "1");
-        }
+    fn write_state(&self, hash: &mut HashState) {
+        state::write(KEYS, self, hash);
     }
 
     fn describe(&self) -> String {

@@ -257,59 +257,37 @@ impl HashState {
     /// `key` as a finite number inside `range`; `None` when absent.
     pub fn get_f64_in(&self, key: &str, range: RangeInclusive<f64>) -> Option<Result<f64, HashValueError>> {
         let v = self.get(key)?;
-        Some(match super::rotation::parse_number(v, key) {
-            Ok(x) if range.contains(&x) => Ok(x),
-            Ok(_) => Err(self.bad(
-                key,
-                v,
-                format!("outside {}..={}", format_number(*range.start()), format_number(*range.end())),
-            )),
-            Err(e) => Err(self.bad(key, v, e.message)),
-        })
+        Some(value::f64_in(v, &range).map_err(|m| self.bad(key, v, m)))
     }
 
     /// `key` as a whole number inside `range`; `None` when absent.
     pub fn get_usize_in(&self, key: &str, range: RangeInclusive<usize>) -> Option<Result<usize, HashValueError>> {
         let v = self.get(key)?;
-        Some(match v.trim().parse::<usize>() {
-            Ok(x) if range.contains(&x) => Ok(x),
-            Ok(_) => Err(self.bad(key, v, format!("outside {}..={}", range.start(), range.end()))),
-            Err(_) => Err(self.bad(key, v, "not a whole number")),
-        })
+        Some(value::usize_in(v, &range).map_err(|m| self.bad(key, v, m)))
     }
 
     /// `key` as a flag: `1` → true, `0` → false; `None` when absent.
     pub fn get_bool(&self, key: &str) -> Option<Result<bool, HashValueError>> {
         let v = self.get(key)?;
-        Some(match v {
-            "1" => Ok(true),
-            "0" => Ok(false),
-            _ => Err(self.bad(key, v, "expected 1 or 0")),
-        })
+        Some(value::flag(v).map_err(|m| self.bad(key, v, m)))
     }
 
     /// `key` as one of `choices` (e.g. `proj`: `stereo` | `ortho`); `None` when absent.
     pub fn get_choice<'a>(&self, key: &str, choices: &[&'a str]) -> Option<Result<&'a str, HashValueError>> {
         let v = self.get(key)?;
-        Some(match choices.iter().find(|c| **c == v) {
-            Some(c) => Ok(c),
-            None => Err(self.bad(key, v, format!("expected one of {}", choices.join(", ")))),
-        })
+        Some(value::choice(v, choices).map_err(|m| self.bad(key, v, m)))
     }
 
     /// `key` as an Euler sequence (scipy string); `None` when absent.
     pub fn get_euler_seq(&self, key: &str) -> Option<Result<EulerSeq, HashValueError>> {
         let v = self.get(key)?;
-        Some(EulerSeq::from_name(v).map_err(|e| self.bad(key, v, e.to_string())))
+        Some(value::euler_seq(v).map_err(|m| self.bad(key, v, m)))
     }
 
     /// `key` as an interpolation method (`slerp|nlerp|lerp|euler|squad|spline|min-accel`); `None` when absent.
     pub fn get_method(&self, key: &str) -> Option<Result<InterpMethod, HashValueError>> {
         let v = self.get(key)?;
-        Some(
-            InterpMethod::from_name(v)
-                .ok_or_else(|| self.bad(key, v, "expected slerp, nlerp, lerp, euler, squad, spline or min-accel")),
-        )
+        Some(value::method(v).map_err(|m| self.bad(key, v, m)))
     }
 
     /// Sets `key` to the `wxyz:` spec of `q` (canonical sign, ~6 significant digits).
@@ -325,6 +303,58 @@ impl HashState {
     /// Sets `key` to `1` or `0`.
     pub fn set_bool(&mut self, key: &str, b: bool) {
         self.set(key, if b { "1" } else { "0" });
+    }
+}
+
+/// The value kinds of the URL keys, parsed from a decoded value; `Err` says why it is rejected
+/// (the caller names the key).
+pub mod value {
+    use std::ops::RangeInclusive;
+
+    use crate::math::{EulerSeq, InterpMethod};
+    use crate::spec::rotation::{format_number, parse_number};
+
+    /// A finite number inside `range`.
+    pub fn f64_in(v: &str, range: &RangeInclusive<f64>) -> Result<f64, String> {
+        match parse_number(v, "") {
+            Ok(x) if range.contains(&x) => Ok(x),
+            Ok(_) => Err(format!("outside {}..={}", format_number(*range.start()), format_number(*range.end()))),
+            Err(e) => Err(e.message),
+        }
+    }
+
+    /// A whole number inside `range`.
+    pub fn usize_in(v: &str, range: &RangeInclusive<usize>) -> Result<usize, String> {
+        match v.trim().parse::<usize>() {
+            Ok(x) if range.contains(&x) => Ok(x),
+            Ok(_) => Err(format!("outside {}..={}", range.start(), range.end())),
+            Err(_) => Err("not a whole number".to_owned()),
+        }
+    }
+
+    /// A flag: `1` → true, `0` → false.
+    pub fn flag(v: &str) -> Result<bool, String> {
+        match v {
+            "1" => Ok(true),
+            "0" => Ok(false),
+            _ => Err("expected 1 or 0".to_owned()),
+        }
+    }
+
+    /// One of `choices`.
+    pub fn choice<'a>(v: &str, choices: &[&'a str]) -> Result<&'a str, String> {
+        choices.iter().find(|c| **c == v).copied().ok_or_else(|| format!("expected one of {}", choices.join(", ")))
+    }
+
+    /// An Euler sequence (scipy's names).
+    pub fn euler_seq(v: &str) -> Result<EulerSeq, String> {
+        EulerSeq::from_name(v).map_err(|e| e.to_string())
+    }
+
+    /// An interpolation method.
+    pub fn method(v: &str) -> Result<InterpMethod, String> {
+        InterpMethod::from_name(v)
+            .ok_or_else(|| "expected slerp, nlerp, lerp, euler, squad, spline or min-accel".to_owned())
     }
 }
 
