@@ -17,6 +17,13 @@
 //
 // Page signals (besides the app's own `data-app-ready` / `data-app-panic` / `data-rotlab-state`):
 //   document.body.dataset.appError = "no-wasm" | "no-gpu" | "download" | "start" | "crash"
+// Start-up marks (performance.mark; tests/bench/ffprobe.mjs prints them): `rotlab:loader` (this
+// starts), `rotlab:bundle` (bundle picked, its downloads start), `rotlab:compiled` (the wasm is
+// compiled), `rotlab:init` (instantiated); then the app's (src/web.rs) up to `rotlab:first-frame`.
+//
+// Time to first frame: only the one bundle is downloaded, so nothing can start before the
+// adapter request has answered; from then on the wasm compiles while it streams in, beside the
+// JS glue, and `start` is told what the adapter request found (src/web.rs: it need not ask again).
 
 function bundleFiles(name) {
   return { name, js: new URL(`../${name}.js`, import.meta.url), wasm: new URL(`../${name}_bg.wasm`, import.meta.url) };
@@ -81,6 +88,14 @@ function showError(code, title, message, detail) {
   console.error(`rotlab: ${title}: ${paragraphs.join(' ')}${detail ? `\n${detail}` : ''}`);
 }
 
+function mark(name) {
+  try {
+    performance.mark(name);
+  } catch {
+    // No User Timing: nothing to record.
+  }
+}
+
 function hideStatus() {
   if (!statusEl) return;
   statusEl.hidden = true;
@@ -138,8 +153,9 @@ function hasWebGPU() {
   return typeof navigator !== 'undefined' && 'gpu' in navigator && !!navigator.gpu;
 }
 
-// 'yes' when navigator.gpu hands out an adapter, else 'no' or 'no adapter'. Like wgpu (and
-// egui-wgpu, which also skips WebGPU outside a secure context): requestAdapter() without options.
+// 'yes' when navigator.gpu hands out an adapter, else 'no', 'no adapter' or 'timed out'. Like
+// wgpu (and egui-wgpu, which also skips WebGPU outside a secure context): requestAdapter()
+// without options.
 async function webgpuAdapter() {
   if (!hasWebGPU() || window.isSecureContext === false) return 'no';
   let timer;
@@ -147,9 +163,10 @@ async function webgpuAdapter() {
     const adapter = await Promise.race([
       navigator.gpu.requestAdapter(),
       new Promise((resolve) => {
-        timer = setTimeout(() => resolve(null), ADAPTER_TIMEOUT_MS);
+        timer = setTimeout(() => resolve('timed out'), ADAPTER_TIMEOUT_MS);
       }),
     ]);
+    if (adapter === 'timed out') return adapter;
     return adapter ? 'yes' : 'no adapter';
   } catch {
     return 'no adapter';
@@ -245,6 +262,11 @@ async function fetchWasm(url, onProgress) {
   });
 }
 
+// A Response (served as application/wasm) compiles while it downloads; bytes compile at once.
+function compileWasm(source) {
+  return source instanceof Response ? WebAssembly.compileStreaming(source) : WebAssembly.compile(source);
+}
+
 // --- crash reporting after start --------------------------------------------------------------
 
 function onCrash(err) {
@@ -307,6 +329,7 @@ function watchVisibility() {
 }
 
 async function main() {
+  mark('rotlab:loader');
   watchVisibility();
   if (!canvas || !(canvas instanceof HTMLCanvasElement)) {
     showError('start', 'rotlab could not start', 'The page has no <canvas id="rotlab-canvas">.');
@@ -344,21 +367,27 @@ async function main() {
   // Every browser with WebGPU has SIMD; the no-SIMD bundle still has WebGPU for any that has not.
   const simd = hasWasmSimd();
   const bundle = !simd ? BUNDLES.webglNoSimd : webgpu === 'yes' ? BUNDLES.webgpu : BUNDLES.webgl;
+  mark('rotlab:bundle');
   showLoading('Loading rotlab…');
 
-  let wasmSource;
+  // The wasm is compiled as it streams in (`compileStreaming` on the response, as soon as its
+  // headers are there), while the JS glue downloads beside it: neither waits for the other, and
+  // `init` then only instantiates the compiled module.
+  const wasmResponse = fetchWasm(bundle.wasm, (loaded, total) => {
+    if (total > 0) {
+      showLoading(`Loading rotlab… ${Math.min(100, Math.floor((100 * loaded) / total))}%`, loaded / total);
+    } else {
+      showLoading(`Loading rotlab… ${formatMB(loaded)}`);
+    }
+  });
+  const wasmModule = wasmResponse.then(compileWasm).then((module) => {
+    mark('rotlab:compiled');
+    return module;
+  });
+  wasmModule.catch(() => {}); // awaited below; a failed download is reported as such first
   let app;
   try {
-    [wasmSource, app] = await Promise.all([
-      fetchWasm(bundle.wasm, (loaded, total) => {
-        if (total > 0) {
-          showLoading(`Loading rotlab… ${Math.min(100, Math.floor((100 * loaded) / total))}%`, loaded / total);
-        } else {
-          showLoading(`Loading rotlab… ${formatMB(loaded)}`);
-        }
-      }),
-      import(bundle.js.href),
-    ]);
+    [, app] = await Promise.all([wasmResponse, import(bundle.js.href)]);
   } catch (err) {
     showError(
       'download',
@@ -375,9 +404,11 @@ async function main() {
   }, SLOW_START_MS);
 
   try {
-    await app.default({ module_or_path: wasmSource });
+    await app.default({ module_or_path: await wasmModule });
+    mark('rotlab:init');
     await firstVisible;
-    await app.start(canvas);
+    // What the adapter request found, so that start() need not ask again (see src/web.rs).
+    await app.start(canvas, webgpu === 'yes' ? 'webgpu' : webgpu === 'timed out' ? undefined : 'none');
   } catch (err) {
     clearTimeout(slow);
     if (document.body.dataset.appPanic !== undefined) {

@@ -1,13 +1,19 @@
 // Browser benchmarks of the rotlab web build (dist/) in Debian's headless Chromium.
 // Run by tests/bench.sh (which prints the whole table); alone:
 //
-//   node tests/bench/bench.mjs [first-frame|idle|frame|soak ...]     (default: all)
+//   node tests/bench/bench.mjs [first-frame|idle|frame|soak|gpu-memory ...]   (default: all)
+//   ROTLAB_DIST_BASE=/tmp/dist-base node tests/bench/bench.mjs first-frame-pair
 //
 // Prints one row per figure on stdout as `ROW<TAB>section<TAB>metric<TAB>value<TAB>command`;
 // everything else goes to stderr. Reuses playwright-core from tests/e2e/node_modules.
 //
 //   first-frame  median of ROTLAB_BENCH_LOADS (5) fresh loads: navigation start -> the
 //                `rotlab:first-frame` mark, WebGPU (SwiftShader) and WebGL2
+//   first-frame-pair  the same for two builds side by side in one browser per backend:
+//                ROTLAB_DIST_BASE (the baseline, required) and ROTLAB_DIST, loads interleaved
+//                base, new, base, new … (ROTLAB_BENCH_LOADS each), after ROTLAB_BENCH_WARMUP (1)
+//                discarded load of each; prints both medians (min, max) and new / base. Not in
+//                the default set (it needs the baseline).
 //   idle         appReady + 1 s, then 5 s with nothing moving: repaints (dataset.frames) and
 //                the page's CPU time (CDP Performance.getMetrics TaskDuration); then the same
 //                for an animating link: frames/s
@@ -34,7 +40,9 @@ const { chromium } = require('playwright-core');
 
 const DIST = path.resolve(process.env.ROTLAB_DIST || path.join(ROOT, 'dist'));
 const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+const DIST_BASE = process.env.ROTLAB_DIST_BASE ? path.resolve(process.env.ROTLAB_DIST_BASE) : null;
 const LOADS = Number(process.env.ROTLAB_BENCH_LOADS || 5);
+const WARMUP = Number(process.env.ROTLAB_BENCH_WARMUP ?? 1);
 const SOAK_S = Number(process.env.ROTLAB_BENCH_SOAK_S || 60);
 const READY_TIMEOUT_MS = 120_000;
 const VIEWPORT = { width: 1024, height: 700 };
@@ -132,18 +140,53 @@ const frames = (page) => page.evaluate(() => Number(document.body.dataset.frames
 
 // --- sections ------------------------------------------------------------------------------------
 
+// One fresh load: ms from navigation start to the `rotlab:first-frame` mark, and the backend.
+async function firstFrameOnce(browser, base) {
+  const { context, page, ready } = await openPage(browser, base, '');
+  try {
+    const t = await page.evaluate(() => performance.getEntriesByName('rotlab:first-frame')[0]?.startTime ?? NaN);
+    return { t, backend: ready };
+  } finally {
+    await context.close();
+  }
+}
+
+const spread = (times) => `${fmt(median(times), 0)} ms (min ${fmt(Math.min(...times), 0)}, max ${fmt(Math.max(...times), 0)})`;
+
 async function firstFrame(browser, base, mode) {
   const times = [];
   let backend = '?';
   for (let i = 0; i < LOADS; i++) {
-    const { context, page, ready } = await openPage(browser, base, '');
-    backend = ready;
-    const t = await page.evaluate(() => performance.getEntriesByName('rotlab:first-frame')[0]?.startTime ?? NaN);
-    times.push(t);
-    await context.close();
+    const r = await firstFrameOnce(browser, base);
+    backend = r.backend;
+    times.push(r.t);
   }
   err(`first frame ${mode} (${backend}): ${times.map((t) => fmt(t, 0)).join(', ')} ms`);
-  row('2 first frame', `${mode} (${backend}): median of ${LOADS} loads`, `${fmt(median(times), 0)} ms (min ${fmt(Math.min(...times), 0)}, max ${fmt(Math.max(...times), 0)})`, `${SELF} first-frame`);
+  row('2 first frame', `${mode} (${backend}): median of ${LOADS} loads`, spread(times), `${SELF} first-frame`);
+}
+
+// Baseline and new build in the same browser, loads interleaved (base, new, base, new, …) so
+// that whatever else the machine does hits both alike.
+async function firstFramePair(browser, bases, mode) {
+  const runs = [
+    { label: 'base', url: bases.base, times: [], backend: '?' },
+    { label: 'new', url: bases.new, times: [], backend: '?' },
+  ];
+  for (let w = 0; w < WARMUP; w++) for (const r of runs) await firstFrameOnce(browser, r.url);
+  for (let i = 0; i < LOADS; i++) {
+    for (const r of runs) {
+      const { t, backend } = await firstFrameOnce(browser, r.url);
+      r.backend = backend;
+      r.times.push(t);
+    }
+  }
+  const cmd = `ROTLAB_DIST_BASE=${DIST_BASE} ROTLAB_DIST=${DIST} ${SELF} first-frame-pair`;
+  for (const r of runs) {
+    err(`first frame pair ${mode} ${r.label} (${r.backend}): ${r.times.map((t) => fmt(t, 0)).join(', ')} ms`);
+    row('2 first frame', `${mode} (${r.backend}) ${r.label}: median of ${LOADS} interleaved loads`, spread(r.times), cmd);
+  }
+  const ratio = median(runs[1].times) / median(runs[0].times);
+  row('2 first frame', `${mode}: new / base (medians)`, `${fmt(ratio, 3)}x`, cmd);
 }
 
 // Frames and CPU over `ms` with the page as it is.
@@ -307,13 +350,20 @@ async function gpuMemory(base, dpr) {
 async function main() {
   const wanted = process.argv.slice(2);
   const all = ['first-frame', 'idle', 'frame', 'soak', 'gpu-memory'];
+  const known = [...all, 'first-frame-pair'];
   const sections = wanted.length ? wanted : all;
-  for (const s of sections) if (!all.includes(s)) throw new Error(`unknown section ${s} (${all.join(', ')})`);
-  for (const f of ['index.html', 'rotlab.js', 'rotlab_bg.wasm']) {
-    if (!fs.existsSync(path.join(DIST, f))) throw new Error(`${DIST}/${f} is missing: build with bash web/build.sh`);
+  for (const s of sections) if (!known.includes(s)) throw new Error(`unknown section ${s} (${known.join(', ')})`);
+  const pair = sections.includes('first-frame-pair');
+  if (pair && !DIST_BASE) throw new Error('first-frame-pair needs ROTLAB_DIST_BASE (the baseline dist/)');
+  for (const d of pair ? [DIST, DIST_BASE] : [DIST]) {
+    for (const f of ['index.html', 'rotlab.js', 'rotlab_bg.wasm']) {
+      if (!fs.existsSync(path.join(d, f))) throw new Error(`${d}/${f} is missing: build with bash web/build.sh`);
+    }
   }
   const server = await serve(DIST);
   const base = `http://127.0.0.1:${server.address().port}/`;
+  const baseServer = pair ? await serve(DIST_BASE) : null;
+  const bases = pair ? { base: `http://127.0.0.1:${baseServer.address().port}/`, new: base } : null;
   try {
     if (sections.includes('gpu-memory')) {
       for (const dpr of [1, 2]) {
@@ -332,6 +382,7 @@ async function main() {
           const t0 = Date.now();
           try {
             if (s === 'first-frame') await firstFrame(browser, base, mode);
+            if (s === 'first-frame-pair') await firstFramePair(browser, bases, mode);
             if (s === 'idle') await idle(browser, base, mode);
             if (s === 'frame') await frameCost(browser, base, mode);
             if (s === 'soak' && mode === 'webgpu') await soak(browser, base, mode);
@@ -346,6 +397,7 @@ async function main() {
     }
   } finally {
     server.close();
+    if (baseServer) baseServer.close();
   }
 }
 
