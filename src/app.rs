@@ -196,6 +196,7 @@ impl RotlabApp {
     /// The app with an explicit backend name (headless renders install `GpuViews` themselves).
     pub fn with_host(ctx: &egui::Context, mut host: Box<dyn Host>, backend: Option<String>, orbit: Orbit) -> Self {
         crate::fonts::install(ctx);
+        legible_style(ctx);
         host.attach(ctx);
         let initial = host.initial_state();
         let mut app = Self {
@@ -401,8 +402,11 @@ impl RotlabApp {
                     theme.text(),
                 );
                 let title = egui::Rect::from_min_size(rect.left_top() + egui::vec2(10.0, 8.0), galley.size());
-                let link =
-                    egui::Rect::from_min_size(title.left_bottom() + egui::vec2(0.0, 2.0), egui::vec2(140.0, 18.0));
+                let link_size = ui
+                    .painter()
+                    .layout_no_wrap("open in rotlab".to_owned(), egui::FontId::proportional(13.0), theme.text())
+                    .size();
+                let link = egui::Rect::from_min_size(title.left_bottom() + egui::vec2(0.0, 4.0), link_size);
                 crate::ui::viewport::keep_clear(ui.ctx(), title);
                 if self.open_link {
                     crate::ui::viewport::keep_clear(ui.ctx(), link);
@@ -433,10 +437,15 @@ impl RotlabApp {
                 ui.painter().rect_filled(title.expand(3.0), 3.0, theme.halo());
                 ui.painter().galley(title.min, galley, theme.text());
                 if self.open_link {
+                    ui.painter().rect_filled(link_rect.expand(3.0), 3.0, theme.halo());
                     let full = self.full_view_url();
-                    let link = egui::Hyperlink::from_label_and_url(RichText::new("open in rotlab").size(13.0), full)
-                        .open_in_new_tab(true);
-                    ui.scope_builder(egui::UiBuilder::new().max_rect(link_rect), |ui| ui.add(link));
+                    // The link in the accent's legible shade (egui's own blue is too light on
+                    // the views' backdrops).
+                    let link_text = RichText::new("open in rotlab").size(13.0).color(theme.ink(theme.accent()));
+                    let link = egui::Hyperlink::from_label_and_url(link_text, full).open_in_new_tab(true);
+                    // A little room to spare, so the link never wraps.
+                    let room = egui::Rect::from_min_size(link_rect.min, link_rect.size() + egui::vec2(24.0, 4.0));
+                    ui.scope_builder(egui::UiBuilder::new().max_rect(room), |ui| ui.add(link));
                 }
             }
             self.show_notes(ui, rect, &theme);
@@ -744,7 +753,11 @@ impl RotlabApp {
                 if narrow {
                     let current = scenes::REGISTRY[self.current].info;
                     // The scene's title, cut to what leaves room for "Menu" on the same row.
-                    let width = (ui.available_width() - 140.0).clamp(100.0, 320.0);
+                    // Room for "Menu" and the combo box's own arrow and padding beside the text.
+                    let menu = 2.0 * ui.spacing().button_padding.x + 48.0;
+                    let arrow = ui.spacing().icon_width + 3.0 * ui.spacing().button_padding.x;
+                    let rest = ui.max_rect().right() - ui.cursor().left();
+                    let width = (rest - menu - arrow - 3.0 * ui.spacing().item_spacing.x).clamp(90.0, 320.0);
                     let shown = fit_text(ui, current.title, width);
                     egui::ComboBox::from_id_salt("scene menu").selected_text(shown).width(width).show_ui(ui, |ui| {
                         for (i, e) in scenes::REGISTRY.iter().enumerate() {
@@ -816,6 +829,27 @@ impl RotlabApp {
             ui.painter().galley(r.min + egui::vec2(6.0, 6.0), galley, Color32::WHITE);
             y = r.bottom() + 6.0;
         }
+    }
+}
+
+/// egui's defaults, tuned to `spec/visual.md`: controls at least 24 points tall, small print
+/// no smaller than 12 points (it is read off a projector too), and control outlines that show
+/// (≥ 3:1 against the panel) in both themes.
+fn legible_style(ctx: &egui::Context) {
+    ctx.all_styles_mut(|style| {
+        style.spacing.interact_size.y = style.spacing.interact_size.y.max(24.0);
+        if let Some(small) = style.text_styles.get_mut(&egui::TextStyle::Small) {
+            small.size = small.size.max(12.0);
+        }
+    });
+    for (theme, outline) in
+        [(egui::Theme::Light, Color32::from_gray(118)), (egui::Theme::Dark, Color32::from_gray(150))]
+    {
+        ctx.style_mut_of(theme, |style| {
+            let w = &mut style.visuals.widgets;
+            w.inactive.bg_stroke = egui::Stroke::new(1.0, outline);
+            w.hovered.bg_stroke.color = outline;
+        });
     }
 }
 

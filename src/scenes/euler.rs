@@ -202,7 +202,7 @@ impl Scene for Euler {
         match self.part {
             Part::Same => {
                 "Two Euler triples can take the +x axis to the same point and still be different \
-                 rotations: look at where y and z go. The slide's example is extrinsic zxy (90°, 45°, 45°) \
+                 rotations: look at where y goes (y′). The slide's example is extrinsic zxy (90°, 45°, 45°) \
                  and (45°, 0°, −45°); the slide says +x lands on (1, 1, 1), the true image is \
                  (0.5, 0.707, 0.5). Try another sequence: the rotations stay, their triples change."
             }

@@ -547,7 +547,10 @@ impl Scene for Gimbal {
         painter.text(
             rect.right_top() + Vec2::new(-10.0, 8.0),
             Align2::RIGHT_TOP,
-            format_euler_spec(self.seq, self.angles_deg).replacen("euler:", "", 1),
+            {
+                let a = self.angles_deg.map(|x| fmt_num(x, 1));
+                format!("Euler {} ({}°, {}°, {}°)", self.seq.name(), a[0], a[1], a[2])
+            },
             egui::FontId::monospace(14.0),
             theme.text(),
         );

@@ -397,7 +397,7 @@ impl MatrixDrift {
                     Align2::LEFT_BOTTOM,
                     line,
                     FontId::monospace(size),
-                    if line.starts_with(name) { to_egui(color) } else { theme.text() },
+                    if line.starts_with(name) { theme.ink(color) } else { theme.text() },
                 );
                 y -= size + 3.0;
             }

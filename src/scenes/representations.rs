@@ -103,7 +103,7 @@ fn header(ui: &mut Ui, title: &str, dof: &str) {
 }
 
 fn num(ui: &mut Ui, v: &mut f64, speed: f64) -> bool {
-    ui.add(egui::DragValue::new(v).speed(speed).max_decimals(4).min_decimals(3)).changed()
+    ui.add(egui::DragValue::new(v).speed(speed).fixed_decimals(4)).changed()
 }
 
 impl Representations {

@@ -32,7 +32,7 @@ pub static INFO: SceneInfo = SceneInfo {
     title: "Many keys: slerp, squad, spline, min-accel",
     slides: "To interpolate more than two points",
     caption: "Four curves through the same keys (blue). Slerp from key to key (orange) turns a corner \
-              at every interior key: its angular speed jumps there. Squad (dark) bends each arc \
+              at every interior key: its angular speed jumps there. Squad (black; white on the dark theme) bends each arc \
               towards control points s1, s2, … (Shoemake: s = q·exp(−(log(q*·next) + \
               log(q*·previous))/4)) so speed runs on smoothly (C¹), but its angular acceleration \
               jumps at the keys. The C² rotation spline (green, scipy's RotationSpline) keeps \
@@ -555,7 +555,7 @@ impl Squad {
                 align,
                 format!("q{i}"),
                 font.clone(),
-                to_egui(theme.key_end()),
+                theme.ink(theme.key_end()),
             );
         }
         painter.line_segment([area.left_bottom(), area.right_bottom()], egui::Stroke::new(1.0, faint));
@@ -769,7 +769,7 @@ impl Scene for Squad {
         ui.label(
             RichText::new(format!("Keys ({} to {}; any spec, Enter to apply)", PANEL_MIN_KEYS, MAX_KEYS)).strong(),
         );
-        let key_c = to_egui(theme.key_end());
+        let key_c = theme.ink(theme.key_end());
         let mut apply = false;
         let mut remove = None;
         let can_remove = self.keys.len() > PANEL_MIN_KEYS;

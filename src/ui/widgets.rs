@@ -132,7 +132,8 @@ pub fn number_row(ui: &mut Ui, values: &[f64], decimals: usize, unit: &str) {
 
 /// Every representation of `q`, read-only: quaternion (wxyz), matrix (column-vector form,
 /// row by row), axis-angle, rotation vector, and Euler angles in `seq` with the lock flag.
-/// Labels sit beside the numbers, or above them where the panel is phone-narrow.
+/// The quaternion is shown with the canonical sign (w ≥ 0), so it agrees with the axis and
+/// angle beside it (q and −q are the same rotation). Labels sit beside the numbers, or above them where the panel is phone-narrow.
 pub fn representation_readout(ui: &mut Ui, q: glam::DQuat, seq: crate::math::EulerSeq, warning: egui::Color32) {
     use crate::math;
     let aa = math::axis_angle_from_quat(q);
@@ -158,7 +159,7 @@ pub fn representation_readout(ui: &mut Ui, q: glam::DQuat, seq: crate::math::Eul
     if ui.available_width() < 370.0 {
         let head = |ui: &mut Ui, s: &str| ui.label(RichText::new(s).strong());
         head(ui, "quaternion w x y z");
-        number_row(ui, &math::to_wxyz(q), 4, "");
+        number_row(ui, &math::to_wxyz(math::to_canonical(q)), 4, "");
         head(ui, "matrix R");
         for row in &m {
             number_row(ui, row, 4, "");
@@ -173,7 +174,7 @@ pub fn representation_readout(ui: &mut Ui, q: glam::DQuat, seq: crate::math::Eul
     }
     egui::Grid::new(ui.next_auto_id()).num_columns(2).spacing([8.0, 4.0]).show(ui, |ui| {
         ui.label("quaternion wxyz");
-        number_row(ui, &math::to_wxyz(q), 4, "");
+        number_row(ui, &math::to_wxyz(math::to_canonical(q)), 4, "");
         ui.end_row();
         for (i, row) in m.iter().enumerate() {
             ui.label(if i == 0 { "matrix R" } else { "" });
