@@ -71,9 +71,11 @@ def app_chars():
 
 
 # Hack, the monospace face (numbers, matrices, code, spec fields: ASCII text), keeps only Basic
-# Latin, Latin-1 and what the app prints; anything else falls back to Ubuntu / DejaVu glyphs
-# (src/fonts.rs lists all three in both families). About 9 KB gzip less than the full margin.
-MONO_RANGES = [(0x0020, 0x007E), (0x00A0, 0x00FF)]
+# Latin, Latin-1's symbols (no accented letters: they are rare in a spec field, and fall back to
+# Ubuntu's) and what the app prints; anything else falls back to Ubuntu / DejaVu glyphs
+# (src/fonts.rs lists all three in both families). About 9 KB gzip less than the full margin,
+# and the accented letters ~4 KB more.
+MONO_RANGES = [(0x0020, 0x007E), (0x00A0, 0x00BF)]
 
 
 def wanted(ranges=RANGES):
