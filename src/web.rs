@@ -26,21 +26,17 @@ thread_local! {
 
 /// Starts the app on `canvas`. Rejects with a readable message when neither WebGPU nor
 /// WebGL2 can be used.
-///
-/// `gpu` is what `web/loader.js` found out before it picked this bundle: `"webgpu"` when
-/// `navigator.gpu` gave it an adapter, `"none"` when it gave none (or there is no
-/// `navigator.gpu`), anything else or nothing when it does not know (its adapter request timed
-/// out). It only saves work before the first frame: egui-wgpu would otherwise ask for a WebGPU
-/// adapter once more just to find out whether WebGPU works (see [`wgpu_setup`]).
+// `webgpu_adapter`: what the loader's adapter request found (`false`: none, or no
+// `navigator.gpu`; nothing: it timed out). See `wgpu_setup`.
 #[wasm_bindgen]
-pub async fn start(canvas: web_sys::HtmlCanvasElement, gpu: Option<String>) -> Result<(), JsValue> {
+pub async fn start(canvas: web_sys::HtmlCanvasElement, webgpu_adapter: Option<bool>) -> Result<(), JsValue> {
     mark("rotlab:start");
     install_panic_hook();
     let _ = eframe::WebLogger::init(log::LevelFilter::Warn);
     let runner = eframe::WebRunner::new();
     let host = WebHost::new();
     let mut options = eframe::WebOptions::default();
-    options.wgpu_options.wgpu_setup = wgpu_setup(gpu.as_deref()).await;
+    options.wgpu_options.wgpu_setup = wgpu_setup(webgpu_adapter);
     let result = runner
         .start(
             canvas,
@@ -60,49 +56,20 @@ pub async fn start(canvas: web_sys::HtmlCanvasElement, gpu: Option<String>) -> R
     })
 }
 
-/// egui-wgpu's default setup, less the probe the loader already made: by default it creates
-/// its instance with `new_instance_with_webgpu_detection`, one `requestAdapter()` only to see
-/// whether WebGPU works, before the `requestAdapter()` it uses.
-///
-/// - `"webgpu"`: instance, adapter and device are made here as egui-wgpu would make them (its
-///   power preference and device descriptor), WebGPU only; if that fails, the default setup.
-/// - `"none"`: no WebGPU in the instance, so straight to WebGL2 (the bundles with it).
-/// - else: the default setup.
-async fn wgpu_setup(gpu: Option<&str>) -> egui_wgpu::WgpuSetup {
+/// egui-wgpu's default setup. Its instance comes from `new_instance_with_webgpu_detection`: a
+/// `requestAdapter()` only to find out whether WebGPU works, before it falls back to WebGL2.
+/// When `web/loader.js` has already found no adapter (it then picked a bundle with WebGL2),
+/// WebGPU is left out of the instance, so that probe is not made again before the first frame.
+/// With an adapter (or when the loader's request timed out) the default stays: skipping the
+/// probe there too would take making the adapter and device here instead of in egui-wgpu,
+/// ~0.7 KB of gzip on the WebGPU bundle for one round trip.
+fn wgpu_setup(webgpu_adapter: Option<bool>) -> egui_wgpu::WgpuSetup {
     let mut create_new = egui_wgpu::WgpuSetupCreateNew::without_display_handle();
-    match gpu {
-        Some("webgpu") => {
-            if let Some(existing) = webgpu_device(&create_new).await {
-                return existing.into();
-            }
-        }
-        // Only where WebGL2 is built in: without it there would be no backend left.
-        Some("none") if cfg!(feature = "webgl") => {
-            create_new.instance_descriptor.backends.remove(wgpu::Backends::BROWSER_WEBGPU);
-        }
-        _ => {}
+    // Only where WebGL2 is built in: without it there would be no backend left.
+    if webgpu_adapter == Some(false) && cfg!(feature = "webgl") {
+        create_new.instance_descriptor.backends.remove(wgpu::Backends::BROWSER_WEBGPU);
     }
     create_new.into()
-}
-
-async fn webgpu_device(create_new: &egui_wgpu::WgpuSetupCreateNew) -> Option<egui_wgpu::WgpuSetupExisting> {
-    let mut descriptor = wgpu::InstanceDescriptor::new_without_display_handle();
-    descriptor.backends = wgpu::Backends::BROWSER_WEBGPU;
-    let instance = wgpu::Instance::new(descriptor);
-    let adapter = instance
-        .request_adapter(&wgpu::RequestAdapterOptions {
-            power_preference: create_new.power_preference,
-            force_fallback_adapter: false,
-            compatible_surface: None,
-            apply_limit_buckets: false,
-        })
-        .await
-        .ok()?;
-    if adapter.get_info().backend != wgpu::Backend::BrowserWebGpu {
-        return None;
-    }
-    let (device, queue) = adapter.request_device(&(create_new.device_descriptor)(&adapter)).await.ok()?;
-    Some(egui_wgpu::WgpuSetupExisting { instance, adapter, device, queue })
 }
 
 /// `performance.mark(name)`.

@@ -23,7 +23,8 @@
 //
 // Time to first frame: only the one bundle is downloaded, so nothing can start before the
 // adapter request has answered; from then on the wasm compiles while it streams in, beside the
-// JS glue, and `start` is told what the adapter request found (src/web.rs: it need not ask again).
+// JS glue, and `start` is told what the adapter request found (src/web.rs: without an adapter,
+// wgpu need not ask for one again before it falls back to WebGL2).
 
 function bundleFiles(name) {
   return { name, js: new URL(`../${name}.js`, import.meta.url), wasm: new URL(`../${name}_bg.wasm`, import.meta.url) };
@@ -407,8 +408,8 @@ async function main() {
     await app.default({ module_or_path: await wasmModule });
     mark('rotlab:init');
     await firstVisible;
-    // What the adapter request found, so that start() need not ask again (see src/web.rs).
-    await app.start(canvas, webgpu === 'yes' ? 'webgpu' : webgpu === 'timed out' ? undefined : 'none');
+    // What the adapter request found: without an adapter, wgpu does not ask again (src/web.rs).
+    await app.start(canvas, webgpu === 'timed out' ? undefined : webgpu === 'yes');
   } catch (err) {
     clearTimeout(slow);
     if (document.body.dataset.appPanic !== undefined) {
