@@ -310,6 +310,8 @@ impl View {
             return; // Minimised or collapsed: nothing to draw, and no zero-sized texture.
         }
         let painter = ui.painter_at(self.rect);
+        // Where the lines run, so labels can keep off them (before the draw data goes to the GPU).
+        let lines = LineGrid::new(self.rect, &self.draw);
         let frame =
             ViewFrame { id: self.id, size_px: [size.x as u32, size.y as u32], pixels_per_point: ppp, draw: self.draw };
         let camera = frame.draw.camera;
@@ -332,11 +334,14 @@ impl View {
         let mut placed: Vec<Rect> = clear.clone();
         let mut colors = Vec::with_capacity(order.len());
         let mut dropped = 0;
+        let mut texts = Vec::with_capacity(order.len());
         for l in order {
             let Some(s) = camera.project(l.at, view_size) else { continue };
             let anchor = self.rect.min + Vec2::new(s.x as f32, s.y as f32);
             let galley = painter.layout_no_wrap(l.text.clone(), font.clone(), l.color);
-            let Some(r) = place_label(anchor, l.offset, l.align, galley.size(), inner, &placed) else {
+            let crosses = |r: &Rect| lines.crosses(r, anchor);
+            let Some(r) = place_label_off_lines(anchor, l.offset, l.align, galley.size(), inner, &placed, &crosses)
+            else {
                 dropped += 1;
                 continue;
             };
@@ -348,9 +353,13 @@ impl View {
                 let end = r.expand(3.0).clamp(anchor);
                 painter.line_segment([anchor, end], egui::Stroke::new(1.0, l.color.gamma_multiply(0.7)));
             }
+            texts.push((r, galley, l.color));
+        }
+        // All leader lines first, then the labels: no leader runs over another label's text.
+        for (r, galley, color) in texts {
             // 3 points round the text: the glyphs' edge sits on the solid halo, not its soft rim.
             painter.rect_filled(r.expand(3.0), 3.0, self.halo);
-            painter.galley(r.min, galley, l.color);
+            painter.galley(r.min, galley, color);
         }
         let rects = placed.split_off(clear.len());
         let report = PlacedLabels { view: self.id, rects, colors, dropped, kept_clear: clear };
@@ -417,6 +426,103 @@ pub fn placed_labels(ctx: &egui::Context) -> LabelReport {
     ctx.data(|d| d.get_temp::<LabelReport>(label_report_id())).unwrap_or_default()
 }
 
+/// The cells of a view that its drawn lines cross (a coarse occupancy grid, `CELL` points
+/// square): cheap to ask whether a label's rectangle would sit on a line.
+struct LineGrid {
+    origin: Pos2,
+    cols: usize,
+    rows: usize,
+    cells: Vec<bool>,
+}
+
+impl LineGrid {
+    const CELL: f32 = 6.0;
+
+    fn new(rect: Rect, draw: &DrawData) -> Self {
+        let cols = (rect.width() / Self::CELL).ceil().max(1.0) as usize;
+        let rows = (rect.height() / Self::CELL).ceil().max(1.0) as usize;
+        let mut grid = Self { origin: rect.min, cols, rows, cells: vec![false; cols * rows] };
+        let size = DVec2::new(f64::from(rect.width()), f64::from(rect.height()));
+        for s in &draw.segments {
+            let (Some(a), Some(b)) = (draw.camera.project(s.a, size), draw.camera.project(s.b, size)) else { continue };
+            // Half-cell steps along the segment mark every cell it passes.
+            let steps = ((b - a).length() / f64::from(Self::CELL) * 2.0).ceil().clamp(1.0, 4096.0) as usize;
+            for k in 0..=steps {
+                let p = a.lerp(b, k as f64 / steps as f64);
+                grid.mark(p.x as f32, p.y as f32);
+            }
+        }
+        grid
+    }
+
+    fn mark(&mut self, x: f32, y: f32) {
+        if x >= 0.0 && y >= 0.0 {
+            let (c, r) = ((x / Self::CELL) as usize, (y / Self::CELL) as usize);
+            if c < self.cols && r < self.rows {
+                self.cells[r * self.cols + c] = true;
+            }
+        }
+    }
+
+    /// Whether a line runs under `r` (screen points), its edge cells given the benefit of the
+    /// doubt. Lines within a cell or two of `anchor` do not count: the labelled point is often
+    /// where lines end (an axis tip), and its label belongs right there.
+    fn crosses(&self, r: &Rect, anchor: Pos2) -> bool {
+        let near = 2.0 * Self::CELL;
+        let local = anchor - self.origin.to_vec2();
+        let r = r.translate(-self.origin.to_vec2()).shrink(1.0);
+        let c0 = (r.left() / Self::CELL).floor().max(0.0) as usize;
+        let r0 = (r.top() / Self::CELL).floor().max(0.0) as usize;
+        let c1 = ((r.right() / Self::CELL).ceil().max(0.0) as usize).min(self.cols);
+        let r1 = ((r.bottom() / Self::CELL).ceil().max(0.0) as usize).min(self.rows);
+        (r0..r1).any(|row| {
+            (c0..c1).any(|col| {
+                let centre = egui::pos2((col as f32 + 0.5) * Self::CELL, (row as f32 + 0.5) * Self::CELL);
+                self.cells[row * self.cols + col] && centre.distance(local) > near
+            })
+        })
+    }
+}
+
+/// [`place_label`], but a spot near the anchor (up to two lines away) where no line runs under
+/// the label (`crosses` says) is taken first; only when there is none does the label go where
+/// [`place_label`] puts it, over the lines.
+pub fn place_label_off_lines(
+    anchor: Pos2,
+    offset: Vec2,
+    align: Align2,
+    size: Vec2,
+    inner: Rect,
+    placed: &[Rect],
+    crosses: &dyn Fn(&Rect) -> bool,
+) -> Option<Rect> {
+    candidates(anchor, offset, align, size, inner)
+        .take(10)
+        .find(|r| is_free(r, placed) && !crosses(r))
+        .or_else(|| place_label(anchor, offset, align, size, inner, placed))
+}
+
+fn is_free(r: &Rect, placed: &[Rect]) -> bool {
+    placed.iter().all(|p| !p.expand(2.0).intersects(r.expand(2.0)))
+}
+
+/// The spots [`place_label`] tries, in its order.
+fn candidates(anchor: Pos2, offset: Vec2, align: Align2, size: Vec2, inner: Rect) -> impl Iterator<Item = Rect> {
+    let keep_inside = move |r: Rect| {
+        r.translate(egui::vec2(
+            (inner.left() - r.left()).max(0.0) + (inner.right() - r.right()).min(0.0),
+            (inner.top() - r.top()).max(0.0) + (inner.bottom() - r.bottom()).min(0.0),
+        ))
+    };
+    let first = align.anchor_size(anchor + offset, size);
+    // The mirror image through the anchor (a label right of its point goes left of it).
+    let mirrored = Rect::from_center_size(anchor - (first.center() - anchor), size);
+    let step = size.y + 4.0;
+    [0.0f32, -1.0, 1.0, -2.0, 2.0, -3.0, 3.0, -4.0, 4.0]
+        .into_iter()
+        .flat_map(move |k| [first, mirrored].map(|base| keep_inside(base.translate(egui::vec2(0.0, k * step)))))
+}
+
 /// Where a label of `size` goes: at `anchor + offset` aligned by `align` if that is free, else
 /// the first free spot among the same place mirrored to the other side of the anchor and each of
 /// them moved up or down by whole line heights; `None` when all are taken (the label is left
@@ -430,21 +536,7 @@ pub fn place_label(
     inner: Rect,
     placed: &[Rect],
 ) -> Option<Rect> {
-    let keep_inside = |r: Rect| {
-        r.translate(egui::vec2(
-            (inner.left() - r.left()).max(0.0) + (inner.right() - r.right()).min(0.0),
-            (inner.top() - r.top()).max(0.0) + (inner.bottom() - r.bottom()).min(0.0),
-        ))
-    };
-    let first = align.anchor_size(anchor + offset, size);
-    // The mirror image through the anchor (a label right of its point goes left of it).
-    let mirrored = Rect::from_center_size(anchor - (first.center() - anchor), size);
-    let step = size.y + 4.0;
-    let free = |r: &Rect| placed.iter().all(|p| !p.expand(2.0).intersects(r.expand(2.0)));
-    [0.0f32, -1.0, 1.0, -2.0, 2.0, -3.0, 3.0, -4.0, 4.0]
-        .into_iter()
-        .flat_map(|k| [first, mirrored].map(|base| keep_inside(base.translate(egui::vec2(0.0, k * step)))))
-        .find(free)
+    candidates(anchor, offset, align, size, inner).find(|r| is_free(r, placed))
 }
 
 /// Shoemake's arcball rotation for a pointer move `p0 → p1` over `rect` (the ball fills the
@@ -553,5 +645,37 @@ mod tests {
         // No room at all: left out.
         let full = vec![inner.expand(10.0)];
         assert_eq!(place_label(Pos2::new(200.0, 150.0), offset, align, size, inner, &full), None);
+    }
+
+    #[test]
+    fn labels_keep_off_lines_when_there_is_room_and_never_disappear_for_them() {
+        let inner = Rect::from_min_size(Pos2::ZERO, Vec2::new(400.0, 300.0));
+        let (offset, align, size) = (Vec2::new(6.0, -4.0), Align2::LEFT_BOTTOM, Vec2::new(60.0, 16.0));
+        let anchor = Pos2::new(200.0, 150.0);
+        let first = place_label(anchor, offset, align, size, inner, &[]).expect("room");
+        // A line right through the first spot: the label moves off it.
+        let through = |r: &Rect| r.intersects(first);
+        let moved = place_label_off_lines(anchor, offset, align, size, inner, &[], &through).expect("room");
+        assert!(!moved.intersects(first), "{moved:?} still on the line at {first:?}");
+        // Lines everywhere: the label still goes where it would have gone.
+        let everywhere = |_: &Rect| true;
+        assert_eq!(place_label_off_lines(anchor, offset, align, size, inner, &[], &everywhere), Some(first));
+    }
+
+    #[test]
+    fn the_line_grid_sees_a_drawn_line_but_not_at_its_labelled_end() {
+        let rect = Rect::from_min_size(Pos2::ZERO, Vec2::new(400.0, 300.0));
+        let mut draw = DrawData::new(crate::render::Camera::default(), crate::render::Color::from_srgb_hex(0xFFFFFF));
+        let (a, b) = (DVec3::new(-1.0, 0.0, 0.0), DVec3::new(1.0, 0.0, 0.0));
+        draw.line(a, b, crate::render::draw::Stroke::new(crate::render::Color::from_srgb_hex(0), 2.0));
+        let grid = LineGrid::new(rect, &draw);
+        let size = DVec2::new(400.0, 300.0);
+        let mid = draw.camera.project(DVec3::ZERO, size).expect("in view");
+        let mid = Pos2::new(mid.x as f32, mid.y as f32);
+        let on = Rect::from_center_size(mid, Vec2::new(20.0, 10.0));
+        let far = on.translate(Vec2::new(0.0, 60.0));
+        assert!(grid.crosses(&on, Pos2::new(-100.0, -100.0)), "the line under {on:?} was not seen");
+        assert!(!grid.crosses(&far, Pos2::new(-100.0, -100.0)), "no line runs under {far:?}");
+        assert!(!grid.crosses(&on, mid), "a label at the line's own point should not count it");
     }
 }
