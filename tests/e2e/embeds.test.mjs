@@ -383,7 +383,8 @@ async function tenEmbeds(browser, backend) {
           }
           return { ok: wrong.length === 0, wrong, far };
         },
-        10_000,
+        // Generous: ten software-GPU embeds on two cores take a while to report a scroll.
+        25_000,
         `data-offscreen to follow visibility (${when})`,
       );
       log(`${backend}: data-offscreen right for all started embeds ${Date.now() - t} ms after ${when} (${result.far} far out of view)`);
