@@ -26,31 +26,24 @@ pub fn slider<T: Numeric>(
     // Whether the finger's gesture scrolls, decided when it lands: once the panel scrolls
     // under it, the finger is no longer over the slider.
     let gesture = ui.next_auto_id().with("touch scroll");
+    let rail_width = ui.spacing().slider_width;
+    let thickness = ui.text_style_height(&egui::TextStyle::Body).max(ui.spacing().interact_size.y);
     let mut response = ui.add(style(egui::Slider::new(value, range).logarithmic(log)));
-    let held = response.dragged() || response.is_pointer_button_down_on();
-    // Nothing to do (and no memory to touch) unless the slider is held or was just let go.
-    if !held && !response.drag_stopped() {
-        return response;
-    }
     let (touch, origin, delta) = ui.input(|i| {
         let touch = i.any_touches() || i.events.iter().any(|e| matches!(e, egui::Event::Touch { .. }));
         (touch, i.pointer.press_origin(), i.pointer.delta())
     });
+    let held = response.dragged() || response.is_pointer_button_down_on();
     let known = ui.data(|d| d.get_temp::<Gesture>(gesture));
     let scroll_to = match (held, origin, known) {
         // The release frame still sets the value where the finger left: undo that too.
         (false, ..) | (_, None, _) => {
-            // Memory is written only when there is a gesture to forget (most frames have none).
-            if known.is_some() {
-                ui.data_mut(|d| d.remove::<Gesture>(gesture));
-            }
+            ui.data_mut(|d| d.remove::<Gesture>(gesture));
             known.filter(|g| g.scroll).map(|g| g.press_value)
         }
         (true, Some(origin), known) => {
             let mut g = known.unwrap_or_else(|| {
                 // The rail is the first thing the slider lays out: `slider_width` wide, at the left.
-                let rail_width = ui.spacing().slider_width;
-                let thickness = ui.text_style_height(&egui::TextStyle::Body).max(ui.spacing().interact_size.y);
                 let left = response.rect.left();
                 let radius = thickness / 2.5;
                 let frac = slider_fraction(before.to_f64(), lo, hi, log) as f32;
