@@ -52,10 +52,7 @@ static KEYS: &[Key<Euler>] = &[
         read: |s, v, w| {
             // Keys must be Euler triples in this scene's sequence: the point is the angles.
             let list = state::rotation_list(v, w)?;
-            let angles: Option<Vec<[f64; 3]>> = list
-                .iter()
-                .map(|r| r.euler().filter(|(q, _)| *q == s.seq).map(|(_, a)| math::to_degrees3(a)))
-                .collect();
+            let angles: Option<Vec<[f64; 3]>> = list.iter().map(|r| state::typed_euler_deg(r, s.seq)).collect();
             match angles {
                 Some(a) if a.len() == s.needed_keys() => state::set(&mut s.keys, a),
                 _ => Err(format!("need {} euler:{}:… specs for this part", s.needed_keys(), s.seq.name())),

@@ -40,13 +40,13 @@ static KEYS: &[Key<Gimbal>] = &[
             let r = state::parsed_rotation(v, w)?;
             // Angles typed in this very sequence are kept as given (30, 90, 10 stays so, at
             // lock); any other form is converted.
-            match r.euler() {
-                Some((seq, angles)) if seq == s.seq => {
-                    for (i, a) in angles.iter().enumerate() {
-                        s.set_angle(i, a.to_degrees());
+            match state::typed_euler_deg(&r, s.seq) {
+                Some(angles) => {
+                    for (i, a) in angles.into_iter().enumerate() {
+                        s.set_angle(i, a);
                     }
                 }
-                _ => s.angles_deg = math::euler_from_quat_deg(s.seq, r.quat).angles,
+                None => s.angles_deg = math::euler_from_quat_deg(s.seq, r.quat).angles,
             }
             Ok(())
         },

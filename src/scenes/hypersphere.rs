@@ -60,11 +60,8 @@ static KEYS: &[Key<Hypersphere>] = &[
     },
     Key {
         name: "proj",
-        read: |s, v, _| {
-            let ortho = state::choice(v, &["stereo", "ortho"])? == "ortho";
-            state::set(&mut s.proj, if ortho { S3Projection::Ortho } else { S3Projection::Stereo })
-        },
-        write: |s| Some(if s.proj == S3Projection::Ortho { "ortho" } else { "stereo" }.to_owned()),
+        read: |s, v, _| state::set(&mut s.proj, state::projection(v)?),
+        write: |s| state::projection_name(s.proj),
     },
     Key {
         name: "pole",

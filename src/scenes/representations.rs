@@ -41,10 +41,8 @@ static KEYS: &[Key<Representations>] = &[
             let r = state::parsed_rotation(v, w)?;
             s.set_quat(r.quat);
             // Keep Euler angles exactly as typed when the spec was given in this sequence.
-            if let Some((seq, angles)) = r.euler()
-                && seq == s.seq
-            {
-                s.euler_deg = math::to_degrees3(angles);
+            if let Some(angles) = state::typed_euler_deg(&r, s.seq) {
+                s.euler_deg = angles;
             }
             Ok(())
         },

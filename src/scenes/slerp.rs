@@ -59,13 +59,8 @@ static KEYS: &[Key<Slerp>] = &[
     },
     Key {
         name: "proj",
-        read: |s, v, _| {
-            state::set(
-                &mut s.proj,
-                if state::choice(v, &["stereo", "ortho"])? == "ortho" { Projection::Ortho } else { Projection::Stereo },
-            )
-        },
-        write: |s| Some(if s.proj == Projection::Stereo { "stereo" } else { "ortho" }.to_owned()),
+        read: |s, v, _| state::set(&mut s.proj, state::projection(v)?),
+        write: |s| state::projection_name(s.proj),
     },
     Key {
         name: "seq",

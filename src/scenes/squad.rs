@@ -103,11 +103,8 @@ static KEYS: &[Key<Squad>] = &[
     },
     Key {
         name: "proj",
-        read: |s, v, _| {
-            let ortho = state::choice(v, &["stereo", "ortho"])? == "ortho";
-            state::set(&mut s.proj, if ortho { Projection::Ortho } else { Projection::Stereo })
-        },
-        write: |s| Some(if s.proj == Projection::Ortho { "ortho" } else { "stereo" }.to_owned()),
+        read: |s, v, _| state::set(&mut s.proj, state::projection(v)?),
+        write: |s| state::projection_name(s.proj),
     },
     Key {
         name: "play",

@@ -7,7 +7,7 @@
 
 use glam::DQuat;
 
-use crate::math::{EulerSeq, InterpMethod};
+use crate::math::{EulerSeq, InterpMethod, S3Projection};
 use crate::spec::hash::{HashState, value};
 use crate::spec::rotation::{ParseOptions, ParsedRotation, parse_rotation, parse_rotation_list};
 
@@ -105,6 +105,22 @@ pub fn seq(v: &str) -> Result<EulerSeq, String> {
 /// An interpolation method.
 pub fn method(v: &str) -> Result<InterpMethod, String> {
     value::method(v)
+}
+
+/// The `proj` of an S³ view: `stereo` or `ortho`.
+pub fn projection(v: &str) -> Result<S3Projection, String> {
+    Ok(if choice(v, &["stereo", "ortho"])? == "ortho" { S3Projection::Ortho } else { S3Projection::Stereo })
+}
+
+/// How [`projection`] spells `p`.
+pub fn projection_name(p: S3Projection) -> Option<String> {
+    Some(if p == S3Projection::Ortho { "ortho" } else { "stereo" }.to_owned())
+}
+
+/// A rotation's Euler angles (degrees) exactly as typed, when it was given as `euler:` in
+/// `seq` (so 30, 90, 10 at lock stays so); `None` for any other form or sequence.
+pub fn typed_euler_deg(r: &ParsedRotation, seq: EulerSeq) -> Option<[f64; 3]> {
+    r.euler().filter(|(s, _)| *s == seq).map(|(_, a)| crate::math::to_degrees3(a))
 }
 
 /// Stores `value` in `slot`: the end of most tables' `read` functions.

@@ -310,8 +310,9 @@ impl View {
             return; // Minimised or collapsed: nothing to draw, and no zero-sized texture.
         }
         let painter = ui.painter_at(self.rect);
-        // Where the lines run, so labels can keep off them (before the draw data goes to the GPU).
-        let lines = LineGrid::new(self.rect, &self.draw);
+        // Where the lines run, so labels can keep off them (before the draw data goes to the GPU;
+        // a view without labels needs no grid).
+        let lines = (!self.labels.is_empty()).then(|| LineGrid::new(self.rect, &self.draw));
         let frame =
             ViewFrame { id: self.id, size_px: [size.x as u32, size.y as u32], pixels_per_point: ppp, draw: self.draw };
         let camera = frame.draw.camera;
@@ -339,7 +340,7 @@ impl View {
             let Some(s) = camera.project(l.at, view_size) else { continue };
             let anchor = self.rect.min + Vec2::new(s.x as f32, s.y as f32);
             let galley = painter.layout_no_wrap(l.text.clone(), font.clone(), l.color);
-            let crosses = |r: &Rect| lines.crosses(r, anchor);
+            let crosses = |r: &Rect| lines.as_ref().is_some_and(|g| g.crosses(r, anchor));
             let Some(r) = place_label_off_lines(anchor, l.offset, l.align, galley.size(), inner, &placed, &crosses)
             else {
                 dropped += 1;
