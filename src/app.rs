@@ -96,6 +96,8 @@ pub struct RotlabApp {
     host: Box<dyn Host>,
     /// Backend name once known (`None` without wgpu: then no 3-D view is possible).
     backend: Option<String>,
+    /// Frames drawn so far: egui may lay one frame out twice (a discarded first pass, e.g. for a
+    /// new grid), and that is still one frame, so only first passes count.
     frames: u64,
     /// Whether the camera was moved from its default (only then is `cam` written).
     camera_moved: bool,
@@ -451,11 +453,16 @@ impl RotlabApp {
             self.show_notes(ui, rect, &theme);
         });
 
-        self.frames += 1;
+        let first_pass = ui.ctx().current_pass_index() == 0;
+        if first_pass {
+            self.frames += 1;
+        }
         if self.frames == 1 {
-            // Make sure a second frame comes, so "first frame" is reported after a real paint.
+            // Make sure a second frame comes, so "first frame" is reported after a real paint
+            // (counting passes, it was reported before the first paint when egui re-ran a pass).
             ui.ctx().request_repaint();
         } else if self.frames == 2
+            && first_pass
             && let Some(backend) = &self.backend
         {
             self.host.first_frame(backend);
