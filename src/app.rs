@@ -113,6 +113,8 @@ pub struct RotlabApp {
     /// Frames still to draw after a scene switch, so the view pool frees the old scene's
     /// targets now rather than at the next input (see `viewport::KEEP_FRAMES`).
     settle_frames: u64,
+    /// The scene changed since the last frame (its first frame frees the old scene's targets).
+    new_scene: bool,
     export: Export,
 }
 
@@ -224,6 +226,7 @@ impl RotlabApp {
             announced: (String::new(), f64::NEG_INFINITY),
             render_state: None,
             settle_frames: 0,
+            new_scene: false,
             export: Export { window_open: false, size: EXPORT_SIZES[0], offscreen: None, pending: None },
         };
         app.apply_state(&initial, 0.0);
@@ -243,6 +246,7 @@ impl RotlabApp {
         let scene = self.scene_index(name).unwrap_or(0);
         if scene != self.current {
             self.settle_frames = crate::ui::viewport::KEEP_FRAMES + 1;
+            self.new_scene = true;
             self.cameras[self.current] = (self.camera, self.camera_moved);
         }
         self.current = scene;
@@ -392,7 +396,7 @@ impl RotlabApp {
         self.poll_export(ui, now);
 
         if self.backend.is_some() {
-            crate::ui::viewport::mark_frame(ui);
+            crate::ui::viewport::mark_frame(ui, self.new_scene);
         }
         egui::CentralPanel::no_frame().show(ui, |ui| {
             let rect = ui.max_rect();
@@ -474,6 +478,10 @@ impl RotlabApp {
         if (self.scene().is_animating() || settling) && !self.host.is_offscreen() {
             ui.ctx().request_repaint();
         }
+        // Only a pass that is painted delivers the frame clock's news (see `new_scene`).
+        if !ui.ctx().will_discard() {
+            self.new_scene = false;
+        }
         let state = self.state_string();
         self.host.publish(&state, std::mem::take(&mut self.new_entry));
         self.announce(ui.ctx(), now);
@@ -548,6 +556,7 @@ impl RotlabApp {
             self.scene().read_state(&HashState::new(), &mut notes);
         }
         self.settle_frames = crate::ui::viewport::KEEP_FRAMES + 1;
+        self.new_scene = true;
         self.new_entry = true;
     }
 

@@ -41,12 +41,22 @@ fn a_scene_tour_keeps_only_the_views_on_screen() {
     for (i, name) in tour.enumerate() {
         let window = &windows[(i / names.len()).min(1)];
         app.apply_state(&format!("scene={name}"), time);
-        for _ in 0..=KEEP_FRAMES {
+        for k in 0..=KEEP_FRAMES {
             time += 0.1;
             drawn.push(off.frame(&gpu.device, &gpu.queue, &ctx, window, time, 1, |ui| app.ui_root(ui)));
             gpu.wait().expect("the GPU finishes");
             let recent: usize = drawn.iter().rev().take(KEEP_FRAMES as usize + 1).sum();
             assert!(live(&off) <= recent, "{name}: {} targets alive, {recent} views drawn lately", live(&off));
+            if k == 0 && i > 0 {
+                // A new scene's first frame frees the old scene's targets before it makes its
+                // own, so the two scenes' targets are never alive together.
+                let (now, before) = (drawn[drawn.len() - 1], drawn[drawn.len() - 2]);
+                assert!(
+                    live(&off) <= now.max(before),
+                    "{name}: {} targets alive in its first frame ({now} views now, {before} before)",
+                    live(&off)
+                );
+            }
         }
         let on_screen = drawn.last().copied().unwrap_or(0);
         assert!(on_screen >= 1, "{name} drew no 3-D view");

@@ -13,8 +13,8 @@ use crate::spec::hash::HashState;
 use crate::spec::rotation::{SpecForm, format_number, parse_rotation};
 use crate::ui::theme::to_egui;
 use crate::ui::viewport::split_rect;
-use crate::ui::widgets::fmt_num;
 use crate::ui::widgets::slider;
+use crate::ui::widgets::{KeyField, fmt_num, key_editor};
 use crate::ui::{Theme, View};
 use egui::{Align2, FontId, Pos2, Rect, RichText, Ui, Vec2};
 use glam::{DQuat, DVec3};
@@ -718,32 +718,15 @@ impl Scene for AxisAngle {
                 );
             }
             Part::Concat => {
-                ui.label(RichText::new("Two rotations, applied 1 then 2 (any spec, Enter to apply)").strong());
-                let mut apply = false;
-                for (i, c) in [theme.key_start(), theme.key_end()].iter().enumerate() {
-                    ui.horizontal(|ui| {
-                        ui.label(RichText::new(format!("{}", i + 1)).color(theme.ink(*c)).strong());
-                        let r = ui.add(
-                            egui::TextEdit::singleline(&mut self.keys_text[i])
-                                .font(egui::TextStyle::Monospace)
-                                .desired_width(f32::INFINITY),
-                        );
-                        apply |= r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
-                    });
-                }
-                if apply {
-                    match (axis_angle_of(&self.keys_text[0]), axis_angle_of(&self.keys_text[1])) {
-                        (Ok(a), Ok(b)) => {
-                            self.keys = [a, b];
-                            self.text_error = None;
-                            self.refresh_texts();
-                        }
-                        (Err(e), _) => self.text_error = Some(format!("1: {e}")),
-                        (_, Err(e)) => self.text_error = Some(format!("2: {e}")),
-                    }
-                }
-                if let Some(e) = &self.text_error {
-                    ui.label(RichText::new(e).color(warn));
+                let [t1, t2] = &mut self.keys_text;
+                let fields = [
+                    KeyField { name: "1", color: Some(theme.key_start()), text: t1 },
+                    KeyField { name: "2", color: Some(theme.key_end()), text: t2 },
+                ];
+                let title = "Two rotations, applied 1 then 2 (any spec, Enter to apply)";
+                if let Some(keys) = key_editor(ui, theme, title, fields, axis_angle_of, &mut self.text_error) {
+                    self.keys = keys;
+                    self.refresh_texts();
                 }
                 for (i, k) in self.keys.iter_mut().enumerate() {
                     ui.horizontal(|ui| {

@@ -17,8 +17,8 @@ use crate::spec::hash::HashState;
 use crate::spec::rotation::{format_number, format_quat_spec, parse_rotation};
 use crate::ui::s3::{FibreCache, Labels, S3Picture};
 use crate::ui::viewport::{Orbit, split_rect};
-use crate::ui::widgets::fmt_num;
 use crate::ui::widgets::slider;
+use crate::ui::widgets::{KeyField, fmt_num, key_editor};
 use crate::ui::{Theme, View};
 use egui::{Align2, FontId, Pos2, Rect, RichText, Ui, Vec2};
 use glam::{DQuat, DVec3};
@@ -859,7 +859,6 @@ impl Scene for Hypersphere {
     }
 
     fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
-        let warn = theme.ink(theme.warning());
         self.essentials(ui, theme);
         let (title, body) = step_text(self.step, self.act);
         ui.label(RichText::new(title).strong());
@@ -873,30 +872,14 @@ impl Scene for Hypersphere {
         ui.checkbox(&mut self.shells, "Shells of equal rotation angle");
         slider(ui, &mut self.fibres, 0..=MAX_FIBRES, false, |s| s.text("Hopf fibres (steps 3, 5)"));
         ui.separator();
-        ui.label(RichText::new("Rotation and pole (any spec, Enter to apply)").strong());
-        let mut apply = false;
-        for (name, text) in [("rot", &mut self.rot_text), ("pole", &mut self.pole_text)] {
-            ui.horizontal(|ui| {
-                ui.label(RichText::new(name).monospace());
-                let r = ui.add(
-                    egui::TextEdit::singleline(text).font(egui::TextStyle::Monospace).desired_width(f32::INFINITY),
-                );
-                apply |= r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
-            });
-        }
-        if apply {
-            match (parse_rotation(self.rot_text.trim()), parse_rotation(self.pole_text.trim())) {
-                (Ok(r), Ok(p)) => {
-                    self.set_rot(r.quat);
-                    self.pole = p.quat;
-                    self.text_error = None;
-                }
-                (Err(e), _) => self.text_error = Some(format!("rot: {e}")),
-                (_, Err(e)) => self.text_error = Some(format!("pole: {e}")),
-            }
-        }
-        if let Some(e) = &self.text_error {
-            ui.label(RichText::new(e).color(warn));
+        let fields = [
+            KeyField { name: "rot", color: None, text: &mut self.rot_text },
+            KeyField { name: "pole", color: None, text: &mut self.pole_text },
+        ];
+        let title = "Rotation and pole (any spec, Enter to apply)";
+        if let Some([r, p]) = key_editor(ui, theme, title, fields, parse_rotation, &mut self.text_error) {
+            self.set_rot(r.quat);
+            self.pole = p.quat;
         }
         if ui.button("Pole at the identity").clicked() {
             self.pole = DQuat::IDENTITY;

@@ -18,8 +18,8 @@ use crate::spec::rotation::{
 };
 use crate::ui::theme::to_egui;
 use crate::ui::viewport::split_rect;
-use crate::ui::widgets::fmt_num;
 use crate::ui::widgets::slider;
+use crate::ui::widgets::{KeyField, fmt_num, key_editor};
 use crate::ui::{Theme, View};
 use egui::{Align2, Color32, FontId, Pos2, Rect, RichText, Ui, Vec2};
 use glam::{DMat3, DMat4, DQuat, DVec3};
@@ -1116,34 +1116,14 @@ impl Scene for MatrixDrift {
             }
             Part::Lerp => {
                 self.t_row(ui);
-                ui.label(RichText::new("Keys R0, R1 (any spec, Enter to apply)").strong());
-                let mut apply = false;
-                for (name, text, color) in
-                    [("R0", &mut self.from_text, theme.key_start()), ("R1", &mut self.to_text, theme.key_end())]
-                {
-                    ui.horizontal(|ui| {
-                        ui.label(RichText::new(name).color(theme.ink(color)).strong());
-                        let r = ui.add(
-                            egui::TextEdit::singleline(text)
-                                .font(egui::TextStyle::Monospace)
-                                .desired_width(f32::INFINITY),
-                        );
-                        apply |= r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
-                    });
-                }
-                if apply {
-                    match (parse_rotation(self.from_text.trim()), parse_rotation(self.to_text.trim())) {
-                        (Ok(a), Ok(b)) => {
-                            self.from = math::to_canonical(a.quat);
-                            self.to = math::to_canonical(b.quat);
-                            self.text_error = None;
-                        }
-                        (Err(e), _) => self.text_error = Some(format!("R0: {e}")),
-                        (_, Err(e)) => self.text_error = Some(format!("R1: {e}")),
-                    }
-                }
-                if let Some(e) = &self.text_error {
-                    ui.label(RichText::new(e).color(warn));
+                let fields = [
+                    KeyField { name: "R0", color: Some(theme.key_start()), text: &mut self.from_text },
+                    KeyField { name: "R1", color: Some(theme.key_end()), text: &mut self.to_text },
+                ];
+                let title = "Keys R0, R1 (any spec, Enter to apply)";
+                if let Some([a, b]) = key_editor(ui, theme, title, fields, parse_rotation, &mut self.text_error) {
+                    self.from = math::to_canonical(a.quat);
+                    self.to = math::to_canonical(b.quat);
                 }
                 let m = self.lerp_matrix(self.t);
                 ui.label(RichText::new("M(t) = (1 − t) R0 + t R1").strong());

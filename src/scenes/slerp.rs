@@ -14,7 +14,7 @@ use crate::spec::rotation::{format_number, format_quat_spec, parse_rotation};
 use crate::ui::s3::{FibreCache, S3Picture, pressed_in, primary_down};
 use crate::ui::theme::to_egui;
 use crate::ui::viewport::split_rect;
-use crate::ui::widgets::fmt_num;
+use crate::ui::widgets::{KeyField, fmt_num, key_editor};
 use crate::ui::{Theme, View};
 use egui::{Align2, Pos2, Rect, RichText, Ui, Vec2};
 use glam::{DQuat, DVec3};
@@ -540,32 +540,14 @@ impl Scene for Slerp {
         ));
 
         ui.separator();
-        ui.label(RichText::new("Keys (any spec, Enter to apply)").strong());
-        let mut apply = false;
-        for (name, text, color) in
-            [("q0", &mut self.from_text, theme.key_start()), ("q1", &mut self.to_text, theme.key_end())]
-        {
-            ui.horizontal(|ui| {
-                ui.label(RichText::new(name).color(theme.ink(color)).strong());
-                let r = ui.add(
-                    egui::TextEdit::singleline(text).font(egui::TextStyle::Monospace).desired_width(f32::INFINITY),
-                );
-                apply |= r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
-            });
-        }
-        if apply {
-            match (parse_rotation(self.from_text.trim()), parse_rotation(self.to_text.trim())) {
-                (Ok(a), Ok(b)) => {
-                    self.from = math::to_canonical(a.quat);
-                    self.to = math::to_canonical(b.quat);
-                    self.text_error = None;
-                }
-                (Err(e), _) => self.text_error = Some(format!("q0: {e}")),
-                (_, Err(e)) => self.text_error = Some(format!("q1: {e}")),
-            }
-        }
-        if let Some(e) = &self.text_error {
-            ui.label(RichText::new(e).color(warn));
+        let fields = [
+            KeyField { name: "q0", color: Some(theme.key_start()), text: &mut self.from_text },
+            KeyField { name: "q1", color: Some(theme.key_end()), text: &mut self.to_text },
+        ];
+        let title = "Keys (any spec, Enter to apply)";
+        if let Some([a, b]) = key_editor(ui, theme, title, fields, parse_rotation, &mut self.text_error) {
+            self.from = math::to_canonical(a.quat);
+            self.to = math::to_canonical(b.quat);
         }
         ui.horizontal(|ui| {
             ui.label("Drag in the gimbal view turns:");

@@ -35,6 +35,8 @@ pub struct GpuViews {
     frame: u64,
     /// Inside a frame: between its first `prepare` and its `finish_prepare`.
     in_frame: bool,
+    /// This frame is the first of a new scene: what no view has drawn yet is the old scene's.
+    switching: bool,
 }
 
 impl GpuViews {
@@ -46,6 +48,7 @@ impl GpuViews {
             views: HashMap::new(),
             frame: 0,
             in_frame: false,
+            switching: false,
         }
     }
 
@@ -91,6 +94,12 @@ impl GpuViews {
                 self.views.insert(frame.id, v);
             }
         }
+        if self.switching && !self.views.contains_key(&frame.id) {
+            // The old scene's targets go before the new one's are made, not KEEP_FRAMES later:
+            // the two scenes' targets are never alive together. (WebGPU implementations pool
+            // the memory they sub-allocate small textures from, so a peak stays with the page.)
+            self.views.retain(|_, v| v.last_used == now);
+        }
         let view = match self.views.entry(frame.id) {
             std::collections::hash_map::Entry::Occupied(e) => e.into_mut(),
             std::collections::hash_map::Entry::Vacant(e) => {
@@ -117,6 +126,7 @@ impl GpuViews {
 
     /// After the last `prepare` of a frame: frees the targets that have gone unused too long.
     fn end_frame(&mut self) {
+        self.switching = false;
         if std::mem::take(&mut self.in_frame) {
             let now = self.frame;
             self.views.retain(|_, v| now - v.last_used <= KEEP_FRAMES);
@@ -126,15 +136,19 @@ impl GpuViews {
 
 /// Ages the view pool: call once a frame (the app does), so the targets of views that went
 /// away are freed even in frames that draw no view at all (a scene whose views do not fit).
-pub fn mark_frame(ui: &egui::Ui) {
+/// `new_scene`: this is a new scene's first frame, so targets its views cannot take over are
+/// freed before its own are made.
+pub fn mark_frame(ui: &egui::Ui, new_scene: bool) {
     let painter = ui.ctx().layer_painter(egui::LayerId::background());
     // An empty viewport: egui-wgpu runs `prepare`/`finish_prepare` for it but never paints it.
     let rect = Rect::from_min_size(painter.clip_rect().min, Vec2::ZERO);
-    painter.add(egui_wgpu::Callback::new_paint_callback(rect, FrameClock));
+    painter.add(egui_wgpu::Callback::new_paint_callback(rect, FrameClock { new_scene }));
 }
 
 /// The paint callback behind [`mark_frame`].
-struct FrameClock;
+struct FrameClock {
+    new_scene: bool,
+}
 
 impl egui_wgpu::CallbackTrait for FrameClock {
     fn prepare(
@@ -147,6 +161,7 @@ impl egui_wgpu::CallbackTrait for FrameClock {
     ) -> Vec<wgpu::CommandBuffer> {
         if let Some(views) = resources.get_mut::<GpuViews>() {
             views.begin_frame();
+            views.switching |= self.new_scene;
         }
         Vec::new()
     }

@@ -118,6 +118,65 @@ pub fn unit_quat_sliders(ui: &mut Ui, q: &mut glam::DQuat) -> bool {
     false
 }
 
+/// One text field of a [`key_editor`]: the key's name and, where the views draw the key in a
+/// colour of its own, that colour (the name is drawn in its legible shade).
+pub struct KeyField<'a> {
+    pub name: &'a str,
+    pub color: Option<crate::render::Color>,
+    pub text: &'a mut String,
+}
+
+/// Keys typed as text under a bold `title`: one row per key (its name, then the field), all
+/// applied together when Enter is pressed in any of them. Returns every key parsed by `parse`
+/// when Enter was pressed and all parse; otherwise `None`, and on Enter the first failure goes
+/// into `error` as "name: why", which is shown (in `warning`) under the fields until an apply
+/// succeeds.
+pub fn key_editor<T, E: std::fmt::Display, const N: usize>(
+    ui: &mut Ui,
+    theme: &crate::ui::Theme,
+    title: &str,
+    fields: [KeyField<'_>; N],
+    parse: impl Fn(&str) -> Result<T, E>,
+    error: &mut Option<String>,
+) -> Option<[T; N]> {
+    ui.label(RichText::new(title).strong());
+    let mut apply = false;
+    let mut fields = fields;
+    for field in &mut fields {
+        ui.horizontal(|ui| {
+            let name = RichText::new(field.name).strong();
+            ui.label(match field.color {
+                Some(c) => name.color(theme.ink(c)),
+                None => name.monospace(),
+            });
+            let edit = egui::TextEdit::singleline(field.text).font(egui::TextStyle::Monospace);
+            let r = ui.add(edit.desired_width(f32::INFINITY));
+            apply |= r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+        });
+    }
+    let parsed = if apply {
+        let mut keys = Vec::with_capacity(N);
+        let mut failed = None;
+        for field in &fields {
+            match parse(field.text.trim()) {
+                Ok(k) => keys.push(k),
+                Err(e) => {
+                    failed = Some(format!("{}: {e}", field.name));
+                    break;
+                }
+            }
+        }
+        *error = failed;
+        keys.try_into().ok()
+    } else {
+        None
+    };
+    if let Some(e) = error {
+        ui.label(RichText::new(e.as_str()).color(theme.ink(theme.warning())));
+    }
+    parsed
+}
+
 /// Formats `x` with `decimals` places, never printing `-0`.
 pub fn fmt_num(x: f64, decimals: usize) -> String {
     let s = format!("{x:.decimals$}");
@@ -242,6 +301,49 @@ pub fn t_and_play(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Draws a two-key editor for `texts` over four frames: Tab (focus on the first field),
+    /// then Enter in it; returns what the editor gave back and its error.
+    fn type_enter(texts: [&str; 2], error: &mut Option<String>) -> Option<[f64; 2]> {
+        let ctx = egui::Context::default();
+        let theme = crate::ui::Theme::from_ctx(&ctx);
+        let [mut a, mut b] = texts.map(str::to_owned);
+        let key = |key| egui::Event::Key {
+            key,
+            physical_key: None,
+            pressed: true,
+            repeat: false,
+            modifiers: Default::default(),
+        };
+        let mut got = None;
+        for events in [vec![], vec![key(egui::Key::Tab)], vec![key(egui::Key::Enter)], vec![]] {
+            let input = egui::RawInput { events, ..Default::default() };
+            let mut out = ctx.run_ui(input, |ui| {
+                let fields = [
+                    KeyField { name: "a", color: Some(theme.key_start()), text: &mut a },
+                    KeyField { name: "b", color: None, text: &mut b },
+                ];
+                let parse = |t: &str| t.parse::<f64>().map_err(|e| e.to_string());
+                if let Some(k) = key_editor(ui, &theme, "keys", fields, parse, error) {
+                    got = Some(k);
+                }
+            });
+            out.textures_delta.clear();
+        }
+        got
+    }
+
+    #[test]
+    fn key_editor_applies_all_keys_on_enter_or_names_the_bad_one() {
+        let mut error = None;
+        assert_eq!(type_enter(["1.5", "-2"], &mut error), Some([1.5, -2.0]));
+        assert_eq!(error, None);
+        assert_eq!(type_enter(["1.5", "two"], &mut error), None);
+        assert_eq!(error.as_deref(), Some("b: invalid float literal"));
+        // A good apply clears the old error.
+        assert_eq!(type_enter(["3", "4"], &mut error), Some([3.0, 4.0]));
+        assert_eq!(error, None);
+    }
 
     /// A tall scrolling panel with one slider at the top; returns the value and the scroll
     /// offset after a gesture from `from` to `to` (points), by touch or by mouse.

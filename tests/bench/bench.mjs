@@ -20,9 +20,10 @@
 //   frame        requestAnimationFrame deltas (median) while `scene=euler&part=paths&play=1` plays
 //   soak         ROTLAB_BENCH_SOAK_S (60) s animating: JS heap (performance.memory) and wasm
 //                memory growth
-//   gpu-memory   the full app, WebGPU at device-pixel-ratio 1 and 2: every scene twice, then
-//                back to the first; the GPU process's RSS (SwiftShader's GPU memory, see
-//                shared/notes/platform.md) at the start, its peak, and at the end
+//   gpu-memory   the full app, WebGPU and WebGL2, at device-pixel-ratio 1 and 2: every scene
+//                twice, then back to the first; the GPU process's RSS (SwiftShader's GPU memory,
+//                see shared/notes/platform.md) at the start, its peak, at the end and after a JS
+//                GC; on WebGPU also the bytes of the page's textures and buffers not destroyed
 //
 // Environment: ROTLAB_DIST (default <repo>/dist), CHROMIUM (default /usr/bin/chromium).
 
@@ -118,8 +119,8 @@ function captureWasmMemory() {
   WebAssembly.instantiate = (...a) => i.apply(WebAssembly, a).then(keep);
 }
 
-async function openPage(browser, base, hash) {
-  const context = await browser.newContext({ viewport: VIEWPORT });
+async function openPage(browser, base, hash, context_ = null) {
+  const context = context_ ?? (await browser.newContext({ viewport: VIEWPORT }));
   const page = await context.newPage();
   await page.addInitScript(captureWasmMemory);
   page.on('pageerror', (e) => err('pageerror:', e.message));
@@ -303,14 +304,55 @@ function gpuProcessRss(marker) {
   return gpu.reduce((sum, p) => sum + p.rss, 0) || NaN;
 }
 
-const SCENES = ['representations', 'matrix-drift', 'euler', 'gimbal', 'axis-angle', 'quaternion', 'slerp', 'squad', 'paths', 'arcball'];
+const SCENES = ['representations', 'matrix-drift', 'euler', 'gimbal', 'axis-angle', 'quaternion', 'slerp', 'squad', 'paths', 'arcball', 'hypersphere'];
 
-async function gpuMemory(base, dpr) {
-  const marker = `${process.pid}-${dpr}`;
-  const args = [...BASE_ARGS, ...MODES.webgpu, `--force-device-scale-factor=${dpr}`, `--rotlab-bench=${marker}`];
+// Counts the WebGPU textures and buffers the page makes and has not destroyed (live, or garbage
+// the JS collector has not taken yet): what the app holds, apart from what the browser's GPU
+// process keeps for itself (pools, caches, the canvas's own textures).
+function countWebGpuObjects() {
+  if (typeof GPUDevice === 'undefined') return;
+  const live = new Map();
+  window.__rotlabGpuObjects = live;
+  let n = 0;
+  const gone = new FinalizationRegistry((k) => live.delete(k));
+  const key = Symbol('rotlab bench');
+  const texelBytes = (f) => (/32float|rgba16/.test(f) ? 8 : 4);
+  const wrap = (make, bytes) => {
+    const orig = GPUDevice.prototype[make];
+    GPUDevice.prototype[make] = function (d) {
+      const o = orig.call(this, d);
+      o[key] = ++n;
+      live.set(n, bytes(d));
+      gone.register(o, n);
+      return o;
+    };
+  };
+  wrap('createTexture', (d) => {
+    const [w, h] = Array.isArray(d.size) ? d.size : [d.size.width, d.size.height ?? 1];
+    return w * h * texelBytes(d.format) * (d.sampleCount || 1);
+  });
+  wrap('createBuffer', (d) => d.size);
+  for (const P of [GPUTexture, GPUBuffer]) {
+    const destroy = P.prototype.destroy;
+    P.prototype.destroy = function () {
+      live.delete(this[key]);
+      return destroy.call(this);
+    };
+  }
+}
+
+// Bytes counted by countWebGpuObjects, or null without WebGPU.
+const webGpuObjectBytes = (page) =>
+  page.evaluate(() => (window.__rotlabGpuObjects ? [...window.__rotlabGpuObjects.values()].reduce((a, b) => a + b, 0) : null));
+
+async function gpuMemory(base, mode, dpr) {
+  const marker = `${process.pid}-${mode}-${dpr}`;
+  const args = [...BASE_ARGS, ...MODES[mode], `--force-device-scale-factor=${dpr}`, `--rotlab-bench=${marker}`];
   const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args });
   try {
-    const { context, page, ready } = await openPage(browser, base, `scene=${SCENES[0]}`);
+    const context = await browser.newContext({ viewport: VIEWPORT });
+    await context.addInitScript(countWebGpuObjects);
+    const { page, ready } = await openPage(browser, base, `scene=${SCENES[0]}`, context);
     const show = async (scene) => {
       await page.evaluate((s) => {
         location.hash = `scene=${s}`;
@@ -322,6 +364,7 @@ async function gpuMemory(base, dpr) {
     };
     await sleep(2000);
     const start = gpuProcessRss(marker);
+    const objStart = await webGpuObjectBytes(page);
     let peak = start;
     const afterRound = [];
     for (const [i, scene] of [...SCENES, ...SCENES, SCENES[0]].entries()) {
@@ -329,7 +372,8 @@ async function gpuMemory(base, dpr) {
       peak = Math.max(peak, gpuProcessRss(marker));
       if (i % SCENES.length === SCENES.length - 1) afterRound.push(gpuProcessRss(marker));
     }
-    err(`gpu-memory DPR ${dpr}: after each round of ten scenes ${afterRound.map((b) => fmt(b / 1e6, 0)).join(', ')} MB`);
+    const mb = (b) => fmt(b / 1e6, 0);
+    err(`gpu-memory ${mode} DPR ${dpr}: after each round of ${SCENES.length} scenes ${afterRound.map(mb).join(', ')} MB`);
     await sleep(3000);
     const end = gpuProcessRss(marker);
     // What only the JS garbage collector would free (GPU objects dropped but not destroyed).
@@ -337,9 +381,15 @@ async function gpuMemory(base, dpr) {
     await cdp.send('HeapProfiler.collectGarbage').catch(() => {});
     await sleep(3000);
     const gc = gpuProcessRss(marker);
-    const mb = (b) => fmt(b / 1e6, 0);
-    err(`gpu-memory DPR ${dpr}: start ${mb(start)} MB, peak ${mb(peak)} MB, end ${mb(end)} MB, after a JS GC ${mb(gc)} MB`);
-    row('6 soak', `browser webgpu (${ready}) DPR ${dpr}, every scene twice and back: GPU process RSS start / peak / end (after a JS GC)`, `${mb(start)} / ${mb(peak)} / ${mb(end)} (${mb(gc)}) MB (end ${end >= start ? '+' : ''}${mb(end - start)} MB)`, `${SELF} gpu-memory`);
+    const objEnd = await webGpuObjectBytes(page);
+    const objects = ready !== 'webgpu' || objStart === null || objEnd === null ? '' : `; the page's WebGPU textures and buffers not destroyed ${fmt(objStart / 1e6, 1)} -> ${fmt(objEnd / 1e6, 1)} MB`;
+    err(`gpu-memory ${mode} DPR ${dpr}: start ${mb(start)} MB, peak ${mb(peak)} MB, end ${mb(end)} MB, after a JS GC ${mb(gc)} MB${objects}`);
+    row(
+      '6 soak',
+      `browser ${mode} (${ready}) DPR ${dpr}, every scene twice and back: GPU process RSS start / peak / end (after a JS GC)`,
+      `${mb(start)} / ${mb(peak)} / ${mb(end)} (${mb(gc)}) MB (end ${end >= start ? '+' : ''}${mb(end - start)} MB, after GC ${gc >= start ? '+' : ''}${mb(gc - start)} MB)${objects}`,
+      `${SELF} gpu-memory`,
+    );
   } finally {
     await browser.close();
   }
@@ -366,11 +416,13 @@ async function main() {
   const bases = pair ? { base: `http://127.0.0.1:${baseServer.address().port}/`, new: base } : null;
   try {
     if (sections.includes('gpu-memory')) {
-      for (const dpr of [1, 2]) {
-        try {
-          await gpuMemory(base, dpr);
-        } catch (e) {
-          row('6 soak', `gpu-memory DPR ${dpr}: FAILED`, String(e.message || e).split('\n')[0], `${SELF} gpu-memory`);
+      for (const mode of Object.keys(MODES)) {
+        for (const dpr of [1, 2]) {
+          try {
+            await gpuMemory(base, mode, dpr);
+          } catch (e) {
+            row('6 soak', `gpu-memory ${mode} DPR ${dpr}: FAILED`, String(e.message || e).split('\n')[0], `${SELF} gpu-memory`);
+          }
         }
       }
     }
