@@ -16,12 +16,13 @@ use crate::spec::rotation::{
     format_number, format_number_sci, format_quat_spec, ortho_method_from_name, ortho_method_name, parse_number,
     parse_rotation,
 };
+use crate::ui::plot::{Curve, LineStyle, Plot};
 use crate::ui::theme::to_egui;
 use crate::ui::viewport::split_rect;
 use crate::ui::widgets::fmt_num;
 use crate::ui::widgets::slider;
 use crate::ui::{Theme, View};
-use egui::{Align2, Color32, FontId, Pos2, Rect, RichText, Ui, Vec2};
+use egui::{Align2, FontId, Pos2, Rect, RichText, Ui, Vec2};
 use glam::{DMat3, DMat4, DQuat, DVec3};
 
 pub static INFO: SceneInfo = SceneInfo {
@@ -424,9 +425,6 @@ impl MatrixDrift {
     }
 
     fn drift_plots(&self, ui: &Ui, rect: Rect, theme: &Theme) {
-        let painter = ui.painter_at(rect);
-        painter.rect_filled(rect, 0.0, to_egui(theme.background()));
-        painter.line_segment([rect.left_top(), rect.right_top()], egui::Stroke::new(1.0, to_egui(theme.faint())));
         let halves = [
             Rect::from_min_max(rect.min, Pos2::new(rect.center().x, rect.max.y)),
             Rect::from_min_max(Pos2::new(rect.center().x, rect.min.y), rect.max),
@@ -437,39 +435,35 @@ impl MatrixDrift {
             s.iter().map(|p| (p.step as f64, f(p))).collect()
         };
         let narrow = rect.width() < 560.0;
-        let (c32, c64) = (to_egui(theme.key_start()), to_egui(theme.key_end()));
-        let err32 = xs(&s32, &|p| p.orthonormality_error);
-        let err64 = xs(&s64, &|p| p.orthonormality_error);
-        plot(
-            &painter,
-            halves[0],
-            theme,
-            if narrow { "||R^T R−I|| (log)" } else { "||R^T R − I|| (log scale)" },
-            &[Series::new(&err32, c32, "f32").wide(), Series::new(&err64, c64, "f64")],
-            true,
-            "steps",
-        );
-        let det32 = xs(&s32, &|p| p.det);
-        let det_x = format!("dt {} · steps", format_number(self.dt));
-        let det64 = xs(&s64, &|p| p.det);
+        let (c32, c64) = (theme.key_start(), theme.key_end());
+        // f32 wide and solid under f64 dashed: where they agree (big steps) both still show.
+        let pair = |f: &dyn Fn(&DriftSample) -> f64| {
+            [
+                Curve::new("f32", xs(&s32, f), c32, LineStyle::Solid).width(4.5),
+                Curve::new("f64", xs(&s64, f), c64, LineStyle::Dashed),
+            ]
+        };
+        let [e32, e64] = pair(&|p| p.orthonormality_error);
+        let err = Plot::new(if narrow { "||R^T R−I|| (log)" } else { "||R^T R − I|| (log scale)" })
+            .x_title("steps")
+            .log_y(1e-16)
+            .curve(e32)
+            .curve(e64);
         let k = 1.0 + self.dt * self.dt * self.omega().length_squared();
         let predicted: Vec<(f64, f64)> = s64.iter().map(|p| (p.step as f64, k.powf(p.step as f64))).collect();
-        plot(
-            &painter,
-            halves[1],
-            theme,
-            "det R",
-            &[
-                Series::new(&det32, c32, "f32").wide(),
-                Series::new(&det64, c64, "f64"),
-                Series::new(&predicted, theme.text(), if narrow { "predicted" } else { "(1 + dt²|ω|²)^n" }).dashed(),
-            ],
-            false,
-            &det_x,
-        );
+        let name = if narrow { "predicted" } else { "(1 + dt²|ω|²)^n" };
+        let predicted = Curve::new(name, predicted, theme.foreground(), LineStyle::Dotted);
+        let [d32, d64] = pair(&|p| p.det);
+        let det_x = format!("dt {} · steps", format_number(self.dt));
+        let det = Plot::new("det R").x_title(det_x).curve(d32).curve(d64).curve(predicted);
+        let painter = ui.painter_at(rect);
+        err.paint(&painter, halves[0], theme);
+        det.paint(&painter, halves[1], theme);
+        let faint = egui::Stroke::new(1.0, to_egui(theme.faint()));
+        painter.line_segment([rect.left_top(), rect.right_top()], faint);
         painter.line_segment(
             [halves[1].left_top() + Vec2::new(0.0, 4.0), halves[1].left_bottom() - Vec2::new(0.0, 4.0)],
-            egui::Stroke::new(1.0, to_egui(theme.faint())),
+            faint,
         );
     }
 
@@ -690,33 +684,28 @@ impl MatrixDrift {
             y += size + 4.0;
         }
         let graph = Rect::from_min_max(Pos2::new(plot_rect.left(), y + 2.0), plot_rect.max);
-        let n = 64;
-        let err: Vec<(f64, f64)> = (0..=n)
-            .map(|k| {
-                let t = k as f64 / n as f64;
-                (t, math::orthonormality_error(self.lerp_matrix(t)))
-            })
-            .collect();
-        let det: Vec<(f64, f64)> = (0..=n)
-            .map(|k| {
-                let t = k as f64 / n as f64;
-                (t, math::determinant(self.lerp_matrix(t)))
-            })
-            .collect();
+        let over_t = |f: fn(DMat3) -> f64| -> Vec<(f64, f64)> {
+            (0..=64).map(|k| k as f64 / 64.0).map(|t| (t, f(self.lerp_matrix(t)))).collect()
+        };
         if graph.height() > 50.0 {
-            plot_with_marker(
-                &painter,
-                graph,
-                &theme,
-                if narrow { "" } else { "over t" },
-                &[
-                    Series::new(&err, to_egui(theme.warning()), if narrow { "||M^T M−I||" } else { "||M^T M − I||" }),
-                    Series::new(&det, theme.text(), if narrow { "det" } else { "det M" }),
-                ],
-                false,
-                "t",
-                Some(self.t),
-            );
+            Plot::new("")
+                .x_title("t")
+                .x_range(0.0, 1.0)
+                .y_include(0.0)
+                .curve(Curve::new(
+                    if narrow { "||M^T M−I||" } else { "||M^T M − I||" },
+                    over_t(math::orthonormality_error),
+                    theme.warning(),
+                    LineStyle::Solid,
+                ))
+                .curve(Curve::new(
+                    if narrow { "det" } else { "det M" },
+                    over_t(math::determinant),
+                    theme.foreground(),
+                    LineStyle::Dashed,
+                ))
+                .cursor(self.t, None)
+                .paint(&painter, graph, &theme);
         }
     }
 }
@@ -728,135 +717,6 @@ fn repair_colors(theme: &Theme) -> [Color; 4] {
 /// Small numbers in exponent form, others with 4 decimals.
 fn fmt_small(x: f64) -> String {
     if x != 0.0 && x.abs() < 1e-3 { format_number_sci(x) } else { fmt_num(x, 4) }
-}
-
-/// One curve of a plot.
-struct Series<'a> {
-    pts: &'a [(f64, f64)],
-    color: Color32,
-    name: &'a str,
-    dashed: bool,
-    width: f32,
-}
-
-impl<'a> Series<'a> {
-    fn new(pts: &'a [(f64, f64)], color: Color32, name: &'a str) -> Self {
-        Self { pts, color, name, dashed: false, width: 2.0 }
-    }
-
-    fn dashed(self) -> Self {
-        Self { dashed: true, width: 1.5, ..self }
-    }
-
-    /// Thicker, for a curve drawn under another that may cover it.
-    fn wide(self) -> Self {
-        Self { width: 4.5, ..self }
-    }
-}
-
-fn plot(painter: &egui::Painter, rect: Rect, theme: &Theme, title: &str, series: &[Series], log_y: bool, x_name: &str) {
-    plot_with_marker(painter, rect, theme, title, series, log_y, x_name, None);
-}
-
-/// A small line plot painted with egui: `log_y` plots `log10` (floored at 1e-17); the x range
-/// is the data's; `marker` draws a vertical line at that x.
-#[allow(clippy::too_many_arguments)]
-fn plot_with_marker(
-    painter: &egui::Painter,
-    rect: Rect,
-    theme: &Theme,
-    title: &str,
-    series: &[Series],
-    log_y: bool,
-    x_name: &str,
-    marker: Option<f64>,
-) {
-    let text = theme.text();
-    let small = rect.width() < 300.0;
-    let fsize = if small { 11.0 } else { 13.0 };
-    let font = FontId::proportional(fsize);
-    let left_pad = if small { 44.0 } else { 58.0 };
-    let plot = Rect::from_min_max(rect.min + Vec2::new(left_pad, 24.0), rect.max - Vec2::new(10.0, 18.0));
-    if plot.width() < 30.0 || plot.height() < 16.0 {
-        return;
-    }
-    let fy = |v: f64| if log_y { v.abs().max(1e-16).log10() } else { v };
-    let all = series.iter().flat_map(|s| s.pts.iter()).filter(|p| p.0.is_finite() && p.1.is_finite());
-    let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
-    for &(x, y) in all {
-        x0 = x0.min(x);
-        x1 = x1.max(x);
-        y0 = y0.min(fy(y));
-        y1 = y1.max(fy(y));
-    }
-    if !x0.is_finite() || !y0.is_finite() {
-        return;
-    }
-    if x1 - x0 < 1e-12 {
-        x1 = x0 + 1.0;
-    }
-    // Round the range out to a "nice" step; its decimals label the ends.
-    let mut decimals = 0;
-    if log_y {
-        y0 = y0.floor();
-        y1 = y1.ceil().max(y0 + 1.0);
-    } else {
-        let span = (y1 - y0).max(1e-9 * y1.abs().max(1.0));
-        let step = 10f64.powf(span.log10().floor()) * 0.2;
-        decimals = (-step.log10().floor()).clamp(0.0, 12.0) as usize;
-        y0 = (y0 / step).floor() * step;
-        y1 = ((y1 / step).ceil() * step).max(y0 + step);
-    }
-    let to_screen = |x: f64, y: f64| {
-        Pos2::new(
-            plot.left() + plot.width() * ((x - x0) / (x1 - x0)) as f32,
-            plot.bottom() - plot.height() * ((fy(y) - y0) / (y1 - y0)).clamp(0.0, 1.0) as f32,
-        )
-    };
-    let axis = egui::Stroke::new(1.0, to_egui(theme.faint()));
-    painter.line_segment([plot.left_bottom(), plot.right_bottom()], axis);
-    painter.line_segment([plot.left_bottom(), plot.left_top()], axis);
-    let ylabel = |v: f64| if log_y { format!("1e{}", v.round() as i64) } else { fmt_num(v, decimals) };
-    painter.text(plot.left_top() - Vec2::new(4.0, 0.0), Align2::RIGHT_CENTER, ylabel(y1), font.clone(), text);
-    painter.text(plot.left_bottom() - Vec2::new(4.0, 0.0), Align2::RIGHT_CENTER, ylabel(y0), font.clone(), text);
-    painter.text(plot.left_bottom() + Vec2::new(0.0, 2.0), Align2::LEFT_TOP, format_number(x0), font.clone(), text);
-    painter.text(
-        plot.right_bottom() + Vec2::new(0.0, 2.0),
-        Align2::RIGHT_TOP,
-        format!("{x_name} {}", format_number(x1)),
-        font.clone(),
-        text,
-    );
-    // Title and legend on one line above the plot.
-    let mut x = rect.left() + 8.0;
-    let g = painter.layout_no_wrap(title.to_owned(), FontId::proportional(fsize), text);
-    let w = g.size().x;
-    painter.galley(Pos2::new(x, rect.top() + 5.0), g, text);
-    x += w + 12.0;
-    for s in series {
-        let pts: Vec<Pos2> =
-            s.pts.iter().filter(|p| p.0.is_finite() && p.1.is_finite()).map(|p| to_screen(p.0, p.1)).collect();
-        let stroke = egui::Stroke::new(s.width, s.color);
-        if pts.len() >= 2 {
-            if s.dashed {
-                painter.extend(egui::Shape::dashed_line(&pts, stroke, 5.0, 4.0));
-            } else {
-                painter.add(egui::Shape::line(pts, stroke));
-            }
-        }
-        let ly = rect.top() + 5.0 + fsize * 0.6;
-        let g = painter.layout_no_wrap(s.name.to_owned(), font.clone(), text);
-        let w = g.size().x;
-        if x + 17.0 + w < rect.right() - 4.0 {
-            painter.line_segment([Pos2::new(x, ly), Pos2::new(x + 14.0, ly)], egui::Stroke::new(2.0, s.color));
-            painter.galley(Pos2::new(x + 17.0, rect.top() + 5.0), g, text);
-            x += w + 28.0;
-        }
-    }
-    if let Some(mx) = marker.filter(|m| m.is_finite()) {
-        let sx = plot.left() + plot.width() * ((mx - x0) / (x1 - x0)).clamp(0.0, 1.0) as f32;
-        painter.line_segment([Pos2::new(sx, plot.top()), Pos2::new(sx, plot.bottom())], egui::Stroke::new(1.0, text));
-    }
 }
 
 /// Parses `X,Y,Z` (finite, non-zero).

@@ -11,8 +11,8 @@ use crate::render::draw::Stroke;
 use crate::render::{Camera, Color, DrawData};
 use crate::spec::hash::HashState;
 use crate::spec::rotation::{format_number, format_quat_spec, parse_rotation};
+use crate::ui::plot::{Curve, LineStyle, Plot};
 use crate::ui::s3::{FibreCache, S3Picture, pressed_in, primary_down};
-use crate::ui::theme::to_egui;
 use crate::ui::viewport::split_rect;
 use crate::ui::widgets::fmt_num;
 use crate::ui::{Theme, View};
@@ -372,66 +372,30 @@ impl Slerp {
         }
     }
 
-    fn speed_plot(&self, ui: &Ui, rect: Rect, theme: &Theme) {
-        let painter = ui.painter_at(rect);
-        painter.rect_filled(rect, 0.0, to_egui(theme.background()));
-        let plot = Rect::from_min_max(rect.min + Vec2::new(54.0, 22.0), rect.max - Vec2::new(12.0, 20.0));
-        if plot.width() < 40.0 || plot.height() < 20.0 {
-            return;
-        }
-        let text = theme.text();
-        let font = egui::FontId::proportional(13.0);
-        let curves: Vec<(InterpMethod, Color, &str)> = vec![
-            (InterpMethod::Slerp, theme.foreground(), "slerp"),
-            (
-                InterpMethod::Nlerp,
-                theme.warning(),
-                if rect.width() < 600.0 { "nlerp" } else { "nlerp (= lerp, normalized)" },
-            ),
-        ];
-        let speeds: Vec<Vec<f64>> = curves
-            .iter()
-            .map(|(m, _, _)| {
-                (0..=64).map(|i| self.path(*m).map_or(0.0, |p| p.angular_speed(i as f64 / 64.0).to_degrees())).collect()
-            })
-            .collect();
-        let max = speeds.iter().flatten().copied().filter(|v| v.is_finite()).fold(1.0f64, f64::max) * 1.1;
-        let to_screen = |t: f64, v: f64| {
-            Pos2::new(
-                plot.left() + plot.width() * t as f32,
-                plot.bottom() - plot.height() * (v / max).clamp(0.0, 1.0) as f32,
-            )
+    /// Angular speed (° per unit t) of slerp and nlerp against t: flat for slerp, a bump in the
+    /// middle for nlerp.
+    fn speed_plot(&self, rect: Rect, theme: &Theme) -> Plot {
+        let wide = rect.width() >= 600.0;
+        let speed = |m: InterpMethod, name: &str, color: Color, style: LineStyle| {
+            let path = self.path(m);
+            let pts = (0..=64)
+                .map(|i| i as f64 / 64.0)
+                .map(|t| (t, path.as_ref().map_or(0.0, |p| p.angular_speed(t).to_degrees())))
+                .collect();
+            Curve::new(name, pts, color, style).width(2.5)
         };
-        let axis = egui::Stroke::new(1.0, to_egui(theme.faint()));
-        painter.line_segment([plot.left_bottom(), plot.right_bottom()], axis);
-        painter.line_segment([plot.left_bottom(), plot.left_top()], axis);
-        painter.text(
-            plot.left_top() - Vec2::new(6.0, 0.0),
-            Align2::RIGHT_TOP,
-            format!("{}°", fmt_num(max, 0)),
-            font.clone(),
-            text,
-        );
-        painter.text(plot.left_bottom() - Vec2::new(6.0, 0.0), Align2::RIGHT_BOTTOM, "0", font.clone(), text);
-        painter.text(plot.right_bottom() + Vec2::new(0.0, 3.0), Align2::RIGHT_TOP, "t = 1", font.clone(), text);
-        painter.text(plot.left_bottom() + Vec2::new(0.0, 3.0), Align2::LEFT_TOP, "t = 0", font.clone(), text);
-        let title = if rect.width() < 600.0 { "speed °/t" } else { "angular speed (° per unit t)" };
-        painter.text(rect.right_top() + Vec2::new(-8.0, 4.0), Align2::RIGHT_TOP, title, font.clone(), text);
-        let mut legend_x = rect.left() + if rect.width() < 600.0 { 8.0 } else { 230.0 };
-        for ((_, color, name), s) in curves.iter().zip(&speeds) {
-            let pts: Vec<Pos2> = s.iter().enumerate().map(|(i, v)| to_screen(i as f64 / 64.0, *v)).collect();
-            painter.add(egui::Shape::line(pts, egui::Stroke::new(2.5, to_egui(*color))));
-            painter.line_segment(
-                [Pos2::new(legend_x, rect.top() + 11.0), Pos2::new(legend_x + 18.0, rect.top() + 11.0)],
-                egui::Stroke::new(2.5, to_egui(*color)),
-            );
-            let g = painter.layout_no_wrap(name.to_string(), font.clone(), text);
-            let w = g.size().x;
-            painter.galley(Pos2::new(legend_x + 22.0, rect.top() + 4.0), g, text);
-            legend_x += w + 40.0;
-        }
-        let x = plot.left() + plot.width() * self.t as f32;
-        painter.line_segment([Pos2::new(x, plot.top()), Pos2::new(x, plot.bottom())], egui::Stroke::new(1.0, text));
+        Plot::new(if wide { "angular speed (° per unit t)" } else { "speed (°/t)" })
+            .x_title("t")
+            .x_range(0.0, 1.0)
+            .y_include(0.0)
+            .curve(speed(InterpMethod::Slerp, "slerp", theme.foreground(), LineStyle::Solid))
+            .curve(speed(
+                InterpMethod::Nlerp,
+                if wide { "nlerp (= lerp, normalized)" } else { "nlerp" },
+                theme.warning(),
+                LineStyle::Dashed,
+            ))
+            .cursor(self.t, None)
     }
 }
 
@@ -699,7 +663,7 @@ impl Scene for Slerp {
         }
         gv.finish(ui);
         crate::ui::viewport::paint_split_lines(ui, &rects, &theme);
-        self.speed_plot(ui, plot_rect, &theme);
+        self.speed_plot(plot_rect, &theme).paint(&ui.painter_at(plot_rect), plot_rect, &theme);
     }
 
     fn is_animating(&self) -> bool {

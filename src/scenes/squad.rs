@@ -20,6 +20,7 @@ use crate::render::draw::Stroke;
 use crate::render::{Camera, Color, DrawData};
 use crate::spec::hash::HashState;
 use crate::spec::rotation::{format_number, format_quat_spec, parse_rotation};
+use crate::ui::plot::{Curve, Frame, LineStyle, Mark, Plot};
 use crate::ui::theme::to_egui;
 use crate::ui::viewport::{Orbit, split_rect};
 use crate::ui::widgets::fmt_num;
@@ -386,7 +387,7 @@ impl Squad {
 
     /// Angular speed (°/t) or acceleration (°/t², `accel`) of `method` against t, sampled a
     /// hair inside each segment so that a jump at a key is a vertical piece there.
-    fn rate_curve(&self, method: InterpMethod, accel: bool) -> Vec<[f64; 2]> {
+    fn rate_curve(&self, method: InterpMethod, accel: bool) -> Vec<(f64, f64)> {
         let Some((c, _)) = self.curves() else { return Vec::new() };
         let segs = self.keys.len() - 1;
         let mut out = Vec::with_capacity(segs * (SEG_SAMPLES + 1));
@@ -396,16 +397,10 @@ impl Squad {
                 let h = (j as f64 / SEG_SAMPLES as f64).clamp(1e-9, 1.0 - 1e-9);
                 let t = t0 + (t1 - t0) * h;
                 let m = c.motion(method, t);
-                out.push([t, if accel { m.accel() } else { m.speed() }.to_degrees()]);
+                out.push((t, if accel { m.accel() } else { m.speed() }.to_degrees()));
             }
         }
         out
-    }
-
-    /// Angular speed (degrees per unit t) against t for piecewise slerp and squad.
-    #[cfg(test)]
-    fn speed_curves(&self) -> (Vec<[f64; 2]>, Vec<[f64; 2]>) {
-        (self.rate_curve(InterpMethod::Slerp, false), self.rate_curve(InterpMethod::Squad, false))
     }
 
     /// Speeds (°/t) just before and just after interior key `i` for piecewise slerp and squad.
@@ -432,6 +427,16 @@ impl Squad {
             InterpMethod::Squad => 2.5,
             InterpMethod::Spline => 2.5,
             _ => 3.0,
+        }
+    }
+
+    /// The line style that tells the curves apart beside their colour.
+    fn style(m: InterpMethod) -> LineStyle {
+        match m {
+            InterpMethod::Slerp => LineStyle::Solid,
+            InterpMethod::Squad => LineStyle::Dashed,
+            InterpMethod::Spline => LineStyle::DashDot,
+            _ => LineStyle::Dotted,
         }
     }
 
@@ -503,111 +508,38 @@ impl Squad {
         d.point(cur * TRACER, theme.background(), 6.0);
     }
 
-    /// The plot area inside a plot's `rect` (room for the y labels, legend and key labels).
-    fn plot_area(rect: Rect) -> Rect {
-        let left = if rect.width() < 300.0 { 34.0 } else { 50.0 };
-        Rect::from_min_max(rect.min + Vec2::new(left, 24.0), rect.max - Vec2::new(10.0, 18.0))
-    }
-
-    /// A rate plot: speed (°/t) or, with `accel`, acceleration (°/t²) of every shown curve.
-    /// With `legend`, the curves' names go across the top.
-    fn rate_plot(&self, ui: &Ui, rect: Rect, theme: &Theme, accel: bool, legend: bool) {
-        let painter = ui.painter_at(rect);
-        painter.rect_filled(rect, 0.0, to_egui(theme.background()));
+    /// A rate plot for `rect`: speed (°/t) or, with `accel`, acceleration (°/t²) of every shown
+    /// curve, the keys marked on the t axis. With `legend`, the curves' names go across the top.
+    fn rate_plot(&self, rect: Rect, theme: &Theme, accel: bool, legend: bool) -> Plot {
         let narrow = rect.width() < 420.0;
-        let area = Self::plot_area(rect);
-        if area.width() < 40.0 || area.height() < 16.0 {
-            return;
-        }
-        let curves: Vec<(InterpMethod, Vec<[f64; 2]>)> = self.shown().map(|m| (m, self.rate_curve(m, accel))).collect();
-        let floor = if accel { 100.0 } else { 10.0 };
-        let top =
-            curves.iter().flat_map(|(_, c)| c.iter()).map(|p| p[1]).filter(|v| v.is_finite()).fold(floor, f64::max)
-                * 1.12;
-        let at = |p: [f64; 2]| -> Pos2 {
-            let y = (p[1] / top).clamp(0.0, 1.0) as f32;
-            Pos2::new(area.left() + area.width() * p[0] as f32, area.bottom() - area.height() * y)
-        };
-        let text = theme.text();
-        let font = FontId::proportional(if narrow { 11.0 } else { 13.0 });
-        let faint = to_egui(theme.faint());
-        // Keys: ticks and labels on the t axis, faint guides up through the plot.
-        for i in 0..self.keys.len() {
-            let x = at([self.key_t(i), 0.0]).x;
-            if i > 0 && i + 1 < self.keys.len() {
-                painter.add(egui::Shape::dashed_line(
-                    &[Pos2::new(x, area.top()), Pos2::new(x, area.bottom())],
-                    egui::Stroke::new(1.0, faint),
-                    4.0,
-                    4.0,
-                ));
-            }
-            let align = match i {
-                0 => Align2::LEFT_TOP,
-                _ if i + 1 == self.keys.len() => Align2::RIGHT_TOP,
-                _ => Align2::CENTER_TOP,
-            };
-            painter.text(
-                Pos2::new(x, area.bottom() + 3.0),
-                align,
-                format!("q{i}"),
-                font.clone(),
-                theme.ink(theme.key_end()),
-            );
-        }
-        painter.line_segment([area.left_bottom(), area.right_bottom()], egui::Stroke::new(1.0, faint));
-        painter.line_segment([area.left_bottom(), area.left_top()], egui::Stroke::new(1.0, faint));
-        let unit = if accel { "°/t²" } else { "°/t" };
-        painter.text(at([0.0, top]) - Vec2::new(4.0, 0.0), Align2::RIGHT_TOP, fmt_num(top, 0), font.clone(), text);
-        painter.text(at([0.0, top]) + Vec2::new(4.0, 0.0), Align2::LEFT_TOP, unit, font.clone(), text);
-        painter.text(at([0.0, 0.0]) - Vec2::new(4.0, 0.0), Align2::RIGHT_BOTTOM, "0", font.clone(), text);
-        for (m, pts) in &curves {
-            let stroke = egui::Stroke::new(Self::width(*m), to_egui(Self::color(theme, *m)));
-            painter.add(egui::Shape::line(pts.iter().map(|p| at(*p)).collect(), stroke));
-            if accel && *m == InterpMethod::Slerp {
-                // Slerp's speed jumps at each interior key: an impulse of acceleration there.
-                for i in 1..self.keys.len() - 1 {
-                    let x = at([self.key_t(i), 0.0]).x;
-                    let tip = Pos2::new(x, area.top() + 2.0);
-                    painter.line_segment([Pos2::new(x, area.bottom()), tip], stroke);
-                    painter.text(
-                        tip + Vec2::new(3.0, 0.0),
-                        Align2::LEFT_TOP,
-                        "∞",
-                        font.clone(),
-                        to_egui(Self::color(theme, *m)),
-                    );
-                }
-            }
-        }
-        if legend {
-            let mut x = rect.left() + if narrow { 4.0 } else { 56.0 };
-            for (m, _) in &curves {
-                let stroke = egui::Stroke::new(2.5, to_egui(Self::color(theme, *m)));
-                let y = rect.top() + 10.0;
-                let name = if narrow && *m == InterpMethod::MinAccel { "min-acc" } else { short_name(*m) };
-                painter.line_segment([Pos2::new(x, y), Pos2::new(x + if narrow { 8.0 } else { 18.0 }, y)], stroke);
-                let r = painter.text(
-                    Pos2::new(x + if narrow { 10.0 } else { 22.0 }, y),
-                    Align2::LEFT_CENTER,
-                    name,
-                    font.clone(),
-                    text,
-                );
-                x = r.right() + if narrow { 5.0 } else { 14.0 };
-            }
-        }
         let title = match (accel, narrow) {
-            (false, true) => "speed",
-            (false, false) => "angular speed",
-            (true, true) => "accel",
-            (true, false) => "angular acceleration",
+            (false, true) => "speed (°/t)",
+            (false, false) => "angular speed (°/t)",
+            (true, true) => "accel (°/t²)",
+            (true, false) => "angular acceleration (°/t²)",
         };
-        if !(legend && narrow) {
-            painter.text(rect.right_top() + Vec2::new(-8.0, 4.0), Align2::RIGHT_TOP, title, font, text);
+        // A floor on the top, so nearly flat curves are not blown up to fill the plot.
+        let floor = if accel { 100.0 } else { 10.0 };
+        let mut plot = Plot::new(title).x_range(0.0, 1.0).y_include(0.0).y_include(floor).without_x_ticks();
+        if !legend {
+            plot = plot.without_legend();
         }
-        let now = at([self.t, 0.0]).x;
-        painter.line_segment([Pos2::new(now, area.top()), Pos2::new(now, area.bottom())], egui::Stroke::new(1.0, text));
+        let interior: Vec<f64> = (1..self.keys.len().saturating_sub(1)).map(|i| self.key_t(i)).collect();
+        for m in self.shown() {
+            let name = if narrow && m == InterpMethod::MinAccel { "min-acc" } else { short_name(m) };
+            let mut c = Curve::new(name, self.rate_curve(m, accel), Self::color(theme, m), Self::style(m))
+                .width(Self::width(m));
+            if accel && m == InterpMethod::Slerp {
+                // Slerp's speed jumps at each interior key: an impulse of acceleration there.
+                c = c.impulses(interior.clone());
+            }
+            plot = plot.curve(c);
+        }
+        for i in 0..self.keys.len() {
+            let guide = i > 0 && i + 1 < self.keys.len();
+            plot = plot.mark(Mark { x: self.key_t(i), label: format!("q{i}"), color: theme.key_end(), guide });
+        }
+        plot.cursor(self.t, None)
     }
 
     /// Moves the selected key's point in the S³ picture by the screen drag `delta` (points), in
@@ -624,22 +556,16 @@ impl Squad {
         }
     }
 
-    /// Drags of the interior key ticks on a plot's t axis move those keys' times.
-    fn drag_key_times(&mut self, ui: &Ui, rect: Rect, salt: &str) {
-        let area = Self::plot_area(rect);
-        if area.width() < 40.0 {
-            return;
-        }
+    /// Drags of the interior key ticks on a plot's t axis (mapped by `frame`) move those keys' times.
+    fn drag_key_times(&mut self, ui: &Ui, frame: &Frame, salt: &str) {
         for i in 1..self.keys.len().saturating_sub(1) {
-            let x = area.left() + area.width() * self.times[i] as f32;
-            let handle = Rect::from_center_size(Pos2::new(x, area.bottom() + 8.0), Vec2::new(22.0, 20.0));
+            let Some(handle) = frame.mark_handle(self.times[i]) else { continue };
             let r = ui.interact(handle, egui::Id::unique(("squad key time", salt, i)), egui::Sense::drag());
             if r.hovered() || r.dragged() {
                 ui.ctx().set_cursor_icon(egui::CursorIcon::ResizeHorizontal);
             }
             if r.dragged() {
-                let dt = f64::from(r.drag_delta().x / area.width());
-                self.move_key_time(i, self.times[i] + dt);
+                self.move_key_time(i, frame.x_from_screen(handle.center().x + r.drag_delta().x));
             }
         }
     }
@@ -929,12 +855,18 @@ impl Scene for Squad {
         crate::ui::viewport::paint_split_lines(ui, &rects, &theme);
         let (speed, accel) = plot_rects(rect);
         let (plots, mid) = (speed.union(accel), speed.max.x + 1.0);
+        let parts = [(speed, false, "speed"), (accel, true, "accel")];
         if cx.orbit == Orbit::Interactive {
-            self.drag_key_times(ui, speed, "speed");
-            self.drag_key_times(ui, accel, "accel");
+            for (r, is_accel, salt) in parts {
+                if let Some(f) = self.rate_plot(r, &theme, is_accel, !is_accel).frame(ui.ctx(), r) {
+                    self.drag_key_times(ui, &f, salt);
+                }
+            }
         }
-        self.rate_plot(ui, speed, &theme, false, true);
-        self.rate_plot(ui, accel, &theme, true, false);
+        // Built again after the drags, so the plots show the keys where they went.
+        for (r, is_accel, _) in parts {
+            self.rate_plot(r, &theme, is_accel, !is_accel).paint(&ui.painter_at(r), r, &theme);
+        }
         ui.painter().line_segment(
             [Pos2::new(mid, plots.top()), Pos2::new(mid, plots.bottom())],
             egui::Stroke::new(1.0, to_egui(theme.faint())),
@@ -1038,7 +970,7 @@ mod tests {
     fn plotted_at_key(s: &Squad, m: InterpMethod, accel: bool, i: usize) -> (f64, f64) {
         let c = s.rate_curve(m, accel);
         let per = SEG_SAMPLES + 1;
-        (c[per * i - 1][1], c[per * i][1])
+        (c[per * i - 1].1, c[per * i].1)
     }
 
     #[test]
@@ -1065,11 +997,11 @@ mod tests {
             }
         }
         // Slerp's speed on a segment is the math core's constant 2Ω per unit parameter.
-        let (slerp, _) = s.speed_curves();
+        let slerp = s.rate_curve(InterpMethod::Slerp, false);
         for (i, w) in s.keys.windows(2).enumerate() {
             let path = math::RotationPath::from_two(InterpMethod::Slerp, w[0], w[1], false).expect("path");
             let expect = path.angular_speed(0.5) * (s.keys.len() - 1) as f64;
-            assert!((slerp[(SEG_SAMPLES + 1) * i + 3][1] - expect.to_degrees()).abs() < 1e-9);
+            assert!((slerp[(SEG_SAMPLES + 1) * i + 3].1 - expect.to_degrees()).abs() < 1e-9);
         }
     }
 
@@ -1197,16 +1129,11 @@ mod tests {
         let ctx = egui::Context::default();
         let mut camera = Camera::default();
         let (speed, _) = plot_rects(Rect::from_min_size(Pos2::ZERO, Vec2::new(800.0, 600.0)));
-        let area = Squad::plot_area(speed);
-        let x = area.left() + area.width() * s.times[1] as f32;
-        crate::scenes::testing::drag(
-            &ctx,
-            &mut s,
-            &mut camera,
-            Pos2::new(x, area.bottom() + 8.0),
-            Vec2::new(5.0, 0.0),
-            6,
-        );
+        // The plot's mapping needs the fonts: one frame first.
+        crate::scenes::testing::frame(&ctx, &mut s, &mut camera, Vec::new(), 0.0);
+        let frame = s.rate_plot(speed, &Theme { dark: false }, false, true).frame(&ctx, speed).expect("room");
+        let grab = frame.mark_handle(s.times[1]).expect("finite").center();
+        crate::scenes::testing::drag(&ctx, &mut s, &mut camera, grab, Vec2::new(5.0, 0.0), 6);
         assert!(s.times[1] > 1.0 / 3.0 + 0.05, "{:?}", s.times);
         assert_eq!((s.times[0], s.times[2], s.times[3]), (0.0, 2.0 / 3.0, 1.0));
         assert_eq!(camera, Camera::default(), "a tick drag must not orbit the camera");

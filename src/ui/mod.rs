@@ -1,7 +1,8 @@
-//! egui side: theme, the 3-D viewport widget (paint callback + labels + camera control) and
-//! shared widgets. Scenes build on these.
+//! egui side: theme, the 3-D viewport widget (paint callback + labels + camera control), the
+//! line plot and shared widgets. Scenes build on these.
 
 pub mod offscreen;
+pub mod plot;
 pub mod s3;
 pub mod theme;
 pub mod viewport;
