@@ -1,7 +1,7 @@
 //! The app shell shared by the desktop, the browser and headless rendering: scene picker,
 //! side panel, viewport, caption, notes; the URL-hash state in and out.
 
-use crate::render::readback::{Readback, encode_png};
+use crate::render::readback::Readback;
 use crate::render::{Camera, RenderError};
 use crate::scenes::{self, Scene, SceneCx, SceneInfo};
 use crate::spec::hash::HashState;
@@ -52,6 +52,18 @@ pub trait Host {
     /// directory). Returns where it went, in words.
     fn save_file(&mut self, name: &str, _bytes: &[u8]) -> Result<String, RenderError> {
         Err(RenderError::io(format_args!("save {name}"), std::io::ErrorKind::Unsupported.into()))
+    }
+    /// Saves an exported image (`rgba`: `width`×`height` sRGB RGBA8, tightly packed) as PNG:
+    /// by default encoded here and given to [`Host::save_file`]. The web host has the browser
+    /// encode it, so the wasm carries no PNG encoder (about 25 KB gzip).
+    fn save_png(&mut self, name: &str, width: u32, height: u32, rgba: &[u8]) -> Result<String, RenderError> {
+        #[cfg(not(target_arch = "wasm32"))]
+        return self.save_file(name, &crate::render::readback::encode_png(width, height, rgba)?);
+        #[cfg(target_arch = "wasm32")]
+        {
+            let _ = (width, height, rgba);
+            Err(RenderError::io(format_args!("save {name}"), std::io::ErrorKind::Unsupported.into()))
+        }
     }
 }
 
@@ -632,7 +644,7 @@ impl RotlabApp {
     }
 
     /// Renders the current state offscreen at `size` (embed view, the given theme) and starts
-    /// reading it back; a later frame encodes it and hands it to [`Host::save_file`].
+    /// reading it back; a later frame hands the pixels to [`Host::save_png`].
     pub fn request_export(&mut self, size: [u32; 2], dark: bool) -> Result<(), RenderError> {
         let rs = self.render_state.as_ref().ok_or_else(|| RenderError::NoAdapter("the app has no GPU".into()))?;
         let mut state = HashState::parse(&self.state_string());
@@ -666,7 +678,7 @@ impl RotlabApp {
         let [w, h] = readback.size();
         let name = name.clone();
         self.export.pending = None;
-        let text = match result.and_then(|px| encode_png(w, h, &px)).and_then(|png| self.host.save_file(&name, &png)) {
+        let text = match result.and_then(|px| self.host.save_png(&name, w, h, &px)) {
             Ok(place) => format!("Exported {place}."),
             Err(e) => format!("Export failed: {e}"),
         };

@@ -303,23 +303,34 @@ impl Host for WebHost {
         });
     }
 
-    fn save_file(&mut self, name: &str, bytes: &[u8]) -> Result<String, RenderError> {
+    /// The browser encodes the PNG (a 2-D canvas's `toBlob`), then downloads it.
+    fn save_png(&mut self, name: &str, width: u32, height: u32, rgba: &[u8]) -> Result<String, RenderError> {
         let fail = |e: &dyn std::fmt::Debug| {
             RenderError::io(format_args!("download {name}"), std::io::Error::other(format!("{e:?}")))
         };
         let js = |e: JsValue| fail(&e);
         let document = web_sys::window().and_then(|w| w.document()).ok_or_else(|| fail(&"no document"))?;
-        let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
-        let options = web_sys::BlobPropertyBag::new();
-        options.set_type("image/png");
-        let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options).map_err(js)?;
-        let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(js)?;
-        let a: web_sys::HtmlAnchorElement =
-            document.create_element("a").map_err(js)?.dyn_into().map_err(|_| fail(&"no anchor element"))?;
-        a.set_href(&url);
-        a.set_download(name);
-        a.click();
-        let _ = web_sys::Url::revoke_object_url(&url);
+        let canvas: web_sys::HtmlCanvasElement =
+            document.create_element("canvas").map_err(js)?.dyn_into().map_err(|_| fail(&"no canvas element"))?;
+        canvas.set_width(width);
+        canvas.set_height(height);
+        let context: web_sys::CanvasRenderingContext2d = canvas
+            .get_context("2d")
+            .map_err(js)?
+            .ok_or_else(|| fail(&"no 2-D context"))?
+            .dyn_into()
+            .map_err(|_| fail(&"no 2-D context"))?;
+        let image = web_sys::ImageData::new_with_u8_clamped_array_and_sh(wasm_bindgen::Clamped(rgba), width, height)
+            .map_err(js)?;
+        context.put_image_data(&image, 0.0, 0.0).map_err(js)?;
+        let file = name.to_owned();
+        let done = Closure::once_into_js(move |blob: Option<web_sys::Blob>| {
+            let saved = blob.ok_or(JsValue::NULL).and_then(|blob| download(&file, &blob));
+            if let Err(e) = saved {
+                web_sys::console::error_1(&format!("rotlab: saving {file} failed: {e:?}").into());
+            }
+        });
+        canvas.to_blob_with_type(done.unchecked_ref(), "image/png").map_err(js)?;
         Ok(format!("{name} (downloaded)"))
     }
 
@@ -348,4 +359,15 @@ impl Host for WebHost {
             let _ = el.set_attribute("hidden", "");
         }
     }
+}
+
+/// Downloads `blob` as a file called `name` (a link to it, clicked).
+fn download(name: &str, blob: &web_sys::Blob) -> Result<(), JsValue> {
+    let document = web_sys::window().and_then(|w| w.document()).ok_or(JsValue::NULL)?;
+    let url = web_sys::Url::create_object_url_with_blob(blob)?;
+    let a: web_sys::HtmlAnchorElement = document.create_element("a")?.dyn_into()?;
+    a.set_href(&url);
+    a.set_download(name);
+    a.click();
+    web_sys::Url::revoke_object_url(&url)
 }

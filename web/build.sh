@@ -216,6 +216,9 @@ for b in "${BUNDLES[@]}"; do
 done
 # Page assets: everything in web/ except build tooling and docs.
 find web -maxdepth 1 -type f ! -name '*.sh' ! -name '*.md' ! -name '.*' -exec cp {} "$NEW/web/" \;
+# The licences of the fonts inside the wasm (their name tables only name them and point here).
+mkdir -p "$NEW/licenses"
+cp src/fonts/*.txt "$NEW/licenses/"
 
 # Precompressed copies beside every file. Reused from the current dist/ when the file there is
 # byte-identical (brotli -q 11 takes ~5-10 s per MB of wasm here); new ones are made one job per

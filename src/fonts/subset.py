@@ -14,10 +14,13 @@ autohinter, which rendered the scenes' text as legibly in the golden images.
 Every non-ASCII character in src/ is checked against the result (the script fails on a gap), and
 src/fonts.rs has a test that lays all of them out with MissingGlyphPolicy::Panic.
 
-Names and licences:
+Names and licences: each font's name table keeps its copyright notice (ID 0) and, as its licence
+(ID 13), one line naming the licence and where its full text is: web/build.sh puts the texts of
+src/fonts/*.txt in dist/licenses/, beside the page that ships the fonts (UFL 1.0 allows stand-alone
+text files; the full texts in the three name tables were ~10 KB gzip of the page).
   * Ubuntu Font Licence 1.0 (UFL.txt), clause 2(c): a modified version that is not substantially
     changed keeps the original name with "derivative X" appended, so the family is
-    "Ubuntu Light derivative rotlab"; the licence text goes into the font's name table (ID 13).
+    "Ubuntu Light derivative rotlab".
   * Hack (Hack-LICENSE.txt: MIT + Bitstream Vera licence): modified versions must not be named
     "Bitstream" or "Vera"; the family stays "Hack", the file says "subset-rotlab".
   * DejaVu (DejaVu-LICENSE.txt: Bitstream Vera + Arev licences, DejaVu changes public domain): same
@@ -76,6 +79,11 @@ def app_chars():
 # (src/fonts.rs lists all three in both families). About 9 KB gzip less than the full margin,
 # and the accented letters ~4 KB more.
 MONO_RANGES = [(0x0020, 0x007E), (0x00A0, 0x00BF)]
+# Beyond those, the symbols monospace text shows (readouts, matrices, specs: their widths keep
+# columns aligned); other symbols there are drawn with the proportional fonts' glyphs. Hack
+# also keeps what neither of the other two fonts has (⟂). ~2 KB gzip less than every app symbol.
+MONO_SYMBOLS = "×÷–—‖…′″⁻←→↔⇒−√∞≈≠≤≥°±·²³θφψωαΔπ∠"
+
 
 
 def wanted(ranges=RANGES):
@@ -114,6 +122,11 @@ def cut(src, dst, unicodes, names):
     return set(TTFont(dst).getBestCmap())
 
 
+def licence_line(name, file, url):
+    """Name ID 13: the licence by name, where its full text is beside the page, and online."""
+    return f"{name}. Full text: licenses/{file} beside the page that ships this font (rotlab's dist/), and {url}"
+
+
 def read(path):
     with open(path, encoding="utf-8") as f:
         return f.read().strip()
@@ -121,7 +134,6 @@ def read(path):
 
 def main():
     cps = wanted()
-    ufl = read(os.path.join(HERE, "UFL.txt"))
     note = "Subset for rotlab (glyphs the app can show, no hinting bytecode; outlines and metrics unchanged)."
     out = {}
     ubuntu = "Ubuntu Light derivative rotlab"
@@ -130,17 +142,24 @@ def main():
         1: ubuntu, 4: ubuntu, 6: "UbuntuLight-derivative-rotlab",
         3: "0.83;DAMA;Ubuntu-Light;derivative rotlab",
         10: "Ubuntu Light 0.83 (Canonical Ltd.), modified: " + note,
-        13: ufl, 14: "https://ubuntu.com/legal/font-licence", 16: None, 17: None,
-    })
-    out["hack"] = cut(os.path.join(EGUI_FONTS, "Hack-Regular.ttf"),
-                      os.path.join(HERE, "Hack-Regular-subset-rotlab.ttf"), wanted(MONO_RANGES), {
-        10: "Hack 3.003, modified: " + note,
+        13: licence_line("Ubuntu Font Licence 1.0", "UFL.txt", "https://ubuntu.com/legal/font-licence"),
+        14: "https://ubuntu.com/legal/font-licence", 16: None, 17: None,
     })
     # DejaVu fills in what Ubuntu Light lacks: last in both families (proportional text must not
     # fall back to monospaced Hack glyphs).
     rest = cps - out["ubuntu"]
     out["dejavu"] = cut(DEJAVU, os.path.join(HERE, "DejaVuSans-subset-rotlab.ttf"), rest, {
         10: "DejaVu Sans, modified: " + note + " Only the symbols Ubuntu Light lacks.",
+        13: licence_line("Bitstream Vera and Arev licences (DejaVu changes: public domain)", "DejaVu-LICENSE.txt",
+                         "https://dejavu-fonts.github.io/License.html"),
+    })
+    mono = {cp for lo, hi in MONO_RANGES for cp in range(lo, hi + 1)}
+    mono |= {ord(c) for c in MONO_SYMBOLS} | (cps - out["ubuntu"] - out["dejavu"])
+    out["hack"] = cut(os.path.join(EGUI_FONTS, "Hack-Regular.ttf"),
+                      os.path.join(HERE, "Hack-Regular-subset-rotlab.ttf"), mono, {
+        10: "Hack 3.003, modified: " + note,
+        13: licence_line("MIT licence (Hack) and Bitstream Vera licence", "Hack-LICENSE.txt",
+                         "https://github.com/source-foundry/Hack/blob/master/LICENSE.md"),
     })
 
     # src/fonts.rs puts all three fonts in both families, so together they must cover everything.

@@ -78,7 +78,9 @@ impl Readback {
     }
 }
 
-/// Encodes tightly packed sRGB RGBA8 pixels as PNG bytes.
+/// Encodes tightly packed sRGB RGBA8 pixels as PNG bytes (not in the wasm: the browser encodes
+/// its exports, see `Host::save_png`).
+#[cfg(not(target_arch = "wasm32"))]
 pub fn encode_png(width: u32, height: u32, rgba: &[u8]) -> Result<Vec<u8>, RenderError> {
     let mut out = Vec::new();
     {
