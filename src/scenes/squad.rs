@@ -440,6 +440,30 @@ impl Squad {
         }
     }
 
+    /// The same idea in the 3-D views: a dash period (world units; 0 = solid) per curve. Where
+    /// squad, spline and min-accel run together, the two dashed ones show on the widest,
+    /// min-accel, which is drawn first (see [`Self::drawn`]); slerp is thin and solid.
+    fn dash(m: InterpMethod) -> f32 {
+        match m {
+            InterpMethod::Squad => 0.16,
+            InterpMethod::Spline => 0.08,
+            _ => 0.0,
+        }
+    }
+
+    /// The shown curves in drawing order for the 3-D views: widest first, so the thinner
+    /// dashed ones stay visible on it.
+    fn drawn(&self) -> impl Iterator<Item = InterpMethod> + '_ {
+        let mut shown: Vec<InterpMethod> = self.shown().collect();
+        shown.sort_by(|a, b| Self::width(*b).total_cmp(&Self::width(*a)));
+        shown.into_iter()
+    }
+
+    /// The stroke of curve `m` in the 3-D views.
+    fn stroke(theme: &Theme, m: InterpMethod) -> Stroke {
+        Stroke::new(Self::color(theme, m), Self::width(m)).dashed(Self::dash(m))
+    }
+
     fn shown(&self) -> impl Iterator<Item = InterpMethod> + '_ {
         METHODS.into_iter().zip(self.show).filter(|(_, s)| *s).map(|(m, _)| m)
     }
@@ -459,9 +483,9 @@ impl Squad {
             l.1 = "1".into();
         }
         let Some(spline) = self.spline() else { return };
-        for m in self.shown() {
+        for m in self.drawn() {
             for run in self.s3_runs(m) {
-                d.polyline(&run, Stroke::new(Self::color(theme, m), Self::width(m)));
+                d.polyline(&run, Self::stroke(theme, m));
             }
         }
         let key_c = theme.key_end();
@@ -496,9 +520,9 @@ impl Squad {
             d.point(p, key_c, 11.0);
             labels.push((p, format!("q{i}"), key_c));
         }
-        for m in self.shown() {
+        for m in self.drawn() {
             let pts: Vec<DVec3> = self.samples(m).iter().map(|(_, q)| *q * TRACER).collect();
-            d.polyline(&pts, Stroke::new(Self::color(theme, m), Self::width(m)));
+            d.polyline(&pts, Self::stroke(theme, m));
         }
         let cur = self.current();
         d.airplane(cur, OBJECT_SCALE, theme.foreground(), theme.accent());
