@@ -22,8 +22,9 @@
 //                memory growth
 //   gpu-memory   the full app, WebGPU and WebGL2, at device-pixel-ratio 1 and 2: every scene
 //                twice, then back to the first; the GPU process's RSS (SwiftShader's GPU memory,
-//                see shared/notes/platform.md) at the start, its peak, at the end and after a JS
-//                GC; on WebGPU also the bytes of the page's textures and buffers not destroyed
+//                see shared/notes/platform.md) at the start, its peak, 3 s after the tour, at the
+//                end (15 s of quiet) and after a JS GC; on WebGPU also the bytes of the page's
+//                textures and buffers not destroyed
 //
 // Environment: ROTLAB_DIST (default <repo>/dist), CHROMIUM (default /usr/bin/chromium).
 
@@ -375,6 +376,11 @@ async function gpuMemory(base, mode, dpr) {
     const mb = (b) => fmt(b / 1e6, 0);
     err(`gpu-memory ${mode} DPR ${dpr}: after each round of ${SCENES.length} scenes ${afterRound.map(mb).join(', ')} MB`);
     await sleep(3000);
+    const soon = gpuProcessRss(marker);
+    // The end figure after 15 s of quiet: the page's idle-time garbage collection hands back
+    // what the browser keeps only while JS wrappers live (measured: DPR 2 +64 MB at 3 s, +36
+    // MB at 15 and at 30 s).
+    await sleep(12000);
     const end = gpuProcessRss(marker);
     // What only the JS garbage collector would free (GPU objects dropped but not destroyed).
     const cdp = await context.newCDPSession(page);
@@ -383,11 +389,12 @@ async function gpuMemory(base, mode, dpr) {
     const gc = gpuProcessRss(marker);
     const objEnd = await webGpuObjectBytes(page);
     const objects = ready !== 'webgpu' || objStart === null || objEnd === null ? '' : `; the page's WebGPU textures and buffers not destroyed ${fmt(objStart / 1e6, 1)} -> ${fmt(objEnd / 1e6, 1)} MB`;
-    err(`gpu-memory ${mode} DPR ${dpr}: start ${mb(start)} MB, peak ${mb(peak)} MB, end ${mb(end)} MB, after a JS GC ${mb(gc)} MB${objects}`);
+    const sign = (b) => `${b >= 0 ? '+' : ''}${mb(b)}`;
+    err(`gpu-memory ${mode} DPR ${dpr}: start ${mb(start)} MB, peak ${mb(peak)} MB, 3 s after ${mb(soon)} MB, end (15 s) ${mb(end)} MB, after a JS GC ${mb(gc)} MB${objects}`);
     row(
       '6 soak',
-      `browser ${mode} (${ready}) DPR ${dpr}, every scene twice and back: GPU process RSS start / peak / end (after a JS GC)`,
-      `${mb(start)} / ${mb(peak)} / ${mb(end)} (${mb(gc)}) MB (end ${end >= start ? '+' : ''}${mb(end - start)} MB, after GC ${gc >= start ? '+' : ''}${mb(gc - start)} MB)${objects}`,
+      `browser ${mode} (${ready}) DPR ${dpr}, every scene twice and back: GPU process RSS start / peak / end after 15 s quiet (after a JS GC)`,
+      `${mb(start)} / ${mb(peak)} / ${mb(end)} (${mb(gc)}) MB (end ${sign(end - start)} MB, 3 s after the tour ${sign(soon - start)} MB, after GC ${sign(gc - start)} MB)${objects}`,
       `${SELF} gpu-memory`,
     );
   } finally {
