@@ -451,12 +451,10 @@ impl Squad {
         }
     }
 
-    /// The shown curves in drawing order for the 3-D views: widest first, so the thinner
-    /// dashed ones stay visible on it.
+    /// The shown curves in drawing order for the 3-D views: widest first (METHODS backwards),
+    /// so the thinner dashed ones stay visible on it.
     fn drawn(&self) -> impl Iterator<Item = InterpMethod> + '_ {
-        let mut shown: Vec<InterpMethod> = self.shown().collect();
-        shown.sort_by(|a, b| Self::width(*b).total_cmp(&Self::width(*a)));
-        shown.into_iter()
+        METHODS.into_iter().zip(self.show).rev().filter(|(_, s)| *s).map(|(m, _)| m)
     }
 
     /// The stroke of curve `m` in the 3-D views.
@@ -995,6 +993,14 @@ mod tests {
         let c = s.rate_curve(m, accel);
         let per = SEG_SAMPLES + 1;
         (c[per * i - 1].1, c[per * i].1)
+    }
+
+    #[test]
+    fn the_3d_views_draw_the_widest_curve_first() {
+        let s = Squad::default();
+        let order: Vec<InterpMethod> = s.drawn().collect();
+        assert_eq!(order.len(), METHODS.len());
+        assert!(order.windows(2).all(|w| Squad::width(w[0]) >= Squad::width(w[1])), "{order:?}");
     }
 
     #[test]
