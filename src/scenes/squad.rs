@@ -578,8 +578,10 @@ impl Squad {
         }
     }
 
-    /// Drags of the interior key ticks on a plot's t axis (mapped by `frame`) move those keys' times.
-    fn drag_key_times(&mut self, ui: &Ui, frame: &Frame, salt: &str) {
+    /// Drags of the interior key ticks on a plot's t axis (mapped by `frame`) move those keys'
+    /// times; true when one moved.
+    fn drag_key_times(&mut self, ui: &Ui, frame: &Frame, salt: &str) -> bool {
+        let mut moved = false;
         for i in 1..self.keys.len().saturating_sub(1) {
             let Some(handle) = frame.mark_handle(self.times[i]) else { continue };
             let r = ui.interact(handle, egui::Id::unique(("squad key time", salt, i)), egui::Sense::drag());
@@ -587,9 +589,12 @@ impl Squad {
                 ui.ctx().set_cursor_icon(egui::CursorIcon::ResizeHorizontal);
             }
             if r.dragged() {
+                let old = self.times[i];
                 self.move_key_time(i, frame.x_from_screen(handle.center().x + r.drag_delta().x));
+                moved |= self.times[i] != old;
             }
         }
+        moved
     }
 
     /// Sets interior key `i`'s time to `t`, kept [`MIN_GAP`] from its neighbours.
@@ -878,16 +883,22 @@ impl Scene for Squad {
         let (speed, accel) = plot_rects(rect);
         let (plots, mid) = (speed.union(accel), speed.max.x + 1.0);
         let parts = [(speed, false, "speed"), (accel, true, "accel")];
+        let build = |s: &Self| parts.map(|(r, is_accel, _)| s.rate_plot(r, &theme, is_accel, !is_accel));
+        let mut built = build(self);
         if cx.orbit == Orbit::Interactive {
-            for (r, is_accel, salt) in parts {
-                if let Some(f) = self.rate_plot(r, &theme, is_accel, !is_accel).frame(ui.ctx(), r) {
-                    self.drag_key_times(ui, &f, salt);
+            let mut moved = false;
+            for ((r, _, salt), plot) in parts.iter().zip(&built) {
+                if let Some(f) = plot.frame(ui.ctx(), *r) {
+                    moved |= self.drag_key_times(ui, &f, salt);
                 }
             }
+            if moved {
+                // Built again, so the plots show the keys where the drag put them.
+                built = build(self);
+            }
         }
-        // Built again after the drags, so the plots show the keys where they went.
-        for (r, is_accel, _) in parts {
-            self.rate_plot(r, &theme, is_accel, !is_accel).paint(&ui.painter_at(r), r, &theme);
+        for ((r, _, _), plot) in parts.iter().zip(&built) {
+            plot.paint(&ui.painter_at(*r), *r, &theme);
         }
         ui.painter().line_segment(
             [Pos2::new(mid, plots.top()), Pos2::new(mid, plots.bottom())],
