@@ -257,8 +257,7 @@ impl RotlabApp {
         }
         let scene = self.scene_index(name).unwrap_or(0);
         if scene != self.current {
-            self.settle_frames = crate::ui::viewport::KEEP_FRAMES + 1;
-            self.new_scene = true;
+            self.leaving_scene();
             self.cameras[self.current] = (self.camera, self.camera_moved);
         }
         self.current = scene;
@@ -567,9 +566,15 @@ impl RotlabApp {
             let mut notes = Vec::new();
             self.scene().read_state(&HashState::new(), &mut notes);
         }
+        self.leaving_scene();
+        self.new_entry = true;
+    }
+
+    /// The view pool's side of a scene change: the next frame frees the old scene's targets
+    /// (`new_scene`), and a few more frames come so that nothing it kept lingers.
+    fn leaving_scene(&mut self) {
         self.settle_frames = crate::ui::viewport::KEEP_FRAMES + 1;
         self.new_scene = true;
-        self.new_entry = true;
     }
 
     /// The address of this state without embed mode (relative when the host has no URL).
