@@ -127,11 +127,6 @@ def licence_line(name, file, url):
     return f"{name}. Full text: licenses/{file} beside the page that ships this font (rotlab's dist/), and {url}"
 
 
-def read(path):
-    with open(path, encoding="utf-8") as f:
-        return f.read().strip()
-
-
 def main():
     cps = wanted()
     note = "Subset for rotlab (glyphs the app can show, no hinting bytecode; outlines and metrics unchanged)."
