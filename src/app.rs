@@ -7,7 +7,8 @@ use crate::scenes::{self, Scene, SceneCx, SceneInfo};
 use crate::spec::hash::HashState;
 use crate::spec::rotation::format_quat_spec;
 use crate::ui::offscreen::{OffscreenRenderer, OffscreenTarget, RenderOptions};
-use crate::ui::{GpuViews, Theme, viewport::Orbit};
+use crate::ui::viewport::{KeyZoom, Orbit, ViewCameras, ZOOM_RANGE};
+use crate::ui::{GpuViews, Theme};
 use eframe::egui_wgpu;
 use egui::{Align2, Color32, RichText, Ui};
 
@@ -87,8 +88,8 @@ pub struct RotlabApp {
     /// One slot per registry entry, built when first shown and kept for the session, so leaving
     /// a scene and coming back finds it as it was.
     scenes: Vec<Option<Box<dyn Scene>>>,
-    /// Each scene's own camera (and whether it was moved), kept like the scene.
-    cameras: Vec<(Camera, bool)>,
+    /// Each scene's own orbit and per-view zoom, kept like the scene.
+    cameras: Vec<ViewCameras>,
     /// The last change was a navigation: the next publish makes a new history entry.
     new_entry: bool,
     /// Presenter mode: the arrow keys (with no widget focused) step like PageUp/PageDown.
@@ -102,7 +103,6 @@ pub struct RotlabApp {
     /// The side panel is hidden (H), leaving the view the whole width for a projector.
     panel_hidden: bool,
     current: usize,
-    camera: Camera,
     embed: bool,
     notes: Vec<Note>,
     host: Box<dyn Host>,
@@ -111,8 +111,6 @@ pub struct RotlabApp {
     /// Frames drawn so far: egui may lay one frame out twice (a discarded first pass, e.g. for a
     /// new grid), and that is still one frame, so only first passes count.
     frames: u64,
-    /// Whether the camera was moved from its default (only then is `cam` written).
-    camera_moved: bool,
     /// Orbit control (off for headless renders).
     orbit: Orbit,
     start_time: Option<f64>,
@@ -180,7 +178,8 @@ const HELP_KEYS: &[(&str, &str)] = &[
     ("F", "full screen on/off"),
     ("? or F1", "this help"),
     ("Tab, Enter, Space", "move between controls and press them; arrows move a focused slider"),
-    ("drag / wheel", "turn the camera / zoom; double-click resets it"),
+    ("drag / wheel, pinch", "turn the camera / zoom the view under the pointer; double-click resets it"),
+    ("+ / −", "zoom the view under the pointer (every view when it is over none)"),
 ];
 
 /// Below this width (points) the side panel moves under the view (phones, narrow iframes).
@@ -217,7 +216,7 @@ impl RotlabApp {
         let initial = host.initial_state();
         let mut app = Self {
             scenes: scenes::REGISTRY.iter().map(|_| None).collect(),
-            cameras: vec![(Camera::default(), false); scenes::REGISTRY.len()],
+            cameras: vec![ViewCameras::default(); scenes::REGISTRY.len()],
             new_entry: false,
             presenter: false,
             help_open: false,
@@ -225,13 +224,11 @@ impl RotlabApp {
             open_link: true,
             panel_hidden: false,
             current: 0,
-            camera: Camera::default(),
             embed: false,
             notes: Vec::new(),
             host,
             backend,
             frames: 0,
-            camera_moved: false,
             orbit,
             start_time: None,
             embed_snippet: None,
@@ -258,7 +255,6 @@ impl RotlabApp {
         let scene = self.scene_index(name).unwrap_or(0);
         if scene != self.current {
             self.leaving_scene();
-            self.cameras[self.current] = (self.camera, self.camera_moved);
         }
         self.current = scene;
         let known: Vec<&str> = (self.info().keys)();
@@ -281,13 +277,17 @@ impl RotlabApp {
             }
             None => Controls::Min,
         };
-        self.camera = Camera::default();
-        self.camera_moved = false;
+        let mut cameras = ViewCameras::default();
         if state.get("cam").is_some() {
-            let q = scenes::read_rotation(&state, "cam", Camera::default_orientation(), &mut notes);
-            self.camera.world_from_camera = q;
-            self.camera_moved = true;
+            cameras.orbit = scenes::read_rotation(&state, "cam", Camera::default_orientation(), &mut notes);
+            cameras.orbit_moved = true;
         }
+        match state.get_f64_list_in("zoom", ZOOM_RANGE) {
+            Some(Ok(zoom)) => zoom.iter().enumerate().for_each(|(i, &z)| cameras.set_zoom(i, z)),
+            Some(Err(e)) => notes.push(format!("{e} (using the scene's framing)")),
+            None => {}
+        }
+        self.cameras[self.current] = cameras;
         self.scene().read_state(&state, &mut notes);
         for n in notes {
             log::warn!("rotlab: {n}");
@@ -318,8 +318,16 @@ impl RotlabApp {
         if let Some(scene) = &self.scenes[self.current] {
             scene.write_state(&mut state);
         }
-        if self.camera_moved {
-            state.set("cam", &format_quat_spec(self.camera.world_from_camera));
+        let cameras = &self.cameras[self.current];
+        if cameras.orbit_moved {
+            state.set("cam", &format_quat_spec(cameras.orbit));
+        }
+        let mut zoom: Vec<String> = cameras.zoom.iter().map(|&z| format_zoom(z)).collect();
+        while zoom.last().is_some_and(|z| z == "1") {
+            zoom.pop();
+        }
+        if !zoom.is_empty() {
+            state.set("zoom", &zoom.join(","));
         }
         if self.embed {
             state.set("embed", "1");
@@ -431,13 +439,11 @@ impl RotlabApp {
                 (galley, title, link)
             });
             if self.backend.is_some() {
-                let before = self.camera;
-                let mut cx = SceneCx { theme, camera: &mut self.camera, orbit: self.orbit, time: now - start };
+                let cameras = &mut self.cameras[self.current];
+                cameras.begin_frame(self.orbit, key_zoom(ui, rect));
+                let mut cx = SceneCx { theme, cameras, time: now - start };
                 let scene = self.scenes[self.current].get_or_insert_with(scenes::REGISTRY[self.current].make);
                 scene.view(ui, rect, &mut cx);
-                if self.camera != before {
-                    self.camera_moved = true;
-                }
             } else {
                 ui.painter().text(
                     rect.center(),
@@ -559,9 +565,7 @@ impl RotlabApp {
         if target == self.current || target >= self.scenes.len() {
             return;
         }
-        self.cameras[self.current] = (self.camera, self.camera_moved);
         self.current = target;
-        (self.camera, self.camera_moved) = self.cameras[target];
         if self.scenes[target].is_none() {
             let mut notes = Vec::new();
             self.scene().read_state(&HashState::new(), &mut notes);
@@ -868,6 +872,37 @@ impl RotlabApp {
 /// egui's defaults, tuned to `spec/visual.md`: controls at least 24 points tall, small print
 /// no smaller than 12 points (it is read off a projector too), and control outlines that show
 /// (≥ 3:1 against the panel) in both themes.
+/// Zoom factor a `+` or `−` press gives.
+const KEY_ZOOM_STEP: f64 = 1.25;
+
+/// A bare `+` (or `=`, its unshifted key) / `−` press this frame, while no widget has focus (a
+/// text field takes the keys): for the view under the pointer, or every view when the pointer
+/// is not over the scene's `views` area.
+fn key_zoom(ui: &Ui, views: egui::Rect) -> Option<KeyZoom> {
+    if ui.ctx().memory(|m| m.focused().is_some()) {
+        return None;
+    }
+    ui.input(|i| {
+        if i.modifiers.ctrl || i.modifiers.command || i.modifiers.alt {
+            return None; // Ctrl +/− is the page's (egui's) own zoom
+        }
+        let zoom_in = i.key_pressed(egui::Key::Plus) || i.key_pressed(egui::Key::Equals);
+        let zoom_out = i.key_pressed(egui::Key::Minus);
+        let factor = match (zoom_in, zoom_out) {
+            (true, false) => KEY_ZOOM_STEP,
+            (false, true) => 1.0 / KEY_ZOOM_STEP,
+            _ => return None,
+        };
+        let every_view = !i.pointer.hover_pos().is_some_and(|p| views.contains(p));
+        Some(KeyZoom { factor, every_view })
+    })
+}
+
+/// A zoom factor for the URL: three decimals are plenty for a view's scale.
+fn format_zoom(z: f64) -> String {
+    crate::spec::rotation::format_number((z * 1000.0).round() / 1000.0)
+}
+
 fn legible_style(ctx: &egui::Context) {
     ctx.all_styles_mut(|style| {
         style.spacing.interact_size.y = style.spacing.interact_size.y.max(24.0);

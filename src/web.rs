@@ -120,8 +120,6 @@ struct Inbox {
 struct WebHost {
     inbox: Rc<RefCell<Inbox>>,
     published: String,
-    /// The last incoming state the app applied (its rewrite may differ from it).
-    applied: String,
     /// The address bar's hash as the app last left it (written by it, or applied from it). A
     /// different hash is the user's (an edit, or Back/Forward) that the app has not applied yet.
     seen: String,
@@ -186,22 +184,14 @@ impl WebHost {
             let _ = w.add_event_listener_with_callback("message", on_message.as_ref().unchecked_ref());
             listeners.push(on_message);
         }
-        Self {
-            inbox,
-            published: String::new(),
-            applied: String::new(),
-            seen: String::new(),
-            in_iframe,
-            _listeners: listeners,
-        }
+        Self { inbox, published: String::new(), seen: String::new(), in_iframe, _listeners: listeners }
     }
 }
 
 impl Host for WebHost {
     fn initial_state(&mut self) -> String {
-        self.applied = location_hash();
-        self.seen = self.applied.clone();
-        self.applied.clone()
+        self.seen = location_hash();
+        self.seen.clone()
     }
 
     fn attach(&mut self, ctx: &egui::Context) {
@@ -210,8 +200,7 @@ impl Host for WebHost {
 
     fn take_incoming(&mut self) -> Option<String> {
         let incoming = self.inbox.borrow_mut().pending.take();
-        if let Some(s) = &incoming {
-            self.applied = s.clone();
+        if incoming.is_some() {
             self.seen = location_hash();
         }
         incoming

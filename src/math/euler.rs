@@ -132,15 +132,6 @@ impl EulerSeq {
         Ok(EulerSeq { axes, intrinsic: upper[0] })
     }
 
-    /// Builds from axis indices (0 = x, 1 = y, 2 = z); `None` if out of range or neighbours equal.
-    #[must_use]
-    pub fn from_axes(axes: [usize; 3], intrinsic: bool) -> Option<EulerSeq> {
-        if axes.iter().any(|&a| a > 2) || axes[0] == axes[1] || axes[1] == axes[2] {
-            return None;
-        }
-        Some(EulerSeq { axes: [axes[0] as u8, axes[1] as u8, axes[2] as u8], intrinsic })
-    }
-
     /// scipy's string, e.g. `"zxy"` or `"ZXY"`.
     #[must_use]
     pub fn name(self) -> &'static str {
@@ -176,12 +167,6 @@ impl EulerSeq {
     #[must_use]
     pub fn is_tait_bryan(self) -> bool {
         !self.is_proper()
-    }
-
-    /// The same axes with the other case (extrinsic `xyz` ↔ intrinsic `XYZ`).
-    #[must_use]
-    pub fn with_intrinsic(self, intrinsic: bool) -> EulerSeq {
-        EulerSeq { axes: self.axes, intrinsic }
     }
 
     /// Reversed axis order with the other case: extrinsic `xyz (a,b,c)` equals intrinsic

@@ -13,6 +13,7 @@ use glam::{DMat3, DQuat, DVec3};
 
 use super::euler::{EulerSeq, quat_from_euler};
 use super::matrix::matrix_from_elementary;
+use super::motion::Motion;
 use super::quat::{quat_angle_between, quat_exp, quat_log, quat_norm, quat_normalize};
 use super::spline::{MinAccelSpline, RotationSpline, SplineError, check_times, locate};
 
@@ -286,37 +287,6 @@ pub fn slerp_jet(a: QJet, b: QJet, u: Jet) -> QJet {
     a * c.pow(u)
 }
 
-/// A rotation on a path with its world angular velocity and angular acceleration.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Motion {
-    /// The rotation (unit, except for the raw chord of [`RotationPath::Lerp`]).
-    pub quat: DQuat,
-    /// World angular velocity `ω` (`q' = ½ ω q`), radians per unit t.
-    pub omega: DVec3,
-    /// `dω/dt`, radians per unit t².
-    pub alpha: DVec3,
-}
-
-impl Motion {
-    /// `|ω|`, radians per unit t.
-    #[must_use]
-    pub fn speed(&self) -> f64 {
-        self.omega.length()
-    }
-
-    /// `|dω/dt|`, radians per unit t².
-    #[must_use]
-    pub fn accel(&self) -> f64 {
-        self.alpha.length()
-    }
-
-    /// Rates scaled for a parameter change `u = u(t)` with `du/dt = k` constant: `ω k`, `α k²`.
-    #[must_use]
-    pub fn rescaled(self, k: f64) -> Motion {
-        Motion { quat: self.quat, omega: self.omega * k, alpha: self.alpha * (k * k) }
-    }
-}
-
 /// Unit quaternion jet of a rotation by angle jet `a` (radians) about coordinate axis `axis`.
 fn elementary_jet(axis: usize, a: Jet) -> QJet {
     let half = a * 0.5;
@@ -361,13 +331,18 @@ pub fn nlerp(a: DQuat, b: DQuat, t: f64) -> DQuat {
     quat_normalize(lerp_quat(a, b, t)).unwrap_or(a)
 }
 
-/// Half the S³ arc between unit `a` and `b`: the angle `Ω ∈ [0, π]` with `cos Ω = a·b`
-/// (robust form `2 atan2(|a−b|, |a+b|)`).
+/// Piecewise slerp at global `t` through `aligned` keys (sign-aligned along the chain, as in
+/// [`SquadSpline::keys`]); key `i` at `t = i/(K−1)`.
 #[must_use]
-pub fn s3_angle(a: DQuat, b: DQuat) -> f64 {
-    let d = quat_norm(a - b);
-    let s = quat_norm(a + b);
-    2.0 * d.atan2(s)
+pub fn piecewise_slerp(aligned: &[DQuat], t: f64) -> DQuat {
+    match aligned {
+        [] => DQuat::IDENTITY,
+        [only] => *only,
+        _ => {
+            let (i, h) = segment(aligned.len(), t);
+            slerp_raw(aligned[i], aligned[i + 1], h)
+        }
+    }
 }
 
 /// A unit quaternion orthogonal to `a` in R⁴ (`(−x, w, −z, y)` pattern).
@@ -879,12 +854,6 @@ impl RotationPath {
                 self.motion(t).rescaled(u.d1 * (hi - lo))
             }
         }
-    }
-
-    /// World angular velocity at `t`, radians per unit t.
-    #[must_use]
-    pub fn angular_velocity(&self, t: f64) -> DVec3 {
-        self.motion(t).omega
     }
 
     /// Angular speed `|ω|` in radians per unit t at `t` (exact).

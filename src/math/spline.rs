@@ -18,8 +18,8 @@ use std::fmt;
 use glam::{DMat3, DQuat, DVec3};
 
 use super::axis_angle::{quat_from_rotvec, rotvec_from_quat};
-use super::interp::Motion;
 use super::matrix::skew;
+use super::motion::Motion;
 use super::quat::quat_normalize;
 
 /// Why a spline could not be built.

@@ -11,13 +11,13 @@
 //! orbit here (drags turn the objects).
 
 use super::state::{self, Key};
-use super::{Scene, SceneCx, SceneInfo};
+use super::{Framing, Scene, SceneCx, SceneInfo};
 use crate::math;
 use crate::render::Camera;
 use crate::spec::hash::HashState;
 use crate::spec::rotation::format_quat_spec;
 use crate::ui::theme::to_egui;
-use crate::ui::viewport::{Orbit, split_rect};
+use crate::ui::viewport::split_rect;
 use crate::ui::widgets::fmt_num;
 use crate::ui::{Theme, View};
 use egui::{Align2, Color32, FontId, Pos2, Rect, RichText, Ui, Vec2};
@@ -139,8 +139,10 @@ struct Ball {
 }
 
 impl Ball {
-    fn of(rect: Rect) -> Self {
-        Self { centre: rect.center(), radius: (0.5 * BALL_FRACTION * rect.width().min(rect.height())).max(8.0) }
+    /// The ball of a view over `rect` that the user zoomed by `zoom` (1: the scene's size).
+    fn of(rect: Rect, zoom: f64) -> Self {
+        let radius = 0.5 * BALL_FRACTION * rect.width().min(rect.height()) * zoom as f32;
+        Self { centre: rect.center(), radius: radius.max(8.0) }
     }
 
     /// Screen point → ball coordinates (y up, unit = radius).
@@ -541,7 +543,7 @@ impl Scene for Arcball {
 
     fn view(&mut self, ui: &mut Ui, rect: Rect, cx: &mut SceneCx<'_>) {
         let theme = cx.theme;
-        self.cam = cx.camera.world_from_camera;
+        self.cam = cx.cameras.orbit;
         if self.run == LoopRun::Pending {
             if self.play_requested {
                 self.rot = self.loop_start;
@@ -553,14 +555,14 @@ impl Scene for Arcball {
         self.advance_loop(cx.time);
         let rects = split_rect(rect, 2);
         let report_h = (rect.height() * 0.16).clamp(34.0, 56.0);
-        let interactive = cx.orbit == Orbit::Interactive;
+        let interactive = cx.is_interactive();
         let mut views = Vec::new();
         for (i, r) in rects.iter().enumerate() {
             let view_rect = Rect::from_min_max(r.min, Pos2::new(r.max.x, r.max.y - report_h));
-            let ball = Ball::of(view_rect);
-            let mut view =
-                View::begin(ui, egui::Id::unique(("arcball view", i)), view_rect, cx.camera, Orbit::Fixed, &theme);
-            view.draw.camera.distance = CAMERA_DISTANCE;
+            // Drags turn the object, not the camera; the user's zoom scales the ball.
+            let id = egui::Id::unique(("arcball view", i));
+            let view = cx.view_held(ui, id, view_rect, Framing::at(CAMERA_DISTANCE), true);
+            let ball = Ball::of(view_rect, CAMERA_DISTANCE / view.draw.camera.distance);
             if interactive {
                 let resp = &view.response;
                 if resp.drag_started_by(egui::PointerButton::Primary)
@@ -770,7 +772,7 @@ mod tests {
     #[test]
     fn ball_radius_matches_the_sphere_silhouette() {
         let rect = Rect::from_min_size(Pos2::ZERO, Vec2::new(640.0, 480.0));
-        let ball = Ball::of(rect);
+        let ball = Ball::of(rect, 1.0);
         let cam = Camera { distance: CAMERA_DISTANCE, ..Camera::default() };
         let r = ball.world_radius(&cam, rect);
         // A point on the silhouette circle: perpendicular to the eye ray, at the tangent point.

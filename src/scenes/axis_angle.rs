@@ -5,7 +5,7 @@
 //! the rotation vectors `θ1 n1 + θ2 n2` does not give the composition.
 
 use super::state::{self, Key};
-use super::{Scene, SceneCx, SceneInfo};
+use super::{Framing, Scene, SceneCx, SceneInfo};
 use crate::math::{self, RodriguesPieces};
 use crate::render::draw::Stroke;
 use crate::render::{Color, DrawData};
@@ -391,13 +391,11 @@ impl AxisAngle {
 
     fn view_rodrigues(&mut self, ui: &mut Ui, rect: Rect, cx: &mut SceneCx<'_>) {
         let theme = cx.theme;
-        let mut view = View::begin(ui, egui::Id::unique("axis-angle view"), rect, cx.camera, cx.orbit, &theme);
         let extent = self.r.length().max(1.0);
-        view.draw.camera.distance = 4.2 * extent;
         // Look at the middle of the construction (the circle sits up the axis).
-        if let Some(p) = self.pieces() {
-            view.draw.camera.target = 0.5 * p.r_par;
-        }
+        let target = self.pieces().map_or(DVec3::ZERO, |p| 0.5 * p.r_par);
+        let framing = Framing::at(4.2 * extent).looking_at(target);
+        let mut view = cx.view(ui, egui::Id::unique("axis-angle view"), rect, framing);
         self.draw_rodrigues(&mut view, &theme);
         view.finish(ui);
         let painter = ui.painter_at(rect);
@@ -468,8 +466,8 @@ impl AxisAngle {
         let rects = split_rect(views, 2);
         let (c1, c2, warn) = (theme.key_start(), theme.key_end(), theme.warning());
         for (i, r) in rects.iter().enumerate() {
-            let mut view = View::begin(ui, egui::Id::unique(("axis-angle concat", i)), *r, cx.camera, cx.orbit, &theme);
-            view.draw.camera.distance = if narrow { 6.8 } else { 5.6 };
+            let framing = Framing::at(if narrow { 6.8 } else { 5.6 });
+            let mut view = cx.view(ui, egui::Id::unique(("axis-angle concat", i)), *r, framing);
             for j in 0..3 {
                 view.draw.line(DVec3::ZERO, DVec3::AXES[j] * 1.5, Stroke::new(theme.faint(), 1.5));
                 view.label(DVec3::AXES[j] * 1.62, ["x", "y", "z"][j], theme.faint());

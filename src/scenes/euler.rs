@@ -3,15 +3,15 @@
 //! one end orientation).
 
 use super::state::{self, Key};
-use super::{Scene, SceneCx, SceneInfo};
+use super::{Framing, Scene, SceneCx, SceneInfo};
 use crate::math::{self, EulerSeq};
 use crate::render::draw::Stroke;
 use crate::spec::hash::HashState;
 use crate::spec::rotation::{format_euler_spec, format_number, parse_rotation};
+use crate::ui::Theme;
 use crate::ui::viewport::split_rect;
 use crate::ui::widgets::fmt_num;
 use crate::ui::widgets::slider;
-use crate::ui::{Theme, View};
 use egui::{Align2, RichText, Ui, Vec2};
 use glam::{DQuat, DVec3};
 
@@ -406,7 +406,7 @@ impl Scene for Euler {
         }
         let rects = split_rect(rect, 2);
         for (i, r) in rects.iter().enumerate() {
-            let mut view = View::begin(ui, egui::Id::unique(("euler view", i)), *r, cx.camera, cx.orbit, &theme);
+            let mut view = cx.view(ui, egui::Id::unique(("euler view", i)), *r, Framing::default());
             view.draw.world_axes(1.7, 0.012);
             for (a, name) in ["x", "y", "z"].iter().enumerate() {
                 view.label(DVec3::AXES[a] * 1.85, *name, theme.axis(a));

@@ -9,14 +9,14 @@
 //! (0–24), `shells`, `act` (`none|left|right`).
 
 use super::state::{self, Key};
-use super::{Scene, SceneCx, SceneInfo};
+use super::{Framing, Scene, SceneCx, SceneInfo};
 use crate::math::{self, S3Projection, S3Side};
 use crate::render::draw::Stroke;
 use crate::render::{Camera, DrawData};
 use crate::spec::hash::HashState;
 use crate::spec::rotation::{format_number, format_quat_spec, parse_rotation};
 use crate::ui::s3::{FibreCache, Labels, S3Picture};
-use crate::ui::viewport::{Orbit, split_rect};
+use crate::ui::viewport::split_rect;
 use crate::ui::widgets::slider;
 use crate::ui::widgets::{KeyField, fmt_num, key_editor};
 use crate::ui::{Theme, View};
@@ -468,11 +468,10 @@ impl Hypersphere {
         let psi = self.psi();
         let fg = theme.foreground();
         let (c_start, c_end) = (theme.key_start(), theme.key_end());
-        let fixed = |q: DQuat| Camera { world_from_camera: q, distance: 5.6, ..Camera::default() };
+        let fixed = |q: DQuat| Framing::at(5.6).oriented(q);
 
         // The circle of unit complex numbers cos θ + i sin θ (2-D rotations), w up.
-        let mut cam = fixed(DQuat::IDENTITY);
-        let mut v = View::begin(ui, egui::Id::unique("hypersphere S1"), rects[0], &mut cam, Orbit::Fixed, &theme);
+        let mut v = cx.view(ui, egui::Id::unique("hypersphere S1"), rects[0], fixed(DQuat::IDENTITY));
         v.draw.circle(DVec3::ZERO, DVec3::Z, 1.0, 96, Stroke::new(theme.faint(), 2.0));
         v.draw.line(DVec3::new(-2.2, 0.0, 0.0), DVec3::new(2.2, 0.0, 0.0), Stroke::new(theme.accent(), 2.0));
         let p = DVec3::new(psi.sin(), psi.cos(), 0.0);
@@ -498,8 +497,7 @@ impl Hypersphere {
         caption_in(ui, rects[0], "circle → line", &theme, true);
 
         // The sphere onto its equatorial plane.
-        let mut cam = fixed(Camera::default_orientation());
-        let mut v = View::begin(ui, egui::Id::unique("hypersphere S2"), rects[1], &mut cam, Orbit::Fixed, &theme);
+        let mut v = cx.view(ui, egui::Id::unique("hypersphere S2"), rects[1], fixed(Camera::default_orientation()));
         v.draw.sphere(DVec3::ZERO, 1.0, theme.faint().with_alpha(0.12)).rim = 0.35;
         v.draw.disc(DVec3::ZERO, DVec3::Y, 2.0, theme.accent().with_alpha(0.12)).unlit = true;
         v.draw.circle(DVec3::ZERO, DVec3::Y, 1.0, 96, Stroke::new(theme.faint(), 1.5));
@@ -513,8 +511,7 @@ impl Hypersphere {
         caption_in(ui, rects[1], "sphere → plane", &theme, false);
 
         // S³ into space: the same rule, one dimension up.
-        let mut v = View::begin(ui, egui::Id::unique("hypersphere S3 down"), rects[2], cx.camera, cx.orbit, &theme);
-        v.draw.camera.distance = 5.2;
+        let mut v = cx.view(ui, egui::Id::unique("hypersphere S3 down"), rects[2], Framing::at(5.2));
         let pic = S3Picture::default();
         let mut labels = Vec::new();
         pic.shells(&mut v.draw, &mut labels, &theme, &[90.0, 180.0]);
@@ -563,12 +560,12 @@ impl Hypersphere {
         let draggable = matches!(self.step, 2 | 3 | 6);
 
         // Fibres reach out to radius ~2: step back to keep them in view.
-        let distance = if matches!(self.step, 3 | 5) { 7.0 } else { 5.2 };
-        if cx.orbit == Orbit::Interactive {
+        let s3_framing = Framing::at(if matches!(self.step, 3 | 5) { 7.0 } else { 5.2 });
+        if cx.is_interactive() {
             // A press on q or −q grabs it (and the view does not orbit while it is held);
             // Shift + drag anywhere turns the picture in 4-D.
             if let Some(at) = crate::ui::s3::pressed_in(ui, rects[0]) {
-                let cam = Camera { distance, ..*cx.camera };
+                let cam = cx.next_camera(s3_framing);
                 self.grab = if ui.input(|i| i.modifiers.shift) {
                     Some(Grab::Turn)
                 } else if draggable {
@@ -586,9 +583,7 @@ impl Hypersphere {
         } else {
             self.grab = None;
         }
-        let orbit = if self.grab.is_some() { Orbit::Fixed } else { cx.orbit };
-        let mut s3 = View::begin(ui, egui::Id::unique("hypersphere s3"), rects[0], cx.camera, orbit, &theme);
-        s3.draw.camera.distance = distance;
+        let mut s3 = cx.view_held(ui, egui::Id::unique("hypersphere s3"), rects[0], s3_framing, self.grab.is_some());
         if self.grab.is_some() {
             self.drag_on_s3(&s3, &pic);
         }
@@ -599,13 +594,10 @@ impl Hypersphere {
         }
         s3.finish(ui);
 
-        let orbit = if draggable { Orbit::Fixed } else { cx.orbit };
-        let mut obj = View::begin(ui, egui::Id::unique("hypersphere object"), rects[1], cx.camera, orbit, &theme);
-        if inset {
-            obj.draw.camera.distance = 4.6;
-        }
+        let obj_framing = if inset { Framing::at(4.6) } else { Framing::default() };
+        let mut obj = cx.view_held(ui, egui::Id::unique("hypersphere object"), rects[1], obj_framing, draggable);
         if draggable
-            && cx.orbit == Orbit::Interactive
+            && cx.is_interactive()
             && obj.response.dragged()
             && let Some(p1) = obj.response.interact_pointer_pos()
         {
@@ -661,7 +653,7 @@ impl Hypersphere {
             }
             _ => {
                 draw_object(&mut obj, self.rot, &theme);
-                if draggable && cx.orbit == Orbit::Interactive && !self.compact {
+                if draggable && cx.is_interactive() && !self.compact {
                     obj.label_offset(
                         DVec3::new(0.0, -1.25, 0.0),
                         "drag to turn",

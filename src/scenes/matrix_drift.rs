@@ -6,7 +6,7 @@
 //! element-wise lerp between two rotation matrices.
 
 use super::state::{self, Key};
-use super::{Scene, SceneCx, SceneInfo};
+use super::{Framing, Scene, SceneCx, SceneInfo};
 use crate::math::{self, DriftSample, OrthoMethod};
 use crate::render::draw::Stroke;
 use crate::render::mesh::MeshId;
@@ -367,8 +367,8 @@ impl MatrixDrift {
             } else {
                 (self.sim.r64, "f64", theme.key_end())
             };
-            let mut view = View::begin(ui, egui::Id::unique(("matrix-drift view", i)), *r, cx.camera, cx.orbit, &theme);
-            view.draw.camera.distance = 5.5 + 2.5 * grown;
+            let framing = Framing::at(5.5 + 2.5 * grown);
+            let mut view = cx.view(ui, egui::Id::unique(("matrix-drift view", i)), *r, framing);
             Self::draw_affine_object(&mut view.draw, m, theme.foreground(), color);
             Self::draw_columns(&mut view, m, Some(exact), &theme, ["Rx", "Ry", "Rz"]);
             let w = self.omega().normalize_or(DVec3::Y);
@@ -487,8 +487,8 @@ impl MatrixDrift {
         let exact = self.sim.exact(self.time());
         let fixed = repairs(m);
         let colors = repair_colors(&theme);
-        let mut view = View::begin(ui, egui::Id::unique("matrix-drift repair"), view_rect, cx.camera, cx.orbit, &theme);
-        view.draw.camera.distance = if wide { 5.2 } else { 6.0 };
+        let framing = Framing::at(if wide { 5.2 } else { 6.0 });
+        let mut view = cx.view(ui, egui::Id::unique("matrix-drift repair"), view_rect, framing);
         Self::draw_affine_object(
             &mut view.draw,
             m,
@@ -614,8 +614,7 @@ impl MatrixDrift {
             )
         };
         let m = self.lerp_matrix(self.t);
-        let mut view = View::begin(ui, egui::Id::unique("matrix-drift lerp"), view_rect, cx.camera, cx.orbit, &theme);
-        view.draw.camera.distance = 5.5;
+        let mut view = cx.view(ui, egui::Id::unique("matrix-drift lerp"), view_rect, Framing::at(5.5));
         let (a, b) = (math::matrix_from_quat(self.from), math::matrix_from_quat(self.to));
         Self::draw_affine_object(
             &mut view.draw,

@@ -19,7 +19,9 @@
 
 use crate::render::Camera;
 use crate::spec::hash::HashState;
-use crate::ui::{Theme, viewport::Orbit};
+pub use crate::ui::viewport::Framing;
+use crate::ui::viewport::ViewCameras;
+use crate::ui::{Theme, View};
 
 pub mod state;
 #[cfg(test)]
@@ -41,12 +43,40 @@ pub mod squad;
 /// What a scene's view gets from the app each frame.
 pub struct SceneCx<'a> {
     pub theme: Theme,
-    /// The shared orbit camera (`cam` in the URL).
-    pub camera: &'a mut Camera,
-    /// Whether the pointer may orbit the camera (fixed in headless renders).
-    pub orbit: Orbit,
+    /// The user's orbit and zoom over this scene's views (kept by the app per scene).
+    pub cameras: &'a mut ViewCameras,
     /// Seconds since the app started (for animation).
     pub time: f64,
+}
+
+impl SceneCx<'_> {
+    /// Whether pointer input may move things (false in headless renders).
+    pub fn is_interactive(&self) -> bool {
+        self.cameras.is_interactive()
+    }
+
+    /// The next 3-D view over `rect`, framed by `framing`; the user may orbit and zoom it.
+    pub fn view(&mut self, ui: &mut egui::Ui, id: egui::Id, rect: egui::Rect, framing: Framing) -> View {
+        self.cameras.view(ui, id, rect, framing, true, &self.theme)
+    }
+
+    /// [`Self::view`], whose drags are the scene's own while `held` (a handle is held, an
+    /// object is being turned): the user still zooms it, but dragging does not orbit.
+    pub fn view_held(
+        &mut self,
+        ui: &mut egui::Ui,
+        id: egui::Id,
+        rect: egui::Rect,
+        framing: Framing,
+        held: bool,
+    ) -> View {
+        self.cameras.view(ui, id, rect, framing, !held, &self.theme)
+    }
+
+    /// The camera the next view with `framing` will look through (for a hit test before it).
+    pub fn next_camera(&self, framing: Framing) -> Camera {
+        self.cameras.next_camera(framing)
+    }
 }
 
 /// Static description of a scene.

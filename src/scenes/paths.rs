@@ -3,17 +3,16 @@
 //! when the Euler angles are. Left panel linear (piecewise slerp vs piecewise Euler lerp),
 //! right panel cubic (squad vs a Catmull–Rom spline through the Euler angles).
 
-use super::squad::piecewise_slerp;
 use super::state::{self, Key};
-use super::{Scene, SceneCx, SceneInfo};
+use super::{Framing, Scene, SceneCx, SceneInfo};
 use crate::math::{self, EulerSeq, SquadSpline};
 use crate::render::draw::Stroke;
 use crate::render::{Color, DrawData};
 use crate::spec::hash::HashState;
 use crate::spec::rotation::{format_euler_spec, format_number};
+use crate::ui::Theme;
 use crate::ui::viewport::split_rect;
 use crate::ui::widgets::fmt_num;
-use crate::ui::{Theme, View};
 use egui::{Align2, FontId, Rect, RichText, Ui, Vec2};
 use glam::{DQuat, DVec3};
 
@@ -136,7 +135,7 @@ impl Paths {
     fn quat_at(&self, kind: Kind, t: f64) -> DQuat {
         match SquadSpline::new(&self.key_quats()) {
             Some(s) if kind == Kind::Cubic => s.eval(t),
-            Some(s) => piecewise_slerp(&s.keys, t),
+            Some(s) => math::piecewise_slerp(&s.keys, t),
             None => DQuat::IDENTITY,
         }
     }
@@ -279,8 +278,7 @@ impl Scene for Paths {
         let rects = split_rect(rect, 2);
         for (r, kind) in rects.iter().zip([Kind::Linear, Kind::Cubic]) {
             let id = egui::Id::unique(("paths view", kind == Kind::Cubic));
-            let mut view = View::begin(ui, id, *r, cx.camera, cx.orbit, &theme);
-            view.draw.camera.distance = 4.7;
+            let mut view = cx.view(ui, id, *r, Framing::at(4.7));
             let mut labels = Vec::new();
             self.draw_panel(&mut view.draw, &mut labels, kind, &theme);
             for (at, text, color) in labels {

@@ -9,7 +9,7 @@
 //! `xyzw:` key keeps its sign (so `−q` can be typed); other forms give the canonical sign.
 
 use super::state::{self, Key};
-use super::{Scene, SceneCx, SceneInfo};
+use super::{Framing, Scene, SceneCx, SceneInfo};
 use crate::math::{self, HalfAngle, ProductTerms, half_angle_from_quat as half_angle};
 use crate::render::Color;
 use crate::render::draw::Stroke;
@@ -778,8 +778,7 @@ impl Scene for Quaternion {
         let rects = split_rect(views_rect, 2);
         let titles = ["q1 (orange), then q2 (blue)", "as one rotation q = q2 * q1"];
         for (i, r) in rects.iter().enumerate() {
-            let mut view = View::begin(ui, egui::Id::unique(("quaternion view", i)), *r, cx.camera, cx.orbit, &theme);
-            view.draw.camera.distance = 5.0;
+            let mut view = cx.view(ui, egui::Id::unique(("quaternion view", i)), *r, Framing::at(5.0));
             draw_axes(&mut view, &theme);
             if i == 0 {
                 self.draw_steps(&mut view, &theme);

@@ -4,15 +4,15 @@
 //! shows its DOF count and constraint, and what breaking the constraint does.
 
 use super::state::{self, Key};
-use super::{Scene, SceneCx, SceneInfo};
+use super::{Framing, Scene, SceneCx, SceneInfo};
 use crate::math::{self, EulerSeq, OrthoMethod};
 use crate::render::draw::Stroke;
 use crate::spec::code::{CodeTarget, rotation_code};
 use crate::spec::hash::HashState;
 use crate::spec::rotation::{format_quat_spec, parse_rotation};
+use crate::ui::Theme;
 use crate::ui::widgets::fmt_num;
 use crate::ui::widgets::slider;
-use crate::ui::{Theme, View};
 use egui::{Align2, RichText, Ui, Vec2};
 use glam::{DMat3, DMat4, DQuat, DVec3};
 
@@ -394,7 +394,7 @@ impl Scene for Representations {
 
     fn view(&mut self, ui: &mut Ui, rect: egui::Rect, cx: &mut SceneCx<'_>) {
         let theme = cx.theme;
-        let mut view = View::begin(ui, egui::Id::unique("representations"), rect, cx.camera, cx.orbit, &theme);
+        let mut view = cx.view(ui, egui::Id::unique("representations"), rect, Framing::default());
         let d = &mut view.draw;
         d.world_axes(1.9, 0.012);
         // A typed non-rotation is drawn as typed: the object scales and shears.

@@ -3,14 +3,14 @@
 //! Interpolation", "SLERP"). Left: S³ projected to 3-D; right: the gimbal holding the object at
 //! the same interpolated rotation; below: angular speed against t.
 
-use super::gimbal::Gimbal;
 use super::state::{self, Key};
-use super::{Scene, SceneCx, SceneInfo};
+use super::{Framing, Scene, SceneCx, SceneInfo};
 use crate::math::{self, EulerSeq, InterpMethod, RotationPath};
 use crate::render::draw::Stroke;
-use crate::render::{Camera, Color, DrawData};
+use crate::render::{Color, DrawData};
 use crate::spec::hash::HashState;
 use crate::spec::rotation::{format_number, format_quat_spec, parse_rotation};
+use crate::ui::gimbal::GimbalRig;
 use crate::ui::plot::{Curve, LineStyle, Plot};
 use crate::ui::s3::{FibreCache, S3Picture, pressed_in, primary_down};
 use crate::ui::viewport::split_rect;
@@ -97,8 +97,9 @@ static KEYS: &[Key<Slerp>] = &[
 const SAMPLES: usize = 128;
 const TICKS: usize = 10;
 
-/// How S³ is squashed into 3-D (`proj` in the URL; shared with the squad scene).
-pub(crate) use crate::math::{S3Projection as Projection, project_s3};
+/// How S³ is squashed into 3-D (`proj` in the URL).
+use crate::math::S3Projection as Projection;
+use crate::ui::s3::draw_reference as draw_s3_reference;
 
 /// What a press in the S³ view grabbed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -178,41 +179,6 @@ impl Default for Slerp {
             fibre_cache: FibreCache::default(),
         }
     }
-}
-
-/// The S³ reference picture under `proj` (shared with the squad scene): the shell (180°
-/// rotations, stereographic; or |v| = 1 where w = 0, orthographic) with the 90° shell, the
-/// rotations about x, y, z through the identity as axis lines, and the identity itself.
-pub(crate) fn draw_s3_reference(
-    d: &mut DrawData,
-    labels: &mut Vec<(DVec3, String, Color)>,
-    theme: &Theme,
-    proj: Projection,
-) {
-    let fg = theme.foreground();
-    d.sphere(DVec3::ZERO, 1.0, theme.faint().with_alpha(0.08)).rim = 0.35;
-    d.circle(DVec3::ZERO, DVec3::Y, 1.0, 96, Stroke::new(theme.faint(), 1.5));
-    if proj == Projection::Stereo {
-        // 90° rotations lie on the sphere of radius tan(22.5°).
-        let r = math::stereographic_shell_radius(std::f64::consts::FRAC_PI_2);
-        d.circle(DVec3::ZERO, DVec3::Y, r, 64, Stroke::new(theme.faint().with_alpha(0.8), 1.0).dashed(0.05));
-        labels.push((DVec3::new(r * 0.72, 0.0, r * 0.72), "90°".into(), theme.faint()));
-        labels.push((DVec3::new(0.72, 0.0, 0.72), "180°".into(), theme.faint()));
-    }
-    // Rotations about x, y, z through the identity: great circles, drawn as axis lines.
-    for i in 0..3 {
-        let c = theme.axis(i).with_alpha(0.55);
-        let pts: Vec<DVec3> = (0..=64)
-            .filter_map(|k| {
-                let a = -std::f64::consts::PI + k as f64 / 64.0 * std::f64::consts::TAU;
-                project_s3(proj, math::quat_from_elementary(i, a * 2.0 * 0.999))
-            })
-            .filter(|p| p.length() < 1.001)
-            .collect();
-        d.polyline(&pts, Stroke::new(c, 1.5));
-    }
-    d.point(DVec3::ZERO, fg, 9.0);
-    labels.push((DVec3::ZERO, "1 (identity)".into(), fg));
 }
 
 impl Slerp {
@@ -577,8 +543,9 @@ impl Scene for Slerp {
 
         // Left: S³. A press on q0, q1 or the marker grabs it; Shift + drag turns the picture in 4-D.
         let pic = self.picture();
-        let s3_camera = Camera { distance: 5.2, ..*cx.camera };
-        if cx.orbit != crate::ui::viewport::Orbit::Interactive {
+        let s3_framing = Framing::at(5.2);
+        let s3_camera = cx.next_camera(s3_framing);
+        if !cx.is_interactive() {
             self.s3_grab = None;
         } else if let Some(at) = pressed_in(ui, rects[0]) {
             let points = [self.current(), self.from, self.to_drawn()];
@@ -595,9 +562,7 @@ impl Scene for Slerp {
         } else if !primary_down(ui) {
             self.s3_grab = None;
         }
-        let s3_orbit = if self.s3_grab.is_some() { crate::ui::viewport::Orbit::Fixed } else { cx.orbit };
-        let mut s3 = View::begin(ui, egui::Id::unique("slerp s3"), rects[0], cx.camera, s3_orbit, &theme);
-        s3.draw.camera.distance = 5.2;
+        let mut s3 = cx.view_held(ui, egui::Id::unique("slerp s3"), rects[0], s3_framing, self.s3_grab.is_some());
         if let Some(grab) = self.s3_grab
             && s3.response.dragged()
         {
@@ -612,10 +577,9 @@ impl Scene for Slerp {
 
         // Right: the gimbal at q(t), with ghosts of the keys and a trail.
         let drag_key = self.drag != DragTarget::Camera;
-        let orbit = if drag_key { crate::ui::viewport::Orbit::Fixed } else { cx.orbit };
-        let mut gv = View::begin(ui, egui::Id::unique("slerp gimbal"), rects[1], cx.camera, orbit, &theme);
+        let mut gv = cx.view_held(ui, egui::Id::unique("slerp gimbal"), rects[1], Framing::default(), drag_key);
         if drag_key
-            && cx.orbit == crate::ui::viewport::Orbit::Interactive
+            && cx.is_interactive()
             && gv.response.dragged()
             && let Some(p1) = gv.response.interact_pointer_pos()
         {
@@ -627,9 +591,9 @@ impl Scene for Slerp {
             self.to_text = format_quat_spec(self.to);
         }
         let cur = self.current();
-        let g = Gimbal::posed(self.seq, cur);
+        let g = GimbalRig::posed(self.seq, cur);
         let mut glabels = Vec::new();
-        g.draw_gimbal(&mut gv.draw, &mut glabels, &theme);
+        g.draw(&mut gv.draw, &mut glabels, &theme);
         for (q, c) in [(self.from, theme.key_start()), (self.to, theme.key_end())] {
             gv.draw.airplane(q, 0.41, c.with_alpha(0.4), c.with_alpha(0.4));
         }
@@ -656,6 +620,7 @@ impl Scene for Slerp {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::render::Camera;
 
     #[test]
     fn drawn_arc_is_the_math_cores_slerp() {

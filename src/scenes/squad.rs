@@ -11,20 +11,21 @@
 use std::cell::RefCell;
 use std::rc::Rc;
 
-use super::slerp::{Projection, draw_s3_reference, project_s3};
 use super::state::{self, Key};
-use super::{Scene, SceneCx, SceneInfo};
+use super::{Framing, Scene, SceneCx, SceneInfo};
 use crate::math::{self, InterpMethod, MinAccelSpline, Motion, RotationPath, RotationSpline, SquadSpline};
+use crate::math::{S3Projection as Projection, project_s3};
 use crate::render::color::palette;
 use crate::render::draw::Stroke;
 use crate::render::{Camera, Color, DrawData};
 use crate::spec::hash::HashState;
 use crate::spec::rotation::{format_number, format_quat_spec, parse_rotation};
+use crate::ui::Theme;
 use crate::ui::plot::{Curve, Frame, LineStyle, Mark, Plot};
+use crate::ui::s3::draw_reference as draw_s3_reference;
 use crate::ui::theme::to_egui;
-use crate::ui::viewport::{Orbit, split_rect};
+use crate::ui::viewport::split_rect;
 use crate::ui::widgets::fmt_num;
-use crate::ui::{Theme, View};
 use egui::{Align2, FontId, Pos2, Rect, RichText, Ui, Vec2};
 use glam::{DQuat, DVec3};
 
@@ -144,19 +145,6 @@ fn default_keys() -> Vec<DQuat> {
         aa(0.74, 0.64, -0.21, 101.0),
         aa(0.81, -0.12, 0.58, 94.0),
     ]
-}
-
-/// Piecewise slerp at global `t` through `aligned` keys (sign-aligned along the chain, as in
-/// [`SquadSpline::keys`]); key `i` at `t = i/(K−1)`.
-pub(crate) fn piecewise_slerp(aligned: &[DQuat], t: f64) -> DQuat {
-    match aligned {
-        [] => DQuat::IDENTITY,
-        [only] => *only,
-        _ => {
-            let (i, h) = math::segment(aligned.len(), t);
-            math::slerp_raw(aligned[i], aligned[i + 1], h)
-        }
-    }
 }
 
 /// The short name of a curve (legend, URL `show=`).
@@ -828,10 +816,8 @@ impl Scene for Squad {
         let split_y = plot_rects(rect).0.top();
         let rects = split_rect(Rect::from_min_max(rect.min, Pos2::new(rect.max.x, split_y)), 2);
 
-        let turning = self.drag_key && cx.orbit == Orbit::Interactive;
-        let orbit = if turning { Orbit::Fixed } else { cx.orbit };
-        let mut s3 = View::begin(ui, egui::Id::unique("squad s3"), rects[0], cx.camera, orbit, &theme);
-        s3.draw.camera.distance = 4.0;
+        let turning = self.drag_key && cx.is_interactive();
+        let mut s3 = cx.view_held(ui, egui::Id::unique("squad s3"), rects[0], Framing::at(4.0), turning);
         if turning && s3.response.dragged() {
             if s3.response.drag_started() {
                 self.t = self.key_t(self.selected);
@@ -851,8 +837,7 @@ impl Scene for Squad {
         }
         s3.finish(ui);
 
-        let mut obj = View::begin(ui, egui::Id::unique("squad object"), rects[1], cx.camera, orbit, &theme);
-        obj.draw.camera.distance = 6.0;
+        let mut obj = cx.view_held(ui, egui::Id::unique("squad object"), rects[1], Framing::at(6.0), turning);
         if turning
             && obj.response.dragged()
             && let Some(p1) = obj.response.interact_pointer_pos()
@@ -885,7 +870,7 @@ impl Scene for Squad {
         let parts = [(speed, false, "speed"), (accel, true, "accel")];
         let build = |s: &Self| parts.map(|(r, is_accel, _)| s.rate_plot(r, &theme, is_accel, !is_accel));
         let mut built = build(self);
-        if cx.orbit == Orbit::Interactive {
+        if cx.is_interactive() {
             let mut moved = false;
             for ((r, _, salt), plot) in parts.iter().zip(&built) {
                 if let Some(f) = plot.frame(ui.ctx(), *r) {

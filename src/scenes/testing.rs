@@ -3,8 +3,19 @@
 use super::{Scene, SceneCx};
 use crate::render::Camera;
 use crate::spec::hash::HashState;
-use crate::ui::{Theme, viewport::Orbit};
+use crate::ui::Theme;
+use crate::ui::viewport::{Orbit, ViewCameras};
 use egui::{Pos2, Vec2};
+
+/// Runs `f` with interactive view cameras whose shared orbit is `camera`'s orientation, and
+/// writes the orbit back (so a test can tell whether a drag orbited).
+fn with_cameras(camera: &mut Camera, f: impl FnOnce(&mut ViewCameras)) {
+    let mut cameras = ViewCameras::default();
+    cameras.orbit = camera.world_from_camera;
+    cameras.begin_frame(Orbit::Interactive, None);
+    f(&mut cameras);
+    camera.world_from_camera = cameras.orbit;
+}
 
 /// Runs `scene.view` over an 800×600 screen for one frame with `events` at app time `time`.
 pub fn frame(ctx: &egui::Context, scene: &mut dyn Scene, camera: &mut Camera, events: Vec<egui::Event>, time: f64) {
@@ -16,8 +27,10 @@ pub fn frame(ctx: &egui::Context, scene: &mut dyn Scene, camera: &mut Camera, ev
     };
     let mut out = ctx.run_ui(input, |ui| {
         let rect = ui.max_rect();
-        let mut cx = SceneCx { theme: Theme { dark: false }, camera, orbit: Orbit::Interactive, time };
-        scene.view(ui, rect, &mut cx);
+        with_cameras(camera, |cameras| {
+            let mut cx = SceneCx { theme: Theme { dark: false }, cameras, time };
+            scene.view(ui, rect, &mut cx);
+        });
     });
     out.textures_delta.clear();
 }
@@ -70,13 +83,10 @@ pub fn panel_and_view_run<T: Scene + Default>(states: &[&str]) {
             let mut out = ctx.run_ui(input, |ui| {
                 egui::Panel::left("panel").show(ui, |ui| s.panel(ui, &Theme { dark: false }));
                 let rect = ui.max_rect();
-                let mut cx = SceneCx {
-                    theme: Theme { dark: true },
-                    camera: &mut camera,
-                    orbit: Orbit::Interactive,
-                    time: f64::from(i),
-                };
-                s.view(ui, rect, &mut cx);
+                with_cameras(&mut camera, |cameras| {
+                    let mut cx = SceneCx { theme: Theme { dark: true }, cameras, time: f64::from(i) };
+                    s.view(ui, rect, &mut cx);
+                });
             });
             out.textures_delta.clear();
         }

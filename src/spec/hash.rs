@@ -38,8 +38,10 @@ pub const SCENES: [&str; 11] = [
 pub const DEFAULT_SCENE: &str = "slerp";
 
 /// The common keys of the spec; [`HashState::unknown_keys`] reports the others.
-pub const KNOWN_KEYS: [&str; 13] =
-    ["scene", "rot", "from", "to", "keys", "t", "seq", "method", "proj", "cam", "embed", "controls", "play"];
+pub const KNOWN_KEYS: [&str; 15] = [
+    "scene", "rot", "from", "to", "keys", "t", "seq", "method", "proj", "cam", "zoom", "embed", "controls", "play",
+    "backend",
+];
 
 /// Longest hash accepted, in bytes; beyond it the rest is ignored (and reported).
 pub const MAX_HASH_LEN: usize = 65536;
@@ -260,6 +262,12 @@ impl HashState {
         Some(value::f64_in(v, &range).map_err(|m| self.bad(key, v, m)))
     }
 
+    /// `key` as comma-separated finite numbers, each inside `range` (`zoom=1.6,1`); `None` when absent.
+    pub fn get_f64_list_in(&self, key: &str, range: RangeInclusive<f64>) -> Option<Result<Vec<f64>, HashValueError>> {
+        let v = self.get(key)?;
+        Some(value::f64_list_in(v, &range).map_err(|m| self.bad(key, v, m)))
+    }
+
     /// `key` as a whole number inside `range`; `None` when absent.
     pub fn get_usize_in(&self, key: &str, range: RangeInclusive<usize>) -> Option<Result<usize, HashValueError>> {
         let v = self.get(key)?;
@@ -321,6 +329,15 @@ pub mod value {
             Ok(_) => Err(format!("outside {}..={}", format_number(*range.start()), format_number(*range.end()))),
             Err(e) => Err(e.message),
         }
+    }
+
+    /// Comma-separated finite numbers, each inside `range` (at most 64 of them).
+    pub fn f64_list_in(v: &str, range: &RangeInclusive<f64>) -> Result<Vec<f64>, String> {
+        let parts: Vec<&str> = v.split(',').collect();
+        if parts.len() > 64 {
+            return Err(format!("{} numbers (at most 64)", parts.len()));
+        }
+        parts.iter().enumerate().map(|(i, p)| f64_in(p, range).map_err(|m| format!("number {}: {m}", i + 1))).collect()
     }
 
     /// A whole number inside `range`.

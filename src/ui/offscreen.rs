@@ -104,16 +104,34 @@ impl OffscreenRenderer {
         target: &OffscreenTarget,
         time: f64,
         passes: usize,
+        ui: impl FnMut(&mut egui::Ui),
+    ) -> usize {
+        self.frame_with_events(device, queue, ctx, target, time, passes, Vec::new(), ui)
+    }
+
+    /// [`Self::frame`] with input `events` (pointer, wheel, keys), given to the first pass.
+    #[allow(clippy::too_many_arguments)] // as `frame`, plus the events
+    pub fn frame_with_events(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        ctx: &egui::Context,
+        target: &OffscreenTarget,
+        time: f64,
+        passes: usize,
+        events: Vec<egui::Event>,
         mut ui: impl FnMut(&mut egui::Ui),
     ) -> usize {
+        let mut events = Some(events);
         let [w, h] = target.size;
         let screen =
             egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(w as f32 / target.ppp, h as f32 / target.ppp));
         let mut textures = egui::TexturesDelta::default();
-        let run = |textures: &mut egui::TexturesDelta, ui: &mut dyn FnMut(&mut egui::Ui)| {
+        let mut run = |textures: &mut egui::TexturesDelta, ui: &mut dyn FnMut(&mut egui::Ui)| {
             let mut input = egui::RawInput {
                 screen_rect: Some(screen),
                 time: Some(time),
+                events: events.take().unwrap_or_default(),
                 max_texture_side: Some(device.limits().max_texture_dimension_2d as usize),
                 ..Default::default()
             };

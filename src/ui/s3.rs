@@ -40,11 +40,6 @@ impl S3Picture {
         math::blended_from_s3(math::s3_from_pole(self.pole, q), self.ortho)
     }
 
-    /// Whether the picture is (fully) stereographic, where the shells of equal angle are apart.
-    pub fn is_stereo(&self) -> bool {
-        self.ortho < 1e-9
-    }
-
     /// The projected polyline runs of a curve on S³, split where it leaves the drawn region
     /// (to infinity or far out).
     pub fn runs(&self, points: impl IntoIterator<Item = DQuat>) -> Vec<Vec<DVec3>> {
@@ -283,6 +278,36 @@ impl FibreCache {
     pub fn builds(&self) -> usize {
         self.builds
     }
+}
+
+/// The S³ reference picture under `proj` (the slerp and squad scenes): the shell (180°
+/// rotations, stereographic; or |v| = 1 where w = 0, orthographic) with the 90° shell, the
+/// rotations about x, y, z through the identity as axis lines, and the identity itself.
+pub fn draw_reference(d: &mut DrawData, labels: &mut Vec<(DVec3, String, Color)>, theme: &Theme, proj: S3Projection) {
+    let fg = theme.foreground();
+    d.sphere(DVec3::ZERO, 1.0, theme.faint().with_alpha(0.08)).rim = 0.35;
+    d.circle(DVec3::ZERO, DVec3::Y, 1.0, 96, Stroke::new(theme.faint(), 1.5));
+    if proj == S3Projection::Stereo {
+        // 90° rotations lie on the sphere of radius tan(22.5°).
+        let r = math::stereographic_shell_radius(std::f64::consts::FRAC_PI_2);
+        d.circle(DVec3::ZERO, DVec3::Y, r, 64, Stroke::new(theme.faint().with_alpha(0.8), 1.0).dashed(0.05));
+        labels.push((DVec3::new(r * 0.72, 0.0, r * 0.72), "90°".into(), theme.faint()));
+        labels.push((DVec3::new(0.72, 0.0, 0.72), "180°".into(), theme.faint()));
+    }
+    // Rotations about x, y, z through the identity: great circles, drawn as axis lines.
+    for i in 0..3 {
+        let c = theme.axis(i).with_alpha(0.55);
+        let pts: Vec<DVec3> = (0..=64)
+            .filter_map(|k| {
+                let a = -std::f64::consts::PI + k as f64 / 64.0 * std::f64::consts::TAU;
+                math::project_s3(proj, math::quat_from_elementary(i, a * 2.0 * 0.999))
+            })
+            .filter(|p| p.length() < 1.001)
+            .collect();
+        d.polyline(&pts, Stroke::new(c, 1.5));
+    }
+    d.point(DVec3::ZERO, fg, 9.0);
+    labels.push((DVec3::ZERO, "1 (identity)".into(), fg));
 }
 
 /// Where the primary button went down this frame inside `rect`, if it did.

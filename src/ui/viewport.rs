@@ -258,32 +258,209 @@ pub struct View {
 /// How the pointer may move the camera.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Orbit {
-    /// Drag orbits (arcball), wheel/pinch zooms, double-click resets.
+    /// Drag orbits (arcball), wheel/pinch/`+`/`−` zoom, double-click resets.
     Interactive,
     /// Fixed camera (headless renders, small multiples).
     Fixed,
 }
 
-impl View {
-    /// Starts a view over `rect`. With [`Orbit::Interactive`], dragging turns `camera` with
-    /// Shoemake's arcball (math core), the wheel or a pinch zooms, double-click resets.
-    /// The response senses drags, so scenes may use drags for their own handles instead.
-    pub fn begin(
+/// The zoom factors a view accepts (`zoom` in the URL): 1 is the scene's framing.
+pub const ZOOM_RANGE: std::ops::RangeInclusive<f64> = 0.25..=8.0;
+
+/// How a scene frames one view's content, before the user's zoom: the scene says what fits,
+/// the view owns the camera.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Framing {
+    /// Eye-to-target distance at zoom 1, world units (> 0).
+    pub distance: f64,
+    /// The point the view looks at and orbits, world units.
+    pub target: DVec3,
+    /// A flat diagram seen from one side keeps this `world_from_camera`; `None` follows the
+    /// scene's shared orbit.
+    pub orientation: Option<DQuat>,
+}
+
+impl Default for Framing {
+    fn default() -> Self {
+        Self::at(Camera::default().distance)
+    }
+}
+
+impl Framing {
+    /// Looking at the origin from `distance` (world units).
+    pub const fn at(distance: f64) -> Self {
+        Self { distance, target: DVec3::ZERO, orientation: None }
+    }
+
+    /// The same framing looking at `target` (world units).
+    pub fn looking_at(self, target: DVec3) -> Self {
+        Self { target, ..self }
+    }
+
+    /// The same framing from a fixed `world_from_camera` (the user zooms it but does not orbit it).
+    pub fn oriented(self, world_from_camera: DQuat) -> Self {
+        Self { orientation: Some(world_from_camera), ..self }
+    }
+}
+
+/// The user's hold on one scene's views, kept per scene: one orbit shared by its views (`cam`
+/// in the URL) and a zoom factor per view, in the order the scene begins them (`zoom`). Scenes
+/// only give [`Framing`]s; only input (or a deep link) changes this.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ViewCameras {
+    /// The shared orbit: `world_from_camera` of every view without a fixed orientation.
+    pub orbit: DQuat,
+    /// Whether the orbit was moved from the default (only then is `cam` written).
+    pub orbit_moved: bool,
+    /// Zoom factor per view (within [`ZOOM_RANGE`]); views past the end are at 1.
+    pub zoom: Vec<f64>,
+    /// This frame: views begun so far, what the pointer may do, and a `+`/`−` press.
+    next: usize,
+    input: Orbit,
+    key_zoom: Option<KeyZoom>,
+}
+
+/// A `+`/`−` press this frame: the factor, and whether it goes to every view (the pointer is
+/// over none) or only to the one under the pointer.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct KeyZoom {
+    pub factor: f64,
+    pub every_view: bool,
+}
+
+impl Default for ViewCameras {
+    fn default() -> Self {
+        Self {
+            orbit: Camera::default_orientation(),
+            orbit_moved: false,
+            zoom: Vec::new(),
+            next: 0,
+            input: Orbit::Fixed,
+            key_zoom: None,
+        }
+    }
+}
+
+impl ViewCameras {
+    /// Starts a frame: views are counted from the first again; `input` says whether the
+    /// pointer may orbit and zoom, `key_zoom` carries a `+`/`−` press.
+    pub fn begin_frame(&mut self, input: Orbit, key_zoom: Option<KeyZoom>) {
+        self.next = 0;
+        self.input = input;
+        self.key_zoom = key_zoom;
+    }
+
+    /// Whether pointer input may move the views (false in headless renders).
+    pub fn is_interactive(&self) -> bool {
+        self.input == Orbit::Interactive
+    }
+
+    /// View `index`'s zoom factor (1 where none was set).
+    pub fn zoom_of(&self, index: usize) -> f64 {
+        self.zoom.get(index).copied().unwrap_or(1.0)
+    }
+
+    /// Sets view `index`'s zoom, clamped into [`ZOOM_RANGE`] (a non-finite factor is ignored).
+    pub fn set_zoom(&mut self, index: usize, zoom: f64) {
+        if !zoom.is_finite() {
+            return;
+        }
+        if self.zoom.len() <= index {
+            self.zoom.resize(index + 1, 1.0);
+        }
+        self.zoom[index] = zoom.clamp(*ZOOM_RANGE.start(), *ZOOM_RANGE.end());
+        while self.zoom.last() == Some(&1.0) {
+            self.zoom.pop();
+        }
+    }
+
+    /// The camera view `index` looks through with `framing`.
+    pub fn camera(&self, index: usize, framing: Framing) -> Camera {
+        Camera {
+            world_from_camera: framing.orientation.unwrap_or(self.orbit),
+            distance: framing.distance / self.zoom_of(index),
+            target: framing.target,
+            ..Camera::default()
+        }
+    }
+
+    /// The camera the next view begun with `framing` will look through (for hit tests that
+    /// must run before the view decides whether to orbit).
+    pub fn next_camera(&self, framing: Framing) -> Camera {
+        self.camera(self.next, framing)
+    }
+
+    /// Starts the next 3-D view over `rect`: while interactive, dragging orbits the shared
+    /// camera (unless `orbit` is false: a handle is held, or the drag is the scene's own),
+    /// wheel, pinch and `+`/`−` zoom this view, double-click resets both.
+    pub fn view(
+        &mut self,
         ui: &mut egui::Ui,
         id: Id,
         rect: Rect,
-        camera: &mut Camera,
-        orbit: Orbit,
+        framing: Framing,
+        orbit: bool,
         theme: &super::Theme,
-    ) -> Self {
+    ) -> View {
+        let index = self.next;
+        self.next += 1;
         let response = ui.interact(rect, id, Sense::click_and_drag());
-        if orbit == Orbit::Interactive {
-            orbit_camera(ui, &response, rect, camera);
+        if self.input == Orbit::Interactive {
+            self.handle_input(ui, &response, rect, index, orbit && framing.orientation.is_none());
         }
+        let camera = self.camera(index, framing);
+        View::begin(id, rect, camera, response, theme)
+    }
+
+    /// Drag → arcball orbit, wheel/pinch/keys → this view's zoom, double-click → reset.
+    fn handle_input(&mut self, ui: &egui::Ui, response: &Response, rect: Rect, index: usize, orbit: bool) {
+        // Two fingers zoom; they do not orbit as well.
+        let pinching = ui.input(|i| i.multi_touch().is_some());
+        if orbit
+            && !pinching
+            && response.dragged_by(egui::PointerButton::Primary)
+            && let Some(p1) = response.interact_pointer_pos()
+        {
+            let drag = view_drag_rotation(rect, p1 - response.drag_delta(), p1);
+            if drag.is_finite() {
+                // The drag turns the world in view space; the camera turns the other way.
+                let turned = (self.orbit * drag.inverse()).normalize();
+                if turned != self.orbit {
+                    self.orbit = turned;
+                    self.orbit_moved = true;
+                }
+            }
+        }
+        let mut factor = 1.0;
+        if response.hovered() || response.dragged() {
+            let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta().y, i.zoom_delta()));
+            factor *= (f64::from(scroll) * 0.002).exp() * f64::from(zoom);
+        }
+        if let Some(k) = self.key_zoom
+            && (k.every_view || response.hovered())
+        {
+            factor *= k.factor;
+        }
+        if factor.is_finite() && (factor - 1.0).abs() > 1e-9 {
+            self.set_zoom(index, self.zoom_of(index) * factor);
+        }
+        if response.double_clicked() {
+            if orbit {
+                self.orbit = Camera::default_orientation();
+                self.orbit_moved = false;
+            }
+            self.set_zoom(index, 1.0);
+        }
+    }
+}
+
+impl View {
+    /// A view over `rect` through `camera`, its input already read (see [`ViewCameras::view`]).
+    fn begin(id: Id, rect: Rect, camera: Camera, response: Response, theme: &super::Theme) -> Self {
         Self {
             id,
             rect,
-            draw: DrawData::new(*camera, theme.background()),
+            draw: DrawData::new(camera, theme.background()),
             response,
             labels: Vec::new(),
             label_size: 16.0,
@@ -378,7 +555,7 @@ impl View {
             painter.galley(r.min, galley, color);
         }
         let rects = placed.split_off(clear.len());
-        let report = PlacedLabels { view: self.id, rects, colors, dropped, kept_clear: clear };
+        let report = PlacedLabels { view: self.id, rect: self.rect, rects, colors, dropped, kept_clear: clear };
         ui.ctx().data_mut(|d| {
             let all: &mut LabelReport = d.get_temp_mut_or_default(label_report_id());
             if all.pass != pass {
@@ -394,6 +571,8 @@ impl View {
 #[derive(Clone, Debug)]
 pub struct PlacedLabels {
     pub view: Id,
+    /// The view's own rectangle (points).
+    pub rect: Rect,
     pub rects: Vec<Rect>,
     /// Each placed label's text colour, in the order of `rects`.
     pub colors: Vec<egui::Color32>,
@@ -570,30 +749,6 @@ pub fn view_drag_rotation(rect: Rect, p0: Pos2, p1: Pos2) -> DQuat {
 /// `q_new = drag * q` to turn the object the way the pointer moved.
 pub fn world_drag_rotation(rect: Rect, camera: &Camera, p0: Pos2, p1: Pos2) -> DQuat {
     crate::math::quat_in_frame(camera.world_from_camera, view_drag_rotation(rect, p0, p1))
-}
-
-/// Drag → arcball orbit, wheel/pinch → zoom, double-click → reset.
-fn orbit_camera(ui: &egui::Ui, response: &Response, rect: Rect, camera: &mut Camera) {
-    if response.dragged_by(egui::PointerButton::Primary)
-        && let Some(p1) = response.interact_pointer_pos()
-    {
-        let drag = view_drag_rotation(rect, p1 - response.drag_delta(), p1);
-        if drag.is_finite() {
-            // The drag turns the world in view space; the camera turns the other way.
-            camera.world_from_camera = (camera.world_from_camera * drag.inverse()).normalize();
-        }
-    }
-    if response.hovered() {
-        let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta().y, i.zoom_delta()));
-        let factor = (-f64::from(scroll) * 0.002).exp() / f64::from(zoom).max(1e-3);
-        if factor.is_finite() && (factor - 1.0).abs() > 1e-9 {
-            camera.distance = (camera.distance * factor).clamp(1.5, 40.0);
-        }
-    }
-    if response.double_clicked() {
-        let fov = camera.fov_y;
-        *camera = Camera { fov_y: fov, ..Camera::default() };
-    }
 }
 
 /// Splits `rect` into `n` equal views side by side, or stacked when `rect` is tall (phones),
