@@ -90,12 +90,17 @@ pub struct RotlabApp {
     scenes: Vec<Option<Box<dyn Scene>>>,
     /// Each scene's own orbit and per-view zoom, kept like the scene.
     cameras: Vec<ViewCameras>,
+    /// The step the presenter's walk last showed in each scene (where it goes on from when the
+    /// scene's state has since left its steps).
+    walked: Vec<Option<usize>>,
     /// The last change was a navigation: the next publish makes a new history entry.
     new_entry: bool,
     /// Presenter mode: the arrow keys (with no widget focused) step like PageUp/PageDown.
     presenter: bool,
     /// The help overlay ("?" / F1) is open.
     help_open: bool,
+    /// The widget that had keyboard focus when the help opened (it gets it back on Esc).
+    focus_before_help: Option<egui::Id>,
     /// What an embed shows of the controls (`controls` in the URL).
     controls: Controls,
     /// Embed mode draws the "open in rotlab" link (not in exported images, where it is dead).
@@ -171,12 +176,15 @@ pub const HELP_WINDOW_ID: &str = "rotlab help";
 
 /// The help overlay's key table: key, what it does.
 const HELP_KEYS: &[(&str, &str)] = &[
-    ("PageDown / PageUp", "next / previous step of this scene, then the next / previous scene"),
+    (
+        "PageDown / PageUp",
+        "next / previous step of the lecture: every step of this scene, then the next scene from its first step",
+    ),
     ("P", "presenter mode on/off: then → / ← step too (when no control has focus)"),
     ("F2", "large type, for the back of a lecture hall"),
     ("H", "hide / show the side panel"),
     ("F", "full screen on/off"),
-    ("? or F1", "this help"),
+    ("? or F1", "this help (Esc closes it)"),
     ("Tab, Enter, Space", "move between controls and press them; arrows move a focused slider"),
     ("drag / wheel, pinch", "turn the camera / zoom the view under the pointer; double-click resets it"),
     ("+ / −", "zoom the view under the pointer (every view when it is over none)"),
@@ -217,9 +225,11 @@ impl RotlabApp {
         let mut app = Self {
             scenes: scenes::REGISTRY.iter().map(|_| None).collect(),
             cameras: vec![ViewCameras::default(); scenes::REGISTRY.len()],
+            walked: vec![None; scenes::REGISTRY.len()],
             new_entry: false,
             presenter: false,
             help_open: false,
+            focus_before_help: None,
             controls: Controls::Min,
             open_link: true,
             panel_hidden: false,
@@ -375,12 +385,19 @@ impl RotlabApp {
             }
             self.top_bar(ui, narrow);
             let caption = self.scene().caption();
-            if self.panel_hidden {
+            let counter = self.presenter.then(|| self.step_counter()).flatten();
+            let caption_panel = |ui: &mut Ui| {
                 egui::Panel::bottom("caption").show(ui, |ui| {
                     ui.add_space(4.0);
+                    if let Some(c) = &counter {
+                        ui.label(RichText::new(c).strong());
+                    }
                     ui.label(caption);
                     ui.add_space(4.0);
                 });
+            };
+            if self.panel_hidden {
+                caption_panel(ui);
             } else if narrow {
                 // Phones: the view on top, controls and then the caption below, scrolling.
                 egui::Panel::bottom("scene panel").resizable(true).default_size(ui.available_height() * 0.45).show(
@@ -399,11 +416,7 @@ impl RotlabApp {
                         self.scene().panel(ui, &theme);
                     });
                 });
-                egui::Panel::bottom("caption").show(ui, |ui| {
-                    ui.add_space(4.0);
-                    ui.label(caption);
-                    ui.add_space(4.0);
-                });
+                caption_panel(ui);
             }
             self.snippet_window(ui);
             self.help_window(ui);
@@ -512,6 +525,10 @@ impl RotlabApp {
     fn presenter_keys(&mut self, ui: &Ui) {
         let free = ui.ctx().memory(|m| m.focused().is_none());
         let arrows = free && self.presenter;
+        let escape = ui.input(|i| i.key_pressed(egui::Key::Escape));
+        if escape {
+            self.close_overlays(ui.ctx());
+        }
         let (next, prev, big, [toggle, help, hide, full]) = ui.input(|i| {
             // Letter keys only while no widget has focus (a text field takes them) and bare.
             let bare = |k| free && i.key_pressed(k) && !i.modifiers.ctrl && !i.modifiers.alt && !i.modifiers.command;
@@ -531,7 +548,7 @@ impl RotlabApp {
             self.presenter = !self.presenter;
         }
         if help {
-            self.help_open = !self.help_open;
+            self.toggle_help(ui.ctx());
         }
         if hide && !self.embed {
             self.panel_hidden = !self.panel_hidden;
@@ -550,13 +567,51 @@ impl RotlabApp {
         } else {
             return;
         };
-        self.new_entry = true;
-        if self.scene().step(delta) {
-            return;
+        self.walk(delta, ui.input(|i| i.time));
+    }
+
+    /// The presenter's walk (PageDown / PageUp, presenter arrows): one step of the lecture
+    /// forward or back. A scene entered forward starts at its first step, backward at its last;
+    /// the ends of the lecture say so instead of wrapping.
+    fn walk(&mut self, delta: i32, now: f64) {
+        let at = self.scene().current_step().or(self.walked[self.current]);
+        let counts: Vec<usize> = (0..scenes::REGISTRY.len()).map(|i| self.step_count(i)).collect();
+        match walk(&counts, self.current, at, delta) {
+            Walk::To { scene, step } => {
+                self.new_entry = true;
+                self.switch_scene(scene);
+                if let Some(i) = step {
+                    self.scene().show_step(i);
+                }
+                self.walked[scene] = step;
+            }
+            Walk::End => self.say("The end of the lecture: this is the last step of the last scene.", now),
+            Walk::Start => self.say("The start of the lecture: this is the first step of the first scene.", now),
         }
-        let n = scenes::REGISTRY.len() as i64;
-        let target = (self.current as i64 + i64::from(delta)).rem_euclid(n) as usize;
-        self.switch_scene(target);
+    }
+
+    /// "Step 2 of 6: title" for presenter mode (or how many steps, when the state left them).
+    fn step_counter(&mut self) -> Option<String> {
+        let scene = self.scene();
+        let steps = scene.steps();
+        match scene.current_step() {
+            _ if steps.is_empty() => None,
+            Some(i) => Some(format!("Step {} of {}: {}", i + 1, steps.len(), steps.get(i).unwrap_or(&""))),
+            None => Some(format!("{} steps (PageDown goes on from the last one shown)", steps.len())),
+        }
+    }
+
+    /// How many steps scene `i` has (building it if it was never shown).
+    fn step_count(&mut self, i: usize) -> usize {
+        let make = scenes::REGISTRY[i].make;
+        self.scenes[i].get_or_insert_with(make).steps().len()
+    }
+
+    /// A short note over the view (as a bad value's).
+    fn say(&mut self, text: &str, now: f64) {
+        if !self.notes.iter().any(|n| n.text == text) {
+            self.notes.push(Note { text: text.to_owned(), until: now + 4.0 });
+        }
     }
 
     /// Shows scene `target` as the user left it (or fresh, the first time), with its own camera;
@@ -579,6 +634,32 @@ impl RotlabApp {
     fn leaving_scene(&mut self) {
         self.settle_frames = crate::ui::viewport::KEEP_FRAMES + 1;
         self.new_scene = true;
+        // The help and the embed snippet are about the scene being left.
+        self.help_open = false;
+        self.embed_snippet = None;
+    }
+
+    /// Opens or closes the help, remembering where keyboard focus was.
+    fn toggle_help(&mut self, ctx: &egui::Context) {
+        if self.help_open {
+            self.help_open = false;
+        } else {
+            self.focus_before_help = ctx.memory(|m| m.focused());
+            self.help_open = true;
+        }
+    }
+
+    /// Esc: closes the help, the embed snippet and the export window; focus goes back to the
+    /// widget that had it when the help opened.
+    fn close_overlays(&mut self, ctx: &egui::Context) {
+        if self.help_open
+            && let Some(id) = self.focus_before_help.take()
+        {
+            ctx.memory_mut(|m| m.request_focus(id));
+        }
+        self.help_open = false;
+        self.embed_snippet = None;
+        self.export.window_open = false;
     }
 
     /// The address of this state without embed mode (relative when the host has no URL).
@@ -825,7 +906,13 @@ impl RotlabApp {
     /// Help, presenter mode, sharing, embedding, export and the theme: the top bar's actions
     /// (in a row on wide screens, in the menu on phones).
     fn actions(&mut self, ui: &mut Ui) {
-        ui.toggle_value(&mut self.help_open, " ? ").on_hover_text("Help: this scene, its keys, sharing (? or F1)");
+        if ui
+            .selectable_label(self.help_open, " ? ")
+            .on_hover_text("Help: this scene, its keys, sharing (? or F1; Esc closes)")
+            .clicked()
+        {
+            self.toggle_help(ui.ctx());
+        }
         ui.toggle_value(&mut self.presenter, "Presenter").on_hover_text(
             "Presenter mode (P): → / ← step through the presets and scenes like PageDown / PageUp; \
              F2: large type",
@@ -869,9 +956,42 @@ impl RotlabApp {
     }
 }
 
-/// egui's defaults, tuned to `spec/visual.md`: controls at least 24 points tall, small print
-/// no smaller than 12 points (it is read off a projector too), and control outlines that show
-/// (≥ 3:1 against the panel) in both themes.
+/// Where one step of the presenter's walk goes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Walk {
+    /// Scene `scene`, at step `step` (`None`: a scene without steps, as it was left).
+    To { scene: usize, step: Option<usize> },
+    /// Past the last step of the last scene.
+    End,
+    /// Before the first step of the first scene.
+    Start,
+}
+
+/// One step (`delta` > 0 forward) from scene `scene` at step `at` (`None`: at none of its
+/// steps), where scene `i` has `counts[i]` steps: on through the scene's steps, then into the
+/// next scene at its first step (backward: the previous scene at its last).
+fn walk(counts: &[usize], scene: usize, at: Option<usize>, delta: i32) -> Walk {
+    let n = counts.get(scene).copied().unwrap_or(0);
+    let first = |s: usize| (counts[s] > 0).then_some(0);
+    let last = |s: usize| counts[s].checked_sub(1);
+    if delta > 0 {
+        let next = at.map_or(0, |i| i + 1);
+        if next < n {
+            Walk::To { scene, step: Some(next) }
+        } else if scene + 1 < counts.len() {
+            Walk::To { scene: scene + 1, step: first(scene + 1) }
+        } else {
+            Walk::End
+        }
+    } else {
+        match at {
+            Some(i) if i > 0 && i <= n => Walk::To { scene, step: Some(i - 1) },
+            _ if scene > 0 => Walk::To { scene: scene - 1, step: last(scene - 1) },
+            _ => Walk::Start,
+        }
+    }
+}
+
 /// Zoom factor a `+` or `−` press gives.
 const KEY_ZOOM_STEP: f64 = 1.25;
 
@@ -903,6 +1023,9 @@ fn format_zoom(z: f64) -> String {
     crate::spec::rotation::format_number((z * 1000.0).round() / 1000.0)
 }
 
+/// egui's defaults, tuned to `spec/visual.md`: controls at least 24 points tall, small print
+/// no smaller than 12 points (it is read off a projector too), and control outlines that show
+/// (≥ 3:1 against the panel) in both themes.
 fn legible_style(ctx: &egui::Context) {
     ctx.all_styles_mut(|style| {
         style.spacing.interact_size.y = style.spacing.interact_size.y.max(24.0);
@@ -972,5 +1095,100 @@ fn theme_picker(ui: &mut Ui) {
 impl eframe::App for RotlabApp {
     fn ui(&mut self, ui: &mut Ui, _frame: &mut eframe::Frame) {
         self.ui_root(ui);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_walk_goes_through_every_step_in_order_and_stops_at_the_ends() {
+        // Three scenes: two steps, none, three.
+        let counts = [2, 0, 3];
+        let mut at = (0, Some(0));
+        let mut seen = vec![at];
+        loop {
+            match walk(&counts, at.0, at.1, 1) {
+                Walk::To { scene, step } => at = (scene, step),
+                Walk::End => break,
+                Walk::Start => panic!("forward reached the start"),
+            }
+            seen.push(at);
+        }
+        assert_eq!(seen, [(0, Some(0)), (0, Some(1)), (1, None), (2, Some(0)), (2, Some(1)), (2, Some(2))]);
+        // And back the same way, entering each scene at its last step.
+        let mut back = vec![at];
+        loop {
+            match walk(&counts, at.0, at.1, -1) {
+                Walk::To { scene, step } => at = (scene, step),
+                Walk::Start => break,
+                Walk::End => panic!("backward reached the end"),
+            }
+            back.push(at);
+        }
+        back.reverse();
+        assert_eq!(back, seen);
+        // A scene whose state left its steps (and was never walked) starts at its first step.
+        assert_eq!(walk(&counts, 2, None, 1), Walk::To { scene: 2, step: Some(0) });
+    }
+
+    #[test]
+    fn every_scene_shows_each_of_its_steps() {
+        for e in scenes::REGISTRY {
+            let mut s = (e.make)();
+            let n = s.steps().len();
+            for i in (0..n).chain((0..n).rev()) {
+                s.show_step(i);
+                assert_eq!(s.current_step(), Some(i), "{}: step {i} ({})", e.info.name, s.steps()[i]);
+            }
+            // The loop ends at step 0; a step past the end leaves it there.
+            s.show_step(n);
+            assert!(n == 0 || s.current_step() == Some(0), "{}: a step past the end changed it", e.info.name);
+        }
+    }
+
+    /// Presses `key` in `app` once (a frame at `time`) and returns the state.
+    fn press(ctx: &egui::Context, app: &mut RotlabApp, key: egui::Key, time: f64) -> String {
+        let ev =
+            egui::Event::Key { key, physical_key: None, pressed: true, repeat: false, modifiers: Default::default() };
+        let mut out = ctx
+            .run_ui(egui::RawInput { events: vec![ev], time: Some(time), ..Default::default() }, |ui| app.ui_root(ui));
+        out.textures_delta.clear();
+        app.state_string()
+    }
+
+    #[test]
+    fn page_down_walks_the_whole_lecture_from_the_first_step_and_says_where_it_ends() {
+        let ctx = egui::Context::default();
+        let first = scenes::REGISTRY[0].info.name;
+        let mut app = RotlabApp::with_host(&ctx, Box::new(StaticHost(format!("scene={first}"))), None, Orbit::Fixed);
+        let mut time = 0.0;
+        let mut walked: Vec<(usize, Option<usize>)> = Vec::new();
+        for _ in 0..200 {
+            time += 0.5;
+            press(&ctx, &mut app, egui::Key::PageDown, time);
+            let here = (app.current, app.scenes[app.current].as_ref().and_then(|s| s.current_step()));
+            if walked.last() == Some(&here) {
+                break;
+            }
+            walked.push(here);
+        }
+        let mut want = Vec::new();
+        for (i, e) in scenes::REGISTRY.iter().enumerate() {
+            let n = (e.make)().steps().len();
+            if n == 0 {
+                want.push((i, None));
+            }
+            want.extend((0..n).map(|k| (i, Some(k))));
+        }
+        // The first press leaves the first scene's default state (its step 1 where it has steps).
+        let start = want.iter().position(|w| Some(w) == walked.first()).expect("the walk starts in the lecture");
+        assert_eq!(walked, want[start..], "PageDown skipped or repeated a step");
+        assert!(
+            app.notes.iter().any(|n| n.text.starts_with("The end of the lecture")),
+            "no word at the end of the lecture"
+        );
+        assert_eq!(app.current, scenes::REGISTRY.len() - 1, "the walk wrapped around");
     }
 }

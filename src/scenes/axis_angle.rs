@@ -100,6 +100,15 @@ enum Part {
     Concat,
 }
 
+/// The presenter's steps: Rodrigues' construction in four, then the concatenation.
+const STEP_TITLES: [&str; 5] = [
+    "Step 1: the part along the axis",
+    "Step 2: the part that turns",
+    "Step 3: r_perp turned 90° about n",
+    "Step 4: turn r_perp by θ in its plane",
+    "Concatenation: rotation vectors do not add",
+];
+
 /// What each drawn vector is (colour and label follow the role).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Role {
@@ -316,12 +325,10 @@ impl AxisAngle {
     }
 
     fn step_text(&self) -> (&'static str, &'static str) {
-        match self.step {
-            1 => ("Step 1: the part along the axis", "r_par = (n·r) n"),
-            2 => ("Step 2: the part that turns", "r_perp = r − (n·r) n"),
-            3 => ("Step 3: r_perp turned 90° about n", "v = n × r_perp = n × r"),
-            _ => ("Step 4: turn r_perp by θ in its plane", "R r = cosθ r_perp + sinθ v + r_par"),
-        }
+        let i = usize::from(self.step.clamp(1, 4)) - 1;
+        let formula =
+            ["r_par = (n·r) n", "r_perp = r − (n·r) n", "v = n × r_perp = n × r", "R r = cosθ r_perp + sinθ v + r_par"];
+        (STEP_TITLES[i], formula[i])
     }
 
     fn draw_rodrigues(&self, view: &mut View, theme: &Theme) {
@@ -764,24 +771,28 @@ impl Scene for AxisAngle {
         self.playing
     }
 
-    fn step(&mut self, delta: i32) -> bool {
-        // Presenter mode: steps 1..4 of the construction, then the concatenation.
-        let pos = match self.part {
-            Part::Rodrigues => i32::from(self.step),
-            Part::Concat => 5,
-        } + delta.signum();
-        match pos {
-            1..=4 => {
+    fn steps(&self) -> &'static [&'static str] {
+        &STEP_TITLES
+    }
+
+    fn current_step(&self) -> Option<usize> {
+        Some(match self.part {
+            Part::Rodrigues => usize::from(self.step.clamp(1, 4)) - 1,
+            Part::Concat => 4,
+        })
+    }
+
+    fn show_step(&mut self, i: usize) {
+        match i {
+            0..=3 => {
                 self.part = Part::Rodrigues;
-                self.step = pos as u8;
-                true
+                self.step = i as u8 + 1;
             }
-            5 => {
+            4 => {
                 self.part = Part::Concat;
                 self.playing = false;
-                true
             }
-            _ => false,
+            _ => {}
         }
     }
 

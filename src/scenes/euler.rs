@@ -221,14 +221,23 @@ impl Scene for Euler {
         state::write(KEYS, self, hash);
     }
 
-    /// Presenter steps: the same image of +x, then the two interpolation paths.
-    fn step(&mut self, delta: i32) -> bool {
-        match (self.part, delta > 0) {
-            (Part::Same, true) => *self = Self::for_part(Part::Paths),
-            (Part::Paths, false) => *self = Self::for_part(Part::Same),
-            _ => return false,
+    fn steps(&self) -> &'static [&'static str] {
+        &["Two triples, one orientation", "Two paths to one orientation"]
+    }
+
+    fn current_step(&self) -> Option<usize> {
+        Some(match self.part {
+            Part::Same => 0,
+            Part::Paths => 1,
+        })
+    }
+
+    fn show_step(&mut self, i: usize) {
+        match i {
+            0 => *self = Self::for_part(Part::Same),
+            1 => *self = Self::for_part(Part::Paths),
+            _ => {}
         }
-        true
     }
 
     fn describe(&self) -> String {

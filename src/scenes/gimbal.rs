@@ -66,6 +66,9 @@ static KEYS: &[Key<Gimbal>] = &[
 ];
 
 const DEFAULT_SEQ: &str = "xyz";
+/// The presenter's steps towards lock: the middle angle's distance from its singular value
+/// (degrees), and whether the lock demonstration shows.
+const LOCK_STEPS: [(f64, bool); 5] = [(50.0, false), (30.0, false), (5.0, false), (0.0, false), (0.0, true)];
 const DEFAULT_ANGLES: [f64; 3] = [30.0, 40.0, 20.0];
 
 pub struct Gimbal {
@@ -133,23 +136,27 @@ impl Scene for Gimbal {
         state::write(KEYS, self, hash);
     }
 
-    /// Presenter steps: free → middle 60° → 85° → lock → the lock demonstration.
-    fn step(&mut self, delta: i32) -> bool {
-        let lock = self.rig.lock_angle();
-        // Presets as distances of the middle angle from its singular value.
-        let presets: [(f64, bool); 5] = [(50.0, false), (30.0, false), (5.0, false), (0.0, false), (0.0, true)];
-        let dist = (self.rig.angles_deg[1] - lock).abs();
-        let current =
-            presets.iter().rposition(|(d, demo)| dist <= d + 1e-9 && (*demo == self.demo || !demo)).unwrap_or(0);
-        let next = current as i64 + i64::from(delta);
-        if next < 0 || next >= presets.len() as i64 {
-            return false;
-        }
-        let (d, demo) = presets[next as usize];
+    fn steps(&self) -> &'static [&'static str] {
+        &[
+            "Middle angle 50° from lock",
+            "30° from lock",
+            "5° from lock: the outer and inner axes nearly line up",
+            "Gimbal lock",
+            "At lock, two rings turn the object the same way",
+        ]
+    }
+
+    fn current_step(&self) -> Option<usize> {
+        let from_lock = (self.rig.angles_deg[1] - self.rig.lock_angle()).abs();
+        LOCK_STEPS.iter().position(|&(d, demo)| (from_lock - d).abs() < 1e-9 && demo == self.demo)
+    }
+
+    fn show_step(&mut self, i: usize) {
+        let Some(&(d, demo)) = LOCK_STEPS.get(i) else { return };
+        // Towards lock from the side the middle angle's range allows.
         let sign = if self.rig.seq.is_tait_bryan() { -1.0 } else { 1.0 };
-        self.rig.angles_deg[1] = lock + sign * d;
+        self.rig.angles_deg[1] = self.rig.lock_angle() + sign * d;
         self.demo = demo;
-        true
     }
 
     fn describe(&self) -> String {

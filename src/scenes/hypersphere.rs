@@ -208,48 +208,53 @@ impl Default for Hypersphere {
 
 /// Each step's title and what it shows, in one or two sentences.
 fn step_text(step: u8, act: Act) -> (&'static str, &'static str) {
-    match step {
-        1 => (
-            "One dimension down, twice",
+    let title = STEP_TITLES[usize::from(step.clamp(1, STEPS)) - 1];
+    let body = match step {
+        1 => {
             "Project each sphere from its bottom point −1: the circle of 2-D rotations onto a line, the \
              sphere onto a plane, and S³ (unit quaternions) into space. The same rule each time: 1 at \
-             the centre, −1 at infinity.",
-        ),
-        2 => (
-            "S³ in space",
+             the centre, −1 at infinity."
+        }
+        2 => {
             "Each point is a unit quaternion (a rotation). The identity is at the centre, 180° turns on \
              the unit sphere, −1 at infinity. q and −q are the same rotation: they sit on opposite \
-             sides.",
-        ),
-        3 => (
-            "Shells and Hopf fibres",
+             sides."
+        }
+        3 => {
             "Shells hold rotations by one angle. Each coloured circle is a great circle of S³: all the \
              rotations that point the nose at the dot of its colour on the right. Any two circles \
-             are linked.",
-        ),
-        4 => (
-            "The double cover",
+             are linked."
+        }
+        4 => {
             "Turn the object 720°: its quaternion goes once round a great circle. At 360° it reaches −q: \
-             the same orientation with the other sign; at 720° it is back at q.",
-        ),
-        5 if act == Act::Right => (
-            "Multiplying is rotating S³",
+             the same orientation with the other sign; at 720° it is back at q."
+        }
+        5 if act == Act::Right => {
             "q(t) multiplies every point from the right: each slides along its own circle of the other \
              fibre family. q v q* combines a left and a right turn; together they keep w and turn the \
-             3-D part.",
-        ),
-        5 => (
-            "Multiplying is rotating S³",
+             3-D part."
+        }
+        5 => {
             "q(t) multiplies every point from the left: each slides along its own circle of one Hopf \
-             family, all at the same speed, as a 4-D rotation of S³ with no fixed point.",
-        ),
-        _ => (
-            "Your rotation in 4-D",
+             family, all at the same speed, as a 4-D rotation of S³ with no fixed point."
+        }
+        _ => {
             "Drag the object on the right, or drag its point on S³: q and −q move together, always \
-             on opposite sides. Shift + drag turns the whole picture in 4-D.",
-        ),
-    }
+             on opposite sides. Shift + drag turns the whole picture in 4-D."
+        }
+    };
+    (title, body)
 }
+
+/// The presenter's steps, by title.
+const STEP_TITLES: [&str; STEPS as usize] = [
+    "One dimension down, twice",
+    "S³ in space",
+    "Shells and Hopf fibres",
+    "The double cover",
+    "Multiplying is rotating S³",
+    "Your rotation in 4-D",
+];
 
 impl Hypersphere {
     fn picture(&self) -> S3Picture {
@@ -296,10 +301,10 @@ impl Hypersphere {
                 }
             }
             if ui.button("Back").on_hover_text("previous step").clicked() {
-                self.step(-1);
+                self.go_to(self.step.saturating_sub(1).max(1));
             }
             if ui.button("Next").on_hover_text("next step").clicked() {
-                self.step(1);
+                self.go_to((self.step + 1).min(STEPS));
             }
         });
     }
@@ -798,13 +803,18 @@ impl Scene for Hypersphere {
         state::write(KEYS, self, hash);
     }
 
-    fn step(&mut self, delta: i32) -> bool {
-        let next = i32::from(self.step) + delta;
-        if !(1..=i32::from(STEPS)).contains(&next) {
-            return false;
+    fn steps(&self) -> &'static [&'static str] {
+        &STEP_TITLES
+    }
+
+    fn current_step(&self) -> Option<usize> {
+        Some(usize::from(self.step.clamp(1, STEPS)) - 1)
+    }
+
+    fn show_step(&mut self, i: usize) {
+        if i < usize::from(STEPS) {
+            self.go_to(i as u8 + 1);
         }
-        self.go_to(next as u8);
-        true
     }
 
     fn describe(&self) -> String {
@@ -950,16 +960,16 @@ mod tests {
     #[test]
     fn presenter_steps_run_one_to_six_and_step_five_multiplies() {
         let mut s: Hypersphere = scene("step=1");
+        assert_eq!(s.steps().len(), 6);
         for want in 2..=6 {
-            assert!(s.step(1));
+            s.show_step(usize::from(want) - 1);
             assert_eq!(s.step, want);
             if want == 5 {
                 assert_eq!(s.act, Act::Left, "step 5 shows a multiplication even without act");
             }
         }
-        assert!(!s.step(1), "no step after 6: the presenter moves to the next scene");
-        let mut s: Hypersphere = scene("step=1");
-        assert!(!s.step(-1));
+        s.show_step(6);
+        assert_eq!(s.step, 6, "no step after 6: the presenter moves to the next scene");
     }
 
     #[test]

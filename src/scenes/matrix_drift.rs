@@ -126,6 +126,9 @@ enum Part {
     Lerp,
 }
 
+/// The parts in lecture order (the presenter's steps).
+const PARTS: [Part; 3] = [Part::Drift, Part::Repair, Part::Lerp];
+
 impl Part {
     const NAMES: [&'static str; 3] = ["drift", "repair", "lerp"];
 
@@ -1026,16 +1029,18 @@ impl Scene for MatrixDrift {
         self.playing
     }
 
-    fn step(&mut self, delta: i32) -> bool {
-        let order = [Part::Drift, Part::Repair, Part::Lerp];
-        let i = order.iter().position(|p| *p == self.part).unwrap_or(0) as i32 + delta.signum();
-        match usize::try_from(i).ok().and_then(|i| order.get(i)) {
-            Some(p) => {
-                self.part = *p;
-                self.playing = false;
-                true
-            }
-            None => false,
+    fn steps(&self) -> &'static [&'static str] {
+        &["Drift: f32 and f64 side by side", "Repairing the drifted matrix", "Lerping two rotation matrices"]
+    }
+
+    fn current_step(&self) -> Option<usize> {
+        PARTS.iter().position(|p| *p == self.part)
+    }
+
+    fn show_step(&mut self, i: usize) {
+        if let Some(p) = PARTS.get(i) {
+            self.part = *p;
+            self.playing = false;
         }
     }
 

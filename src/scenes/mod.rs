@@ -128,11 +128,20 @@ pub trait Scene {
         false
     }
 
-    /// Presenter mode: moves through the scene's own preset steps by `delta` (±1). Returns false
-    /// when there is no further step that way, and the app moves to the next or previous scene.
-    fn step(&mut self, _delta: i32) -> bool {
-        false
+    /// The scene's steps in lecture order, by title: the presenter walks every step of every
+    /// scene with PageDown / PageUp (the app's one step model, [`crate::app`]). Empty: no steps.
+    fn steps(&self) -> &'static [&'static str] {
+        &[]
     }
+
+    /// The step (index into [`Scene::steps`]) the scene's state is at, if it is at one.
+    fn current_step(&self) -> Option<usize> {
+        None
+    }
+
+    /// Shows step `i` of [`Scene::steps`] (out of range: ignored). Afterwards
+    /// [`Scene::current_step`] is `Some(i)` (a test holds every scene to it).
+    fn show_step(&mut self, _i: usize) {}
 
     /// The key values in words and numbers, for screen readers (mirrored into a DOM live region
     /// on the web, where the canvas alone is invisible to them). One or two short sentences.

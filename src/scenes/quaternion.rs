@@ -140,15 +140,19 @@ impl Preset {
         }
     }
 
+    /// What each preset shows, in the order of [`Preset::ALL`] (the presenter's steps).
+    const LABELS: [&'static str; 6] = [
+        "X-roll of π",
+        "Y-roll of π",
+        "Z-roll of π",
+        "Ry(π) followed by Rz(π) (the slide)",
+        "Rz(π) followed by Ry(π)",
+        "X-roll of π twice: 360° gives −1",
+    ];
+
     fn label(self) -> &'static str {
-        match self {
-            Preset::XRoll => "X-roll of π",
-            Preset::YRoll => "Y-roll of π",
-            Preset::ZRoll => "Z-roll of π",
-            Preset::YThenZ => "Ry(π) followed by Rz(π) (the slide)",
-            Preset::ZThenY => "Rz(π) followed by Ry(π)",
-            Preset::XTwice => "X-roll of π twice: 360° gives −1",
-        }
+        // The variants are declared in the order of `ALL`.
+        Self::LABELS[self as usize]
     }
 
     fn from_name(s: &str) -> Option<Preset> {
@@ -797,19 +801,18 @@ impl Scene for Quaternion {
         paint_card(ui, card_rect, &lines, &theme, max_size);
     }
 
-    /// Presenter steps: the slide's examples in order (x, y, z rolls, Ry(π) then Rz(π), …).
-    fn step(&mut self, delta: i32) -> bool {
-        let n = Preset::ALL.len() as i64;
-        let next = match self.current_preset().and_then(|p| Preset::ALL.iter().position(|x| *x == p)) {
-            Some(i) => i as i64 + i64::from(delta.signum()),
-            None if delta > 0 => 0,
-            None => n - 1,
-        };
-        if delta == 0 || !(0..n).contains(&next) {
-            return false;
+    fn steps(&self) -> &'static [&'static str] {
+        &Preset::LABELS
+    }
+
+    fn current_step(&self) -> Option<usize> {
+        self.current_preset().and_then(|p| Preset::ALL.iter().position(|x| *x == p))
+    }
+
+    fn show_step(&mut self, i: usize) {
+        if let Some(p) = Preset::ALL.get(i) {
+            self.apply_preset(*p);
         }
-        self.apply_preset(Preset::ALL[next as usize]);
-        true
     }
 
     fn describe(&self) -> String {
@@ -991,10 +994,11 @@ mod tests {
     fn panel_and_steps_run_for_every_preset_and_part() {
         let ctx = egui::Context::default();
         let mut s = Quaternion::default();
-        while s.step(-1) {}
+        s.show_step(0);
         assert_eq!(s.current_preset(), Some(Preset::ALL[0]));
         let mut seen = 1;
-        while s.step(1) {
+        for i in 1..s.steps().len() {
+            s.show_step(i);
             seen += 1;
             for part in Part::ALL {
                 s.part = part;

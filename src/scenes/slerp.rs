@@ -94,6 +94,10 @@ static KEYS: &[Key<Slerp>] = &[
     },
 ];
 
+/// The presenter's steps: (projection, long way).
+const SLERP_STEPS: [(Projection, bool); 3] =
+    [(Projection::Stereo, false), (Projection::Ortho, false), (Projection::Ortho, true)];
+
 const SAMPLES: usize = 128;
 const TICKS: usize = 10;
 
@@ -381,23 +385,19 @@ impl Scene for Slerp {
         state::write(KEYS, self, hash);
     }
 
-    /// Presenter steps: stereographic → orthographic (with the raw chord) → the long way.
-    fn step(&mut self, delta: i32) -> bool {
-        let now = match (self.proj, self.long_way) {
-            (Projection::Stereo, false) => 0,
-            (Projection::Ortho, false) => 1,
-            _ => 2,
-        };
-        let next = now + delta;
-        let (proj, long) = match next {
-            0 => (Projection::Stereo, false),
-            1 => (Projection::Ortho, false),
-            2 => (Projection::Ortho, true),
-            _ => return false,
-        };
-        self.proj = proj;
-        self.long_way = long;
-        true
+    fn steps(&self) -> &'static [&'static str] {
+        &["Slerp on S³, stereographic", "The same arc, orthographic (drop w)", "The long way round"]
+    }
+
+    fn current_step(&self) -> Option<usize> {
+        SLERP_STEPS.iter().position(|s| *s == (self.proj, self.long_way))
+    }
+
+    fn show_step(&mut self, i: usize) {
+        if let Some(&(proj, long)) = SLERP_STEPS.get(i) {
+            self.proj = proj;
+            self.long_way = long;
+        }
     }
 
     fn describe(&self) -> String {
