@@ -9,7 +9,7 @@
 #   3 idle cost     repaints and page CPU over 5 s idle; frames/s of an animating link
 #   4 frame cost    cargo bench --bench render (lavapipe) and rAF deltas in Chromium
 #   5 math          cargo bench --bench math vs python3 benches/scipy_compare.py (ns/op)
-#   6 soak          cargo test --release --test soak -- --ignored (offscreen RSS) and 60 s in
+#   6 soak          cargo test --release --test render -- --ignored soak:: (offscreen RSS) and 60 s in
 #                   Chromium (JS heap, wasm memory)
 #
 #   ROTLAB_BENCH_ONLY="1 5"   run only some sections
@@ -216,11 +216,11 @@ fi
 
 # --- 6 soak (offscreen) ----------------------------------------------------------------------------
 if want 6; then
-  say "6 cargo test --release --test soak -- --ignored --nocapture (ROTLAB_SOAK_FRAMES=$ROTLAB_SOAK_FRAMES)"
-  cargo test --release --test soak -- --ignored --nocapture >"$OUT/soak.txt" 2>"$OUT/soak.log"
+  say "6 cargo test --release --test render -- --ignored soak:: --nocapture (ROTLAB_SOAK_FRAMES=$ROTLAB_SOAK_FRAMES)"
+  cargo test --release --test render -- --ignored soak:: --nocapture >"$OUT/soak.txt" 2>"$OUT/soak.log"
   rc=$?
   line="$(grep -E '^soak: RSS after warm-up' "$OUT/soak.txt" | sed 's/^soak: //')"
-  cmd="ROTLAB_SOAK_FRAMES=$ROTLAB_SOAK_FRAMES cargo test --release --test soak -- --ignored --nocapture"
+  cmd="ROTLAB_SOAK_FRAMES=$ROTLAB_SOAK_FRAMES cargo test --release --test render -- --ignored soak:: --nocapture"
   if [[ $rc -eq 0 ]]; then
     add "6 soak" "offscreen $ROTLAB_SOAK_FRAMES frames 96x64 euler paths: PASS" "${line:-?}" "$cmd"
     NOTES+=("offscreen soak PASS ($(grep -oE 'growth [+-][0-9.]+ MB' <<<"$line"))")

@@ -5,7 +5,7 @@
 
 Each case: key times, keys (xyzw), sample times, and scipy's rotation (xyzw), body-frame angular
 rate spline(t, 1) (rad per unit t) and its derivative spline(t, 2) (rad per unit t²) there.
-tests/math_spline.rs compares rotlab::math::RotationSpline with these to 1e-9.
+tests/math/spline.rs compares rotlab::math::RotationSpline with these to 1e-9.
 """
 import pathlib
 

@@ -125,7 +125,7 @@ setup() {
   fi
   # The wasm target and wasm-bindgen-cli are installed by web/build.sh (the wasm suite).
 
-  # scipy is the reference of tests/scipy_live.rs (numbers compared live on random inputs).
+  # scipy is the reference of tests/math/scipy_live.rs (numbers compared live on random inputs).
   if wanted test && ! python3 -c 'import scipy.spatial.transform' >/dev/null 2>&1; then
     echo "installing scipy (pip) for the scipy comparison tests"
     if ! command -v python3 >/dev/null || ! python3 -m pip --version >/dev/null 2>&1; then

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""scipy reference values for tests/scipy_live.rs (scipy.spatial.transform.Rotation).
+"""scipy reference values for tests/math/scipy_live.rs (scipy.spatial.transform.Rotation).
 
 Reads one JSON request on stdin, writes one JSON answer on stdout. Every case is computed by
 scipy as an engineer would call it; the Rust side compares rotlab with it. Requests:

@@ -604,7 +604,7 @@ const _: () = assert!(std::mem::size_of::<GpuInstance>() == 16 * 10);
 const _: () = assert!(std::mem::size_of::<GpuSegment>() == 64);
 
 /// The Rust side of every CPU→GPU layout, one place the pipelines read and the layout test
-/// (tests/gpu_layout.rs) compares with the WGSL through naga: uniform structs by WGSL name,
+/// (tests/render/gpu_layout.rs) compares with the WGSL through naga: uniform structs by WGSL name,
 /// and the vertex buffers each vertex stage reads, with the `#[repr(C)]` structs behind them.
 pub mod layout {
     use super::*;

@@ -1,8 +1,10 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)] // test helpers: a failed unwrap is a failed test
 #![allow(dead_code)] // each test binary uses a different subset
-//! Golden-image machinery shared by the render tests: offscreen renders on the headless GPU
-//! (lavapipe in CI) compared with golden PNGs in `tests/golden/`. `UPDATE_GOLDEN=1 cargo test --test render_golden` re-blesses them; on a
-//! mismatch the actual image and a diff are written to `target/golden-failures/`.
+//! Golden-image machinery shared by the render and scene tests (`tests/render/`, `tests/scenes/`,
+//! each `#[path]`-including this module): offscreen renders on the headless GPU (lavapipe in CI)
+//! compared with golden PNGs in `tests/golden/`. `UPDATE_GOLDEN=1 cargo test --test render --test
+//! scenes` re-blesses them; on a mismatch the actual image and a diff are written to
+//! `target/golden-failures/`.
 //!
 //! Tolerance: lavapipe is deterministic for one Mesa build, but other builds may differ in
 //! MSAA edge coverage and in the last bits of `pow`/`normalize`, which moves anti-aliased

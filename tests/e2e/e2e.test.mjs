@@ -791,7 +791,7 @@ for (const { backend, args, colorScheme } of [
     // runs at a real scale factor (--force-device-scale-factor, no viewport emulation): CDP's
     // emulated DPR reports devicePixelContentBoxSize in CSS px, and its DPR changes do not fire
     // the `(resolution)` media query that eframe listens to, so a DPR *change* is left to the
-    // egui-side test in tests/app_state.rs.
+    // egui-side test in tests/app/state.rs.
     test('device pixel ratio 2: a 2x drawing buffer, and the scene draws', async () => {
       assert.ok(box, 'the app did not start');
       const hiBrowser = await launch([...args, '--force-device-scale-factor=2', `--window-size=${VIEWPORT.width},${VIEWPORT.height}`]);

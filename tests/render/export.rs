@@ -1,8 +1,6 @@
 //! Export PNG from inside the app has the same pixels as `rotlab render` for the same state
 //! and size (both go through `ui::offscreen::OffscreenRenderer`).
 
-mod common;
-
 use rotlab::app::{Host, RotlabApp};
 use rotlab::render::RenderError;
 use rotlab::render::offscreen::HeadlessGpu;
@@ -63,7 +61,7 @@ fn export_matches_rotlab_render() {
     std::fs::write(&path, png).expect("write");
     let (w, h, exported) = rotlab::render::offscreen::read_png(&path).expect("a valid PNG");
     assert_eq!((w, h), (400, 300));
-    let rendered = common::render(&format!("{state}&embed=1"), 400, 300, false);
-    let d = common::diff(&exported, &rendered);
+    let rendered = crate::common::render(&format!("{state}&embed=1"), 400, 300, false);
+    let d = crate::common::diff(&exported, &rendered);
     assert_eq!(d.differing, 0, "export and `rotlab render` differ in {} pixels", d.differing);
 }

@@ -1,8 +1,7 @@
 //! Golden renders of the `quaternion` scene (slides "Quaternion", "Quaternion Multiplication",
 //! "Quaternion Example"): the product term by term, the matrix in both forms, the half-angle.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 #[test]
 fn golden_quaternion_product_light() {

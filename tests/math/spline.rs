@@ -3,13 +3,13 @@
 //! energy against spline and squad, and exact angular velocity/acceleration for every method.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // test helpers: a failed unwrap is a failed test
 
-#[path = "data/spline_scipy.rs"]
+#[path = "../data/spline_scipy.rs"]
 mod data;
 
 use glam::{DQuat, DVec3};
 use rotlab::math::*;
 
-#[path = "common/random.rs"]
+#[path = "../common/random.rs"]
 mod random;
 use random::random_walk;
 

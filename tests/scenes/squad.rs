@@ -1,8 +1,7 @@
 //! Golden renders of the `squad` scene (piecewise slerp, squad, the C² spline and min-accel
 //! through several keys, with speed and acceleration plots).
 
-mod common;
-use common::*;
+use crate::common::*;
 
 #[test]
 fn golden_squad_light() {

@@ -1,7 +1,6 @@
 //! Golden renders of the `paths` scene (Figure 15.25: quaternion white vs Euler black).
 
-mod common;
-use common::*;
+use crate::common::*;
 
 #[test]
 fn golden_paths_light() {

@@ -1,6 +1,6 @@
 //! Soak tests. The render soak is `#[ignore]`d (minutes on lavapipe); `tests/bench.sh` runs it:
 //!
-//!   cargo test --release --test soak -- --ignored --nocapture
+//!   cargo test --release --test render -- --ignored soak:: --nocapture
 //!   ROTLAB_SOAK_FRAMES=100000 (default) sets the number of offscreen frames.
 //!
 //! It renders an animating scene offscreen at 96×64 with `HeadlessRenderer::bench`, in 20
@@ -8,7 +8,7 @@
 //! 8 MB after the warm-up (the first 2 chunks). Each chunk is a fresh app session on the same
 //! renderer, so a leak per session (textures, buffers, egui state) shows as well as one per
 //! frame. The numerical soak (10⁶ composed rotations) is not ignored: it lives in
-//! `tests/bad_input.rs`.
+//! `tests/app/bad_input.rs`.
 
 use rotlab::headless::{HeadlessRenderer, RenderOptions};
 

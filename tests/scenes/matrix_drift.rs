@@ -1,8 +1,7 @@
-mod common;
-use common::*;
+use crate::common::*;
 
 // Golden renders and pixel checks of the `matrix-drift` scene (see `tests/common/mod.rs`;
-// `UPDATE_GOLDEN=1 cargo test --test scene_matrix_drift` re-blesses).
+// `UPDATE_GOLDEN=1 cargo test --test scenes matrix_drift::` re-blesses).
 
 #[test]
 fn golden_matrix_drift_light() {

@@ -1,8 +1,7 @@
 //! Golden renders of the `arcball` scene (slide "Quaternion Code": camera control, gltb.c):
 //! Shoemake's arcball beside the gltb.c trackball, after the scripted closed loop.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 #[test]
 fn golden_arcball_loop_light() {

@@ -1,9 +1,7 @@
 //! Golden renders and pixel checks of every scene (see `tests/common/mod.rs` for the
 //! tolerance and `UPDATE_GOLDEN=1`).
 
-mod common;
-
-use common::*;
+use crate::common::*;
 use rotlab::headless::RenderOptions;
 
 #[test]

@@ -2,8 +2,7 @@
 //! every presenter step, both themes, the embed sizes, and the keys `act`, `pole`, `fibres`,
 //! `shells`, `proj`.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 #[test]
 fn golden_hypersphere_step1_down_twice() {

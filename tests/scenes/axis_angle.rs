@@ -1,8 +1,7 @@
-mod common;
-use common::*;
+use crate::common::*;
 
 // Golden renders and pixel checks of the `axis-angle` scene (see `tests/common/mod.rs`;
-// `UPDATE_GOLDEN=1 cargo test --test scene_axis_angle` re-blesses).
+// `UPDATE_GOLDEN=1 cargo test --test scenes axis_angle::` re-blesses).
 
 #[test]
 fn golden_axis_angle_light() {

@@ -1,0 +1,5 @@
+//! The app (`rotlab::app`): the URL-hash state of every scene, and hostile input at every text
+//! entry point (parser, hash getters, CLI, the app's state). `cargo test --test app`.
+
+mod bad_input;
+mod state;
