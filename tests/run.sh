@@ -6,7 +6,8 @@
 #
 #   fmt      cargo fmt --check
 #   clippy   cargo clippy --all-targets -- -D warnings
-#   test     cargo test --no-fail-fast (math, naga shader validation, lavapipe golden renders)
+#   test     cargo test --no-fail-fast (math, naga shader validation, lavapipe golden renders),
+#            with ROTLAB_REQUIRE_GPU=1: no GPU adapter fails the golden tests instead of skipping
 #   wasm     bash web/build.sh (dist/)
 #   e2e      tests/e2e: headless Chromium, WebGPU and WebGL2 runs against dist/
 #   desktop  xvfb-run: target/debug/rotlab must keep its window up for 8 s; screenshot; with no
@@ -163,7 +164,8 @@ skip_note() { record "$1" SKIP 0 "ROTLAB_SKIP"; }
 if wanted fmt; then run_suite fmt cargo fmt --all --check; else skip_note fmt; fi
 # clippy and test share the dev profile and the one target dir.
 if wanted clippy; then run_suite clippy cargo clippy --all-targets -- -D warnings; else skip_note clippy; fi
-if wanted test; then run_suite test cargo test --no-fail-fast; else skip_note test; fi
+# Lavapipe is installed above, so a missing adapter is a failure here, not a skip.
+if wanted test; then run_suite test env ROTLAB_REQUIRE_GPU=1 cargo test --no-fail-fast; else skip_note test; fi
 if wanted wasm; then run_suite wasm bash web/build.sh; else skip_note wasm; fi
 
 e2e_suite() {

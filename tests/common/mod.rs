@@ -11,27 +11,69 @@
 //! edge pixels by a few levels and rarely flips one. egui's text is tessellated on the CPU
 //! and identical everywhere. So: a pixel "differs" when a channel is off by more than
 //! 16/255, and at most 0.3 % of pixels may differ, with a mean absolute error under 0.6/255.
+//!
+//! Without a GPU adapter the tests that need one say "no GPU adapter: golden images skipped" (once)
+//! and pass, so `cargo test` on a machine without Vulkan still runs the rest. `ROTLAB_REQUIRE_GPU=1`
+//! (set by `tests/run.sh`, which installs lavapipe) makes them fail instead.
 
 use rotlab::headless::{HeadlessRenderer, RenderOptions};
 use rotlab::render::offscreen::{read_png, write_png};
+use std::fmt::Display;
+use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::sync::{Mutex, OnceLock};
+use std::sync::{Mutex, Once, OnceLock};
 
 const CHANNEL_TOLERANCE: u8 = 16;
 const MAX_DIFFERING_FRACTION: f64 = 0.003;
 const MAX_MEAN_ABS_ERROR: f64 = 0.6;
 
-pub fn renderer() -> &'static Mutex<HeadlessRenderer> {
-    static R: OnceLock<Mutex<HeadlessRenderer>> = OnceLock::new();
-    R.get_or_init(|| {
-        Mutex::new(HeadlessRenderer::new().unwrap_or_else(|e| {
-            panic!("golden renders need a GPU adapter (lavapipe: apt-get install mesa-vulkan-drivers): {e}")
-        }))
-    })
+/// What to install, where the error does not say it already (`RenderError::NoAdapter` does).
+const INSTALL: &str = "lavapipe, Mesa's software Vulkan: apt-get install mesa-vulkan-drivers libvulkan1";
+
+/// `ROTLAB_REQUIRE_GPU=1`: a missing adapter fails the test instead of skipping it.
+pub fn gpu_required() -> bool {
+    std::env::var("ROTLAB_REQUIRE_GPU").is_ok_and(|v| v.trim() == "1")
+}
+
+/// `Ok` as `Some`; a failed GPU set-up as `None` after the skip note (printed once per test
+/// binary, straight to stderr so that libtest's capture of passing tests does not hide it), or
+/// a panic saying what to install where `ROTLAB_REQUIRE_GPU=1`.
+pub fn or_skip<T, E: Display>(gpu: Result<T, E>) -> Option<T> {
+    let e = match gpu {
+        Ok(t) => return Some(t),
+        Err(e) => e.to_string(),
+    };
+    let install = if e.contains("apt-get install") { String::new() } else { format!("; install {INSTALL}") };
+    if gpu_required() {
+        panic!("ROTLAB_REQUIRE_GPU=1 and no GPU adapter for the golden images: {e}{install}");
+    }
+    static SAID: Once = Once::new();
+    SAID.call_once(|| {
+        let _ = writeln!(
+            std::io::stderr(),
+            "no GPU adapter: golden images skipped ({e}{install}; ROTLAB_REQUIRE_GPU=1 makes this fail)"
+        );
+    });
+    None
+}
+
+/// The shared headless renderer, or `None` (see [`or_skip`]) without a GPU adapter.
+pub fn renderer() -> Option<&'static Mutex<HeadlessRenderer>> {
+    static R: OnceLock<Option<Mutex<HeadlessRenderer>>> = OnceLock::new();
+    R.get_or_init(|| or_skip(HeadlessRenderer::new()).map(Mutex::new)).as_ref()
+}
+
+/// True when there is no GPU adapter and the test should return at once (as passed); panics
+/// instead where `ROTLAB_REQUIRE_GPU=1`. Every test that renders starts with
+/// `if no_gpu() { return; }`.
+pub fn no_gpu() -> bool {
+    renderer().is_none()
 }
 
 pub fn render(state: &str, w: u32, h: u32, dark: bool) -> Vec<u8> {
-    let mut r = renderer().lock().unwrap_or_else(|p| p.into_inner());
+    let r = renderer()
+        .unwrap_or_else(|| panic!("no GPU adapter: a test that renders must begin with `if no_gpu() {{ return; }}`"));
+    let mut r = r.lock().unwrap_or_else(|p| p.into_inner());
     let opts = RenderOptions { width: w, height: h, pixels_per_point: 1.0, dark };
     r.render(state, opts).unwrap_or_else(|e| panic!("render {state:?} failed: {e}"))
 }
@@ -64,7 +106,12 @@ pub fn diff(a: &[u8], b: &[u8]) -> Diff {
     Diff { differing, mean_abs: sum as f64 / (a.len() as f64 / 4.0 * 3.0), image }
 }
 
+/// Renders `state` and compares it with `tests/golden/{name}.png`; returns at once (as passed)
+/// without a GPU adapter, like every render test (see [`or_skip`]).
 pub fn check_golden(name: &str, state: &str, w: u32, h: u32, dark: bool) {
+    if no_gpu() {
+        return;
+    }
     let actual = render(state, w, h, dark);
     let path = golden_dir().join(format!("{name}.png"));
     if std::env::var_os("UPDATE_GOLDEN").is_some() {

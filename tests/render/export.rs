@@ -27,7 +27,7 @@ impl Host for Capture {
 #[test]
 fn export_matches_rotlab_render() {
     let state = "scene=gimbal&seq=XYZ&rot=euler:XYZ:30,90,10";
-    let gpu = HeadlessGpu::new().expect("a GPU adapter (lavapipe)");
+    let Some(gpu) = crate::common::or_skip(HeadlessGpu::new()) else { return };
     let renderer = egui_wgpu::Renderer::new(&gpu.device, TARGET_FORMAT, Default::default());
     let rs = egui_wgpu::RenderState {
         adapter: gpu.adapter.clone(),

@@ -21,6 +21,9 @@ fn golden_representations_iframe_size() {
 
 #[test]
 fn render_draws_the_object_and_follows_the_rotation() {
+    if no_gpu() {
+        return;
+    }
     let a = render("scene=representations&rot=euler:xyz:0,0,0", 320, 240, false);
     let b = render("scene=representations&rot=euler:xyz:0,90,0", 320, 240, false);
     let c = coverage(&a);
@@ -31,6 +34,9 @@ fn render_draws_the_object_and_follows_the_rotation() {
 
 #[test]
 fn light_and_dark_themes_differ() {
+    if no_gpu() {
+        return;
+    }
     let light = render("scene=representations", 200, 150, false);
     let dark = render("scene=representations", 200, 150, true);
     let l = light[0] as u32 + light[1] as u32 + light[2] as u32;
@@ -42,6 +48,9 @@ fn light_and_dark_themes_differ() {
 /// everywhere but under the notes.
 #[test]
 fn hostile_states_render_with_defaults() {
+    if no_gpu() {
+        return;
+    }
     for (hostile, fallback) in [
         ("scene=representations&rot=wxyz:nan,0,0,0", "scene=representations"),
         ("scene=representations&rot=axis-angle:0,0,0,90", "scene=representations"),
@@ -57,7 +66,8 @@ fn hostile_states_render_with_defaults() {
 
 #[test]
 fn out_of_range_sizes_are_errors() {
-    let mut r = renderer().lock().unwrap_or_else(|p| p.into_inner());
+    let Some(r) = renderer() else { return };
+    let mut r = r.lock().unwrap_or_else(|p| p.into_inner());
     for (w, h) in [(0, 10), (10, 0), (100_000, 10)] {
         let opts = RenderOptions { width: w, height: h, pixels_per_point: 1.0, dark: false };
         assert!(r.render("scene=representations", opts).is_err(), "{w}x{h}");
@@ -91,6 +101,9 @@ fn golden_euler_paths() {
 
 #[test]
 fn locked_gimbal_shows_the_lock_highlight() {
+    if no_gpu() {
+        return;
+    }
     let locked = render("scene=gimbal&seq=XYZ&rot=euler:XYZ:30,90,10", 640, 360, false);
     let free = render("scene=gimbal&seq=XYZ&rot=euler:XYZ:30,20,10", 640, 360, false);
     let (l, f) = (warning_pixels(&locked), warning_pixels(&free));
@@ -127,6 +140,9 @@ fn golden_slerp_fibres_dark_iframe_size() {
 
 #[test]
 fn default_page_is_slerp() {
+    if no_gpu() {
+        return;
+    }
     let default = render("", 320, 240, false);
     let slerp = render("scene=slerp", 320, 240, false);
     assert_eq!(diff(&default, &slerp).differing, 0, "an empty hash must open the slerp scene");

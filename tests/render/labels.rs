@@ -5,6 +5,7 @@
 //! the rendered pictures, every label's text reads at WCAG AA (4.5:1) against what is drawn
 //! behind it, in both themes.
 
+use crate::common::or_skip;
 use rotlab::headless::{HeadlessRenderer, RenderOptions};
 
 /// One state per scene and per preset/step that changes what is labelled.
@@ -45,10 +46,7 @@ const STATES: &[&str] = &[
 
 #[test]
 fn labels_never_overlap_and_find_room_on_a_projector() {
-    let mut r = match HeadlessRenderer::new() {
-        Ok(r) => r,
-        Err(e) => panic!("no headless GPU: {e}"),
-    };
+    let Some(mut r) = or_skip(HeadlessRenderer::new()) else { return };
     let mut dropped_small = Vec::new();
     let mut placed = 0;
     let mut kept_clear = 0;
@@ -92,10 +90,7 @@ fn pixel(px: &[u8], width: usize, x: usize, y: usize) -> egui::Color32 {
 #[test]
 fn label_text_contrasts_with_what_is_behind_it_in_the_rendered_picture() {
     use rotlab::ui::theme::contrast_ratio;
-    let mut r = match HeadlessRenderer::new() {
-        Ok(r) => r,
-        Err(e) => panic!("no headless GPU: {e}"),
-    };
+    let Some(mut r) = or_skip(HeadlessRenderer::new()) else { return };
     let (w, h) = (640usize, 400usize);
     let mut checked = 0;
     let mut worst = (f64::INFINITY, String::new());

@@ -3,6 +3,7 @@
 //! on the way (each target is a 4×MSAA colour + depth + resolve: 132 MB at 2560×1440).
 #![allow(clippy::unwrap_used, clippy::expect_used)] // test helpers: a failed unwrap is a failed test
 
+use crate::common::or_skip;
 use rotlab::app::{RotlabApp, StaticHost};
 use rotlab::render::offscreen::HeadlessGpu;
 use rotlab::ui::offscreen::{OffscreenRenderer, OffscreenTarget, RenderOptions};
@@ -14,7 +15,7 @@ fn live(off: &OffscreenRenderer) -> usize {
 
 #[test]
 fn a_scene_tour_keeps_only_the_views_on_screen() {
-    let gpu = HeadlessGpu::new().expect("a GPU adapter (lavapipe: apt-get install mesa-vulkan-drivers)");
+    let Some(gpu) = or_skip(HeadlessGpu::new()) else { return };
     let mut off = OffscreenRenderer::new(&gpu.device);
     let ctx = egui::Context::default();
     ctx.set_theme(egui::Theme::Light);
@@ -69,7 +70,7 @@ fn a_scene_tour_keeps_only_the_views_on_screen() {
 
 #[test]
 fn one_off_frames_can_free_their_targets() {
-    let gpu = HeadlessGpu::new().expect("a GPU adapter (lavapipe)");
+    let Some(gpu) = or_skip(HeadlessGpu::new()) else { return };
     let mut off = OffscreenRenderer::new(&gpu.device);
     let (ctx, mut app) = RotlabApp::offscreen("scene=euler", "vulkan", false);
     let target = OffscreenTarget::new(

@@ -26,6 +26,9 @@ fn golden_arcball_iframe_size() {
 
 #[test]
 fn only_the_loop_shows_the_warning_for_gltb() {
+    if no_gpu() {
+        return;
+    }
     // gltb's "NOT home" line is in the warning colour; nothing else in the scene is.
     for dark in [false, true] {
         let looped = render("scene=arcball&loop=1", 640, 360, dark);
@@ -39,6 +42,9 @@ fn only_the_loop_shows_the_warning_for_gltb() {
 
 #[test]
 fn hostile_states_render_with_defaults() {
+    if no_gpu() {
+        return;
+    }
     for s in [
         "scene=arcball&rot=wxyz:0,0,0,0&axis=w&loop=2&play=x",
         "scene=arcball&rot=euler:xyz:1,2,3;euler:xyz:1,2,3;euler:xyz:1,2,3",

@@ -26,6 +26,9 @@ fn golden_axis_angle_concat_iframe_size() {
 
 #[test]
 fn each_step_adds_to_the_picture_and_theta_turns_the_result() {
+    if no_gpu() {
+        return;
+    }
     let shots: Vec<Vec<u8>> = (1..=4).map(|k| render(&format!("scene=axis-angle&step={k}"), 320, 240, false)).collect();
     for k in 1..4 {
         assert!(diff(&shots[k - 1], &shots[k]).differing > 100, "step {} → {} changed too little", k, k + 1);
@@ -37,6 +40,9 @@ fn each_step_adds_to_the_picture_and_theta_turns_the_result() {
 
 #[test]
 fn a_bad_vector_shows_a_note_and_keeps_the_default() {
+    if no_gpu() {
+        return;
+    }
     let ok = render("scene=axis-angle", 320, 240, false);
     let bad = render("scene=axis-angle&r=0,0,0", 320, 240, false);
     assert!(warning_pixels(&bad) > warning_pixels(&ok) + 200, "the note is drawn");

@@ -46,6 +46,9 @@ fn golden_hypersphere_step6_ortho_with_a_pole() {
 
 #[test]
 fn every_step_draws_something_at_every_size() {
+    if no_gpu() {
+        return;
+    }
     for step in 1..=6 {
         for (w, h) in [(1280, 720), (400, 300), (360, 640)] {
             let px = render(&format!("scene=hypersphere&step={step}&fibres=24"), w, h, step % 2 == 0);
@@ -60,6 +63,9 @@ fn every_step_draws_something_at_every_size() {
 /// Bad values show the defaults with a note: the same picture as the defaults but for the note.
 #[test]
 fn hostile_states_render_with_defaults() {
+    if no_gpu() {
+        return;
+    }
     for (hostile, fallback) in [
         ("scene=hypersphere&step=9&fibres=99&act=up", "scene=hypersphere"),
         ("scene=hypersphere&rot=wxyz:0,0,0,0&pole=xyzw:nan,0,0,1&shells=maybe", "scene=hypersphere"),

@@ -20,6 +20,9 @@ fn golden_matrix_drift_lerp_iframe_size() {
 
 #[test]
 fn steps_key_jumps_to_a_drifted_state_deterministically() {
+    if no_gpu() {
+        return;
+    }
     let start = render("scene=matrix-drift&steps=0", 320, 240, false);
     let a = render("scene=matrix-drift&steps=80", 320, 240, false);
     let b = render("scene=matrix-drift&steps=80", 320, 240, false);
@@ -30,6 +33,9 @@ fn steps_key_jumps_to_a_drifted_state_deterministically() {
 
 #[test]
 fn lerp_changes_with_t_and_bad_values_show_a_note() {
+    if no_gpu() {
+        return;
+    }
     let a = render("scene=matrix-drift&part=lerp&t=0", 320, 240, false);
     let b = render("scene=matrix-drift&part=lerp&t=0.5", 320, 240, false);
     assert!(diff(&a, &b).differing > 300);

@@ -29,6 +29,9 @@ fn count(px: &[u8], rgb: [u8; 3], tol: u8) -> usize {
 
 #[test]
 fn mid_grey_backdrop_with_white_and_black_paths_in_both_themes() {
+    if no_gpu() {
+        return;
+    }
     for dark in [false, true] {
         let px = render("scene=paths", 640, 360, dark);
         let grey = count(&px, [0x80, 0x80, 0x80], 2);
@@ -41,6 +44,9 @@ fn mid_grey_backdrop_with_white_and_black_paths_in_both_themes() {
 
 #[test]
 fn hostile_states_render_with_defaults() {
+    if no_gpu() {
+        return;
+    }
     for s in [
         "scene=paths&keys=euler:xyz:1,2,3",
         "scene=paths&seq=qqq&keys=wxyz:0,0,0,0&t=2&play=x",

@@ -27,6 +27,9 @@ fn golden_quaternion_iframe_size() {
 
 #[test]
 fn every_preset_and_part_draws_something() {
+    if no_gpu() {
+        return;
+    }
     for preset in ["x-roll", "y-roll", "z-roll", "y-then-z", "z-then-y", "x-twice"] {
         for part in ["product", "matrix", "angle"] {
             let px = render(&format!("scene=quaternion&preset={preset}&part={part}"), 320, 240, false);
@@ -38,6 +41,9 @@ fn every_preset_and_part_draws_something() {
 /// Bad values show the defaults with a note: the same picture as the defaults but for the note.
 #[test]
 fn hostile_states_render_with_defaults() {
+    if no_gpu() {
+        return;
+    }
     for (hostile, fallback) in [
         ("scene=quaternion&preset=w-roll&part=nope", "scene=quaternion"),
         ("scene=quaternion&from=wxyz:0,0,0,0&to=xyzw:nan,1,0,0", "scene=quaternion"),

@@ -41,6 +41,9 @@ fn golden_squad_dark_400x300() {
 
 #[test]
 fn hiding_curves_removes_them() {
+    if no_gpu() {
+        return;
+    }
     let all = render("scene=squad&t=0.5", 480, 270, false);
     let two = render("scene=squad&t=0.5&show=slerp,squad", 480, 270, false);
     let d = diff(&all, &two);
@@ -49,6 +52,9 @@ fn hiding_curves_removes_them() {
 
 #[test]
 fn the_object_follows_the_chosen_method() {
+    if no_gpu() {
+        return;
+    }
     let squad = render("scene=squad&t=0.6&method=squad", 480, 270, false);
     let slerp = render("scene=squad&t=0.6&method=slerp", 480, 270, false);
     assert!(coverage(&squad) > 0.05);
@@ -60,6 +66,9 @@ fn the_object_follows_the_chosen_method() {
 
 #[test]
 fn hostile_states_render_with_defaults() {
+    if no_gpu() {
+        return;
+    }
     for s in [
         "scene=squad&keys=wxyz:0,0,0,0",
         "scene=squad&keys=euler:xyz:1,2,3",

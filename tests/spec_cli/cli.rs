@@ -518,6 +518,12 @@ fn render_accepts_the_edges_of_the_size_range() {
     for (size, w, h) in [("16x16", 16, 16), ("8192x16", 8192, 16)] {
         let file = dir.join(format!("{size}.png"));
         let o = bin().args(["render", "scene=gimbal", "--size", size, "--out"]).arg(&file).output().expect("run");
+        // Without an adapter this passes as the golden tests do (tests/common), unless required.
+        let required = std::env::var("ROTLAB_REQUIRE_GPU").is_ok_and(|v| v.trim() == "1");
+        if o.status.code() == Some(1) && stderr(&o).contains("no GPU adapter") && !required {
+            let _ = writeln!(std::io::stderr(), "no GPU adapter: `rotlab render` size test skipped");
+            return;
+        }
         assert_eq!(o.status.code(), Some(0), "{size}: {}", stderr(&o));
         let bytes = std::fs::read(&file).expect("the PNG was written");
         // The IHDR chunk holds width and height, big-endian, at bytes 16..24.
