@@ -1,8 +1,6 @@
 //! Export PNG from inside the app has the same pixels as `rotlab render` for the same state
 //! and size (both go through `ui::offscreen::OffscreenRenderer`).
 
-mod common;
-
 use rotlab::app::{Host, RotlabApp};
 use rotlab::render::RenderError;
 use rotlab::render::offscreen::HeadlessGpu;
@@ -29,7 +27,7 @@ impl Host for Capture {
 #[test]
 fn export_matches_rotlab_render() {
     let state = "scene=gimbal&seq=XYZ&rot=euler:XYZ:30,90,10";
-    let gpu = HeadlessGpu::new().expect("a GPU adapter (lavapipe)");
+    let Some(gpu) = crate::common::or_skip(HeadlessGpu::new()) else { return };
     let renderer = egui_wgpu::Renderer::new(&gpu.device, TARGET_FORMAT, Default::default());
     let rs = egui_wgpu::RenderState {
         adapter: gpu.adapter.clone(),
@@ -63,7 +61,7 @@ fn export_matches_rotlab_render() {
     std::fs::write(&path, png).expect("write");
     let (w, h, exported) = rotlab::render::offscreen::read_png(&path).expect("a valid PNG");
     assert_eq!((w, h), (400, 300));
-    let rendered = common::render(&format!("{state}&embed=1"), 400, 300, false);
-    let d = common::diff(&exported, &rendered);
+    let rendered = crate::common::render(&format!("{state}&embed=1"), 400, 300, false);
+    let d = crate::common::diff(&exported, &rendered);
     assert_eq!(d.differing, 0, "export and `rotlab render` differ in {} pixels", d.differing);
 }
