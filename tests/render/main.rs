@@ -1,5 +1,5 @@
 //! The render layer (`rotlab::render`, `rotlab::headless`, `ui::offscreen`): golden images of
-//! every scene, WGSL validation and CPU/GPU layouts (naga), labels, the view-target pool, the
+//! every scene, WGSL validation and CPU/GPU layouts (naga), labels, the view-target pool, zoom in every view, the
 //! app's PNG export and the (ignored) soak. `cargo test --test render`.
 //!
 //! Without a GPU adapter the tests that need one pass after saying "no GPU adapter: golden
@@ -15,3 +15,4 @@ mod labels;
 mod shaders;
 mod soak;
 mod view_pool;
+mod zoom;

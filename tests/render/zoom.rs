@@ -23,14 +23,7 @@ struct Rig {
 
 impl Rig {
     fn new(state: &str) -> Option<Self> {
-        let gpu = match HeadlessGpu::new() {
-            Ok(gpu) => gpu,
-            Err(e) if std::env::var_os("ROTLAB_REQUIRE_GPU").is_none() => {
-                eprintln!("no GPU adapter: zoom renders skipped ({e})");
-                return None;
-            }
-            Err(e) => panic!("a GPU adapter is required (lavapipe: apt-get install mesa-vulkan-drivers): {e}"),
-        };
+        let gpu = crate::common::or_skip(HeadlessGpu::new())?;
         let off = OffscreenRenderer::new(&gpu.device);
         let opts = RenderOptions { width: W, height: H, pixels_per_point: 1.0, dark: false };
         let target = OffscreenTarget::new(&gpu.device, &opts).expect("a valid size");
