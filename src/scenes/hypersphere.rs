@@ -697,8 +697,11 @@ impl Hypersphere {
             return;
         }
         v.label_offset(nose, "q's nose", theme.foreground(), Vec2::new(8.0, -6.0), Align2::LEFT_BOTTOM);
+        // Under the sphere's outline as seen (screen down, not world −y: the view looks down
+        // on the sphere, and a label under its world bottom would cover its near side).
+        let below = v.draw.camera.world_from_camera * DVec3::NEG_Y * 1.08;
         v.label_offset(
-            DVec3::new(0.0, -1.15, 0.0),
+            below,
             "S²: where the nose points",
             theme.faint(),
             Vec2::ZERO,

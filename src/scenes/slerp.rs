@@ -185,6 +185,18 @@ impl Default for Slerp {
     }
 }
 
+/// Which way the drawn arc goes and why, for `q0·q1 = dot` (the readout follows "Long way").
+fn way_note(dot: f64, long_way: bool) -> &'static str {
+    match (dot < 0.0, long_way) {
+        (true, false) => "q0·q1 < 0, so slerp flips q1 to −q1 (the same rotation) to take the short way.",
+        (false, false) => "q0·q1 ≥ 0: q1 is already on q0's side, so slerp's arc is the short way.",
+        (true, true) => {
+            "Long way: q1 is kept on the far side of S³ (q0·q1 < 0), so the arc turns the long way round."
+        }
+        (false, true) => "Long way: slerp goes to −q1 (the same rotation), so the arc turns the long way round.",
+    }
+}
+
 impl Slerp {
     fn path(&self, method: InterpMethod) -> Option<RotationPath> {
         RotationPath::from_two(method, self.from, self.to, self.long_way)
@@ -457,16 +469,12 @@ impl Scene for Slerp {
         );
         let dot = self.from.dot(self.to);
         let short = math::quat_angle_between(self.from, self.to).to_degrees();
-        let flip = if dot < 0.0 {
-            "q0·q1 < 0, so slerp flips q1 to −q1 (the same rotation) to take the short way."
-        } else {
-            "q0·q1 ≥ 0: q1 is already on q0's side, so slerp's arc is the short way."
-        };
         ui.label(format!(
-            "q0·q1 = {}. The short way turns {}°, the long way {}°. {flip}",
+            "q0·q1 = {}. The short way turns {}°, the long way {}°. {}",
             fmt_num(dot, 3),
             fmt_num(short, 1),
-            fmt_num(360.0 - short, 1)
+            fmt_num(360.0 - short, 1),
+            way_note(dot, self.long_way)
         ));
 
         ui.separator();
@@ -621,6 +629,14 @@ impl Scene for Slerp {
 mod tests {
     use super::*;
     use crate::render::Camera;
+
+    #[test]
+    fn the_way_readout_follows_the_long_way_box() {
+        for dot in [-0.5, 0.0, 0.5] {
+            assert!(way_note(dot, true).starts_with("Long way") && !way_note(dot, true).contains("short way"));
+            assert!(way_note(dot, false).contains("the short way"));
+        }
+    }
 
     #[test]
     fn drawn_arc_is_the_math_cores_slerp() {

@@ -184,9 +184,34 @@ pub fn fmt_num(x: f64, decimals: usize) -> String {
 }
 
 /// A row of right-aligned monospace numbers, e.g. a quaternion or a matrix row.
+///
+/// A tuple never wraps in the middle (a quaternion's four numbers broken 3 + 1 read like a
+/// matrix row): where the padded row does not fit, the numbers close up; where even that does
+/// not fit, they stand one under another.
 pub fn number_row(ui: &mut Ui, values: &[f64], decimals: usize, unit: &str) {
-    let text: Vec<String> = values.iter().map(|v| format!("{:>9}", fmt_num(*v, decimals) + unit)).collect();
-    ui.label(RichText::new(text.join(" ")).monospace());
+    let numbers: Vec<String> = values.iter().map(|v| fmt_num(*v, decimals) + unit).collect();
+    let padded: Vec<String> = numbers.iter().map(|n| format!("{n:>9}")).collect();
+    monospace_fit(ui, &[padded.join(" "), numbers.join("  ")], &numbers);
+}
+
+/// The first of `lines` that fits the available width on one monospace line, or else the
+/// `stacked` lines one under another (each unwrapped): a readout never wraps mid-tuple.
+pub fn monospace_fit(ui: &mut Ui, lines: &[String], stacked: &[String]) {
+    let font = egui::TextStyle::Monospace.resolve(ui.style());
+    let room = ui.available_width();
+    let fits = |s: &&String| {
+        ui.painter().layout_no_wrap((*s).clone(), font.clone(), egui::Color32::WHITE).size().x <= room
+    };
+    let one_line = |ui: &mut Ui, s: &str| ui.add(egui::Label::new(RichText::new(s).monospace()).extend());
+    if let Some(line) = lines.iter().find(fits) {
+        one_line(ui, line);
+    } else {
+        ui.vertical(|ui| {
+            for s in stacked {
+                one_line(ui, s);
+            }
+        });
+    }
 }
 
 /// Every representation of `q`, read-only: quaternion (wxyz), matrix (column-vector form,
@@ -198,13 +223,9 @@ pub fn representation_readout(ui: &mut Ui, q: glam::DQuat, seq: crate::math::Eul
     let aa = math::axis_angle_from_quat(q);
     let e = math::euler_from_quat_deg(seq, q);
     let m = math::to_rows(math::matrix_from_quat(q));
-    let axis_angle = format!(
-        "({}, {}, {}), {}°",
-        fmt_num(aa.axis.x, 3),
-        fmt_num(aa.axis.y, 3),
-        fmt_num(aa.axis.z, 3),
-        fmt_num(aa.angle.to_degrees(), 2)
-    );
+    let axis = format!("({}, {}, {})", fmt_num(aa.axis.x, 3), fmt_num(aa.axis.y, 3), fmt_num(aa.axis.z, 3));
+    let angle = format!("{}°", fmt_num(aa.angle.to_degrees(), 2));
+    let axis_angle = |ui: &mut Ui| monospace_fit(ui, &[format!("{axis}, {angle}")], &[axis.clone(), angle.clone()]);
     let euler = format!("Euler {}", seq.name());
     let lock = e.lock_distance < math::DISPLAY_LOCK_TOL;
     let euler_row = |ui: &mut Ui| {
@@ -224,7 +245,7 @@ pub fn representation_readout(ui: &mut Ui, q: glam::DQuat, seq: crate::math::Eul
             number_row(ui, row, 4, "");
         }
         head(ui, "axis, angle");
-        ui.label(RichText::new(axis_angle).monospace());
+        axis_angle(ui);
         head(ui, "rotation vector");
         number_row(ui, &math::rotvec_from_quat(q).to_array(), 4, "");
         head(ui, &euler);
@@ -241,7 +262,7 @@ pub fn representation_readout(ui: &mut Ui, q: glam::DQuat, seq: crate::math::Eul
             ui.end_row();
         }
         ui.label("axis, angle");
-        ui.label(RichText::new(axis_angle).monospace());
+        axis_angle(ui);
         ui.end_row();
         ui.label("rotation vector");
         number_row(ui, &math::rotvec_from_quat(q).to_array(), 4, "");
@@ -301,6 +322,37 @@ pub fn t_and_play(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Every text a readout drew at panel width `width`, with how many rows each took.
+    fn readout_rows(width: f32) -> Vec<(String, usize)> {
+        let ctx = egui::Context::default();
+        let q = glam::DQuat::from_xyzw(-0.2345, 0.5678, -0.3456, 0.7123).normalize();
+        let seq = crate::math::EulerSeq::ALL[0];
+        let mut out = ctx.run_ui(egui::RawInput::default(), |ui| {
+            egui::Panel::left("narrow").exact_size(width).resizable(false).show(ui, |ui| {
+                representation_readout(ui, q, seq, egui::Color32::RED);
+            });
+        });
+        out.textures_delta.clear();
+        let mut texts = Vec::new();
+        for s in &out.shapes {
+            if let egui::Shape::Text(t) = &s.shape {
+                texts.push((t.galley.text().to_owned(), t.galley.rows.len()));
+            }
+        }
+        texts
+    }
+
+    #[test]
+    fn readout_tuples_never_wrap_mid_tuple() {
+        for width in [140.0, 190.0, 240.0, 300.0, 380.0, 520.0] {
+            let texts = readout_rows(width);
+            assert!(texts.iter().any(|(t, _)| t.contains("0.")), "{width}: no numbers drawn: {texts:?}");
+            for (t, rows) in &texts {
+                assert_eq!(*rows, 1, "at {width} points {t:?} wrapped onto {rows} rows");
+            }
+        }
+    }
 
     /// Draws a two-key editor for `texts` over four frames: Tab (focus on the first field),
     /// then Enter in it; returns what the editor gave back and its error.
