@@ -811,7 +811,11 @@ impl RotlabApp {
         egui::Panel::bottom("embed controls").resizable(false).show(ui, |ui| {
             ui.add_space(2.0);
             if full {
-                egui::ScrollArea::vertical().max_height(max).show(ui, |ui| self.scene().panel(ui, theme));
+                // The bar always shows, so a row cut at the strip's foot reads as "scroll for more".
+                egui::ScrollArea::vertical()
+                    .max_height(max)
+                    .scroll_bar_visibility(egui::scroll_area::ScrollBarVisibility::AlwaysVisible)
+                    .show(ui, |ui| self.scene().panel(ui, theme));
             } else {
                 // A few rows: the strip takes their height (a scroll area would start too small).
                 self.scene().essentials(ui, theme);

@@ -10,6 +10,7 @@ use crate::spec::rotation::format_euler_spec;
 use crate::ui::Theme;
 use crate::ui::gimbal::{GimbalRig, LOCKED, NEAR_LOCK};
 use crate::ui::theme::to_egui;
+use crate::ui::viewport::Overlay;
 use crate::ui::widgets::slider;
 use crate::ui::widgets::{fmt_num, representation_readout};
 use egui::{Align2, Pos2, RichText, Ui, Vec2};
@@ -119,6 +120,48 @@ impl Gimbal {
     fn freedom_bar(&self, ui: &mut Ui) {
         let freedom = self.rig.freedom();
         ui.add(egui::ProgressBar::new(freedom as f32).text(format!("freedom {} (σmin)", fmt_num(freedom, 3))));
+    }
+}
+
+/// The lock meter over the view: σmin as a bar, and in words above it.
+struct FreedomMeter {
+    bar: egui::Rect,
+    freedom: f64,
+    text: Overlay,
+}
+
+impl FreedomMeter {
+    fn paint(self, ui: &Ui, theme: &Theme) {
+        let painter = ui.painter();
+        painter.rect_filled(self.bar, 3.0, theme.halo());
+        let fill = to_egui(if self.freedom < NEAR_LOCK { theme.warning() } else { theme.foreground() });
+        let filled = Vec2::new(self.bar.width() * self.freedom.clamp(0.0, 1.0) as f32, self.bar.height());
+        painter.rect_filled(egui::Rect::from_min_size(self.bar.min, filled), 3.0, fill);
+        painter.rect_stroke(self.bar, 3.0, egui::Stroke::new(1.0, theme.text()), egui::StrokeKind::Outside);
+        self.text.paint(ui);
+    }
+}
+
+impl Gimbal {
+    /// The meter at the view's bottom left, kept clear of the view's labels.
+    fn freedom_meter(&self, ui: &Ui, rect: egui::Rect, theme: &Theme) -> FreedomMeter {
+        let freedom = self.rig.freedom();
+        let origin = rect.left_bottom() + Vec2::new(12.0, -16.0);
+        let bar = egui::Rect::from_min_size(origin - Vec2::new(0.0, 10.0), Vec2::new(140.0, 10.0));
+        crate::ui::viewport::keep_clear(ui.ctx(), bar.expand(3.0));
+        let words = if freedom < LOCKED {
+            // In words too: which two turns have become the same.
+            let axes = self.rig.ring_axes();
+            let names = ["x", "y", "z"];
+            let sign = if self.rig.lock_sign() > 0.0 { "" } else { "−" };
+            format!("GIMBAL LOCK: {} ≡ {sign}{}", names[axes[2]], names[axes[0]])
+        } else {
+            format!("freedom to turn {} (1 any way, 0 locked)", fmt_num(freedom, 2))
+        };
+        let color = if freedom < NEAR_LOCK { theme.ink(theme.warning()) } else { theme.text() };
+        let galley = ui.painter().layout_no_wrap(words, egui::FontId::proportional(15.0), color);
+        let at = Align2::LEFT_BOTTOM.anchor_size(bar.left_top() - Vec2::new(0.0, 4.0), galley.size());
+        FreedomMeter { bar, freedom, text: Overlay::at(ui, at, galley, theme) }
     }
 }
 
@@ -332,47 +375,15 @@ impl Scene for Gimbal {
         for (at, text, color) in labels {
             view.label_offset(at, text, color, Vec2::new(6.0, -6.0), Align2::LEFT_BOTTOM);
         }
-        let freedom = self.rig.freedom();
+        // Over the view: the Euler readout top right (below an embed's title where they would
+        // meet), the freedom meter bottom left; the view's labels keep out of both.
+        let a = self.rig.angles_deg.map(|x| fmt_num(x, 1));
+        let euler = format!("Euler {} ({}°, {}°, {}°)", self.rig.seq.name(), a[0], a[1], a[2]);
+        let readout = Overlay::corner(ui, rect, Align2::RIGHT_TOP, &euler, egui::FontId::monospace(14.0), &theme);
+        let meter = self.freedom_meter(ui, rect, &theme);
         view.finish(ui);
-        // Freedom meter and lock label over the view: on screen in embed mode and renders.
-        let painter = ui.painter_at(rect);
-        let origin = rect.left_bottom() + Vec2::new(12.0, -16.0);
-        let bar = egui::Rect::from_min_size(origin - Vec2::new(0.0, 10.0), Vec2::new(140.0, 10.0));
-        painter.rect_filled(bar, 3.0, theme.halo());
-        let fill = to_egui(if freedom < NEAR_LOCK { theme.warning() } else { theme.foreground() });
-        painter.rect_filled(
-            egui::Rect::from_min_size(bar.min, Vec2::new(140.0 * freedom.clamp(0.0, 1.0) as f32, 10.0)),
-            3.0,
-            fill,
-        );
-        painter.rect_stroke(bar, 3.0, egui::Stroke::new(1.0, theme.text()), egui::StrokeKind::Outside);
-        let text = if freedom < LOCKED {
-            // In words too: which two turns have become the same.
-            let axes = self.rig.ring_axes();
-            let names = ["x", "y", "z"];
-            let sign = if self.rig.lock_sign() > 0.0 { "" } else { "−" };
-            format!("GIMBAL LOCK: {} ≡ {sign}{}", names[axes[2]], names[axes[0]])
-        } else {
-            format!("freedom to turn {} (1 any way, 0 locked)", fmt_num(freedom, 2))
-        };
-        let color = if freedom < NEAR_LOCK { theme.ink(theme.warning()) } else { theme.text() };
-        painter.text(
-            bar.left_top() - Vec2::new(0.0, 4.0),
-            Align2::LEFT_BOTTOM,
-            text,
-            egui::FontId::proportional(15.0),
-            color,
-        );
-        painter.text(
-            rect.right_top() + Vec2::new(-10.0, 8.0),
-            Align2::RIGHT_TOP,
-            {
-                let a = self.rig.angles_deg.map(|x| fmt_num(x, 1));
-                format!("Euler {} ({}°, {}°, {}°)", self.rig.seq.name(), a[0], a[1], a[2])
-            },
-            egui::FontId::monospace(14.0),
-            theme.text(),
-        );
+        readout.paint(ui);
+        meter.paint(ui, &theme);
     }
 
     fn is_animating(&self) -> bool {

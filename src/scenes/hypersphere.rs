@@ -16,7 +16,7 @@ use crate::render::{Camera, DrawData};
 use crate::spec::hash::HashState;
 use crate::spec::rotation::{format_number, format_quat_spec, parse_rotation};
 use crate::ui::s3::{FibreCache, Labels, S3Picture};
-use crate::ui::viewport::split_rect;
+use crate::ui::viewport::{Overlay, split_rect};
 use crate::ui::widgets::slider;
 use crate::ui::widgets::{KeyField, fmt_num, key_editor};
 use crate::ui::{Theme, View};
@@ -700,13 +700,7 @@ impl Hypersphere {
         // Under the sphere's outline as seen (screen down, not world −y: the view looks down
         // on the sphere, and a label under its world bottom would cover its near side).
         let below = v.draw.camera.world_from_camera * DVec3::NEG_Y * 1.08;
-        v.label_offset(
-            below,
-            "S²: where the nose points",
-            theme.faint(),
-            Vec2::ZERO,
-            Align2::CENTER_TOP,
-        );
+        v.label_offset(below, "S²: where the nose points", theme.faint(), Vec2::ZERO, Align2::CENTER_TOP);
     }
 
     /// Moves the grabbed point with the pointer, in the screen plane through it.
@@ -738,7 +732,7 @@ impl Hypersphere {
 
     /// The step's title and explanation at the foot of the view (the title bar holds the
     /// scene's name in embeds).
-    fn paint_step_text(&self, ui: &Ui, rect: Rect, theme: &Theme) {
+    fn step_text_overlay(&self, ui: &Ui, rect: Rect, theme: &Theme) -> Overlay {
         let painter = ui.painter_at(rect);
         let narrow = rect.width() < 560.0;
         let (title, body) = step_text(self.step, self.act);
@@ -761,8 +755,7 @@ impl Hypersphere {
         job.wrap.max_width = wrap;
         let g = painter.layout_job(job);
         let r = Align2::CENTER_BOTTOM.anchor_size(Pos2::new(rect.center().x, rect.bottom() - 6.0), g.size());
-        painter.rect_filled(r.expand(4.0), 4.0, theme.halo());
-        painter.galley(r.min, g, text);
+        Overlay::at(ui, r, g, theme)
     }
 }
 
@@ -916,12 +909,14 @@ impl Scene for Hypersphere {
 
     fn view(&mut self, ui: &mut Ui, rect: Rect, cx: &mut SceneCx<'_>) {
         self.animate(cx.time);
+        // Reserved before the views, so their labels keep out of it; painted over them.
+        let text = self.step_text_overlay(ui, rect, &cx.theme);
         if self.step == 1 {
             self.view_down(ui, rect, cx);
         } else {
             self.view_s3(ui, rect, cx);
         }
-        self.paint_step_text(ui, rect, &cx.theme);
+        text.paint(ui);
     }
 
     fn is_animating(&self) -> bool {

@@ -190,9 +190,7 @@ fn way_note(dot: f64, long_way: bool) -> &'static str {
     match (dot < 0.0, long_way) {
         (true, false) => "q0·q1 < 0, so slerp flips q1 to −q1 (the same rotation) to take the short way.",
         (false, false) => "q0·q1 ≥ 0: q1 is already on q0's side, so slerp's arc is the short way.",
-        (true, true) => {
-            "Long way: q1 is kept on the far side of S³ (q0·q1 < 0), so the arc turns the long way round."
-        }
+        (true, true) => "Long way: q1 is kept on the far side of S³ (q0·q1 < 0), so the arc turns the long way round.",
         (false, true) => "Long way: slerp goes to −q1 (the same rotation), so the arc turns the long way round.",
     }
 }

@@ -605,6 +605,74 @@ pub fn keep_clear(ctx: &egui::Context, rect: Rect) {
     });
 }
 
+/// The areas kept clear so far in this pass (see [`keep_clear`]).
+pub fn kept_clear(ctx: &egui::Context) -> Vec<Rect> {
+    let pass = ctx.cumulative_pass_nr();
+    ctx.data(|d| d.get_temp::<KeepClear>(keep_clear_id()).filter(|k| k.pass == pass).map(|k| k.rects))
+        .unwrap_or_default()
+}
+
+/// Text a scene puts over its views (a readout in a corner, a step's caption): placed before
+/// the views are finished, so their labels keep out of it ([`keep_clear`]), and painted after
+/// them, on its backplate, so nothing of the 3-D picture covers it.
+pub struct Overlay {
+    rect: Rect,
+    galley: std::sync::Arc<egui::Galley>,
+    halo: egui::Color32,
+    color: egui::Color32,
+}
+
+impl Overlay {
+    /// `text` in `corner` of `area`, 10 × 8 points in: shrunk to fit the width (down to 12
+    /// points, then wrapped), and moved down (up, in a bottom corner) past anything already
+    /// kept clear there, such as an embed's title and link.
+    pub fn corner(ui: &egui::Ui, area: Rect, corner: Align2, text: &str, font: FontId, theme: &super::Theme) -> Self {
+        let room = (area.width() - 20.0).max(40.0);
+        let color = theme.text();
+        let mut galley = ui.painter().layout_no_wrap(text.to_owned(), font.clone(), color);
+        if galley.size().x > room {
+            let size = (font.size * room / galley.size().x).max(12.0);
+            galley = ui.painter().layout(text.to_owned(), FontId::new(size, font.family), color, room);
+        }
+        let inset = area.shrink2(Vec2::new(10.0, 8.0));
+        let anchor = match corner.x() {
+            egui::Align::Min => inset.left(),
+            egui::Align::Center => inset.center().x,
+            egui::Align::Max => inset.right(),
+        };
+        let top = corner.y() != egui::Align::Max;
+        let y = if top { inset.top() } else { inset.bottom() };
+        let mut rect = corner.anchor_size(Pos2::new(anchor, y), galley.size());
+        // Past whatever is already there (a few hops: the title, then the link under it).
+        for _ in 0..8 {
+            let Some(blocker) = kept_clear(ui.ctx()).into_iter().find(|k| k.expand(3.0).intersects(rect.expand(3.0)))
+            else {
+                break;
+            };
+            let dy = if top { blocker.bottom() + 6.0 - rect.top() } else { blocker.top() - 6.0 - rect.bottom() };
+            rect = rect.translate(Vec2::new(0.0, dy));
+        }
+        Self::at(ui, rect, galley, theme)
+    }
+
+    /// `galley` at `rect` (placed by the scene).
+    pub fn at(ui: &egui::Ui, rect: Rect, galley: std::sync::Arc<egui::Galley>, theme: &super::Theme) -> Self {
+        keep_clear(ui.ctx(), rect.expand(3.0));
+        Self { rect, galley, halo: theme.halo(), color: theme.text() }
+    }
+
+    /// Where it sits (points).
+    pub fn rect(&self) -> Rect {
+        self.rect
+    }
+
+    /// Paints it: call after the views under it are finished.
+    pub fn paint(self, ui: &egui::Ui) {
+        ui.painter().rect_filled(self.rect.expand(3.0), 3.0, self.halo);
+        ui.painter().galley(self.rect.min, self.galley, self.color);
+    }
+}
+
 /// Every view's [`PlacedLabels`] of the latest pass (kept in the egui context's temp data).
 #[derive(Clone, Debug, Default)]
 pub struct LabelReport {

@@ -199,9 +199,8 @@ pub fn number_row(ui: &mut Ui, values: &[f64], decimals: usize, unit: &str) {
 pub fn monospace_fit(ui: &mut Ui, lines: &[String], stacked: &[String]) {
     let font = egui::TextStyle::Monospace.resolve(ui.style());
     let room = ui.available_width();
-    let fits = |s: &&String| {
-        ui.painter().layout_no_wrap((*s).clone(), font.clone(), egui::Color32::WHITE).size().x <= room
-    };
+    let fits =
+        |s: &&String| ui.painter().layout_no_wrap((*s).clone(), font.clone(), egui::Color32::WHITE).size().x <= room;
     let one_line = |ui: &mut Ui, s: &str| ui.add(egui::Label::new(RichText::new(s).monospace()).extend());
     if let Some(line) = lines.iter().find(fits) {
         one_line(ui, line);

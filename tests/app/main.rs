@@ -2,4 +2,5 @@
 //! entry point (parser, hash getters, CLI, the app's state). `cargo test --test app`.
 
 mod bad_input;
+mod layout;
 mod state;

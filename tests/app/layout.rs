@@ -1,0 +1,109 @@
+//! Embeds read cleanly: every scene at the iframe sizes a course page uses, with each
+//! `controls=` value, draws no text over other text and cuts no text off at the side.
+//! Measured on the text the UI actually drew (every galley egui painted, with its clip), not
+//! on a screenshot: the same text layout the page runs, without a GPU.
+
+use egui::{Pos2, Rect, Vec2};
+use rotlab::app::{RotlabApp, StaticHost};
+use rotlab::ui::viewport::Orbit;
+
+/// One drawn text: what it says, where it is, and the part of it its clip leaves visible.
+#[derive(Debug)]
+struct Drawn {
+    text: String,
+    rect: Rect,
+    visible: Rect,
+}
+
+/// Lays `state` out at `w`×`h` points (a few passes, as the page settles) and returns the texts
+/// of the last pass.
+fn texts(state: &str, w: f32, h: f32) -> Vec<Drawn> {
+    let ctx = egui::Context::default();
+    let mut app = RotlabApp::with_host(&ctx, Box::new(StaticHost(state.to_owned())), Some("test".into()), Orbit::Fixed);
+    let mut shapes = Vec::new();
+    for i in 0..4 {
+        let input = egui::RawInput {
+            screen_rect: Some(Rect::from_min_size(Pos2::ZERO, Vec2::new(w, h))),
+            time: Some(f64::from(i) * 0.1),
+            ..Default::default()
+        };
+        let mut out = ctx.run_ui(input, |ui| app.ui_root(ui));
+        out.textures_delta.clear();
+        shapes = out.shapes;
+    }
+    let mut drawn = Vec::new();
+    for s in shapes {
+        let egui::Shape::Text(t) = &s.shape else { continue };
+        if t.galley.text().trim().is_empty() {
+            continue;
+        }
+        // The glyphs' own box (a wrapped label's galley starts at the row's left edge, before
+        // the space the widgets before it take).
+        let mut rect = Rect::NOTHING;
+        for row in &t.galley.rows {
+            for g in row.row.glyphs.iter().filter(|g| !g.chr.is_whitespace()) {
+                let min = t.pos + row.pos.to_vec2() + g.pos.to_vec2() - Vec2::new(0.0, g.font_ascent);
+                rect = rect.union(Rect::from_min_size(min, Vec2::new(g.advance_width, g.font_height)));
+            }
+        }
+        if !rect.is_positive() {
+            continue;
+        }
+        drawn.push(Drawn { text: t.galley.text().to_owned(), rect, visible: rect.intersect(s.clip_rect) });
+    }
+    drawn
+}
+
+/// What is wrong with a layout: texts over texts, texts cut at the side, texts off screen.
+fn problems(state: &str, w: f32, h: f32) -> Vec<String> {
+    let drawn = texts(state, w, h);
+    let screen = Rect::from_min_size(Pos2::ZERO, Vec2::new(w, h));
+    let mut out = Vec::new();
+    let shown: Vec<&Drawn> = drawn.iter().filter(|d| d.visible.is_positive()).collect();
+    for d in &shown {
+        // Cut at the side: part of a line hidden by its clip (a row cut at a scroll area's
+        // top or bottom edge is how scrolling looks, and is left alone).
+        if d.visible.width() + 1.0 < d.rect.width() {
+            out.push(format!(
+                "{:?} is cut at the side ({:.0} of {:.0} points shown)",
+                d.text,
+                d.visible.width(),
+                d.rect.width()
+            ));
+        }
+        if std::env::var_os("LAYOUT_DEBUG").is_some() && d.visible.height() + 1.0 < d.rect.height() {
+            out.push(format!("{:?} cut top/bottom ({:.0} of {:.0})", d.text, d.visible.height(), d.rect.height()));
+        }
+        if !screen.expand(0.5).contains_rect(d.visible) {
+            out.push(format!("{:?} runs off the screen", d.text));
+        }
+    }
+    for (i, a) in shown.iter().enumerate() {
+        for b in &shown[i + 1..] {
+            let o = a.visible.shrink(1.0).intersect(b.visible.shrink(1.0));
+            if o.is_positive() && o.area() > 4.0 {
+                out.push(format!("{:?} and {:?} overlap ({:.0}×{:.0} points)", a.text, b.text, o.width(), o.height()));
+            }
+        }
+    }
+    out
+}
+
+const SIZES: [(f32, f32); 3] = [(400.0, 300.0), (640.0, 400.0), (800.0, 450.0)];
+const CONTROLS: [&str; 3] = ["none", "min", "full"];
+
+#[test]
+fn every_embed_size_and_controls_value_draws_no_text_over_text() {
+    let mut all = Vec::new();
+    for name in rotlab::scenes::names() {
+        for (w, h) in SIZES {
+            for c in CONTROLS {
+                let state = format!("scene={name}&embed=1&controls={c}");
+                for p in problems(&state, w, h) {
+                    all.push(format!("{name} {w}x{h} controls={c}: {p}"));
+                }
+            }
+        }
+    }
+    assert!(all.is_empty(), "{} layout problems:\n{}", all.len(), all.join("\n"));
+}
