@@ -131,6 +131,23 @@ pub struct RotlabApp {
     /// The scene changed since the last frame (its first frame frees the old scene's targets).
     new_scene: bool,
     export: Export,
+    /// Where the last frame put things.
+    layout: Layout,
+}
+
+/// Where the last frame put the scene and the side panel (points): for layout tests.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Layout {
+    /// The scene's area: its views, plots and readouts.
+    pub scene: egui::Rect,
+    /// The side panel beside it, where there is one.
+    pub side_panel: Option<egui::Rect>,
+}
+
+impl Default for Layout {
+    fn default() -> Self {
+        Self { scene: egui::Rect::NOTHING, side_panel: None }
+    }
 }
 
 /// What an embed shows under its view (`controls=none|min|full`).
@@ -247,6 +264,7 @@ impl RotlabApp {
             settle_frames: 0,
             new_scene: false,
             export: Export { window_open: false, size: EXPORT_SIZES[0], offscreen: None, pending: None },
+            layout: Layout::default(),
         };
         app.apply_state(&initial, 0.0);
         app
@@ -348,6 +366,11 @@ impl RotlabApp {
         state.to_hash_string()
     }
 
+    /// Where the last frame put the scene and the side panel.
+    pub fn layout(&self) -> Layout {
+        self.layout
+    }
+
     /// Forces embed mode (headless renders show what an iframe shows).
     pub fn set_embed(&mut self, embed: bool) {
         self.embed = embed;
@@ -374,6 +397,7 @@ impl RotlabApp {
             self.apply_state(&incoming, now);
         }
         let theme = Theme::from_ctx(ui.ctx());
+        self.layout = Layout::default();
         self.notes.retain(|n| n.until > now);
         self.presenter_keys(ui);
 
@@ -411,11 +435,20 @@ impl RotlabApp {
                     },
                 );
             } else {
-                egui::Panel::left("scene panel").resizable(true).default_size(320.0).min_size(240.0).show(ui, |ui| {
-                    egui::ScrollArea::vertical().show(ui, |ui| {
-                        self.scene().panel(ui, &theme);
+                // At most a third of the width: the scene stays the largest thing on screen, also
+                // with large type on a projector.
+                let most = (ui.available_width() * 0.34).max(240.0);
+                let side = egui::Panel::left("scene panel")
+                    .resizable(true)
+                    .default_size(320.0f32.min(most))
+                    .min_size(240.0)
+                    .max_size(most)
+                    .show(ui, |ui| {
+                        egui::ScrollArea::vertical().show(ui, |ui| {
+                            self.scene().panel(ui, &theme);
+                        });
                     });
-                });
+                self.layout.side_panel = Some(side.response.rect);
                 caption_panel(ui);
             }
             self.snippet_window(ui);
@@ -432,6 +465,7 @@ impl RotlabApp {
         }
         egui::CentralPanel::no_frame().show(ui, |ui| {
             let rect = ui.max_rect();
+            self.layout.scene = rect;
             // An embed's title and link sit over the view: the scene's labels keep out of them.
             let embed_title = self.embed.then(|| {
                 let galley = ui.painter().layout_no_wrap(
@@ -558,7 +592,7 @@ impl RotlabApp {
         }
         if big {
             let zoom = ui.ctx().zoom_factor();
-            ui.ctx().set_zoom_factor(if zoom > 1.2 { 1.0 } else { 1.5 });
+            ui.ctx().set_zoom_factor(if zoom > 1.2 { 1.0 } else { LARGE_TYPE });
         }
         let delta = if next {
             1
@@ -864,47 +898,89 @@ impl RotlabApp {
         }
     }
 
-    /// The scene picker and the actions; on a phone (`narrow`) a scene menu and one "Menu"
-    /// button, so the bar stays one row and the view keeps the screen.
+    /// The scene picker and the actions, always one row: the scene tabs and the actions where
+    /// they fit; else a scene menu and the actions; else (phones, large type on a small
+    /// screen) a scene menu and one "Menu" button, so the view keeps the screen.
     fn top_bar(&mut self, ui: &mut Ui, narrow: bool) {
         egui::Panel::top("top bar").show(ui, |ui| {
-            ui.horizontal_wrapped(|ui| {
+            ui.horizontal(|ui| {
                 ui.label(RichText::new("rotlab").strong().size(18.0));
                 ui.separator();
-                let mut chosen = None;
-                if narrow {
-                    let current = scenes::REGISTRY[self.current].info;
-                    // The scene's title, cut to what leaves room for "Menu" on the same row.
-                    // Room for "Menu" and the combo box's own arrow and padding beside the text.
-                    let menu = 2.0 * ui.spacing().button_padding.x + 48.0;
-                    let arrow = ui.spacing().icon_width + 3.0 * ui.spacing().button_padding.x;
-                    let rest = ui.max_rect().right() - ui.cursor().left();
-                    let width = (rest - menu - arrow - 3.0 * ui.spacing().item_spacing.x).clamp(90.0, 320.0);
-                    let shown = fit_text(ui, current.title, width);
-                    egui::ComboBox::from_id_salt("scene menu").selected_text(shown).width(width).show_ui(ui, |ui| {
+                let rest = ui.max_rect().right() - ui.cursor().left();
+                let tabs: Vec<&str> = scenes::REGISTRY.iter().map(|e| e.info.tab).collect();
+                let actions = self.actions_width(ui);
+                let spacing = 2.0 * ui.spacing().item_spacing.x + 8.0;
+                let fold = if narrow || actions + SCENE_MENU_MIN + spacing > rest {
+                    TopBar::MenuOnly
+                } else if row_width(ui, &tabs) + actions + spacing > rest {
+                    TopBar::SceneMenu
+                } else {
+                    TopBar::Tabs
+                };
+                let chosen = match fold {
+                    TopBar::Tabs => {
+                        let mut chosen = None;
                         for (i, e) in scenes::REGISTRY.iter().enumerate() {
-                            if ui.selectable_label(i == self.current, e.info.title).clicked() {
+                            let tab = ui.selectable_label(i == self.current, e.info.tab);
+                            if tab.on_hover_text(format!("{}: {}", e.info.title, e.info.slides)).clicked() {
                                 chosen = Some(i);
                             }
                         }
-                    });
-                    ui.menu_button("Menu", |ui| self.actions(ui));
-                } else {
-                    for (i, e) in scenes::REGISTRY.iter().enumerate() {
-                        if ui.selectable_label(i == self.current, e.info.name).on_hover_text(e.info.slides).clicked() {
-                            chosen = Some(i);
-                        }
+                        ui.separator();
+                        self.actions(ui);
+                        chosen
                     }
-                    // Actions flow after the scenes (and wrap with them), so nothing is ever drawn
-                    // over a scene button, however narrow the window.
-                    ui.separator();
-                    self.actions(ui);
-                }
+                    TopBar::SceneMenu => {
+                        let width = (rest - actions - spacing).clamp(SCENE_MENU_MIN, 420.0);
+                        let chosen = self.scene_menu(ui, width);
+                        ui.separator();
+                        self.actions(ui);
+                        chosen
+                    }
+                    TopBar::MenuOnly => {
+                        // Room for "Menu" and the combo box's own arrow and padding beside the text.
+                        let menu = 2.0 * ui.spacing().button_padding.x + 48.0;
+                        let arrow = ui.spacing().icon_width + 3.0 * ui.spacing().button_padding.x;
+                        let width = (rest - menu - arrow - 3.0 * ui.spacing().item_spacing.x).clamp(90.0, 320.0);
+                        let chosen = self.scene_menu(ui, width);
+                        ui.menu_button("Menu", |ui| self.actions(ui));
+                        chosen
+                    }
+                };
                 if let Some(i) = chosen {
                     self.switch_scene(i);
                 }
             });
         });
+    }
+
+    /// The scene picker as a drop-down of `width` points showing the current scene's title.
+    fn scene_menu(&self, ui: &mut Ui, width: f32) -> Option<usize> {
+        let mut chosen = None;
+        let shown = fit_text(ui, self.info().title, width);
+        egui::ComboBox::from_id_salt("scene menu").selected_text(shown).width(width).show_ui(ui, |ui| {
+            for (i, e) in scenes::REGISTRY.iter().enumerate() {
+                if ui.selectable_label(i == self.current, e.info.title).clicked() {
+                    chosen = Some(i);
+                }
+            }
+        });
+        chosen
+    }
+
+    /// The width the actions take in a row (their buttons, as [`Self::actions`] lays them out).
+    fn actions_width(&self, ui: &Ui) -> f32 {
+        let mut labels = vec![" ? ", "Presenter"];
+        if self.presenter {
+            labels.extend(["Hide panel", "Full screen"]);
+        }
+        labels.extend(["Share", "Embed"]);
+        if self.render_state.is_some() {
+            labels.push("Export PNG");
+        }
+        // The theme picker: its widest choice, the arrow and the padding.
+        let theme = row_width(ui, &["System"]) + ui.spacing().icon_width + 2.0 * ui.spacing().button_padding.x;
+        row_width(ui, &labels) + ui.spacing().item_spacing.x + theme
     }
 
     /// Help, presenter mode, sharing, embedding, export and the theme: the top bar's actions
@@ -958,6 +1034,34 @@ impl RotlabApp {
             y = r.bottom() + 6.0;
         }
     }
+}
+
+/// F2's zoom: body text (12.5 points) and readouts (12-point monospace) come out at 30 and
+/// 29 pixels on a 1080p projector, legible from the back of a lecture hall.
+const LARGE_TYPE: f32 = 2.4;
+
+/// How the top bar fits its one row.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum TopBar {
+    /// A tab per scene, then the actions.
+    Tabs,
+    /// A scene drop-down, then the actions.
+    SceneMenu,
+    /// A scene drop-down and one "Menu" holding the actions.
+    MenuOnly,
+}
+
+/// The narrowest scene drop-down worth showing (points).
+const SCENE_MENU_MIN: f32 = 150.0;
+
+/// Points a row of buttons labelled `labels` takes (text, padding, spacing).
+fn row_width(ui: &Ui, labels: &[&str]) -> f32 {
+    let font = egui::TextStyle::Button.resolve(ui.style());
+    let pad = 2.0 * ui.spacing().button_padding.x + ui.spacing().item_spacing.x;
+    labels
+        .iter()
+        .map(|l| ui.painter().layout_no_wrap((*l).to_owned(), font.clone(), Color32::WHITE).size().x + pad)
+        .sum()
 }
 
 /// Where one step of the presenter's walk goes.

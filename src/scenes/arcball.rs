@@ -18,6 +18,7 @@ use crate::spec::hash::HashState;
 use crate::spec::rotation::format_quat_spec;
 use crate::ui::theme::to_egui;
 use crate::ui::viewport::split_rect;
+use crate::ui::widgets::fit_size;
 use crate::ui::widgets::fmt_num;
 use crate::ui::{Theme, View};
 use egui::{Align2, Color32, FontId, Pos2, Rect, RichText, Ui, Vec2};
@@ -27,6 +28,7 @@ use std::f64::consts::TAU;
 pub static INFO: SceneInfo = SceneInfo {
     name: "arcball",
     title: "Virtual trackballs: arcball and gltb.c",
+    tab: "Arcball",
     slides: "Quaternion Code (camera control, gltb.c)",
     caption: "Drag in either view: both objects get the same drag. Left, Shoemake's arcball: the \
               pointer's screen point is lifted onto the ball, and a drag from p0 to p1 turns the \
@@ -593,8 +595,8 @@ impl Scene for Arcball {
             let painter = ui.painter_at(band);
             painter.rect_filled(band, 0.0, to_egui(theme.background()));
             let lines = self.report(i, &theme);
-            let longest = lines.iter().map(|(t, _)| t.chars().count()).max().unwrap_or(1) as f32;
-            let size = (band.width() / (longest * 0.55)).clamp(10.0, 15.0);
+            let longest = lines.iter().map(|(t, _)| t.chars().count()).max().unwrap_or(1);
+            let size = fit_size(band.width(), longest, 0.55, 15.0);
             let mut y = band.top() + 2.0;
             for (text, color) in lines {
                 painter.text(

@@ -13,6 +13,7 @@ use crate::spec::hash::HashState;
 use crate::spec::rotation::{SpecForm, format_number, parse_rotation};
 use crate::ui::theme::to_egui;
 use crate::ui::viewport::split_rect;
+use crate::ui::widgets::fit_size;
 use crate::ui::widgets::slider;
 use crate::ui::widgets::{KeyField, fmt_num, key_editor};
 use crate::ui::{Theme, View};
@@ -22,6 +23,7 @@ use glam::{DQuat, DVec3};
 pub static INFO: SceneInfo = SceneInfo {
     name: "axis-angle",
     title: "Axis-angle and Rodrigues' formula",
+    tab: "Axis-angle",
     slides: "Axis-angle Notation · Axis-angle Rotation (steps 1–3)",
     caption: "An axis-angle rotation turns r by θ about the unit axis n (4 numbers for 3 degrees of \
               freedom: n must have length 1). Rodrigues' construction: split r into r_par = (n·r) n along \
@@ -531,9 +533,8 @@ impl AxisAngle {
             egui::Stroke::new(1.0, to_egui(theme.faint())),
         );
         let lines = self.concat_lines(truth, naive, narrow);
-        let longest = lines.iter().map(|(l, _)| l.chars().count()).max().unwrap_or(1) as f32;
-        let size = (text_rect.width() - 20.0) / (longest * 0.62);
-        let size = size.clamp(8.0, if narrow { 10.5 } else { 14.0 });
+        let longest = lines.iter().map(|(l, _)| l.chars().count()).max().unwrap_or(1);
+        let size = fit_size(text_rect.width() - 20.0, longest, 0.62, if narrow { 12.0 } else { 14.0 });
         let mut y = text_rect.top() + 6.0;
         for (l, c) in lines {
             let c = if c == egui::Color32::PLACEHOLDER { theme.text() } else { c };

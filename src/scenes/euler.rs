@@ -10,6 +10,7 @@ use crate::spec::hash::HashState;
 use crate::spec::rotation::{format_euler_spec, format_number, parse_rotation};
 use crate::ui::Theme;
 use crate::ui::viewport::split_rect;
+use crate::ui::widgets::fit_size;
 use crate::ui::widgets::fmt_num;
 use crate::ui::widgets::slider;
 use egui::{Align2, RichText, Ui, Vec2};
@@ -18,6 +19,7 @@ use glam::{DQuat, DVec3};
 pub static INFO: SceneInfo = SceneInfo {
     name: "euler",
     title: "Euler angles are not unique",
+    tab: "Euler angles",
     slides: "Euler Angles (non-uniqueness) · Interpolation",
     caption: "Left part: extrinsic zxy (90°, 45°, 45°) and (45°, 0°, −45°) both take the +x axis \
               to the same point (the slide says (1, 1, 1); the true image is (0.5, 0.707, 0.5)), \
@@ -472,7 +474,7 @@ impl Scene for Euler {
             };
             view.finish(ui);
             // Shrink the caption to fit narrow views (a 400×300 iframe holds two 200-wide views).
-            let size = (r.width() / (title.chars().count() as f32 * 0.62)).clamp(10.0, 15.0);
+            let size = fit_size(r.width(), title.chars().count(), 0.62, 15.0);
             ui.painter_at(*r).text(
                 r.center_bottom() - Vec2::new(0.0, 10.0),
                 Align2::CENTER_BOTTOM,

@@ -19,6 +19,7 @@ use glam::{DVec2, DVec3};
 pub static INFO: SceneInfo = SceneInfo {
     name: "gimbal",
     title: "A gimbal, and gimbal lock",
+    tab: "Gimbal lock",
     slides: "Euler Angles · Gimbal Lock · A Gimbal",
     caption: "A gimbal is Euler angles in hardware: each ring turns about one axis inside the \
               ring around it, and the object rides in the innermost ring. When the middle angle \

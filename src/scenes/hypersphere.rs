@@ -27,6 +27,7 @@ use std::f64::consts::{PI, TAU};
 pub static INFO: SceneInfo = SceneInfo {
     name: "hypersphere",
     title: "S³: the sphere of unit quaternions",
+    tab: "S³",
     slides: "Quaternion (4-D complex numbers) · q and −q",
     caption: "A unit quaternion is a point on S³, the 3-D sphere in 4-D. We see it as we see the \
               Earth on a flat map: project from the point opposite the centre (stereographic). The \

@@ -19,6 +19,7 @@ use crate::spec::rotation::{
 use crate::ui::plot::{Curve, LineStyle, Plot};
 use crate::ui::theme::to_egui;
 use crate::ui::viewport::split_rect;
+use crate::ui::widgets::fit_size;
 use crate::ui::widgets::slider;
 use crate::ui::widgets::{KeyField, fmt_num, key_editor};
 use crate::ui::{Theme, View};
@@ -28,6 +29,7 @@ use glam::{DMat3, DMat4, DQuat, DVec3};
 pub static INFO: SceneInfo = SceneInfo {
     name: "matrix-drift",
     title: "Rotation matrices drift",
+    tab: "Matrix drift",
     slides: "Rotation Matrix (drift, Gram–Schmidt, interpolation)",
     caption: "Spinning a matrix by adding its derivative, R += dt [ω]× R, is a forward-Euler step: each \
               step multiplies R by I + dt [ω]×, which is not a rotation: it stretches everything \
@@ -549,7 +551,7 @@ impl MatrixDrift {
         let col_w = 8usize;
         let chars = 7 + col_w * 5;
         let inner = rect.shrink2(Vec2::new(10.0, 8.0));
-        let size = (inner.width() / (chars as f32 * 0.62)).clamp(9.0, 15.0);
+        let size = fit_size(inner.width(), chars, 0.62, 15.0);
         let line_h = size + if rect.height() < 220.0 { 3.0 } else { 5.0 };
         let font = FontId::monospace(size);
         let text = theme.text();
@@ -557,7 +559,7 @@ impl MatrixDrift {
         let mut y = inner.top() + if rect.top() < 40.0 { 24.0 } else { 0.0 };
         let title =
             format!("Repairs of the drifted f64 R (step {}, det {})", self.steps, fmt_num(math::determinant(m), 3));
-        let tsize = (inner.width() / (title.chars().count() as f32 * 0.55)).clamp(9.0, 15.0);
+        let tsize = fit_size(inner.width(), title.chars().count(), 0.55, 15.0);
         painter.text(Pos2::new(inner.left(), y), Align2::LEFT_TOP, title, FontId::proportional(tsize), text);
         y += tsize + 4.0;
         painter.text(Pos2::new(inner.left(), y), Align2::LEFT_TOP, "angle apart", FontId::proportional(size), text);
@@ -584,7 +586,7 @@ impl MatrixDrift {
             "exact = exp(t[ω]×), the rotation without drift".to_owned(),
         ];
         for n in notes {
-            let s = (inner.width() / (n.chars().count() as f32 * 0.55)).clamp(8.0, size);
+            let s = fit_size(inner.width(), n.chars().count(), 0.55, size);
             painter.text(Pos2::new(x0, y), Align2::LEFT_TOP, n, FontId::proportional(s), text);
             y += s + 5.0;
         }
@@ -679,7 +681,7 @@ impl MatrixDrift {
         };
         let inner = plot_rect.shrink2(Vec2::new(10.0, 6.0));
         let longest = lines.iter().map(|l| l.chars().count()).max().unwrap_or(1);
-        let size = (inner.width() / (longest as f32 * 0.62)).clamp(8.0, 14.0);
+        let size = fit_size(inner.width(), longest, 0.62, 14.0);
         let mut y = inner.top() + if wide && plot_rect.top() < 40.0 { 24.0 } else { 0.0 };
         for l in &lines {
             painter.text(Pos2::new(inner.left(), y), Align2::LEFT_TOP, l, FontId::monospace(size), theme.text());

@@ -84,6 +84,8 @@ pub struct SceneInfo {
     /// URL name (`scene=` value in `spec/rotations.md`).
     pub name: &'static str,
     pub title: &'static str,
+    /// A short title for the top bar's tabs.
+    pub tab: &'static str,
     /// The lecture slides it serves.
     pub slides: &'static str,
     /// One short paragraph shown under the view.

@@ -19,6 +19,7 @@ use glam::{DQuat, DVec3};
 pub static INFO: SceneInfo = SceneInfo {
     name: "paths",
     title: "Quaternion (white) vs Euler (black)",
+    tab: "Paths",
     slides: "Quaternion Interpolation (Figure 15.25)",
     caption: "As in the lecture's Figure 15.25 (drawn on grey, so that both white and black \
               show): the white line is the path of a point R fixed on the \

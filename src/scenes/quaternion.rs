@@ -18,6 +18,7 @@ use crate::spec::rotation::{ParsedRotation, SpecForm, format_number, parse_rotat
 use crate::ui::theme::to_egui;
 use crate::ui::viewport::split_rect;
 use crate::ui::widgets::fmt_num;
+use crate::ui::widgets::{MIN_VIEW_TEXT, fit_size};
 use crate::ui::{Theme, View};
 use egui::{Align2, Color32, FontId, Pos2, Rect, RichText, Ui, Vec2};
 use glam::{DQuat, DVec3};
@@ -25,6 +26,7 @@ use glam::{DQuat, DVec3};
 pub static INFO: SceneInfo = SceneInfo {
     name: "quaternion",
     title: "Quaternions: half-angles, products, matrices",
+    tab: "Quaternions",
     slides: "Quaternion · Quaternion Multiplication · Quaternion Example",
     caption: "A unit quaternion q = (s, v) = [x y z w] with x² + y² + z² + w² = 1 is a rotation by θ \
               about the unit axis n: w = cos(θ/2), [x y z] = sin(θ/2) n. Half angles: turning a \
@@ -633,7 +635,7 @@ fn paint_card(ui: &Ui, rect: Rect, lines: &[Line], theme: &Theme, max_size: f32)
         .fold(1.0f32, f32::max);
     let by_width = max_size * (0.96 * (rect.width() - 2.0 * pad - swatch) / widest).min(1.0);
     let by_height = (rect.height() - 2.0 * pad) / (lines.len() as f32 * 1.22);
-    let size = by_width.min(by_height).clamp(7.0, max_size);
+    let size = by_width.min(by_height).clamp(MIN_VIEW_TEXT, max_size.max(MIN_VIEW_TEXT));
     let font = FontId::monospace(size);
     let step = size * 1.22;
     let mut y = rect.top() + pad;
@@ -790,7 +792,7 @@ impl Scene for Quaternion {
                 self.draw_product(&mut view, &theme);
             }
             let title = titles[i];
-            let size = (r.width() / (title.chars().count() as f32 * 0.55)).clamp(10.0, 15.0);
+            let size = fit_size(r.width(), title.chars().count(), 0.55, 15.0);
             let galley = ui.painter().layout_no_wrap(title.to_owned(), FontId::proportional(size), theme.text());
             let title_rect = Align2::CENTER_BOTTOM.anchor_size(r.center_bottom() - Vec2::new(0.0, 6.0), galley.size());
             crate::ui::viewport::keep_clear(ui.ctx(), title_rect);

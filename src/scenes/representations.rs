@@ -19,6 +19,7 @@ use glam::{DMat3, DMat4, DQuat, DVec3};
 pub static INFO: SceneInfo = SceneInfo {
     name: "representations",
     title: "Four ways to write one rotation",
+    tab: "Four forms",
     slides: "Parameterizing Rotations · Representing 3 Rotational DOFs",
     caption: "A 3-D orientation has three degrees of freedom. The same rotation is shown as a \
               3×3 matrix (9 numbers, 6 constraints: unit, orthogonal rows), Euler angles (3 \

@@ -22,6 +22,7 @@ use glam::{DQuat, DVec3};
 pub static INFO: SceneInfo = SceneInfo {
     name: "slerp",
     title: "Slerp on the 4-D sphere of unit quaternions",
+    tab: "Slerp",
     slides: "Quaternion Interpolation · SLERP",
     caption: "Every rotation is a unit quaternion, a point on the 4-D sphere S³, and q and −q are \
               the same rotation. Left: S³ squashed into 3-D (stereographic: the identity at the \

@@ -32,6 +32,7 @@ use glam::{DQuat, DVec3};
 pub static INFO: SceneInfo = SceneInfo {
     name: "squad",
     title: "Many keys: slerp, squad, spline, min-accel",
+    tab: "Many keys",
     slides: "To interpolate more than two points",
     caption: "Four curves through the same keys (blue). Slerp from key to key (orange) turns a corner \
               at every interior key: its angular speed jumps there. Squad (black; white on the dark theme) bends each arc \

@@ -183,6 +183,17 @@ pub fn fmt_num(x: f64, decimals: usize) -> String {
     if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') { s[1..].to_owned() } else { s }
 }
 
+/// The smallest text drawn over or beside a view (points): small print's floor, so a shrunk
+/// readout stays legible in a 400×300 embed and, with large type, on a projector.
+pub const MIN_VIEW_TEXT: f32 = 12.0;
+
+/// The font size (points) at which `chars` characters of about `per_char` ems each fill
+/// `width` points, between [`MIN_VIEW_TEXT`] and `max`: how every scene shrinks its in-view
+/// readouts and titles to fit, the same way.
+pub fn fit_size(width: f32, chars: usize, per_char: f32, max: f32) -> f32 {
+    (width / (chars.max(1) as f32 * per_char)).clamp(MIN_VIEW_TEXT, max.max(MIN_VIEW_TEXT))
+}
+
 /// A row of right-aligned monospace numbers, e.g. a quaternion or a matrix row.
 ///
 /// A tuple never wraps in the middle (a quaternion's four numbers broken 3 + 1 read like a

@@ -13,6 +13,8 @@ struct Drawn {
     text: String,
     rect: Rect,
     visible: Rect,
+    /// Set in monospace (a readout of numbers).
+    mono: bool,
 }
 
 /// Lays `state` out at `w`×`h` points (a few passes, as the page settles) and returns the texts
@@ -49,7 +51,7 @@ fn texts(state: &str, w: f32, h: f32) -> Vec<Drawn> {
         if !rect.is_positive() {
             continue;
         }
-        drawn.push(Drawn { text: t.galley.text().to_owned(), rect, visible: rect.intersect(s.clip_rect) });
+        drawn.push(Drawn { text: t.galley.text().to_owned(), rect, visible: rect.intersect(s.clip_rect), mono: false });
     }
     drawn
 }
@@ -106,4 +108,104 @@ fn every_embed_size_and_controls_value_draws_no_text_over_text() {
         }
     }
     assert!(all.is_empty(), "{} layout problems:\n{}", all.len(), all.join("\n"));
+}
+
+/// One frame of the full app (not an embed) at `w`×`h` pixels on a screen of DPR 1 after
+/// pressing `keys`; returns the texts drawn with their font size in pixels, and the app.
+fn full_app(
+    state: &str,
+    w: f32,
+    h: f32,
+    keys: &[egui::Key],
+) -> (Vec<(Drawn, f32)>, egui::Context, rotlab::app::Layout) {
+    let ctx = egui::Context::default();
+    let mut app = RotlabApp::with_host(&ctx, Box::new(StaticHost(state.to_owned())), Some("test".into()), Orbit::Fixed);
+    let mut shapes = Vec::new();
+    for i in 0..5 {
+        let events = if i == 0 {
+            keys.iter()
+                .map(|&key| egui::Event::Key {
+                    key,
+                    physical_key: None,
+                    pressed: true,
+                    repeat: false,
+                    modifiers: Default::default(),
+                })
+                .collect()
+        } else {
+            Vec::new()
+        };
+        // The zoom factor changes the screen's size in points.
+        let ppp = ctx.zoom_factor();
+        let input = egui::RawInput {
+            screen_rect: Some(Rect::from_min_size(Pos2::ZERO, Vec2::new(w, h) / ppp)),
+            time: Some(f64::from(i) * 0.1),
+            events,
+            ..Default::default()
+        };
+        let mut out = ctx.run_ui(input, |ui| app.ui_root(ui));
+        out.textures_delta.clear();
+        shapes = out.shapes;
+    }
+    let ppp = ctx.pixels_per_point();
+    let mut drawn = Vec::new();
+    for s in shapes {
+        let egui::Shape::Text(t) = &s.shape else { continue };
+        let Some(size) = t.galley.job.sections.first().map(|sec| sec.format.font_id.size) else { continue };
+        let rect = t.galley.rect.translate(t.pos.to_vec2());
+        let mono = t.galley.job.sections.iter().all(|sec| sec.format.font_id.family == egui::FontFamily::Monospace);
+        let text = t.galley.text().to_owned();
+        if !text.trim().is_empty() {
+            drawn.push((Drawn { text, rect, visible: rect.intersect(s.clip_rect), mono }, size * ppp));
+        }
+    }
+    let layout = app.layout();
+    (drawn, ctx, layout)
+}
+
+#[test]
+fn large_type_on_a_1080p_projector_is_legible_and_the_top_bar_stays_one_row() {
+    for name in rotlab::scenes::names() {
+        let state = format!("scene={name}");
+        let (plain, _, _) = full_app(&state, 1920.0, 1080.0, &[]);
+        let (large, ctx, layout) = full_app(&state, 1920.0, 1080.0, &[egui::Key::F2]);
+        assert!(ctx.zoom_factor() > 2.0, "F2 did not turn large type on");
+        let caption = rotlab::scenes::REGISTRY.iter().find(|e| e.info.name == name).map(|e| e.info.caption);
+        for (drawn, label) in [(&plain, "plain"), (&large, "F2")] {
+            // The top bar: every text of its row (the "rotlab" name's row) on that one row.
+            let (bar, _) = drawn.iter().find(|(d, _)| d.text == "rotlab").expect("the top bar");
+            let row = bar.rect.y_range();
+            let in_bar: Vec<&Drawn> = drawn
+                .iter()
+                .map(|(d, _)| d)
+                .filter(|d| d.rect.top() < row.max + 4.0 && d.visible.is_positive())
+                .collect();
+            for d in &in_bar {
+                assert!(
+                    d.rect.center().y < row.max + 2.0,
+                    "{name} ({label}): the top bar wraps: {:?} on a second row",
+                    d.text
+                );
+            }
+        }
+        // The caption (the long text in the panel at the foot of the screen) and the
+        // monospace readouts at least 28 pixels with F2.
+        let screen_h = 1080.0 / ctx.pixels_per_point();
+        let caption = large
+            .iter()
+            .filter(|(d, _)| d.visible.is_positive() && d.rect.top() > screen_h * 0.6 && d.text.len() > 60)
+            .max_by(|a, b| a.0.rect.area().total_cmp(&b.0.rect.area()));
+        let (caption, px) = caption.unwrap_or_else(|| panic!("{name}: no caption at the foot of the screen with F2"));
+        assert!(*px >= 28.0, "{name}: the caption {:?} is {px} px with F2", caption.text);
+        for (d, px) in large.iter().filter(|(d, _)| d.mono && d.visible.is_positive()) {
+            assert!(*px >= 28.0, "{name}: the readout {:?} is {px} px with F2", d.text);
+        }
+        // The scene (views and plots) keeps the largest part of the screen: more than the side
+        // panel beside it.
+        let (scene, side) = (layout.scene, layout.side_panel.expect("the side panel"));
+        assert!(
+            scene.area() > side.area(),
+            "{name}: with F2 the scene ({scene:?}) is smaller than the panel ({side:?})"
+        );
+    }
 }
