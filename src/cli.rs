@@ -9,6 +9,7 @@
 
 /// The streaming batch converter behind `convert -` (public for the fuzz target).
 pub mod batch;
+mod exercises;
 mod ops;
 
 use std::io::{self, BufRead, Write};
@@ -48,6 +49,10 @@ Examples:
   rotlab compose euler:xyz:0,180,0 euler:xyz:0,0,180
   rotlab interpolate --method slerp --samples 5 wxyz:1,0,0,0 axis-angle:0,0,1,90
   rotlab render 'scene=slerp&t=0.5' --out slerp.png
+  rotlab exercises
+  rotlab exercise show gimbal-lock --seed 7
+  rotlab exercise check quat-product --seed 7 axis-angle:0,0,1,90
+  rotlab exercise sheet --seed 3 --scenes gimbal,slerp > sheet.md
 
 Exit status: 0 ok, 1 a batch line or the render failed, 2 usage or parse error.
 With no arguments, rotlab opens the desktop app.";
@@ -114,11 +119,75 @@ Examples:
   rotlab render 'scene=slerp&from=wxyz:1,0,0,0&to=axis-angle:0,0,1,90&t=0.5' --out slerp.png
   rotlab render 'scene=gimbal&rot=euler:xyz:10,90,20&embed=1' --out gimbal.png --size 800x600";
 
+const EXERCISE_HELP: &str = "\
+Exercises: make (reach a target in the scene; answer: its URL-hash state or a rotation), predict
+(answer before the animation) and compute (a rotation in any SPEC form, a vector x,y,z, a number,
+a choice). The parameters come from --seed (a whole number): the same seed gives every student the
+same problem, as the deep link #scene=…&ex=ID&seed=N does on the page.
+
+Examples:
+  rotlab exercises --json
+  rotlab exercise show euler-where --seed 0          # the lecture's own example, answer key
+  rotlab exercise show gimbal-lock --seed 7 --json   # id, scene, kind, answer, question, link, solution, …
+  rotlab exercise check quat-product --seed 7 'axis-angle:1,2,3,45'
+  rotlab exercise check gimbal-lock --seed 7 'scene=gimbal&seq=xyz&rot=euler:xyz:10,90,5'
+  rotlab exercise check euler-where --seed 0 0.5,0.7071,0.5
+  rotlab exercise sheet --seed 3 --scenes gimbal,slerp > sheet.md
+
+check exits 0 when correct, 1 when incorrect (it says how far off), 2 when the answer does not
+parse (it names the part; that is no attempt) or the id or seed is bad.";
+
+#[derive(Subcommand, Debug)]
+enum ExerciseCmd {
+    /// Print one exercise at a seed: the question, its deep link, hints and the solution.
+    #[command(after_help = EXERCISE_HELP)]
+    Show {
+        /// The exercise id (rotlab exercises lists them).
+        #[arg(value_name = "ID")]
+        id: String,
+        /// The seed its parameters are drawn from.
+        #[arg(long, value_name = "N", value_parser = crate::exercise::parse_seed)]
+        seed: u64,
+        /// Print one JSON object.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Check an answer: exit 0 correct, 1 incorrect, 2 bad input.
+    #[command(after_help = EXERCISE_HELP)]
+    Check {
+        /// The exercise id.
+        #[arg(value_name = "ID")]
+        id: String,
+        /// The seed its parameters are drawn from.
+        #[arg(long, value_name = "N", value_parser = crate::exercise::parse_seed)]
+        seed: u64,
+        /// The answer as a student would type it (a spec, x,y,z, a number, a choice or a state).
+        #[arg(value_name = "ANSWER", allow_hyphen_values = true)]
+        answer: String,
+        /// Print one JSON object.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Write a Markdown problem sheet (a deep link per problem), then its answer key.
+    #[command(after_help = EXERCISE_HELP)]
+    Sheet {
+        /// The seed every problem's parameters are drawn from.
+        #[arg(long, value_name = "N", value_parser = crate::exercise::parse_seed)]
+        seed: u64,
+        /// Only these scenes, comma-separated (default: all).
+        #[arg(long, value_name = "A,B,…")]
+        scenes: Option<String>,
+        /// What the links start with, before `#` (your copy of the page).
+        #[arg(long, value_name = "URL", default_value = "index.html")]
+        base: String,
+    },
+}
+
 #[derive(Parser, Debug)]
 #[command(
     name = "rotlab",
     version,
-    about = "Representing rotations: convert, compose, interpolate and render",
+    about = "Representing rotations: convert, compose, interpolate, render, and exercises",
     after_help = MAIN_HELP
 )]
 struct Cli {
@@ -333,6 +402,16 @@ enum Cmd {
         #[arg(long, value_name = "WxH", default_value = "1280x720", value_parser = parse_size)]
         size: (u32, u32),
     },
+    /// List the exercises (id, scene, kind, answer, slide, title).
+    #[command(after_help = EXERCISE_HELP)]
+    Exercises {
+        /// Print a JSON array.
+        #[arg(long)]
+        json: bool,
+    },
+    /// One exercise: show it with its answer key, check an answer, or write a problem sheet.
+    #[command(subcommand)]
+    Exercise(ExerciseCmd),
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
@@ -397,6 +476,14 @@ pub fn run(args: Vec<std::ffi::OsString>, input: &mut dyn BufRead, out: &mut dyn
         }
         Cmd::Interpolate { method, samples, times, long_way, json, keys } => {
             cmd_interpolate(method.method(), samples, times.as_deref(), long_way, json, &keys, out, err)
+        }
+        Cmd::Exercises { json } => exercises::list(json, out),
+        Cmd::Exercise(ExerciseCmd::Show { id, seed, json }) => exercises::show(&id, seed, json, out),
+        Cmd::Exercise(ExerciseCmd::Check { id, seed, answer, json }) => {
+            exercises::check(&id, seed, &answer, json, out, err)
+        }
+        Cmd::Exercise(ExerciseCmd::Sheet { seed, scenes, base }) => {
+            exercises::sheet(seed, scenes.as_deref(), &base, out)
         }
         Cmd::Render { state, out: file, size } => {
             let r = crate::headless::render_state_to_png(&state, &file, size.0, size.1);
