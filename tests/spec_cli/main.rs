@@ -4,5 +4,6 @@
 mod cli;
 mod cli_batch;
 mod cli_interpolate;
+mod exercises;
 mod hash;
 mod rotation;
