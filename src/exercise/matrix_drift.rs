@@ -47,7 +47,7 @@ fn drift_keys(axis: glam::DVec3, rate: f64, dt: f64) -> Vec<(&'static str, Strin
 
 fn steps_to_drift(rng: &mut Rng, _seed: u64) -> Setup {
     let axis = rng.axis();
-    // ‖RᵀR − I‖_F = √2 ((1 + dt²|ω|²)ⁿ − 1): draw until it passes 1e-3 after 10 to 3000 steps.
+    // ‖RᵀR − I‖_F = √2 ((1 + dt²|ω|²)^n − 1): draw until it passes 1e-3 after 10 to 3000 steps.
     let (rate, dt, n) = loop {
         let rate = rng.pick(&RATES);
         let dt = rng.pick(&DTS);
@@ -74,13 +74,13 @@ fn steps_to_drift(rng: &mut Rng, _seed: u64) -> Setup {
         hints: [
             "Each step multiplies R by M = I + dt [ω]×, so RᵀR picks up MᵀM = I − dt² [ω]×² every step.".to_owned(),
             format!(
-                "‖RᵀR − I‖ = √2 ((1 + dt²|ω|²)ⁿ − 1) with dt|ω| in radians: here dt²|ω|² = {}. Solve for n.",
+                "‖RᵀR − I‖ = √2 ((1 + dt²|ω|²)^n − 1) with dt|ω| in radians: here dt²|ω|² = {}. Solve for n.",
                 text::num(x2)
             ),
         ],
         why: format!(
             "MᵀM = I − dt²[ω]×² stretches the plane perpendicular to ω by 1 + dt²|ω|² = 1 + {} per step, so \
-             ‖RᵀR − I‖ = √2 ((1 + dt²|ω|²)ⁿ − 1) passes 1e-3 at n = ln(1 + 1e-3/√2) / ln(1 + dt²|ω|²) ≈ {}; \
+             ‖RᵀR − I‖ = √2 ((1 + dt²|ω|²)^n − 1) passes 1e-3 at n = ln(1 + 1e-3/√2) / ln(1 + dt²|ω|²) ≈ {}; \
              the f32 run crosses it at step {n}. The drift is the method (forward Euler), not rounding: f64 drifts \
              the same way.",
             text::num(x2),

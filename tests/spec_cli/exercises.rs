@@ -164,3 +164,15 @@ fn cli_help_has_exercise_examples() {
     let h = stdout(&run(&["exercise", "check", "--help"]));
     assert!(h.contains("exits 0 when correct"), "{h}");
 }
+
+#[test]
+fn the_engine_depends_only_on_math_and_spec() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/exercise");
+    for f in std::fs::read_dir(&dir).unwrap() {
+        let path = f.unwrap().path();
+        let text = std::fs::read_to_string(&path).unwrap();
+        for layer in ["crate::render", "crate::ui", "crate::scenes", "crate::app", "crate::cli", "egui", "wgpu"] {
+            assert!(!text.contains(layer), "{}: uses {layer}", path.display());
+        }
+    }
+}
