@@ -170,7 +170,6 @@ fn large_type_on_a_1080p_projector_is_legible_and_the_top_bar_stays_one_row() {
         let (plain, _, _) = full_app(&state, 1920.0, 1080.0, &[]);
         let (large, ctx, layout) = full_app(&state, 1920.0, 1080.0, &[egui::Key::F2]);
         assert!(ctx.zoom_factor() > 2.0, "F2 did not turn large type on");
-        let caption = rotlab::scenes::REGISTRY.iter().find(|e| e.info.name == name).map(|e| e.info.caption);
         for (drawn, label) in [(&plain, "plain"), (&large, "F2")] {
             // The top bar: every text of its row (the "rotlab" name's row) on that one row.
             let (bar, _) = drawn.iter().find(|(d, _)| d.text == "rotlab").expect("the top bar");
