@@ -12,6 +12,8 @@ use crate::ui::{GpuViews, Theme};
 use eframe::egui_wgpu;
 use egui::{Align2, Color32, RichText, Ui};
 
+pub mod exercises;
+
 /// Where the app lives: the page, the desktop or a headless render.
 pub trait Host {
     /// The state to start from (URL-hash grammar, without `#`).
@@ -26,6 +28,18 @@ pub trait Host {
     /// change is a navigation (a scene, a preset or step) that Back should return from; otherwise
     /// (drags, slider runs) it replaces the current entry.
     fn publish(&mut self, _state: &str, _new_entry: bool) {}
+    /// The student's exercise progress saved by this host (JSON), if any.
+    fn load_progress(&mut self) -> Option<String> {
+        None
+    }
+    /// Saves the exercise progress (the web: the browser's localStorage).
+    fn save_progress(&mut self, _json: &str) {}
+    /// An answer a course page sent for the open exercise (`rotlab:answer`), if one arrived.
+    fn take_answer(&mut self) -> Option<String> {
+        None
+    }
+    /// Tells a course page about an attempt (`rotlab:exercise`, the JSON object).
+    fn report_exercise(&mut self, _json: &str) {}
     /// The first frame has been drawn with `backend` (`webgpu`, `webgl2`, `vulkan`, …).
     fn first_frame(&mut self, _backend: &str) {}
     /// Frame `n` (counting from 1) has been laid out; lets benchmarks count repaints.
@@ -133,6 +147,10 @@ pub struct RotlabApp {
     export: Export,
     /// Where the last frame put things.
     layout: Layout,
+    /// The exercise being worked on (`ex`, `seed` in the URL), if any.
+    exercise: Option<exercises::Session>,
+    /// The student's progress in this browser.
+    progress: exercises::Progress,
 }
 
 /// Where the last frame put the scene and the side panel (points): for layout tests.
@@ -265,7 +283,10 @@ impl RotlabApp {
             new_scene: false,
             export: Export { window_open: false, size: EXPORT_SIZES[0], offscreen: None, pending: None },
             layout: Layout::default(),
+            exercise: None,
+            progress: exercises::Progress::default(),
         };
+        app.progress = app.host.load_progress().map(|j| exercises::Progress::from_json(&j)).unwrap_or_default();
         app.apply_state(&initial, 0.0);
         app
     }
@@ -317,9 +338,98 @@ impl RotlabApp {
         }
         self.cameras[self.current] = cameras;
         self.scene().read_state(&state, &mut notes);
+        self.open_exercise(&state, now, &mut notes);
         for n in notes {
             log::warn!("rotlab: {n}");
             self.notes.push(Note { text: n, until: now + 10.0 });
+        }
+    }
+
+    /// `ex=ID&seed=N` in `state`: opens that exercise (the one open already keeps its attempts),
+    /// or says why not; without `ex` none is open.
+    fn open_exercise(&mut self, state: &HashState, now: f64, notes: &mut Vec<String>) {
+        match crate::exercise::from_hash(state) {
+            None => self.exercise = None,
+            Some(Err(e)) => {
+                notes.push(e);
+                self.exercise = None;
+            }
+            Some(Ok(p)) if p.scene != self.info().name => {
+                notes.push(format!("ex={}: an exercise of the {} scene, not this one", p.id, p.scene));
+                self.exercise = None;
+            }
+            Some(Ok(p)) => {
+                let same = self.exercise.as_ref().is_some_and(|s| s.problem.id == p.id && s.problem.seed == p.seed);
+                if !same {
+                    self.exercise = Some(exercises::Session::new(p, now));
+                }
+            }
+        }
+    }
+
+    /// Does what the exercise card asked.
+    fn exercise_action(&mut self, action: exercises::Action, now: f64) {
+        use exercises::Action;
+        let Some(s) = self.exercise.as_mut() else { return };
+        match action {
+            Action::Check(answer) => self.submit_answer(&answer, now),
+            Action::CheckView => {
+                let state = self.state_string();
+                self.submit_answer(&state, now);
+            }
+            Action::Hint => s.hints = (s.hints + 1).min(2),
+            Action::Reveal => {
+                s.revealed = true;
+                let reveal = s.problem.reveal.clone();
+                self.apply_state(&reveal, now);
+                self.new_entry = true;
+            }
+            Action::Another => {
+                let next = crate::exercise::next_seed(s.problem.seed);
+                if let Ok(p) = crate::exercise::problem(s.problem.id, next) {
+                    self.apply_state(&p.link, now);
+                    self.new_entry = true;
+                }
+            }
+            Action::Close => self.exercise = None,
+        }
+    }
+
+    /// The open exercise's card, or this scene's exercises to open one.
+    fn exercise_ui(&mut self, ui: &mut Ui, theme: &Theme, now: f64) {
+        let action = if let Some(s) = self.exercise.as_mut() {
+            let a = exercises::card(ui, s, theme);
+            ui.separator();
+            a
+        } else {
+            if let Some(id) = exercises::list(ui, self.info().name, &self.progress) {
+                self.start_exercise(id, now);
+            }
+            None
+        };
+        if let Some(a) = action {
+            self.exercise_action(a, now);
+        }
+    }
+
+    /// Checks an answer to the open exercise, saves the progress and tells a course page.
+    fn submit_answer(&mut self, answer: &str, now: f64) {
+        let Some(s) = self.exercise.as_mut() else {
+            let none = r#"{"type":"rotlab:exercise","error":"no exercise is open (open one with ex=ID&seed=N)"}"#;
+            self.host.report_exercise(none);
+            return;
+        };
+        let report = s.submit(answer, now, &mut self.progress);
+        self.host.save_progress(&self.progress.to_json());
+        self.host.report_exercise(&report);
+    }
+
+    /// Opens exercise `id` of this scene with a fresh seed (from the list in the panel).
+    fn start_exercise(&mut self, id: &str, now: f64) {
+        let seed = crate::exercise::next_seed((now * 1000.0) as u64 ^ self.frames);
+        if let Ok(p) = crate::exercise::problem(id, seed) {
+            self.apply_state(&p.link, now);
+            self.new_entry = true;
         }
     }
 
@@ -363,6 +473,10 @@ impl RotlabApp {
         if self.controls != Controls::Min {
             state.set("controls", self.controls.name());
         }
+        if let Some(s) = &self.exercise {
+            state.set("ex", s.problem.id);
+            state.set("seed", &s.problem.seed.to_string());
+        }
         state.to_hash_string()
     }
 
@@ -396,6 +510,10 @@ impl RotlabApp {
         if let Some(incoming) = self.host.take_incoming() {
             self.apply_state(&incoming, now);
         }
+        if let Some(answer) = self.host.take_answer() {
+            // A course page's own answer box: checked and reported as if typed here.
+            self.submit_answer(&answer, now);
+        }
         let theme = Theme::from_ctx(ui.ctx());
         self.layout = Layout::default();
         self.notes.retain(|n| n.until > now);
@@ -428,6 +546,7 @@ impl RotlabApp {
                     ui,
                     |ui| {
                         egui::ScrollArea::vertical().show(ui, |ui| {
+                            self.exercise_ui(ui, &theme, now);
                             self.scene().panel(ui, &theme);
                             ui.separator();
                             ui.label(caption);
@@ -445,6 +564,7 @@ impl RotlabApp {
                     .max_size(most)
                     .show(ui, |ui| {
                         egui::ScrollArea::vertical().show(ui, |ui| {
+                            self.exercise_ui(ui, &theme, now);
                             self.scene().panel(ui, &theme);
                         });
                     });
@@ -456,7 +576,7 @@ impl RotlabApp {
             self.export_window(ui, &theme, now);
         }
         if self.embed {
-            self.embed_controls(ui, &theme);
+            self.embed_controls(ui, &theme, now);
         }
         self.poll_export(ui, now);
 
@@ -547,6 +667,9 @@ impl RotlabApp {
             self.new_scene = false;
         }
         let state = self.state_string();
+        if let Some(s) = self.exercise.as_mut() {
+            s.measure(&state);
+        }
         self.host.publish(&state, std::mem::take(&mut self.new_entry));
         self.announce(ui.ctx(), now);
         self.host.frame_done(self.frames);
@@ -668,9 +791,10 @@ impl RotlabApp {
     fn leaving_scene(&mut self) {
         self.settle_frames = crate::ui::viewport::KEEP_FRAMES + 1;
         self.new_scene = true;
-        // The help and the embed snippet are about the scene being left.
+        // The help, the embed snippet and an exercise are about the scene being left.
         self.help_open = false;
         self.embed_snippet = None;
+        self.exercise = None;
     }
 
     /// Opens or closes the help, remembering where keyboard focus was.
@@ -727,6 +851,10 @@ impl RotlabApp {
         let mut text = format!("{}. ", self.info().title);
         let described = self.scene().describe();
         text.push_str(&described);
+        if let Some(s) = &self.exercise {
+            text.push(' ');
+            text.push_str(&s.describe());
+        }
         if text == self.announced.0 {
             return;
         }
@@ -831,7 +959,21 @@ impl RotlabApp {
 
     /// An embed's strip under the view: the scene's essentials (`controls=min`) or its whole
     /// panel, scrolling (`controls=full`).
-    fn embed_controls(&mut self, ui: &mut Ui, theme: &Theme) {
+    fn embed_controls(&mut self, ui: &mut Ui, theme: &Theme, now: f64) {
+        if self.exercise.is_some() {
+            // An exercise in an embed: its card above the scene's essentials (or panel).
+            let max = ui.available_height() * 0.6;
+            egui::Panel::bottom("embed exercise").resizable(false).show(ui, |ui| {
+                egui::ScrollArea::vertical().max_height(max).show(ui, |ui| {
+                    self.exercise_ui(ui, theme, now);
+                    if self.controls != Controls::None && self.scene().has_essentials() {
+                        ui.separator();
+                        self.scene().essentials(ui, theme);
+                    }
+                });
+            });
+            return;
+        }
         let show = match self.controls {
             Controls::None => false,
             Controls::Min => self.scene().has_essentials(),
@@ -864,6 +1006,7 @@ impl RotlabApp {
         }
         let info = self.info();
         let mut open = true;
+        let (mut chosen, mut reset) = (None, false);
         egui::Window::new(format!("Help: {}", info.title))
             .id(egui::Id::unique(HELP_WINDOW_ID))
             .open(&mut open)
@@ -884,6 +1027,8 @@ impl RotlabApp {
                         }
                     });
                     ui.add_space(6.0);
+                    chosen = exercise_index(ui, &self.progress, &mut reset);
+                    ui.add_space(6.0);
                     ui.label(RichText::new("Share and embed").strong());
                     ui.label(
                         "The address bar always links to exactly this view; Share copies it. Back and Forward \
@@ -895,6 +1040,18 @@ impl RotlabApp {
             });
         if !open {
             self.help_open = false;
+        }
+        if reset {
+            self.progress = exercises::Progress::default();
+            self.host.save_progress(&self.progress.to_json());
+        }
+        if let Some(e) = chosen {
+            let now = ui.input(|i| i.time);
+            if let Some(i) = self.scene_index(e.scene) {
+                self.switch_scene(i);
+            }
+            self.help_open = false;
+            self.start_exercise(e.id, now);
         }
     }
 
@@ -1039,6 +1196,34 @@ impl RotlabApp {
 /// F2's zoom: body text (12.5 points) and readouts (12-point monospace) come out at 30 and
 /// 29 pixels on a 1080p projector, legible from the back of a lecture hall.
 const LARGE_TYPE: f32 = 2.4;
+
+/// Every exercise with a ✓ where solved in this browser, grouped by scene; "Reset progress".
+/// Returns the exercise to open.
+fn exercise_index(
+    ui: &mut Ui,
+    progress: &exercises::Progress,
+    reset: &mut bool,
+) -> Option<&'static crate::exercise::Exercise> {
+    let mut chosen = None;
+    ui.label(RichText::new(format!("Exercises ({})", progress.summary())).strong());
+    for e in scenes::REGISTRY {
+        let mut of_scene = crate::exercise::for_scene(e.info.name).peekable();
+        if of_scene.peek().is_none() {
+            continue;
+        }
+        ui.label(RichText::new(e.info.title).small());
+        for x in of_scene {
+            let mark = if progress.is_solved(x.id) { "✓" } else { "○" };
+            if ui.selectable_label(false, format!("{mark} {} ({})", x.title, x.kind.name())).clicked() {
+                chosen = Some(x);
+            }
+        }
+    }
+    if ui.button("Reset progress").on_hover_text("Forget what was solved in this browser").clicked() {
+        *reset = true;
+    }
+    chosen
+}
 
 /// How the top bar fits its one row.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -1298,5 +1483,108 @@ mod tests {
             "no word at the end of the lecture"
         );
         assert_eq!(app.current, scenes::REGISTRY.len() - 1, "the walk wrapped around");
+    }
+}
+
+#[cfg(test)]
+mod exercise_tests {
+    use super::*;
+    use std::cell::RefCell;
+    use std::rc::Rc;
+
+    /// A host that hands the app queued answers and records what it reports and saves.
+    #[derive(Default, Clone)]
+    struct CourseHost {
+        start: String,
+        answers: Rc<RefCell<Vec<String>>>,
+        reports: Rc<RefCell<Vec<String>>>,
+        saved: Rc<RefCell<Option<String>>>,
+    }
+
+    impl Host for CourseHost {
+        fn initial_state(&mut self) -> String {
+            self.start.clone()
+        }
+        fn take_answer(&mut self) -> Option<String> {
+            self.answers.borrow_mut().pop()
+        }
+        fn report_exercise(&mut self, json: &str) {
+            self.reports.borrow_mut().push(json.to_owned());
+        }
+        fn load_progress(&mut self) -> Option<String> {
+            self.saved.borrow().clone()
+        }
+        fn save_progress(&mut self, json: &str) {
+            *self.saved.borrow_mut() = Some(json.to_owned());
+        }
+    }
+
+    fn frame(ctx: &egui::Context, app: &mut RotlabApp, t: f64) {
+        let mut out = ctx.run_ui(egui::RawInput { time: Some(t), ..Default::default() }, |ui| app.ui_root(ui));
+        out.textures_delta.clear();
+    }
+
+    #[test]
+    fn a_course_page_answers_an_exercise_and_hears_every_attempt() {
+        let p = crate::exercise::problem("quat-product", 11).expect("known");
+        let host = CourseHost { start: p.link.clone(), ..Default::default() };
+        let ctx = egui::Context::default();
+        let mut app = RotlabApp::with_host(&ctx, Box::new(host.clone()), None, Orbit::Fixed);
+        assert!(app.state_string().contains("ex=quat-product&seed=11"), "{}", app.state_string());
+        // Not parsing, wrong, right: one report each, only two attempts.
+        for a in [p.solution.clone(), p.near_miss(), "wxyz:1,".to_owned()] {
+            host.answers.borrow_mut().push(a);
+        }
+        for t in 0..3 {
+            frame(&ctx, &mut app, f64::from(t));
+        }
+        let reports: Vec<serde_json::Value> =
+            host.reports.borrow().iter().map(|r| serde_json::from_str(r).expect("JSON")).collect();
+        assert_eq!(reports.len(), 3);
+        assert!(reports[0]["error"].is_string() && reports[0]["attempts"] == 0, "{:?}", reports[0]);
+        assert_eq!((reports[1]["solved"].as_bool(), reports[1]["attempts"].as_u64()), (Some(false), Some(1)));
+        assert_eq!((reports[2]["solved"].as_bool(), reports[2]["attempts"].as_u64()), (Some(true), Some(2)));
+        assert_eq!(reports[2]["score"], 1.0);
+        // Progress was saved, and a new app (a reload) reads it back.
+        let again = RotlabApp::with_host(&ctx, Box::new(host.clone()), None, Orbit::Fixed);
+        assert!(again.progress.is_solved("quat-product"));
+    }
+
+    #[test]
+    fn bad_exercise_links_open_the_scene_with_a_note() {
+        for (state, says) in [
+            ("scene=gimbal&ex=nope&seed=1", "unknown exercise"),
+            ("scene=gimbal&ex=gimbal-lock&seed=-3", "seed"),
+            ("scene=slerp&ex=gimbal-lock&seed=1", "gimbal scene"),
+        ] {
+            let ctx = egui::Context::default();
+            let app = RotlabApp::with_host(&ctx, Box::new(StaticHost(state.to_owned())), None, Orbit::Fixed);
+            assert!(app.exercise.is_none(), "{state}");
+            assert!(
+                app.notes.iter().any(|n| n.text.contains(says)),
+                "{state}: {:?}",
+                app.notes.iter().map(|n| &n.text).collect::<Vec<_>>()
+            );
+            assert!(!app.state_string().contains("ex="), "{state}");
+        }
+    }
+
+    #[test]
+    fn a_make_exercise_is_measured_live_and_checked_from_the_view() {
+        let p = crate::exercise::problem("gimbal-lock", 5).expect("known");
+        let host = CourseHost { start: p.link.clone(), ..Default::default() };
+        let ctx = egui::Context::default();
+        let mut app = RotlabApp::with_host(&ctx, Box::new(host.clone()), None, Orbit::Fixed);
+        frame(&ctx, &mut app, 0.0);
+        let live = app.exercise.as_ref().and_then(|s| s.live.as_ref()).map(|(_, v)| v.correct);
+        assert_eq!(live, Some(false), "the start is not at lock");
+        // The solution applied as the scene's state (what a drag there would reach).
+        app.apply_state(&p.reveal, 1.0);
+        frame(&ctx, &mut app, 1.0);
+        let live = app.exercise.as_ref().and_then(|s| s.live.as_ref()).map(|(_, v)| v.correct);
+        assert_eq!(live, Some(true), "the revealed state is at lock: {}", app.state_string());
+        app.exercise_action(exercises::Action::CheckView, 2.0);
+        let last = host.reports.borrow().last().cloned().unwrap_or_default();
+        assert!(last.contains("\"solved\":true"), "{last}");
     }
 }

@@ -110,9 +110,14 @@ fn install_panic_hook() {
 }
 
 /// Incoming state changes (hash edits, parent messages), shared with the JS listeners.
+/// localStorage key of the student's exercise progress.
+const PROGRESS_KEY: &str = "rotlab-progress";
+
 #[derive(Default)]
 struct Inbox {
     pending: Option<String>,
+    /// An answer from the parent page (`rotlab:answer`) for the open exercise.
+    answer: Option<String>,
     ctx: Option<egui::Context>,
     force_publish: bool,
 }
@@ -167,18 +172,21 @@ impl WebHost {
             let on_message = Closure::<dyn FnMut(web_sys::Event)>::new(move |e: web_sys::Event| {
                 let Some(e) = e.dyn_ref::<web_sys::MessageEvent>() else { return };
                 let data = e.data();
-                // Only {"type": "rotlab:set", "state": "…"} is ours; anything else is ignored.
+                // Only {"type": "rotlab:set", "state": "…"} and {"type": "rotlab:answer",
+                // "answer": "…"} are ours; anything else is ignored.
                 let get = |k: &str| js_sys::Reflect::get(&data, &JsValue::from_str(k)).ok().and_then(|v| v.as_string());
-                if get("type").as_deref() == Some("rotlab:set")
-                    && let Some(state) = get("state")
-                {
-                    let mut ib = ib.borrow_mut();
-                    ib.pending = Some(state);
-                    // Answer every `rotlab:set`, even one that changes nothing.
-                    ib.force_publish = true;
-                    if let Some(ctx) = &ib.ctx {
-                        ctx.request_repaint();
+                let mut ib = ib.borrow_mut();
+                match (get("type").as_deref(), get("state"), get("answer")) {
+                    (Some("rotlab:set"), Some(state), _) => {
+                        ib.pending = Some(state);
+                        // Answer every `rotlab:set`, even one that changes nothing.
+                        ib.force_publish = true;
                     }
+                    (Some("rotlab:answer"), _, Some(answer)) => ib.answer = Some(answer),
+                    _ => return,
+                }
+                if let Some(ctx) = &ib.ctx {
+                    ctx.request_repaint();
                 }
             });
             let _ = w.add_event_listener_with_callback("message", on_message.as_ref().unchecked_ref());
@@ -252,6 +260,37 @@ impl Host for WebHost {
             let _ = js_sys::Reflect::set(&msg, &"type".into(), &"rotlab:state".into());
             let _ = js_sys::Reflect::set(&msg, &"state".into(), &state.into());
             let _ = parent.post_message(&msg, "*");
+        }
+    }
+
+    fn take_answer(&mut self) -> Option<String> {
+        self.inbox.borrow_mut().answer.take()
+    }
+
+    fn report_exercise(&mut self, json: &str) {
+        let Some(window) = web_sys::window() else { return };
+        if let Ok(msg) = js_sys::JSON::parse(json) {
+            // The page keeps the last report too (`data-rotlab-exercise`), for tests and for
+            // pages that show rotlab without an iframe.
+            if let Some(body) = body() {
+                let _ = body.dataset().set("rotlabExercise", json);
+            }
+            if self.in_iframe
+                && let Ok(Some(parent)) = window.parent()
+            {
+                let _ = parent.post_message(&msg, "*");
+            }
+        }
+    }
+
+    fn load_progress(&mut self) -> Option<String> {
+        web_sys::window()?.local_storage().ok()??.get_item(PROGRESS_KEY).ok()?
+    }
+
+    fn save_progress(&mut self, json: &str) {
+        // Private browsing or a full quota: progress stays for this visit only.
+        if let Some(Ok(Some(store))) = web_sys::window().map(|w| w.local_storage()) {
+            let _ = store.set_item(PROGRESS_KEY, json);
         }
     }
 

@@ -38,9 +38,9 @@ pub const SCENES: [&str; 11] = [
 pub const DEFAULT_SCENE: &str = "slerp";
 
 /// The common keys of the spec; [`HashState::unknown_keys`] reports the others.
-pub const KNOWN_KEYS: [&str; 15] = [
+pub const KNOWN_KEYS: [&str; 17] = [
     "scene", "rot", "from", "to", "keys", "t", "seq", "method", "proj", "cam", "zoom", "embed", "controls", "play",
-    "backend",
+    "backend", "ex", "seed",
 ];
 
 /// Longest hash accepted, in bytes; beyond it the rest is ignored (and reported).

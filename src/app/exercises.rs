@@ -1,0 +1,310 @@
+//! The exercises in the page: the open one (its answer box, checks, hints and reveal), the
+//! student's progress in this browser, and the report a course page hears for every attempt.
+//! The checking itself is `crate::exercise`'s, the same code the CLI's answer key uses.
+
+use crate::exercise::{self, AnswerError, AnswerKind, Problem, Target, Verdict};
+use crate::ui::Theme;
+use egui::{RichText, Ui};
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+
+/// One exercise being worked on.
+pub struct Session {
+    pub problem: Problem,
+    /// The answer box's text.
+    pub answer: String,
+    /// Answers that parsed (an answer that does not parse is no attempt).
+    pub attempts: u32,
+    pub solved: bool,
+    /// Hints shown: 0, 1 or 2.
+    pub hints: usize,
+    /// The solution was shown in the scene.
+    pub revealed: bool,
+    /// The last answer's verdict, or why it did not parse.
+    pub last: Option<Result<Verdict, AnswerError>>,
+    /// For an exercise answered in the view: the state last measured and how far it is.
+    pub live: Option<(String, Verdict)>,
+    /// App time when it was opened (seconds).
+    pub opened: f64,
+}
+
+/// A `rotlab:exercise` message: what a course page records of one attempt.
+#[derive(Serialize)]
+struct Report<'a> {
+    #[serde(rename = "type")]
+    kind: &'static str,
+    id: &'a str,
+    seed: u64,
+    solved: bool,
+    attempts: u32,
+    answer: &'a str,
+    score: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    error: Option<String>,
+}
+
+impl Session {
+    pub fn new(problem: Problem, now: f64) -> Self {
+        Self {
+            problem,
+            answer: String::new(),
+            attempts: 0,
+            solved: false,
+            hints: 0,
+            revealed: false,
+            last: None,
+            live: None,
+            opened: now,
+        }
+    }
+
+    /// Whether the answer is the scene's own state (the student works in the view).
+    pub fn answered_in_view(&self) -> bool {
+        self.problem.answer == AnswerKind::State
+    }
+
+    /// Checks `answer` (typed, the view's state, or sent by a course page): one that parses is
+    /// an attempt and is recorded in `progress`. Returns the `rotlab:exercise` message (JSON).
+    pub fn submit(&mut self, answer: &str, now: f64, progress: &mut Progress) -> String {
+        let result = self.problem.check(answer);
+        let error = match &result {
+            Ok(v) => {
+                self.attempts += 1;
+                self.solved |= v.correct;
+                progress.record(self.problem.id, v.correct, now - self.opened);
+                None
+            }
+            Err(e) => Some(e.to_string()),
+        };
+        let score = result.as_ref().map_or(0.0, |v| v.score);
+        let report = Report {
+            kind: "rotlab:exercise",
+            id: self.problem.id,
+            seed: self.problem.seed,
+            solved: self.solved,
+            attempts: self.attempts,
+            answer,
+            score,
+            error,
+        };
+        self.last = Some(result);
+        serde_json::to_string(&report).unwrap_or_default()
+    }
+
+    /// Measures the view's `state` (for an exercise answered in the view), when it changed: the
+    /// live "how far" readout. Not an attempt.
+    pub fn measure(&mut self, state: &str) {
+        if !self.answered_in_view() || self.live.as_ref().is_some_and(|(s, _)| s == state) {
+            return;
+        }
+        self.live = self.problem.check(state).ok().map(|v| (state.to_owned(), v));
+    }
+
+    /// The question and where the student stands, in words (for screen readers).
+    pub fn describe(&self) -> String {
+        let mut s = format!("Exercise: {} {}", self.problem.title, self.problem.question);
+        match &self.last {
+            Some(Ok(v)) => s.push_str(&format!(" Last answer: {}", v.message)),
+            Some(Err(e)) => s.push_str(&format!(" The answer did not parse: {e}.")),
+            None => {}
+        }
+        s
+    }
+}
+
+/// Per exercise id: solved, attempts and time spent, kept in this browser (localStorage).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Progress {
+    pub exercises: BTreeMap<String, Entry>,
+}
+
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Entry {
+    pub solved: bool,
+    pub attempts: u32,
+    /// Seconds from opening to the last attempt, summed over sessions.
+    pub seconds: f64,
+}
+
+impl Progress {
+    /// Progress saved as JSON; anything unreadable starts afresh (a note is not worth it).
+    pub fn from_json(json: &str) -> Self {
+        serde_json::from_str(json).unwrap_or_default()
+    }
+
+    pub fn to_json(&self) -> String {
+        serde_json::to_string(self).unwrap_or_default()
+    }
+
+    fn record(&mut self, id: &str, correct: bool, seconds: f64) {
+        let e = self.exercises.entry(id.to_owned()).or_default();
+        e.attempts += 1;
+        e.solved |= correct;
+        if seconds.is_finite() && seconds > 0.0 {
+            e.seconds = seconds;
+        }
+    }
+
+    pub fn is_solved(&self, id: &str) -> bool {
+        self.exercises.get(id).is_some_and(|e| e.solved)
+    }
+
+    /// "3 of 29 solved".
+    pub fn summary(&self) -> String {
+        let solved = exercise::all().iter().filter(|e| self.is_solved(e.id)).count();
+        format!("{solved} of {} solved", exercise::all().len())
+    }
+}
+
+/// What the student asked for on the card.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Action {
+    /// Check this answer (the box's text, or the view's state).
+    Check(String),
+    /// Check the view as it is now.
+    CheckView,
+    Hint,
+    Reveal,
+    Another,
+    Close,
+}
+
+/// The open exercise: question, answer box (or the options, or "Check my view"), the result
+/// with how far off, hints and the reveal.
+pub fn card(ui: &mut Ui, s: &mut Session, theme: &Theme) -> Option<Action> {
+    let mut action = None;
+    let p = &s.problem;
+    ui.horizontal(|ui| {
+        let done = if s.solved { "✓ " } else { "" };
+        ui.label(RichText::new(format!("{done}Exercise: {}", p.title)).strong());
+        if ui.small_button("Close").on_hover_text("Close the exercise (the scene stays)").clicked() {
+            action = Some(Action::Close);
+        }
+    });
+    ui.label(RichText::new(format!("{} · slide “{}” · seed {}", p.kind.name(), p.slide, p.seed)).small());
+    ui.label(&p.question);
+    match (p.answer, p.target()) {
+        (AnswerKind::State, _) => {
+            if let Some((_, v)) = &s.live {
+                let how = v.off_by.as_deref().map_or(String::new(), |o| format!(" ({o})"));
+                let text = if v.correct { "The view is there now.".to_owned() } else { format!("Not yet{how}.") };
+                ui.label(RichText::new(text).color(if v.correct { theme.text() } else { theme.ink(theme.faint()) }));
+            }
+            if ui.button("Check my view").on_hover_text("Counts as an attempt").clicked() {
+                action = Some(Action::CheckView);
+            }
+        }
+        (AnswerKind::Choice, Target::Choice { options, .. }) => {
+            ui.horizontal_wrapped(|ui| {
+                for o in options {
+                    if ui.button(*o).clicked() {
+                        action = Some(Action::Check((*o).to_owned()));
+                    }
+                }
+            });
+        }
+        (kind, _) => {
+            let hint = match kind {
+                AnswerKind::Rotation => "any form: wxyz:…, euler:xyz:…, axis-angle:…, matrix:…",
+                AnswerKind::Vector => "x,y,z",
+                _ => "a number",
+            };
+            ui.horizontal(|ui| {
+                let edit = ui.add(
+                    egui::TextEdit::singleline(&mut s.answer)
+                        .hint_text(hint)
+                        .desired_width((ui.available_width() - 70.0).max(80.0)),
+                );
+                let enter = edit.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+                if ui.button("Check").clicked() || enter {
+                    action = Some(Action::Check(s.answer.clone()));
+                }
+            });
+        }
+    }
+    match &s.last {
+        Some(Ok(v)) => {
+            let how = v.off_by.as_deref().map_or(String::new(), |o| format!(" ({o})"));
+            let mark = if v.correct { "✓ Correct." } else { "✗ Not yet." };
+            ui.label(RichText::new(format!("{mark} {}{how}", v.message)).strong());
+        }
+        Some(Err(e)) => {
+            ui.label(
+                RichText::new(format!("Could not read the answer: {e}. (Not counted.)"))
+                    .color(theme.ink(theme.warning())),
+            );
+        }
+        None => {}
+    }
+    if s.attempts > 0 {
+        ui.label(RichText::new(format!("{} attempt{}", s.attempts, if s.attempts == 1 { "" } else { "s" })).small());
+    }
+    for level in 1..=s.hints {
+        ui.label(format!("Hint {level}: {}", p.hint(level)));
+    }
+    if s.revealed {
+        ui.label(RichText::new(format!("Solution: {}", p.solution)).monospace());
+        ui.label(&p.why);
+    }
+    ui.horizontal_wrapped(|ui| {
+        if s.hints < 2 && ui.button(if s.hints == 0 { "Hint" } else { "Another hint" }).clicked() {
+            action = Some(Action::Hint);
+        }
+        if !s.revealed && ui.button("Show the solution").on_hover_text("Sets the scene to it, and says why").clicked() {
+            action = Some(Action::Reveal);
+        }
+        if ui.button("Another one").on_hover_text("The same exercise with new numbers").clicked() {
+            action = Some(Action::Another);
+        }
+    });
+    action
+}
+
+/// The scene's exercises, ✓ where solved in this browser; returns the one to open.
+pub fn list(ui: &mut Ui, scene: &str, progress: &Progress) -> Option<&'static str> {
+    let mut open = None;
+    let exercises: Vec<_> = exercise::for_scene(scene).collect();
+    if exercises.is_empty() {
+        return None;
+    }
+    egui::CollapsingHeader::new(format!("Exercises ({})", exercises.len())).default_open(false).show(ui, |ui| {
+        for e in exercises {
+            let mark = if progress.is_solved(e.id) { "✓" } else { "○" };
+            let text = format!("{mark} {} ({})", e.title, e.kind.name());
+            if ui.selectable_label(false, text).on_hover_text(e.slide).clicked() {
+                open = Some(e.id);
+            }
+        }
+    });
+    open
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_answer_that_parses_is_an_attempt_and_one_that_does_not_is_not() {
+        let p = exercise::problem("quat-product", 7).expect("a known exercise");
+        let mut s = Session::new(p.clone(), 0.0);
+        let mut progress = Progress::default();
+        let bad = s.submit("wxyz:1,2", 1.0, &mut progress);
+        assert_eq!(s.attempts, 0);
+        assert!(bad.contains("\"error\""), "{bad}");
+        let wrong = s.submit(&p.near_miss(), 2.0, &mut progress);
+        assert_eq!((s.attempts, s.solved), (1, false), "{wrong}");
+        let right = s.submit(&p.solution, 3.0, &mut progress);
+        assert_eq!((s.attempts, s.solved), (2, true));
+        let v: serde_json::Value = serde_json::from_str(&right).expect("JSON");
+        assert_eq!(v["type"], "rotlab:exercise");
+        assert_eq!(v["id"], "quat-product");
+        assert_eq!(v["seed"], 7);
+        assert_eq!(v["solved"], true);
+        assert_eq!(v["attempts"], 2);
+        assert_eq!(v["score"], 1.0);
+        assert!(progress.is_solved("quat-product"));
+        // Progress survives its JSON, and unreadable JSON starts afresh.
+        assert_eq!(Progress::from_json(&progress.to_json()), progress);
+        assert_eq!(Progress::from_json("{not json"), Progress::default());
+    }
+}
