@@ -294,7 +294,7 @@ impl RotlabApp {
     /// Applies a URL-hash state: unknown keys warn on the console, bad values show a note
     /// and fall back to their defaults.
     pub fn apply_state(&mut self, text: &str, now: f64) {
-        let state = HashState::parse(text);
+        let state = with_exercise_setup(HashState::parse(text));
         let mut notes: Vec<String> = state.issues.clone();
         // One rule for the scene (the spec's default, `slerp`, for a missing or unknown name).
         let (name, issue) = state.scene();
@@ -962,9 +962,10 @@ impl RotlabApp {
     fn embed_controls(&mut self, ui: &mut Ui, theme: &Theme, now: f64) {
         if self.exercise.is_some() {
             // An exercise in an embed: its card above the scene's essentials (or panel).
-            let max = ui.available_height() * 0.6;
-            egui::Panel::bottom("embed exercise").resizable(false).show(ui, |ui| {
-                egui::ScrollArea::vertical().max_height(max).show(ui, |ui| {
+            // A fixed share of the embed: the card's height is known before its first frame.
+            let height = (ui.available_height() * 0.45).max(120.0);
+            egui::Panel::bottom("embed exercise").resizable(false).exact_size(height).show(ui, |ui| {
+                egui::ScrollArea::vertical().auto_shrink(false).show(ui, |ui| {
                     self.exercise_ui(ui, theme, now);
                     if self.controls != Controls::None && self.scene().has_essentials() {
                         ui.separator();
@@ -1196,6 +1197,21 @@ impl RotlabApp {
 /// F2's zoom: body text (12.5 points) and readouts (12-point monospace) come out at 30 and
 /// 29 pixels on a 1080p projector, legible from the back of a lecture hall.
 const LARGE_TYPE: f32 = 2.4;
+
+/// `state` with the keys its exercise (`ex=ID&seed=N`) sets the scene up with, where it does
+/// not give them itself: a hand-written `#scene=gimbal&ex=gimbal-lock&seed=5` opens the scene
+/// as the exercise's own link does, while a state the student has since moved keeps its values.
+fn with_exercise_setup(mut state: HashState) -> HashState {
+    if let Some(Ok(p)) = crate::exercise::from_hash(&state) {
+        let setup = HashState::parse(&p.link);
+        for (k, v) in setup.iter() {
+            if state.get(k).is_none() {
+                state.set(k, v);
+            }
+        }
+    }
+    state
+}
 
 /// Every exercise with a ✓ where solved in this browser, grouped by scene; "Reset progress".
 /// Returns the exercise to open.
