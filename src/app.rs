@@ -395,6 +395,24 @@ impl RotlabApp {
         }
     }
 
+    /// Whether an open question (see [`exercises::Session::is_open_question`]) hides the
+    /// scene's readouts.
+    fn question_open(&self) -> bool {
+        self.exercise.as_ref().is_some_and(exercises::Session::is_open_question)
+    }
+
+    /// The scene's side panel, or while a question is open a line saying where it went.
+    fn scene_panel(&mut self, ui: &mut Ui, theme: &Theme) {
+        if self.question_open() {
+            ui.label(
+                RichText::new("The scene's controls and readouts come back once you answer or show the solution.")
+                    .small(),
+            );
+        } else {
+            self.scene().panel(ui, theme);
+        }
+    }
+
     /// The open exercise's card, or this scene's exercises to open one.
     fn exercise_ui(&mut self, ui: &mut Ui, theme: &Theme, now: f64) {
         let action = if let Some(s) = self.exercise.as_mut() {
@@ -514,6 +532,8 @@ impl RotlabApp {
             // A course page's own answer box: checked and reported as if typed here.
             self.submit_answer(&answer, now);
         }
+        let hidden = self.question_open();
+        self.scene().hide_answers(hidden);
         let theme = Theme::from_ctx(ui.ctx());
         self.layout = Layout::default();
         self.notes.retain(|n| n.until > now);
@@ -547,7 +567,7 @@ impl RotlabApp {
                     |ui| {
                         egui::ScrollArea::vertical().show(ui, |ui| {
                             self.exercise_ui(ui, &theme, now);
-                            self.scene().panel(ui, &theme);
+                            self.scene_panel(ui, &theme);
                             ui.separator();
                             ui.label(caption);
                         });
@@ -565,7 +585,7 @@ impl RotlabApp {
                     .show(ui, |ui| {
                         egui::ScrollArea::vertical().show(ui, |ui| {
                             self.exercise_ui(ui, &theme, now);
-                            self.scene().panel(ui, &theme);
+                            self.scene_panel(ui, &theme);
                         });
                     });
                 self.layout.side_panel = Some(side.response.rect);
@@ -967,7 +987,7 @@ impl RotlabApp {
             egui::Panel::bottom("embed exercise").resizable(false).exact_size(height).show(ui, |ui| {
                 egui::ScrollArea::vertical().auto_shrink(false).show(ui, |ui| {
                     self.exercise_ui(ui, theme, now);
-                    if self.controls != Controls::None && self.scene().has_essentials() {
+                    if self.controls != Controls::None && self.scene().has_essentials() && !self.question_open() {
                         ui.separator();
                         self.scene().essentials(ui, theme);
                     }

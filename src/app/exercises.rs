@@ -58,6 +58,12 @@ impl Session {
         }
     }
 
+    /// A question still open: predicted or computed, not yet answered right nor shown. The
+    /// scene's readouts would give it away until then.
+    pub fn is_open_question(&self) -> bool {
+        self.problem.kind != exercise::Kind::Make && !self.solved && !self.revealed
+    }
+
     /// Whether the answer is the scene's own state (the student works in the view).
     pub fn answered_in_view(&self) -> bool {
         self.problem.answer == AnswerKind::State

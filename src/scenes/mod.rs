@@ -145,6 +145,11 @@ pub trait Scene {
     /// [`Scene::current_step`] is `Some(i)` (a test holds every scene to it).
     fn show_step(&mut self, _i: usize) {}
 
+    /// While a question about this scene is open (a predict or compute exercise, before it is
+    /// answered), the scene leaves out of its view the readouts that would give the answer
+    /// away. The app hides the side panel's readouts itself.
+    fn hide_answers(&mut self, _hidden: bool) {}
+
     /// The key values in words and numbers, for screen readers (mirrored into a DOM live region
     /// on the web, where the canvas alone is invisible to them). One or two short sentences.
     fn describe(&self) -> String {

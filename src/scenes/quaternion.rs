@@ -312,6 +312,8 @@ fn swatch_line(text: impl Into<String>, c: Color) -> Line {
 pub struct Quaternion {
     q1: DQuat,
     q2: DQuat,
+    /// A question about q1 and q2 is open: the card shows the keys, not their product.
+    answers_hidden: bool,
     /// Norm of q1 as typed (a non-unit quaternion is normalized).
     typed_norm1: f64,
     preset: Option<Preset>,
@@ -333,6 +335,7 @@ impl Default for Quaternion {
             text1: format_signed(q1),
             text2: format_signed(q2),
             text_error: None,
+            answers_hidden: false,
         }
     }
 }
@@ -775,7 +778,10 @@ impl Scene for Quaternion {
     fn view(&mut self, ui: &mut Ui, rect: Rect, cx: &mut SceneCx<'_>) {
         let theme = cx.theme;
         let compact = rect.width() < 760.0;
-        let lines = self.card_lines(compact, &theme);
+        let mut lines = self.card_lines(compact, &theme);
+        if self.answers_hidden {
+            lines.truncate(2);
+        }
         let max_size = if compact { 13.0 } else { 15.0 };
         let want = lines.len() as f32 * max_size * 1.22 + 16.0;
         let card_h = want.min(rect.height() * if compact { 0.42 } else { 0.46 });
@@ -815,6 +821,10 @@ impl Scene for Quaternion {
         if let Some(p) = Preset::ALL.get(i) {
             self.apply_preset(*p);
         }
+    }
+
+    fn hide_answers(&mut self, hidden: bool) {
+        self.answers_hidden = hidden;
     }
 
     fn describe(&self) -> String {
