@@ -13,6 +13,7 @@ use eframe::egui_wgpu;
 use egui::{Align2, Color32, RichText, Ui};
 
 pub mod exercises;
+pub mod guide;
 
 /// Where the app lives: the page, the desktop or a headless render.
 pub trait Host {
@@ -151,6 +152,8 @@ pub struct RotlabApp {
     exercise: Option<exercises::Session>,
     /// The student's progress in this browser.
     progress: exercises::Progress,
+    /// "Start here" and the glossary.
+    guide: guide::Guide,
 }
 
 /// Where the last frame put the scene and the side panel (points): for layout tests.
@@ -285,6 +288,7 @@ impl RotlabApp {
             layout: Layout::default(),
             exercise: None,
             progress: exercises::Progress::default(),
+            guide: guide::Guide::default(),
         };
         app.progress = app.host.load_progress().map(|j| exercises::Progress::from_json(&j)).unwrap_or_default();
         app.apply_state(&initial, 0.0);
@@ -410,6 +414,35 @@ impl RotlabApp {
             );
         } else {
             self.scene().panel(ui, theme);
+        }
+    }
+
+    /// "Start here" and the glossary, when open; the scene is marked visited for the route.
+    fn guide_windows(&mut self, ui: &Ui, now: f64) {
+        let name = self.info().name;
+        if !self.progress.visited.contains(name) && self.backend.is_some() {
+            self.progress.visited.insert(name.to_owned());
+            self.host.save_progress(&self.progress.to_json());
+        }
+        if self.guide.route_open {
+            match guide::route_window(ui.ctx(), &mut self.guide, &self.progress, self.current) {
+                Some(guide::RouteAction::Scene(i)) => {
+                    self.switch_scene(i);
+                    if !self.scene().steps().is_empty() {
+                        self.scene().show_step(0);
+                    }
+                }
+                Some(guide::RouteAction::Exercise(id)) => {
+                    if let Some(i) = crate::exercise::find(id).and_then(|e| self.scene_index(e.scene)) {
+                        self.switch_scene(i);
+                    }
+                    self.start_exercise(id, now);
+                }
+                None => {}
+            }
+        }
+        if self.guide.glossary_open {
+            guide::glossary_window(ui.ctx(), &mut self.guide);
         }
     }
 
@@ -548,18 +581,19 @@ impl RotlabApp {
             self.top_bar(ui, narrow);
             let caption = self.scene().caption();
             let counter = self.presenter.then(|| self.step_counter()).flatten();
-            let caption_panel = |ui: &mut Ui| {
+            let caption_panel = |ui: &mut Ui, guide: &mut guide::Guide| {
                 egui::Panel::bottom("caption").show(ui, |ui| {
                     ui.add_space(4.0);
                     if let Some(c) = &counter {
                         ui.label(RichText::new(c).strong());
                     }
                     ui.label(caption);
+                    guide::terms_row(ui, caption, guide);
                     ui.add_space(4.0);
                 });
             };
             if self.panel_hidden {
-                caption_panel(ui);
+                caption_panel(ui, &mut self.guide);
             } else if narrow {
                 // Phones: the view on top, controls and then the caption below, scrolling.
                 egui::Panel::bottom("scene panel").resizable(true).default_size(ui.available_height() * 0.45).show(
@@ -570,6 +604,7 @@ impl RotlabApp {
                             self.scene_panel(ui, &theme);
                             ui.separator();
                             ui.label(caption);
+                            guide::terms_row(ui, caption, &mut self.guide);
                         });
                     },
                 );
@@ -589,10 +624,11 @@ impl RotlabApp {
                         });
                     });
                 self.layout.side_panel = Some(side.response.rect);
-                caption_panel(ui);
+                caption_panel(ui, &mut self.guide);
             }
             self.snippet_window(ui);
             self.help_window(ui);
+            self.guide_windows(ui, now);
             self.export_window(ui, &theme, now);
         }
         if self.embed {
@@ -838,6 +874,8 @@ impl RotlabApp {
         self.help_open = false;
         self.embed_snippet = None;
         self.export.window_open = false;
+        self.guide.route_open = false;
+        self.guide.glossary_open = false;
     }
 
     /// The address of this state without embed mode (relative when the host has no URL).
@@ -1048,6 +1086,15 @@ impl RotlabApp {
                         }
                     });
                     ui.add_space(6.0);
+                    ui.horizontal(|ui| {
+                        if ui.button("Start here").on_hover_text("The lecture as a route").clicked() {
+                            self.guide.route_open = true;
+                        }
+                        if ui.button("Glossary").on_hover_text("Every term the scenes use").clicked() {
+                            self.guide.glossary_open = true;
+                        }
+                    });
+                    ui.add_space(6.0);
                     chosen = exercise_index(ui, &self.progress, &mut reset);
                     ui.add_space(6.0);
                     ui.label(RichText::new("Share and embed").strong());
@@ -1148,7 +1195,7 @@ impl RotlabApp {
 
     /// The width the actions take in a row (their buttons, as [`Self::actions`] lays them out).
     fn actions_width(&self, ui: &Ui) -> f32 {
-        let mut labels = vec![" ? ", "Presenter"];
+        let mut labels = vec!["Start here", " ? ", "Presenter"];
         if self.presenter {
             labels.extend(["Hide panel", "Full screen"]);
         }
@@ -1164,6 +1211,13 @@ impl RotlabApp {
     /// Help, presenter mode, sharing, embedding, export and the theme: the top bar's actions
     /// (in a row on wide screens, in the menu on phones).
     fn actions(&mut self, ui: &mut Ui) {
+        if ui
+            .selectable_label(self.guide.route_open, "Start here")
+            .on_hover_text("The lecture as a route: every scene, its tasks and exercises")
+            .clicked()
+        {
+            self.guide.route_open = !self.guide.route_open;
+        }
         if ui
             .selectable_label(self.help_open, " ? ")
             .on_hover_text("Help: this scene, its keys, sharing (? or F1; Esc closes)")

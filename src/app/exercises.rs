@@ -122,6 +122,9 @@ impl Session {
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Progress {
     pub exercises: BTreeMap<String, Entry>,
+    /// Scenes opened at least once (the route's ✓).
+    #[serde(default)]
+    pub visited: std::collections::BTreeSet<String>,
 }
 
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]

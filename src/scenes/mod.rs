@@ -23,6 +23,8 @@ pub use crate::ui::viewport::Framing;
 use crate::ui::viewport::ViewCameras;
 use crate::ui::{Theme, View};
 
+pub mod glossary;
+pub mod route;
 pub mod state;
 #[cfg(test)]
 pub mod testing;
