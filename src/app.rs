@@ -599,7 +599,8 @@ impl RotlabApp {
                 egui::Panel::bottom("scene panel").resizable(true).default_size(ui.available_height() * 0.45).show(
                     ui,
                     |ui| {
-                        egui::ScrollArea::vertical().show(ui, |ui| {
+                        // Each scene has its own scroll position: a scene opens at its top.
+                        egui::ScrollArea::vertical().id_salt(("scene panel", self.current)).show(ui, |ui| {
                             self.exercise_ui(ui, &theme, now);
                             self.scene_panel(ui, &theme);
                             ui.separator();
@@ -618,7 +619,7 @@ impl RotlabApp {
                     .min_size(240.0)
                     .max_size(most)
                     .show(ui, |ui| {
-                        egui::ScrollArea::vertical().show(ui, |ui| {
+                        egui::ScrollArea::vertical().id_salt(("scene panel", self.current)).show(ui, |ui| {
                             self.exercise_ui(ui, &theme, now);
                             self.scene_panel(ui, &theme);
                         });

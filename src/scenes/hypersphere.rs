@@ -572,7 +572,7 @@ impl Hypersphere {
             // Shift + drag anywhere turns the picture in 4-D.
             if let Some(at) = crate::ui::s3::pressed_in(ui, rects[0]) {
                 let cam = cx.next_camera(s3_framing);
-                self.grab = if ui.input(|i| i.modifiers.shift) {
+                self.grab = if crate::ui::s3::turns_in_4d(ui) {
                     Some(Grab::Turn)
                 } else if draggable {
                     match pic.pick(&cam, rects[0], at, &[self.rot, -self.rot], GRAB_RADIUS) {
@@ -870,6 +870,9 @@ impl Scene for Hypersphere {
         });
         ui.checkbox(&mut self.shells, "Shells of equal rotation angle");
         slider(ui, &mut self.fibres, 0..=MAX_FIBRES, false, |s| s.text("Hopf fibres (steps 3, 5)"));
+        if self.step > 1 {
+            crate::ui::s3::turn_in_4d_toggle(ui);
+        }
         ui.separator();
         let fields = [
             KeyField { name: "rot", color: None, text: &mut self.rot_text },

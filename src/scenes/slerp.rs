@@ -466,6 +466,7 @@ impl Scene for Slerp {
             RichText::new("In the S³ view: drag q0, q1 or the q(t) marker; Shift+drag turns the picture in 4-D.")
                 .small(),
         );
+        crate::ui::s3::turn_in_4d_toggle(ui);
         let dot = self.from.dot(self.to);
         let short = math::quat_angle_between(self.from, self.to).to_degrees();
         ui.label(format!(
@@ -556,7 +557,7 @@ impl Scene for Slerp {
             self.s3_grab = None;
         } else if let Some(at) = pressed_in(ui, rects[0]) {
             let points = [self.current(), self.from, self.to_drawn()];
-            self.s3_grab = if ui.input(|i| i.modifiers.shift) {
+            self.s3_grab = if crate::ui::s3::turns_in_4d(ui) {
                 Some(S3Grab::Turn)
             } else {
                 match pic.pick(&s3_camera, rects[0], at, &points, GRAB_RADIUS) {

@@ -310,6 +310,25 @@ pub fn draw_reference(d: &mut DrawData, labels: &mut Vec<(DVec3, String, Color)>
     labels.push((DVec3::ZERO, "1 (identity)".into(), fg));
 }
 
+/// Whether a drag in an S³ view turns the picture in 4-D: Shift is held, or the "Drag turns
+/// S³ in 4-D" toggle is on (a touch screen has no Shift). One setting for every S³ view.
+pub fn turns_in_4d(ui: &egui::Ui) -> bool {
+    ui.input(|i| i.modifiers.shift) || ui.ctx().data(|d| d.get_temp::<bool>(turn_4d_id())).unwrap_or(false)
+}
+
+/// The toggle behind [`turns_in_4d`], for a scene's panel.
+pub fn turn_in_4d_toggle(ui: &mut egui::Ui) {
+    let mut on = ui.ctx().data(|d| d.get_temp::<bool>(turn_4d_id())).unwrap_or(false);
+    let hint = "On: a drag in the S³ view turns the whole picture in 4-D (as Shift + drag does). Off: a drag moves the points.";
+    if ui.toggle_value(&mut on, "Drag turns S³ in 4-D").on_hover_text(hint).changed() {
+        ui.ctx().data_mut(|d| d.insert_temp(turn_4d_id(), on));
+    }
+}
+
+fn turn_4d_id() -> egui::Id {
+    egui::Id::unique("rotlab turn S3 in 4-D")
+}
+
 /// Where the primary button went down this frame inside `rect`, if it did.
 pub fn pressed_in(ui: &egui::Ui, rect: egui::Rect) -> Option<egui::Pos2> {
     ui.input(|i| if i.pointer.primary_pressed() { i.pointer.press_origin() } else { None })
