@@ -288,6 +288,9 @@ impl Host for WebHost {
     }
 
     fn save_progress(&mut self, json: &str) {
+        if let Some(body) = body() {
+            let _ = body.dataset().set("rotlabProgress", json);
+        }
         // Private browsing or a full quota: progress stays for this visit only.
         if let Some(Ok(Some(store))) = web_sys::window().map(|w| w.local_storage()) {
             let _ = store.set_item(PROGRESS_KEY, json);

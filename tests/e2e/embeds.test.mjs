@@ -16,6 +16,7 @@ import fs from 'node:fs';
 import http from 'node:http';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { execFileSync } from 'node:child_process';
 import { chromium } from 'playwright-core';
 import { PNG } from 'pngjs';
 
@@ -24,6 +25,8 @@ const ROOT = path.resolve(HERE, '..', '..');
 const DIST = path.resolve(process.env.ROTLAB_DIST || path.join(ROOT, 'dist'));
 const ARTIFACTS = path.resolve(process.env.ROTLAB_ARTIFACTS || path.join(ROOT, 'tests', 'artifacts'));
 const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+// The CLI (built by the test suite's cargo test) gives the answer key the page's checker shares.
+const ROTLAB_BIN = process.env.ROTLAB_BIN || path.join(ROOT, 'target', 'debug', 'rotlab');
 const READY_TIMEOUT_MS = Number(process.env.ROTLAB_E2E_READY_TIMEOUT_MS || 120_000);
 const CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'";
 const SUBPATH = '/course/week-3/rotlab/';
@@ -300,7 +303,7 @@ async function canvasBox(page) {
 // --- suite --------------------------------------------------------------------------------------
 
 let server;
-const distMissing = ['index.html', 'rotlab.js', 'rotlab_bg.wasm', 'web/loader.js', 'web/embed-example.html', 'web/many-embeds.html'].filter(
+const distMissing = ['index.html', 'rotlab.js', 'rotlab_bg.wasm', 'web/loader.js', 'web/embed-example.html', 'web/many-embeds.html', 'web/exercise-example.html'].filter(
   (f) => !fs.existsSync(path.join(DIST, f)),
 );
 
@@ -578,6 +581,61 @@ describe('webgpu', () => {
       assert.ok(all.every((m) => m && m.type === 'rotlab:state' && typeof m.state === 'string'), JSON.stringify(all));
       timings['message-api'] = { totalMs: Date.now() - t0, messagesSeen: all.length };
       log(`message API: ${all.length} rotlab:state messages seen by the parent; ${Date.now() - t0} ms`);
+      assert.deepEqual(watcher.problems, [], `console errors:\n${watcher.problems.join('\n')}`);
+    } finally {
+      await done();
+    }
+  });
+
+  test('exercises: a course page hears every attempt, answers for the student, and progress survives a reload', async () => {
+    const { context, page, watcher, done } = await openPage(browser, 'exercises', null, { viewport: { width: 900, height: 1400 } });
+    try {
+      await page.goto(`${server.url}web/exercise-example.html`, { waitUntil: 'load' });
+      const frames = [];
+      for (const h of await page.$$('.problem iframe')) frames.push(await h.contentFrame());
+      for (const [i, f] of frames.entries()) {
+        const d = await waitReady(f, `exercise iframe ${i + 1}`);
+        assert.ok(parseState(d.rotlabState).get('ex'), `iframe ${i + 1} opened no exercise: ${d.rotlabState}`);
+      }
+      const quat = frames[1];
+      const results = async () => JSON.parse((await page.evaluate(() => document.body.dataset.results)) || '{}');
+      const submit = async (answer) => {
+        const form = page.locator('.problem[data-ex="quat-product"] form');
+        await form.locator('input').fill(answer);
+        await form.locator('button').click();
+      };
+      // An answer that does not parse: said, not counted.
+      await submit('wxyz:1,2');
+      await pollUntil(async () => {
+        const text = await page.locator('#last-report').textContent();
+        return { ok: /not read/.test(text), text };
+      }, 10_000, 'the page hears an unreadable answer');
+      assert.equal((await results())['quat-product'], undefined, 'an unreadable answer was counted');
+      // A wrong answer, then the right one (the answer key from the CLI, the same checker).
+      await submit('wxyz:1,0,0,0');
+      const wrong = await pollUntil(async () => {
+        const r = (await results())['quat-product'];
+        return { ok: r && r.attempts === 1, r };
+      }, 10_000, 'a wrong attempt recorded');
+      assert.equal(wrong.r.solved, false);
+      const key = JSON.parse(execFileSync(ROTLAB_BIN, ['exercise', 'show', 'quat-product', '--seed', '3', '--json']).toString());
+      await submit(key.solution);
+      const right = await pollUntil(async () => {
+        const r = (await results())['quat-product'];
+        return { ok: r && r.solved === true, r };
+      }, 10_000, 'the right answer recorded as solved');
+      assert.equal(right.r.attempts, 2);
+      assert.equal(right.r.score, 1);
+      const progress = JSON.parse((await dataset(quat)).rotlabProgress || '{}');
+      assert.equal(progress.exercises?.['quat-product']?.solved, true, JSON.stringify(progress));
+      await page.screenshot({ path: path.join(ARTIFACTS, 'embeds-exercises.png'), fullPage: true });
+      // Reload: the course page's table and the embed's own progress are still there.
+      await page.reload({ waitUntil: 'load' });
+      const again = await (await page.$('.problem[data-ex="quat-product"] iframe')).contentFrame();
+      await waitReady(again, 'exercise iframe after reload');
+      assert.equal((await results())['quat-product']?.solved, true, 'the course page lost its record');
+      const stored = await again.evaluate(() => localStorage.getItem('rotlab-progress'));
+      assert.ok(JSON.parse(stored || '{}').exercises?.['quat-product']?.solved, `progress not kept: ${stored}`);
       assert.deepEqual(watcher.problems, [], `console errors:\n${watcher.problems.join('\n')}`);
     } finally {
       await done();
