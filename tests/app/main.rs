@@ -1,6 +1,7 @@
 //! The app (`rotlab::app`): the URL-hash state of every scene, and hostile input at every text
 //! entry point (parser, hash getters, CLI, the app's state). `cargo test --test app`.
 
+mod architecture;
 mod bad_input;
 mod layout;
 mod state;
