@@ -109,14 +109,7 @@ fn signed_quat(r: &ParsedRotation) -> Option<DQuat> {
 
 /// `wxyz:` of `q` with its sign kept.
 pub fn signed_spec(q: DQuat) -> String {
-    let c = |x: f64| if x.abs() < 1e-12 { 0.0 } else { x };
-    format!(
-        "wxyz:{},{},{},{}",
-        format_number(c(q.w)),
-        format_number(c(q.x)),
-        format_number(c(q.y)),
-        format_number(c(q.z))
-    )
+    crate::spec::rotation::format_signed_quat_spec(q)
 }
 
 /// The angle on S³ turned into a rotation distance that keeps the sign: `2 acos(p·q)` in

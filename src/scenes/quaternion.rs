@@ -14,7 +14,7 @@ use crate::math::{self, HalfAngle, ProductTerms, half_angle_from_quat as half_an
 use crate::render::Color;
 use crate::render::draw::Stroke;
 use crate::spec::hash::HashState;
-use crate::spec::rotation::{ParsedRotation, SpecForm, format_number, parse_rotation};
+use crate::spec::rotation::{ParsedRotation, SpecForm, format_signed_quat_spec, parse_rotation};
 use crate::ui::theme::to_egui;
 use crate::ui::viewport::split_rect;
 use crate::ui::widgets::fmt_num;
@@ -71,12 +71,12 @@ static KEYS: &[Key<Quaternion>] = &[
             (s.q1, s.typed_norm1) = signed_quat(&state::parsed_rotation(v, w)?);
             Ok(())
         },
-        write: |s| Some(format_signed(s.q1)),
+        write: |s| Some(format_signed_quat_spec(s.q1)),
     },
     Key {
         name: "to",
         read: |s, v, w| state::set(&mut s.q2, signed_quat(&state::parsed_rotation(v, w)?).0),
-        write: |s| Some(format_signed(s.q2)),
+        write: |s| Some(format_signed_quat_spec(s.q2)),
     },
     Key {
         name: "part",
@@ -271,18 +271,6 @@ fn slide_form(q: DQuat) -> String {
     format!("[{}, {}]", vec3(q.xyz()), num(q.w))
 }
 
-/// The sign-keeping `wxyz:` spec (noise below 1e-12 zeroed).
-fn format_signed(q: DQuat) -> String {
-    let c = |x: f64| if x.abs() < 1e-12 { 0.0 } else { x };
-    format!(
-        "wxyz:{},{},{},{}",
-        format_number(c(q.w)),
-        format_number(c(q.x)),
-        format_number(c(q.y)),
-        format_number(c(q.z))
-    )
-}
-
 /// The unit quaternion of a parsed spec, keeping the sign of a typed `wxyz:`/`xyzw:`; also the
 /// typed norm (1 for other forms).
 fn signed_quat(r: &ParsedRotation) -> (DQuat, f64) {
@@ -332,8 +320,8 @@ impl Default for Quaternion {
             typed_norm1: 1.0,
             preset: Some(DEFAULT_PRESET),
             part: Part::Product,
-            text1: format_signed(q1),
-            text2: format_signed(q2),
+            text1: format_signed_quat_spec(q1),
+            text2: format_signed_quat_spec(q2),
             text_error: None,
             answers_hidden: false,
         }
@@ -355,8 +343,8 @@ impl Quaternion {
         self.q1 = q1;
         self.q2 = q2;
         self.typed_norm1 = 1.0;
-        self.text1 = format_signed(q1);
-        self.text2 = format_signed(q2);
+        self.text1 = format_signed_quat_spec(q1);
+        self.text2 = format_signed_quat_spec(q2);
         self.text_error = None;
     }
 

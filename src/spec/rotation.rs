@@ -587,6 +587,13 @@ pub fn format_quat_spec(q: DQuat) -> String {
     format!("wxyz:{}", join(&[q.w, q.x, q.y, q.z]))
 }
 
+/// `wxyz:W,X,Y,Z` of `q` as it is: its sign kept, not normalized (noise below 1e-12 zeroed), for
+/// where the sign is the point (q against −q).
+pub fn format_signed_quat_spec(q: DQuat) -> String {
+    let c = |x: f64| if x.abs() < 1e-12 { 0.0 } else { x };
+    format!("wxyz:{}", join(&[c(q.w), c(q.x), c(q.y), c(q.z)]))
+}
+
 /// `euler:SEQ:A,B,C` with angles in **degrees**.
 pub fn format_euler_spec(seq: EulerSeq, angles_deg: [f64; 3]) -> String {
     format!("euler:{}:{}", seq.name(), join(&angles_deg))
