@@ -789,8 +789,10 @@ impl RotlabApp {
     /// the ends of the lecture say so instead of wrapping.
     fn walk(&mut self, delta: i32, now: f64) {
         let at = self.scene().current_step().or(self.walked[self.current]);
-        let counts: Vec<usize> = (0..scenes::REGISTRY.len()).map(|i| self.step_count(i)).collect();
-        match walk(&counts, self.current, at, delta) {
+        // Only the scene walked into is built (it is shown next anyway).
+        let current = self.current;
+        let mut count = |i: usize| self.step_count(i);
+        match walk(&mut count, scenes::REGISTRY.len(), current, at, delta) {
             Walk::To { scene, step } => {
                 self.new_entry = true;
                 self.switch_scene(scene);
@@ -1352,25 +1354,23 @@ enum Walk {
 }
 
 /// One step (`delta` > 0 forward) from scene `scene` at step `at` (`None`: at none of its
-/// steps), where scene `i` has `counts[i]` steps: on through the scene's steps, then into the
-/// next scene at its first step (backward: the previous scene at its last).
-fn walk(counts: &[usize], scene: usize, at: Option<usize>, delta: i32) -> Walk {
-    let n = counts.get(scene).copied().unwrap_or(0);
-    let first = |s: usize| (counts[s] > 0).then_some(0);
-    let last = |s: usize| counts[s].checked_sub(1);
+/// steps), of `scenes` scenes where scene `i` has `count(i)` steps: on through the scene's
+/// steps, then into the next scene at its first step (backward: the previous scene at its last).
+fn walk(count: &mut dyn FnMut(usize) -> usize, scenes: usize, scene: usize, at: Option<usize>, delta: i32) -> Walk {
+    let n = count(scene);
     if delta > 0 {
         let next = at.map_or(0, |i| i + 1);
         if next < n {
             Walk::To { scene, step: Some(next) }
-        } else if scene + 1 < counts.len() {
-            Walk::To { scene: scene + 1, step: first(scene + 1) }
+        } else if scene + 1 < scenes {
+            Walk::To { scene: scene + 1, step: (count(scene + 1) > 0).then_some(0) }
         } else {
             Walk::End
         }
     } else {
         match at {
             Some(i) if i > 0 && i <= n => Walk::To { scene, step: Some(i - 1) },
-            _ if scene > 0 => Walk::To { scene: scene - 1, step: last(scene - 1) },
+            _ if scene > 0 => Walk::To { scene: scene - 1, step: count(scene - 1).checked_sub(1) },
             _ => Walk::Start,
         }
     }
@@ -1493,7 +1493,7 @@ mod tests {
         let mut at = (0, Some(0));
         let mut seen = vec![at];
         loop {
-            match walk(&counts, at.0, at.1, 1) {
+            match walk(&mut |i| counts[i], counts.len(), at.0, at.1, 1) {
                 Walk::To { scene, step } => at = (scene, step),
                 Walk::End => break,
                 Walk::Start => panic!("forward reached the start"),
@@ -1504,7 +1504,7 @@ mod tests {
         // And back the same way, entering each scene at its last step.
         let mut back = vec![at];
         loop {
-            match walk(&counts, at.0, at.1, -1) {
+            match walk(&mut |i| counts[i], counts.len(), at.0, at.1, -1) {
                 Walk::To { scene, step } => at = (scene, step),
                 Walk::Start => break,
                 Walk::End => panic!("backward reached the end"),
@@ -1514,7 +1514,7 @@ mod tests {
         back.reverse();
         assert_eq!(back, seen);
         // A scene whose state left its steps (and was never walked) starts at its first step.
-        assert_eq!(walk(&counts, 2, None, 1), Walk::To { scene: 2, step: Some(0) });
+        assert_eq!(walk(&mut |i| counts[i], counts.len(), 2, None, 1), Walk::To { scene: 2, step: Some(0) });
     }
 
     #[test]
