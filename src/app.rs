@@ -1127,8 +1127,8 @@ impl RotlabApp {
     }
 
     /// The scene picker and the actions, always one row: the scene tabs and the actions where
-    /// they fit; else a scene menu and the actions; else (phones, large type on a small
-    /// screen) a scene menu and one "Menu" button, so the view keeps the screen.
+    /// they fit; else the tabs and one "Menu" holding the actions; else (phones, large type) a
+    /// scene drop-down and the "Menu", so the view keeps the screen.
     fn top_bar(&mut self, ui: &mut Ui, narrow: bool) {
         egui::Panel::top("top bar").show(ui, |ui| {
             ui.horizontal(|ui| {
@@ -1138,15 +1138,20 @@ impl RotlabApp {
                 let tabs: Vec<&str> = scenes::REGISTRY.iter().map(|e| e.info.tab).collect();
                 let actions = self.actions_width(ui);
                 let spacing = 2.0 * ui.spacing().item_spacing.x + 8.0;
-                let fold = if narrow || actions + SCENE_MENU_MIN + spacing > rest {
-                    TopBar::MenuOnly
-                } else if row_width(ui, &tabs) + actions + spacing > rest {
-                    TopBar::SceneMenu
-                } else {
+                let menu_button = row_width(ui, &["Menu"]);
+                let tabs_width = row_width(ui, &tabs) + spacing;
+                let guide = row_width(ui, &["Start here", " ? "]);
+                let fold = if !narrow && tabs_width + actions <= rest {
                     TopBar::Tabs
+                } else if !narrow && tabs_width + guide + menu_button <= rest {
+                    TopBar::TabsAndMenu { guide: true }
+                } else if !narrow && tabs_width + menu_button <= rest {
+                    TopBar::TabsAndMenu { guide: false }
+                } else {
+                    TopBar::MenuOnly
                 };
                 let chosen = match fold {
-                    TopBar::Tabs => {
+                    TopBar::Tabs | TopBar::TabsAndMenu { .. } => {
                         let mut chosen = None;
                         for (i, e) in scenes::REGISTRY.iter().enumerate() {
                             let tab = ui.selectable_label(i == self.current, e.info.tab);
@@ -1155,14 +1160,16 @@ impl RotlabApp {
                             }
                         }
                         ui.separator();
-                        self.actions(ui);
-                        chosen
-                    }
-                    TopBar::SceneMenu => {
-                        let width = (rest - actions - spacing).clamp(SCENE_MENU_MIN, 420.0);
-                        let chosen = self.scene_menu(ui, width);
-                        ui.separator();
-                        self.actions(ui);
+                        match fold {
+                            TopBar::TabsAndMenu { guide: true } => {
+                                self.guide_actions(ui);
+                                ui.menu_button("Menu", |ui| self.more_actions(ui));
+                            }
+                            TopBar::TabsAndMenu { guide: false } => {
+                                ui.menu_button("Menu", |ui| self.actions(ui));
+                            }
+                            _ => self.actions(ui),
+                        }
                         chosen
                     }
                     TopBar::MenuOnly => {
@@ -1214,6 +1221,12 @@ impl RotlabApp {
     /// Help, presenter mode, sharing, embedding, export and the theme: the top bar's actions
     /// (in a row on wide screens, in the menu on phones).
     fn actions(&mut self, ui: &mut Ui) {
+        self.guide_actions(ui);
+        self.more_actions(ui);
+    }
+
+    /// "Start here" and help: where a student begins, kept in the bar beside the tabs.
+    fn guide_actions(&mut self, ui: &mut Ui) {
         if ui
             .selectable_label(self.guide.route_open, "Start here")
             .on_hover_text("The lecture as a route: every scene, its tasks and exercises")
@@ -1228,6 +1241,10 @@ impl RotlabApp {
         {
             self.toggle_help(ui.ctx());
         }
+    }
+
+    /// Presenter mode, sharing, embedding, export and the theme.
+    fn more_actions(&mut self, ui: &mut Ui) {
         ui.toggle_value(&mut self.presenter, "Presenter").on_hover_text(
             "Presenter mode (P): → / ← step through the presets and scenes like PageDown / PageUp; \
              F2: large type",
@@ -1323,14 +1340,12 @@ fn exercise_index(
 enum TopBar {
     /// A tab per scene, then the actions.
     Tabs,
-    /// A scene drop-down, then the actions.
-    SceneMenu,
+    /// A tab per scene, then one "Menu" holding the actions (but "Start here" and help beside
+    /// it where they fit: `guide`).
+    TabsAndMenu { guide: bool },
     /// A scene drop-down and one "Menu" holding the actions.
     MenuOnly,
 }
-
-/// The narrowest scene drop-down worth showing (points).
-const SCENE_MENU_MIN: f32 = 150.0;
 
 /// Points a row of buttons labelled `labels` takes (text, padding, spacing).
 fn row_width(ui: &Ui, labels: &[&str]) -> f32 {
