@@ -341,7 +341,7 @@ impl AxisAngle {
             d.line(DVec3::ZERO, e * 1.1, Stroke::new(theme.faint(), 1.5));
         }
         for (i, name) in ["x", "y", "z"].iter().enumerate() {
-            view.label(DVec3::AXES[i] * 1.2, *name, theme.faint());
+            view.reference_label(DVec3::AXES[i] * 1.2, *name, theme.faint());
         }
         let Some(p) = self.pieces() else { return };
         let d = &mut view.draw;
@@ -391,7 +391,9 @@ impl AxisAngle {
                     Role::SinTerm => (0.5 * (item.from + item.to), Vec2::new(8.0, 0.0), Align2::LEFT_CENTER),
                     Role::RPar => (0.5 * (item.from + item.to), Vec2::new(-8.0, 0.0), Align2::RIGHT_CENTER),
                     Role::R => (item.to, Vec2::new(6.0, 4.0), Align2::LEFT_TOP),
-                    _ => (item.to, Vec2::new(6.0, -4.0), Align2::LEFT_BOTTOM),
+                    Role::Axis | Role::RPerp | Role::V | Role::Result => {
+                        (item.to, Vec2::new(6.0, -4.0), Align2::LEFT_BOTTOM)
+                    }
                 };
                 view.label_offset(at, item.role.label(), color, offset, align);
             }
@@ -479,7 +481,7 @@ impl AxisAngle {
             let mut view = cx.view(ui, egui::Id::unique(("axis-angle concat", i)), *r, framing);
             for j in 0..3 {
                 view.draw.line(DVec3::ZERO, DVec3::AXES[j] * 1.5, Stroke::new(theme.faint(), 1.5));
-                view.label(DVec3::AXES[j] * 1.62, ["x", "y", "z"][j], theme.faint());
+                view.reference_label(DVec3::AXES[j] * 1.62, ["x", "y", "z"][j], theme.faint());
             }
             view.draw.arrow(DVec3::ZERO, a1 * k, 0.02, c1);
             view.label_offset(a1 * k, "θ1 n1", c1, Vec2::new(6.0, -4.0), Align2::LEFT_BOTTOM);

@@ -16,7 +16,7 @@ use crate::render::{Camera, DrawData};
 use crate::spec::hash::HashState;
 use crate::spec::rotation::{format_number, format_quat_spec, parse_rotation};
 use crate::ui::s3::{FibreCache, Labels, S3Picture};
-use crate::ui::viewport::{Overlay, split_rect};
+use crate::ui::viewport::{Overlay, ViewLabel, split_rect};
 use crate::ui::widgets::slider;
 use crate::ui::widgets::{KeyField, fmt_num, key_editor};
 use crate::ui::{Theme, View};
@@ -348,7 +348,7 @@ impl Hypersphere {
         if let Some(c) = pic.project(self.pole) {
             d.point(c, fg, 8.0);
             let name = if self.pole.dot(DQuat::IDENTITY).abs() > 1.0 - 1e-12 { "1 (identity)" } else { "pole" };
-            labels.push((c, name.into(), fg));
+            labels.push(ViewLabel::new(c, name, fg));
         }
         match self.step {
             3 => {
@@ -393,12 +393,12 @@ impl Hypersphere {
         }
         if let Some(p) = pic.project(q) {
             d.point(p, c, 15.0);
-            labels.push((p, a.into(), c));
+            labels.push(ViewLabel::new(p, a, c));
         }
         if let Some(p) = pic.project(-q).filter(|p| p.length() < 4.0) {
             d.point(p, c.with_alpha(0.6), 11.0);
             d.point(p, theme.background(), 5.0);
-            labels.push((p, b.into(), c));
+            labels.push(ViewLabel::new(p, b, c));
         }
     }
 
@@ -421,16 +421,16 @@ impl Hypersphere {
         let (start, anti) = (theme.key_start(), theme.key_end());
         if let Some(p) = pic.project(TURN_START) {
             d.point(p, start, 14.0);
-            labels.push((p, "q at 0° and 720°".into(), start));
+            labels.push(ViewLabel::new(p, "q at 0° and 720°", start));
         }
         if let Some(p) = pic.project(-TURN_START) {
             d.point(p, anti, 14.0);
-            labels.push((p, "−q at 360°".into(), anti));
+            labels.push(ViewLabel::new(p, "−q at 360°", anti));
         }
         if let Some(p) = pic.project(q) {
             d.point(p, theme.foreground(), 16.0);
             d.point(p, theme.background(), 7.0);
-            labels.push((p, format!("turned {}°", fmt_num(angle.to_degrees(), 0)), theme.foreground()));
+            labels.push(ViewLabel::new(p, format!("turned {}°", fmt_num(angle.to_degrees(), 0)), theme.foreground()));
         }
     }
 
@@ -463,7 +463,7 @@ impl Hypersphere {
             d.point(p, theme.foreground(), 15.0);
             d.point(p, theme.background(), 6.0);
             let name = if side == S3Side::Left { "q(t)·1" } else { "1·q(t)" };
-            labels.push((p, name.into(), theme.foreground()));
+            labels.push(ViewLabel::new(p, name, theme.foreground()));
         }
     }
 
@@ -526,12 +526,12 @@ impl Hypersphere {
         if let Some(p) = pic.project(q) {
             v.draw.line(DVec3::ZERO, p, Stroke::new(c_end, 2.0).dashed(0.05));
             v.draw.point(p, c_end, 14.0);
-            labels.push((p, format!("{}° turn", fmt_num((2.0 * psi).to_degrees(), 0)), c_end));
+            labels.push(ViewLabel::new(p, format!("{}° turn", fmt_num((2.0 * psi).to_degrees(), 0)), c_end));
         }
         v.draw.point(DVec3::ZERO, fg, 9.0);
-        labels.push((DVec3::ZERO, "1".into(), fg));
-        for (at, text, color) in labels {
-            v.label_offset(at, text, color, Vec2::new(8.0, -6.0), Align2::LEFT_BOTTOM);
+        labels.push(ViewLabel::new(DVec3::ZERO, "1", fg));
+        for l in labels {
+            v.place(l, Vec2::new(8.0, -6.0), Align2::LEFT_BOTTOM);
         }
         v.finish(ui);
         caption_in(ui, rects[2], "S³ → space: v / (1 + w)", &theme, false);
@@ -595,8 +595,8 @@ impl Hypersphere {
         }
         let mut labels = Vec::new();
         self.draw_s3(&mut s3.draw, &mut labels, &theme);
-        for (at, text, color) in labels {
-            s3.label_offset(at, text, color, Vec2::new(8.0, -6.0), Align2::LEFT_BOTTOM);
+        for l in labels {
+            s3.place(l, Vec2::new(8.0, -6.0), Align2::LEFT_BOTTOM);
         }
         s3.finish(ui);
 
@@ -660,7 +660,7 @@ impl Hypersphere {
             _ => {
                 draw_object(&mut obj, self.rot, &theme);
                 if draggable && cx.is_interactive() && !self.compact {
-                    obj.label_offset(
+                    obj.reference_label_offset(
                         DVec3::new(0.0, -1.25, 0.0),
                         "drag to turn",
                         theme.faint(),
@@ -701,7 +701,7 @@ impl Hypersphere {
         // Under the sphere's outline as seen (screen down, not world −y: the view looks down
         // on the sphere, and a label under its world bottom would cover its near side).
         let below = v.draw.camera.world_from_camera * DVec3::NEG_Y * 1.08;
-        v.label_offset(below, "S²: where the nose points", theme.faint(), Vec2::ZERO, Align2::CENTER_TOP);
+        v.reference_label_offset(below, "S²: where the nose points", theme.faint(), Vec2::ZERO, Align2::CENTER_TOP);
     }
 
     /// Moves the grabbed point with the pointer, in the screen plane through it.

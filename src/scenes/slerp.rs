@@ -104,7 +104,8 @@ const TICKS: usize = 10;
 
 /// How S³ is squashed into 3-D (`proj` in the URL).
 use crate::math::S3Projection as Projection;
-use crate::ui::s3::draw_reference as draw_s3_reference;
+use crate::ui::s3::{Labels, draw_reference as draw_s3_reference};
+use crate::ui::viewport::ViewLabel;
 
 /// What a press in the S³ view grabbed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -243,7 +244,7 @@ impl Slerp {
         runs
     }
 
-    fn draw_s3(&mut self, d: &mut DrawData, labels: &mut Vec<(DVec3, String, Color)>, theme: &Theme) {
+    fn draw_s3(&mut self, d: &mut DrawData, labels: &mut Labels, theme: &Theme) {
         let fg = theme.foreground();
         let pic = self.picture();
         if self.has_pole() {
@@ -251,14 +252,14 @@ impl Slerp {
             pic.shells(d, labels, theme, if self.shells { &[45.0, 90.0, 135.0, 180.0] } else { &[180.0] });
             d.point(DVec3::ZERO, fg, 7.0);
             if self.pole.dot(self.from).abs() < 1.0 - 1e-9 {
-                labels.push((DVec3::ZERO, "pole".into(), fg));
+                labels.push(ViewLabel::new(DVec3::ZERO, "pole", fg));
             }
             if let Some(p) = pic.project(DQuat::IDENTITY).filter(|p| p.length() < 4.0) {
                 d.point(p, fg, 9.0);
-                labels.push((p, "1 (identity)".into(), fg));
+                labels.push(ViewLabel::new(p, "1 (identity)", fg));
             }
         } else {
-            draw_s3_reference(d, labels, theme, self.proj);
+            draw_s3_reference(d, labels, theme, self.proj, "1 (identity)");
             if self.shells && self.proj == Projection::Stereo {
                 pic.shells(d, labels, theme, &[45.0, 135.0]);
             }
@@ -277,11 +278,11 @@ impl Slerp {
         for (q, name, color) in [(self.from, "q0", theme.key_start()), (to_drawn, "q1", theme.key_end())] {
             if let Some(p) = self.project(q) {
                 d.point(p, color, 14.0);
-                labels.push((p, name.into(), color));
+                labels.push(ViewLabel::new(p, name, color));
             }
             if let Some(p) = self.project(-q).filter(|p| p.length() < 4.0) {
                 d.point(p, color.with_alpha(0.55), 10.0);
-                labels.push((p, format!("−{name}"), color));
+                labels.push(ViewLabel::new(p, format!("−{name}"), color));
             }
         }
 
@@ -311,7 +312,7 @@ impl Slerp {
             let ends = (self.project(lerp.eval(0.0)), self.project(lerp.eval(1.0)), self.project(lerp.eval(0.5)));
             if let (Some(a), Some(b), Some(mid)) = ends {
                 d.line(a, b, Stroke::new(fg.with_alpha(0.6), 2.0).dashed(0.06));
-                labels.push((mid, format!("chord |q| = {}", fmt_num(lerp.eval(0.5).length(), 3)), fg));
+                labels.push(ViewLabel::new(mid, format!("chord |q| = {}", fmt_num(lerp.eval(0.5).length(), 3)), fg));
             }
         }
         let cur = self.current();
@@ -577,8 +578,8 @@ impl Scene for Slerp {
         }
         let mut labels = Vec::new();
         self.draw_s3(&mut s3.draw, &mut labels, &theme);
-        for (at, text, color) in labels {
-            s3.label_offset(at, text, color, Vec2::new(8.0, -6.0), Align2::LEFT_BOTTOM);
+        for l in labels {
+            s3.place(l, Vec2::new(8.0, -6.0), Align2::LEFT_BOTTOM);
         }
         s3.finish(ui);
 

@@ -22,8 +22,9 @@ use crate::spec::hash::HashState;
 use crate::spec::rotation::{format_number, format_quat_spec, parse_rotation};
 use crate::ui::Theme;
 use crate::ui::plot::{Curve, Frame, LineStyle, Mark, Plot};
-use crate::ui::s3::draw_reference as draw_s3_reference;
+use crate::ui::s3::{Labels, draw_reference as draw_s3_reference};
 use crate::ui::theme::to_egui;
+use crate::ui::viewport::ViewLabel;
 use crate::ui::viewport::split_rect;
 use crate::ui::widgets::fmt_num;
 use egui::{Align2, FontId, Pos2, Rect, RichText, Ui, Vec2};
@@ -83,26 +84,28 @@ static KEYS: &[Key<Squad>] = &[
     },
     Key {
         name: "method",
-        read: |s, v, _| match state::method(v)? {
-            m if METHODS.contains(&m) => state::set(&mut s.method, m),
-            m => Err(format!("this scene shows slerp, squad, spline and min-accel, not {}", m.name())),
+        read: |s, v, _| {
+            let m = state::method(v)?;
+            let m = Method::of(m)
+                .ok_or_else(|| format!("this scene shows slerp, squad, spline and min-accel, not {}", m.name()))?;
+            state::set(&mut s.method, m)
         },
-        write: |s| Some(s.method.name().to_owned()),
+        write: |s| Some(s.method.interp().name().to_owned()),
     },
     Key {
         name: "show",
         read: |s, v, _| {
-            let mut show = [false; 4];
+            let mut show = Shown::NONE;
             for name in v.split(',').filter(|n| !n.is_empty()) {
-                let i = METHODS
-                    .iter()
-                    .position(|m| short_name(*m) == name)
+                let m = Method::ALL
+                    .into_iter()
+                    .find(|m| m.short_name() == name)
                     .ok_or("expected names from slerp, squad, spline, min-accel")?;
-                show[i] = true;
+                show = show.with(m);
             }
             state::set(&mut s.show, show)
         },
-        write: |s| (s.show != [true; 4]).then(|| s.shown().map(short_name).collect::<Vec<_>>().join(",")),
+        write: |s| (s.show != Shown::ALL).then(|| s.shown().map(Method::short_name).collect::<Vec<_>>().join(",")),
     },
     Key {
         name: "proj",
@@ -130,10 +133,6 @@ const OBJECT_SCALE: f64 = 0.6;
 const FAR: f64 = 6.0;
 /// The closest two key times may come when dragged (units of t).
 const MIN_GAP: f64 = 0.03;
-/// The four curves, in drawing and legend order.
-const METHODS: [InterpMethod; 4] =
-    [InterpMethod::Slerp, InterpMethod::Squad, InterpMethod::Spline, InterpMethod::MinAccel];
-
 /// Default keys: spread around the identity so the stereographic picture reads, with segments
 /// of 75°, 150° and 97°, so piecewise slerp turns sharp corners and its speed steps up and down.
 fn default_keys() -> Vec<DQuat> {
@@ -148,13 +147,121 @@ fn default_keys() -> Vec<DQuat> {
     ]
 }
 
-/// The short name of a curve (legend, URL `show=`).
-fn short_name(m: InterpMethod) -> &'static str {
-    match m {
-        InterpMethod::Slerp => "slerp",
-        InterpMethod::Squad => "squad",
-        InterpMethod::Spline => "spline",
-        _ => "min-accel",
+/// The scene's four curves through the keys, in drawing and legend order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Method {
+    Slerp,
+    Squad,
+    Spline,
+    MinAccel,
+}
+
+impl Method {
+    const ALL: [Method; 4] = [Method::Slerp, Method::Squad, Method::Spline, Method::MinAccel];
+
+    /// The math's name for it (URL `method=`).
+    fn interp(self) -> InterpMethod {
+        match self {
+            Method::Slerp => InterpMethod::Slerp,
+            Method::Squad => InterpMethod::Squad,
+            Method::Spline => InterpMethod::Spline,
+            Method::MinAccel => InterpMethod::MinAccel,
+        }
+    }
+
+    /// The curve of the math's `m`, if this scene draws one.
+    fn of(m: InterpMethod) -> Option<Method> {
+        match m {
+            InterpMethod::Slerp => Some(Method::Slerp),
+            InterpMethod::Squad => Some(Method::Squad),
+            InterpMethod::Spline => Some(Method::Spline),
+            InterpMethod::MinAccel => Some(Method::MinAccel),
+            InterpMethod::Nlerp | InterpMethod::Lerp | InterpMethod::Euler => None,
+        }
+    }
+
+    /// The short name of a curve (legend, URL `show=`).
+    fn short_name(self) -> &'static str {
+        match self {
+            Method::Slerp => "slerp",
+            Method::Squad => "squad",
+            Method::Spline => "spline",
+            Method::MinAccel => "min-accel",
+        }
+    }
+
+    fn color(self, theme: &Theme) -> Color {
+        match self {
+            Method::Slerp => theme.key_start(),
+            Method::Squad => theme.foreground(),
+            Method::Spline => Color::from_srgb_hex(palette::AXIS_Y),
+            Method::MinAccel => Color::from_srgb_hex(palette::WARNING),
+        }
+    }
+
+    fn width(self) -> f32 {
+        match self {
+            Method::Slerp => 2.0,
+            Method::Squad | Method::Spline => 2.5,
+            Method::MinAccel => 3.0,
+        }
+    }
+
+    /// The line style that tells the curves apart beside their colour.
+    fn style(self) -> LineStyle {
+        match self {
+            Method::Slerp => LineStyle::Solid,
+            Method::Squad => LineStyle::Dashed,
+            Method::Spline => LineStyle::DashDot,
+            Method::MinAccel => LineStyle::Dotted,
+        }
+    }
+
+    /// The same idea in the 3-D views: a dash period (world units; 0 = solid) per curve. Where
+    /// squad, spline and min-accel run together, the two dashed ones show on the widest,
+    /// min-accel, which is drawn first (see [`Squad::drawn`]); slerp is thin and solid.
+    fn dash(self) -> f32 {
+        match self {
+            Method::Squad => 0.16,
+            Method::Spline => 0.08,
+            Method::Slerp | Method::MinAccel => 0.0,
+        }
+    }
+
+    /// Its stroke in the 3-D views.
+    fn stroke(self, theme: &Theme) -> Stroke {
+        Stroke::new(self.color(theme), self.width()).dashed(self.dash())
+    }
+}
+
+/// Which curves are drawn: a set of [`Method`]s.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Shown(u8);
+
+impl Shown {
+    const ALL: Shown = Shown(0b1111);
+    const NONE: Shown = Shown(0);
+
+    fn bit(m: Method) -> u8 {
+        1 << m as u8
+    }
+
+    fn contains(self, m: Method) -> bool {
+        self.0 & Self::bit(m) != 0
+    }
+
+    fn set(&mut self, m: Method, on: bool) {
+        self.0 = if on { self.0 | Self::bit(m) } else { self.0 & !Self::bit(m) };
+    }
+
+    fn with(mut self, m: Method) -> Shown {
+        self.set(m, true);
+        self
+    }
+
+    /// The curves in the set, in [`Method::ALL`] order.
+    fn iter(self) -> impl DoubleEndedIterator<Item = Method> {
+        Method::ALL.into_iter().filter(move |m| self.contains(*m))
     }
 }
 
@@ -200,10 +307,10 @@ impl Curves {
     /// Rotation, world ω (rad/t) and dω/dt (rad/t²) of `method` at `t`. Slerp's rates are
     /// constant on each segment (ω = 2Ω/Δt along the arc's axis); at a key, the segment to the
     /// right.
-    fn motion(&self, method: InterpMethod, t: f64) -> Motion {
+    fn motion(&self, method: Method, t: f64) -> Motion {
         let fallback = || Motion { quat: self.squad.eval(t), omega: DVec3::ZERO, alpha: DVec3::ZERO };
         match method {
-            InterpMethod::Slerp => {
+            Method::Slerp => {
                 let (i, h) = self.locate(t);
                 let k = &self.squad.keys;
                 let dt = self.times[i + 1] - self.times[i];
@@ -211,27 +318,27 @@ impl Curves {
                 let m = path.motion(h);
                 Motion { quat: math::slerp_raw(k[i], k[i + 1], h), omega: m.omega / dt, alpha: DVec3::ZERO }
             }
-            InterpMethod::Squad => self.squad_path.motion(t),
-            InterpMethod::Spline => self.spline.as_ref().map_or_else(fallback, |s| s.motion(t)),
-            _ => self.min.as_ref().map_or_else(fallback, |m| m.motion(t)),
+            Method::Squad => self.squad_path.motion(t),
+            Method::Spline => self.spline.as_ref().map_or_else(fallback, |s| s.motion(t)),
+            Method::MinAccel => self.min.as_ref().map_or_else(fallback, |m| m.motion(t)),
         }
     }
 
-    fn eval(&self, method: InterpMethod, t: f64) -> DQuat {
+    fn eval(&self, method: Method, t: f64) -> DQuat {
         match method {
-            InterpMethod::Slerp => {
+            Method::Slerp => {
                 let (i, h) = self.locate(t);
                 math::slerp_raw(self.squad.keys[i], self.squad.keys[i + 1], h)
             }
-            InterpMethod::Squad => self.squad_path.eval(t),
-            InterpMethod::Spline => self.spline.as_ref().map_or_else(|| self.squad.eval(t), |s| s.eval(t)),
-            _ => self.min.as_ref().map_or_else(|| self.squad.eval(t), |m| m.eval(t)),
+            Method::Squad => self.squad_path.eval(t),
+            Method::Spline => self.spline.as_ref().map_or_else(|| self.squad.eval(t), |s| s.eval(t)),
+            Method::MinAccel => self.min.as_ref().map_or_else(|| self.squad.eval(t), |m| m.eval(t)),
         }
     }
 
     /// `∫‖dω/dt‖² dt` (rad²/t³) of `method`; infinite where ω itself jumps at a key (slerp
     /// always, squad with uneven key times), which is an impulse of acceleration.
-    fn energy(&self, method: InterpMethod) -> f64 {
+    fn energy(&self, method: Method) -> f64 {
         let k = self.keys.len();
         let jumps = (1..k - 1).any(|i| {
             let t = self.times[i];
@@ -242,10 +349,10 @@ impl Curves {
             return f64::INFINITY;
         }
         let breaks = match (method, &self.min) {
-            (InterpMethod::MinAccel, Some(m)) => m.sample_times().to_vec(),
-            _ => self.times.clone(),
+            (Method::MinAccel, Some(m)) => m.sample_times().to_vec(),
+            (Method::MinAccel, None) | (Method::Slerp | Method::Squad | Method::Spline, _) => self.times.clone(),
         };
-        let per = if method == InterpMethod::MinAccel { 2 } else { 16 };
+        let per = if method == Method::MinAccel { 2 } else { 16 };
         math::accel_energy(|t| self.motion(method, t).alpha, &breaks, per)
     }
 }
@@ -263,10 +370,10 @@ pub struct Squad {
     text_error: Option<String>,
     selected: usize,
     t: f64,
-    /// What the object follows: one of [`METHODS`].
-    method: InterpMethod,
-    /// Which curves are drawn, in [`METHODS`] order.
-    show: [bool; 4],
+    /// What the object follows.
+    method: Method,
+    /// Which curves are drawn.
+    show: Shown,
     proj: Projection,
     playing: bool,
     last_time: Option<f64>,
@@ -285,8 +392,8 @@ impl Default for Squad {
             text_error: None,
             selected: 1,
             t: 0.55,
-            method: InterpMethod::Squad,
-            show: [true; 4],
+            method: Method::Squad,
+            show: Shown::ALL,
             proj: Projection::Stereo,
             playing: false,
             last_time: None,
@@ -318,7 +425,7 @@ impl Squad {
             return Some((c.clone(), *e));
         }
         let c = Rc::new(Curves::new(&self.keys, &self.times)?);
-        let e = Energies(METHODS.map(|m| c.energy(m)));
+        let e = Energies(Method::ALL.map(|m| c.energy(m)));
         *cache = Some((c.clone(), e));
         Some((c, e))
     }
@@ -328,7 +435,7 @@ impl Squad {
     }
 
     /// The rotation of `method` at `t`.
-    fn eval_method(&self, method: InterpMethod, t: f64) -> DQuat {
+    fn eval_method(&self, method: Method, t: f64) -> DQuat {
         self.curves().map_or(DQuat::IDENTITY, |(c, _)| c.eval(method, t))
     }
 
@@ -343,7 +450,7 @@ impl Squad {
 
     /// The drawn samples of `method`, segment by segment (`SEG_SAMPLES` steps each), as
     /// `(t, q)`; consecutive segments share their key.
-    fn samples(&self, method: InterpMethod) -> Vec<(f64, DQuat)> {
+    fn samples(&self, method: Method) -> Vec<(f64, DQuat)> {
         let Some((c, _)) = self.curves() else { return Vec::new() };
         let segs = self.keys.len() - 1;
         let mut out = Vec::with_capacity(segs * SEG_SAMPLES + 1);
@@ -358,7 +465,7 @@ impl Squad {
     }
 
     /// `samples` projected to 3-D, split where the curve leaves for infinity.
-    fn s3_runs(&self, method: InterpMethod) -> Vec<Vec<DVec3>> {
+    fn s3_runs(&self, method: Method) -> Vec<Vec<DVec3>> {
         let mut runs: Vec<Vec<DVec3>> = vec![Vec::new()];
         for (_, q) in self.samples(method) {
             match project_s3(self.proj, q).filter(|p| p.length() < FAR) {
@@ -376,7 +483,7 @@ impl Squad {
 
     /// Angular speed (°/t) or acceleration (°/t², `accel`) of `method` against t, sampled a
     /// hair inside each segment so that a jump at a key is a vertical piece there.
-    fn rate_curve(&self, method: InterpMethod, accel: bool) -> Vec<(f64, f64)> {
+    fn rate_curve(&self, method: Method, accel: bool) -> Vec<(f64, f64)> {
         let Some((c, _)) = self.curves() else { return Vec::new() };
         let segs = self.keys.len() - 1;
         let mut out = Vec::with_capacity(segs * (SEG_SAMPLES + 1));
@@ -398,96 +505,43 @@ impl Squad {
         let eps = 1e-7;
         let Some((c, _)) = self.curves() else { return ([0.0; 2], [0.0; 2]) };
         let f = |m| [c.motion(m, t - eps).speed(), c.motion(m, t + eps).speed()].map(f64::to_degrees);
-        (f(InterpMethod::Slerp), f(InterpMethod::Squad))
+        (f(Method::Slerp), f(Method::Squad))
     }
 
-    fn color(theme: &Theme, m: InterpMethod) -> Color {
-        match m {
-            InterpMethod::Slerp => theme.key_start(),
-            InterpMethod::Squad => theme.foreground(),
-            InterpMethod::Spline => Color::from_srgb_hex(palette::AXIS_Y),
-            _ => Color::from_srgb_hex(palette::WARNING),
-        }
-    }
-
-    fn width(m: InterpMethod) -> f32 {
-        match m {
-            InterpMethod::Slerp => 2.0,
-            InterpMethod::Squad => 2.5,
-            InterpMethod::Spline => 2.5,
-            _ => 3.0,
-        }
-    }
-
-    /// The line style that tells the curves apart beside their colour.
-    fn style(m: InterpMethod) -> LineStyle {
-        match m {
-            InterpMethod::Slerp => LineStyle::Solid,
-            InterpMethod::Squad => LineStyle::Dashed,
-            InterpMethod::Spline => LineStyle::DashDot,
-            _ => LineStyle::Dotted,
-        }
-    }
-
-    /// The same idea in the 3-D views: a dash period (world units; 0 = solid) per curve. Where
-    /// squad, spline and min-accel run together, the two dashed ones show on the widest,
-    /// min-accel, which is drawn first (see [`Self::drawn`]); slerp is thin and solid.
-    fn dash(m: InterpMethod) -> f32 {
-        match m {
-            InterpMethod::Squad => 0.16,
-            InterpMethod::Spline => 0.08,
-            _ => 0.0,
-        }
-    }
-
-    /// The shown curves in drawing order for the 3-D views: widest first (METHODS backwards),
+    /// The shown curves in drawing order for the 3-D views: widest first (Method::ALL backwards),
     /// so the thinner dashed ones stay visible on it.
-    fn drawn(&self) -> impl Iterator<Item = InterpMethod> + '_ {
-        METHODS.into_iter().zip(self.show).rev().filter(|(_, s)| *s).map(|(m, _)| m)
+    fn drawn(&self) -> impl Iterator<Item = Method> + '_ {
+        self.show.iter().rev()
     }
 
-    /// The stroke of curve `m` in the 3-D views.
-    fn stroke(theme: &Theme, m: InterpMethod) -> Stroke {
-        Stroke::new(Self::color(theme, m), Self::width(m)).dashed(Self::dash(m))
-    }
-
-    fn shown(&self) -> impl Iterator<Item = InterpMethod> + '_ {
-        METHODS.into_iter().zip(self.show).filter(|(_, s)| *s).map(|(m, _)| m)
+    fn shown(&self) -> impl Iterator<Item = Method> + '_ {
+        self.show.iter()
     }
 
     /// `labels` go above right of their point, `below` below left (the control points', so
     /// they stay clear of the keys' labels).
-    fn draw_s3(
-        &self,
-        d: &mut DrawData,
-        labels: &mut Vec<(DVec3, String, Color)>,
-        below: &mut Vec<(DVec3, String, Color)>,
-        theme: &Theme,
-    ) {
-        draw_s3_reference(d, labels, theme, self.proj);
+    fn draw_s3(&self, d: &mut DrawData, labels: &mut Labels, below: &mut Labels, theme: &Theme) {
         // The keys crowd round the identity here: a short label keeps them readable.
-        for l in labels.iter_mut().filter(|l| l.1 == "1 (identity)") {
-            l.1 = "1".into();
-        }
+        draw_s3_reference(d, labels, theme, self.proj, "1");
         let Some(spline) = self.spline() else { return };
         for m in self.drawn() {
             for run in self.s3_runs(m) {
-                d.polyline(&run, Self::stroke(theme, m));
+                d.polyline(&run, m.stroke(theme));
             }
         }
         let key_c = theme.key_end();
         for (i, q) in spline.keys.iter().enumerate() {
             if let Some(p) = project_s3(self.proj, *q).filter(|p| p.length() < FAR) {
                 d.point(p, key_c, if i == self.selected && self.drag_key { 16.0 } else { 12.0 });
-                labels.push((p, format!("q{i}"), key_c));
+                labels.push(ViewLabel::new(p, format!("q{i}"), key_c));
             }
         }
-        if self.show[1] {
+        if self.show.contains(Method::Squad) {
             let n = spline.controls.len();
             for (i, s) in spline.controls.iter().enumerate().take(n.saturating_sub(1)).skip(1) {
                 if let Some(p) = project_s3(self.proj, *s).filter(|p| p.length() < FAR) {
                     d.point(p, theme.accent(), 9.0);
-                    below.push((p, format!("s{i}"), theme.foreground().with_alpha(0.7)));
+                    below.push(ViewLabel::new(p, format!("s{i}"), theme.foreground().with_alpha(0.7)));
                 }
             }
         }
@@ -497,7 +551,7 @@ impl Squad {
         }
     }
 
-    fn draw_object(&self, d: &mut DrawData, labels: &mut Vec<(DVec3, String, Color)>, theme: &Theme) {
+    fn draw_object(&self, d: &mut DrawData, labels: &mut Labels, theme: &Theme) {
         let Some(spline) = self.spline() else { return };
         let key_c = theme.key_end();
         for (i, q) in spline.keys.iter().enumerate() {
@@ -505,15 +559,15 @@ impl Squad {
             d.airplane(*q, OBJECT_SCALE - 0.01, key_c.with_alpha(a), key_c.with_alpha(a));
             let p = *q * TRACER;
             d.point(p, key_c, 11.0);
-            labels.push((p, format!("q{i}"), key_c));
+            labels.push(ViewLabel::new(p, format!("q{i}"), key_c));
         }
         for m in self.drawn() {
             let pts: Vec<DVec3> = self.samples(m).iter().map(|(_, q)| *q * TRACER).collect();
-            d.polyline(&pts, Self::stroke(theme, m));
+            d.polyline(&pts, m.stroke(theme));
         }
         let cur = self.current();
         d.airplane(cur, OBJECT_SCALE, theme.foreground(), theme.accent());
-        let follow = Self::color(theme, self.method);
+        let follow = self.method.color(theme);
         d.line(DVec3::ZERO, cur * TRACER, Stroke::new(follow.with_alpha(0.7), 1.5));
         d.point(cur * TRACER, follow, 14.0);
         d.point(cur * TRACER, theme.background(), 6.0);
@@ -537,10 +591,9 @@ impl Squad {
         }
         let interior: Vec<f64> = (1..self.keys.len().saturating_sub(1)).map(|i| self.key_t(i)).collect();
         for m in self.shown() {
-            let name = if narrow && m == InterpMethod::MinAccel { "min-acc" } else { short_name(m) };
-            let mut c = Curve::new(name, self.rate_curve(m, accel), Self::color(theme, m), Self::style(m))
-                .width(Self::width(m));
-            if accel && m == InterpMethod::Slerp {
+            let name = if narrow && m == Method::MinAccel { "min-acc" } else { m.short_name() };
+            let mut c = Curve::new(name, self.rate_curve(m, accel), m.color(theme), m.style()).width(m.width());
+            if accel && m == Method::Slerp {
                 // Slerp's speed jumps at each interior key: an impulse of acceleration there.
                 c = c.impulses(interior.clone());
             }
@@ -668,7 +721,7 @@ impl Scene for Squad {
         format!(
             "{} keys; the object follows {}, t = {}: rotation {}.",
             self.keys.len(),
-            short_name(self.method),
+            self.method.short_name(),
             fmt_num(self.t, 2),
             super::describe_rotation(self.current())
         )
@@ -678,8 +731,8 @@ impl Scene for Squad {
         let method = &mut self.method;
         crate::ui::widgets::t_and_play(ui, &mut self.t, &mut self.playing, &mut self.last_time, |ui| {
             ui.label("The object follows:");
-            for m in METHODS {
-                let label = RichText::new(short_name(m)).color(theme.ink(Self::color(theme, m)));
+            for m in Method::ALL {
+                let label = RichText::new(m.short_name()).color(theme.ink(m.color(theme)));
                 ui.selectable_value(method, m, label);
             }
         });
@@ -694,8 +747,11 @@ impl Scene for Squad {
         self.essentials(ui, theme);
         ui.horizontal_wrapped(|ui| {
             ui.label("Draw:");
-            for (i, m) in METHODS.into_iter().enumerate() {
-                ui.checkbox(&mut self.show[i], RichText::new(short_name(m)).color(theme.ink(Self::color(theme, m))));
+            for m in Method::ALL {
+                let mut on = self.show.contains(m);
+                if ui.checkbox(&mut on, RichText::new(m.short_name()).color(theme.ink(m.color(theme)))).changed() {
+                    self.show.set(m, on);
+                }
             }
         });
         ui.horizontal(|ui| {
@@ -764,8 +820,8 @@ impl Scene for Squad {
         let Some((curves, energies)) = self.curves() else { return };
         ui.label(RichText::new("∫|dω/dt|² dt over t ∈ [0, 1] (rad²/t³)").strong());
         egui::Grid::new("squad energies").num_columns(2).spacing([12.0, 2.0]).show(ui, |ui| {
-            for (m, e) in METHODS.into_iter().zip(energies.0) {
-                ui.label(RichText::new(short_name(m)).color(theme.ink(Self::color(theme, m))));
+            for (m, e) in Method::ALL.into_iter().zip(energies.0) {
+                ui.label(RichText::new(m.short_name()).color(theme.ink(m.color(theme))));
                 let v = if e.is_finite() { fmt_num(e, 1) } else { "∞ (ω jumps at keys)".to_owned() };
                 ui.label(RichText::new(v).monospace());
                 ui.end_row();
@@ -780,7 +836,7 @@ impl Scene for Squad {
             ));
         }
         ui.label(RichText::new("Angular speed at the interior keys (°/t, before → after)").strong());
-        let (slerp_c, squad_c) = (Self::color(theme, InterpMethod::Slerp), Self::color(theme, InterpMethod::Squad));
+        let (slerp_c, squad_c) = (Method::Slerp.color(theme), Method::Squad.color(theme));
         egui::Grid::new("squad speeds").num_columns(3).spacing([12.0, 2.0]).show(ui, |ui| {
             ui.label("");
             ui.label(RichText::new("slerp").color(theme.ink(slerp_c)));
@@ -830,11 +886,11 @@ impl Scene for Squad {
         }
         let (mut labels, mut below) = (Vec::new(), Vec::new());
         self.draw_s3(&mut s3.draw, &mut labels, &mut below, &theme);
-        for (at, text, color) in labels {
-            s3.label_offset(at, text, color, Vec2::new(7.0, -5.0), Align2::LEFT_BOTTOM);
+        for l in labels {
+            s3.place(l, Vec2::new(7.0, -5.0), Align2::LEFT_BOTTOM);
         }
-        for (at, text, color) in below {
-            s3.label_offset(at, text, color, Vec2::new(-6.0, 5.0), Align2::RIGHT_TOP);
+        for l in below {
+            s3.place(l, Vec2::new(-6.0, 5.0), Align2::RIGHT_TOP);
         }
         s3.finish(ui);
 
@@ -853,15 +909,15 @@ impl Scene for Squad {
         }
         let mut labels = Vec::new();
         self.draw_object(&mut obj.draw, &mut labels, &theme);
-        for (at, text, color) in labels {
-            obj.label_offset(at, text, color, Vec2::new(7.0, -5.0), Align2::LEFT_BOTTOM);
+        for l in labels {
+            obj.place(l, Vec2::new(7.0, -5.0), Align2::LEFT_BOTTOM);
         }
         obj.finish(ui);
         let r = rects[1];
         ui.painter_at(r).text(
             r.center_bottom() - Vec2::new(0.0, 8.0),
             Align2::CENTER_BOTTOM,
-            format!("object follows {}, t = {}", short_name(self.method), fmt_num(self.t, 2)),
+            format!("object follows {}, t = {}", self.method.short_name(), fmt_num(self.t, 2)),
             FontId::proportional(if r.width() < 300.0 { 12.0 } else { 14.0 }),
             theme.text(),
         );
@@ -942,24 +998,24 @@ mod tests {
         let c2 = RotationSpline::new(&times, &s.keys).expect("c2");
         let min = MinAccelSpline::new(&times, &s.keys).expect("min");
         let segs = s.keys.len() - 1;
-        for (t, q) in s.samples(InterpMethod::Squad) {
+        for (t, q) in s.samples(Method::Squad) {
             assert!(q.dot(spline.eval(t)).abs() > 1.0 - 1e-12, "squad at t = {t}");
         }
-        for (t, q) in s.samples(InterpMethod::Spline) {
+        for (t, q) in s.samples(Method::Spline) {
             assert!(q.dot(c2.eval(t)).abs() > 1.0 - 1e-12, "spline at t = {t}");
         }
-        for (t, q) in s.samples(InterpMethod::MinAccel) {
+        for (t, q) in s.samples(Method::MinAccel) {
             assert!(q.dot(min.eval(t)).abs() > 1.0 - 1e-12, "min-accel at t = {t}");
         }
-        for (t, q) in s.samples(InterpMethod::Slerp) {
+        for (t, q) in s.samples(Method::Slerp) {
             let (i, h) = math::segment(s.keys.len(), t);
             let expect = math::slerp(s.keys[i], s.keys[i + 1], h);
             assert!(q.dot(expect).abs() > 1.0 - 1e-12, "slerp at t = {t}");
         }
         // The default keys stay well inside the stereographic picture: nothing is cut.
-        for m in METHODS {
+        for m in Method::ALL {
             let runs = s.s3_runs(m);
-            assert_eq!(runs.len(), 1, "{}", m.name());
+            assert_eq!(runs.len(), 1, "{}", m.short_name());
             assert_eq!(runs[0].len(), segs * SEG_SAMPLES + 1);
             for (p, (_, q)) in runs[0].iter().zip(s.samples(m)) {
                 assert!((*p - math_stereo(q)).length() < 1e-12);
@@ -977,16 +1033,16 @@ mod tests {
             let s = if state.is_empty() { Squad::default() } else { scene(state) };
             for (i, k) in s.keys.iter().enumerate() {
                 let t = s.key_t(i);
-                for m in METHODS {
+                for m in Method::ALL {
                     let q = s.eval_method(m, t);
-                    assert!(math::quat_angle_between(q, *k) < 1e-9, "{state}: {} misses q{i}", m.name());
+                    assert!(math::quat_angle_between(q, *k) < 1e-9, "{state}: {} misses q{i}", m.short_name());
                 }
             }
         }
     }
 
     /// The plotted value of `method` just before and just after interior key `i`.
-    fn plotted_at_key(s: &Squad, m: InterpMethod, accel: bool, i: usize) -> (f64, f64) {
+    fn plotted_at_key(s: &Squad, m: Method, accel: bool, i: usize) -> (f64, f64) {
         let c = s.rate_curve(m, accel);
         let per = SEG_SAMPLES + 1;
         (c[per * i - 1].1, c[per * i].1)
@@ -995,9 +1051,9 @@ mod tests {
     #[test]
     fn the_3d_views_draw_the_widest_curve_first() {
         let s = Squad::default();
-        let order: Vec<InterpMethod> = s.drawn().collect();
-        assert_eq!(order.len(), METHODS.len());
-        assert!(order.windows(2).all(|w| Squad::width(w[0]) >= Squad::width(w[1])), "{order:?}");
+        let order: Vec<Method> = s.drawn().collect();
+        assert_eq!(order.len(), Method::ALL.len());
+        assert!(order.windows(2).all(|w| w[0].width() >= w[1].width()), "{order:?}");
     }
 
     #[test]
@@ -1009,22 +1065,22 @@ mod tests {
             let rel = (squad[0] - squad[1]).abs() / squad[0].max(squad[1]);
             assert!(rel < 1e-3, "q{i}: squad {squad:?} should be continuous");
             // Speed plot: slerp jumps, the others are continuous.
-            let (a, b) = plotted_at_key(&s, InterpMethod::Slerp, false, i);
+            let (a, b) = plotted_at_key(&s, Method::Slerp, false, i);
             assert!((a - b).abs() > 20.0, "q{i}: plotted slerp speed {a} → {b}");
-            for m in [InterpMethod::Squad, InterpMethod::Spline, InterpMethod::MinAccel] {
+            for m in [Method::Squad, Method::Spline, Method::MinAccel] {
                 let (a, b) = plotted_at_key(&s, m, false, i);
-                assert!((a - b).abs() < 1e-3 * a.max(1.0), "q{i}: {} speed {a} → {b}", m.name());
+                assert!((a - b).abs() < 1e-3 * a.max(1.0), "q{i}: {} speed {a} → {b}", m.short_name());
             }
             // Acceleration plot: squad jumps, spline and min-accel do not.
-            let (a, b) = plotted_at_key(&s, InterpMethod::Squad, true, i);
+            let (a, b) = plotted_at_key(&s, Method::Squad, true, i);
             assert!((a - b).abs() > 50.0, "q{i}: squad accel {a} → {b}");
-            for m in [InterpMethod::Spline, InterpMethod::MinAccel] {
+            for m in [Method::Spline, Method::MinAccel] {
                 let (a, b) = plotted_at_key(&s, m, true, i);
-                assert!((a - b).abs() < 2e-3 * a.max(1.0), "q{i}: {} accel {a} → {b}", m.name());
+                assert!((a - b).abs() < 2e-3 * a.max(1.0), "q{i}: {} accel {a} → {b}", m.short_name());
             }
         }
         // Slerp's speed on a segment is the math core's constant 2Ω per unit parameter.
-        let slerp = s.rate_curve(InterpMethod::Slerp, false);
+        let slerp = s.rate_curve(Method::Slerp, false);
         for (i, w) in s.keys.windows(2).enumerate() {
             let path = math::RotationPath::from_two(InterpMethod::Slerp, w[0], w[1], false).expect("path");
             let expect = path.angular_speed(0.5) * (s.keys.len() - 1) as f64;
@@ -1069,7 +1125,7 @@ mod tests {
         );
         assert_eq!(s.keys.len(), 3);
         assert_eq!(s.times, vec![0.0, 0.25, 1.0]);
-        assert_eq!(s.show, [false, true, false, true]);
+        assert_eq!(s.show, Shown::NONE.with(Method::Squad).with(Method::MinAccel));
         assert!(s.playing && s.is_animating());
         let mut h = HashState::new();
         s.write_state(&mut h);
@@ -1079,7 +1135,7 @@ mod tests {
         }
         assert_eq!(s2.times, s.times);
         assert_eq!(s2.show, s.show);
-        assert_eq!((s2.t, s2.method, s2.proj, s2.playing), (0.7, InterpMethod::MinAccel, Projection::Ortho, true));
+        assert_eq!((s2.t, s2.method, s2.proj, s2.playing), (0.7, Method::MinAccel, Projection::Ortho, true));
         // Defaults leave times and show out of the link.
         let mut h = HashState::new();
         Squad::default().write_state(&mut h);
@@ -1106,7 +1162,7 @@ mod tests {
             assert_eq!(notes.len(), count, "{state}: {notes:?}");
             assert_eq!(bad.keys, default_keys(), "{state}");
             assert_eq!(bad.times, math::uniform_times(4), "{state}");
-            assert!(!bad.playing && bad.t == 0.55 && bad.method == InterpMethod::Squad && bad.show == [true; 4]);
+            assert!(!bad.playing && bad.t == 0.55 && bad.method == Method::Squad && bad.show == Shown::ALL);
         }
         // A non-unit key is normalized with a note, the rest is used.
         let mut notes = Vec::new();

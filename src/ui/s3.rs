@@ -7,6 +7,7 @@ use crate::math::{self, S3Projection, S3Side};
 use crate::render::draw::Stroke;
 use crate::render::{Camera, Color, DrawData};
 use crate::ui::Theme;
+use crate::ui::viewport::ViewLabel;
 use glam::{DQuat, DVec2, DVec3};
 
 /// Projected points farther out than this are cut from curves (they head for infinity).
@@ -31,8 +32,8 @@ impl Default for S3Picture {
     }
 }
 
-/// Labels to place after drawing: world position, text, role colour.
-pub type Labels = Vec<(DVec3, String, Color)>;
+/// Labels to place after drawing (the view places them, [`crate::ui::View::place`]).
+pub type Labels = Vec<ViewLabel>;
 
 impl S3Picture {
     /// Where unit `q` is drawn; `None` at infinity.
@@ -88,7 +89,7 @@ impl S3Picture {
                 96,
                 Stroke::new(theme.faint(), if strong { 1.5 } else { 1.0 }).dashed(0.05),
             );
-            labels.push((dir * r, format!("{deg:.0}°"), theme.faint()));
+            labels.push(ViewLabel::reference(dir * r, format!("{deg:.0}°"), theme.faint()));
         }
     }
 
@@ -282,8 +283,10 @@ impl FibreCache {
 
 /// The S³ reference picture under `proj` (the slerp and squad scenes): the shell (180°
 /// rotations, stereographic; or |v| = 1 where w = 0, orthographic) with the 90° shell, the
-/// rotations about x, y, z through the identity as axis lines, and the identity itself.
-pub fn draw_reference(d: &mut DrawData, labels: &mut Vec<(DVec3, String, Color)>, theme: &Theme, proj: S3Projection) {
+/// rotations about x, y, z through the identity as axis lines, and the identity itself,
+/// labelled `identity` (short where keys crowd round it). The shells' labels are reference
+/// labels; the identity's is not.
+pub fn draw_reference(d: &mut DrawData, labels: &mut Labels, theme: &Theme, proj: S3Projection, identity: &str) {
     let fg = theme.foreground();
     d.sphere(DVec3::ZERO, 1.0, theme.faint().with_alpha(0.08)).rim = 0.35;
     d.circle(DVec3::ZERO, DVec3::Y, 1.0, 96, Stroke::new(theme.faint(), 1.5));
@@ -291,8 +294,8 @@ pub fn draw_reference(d: &mut DrawData, labels: &mut Vec<(DVec3, String, Color)>
         // 90° rotations lie on the sphere of radius tan(22.5°).
         let r = math::stereographic_shell_radius(std::f64::consts::FRAC_PI_2);
         d.circle(DVec3::ZERO, DVec3::Y, r, 64, Stroke::new(theme.faint().with_alpha(0.8), 1.0).dashed(0.05));
-        labels.push((DVec3::new(r * 0.72, 0.0, r * 0.72), "90°".into(), theme.faint()));
-        labels.push((DVec3::new(0.72, 0.0, 0.72), "180°".into(), theme.faint()));
+        labels.push(ViewLabel::reference(DVec3::new(r * 0.72, 0.0, r * 0.72), "90°", theme.faint()));
+        labels.push(ViewLabel::reference(DVec3::new(0.72, 0.0, 0.72), "180°", theme.faint()));
     }
     // Rotations about x, y, z through the identity: great circles, drawn as axis lines.
     for i in 0..3 {
@@ -307,7 +310,7 @@ pub fn draw_reference(d: &mut DrawData, labels: &mut Vec<(DVec3, String, Color)>
         d.polyline(&pts, Stroke::new(c, 1.5));
     }
     d.point(DVec3::ZERO, fg, 9.0);
-    labels.push((DVec3::ZERO, "1 (identity)".into(), fg));
+    labels.push(ViewLabel::new(DVec3::ZERO, identity, fg));
 }
 
 /// Where the primary button went down this frame inside `rect`, if it did.

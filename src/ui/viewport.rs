@@ -240,6 +240,40 @@ struct Label {
     /// Offset from the projected point, in points.
     offset: Vec2,
     align: Align2,
+    priority: Priority,
+}
+
+/// Which labels the placer seats first: reference labels (shells, axis names, hints) give way
+/// to the scene's own, so where room is short they are the ones left out.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Priority {
+    /// The scene's points, keys and readouts.
+    #[default]
+    Primary,
+    /// Reference marks of the picture (drawn in the faint shade).
+    Reference,
+}
+
+/// A label a drawing routine hands back for its view to place ([`View::place`]): where, what,
+/// its role colour and whether it gives way.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ViewLabel {
+    pub at: DVec3,
+    pub text: String,
+    pub color: Color,
+    pub priority: Priority,
+}
+
+impl ViewLabel {
+    /// One of the scene's own labels.
+    pub fn new(at: DVec3, text: impl Into<String>, color: Color) -> Self {
+        Self { at, text: text.into(), color, priority: Priority::Primary }
+    }
+
+    /// A reference label (gives way, see [`Priority::Reference`]).
+    pub fn reference(at: DVec3, text: impl Into<String>, color: Color) -> Self {
+        Self { priority: Priority::Reference, ..Self::new(at, text, color) }
+    }
 }
 
 /// One 3-D view being built this frame: fill `draw`, add labels, then [`View::finish`].
@@ -487,8 +521,34 @@ impl View {
 
     /// A label at `at` moved by `offset` points, anchored by `align`.
     pub fn label_offset(&mut self, at: DVec3, text: impl Into<String>, color: Color, offset: Vec2, align: Align2) {
+        self.push_label(at, text.into(), color, offset, align, Priority::Primary);
+    }
+
+    /// A reference label centred on `at` (see [`Priority::Reference`]).
+    pub fn reference_label(&mut self, at: DVec3, text: impl Into<String>, color: Color) {
+        self.reference_label_offset(at, text, color, Vec2::ZERO, Align2::CENTER_CENTER);
+    }
+
+    /// A reference label at `at` moved by `offset` points, anchored by `align`.
+    pub fn reference_label_offset(
+        &mut self,
+        at: DVec3,
+        text: impl Into<String>,
+        color: Color,
+        offset: Vec2,
+        align: Align2,
+    ) {
+        self.push_label(at, text.into(), color, offset, align, Priority::Reference);
+    }
+
+    /// The label a drawing routine handed back ([`ViewLabel`]), moved by `offset`, by `align`.
+    pub fn place(&mut self, l: ViewLabel, offset: Vec2, align: Align2) {
+        self.push_label(l.at, l.text, l.color, offset, align, l.priority);
+    }
+
+    fn push_label(&mut self, at: DVec3, text: String, color: Color, offset: Vec2, align: Align2, priority: Priority) {
         // Labels are text: the role's colour in its legible shade (see `Theme::ink`).
-        self.labels.push(Label { at, text: text.into(), color: self.theme.ink(color), offset, align });
+        self.labels.push(Label { at, text, color: self.theme.ink(color), offset, align, priority });
     }
 
     /// Adds the paint callback and then the labels over it.
@@ -512,10 +572,9 @@ impl View {
         let font = FontId::proportional(self.label_size);
         let view_size = DVec2::new(f64::from(self.rect.width()), f64::from(self.rect.height()));
         let inner = self.rect.shrink(3.0);
-        // Reference labels (the faint shade: shells, axis names) give way to the others.
-        let faint = self.theme.ink(self.theme.faint());
+        // Reference labels (shells, axis names) give way to the others.
         let mut order: Vec<&Label> = self.labels.iter().collect();
-        order.sort_by_key(|l| l.color == faint);
+        order.sort_by_key(|l| l.priority);
         // Text the scene or the app draws over the view (titles, captions) is no place for a label.
         let pass = ui.ctx().cumulative_pass_nr();
         let clear: Vec<Rect> = ui.ctx().data(|d| {
