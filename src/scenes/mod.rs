@@ -1,5 +1,7 @@
 //! Scenes, one file each, listed in lecture order by [`REGISTRY`]. A scene owns its state
-//! (read from and written to the URL hash), its side panel and its 3-D view.
+//! (read from and written to the URL hash), its side panel and its 3-D view. A scene that
+//! needs more than one sitting to read is a folder instead: `NAME/mod.rs` (info, keys, state,
+//! steps), `NAME/panel.rs` (its controls), `NAME/view.rs` (what its views show).
 //!
 //! Adding a scene is one file plus one registry line:
 //! 1. `src/scenes/NAME.rs` with `pub static INFO: SceneInfo` (URL name, title, slides, caption,
