@@ -391,138 +391,133 @@ impl Quaternion {
     }
 
     fn card_lines(&self, compact: bool, theme: &Theme) -> Vec<Line> {
+        match self.part {
+            Part::Product => self.product_lines(compact, theme),
+            Part::Matrix => self.matrix_lines(compact),
+            Part::Angle => self.angle_lines(compact, theme),
+        }
+    }
+
+    /// The card for the product: q1, q2, and the slide's formula term by term.
+    fn product_lines(&self, compact: bool, theme: &Theme) -> Vec<Line> {
         let (q1, q2) = (self.q1, self.q2);
         let about = |q: DQuat| {
             let h = half_angle(q);
             format!("{} about {}", degrees(h.theta), vec3(h.axis))
         };
-        match self.part {
-            Part::Product => {
-                let t = ProductTerms::new(q1, q2);
-                let (w1, w2) = (num(q1.w), num(q2.w));
-                let (v1, v2) = (vec3(q1.xyz()), vec3(q2.xyz()));
-                let mut out = Vec::new();
-                if compact {
-                    out.push(swatch_line(format!("q1 = [v1, w1] = {}", slide_form(q1)), theme.key_start()));
-                    out.push(swatch_line(format!("q2 = [v2, w2] = {}", slide_form(q2)), theme.key_end()));
-                    out.push(line("q1*q2 = [w1v2 + w2v1 + v1×v2, w1w2 − v1·v2]"));
-                    out.push(line(format!("  w1v2 = {}   w2v1 = {}", vec3(t.w1v2), vec3(t.w2v1))));
-                    out.push(line(format!("  v1×v2 = {v1}×{v2} = {}", vec3(t.cross))));
-                    out.push(line(format!("  w1w2 − v1·v2 = {} − {} = {}", num(t.w1w2), num(t.dot), num(t.scalar()))));
-                    out.push(line(format!("  q1*q2 = {}", slide_form(t.quat()))));
-                } else {
-                    out.push(swatch_line(
-                        format!("q1 = [v1, w1] = {}   {}", slide_form(q1), about(q1)),
-                        theme.key_start(),
-                    ));
-                    out.push(swatch_line(
-                        format!("q2 = [v2, w2] = {}   {}", slide_form(q2), about(q2)),
-                        theme.key_end(),
-                    ));
-                    out.push(line("q1 * q2 = [w1 v2 + w2 v1 + v1×v2,  w1 w2 − v1·v2]   (the slide's formula)"));
-                    out.push(line(format!("  w1 v2  = {w1}·{v2} = {}", vec3(t.w1v2))));
-                    out.push(line(format!("  w2 v1  = {w2}·{v1} = {}", vec3(t.w2v1))));
-                    out.push(line(format!("  v1×v2  = {v1}×{v2} = {}", vec3(t.cross))));
-                    out.push(line(format!("  w1 w2 − v1·v2 = {w1}·{w2} − {} = {}", num(t.dot), num(t.scalar()))));
-                    out.push(line(format!("  q1 * q2 = {}   {}", slide_form(t.quat()), about(t.quat()))));
+        let t = ProductTerms::new(q1, q2);
+        let (w1, w2) = (num(q1.w), num(q2.w));
+        let (v1, v2) = (vec3(q1.xyz()), vec3(q2.xyz()));
+        let mut out = Vec::new();
+        if compact {
+            out.push(swatch_line(format!("q1 = [v1, w1] = {}", slide_form(q1)), theme.key_start()));
+            out.push(swatch_line(format!("q2 = [v2, w2] = {}", slide_form(q2)), theme.key_end()));
+            out.push(line("q1*q2 = [w1v2 + w2v1 + v1×v2, w1w2 − v1·v2]"));
+            out.push(line(format!("  w1v2 = {}   w2v1 = {}", vec3(t.w1v2), vec3(t.w2v1))));
+            out.push(line(format!("  v1×v2 = {v1}×{v2} = {}", vec3(t.cross))));
+            out.push(line(format!("  w1w2 − v1·v2 = {} − {} = {}", num(t.w1w2), num(t.dot), num(t.scalar()))));
+            out.push(line(format!("  q1*q2 = {}", slide_form(t.quat()))));
+        } else {
+            out.push(swatch_line(format!("q1 = [v1, w1] = {}   {}", slide_form(q1), about(q1)), theme.key_start()));
+            out.push(swatch_line(format!("q2 = [v2, w2] = {}   {}", slide_form(q2), about(q2)), theme.key_end()));
+            out.push(line("q1 * q2 = [w1 v2 + w2 v1 + v1×v2,  w1 w2 − v1·v2]   (the slide's formula)"));
+            out.push(line(format!("  w1 v2  = {w1}·{v2} = {}", vec3(t.w1v2))));
+            out.push(line(format!("  w2 v1  = {w2}·{v1} = {}", vec3(t.w2v1))));
+            out.push(line(format!("  v1×v2  = {v1}×{v2} = {}", vec3(t.cross))));
+            out.push(line(format!("  w1 w2 − v1·v2 = {w1}·{w2} − {} = {}", num(t.dot), num(t.scalar()))));
+            out.push(line(format!("  q1 * q2 = {}   {}", slide_form(t.quat()), about(t.quat()))));
+        }
+        out.push(swatch_line(self.order_line(compact), theme.foreground()));
+        out
+    }
+
+    /// The card for the matrix: q = q2 * q1, and its matrix in column- and row-vector form,
+    /// symbol by symbol.
+    fn matrix_lines(&self, compact: bool) -> Vec<Line> {
+        let q = self.applied();
+        let col = math::to_rows(math::matrix_from_quat(q));
+        let row = math::to_rows(math::matrix_from_quat_row_vector(q));
+        let cell = |x: f64| format!("{:>7}", num(x));
+        let mut out =
+            vec![line(format!("q = q2 * q1 = [x y z w] = [{}, {}, {}, {}]", num(q.x), num(q.y), num(q.z), num(q.w)))];
+        let forms: [(&str, &str, [[f64; 3]; 3], bool); 2] = [
+            ("column-vector form R, v' = R v", "(math matrix_from_quat)", col, false),
+            (
+                "row-vector form M = R transposed, v' = v M (v a row)",
+                "(the slide; matrix_from_quat_row_vector)",
+                row,
+                true,
+            ),
+        ];
+        for (title, source, m, transposed) in forms {
+            out.push(line(if compact { title.to_owned() } else { format!("{title}   {source}") }));
+            for (r, values) in m.iter().enumerate() {
+                let mut s = String::from("  ");
+                for c in 0..3 {
+                    let (sr, sc) = if transposed { (c, r) } else { (r, c) };
+                    // 11: the longest label (`1−2x²−2z²`) and two spaces.
+                    s.push_str(&format!("{:<11}", SYMBOLIC_COLUMN_FORM[sr][sc]));
                 }
-                out.push(swatch_line(self.order_line(compact), theme.foreground()));
-                out
-            }
-            Part::Matrix => {
-                let q = self.applied();
-                let col = math::to_rows(math::matrix_from_quat(q));
-                let row = math::to_rows(math::matrix_from_quat_row_vector(q));
-                let cell = |x: f64| format!("{:>7}", num(x));
-                let mut out = vec![line(format!(
-                    "q = q2 * q1 = [x y z w] = [{}, {}, {}, {}]",
-                    num(q.x),
-                    num(q.y),
-                    num(q.z),
-                    num(q.w)
-                ))];
-                let forms: [(&str, &str, [[f64; 3]; 3], bool); 2] = [
-                    ("column-vector form R, v' = R v", "(math matrix_from_quat)", col, false),
-                    (
-                        "row-vector form M = R transposed, v' = v M (v a row)",
-                        "(the slide; matrix_from_quat_row_vector)",
-                        row,
-                        true,
-                    ),
-                ];
-                for (title, source, m, transposed) in forms {
-                    out.push(line(if compact { title.to_owned() } else { format!("{title}   {source}") }));
-                    for (r, values) in m.iter().enumerate() {
-                        let mut s = String::from("  ");
-                        for c in 0..3 {
-                            let (sr, sc) = if transposed { (c, r) } else { (r, c) };
-                            // 11: the longest label (`1−2x²−2z²`) and two spaces.
-                            s.push_str(&format!("{:<11}", SYMBOLIC_COLUMN_FORM[sr][sc]));
-                        }
-                        s.push_str("   ");
-                        for v in values {
-                            s.push_str(&cell(*v));
-                        }
-                        out.push(line(s));
-                    }
+                s.push_str("   ");
+                for v in values {
+                    s.push_str(&cell(*v));
                 }
-                out
-            }
-            Part::Angle => {
-                let h = half_angle(q1);
-                let half = 0.5 * h.theta;
-                let neg = -q1;
-                let xyzw = format!("[{}, {}, {}, {}]", num(q1.x), num(q1.y), num(q1.z), num(q1.w));
-                let norm2 = num(q1.dot(q1));
-                let mut out = if compact {
-                    vec![
-                        swatch_line(format!("q1 = (s, v) = ({}, {})", num(q1.w), vec3(q1.xyz())), theme.key_start()),
-                        line(format!("[x y z w] = {xyzw}, |q1|² = {norm2}")),
-                        line(format!("n = {}, θ = {}, θ/2 = {}", vec3(h.axis), degrees(h.theta), degrees(half))),
-                        line(format!("w = cos(θ/2) = {}", num(half.cos()))),
-                        line(format!("[x y z] = sin(θ/2) n = {}", vec3(h.axis * half.sin()))),
-                        line(format!("θ + 360°: −q1 = ({}, {}), same rotation", num(neg.w), vec3(neg.xyz()))),
-                    ]
-                } else {
-                    vec![
-                        swatch_line(
-                            format!("q1 = (s, v) = s + vx i + vy j + vz k = ({}, {})", num(q1.w), vec3(q1.xyz())),
-                            theme.key_start(),
-                        ),
-                        line(format!("   = [x y z w] = {xyzw},  x² + y² + z² + w² = {norm2}")),
-                        line(format!(
-                            "axis n = {}, θ = {}, so θ/2 = {}",
-                            vec3(h.axis),
-                            degrees(h.theta),
-                            degrees(half)
-                        )),
-                        line(format!("w = cos(θ/2) = cos({}) = {}", degrees(half), num(half.cos()))),
-                        line(format!(
-                            "[x y z] = sin(θ/2) n = {}·{} = {}",
-                            num(half.sin()),
-                            vec3(h.axis),
-                            vec3(h.axis * half.sin())
-                        )),
-                        line(format!(
-                            "θ + 360° → θ/2 + 180°: cos, sin flip → −q1 = ({}, {}), same rotation",
-                            num(neg.w),
-                            vec3(neg.xyz())
-                        )),
-                    ]
-                };
-                if (self.typed_norm1 - 1.0).abs() > 1e-9 {
-                    out.push(line(if compact {
-                        format!("typed |q1| = {}: normalized", num(self.typed_norm1))
-                    } else {
-                        format!(
-                            "typed |q1| = {}: only a unit quaternion is a rotation, so q1 was normalized",
-                            num(self.typed_norm1)
-                        )
-                    }));
-                }
-                out
+                out.push(line(s));
             }
         }
+        out
+    }
+
+    /// The card for the angle: q1 as (s, v), its axis and half angle, and −q1.
+    fn angle_lines(&self, compact: bool, theme: &Theme) -> Vec<Line> {
+        let q1 = self.q1;
+        let h = half_angle(q1);
+        let half = 0.5 * h.theta;
+        let neg = -q1;
+        let xyzw = format!("[{}, {}, {}, {}]", num(q1.x), num(q1.y), num(q1.z), num(q1.w));
+        let norm2 = num(q1.dot(q1));
+        let mut out = if compact {
+            vec![
+                swatch_line(format!("q1 = (s, v) = ({}, {})", num(q1.w), vec3(q1.xyz())), theme.key_start()),
+                line(format!("[x y z w] = {xyzw}, |q1|² = {norm2}")),
+                line(format!("n = {}, θ = {}, θ/2 = {}", vec3(h.axis), degrees(h.theta), degrees(half))),
+                line(format!("w = cos(θ/2) = {}", num(half.cos()))),
+                line(format!("[x y z] = sin(θ/2) n = {}", vec3(h.axis * half.sin()))),
+                line(format!("θ + 360°: −q1 = ({}, {}), same rotation", num(neg.w), vec3(neg.xyz()))),
+            ]
+        } else {
+            vec![
+                swatch_line(
+                    format!("q1 = (s, v) = s + vx i + vy j + vz k = ({}, {})", num(q1.w), vec3(q1.xyz())),
+                    theme.key_start(),
+                ),
+                line(format!("   = [x y z w] = {xyzw},  x² + y² + z² + w² = {norm2}")),
+                line(format!("axis n = {}, θ = {}, so θ/2 = {}", vec3(h.axis), degrees(h.theta), degrees(half))),
+                line(format!("w = cos(θ/2) = cos({}) = {}", degrees(half), num(half.cos()))),
+                line(format!(
+                    "[x y z] = sin(θ/2) n = {}·{} = {}",
+                    num(half.sin()),
+                    vec3(h.axis),
+                    vec3(h.axis * half.sin())
+                )),
+                line(format!(
+                    "θ + 360° → θ/2 + 180°: cos, sin flip → −q1 = ({}, {}), same rotation",
+                    num(neg.w),
+                    vec3(neg.xyz())
+                )),
+            ]
+        };
+        if (self.typed_norm1 - 1.0).abs() > 1e-9 {
+            out.push(line(if compact {
+                format!("typed |q1| = {}: normalized", num(self.typed_norm1))
+            } else {
+                format!(
+                    "typed |q1| = {}: only a unit quaternion is a rotation, so q1 was normalized",
+                    num(self.typed_norm1)
+                )
+            }));
+        }
+        out
     }
 
     /// The object, ghosts and traced paths of the left view (q1, then q2).
@@ -669,69 +664,13 @@ impl Scene for Quaternion {
     }
 
     fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
-        let warn = theme.ink(theme.warning());
-        ui.heading("The slide's examples");
-        let current = self.current_preset();
-        for p in Preset::ALL {
-            if ui.selectable_label(current == Some(p), p.label()).clicked() {
-                self.apply_preset(p);
-            }
-        }
+        self.presets(ui);
         ui.separator();
-        ui.label("q1 and q2 as specs (wxyz:, xyzw:, axis-angle:, euler:…), then Enter:");
-        let mut changed = None;
-        for (i, name, color) in [(0, "q1", theme.key_start()), (1, "q2", theme.key_end())] {
-            ui.horizontal(|ui| {
-                ui.label(RichText::new(name).color(theme.ink(color)).strong());
-                let text = if i == 0 { &mut self.text1 } else { &mut self.text2 };
-                let resp =
-                    ui.add(egui::TextEdit::singleline(text).font(egui::TextStyle::Monospace).desired_width(200.0));
-                if resp.lost_focus() && ui.input(|inp| inp.key_pressed(egui::Key::Enter)) {
-                    changed = Some((i, text.trim().to_owned()));
-                }
-                if ui
-                    .button("−q")
-                    .on_hover_text("Negate: the same rotation (θ + 360°), the other sheet of the double cover")
-                    .clicked()
-                {
-                    let (a, b) = if i == 0 { (-self.q1, self.q2) } else { (self.q1, -self.q2) };
-                    let norm = self.typed_norm1;
-                    self.set_keys(a, b);
-                    self.typed_norm1 = norm;
-                }
-            });
-        }
-        if let Some((i, text)) = changed {
-            match parse_rotation(&text) {
-                Ok(r) => {
-                    let (q, n) = signed_quat(&r);
-                    if i == 0 {
-                        self.set_keys(q, self.q2);
-                        self.typed_norm1 = n;
-                    } else {
-                        let norm = self.typed_norm1;
-                        self.set_keys(self.q1, q);
-                        self.typed_norm1 = norm;
-                    }
-                    self.text_error = r.warnings.first().cloned();
-                }
-                Err(e) => self.text_error = Some(e.to_string()),
-            }
-        }
+        self.key_texts(ui, theme);
         if let Some(e) = &self.text_error {
-            ui.label(RichText::new(e).color(warn));
+            ui.label(RichText::new(e).color(theme.ink(theme.warning())));
         }
-        egui::CollapsingHeader::new("q1 and q2 as w, x, y, z (kept unit as you slide)").show(ui, |ui| {
-            let (mut a, mut b) = (self.q1, self.q2);
-            let mut changed = false;
-            for (name, color, key) in [("q1", theme.key_start(), &mut a), ("q2", theme.key_end(), &mut b)] {
-                ui.label(RichText::new(name).color(theme.ink(color)).strong());
-                changed |= crate::ui::widgets::unit_quat_sliders(ui, key);
-            }
-            if changed {
-                self.set_keys(a, b);
-            }
-        });
+        self.key_sliders(ui, theme);
         ui.separator();
         ui.label(RichText::new("The card under the views explains:").strong());
         ui.horizontal_wrapped(|ui| {
@@ -740,35 +679,14 @@ impl Scene for Quaternion {
             }
         });
         ui.separator();
-        egui::Grid::new("quaternion readout").num_columns(2).spacing([8.0, 4.0]).show(ui, |ui| {
-            for (name, q) in [
-                ("q1", self.q1),
-                ("q2", self.q2),
-                ("q1 * q2 (slide)", self.slide_product()),
-                ("q2 * q1 (q1 then q2)", self.applied()),
-            ] {
-                ui.label(name);
-                ui.label(RichText::new(format!("[x y z w] = [{}]", math::to_xyzw(q).map(num).join(", "))).monospace());
-                ui.end_row();
-            }
-        });
-        let (q12, q21) = (self.slide_product(), self.applied());
-        ui.label(match order_relation(q12, q21) {
-            Order::Equal => "Here q1 and q2 commute: both orders give the same quaternion.".to_owned(),
-            Order::Negated => "Here the two orders give q and −q: opposite points of the 4-D sphere, one \
-                               rotation (the views: q one way round, −q the other, to the same place)."
-                .to_owned(),
-            Order::Different(a) => {
-                format!("Order matters: the two products are different rotations, {} apart.", degrees(a))
-            }
-        });
+        self.products(ui);
         ui.separator();
         ui.heading("The object's rotation, every way");
         crate::ui::widgets::representation_readout(
             ui,
             self.applied(),
             math::EulerSeq::from_name("xyz").unwrap_or(math::EulerSeq::ALL[0]),
-            warn,
+            theme.ink(theme.warning()),
         );
     }
 
@@ -832,6 +750,105 @@ impl Scene for Quaternion {
             slide_form(self.applied()),
             about(self.applied())
         )
+    }
+}
+
+/// The side panel's pieces (see [`Scene::panel`]).
+impl Quaternion {
+    /// The slide's examples, the current one selected.
+    fn presets(&mut self, ui: &mut Ui) {
+        ui.heading("The slide's examples");
+        let current = self.current_preset();
+        for p in Preset::ALL {
+            if ui.selectable_label(current == Some(p), p.label()).clicked() {
+                self.apply_preset(p);
+            }
+        }
+    }
+
+    /// q1 and q2 as specs (Enter applies one), each with a −q button.
+    fn key_texts(&mut self, ui: &mut Ui, theme: &Theme) {
+        ui.label("q1 and q2 as specs (wxyz:, xyzw:, axis-angle:, euler:…), then Enter:");
+        let mut changed = None;
+        for (i, name, color) in [(0, "q1", theme.key_start()), (1, "q2", theme.key_end())] {
+            ui.horizontal(|ui| {
+                ui.label(RichText::new(name).color(theme.ink(color)).strong());
+                let text = if i == 0 { &mut self.text1 } else { &mut self.text2 };
+                let resp =
+                    ui.add(egui::TextEdit::singleline(text).font(egui::TextStyle::Monospace).desired_width(200.0));
+                if resp.lost_focus() && ui.input(|inp| inp.key_pressed(egui::Key::Enter)) {
+                    changed = Some((i, text.trim().to_owned()));
+                }
+                if ui
+                    .button("−q")
+                    .on_hover_text("Negate: the same rotation (θ + 360°), the other sheet of the double cover")
+                    .clicked()
+                {
+                    let (a, b) = if i == 0 { (-self.q1, self.q2) } else { (self.q1, -self.q2) };
+                    let norm = self.typed_norm1;
+                    self.set_keys(a, b);
+                    self.typed_norm1 = norm;
+                }
+            });
+        }
+        if let Some((i, text)) = changed {
+            match parse_rotation(&text) {
+                Ok(r) => {
+                    let (q, n) = signed_quat(&r);
+                    if i == 0 {
+                        self.set_keys(q, self.q2);
+                        self.typed_norm1 = n;
+                    } else {
+                        let norm = self.typed_norm1;
+                        self.set_keys(self.q1, q);
+                        self.typed_norm1 = norm;
+                    }
+                    self.text_error = r.warnings.first().cloned();
+                }
+                Err(e) => self.text_error = Some(e.to_string()),
+            }
+        }
+    }
+
+    /// q1 and q2 as w, x, y, z sliders, kept unit.
+    fn key_sliders(&mut self, ui: &mut Ui, theme: &Theme) {
+        egui::CollapsingHeader::new("q1 and q2 as w, x, y, z (kept unit as you slide)").show(ui, |ui| {
+            let (mut a, mut b) = (self.q1, self.q2);
+            let mut changed = false;
+            for (name, color, key) in [("q1", theme.key_start(), &mut a), ("q2", theme.key_end(), &mut b)] {
+                ui.label(RichText::new(name).color(theme.ink(color)).strong());
+                changed |= crate::ui::widgets::unit_quat_sliders(ui, key);
+            }
+            if changed {
+                self.set_keys(a, b);
+            }
+        });
+    }
+
+    /// Both keys and both products as [x y z w], and whether the order mattered.
+    fn products(&self, ui: &mut Ui) {
+        egui::Grid::new("quaternion readout").num_columns(2).spacing([8.0, 4.0]).show(ui, |ui| {
+            for (name, q) in [
+                ("q1", self.q1),
+                ("q2", self.q2),
+                ("q1 * q2 (slide)", self.slide_product()),
+                ("q2 * q1 (q1 then q2)", self.applied()),
+            ] {
+                ui.label(name);
+                ui.label(RichText::new(format!("[x y z w] = [{}]", math::to_xyzw(q).map(num).join(", "))).monospace());
+                ui.end_row();
+            }
+        });
+        let (q12, q21) = (self.slide_product(), self.applied());
+        ui.label(match order_relation(q12, q21) {
+            Order::Equal => "Here q1 and q2 commute: both orders give the same quaternion.".to_owned(),
+            Order::Negated => "Here the two orders give q and −q: opposite points of the 4-D sphere, one \
+                               rotation (the views: q one way round, −q the other, to the same place)."
+                .to_owned(),
+            Order::Different(a) => {
+                format!("Order matters: the two products are different rotations, {} apart.", degrees(a))
+            }
+        });
     }
 }
 
