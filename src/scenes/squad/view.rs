@@ -9,7 +9,7 @@ use crate::render::{Camera, DrawData};
 use crate::scenes::{Framing, SceneCx};
 use crate::ui::Theme;
 use crate::ui::plot::{Curve, Frame, Mark, Plot};
-use crate::ui::s3::{Labels, draw_reference as draw_s3_reference};
+use crate::ui::s3::{Labels, S3Picture, draw_reference as draw_s3_reference};
 use crate::ui::theme::to_egui;
 use crate::ui::viewport::{ViewLabel, split_rect};
 use crate::ui::widgets::fmt_num;
@@ -22,7 +22,8 @@ const TRACER: DVec3 = DVec3::new(0.3, 1.0, 0.6);
 
 const OBJECT_SCALE: f64 = 0.6;
 
-/// Stereographic points farther out than this are treated as "at infinity" and not drawn.
+/// Stereographic points farther out than this are treated as "at infinity" and not drawn (as
+/// [`S3Picture::runs`] cuts the curves).
 const FAR: f64 = 6.0;
 
 /// Where the keys' labels go from their points (above right), and the control points' (below
@@ -128,19 +129,7 @@ fn rate_plots(s: &mut Squad, ui: &mut Ui, rect: Rect, cx: &SceneCx<'_>) {
 impl Squad {
     /// `samples` projected to 3-D, split where the curve leaves for infinity.
     pub(super) fn s3_runs(&self, method: Method) -> Vec<Vec<DVec3>> {
-        let mut runs: Vec<Vec<DVec3>> = vec![Vec::new()];
-        for (_, q) in self.samples(method) {
-            match project_s3(self.proj, q).filter(|p| p.length() < FAR) {
-                Some(p) => {
-                    if let Some(run) = runs.last_mut() {
-                        run.push(p);
-                    }
-                }
-                None => runs.push(Vec::new()),
-            }
-        }
-        runs.retain(|r| r.len() > 1);
-        runs
+        S3Picture::of(self.proj).runs(self.samples(method).into_iter().map(|(_, q)| q))
     }
 
     /// The shown curves in drawing order for the 3-D views: widest first (Method::ALL backwards),
@@ -244,7 +233,7 @@ impl Squad {
         let Some(spline) = self.spline() else { return };
         let Some(&key) = spline.keys.get(self.selected) else { return };
         let size = glam::DVec2::new(f64::from(rect.width()), f64::from(rect.height()));
-        let moved = crate::ui::s3::S3Picture::of(self.proj).dragged(camera, size, key, delta);
+        let moved = S3Picture::of(self.proj).dragged(camera, size, key, delta);
         if let (Some(q), Some(k)) = (moved, self.keys.get_mut(self.selected)) {
             *k = math::to_canonical(q);
             self.sync_texts();
