@@ -27,7 +27,7 @@ use crate::ui::widgets::fmt_num;
 use crate::ui::{Theme, View};
 use egui::{Align2, Pos2, Rect, Ui, Vec2};
 use glam::{DMat3, DMat4, DQuat, DVec3};
-use repair::METHODS;
+use repair::{Ghosts, METHODS};
 
 pub static INFO: SceneInfo = SceneInfo {
     name: "matrix-drift",
@@ -80,20 +80,19 @@ static KEYS: &[Key<MatrixDrift>] = &[
     Key {
         name: "fix",
         read: |s, v, _| {
-            let mut fix = [false; 4];
+            let mut fix = Ghosts::NONE;
             if v != "none" {
                 for name in v.split(',') {
-                    let i = ortho_method_from_name(name.trim())
-                        .and_then(|m| METHODS.iter().position(|x| *x == m))
+                    let m = ortho_method_from_name(name.trim())
                         .ok_or("expected none or a comma list of gram-schmidt, gram-schmidt-rows, polar, quaternion")?;
-                    fix[i] = true;
+                    fix = fix.with(m);
                 }
             }
             state::set(&mut s.fix, fix)
         },
         write: |s| {
             let names: Vec<&str> =
-                METHODS.iter().zip(s.fix).filter(|(_, on)| *on).map(|(m, _)| ortho_method_name(*m)).collect();
+                METHODS.iter().filter(|m| s.fix.contains(**m)).map(|m| ortho_method_name(*m)).collect();
             (s.part == Part::Repair).then(|| if names.is_empty() { "none".to_owned() } else { names.join(",") })
         },
     },
@@ -207,8 +206,8 @@ pub struct MatrixDrift {
     /// Steps taken (the state shows `R` after this many).
     steps: usize,
     playing: bool,
-    /// Which repairs are ghosted, in [`METHODS`] order.
-    fix: [bool; 4],
+    /// Which repairs are ghosted.
+    fix: Ghosts,
     from: DQuat,
     to: DQuat,
     t: f64,
@@ -229,7 +228,7 @@ impl Default for MatrixDrift {
             spf: DEFAULT_SPF,
             steps: DEFAULT_STEPS,
             playing: false,
-            fix: [true; 4],
+            fix: Ghosts::ALL,
             from: default_from(),
             to: default_to(),
             t: 0.5,

@@ -16,6 +16,36 @@ use glam::{DMat3, DVec3};
 pub(crate) const METHODS: [OrthoMethod; 4] =
     [OrthoMethod::GramSchmidtColumns, OrthoMethod::GramSchmidtRows, OrthoMethod::Polar, OrthoMethod::ViaQuat];
 
+/// Which repairs are shown as ghosts: a set of [`OrthoMethod`]s.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) struct Ghosts(u8);
+
+impl Ghosts {
+    pub(super) const ALL: Ghosts = Ghosts(0b1111);
+    pub(super) const NONE: Ghosts = Ghosts(0);
+
+    fn bit(m: OrthoMethod) -> u8 {
+        match m {
+            OrthoMethod::GramSchmidtColumns => 1,
+            OrthoMethod::GramSchmidtRows => 2,
+            OrthoMethod::Polar => 4,
+            OrthoMethod::ViaQuat => 8,
+        }
+    }
+
+    pub(super) fn contains(self, m: OrthoMethod) -> bool {
+        self.0 & Self::bit(m) != 0
+    }
+
+    pub(super) fn with(self, m: OrthoMethod) -> Ghosts {
+        Ghosts(self.0 | Self::bit(m))
+    }
+
+    fn toggle(&mut self, m: OrthoMethod) {
+        self.0 ^= Self::bit(m);
+    }
+}
+
 /// Short names for the table and labels.
 pub(super) const SHORT: [&str; 4] = ["GS col", "GS row", "polar", "quat"];
 
@@ -88,7 +118,7 @@ impl MatrixDrift {
         draw_affine_object(&mut view.draw, m, theme.foreground().with_alpha(0.18), theme.foreground().with_alpha(0.18));
         let len = 1.5;
         for (i, f) in fixed.iter().enumerate() {
-            if let (true, Some(r)) = (self.fix[i], f) {
+            if let (true, Some(r)) = (self.fix.contains(METHODS[i]), f) {
                 draw_affine_object(&mut view.draw, *r, colors[i].with_alpha(0.35), colors[i].with_alpha(0.35));
                 for k in 0..3 {
                     let tip = r.col(k) * len;
@@ -187,8 +217,8 @@ pub(super) fn panel(s: &mut MatrixDrift, ui: &mut Ui, theme: &Theme) {
     let colors = repair_colors(theme);
     for i in 0..4 {
         let label = RichText::new(LONG[i]).color(theme.ink(colors[i])).strong();
-        if ui.selectable_label(s.fix[i], label).clicked() {
-            s.fix[i] = !s.fix[i];
+        if ui.selectable_label(s.fix.contains(METHODS[i]), label).clicked() {
+            s.fix.toggle(METHODS[i]);
         }
     }
     let fixed = repairs(s.sim.r64);

@@ -1,5 +1,6 @@
 use super::repair::{SHORT, angle_table, repairs, table_cells};
 use super::*;
+use crate::math::OrthoMethod;
 
 fn scene(state: &str) -> MatrixDrift {
     crate::scenes::testing::scene(state)
@@ -123,7 +124,8 @@ fn state_round_trips() {
         assert_eq!(a.fix, b.fix);
         assert_eq!(a.steps, b.steps);
     }
-    assert_eq!(scene("part=repair&fix=polar,quaternion").fix, [false, false, true, true]);
+    let ghosts = Ghosts::NONE.with(OrthoMethod::Polar).with(OrthoMethod::ViaQuat);
+    assert_eq!(scene("part=repair&fix=polar,quaternion").fix, ghosts);
 }
 
 #[test]
