@@ -592,8 +592,17 @@ impl View {
             let anchor = self.rect.min + Vec2::new(s.x as f32, s.y as f32);
             let galley = painter.layout_no_wrap(l.text.clone(), font.clone(), l.color);
             let crosses = |r: &Rect| lines.as_ref().is_some_and(|g| g.crosses(r, anchor));
-            let Some(r) = place_label_off_lines(anchor, l.offset, l.align, galley.size(), inner, &placed, &crosses)
-            else {
+            let spot = if l.priority == Priority::Reference {
+                // A reference label gives way: off the lines where it can be, never over a marker
+                // (a shell's angle over the point being taught hides what matters), else left out.
+                let on_marker = |r: &Rect| lines.as_ref().is_some_and(|g| g.covers_marker(r, anchor));
+                let clear = |r: &Rect| crosses(r) || on_marker(r);
+                place_label_clear(anchor, l.offset, l.align, galley.size(), inner, &placed, &clear)
+                    .or_else(|| place_label_clear(anchor, l.offset, l.align, galley.size(), inner, &placed, &on_marker))
+            } else {
+                place_label_off_lines(anchor, l.offset, l.align, galley.size(), inner, &placed, &crosses)
+            };
+            let Some(r) = spot else {
                 dropped += 1;
                 continue;
             };
@@ -755,6 +764,8 @@ struct LineGrid {
     cols: usize,
     rows: usize,
     cells: Vec<bool>,
+    /// The drawn markers (points), as wide as drawn: reference labels keep off them too.
+    markers: Vec<(Pos2, f32)>,
 }
 
 impl LineGrid {
@@ -763,10 +774,13 @@ impl LineGrid {
     fn new(rect: Rect, draw: &DrawData) -> Self {
         let cols = (rect.width() / Self::CELL).ceil().max(1.0) as usize;
         let rows = (rect.height() / Self::CELL).ceil().max(1.0) as usize;
-        let mut grid = Self { origin: rect.min, cols, rows, cells: vec![false; cols * rows] };
+        let mut grid = Self { origin: rect.min, cols, rows, cells: vec![false; cols * rows], markers: Vec::new() };
         let size = DVec2::new(f64::from(rect.width()), f64::from(rect.height()));
         for s in &draw.segments {
             let (Some(a), Some(b)) = (draw.camera.project(s.a, size), draw.camera.project(s.b, size)) else { continue };
+            if s.a == s.b {
+                grid.markers.push((Pos2::new(a.x as f32, a.y as f32), s.width * 0.5));
+            }
             // Half-cell steps along the segment mark every cell it passes.
             let steps = ((b - a).length() / f64::from(Self::CELL) * 2.0).ceil().clamp(1.0, 4096.0) as usize;
             for k in 0..=steps {
@@ -784,6 +798,13 @@ impl LineGrid {
                 self.cells[r * self.cols + c] = true;
             }
         }
+    }
+
+    /// Whether `r` (screen points) covers part of a drawn marker other than the one at `anchor`.
+    fn covers_marker(&self, r: &Rect, anchor: Pos2) -> bool {
+        let local = anchor - self.origin.to_vec2();
+        let r = r.translate(-self.origin.to_vec2());
+        self.markers.iter().any(|&(p, radius)| p.distance(local) > radius + 1.0 && r.expand(radius).contains(p))
     }
 
     /// Whether a line runs under `r` (screen points), its edge cells given the benefit of the
@@ -818,10 +839,22 @@ pub fn place_label_off_lines(
     placed: &[Rect],
     crosses: &dyn Fn(&Rect) -> bool,
 ) -> Option<Rect> {
-    candidates(anchor, offset, align, size, inner)
-        .take(10)
-        .find(|r| is_free(r, placed) && !crosses(r))
+    place_label_clear(anchor, offset, align, size, inner, placed, crosses)
         .or_else(|| place_label(anchor, offset, align, size, inner, placed))
+}
+
+/// A spot near the anchor (up to two lines away) free of other labels where `blocked` says
+/// nothing is under it, or `None`.
+fn place_label_clear(
+    anchor: Pos2,
+    offset: Vec2,
+    align: Align2,
+    size: Vec2,
+    inner: Rect,
+    placed: &[Rect],
+    blocked: &dyn Fn(&Rect) -> bool,
+) -> Option<Rect> {
+    candidates(anchor, offset, align, size, inner).take(10).find(|r| is_free(r, placed) && !blocked(r))
 }
 
 fn is_free(r: &Rect, placed: &[Rect]) -> bool {

@@ -156,7 +156,8 @@ impl MatrixDrift {
         let cells = table_cells(&angle_table(fixed, exact));
         let colors = repair_colors(theme);
         let heads = ["", "GS col", "GS row", "polar", "quat", "exact"];
-        let col_w = 8usize;
+        // Seven characters a column ("19.56°" and a space): the table fits beside the view at 12 points.
+        let col_w = 7usize;
         let chars = 7 + col_w * 5;
         let inner = rect.shrink2(Vec2::new(10.0, 8.0));
         let size = fit_size(inner.width(), chars, 0.62, 15.0);
@@ -170,7 +171,9 @@ impl MatrixDrift {
         let tsize = fit_size(inner.width(), title.chars().count(), 0.55, 15.0);
         painter.text(Pos2::new(inner.left(), y), Align2::LEFT_TOP, title, FontId::proportional(tsize), text);
         y += tsize + 4.0;
-        painter.text(Pos2::new(inner.left(), y), Align2::LEFT_TOP, "angle apart", FontId::proportional(size), text);
+        // On its own line: beside the column heads it runs into the first one.
+        painter.text(Pos2::new(inner.left(), y), Align2::LEFT_TOP, "angle apart:", FontId::proportional(size), text);
+        y += line_h;
         let cw = size * 0.6;
         let x0 = inner.left();
         let col_x = |j: usize| x0 + cw * (7 + col_w * j) as f32;
