@@ -1,7 +1,7 @@
 //! The `rotlab` command line (native only).
 //!
 //! `rotlab` with no arguments opens the desktop app. Subcommands: `convert`, `compose`,
-//! `interpolate`, `render` (see `shared/spec/rotations.md`). Exit codes: 0 success; 1 a batch
+//! `interpolate`, `render`, `scenes` (see `shared/spec/rotations.md`). Exit codes: 0 success; 1 a batch
 //! line failed or rendering failed; 2 usage or parse error (message on stderr).
 //!
 //! Conventions in all output: column vectors, active rotations, Hamilton quaternions with the
@@ -48,6 +48,7 @@ Examples:
   rotlab compose euler:xyz:0,180,0 euler:xyz:0,0,180
   rotlab interpolate --method slerp --samples 5 wxyz:1,0,0,0 axis-angle:0,0,1,90
   rotlab render 'scene=slerp&t=0.5' --out slerp.png
+  rotlab scenes --json
 
 Exit status: 0 ok, 1 a batch line or the render failed, 2 usage or parse error.
 With no arguments, rotlab opens the desktop app.";
@@ -113,6 +114,21 @@ STATE uses the URL-hash grammar (scene=NAME&key=value&…), as in index.html#STA
 Examples:
   rotlab render 'scene=slerp&from=wxyz:1,0,0,0&to=axis-angle:0,0,1,90&t=0.5' --out slerp.png
   rotlab render 'scene=gimbal&rot=euler:xyz:10,90,20&embed=1' --out gimbal.png --size 800x600";
+
+const SCENES_HELP: &str = "\
+The scene registry itself, in lecture order (the order PageDown steps through): the names
+`scene=` accepts in a STATE (slerp is the default), each with its title, the lecture slides
+it serves and the URL keys the scene reads (besides scene, cam, embed and controls, which
+every scene has). Tests and tools read the list from here (web/build.sh writes
+dist/scenes.json with --json).
+
+Plain text: one line per scene, `NAME  TITLE  (slides: …; keys: …)`.
+JSON: an array of {\"name\", \"title\", \"slides\", \"keys\": [...]}, one object a line.
+
+Examples:
+  rotlab scenes
+  rotlab scenes --json
+  rotlab scenes | cut -d' ' -f1     # the names alone";
 
 #[derive(Parser, Debug)]
 #[command(
@@ -333,6 +349,13 @@ enum Cmd {
         #[arg(long, value_name = "WxH", default_value = "1280x720", value_parser = parse_size)]
         size: (u32, u32),
     },
+    /// List the scenes in lecture order: name, title, slides and URL keys (the registry).
+    #[command(after_help = SCENES_HELP)]
+    Scenes {
+        /// Print a JSON array of {name, title, slides, keys}.
+        #[arg(long)]
+        json: bool,
+    },
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
@@ -398,6 +421,7 @@ pub fn run(args: Vec<std::ffi::OsString>, input: &mut dyn BufRead, out: &mut dyn
         Cmd::Interpolate { method, samples, times, long_way, json, keys } => {
             cmd_interpolate(method.method(), samples, times.as_deref(), long_way, json, &keys, out, err)
         }
+        Cmd::Scenes { json } => cmd_scenes(json, out),
         Cmd::Render { state, out: file, size } => {
             let r = crate::headless::render_state_to_png(&state, &file, size.0, size.1);
             match r {
@@ -602,6 +626,34 @@ fn parse_all(specs: &[String], opts: &ParseOptions) -> Result<Vec<ParsedRotation
             })
         })
         .collect()
+}
+
+/// One scene as `rotlab scenes --json` prints it.
+#[derive(Serialize)]
+struct SceneJson {
+    name: &'static str,
+    title: &'static str,
+    slides: &'static str,
+    keys: Vec<&'static str>,
+}
+
+/// `rotlab scenes [--json]`: the registry, in lecture order.
+fn cmd_scenes(json: bool, out: &mut dyn Write) -> Result<(), CliError> {
+    let scenes: Vec<SceneJson> = crate::scenes::REGISTRY
+        .iter()
+        .map(|e| SceneJson { name: e.info.name, title: e.info.title, slides: e.info.slides, keys: (e.info.keys)() })
+        .collect();
+    if json {
+        let lines: Vec<String> = scenes.iter().map(to_json_line).collect();
+        writeln!(out, "[\n{}\n]", lines.join(",\n"))?;
+    } else {
+        let width = scenes.iter().map(|s| s.name.len()).max().unwrap_or(0);
+        for s in &scenes {
+            let keys = if s.keys.is_empty() { "none".to_owned() } else { s.keys.join(", ") };
+            writeln!(out, "{:<width$}  {}  (slides: {}; keys: {keys})", s.name, s.title, s.slides)?;
+        }
+    }
+    Ok(())
 }
 
 fn cmd_compose(

@@ -393,16 +393,57 @@ fn help_has_examples() {
     let o = run(&["--help"]);
     assert_eq!(o.status.code(), Some(0));
     let s = stdout(&o);
-    for n in ["convert", "compose", "interpolate", "render", "Examples", "euler:SEQ:A,B,C"] {
+    for n in ["convert", "compose", "interpolate", "render", "scenes", "Examples", "euler:SEQ:A,B,C"] {
         assert!(s.contains(n), "{n}");
     }
-    for sub in ["convert", "compose", "interpolate", "render"] {
+    for sub in ["convert", "compose", "interpolate", "render", "scenes"] {
         let o = run(&[sub, "--help"]);
         assert_eq!(o.status.code(), Some(0), "{sub}");
         assert!(stdout(&o).contains("Examples"), "{sub}");
     }
     let o = run(&["--version"]);
     assert_eq!(o.status.code(), Some(0));
+}
+
+/// `rotlab scenes [--json]` is the registry: every scene, in lecture order, with its title,
+/// slides and keys; the plain list has one line per scene, in the same order.
+#[test]
+fn scenes_lists_the_registry() {
+    let o = run(&["scenes", "--json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let text = stdout(&o);
+    let list: Value = serde_json::from_str(&text).expect("scenes --json is JSON");
+    let list = list.as_array().expect("an array");
+    assert_eq!(list.len(), rotlab::scenes::REGISTRY.len());
+    // One object a line, its fields in the spec's order.
+    let objects: Vec<&str> = text.lines().filter(|l| l.starts_with('{')).collect();
+    assert_eq!(objects.len(), list.len(), "{text}");
+    for line in objects {
+        let at: Vec<usize> =
+            ["name", "title", "slides", "keys"].map(|k| line.find(&format!("\"{k}\":")).unwrap()).into();
+        assert!(at.windows(2).all(|w| w[0] < w[1]), "{line}");
+    }
+    for (got, e) in list.iter().zip(rotlab::scenes::REGISTRY) {
+        assert_eq!(got.as_object().expect("an object per scene").len(), 4, "{got}");
+        assert_eq!(got["name"], e.info.name);
+        assert_eq!(got["title"], e.info.title);
+        assert_eq!(got["slides"], e.info.slides);
+        let keys: Vec<&str> = got["keys"].as_array().unwrap().iter().map(|k| k.as_str().unwrap()).collect();
+        assert_eq!(keys, (e.info.keys)(), "{}", e.info.name);
+    }
+    assert!(list.iter().any(|s| s["name"] == rotlab::spec::DEFAULT_SCENE));
+
+    let o = run(&["scenes"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let text = stdout(&o);
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), list.len(), "{text}");
+    for (line, s) in lines.iter().zip(list) {
+        let name = s["name"].as_str().unwrap();
+        assert_eq!(line.split_whitespace().next(), Some(name), "{line}");
+        assert!(line.contains(s["title"].as_str().unwrap()), "{line}");
+        assert!(line.contains("slides: ") && line.contains("keys: "), "{line}");
+    }
 }
 
 /// (args, exit code, substrings of stderr)
