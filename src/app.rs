@@ -250,12 +250,12 @@ impl RotlabApp {
     pub fn apply_state(&mut self, text: &str, now: f64) {
         let state = HashState::parse(text);
         let mut notes: Vec<String> = state.issues.clone();
-        // One rule for the scene (the spec's default, `slerp`, for a missing or unknown name).
-        let (name, issue) = state.scene();
+        // One rule for the scene, checked against the registry (the spec's default, `slerp`,
+        // for a missing or unknown name).
+        let (scene, issue) = scenes::from_state(&state);
         if let Some(e) = issue {
-            notes.push(format!("{e} (showing {name})"));
+            notes.push(format!("{e} (showing {})", scenes::REGISTRY[scene].info.name));
         }
-        let scene = self.scene_index(name).unwrap_or(0);
         if scene != self.current {
             self.leaving_scene();
             self.cameras[self.current] = (self.camera, self.camera_moved);
@@ -293,10 +293,6 @@ impl RotlabApp {
             log::warn!("rotlab: {n}");
             self.notes.push(Note { text: n, until: now + 10.0 });
         }
-    }
-
-    fn scene_index(&self, name: &str) -> Option<usize> {
-        scenes::names().position(|n| n == name)
     }
 
     /// The current scene's description.

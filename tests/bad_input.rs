@@ -257,7 +257,8 @@ fn rotation_lists_take_bad_pieces_and_name_the_key() {
 /// Calls every typed getter on every key; accepted numbers are finite and in range.
 fn exercise_hash(text: &str) {
     let st = HashState::parse(text);
-    let _ = st.scene();
+    let _ = st.scene_name();
+    assert!(rotlab::scenes::from_state(&st).0 < rotlab::scenes::REGISTRY.len());
     let keys: Vec<String> = st.keys().map(str::to_owned).collect();
     for k in keys.iter().map(String::as_str).chain(["scene", "rot", "t", "keys", "missing"]) {
         if let Some(Ok(r)) = st.get_rotation(k) {

@@ -43,6 +43,19 @@ const STATES: &[&str] = &[
     "scene=arcball",
 ];
 
+/// `STATES` covers every scene of the registry (the one list of scenes) and names no other.
+#[test]
+fn states_cover_the_registry() {
+    let names: Vec<&str> = rotlab::scenes::names().collect();
+    let scene = |s: &str| rotlab::spec::HashState::parse(s).get("scene").unwrap_or_default().to_owned();
+    for name in &names {
+        assert!(STATES.iter().any(|s| scene(s) == *name), "no state for the scene {name} in STATES");
+    }
+    for s in STATES {
+        assert!(names.contains(&scene(s).as_str()), "{s}: not a scene of the registry");
+    }
+}
+
 #[test]
 fn labels_never_overlap_and_find_room_on_a_projector() {
     let mut r = match HeadlessRenderer::new() {

@@ -11,7 +11,7 @@ fn parse_and_typed_accessors() {
         "#scene=slerp&from=wxyz:1,0,0,0&to=euler:zxy:90,45,45&t=0.25&embed=1&play=0&proj=stereo&method=squad&seq=ZXZ",
     );
     assert!(h.issues.is_empty(), "{:?}", h.issues);
-    assert_eq!(h.scene(), ("slerp", None));
+    assert_eq!(h.scene_name(), Some(Ok("slerp")));
     assert_eq!(h.get_rotation("from").unwrap().unwrap().quat, DQuat::IDENTITY);
     let to = h.get_rotation("to").unwrap().unwrap();
     assert_eq!(to.euler().unwrap().0.name(), "zxy");
@@ -29,8 +29,10 @@ fn parse_and_typed_accessors() {
 #[test]
 fn bad_values_are_errors_naming_key_and_value() {
     let h = HashState::parse("scene=nope&t=2&embed=yes&proj=fisheye&method=cubic&seq=xxy&rot=euler:xyz:1,2&n=abc");
-    let (scene, e) = h.scene();
-    assert_eq!(scene, DEFAULT_SCENE);
+    // The spec layer reads the name; the registry (above it) says whether a scene has it.
+    assert_eq!(h.scene_name(), Some(Ok("nope")));
+    let (scene, e) = rotlab::scenes::from_state(&h);
+    assert_eq!(rotlab::scenes::REGISTRY[scene].info.name, DEFAULT_SCENE);
     let e = e.unwrap().to_string();
     assert!(e.contains("scene=\"nope\"") && e.contains("unknown scene"), "{e}");
     let e = h.get_f64_in("t", 0.0..=1.0).unwrap().unwrap_err();
@@ -44,6 +46,27 @@ fn bad_values_are_errors_naming_key_and_value() {
     assert!(h.get_usize_in("n", 0..=10).unwrap().is_err());
     assert_eq!(h.unknown_keys(&[]), vec!["n".to_owned()]);
     assert!(h.unknown_keys(&["n"]).is_empty());
+}
+
+#[test]
+fn scene_is_read_as_a_name_and_checked_against_the_registry() {
+    assert_eq!(HashState::parse("scene=matrix-drift").scene_name(), Some(Ok("matrix-drift")));
+    assert_eq!(HashState::parse("t=1").scene_name(), None);
+    for bad in ["scene=", "scene=SLERP", "scene=slerp%20", "scene=-x", "scene=a_b"] {
+        let e = HashState::parse(bad).scene_name().unwrap().unwrap_err();
+        assert!(e.to_string().contains("not a scene name"), "{bad}: {e}");
+        // Whatever its form, a name no scene has opens the default with the same note.
+        let (scene, e) = rotlab::scenes::from_state(&HashState::parse(bad));
+        assert_eq!(rotlab::scenes::REGISTRY[scene].info.name, DEFAULT_SCENE, "{bad}");
+        assert!(e.unwrap().message.starts_with("unknown scene (expected one of representations, "), "{bad}");
+    }
+    for (i, name) in rotlab::scenes::names().enumerate() {
+        let h = HashState::parse(&format!("scene={name}"));
+        assert_eq!(h.scene_name(), Some(Ok(name)), "every registry name has the form");
+        assert_eq!(rotlab::scenes::from_state(&h), (i, None));
+    }
+    let (scene, e) = rotlab::scenes::from_state(&HashState::parse("t=0.5"));
+    assert_eq!((rotlab::scenes::REGISTRY[scene].info.name, e), (DEFAULT_SCENE, None));
 }
 
 #[test]
@@ -108,7 +131,9 @@ proptest! {
     #[test]
     fn hash_parse_never_panics(s in ".{0,120}") {
         let h = HashState::parse(&s);
-        let _ = h.scene();
+        let _ = h.scene_name();
+        let (scene, _) = rotlab::scenes::from_state(&h);
+        prop_assert!(scene < rotlab::scenes::REGISTRY.len());
         for k in ["rot", "from", "to", "keys", "t", "cam"] {
             let _ = h.get_rotation(k);
             let _ = h.get_rotations(k);

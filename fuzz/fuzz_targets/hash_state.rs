@@ -1,11 +1,13 @@
 //! Fuzzes the URL-hash state: `HashState::parse`, then every typed getter on every key, then
-//! `to_hash_string` → `parse` must keep the pairs; and the app must accept the state:
+//! `to_hash_string` → `parse` must keep the pairs; `scene` resolves through the registry
+//! (`scenes::from_state`); and the app must accept the state:
 //! `RotlabApp::with_host(..).state_string()` never panics and starts with `scene=`.
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
 use rotlab::app::{RotlabApp, StaticHost};
-use rotlab::spec::{HashState, MAX_HASH_LEN, ParsedRotation, SCENES};
+use rotlab::scenes::{REGISTRY, from_state};
+use rotlab::spec::{HashState, MAX_HASH_LEN, ParsedRotation};
 use rotlab::ui::viewport::Orbit;
 
 fn unit(r: &ParsedRotation) {
@@ -18,8 +20,21 @@ fuzz_target!(|data: &[u8]| {
     let s = String::from_utf8_lossy(data);
     let st = HashState::parse(&s);
 
-    let (scene, _) = st.scene();
-    assert!(SCENES.contains(&scene));
+    // The spec layer reads `scene` as a name; the registry says which scene it is (or the
+    // default, with a note, for one it does not have).
+    let name = st.scene_name();
+    if let Some(Ok(n)) = &name {
+        assert!(!n.is_empty() && n.bytes().all(|b| b.is_ascii_lowercase() || b.is_ascii_digit() || b == b'-'));
+    }
+    let (scene, issue) = from_state(&st);
+    assert!(scene < REGISTRY.len());
+    match (&name, &issue) {
+        (None, None) => assert_eq!(REGISTRY[scene].info.name, rotlab::spec::DEFAULT_SCENE),
+        (Some(Ok(n)), None) => assert_eq!(REGISTRY[scene].info.name, *n),
+        (Some(Err(e)), None) => panic!("a bad scene name opened a scene without a note: {e}"),
+        (Some(_), Some(e)) => assert!(e.key == "scene" && e.to_string().contains("unknown scene")),
+        (None, Some(e)) => panic!("a note for a missing scene: {e}"),
+    }
     let keys: Vec<String> = st.keys().map(str::to_owned).collect();
     for k in &keys {
         assert!(!k.is_empty(), "empty key kept");

@@ -13,12 +13,16 @@
 //!    touch, `t_and_play`, rotation readouts; plots and views from `ui`), the view (`ui::View`:
 //!    draw data, labels through the label placer), and where the scene has them its steps,
 //!    caption per part, essentials for embeds and `describe` for screen readers.
-//! 3. One line in [`REGISTRY`] (and a `pub mod` line above it), in lecture order; the scene name
-//!    goes into `spec/rotations.md`'s list (tied to the registry by a test). Math it needs lives
-//!    in `crate::math`, with its tests there; the scene file keeps only its lesson.
+//! 3. One line in [`REGISTRY`] (and a `pub mod` line above it), in lecture order. The registry
+//!    is the only list of scenes: the URL parser checks `scene=` against it ([`from_state`]),
+//!    `rotlab scenes [--json]` prints it (the web tests read it from `dist/scenes.json`, which
+//!    `web/build.sh` writes from that), and a test (`tests/app_state.rs`) fails until the
+//!    scene name is in the README's and `spec/rotations.md`'s lists, the fuzz dictionary and
+//!    `tests/labels.rs`. Math it needs lives in `crate::math`, with its tests there; the scene
+//!    file keeps only its lesson.
 
 use crate::render::Camera;
-use crate::spec::hash::HashState;
+use crate::spec::hash::{DEFAULT_SCENE, HashState, HashValueError};
 use crate::ui::{Theme, viewport::Orbit};
 
 pub mod state;
@@ -158,6 +162,26 @@ pub static REGISTRY: &[Entry] = &[
 /// The scenes' URL names, in lecture order.
 pub fn names() -> impl Iterator<Item = &'static str> {
     REGISTRY.iter().map(|e| e.info.name)
+}
+
+/// The registry index of the scene `state` names (`scene=`): the spec's default
+/// ([`DEFAULT_SCENE`]) when `scene` is missing (no error) or names no scene in the registry
+/// (with an error that lists them).
+pub fn from_state(state: &HashState) -> (usize, Option<HashValueError>) {
+    let default = names().position(|n| n == DEFAULT_SCENE).unwrap_or(0);
+    let Some(v) = state.get("scene") else { return (default, None) };
+    let found = match state.scene_name() {
+        Some(Ok(name)) => names().position(|n| n == name),
+        _ => None,
+    };
+    match found {
+        Some(i) => (i, None),
+        None => {
+            let expected = names().collect::<Vec<_>>().join(", ");
+            let message = format!("unknown scene (expected one of {expected})");
+            (default, Some(HashValueError { key: "scene".to_owned(), value: v.to_owned(), message }))
+        }
+    }
 }
 
 /// Reads a rotation key, reporting a bad value and keeping `default`.

@@ -19,22 +19,9 @@ use super::rotation::{
 };
 use crate::math::{EulerSeq, InterpMethod};
 
-/// Scene names, in menu order (`slerp` is the default).
-pub const SCENES: [&str; 11] = [
-    "representations",
-    "matrix-drift",
-    "euler",
-    "gimbal",
-    "axis-angle",
-    "quaternion",
-    "hypersphere",
-    "slerp",
-    "squad",
-    "paths",
-    "arcball",
-];
-
-/// The scene shown when `scene` is missing or unknown.
+/// The scene shown when `scene` is missing or names no scene (the spec's default). Which
+/// names exist is not this layer's to say: the scene registry (`scenes::REGISTRY`, above this
+/// layer) is the one list, and `scenes::from_state` checks [`HashState::scene_name`] against it.
 pub const DEFAULT_SCENE: &str = "slerp";
 
 /// The common keys of the spec; [`HashState::unknown_keys`] reports the others.
@@ -230,18 +217,12 @@ impl HashState {
         HashValueError { key: key.to_owned(), value: value.to_owned(), message: message.into() }
     }
 
-    /// The scene, or [`DEFAULT_SCENE`] with an error when unknown; missing → default, no error.
-    pub fn scene(&self) -> (&'static str, Option<HashValueError>) {
-        match self.get("scene") {
-            None => (DEFAULT_SCENE, None),
-            Some(v) => match SCENES.iter().find(|s| **s == v) {
-                Some(s) => (s, None),
-                None => (
-                    DEFAULT_SCENE,
-                    Some(self.bad("scene", v, format!("unknown scene (expected one of {})", SCENES.join(", ")))),
-                ),
-            },
-        }
+    /// `scene` as a scene name (lowercase ASCII letters, digits and `-`); `None` when absent.
+    /// Whether a scene of that name exists is checked above this layer, against the registry
+    /// (`scenes::from_state`, which falls back to [`DEFAULT_SCENE`]).
+    pub fn scene_name(&self) -> Option<Result<&str, HashValueError>> {
+        let v = self.get("scene")?;
+        Some(value::scene_name(v).map_err(|m| self.bad("scene", v, m)))
     }
 
     /// `key` parsed as a rotation spec; `None` when absent.
@@ -313,6 +294,17 @@ pub mod value {
 
     use crate::math::{EulerSeq, InterpMethod};
     use crate::spec::rotation::{format_number, parse_number};
+
+    /// A scene name: lowercase ASCII letters, digits and `-`, starting with a letter.
+    pub fn scene_name(v: &str) -> Result<&str, String> {
+        let mut chars = v.chars();
+        let first_ok = chars.next().is_some_and(|c| c.is_ascii_lowercase());
+        if first_ok && chars.all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-') {
+            Ok(v)
+        } else {
+            Err("not a scene name (lowercase letters, digits and -)".to_owned())
+        }
+    }
 
     /// A finite number inside `range`.
     pub fn f64_in(v: &str, range: &RangeInclusive<f64>) -> Result<f64, String> {
