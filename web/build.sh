@@ -17,7 +17,8 @@
 #   bash web/build.sh --serve [PORT]  build, then serve dist/ on http://127.0.0.1:PORT/ (default 8080)
 #
 # Beside every file in dist/ it writes NAME.gz (gzip -9) and NAME.br (brotli -q 11) for hosts
-# that serve precompressed files. It FAILS (exit 1, after writing dist/) when one browser path's
+# that serve precompressed files, and dist/scenes.json (`rotlab scenes --json`, from a native
+# build: the list of scenes the web tests read). It FAILS (exit 1, after writing dist/) when one browser path's
 # js + wasm exceeds its gzip budget (BUDGET_* below), so no change grows the page unnoticed.
 # CARGO_TARGET_DIR is honoured (e.g. a wasm-only target dir beside the native one).
 # ROTLAB_WASM_NAMES=1 also keeps, per bundle, a wasm-bindgen output with the name section in
@@ -219,6 +220,9 @@ find web -maxdepth 1 -type f ! -name '*.sh' ! -name '*.md' ! -name '.*' -exec cp
 # The licences of the fonts inside the wasm (their name tables only name them and point here).
 mkdir -p "$NEW/licenses"
 cp src/fonts/*.txt "$NEW/licenses/"
+# The list of scenes, from the registry itself (the web tests and tools read it from here).
+log "scenes.json: cargo run --bin rotlab -- scenes --json (native; a full build the first time)"
+cargo run --bin rotlab -- scenes --json >"$NEW/scenes.json" || die "rotlab scenes --json failed"
 
 # Precompressed copies beside every file. Reused from the current dist/ when the file there is
 # byte-identical (brotli -q 11 takes ~5-10 s per MB of wasm here); new ones are made one job per

@@ -37,6 +37,8 @@ import { fileURLToPath } from 'node:url';
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
 const ROOT = path.resolve(HERE, '..', '..');
+import { sceneNames } from '../e2e/scenes.mjs';
+
 const require = createRequire(path.join(ROOT, 'tests', 'e2e', 'package.json'));
 const { chromium } = require('playwright-core');
 
@@ -305,7 +307,6 @@ function gpuProcessRss(marker) {
   return gpu.reduce((sum, p) => sum + p.rss, 0) || NaN;
 }
 
-const SCENES = ['representations', 'matrix-drift', 'euler', 'gimbal', 'axis-angle', 'quaternion', 'slerp', 'squad', 'paths', 'arcball', 'hypersphere'];
 
 // Counts the WebGPU textures and buffers the page makes and has not destroyed (live, or garbage
 // the JS collector has not taken yet): what the app holds, apart from what the browser's GPU
@@ -347,6 +348,7 @@ const webGpuObjectBytes = (page) =>
   page.evaluate(() => (window.__rotlabGpuObjects ? [...window.__rotlabGpuObjects.values()].reduce((a, b) => a + b, 0) : null));
 
 async function gpuMemory(base, mode, dpr) {
+  const SCENES = sceneNames(DIST); // every scene, in lecture order (dist/scenes.json)
   const marker = `${process.pid}-${mode}-${dpr}`;
   const args = [...BASE_ARGS, ...MODES[mode], `--force-device-scale-factor=${dpr}`, `--rotlab-bench=${marker}`];
   const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args });

@@ -20,6 +20,7 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 import { PNG } from 'pngjs';
+import { readScenes } from './scenes.mjs';
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
 const ROOT = path.resolve(HERE, '..', '..');
@@ -75,7 +76,8 @@ const timings = {};
 
 const GIMBAL_LOCKED = 'scene=gimbal&seq=XYZ&rot=euler:XYZ:30,90,10';
 const GIMBAL_UNLOCKED = 'scene=gimbal&seq=XYZ&rot=euler:XYZ:30,20,10';
-// One deep link per scene; each must open on its scene and keep every key it names.
+// Deep links to a few scenes (checked against dist/scenes.json: real scenes, keys they read);
+// each must open on its scene and keep every key it names.
 const SCENE_LINKS = [
   { name: 'representations', state: 'scene=representations&rot=euler:xyz:20,30,40' },
   { name: 'euler', state: 'scene=euler&part=paths&t=0.6' },
@@ -84,6 +86,8 @@ const SCENE_LINKS = [
   // S³'s keys: the multiplication step, seen from a pole, with a dozen fibres and no shells.
   { name: 'hypersphere', state: 'scene=hypersphere&step=5&act=right&fibres=12&shells=0&pole=axis-angle:1,0,0,30&t=0.4' },
 ];
+// Keys the app reads for every scene (src/app.rs), beside each scene's own (scenes.json `keys`).
+const APP_KEYS = ['scene', 'cam', 'embed', 'controls'];
 const WARNING_RGB = [0xcc, 0x79, 0xa7]; // palette::WARNING, the gimbal-lock highlight
 const WARNING_TOLERANCE = 24;
 
@@ -94,7 +98,7 @@ function log(...args) {
 }
 
 function requireDist() {
-  const needed = ['index.html', 'web/loader.js', 'web/style.css'];
+  const needed = ['index.html', 'web/loader.js', 'web/style.css', 'scenes.json'];
   for (const b of Object.values(BUNDLES)) needed.push(b.js, b.wasm);
   const missing = needed.filter((f) => !fs.existsSync(path.join(DIST, f)));
   if (missing.length) {
@@ -105,6 +109,14 @@ function requireDist() {
     if (!/export\s+(async\s+)?function\s+start\b|export\s*\{[^}]*\bstart\b/.test(js)) {
       throw new Error(`${DIST}/${name} does not export start(): the wasm build has no web entry point (src/web.rs)`);
     }
+  }
+  // The deep links name scenes of the registry and only keys their scene reads (or the app's).
+  const scenes = new Map(readScenes(DIST).map((s) => [s.name, s]));
+  for (const { name, state } of SCENE_LINKS) {
+    const scene = scenes.get(name);
+    if (!scene) throw new Error(`SCENE_LINKS: ${name} is not in ${DIST}/scenes.json (${[...scenes.keys()].join(', ')})`);
+    const unread = [...parseState(state).keys()].filter((k) => !APP_KEYS.includes(k) && !scene.keys.includes(k));
+    if (unread.length) throw new Error(`SCENE_LINKS: the ${name} link has keys ${name} does not read: ${unread.join(', ')}`);
   }
   if (!fs.existsSync(CHROMIUM)) {
     throw new Error(`${CHROMIUM} not found: install Debian's chromium (apt-get install chromium) or set CHROMIUM`);

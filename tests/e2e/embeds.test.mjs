@@ -18,6 +18,7 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 import { PNG } from 'pngjs';
+import { knownScenes, sceneNames } from './scenes.mjs';
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
 const ROOT = path.resolve(HERE, '..', '..');
@@ -300,7 +301,7 @@ async function canvasBox(page) {
 // --- suite --------------------------------------------------------------------------------------
 
 let server;
-const distMissing = ['index.html', 'rotlab.js', 'rotlab_bg.wasm', 'web/loader.js', 'web/embed-example.html', 'web/many-embeds.html'].filter(
+const distMissing = ['index.html', 'rotlab.js', 'rotlab_bg.wasm', 'web/loader.js', 'web/embed-example.html', 'web/many-embeds.html', 'scenes.json'].filter(
   (f) => !fs.existsSync(path.join(DIST, f)),
 );
 
@@ -737,7 +738,10 @@ describe('webgpu', () => {
   });
 
   test('embeds at 640×400 and 400×300 show each scene with its essential readout', async () => {
-    const names = ['representations', 'matrix-drift', 'euler', 'gimbal', 'axis-angle', 'quaternion', 'hypersphere', 'slerp', 'squad', 'paths', 'arcball'];
+    const names = sceneNames(DIST); // every scene (dist/scenes.json, from the registry)
+    // The scenes that have a strip of essentials under the view (the rest draw their readout
+    // in the view itself).
+    const withStrip = knownScenes(DIST, ['representations', 'matrix-drift', 'gimbal', 'slerp', 'squad', 'paths', 'axis-angle', 'hypersphere'], 'essentials strip');
     const report = [];
     for (const [w, h] of [[640, 400], [400, 300]]) {
       const { page, watcher, done } = await openPage(browser, `essentials-${w}x${h}`, null, { viewport: { width: w, height: h } });
@@ -759,7 +763,7 @@ describe('webgpu', () => {
           const diff = diffFraction(min, none, lower);
           report.push(`${name} ${w}×${h}: lower third ${stats.distinct} colours, differs from controls=none by ${(diff * 100).toFixed(1)} %`);
           assert.ok(stats.distinct > 8, `${name} at ${w}×${h}: the lower third is empty`);
-          if (['representations', 'matrix-drift', 'gimbal', 'slerp', 'squad', 'paths', 'axis-angle', 'hypersphere'].includes(name)) {
+          if (withStrip.includes(name)) {
             assert.ok(diff > 0.02, `${name} at ${w}×${h}: controls=min shows no strip of essentials (${(diff * 100).toFixed(1)} % differs)`);
           }
         }
