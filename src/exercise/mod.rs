@@ -352,16 +352,13 @@ mod tests {
 
     #[test]
     fn at_least_two_per_scene_24_in_all_every_kind() {
+        // Two per scene of the registry: tests/spec_cli/exercises.rs (the registry is above this layer).
         assert!(ALL.len() >= 24, "{} exercises", ALL.len());
-        for scene in crate::spec::hash::SCENES {
-            assert!(for_scene(scene).count() >= 2, "{scene}: fewer than two exercises");
-        }
         for k in [Kind::Make, Kind::Predict, Kind::Compute] {
             assert!(ALL.iter().any(|e| e.kind == k), "no {k:?} exercise");
         }
         for (i, e) in ALL.iter().enumerate() {
             assert!(!ALL[i + 1..].iter().any(|o| o.id == e.id), "{} twice", e.id);
-            assert!(crate::spec::hash::SCENES.contains(&e.scene), "{}: scene {}", e.id, e.scene);
         }
     }
 

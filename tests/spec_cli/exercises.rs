@@ -23,6 +23,9 @@ fn stdout(o: &Output) -> String {
 #[test]
 fn every_exercise_names_a_scene_and_its_links_open_it_cleanly() {
     let names: Vec<&str> = rotlab::scenes::names().collect();
+    for scene in &names {
+        assert!(exercise::for_scene(scene).count() >= 2, "{scene}: fewer than two exercises");
+    }
     for e in exercise::all() {
         assert!(names.contains(&e.scene), "{}: scene {} is not in scenes::names()", e.id, e.scene);
         let entry = rotlab::scenes::REGISTRY.iter().find(|r| r.info.name == e.scene).unwrap();
