@@ -572,68 +572,10 @@ impl RotlabApp {
         self.notes.retain(|n| n.until > now);
         self.presenter_keys(ui);
 
-        if !self.embed {
-            let narrow = ui.available_width() < NARROW;
-            if narrow {
-                // Phones: every control a 44-point target, as spec/visual.md asks for touch.
-                touch_style(ui.style_mut());
-            }
-            self.top_bar(ui, narrow);
-            let caption = self.scene().caption();
-            let counter = self.presenter.then(|| self.step_counter()).flatten();
-            let caption_panel = |ui: &mut Ui, guide: &mut guide::Guide| {
-                egui::Panel::bottom("caption").show(ui, |ui| {
-                    ui.add_space(4.0);
-                    if let Some(c) = &counter {
-                        ui.label(RichText::new(c).strong());
-                    }
-                    ui.label(caption);
-                    guide::terms_row(ui, caption, guide);
-                    ui.add_space(4.0);
-                });
-            };
-            if self.panel_hidden {
-                caption_panel(ui, &mut self.guide);
-            } else if narrow {
-                // Phones: the view on top, controls and then the caption below, scrolling.
-                egui::Panel::bottom("scene panel").resizable(true).default_size(ui.available_height() * 0.45).show(
-                    ui,
-                    |ui| {
-                        // Each scene has its own scroll position: a scene opens at its top.
-                        egui::ScrollArea::vertical().id_salt(("scene panel", self.current)).show(ui, |ui| {
-                            self.exercise_ui(ui, &theme, now);
-                            self.scene_panel(ui, &theme);
-                            ui.separator();
-                            ui.label(caption);
-                            guide::terms_row(ui, caption, &mut self.guide);
-                        });
-                    },
-                );
-            } else {
-                // At most a third of the width: the scene stays the largest thing on screen, also
-                // with large type on a projector.
-                let most = (ui.available_width() * 0.34).max(240.0);
-                let side = egui::Panel::left("scene panel")
-                    .resizable(true)
-                    .default_size(320.0f32.min(most))
-                    .min_size(240.0)
-                    .max_size(most)
-                    .show(ui, |ui| {
-                        egui::ScrollArea::vertical().id_salt(("scene panel", self.current)).show(ui, |ui| {
-                            self.exercise_ui(ui, &theme, now);
-                            self.scene_panel(ui, &theme);
-                        });
-                    });
-                self.layout.side_panel = Some(side.response.rect);
-                caption_panel(ui, &mut self.guide);
-            }
-            self.snippet_window(ui);
-            self.help_window(ui);
-            self.guide_windows(ui, now);
-            self.export_window(ui, &theme, now);
-        }
         if self.embed {
             self.embed_controls(ui, &theme, now);
+        } else {
+            self.chrome(ui, &theme, now);
         }
         self.poll_export(ui, now);
 
@@ -730,6 +672,70 @@ impl RotlabApp {
         self.host.publish(&state, std::mem::take(&mut self.new_entry));
         self.announce(ui.ctx(), now);
         self.host.frame_done(self.frames);
+    }
+
+    /// The full app's chrome around the scene: the top bar, the side panel (below the view on a
+    /// phone) with the exercise and the scene's controls, the caption, and the windows.
+    fn chrome(&mut self, ui: &mut Ui, theme: &Theme, now: f64) {
+        let theme = *theme;
+        let narrow = ui.available_width() < NARROW;
+        if narrow {
+            // Phones: every control a 44-point target, as spec/visual.md asks for touch.
+            touch_style(ui.style_mut());
+        }
+        self.top_bar(ui, narrow);
+        let caption = self.scene().caption();
+        let counter = self.presenter.then(|| self.step_counter()).flatten();
+        let caption_panel = |ui: &mut Ui, guide: &mut guide::Guide| {
+            egui::Panel::bottom("caption").show(ui, |ui| {
+                ui.add_space(4.0);
+                if let Some(c) = &counter {
+                    ui.label(RichText::new(c).strong());
+                }
+                ui.label(caption);
+                guide::terms_row(ui, caption, guide);
+                ui.add_space(4.0);
+            });
+        };
+        if self.panel_hidden {
+            caption_panel(ui, &mut self.guide);
+        } else if narrow {
+            // Phones: the view on top, controls and then the caption below, scrolling.
+            egui::Panel::bottom("scene panel").resizable(true).default_size(ui.available_height() * 0.45).show(
+                ui,
+                |ui| {
+                    // Each scene has its own scroll position: a scene opens at its top.
+                    egui::ScrollArea::vertical().id_salt(("scene panel", self.current)).show(ui, |ui| {
+                        self.exercise_ui(ui, &theme, now);
+                        self.scene_panel(ui, &theme);
+                        ui.separator();
+                        ui.label(caption);
+                        guide::terms_row(ui, caption, &mut self.guide);
+                    });
+                },
+            );
+        } else {
+            // At most a third of the width: the scene stays the largest thing on screen, also
+            // with large type on a projector.
+            let most = (ui.available_width() * 0.34).max(240.0);
+            let side = egui::Panel::left("scene panel")
+                .resizable(true)
+                .default_size(320.0f32.min(most))
+                .min_size(240.0)
+                .max_size(most)
+                .show(ui, |ui| {
+                    egui::ScrollArea::vertical().id_salt(("scene panel", self.current)).show(ui, |ui| {
+                        self.exercise_ui(ui, &theme, now);
+                        self.scene_panel(ui, &theme);
+                    });
+                });
+            self.layout.side_panel = Some(side.response.rect);
+            caption_panel(ui, &mut self.guide);
+        }
+        self.snippet_window(ui);
+        self.help_window(ui);
+        self.guide_windows(ui, now);
+        self.export_window(ui, &theme, now);
     }
 
     /// Presenter mode: PageDown / PageUp step through each scene's preset steps, then on to the
