@@ -21,6 +21,17 @@
 // starts), `rotlab:bundle` (bundle picked, its downloads start), `rotlab:compiled` (the wasm is
 // compiled), `rotlab:init` (instantiated); then the app's (src/web.rs) up to `rotlab:first-frame`.
 //
+// Backend choice ("never a black screen"): by what has been shown to work, not by navigator.gpu
+// alone. `backend=webgpu|webgl2` in the URL hash forces one (no automatic switch then). Else
+// WebKit/Safari (every iOS browser too) gets WebGL2: Safari 26's WebGPU draws black with
+// wgpu/egui. Else WebGPU when navigator.gpu gives an adapter; and when the WebGPU device request
+// fails, the device is lost or the app stops in its first frames, or no frame comes at all, the
+// page reloads itself with the WebGL2-capable bundle (WebGPU left out of wgpu's instance),
+// remembered for the session (sessionStorage `rotlab-backend`), and says so in one quiet line
+// (`#rotlab-note`, gone after a few seconds). Page signals: `data-backend-choice` (webgpu |
+// webgl2: what the loader asked for), `data-backend-why` (adapter | no-adapter | forced |
+// webkit | switched), `data-backend-note` (the quiet line's text, when there is one).
+//
 // Time to first frame: only the one bundle is downloaded, so nothing can start before the
 // adapter request has answered; from then on the wasm compiles while it streams in, beside the
 // JS glue, and `start` is told what the adapter request found (src/web.rs: without an adapter,
@@ -38,6 +49,14 @@ const SLOW_START_MS = 20000;
 // A browser whose adapter request never settles gets the WebGL2-capable bundle (which still tries
 // WebGPU first) rather than a page stuck before the download.
 const ADAPTER_TIMEOUT_MS = 5000;
+
+// How long the app may take, in visible time after `start` is called, to draw its first frame on
+// WebGPU before the page switches to WebGL2; and how long after it a loss or crash still counts
+// as "WebGPU does not work here" (later, a lost device is reported as before).
+const FIRST_FRAME_TIMEOUT_MS = 40000;
+const FIRST_FRAMES_MS = 10000;
+const NOTE_MS = 10000;
+const FALLBACK_KEY = 'rotlab-backend';
 
 const statusEl = document.getElementById('rotlab-status');
 const canvas = document.getElementById('rotlab-canvas');
@@ -185,6 +204,76 @@ function hasWebGL2() {
   }
 }
 
+// `backend=webgpu|webgl2` in the URL hash (shared/spec/rotations.md), else null.
+function hashBackend() {
+  for (const part of location.hash.replace(/^#/, '').split('&')) {
+    const eq = part.indexOf('=');
+    if (eq < 0 || part.slice(0, eq) !== 'backend') continue;
+    let value = part.slice(eq + 1);
+    try {
+      value = decodeURIComponent(value);
+    } catch {
+      // Keep it as written.
+    }
+    value = value.trim().toLowerCase();
+    if (value === 'webgpu' || value === 'webgl2') return value;
+  }
+  return null;
+}
+
+// WebKit: Safari on macOS, iOS and iPadOS (whose desktop mode says "Macintosh"), every iOS
+// browser (CriOS, FxiOS, EdgiOS run on WebKit), Epiphany/WebKitGTK. Chromium-based browsers and
+// Firefox also say AppleWebKit or like Gecko, but name themselves (HeadlessChrome too).
+function isWebKit(ua) {
+  return /AppleWebKit\//.test(ua) && !/(Chrome|Chromium|Edg|Firefox)\//.test(ua);
+}
+
+// The switch to WebGL2 made earlier in this session (its reason), else null.
+function rememberedFallback() {
+  try {
+    const saved = JSON.parse(sessionStorage.getItem(FALLBACK_KEY) || 'null');
+    return saved && saved.backend === 'webgl2' ? String(saved.reason || 'WebGPU failed') : null;
+  } catch {
+    return null;
+  }
+}
+
+function rememberFallback(reason) {
+  try {
+    sessionStorage.setItem(FALLBACK_KEY, JSON.stringify({ backend: 'webgl2', reason }));
+    return rememberedFallback() !== null;
+  } catch {
+    return false; // No storage (sandboxed frame): reloading would only loop.
+  }
+}
+
+let noteEl = null;
+// One quiet line (not the status card): which backend, and why.
+function showNote(text) {
+  document.body.dataset.backendNote = text;
+  console.info(`rotlab: ${text}`);
+  if (!noteEl) {
+    noteEl = el('p');
+    noteEl.id = 'rotlab-note';
+    noteEl.setAttribute('role', 'status');
+    document.body.append(noteEl);
+  }
+  noteEl.textContent = text;
+  noteEl.hidden = false;
+}
+
+function hideNoteLater() {
+  if (noteEl) {
+    setTimeout(() => {
+      noteEl.hidden = true;
+    }, NOTE_MS);
+  }
+}
+
+function shorten(text, max = 140) {
+  return text.length > max ? `${text.slice(0, max - 1)}…` : text;
+}
+
 function capabilitySummary(webgpu, webgl2, bundle) {
   const yn = (v) => (v === undefined ? 'not checked' : typeof v === 'string' ? v : v ? 'yes' : 'no');
   const b = bundle ? ` · bundle: ${bundle}` : '';
@@ -288,10 +377,76 @@ function onCrash(err) {
   );
 }
 
+// --- switching to WebGL2 when WebGPU fails ------------------------------------------------------
+
+// Set while the app runs on WebGPU that the loader chose by itself (not forced by the link).
+let fallbackArmed = false;
+let switching = false;
+let startCalledAt = 0;
+
+function inFirstFrames() {
+  const readyAt = performance.getEntriesByName('rotlab:first-frame')[0]?.startTime;
+  return readyAt === undefined || performance.now() - readyAt < FIRST_FRAMES_MS;
+}
+
+// Reloads the page with the WebGL2-capable bundle (the hash keeps the view). False when it may
+// not: forced by the link, already on WebGL2, or no sessionStorage to remember it by.
+function switchToWebGL2(reason) {
+  if (switching) return true;
+  if (!fallbackArmed || document.body.dataset.appReady === 'webgl2') return false;
+  if (!rememberFallback(reason)) return false;
+  switching = true;
+  fallbackArmed = false;
+  document.body.dataset.backendSwitch = reason;
+  console.info(`rotlab: WebGPU failed (${reason}); reloading with WebGL2`);
+  started = false;
+  showLoading('Switching to WebGL2…');
+  location.reload();
+  return true;
+}
+
+function watchFirstFrames() {
+  const body = document.body;
+  const check = () => {
+    if (!fallbackArmed) return;
+    if (body.dataset.gpuLost !== undefined && inFirstFrames()) {
+      switchToWebGL2(`the graphics device was lost: ${shorten(body.dataset.gpuLost || 'no reason given', 80)}`);
+    } else if (body.dataset.appPanic !== undefined && inFirstFrames()) {
+      switchToWebGL2('rotlab stopped in its first frames on WebGPU');
+    }
+  };
+  new MutationObserver(check).observe(body, { attributes: true, attributeFilter: ['data-gpu-lost', 'data-app-panic'] });
+  let visibleMs = 0;
+  let last = performance.now();
+  const timer = setInterval(() => {
+    const now = performance.now();
+    const step = now - last;
+    last = now;
+    if (!fallbackArmed || body.dataset.appReady) {
+      if (!fallbackArmed || !inFirstFrames()) clearInterval(timer);
+      return;
+    }
+    if (document.visibilityState === 'visible' && body.dataset.offscreen !== '1') visibleMs += step;
+    if (visibleMs >= FIRST_FRAME_TIMEOUT_MS) {
+      clearInterval(timer);
+      switchToWebGL2(`no picture within ${Math.round(FIRST_FRAME_TIMEOUT_MS / 1000)} s`);
+    }
+  }, 500);
+}
+
+// An uncaught error in the first frames on WebGPU (a panic aborts as a RuntimeError).
+function errorInFirstFrames(err) {
+  if (!fallbackArmed || !startCalledAt || !inFirstFrames()) return false;
+  if (!(err instanceof WebAssembly.RuntimeError) && document.body.dataset.appPanic === undefined) return false;
+  return switchToWebGL2('rotlab stopped in its first frames on WebGPU');
+}
+
 window.addEventListener('error', (event) => {
+  if (errorInFirstFrames(event.error)) return;
   if (started) onCrash(event.error);
 });
 window.addEventListener('unhandledrejection', (event) => {
+  if (errorInFirstFrames(event.reason)) return;
   if (started) onCrash(event.reason);
 });
 
@@ -351,23 +506,64 @@ async function main() {
     return;
   }
 
-  const webgpu = await webgpuAdapter();
-  const webgl2 = webgpu === 'yes' ? undefined : hasWebGL2();
-  if (webgpu !== 'yes' && !webgl2) {
+  // Which backend to ask for: the link's, else the one this session fell back to, else WebGL2
+  // on WebKit, else WebGPU where navigator.gpu gives an adapter.
+  const forced = hashBackend();
+  const remembered = forced ? null : rememberedFallback();
+  let why = forced ? 'forced' : remembered ? 'switched' : isWebKit(navigator.userAgent) ? 'webkit' : null;
+  let webgpu;
+  let webgl2;
+  if (forced === 'webgl2' || (why && why !== 'forced')) {
+    webgpu = 'not asked';
+    webgl2 = hasWebGL2();
+    // Nothing else to draw with: let WebGPU try after all, unless the link said WebGL2.
+    if (!webgl2 && forced !== 'webgl2') why = null;
+  }
+  if (!why || forced === 'webgpu') {
+    webgpu = await webgpuAdapter();
+    webgl2 = webgpu === 'yes' ? undefined : hasWebGL2();
+    if (!why) why = webgpu === 'yes' ? 'adapter' : 'no-adapter';
+  }
+  const wantWebGL2 = forced === 'webgl2' || why === 'switched' || why === 'webkit' || webgpu !== 'yes';
+  if (forced === 'webgpu' && webgpu !== 'yes') {
+    showError(
+      'no-gpu',
+      'rotlab cannot draw with WebGPU here',
+      `The link asks for WebGPU (backend=webgpu), and this browser gives no WebGPU adapter (${webgpu}). ` +
+        'Without backend=webgpu in the address rotlab chooses a backend that works.',
+      capabilitySummary(webgpu, hasWebGL2()),
+    );
+    return;
+  }
+  if (wantWebGL2 ? !webgl2 : webgpu !== 'yes') {
     showError(
       'no-gpu',
       'rotlab cannot draw here',
-      'rotlab draws with WebGPU or WebGL2, and this browser offers neither right now. ' +
-        'Turning on hardware acceleration in the browser settings, updating the graphics driver, ' +
-        'or trying another browser usually helps.',
+      forced === 'webgl2'
+        ? 'The link asks for WebGL2 (backend=webgl2), and this browser offers no WebGL2 right now. ' +
+            'Without backend=webgl2 in the address rotlab also tries WebGPU.'
+        : 'rotlab draws with WebGPU or WebGL2, and this browser offers neither right now. ' +
+            'Turning on hardware acceleration in the browser settings, updating the graphics driver, ' +
+            'or trying another browser usually helps.',
       capabilitySummary(webgpu, webgl2),
     );
     return;
   }
+  const body = document.body.dataset;
+  body.backendChoice = wantWebGL2 ? 'webgl2' : 'webgpu';
+  body.backendWhy = why;
+  if (why === 'switched') {
+    showNote(`Drawing with WebGL2: WebGPU did not work here (${remembered}).`);
+  } else if (why === 'no-adapter' && hasWebGPU() && window.isSecureContext !== false) {
+    showNote(`Drawing with WebGL2: WebGPU gave no adapter here${webgpu === 'timed out' ? ' (timed out)' : ''}.`);
+  }
 
   // Every browser with WebGPU has SIMD; the no-SIMD bundle still has WebGPU for any that has not.
   const simd = hasWasmSimd();
-  const bundle = !simd ? BUNDLES.webglNoSimd : webgpu === 'yes' ? BUNDLES.webgpu : BUNDLES.webgl;
+  const bundle = !simd ? BUNDLES.webglNoSimd : wantWebGL2 ? BUNDLES.webgl : BUNDLES.webgpu;
+  // What `start` is told: false leaves WebGPU out of wgpu's instance (src/web.rs), so the
+  // WebGL2-capable bundle does not take WebGPU by itself; nothing: the adapter request timed out.
+  const startWith = wantWebGL2 ? (webgpu === 'timed out' ? undefined : false) : true;
   mark('rotlab:bundle');
   showLoading('Loading rotlab…');
 
@@ -408,10 +604,20 @@ async function main() {
     await app.default({ module_or_path: await wasmModule });
     mark('rotlab:init');
     await firstVisible;
-    // What the adapter request found: without an adapter, wgpu does not ask again (src/web.rs).
-    await app.start(canvas, webgpu === 'timed out' ? undefined : webgpu === 'yes');
+    // Without an adapter (or on WebGL2 by choice) wgpu does not ask again (src/web.rs).
+    fallbackArmed = startWith !== false && forced !== 'webgpu';
+    startCalledAt = performance.now();
+    if (fallbackArmed) watchFirstFrames();
+    await app.start(canvas, startWith);
   } catch (err) {
     clearTimeout(slow);
+    if (switching) return;
+    // The device request failed (or the app stopped while starting): WebGL2 may still work.
+    const detail = describe(err).replace(/^rotlab needs WebGPU or WebGL2, and this browser offered neither \((.*)\)\.$/s, '$1');
+    const panicked = document.body.dataset.appPanic !== undefined;
+    if (switchToWebGL2(panicked ? 'rotlab stopped while starting on WebGPU' : `WebGPU did not start: ${shorten(detail, 100)}`)) {
+      return;
+    }
     if (document.body.dataset.appPanic !== undefined) {
       onCrash(err);
       return;
@@ -429,8 +635,10 @@ async function main() {
     return;
   }
   clearTimeout(slow);
+  if (switching) return;
   started = true;
   if (document.body.dataset.appPanic === undefined) hideStatus();
+  hideNoteLater();
 }
 
 main().catch((err) => {
