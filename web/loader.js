@@ -613,7 +613,10 @@ async function main() {
     clearTimeout(slow);
     if (switching) return;
     // The device request failed (or the app stopped while starting): WebGL2 may still work.
-    const detail = describe(err).replace(/^rotlab needs WebGPU or WebGL2, and this browser offered neither \((.*)\)\.$/s, '$1');
+    const detail = describe(err)
+      .replace(/^rotlab needs WebGPU or WebGL2, and this browser offered neither \((.*)\)\.$/s, '$1')
+      .replace(/^JsValue\((.*)\)$/s, '$1')
+      .split('\n')[0];
     const panicked = document.body.dataset.appPanic !== undefined;
     if (switchToWebGL2(panicked ? 'rotlab stopped while starting on WebGPU' : `WebGPU did not start: ${shorten(detail, 100)}`)) {
       return;

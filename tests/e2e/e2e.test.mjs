@@ -986,3 +986,185 @@ describe('loader messages', () => {
     assert.equal(sig.appPanic, undefined, `start() should reject, not panic: ${sig.appPanic}`);
   });
 });
+
+// The loader's backend choice ("never a black screen", web/loader.js): it takes what has been
+// shown to work, not navigator.gpu alone. In the WebGPU-capable browser: a failing adapter or
+// device request, or a device lost in the first frames, must end on a drawing WebGL2 page (a
+// reload with the WebGL2-capable bundle, said in one quiet line); a Safari user agent gets
+// WebGL2; `backend=webgpu|webgl2` in the hash forces either.
+describe('backend choice', () => {
+  const SAFARI_UA =
+    'Mozilla/5.0 (Macintosh; Intel Mac OS X 10_15_7) AppleWebKit/605.1.15 (KHTML, like Gecko) Version/26.0 Safari/605.1.15';
+  let browser;
+
+  before(async () => {
+    browser = await launch(WEBGPU_ARGS);
+  });
+
+  after(async () => {
+    if (browser) await browser.close();
+  });
+
+  // Opens the page (after `initScript`, with `userAgent`), waits until `done(dataset)` holds on a
+  // page that has drawn (across the loader's own reload), and checks that it draws.
+  async function openChoice(name, { initScript, userAgent, hash = '', done = (d) => !!d.appReady } = {}) {
+    const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1, ...(userAgent ? { userAgent } : {}) });
+    if (initScript) await context.addInitScript(initScript);
+    const page = await context.newPage();
+    const watcher = watch(page);
+    let loads = 0;
+    let problemsFrom = 0;
+    // One per document (the loader's reload makes a second); history changes do not count.
+    page.on('domcontentloaded', () => {
+      loads++;
+      problemsFrom = watcher.problems.length;
+    });
+    const servedFrom = server.served.length;
+    const t0 = Date.now();
+    try {
+      await page.goto(`${server.url}index.html${hash}`, { waitUntil: 'load' });
+      const seen = await pollUntil(
+        async () => {
+          const d = await page
+            .evaluate(() => ({ ...document.body.dataset }))
+            .catch((err) => ({ evalError: err.message })); // the page is reloading
+          const failed = (d.appPanic !== undefined || d.appError) && d.backendSwitch === undefined;
+          return { ok: !!(d.appReady && done(d)) || !!failed, done: !!(d.appReady && done(d)), ...d };
+        },
+        READY_TIMEOUT_MS,
+        `${name}: a drawing page`,
+      );
+      await settle(page);
+      const sig = await bodySignals(page);
+      const box = await page.locator('#rotlab-canvas').boundingBox();
+      const png = await screenshot(page, `e2e-backend-${name}.png`);
+      saveText(`e2e-backend-${name}-console.txt`, `${watcher.lines.join('\n')}\n`);
+      assert.equal(sig.appPanic, undefined, `${name}: app panicked: ${sig.appPanic}`);
+      assert.equal(sig.appError, undefined, `${name}: loader reported ${sig.appError}: ${sig.statusText}`);
+      assert.ok(seen.done, `${name}: ${JSON.stringify(seen)}`);
+      assert.equal(sig.statusHidden, true, `${name}: the status card is showing: ${sig.statusText}`);
+      assertNotBlank(png, box, name);
+      assert.deepEqual(watcher.problems.slice(problemsFrom), [], `${name}: problems on the final page`);
+      const note = await page.evaluate(() => document.getElementById('rotlab-note')?.textContent ?? null);
+      timings[`backend-${name}`] = { readyMs: Date.now() - t0, loads };
+      log(`backend ${name}: ${sig.appReady} (${sig.backendWhy}) after ${Date.now() - t0} ms, ${loads} load(s); note: ${note}`);
+      return { context, page, sig, note, loads, fetched: bundleFilesServed(servedFrom), servedFrom };
+    } catch (err) {
+      saveText(`e2e-backend-${name}-console.txt`, `${watcher.lines.join('\n')}\n`);
+      await context.close();
+      throw err;
+    }
+  }
+
+  const webgl2Pair = [BUNDLES.webgl2.js, BUNDLES.webgl2.wasm].sort();
+  const webgpuPair = [BUNDLES.webgpu.js, BUNDLES.webgpu.wasm].sort();
+
+  test('requestAdapter gives null: WebGL2 at once, said in a quiet line', async () => {
+    const r = await openChoice('no-adapter', {
+      initScript: () => {
+        GPU.prototype.requestAdapter = async () => null;
+      },
+    });
+    try {
+      assert.equal(r.sig.appReady, 'webgl2');
+      assert.equal(r.sig.backendWhy, 'no-adapter');
+      assert.equal(r.loads, 1, 'no reload needed');
+      assert.deepEqual(r.fetched, webgl2Pair);
+      assert.match(r.note ?? '', /WebGL2.*no adapter/);
+    } finally {
+      await r.context.close();
+    }
+  });
+
+  test('requestDevice fails: the page switches itself to WebGL2', async () => {
+    const r = await openChoice('no-device', {
+      initScript: () => {
+        GPUAdapter.prototype.requestDevice = async () => {
+          throw new DOMException('refused for the test', 'OperationError');
+        };
+      },
+      done: (d) => d.backendWhy === 'switched',
+    });
+    try {
+      assert.equal(r.sig.appReady, 'webgl2');
+      assert.equal(r.loads, 2, 'one reload');
+      assert.deepEqual(r.fetched, [...webgpuPair, ...webgl2Pair].sort());
+      assert.match(r.note ?? '', /^Drawing with WebGL2: WebGPU did not work here \(WebGPU did not start: .*refused for the test/);
+    } finally {
+      await r.context.close();
+    }
+  });
+
+  test('device lost in the first frames: WebGL2, remembered for the session', async () => {
+    const r = await openChoice('device-lost', {
+      initScript: () => {
+        const requestDevice = GPUAdapter.prototype.requestDevice;
+        GPUAdapter.prototype.requestDevice = async function (...args) {
+          const device = await requestDevice.apply(this, args);
+          const lost = new Promise((resolve) => {
+            setTimeout(() => {
+              const info = Object.create(GPUDeviceLostInfo.prototype);
+              Object.defineProperties(info, { reason: { value: 'unknown' }, message: { value: 'lost for the test' } });
+              resolve(info);
+            }, 1500);
+          });
+          Object.defineProperty(device, 'lost', { get: () => lost, configurable: true });
+          return device;
+        };
+      },
+      done: (d) => d.backendWhy === 'switched',
+    });
+    try {
+      assert.equal(r.sig.appReady, 'webgl2');
+      assert.equal(r.loads, 2, 'one reload');
+      assert.ok(r.fetched.includes(BUNDLES.webgpu.wasm) && r.fetched.includes(BUNDLES.webgl2.wasm), `downloaded ${r.fetched}`);
+      assert.match(r.note ?? '', /graphics device was lost: lost for the test/);
+      // A reload in the same tab stays on WebGL2 without trying WebGPU again.
+      const from = server.served.length;
+      await r.page.reload({ waitUntil: 'load' });
+      await appStarted(r.page);
+      const again = await bodySignals(r.page);
+      assert.equal(again.appReady, 'webgl2');
+      assert.equal(again.backendWhy, 'switched');
+      assert.deepEqual(bundleFilesServed(from), webgl2Pair);
+    } finally {
+      await r.context.close();
+    }
+  });
+
+  test('a Safari user agent gets WebGL2', async () => {
+    const r = await openChoice('safari', { userAgent: SAFARI_UA });
+    try {
+      assert.equal(r.sig.appReady, 'webgl2');
+      assert.equal(r.sig.backendWhy, 'webkit');
+      assert.deepEqual(r.fetched, webgl2Pair);
+      assert.equal(r.note, null, 'no note for the usual choice');
+    } finally {
+      await r.context.close();
+    }
+  });
+
+  test('backend=webgpu on a Safari user agent takes WebGPU', async () => {
+    const r = await openChoice('safari-forced-webgpu', { userAgent: SAFARI_UA, hash: '#scene=gimbal&backend=webgpu' });
+    try {
+      assert.equal(r.sig.appReady, 'webgpu');
+      assert.equal(r.sig.backendWhy, 'forced');
+      assert.deepEqual(r.fetched, webgpuPair);
+      assert.match(r.sig.rotlabState ?? '', /scene=gimbal/);
+    } finally {
+      await r.context.close();
+    }
+  });
+
+  test('backend=webgl2 forces WebGL2 where WebGPU works', async () => {
+    const r = await openChoice('forced-webgl2', { hash: '#backend=webgl2&scene=quaternion' });
+    try {
+      assert.equal(r.sig.appReady, 'webgl2');
+      assert.equal(r.sig.backendWhy, 'forced');
+      assert.deepEqual(r.fetched, webgl2Pair);
+      assert.match(r.sig.rotlabState ?? '', /scene=quaternion/);
+    } finally {
+      await r.context.close();
+    }
+  });
+});
