@@ -154,6 +154,9 @@ pub struct RotlabApp {
     progress: exercises::Progress,
     /// "Start here" and the glossary.
     guide: guide::Guide,
+    /// `backend=webgpu|webgl2` from the link: the loader's choice, kept in the state so a
+    /// reload or a shared link forces the same backend.
+    forced_backend: Option<&'static str>,
 }
 
 /// Where the last frame put the scene and the side panel (points): for layout tests.
@@ -289,6 +292,7 @@ impl RotlabApp {
             exercise: None,
             progress: exercises::Progress::default(),
             guide: guide::Guide::default(),
+            forced_backend: None,
         };
         app.progress = app.host.load_progress().map(|j| exercises::Progress::from_json(&j)).unwrap_or_default();
         app.apply_state(&initial, 0.0);
@@ -321,6 +325,14 @@ impl RotlabApp {
                 false
             }
             None => false,
+        };
+        self.forced_backend = match state.get_choice("backend", &["webgpu", "webgl2"]) {
+            Some(Ok(b)) => Some(b),
+            Some(Err(e)) => {
+                notes.push(format!("{e} (the page chose the backend itself)"));
+                None
+            }
+            None => None,
         };
         self.controls = match state.get_choice("controls", &Controls::NAMES) {
             Some(Ok(c)) => Controls::from_name(c),
@@ -523,6 +535,9 @@ impl RotlabApp {
         }
         if self.controls != Controls::Min {
             state.set("controls", self.controls.name());
+        }
+        if let Some(b) = self.forced_backend {
+            state.set("backend", b);
         }
         if let Some(s) = &self.exercise {
             state.set("ex", s.problem.id);

@@ -297,3 +297,15 @@ fn embed_controls_key_round_trips() {
         assert_eq!(got, written, "{state} -> {out}");
     }
 }
+
+/// `backend=` is the loader's, but it stays in the state the app writes back, so a reload or a
+/// shared link forces the same backend; a bad value is noted and left out.
+#[test]
+fn a_forced_backend_survives_the_state_round_trip() {
+    for b in ["webgpu", "webgl2"] {
+        let s = app(&format!("scene=gimbal&backend={b}")).state_string();
+        assert!(s.contains(&format!("backend={b}")), "{s}");
+        assert_eq!(app(&s).state_string(), s);
+    }
+    assert!(!app("scene=gimbal&backend=metal").state_string().contains("backend"));
+}
