@@ -1715,3 +1715,54 @@ mod exercise_tests {
         assert!(last.contains("\"solved\":true"), "{last}");
     }
 }
+
+#[cfg(test)]
+mod overlay_tests {
+    use super::*;
+
+    fn press(ctx: &egui::Context, app: &mut RotlabApp, key: egui::Key, t: f64) {
+        let ev =
+            egui::Event::Key { key, physical_key: None, pressed: true, repeat: false, modifiers: Default::default() };
+        let mut out =
+            ctx.run_ui(egui::RawInput { events: vec![ev], time: Some(t), ..Default::default() }, |ui| app.ui_root(ui));
+        out.textures_delta.clear();
+    }
+
+    #[test]
+    fn esc_closes_the_help_and_a_scene_change_closes_it_too() {
+        let ctx = egui::Context::default();
+        let mut app = RotlabApp::with_host(&ctx, Box::new(StaticHost("scene=gimbal".into())), None, Orbit::Fixed);
+        press(&ctx, &mut app, egui::Key::F1, 0.0);
+        assert!(app.help_open, "F1 opens the help");
+        app.guide.glossary_open = true;
+        press(&ctx, &mut app, egui::Key::Escape, 0.5);
+        assert!(!app.help_open && !app.guide.glossary_open, "Esc closes the help and the glossary");
+        press(&ctx, &mut app, egui::Key::F1, 1.0);
+        assert!(app.help_open);
+        press(&ctx, &mut app, egui::Key::PageDown, 1.5);
+        press(&ctx, &mut app, egui::Key::PageDown, 2.0);
+        for t in 0..8 {
+            press(&ctx, &mut app, egui::Key::PageDown, 2.5 + f64::from(t));
+        }
+        assert_ne!(app.info().name, "gimbal", "the walk left the gimbal");
+        assert!(!app.help_open, "a scene change closes the help");
+    }
+
+    #[test]
+    fn the_4d_toggle_turns_drags_in_s3_views_into_4d_turns() {
+        let ctx = egui::Context::default();
+        let mut seen = Vec::new();
+        for on in [false, true] {
+            ctx.data_mut(|d| d.remove::<bool>(egui::Id::unique("rotlab turn S3 in 4-D")));
+            let mut out = ctx.run_ui(egui::RawInput::default(), |ui| {
+                if on {
+                    // What a click on the toggle does.
+                    ui.ctx().data_mut(|d| d.insert_temp(egui::Id::unique("rotlab turn S3 in 4-D"), true));
+                }
+                seen.push(crate::ui::s3::turns_in_4d(ui));
+            });
+            out.textures_delta.clear();
+        }
+        assert_eq!(seen, [false, true]);
+    }
+}
