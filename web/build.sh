@@ -284,9 +284,12 @@ trap - EXIT
 # beside it is the same bytes). Budgets are the enforced limits (bytes, gzip): the sizes reached
 # on 2026-12-16 (1.217 / 1.862 / 2.118 MB) plus ~2 % room; issue 16's goals are 1.0 / 1.5 /
 # 1.8 MB. Lower them as the page shrinks, never raise them to let a change through unnoticed.
-BUDGET_WEBGPU=1240000
-BUDGET_WEBGL=1900000
-BUDGET_NOSIMD=2160000
+# Raised once, on 2026-12-21, for the guided layer (issue 25: the exercise engine with its 29
+# exercises and checker, the route, the glossary and their texts in the page), measured at
+# +74 KB gzip on every path: 1.313 / 1.960 / 2.218 MB, plus ~1 % room.
+BUDGET_WEBGPU=1330000
+BUDGET_WEBGL=1980000
+BUDGET_NOSIMD=2240000
 gz_size() { stat -c %s "$1.gz"; }
 br_size() { stat -c %s "$1.br"; }
 size_line() { # label, files...
