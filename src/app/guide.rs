@@ -14,6 +14,8 @@ pub struct Guide {
     pub term: Option<&'static str>,
     /// The glossary's search text.
     pub filter: String,
+    /// The terms of the caption last shown (found once per caption, not every frame).
+    caption_terms: Option<(&'static str, Vec<&'static glossary::Term>)>,
 }
 
 /// What the route asked for.
@@ -123,11 +125,18 @@ pub fn glossary_window(ctx: &egui::Context, guide: &mut Guide) {
 }
 
 /// "Terms:" and a button per glossary term that `text` uses, opening its entry.
-pub fn terms_row(ui: &mut Ui, text: &str, guide: &mut Guide) {
-    let terms = glossary::terms_in(text);
-    if terms.is_empty() {
-        return;
+pub fn terms_row(ui: &mut Ui, text: &'static str, guide: &mut Guide) {
+    let terms = match guide.caption_terms.take() {
+        Some((t, terms)) if t == text => terms,
+        _ => glossary::terms_in(text),
+    };
+    if !terms.is_empty() {
+        draw_terms(ui, &terms, guide);
     }
+    guide.caption_terms = Some((text, terms));
+}
+
+fn draw_terms(ui: &mut Ui, terms: &[&'static glossary::Term], guide: &mut Guide) {
     ui.horizontal_wrapped(|ui| {
         ui.label(RichText::new("Terms:").small());
         for t in terms {
