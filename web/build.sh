@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Build the rotlab web page into a self-contained dist/ (relative paths: serve it from any
-# sub-path). Three bundles (the first two as wgpu's own run-wasm does); web/loader.js downloads
-# only one:
+# sub-path), for publishing. Three size-optimised bundles (the first two as wgpu's own run-wasm
+# does); web/loader.js downloads only one:
 #   rotlab.js / rotlab_bg.wasm          WebGPU only (`--no-default-features`: no wgpu-core, naga,
 #                                       glow) with WebAssembly SIMD: navigator.gpu gives an adapter
 #   rotlab-webgl.js / …_bg.wasm         WebGPU + WebGL2 (`--features webgl`) with SIMD: the rest
@@ -13,20 +13,27 @@
 # artifacts, but the rotlab cdylib itself (one file name for all) is recompiled and re-linked
 # whenever the previous build was another bundle, so even a no-change run takes ~30 s.
 #
-#   bash web/build.sh                 build dist/
-#   bash web/build.sh --serve [PORT]  build, then serve dist/ on http://127.0.0.1:PORT/ (default 8080)
+#   bash web/build.sh                 build dist/ (what Pages publishes and the tests load)
+#   bash web/build.sh --serve [PORT]  the quick local loop: build one bundle and serve it on
+#                                     http://127.0.0.1:PORT/ (default 8080)
 #
-# Beside every file in dist/ it writes NAME.gz (gzip -9) and NAME.br (brotli -q 11) for hosts
-# that serve precompressed files, and dist/scenes.json (`rotlab scenes --json`, from a native
-# build: the list of scenes the web tests read). It FAILS (exit 1, after writing dist/) when one browser path's
-# js + wasm exceeds its gzip budget (BUDGET_* below), so no change grows the page unnoticed.
+# Publishing (no --serve): beside every file in dist/ it writes NAME.gz (gzip -9) and NAME.br
+# (brotli -q 11) for hosts that serve precompressed files, and dist/scenes.json (`rotlab scenes
+# --json`, from a native build: the list of scenes the web tests read). It FAILS (exit 1, after
+# writing dist/) when one browser path's js + wasm exceeds its gzip budget (BUDGET_* below), so
+# no change grows the page unnoticed.
+# --serve: only rotlab-webgl (WebGPU + WebGL2 with SIMD, which every current browser runs), with
+# the fast profile `wasm-dev` (Cargo.toml: no LTO, parallel and incremental codegen), written to
+# $CARGO_TARGET_DIR/rotlab-web/serve/ (dist/ is left as it is); no .gz/.br, no scenes.json, no
+# budget check (the sizes are not the published ones). index.html's <meta name="rotlab-bundles">
+# tells the loader which bundles a build has.
 # CARGO_TARGET_DIR is honoured (e.g. a wasm-only target dir beside the native one).
 # ROTLAB_WASM_NAMES=1 also keeps, per bundle, a wasm-bindgen output with the name section in
 # $CARGO_TARGET_DIR/rotlab-web/names-<bundle>/ for `twiggy top` / `twiggy dominators`.
 #
 # Installs what is missing: the wasm32-unknown-unknown target, wasm-bindgen-cli at exactly
-# the version of the `wasm-bindgen` crate in Cargo.lock (the two must match), and brotli (the
-# Debian package with root/sudo, else Python's `brotli` from PyPI). No wasm-opt:
+# the version of the `wasm-bindgen` crate in Cargo.lock (the two must match), and for publishing
+# brotli (the Debian package with root/sudo, else Python's `brotli` from PyPI). No wasm-opt:
 # Debian's binaryen breaks the output (see shared/notes/platform.md), and npm's binaryen 132
 # (-Oz, -Os) cuts raw size ~11 % but makes the gzip ~3 % larger (measured on the WebGPU bundle).
 # Idempotent (wasm-bindgen is skipped by a stamp when its input is unchanged).
@@ -36,8 +43,6 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 
 TARGET=wasm32-unknown-unknown
-PROFILE=wasm-release
-DIST="$ROOT/dist"
 
 log() { printf '[web/build] %s\n' "$*" >&2; }
 die() { printf '[web/build] error: %s\n' "$*" >&2; exit 1; }
@@ -51,7 +56,7 @@ while [[ $# -gt 0 ]]; do
       if [[ $# -gt 1 && "$2" =~ ^[0-9]+$ ]]; then port="$2"; shift; fi
       ;;
     -h|--help)
-      sed -n '2,31p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+      sed -n '2,39p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
       exit 0
       ;;
     *) die "unknown argument: $1 (try --help)" ;;
@@ -60,6 +65,16 @@ while [[ $# -gt 0 ]]; do
 done
 
 command -v cargo >/dev/null || die "cargo not found (install Rust with rustup)"
+
+# Publishing builds all three bundles size-first; --serve one bundle, fast to build.
+if [[ $serve -eq 1 ]]; then
+  PROFILE=wasm-dev
+  BUNDLES=(rotlab-webgl)
+else
+  PROFILE=wasm-release
+  BUNDLES=(rotlab rotlab-webgl rotlab-webgl-nosimd)
+fi
+t_start=$SECONDS
 
 # --- wasm32 target ----------------------------------------------------------------------------
 sysroot="$(rustc --print sysroot)"
@@ -104,9 +119,9 @@ if [[ -z "$WASM_BINDGEN" ]]; then
     die "$WASM_BINDGEN is not version $WB_VERSION after cargo install"
 fi
 
-# --- brotli: the CLI, else Python's module; installed if neither ----------------------------------
+# --- brotli (publishing only): the CLI, else Python's module; installed if neither --------------
 have_py_brotli() { python3 -c 'import brotli' 2>/dev/null; }
-if ! command -v brotli >/dev/null && ! have_py_brotli; then
+if [[ $serve -eq 0 ]] && ! command -v brotli >/dev/null && ! have_py_brotli; then
   sudo_cmd=()
   [[ $EUID -eq 0 ]] || { command -v sudo >/dev/null && sudo -n true 2>/dev/null && sudo_cmd=(sudo -n); }
   if command -v apt-get >/dev/null && { [[ $EUID -eq 0 ]] || [[ ${#sudo_cmd[@]} -gt 0 ]]; }; then
@@ -143,9 +158,16 @@ TARGET_DIR="$(cargo metadata --format-version 1 --no-deps --offline 2>/dev/null 
 TARGET_DIR="${TARGET_DIR:-${CARGO_TARGET_DIR:-$ROOT/target}}"
 CRATE="$(awk -F'"' '/^name = / { print $2; exit }' Cargo.toml)"
 WASM_IN="$TARGET_DIR/$TARGET/$PROFILE/${CRATE//-/_}.wasm"
+if [[ $serve -eq 1 ]]; then
+  DIST="$TARGET_DIR/rotlab-web/serve"
+  BINDGEN_DIR="$TARGET_DIR/rotlab-web/bindgen-dev"
+else
+  DIST="$ROOT/dist"
+  BINDGEN_DIR="$TARGET_DIR/rotlab-web/bindgen"
+fi
 
-# Each bundle: name (wasm-bindgen --out-name), cargo feature flags, WebAssembly SIMD or not.
-BUNDLES=(rotlab rotlab-webgl rotlab-webgl-nosimd)
+# Each bundle (BUNDLES, above): name (wasm-bindgen --out-name), cargo feature flags, WebAssembly
+# SIMD or not.
 declare -A BUNDLE_FEATURES=(
   [rotlab]="--no-default-features"
   [rotlab-webgl]="--no-default-features --features webgl"
@@ -160,7 +182,7 @@ has_simd() { # wasm file: does its target_features section list +simd128?
   LC_ALL=C grep -qaP '\+\x07simd128' "$1"
 }
 
-build_bundle() { # name: cargo build, then wasm-bindgen into $TARGET_DIR/rotlab-web/bindgen-<name>/
+build_bundle() { # name: cargo build, then wasm-bindgen into $BINDGEN_DIR-<name>/
   local name="$1" t0=$SECONDS rustflags="${!WASM_RUSTFLAGS_VAR:-}"
   local -a features
   read -r -a features <<<"${BUNDLE_FEATURES[$name]}"
@@ -178,8 +200,10 @@ build_bundle() { # name: cargo build, then wasm-bindgen into $TARGET_DIR/rotlab-
   fi
 
   # wasm-bindgen, skipped when its input, version and flags are unchanged.
-  local out="$TARGET_DIR/rotlab-web/bindgen-$name" stamp
-  local -a flags=(--target web --out-name "$name" --remove-name-section --no-typescript)
+  local out="$BINDGEN_DIR-$name" stamp
+  local -a flags=(--target web --out-name "$name" --no-typescript)
+  # Published bundles drop the name section (size); the local one keeps it for readable stacks.
+  [[ $serve -eq 1 ]] || flags+=(--remove-name-section)
   stamp="$(sha256sum "$WASM_IN" | cut -d' ' -f1) $WB_VERSION ${flags[*]}"
   if [[ -f "$out/.stamp" && "$(cat "$out/.stamp")" == "$stamp" && -f "$out/$name.js" && -f "$out/${name}_bg.wasm" ]]; then
     log "$name: wasm-bindgen up to date"
@@ -210,7 +234,7 @@ rm -rf "$NEW"
 mkdir -p "$NEW/web"
 cp index.html "$NEW/"
 for b in "${BUNDLES[@]}"; do
-  out="$TARGET_DIR/rotlab-web/bindgen-$b"
+  out="$BINDGEN_DIR-$b"
   cp "$out/$b.js" "$out/${b}_bg.wasm" "$NEW/"
   # Inline-JS snippets are named by content hash: the bundles' trees merge without clashes.
   if [[ -d "$out/snippets" ]]; then cp -R "$out/snippets" "$NEW/"; fi
@@ -220,11 +244,20 @@ find web -maxdepth 1 -type f ! -name '*.sh' ! -name '*.md' ! -name '.*' -exec cp
 # The licences of the fonts inside the wasm (their name tables only name them and point here).
 mkdir -p "$NEW/licenses"
 cp src/fonts/*.txt "$NEW/licenses/"
-# The list of scenes, from the registry itself (the web tests and tools read it from here).
-log "scenes.json: cargo run --bin rotlab -- scenes --json (native; a full build the first time)"
-cargo run --bin rotlab -- scenes --json >"$NEW/scenes.json" || die "rotlab scenes --json failed"
+# Which bundles this build has, for the loader (web/loader.js reads the tag).
+bundles_meta="<meta name=\"rotlab-bundles\" content=\"${BUNDLES[*]}\">"
+grep -q '<meta name="rotlab-bundles" content="[^"]*">' "$NEW/index.html" ||
+  die 'index.html has no <meta name="rotlab-bundles" content="…"> (web/loader.js needs it)'
+sed -i "s|<meta name=\"rotlab-bundles\" content=\"[^\"]*\">|$bundles_meta|" "$NEW/index.html"
 
-# Precompressed copies beside every file. Reused from the current dist/ when the file there is
+if [[ $serve -eq 0 ]]; then
+  # The list of scenes, from the registry itself (the web tests and tools read it from here).
+  log "scenes.json: cargo run --bin rotlab -- scenes --json (native; a full build the first time)"
+  cargo run --bin rotlab -- scenes --json >"$NEW/scenes.json" || die "rotlab scenes --json failed"
+fi
+
+# Precompressed copies beside every file (publishing only: python's http.server, which --serve
+# uses, does not send them). Reused from the current dist/ when the file there is
 # byte-identical (brotli -q 11 takes ~5-10 s per MB of wasm here); new ones are made one job per
 # core, each checked by decompressing it back.
 precompress() { # file: writes file.gz and file.br, or fails
@@ -233,27 +266,29 @@ precompress() { # file: writes file.gz and file.br, or fails
   gzip -d -c -- "$1.gz" | cmp -s - "$1" || { printf '%s.gz does not decompress to it\n' "$1" >&2; return 1; }
   unbrotli_file "$1.br" | cmp -s - "$1" || { printf '%s.br does not decompress to it\n' "$1" >&2; return 1; }
 }
-mapfile -t plain_files < <(find "$NEW" -type f | sort)
-t_zip=$SECONDS
-zip_jobs="$(nproc 2>/dev/null || echo 2)"
-zip_pids=()
-made=0
-for f in "${plain_files[@]}"; do
-  rel="${f#"$NEW"/}"
-  if [[ -f "$DIST/$rel.gz" && -f "$DIST/$rel.br" ]] && cmp -s "$f" "$DIST/$rel"; then
-    cp "$DIST/$rel.gz" "$DIST/$rel.br" "$(dirname "$f")/"
-    continue
-  fi
-  precompress "$f" &
-  zip_pids+=($!)
-  made=$((made + 1))
-  if [[ ${#zip_pids[@]} -ge $zip_jobs ]]; then
-    wait "${zip_pids[0]}" || die "precompressing failed (see above)"
-    zip_pids=("${zip_pids[@]:1}")
-  fi
-done
-for pid in "${zip_pids[@]}"; do wait "$pid" || die "precompressing failed (see above)"; done
-log "precompressed $made of ${#plain_files[@]} files (.gz, .br; the rest reused) in $((SECONDS - t_zip)) s"
+precompress_all() {
+  local f rel t_zip=$SECONDS zip_jobs made=0
+  local -a plain_files zip_pids=()
+  mapfile -t plain_files < <(find "$NEW" -type f | sort)
+  zip_jobs="$(nproc 2>/dev/null || echo 2)"
+  for f in "${plain_files[@]}"; do
+    rel="${f#"$NEW"/}"
+    if [[ -f "$DIST/$rel.gz" && -f "$DIST/$rel.br" ]] && cmp -s "$f" "$DIST/$rel"; then
+      cp "$DIST/$rel.gz" "$DIST/$rel.br" "$(dirname "$f")/"
+      continue
+    fi
+    precompress "$f" &
+    zip_pids+=($!)
+    made=$((made + 1))
+    if [[ ${#zip_pids[@]} -ge $zip_jobs ]]; then
+      wait "${zip_pids[0]}" || die "precompressing failed (see above)"
+      zip_pids=("${zip_pids[@]:1}")
+    fi
+  done
+  for f in "${zip_pids[@]}"; do wait "$f" || die "precompressing failed (see above)"; done
+  log "precompressed $made of ${#plain_files[@]} files (.gz, .br; the rest reused) in $((SECONDS - t_zip)) s"
+}
+[[ $serve -eq 1 ]] || precompress_all
 
 # Every URL in index.html must be relative and exist in dist/ (catches a renamed or missing asset).
 bad=()
@@ -268,16 +303,51 @@ done < <(grep -oE '(src|href)="[^"]*"' index.html | sed -E 's/^(src|href)="//; s
 
 if [[ -d "$DIST" ]] && diff -rq "$NEW" "$DIST" >/dev/null 2>&1; then
   rm -rf "$NEW"
-  log "dist/ unchanged"
+  log "${DIST#"$ROOT"/}/ unchanged"
 else
   OLD="$TARGET_DIR/rotlab-web/dist.old.$$"
   rm -rf "$OLD"
   [[ -d "$DIST" ]] && mv "$DIST" "$OLD"
   mv "$NEW" "$DIST"
   rm -rf "$OLD"
-  log "dist/ updated"
+  log "${DIST#"$ROOT"/}/ updated"
 fi
 trap - EXIT
+
+# --- --serve: sizes (not the published ones: no budget), then the server --------------------------
+if [[ $serve -eq 1 ]]; then
+  for b in "${BUNDLES[@]}"; do
+    log "$b (js+wasm, profile $PROFILE): $(($(stat -c %s "$DIST/$b.js") + $(stat -c %s "$DIST/${b}_bg.wasm"))) bytes raw"
+  done
+  log "built in $((SECONDS - t_start)) s (for publishing, with the page-weight budget: bash web/build.sh)"
+  command -v python3 >/dev/null || die "python3 is needed for --serve"
+  python3 -m http.server "$port" --bind 127.0.0.1 --directory "$DIST" &
+  server_pid=$!
+  trap 'kill "$server_pid" 2>/dev/null || true' INT TERM EXIT
+  # Streaming compile needs .wasm served as application/wasm (python's mimetypes knows it, but
+  # a local mime.types could differ): check what the server actually sends.
+  ctype=""
+  for _ in $(seq 50); do
+    kill -0 "$server_pid" 2>/dev/null || die "the server did not start (is port $port in use?)"
+    ctype="$(python3 - "$port" "${BUNDLES[0]}_bg.wasm" <<'PY' 2>/dev/null || true
+import sys, urllib.request
+req = urllib.request.Request(f"http://127.0.0.1:{sys.argv[1]}/{sys.argv[2]}", method="HEAD")
+print(urllib.request.urlopen(req, timeout=1).headers.get("Content-Type", ""))
+PY
+)"
+    [[ -n "$ctype" ]] && break
+    sleep 0.2
+  done
+  if [[ "$ctype" == application/wasm* ]]; then
+    log "${BUNDLES[0]}_bg.wasm is served as $ctype"
+  else
+    log "warning: ${BUNDLES[0]}_bg.wasm is served as '${ctype:-?}', not application/wasm (slower, non-streaming load)"
+  fi
+  echo "[web/build] serving ${DIST#"$ROOT"/}/ at http://127.0.0.1:$port/ (Ctrl-C to stop)"
+  wait "$server_pid"
+  exit 0
+fi
+
 
 # --- sizes and budgets -------------------------------------------------------------------------
 # What one browser path downloads (js + wasm), gzip -9 as a host compresses on the fly (the .gz
@@ -329,31 +399,4 @@ budget_line "WebGPU path (js+wasm)" "$BUDGET_WEBGPU" "$DIST/rotlab.js" "$DIST/ro
 budget_line "WebGL2 path (js+wasm)" "$BUDGET_WEBGL" "$DIST/rotlab-webgl.js" "$DIST/rotlab-webgl_bg.wasm"
 budget_line "no-SIMD path (js+wasm)" "$BUDGET_NOSIMD" "$DIST/rotlab-webgl-nosimd.js" "$DIST/rotlab-webgl-nosimd_bg.wasm"
 [[ ${#over[@]} -eq 0 ]] || die "page-weight budget exceeded: ${over[*]} (see above; the budgets are in web/build.sh)"
-
-if [[ $serve -eq 1 ]]; then
-  command -v python3 >/dev/null || die "python3 is needed for --serve"
-  python3 -m http.server "$port" --bind 127.0.0.1 --directory "$DIST" &
-  server_pid=$!
-  trap 'kill "$server_pid" 2>/dev/null || true' INT TERM EXIT
-  # Streaming compile needs .wasm served as application/wasm (python's mimetypes knows it, but
-  # a local mime.types could differ): check what the server actually sends.
-  ctype=""
-  for _ in $(seq 50); do
-    kill -0 "$server_pid" 2>/dev/null || die "the server did not start (is port $port in use?)"
-    ctype="$(python3 - "$port" <<'PY' 2>/dev/null || true
-import sys, urllib.request
-req = urllib.request.Request(f"http://127.0.0.1:{sys.argv[1]}/rotlab_bg.wasm", method="HEAD")
-print(urllib.request.urlopen(req, timeout=1).headers.get("Content-Type", ""))
-PY
-)"
-    [[ -n "$ctype" ]] && break
-    sleep 0.2
-  done
-  if [[ "$ctype" == application/wasm* ]]; then
-    log "rotlab_bg.wasm is served as $ctype"
-  else
-    log "warning: rotlab_bg.wasm is served as '${ctype:-?}', not application/wasm (slower, non-streaming load)"
-  fi
-  echo "[web/build] serving dist/ at http://127.0.0.1:$port/ (Ctrl-C to stop)"
-  wait "$server_pid"
-fi
+log "built in $((SECONDS - t_start)) s"

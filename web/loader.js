@@ -12,6 +12,9 @@
 //   rotlab-webgl.js / rotlab-webgl_bg.wasm     WebGPU + WebGL2, for everything else
 //   rotlab-webgl-nosimd.js / …_bg.wasm         the same, built without WebAssembly SIMD, for
 //                                              browsers without it (the other two need it)
+// Which of them a build has is in index.html's <meta name="rotlab-bundles" content="…">, written
+// by web/build.sh: all three for publishing, only rotlab-webgl for `--serve` (which then serves
+// every browser with SIMD, WebGPU or not). Without the tag, all three.
 // Whatever fails (no WebAssembly, neither WebGPU nor WebGL2, a failed download, `start`
 // rejecting, a crash later on), the page says so in words: never a blank canvas.
 //
@@ -45,6 +48,13 @@ const BUNDLES = {
   webgl: bundleFiles('rotlab-webgl'),
   webglNoSimd: bundleFiles('rotlab-webgl-nosimd'),
 };
+
+// The bundle names this build has (see above).
+function builtBundles() {
+  const meta = document.querySelector('meta[name="rotlab-bundles"]');
+  const names = meta ? (meta.getAttribute('content') || '').split(/[\s,]+/).filter(Boolean) : [];
+  return names.length ? names : Object.values(BUNDLES).map((b) => b.name);
+}
 const SLOW_START_MS = 20000;
 // A browser whose adapter request never settles gets the WebGL2-capable bundle (which still tries
 // WebGPU first) rather than a page stuck before the download.
@@ -559,8 +569,23 @@ async function main() {
   }
 
   // Every browser with WebGPU has SIMD; the no-SIMD bundle still has WebGPU for any that has not.
+  // The WebGL2-capable bundle stands in for the WebGPU-only one where a build lacks that (a
+  // `--serve` build): told `true`, it draws with WebGPU too.
   const simd = hasWasmSimd();
-  const bundle = !simd ? BUNDLES.webglNoSimd : wantWebGL2 ? BUNDLES.webgl : BUNDLES.webgpu;
+  const wanted = !simd ? [BUNDLES.webglNoSimd] : wantWebGL2 ? [BUNDLES.webgl] : [BUNDLES.webgpu, BUNDLES.webgl];
+  const built = builtBundles();
+  const bundle = wanted.find((b) => built.includes(b.name));
+  if (!bundle) {
+    showError(
+      'no-wasm',
+      'rotlab cannot run here',
+      'This copy of rotlab was built for quick local testing (web/build.sh --serve) and has no ' +
+        'bundle for a browser without WebAssembly SIMD. Build the full page with `bash web/build.sh`, ' +
+        'or use a current version of Chrome, Edge, Firefox or Safari.',
+      capabilitySummary(webgpu, webgl2, `none of ${built.join(', ')}`),
+    );
+    return;
+  }
   // What `start` is told: false leaves WebGPU out of wgpu's instance (src/web.rs), so the
   // WebGL2-capable bundle does not take WebGPU by itself; nothing: the adapter request timed out.
   const startWith = wantWebGL2 ? (webgpu === 'timed out' ? undefined : false) : true;

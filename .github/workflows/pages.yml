@@ -46,8 +46,9 @@ jobs:
       - name: brotli
         run: sudo apt-get update && sudo apt-get install -y --no-install-recommends brotli
 
-      # Installs whatever else it needs (wasm target, wasm-bindgen-cli at the Cargo.lock version)
-      # and fails when a page-weight budget is exceeded.
+      # Installs whatever else it needs (wasm target, wasm-bindgen-cli at the Cargo.lock version),
+      # runs the native `rotlab scenes --json` for dist/scenes.json (a native debug build, kept
+      # in target/ by the cache above) and fails when a page-weight budget is exceeded.
       - name: Build dist/
         run: bash web/build.sh
 
