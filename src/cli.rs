@@ -19,7 +19,7 @@ use clap::{Parser, Subcommand, ValueEnum};
 use glam::DQuat;
 use serde::Serialize;
 
-use crate::math::{InterpMethod, OrthoMethod, RotationPath, SquadSpline, quat_compose, sample_ts, to_canonical};
+use crate::math::{InterpMethod, OrthoMethod, PathSample, RotationPath, SquadSpline, quat_compose, to_canonical};
 use crate::spec::{Form, ParseOptions, ParsedRotation, SpecError, parse_rotation_with};
 use batch::{OutForm, Values, clean, clean_deg, clean_quat};
 
@@ -807,82 +807,101 @@ fn cmd_interpolate(
         }
     }
     let times = times.map(parse_times).transpose()?;
-    let many = matches!(method, InterpMethod::Squad | InterpMethod::Spline | InterpMethod::MinAccel);
-    if many && parsed.len() < 2 {
-        return Err(CliError::Usage(format!("{} needs at least 2 keys, got {}", method.name(), parsed.len())));
+    let path = interpolation_path(method, &parsed, long_way)?;
+    let path = match &times {
+        Some(ts) => path.with_times(ts).map_err(|e| CliError::Usage(format!("--times: {e}")))?,
+        None => path,
+    };
+    let rows: Vec<SampleJson> = path.samples(samples).iter().map(sample_json).collect();
+    if json {
+        writeln!(out, "{}", to_json_line(&rows))?;
+        return Ok(());
     }
+    let at = if times.is_some() { "key i at T_i (--times)" } else { "key i at t = i/(K-1)" };
+    let way = way_note(method, long_way);
+    writeln!(out, "method {}{way}, {} keys, {samples} samples; {at}", method.name(), parsed.len())?;
+    write_sample_table(out, method == InterpMethod::Lerp, &rows)
+}
+
+/// The path `interpolate` samples: the K-key methods through every key, the two-key ones
+/// between exactly two (Euler's from two keys written as Euler angles of one sequence).
+fn interpolation_path(
+    method: InterpMethod,
+    parsed: &[ParsedRotation],
+    long_way: bool,
+) -> Result<RotationPath, CliError> {
+    let usage = |m: String| CliError::Usage(m);
     let qs: Vec<DQuat> = parsed.iter().map(|p| p.quat).collect();
-    let bad = |e: crate::math::SplineError| CliError::Usage(format!("{}: {e}", method.name()));
-    let path = match method {
+    let bad = |e: crate::math::SplineError| usage(format!("{}: {e}", method.name()));
+    let two_keys = || match parsed {
+        [a, b] => Ok((a, b)),
+        _ => Err(usage(format!("{} takes exactly 2 keys, got {}", method.name(), parsed.len()))),
+    };
+    let at_least_two = || match parsed.len() {
+        0 | 1 => Err(usage(format!("{} needs at least 2 keys, got {}", method.name(), parsed.len()))),
+        _ => Ok(()),
+    };
+    match method {
         InterpMethod::Squad => {
-            RotationPath::Squad(SquadSpline::new(&qs).ok_or_else(|| CliError::Usage("squad: invalid keys".to_owned()))?)
+            at_least_two()?;
+            SquadSpline::new(&qs).map(RotationPath::Squad).ok_or_else(|| usage("squad: invalid keys".to_owned()))
         }
-        InterpMethod::Spline => RotationPath::Spline(crate::math::RotationSpline::uniform(&qs).map_err(bad)?),
-        InterpMethod::MinAccel => RotationPath::MinAccel(crate::math::MinAccelSpline::uniform(&qs).map_err(bad)?),
-        _ if parsed.len() != 2 => {
-            return Err(CliError::Usage(format!("{} takes exactly 2 keys, got {}", method.name(), parsed.len())));
+        InterpMethod::Spline => {
+            at_least_two()?;
+            crate::math::RotationSpline::uniform(&qs).map(RotationPath::Spline).map_err(bad)
+        }
+        InterpMethod::MinAccel => {
+            at_least_two()?;
+            crate::math::MinAccelSpline::uniform(&qs).map(RotationPath::MinAccel).map_err(bad)
         }
         InterpMethod::Euler => {
-            let (Some((s0, a)), Some((s1, b))) = (parsed[0].euler(), parsed[1].euler()) else {
-                return Err(CliError::Usage("euler interpolation needs two euler: (or euler-rad:) keys".to_owned()));
+            let (k0, k1) = two_keys()?;
+            let (Some((s0, a)), Some((s1, b))) = (k0.euler(), k1.euler()) else {
+                return Err(usage("euler interpolation needs two euler: (or euler-rad:) keys".to_owned()));
             };
             if s0 != s1 {
-                return Err(CliError::Usage(format!(
+                return Err(usage(format!(
                     "euler interpolation needs keys of one sequence, got {} and {}",
                     s0.name(),
                     s1.name()
                 )));
             }
-            RotationPath::Euler { seq: s0, a, b }
+            Ok(RotationPath::Euler { seq: s0, a, b })
         }
-        m => RotationPath::from_two(m, parsed[0].quat, parsed[1].quat, long_way)
-            .ok_or_else(|| CliError::Usage("invalid keys".to_owned()))?,
-    };
-    let path = match &times {
-        Some(ts) => path.with_times(ts).map_err(|e| CliError::Usage(format!("--times: {e}")))?,
-        None => path,
-    };
-    let (lo, hi) = path.domain();
-    let rows: Vec<SampleJson> = sample_ts(samples)
-        .into_iter()
-        .map(|u| {
-            let t = if u >= 1.0 { hi } else { lo + (hi - lo) * u };
-            let s = path.sample(t);
-            // The raw chord (lerp) keeps its length; every other path is unit.
-            let q = match s.norm {
-                Some(_) => {
-                    let c = |x: f64| clean(x);
-                    to_canonical(DQuat::from_xyzw(c(s.quat.x), c(s.quat.y), c(s.quat.z), c(s.quat.w)))
-                }
-                None => clean_quat(s.quat),
-            };
-            SampleJson {
-                t,
-                wxyz: [q.w, q.x, q.y, q.z].map(clean),
-                angle_from_start_deg: clean_deg(s.angle_from_start.to_degrees()),
-                angular_speed_deg_per_t: clean_deg(s.angular_speed.to_degrees()),
-                angular_accel_deg_per_t2: clean_deg(s.angular_accel.to_degrees()),
-                norm: s.norm.map(clean),
-            }
-        })
-        .collect();
-    if json {
-        writeln!(out, "{}", to_json_line(&rows))?;
-        return Ok(());
-    }
-    let way = match method {
         InterpMethod::Slerp | InterpMethod::Nlerp | InterpMethod::Lerp => {
-            if long_way {
-                " (long way)"
-            } else {
-                " (short way)"
-            }
+            let (k0, k1) = two_keys()?;
+            RotationPath::from_two(method, k0.quat, k1.quat, long_way).ok_or_else(|| usage("invalid keys".to_owned()))
         }
-        _ => "",
+    }
+}
+
+/// One output row: the raw chord (lerp) keeps its length; every other path is unit.
+fn sample_json(s: &PathSample) -> SampleJson {
+    let q = match s.norm {
+        Some(_) => to_canonical(DQuat::from_xyzw(clean(s.quat.x), clean(s.quat.y), clean(s.quat.z), clean(s.quat.w))),
+        None => clean_quat(s.quat),
     };
-    let at = if times.is_some() { "key i at T_i (--times)" } else { "key i at t = i/(K-1)" };
-    writeln!(out, "method {}{way}, {} keys, {} samples; {at}", method.name(), parsed.len(), samples)?;
-    let lerp = method == InterpMethod::Lerp;
+    SampleJson {
+        t: s.t,
+        wxyz: [q.w, q.x, q.y, q.z].map(clean),
+        angle_from_start_deg: clean_deg(s.angle_from_start.to_degrees()),
+        angular_speed_deg_per_t: clean_deg(s.angular_speed.to_degrees()),
+        angular_accel_deg_per_t2: clean_deg(s.angular_accel.to_degrees()),
+        norm: s.norm.map(clean),
+    }
+}
+
+/// " (short way)" / " (long way)" for the two-key chord methods, where the way is a choice.
+fn way_note(method: InterpMethod, long_way: bool) -> &'static str {
+    match method {
+        InterpMethod::Slerp | InterpMethod::Nlerp | InterpMethod::Lerp if long_way => " (long way)",
+        InterpMethod::Slerp | InterpMethod::Nlerp | InterpMethod::Lerp => " (short way)",
+        InterpMethod::Euler | InterpMethod::Squad | InterpMethod::Spline | InterpMethod::MinAccel => "",
+    }
+}
+
+/// The human table: t, w x y z, angle from the start, speed, acceleration (and the chord's norm).
+fn write_sample_table(out: &mut dyn Write, with_norm: bool, rows: &[SampleJson]) -> Result<(), CliError> {
     writeln!(
         out,
         "{:>8}  {:>10} {:>10} {:>10} {:>10}  {:>16}  {:>16}  {:>16}{}",
@@ -894,9 +913,9 @@ fn cmd_interpolate(
         "from start (°)",
         "speed (°/t)",
         "accel (°/t²)",
-        if lerp { "        norm" } else { "" }
+        if with_norm { "        norm" } else { "" }
     )?;
-    for r in &rows {
+    for r in rows {
         write!(
             out,
             "{}  {} {} {} {}  {}  {}  {}",

@@ -730,7 +730,7 @@ impl RotationPath {
             InterpMethod::Lerp => Some(RotationPath::Lerp { a, b }),
             InterpMethod::Nlerp => Some(RotationPath::Nlerp { a, b }),
             InterpMethod::Slerp => Some(RotationPath::Slerp { a, b }),
-            _ => None,
+            InterpMethod::Euler | InterpMethod::Squad | InterpMethod::Spline | InterpMethod::MinAccel => None,
         }
     }
 

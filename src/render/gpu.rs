@@ -174,7 +174,7 @@ pub struct ViewTarget {
     instances: GrowBuffer,
     segments: GrowBuffer,
     // Scratch kept between frames to avoid per-frame allocation.
-    instance_scratch: Vec<(bool, u32, f64, GpuInstance)>,
+    instance_scratch: Vec<SortedInstance>,
     upload_scratch: Vec<GpuInstance>,
     segment_scratch: Vec<GpuSegment>,
 }
@@ -288,31 +288,31 @@ impl Renderer {
         draw: &DrawData,
         pixels_per_point: f32,
     ) {
-        let [w, h] = target.size;
-        let aspect = f64::from(w) / f64::from(h);
-        let view = draw.camera.view_from_world();
-        let clip = draw.camera.clip_from_world(aspect);
-        let light = (DVec3::new(0.45, 0.75, 0.6)).normalize();
-        let globals = GpuGlobals {
-            clip_from_world: clip.as_mat4().to_cols_array_2d(),
-            view_from_world: view.as_mat4().to_cols_array_2d(),
-            viewport_px: [w as f32, h as f32],
-            pixels_per_point: if pixels_per_point.is_finite() { pixels_per_point.clamp(0.25, 8.0) } else { 1.0 },
-            _pad0: 0.0,
-            light_dir_view: light.as_vec3().extend(0.0).to_array(),
-        };
-        if finite(bytemuck::cast_slice(std::slice::from_ref(&globals))) {
-            queue.write_buffer(&target.globals, 0, bytemuck::bytes_of(&globals));
-        } else {
-            debug_assert!(false, "non-finite camera {:?}", draw.camera);
-            queue.write_buffer(
-                &target.globals,
-                0,
-                bytemuck::bytes_of(&GpuGlobals { clip_from_world: Mat4::IDENTITY.to_cols_array_2d(), ..globals }),
-            );
-        }
+        write_globals(queue, target, draw, pixels_per_point);
+        self.upload_instances(device, queue, target, draw);
+        target.segment_scratch.clear();
+        target.segment_scratch.extend(draw.segments.iter().filter_map(GpuSegment::from_segment));
+        target.segments.write(device, queue, bytemuck::cast_slice(&target.segment_scratch));
 
-        // Sort instances: opaque first grouped by mesh, then translucent far to near.
+        let mut pass = begin_view_pass(encoder, target, draw.clear);
+        pass.set_bind_group(0, &target.globals_bind, &[]);
+        pass.set_vertex_buffer(1, target.instances.buffer.slice(..));
+        pass.set_pipeline(&self.mesh_opaque);
+        self.draw_mesh_runs(&mut pass, &target.instance_scratch, false);
+        if !target.segment_scratch.is_empty() {
+            pass.set_pipeline(&self.lines);
+            pass.set_vertex_buffer(0, target.segments.buffer.slice(..));
+            pass.draw(0..6, 0..target.segment_scratch.len() as u32);
+        }
+        // Slot 1 still holds the instances (the lines only rebound slot 0).
+        pass.set_pipeline(&self.mesh_translucent);
+        self.draw_mesh_runs(&mut pass, &target.instance_scratch, true);
+    }
+
+    /// Sorts the frame's mesh instances (opaque first grouped by mesh, then translucent far to
+    /// near) into `target`'s scratch and uploads them; unknown meshes and non-finite
+    /// transforms are left out.
+    fn upload_instances(&self, device: &wgpu::Device, queue: &wgpu::Queue, target: &mut ViewTarget, draw: &DrawData) {
         let eye = draw.camera.eye();
         target.instance_scratch.clear();
         for m in &draw.meshes {
@@ -332,67 +332,90 @@ impl Renderer {
         target.upload_scratch.clear();
         target.upload_scratch.extend(target.instance_scratch.iter().map(|x| x.3));
         target.instances.write(device, queue, bytemuck::cast_slice(&target.upload_scratch));
-
-        target.segment_scratch.clear();
-        target.segment_scratch.extend(draw.segments.iter().filter_map(GpuSegment::from_segment));
-        target.segments.write(device, queue, bytemuck::cast_slice(&target.segment_scratch));
-
-        let clear = draw.clear.map_or(wgpu::Color::BLACK, |c| wgpu::Color {
-            r: f64::from(c.r),
-            g: f64::from(c.g),
-            b: f64::from(c.b),
-            a: 1.0,
-        });
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("rotlab view"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: &target.msaa,
-                depth_slice: None,
-                resolve_target: Some(&target.resolved_view),
-                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(clear), store: wgpu::StoreOp::Discard },
-            })],
-            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                view: &target.depth,
-                depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
-                stencil_ops: None,
-            }),
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
-        pass.set_bind_group(0, &target.globals_bind, &[]);
-        pass.set_vertex_buffer(1, target.instances.buffer.slice(..));
-
-        // Runs of equal (translucent, mesh) become one instanced draw.
-        let draw_runs = |pass: &mut wgpu::RenderPass<'_>, translucent: bool| {
-            let items = &target.instance_scratch;
-            let mut i = 0;
-            while i < items.len() {
-                let (t, mesh, _, _) = items[i];
-                let mut j = i + 1;
-                while j < items.len() && items[j].0 == t && items[j].1 == mesh {
-                    j += 1;
-                }
-                if t == translucent {
-                    let gm = &self.meshes[mesh as usize];
-                    pass.set_vertex_buffer(0, gm.vertices.slice(..));
-                    pass.set_index_buffer(gm.indices.slice(..), wgpu::IndexFormat::Uint32);
-                    pass.draw_indexed(0..gm.index_count, 0, i as u32..j as u32);
-                }
-                i = j;
-            }
-        };
-        pass.set_pipeline(&self.mesh_opaque);
-        draw_runs(&mut pass, false);
-        if !target.segment_scratch.is_empty() {
-            pass.set_pipeline(&self.lines);
-            pass.set_vertex_buffer(0, target.segments.buffer.slice(..));
-            pass.draw(0..6, 0..target.segment_scratch.len() as u32);
-        }
-        // Slot 1 still holds the instances (the lines only rebound slot 0).
-        pass.set_pipeline(&self.mesh_translucent);
-        draw_runs(&mut pass, true);
     }
+
+    /// One instanced draw per run of equal (translucent, mesh) in the sorted `items`, for the
+    /// runs whose translucency is `translucent`.
+    fn draw_mesh_runs(&self, pass: &mut wgpu::RenderPass<'_>, items: &[SortedInstance], translucent: bool) {
+        let mut i = 0;
+        while i < items.len() {
+            let (t, mesh, _, _) = items[i];
+            let mut j = i + 1;
+            while j < items.len() && items[j].0 == t && items[j].1 == mesh {
+                j += 1;
+            }
+            if t == translucent {
+                let gm = &self.meshes[mesh as usize];
+                pass.set_vertex_buffer(0, gm.vertices.slice(..));
+                pass.set_index_buffer(gm.indices.slice(..), wgpu::IndexFormat::Uint32);
+                pass.draw_indexed(0..gm.index_count, 0, i as u32..j as u32);
+            }
+            i = j;
+        }
+    }
+}
+
+/// A mesh instance as sorted for drawing: (translucent, mesh id, depth key, GPU data).
+type SortedInstance = (bool, u32, f64, GpuInstance);
+
+/// The frame's camera and light into `target`'s globals; a non-finite camera (a bug upstream)
+/// becomes the identity projection rather than NaN on the GPU.
+fn write_globals(queue: &wgpu::Queue, target: &ViewTarget, draw: &DrawData, pixels_per_point: f32) {
+    let [w, h] = target.size;
+    let aspect = f64::from(w) / f64::from(h);
+    let view = draw.camera.view_from_world();
+    let clip = draw.camera.clip_from_world(aspect);
+    let light = (DVec3::new(0.45, 0.75, 0.6)).normalize();
+    let globals = GpuGlobals {
+        clip_from_world: clip.as_mat4().to_cols_array_2d(),
+        view_from_world: view.as_mat4().to_cols_array_2d(),
+        viewport_px: [w as f32, h as f32],
+        pixels_per_point: if pixels_per_point.is_finite() { pixels_per_point.clamp(0.25, 8.0) } else { 1.0 },
+        _pad0: 0.0,
+        light_dir_view: light.as_vec3().extend(0.0).to_array(),
+    };
+    if finite(bytemuck::cast_slice(std::slice::from_ref(&globals))) {
+        queue.write_buffer(&target.globals, 0, bytemuck::bytes_of(&globals));
+    } else {
+        debug_assert!(false, "non-finite camera {:?}", draw.camera);
+        queue.write_buffer(
+            &target.globals,
+            0,
+            bytemuck::bytes_of(&GpuGlobals { clip_from_world: Mat4::IDENTITY.to_cols_array_2d(), ..globals }),
+        );
+    }
+}
+
+/// The view's render pass: MSAA colour cleared to `clear` (black without one) and resolved
+/// into the target's texture, depth cleared; neither multisampled attachment is kept.
+fn begin_view_pass<'e>(
+    encoder: &'e mut wgpu::CommandEncoder,
+    target: &ViewTarget,
+    clear: Option<super::Color>,
+) -> wgpu::RenderPass<'e> {
+    let clear = clear.map_or(wgpu::Color::BLACK, |c| wgpu::Color {
+        r: f64::from(c.r),
+        g: f64::from(c.g),
+        b: f64::from(c.b),
+        a: 1.0,
+    });
+    encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some("rotlab view"),
+        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+            view: &target.msaa,
+            depth_slice: None,
+            resolve_target: Some(&target.resolved_view),
+            ops: wgpu::Operations { load: wgpu::LoadOp::Clear(clear), store: wgpu::StoreOp::Discard },
+        })],
+        depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+            view: &target.depth,
+            depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
+            stencil_ops: None,
+        }),
+        timestamp_writes: None,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    })
 }
 
 impl ViewTarget {
