@@ -633,9 +633,7 @@ impl Band {
 }
 
 /// Minimises the discrete energy over the samples not `fixed`, in place.
-#[allow(clippy::needless_range_loop)] // samples, their flags and unknowns share the index
 fn gauss_newton(ts: &[f64], q: &mut [DQuat], fixed: &[bool], opts: &MinAccelOptions) -> MinAccelReport {
-    let n = q.len();
     let (mut phi, mut energy) = chords_and_energy(ts, q);
     let mut report = MinAccelReport {
         iterations: 0,
@@ -648,101 +646,114 @@ fn gauss_newton(ts: &[f64], q: &mut [DQuat], fixed: &[bool], opts: &MinAccelOpti
     if report.converged {
         return report;
     }
-    // Unknowns 3j..3j+3 per sample; residual j couples samples j−1, j, j+1, so the normal
-    // matrix has blocks two apart: scalar half-bandwidth 8.
-    let dim = 3 * n;
     for it in 0..opts.max_iter {
-        let mut band = Band::new(dim, 8);
-        let mut g = vec![0.0; dim];
-        let jinv: Vec<DMat3> = phi.iter().map(|p| right_jacobian_inv(*p)).collect();
-        for j in 1..n - 1 {
-            let (h0, h1) = (ts[j] - ts[j - 1], ts[j + 1] - ts[j]);
-            let s = 1.0 / (0.5 * (h0 + h1)).sqrt();
-            let res = (phi[j] / h1 - phi[j - 1] / h0) * s;
-            // ∂φ_{j−1}/∂δ_{j−1} = −J_r⁻¹(φ_{j−1})ᵀ, ∂φ_{j−1}/∂δ_j = J_r⁻¹(φ_{j−1}); same for φ_j.
-            let blocks = [
-                (j - 1, jinv[j - 1].transpose() * (s / h0)),
-                (j, (jinv[j].transpose() * (-1.0 / h1) - jinv[j - 1] * (1.0 / h0)) * s),
-                (j + 1, jinv[j] * (s / h1)),
-            ];
-            for (a, ja) in &blocks {
-                if fixed[*a] {
-                    continue;
-                }
-                let jt_r = ja.transpose() * res;
-                for r in 0..3 {
-                    g[3 * a + r] += jt_r[r];
-                }
-                for (b, jb) in &blocks {
-                    if fixed[*b] || b > a {
-                        continue;
-                    }
-                    let m = ja.transpose() * *jb;
-                    for r in 0..3 {
-                        for c in 0..3 {
-                            band.add(3 * a + r, 3 * b + c, m.col(c)[r]);
-                        }
-                    }
-                }
-            }
-        }
-        let mut maxdiag: f64 = 0.0;
-        for j in 0..n {
-            for r in 0..3 {
-                if fixed[j] {
-                    band.add(3 * j + r, 3 * j + r, 1.0);
-                } else {
-                    maxdiag = maxdiag.max(band.get(3 * j + r, 3 * j + r));
-                }
-            }
-        }
-        // A whisper of damping keeps the factorisation safe when the grid is nearly degenerate.
-        for j in (0..n).filter(|j| !fixed[*j]) {
-            for r in 0..3 {
-                band.add(3 * j + r, 3 * j + r, maxdiag * 1e-14);
-            }
-        }
+        let (band, g) = normal_equations(ts, &phi, fixed);
         report.gradient = g.iter().fold(0.0, |m, v| m.max(v.abs()));
         let mut step: Vec<f64> = g.iter().map(|v| -v).collect();
         if band.solve(&mut step).is_none() {
             break;
         }
-        let mut scale = 1.0;
-        let mut accepted = false;
-        for _ in 0..30 {
-            let trial: Vec<DQuat> = (0..n)
-                .map(|j| {
-                    if fixed[j] {
-                        return q[j];
-                    }
-                    let d = DVec3::new(step[3 * j], step[3 * j + 1], step[3 * j + 2]) * scale;
-                    (q[j] * quat_from_rotvec(d).unwrap_or(DQuat::IDENTITY)).normalize()
-                })
-                .collect();
-            let (p2, e2) = chords_and_energy(ts, &trial);
-            if e2.is_finite() && e2 <= energy {
-                q.copy_from_slice(&trial);
-                phi = p2;
-                energy = e2;
-                accepted = true;
-                break;
-            }
-            scale *= 0.5;
-        }
+        let accepted = line_search(ts, q, fixed, &step, energy);
         report.iterations = it + 1;
-        let max_step =
-            (0..n).map(|j| DVec3::new(step[3 * j], step[3 * j + 1], step[3 * j + 2]).length()).fold(0.0, f64::max)
-                * if accepted { scale } else { 0.0 };
-        report.last_step = max_step;
-        report.energy = energy;
-        if !accepted || max_step < opts.step_tol {
+        let longest = (0..q.len()).map(|j| sample_step(&step, j).length()).fold(0.0, f64::max);
+        report.last_step = accepted.as_ref().map_or(0.0, |a| longest * a.scale);
+        let Some(a) = accepted else {
             // No decrease possible along the Gauss–Newton direction: at the minimum to rounding
             // (unless the energy itself overflowed).
             report.converged = energy.is_finite();
             break;
+        };
+        q.copy_from_slice(&a.q);
+        (phi, energy) = (a.phi, a.energy);
+        report.energy = energy;
+        if report.last_step < opts.step_tol {
+            report.converged = energy.is_finite();
+            break;
         }
     }
+    report.energy = energy;
     report
+}
+
+/// Sample `j`'s 3 unknowns of a step (a rotation vector, radians).
+fn sample_step(step: &[f64], j: usize) -> DVec3 {
+    DVec3::new(step[3 * j], step[3 * j + 1], step[3 * j + 2])
+}
+
+/// The Gauss–Newton normal equations `JᵀJ δ = −Jᵀr` of the discrete energy at chords `phi`:
+/// the banded `JᵀJ` and the gradient `Jᵀr`. Unknowns 3j..3j+3 per sample; residual j couples
+/// samples j−1, j, j+1, so the matrix has blocks two apart: scalar half-bandwidth 8. Fixed
+/// samples get an identity block (their step is 0).
+fn normal_equations(ts: &[f64], phi: &[DVec3], fixed: &[bool]) -> (Band, Vec<f64>) {
+    let n = fixed.len();
+    let dim = 3 * n;
+    let mut band = Band::new(dim, 8);
+    let mut g = vec![0.0; dim];
+    let jinv: Vec<DMat3> = phi.iter().map(|p| right_jacobian_inv(*p)).collect();
+    for j in 1..n - 1 {
+        let (h0, h1) = (ts[j] - ts[j - 1], ts[j + 1] - ts[j]);
+        let s = 1.0 / (0.5 * (h0 + h1)).sqrt();
+        let res = (phi[j] / h1 - phi[j - 1] / h0) * s;
+        // ∂φ_{j−1}/∂δ_{j−1} = −J_r⁻¹(φ_{j−1})ᵀ, ∂φ_{j−1}/∂δ_j = J_r⁻¹(φ_{j−1}); same for φ_j.
+        let blocks = [
+            (j - 1, jinv[j - 1].transpose() * (s / h0)),
+            (j, (jinv[j].transpose() * (-1.0 / h1) - jinv[j - 1] * (1.0 / h0)) * s),
+            (j + 1, jinv[j] * (s / h1)),
+        ];
+        for (a, ja) in blocks.iter().filter(|(a, _)| !fixed[*a]) {
+            let jt_r = ja.transpose() * res;
+            for (r, gr) in g[3 * a..3 * a + 3].iter_mut().enumerate() {
+                *gr += jt_r[r];
+            }
+            for (b, jb) in blocks.iter().filter(|(b, _)| !fixed[*b] && b <= a) {
+                let m = ja.transpose() * *jb;
+                for r in 0..3 {
+                    for c in 0..3 {
+                        band.add(3 * a + r, 3 * b + c, m.col(c)[r]);
+                    }
+                }
+            }
+        }
+    }
+    let free_diag = (0..dim).filter(|i| !fixed[i / 3]);
+    let maxdiag = free_diag.clone().map(|i| band.get(i, i)).fold(0.0, f64::max);
+    for i in 0..dim {
+        // A whisper of damping keeps the factorisation safe when the grid is nearly degenerate.
+        band.add(i, i, if fixed[i / 3] { 1.0 } else { maxdiag * 1e-14 });
+    }
+    (band, g)
+}
+
+/// A step the line search took: its scale on the Gauss–Newton step and the samples, chords and
+/// energy it reached.
+struct Accepted {
+    scale: f64,
+    q: Vec<DQuat>,
+    phi: Vec<DVec3>,
+    energy: f64,
+}
+
+/// Halves the step (up to 30 times) until the energy does not rise; `None` where none does.
+fn line_search(ts: &[f64], q: &[DQuat], fixed: &[bool], step: &[f64], energy: f64) -> Option<Accepted> {
+    let mut scale = 1.0;
+    for _ in 0..30 {
+        let trial: Vec<DQuat> = q
+            .iter()
+            .enumerate()
+            .map(|(j, &qj)| {
+                if fixed[j] {
+                    return qj;
+                }
+                (qj * quat_from_rotvec(sample_step(step, j) * scale).unwrap_or(DQuat::IDENTITY)).normalize()
+            })
+            .collect();
+        let (phi, e) = chords_and_energy(ts, &trial);
+        if e.is_finite() && e <= energy {
+            return Some(Accepted { scale, q: trial, phi, energy: e });
+        }
+        scale *= 0.5;
+    }
+    None
 }
 
 /// `∫ ‖α(t)‖² dt` over `[breaks[0], breaks.last()]` by 5-point Gauss–Legendre on `per` equal

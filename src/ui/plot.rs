@@ -23,6 +23,8 @@ const SWATCH: f32 = 18.0;
 const ITEM_GAP: f32 = 12.0;
 /// Room right of the plot area, points (the last x label may stick out half its width).
 const RIGHT: f32 = 10.0;
+/// Least gap (points) between two texts under the x axis.
+const GAP: f32 = 5.0;
 /// The smallest plot area worth drawing, points.
 const MIN_AREA: Vec2 = Vec2::new(30.0, 16.0);
 /// The least area height (points) a legend may wrap onto more header rows for; lower, it goes
@@ -405,14 +407,39 @@ impl Plot {
     /// text at a size (points). `None` where the rect is too small for a plot area.
     fn layout(&self, rect: Rect, measure: &mut dyn FnMut(&str, f32) -> f32) -> Option<Layout> {
         let font = if rect.width() < NARROW { 11.0 } else { 13.0 };
-        let row_h = font + 4.0;
-        let gap = 5.0;
         let has_bottom = self.x_ticks || !self.marks.is_empty() || !self.x_title.is_empty();
         // Under the axis: 3 points, a line of text (about 1.3 em tall), 1 point.
         let bottom_y = rect.bottom() - if has_bottom { 4.0 + font * 1.3 } else { PAD };
+        let Header { top, title, legend, right_end } = self.header(rect, font, bottom_y, measure);
+        let height = bottom_y - top;
+        if height < MIN_AREA.y {
+            return None;
+        }
+        // Y axis: its range and ticks set the labels' width, and so where the area begins.
+        let y = self.y_axis();
+        let y_labels = y_tick_labels(&y, height, font);
+        let label_w = y_labels.iter().map(|(_, s)| measure(s, font)).fold(0.0, f32::max);
+        let area =
+            Rect::from_min_max(Pos2::new(rect.left() + 3.0 + label_w + 5.0, top), Pos2::new(right_end, bottom_y));
+        if area.width() < MIN_AREA.x {
+            return None;
+        }
+        let frame = Frame { area, x: self.x_axis(), y };
+        let y_ticks = y_labels
+            .into_iter()
+            .map(|(v, s)| (area.bottom() - area.height() * ((v - y.lo) / (y.hi - y.lo)) as f32, s))
+            .collect();
+        let (x_ticks, tick_labels) =
+            if self.x_ticks { x_tick_labels(&frame, rect, font, measure) } else { (Vec::new(), Vec::new()) };
+        let bottom = self.bottom_texts(&frame, rect, font, tick_labels, measure);
+        Some(Layout { frame, font, y_ticks, bottom, x_ticks, title, legend })
+    }
 
-        // Header: the title, then the legend entries, wrapped into rows while the area keeps
-        // room; else the legend goes into a column right of the area (never over the curves).
+    /// The header: the title, then the legend entries, wrapped into rows while the area keeps
+    /// room; else the legend goes into a column right of the area (never over the curves), and
+    /// where even that leaves no area, no legend.
+    fn header(&self, rect: Rect, font: f32, bottom_y: f32, measure: &mut dyn FnMut(&str, f32) -> f32) -> Header {
+        let row_h = font + 4.0;
         let named: Vec<usize> = if self.legend {
             (0..self.curves.len()).filter(|&i| !self.curves[i].name.is_empty()).collect()
         } else {
@@ -433,12 +460,10 @@ impl Plot {
             && bottom_y - top_at(rows(&header)) < MIN_WRAPPED_HEIGHT
             && named.len() as f32 * (font + 2.0) <= rect.height() - 4.0
             && rect.width() - column_w > 3.0 * MIN_AREA.x + 40.0;
-        // Last resort, where even the wrapped rows leave no area: no legend.
         let dropped = !column && bottom_y - top_at(rows(&header)) < MIN_AREA.y;
         if column || dropped {
             header = flow(&title_w, left, if column { column_x - ITEM_GAP } else { right }, ITEM_GAP);
         }
-        let top = top_at(rows(&header));
         let place = |(row, x): (usize, f32)| Pos2::new(x, rect.top() + 2.0 + row as f32 * row_h);
         let title = has_title.then(|| place(header[0]));
         let (legend, right_end): (Vec<(usize, Pos2)>, f32) = if dropped {
@@ -449,42 +474,24 @@ impl Plot {
         } else {
             (named.iter().zip(&header[title_w.len()..]).map(|(&i, &p)| (i, place(p))).collect(), rect.right() - RIGHT)
         };
-        let height = bottom_y - top;
-        if height < MIN_AREA.y {
-            return None;
-        }
+        Header { top: top_at(rows(&header)), title, legend, right_end }
+    }
 
-        // Y axis: its range and ticks set the labels' width, and so where the area begins.
-        let y = self.y_axis();
-        let target = ((height / (font * 2.2)) as usize).clamp(2, 8);
-        let mut y_labels = axis_ticks(&y, target);
-        // In a low area even two steps may crowd: keep every k-th tick, the one nearest 0 kept.
-        if let [a, b, ..] = &y_labels[..] {
-            let spacing = height * ((b.0 - a.0) / (y.hi - y.lo)) as f32;
-            let k = (font * 1.1 / spacing.max(1e-3)).ceil().max(1.0) as usize;
-            let zero =
-                (0..y_labels.len()).min_by(|i, j| y_labels[*i].0.abs().total_cmp(&y_labels[*j].0.abs())).unwrap_or(0);
-            y_labels =
-                y_labels.into_iter().enumerate().filter(|(i, _)| i.abs_diff(zero) % k == 0).map(|(_, t)| t).collect();
-        }
-        let label_w = y_labels.iter().map(|(_, s)| measure(s, font)).fold(0.0, f32::max);
-        let area =
-            Rect::from_min_max(Pos2::new(rect.left() + 3.0 + label_w + 5.0, top), Pos2::new(right_end, bottom_y));
-        if area.width() < MIN_AREA.x {
-            return None;
-        }
-        let frame = Frame { area, x: self.x_axis(), y };
-        let y_ticks = y_labels
-            .into_iter()
-            .map(|(v, s)| (area.bottom() - area.height() * ((v - y.lo) / (y.hi - y.lo)) as f32, s))
-            .collect();
-
-        // Under the x axis: mark labels first, then the x title, then the tick labels that
-        // leave both room.
+    /// The texts under the x axis: mark labels first, then the x title, then the tick labels
+    /// that leave both room.
+    fn bottom_texts(
+        &self,
+        frame: &Frame,
+        rect: Rect,
+        font: f32,
+        tick_labels: Vec<(f32, f32, String)>,
+        measure: &mut dyn FnMut(&str, f32) -> f32,
+    ) -> Vec<Text> {
+        let area = frame.area;
         let label_top = area.bottom() + 3.0;
         let mut bottom: Vec<Text> = Vec::new();
         let mut boxes: Vec<(f32, f32)> = Vec::new();
-        let fits = |boxes: &[(f32, f32)], a: f32, b: f32| boxes.iter().all(|&(l, r)| b + gap <= l || a >= r + gap);
+        let fits = |boxes: &[(f32, f32)], a: f32, b: f32| boxes.iter().all(|&(l, r)| b + GAP <= l || a >= r + GAP);
         for m in &self.marks {
             let Some(x) = frame.x_to_screen(m.x) else { continue };
             let w = measure(&m.label, font);
@@ -494,37 +501,15 @@ impl Plot {
                 bottom.push(Text { text: m.label.clone(), at: Pos2::new(a, label_top), ink: Some(m.color) });
             }
         }
-        let mut x_ticks = Vec::new();
-        let mut tick_labels: Vec<(f32, f32, String)> = Vec::new();
-        if self.x_ticks {
-            let mut target = ((area.width() / (font * 4.0)) as usize).clamp(2, 10);
-            loop {
-                let ticks = axis_ticks(&frame.x, target);
-                let xs: Vec<f32> =
-                    ticks.iter().filter_map(|(v, _)| frame.x_to_screen(frame.x.scale.invert(*v))).collect();
-                let widths: Vec<f32> = ticks.iter().map(|(_, s)| measure(s, font)).collect();
-                let spacing = xs.windows(2).map(|w| w[1] - w[0]).fold(f32::INFINITY, f32::min);
-                if spacing >= widths.iter().copied().fold(0.0, f32::max) + 2.0 * gap || target <= 2 {
-                    tick_labels = ticks
-                        .into_iter()
-                        .zip(xs.iter().zip(&widths))
-                        .map(|((_, s), (&x, &w))| (anchored(x, w, area, rect), w, s))
-                        .collect();
-                    x_ticks = xs;
-                    break;
-                }
-                target -= 1;
-            }
-        }
         if !self.x_title.is_empty() {
             let w = measure(&self.x_title, font);
             // Right-aligned at the area's end, or just left of the last label there ("steps 80").
             let mut r = area.right();
             let last = tick_labels.iter().map(|(a, w, _)| (*a, *a + *w)).chain(boxes.iter().copied());
             if let Some((a, _)) =
-                last.filter(|&(a, b)| !(r + gap <= a || r - w >= b + gap)).reduce(|p, q| if q.0 > p.0 { q } else { p })
+                last.filter(|&(a, b)| !(r + GAP <= a || r - w >= b + GAP)).reduce(|p, q| if q.0 > p.0 { q } else { p })
             {
-                r = a - gap;
+                r = a - GAP;
             }
             if fits(&boxes, r - w, r) && r - w >= rect.left() {
                 boxes.push((r - w, r));
@@ -537,8 +522,7 @@ impl Plot {
                 bottom.push(Text { text: s, at: Pos2::new(a, label_top), ink: None });
             }
         }
-
-        Some(Layout { frame, font, y_ticks, bottom, x_ticks, title, legend })
+        bottom
     }
 
     /// The x axis: the fixed range, else the data's (a zero span widened to 1).
@@ -625,6 +609,54 @@ fn flow(widths: &[f32], left: f32, right: f32, gap: f32) -> Vec<(usize, f32)> {
 /// How many rows [`flow`] filled.
 fn rows(placed: &[(usize, f32)]) -> usize {
     placed.last().map_or(0, |p| p.0 + 1)
+}
+
+/// The y ticks for an area `height` points tall. In a low area even two steps may crowd: then
+/// every k-th tick is kept, the one nearest 0 among them.
+fn y_tick_labels(y: &Axis, height: f32, font: f32) -> Vec<(f64, String)> {
+    let target = ((height / (font * 2.2)) as usize).clamp(2, 8);
+    let y_labels = axis_ticks(y, target);
+    let [a, b, ..] = &y_labels[..] else { return y_labels };
+    let spacing = height * ((b.0 - a.0) / (y.hi - y.lo)) as f32;
+    let k = (font * 1.1 / spacing.max(1e-3)).ceil().max(1.0) as usize;
+    let zero = (0..y_labels.len()).min_by(|i, j| y_labels[*i].0.abs().total_cmp(&y_labels[*j].0.abs())).unwrap_or(0);
+    y_labels.into_iter().enumerate().filter(|(i, _)| i.abs_diff(zero) % k == 0).map(|(_, t)| t).collect()
+}
+
+/// The x ticks (screen x) and their labels (left, width, text): as many as leave a gap between
+/// the widest labels, down to two.
+fn x_tick_labels(
+    frame: &Frame,
+    rect: Rect,
+    font: f32,
+    measure: &mut dyn FnMut(&str, f32) -> f32,
+) -> (Vec<f32>, Vec<(f32, f32, String)>) {
+    let area = frame.area;
+    let mut target = ((area.width() / (font * 4.0)) as usize).clamp(2, 10);
+    loop {
+        let ticks = axis_ticks(&frame.x, target);
+        let xs: Vec<f32> = ticks.iter().filter_map(|(v, _)| frame.x_to_screen(frame.x.scale.invert(*v))).collect();
+        let widths: Vec<f32> = ticks.iter().map(|(_, s)| measure(s, font)).collect();
+        let spacing = xs.windows(2).map(|w| w[1] - w[0]).fold(f32::INFINITY, f32::min);
+        if spacing >= widths.iter().copied().fold(0.0, f32::max) + 2.0 * GAP || target <= 2 {
+            let labels = ticks
+                .into_iter()
+                .zip(xs.iter().zip(&widths))
+                .map(|((_, s), (&x, &w))| (anchored(x, w, area, rect), w, s))
+                .collect();
+            return (xs, labels);
+        }
+        target -= 1;
+    }
+}
+
+/// Where the header leaves the plot area: its top, the title's and legend entries' places, and
+/// the area's right end (left of a legend column).
+struct Header {
+    top: f32,
+    title: Option<Pos2>,
+    legend: Vec<(usize, Pos2)>,
+    right_end: f32,
 }
 
 /// The left edge (points) of a label `w` wide centred under `x`, kept inside `rect`; the labels
