@@ -15,22 +15,33 @@
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import http from 'node:http';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 import { PNG } from 'pngjs';
+import {
+  ARTIFACTS,
+  BUNDLES,
+  CSP,
+  DIST,
+  READY_TIMEOUT_MS,
+  SUBPATH,
+  VIEWPORT,
+  assertNotBlank,
+  bundleFilesServed,
+  colourStats,
+  countNear,
+  diffFraction,
+  parseState,
+  pollUntil,
+  sameRotation,
+  sameValue,
+  saveText,
+  settle,
+  startServer,
+} from './common.mjs';
 import { readScenes } from './scenes.mjs';
 
-const HERE = path.dirname(fileURLToPath(import.meta.url));
-const ROOT = path.resolve(HERE, '..', '..');
-const DIST = path.resolve(process.env.ROTLAB_DIST || path.join(ROOT, 'dist'));
-const ARTIFACTS = path.resolve(process.env.ROTLAB_ARTIFACTS || path.join(ROOT, 'tests', 'artifacts'));
 const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
-const READY_TIMEOUT_MS = Number(process.env.ROTLAB_E2E_READY_TIMEOUT_MS || 120_000);
-const CSP = process.env.ROTLAB_E2E_CSP === '0' ? null : "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'";
-const SUBPATH = '/course/week-3/rotlab/'; // the page must work from any sub-path
-const VIEWPORT = { width: 1024, height: 700 };
 
 // From shared/notes/platform.md.
 const BASE_ARGS = [
@@ -51,24 +62,6 @@ const GPU_ERROR_WARNINGS = [
   /\bWebGL: INVALID_|\bGL_INVALID_|\bGL ERROR\b/,
   /\bDevice was lost\b|\bCONTEXT_LOST_WEBGL\b/,
 ];
-
-// web/build.sh writes three bundles; web/loader.js downloads the WebGPU-only one when
-// navigator.gpu gives an adapter, else the WebGL2-capable one, and that one's no-SIMD build when
-// the browser lacks WebAssembly SIMD (see web/loader.js).
-const BUNDLES = {
-  webgpu: { js: 'rotlab.js', wasm: 'rotlab_bg.wasm' },
-  webgl2: { js: 'rotlab-webgl.js', wasm: 'rotlab-webgl_bg.wasm' },
-  nosimd: { js: 'rotlab-webgl-nosimd.js', wasm: 'rotlab-webgl-nosimd_bg.wasm' },
-};
-
-// The rotlab*.js / *.wasm files the server sent since `from` (an index into server.served).
-function bundleFilesServed(from) {
-  return server.served
-    .slice(from)
-    .map((r) => r.path.slice(r.path.lastIndexOf('/') + 1))
-    .filter((f) => /^rotlab.*\.(js|wasm)$/.test(f))
-    .sort();
-}
 
 const HASH_STATE = 'scene=representations&rot=euler:XYZ:30,40,50';
 
@@ -123,63 +116,6 @@ function requireDist() {
   }
 }
 
-const MIME = {
-  '.html': 'text/html; charset=utf-8',
-  '.js': 'text/javascript; charset=utf-8',
-  '.mjs': 'text/javascript; charset=utf-8',
-  '.css': 'text/css; charset=utf-8',
-  '.wasm': 'application/wasm',
-  '.json': 'application/json',
-  '.png': 'image/png',
-  '.svg': 'image/svg+xml',
-  '.txt': 'text/plain; charset=utf-8',
-};
-
-function startServer(root, prefix) {
-  const served = [];
-  const server = http.createServer((req, res) => {
-    const url = new URL(req.url, 'http://127.0.0.1');
-    let rel = null;
-    if (url.pathname.startsWith(prefix)) {
-      try {
-        rel = decodeURIComponent(url.pathname.slice(prefix.length));
-      } catch {
-        rel = null;
-      }
-    }
-    if (rel !== null && (rel === '' || rel.endsWith('/'))) rel += 'index.html';
-    const file = rel === null ? null : path.resolve(root, rel);
-    const inside = file && (file === root || file.startsWith(root + path.sep));
-    if (!inside || !fs.existsSync(file) || !fs.statSync(file).isFile()) {
-      served.push({ path: url.pathname, status: 404 });
-      res.writeHead(404, { 'Content-Type': 'text/plain; charset=utf-8' });
-      res.end('not found\n');
-      return;
-    }
-    const body = fs.readFileSync(file);
-    const headers = {
-      'Content-Type': MIME[path.extname(file)] || 'application/octet-stream',
-      'Content-Length': body.length,
-      'X-Content-Type-Options': 'nosniff',
-    };
-    if (CSP) headers['Content-Security-Policy'] = CSP;
-    served.push({ path: url.pathname, status: 200 });
-    res.writeHead(200, headers);
-    res.end(req.method === 'HEAD' ? undefined : body);
-  });
-  return new Promise((resolve, reject) => {
-    server.once('error', reject);
-    server.listen(0, '127.0.0.1', () => {
-      const { port } = server.address();
-      resolve({
-        url: `http://127.0.0.1:${port}${prefix}`,
-        served,
-        close: () => new Promise((r) => server.close(r)),
-      });
-    });
-  });
-}
-
 async function launch(extraArgs) {
   return chromium.launch({
     executablePath: CHROMIUM,
@@ -222,11 +158,6 @@ function watch(page) {
   return { problems, lines };
 }
 
-function saveText(name, text) {
-  fs.mkdirSync(ARTIFACTS, { recursive: true });
-  fs.writeFileSync(path.join(ARTIFACTS, name), text);
-}
-
 async function screenshot(page, name) {
   const buf = await page.screenshot({ type: 'png', animations: 'allow', caret: 'initial' });
   fs.mkdirSync(ARTIFACTS, { recursive: true });
@@ -234,217 +165,6 @@ async function screenshot(page, name) {
   return PNG.sync.read(buf);
 }
 
-function cropBox(png, box) {
-  const x0 = Math.max(0, Math.floor(box.x));
-  const y0 = Math.max(0, Math.floor(box.y));
-  const x1 = Math.min(png.width, Math.ceil(box.x + box.width));
-  const y1 = Math.min(png.height, Math.ceil(box.y + box.height));
-  return { x0, y0, x1, y1 };
-}
-
-// Colour statistics of the canvas area of a screenshot.
-function colourStats(png, box) {
-  const { x0, y0, x1, y1 } = cropBox(png, box);
-  const counts = new Map();
-  for (let y = y0; y < y1; y++) {
-    for (let x = x0; x < x1; x++) {
-      const i = (y * png.width + x) * 4;
-      const key = (png.data[i] << 16) | (png.data[i + 1] << 8) | png.data[i + 2];
-      counts.set(key, (counts.get(key) || 0) + 1);
-    }
-  }
-  const total = (x1 - x0) * (y1 - y0);
-  let dominant = 0;
-  for (const c of counts.values()) dominant = Math.max(dominant, c);
-  return { distinct: counts.size, dominantFraction: total ? dominant / total : 1, total };
-}
-
-function diffFraction(a, b, box) {
-  assert.equal(a.width, b.width);
-  assert.equal(a.height, b.height);
-  const { x0, y0, x1, y1 } = cropBox(a, box);
-  let changed = 0;
-  for (let y = y0; y < y1; y++) {
-    for (let x = x0; x < x1; x++) {
-      const i = (y * a.width + x) * 4;
-      const d =
-        Math.abs(a.data[i] - b.data[i]) + Math.abs(a.data[i + 1] - b.data[i + 1]) + Math.abs(a.data[i + 2] - b.data[i + 2]);
-      if (d > 24) changed++;
-    }
-  }
-  return changed / ((x1 - x0) * (y1 - y0));
-}
-
-// Pixels of the canvas area within ±tol per channel of rgb.
-function countNear(png, box, rgb, tol) {
-  const { x0, y0, x1, y1 } = cropBox(png, box);
-  let n = 0;
-  for (let y = y0; y < y1; y++) {
-    for (let x = x0; x < x1; x++) {
-      const i = (y * png.width + x) * 4;
-      if (
-        Math.abs(png.data[i] - rgb[0]) <= tol &&
-        Math.abs(png.data[i + 1] - rgb[1]) <= tol &&
-        Math.abs(png.data[i + 2] - rgb[2]) <= tol
-      ) {
-        n++;
-      }
-    }
-  }
-  return n;
-}
-
-function assertNotBlank(png, box, what) {
-  const stats = colourStats(png, box);
-  assert.ok(stats.distinct >= 32, `${what}: only ${stats.distinct} distinct colours in the canvas area: blank?`);
-  assert.ok(stats.dominantFraction < 0.98, `${what}: one colour covers ${(100 * stats.dominantFraction).toFixed(1)} % of the canvas`);
-  return stats;
-}
-
-// Does the state's value for `key` say what the link gave (values may be re-printed)?
-function sameValue(key, given, seen) {
-  if (seen === undefined) return false;
-  if (given === seen) return true;
-  if (['rot', 'from', 'to', 'cam', 'pole'].includes(key)) return sameRotation(given, seen);
-  const a = Number(given);
-  const b = Number(seen);
-  return given.trim() !== '' && Number.isFinite(a) && Number.isFinite(b) && Math.abs(a - b) <= 1e-6;
-}
-
-async function settle(page, ms = 600) {
-  // A few frames plus a little time, so eframe repaints after the last change.
-  await page.evaluate(
-    (wait) =>
-      new Promise((resolve) => {
-        let n = 0;
-        const tick = () => (++n >= 4 ? setTimeout(resolve, wait) : requestAnimationFrame(tick));
-        requestAnimationFrame(tick);
-      }),
-    ms,
-  );
-}
-
-// --- rotation specs (shared/spec/rotations.md), to compare the app's state with what was set ----
-
-const DEG = Math.PI / 180;
-
-function numbers(text, count, what) {
-  const parts = text.split(',').map((s) => s.trim());
-  const values = parts.map(Number);
-  if (parts.length !== count || values.some((v, i) => parts[i] === '' || !Number.isFinite(v))) {
-    throw new Error(`${what}: expected ${count} numbers, got "${text}"`);
-  }
-  return values;
-}
-
-function matMul(a, b) {
-  const r = [0, 0, 0, 0, 0, 0, 0, 0, 0];
-  for (let i = 0; i < 3; i++) for (let j = 0; j < 3; j++) for (let k = 0; k < 3; k++) r[3 * i + j] += a[3 * i + k] * b[3 * k + j];
-  return r;
-}
-
-function axisAngleMatrix([x, y, z], angle) {
-  const n = Math.hypot(x, y, z);
-  if (!(n > 1e-12)) throw new Error('zero axis');
-  [x, y, z] = [x / n, y / n, z / n];
-  const c = Math.cos(angle);
-  const s = Math.sin(angle);
-  const t = 1 - c;
-  return [
-    t * x * x + c, t * x * y - s * z, t * x * z + s * y,
-    t * x * y + s * z, t * y * y + c, t * y * z - s * x,
-    t * x * z - s * y, t * y * z + s * x, t * z * z + c,
-  ];
-}
-
-function quatMatrix(w, x, y, z) {
-  const n = Math.hypot(w, x, y, z);
-  if (!(n > 1e-12)) throw new Error('zero quaternion');
-  [w, x, y, z] = [w / n, x / n, y / n, z / n];
-  return [
-    1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
-    2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
-    2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y),
-  ];
-}
-
-const AXES = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] };
-
-export function specMatrix(spec) {
-  const [kind, ...rest] = spec.trim().split(':');
-  switch (kind) {
-    case 'wxyz': {
-      const [w, x, y, z] = numbers(rest.join(':'), 4, spec);
-      return quatMatrix(w, x, y, z);
-    }
-    case 'xyzw': {
-      const [x, y, z, w] = numbers(rest.join(':'), 4, spec);
-      return quatMatrix(w, x, y, z);
-    }
-    case 'euler':
-    case 'euler-rad': {
-      const [seq, args] = rest;
-      if (!/^([xyz]{3}|[XYZ]{3})$/.test(seq ?? '')) throw new Error(`bad sequence in ${spec}`);
-      const k = kind === 'euler' ? DEG : 1;
-      const angles = numbers(args ?? '', 3, spec).map((a) => a * k);
-      const rs = [...seq].map((axis, i) => axisAngleMatrix(AXES[axis.toLowerCase()], angles[i]));
-      // intrinsic (UPPER): R = R1 R2 R3; extrinsic (lower): R = R3 R2 R1
-      return seq === seq.toUpperCase() ? matMul(matMul(rs[0], rs[1]), rs[2]) : matMul(matMul(rs[2], rs[1]), rs[0]);
-    }
-    case 'axis-angle': {
-      const [x, y, z, deg] = numbers(rest.join(':'), 4, spec);
-      return axisAngleMatrix([x, y, z], deg * DEG);
-    }
-    case 'rotvec': {
-      const v = numbers(rest.join(':'), 3, spec);
-      const angle = Math.hypot(...v);
-      return angle < 1e-12 ? [1, 0, 0, 0, 1, 0, 0, 0, 1] : axisAngleMatrix(v, angle);
-    }
-    case 'matrix':
-      return numbers(rest.join(':'), 9, spec);
-    default:
-      throw new Error(`unknown rotation spec "${spec}"`);
-  }
-}
-
-function parseState(state) {
-  const map = new Map();
-  for (const part of state.replace(/^#/, '').split('&')) {
-    if (!part) continue;
-    const eq = part.indexOf('=');
-    const key = eq < 0 ? part : part.slice(0, eq);
-    const value = eq < 0 ? '' : part.slice(eq + 1);
-    try {
-      map.set(decodeURIComponent(key), decodeURIComponent(value));
-    } catch {
-      map.set(key, value);
-    }
-  }
-  return map;
-}
-
-function sameRotation(specA, specB, tol = 2e-3) {
-  try {
-    const a = specMatrix(specA);
-    const b = specMatrix(specB);
-    return a.every((v, i) => Math.abs(v - b[i]) <= tol);
-  } catch {
-    return false;
-  }
-}
-
-async function pollUntil(fn, timeoutMs, what) {
-  const t0 = Date.now();
-  let last;
-  for (;;) {
-    last = await fn();
-    if (last.ok) return last;
-    if (Date.now() - t0 > timeoutMs) throw new Error(`timed out after ${timeoutMs} ms waiting for ${what}; last: ${JSON.stringify(last)}`);
-    await new Promise((r) => setTimeout(r, 100));
-  }
-}
-
-// Resolves once the app in `page` has started (or panicked: callers check appPanic).
 function appStarted(page) {
   return page.waitForFunction(() => document.body.dataset.appReady || document.body.dataset.appPanic !== undefined, null, {
     timeout: READY_TIMEOUT_MS,
@@ -546,7 +266,7 @@ for (const { backend, args, colorScheme } of [
       assert.equal(sig.appError, undefined, `loader reported ${sig.appError}: ${sig.statusText}`);
       assert.equal(sig.appReady, backend, `expected backend ${backend}, app reports ${sig.appReady}`);
       // Only this backend's bundle came down, no other.
-      const fetched = bundleFilesServed(servedBefore);
+      const fetched = bundleFilesServed(server, servedBefore);
       assert.deepEqual(fetched, [BUNDLES[backend].js, BUNDLES[backend].wasm].sort(), `${backend} downloaded ${fetched}`);
 
       const firstFrame = await page.evaluate(() => {
@@ -964,7 +684,7 @@ describe('loader messages', () => {
       assert.equal(sig.appPanic, undefined, `app panicked: ${sig.appPanic}`);
       assert.equal(sig.appError, undefined, `loader reported ${sig.appError}: ${sig.statusText}`);
       assert.equal(sig.appReady, 'webgl2');
-      const fetched = bundleFilesServed(before);
+      const fetched = bundleFilesServed(server, before);
       assert.deepEqual(fetched, [BUNDLES.nosimd.js, BUNDLES.nosimd.wasm].sort(), `downloaded ${fetched}`);
       assert.deepEqual([...watcher.problems], [], 'console errors');
     } finally {
@@ -1060,7 +780,7 @@ describe('backend choice', () => {
       const note = await page.evaluate(() => document.getElementById('rotlab-note')?.textContent ?? null);
       timings[`backend-${name}`] = { readyMs: Date.now() - t0, loads };
       log(`backend ${name}: ${sig.appReady} (${sig.backendWhy}) after ${Date.now() - t0} ms, ${loads} load(s); note: ${note}`);
-      return { context, page, sig, note, loads, fetched: bundleFilesServed(servedFrom), servedFrom };
+      return { context, page, sig, note, loads, fetched: bundleFilesServed(server, servedFrom), servedFrom };
     } catch (err) {
       saveText(`e2e-backend-${name}-console.txt`, `${watcher.lines.join('\n')}\n`);
       await context.close();
@@ -1138,7 +858,7 @@ describe('backend choice', () => {
       const again = await bodySignals(r.page);
       assert.equal(again.appReady, 'webgl2');
       assert.equal(again.backendWhy, 'switched');
-      assert.deepEqual(bundleFilesServed(from), webgl2Pair);
+      assert.deepEqual(bundleFilesServed(server, from), webgl2Pair);
     } finally {
       await r.context.close();
     }

@@ -19,6 +19,7 @@ import { fileURLToPath } from 'node:url';
 import { execFileSync } from 'node:child_process';
 import { chromium } from 'playwright-core';
 import { PNG } from 'pngjs';
+import { assertNotBlank, colourStats, cropBox, diffFraction, parseState, pollUntil, saveText, settle } from './common.mjs';
 import { knownScenes, sceneNames } from './scenes.mjs';
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
@@ -121,11 +122,6 @@ function watch(page) {
   return { problems, lines };
 }
 
-function saveText(name, text) {
-  fs.mkdirSync(ARTIFACTS, { recursive: true });
-  fs.writeFileSync(path.join(ARTIFACTS, name), text);
-}
-
 async function screenshot(page, name, clip) {
   const buf = await page.screenshot({ type: 'png', animations: 'allow', caret: 'initial', ...(clip ? { clip } : {}) });
   if (name) {
@@ -133,53 +129,6 @@ async function screenshot(page, name, clip) {
     fs.writeFileSync(path.join(ARTIFACTS, name), buf);
   }
   return PNG.sync.read(buf);
-}
-
-function cropBox(png, box) {
-  return {
-    x0: Math.max(0, Math.floor(box.x)),
-    y0: Math.max(0, Math.floor(box.y)),
-    x1: Math.min(png.width, Math.ceil(box.x + box.width)),
-    y1: Math.min(png.height, Math.ceil(box.y + box.height)),
-  };
-}
-
-function colourStats(png, box) {
-  const { x0, y0, x1, y1 } = cropBox(png, box);
-  const counts = new Map();
-  for (let y = y0; y < y1; y++) {
-    for (let x = x0; x < x1; x++) {
-      const i = (y * png.width + x) * 4;
-      const key = (png.data[i] << 16) | (png.data[i + 1] << 8) | png.data[i + 2];
-      counts.set(key, (counts.get(key) || 0) + 1);
-    }
-  }
-  const total = Math.max(0, x1 - x0) * Math.max(0, y1 - y0);
-  let dominant = 0;
-  for (const c of counts.values()) dominant = Math.max(dominant, c);
-  return { distinct: counts.size, dominantFraction: total ? dominant / total : 1, total };
-}
-
-function assertNotBlank(png, box, what) {
-  const s = colourStats(png, box);
-  assert.ok(s.total > 0, `${what}: empty box ${JSON.stringify(box)}`);
-  assert.ok(s.distinct >= 32, `${what}: only ${s.distinct} distinct colours: blank?`);
-  assert.ok(s.dominantFraction < 0.98, `${what}: one colour covers ${(100 * s.dominantFraction).toFixed(1)} %`);
-  return s;
-}
-
-// Fraction of pixels in `box` that differ noticeably between two screenshots of one size.
-function diffFraction(a, b, box) {
-  const { x0, y0, x1, y1 } = cropBox(a, box);
-  let changed = 0;
-  for (let y = y0; y < y1; y++) {
-    for (let x = x0; x < x1; x++) {
-      const i = (y * a.width + x) * 4;
-      const d = Math.abs(a.data[i] - b.data[i]) + Math.abs(a.data[i + 1] - b.data[i + 1]) + Math.abs(a.data[i + 2] - b.data[i + 2]);
-      if (d > 24) changed++;
-    }
-  }
-  return changed / ((x1 - x0) * (y1 - y0));
 }
 
 // Like diffFraction, for the same element at two places: `boxA` in `a` against `boxB` in `b`.
@@ -215,44 +164,6 @@ function panelEdge(png, y0, y1) {
     if (n / (y1 - y0) > best.fraction) best = { x, fraction: n / (y1 - y0) };
   }
   return best;
-}
-
-function parseState(state) {
-  const map = new Map();
-  for (const part of (state || '').replace(/^#/, '').split('&')) {
-    if (!part) continue;
-    const eq = part.indexOf('=');
-    const [k, v] = eq < 0 ? [part, ''] : [part.slice(0, eq), part.slice(eq + 1)];
-    try {
-      map.set(decodeURIComponent(k), decodeURIComponent(v));
-    } catch {
-      map.set(k, v);
-    }
-  }
-  return map;
-}
-
-async function pollUntil(fn, timeoutMs, what) {
-  const t0 = Date.now();
-  for (;;) {
-    const last = await fn();
-    if (last.ok) return last;
-    if (Date.now() - t0 > timeoutMs) throw new Error(`timed out after ${timeoutMs} ms waiting for ${what}; last: ${JSON.stringify(last)}`);
-    await sleep(100);
-  }
-}
-
-// Four animation frames plus `ms`, in the given page or frame.
-function settle(target, ms = 400) {
-  return target.evaluate(
-    (wait) =>
-      new Promise((resolve) => {
-        let n = 0;
-        const tick = () => (++n >= 4 ? setTimeout(resolve, wait) : requestAnimationFrame(tick));
-        requestAnimationFrame(tick);
-      }),
-    ms,
-  );
 }
 
 const dataset = (target) => target.evaluate(() => ({ ...document.body.dataset, hash: location.hash }));

@@ -1,0 +1,330 @@
+// What the browser tests share, whichever engine drives the page (Chromium through playwright-core
+// in e2e.test.mjs; Firefox and WebKitGTK through engines.mjs): where dist/ and the artifacts are,
+// the static server with the page's CSP, the bundles, pixel checks on decoded screenshots
+// (pngjs), the URL-hash state and rotation specs (shared/spec/rotations.md), and polling.
+//
+// Environment: ROTLAB_DIST (default <repo>/dist), ROTLAB_ARTIFACTS (default <repo>/tests/artifacts),
+// ROTLAB_E2E_READY_TIMEOUT_MS (default 120000), ROTLAB_E2E_CSP=0 to serve without the CSP header.
+
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import http from 'node:http';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const HERE = path.dirname(fileURLToPath(import.meta.url));
+const ROOT = path.resolve(HERE, '..', '..');
+export const DIST = path.resolve(process.env.ROTLAB_DIST || path.join(ROOT, 'dist'));
+export const ARTIFACTS = path.resolve(process.env.ROTLAB_ARTIFACTS || path.join(ROOT, 'tests', 'artifacts'));
+export const READY_TIMEOUT_MS = Number(process.env.ROTLAB_E2E_READY_TIMEOUT_MS || 120_000);
+export const CSP = process.env.ROTLAB_E2E_CSP === '0' ? null : "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'";
+export const SUBPATH = '/course/week-3/rotlab/'; // the page must work from any sub-path
+export const VIEWPORT = { width: 1024, height: 700 };
+
+// web/build.sh writes three bundles; web/loader.js downloads the WebGPU-only one when
+// navigator.gpu gives an adapter, else the WebGL2-capable one, and that one's no-SIMD build when
+// the browser lacks WebAssembly SIMD (see web/loader.js).
+export const BUNDLES = {
+  webgpu: { js: 'rotlab.js', wasm: 'rotlab_bg.wasm' },
+  webgl2: { js: 'rotlab-webgl.js', wasm: 'rotlab-webgl_bg.wasm' },
+  nosimd: { js: 'rotlab-webgl-nosimd.js', wasm: 'rotlab-webgl-nosimd_bg.wasm' },
+};
+
+// The rotlab*.js / *.wasm files `server` sent since `from` (an index into server.served).
+export function bundleFilesServed(server, from) {
+  return server.served
+    .slice(from)
+    .map((r) => r.path.slice(r.path.lastIndexOf('/') + 1))
+    .filter((f) => /^rotlab.*\.(js|wasm)$/.test(f))
+    .sort();
+}
+
+export const MIME = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript; charset=utf-8',
+  '.mjs': 'text/javascript; charset=utf-8',
+  '.css': 'text/css; charset=utf-8',
+  '.wasm': 'application/wasm',
+  '.json': 'application/json',
+  '.png': 'image/png',
+  '.svg': 'image/svg+xml',
+  '.txt': 'text/plain; charset=utf-8',
+};
+
+// Serves `root` under `prefix`. `inject` ({name: script source}) is for engines whose driver
+// cannot run a script before the page's own (WebKitGTK's WebDriver has no preload scripts):
+// `index.html?inject=a,b` gets <script src="__inject/a.js"> etc. first in its <head>, served
+// from `inject` (same origin, so the page's CSP allows them).
+export function startServer(root, prefix, { inject = {} } = {}) {
+  const served = [];
+  const server = http.createServer((req, res) => {
+    const url = new URL(req.url, 'http://127.0.0.1');
+    const injected = url.pathname.startsWith(`${prefix}__inject/`) ? url.pathname.slice(prefix.length + 9).replace(/\.js$/, '') : null;
+    if (injected !== null && Object.hasOwn(inject, injected)) {
+      served.push({ path: url.pathname, status: 200 });
+      res.writeHead(200, { 'Content-Type': MIME['.js'], 'Cache-Control': 'no-store' });
+      res.end(inject[injected]);
+      return;
+    }
+    let rel = null;
+    if (url.pathname.startsWith(prefix)) {
+      try {
+        rel = decodeURIComponent(url.pathname.slice(prefix.length));
+      } catch {
+        rel = null;
+      }
+    }
+    if (rel !== null && (rel === '' || rel.endsWith('/'))) rel += 'index.html';
+    const file = rel === null ? null : path.resolve(root, rel);
+    const inside = file && (file === root || file.startsWith(root + path.sep));
+    if (!inside || !fs.existsSync(file) || !fs.statSync(file).isFile()) {
+      served.push({ path: url.pathname, status: 404 });
+      res.writeHead(404, { 'Content-Type': 'text/plain; charset=utf-8' });
+      res.end('not found\n');
+      return;
+    }
+    let body = fs.readFileSync(file);
+    const wanted = (url.searchParams.get('inject') || '').split(',').filter((n) => Object.hasOwn(inject, n));
+    if (wanted.length && path.extname(file) === '.html') {
+      const tags = wanted.map((n) => `<script src="__inject/${n}.js"></script>`).join('');
+      body = Buffer.from(body.toString('utf8').replace(/<head>/i, (h) => `${h}${tags}`));
+    }
+    const headers = {
+      'Content-Type': MIME[path.extname(file)] || 'application/octet-stream',
+      'Content-Length': body.length,
+      'X-Content-Type-Options': 'nosniff',
+    };
+    if (CSP) headers['Content-Security-Policy'] = CSP;
+    served.push({ path: url.pathname, status: 200 });
+    res.writeHead(200, headers);
+    res.end(req.method === 'HEAD' ? undefined : body);
+  });
+  return new Promise((resolve, reject) => {
+    server.once('error', reject);
+    server.listen(0, '127.0.0.1', () => {
+      const { port } = server.address();
+      resolve({
+        url: `http://127.0.0.1:${port}${prefix}`,
+        served,
+        close: () => new Promise((r) => server.close(r)),
+      });
+    });
+  });
+}
+
+export function saveText(name, text) {
+  fs.mkdirSync(ARTIFACTS, { recursive: true });
+  fs.writeFileSync(path.join(ARTIFACTS, name), text);
+}
+
+export function cropBox(png, box) {
+  const x0 = Math.max(0, Math.floor(box.x));
+  const y0 = Math.max(0, Math.floor(box.y));
+  const x1 = Math.min(png.width, Math.ceil(box.x + box.width));
+  const y1 = Math.min(png.height, Math.ceil(box.y + box.height));
+  return { x0, y0, x1, y1 };
+}
+
+// Colour statistics of the canvas area of a screenshot.
+export function colourStats(png, box) {
+  const { x0, y0, x1, y1 } = cropBox(png, box);
+  const counts = new Map();
+  for (let y = y0; y < y1; y++) {
+    for (let x = x0; x < x1; x++) {
+      const i = (y * png.width + x) * 4;
+      const key = (png.data[i] << 16) | (png.data[i + 1] << 8) | png.data[i + 2];
+      counts.set(key, (counts.get(key) || 0) + 1);
+    }
+  }
+  const total = (x1 - x0) * (y1 - y0);
+  let dominant = 0;
+  for (const c of counts.values()) dominant = Math.max(dominant, c);
+  return { distinct: counts.size, dominantFraction: total ? dominant / total : 1, total };
+}
+
+export function diffFraction(a, b, box) {
+  assert.equal(a.width, b.width);
+  assert.equal(a.height, b.height);
+  const { x0, y0, x1, y1 } = cropBox(a, box);
+  let changed = 0;
+  for (let y = y0; y < y1; y++) {
+    for (let x = x0; x < x1; x++) {
+      const i = (y * a.width + x) * 4;
+      const d =
+        Math.abs(a.data[i] - b.data[i]) + Math.abs(a.data[i + 1] - b.data[i + 1]) + Math.abs(a.data[i + 2] - b.data[i + 2]);
+      if (d > 24) changed++;
+    }
+  }
+  return changed / ((x1 - x0) * (y1 - y0));
+}
+
+// Pixels of the canvas area within ±tol per channel of rgb.
+export function countNear(png, box, rgb, tol) {
+  const { x0, y0, x1, y1 } = cropBox(png, box);
+  let n = 0;
+  for (let y = y0; y < y1; y++) {
+    for (let x = x0; x < x1; x++) {
+      const i = (y * png.width + x) * 4;
+      if (
+        Math.abs(png.data[i] - rgb[0]) <= tol &&
+        Math.abs(png.data[i + 1] - rgb[1]) <= tol &&
+        Math.abs(png.data[i + 2] - rgb[2]) <= tol
+      ) {
+        n++;
+      }
+    }
+  }
+  return n;
+}
+
+export function assertNotBlank(png, box, what) {
+  const stats = colourStats(png, box);
+  assert.ok(stats.total > 0, `${what}: empty box ${JSON.stringify(box)}`);
+  assert.ok(stats.distinct >= 32, `${what}: only ${stats.distinct} distinct colours in the canvas area: blank?`);
+  assert.ok(stats.dominantFraction < 0.98, `${what}: one colour covers ${(100 * stats.dominantFraction).toFixed(1)} % of the canvas`);
+  return stats;
+}
+
+// Does the state's value for `key` say what the link gave (values may be re-printed)?
+export function sameValue(key, given, seen) {
+  if (seen === undefined) return false;
+  if (given === seen) return true;
+  if (['rot', 'from', 'to', 'cam', 'pole'].includes(key)) return sameRotation(given, seen);
+  const a = Number(given);
+  const b = Number(seen);
+  return given.trim() !== '' && Number.isFinite(a) && Number.isFinite(b) && Math.abs(a - b) <= 1e-6;
+}
+
+export async function settle(page, ms = 600) {
+  // A few frames plus a little time, so eframe repaints after the last change.
+  await page.evaluate(
+    (wait) =>
+      new Promise((resolve) => {
+        let n = 0;
+        const tick = () => (++n >= 4 ? setTimeout(resolve, wait) : requestAnimationFrame(tick));
+        requestAnimationFrame(tick);
+      }),
+    ms,
+  );
+}
+
+// --- rotation specs (shared/spec/rotations.md), to compare the app's state with what was set ----
+
+const DEG = Math.PI / 180;
+
+function numbers(text, count, what) {
+  const parts = text.split(',').map((s) => s.trim());
+  const values = parts.map(Number);
+  if (parts.length !== count || values.some((v, i) => parts[i] === '' || !Number.isFinite(v))) {
+    throw new Error(`${what}: expected ${count} numbers, got "${text}"`);
+  }
+  return values;
+}
+
+function matMul(a, b) {
+  const r = [0, 0, 0, 0, 0, 0, 0, 0, 0];
+  for (let i = 0; i < 3; i++) for (let j = 0; j < 3; j++) for (let k = 0; k < 3; k++) r[3 * i + j] += a[3 * i + k] * b[3 * k + j];
+  return r;
+}
+
+function axisAngleMatrix([x, y, z], angle) {
+  const n = Math.hypot(x, y, z);
+  if (!(n > 1e-12)) throw new Error('zero axis');
+  [x, y, z] = [x / n, y / n, z / n];
+  const c = Math.cos(angle);
+  const s = Math.sin(angle);
+  const t = 1 - c;
+  return [
+    t * x * x + c, t * x * y - s * z, t * x * z + s * y,
+    t * x * y + s * z, t * y * y + c, t * y * z - s * x,
+    t * x * z - s * y, t * y * z + s * x, t * z * z + c,
+  ];
+}
+
+function quatMatrix(w, x, y, z) {
+  const n = Math.hypot(w, x, y, z);
+  if (!(n > 1e-12)) throw new Error('zero quaternion');
+  [w, x, y, z] = [w / n, x / n, y / n, z / n];
+  return [
+    1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
+    2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
+    2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y),
+  ];
+}
+
+const AXES = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] };
+
+export function specMatrix(spec) {
+  const [kind, ...rest] = spec.trim().split(':');
+  switch (kind) {
+    case 'wxyz': {
+      const [w, x, y, z] = numbers(rest.join(':'), 4, spec);
+      return quatMatrix(w, x, y, z);
+    }
+    case 'xyzw': {
+      const [x, y, z, w] = numbers(rest.join(':'), 4, spec);
+      return quatMatrix(w, x, y, z);
+    }
+    case 'euler':
+    case 'euler-rad': {
+      const [seq, args] = rest;
+      if (!/^([xyz]{3}|[XYZ]{3})$/.test(seq ?? '')) throw new Error(`bad sequence in ${spec}`);
+      const k = kind === 'euler' ? DEG : 1;
+      const angles = numbers(args ?? '', 3, spec).map((a) => a * k);
+      const rs = [...seq].map((axis, i) => axisAngleMatrix(AXES[axis.toLowerCase()], angles[i]));
+      // intrinsic (UPPER): R = R1 R2 R3; extrinsic (lower): R = R3 R2 R1
+      return seq === seq.toUpperCase() ? matMul(matMul(rs[0], rs[1]), rs[2]) : matMul(matMul(rs[2], rs[1]), rs[0]);
+    }
+    case 'axis-angle': {
+      const [x, y, z, deg] = numbers(rest.join(':'), 4, spec);
+      return axisAngleMatrix([x, y, z], deg * DEG);
+    }
+    case 'rotvec': {
+      const v = numbers(rest.join(':'), 3, spec);
+      const angle = Math.hypot(...v);
+      return angle < 1e-12 ? [1, 0, 0, 0, 1, 0, 0, 0, 1] : axisAngleMatrix(v, angle);
+    }
+    case 'matrix':
+      return numbers(rest.join(':'), 9, spec);
+    default:
+      throw new Error(`unknown rotation spec "${spec}"`);
+  }
+}
+
+export function parseState(state) {
+  const map = new Map();
+  for (const part of (state || '').replace(/^#/, '').split('&')) {
+    if (!part) continue;
+    const eq = part.indexOf('=');
+    const key = eq < 0 ? part : part.slice(0, eq);
+    const value = eq < 0 ? '' : part.slice(eq + 1);
+    try {
+      map.set(decodeURIComponent(key), decodeURIComponent(value));
+    } catch {
+      map.set(key, value);
+    }
+  }
+  return map;
+}
+
+export function sameRotation(specA, specB, tol = 2e-3) {
+  try {
+    const a = specMatrix(specA);
+    const b = specMatrix(specB);
+    return a.every((v, i) => Math.abs(v - b[i]) <= tol);
+  } catch {
+    return false;
+  }
+}
+
+export async function pollUntil(fn, timeoutMs, what) {
+  const t0 = Date.now();
+  let last;
+  for (;;) {
+    last = await fn();
+    if (last.ok) return last;
+    if (Date.now() - t0 > timeoutMs) throw new Error(`timed out after ${timeoutMs} ms waiting for ${what}; last: ${JSON.stringify(last)}`);
+    await new Promise((r) => setTimeout(r, 100));
+  }
+}
+
