@@ -1,0 +1,14 @@
+// The core browser tests (core.mjs) in WebKitGTK (Debian libwebkit2gtk-4.1-0's MiniBrowser),
+// driven by selenium-webdriver against WebKitWebDriver (webkit2gtk-driver), headed under Xvfb.
+// The loader sends WebKit to WebGL2 (data-backend-why="webkit"), so that is the one run.
+//
+//   cd tests/e2e && node --test --test-concurrency=1 webkit.test.mjs   (or bash tests/run.sh)
+//
+// WebKitWebDriver has no BiDi: the page's console is recorded by a hook the test server puts
+// first in index.html (engines.mjs CONSOLE_HOOK). Environment: MINIBROWSER, WEBKIT_WEBDRIVER,
+// plus common.mjs's ROTLAB_DIST, ROTLAB_ARTIFACTS, ….
+
+import { coreSuite } from './core.mjs';
+import { openWebKit } from './engines.mjs';
+
+coreSuite({ label: 'webkit', backend: 'webgl2', why: 'webkit', open: () => openWebKit(), pinch: true });
