@@ -34,11 +34,13 @@ import {
   settle,
   startServer,
 } from './common.mjs';
+import { CONSOLE_HOOK } from './engines.mjs';
 import { sceneNames } from './scenes.mjs';
 
 // Loader faults forced before the page's own scripts (index.html?inject=NAME, common.mjs):
 // neither WebGPU nor WebGL2, as in e2e.test.mjs's "loader messages".
 const INJECT = {
+  console: CONSOLE_HOOK, // engines.mjs: how WebKit's console is seen
   'no-gpu': `Object.defineProperty(Navigator.prototype, 'gpu', { get: () => undefined, configurable: true });
 const getContext = HTMLCanvasElement.prototype.getContext;
 HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
@@ -90,7 +92,7 @@ export function coreSuite({ label, backend, why, open, pinch = false, only = nul
     let box;
     let started = false;
     const report = { label, backend };
-    const t0 = Date.now();
+    let t0 = Date.now();
     const log = (...args) => console.log(`[${label}]`, ...args);
     report.tests = 0;
     report.passed = 0;
@@ -104,6 +106,7 @@ export function coreSuite({ label, backend, why, open, pinch = false, only = nul
       });
 
     before(async () => {
+      t0 = Date.now();
       const missing = ['index.html', 'web/loader.js', 'web/embed-example.html', 'scenes.json', ...Object.values(BUNDLES).flatMap((b) => [b.js, b.wasm])].filter(
         (f) => !fs.existsSync(path.join(DIST, f)),
       );

@@ -148,13 +148,17 @@ export async function openFirefox({ webgpu = false, headless = webgpu, prefs = {
     evaluate: (fn, arg) => page.evaluate(fn, arg),
     screenshot: async () => Buffer.from(await page.screenshot({ type: 'png' })),
     click: (x, y) => page.mouse.click(x, y),
+    // Pauses after the press and before the release: egui must see the button down over more
+    // than one frame, or the drag is a click (software frames take 100+ ms here).
     async drag(x0, y0, x1, y1, steps = 8) {
       await page.mouse.move(x0, y0);
       await page.mouse.down();
+      await sleep(250);
       for (let i = 1; i <= steps; i++) {
         await page.mouse.move(x0 + ((x1 - x0) * i) / steps, y0 + ((y1 - y0) * i) / steps);
-        await sleep(40);
+        await sleep(60);
       }
+      await sleep(250);
       await page.mouse.up();
     },
     async wheel(x, y, dy, { ctrl = false } = {}) {
@@ -281,11 +285,12 @@ export async function openWebKit() {
     screenshot: async () => Buffer.from(await driver.takeScreenshot(), 'base64'),
     click: (px, py) => actions().move({ x: Math.round(px), y: Math.round(py), origin: Origin.VIEWPORT }).click().perform(),
     async drag(x0, y0, x1, y1, steps = 8) {
-      let a = actions().move({ x: Math.round(x0), y: Math.round(y0), origin: Origin.VIEWPORT }).press();
+      // As in Firefox's drag: the button stays down over several frames.
+      let a = actions().move({ x: Math.round(x0), y: Math.round(y0), origin: Origin.VIEWPORT }).press().pause(250);
       for (let i = 1; i <= steps; i++) {
-        a = a.move({ x: Math.round(x0 + ((x1 - x0) * i) / steps), y: Math.round(y0 + ((y1 - y0) * i) / steps), origin: Origin.VIEWPORT, duration: 40 });
+        a = a.move({ x: Math.round(x0 + ((x1 - x0) * i) / steps), y: Math.round(y0 + ((y1 - y0) * i) / steps), origin: Origin.VIEWPORT, duration: 60 });
       }
-      await a.release().perform();
+      await a.pause(250).release().perform();
     },
     // WebKitWebDriver's wheel action sends each delta and then its opposite (measured: deltaY
     // -100 then +100, 10-90 ms apart), so a wheel nets nothing. The pointer goes there for real;
