@@ -9,7 +9,10 @@
 #   test     cargo test --no-fail-fast (math, naga shader validation, lavapipe golden renders),
 #            with ROTLAB_REQUIRE_GPU=1: no GPU adapter fails the golden tests instead of skipping
 #   wasm     bash web/build.sh (dist/)
-#   e2e      tests/e2e: headless Chromium, WebGPU and WebGL2 runs against dist/
+#   e2e      tests/e2e against dist/: headless Chromium, WebGPU and WebGL2 (e2e.test.mjs,
+#            embeds.test.mjs); then the core set (core.mjs) in Firefox ESR, WebGPU headless and
+#            WebGL2 headed under Xvfb (firefox.test.mjs), and in WebKitGTK's MiniBrowser, WebGL2
+#            under Xvfb (webkit.test.mjs); prints each engine's version, backend and test count
 #   desktop  xvfb-run: target/debug/rotlab must keep its window up for 8 s; screenshot; with no
 #            GPU adapter it must exit 1 with a clear message
 #   fuzz     bash tests/fuzz.sh: cargo-fuzz, each target ROTLAB_FUZZ_SECONDS (30) s; any crash fails
@@ -28,7 +31,7 @@ mkdir -p "$LOGS"
 
 ALL_SUITES=(fmt clippy test wasm e2e desktop fuzz actions)
 APT_PACKAGES_TEST=(mesa-vulkan-drivers libvulkan1)
-APT_PACKAGES_E2E=(chromium mesa-vulkan-drivers libvulkan1)
+APT_PACKAGES_E2E=(chromium mesa-vulkan-drivers libvulkan1 firefox-esr webkit2gtk-driver libwebkit2gtk-4.1-0 libgl1-mesa-dri xvfb xauth)
 APT_PACKAGES_DESKTOP=(xvfb xauth imagemagick mesa-vulkan-drivers libvulkan1)
 
 if [[ -t 1 ]]; then
@@ -120,7 +123,8 @@ setup() {
     stamp="$(cat tests/e2e/package.json tests/e2e/package-lock.json | sha256sum | cut -d' ' -f1)"
     if [[ ! -f "$stamp_file" || "$(cat "$stamp_file")" != "$stamp" ]]; then
       echo "npm ci in tests/e2e"
-      (cd tests/e2e && npm ci --no-audit --no-fund)
+      # puppeteer-core drives Debian's firefox-esr: it must not download a browser.
+      (cd tests/e2e && PUPPETEER_SKIP_DOWNLOAD=1 npm ci --no-audit --no-fund)
       printf '%s\n' "$stamp" >"$stamp_file"
     fi
   fi
@@ -170,7 +174,33 @@ if wanted wasm; then run_suite wasm bash web/build.sh; else skip_note wasm; fi
 
 e2e_suite() {
   cd tests/e2e
-  node --test --test-concurrency=1 e2e.test.mjs embeds.test.mjs
+  local rc=0 f t0 engines art="${ROTLAB_ARTIFACTS:-$ARTIFACTS}"
+  node --test --test-concurrency=1 e2e.test.mjs embeds.test.mjs | tee "$LOGS/e2e-chromium.tap" || rc=1
+  echo "[tests/run] e2e: chromium $(chromium --version 2>/dev/null | sed 's/^Chromium //; s/ .*//'): webgpu and webgl2," \
+    "$(grep -m1 '^# pass ' "$LOGS/e2e-chromium.tap" | cut -c8-)/$(grep -m1 '^# tests ' "$LOGS/e2e-chromium.tap" | cut -c9-) tests passed" \
+    "(e2e.test.mjs, embeds.test.mjs)"
+  # Firefox and WebKitGTK: the core set (core.mjs); each run writes <label>-report.json.
+  engines="$LOGS/e2e-engines.txt"
+  : >"$engines"
+  rm -f "$art"/{firefox-webgpu,firefox-webgl2,firefox-headless-default,webkit}-report.json
+  for f in firefox.test.mjs webkit.test.mjs; do
+    t0=$SECONDS
+    node --test --test-concurrency=1 "$f" || rc=1
+    echo "$f: $((SECONDS - t0)) s" >>"$engines"
+  done
+  local label
+  for label in firefox-webgpu firefox-webgl2 firefox-headless-default webkit; do
+    node -e '
+      const fs = require("fs");
+      const [file, label] = process.argv.slice(1);
+      if (!fs.existsSync(file)) { console.log(`[tests/run] e2e: ${label}: no report (did not run)`); process.exit(0); }
+      const r = JSON.parse(fs.readFileSync(file, "utf8"));
+      console.log(`[tests/run] e2e: ${label}: ${r.version ?? "?"}, backend ${r.backendTaken ?? "none"} (${r.backendWhy ?? "-"}), ` +
+        `first frame ${r.firstFrameMs ?? "?"} ms, ${r.passed}/${r.tests} tests passed, ${Math.round(r.wallMs / 1000)} s`);
+    ' "$art/$label-report.json" "$label"
+  done
+  sed 's/^/[tests\/run] e2e: wall time /' "$engines"
+  return $rc
 }
 if wanted e2e; then
   if [[ "${RESULT[wasm]}" == FAIL ]]; then
