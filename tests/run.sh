@@ -182,14 +182,14 @@ e2e_suite() {
   # Firefox and WebKitGTK: the core set (core.mjs); each run writes <label>-report.json.
   engines="$LOGS/e2e-engines.txt"
   : >"$engines"
-  rm -f "$art"/{firefox-webgpu,firefox-webgl2,firefox-headless-default,webkit}-report.json
+  rm -f "$art"/{firefox-webgpu,firefox-webgl2,firefox-touch,firefox-headless-default,webkit}-report.json
   for f in firefox.test.mjs webkit.test.mjs; do
     t0=$SECONDS
     node --test --test-concurrency=1 "$f" || rc=1
     echo "$f: $((SECONDS - t0)) s" >>"$engines"
   done
   local label
-  for label in firefox-webgpu firefox-webgl2 firefox-headless-default webkit; do
+  for label in firefox-webgpu firefox-webgl2 firefox-touch firefox-headless-default webkit; do
     node -e '
       const fs = require("fs");
       const [file, label] = process.argv.slice(1);

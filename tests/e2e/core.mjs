@@ -6,10 +6,11 @@
 // the "cannot draw" card. "Draws" is checked on pixels of a screenshot (common.mjs), as in
 // e2e.test.mjs.
 //
-// coreSuite({ label, backend, why, open, pinch, only, cannotDrawQuery }) declares one describe()
-// of node:test; `open()` gives a tab from engines.mjs; `why` is the data-backend-why the loader
-// must give; `only` picks tests by a part of their name; `cannotDrawQuery` is how the "cannot
-// draw" test takes WebGPU and WebGL2 away ('' where the browser itself offers neither).
+// coreSuite({ label, backend, why, open, pinch, touch, only, cannotDrawQuery }) declares one
+// describe() of node:test; `open()` gives a tab from engines.mjs; `why` is the data-backend-why
+// the loader must give; `pinch` adds a ctrl-wheel pinch to the wheel test, `touch` a two-finger
+// touch pinch test (tab.pinch); `only` picks tests by a part of their name; `cannotDrawQuery` is
+// how the "cannot draw" test takes WebGPU and WebGL2 away ('' where the browser offers neither).
 
 import { after, before, describe, test as nodeTest } from 'node:test';
 import assert from 'node:assert/strict';
@@ -85,7 +86,7 @@ const signals = (tab) =>
     };
   });
 
-export function coreSuite({ label, backend, why, open, pinch = false, only = null, cannotDrawQuery = '?inject=no-gpu' }) {
+export function coreSuite({ label, backend, why, open, pinch = false, touch = false, only = null, cannotDrawQuery = '?inject=no-gpu' }) {
   describe(`${label}: core set${backend ? ` on ${backend}` : ''}${only ? ` (${only.join(', ')})` : ''}`, () => {
     let server;
     let tab;
@@ -363,6 +364,23 @@ export function coreSuite({ label, backend, why, open, pinch = false, only = nul
         assert.ok(gimbalZoom(pinched) < gimbalZoom(zoom), `a pinch out did not zoom out: ${zoom} -> ${pinched}`);
       }
       await noProblems('wheel');
+    });
+
+    if (touch) test('a two-finger touch pinch zooms the view', async () => {
+      assert.ok(started, 'the app did not start');
+      assert.ok(tab.pinch, `${tab.engine}: no touch pinch in this adapter`);
+      await setHash(SLERP, (s) => s.get('scene') === 'slerp' && !s.has('zoom') && !s.has('cam'), 'the slerp scene, no zoom');
+      await tab.evaluate(() => {
+        window.__touches = 0;
+        addEventListener('touchmove', (e) => (window.__touches = Math.max(window.__touches, e.touches.length)), { capture: true });
+      });
+      await tab.pinch(GIMBAL_VIEW.x + GIMBAL_VIEW.width / 2, GIMBAL_VIEW.y + GIMBAL_VIEW.height / 2, 80, 60);
+      const zoom = await zoomSettled('the zoom to settle after the pinch');
+      const fingers = await tab.evaluate(() => window.__touches);
+      log(`touch pinch: ${fingers} fingers seen by the page, zoom=${zoom}`);
+      assert.equal(fingers, 2, 'the page did not see two touches at once');
+      assert.ok(gimbalZoom(zoom) > 1.05, `spreading two fingers did not zoom in: zoom=${zoom}`);
+      await noProblems('touch pinch');
     });
 
     test('PageDown walks a step (a history entry) and Back returns', async () => {

@@ -170,6 +170,21 @@ export async function openFirefox({ webgpu = false, headless = webgpu, prefs = {
       }
       if (ctrl) await keyboard.up('Control');
     },
+    // Two fingers at (x ± gap/2, y) moving apart by `spread` px each (touch events need
+    // the pref dom.w3c_touch_events.enabled = 1).
+    async pinch(x, y, gap, spread) {
+      const a = await page.touchscreen.touchStart(x - gap / 2, y);
+      const b = await page.touchscreen.touchStart(x + gap / 2, y);
+      await sleep(200);
+      for (let i = 1; i <= 6; i++) {
+        await a.move(x - gap / 2 - (spread * i) / 6, y);
+        await b.move(x + gap / 2 + (spread * i) / 6, y);
+        await sleep(80);
+      }
+      await sleep(200);
+      await a.end();
+      await b.end();
+    },
     press: (key) => keyboard.press(key),
     type: (text) => keyboard.type(text, { delay: 20 }),
     async selectAll() {

@@ -11,4 +11,6 @@
 import { coreSuite } from './core.mjs';
 import { openWebKit } from './engines.mjs';
 
+// No touch pinch (selenium's actions here have no touch pointer for WebKitGTK): the pinch is a
+// ctrl-wheel.
 coreSuite({ label: 'webkit', backend: 'webgl2', why: 'webkit', open: () => openWebKit(), pinch: true });
