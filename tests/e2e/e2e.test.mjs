@@ -15,42 +15,29 @@
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import http from 'node:http';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
-import { PNG } from 'pngjs';
 import { readScenes } from './scenes.mjs';
+import {
+  ARTIFACTS,
+  CHROMIUM,
+  CSP,
+  DIST,
+  READY_TIMEOUT_MS,
+  SUBPATH,
+  WEBGPU_ARGS,
+  appStarted,
+  cropBox,
+  diffFraction,
+  launch,
+  parseState,
+  saveText,
+  screenshot,
+  settle,
+  startServer,
+  watch,
+} from './page.mjs';
 
-const HERE = path.dirname(fileURLToPath(import.meta.url));
-const ROOT = path.resolve(HERE, '..', '..');
-const DIST = path.resolve(process.env.ROTLAB_DIST || path.join(ROOT, 'dist'));
-const ARTIFACTS = path.resolve(process.env.ROTLAB_ARTIFACTS || path.join(ROOT, 'tests', 'artifacts'));
-const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
-const READY_TIMEOUT_MS = Number(process.env.ROTLAB_E2E_READY_TIMEOUT_MS || 120_000);
-const CSP = process.env.ROTLAB_E2E_CSP === '0' ? null : "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'";
-const SUBPATH = '/course/week-3/rotlab/'; // the page must work from any sub-path
 const VIEWPORT = { width: 1024, height: 700 };
-
-// From shared/notes/platform.md.
-const BASE_ARGS = [
-  '--no-sandbox',
-  '--disable-quic',
-  '--no-first-run',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-];
-const WEBGPU_ARGS = ['--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-vulkan=swiftshader', '--use-angle=swiftshader'];
-const IGNORED_CONSOLE = [/GPU stall due to ReadPixels/];
-// Chromium reports WebGPU validation errors and WebGL errors as console *warnings*; they mean
-// frames are dropped (a blank canvas), so they count like errors.
-const GPU_ERROR_WARNINGS = [
-  /\n - While (calling|encoding|finishing|validating|processing|creating)\b/,
-  /is invalid due to a previous error/,
-  /\bWebGL: INVALID_|\bGL_INVALID_|\bGL ERROR\b/,
-  /\bDevice was lost\b|\bCONTEXT_LOST_WEBGL\b/,
-];
 
 // web/build.sh writes three bundles; web/loader.js downloads the WebGPU-only one when
 // navigator.gpu gives an adapter, else the WebGL2-capable one, and that one's no-SIMD build when
@@ -123,125 +110,6 @@ function requireDist() {
   }
 }
 
-const MIME = {
-  '.html': 'text/html; charset=utf-8',
-  '.js': 'text/javascript; charset=utf-8',
-  '.mjs': 'text/javascript; charset=utf-8',
-  '.css': 'text/css; charset=utf-8',
-  '.wasm': 'application/wasm',
-  '.json': 'application/json',
-  '.png': 'image/png',
-  '.svg': 'image/svg+xml',
-  '.txt': 'text/plain; charset=utf-8',
-};
-
-function startServer(root, prefix) {
-  const served = [];
-  const server = http.createServer((req, res) => {
-    const url = new URL(req.url, 'http://127.0.0.1');
-    let rel = null;
-    if (url.pathname.startsWith(prefix)) {
-      try {
-        rel = decodeURIComponent(url.pathname.slice(prefix.length));
-      } catch {
-        rel = null;
-      }
-    }
-    if (rel !== null && (rel === '' || rel.endsWith('/'))) rel += 'index.html';
-    const file = rel === null ? null : path.resolve(root, rel);
-    const inside = file && (file === root || file.startsWith(root + path.sep));
-    if (!inside || !fs.existsSync(file) || !fs.statSync(file).isFile()) {
-      served.push({ path: url.pathname, status: 404 });
-      res.writeHead(404, { 'Content-Type': 'text/plain; charset=utf-8' });
-      res.end('not found\n');
-      return;
-    }
-    const body = fs.readFileSync(file);
-    const headers = {
-      'Content-Type': MIME[path.extname(file)] || 'application/octet-stream',
-      'Content-Length': body.length,
-      'X-Content-Type-Options': 'nosniff',
-    };
-    if (CSP) headers['Content-Security-Policy'] = CSP;
-    served.push({ path: url.pathname, status: 200 });
-    res.writeHead(200, headers);
-    res.end(req.method === 'HEAD' ? undefined : body);
-  });
-  return new Promise((resolve, reject) => {
-    server.once('error', reject);
-    server.listen(0, '127.0.0.1', () => {
-      const { port } = server.address();
-      resolve({
-        url: `http://127.0.0.1:${port}${prefix}`,
-        served,
-        close: () => new Promise((r) => server.close(r)),
-      });
-    });
-  });
-}
-
-async function launch(extraArgs) {
-  return chromium.launch({
-    executablePath: CHROMIUM,
-    headless: true,
-    args: [...BASE_ARGS, ...extraArgs],
-    timeout: 60_000,
-  });
-}
-
-// Collects what the page says; `problems` are what fails a test.
-function watch(page) {
-  const problems = [];
-  const lines = [];
-  page.on('console', (msg) => {
-    const type = msg.type();
-    const text = msg.text();
-    lines.push(`[${type}] ${text}`);
-    if (IGNORED_CONSOLE.some((re) => re.test(text))) return;
-    if (
-      type === 'error' ||
-      (type === 'warning' && (text.startsWith('ERROR') || GPU_ERROR_WARNINGS.some((re) => re.test(text))))
-    ) {
-      problems.push(`console.${type === 'warning' ? 'warn' : type}: ${text}`);
-    }
-  });
-  page.on('pageerror', (err) => {
-    lines.push(`[pageerror] ${err.stack || err.message}`);
-    problems.push(`uncaught: ${err.message}`);
-  });
-  page.on('requestfailed', (req) => {
-    lines.push(`[requestfailed] ${req.url()} ${req.failure()?.errorText ?? ''}`);
-    problems.push(`request failed: ${req.url()} ${req.failure()?.errorText ?? ''}`);
-  });
-  page.on('response', (resp) => {
-    if (resp.status() >= 400) {
-      lines.push(`[http ${resp.status()}] ${resp.url()}`);
-      problems.push(`HTTP ${resp.status()}: ${resp.url()}`);
-    }
-  });
-  return { problems, lines };
-}
-
-function saveText(name, text) {
-  fs.mkdirSync(ARTIFACTS, { recursive: true });
-  fs.writeFileSync(path.join(ARTIFACTS, name), text);
-}
-
-async function screenshot(page, name) {
-  const buf = await page.screenshot({ type: 'png', animations: 'allow', caret: 'initial' });
-  fs.mkdirSync(ARTIFACTS, { recursive: true });
-  fs.writeFileSync(path.join(ARTIFACTS, name), buf);
-  return PNG.sync.read(buf);
-}
-
-function cropBox(png, box) {
-  const x0 = Math.max(0, Math.floor(box.x));
-  const y0 = Math.max(0, Math.floor(box.y));
-  const x1 = Math.min(png.width, Math.ceil(box.x + box.width));
-  const y1 = Math.min(png.height, Math.ceil(box.y + box.height));
-  return { x0, y0, x1, y1 };
-}
-
 // Colour statistics of the canvas area of a screenshot.
 function colourStats(png, box) {
   const { x0, y0, x1, y1 } = cropBox(png, box);
@@ -257,22 +125,6 @@ function colourStats(png, box) {
   let dominant = 0;
   for (const c of counts.values()) dominant = Math.max(dominant, c);
   return { distinct: counts.size, dominantFraction: total ? dominant / total : 1, total };
-}
-
-function diffFraction(a, b, box) {
-  assert.equal(a.width, b.width);
-  assert.equal(a.height, b.height);
-  const { x0, y0, x1, y1 } = cropBox(a, box);
-  let changed = 0;
-  for (let y = y0; y < y1; y++) {
-    for (let x = x0; x < x1; x++) {
-      const i = (y * a.width + x) * 4;
-      const d =
-        Math.abs(a.data[i] - b.data[i]) + Math.abs(a.data[i + 1] - b.data[i + 1]) + Math.abs(a.data[i + 2] - b.data[i + 2]);
-      if (d > 24) changed++;
-    }
-  }
-  return changed / ((x1 - x0) * (y1 - y0));
 }
 
 // Pixels of the canvas area within ±tol per channel of rgb.
@@ -309,19 +161,6 @@ function sameValue(key, given, seen) {
   const a = Number(given);
   const b = Number(seen);
   return given.trim() !== '' && Number.isFinite(a) && Number.isFinite(b) && Math.abs(a - b) <= 1e-6;
-}
-
-async function settle(page, ms = 600) {
-  // A few frames plus a little time, so eframe repaints after the last change.
-  await page.evaluate(
-    (wait) =>
-      new Promise((resolve) => {
-        let n = 0;
-        const tick = () => (++n >= 4 ? setTimeout(resolve, wait) : requestAnimationFrame(tick));
-        requestAnimationFrame(tick);
-      }),
-    ms,
-  );
 }
 
 // --- rotation specs (shared/spec/rotations.md), to compare the app's state with what was set ----
@@ -407,22 +246,6 @@ export function specMatrix(spec) {
   }
 }
 
-function parseState(state) {
-  const map = new Map();
-  for (const part of state.replace(/^#/, '').split('&')) {
-    if (!part) continue;
-    const eq = part.indexOf('=');
-    const key = eq < 0 ? part : part.slice(0, eq);
-    const value = eq < 0 ? '' : part.slice(eq + 1);
-    try {
-      map.set(decodeURIComponent(key), decodeURIComponent(value));
-    } catch {
-      map.set(key, value);
-    }
-  }
-  return map;
-}
-
 function sameRotation(specA, specB, tol = 2e-3) {
   try {
     const a = specMatrix(specA);
@@ -442,14 +265,6 @@ async function pollUntil(fn, timeoutMs, what) {
     if (Date.now() - t0 > timeoutMs) throw new Error(`timed out after ${timeoutMs} ms waiting for ${what}; last: ${JSON.stringify(last)}`);
     await new Promise((r) => setTimeout(r, 100));
   }
-}
-
-// Resolves once the app in `page` has started (or panicked: callers check appPanic).
-function appStarted(page) {
-  return page.waitForFunction(() => document.body.dataset.appReady || document.body.dataset.appPanic !== undefined, null, {
-    timeout: READY_TIMEOUT_MS,
-    polling: 100,
-  });
 }
 
 function bodySignals(page) {

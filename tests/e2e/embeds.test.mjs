@@ -20,6 +20,7 @@ import { execFileSync } from 'node:child_process';
 import { chromium } from 'playwright-core';
 import { PNG } from 'pngjs';
 import { knownScenes, sceneNames } from './scenes.mjs';
+import { BASE_ARGS, WEBGPU_ARGS, settle } from './page.mjs';
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
 const ROOT = path.resolve(HERE, '..', '..');
@@ -31,15 +32,6 @@ const ROTLAB_BIN = process.env.ROTLAB_BIN || path.join(ROOT, 'target', 'debug', 
 const READY_TIMEOUT_MS = Number(process.env.ROTLAB_E2E_READY_TIMEOUT_MS || 120_000);
 const CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'";
 const SUBPATH = '/course/week-3/rotlab/';
-const BASE_ARGS = [
-  '--no-sandbox',
-  '--disable-quic',
-  '--no-first-run',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-];
-const WEBGPU_ARGS = ['--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-vulkan=swiftshader', '--use-angle=swiftshader'];
 const IGNORED_CONSOLE = [/GPU stall due to ReadPixels/];
 // WebGPU validation and WebGL errors come as console warnings; they mean dropped frames.
 const GPU_ERROR_WARNINGS = [
@@ -240,19 +232,6 @@ async function pollUntil(fn, timeoutMs, what) {
     if (Date.now() - t0 > timeoutMs) throw new Error(`timed out after ${timeoutMs} ms waiting for ${what}; last: ${JSON.stringify(last)}`);
     await sleep(100);
   }
-}
-
-// Four animation frames plus `ms`, in the given page or frame.
-function settle(target, ms = 400) {
-  return target.evaluate(
-    (wait) =>
-      new Promise((resolve) => {
-        let n = 0;
-        const tick = () => (++n >= 4 ? setTimeout(resolve, wait) : requestAnimationFrame(tick));
-        requestAnimationFrame(tick);
-      }),
-    ms,
-  );
 }
 
 const dataset = (target) => target.evaluate(() => ({ ...document.body.dataset, hash: location.hash }));
