@@ -7,6 +7,7 @@
 // CHROMIUM (default /usr/bin/chromium), ROTLAB_E2E_READY_TIMEOUT_MS (default 120000),
 // ROTLAB_E2E_CSP=0 to serve without the CSP header.
 
+import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import http from 'node:http';
 import path from 'node:path';
