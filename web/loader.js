@@ -133,6 +133,19 @@ function hideStatus() {
   delete statusEl.dataset.kind;
 }
 
+// eframe's text agent: the hidden <input> it puts right after the canvas and focuses while an
+// egui text field is edited, so that a phone shows its keyboard (egui #4500). eframe sets only
+// autocapitalize=off; a phone's autocorrect, spell check and autofill could still replace what is
+// typed (eframe applies the replacement) and turn a rotation spec such as "euler:xyz:30,40,50"
+// into words, so they go off too.
+function quietTextAgent(canvas) {
+  const input = canvas.nextElementSibling;
+  if (!(input instanceof HTMLInputElement)) return;
+  input.setAttribute('autocorrect', 'off');
+  input.setAttribute('autocomplete', 'off');
+  input.spellcheck = false;
+}
+
 function describe(err) {
   if (err === undefined || err === null) return 'unknown error';
   if (typeof err === 'string') return err;
@@ -665,6 +678,7 @@ async function main() {
   clearTimeout(slow);
   if (switching) return;
   started = true;
+  quietTextAgent(canvas);
   if (document.body.dataset.appPanic === undefined) hideStatus();
   hideNoteLater();
 }
