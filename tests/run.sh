@@ -9,7 +9,8 @@
 #   test     cargo test --no-fail-fast (math, naga shader validation, lavapipe golden renders),
 #            with ROTLAB_REQUIRE_GPU=1: no GPU adapter fails the golden tests instead of skipping
 #   wasm     bash web/build.sh (dist/)
-#   e2e      tests/e2e: headless Chromium, WebGPU and WebGL2 runs against dist/
+#   e2e      tests/e2e: headless Chromium, WebGPU and WebGL2 runs against dist/, and touch at phone
+#            and tablet sizes
 #   desktop  xvfb-run: target/debug/rotlab must keep its window up for 8 s; screenshot; with no
 #            GPU adapter it must exit 1 with a clear message
 #   fuzz     bash tests/fuzz.sh: cargo-fuzz, each target ROTLAB_FUZZ_SECONDS (30) s; any crash fails
@@ -170,7 +171,7 @@ if wanted wasm; then run_suite wasm bash web/build.sh; else skip_note wasm; fi
 
 e2e_suite() {
   cd tests/e2e
-  node --test --test-concurrency=1 e2e.test.mjs embeds.test.mjs
+  node --test --test-concurrency=1 e2e.test.mjs embeds.test.mjs touch.test.mjs
 }
 if wanted e2e; then
   if [[ "${RESULT[wasm]}" == FAIL ]]; then
