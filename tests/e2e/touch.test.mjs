@@ -115,8 +115,9 @@ async function openState(page, state) {
   await page.evaluate((h) => {
     location.hash = h;
   }, state);
+  // Generous: a tablet-sized frame on a busy software GPU can take seconds.
   await page.waitForFunction((s) => (document.body.dataset.rotlabState || '').startsWith(`scene=${s}&`), scene, {
-    timeout: 30_000,
+    timeout: 120_000,
     polling: 100,
   });
   await settle(page, 500);
