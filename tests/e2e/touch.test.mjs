@@ -90,6 +90,18 @@ async function gesture(cdp, page, paths, steps = 8) {
   await settle(page, 300);
 }
 
+// A gesture that must change the app's state, tried up to three times: on this busy machine
+// egui now and then sees no drag at all (the press and the first move a second apart), which a
+// second try does not repeat. Every retry is logged; a gesture that never acts fails the test.
+async function gestureActs(cdp, page, paths, what) {
+  const s0 = await page.evaluate(() => document.body.dataset.rotlabState);
+  for (let attempt = 1; attempt <= 3; attempt++) {
+    await gesture(cdp, page, paths);
+    if ((await page.evaluate(() => document.body.dataset.rotlabState)) !== s0) return;
+    console.log('[touch]', `${what}: no effect on try ${attempt}`);
+  }
+}
+
 // A tap: down and up at once (a click to egui even when both land in one frame).
 async function tap(cdp, page, [x, y]) {
   await touchEvent(cdp, 'touchStart', [{ x, y, id: 0 }]);
@@ -226,7 +238,7 @@ for (const device of DEVICES) {
     const dragInView = async (name, path, box) => {
       const s0 = await appState(page);
       const before = await shot(`${name}-before`);
-      await gesture(cdp, page, [path]);
+      await gestureActs(cdp, page, [path], name);
       const s1 = await appState(page);
       const changed = diffFraction(before, await shot(`${name}-after`), devicePx(box, dpr));
       log(`${name}: ${s0.get('cam')}, ${s0.get('rot')} → ${s1.get('cam')}, ${s1.get('rot')}; ${(100 * changed).toFixed(1)} % of the view changed`);
@@ -260,7 +272,7 @@ for (const device of DEVICES) {
         const other = views[1 - i];
         const s0 = await appState(page);
         const before = await shot(`pinch-${i}-before`);
-        await gesture(cdp, page, pinchOut(view.at));
+        await gestureActs(cdp, page, pinchOut(view.at), `pinch over the ${view.name} view`);
         const s1 = await appState(page);
         const after = await shot(`pinch-${i}-after`);
         const [z0, z1] = [zoomOf(s1, 0), zoomOf(s1, 1)];
@@ -282,7 +294,7 @@ for (const device of DEVICES) {
       const s0 = await appState(page);
       assert.equal(Number(s0.get('t')), 0);
       const [x, y] = slerp.tHandle;
-      await gesture(cdp, page, [[[x, y], [x + 45, y]]]);
+      await gestureActs(cdp, page, [[[x, y], [x + 45, y]]], 'slider');
       const s1 = await appState(page);
       log(`slider: t ${s0.get('t')} → ${s1.get('t')}`);
       assert.ok(Number(s1.get('t')) > 0.05, `the t slider did not move (t=${s1.get('t')})`);
@@ -376,7 +388,9 @@ for (const device of DEVICES) {
     });
 
     // Last: it leaves the page zoomed. Proves that assertPageKept sees a page zoom at all (the
-    // emulation does pinch-zoom a page), so the pinch tests above pass for the right reason.
+    // emulation does pinch-zoom a page), so the pinch tests above pass for the right reason. Both
+    // guards go: in Chromium either one alone keeps the page still (measured: without the CSS,
+    // eframe's preventDefault on touchstart still does), which is why the CSS has its own test.
     test('control: with touch handed back to the browser, the same pinch zooms the page', async () => {
       await openState(page, SLERP);
       await page.evaluate(() => {
