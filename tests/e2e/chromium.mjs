@@ -1,0 +1,91 @@
+// What the Chromium tests share (playwright-core driving Debian's chromium): the launch flags
+// (shared/notes/platform.md), console watching that fails a test on errors and GPU warnings,
+// screenshots decoded with pngjs, and the app's start signal. Engine-neutral helpers (the
+// server, pixel checks, state) are in common.mjs; Firefox and WebKit drive pages in engines.mjs.
+//
+// Environment: CHROMIUM (default /usr/bin/chromium), and common.mjs's.
+
+import fs from 'node:fs';
+import path from 'node:path';
+import { chromium } from 'playwright-core';
+import { PNG } from 'pngjs';
+import { ARTIFACTS, READY_TIMEOUT_MS } from './common.mjs';
+
+export const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+
+// From shared/notes/platform.md.
+export const BASE_ARGS = [
+  '--no-sandbox',
+  '--disable-quic',
+  '--no-first-run',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+];
+export const WEBGPU_ARGS = ['--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-vulkan=swiftshader', '--use-angle=swiftshader'];
+export const IGNORED_CONSOLE = [/GPU stall due to ReadPixels/];
+// Chromium reports WebGPU validation errors and WebGL errors as console *warnings*; they mean
+// frames are dropped (a blank canvas), so they count like errors.
+export const GPU_ERROR_WARNINGS = [
+  /\n - While (calling|encoding|finishing|validating|processing|creating)\b/,
+  /is invalid due to a previous error/,
+  /\bWebGL: INVALID_|\bGL_INVALID_|\bGL ERROR\b/,
+  /\bDevice was lost\b|\bCONTEXT_LOST_WEBGL\b/,
+];
+
+export async function launch(extraArgs) {
+  return chromium.launch({
+    executablePath: CHROMIUM,
+    headless: true,
+    args: [...BASE_ARGS, ...extraArgs],
+    timeout: 60_000,
+  });
+}
+
+// Collects what the page says; `problems` are what fails a test.
+export function watch(page) {
+  const problems = [];
+  const lines = [];
+  page.on('console', (msg) => {
+    const type = msg.type();
+    const text = msg.text();
+    lines.push(`[${type}] ${text}`);
+    if (IGNORED_CONSOLE.some((re) => re.test(text))) return;
+    if (
+      type === 'error' ||
+      (type === 'warning' && (text.startsWith('ERROR') || GPU_ERROR_WARNINGS.some((re) => re.test(text))))
+    ) {
+      problems.push(`console.${type === 'warning' ? 'warn' : type}: ${text}`);
+    }
+  });
+  page.on('pageerror', (err) => {
+    lines.push(`[pageerror] ${err.stack || err.message}`);
+    problems.push(`uncaught: ${err.message}`);
+  });
+  page.on('requestfailed', (req) => {
+    lines.push(`[requestfailed] ${req.url()} ${req.failure()?.errorText ?? ''}`);
+    problems.push(`request failed: ${req.url()} ${req.failure()?.errorText ?? ''}`);
+  });
+  page.on('response', (resp) => {
+    if (resp.status() >= 400) {
+      lines.push(`[http ${resp.status()}] ${resp.url()}`);
+      problems.push(`HTTP ${resp.status()}: ${resp.url()}`);
+    }
+  });
+  return { problems, lines };
+}
+
+export async function screenshot(page, name) {
+  const buf = await page.screenshot({ type: 'png', animations: 'allow', caret: 'initial' });
+  fs.mkdirSync(ARTIFACTS, { recursive: true });
+  fs.writeFileSync(path.join(ARTIFACTS, name), buf);
+  return PNG.sync.read(buf);
+}
+
+// Resolves once the app in `page` has started (or panicked: callers check appPanic).
+export function appStarted(page) {
+  return page.waitForFunction(() => document.body.dataset.appReady || document.body.dataset.appPanic !== undefined, null, {
+    timeout: READY_TIMEOUT_MS,
+    polling: 100,
+  });
+}
