@@ -9,12 +9,12 @@ use crate::spec::hash::HashState;
 use crate::spec::rotation::format_euler_spec;
 use crate::ui::Theme;
 use crate::ui::gimbal::{GimbalRig, LOCKED, NEAR_LOCK};
+use crate::ui::panel::{Button, Panel, SeqWording, Unit, play_text};
 use crate::ui::theme::to_egui;
 use crate::ui::viewport::Overlay;
-use crate::ui::widgets::slider;
 use crate::ui::widgets::{fmt_num, representation_readout};
-use egui::{Align2, Pos2, RichText, Ui, Vec2};
-use glam::{DVec2, DVec3};
+use egui::{Align2, Pos2, Ui, Vec2};
+use glam::{DQuat, DVec2, DVec3};
 
 pub static INFO: SceneInfo = SceneInfo {
     name: "gimbal",
@@ -101,26 +101,103 @@ impl Default for Gimbal {
     }
 }
 
+/// What the freedom bar measures, in words.
+const FREEDOM_NOTE: &str = "How freely the three rings can still turn the object: 1 when their axes are \
+    perpendicular (a small turn any way is a small change of angles), 0 when two rings line up and one \
+    way of turning is lost. (σmin: the smallest singular value of the map from angle rates to angular \
+    velocity.)";
+
 impl Gimbal {
-    /// The three angle sliders, each labelled with its axis in that axis' colour.
-    fn angle_sliders(&mut self, ui: &mut Ui, theme: &Theme) {
-        let axes = self.rig.seq.axes();
-        for i in 0..3 {
-            let mut a = self.rig.angles_deg[i];
-            let color = theme.ink(theme.axis(axes[i]));
-            ui.horizontal(|ui| {
-                ui.label(RichText::new(format!("θ{} about {}", i + 1, ["x", "y", "z"][axes[i]])).color(color).strong());
-                if slider(ui, &mut a, self.rig.range(i), false, |s| s.suffix("°").fixed_decimals(1)).changed() {
-                    self.rig.set_angle(i, a);
-                }
-            });
+    /// The convention; a new one keeps the rotation and re-expresses its angles.
+    fn sequence(&mut self, p: &mut Panel<'_>) {
+        let seq = p.euler_seq("gimbal seq", self.rig.seq, SeqWording::Frame);
+        if seq != self.rig.seq {
+            let q = self.rig.rotation();
+            self.rig.seq = seq;
+            self.rig.angles_deg = math::euler_from_quat_deg(seq, q).angles;
+        }
+        if self.rig.seq.is_extrinsic() {
+            p.note(&format!(
+                "A gimbal realises the intrinsic form: extrinsic {} (a, b, c) is built as intrinsic {} (c, b, a), so the outer ring turns the last angle.",
+                self.rig.seq.name(),
+                self.rig.seq.to_dual().name()
+            ));
         }
     }
 
-    /// The lock meter: σmin of the angle-rate map, 1 free, 0 locked.
-    fn freedom_bar(&self, ui: &mut Ui) {
+    /// The three angle sliders, each labelled with its axis in that axis' colour.
+    fn angle_sliders(&mut self, p: &mut Panel<'_>) {
+        let axes = self.rig.seq.axes();
+        for (i, axis) in axes.into_iter().enumerate() {
+            let mut a = self.rig.angles_deg[i];
+            let label = format!("θ{} about {}", i + 1, ["x", "y", "z"][axis]);
+            if p.angle_slider(&label, axis, &mut a, self.rig.range(i)) {
+                self.rig.set_angle(i, a);
+            }
+        }
+    }
+
+    /// The lock meter (σmin of the angle-rate map, 1 free, 0 locked), what it means, and a
+    /// warning near lock.
+    fn freedom(&self, p: &mut Panel<'_>) {
         let freedom = self.rig.freedom();
-        ui.add(egui::ProgressBar::new(freedom as f32).text(format!("freedom {} (σmin)", fmt_num(freedom, 3))));
+        p.title("Freedom left");
+        p.ui.add(egui::ProgressBar::new(freedom as f32).text(format!("freedom {} (σmin)", fmt_num(freedom, 3))));
+        p.note(FREEDOM_NOTE);
+        if freedom < LOCKED {
+            p.alarm("GIMBAL LOCK: one degree of freedom is lost");
+        } else if freedom < NEAR_LOCK {
+            p.warning("Near gimbal lock");
+        }
+    }
+
+    /// The lock demonstration: its button, then while it shows δ, the two ghosts compared,
+    /// and play / end.
+    fn lock_demo(&mut self, p: &mut Panel<'_>) {
+        let hover = "Set the middle angle to its singular value and compare turning the first and the third ring";
+        if p.button(Button::new("Demonstrate gimbal lock").hover(hover)) {
+            self.demo = true;
+            self.rig.angles_deg[1] = self.rig.lock_angle();
+            // The demonstration moves at once: the two ghosts turn together.
+            self.playing = true;
+            self.play_started = None;
+        }
+        if !self.demo {
+            return;
+        }
+        let s = if self.rig.lock_sign() > 0.0 { "+" } else { "−" };
+        p.named_slider("δ", &mut self.demo_delta_deg, -90.0..=90.0, Unit::Degrees);
+        p.text(format!("Ghosts, labelled in the view: orange \"θ3 + δ\", sky blue \"θ1 {s} δ\"."));
+        let [q3, q1] = self.ghosts();
+        p.mono(format!("angle between them: {}°", fmt_num(math::quat_angle_between(q3, q1).to_degrees(), 4)));
+        if self.rig.freedom() < LOCKED {
+            p.text(format!("At lock, turning the third ring by δ is the same as turning the first by {s}δ (the slide: \"if Rot y = 90°, Rot z == −Rot x\" for x, y, z)."));
+        } else {
+            p.warning("Not at lock now: the two differ.");
+        }
+        match p.buttons(&[Button::new(play_text(self.playing)), Button::new("End demonstration")]) {
+            Some(0) => {
+                self.playing = !self.playing;
+                self.play_started = None;
+            }
+            Some(_) => {
+                self.demo = false;
+                self.playing = false;
+            }
+            None => {}
+        }
+    }
+
+    /// The demonstration's ghosts: the third angle turned by δ, and the first by ±δ (the sign
+    /// that matches it at lock).
+    fn ghosts(&self) -> [DQuat; 2] {
+        let a = self.rig.angles_rad();
+        let dl = self.demo_delta_deg.to_radians();
+        let sign = self.rig.lock_sign();
+        [
+            math::quat_from_euler(self.rig.seq, [a[0], a[1], a[2] + dl]),
+            math::quat_from_euler(self.rig.seq, [a[0] + sign * dl, a[1], a[2]]),
+        ]
     }
 }
 
@@ -221,9 +298,10 @@ impl Scene for Gimbal {
     fn essentials(&mut self, ui: &mut Ui, theme: &Theme) {
         // The lock meter is already in the view; the embed adds the three angles (and, in the
         // lock demonstration, its δ, without which the two ghosts cannot move).
-        self.angle_sliders(ui, theme);
+        let mut p = Panel::new(ui, theme);
+        self.angle_sliders(&mut p);
         if self.demo {
-            slider(ui, &mut self.demo_delta_deg, -90.0..=90.0, false, |s| s.text("δ").suffix("°"));
+            p.named_slider("δ", &mut self.demo_delta_deg, -90.0..=90.0, Unit::Degrees);
         }
     }
 
@@ -232,103 +310,18 @@ impl Scene for Gimbal {
     }
 
     fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
-        let warn = theme.ink(theme.warning());
-        ui.heading("Euler sequence");
-        egui::ComboBox::from_id_salt("gimbal seq")
-            .selected_text(format!(
-                "{} ({})",
-                self.rig.seq.name(),
-                if self.rig.seq.is_intrinsic() { "intrinsic" } else { "extrinsic" }
-            ))
-            .show_ui(ui, |ui| {
-                for seq in EulerSeq::ALL {
-                    let kind = if seq.is_intrinsic() { "intrinsic, moving axes" } else { "extrinsic, fixed axes" };
-                    if ui.selectable_label(self.rig.seq == seq, format!("{}  {kind}", seq.name())).clicked()
-                        && seq != self.rig.seq
-                    {
-                        let q = self.rig.rotation();
-                        self.rig.seq = seq;
-                        self.rig.angles_deg = math::euler_from_quat_deg(seq, q).angles;
-                    }
-                }
-            });
-        if self.rig.seq.is_extrinsic() {
-            ui.label(
-                RichText::new(format!(
-                    "A gimbal realises the intrinsic form: extrinsic {} (a, b, c) is built as intrinsic {} (c, b, a), so the outer ring turns the last angle.",
-                    self.rig.seq.name(),
-                    self.rig.seq.to_dual().name()
-                ))
-                .small(),
-            );
-        }
-        ui.add_space(6.0);
-        self.angle_sliders(ui, theme);
-
-        ui.separator();
-        let freedom = self.rig.freedom();
-        ui.label(RichText::new("Freedom left").strong());
-        self.freedom_bar(ui);
-        ui.label(
-            RichText::new(
-                "How freely the three rings can still turn the object: 1 when their axes are perpendicular \
-                 (a small turn any way is a small change of angles), 0 when two rings line up and one way \
-                 of turning is lost. (σmin: the smallest singular value of the map from angle rates to \
-                 angular velocity.)",
-            )
-            .small(),
-        );
-        if freedom < LOCKED {
-            ui.label(RichText::new("GIMBAL LOCK: one degree of freedom is lost").color(warn).strong());
-        } else if freedom < NEAR_LOCK {
-            ui.label(RichText::new("Near gimbal lock").color(warn));
-        }
-
-        ui.separator();
-        if ui
-            .button("Demonstrate gimbal lock")
-            .on_hover_text(
-                "Set the middle angle to its singular value and compare turning the first and the third ring",
-            )
-            .clicked()
-        {
-            self.demo = true;
-            self.rig.angles_deg[1] = self.rig.lock_angle();
-            // The demonstration moves at once: the two ghosts turn together.
-            self.playing = true;
-            self.play_started = None;
-        }
-        if self.demo {
-            let sign = self.rig.lock_sign();
-            let s = if sign > 0.0 { "+" } else { "−" };
-            slider(ui, &mut self.demo_delta_deg, -90.0..=90.0, false, |s| s.text("δ").suffix("°"));
-            ui.label(format!("Ghosts, labelled in the view: orange \"θ3 + δ\", sky blue \"θ1 {s} δ\"."));
-            let a = self.rig.angles_rad();
-            let dl = self.demo_delta_deg.to_radians();
-            let q3 = math::quat_from_euler(self.rig.seq, [a[0], a[1], a[2] + dl]);
-            let q1 = math::quat_from_euler(self.rig.seq, [a[0] + sign * dl, a[1], a[2]]);
-            let apart = math::quat_angle_between(q3, q1).to_degrees();
-            ui.label(RichText::new(format!("angle between them: {}°", fmt_num(apart, 4))).monospace());
-            if freedom < LOCKED {
-                ui.label(format!("At lock, turning the third ring by δ is the same as turning the first by {s}δ (the slide: \"if Rot y = 90°, Rot z == −Rot x\" for x, y, z)."));
-            } else {
-                ui.label(RichText::new("Not at lock now: the two differ.").color(warn));
-            }
-            ui.horizontal(|ui| {
-                if ui.button(if self.playing { "Pause" } else { "Play" }).clicked() {
-                    self.playing = !self.playing;
-                    self.play_started = None;
-                }
-                if ui.button("End demonstration").clicked() {
-                    self.demo = false;
-                    self.playing = false;
-                }
-            });
-        }
-
-        ui.separator();
-        ui.heading("The same rotation, every way");
-        representation_readout(ui, self.rig.rotation(), self.rig.seq, warn);
+        let mut p = Panel::new(ui, theme);
+        p.heading("Euler sequence");
+        self.sequence(&mut p);
+        p.space(6.0);
+        self.angle_sliders(&mut p);
+        p.section();
+        self.freedom(&mut p);
+        p.section();
+        self.lock_demo(&mut p);
+        p.section();
+        p.heading("The same rotation, every way");
+        representation_readout(p.ui, self.rig.rotation(), self.rig.seq, theme.ink(theme.warning()));
     }
 
     fn view(&mut self, ui: &mut Ui, rect: egui::Rect, cx: &mut SceneCx<'_>) {
@@ -360,15 +353,11 @@ impl Scene for Gimbal {
         let mut labels = Vec::new();
         self.rig.draw(&mut view.draw, &mut labels, &theme);
         if self.demo {
-            let a = self.rig.angles_rad();
-            let dl = self.demo_delta_deg.to_radians();
-            let sign = self.rig.lock_sign();
-            let q3 = math::quat_from_euler(self.rig.seq, [a[0], a[1], a[2] + dl]);
-            let q1 = math::quat_from_euler(self.rig.seq, [a[0] + sign * dl, a[1], a[2]]);
+            let [q3, q1] = self.ghosts();
             view.draw.airplane(q3, 0.42, theme.key_start().with_alpha(0.45), theme.key_start().with_alpha(0.45));
             view.draw.airplane(q1, 0.4, theme.key_end().with_alpha(0.45), theme.key_end().with_alpha(0.45));
             // Each ghost named at its nose, so colour is not the only cue.
-            let s = if sign > 0.0 { "+" } else { "−" };
+            let s = if self.rig.lock_sign() > 0.0 { "+" } else { "−" };
             let nose = DVec3::new(0.5, 0.0, 0.0);
             labels.push((math::quat_rotate_vector(q3, nose), "θ3 + δ".to_owned(), theme.key_start()));
             labels.push((math::quat_rotate_vector(q1, nose), format!("θ1 {s} δ"), theme.key_end()));

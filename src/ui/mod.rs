@@ -3,6 +3,7 @@
 
 pub mod gimbal;
 pub mod offscreen;
+pub mod panel;
 pub mod plot;
 pub mod s3;
 pub mod theme;
