@@ -7,6 +7,7 @@ pub mod panel;
 pub mod plot;
 pub mod s3;
 pub mod theme;
+pub mod trackball;
 pub mod viewport;
 pub mod widgets;
 
