@@ -3,9 +3,11 @@
 
 pub mod gimbal;
 pub mod offscreen;
+pub mod panel;
 pub mod plot;
 pub mod s3;
 pub mod theme;
+pub mod trackball;
 pub mod viewport;
 pub mod widgets;
 
