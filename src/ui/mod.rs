@@ -1,6 +1,7 @@
 //! egui side: theme, the 3-D viewport widget (paint callback + labels + camera control), the
 //! line plot and shared widgets. Scenes build on these.
 
+pub mod figure;
 pub mod gimbal;
 pub mod offscreen;
 pub mod plot;
