@@ -8,6 +8,7 @@ use crate::math::{self, EulerSeq};
 use crate::spec::hash::HashState;
 use crate::spec::rotation::format_euler_spec;
 use crate::ui::Theme;
+use crate::ui::figure::{self, Mark, Place, Tag};
 use crate::ui::gimbal::{GimbalRig, LOCKED, NEAR_LOCK};
 use crate::ui::theme::to_egui;
 use crate::ui::viewport::Overlay;
@@ -68,6 +69,8 @@ static KEYS: &[Key<Gimbal>] = &[
 ];
 
 const DEFAULT_SEQ: &str = "xyz";
+/// Where the view's labels sit from their points (above right).
+const LABEL_OFFSET: Vec2 = Vec2::new(6.0, -6.0);
 /// The presenter's steps towards lock: the middle angle's distance from its singular value
 /// (degrees), and whether the lock demonstration shows.
 const LOCK_STEPS: [(f64, bool); 5] = [(50.0, false), (30.0, false), (5.0, false), (0.0, false), (0.0, true)];
@@ -140,6 +143,28 @@ impl FreedomMeter {
         painter.rect_filled(egui::Rect::from_min_size(self.bar.min, filled), 3.0, fill);
         painter.rect_stroke(self.bar, 3.0, egui::Stroke::new(1.0, theme.text()), egui::StrokeKind::Outside);
         self.text.paint(ui);
+    }
+}
+
+impl Gimbal {
+    /// The demo's two ghosts: the object turned by θ3 + δ and by θ1 ± δ, which land on the
+    /// same place at the lock; each named at its nose, so colour is not the only cue.
+    fn demo_ghosts(&self, theme: &Theme) -> Vec<Mark> {
+        let a = self.rig.angles_rad();
+        let dl = self.demo_delta_deg.to_radians();
+        let sign = self.rig.lock_sign();
+        let q3 = math::quat_from_euler(self.rig.seq, [a[0], a[1], a[2] + dl]);
+        let q1 = math::quat_from_euler(self.rig.seq, [a[0] + sign * dl, a[1], a[2]]);
+        let s = if sign > 0.0 { "+" } else { "−" };
+        let nose = DVec3::new(0.5, 0.0, 0.0);
+        let place = Place::Offset(LABEL_OFFSET, Align2::LEFT_BOTTOM);
+        let (c3, c1) = (theme.key_start(), theme.key_end());
+        vec![
+            Mark::ghost(q3, 0.42, c3, 0.45),
+            Mark::ghost(q1, 0.4, c1, 0.45),
+            Mark::Label { at: math::quat_rotate_vector(q3, nose), tag: Tag::new("θ3 + δ", c3, place) },
+            Mark::Label { at: math::quat_rotate_vector(q1, nose), tag: Tag::new(format!("θ1 {s} δ"), c1, place) },
+        ]
     }
 }
 
@@ -359,22 +384,11 @@ impl Scene for Gimbal {
         let mut view = cx.view_held(ui, egui::Id::unique("gimbal view"), rect, framing, self.dragging.is_some());
         let mut labels = Vec::new();
         self.rig.draw(&mut view.draw, &mut labels, &theme);
-        if self.demo {
-            let a = self.rig.angles_rad();
-            let dl = self.demo_delta_deg.to_radians();
-            let sign = self.rig.lock_sign();
-            let q3 = math::quat_from_euler(self.rig.seq, [a[0], a[1], a[2] + dl]);
-            let q1 = math::quat_from_euler(self.rig.seq, [a[0] + sign * dl, a[1], a[2]]);
-            view.draw.airplane(q3, 0.42, theme.key_start().with_alpha(0.45), theme.key_start().with_alpha(0.45));
-            view.draw.airplane(q1, 0.4, theme.key_end().with_alpha(0.45), theme.key_end().with_alpha(0.45));
-            // Each ghost named at its nose, so colour is not the only cue.
-            let s = if sign > 0.0 { "+" } else { "−" };
-            let nose = DVec3::new(0.5, 0.0, 0.0);
-            labels.push((math::quat_rotate_vector(q3, nose), "θ3 + δ".to_owned(), theme.key_start()));
-            labels.push((math::quat_rotate_vector(q1, nose), format!("θ1 {s} δ"), theme.key_end()));
-        }
         for (at, text, color) in labels {
-            view.label_offset(at, text, color, Vec2::new(6.0, -6.0), Align2::LEFT_BOTTOM);
+            view.label_offset(at, text, color, LABEL_OFFSET, Align2::LEFT_BOTTOM);
+        }
+        if self.demo {
+            figure::draw(&mut view, self.demo_ghosts(&theme), &theme);
         }
         // Over the view: the Euler readout top right (below an embed's title where they would
         // meet), the freedom meter bottom left; the view's labels keep out of both.
