@@ -38,6 +38,7 @@ import { fileURLToPath } from 'node:url';
 const HERE = path.dirname(fileURLToPath(import.meta.url));
 const ROOT = path.resolve(HERE, '..', '..');
 import { sceneNames } from '../e2e/scenes.mjs';
+import { BASE_ARGS as E2E_ARGS, MIME } from '../e2e/pagekit.mjs';
 
 const require = createRequire(path.join(ROOT, 'tests', 'e2e', 'package.json'));
 const { chromium } = require('playwright-core');
@@ -54,28 +55,11 @@ const CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'";
 const ANIMATING = 'scene=euler&part=paths&play=1';
 const SELF = 'node tests/bench/bench.mjs';
 
-// From shared/notes/platform.md (and tests/e2e).
-const BASE_ARGS = [
-  '--no-sandbox',
-  '--disable-quic',
-  '--no-first-run',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--enable-precise-memory-info',
-];
+// tests/e2e's flags (from shared/notes/platform.md), and memory figures for the bench.
+const BASE_ARGS = [...E2E_ARGS, '--enable-precise-memory-info'];
 const MODES = {
   webgpu: ['--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-vulkan=swiftshader', '--use-angle=swiftshader'],
   webgl2: [],
-};
-
-const MIME = {
-  '.html': 'text/html; charset=utf-8',
-  '.js': 'text/javascript; charset=utf-8',
-  '.css': 'text/css; charset=utf-8',
-  '.wasm': 'application/wasm',
-  '.svg': 'image/svg+xml',
-  '.png': 'image/png',
 };
 
 const err = (...a) => console.error('[bench]', ...a);

@@ -21,6 +21,8 @@ import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 import { PNG } from 'pngjs';
 import { readScenes } from './scenes.mjs';
+// From shared/notes/platform.md.
+import { BASE_ARGS, settle as settleFrames } from './pagekit.mjs';
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
 const ROOT = path.resolve(HERE, '..', '..');
@@ -32,15 +34,6 @@ const CSP = process.env.ROTLAB_E2E_CSP === '0' ? null : "default-src 'self'; scr
 const SUBPATH = '/course/week-3/rotlab/'; // the page must work from any sub-path
 const VIEWPORT = { width: 1024, height: 700 };
 
-// From shared/notes/platform.md.
-const BASE_ARGS = [
-  '--no-sandbox',
-  '--disable-quic',
-  '--no-first-run',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-];
 const WEBGPU_ARGS = ['--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-vulkan=swiftshader', '--use-angle=swiftshader'];
 const IGNORED_CONSOLE = [/GPU stall due to ReadPixels/];
 // Chromium reports WebGPU validation errors and WebGL errors as console *warnings*; they mean
@@ -311,18 +304,8 @@ function sameValue(key, given, seen) {
   return given.trim() !== '' && Number.isFinite(a) && Number.isFinite(b) && Math.abs(a - b) <= 1e-6;
 }
 
-async function settle(page, ms = 600) {
-  // A few frames plus a little time, so eframe repaints after the last change.
-  await page.evaluate(
-    (wait) =>
-      new Promise((resolve) => {
-        let n = 0;
-        const tick = () => (++n >= 4 ? setTimeout(resolve, wait) : requestAnimationFrame(tick));
-        requestAnimationFrame(tick);
-      }),
-    ms,
-  );
-}
+// A few frames plus a little time, so eframe repaints after the last change.
+const settle = (page, ms = 600) => settleFrames(page, ms);
 
 // --- rotation specs (shared/spec/rotations.md), to compare the app's state with what was set ----
 
