@@ -170,7 +170,7 @@ if wanted wasm; then run_suite wasm bash web/build.sh; else skip_note wasm; fi
 
 e2e_suite() {
   cd tests/e2e
-  node --test --test-concurrency=1 e2e.test.mjs embeds.test.mjs
+  node --test --test-concurrency=1 e2e.test.mjs embeds.test.mjs guided.test.mjs
 }
 if wanted e2e; then
   if [[ "${RESULT[wasm]}" == FAIL ]]; then
