@@ -377,7 +377,9 @@ impl RotlabApp {
             Some(Ok(p)) => {
                 let same = self.exercise.as_ref().is_some_and(|s| s.problem.id == p.id && s.problem.seed == p.seed);
                 if !same {
-                    self.exercise = Some(exercises::Session::new(p, now));
+                    let mut s = exercises::Session::new(p, now);
+                    s.solved_before = self.progress.is_solved(s.problem.id);
+                    self.exercise = Some(s);
                 }
             }
         }

@@ -26,6 +26,9 @@ pub struct Session {
     pub live: Option<(String, Verdict)>,
     /// App time when it was opened (seconds).
     pub opened: f64,
+    /// Solved in this browser before it was opened (the progress): the card keeps its ✓ over
+    /// a reload or another visit.
+    pub solved_before: bool,
 }
 
 /// A `rotlab:exercise` message: what a course page records of one attempt.
@@ -55,6 +58,7 @@ impl Session {
             last: None,
             live: None,
             opened: now,
+            solved_before: false,
         }
     }
 
@@ -109,13 +113,28 @@ impl Session {
     /// The question and where the student stands, in words (for screen readers).
     pub fn describe(&self) -> String {
         let mut s = format!("Exercise: {} {}", self.problem.title, self.problem.question);
+        if self.solved_before && !self.solved {
+            s.push_str(" (Solved before in this browser.)");
+        }
         match &self.last {
-            Some(Ok(v)) => s.push_str(&format!(" Last answer: {}", v.message)),
+            // How far off too, as the card says it: "incorrect" alone gives nothing to go on.
+            Some(Ok(v)) => s.push_str(&format!(" Last answer: {}", verdict_line(v))),
             Some(Err(e)) => s.push_str(&format!(" The answer did not parse: {e}.")),
             None => {}
         }
         s
     }
+}
+
+/// A verdict in one line, for the card and the screen reader alike: "✓ Correct: it matches.",
+/// "✗ Not yet: 173° away.". The checker's bare words ("incorrect", "not yet") only repeat the
+/// mark and are left out; its reasons (a trap's, "turn only the middle ring") are kept.
+pub fn verdict_line(v: &Verdict) -> String {
+    let mark = if v.correct { "✓ Correct" } else { "✗ Not yet" };
+    let reason = v.message.strip_prefix("correct: ").unwrap_or(&v.message);
+    let bare = ["correct", "incorrect", "not yet", "not locked yet"].contains(&reason);
+    let parts: Vec<&str> = [(!bare).then_some(reason), v.off_by.as_deref()].into_iter().flatten().collect();
+    if parts.is_empty() { format!("{mark}.") } else { format!("{mark}: {}.", parts.join("; ")) }
 }
 
 /// Per exercise id: solved, attempts and time spent, kept in this browser (localStorage).
@@ -184,9 +203,11 @@ pub fn card(ui: &mut Ui, s: &mut Session, theme: &Theme) -> Option<Action> {
     let mut action = None;
     let p = &s.problem;
     ui.horizontal(|ui| {
-        let done = if s.solved { "✓ " } else { "" };
+        let done = if s.solved || s.solved_before { "✓ " } else { "" };
         ui.label(RichText::new(format!("{done}Exercise: {}", p.title)).strong());
-        if ui.small_button("Close").on_hover_text("Close the exercise (the scene stays)").clicked() {
+        // A full-size button: the card's controls keep spec/visual.md's target size (24 px, 44 on
+        // touch layouts), which a small button's zero padding would not.
+        if ui.button("Close").on_hover_text("Close the exercise (the scene stays)").clicked() {
             action = Some(Action::Close);
         }
     });
@@ -205,8 +226,11 @@ pub fn card(ui: &mut Ui, s: &mut Session, theme: &Theme) -> Option<Action> {
         }
         (AnswerKind::Choice, Target::Choice { options, .. }) => {
             ui.horizontal_wrapped(|ui| {
+                // As wide as tall at least: "+x" alone would make a button narrower than the
+                // target size (44 px on a phone).
+                let side = ui.spacing().interact_size.y;
                 for o in options {
-                    if ui.button(*o).clicked() {
+                    if ui.add(egui::Button::new(*o).min_size(egui::vec2(side, side))).clicked() {
                         action = Some(Action::Check((*o).to_owned()));
                     }
                 }
@@ -233,9 +257,7 @@ pub fn card(ui: &mut Ui, s: &mut Session, theme: &Theme) -> Option<Action> {
     }
     match &s.last {
         Some(Ok(v)) => {
-            let how = v.off_by.as_deref().map_or(String::new(), |o| format!(" ({o})"));
-            let mark = if v.correct { "✓ Correct." } else { "✗ Not yet." };
-            ui.label(RichText::new(format!("{mark} {}{how}", v.message)).strong());
+            ui.label(RichText::new(verdict_line(v)).strong());
         }
         Some(Err(e)) => {
             ui.label(
@@ -315,5 +337,13 @@ mod tests {
         // Progress survives its JSON, and unreadable JSON starts afresh.
         assert_eq!(Progress::from_json(&progress.to_json()), progress);
         assert_eq!(Progress::from_json("{not json"), Progress::default());
+    }
+
+    #[test]
+    fn a_verdict_reads_as_one_line_that_says_how_far_off() {
+        let p = exercise::problem("quat-product", 3).expect("a known exercise");
+        let line = |answer: &str| verdict_line(&p.check(answer).expect("parses"));
+        assert_eq!(line("wxyz:1,0,0,0"), "✗ Not yet: 173° away.");
+        assert!(line(&p.solution).starts_with("✓ Correct"), "{}", line(&p.solution));
     }
 }
