@@ -22,11 +22,12 @@ fn ghost(rng: &mut Rng, _seed: u64) -> Setup {
     let (axis, deg, q) = rng.axis_angle(40.0, 140.0);
     Setup {
         question: format!(
-            "Drag the arcball (left view) until the object matches the ghost, which is turned {} from the start. \
-             Within 3°.",
+            "Drag the arcball (left view) until the object matches the translucent ghost, which is turned {} from \
+             the start. Within 3°.",
             text::about(axis, deg)
         ),
-        keys: vec![("rot", "wxyz:1,0,0,0".to_owned()), ("axis", "none".to_owned())],
+        // The ghost is drawn in the views: the words alone give no picture to match.
+        keys: vec![("rot", "wxyz:1,0,0,0".to_owned()), ("axis", "none".to_owned()), ("ghost", format_quat_spec(q))],
         reveal: vec![("rot", format_quat_spec(q))],
         target: Target::StateRotation { scene: "arcball", key: "rot", q, tol_deg: 3.0 },
         hints: [

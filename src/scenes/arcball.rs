@@ -8,7 +8,8 @@
 //! the views show the loop's result (`play=1` plays it). `axis=x|y|z` constrains drags to turn
 //! about that world axis (Shoemake's constraint: sphere points projected onto the plane ⟂ the
 //! axis); `axis=none` is free. `cam` is the app's camera: the views look through it but never
-//! orbit here (drags turn the objects).
+//! orbit here (drags turn the objects). `ghost` is a target orientation drawn translucent in
+//! both views (the `arcball-ghost` exercise's): the object matches it when the two coincide.
 
 use super::state::{self, Key};
 use super::{Framing, Scene, SceneCx, SceneInfo};
@@ -74,6 +75,12 @@ static KEYS: &[Key<Arcball>] = &[
             Ok(())
         },
         write: |s| state::write_flag(s.loop_shown()),
+    },
+    // The target to drag onto: without it, "match the ghost" would have nothing to look at.
+    Key {
+        name: "ghost",
+        read: |s, v, w| state::set(&mut s.ghost, Some(math::to_canonical(state::rotation(v, w)?))),
+        write: |s| s.ghost.map(format_quat_spec),
     },
     // Plays the loop (with `loop=1`).
     Key {
@@ -199,6 +206,8 @@ pub struct Arcball {
     play_requested: bool,
     /// The camera orientation of the last frame (the view frame of drags).
     cam: DQuat,
+    /// A target orientation shown translucent (`ghost`).
+    ghost: Option<DQuat>,
 }
 
 impl Default for Arcball {
@@ -214,6 +223,7 @@ impl Default for Arcball {
             loop_start: [q, q],
             play_requested: false,
             cam: Camera::default_orientation(),
+            ghost: None,
         }
     }
 }
@@ -354,6 +364,11 @@ impl Arcball {
         if show_ghost {
             let c = theme.key_start().with_alpha(0.4);
             d.airplane(self.trace_start[i], 0.6 * radius * 0.99, c, c);
+        }
+        if let Some(g) = self.ghost {
+            // Not the drag's orange: the target is another thing than where the drag began.
+            let c = theme.key_end().with_alpha(0.35);
+            d.airplane(g, 0.6 * radius * 0.98, c, c);
         }
         d.airplane(self.rot[i], 0.6 * radius, theme.foreground(), theme.accent());
         // The object's own axes, short, so its turn reads at a glance.
