@@ -548,6 +548,9 @@ impl Quaternion {
         let q = self.applied();
         let d = &mut view.draw;
         d.airplane(DQuat::IDENTITY, PLANE_SCALE * 0.98, theme.faint().with_alpha(0.35), theme.faint().with_alpha(0.35));
+        if self.answers_hidden {
+            return;
+        }
         d.airplane(q, PLANE_SCALE, theme.foreground(), theme.accent());
         let h = half_angle(q);
         let hn = half_angle(-q);
@@ -694,7 +697,11 @@ impl Scene for Quaternion {
         let views_rect = Rect::from_min_max(rect.min, Pos2::new(rect.max.x, rect.max.y - card_h));
         let card_rect = Rect::from_min_max(Pos2::new(rect.min.x, rect.max.y - card_h), rect.max);
         let rects = split_rect(views_rect, 2);
-        let titles = ["q1 (orange), then q2 (blue)", "as one rotation q = q2 * q1"];
+        // While a question is open the product's view is the answer (its axis, "q: 172.6°"): it
+        // waits, as the readouts do.
+        let product =
+            if self.answers_hidden { "as one rotation: once you answer" } else { "as one rotation q = q2 * q1" };
+        let titles = ["q1 (orange), then q2 (blue)", product];
         for (i, r) in rects.iter().enumerate() {
             let mut view = cx.view(ui, egui::Id::unique(("quaternion view", i)), *r, Framing::at(5.0));
             draw_axes(&mut view, &theme);
