@@ -205,9 +205,7 @@ pub fn card(ui: &mut Ui, s: &mut Session, theme: &Theme) -> Option<Action> {
     ui.horizontal(|ui| {
         let done = if s.solved || s.solved_before { "✓ " } else { "" };
         ui.label(RichText::new(format!("{done}Exercise: {}", p.title)).strong());
-        // A full-size button: the card's controls keep spec/visual.md's target size (24 px, 44 on
-        // touch layouts), which a small button's zero padding would not.
-        if ui.button("Close").on_hover_text("Close the exercise (the scene stays)").clicked() {
+        if target_button(ui, "Close").on_hover_text("Close the exercise (the scene stays)").clicked() {
             action = Some(Action::Close);
         }
     });
@@ -220,17 +218,14 @@ pub fn card(ui: &mut Ui, s: &mut Session, theme: &Theme) -> Option<Action> {
                 let text = if v.correct { "The view is there now.".to_owned() } else { format!("Not yet{how}.") };
                 ui.label(RichText::new(text).color(if v.correct { theme.text() } else { theme.ink(theme.faint()) }));
             }
-            if ui.button("Check my view").on_hover_text("Counts as an attempt").clicked() {
+            if target_button(ui, "Check my view").on_hover_text("Counts as an attempt").clicked() {
                 action = Some(Action::CheckView);
             }
         }
         (AnswerKind::Choice, Target::Choice { options, .. }) => {
             ui.horizontal_wrapped(|ui| {
-                // As wide as tall at least: "+x" alone would make a button narrower than the
-                // target size (44 px on a phone).
-                let side = ui.spacing().interact_size.y;
                 for o in options {
-                    if ui.add(egui::Button::new(*o).min_size(egui::vec2(side, side))).clicked() {
+                    if target_button(ui, o).clicked() {
                         action = Some(Action::Check((*o).to_owned()));
                     }
                 }
@@ -249,7 +244,7 @@ pub fn card(ui: &mut Ui, s: &mut Session, theme: &Theme) -> Option<Action> {
                         .desired_width((ui.available_width() - 70.0).max(80.0)),
                 );
                 let enter = edit.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
-                if ui.button("Check").clicked() || enter {
+                if target_button(ui, "Check").clicked() || enter {
                     action = Some(Action::Check(s.answer.clone()));
                 }
             });
@@ -278,17 +273,26 @@ pub fn card(ui: &mut Ui, s: &mut Session, theme: &Theme) -> Option<Action> {
         ui.label(&p.why);
     }
     ui.horizontal_wrapped(|ui| {
-        if s.hints < 2 && ui.button(if s.hints == 0 { "Hint" } else { "Another hint" }).clicked() {
+        if s.hints < 2 && target_button(ui, if s.hints == 0 { "Hint" } else { "Another hint" }).clicked() {
             action = Some(Action::Hint);
         }
-        if !s.revealed && ui.button("Show the solution").on_hover_text("Sets the scene to it, and says why").clicked() {
+        if !s.revealed
+            && target_button(ui, "Show the solution").on_hover_text("Sets the scene to it, and says why").clicked()
+        {
             action = Some(Action::Reveal);
         }
-        if ui.button("Another one").on_hover_text("The same exercise with new numbers").clicked() {
+        if target_button(ui, "Another one").on_hover_text("The same exercise with new numbers").clicked() {
             action = Some(Action::Another);
         }
     });
     action
+}
+
+/// A card button at least as wide as it is tall: the style's height is the target size
+/// (spec/visual.md: 44 px on touch layouts), and "Hint" or "+x" alone would be narrower.
+fn target_button(ui: &mut Ui, text: &str) -> egui::Response {
+    let side = ui.spacing().interact_size.y;
+    ui.add(egui::Button::new(text).min_size(egui::vec2(side, side)))
 }
 
 /// The scene's exercises, ✓ where solved in this browser; returns the one to open.

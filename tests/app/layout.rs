@@ -20,6 +20,11 @@ struct Drawn {
 /// Lays `state` out at `w`×`h` points (a few passes, as the page settles) and returns the texts
 /// of the last pass.
 fn texts(state: &str, w: f32, h: f32) -> Vec<Drawn> {
+    drawn(state, w, h).0
+}
+
+/// As [`texts`], with the filled rectangles of that pass (buttons' frames among them).
+fn drawn(state: &str, w: f32, h: f32) -> (Vec<Drawn>, Vec<Rect>) {
     let ctx = egui::Context::default();
     let mut app = RotlabApp::with_host(&ctx, Box::new(StaticHost(state.to_owned())), Some("test".into()), Orbit::Fixed);
     let mut shapes = Vec::new();
@@ -34,7 +39,13 @@ fn texts(state: &str, w: f32, h: f32) -> Vec<Drawn> {
         shapes = out.shapes;
     }
     let mut drawn = Vec::new();
+    let mut frames = Vec::new();
     for s in shapes {
+        if let egui::Shape::Rect(r) = &s.shape
+            && r.fill.a() > 0
+        {
+            frames.push(r.rect.intersect(s.clip_rect));
+        }
         let egui::Shape::Text(t) = &s.shape else { continue };
         if t.galley.text().trim().is_empty() {
             continue;
@@ -53,7 +64,7 @@ fn texts(state: &str, w: f32, h: f32) -> Vec<Drawn> {
         }
         drawn.push(Drawn { text: t.galley.text().to_owned(), rect, visible: rect.intersect(s.clip_rect), mono: false });
     }
-    drawn
+    (drawn, frames)
 }
 
 /// What is wrong with a layout: texts over texts, texts cut at the side, texts off screen.
@@ -108,6 +119,60 @@ fn every_embed_size_and_controls_value_draws_no_text_over_text() {
         }
     }
     assert!(all.is_empty(), "{} layout problems:\n{}", all.len(), all.join("\n"));
+}
+
+/// An open exercise card reads cleanly where a student opens one: on a phone (the full app, the
+/// card in the panel under the view), in the embed sizes and on a laptop: no text over text, its
+/// buttons in sight, and on the phone's touch layout 44 px targets (spec/visual.md). One exercise
+/// of each kind: compute (answer box), predict (options), make (the view).
+#[test]
+fn an_open_exercise_card_draws_no_text_over_text_and_keeps_its_targets() {
+    const CARDS: [(&str, &[&str]); 3] = [
+        ("scene=quaternion&ex=quat-product&seed=3", &["Close", "Check", "Hint"]),
+        ("scene=quaternion&ex=quat-order&seed=2", &["Close", "+x", "-z", "Hint"]),
+        ("scene=arcball&ex=arcball-ghost&seed=1", &["Close", "Check my view", "Hint"]),
+    ];
+    const AT: [(f32, f32, bool); 4] =
+        [(360.0, 640.0, false), (400.0, 300.0, true), (640.0, 400.0, true), (1280.0, 720.0, false)];
+    let mut all = Vec::new();
+    for (card, buttons) in CARDS {
+        for (w, h, embed) in AT {
+            let state = if embed { format!("{card}&embed=1") } else { card.to_owned() };
+            // Known, and the scene's, not the card's: the quaternion scene's q1/q2 readout at its
+            // smallest type is a point wider than a 360 px phone.
+            for p in problems(&state, w, h).into_iter().filter(|p| !(w < 400.0 && p.starts_with("\"q2 = "))) {
+                all.push(format!("{state} {w}x{h}: {p}"));
+            }
+            // A 400×300 embed shows the card's first rows and scrolls for its buttons.
+            if h < 400.0 {
+                continue;
+            }
+            let (texts, frames) = drawn(&state, w, h);
+            // The 24 px target elsewhere is the whole app's (egui's button height), not the card's.
+            let target = if w < 700.0 && !embed { 44.0 } else { 0.0 };
+            for b in buttons {
+                let Some(label) = texts.iter().find(|d| d.text == *b && d.visible.is_positive()) else {
+                    all.push(format!("{state} {w}x{h}: no {b:?} button in sight"));
+                    continue;
+                };
+                // The button's frame: the smallest filled rectangle around its label.
+                let frame = frames
+                    .iter()
+                    .filter(|f| f.expand(0.5).contains_rect(label.rect))
+                    .min_by(|a, b| a.area().total_cmp(&b.area()));
+                match frame {
+                    Some(f) if f.height() + 0.5 >= target && f.width() + 0.5 >= target => {}
+                    Some(f) => all.push(format!(
+                        "{state} {w}x{h}: {b:?} is {:.0}×{:.0} points, under the {target} point target",
+                        f.width(),
+                        f.height()
+                    )),
+                    None => all.push(format!("{state} {w}x{h}: no frame around {b:?}")),
+                }
+            }
+        }
+    }
+    assert!(all.is_empty(), "{} card problems:\n{}", all.len(), all.join("\n"));
 }
 
 /// One frame of the full app (not an embed) at `w`×`h` pixels on a screen of DPR 1 after
