@@ -745,6 +745,16 @@ impl Scene for Quaternion {
             let h = half_angle(q);
             format!("{} about {}", degrees(h.theta), vec3(h.axis))
         };
+        if self.answers_hidden {
+            // The products are the open question's answer: a screen reader hears them later too.
+            return format!(
+                "q1 = {} ({}), q2 = {} ({}).",
+                slide_form(self.q1),
+                about(self.q1),
+                slide_form(self.q2),
+                about(self.q2)
+            );
+        }
         format!(
             "q1 = {} ({}), q2 = {} ({}). Slide's product q1 * q2 = {}; applying q1 then q2 gives q2 * q1 = {}, {}.",
             slide_form(self.q1),
