@@ -310,6 +310,10 @@ describe('guided: exercises answered through the page itself', () => {
       try {
         // A spot of the view (top middle of the scene) that a click leaves alone.
         await focusApp(app, embed ? { x: app.offset.x + 320, y: app.offset.y + 120 } : { x: 800, y: 150 });
+        // While the question is open nothing says the answer, the screen reader's text included.
+        const angle = `${Number(key.solution.split(',').pop()).toFixed(1)}°`;
+        const before = await spoken(app.frame);
+        assert.ok(!before.includes(angle), `the live region gives the answer (${angle}) away: ${before}`);
         const box = await tabToAnswerBox(app);
         log(`${where}: the answer box after ${box.tabs} Tabs, at (${box.x}, ${box.y})`);
         // Off it again, so that it is the click that gives the box the keyboard.
@@ -349,6 +353,12 @@ describe('guided: exercises answered through the page itself', () => {
         const stored = JSON.parse((await frame.evaluate(() => localStorage.getItem('rotlab-progress'))) || '{}');
         assert.equal(stored.exercises?.[COMPUTE.id]?.solved, true, `the ✓ did not survive a reload: ${JSON.stringify(stored)}`);
         assert.equal(stored.exercises?.[COMPUTE.id]?.attempts, 2);
+        // The reopened card says so too (its title's ✓; the screen reader hears it).
+        await pollUntil(async () => {
+          const text = await spoken(frame);
+          return { ok: /Solved before in this browser/.test(text), text };
+        }, 10_000, 'the reopened card to say it was solved before');
+        await screenshot(app.page, `guided/${name}-reloaded.png`);
         assert.deepEqual(app.watcher.problems, [], `console errors:\n${app.watcher.problems.join('\n')}`);
       } finally {
         await app.done();
