@@ -10,7 +10,8 @@
 #            with ROTLAB_REQUIRE_GPU=1: no GPU adapter fails the golden tests instead of skipping
 #   wasm     bash web/build.sh (dist/)
 #   e2e      tests/e2e against dist/: headless Chromium, WebGPU and WebGL2 (e2e.test.mjs,
-#            embeds.test.mjs), touch at phone and tablet sizes (touch.test.mjs); then the core set (core.mjs) in Firefox ESR, WebGPU headless and
+#            embeds.test.mjs), touch at phone and tablet sizes (touch.test.mjs), exercises answered through the page
+#            (guided.test.mjs); then the core set (core.mjs) in Firefox ESR, WebGPU headless and
 #            WebGL2 headed under Xvfb (firefox.test.mjs), and in WebKitGTK's MiniBrowser, WebGL2
 #            under Xvfb (webkit.test.mjs); prints each engine's version, backend and test count
 #   desktop  xvfb-run: target/debug/rotlab must keep its window up for 8 s; screenshot; with no
@@ -175,10 +176,10 @@ if wanted wasm; then run_suite wasm bash web/build.sh; else skip_note wasm; fi
 e2e_suite() {
   cd tests/e2e
   local rc=0 f t0 engines art="${ROTLAB_ARTIFACTS:-$ARTIFACTS}"
-  node --test --test-concurrency=1 e2e.test.mjs embeds.test.mjs touch.test.mjs | tee "$LOGS/e2e-chromium.tap" || rc=1
+  node --test --test-concurrency=1 e2e.test.mjs embeds.test.mjs touch.test.mjs guided.test.mjs | tee "$LOGS/e2e-chromium.tap" || rc=1
   echo "[tests/run] e2e: chromium $(chromium --version 2>/dev/null | sed 's/^Chromium //; s/ .*//'): webgpu and webgl2," \
     "$(grep -m1 '^# pass ' "$LOGS/e2e-chromium.tap" | cut -c8-)/$(grep -m1 '^# tests ' "$LOGS/e2e-chromium.tap" | cut -c9-) tests passed" \
-    "(e2e.test.mjs, embeds.test.mjs, touch.test.mjs)"
+    "(e2e.test.mjs, embeds.test.mjs, touch.test.mjs, guided.test.mjs)"
   # Firefox and WebKitGTK: the core set (core.mjs); each run writes <label>-report.json.
   engines="$LOGS/e2e-engines.txt"
   : >"$engines"

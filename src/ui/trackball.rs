@@ -52,12 +52,17 @@ impl Ball {
 }
 
 /// The object a trackball turns, drawn inside a ball of world radius `radius`: an airplane
-/// with its own short axes (so its turn reads at a glance), the translucent ball, and where
-/// the drag began as an orange `ghost`.
-pub fn draw_object(d: &mut DrawData, rot: DQuat, ghost: Option<DQuat>, radius: f64, theme: &Theme) {
-    if let Some(g) = ghost {
+/// with its own short axes (so its turn reads at a glance), the translucent ball, where the
+/// drag began as an orange `ghost`, and a `target` to drag onto as a blue one.
+pub fn draw_object(d: &mut DrawData, rot: DQuat, ghosts: Ghosts, radius: f64, theme: &Theme) {
+    if let Some(g) = ghosts.start {
         let c = theme.key_start().with_alpha(0.4);
         d.airplane(g, 0.6 * radius * 0.99, c, c);
+    }
+    if let Some(g) = ghosts.target {
+        // Not the drag's orange: the target is another thing than where the drag began.
+        let c = theme.key_end().with_alpha(0.35);
+        d.airplane(g, 0.6 * radius * 0.98, c, c);
     }
     d.airplane(rot, 0.6 * radius, theme.foreground(), theme.accent());
     for a in 0..3 {
@@ -65,6 +70,13 @@ pub fn draw_object(d: &mut DrawData, rot: DQuat, ghost: Option<DQuat>, radius: f
         d.line(DVec3::ZERO, tip, Stroke::new(theme.axis(a), 2.0));
     }
     d.sphere(DVec3::ZERO, radius, theme.faint().with_alpha(0.07)).rim = 0.3;
+}
+
+/// The translucent copies of a trackball's object: where the drag began, and a target.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Ghosts {
+    pub start: Option<DQuat>,
+    pub target: Option<DQuat>,
 }
 
 /// A constraint axis, in the view frame, with its ink and name ("x").

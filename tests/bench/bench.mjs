@@ -38,7 +38,8 @@ import { fileURLToPath } from 'node:url';
 const HERE = path.dirname(fileURLToPath(import.meta.url));
 const ROOT = path.resolve(HERE, '..', '..');
 import { sceneNames } from '../e2e/scenes.mjs';
-import { BASE_ARGS as E2E_ARGS } from '../e2e/chromium.mjs';
+import { BASE_ARGS as E2E_ARGS, WEBGPU_ARGS } from '../e2e/chromium.mjs';
+import { MIME } from '../e2e/common.mjs';
 
 const require = createRequire(path.join(ROOT, 'tests', 'e2e', 'package.json'));
 const { chromium } = require('playwright-core');
@@ -58,17 +59,8 @@ const SELF = 'node tests/bench/bench.mjs';
 // The e2e flags (shared/notes/platform.md), and performance.memory with real numbers.
 const BASE_ARGS = [...E2E_ARGS, '--enable-precise-memory-info'];
 const MODES = {
-  webgpu: ['--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-vulkan=swiftshader', '--use-angle=swiftshader'],
+  webgpu: WEBGPU_ARGS,
   webgl2: [],
-};
-
-const MIME = {
-  '.html': 'text/html; charset=utf-8',
-  '.js': 'text/javascript; charset=utf-8',
-  '.css': 'text/css; charset=utf-8',
-  '.wasm': 'application/wasm',
-  '.svg': 'image/svg+xml',
-  '.png': 'image/png',
 };
 
 const err = (...a) => console.error('[bench]', ...a);

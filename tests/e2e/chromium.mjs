@@ -30,7 +30,7 @@ export const GPU_ERROR_WARNINGS = [
   /\n - While (calling|encoding|finishing|validating|processing|creating)\b/,
   /is invalid due to a previous error/,
   /\bWebGL: INVALID_|\bGL_INVALID_|\bGL ERROR\b/,
-  /\bDevice was lost\b|\bCONTEXT_LOST_WEBGL\b/,
+  /\bDevice was lost\b|\bCONTEXT_LOST_WEBGL\b|Too many active WebGL contexts/,
 ];
 
 export async function launch(extraArgs) {
@@ -49,13 +49,15 @@ export function watch(page) {
   page.on('console', (msg) => {
     const type = msg.type();
     const text = msg.text();
-    lines.push(`[${type}] ${text}`);
+    // Which file said it: a page of iframes has many frames.
+    const where = (msg.location()?.url || '').replace(/^.*\//, '');
+    lines.push(`[${type}] (${where}) ${text}`);
     if (IGNORED_CONSOLE.some((re) => re.test(text))) return;
     if (
       type === 'error' ||
       (type === 'warning' && (text.startsWith('ERROR') || GPU_ERROR_WARNINGS.some((re) => re.test(text))))
     ) {
-      problems.push(`console.${type === 'warning' ? 'warn' : type}: ${text}`);
+      problems.push(`console.${type === 'warning' ? 'warn' : type} (${where}): ${text}`);
     }
   });
   page.on('pageerror', (err) => {
@@ -75,10 +77,13 @@ export function watch(page) {
   return { problems, lines };
 }
 
-export async function screenshot(page, name) {
-  const buf = await page.screenshot({ type: 'png', animations: 'allow', caret: 'initial' });
-  fs.mkdirSync(ARTIFACTS, { recursive: true });
-  fs.writeFileSync(path.join(ARTIFACTS, name), buf);
+// The page (or `clip` of it) decoded; saved as `name` under ARTIFACTS when one is given.
+export async function screenshot(page, name, clip) {
+  const buf = await page.screenshot({ type: 'png', animations: 'allow', caret: 'initial', ...(clip ? { clip } : {}) });
+  if (name) {
+    fs.mkdirSync(path.dirname(path.join(ARTIFACTS, name)), { recursive: true });
+    fs.writeFileSync(path.join(ARTIFACTS, name), buf);
+  }
   return PNG.sync.read(buf);
 }
 

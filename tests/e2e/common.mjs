@@ -112,8 +112,9 @@ export function startServer(root, prefix, { inject = {} } = {}) {
   });
 }
 
+// `name` is relative to ARTIFACTS and may name a subfolder (`guided/…`).
 export function saveText(name, text) {
-  fs.mkdirSync(ARTIFACTS, { recursive: true });
+  fs.mkdirSync(path.dirname(path.join(ARTIFACTS, name)), { recursive: true });
   fs.writeFileSync(path.join(ARTIFACTS, name), text);
 }
 

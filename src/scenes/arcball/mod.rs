@@ -8,7 +8,8 @@
 //! the views show the loop's result (`play=1` plays it). `axis=x|y|z` constrains drags to turn
 //! about that world axis (Shoemake's constraint: sphere points projected onto the plane ⟂ the
 //! axis); `axis=none` is free. `cam` is the app's camera: the views look through it but never
-//! orbit here (drags turn the objects).
+//! orbit here (drags turn the objects). `ghost` is a target orientation drawn translucent in
+//! both views (the `arcball-ghost` exercise's): the object matches it when the two coincide.
 //!
 //! Here: the info, URL keys, the loop and the drag's state; `panel.rs` the side panel,
 //! `view.rs` what the two views show (drawn by `ui::trackball`), `tests.rs`.
@@ -79,6 +80,12 @@ static KEYS: &[Key<Arcball>] = &[
             Ok(())
         },
         write: |s| state::write_flag(s.loop_shown()),
+    },
+    // The target to drag onto: without it, "match the ghost" would have nothing to look at.
+    Key {
+        name: "ghost",
+        read: |s, v, w| state::set(&mut s.ghost, Some(math::to_canonical(state::rotation(v, w)?))),
+        write: |s| s.ghost.map(format_quat_spec),
     },
     // Plays the loop (with `loop=1`).
     Key {
@@ -167,6 +174,8 @@ pub struct Arcball {
     play_requested: bool,
     /// The camera orientation of the last frame (the view frame of drags).
     cam: DQuat,
+    /// A target orientation shown translucent (`ghost`).
+    ghost: Option<DQuat>,
 }
 
 impl Default for Arcball {
@@ -182,6 +191,7 @@ impl Default for Arcball {
             loop_start: [q, q],
             play_requested: false,
             cam: Camera::default_orientation(),
+            ghost: None,
         }
     }
 }

@@ -32,8 +32,9 @@ pub(super) fn view(s: &mut Arcball, ui: &mut Ui, rect: Rect, cx: &mut SceneCx<'_
     }
     for (i, (mut view, ball, r)) in views.into_iter().enumerate() {
         let radius = ball.world_radius(&view.draw.camera, view.rect);
-        let ghost = (s.trace.len() > 1 || s.loop_shown()).then_some(s.trace_start[i]);
-        trackball::draw_object(&mut view.draw, s.rot[i], ghost, radius, &theme);
+        let start = (s.trace.len() > 1 || s.loop_shown()).then_some(s.trace_start[i]);
+        let ghosts = trackball::Ghosts { start, target: s.ghost };
+        trackball::draw_object(&mut view.draw, s.rot[i], ghosts, radius, &theme);
         let view_rect = view.rect;
         view.finish(ui);
         trackball::paint(ui, view_rect, ball, &picture(s, i, &theme), &theme);

@@ -17,6 +17,8 @@ use glam::{DQuat, DVec3};
 pub(super) const TRACER: DVec3 = DVec3::new(0.62, 0.5, 0.72);
 const PLANE_SCALE: f64 = 0.6;
 const TITLES: [&str; 2] = ["q1 (orange), then q2 (blue)", "as one rotation q = q2 * q1"];
+/// The product view's title while a question is open: that view is the answer, so it waits.
+const PRODUCT_WAITS: &str = "as one rotation: once you answer";
 
 /// The two views side by side over the card.
 pub(super) fn view(s: &Quaternion, ui: &mut Ui, rect: Rect, cx: &mut SceneCx<'_>) {
@@ -31,7 +33,8 @@ pub(super) fn view(s: &Quaternion, ui: &mut Ui, rect: Rect, cx: &mut SceneCx<'_>
         let mut marks = vec![Mark::Axes { length: 1.25, letters: 1.4, look: AxesLook::Coloured { radius: 0.01 } }];
         marks.extend(if i == 0 { steps(s, &theme) } else { product(s, &theme) });
         figure::draw(&mut view, marks, &theme);
-        let title = title(ui, *r, TITLES[i], &theme);
+        let text = if i == 1 && s.answers_hidden { PRODUCT_WAITS } else { TITLES[i] };
+        let title = title(ui, *r, text, &theme);
         view.finish(ui);
         title.paint(ui);
     }
@@ -100,6 +103,10 @@ fn product(s: &Quaternion, theme: &Theme) -> Vec<Mark> {
     let q = s.applied();
     let fg = theme.foreground();
     let (h, hn) = (half_angle(q), half_angle(-q));
+    if s.answers_hidden {
+        // Its axis and "q: 172.6°" answer quat-product and quat-order: only the start shows.
+        return vec![start(theme)];
+    }
     let mut marks = vec![start(theme), Mark::object(q, PLANE_SCALE, theme)];
     if h.theta > 1e-9 && h.theta < std::f64::consts::TAU - 1e-9 {
         marks.push(axis_line(h, Stroke::new(fg.with_alpha(0.8), 2.0)));
