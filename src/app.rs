@@ -602,61 +602,82 @@ impl RotlabApp {
         egui::CentralPanel::no_frame().show(ui, |ui| {
             let rect = ui.max_rect();
             self.layout.scene = rect;
-            // An embed's title and link sit over the view: the scene's labels keep out of them.
-            let embed_title = self.embed.then(|| {
-                let galley = ui.painter().layout_no_wrap(
-                    self.info().title.to_owned(),
-                    egui::FontId::proportional(15.0),
-                    theme.text(),
-                );
-                let title = egui::Rect::from_min_size(rect.left_top() + egui::vec2(10.0, 8.0), galley.size());
-                let link_size = ui
-                    .painter()
-                    .layout_no_wrap("open in rotlab".to_owned(), egui::FontId::proportional(13.0), theme.text())
-                    .size();
-                let link = egui::Rect::from_min_size(title.left_bottom() + egui::vec2(0.0, 4.0), link_size);
-                crate::ui::viewport::keep_clear(ui.ctx(), title);
-                if self.open_link {
-                    crate::ui::viewport::keep_clear(ui.ctx(), link);
-                }
-                (galley, title, link)
-            });
-            if self.backend.is_some() {
-                let cameras = &mut self.cameras[self.current];
-                cameras.begin_frame(self.orbit, key_zoom(ui, rect));
-                let mut cx = SceneCx { theme, cameras, time: now - start };
-                let scene = self.scenes[self.current].get_or_insert_with(scenes::REGISTRY[self.current].make);
-                scene.view(ui, rect, &mut cx);
-            } else {
-                ui.painter().text(
-                    rect.center(),
-                    Align2::CENTER_CENTER,
-                    "No GPU renderer is available, so the 3-D view cannot be shown.",
-                    egui::FontId::proportional(16.0),
-                    theme.text(),
-                );
-            }
-            if let Some((galley, title, link_rect)) = embed_title {
-                // Title and "open in rotlab" share the top-left corner; scenes keep the other
-                // corners for their own readouts.
-                // On its own backplate: in a narrow embed it may run over a split line or a curve.
-                ui.painter().rect_filled(title.expand(3.0), 3.0, theme.halo());
-                ui.painter().galley(title.min, galley, theme.text());
-                if self.open_link {
-                    ui.painter().rect_filled(link_rect.expand(3.0), 3.0, theme.halo());
-                    let full = self.full_view_url();
-                    // The link in the accent's legible shade (egui's own blue is too light on
-                    // the views' backdrops).
-                    let link_text = RichText::new("open in rotlab").size(13.0).color(theme.ink(theme.accent()));
-                    let link = egui::Hyperlink::from_label_and_url(link_text, full).open_in_new_tab(true);
-                    // A little room to spare, so the link never wraps.
-                    let room = egui::Rect::from_min_size(link_rect.min, link_rect.size() + egui::vec2(24.0, 4.0));
-                    ui.scope_builder(egui::UiBuilder::new().max_rect(room), |ui| ui.add(link));
-                }
+            let embed_title = self.embed.then(|| self.embed_title(ui, rect, &theme));
+            self.scene_views(ui, rect, theme, now - start);
+            if let Some(title) = embed_title {
+                self.paint_embed_title(ui, title, &theme);
             }
             self.show_notes(ui, rect, &theme);
         });
+        self.count_frame(ui);
+        let state = self.state_string();
+        if let Some(s) = self.exercise.as_mut() {
+            s.measure(&state);
+        }
+        self.host.publish(&state, std::mem::take(&mut self.new_entry));
+        self.announce(ui.ctx(), now);
+        self.host.frame_done(self.frames);
+    }
 
+    /// The scene's views over `rect` (through the view's cameras), or a line saying why there
+    /// are none.
+    fn scene_views(&mut self, ui: &mut Ui, rect: egui::Rect, theme: Theme, time: f64) {
+        if self.backend.is_some() {
+            let cameras = &mut self.cameras[self.current];
+            cameras.begin_frame(self.orbit, key_zoom(ui, rect));
+            let mut cx = SceneCx { theme, cameras, time };
+            let scene = self.scenes[self.current].get_or_insert_with(scenes::REGISTRY[self.current].make);
+            scene.view(ui, rect, &mut cx);
+        } else {
+            ui.painter().text(
+                rect.center(),
+                Align2::CENTER_CENTER,
+                "No GPU renderer is available, so the 3-D view cannot be shown.",
+                egui::FontId::proportional(16.0),
+                theme.text(),
+            );
+        }
+    }
+
+    /// Where an embed's title and "open in rotlab" go, top left over the view; laid out before
+    /// the scene so its labels keep out of them.
+    fn embed_title(&self, ui: &Ui, rect: egui::Rect, theme: &Theme) -> EmbedTitle {
+        let galley =
+            ui.painter().layout_no_wrap(self.info().title.to_owned(), egui::FontId::proportional(15.0), theme.text());
+        let title = egui::Rect::from_min_size(rect.left_top() + egui::vec2(10.0, 8.0), galley.size());
+        let link_size = ui
+            .painter()
+            .layout_no_wrap("open in rotlab".to_owned(), egui::FontId::proportional(13.0), theme.text())
+            .size();
+        let link = egui::Rect::from_min_size(title.left_bottom() + egui::vec2(0.0, 4.0), link_size);
+        crate::ui::viewport::keep_clear(ui.ctx(), title);
+        if self.open_link {
+            crate::ui::viewport::keep_clear(ui.ctx(), link);
+        }
+        EmbedTitle { galley, title, link }
+    }
+
+    /// The embed's title and link, each on its own backplate: in a narrow embed they may run
+    /// over a split line or a curve. Scenes keep the other corners for their own readouts.
+    fn paint_embed_title(&self, ui: &mut Ui, t: EmbedTitle, theme: &Theme) {
+        ui.painter().rect_filled(t.title.expand(3.0), 3.0, theme.halo());
+        ui.painter().galley(t.title.min, t.galley, theme.text());
+        if !self.open_link {
+            return;
+        }
+        ui.painter().rect_filled(t.link.expand(3.0), 3.0, theme.halo());
+        // The link in the accent's legible shade (egui's own blue is too light on the views'
+        // backdrops).
+        let link_text = RichText::new("open in rotlab").size(13.0).color(theme.ink(theme.accent()));
+        let link = egui::Hyperlink::from_label_and_url(link_text, self.full_view_url()).open_in_new_tab(true);
+        // A little room to spare, so the link never wraps.
+        let room = egui::Rect::from_min_size(t.link.min, t.link.size() + egui::vec2(24.0, 4.0));
+        ui.scope_builder(egui::UiBuilder::new().max_rect(room), |ui| ui.add(link));
+    }
+
+    /// Counts the frame, reports the first real paint to the host, and asks for the repaints an
+    /// animation or a settling scene needs.
+    fn count_frame(&mut self, ui: &Ui) {
         let first_pass = ui.ctx().current_pass_index() == 0;
         if first_pass {
             self.frames += 1;
@@ -682,13 +703,6 @@ impl RotlabApp {
         if !ui.ctx().will_discard() {
             self.new_scene = false;
         }
-        let state = self.state_string();
-        if let Some(s) = self.exercise.as_mut() {
-            s.measure(&state);
-        }
-        self.host.publish(&state, std::mem::take(&mut self.new_entry));
-        self.announce(ui.ctx(), now);
-        self.host.frame_done(self.frames);
     }
 
     /// The full app's chrome around the scene: the top bar, the side panel (below the view on a
@@ -1518,6 +1532,13 @@ impl eframe::App for RotlabApp {
     fn ui(&mut self, ui: &mut Ui, _frame: &mut eframe::Frame) {
         self.ui_root(ui);
     }
+}
+
+/// An embed's title galley and where it and its link go (points).
+struct EmbedTitle {
+    galley: std::sync::Arc<egui::Galley>,
+    title: egui::Rect,
+    link: egui::Rect,
 }
 
 #[cfg(test)]
