@@ -261,6 +261,7 @@ impl RotlabApp {
     pub fn with_host(ctx: &egui::Context, mut host: Box<dyn Host>, backend: Option<String>, orbit: Orbit) -> Self {
         crate::fonts::install(ctx);
         legible_style(ctx);
+        resting_finger_drags(ctx);
         host.attach(ctx);
         let initial = host.initial_state();
         let mut app = Self {
@@ -1478,6 +1479,15 @@ fn legible_style(ctx: &egui::Context) {
             w.hovered.bg_stroke.color = outline;
         });
     }
+}
+
+/// A finger that rests before it moves still drags. egui turns a still touch held past
+/// `max_click_duration` (0.8 s) into a long press: a secondary click that cancels the drag on
+/// any widget that also senses clicks (every view, for its double-tap reset, and every slider).
+/// rotlab has no context menus, so that press could only lose a student's orbit or slider
+/// drag on a tablet; with no limit, a press becomes a drag once it moves, however long it rested.
+fn resting_finger_drags(ctx: &egui::Context) {
+    ctx.options_mut(|o| o.input_options.max_click_duration = f64::INFINITY);
 }
 
 /// `text` cut with "…" to fit `width` points in the body font.

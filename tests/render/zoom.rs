@@ -1,6 +1,7 @@
 //! The view owns the camera: in every scene, a pinch (or Ctrl+wheel), the wheel and `+`/`−`
 //! over a 3-D or S³ view zoom that view, the picture changes and stays changed on the next
-//! frame (no scene overwrites the user's zoom), and the zoom is in the URL state.
+//! frame (no scene overwrites the user's zoom), and the zoom is in the URL state. A finger
+//! that rests on a view before it moves still orbits it (no long press takes the drag).
 #![allow(clippy::unwrap_used, clippy::expect_used)] // test helpers: a failed unwrap is a failed test
 
 use egui::{Event, Rect};
@@ -192,4 +193,35 @@ fn a_zoomed_link_opens_zoomed_and_bad_zoom_values_fall_back() {
         assert!(moved < 0.001, "{bad}: the view is not at the scene's framing ({moved}): {}", rig.app.state_string());
         assert!(!rig.app.state_string().contains("zoom"), "{bad} was kept");
     }
+}
+
+#[test]
+fn a_finger_that_rests_on_a_view_before_it_moves_still_orbits_it() {
+    let Some(mut rig) = Rig::new("scene=representations") else { return };
+    let (_, views) = settled(&mut rig);
+    let start = rig.app.state_string();
+    let at = views[0].center();
+    let touch =
+        |phase, pos| Event::Touch { device_id: egui::TouchDeviceId(1), id: egui::TouchId(7), phase, pos, force: None };
+    let button = |pos, pressed| Event::PointerButton {
+        pos,
+        button: egui::PointerButton::Primary,
+        pressed,
+        modifiers: Default::default(),
+    };
+    rig.frame(vec![touch(egui::TouchPhase::Start, at), Event::PointerMoved(at), button(at, true)]);
+    // Resting 1.5 s, past egui's 0.8 s long press, frame after frame.
+    for _ in 0..6 {
+        rig.time += 0.25;
+        rig.frame(vec![touch(egui::TouchPhase::Move, at)]);
+    }
+    let mut p = at;
+    for _ in 0..8 {
+        p += egui::vec2(12.0, 0.0);
+        rig.frame(vec![touch(egui::TouchPhase::Move, p), Event::PointerMoved(p)]);
+    }
+    rig.frame(vec![touch(egui::TouchPhase::End, p), button(p, false)]);
+    let end = rig.app.state_string();
+    assert!(end.contains("cam="), "a resting finger's drag did not orbit: {start} → {end}");
+    assert_ne!(start, end, "a resting finger's drag did not orbit");
 }
