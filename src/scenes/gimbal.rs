@@ -3,9 +3,8 @@
 //! nears its singular value the outer and inner axes align and one way of turning is lost.
 
 use super::state::{self, Key};
-use super::{Framing, Scene, SceneCx, SceneInfo};
+use super::{Framing, Lesson, Scene, SceneCx, SceneInfo};
 use crate::math::{self, EulerSeq};
-use crate::spec::hash::HashState;
 use crate::spec::rotation::format_euler_spec;
 use crate::ui::Theme;
 use crate::ui::figure::{self, Mark, Place, Tag};
@@ -268,20 +267,17 @@ impl Gimbal {
     }
 }
 
-impl Scene for Gimbal {
-    fn info(&self) -> &'static SceneInfo {
+impl Lesson for Gimbal {
+    fn lesson() -> &'static SceneInfo {
         &INFO
     }
 
-    fn read_state(&mut self, hash: &HashState, notes: &mut Vec<String>) {
-        *self = Self::default();
-        state::read(KEYS, self, hash, notes);
+    fn keys() -> &'static [Key<Self>] {
+        KEYS
     }
+}
 
-    fn write_state(&self, hash: &mut HashState) {
-        state::write(KEYS, self, hash);
-    }
-
+impl Scene for Gimbal {
     fn steps(&self) -> &'static [&'static str] {
         &[
             "Middle angle 50° from lock",
@@ -403,7 +399,9 @@ impl Scene for Gimbal {
 mod tests {
     use super::*;
     use crate::render::Camera;
+    use crate::scenes::SceneState;
     use crate::scenes::testing;
+    use crate::spec::hash::HashState;
 
     fn scene(state: &str) -> Gimbal {
         crate::scenes::testing::scene(state)

@@ -102,7 +102,28 @@ pub struct SceneInfo {
     pub keys: fn() -> Vec<&'static str>,
 }
 
-pub trait Scene {
+/// A scene's lesson as URL state: its description, its key table (each key declared once), the
+/// state the keys are read over, and what follows from them once read. [`SceneState`] — how
+/// every scene reads and writes its keys — comes from it, so that protocol is written once.
+pub trait Lesson: Default + 'static {
+    /// The scene's static description.
+    fn lesson() -> &'static SceneInfo;
+
+    /// Its URL keys.
+    fn keys() -> &'static [state::Key<Self>];
+
+    /// The state before the keys are read: the defaults.
+    fn fresh() -> Self {
+        Self::default()
+    }
+
+    /// After the keys are read: what follows from them (the text fields that show the values
+    /// read, a simulation run to the step asked for); anything it cannot do goes in `notes`.
+    fn after_read(&mut self, _notes: &mut Vec<String>) {}
+}
+
+/// A scene's URL state, as the app sees it through `dyn Scene`; every [`Lesson`] has it.
+pub trait SceneState {
     fn info(&self) -> &'static SceneInfo;
 
     /// Resets to defaults and applies `state`'s keys; each bad value is reported in `notes`
@@ -111,7 +132,25 @@ pub trait Scene {
 
     /// Writes this scene's keys (not `scene`, `cam`, `embed`).
     fn write_state(&self, state: &mut HashState);
+}
 
+impl<T: Lesson> SceneState for T {
+    fn info(&self) -> &'static SceneInfo {
+        T::lesson()
+    }
+
+    fn read_state(&mut self, hash: &HashState, notes: &mut Vec<String>) {
+        *self = T::fresh();
+        state::read(T::keys(), self, hash, notes);
+        self.after_read(notes);
+    }
+
+    fn write_state(&self, hash: &mut HashState) {
+        state::write(T::keys(), self, hash);
+    }
+}
+
+pub trait Scene: SceneState {
     /// The paragraph under the view: the scene's caption, or the part of it about the chosen
     /// part, preset or step where the scene has them.
     fn caption(&self) -> &'static str {

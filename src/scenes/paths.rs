@@ -4,11 +4,10 @@
 //! right panel cubic (squad vs a Catmull–Rom spline through the Euler angles).
 
 use super::state::{self, Key};
-use super::{Framing, Scene, SceneCx, SceneInfo};
+use super::{Framing, Lesson, Scene, SceneCx, SceneInfo};
 use crate::math::{self, EulerSeq, SquadSpline};
 use crate::render::draw::Stroke;
 use crate::render::{Color, DrawData};
-use crate::spec::hash::HashState;
 use crate::spec::rotation::{format_euler_spec, format_number};
 use crate::ui::Theme;
 use crate::ui::viewport::split_rect;
@@ -221,20 +220,17 @@ impl Paths {
     }
 }
 
-impl Scene for Paths {
-    fn info(&self) -> &'static SceneInfo {
+impl Lesson for Paths {
+    fn lesson() -> &'static SceneInfo {
         &INFO
     }
 
-    fn read_state(&mut self, hash: &HashState, notes: &mut Vec<String>) {
-        *self = Self::default();
-        state::read(KEYS, self, hash, notes);
+    fn keys() -> &'static [Key<Self>] {
+        KEYS
     }
+}
 
-    fn write_state(&self, hash: &mut HashState) {
-        state::write(KEYS, self, hash);
-    }
-
+impl Scene for Paths {
     fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
         ui.label("White: quaternion interpolation. Black: Euler-angle interpolation.");
         self.essentials(ui, theme);
@@ -339,6 +335,8 @@ impl Scene for Paths {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::scenes::SceneState;
+    use crate::spec::hash::HashState;
 
     fn scene(state: &str) -> Paths {
         crate::scenes::testing::scene(state)

@@ -4,11 +4,10 @@
 //! shows its DOF count and constraint, and what breaking the constraint does.
 
 use super::state::{self, Key};
-use super::{Framing, Scene, SceneCx, SceneInfo};
+use super::{Framing, Lesson, Scene, SceneCx, SceneInfo};
 use crate::math::{self, EulerSeq, OrthoMethod};
 use crate::render::draw::Stroke;
 use crate::spec::code::{CodeTarget, rotation_code};
-use crate::spec::hash::HashState;
 use crate::spec::rotation::{format_quat_spec, parse_rotation};
 use crate::ui::Theme;
 use crate::ui::widgets::fmt_num;
@@ -309,20 +308,17 @@ enum Editor {
     AxisAngle,
 }
 
-impl Scene for Representations {
-    fn info(&self) -> &'static SceneInfo {
+impl Lesson for Representations {
+    fn lesson() -> &'static SceneInfo {
         &INFO
     }
 
-    fn read_state(&mut self, hash: &HashState, notes: &mut Vec<String>) {
-        *self = Self::default();
-        state::read(KEYS, self, hash, notes);
+    fn keys() -> &'static [Key<Self>] {
+        KEYS
     }
+}
 
-    fn write_state(&self, hash: &mut HashState) {
-        state::write(KEYS, self, hash);
-    }
-
+impl Scene for Representations {
     fn describe(&self) -> String {
         let e = math::euler_from_quat_deg(self.seq, self.q);
         format!(

@@ -20,10 +20,9 @@ mod tests;
 mod view;
 
 use super::state::{self, Key};
-use super::{Scene, SceneCx, SceneInfo};
+use super::{Lesson, Scene, SceneCx, SceneInfo};
 use crate::math;
 use crate::render::Camera;
-use crate::spec::hash::HashState;
 use crate::spec::rotation::format_quat_spec;
 use crate::ui::Theme;
 use crate::ui::widgets::fmt_num;
@@ -335,20 +334,17 @@ impl Arcball {
     }
 }
 
-impl Scene for Arcball {
-    fn info(&self) -> &'static SceneInfo {
+impl Lesson for Arcball {
+    fn lesson() -> &'static SceneInfo {
         &INFO
     }
 
-    fn read_state(&mut self, hash: &HashState, notes: &mut Vec<String>) {
-        *self = Self::default();
-        state::read(KEYS, self, hash, notes);
+    fn keys() -> &'static [Key<Self>] {
+        KEYS
     }
+}
 
-    fn write_state(&self, hash: &mut HashState) {
-        state::write(KEYS, self, hash);
-    }
-
+impl Scene for Arcball {
     fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
         panel::panel(self, ui, theme);
     }

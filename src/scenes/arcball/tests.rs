@@ -1,6 +1,8 @@
 //! The arcball scene's tests: closed loops, the loop key, state round trips, drags.
 
 use super::*;
+use crate::scenes::SceneState;
+use crate::spec::hash::HashState;
 use egui::{Pos2, Vec2};
 
 fn scene(state: &str) -> Arcball {

@@ -17,10 +17,9 @@ mod view;
 use concat::concat;
 
 use super::state::{self, Key};
-use super::{Scene, SceneCx, SceneInfo};
+use super::{Lesson, Scene, SceneCx, SceneInfo};
 use crate::math::{self, RodriguesPieces};
 use crate::render::Color;
-use crate::spec::hash::HashState;
 use crate::spec::rotation::{SpecForm, format_number, parse_rotation};
 use crate::ui::Theme;
 use crate::ui::widgets::fmt_num;
@@ -305,11 +304,21 @@ impl AxisAngle {
     }
 }
 
-impl Scene for AxisAngle {
-    fn info(&self) -> &'static SceneInfo {
+impl Lesson for AxisAngle {
+    fn lesson() -> &'static SceneInfo {
         &INFO
     }
 
+    fn keys() -> &'static [Key<Self>] {
+        KEYS
+    }
+
+    fn after_read(&mut self, _notes: &mut Vec<String>) {
+        self.refresh_texts();
+    }
+}
+
+impl Scene for AxisAngle {
     fn caption(&self) -> &'static str {
         match self.part {
             Part::Rodrigues => {
@@ -325,16 +334,6 @@ impl Scene for AxisAngle {
                  matrices or, far more simply, from multiplying quaternions."
             }
         }
-    }
-
-    fn read_state(&mut self, hash: &HashState, notes: &mut Vec<String>) {
-        *self = Self::default();
-        state::read(KEYS, self, hash, notes);
-        self.refresh_texts();
-    }
-
-    fn write_state(&self, hash: &mut HashState) {
-        state::write(KEYS, self, hash);
     }
 
     fn essentials(&mut self, ui: &mut Ui, _theme: &Theme) {

@@ -3,6 +3,8 @@
 
 use super::concat::concat;
 use super::*;
+use crate::scenes::SceneState;
+use crate::spec::hash::HashState;
 use glam::DQuat;
 
 fn scene(state: &str) -> AxisAngle {

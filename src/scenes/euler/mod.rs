@@ -8,9 +8,8 @@ mod panel;
 mod view;
 
 use super::state::{self, Key};
-use super::{Scene, SceneCx, SceneInfo};
+use super::{Lesson, Scene, SceneCx, SceneInfo};
 use crate::math::{self, EulerSeq};
-use crate::spec::hash::HashState;
 use crate::spec::rotation::{format_euler_spec, format_number};
 use crate::ui::Theme;
 use crate::ui::panel::degrees3;
@@ -159,11 +158,21 @@ impl Euler {
     }
 }
 
-impl Scene for Euler {
-    fn info(&self) -> &'static SceneInfo {
+impl Lesson for Euler {
+    fn lesson() -> &'static SceneInfo {
         &INFO
     }
 
+    fn keys() -> &'static [Key<Self>] {
+        KEYS
+    }
+
+    fn fresh() -> Self {
+        Self::for_part(Part::Same)
+    }
+}
+
+impl Scene for Euler {
     fn caption(&self) -> &'static str {
         match self.part {
             Part::Same => {
@@ -179,15 +188,6 @@ impl Scene for Euler {
                  nose goes on the way."
             }
         }
-    }
-
-    fn read_state(&mut self, hash: &HashState, notes: &mut Vec<String>) {
-        *self = Self::for_part(Part::Same);
-        state::read(KEYS, self, hash, notes);
-    }
-
-    fn write_state(&self, hash: &mut HashState) {
-        state::write(KEYS, self, hash);
     }
 
     fn steps(&self) -> &'static [&'static str] {
@@ -252,6 +252,8 @@ impl Scene for Euler {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::scenes::SceneState;
+    use crate::spec::hash::HashState;
 
     #[test]
     fn a_new_sequence_keeps_the_rotations_and_rewrites_the_triples() {

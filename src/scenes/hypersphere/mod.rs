@@ -20,9 +20,8 @@ mod tests;
 mod view;
 
 use super::state::{self, Key};
-use super::{Scene, SceneCx, SceneInfo};
+use super::{Lesson, Scene, SceneCx, SceneInfo};
 use crate::math::{self, S3Projection, S3Side};
-use crate::spec::hash::HashState;
 use crate::spec::rotation::{format_number, format_quat_spec};
 use crate::ui::Theme;
 use crate::ui::s3::{FibreCache, S3Picture};
@@ -283,22 +282,22 @@ impl Hypersphere {
     }
 }
 
-impl Scene for Hypersphere {
-    fn info(&self) -> &'static SceneInfo {
+impl Lesson for Hypersphere {
+    fn lesson() -> &'static SceneInfo {
         &INFO
     }
 
-    fn read_state(&mut self, hash: &HashState, notes: &mut Vec<String>) {
-        *self = Self::default();
-        state::read(KEYS, self, hash, notes);
+    fn keys() -> &'static [Key<Self>] {
+        KEYS
+    }
+
+    fn after_read(&mut self, _notes: &mut Vec<String>) {
         self.pole_text = format_quat_spec(self.pole);
         self.ortho = if self.proj == S3Projection::Ortho { 1.0 } else { 0.0 };
     }
+}
 
-    fn write_state(&self, hash: &mut HashState) {
-        state::write(KEYS, self, hash);
-    }
-
+impl Scene for Hypersphere {
     fn steps(&self) -> &'static [&'static str] {
         &STEP_TITLES
     }

@@ -2,7 +2,9 @@
 
 use super::*;
 use crate::render::Camera;
+use crate::scenes::SceneState;
 use crate::scenes::testing::{drag, panel_and_view_run, read, scene};
+use crate::spec::hash::HashState;
 use crate::ui::viewport::split_rect;
 use egui::{Pos2, Vec2};
 

@@ -13,12 +13,11 @@ mod repair;
 mod tests;
 
 use super::state::{self, Key};
-use super::{Scene, SceneCx, SceneInfo};
+use super::{Lesson, Scene, SceneCx, SceneInfo};
 use crate::math;
 use crate::render::draw::Stroke;
 use crate::render::mesh::MeshId;
 use crate::render::{Color, DrawData};
-use crate::spec::hash::HashState;
 use crate::spec::rotation::{
     format_number, format_number_sci, format_quat_spec, ortho_method_from_name, ortho_method_name, parse_number,
 };
@@ -370,11 +369,32 @@ fn format_vec3(v: DVec3) -> String {
     format!("{},{},{}", format_number(v.x), format_number(v.y), format_number(v.z))
 }
 
-impl Scene for MatrixDrift {
-    fn info(&self) -> &'static SceneInfo {
+impl Lesson for MatrixDrift {
+    fn lesson() -> &'static SceneInfo {
         &INFO
     }
 
+    fn keys() -> &'static [Key<Self>] {
+        KEYS
+    }
+
+    fn after_read(&mut self, notes: &mut Vec<String>) {
+        self.from_text = format_quat_spec(self.from);
+        self.to_text = format_quat_spec(self.to);
+        let asked = self.steps;
+        let playing = self.playing;
+        self.sync();
+        if self.steps < asked {
+            notes.push(format!("steps={asked}: R grew past {GROWTH_LIMIT}× at step {}, so it stops there", self.steps));
+            self.playing = false;
+        } else {
+            self.playing = playing && !self.sim.diverged;
+        }
+        self.jump_text = self.steps.to_string();
+    }
+}
+
+impl Scene for MatrixDrift {
     fn caption(&self) -> &'static str {
         match self.part {
             Part::Drift => {
@@ -404,27 +424,6 @@ impl Scene for MatrixDrift {
 
     fn has_essentials(&self) -> bool {
         true
-    }
-
-    fn read_state(&mut self, hash: &HashState, notes: &mut Vec<String>) {
-        *self = Self::default();
-        state::read(KEYS, self, hash, notes);
-        self.from_text = format_quat_spec(self.from);
-        self.to_text = format_quat_spec(self.to);
-        let asked = self.steps;
-        let playing = self.playing;
-        self.sync();
-        if self.steps < asked {
-            notes.push(format!("steps={asked}: R grew past {GROWTH_LIMIT}× at step {}, so it stops there", self.steps));
-            self.playing = false;
-        } else {
-            self.playing = playing && !self.sim.diverged;
-        }
-        self.jump_text = self.steps.to_string();
-    }
-
-    fn write_state(&self, hash: &mut HashState) {
-        state::write(KEYS, self, hash);
     }
 
     fn panel(&mut self, ui: &mut Ui, theme: &Theme) {

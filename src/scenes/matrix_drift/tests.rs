@@ -1,6 +1,8 @@
 use super::repair::{SHORT, angle_table, repairs, table_cells};
 use super::*;
 use crate::math::OrthoMethod;
+use crate::scenes::SceneState;
+use crate::spec::hash::HashState;
 
 fn scene(state: &str) -> MatrixDrift {
     crate::scenes::testing::scene(state)

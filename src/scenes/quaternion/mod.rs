@@ -21,9 +21,8 @@ mod view;
 use card::{about, degrees, num, slide_form};
 
 use super::state::{self, Key};
-use super::{Scene, SceneCx, SceneInfo};
+use super::{Lesson, Scene, SceneCx, SceneInfo};
 use crate::math::{self, half_angle_from_quat as half_angle};
-use crate::spec::hash::HashState;
 use crate::spec::rotation::{ParsedRotation, SpecForm, format_signed_quat_spec};
 use crate::ui::Theme;
 use egui::{Rect, Ui};
@@ -310,25 +309,28 @@ impl Quaternion {
     }
 }
 
-impl Scene for Quaternion {
-    fn info(&self) -> &'static SceneInfo {
+impl Lesson for Quaternion {
+    fn lesson() -> &'static SceneInfo {
         &INFO
     }
 
-    fn read_state(&mut self, hash: &HashState, notes: &mut Vec<String>) {
-        *self = Self::default();
-        self.typed_norm1 = 1.0;
-        state::read(KEYS, self, hash, notes);
+    fn keys() -> &'static [Key<Self>] {
+        KEYS
+    }
+
+    fn fresh() -> Self {
+        Self { typed_norm1: 1.0, ..Self::default() }
+    }
+
+    fn after_read(&mut self, _notes: &mut Vec<String>) {
         // The texts follow the keys as read; the preset and the typed norm stay as given.
         let (preset, norm) = (self.preset, self.typed_norm1);
         self.set_keys(self.q1, self.q2);
         (self.preset, self.typed_norm1) = (preset, norm);
     }
+}
 
-    fn write_state(&self, hash: &mut HashState) {
-        state::write(KEYS, self, hash);
-    }
-
+impl Scene for Quaternion {
     fn panel(&mut self, ui: &mut Ui, theme: &Theme) {
         panel::panel(self, ui, theme);
     }

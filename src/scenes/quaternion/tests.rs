@@ -5,6 +5,8 @@ use super::view::{TRACER, arc};
 use super::*;
 use crate::math::ProductTerms;
 use crate::scenes::Scene;
+use crate::scenes::SceneState;
+use crate::spec::hash::HashState;
 use crate::ui::Theme;
 use card::{SYMBOLIC_COLUMN_FORM, eval_symbolic};
 

@@ -13,11 +13,10 @@ mod tests;
 mod view;
 
 use super::state::{self, Key};
-use super::{Scene, SceneCx, SceneInfo};
+use super::{Lesson, Scene, SceneCx, SceneInfo};
 /// How S³ is squashed into 3-D (`proj` in the URL).
 use crate::math::S3Projection as Projection;
 use crate::math::{self, EulerSeq, InterpMethod, RotationPath};
-use crate::spec::hash::HashState;
 use crate::spec::rotation::{format_number, format_quat_spec};
 use crate::ui::Theme;
 use crate::ui::s3::{FibreCache, S3Picture};
@@ -225,22 +224,22 @@ impl Slerp {
     }
 }
 
-impl Scene for Slerp {
-    fn info(&self) -> &'static SceneInfo {
+impl Lesson for Slerp {
+    fn lesson() -> &'static SceneInfo {
         &INFO
     }
 
-    fn read_state(&mut self, hash: &HashState, notes: &mut Vec<String>) {
-        *self = Self::default();
-        state::read(KEYS, self, hash, notes);
+    fn keys() -> &'static [Key<Self>] {
+        KEYS
+    }
+
+    fn after_read(&mut self, _notes: &mut Vec<String>) {
         self.from_text = format_quat_spec(self.from);
         self.to_text = format_quat_spec(self.to);
     }
+}
 
-    fn write_state(&self, hash: &mut HashState) {
-        state::write(KEYS, self, hash);
-    }
-
+impl Scene for Slerp {
     fn steps(&self) -> &'static [&'static str] {
         &["Slerp on S³, stereographic", "The same arc, orthographic (drop w)", "The long way round"]
     }

@@ -2,6 +2,8 @@
 
 use super::*;
 use crate::render::Camera;
+use crate::scenes::SceneState;
+use crate::spec::hash::HashState;
 use crate::ui::viewport::split_rect;
 use egui::{Pos2, Vec2};
 

@@ -23,12 +23,11 @@ use std::rc::Rc;
 use curves::{Curves, Energies};
 
 use super::state::{self, Key};
-use super::{Scene, SceneCx, SceneInfo};
+use super::{Lesson, Scene, SceneCx, SceneInfo};
 use crate::math::{self, InterpMethod, S3Projection as Projection};
 use crate::render::Color;
 use crate::render::color::palette;
 use crate::render::draw::Stroke;
-use crate::spec::hash::HashState;
 use crate::spec::rotation::{format_number, format_quat_spec, parse_rotation};
 use crate::ui::Theme;
 use crate::ui::plot::LineStyle;
@@ -404,20 +403,17 @@ impl Squad {
     }
 }
 
-impl Scene for Squad {
-    fn info(&self) -> &'static SceneInfo {
+impl Lesson for Squad {
+    fn lesson() -> &'static SceneInfo {
         &INFO
     }
 
-    fn read_state(&mut self, hash: &HashState, notes: &mut Vec<String>) {
-        *self = Self::default();
-        state::read(KEYS, self, hash, notes);
+    fn keys() -> &'static [Key<Self>] {
+        KEYS
     }
+}
 
-    fn write_state(&self, hash: &mut HashState) {
-        state::write(KEYS, self, hash);
-    }
-
+impl Scene for Squad {
     fn describe(&self) -> String {
         format!(
             "{} keys; the object follows {}, t = {}: rotation {}.",

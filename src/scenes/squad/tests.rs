@@ -4,6 +4,8 @@ use super::*;
 use crate::math::{MinAccelSpline, RotationSpline, SquadSpline, project_s3};
 use crate::render::Camera;
 use crate::scenes::Scene;
+use crate::scenes::SceneState;
+use crate::spec::hash::HashState;
 use crate::ui::viewport::split_rect;
 use egui::{Pos2, Vec2};
 
