@@ -260,6 +260,14 @@ async function dragOntoGhost(app, guess, target) {
     const { mouse } = app.page;
     await mouse.move(s0.x, s0.y);
     await mouse.down();
+    // A drag shorter than egui's click distance would be a click and turn nothing; the arcball
+    // is path independent (the slide's point), so a short drag goes out and back to its end.
+    const [dx, dy] = [s1.x - s0.x, s1.y - s0.y];
+    const len = Math.hypot(dx, dy);
+    if (len < 16) {
+      const [nx, ny] = len > 1e-6 ? [-dy / len, dx / len] : [0, 1];
+      await mouse.move((s0.x + s1.x) / 2 + 20 * nx, (s0.y + s1.y) / 2 + 20 * ny, { steps: 6 });
+    }
     await mouse.move(s1.x, s1.y, { steps: 12 });
     await mouse.up();
     await settle(app.frame, 250);
