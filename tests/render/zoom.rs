@@ -225,3 +225,37 @@ fn a_finger_that_rests_on_a_view_before_it_moves_still_orbits_it() {
     assert!(end.contains("cam="), "a resting finger's drag did not orbit: {start} → {end}");
     assert_ne!(start, end, "a resting finger's drag did not orbit");
 }
+
+#[test]
+fn an_arcball_drag_turns_from_where_the_button_went_down() {
+    // egui decides on a drag only after a few points of movement; the arcball must still turn
+    // by the whole arc from the press (twice the arc: 2·asin(d/R) for a drag of d from the centre).
+    let Some(mut rig) = Rig::new("scene=arcball&rot=wxyz:1,0,0,0") else { return };
+    let (_, views) = settled(&mut rig);
+    let v = views[0];
+    let r = 0.5 * 0.86 * v.width().min(v.height());
+    let at = v.center();
+    let button = |pos, pressed| Event::PointerButton {
+        pos,
+        button: egui::PointerButton::Primary,
+        pressed,
+        modifiers: Default::default(),
+    };
+    rig.frame(vec![Event::PointerMoved(at), button(at, true)]);
+    let d = 0.3 * r;
+    let mut p = at;
+    // Steps of about 2 points, as a slow hand moves: the first few are under egui's drag distance.
+    let n = (d / 2.0).ceil() as usize;
+    for _ in 0..n {
+        p += egui::vec2(d / n as f32, 0.0);
+        rig.frame(vec![Event::PointerMoved(p)]);
+    }
+    rig.frame(vec![button(p, false)]);
+    let state = rig.app.state_string();
+    let rot = state.split('&').find_map(|kv| kv.strip_prefix("rot=")).expect("rot in the state");
+    let first = rot.split(';').next().unwrap().trim_start_matches("wxyz:");
+    let w: f64 = first.split(',').next().unwrap().parse().unwrap();
+    let turned = (2.0 * w.abs().min(1.0).acos()).to_degrees();
+    let want = (2.0 * f64::from(0.3f32).asin()).to_degrees();
+    assert!((turned - want).abs() < 0.5, "the drag turned {turned:.2}°, the whole arc is {want:.2}° ({state})");
+}

@@ -48,16 +48,22 @@ pub(super) fn view(s: &mut Arcball, ui: &mut Ui, rect: Rect, cx: &mut SceneCx<'_
 impl Arcball {
     /// A primary drag in a view turns both objects, step by step.
     fn follow_pointer(&mut self, resp: &egui::Response, ball: Ball) {
+        // egui starts a drag only once the pointer has moved a few points from the press: the
+        // drag begins where the button went down, so those first points turn the object too
+        // (else a short drag is lost, and every drag comes out a little short).
+        let mut from = None;
         if resp.drag_started_by(egui::PointerButton::Primary)
             && let Some(p) = resp.interact_pointer_pos()
         {
-            self.begin_drag(ball.to_ball(p - resp.drag_delta()));
+            let origin = resp.ctx.input(|i| i.pointer.press_origin()).unwrap_or(p - resp.drag_delta());
+            self.begin_drag(ball.to_ball(origin));
+            from = Some(origin);
         }
         if self.dragging
             && resp.dragged_by(egui::PointerButton::Primary)
             && let Some(p1) = resp.interact_pointer_pos()
         {
-            let p0 = p1 - resp.drag_delta();
+            let p0 = from.unwrap_or(p1 - resp.drag_delta());
             self.drag_step(ball.to_ball(p0), ball.to_ball(p1));
         }
         if resp.drag_stopped() {
