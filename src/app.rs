@@ -157,6 +157,8 @@ pub struct RotlabApp {
     /// `backend=webgpu|webgl2` from the link: the loader's choice, kept in the state so a
     /// reload or a shared link forces the same backend.
     forced_backend: Option<&'static str>,
+    /// A widget had keyboard focus as this frame began (see `typing`).
+    focus_at_start: bool,
 }
 
 /// Where the last frame put the scene and the side panel (points): for layout tests.
@@ -294,6 +296,7 @@ impl RotlabApp {
             progress: exercises::Progress::default(),
             guide: guide::Guide::default(),
             forced_backend: None,
+            focus_at_start: false,
         };
         app.progress = app.host.load_progress().map(|j| exercises::Progress::from_json(&j)).unwrap_or_default();
         app.apply_state(&initial, 0.0);
@@ -376,14 +379,35 @@ impl RotlabApp {
                 self.exercise = None;
             }
             Some(Ok(p)) => {
+                let graded = crate::exercise::graded_seed(state).unwrap_or_else(|e| {
+                    notes.push(e);
+                    None
+                });
                 let same = self.exercise.as_ref().is_some_and(|s| s.problem.id == p.id && s.problem.seed == p.seed);
-                if !same {
-                    let mut s = exercises::Session::new(p, now);
-                    s.solved_before = self.progress.is_solved(s.problem.id);
-                    self.exercise = Some(s);
+                if same {
+                    if let Some(s) = self.exercise.as_mut() {
+                        s.graded = graded;
+                    }
+                } else {
+                    self.exercise = Some(exercises::Session::open(p, now, &self.progress, graded));
                 }
             }
         }
+    }
+
+    /// Opens an exercise's own link (a new seed, the reveal, the graded one) as the page is set
+    /// up now: an embed stays an embed with its controls and backend, a lock stays on.
+    fn open_exercise_link(&mut self, link: &str, graded: Option<u64>, now: f64) {
+        let mut state = HashState::parse(link);
+        self.write_app_keys(&mut state);
+        if let Some(g) = graded {
+            state.set("lock", "1");
+            if state.get("seed").and_then(|s| crate::exercise::parse_seed(s).ok()) != Some(g) {
+                state.set("graded", &g.to_string());
+            }
+        }
+        self.apply_state(&state.to_hash_string(), now);
+        self.new_entry = true;
     }
 
     /// Does what the exercise card asked.
@@ -396,18 +420,30 @@ impl RotlabApp {
                 let state = self.state_string();
                 self.submit_answer(&state, now);
             }
-            Action::Hint => s.hints = (s.hints + 1).min(2),
+            Action::Hint => {
+                s.hint(&mut self.progress);
+                self.host.save_progress(&self.progress.to_json());
+            }
             Action::Reveal => {
-                s.revealed = true;
-                let reveal = s.problem.reveal.clone();
-                self.apply_state(&reveal, now);
-                self.new_entry = true;
+                s.reveal(&mut self.progress);
+                let (reveal, graded) = (s.problem.reveal.clone(), s.graded);
+                self.host.save_progress(&self.progress.to_json());
+                self.open_exercise_link(&reveal, graded, now);
             }
             Action::Another => {
-                let next = crate::exercise::next_seed(s.problem.seed);
+                let mut next = crate::exercise::next_seed(s.problem.seed);
+                if Some(next) == s.graded {
+                    next = crate::exercise::next_seed(next);
+                }
+                let graded = s.graded;
                 if let Ok(p) = crate::exercise::problem(s.problem.id, next) {
-                    self.apply_state(&p.link, now);
-                    self.new_entry = true;
+                    self.open_exercise_link(&p.link, graded, now);
+                }
+            }
+            Action::Graded => {
+                let graded = s.graded;
+                if let Some(p) = graded.and_then(|g| crate::exercise::problem(s.problem.id, g).ok()) {
+                    self.open_exercise_link(&p.link, graded, now);
                 }
             }
             Action::Close => self.exercise = None,
@@ -494,8 +530,7 @@ impl RotlabApp {
     fn start_exercise(&mut self, id: &str, now: f64) {
         let seed = crate::exercise::next_seed((now * 1000.0) as u64 ^ self.frames);
         if let Ok(p) = crate::exercise::problem(id, seed) {
-            self.apply_state(&p.link, now);
-            self.new_entry = true;
+            self.open_exercise_link(&p.link, None, now);
         }
     }
 
@@ -533,6 +568,22 @@ impl RotlabApp {
         if !zoom.is_empty() {
             state.set("zoom", &zoom.join(","));
         }
+        self.write_app_keys(&mut state);
+        if let Some(s) = &self.exercise {
+            state.set("ex", s.problem.id);
+            state.set("seed", &s.problem.seed.to_string());
+            if let Some(g) = s.graded {
+                state.set("lock", "1");
+                if s.is_practice() {
+                    state.set("graded", &g.to_string());
+                }
+            }
+        }
+        state.to_hash_string()
+    }
+
+    /// How the page is set up, whatever the scene: `embed`, `controls` and a forced `backend`.
+    fn write_app_keys(&self, state: &mut HashState) {
         if self.embed {
             state.set("embed", "1");
         }
@@ -542,11 +593,6 @@ impl RotlabApp {
         if let Some(b) = self.forced_backend {
             state.set("backend", b);
         }
-        if let Some(s) = &self.exercise {
-            state.set("ex", s.problem.id);
-            state.set("seed", &s.problem.seed.to_string());
-        }
-        state.to_hash_string()
     }
 
     /// Where the last frame put the scene and the side panel.
@@ -588,7 +634,7 @@ impl RotlabApp {
         let theme = Theme::from_ctx(ui.ctx());
         self.layout = Layout::default();
         self.notes.retain(|n| n.until > now);
-        self.presenter_keys(ui);
+        self.focus_at_start = ui.ctx().memory(|m| m.focused().is_some());
 
         if self.embed {
             self.embed_controls(ui, &theme, now);
@@ -611,6 +657,9 @@ impl RotlabApp {
             self.show_notes(ui, rect, &theme);
         });
         self.count_frame(ui);
+        // Shortcuts after every widget has had this frame's keys: a field clicked and typed
+        // into within one frame has focus by now (see `typing`).
+        self.presenter_keys(ui);
         let state = self.state_string();
         if let Some(s) = self.exercise.as_mut() {
             s.measure(&state);
@@ -624,8 +673,9 @@ impl RotlabApp {
     /// are none.
     fn scene_views(&mut self, ui: &mut Ui, rect: egui::Rect, theme: Theme, time: f64) {
         if self.backend.is_some() {
+            let typing = self.typing(ui.ctx());
             let cameras = &mut self.cameras[self.current];
-            cameras.begin_frame(self.orbit, key_zoom(ui, rect));
+            cameras.begin_frame(self.orbit, key_zoom(ui, rect, typing));
             let mut cx = SceneCx { theme, cameras, time };
             let scene = self.scenes[self.current].get_or_insert_with(scenes::REGISTRY[self.current].make);
             scene.view(ui, rect, &mut cx);
@@ -775,7 +825,7 @@ impl RotlabApp {
     /// top-bar toggle) → / ← do the same while no widget has keyboard focus, so arrows on a
     /// focused slider stay the slider's. F2 toggles large type for the back of a lecture hall.
     fn presenter_keys(&mut self, ui: &Ui) {
-        let free = ui.ctx().memory(|m| m.focused().is_none());
+        let free = !self.typing(ui.ctx());
         let arrows = free && self.presenter;
         let escape = ui.input(|i| i.key_pressed(egui::Key::Escape));
         if escape {
@@ -812,6 +862,9 @@ impl RotlabApp {
             let zoom = ui.ctx().zoom_factor();
             ui.ctx().set_zoom_factor(if zoom > 1.2 { 1.0 } else { LARGE_TYPE });
         }
+        if [toggle, help, hide, full, big, escape].contains(&true) {
+            ui.ctx().request_repaint(); // this frame was drawn before the keys were read
+        }
         let delta = if next {
             1
         } else if prev {
@@ -820,6 +873,14 @@ impl RotlabApp {
             return;
         };
         self.walk(delta, ui.input(|i| i.time));
+        ui.ctx().request_repaint();
+    }
+
+    /// The one rule for keys: while a text or number field (or any focused control) takes the
+    /// keys, none is a shortcut. A field may gain focus and be typed into within one frame, or
+    /// lose it to Enter in the frame that also brought the keys, so both ends of the frame count.
+    fn typing(&self, ctx: &egui::Context) -> bool {
+        self.focus_at_start || ctx.memory(|m| m.focused().is_some())
     }
 
     /// The presenter's walk (PageDown / PageUp, presenter arrows): one step of the lecture
@@ -1435,8 +1496,8 @@ const KEY_ZOOM_STEP: f64 = 1.25;
 /// A bare `+` (or `=`, its unshifted key) / `−` press this frame, while no widget has focus (a
 /// text field takes the keys): for the view under the pointer, or every view when the pointer
 /// is not over the scene's `views` area.
-fn key_zoom(ui: &Ui, views: egui::Rect) -> Option<KeyZoom> {
-    if ui.ctx().memory(|m| m.focused().is_some()) {
+fn key_zoom(ui: &Ui, views: egui::Rect, typing: bool) -> Option<KeyZoom> {
+    if typing {
         return None;
     }
     ui.input(|i| {
@@ -1750,6 +1811,77 @@ mod exercise_tests {
 }
 
 #[cfg(test)]
+mod grading_tests {
+    //! The course page, step by step: a student shows a solution, practises another,
+    //! then solves the graded one; an embed stays an embed through every button.
+    use super::*;
+    use crate::app::exercises::Action;
+
+    fn app(start: &str) -> (egui::Context, RotlabApp) {
+        let ctx = egui::Context::default();
+        let app = RotlabApp::with_host(&ctx, Box::new(StaticHost(start.to_owned())), None, Orbit::Fixed);
+        (ctx, app)
+    }
+
+    fn keys(app: &RotlabApp) -> HashState {
+        HashState::parse(&app.state_string())
+    }
+
+    #[test]
+    fn every_card_button_keeps_an_embed_an_embed() {
+        for ex in ["gimbal-lock", "slerp-way", "quat-product"] {
+            let p = crate::exercise::problem(ex, 5).expect("known");
+            let (_ctx, mut app) = app(&format!("{}&embed=1&controls=full&backend=webgl2", p.link));
+            for action in [Action::Hint, Action::Reveal, Action::Another, Action::Close] {
+                app.exercise_action(action.clone(), 1.0);
+                let st = keys(&app);
+                for (k, v) in [("embed", "1"), ("controls", "full"), ("backend", "webgl2")] {
+                    assert_eq!(st.get(k), Some(v), "{ex} after {action:?}: {}", app.state_string());
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_locked_seed_is_never_replaced_and_practice_is_said() {
+        let p = crate::exercise::problem("quat-product", 3).expect("known");
+        let (_ctx, mut app) = app(&format!("{}&embed=1&lock=1", p.link));
+        app.exercise_action(Action::Reveal, 1.0);
+        assert!(app.exercise.as_ref().is_some_and(|s| s.revealed && !s.is_practice()));
+        app.exercise_action(Action::Another, 2.0);
+        let st = keys(&app);
+        assert_eq!((st.get("lock"), st.get("graded"), st.get("embed")), (Some("1"), Some("3"), Some("1")));
+        let practice_seed = app.exercise.as_ref().map(|s| s.problem.seed);
+        assert!(practice_seed.is_some_and(|s| s != 3), "{}", app.state_string());
+        let practice = app.exercise.as_ref().map(|s| s.problem.clone()).expect("open");
+        app.submit_answer(&practice.solution, 3.0);
+        assert!(app.exercise.as_ref().is_some_and(|s| s.is_practice() && s.solved));
+        // A reload of the practice link opens the practice numbers, the graded seed still known.
+        let (_ctx2, reloaded) = app_with_progress(&app.state_string(), &app.progress);
+        assert_eq!(reloaded.exercise.as_ref().map(|s| (s.problem.seed, s.graded)), Some((practice.seed, Some(3))));
+        app.exercise_action(Action::Graded, 4.0);
+        assert_eq!(keys(&app).get("seed"), Some("3"));
+        assert_eq!(keys(&app).get("graded"), None);
+        let s = app.exercise.as_ref().expect("open");
+        assert!(s.revealed && !s.is_practice(), "the graded seed's reveal is remembered");
+        app.submit_answer(&p.solution, 5.0);
+        let graded = app.progress.record("quat-product", 3).expect("graded record");
+        assert!(graded.correct && !graded.solved && graded.revealed && !graded.practice, "{graded:?}");
+        let other = app.progress.record("quat-product", practice.seed).expect("practice record");
+        assert!(other.solved && other.practice, "{other:?}");
+    }
+
+    fn app_with_progress(start: &str, progress: &exercises::Progress) -> (egui::Context, RotlabApp) {
+        let (ctx, mut app) = app(start);
+        app.progress = progress.clone();
+        app.apply_state(start, 0.0);
+        app.exercise = None;
+        app.apply_state(start, 0.0);
+        (ctx, app)
+    }
+}
+
+#[cfg(test)]
 mod overlay_tests {
     use super::*;
 
@@ -1797,5 +1929,155 @@ mod overlay_tests {
             out.textures_delta.clear();
         }
         assert_eq!(seen, [false, true]);
+    }
+}
+
+#[cfg(test)]
+mod key_rule_tests {
+    //! One rule for keys: typing into any text or number field is never a shortcut.
+    use super::*;
+    use egui::{Event, Key, Pos2, Rect, Vec2};
+
+    fn key(k: Key) -> Event {
+        Event::Key { key: k, physical_key: None, pressed: true, repeat: false, modifiers: Default::default() }
+    }
+
+    fn frame(ctx: &egui::Context, app: &mut RotlabApp, size: Vec2, t: &mut f64, events: Vec<Event>) {
+        *t += 0.05;
+        let input = egui::RawInput {
+            screen_rect: Some(Rect::from_min_size(Pos2::ZERO, size)),
+            time: Some(*t),
+            events,
+            ..Default::default()
+        };
+        let mut out = ctx.run_ui(input, |ui| app.ui_root(ui));
+        out.textures_delta.clear();
+    }
+
+    /// Everything a shortcut changes: the scene, its step, every view's zoom, the help, presenter
+    /// mode, the hidden panel and large type.
+    fn shortcuts(ctx: &egui::Context, app: &mut RotlabApp) -> String {
+        let step = app.scene().current_step();
+        format!(
+            "scene {} step {step:?} zoom {:?} help {} presenter {} hidden {} type {}",
+            app.current,
+            app.cameras[app.current].zoom,
+            app.help_open,
+            app.presenter,
+            app.panel_hidden,
+            ctx.zoom_factor()
+        )
+    }
+
+    /// Every key egui has that types one visible character, with that character.
+    fn printable() -> Vec<(Key, String)> {
+        Key::ALL
+            .iter()
+            .filter_map(|&k| {
+                // The minus key's symbol is "−"; it types "-". (Arrows' symbols type nothing.)
+                let s = k.symbol_or_name().replace('−', "-");
+                (s.len() == 1 && s.chars().all(|c| c.is_ascii_graphic())).then_some((k, s))
+            })
+            .collect()
+    }
+
+    /// Tabs through the page at `size`; in every text or number field reached, types every
+    /// printable key (one frame each) and then clicks it and types `−` within one frame. Returns
+    /// how many fields it typed into.
+    fn type_everywhere(state: &str, size: Vec2) -> usize {
+        let ctx = egui::Context::default();
+        let mut app =
+            RotlabApp::with_host(&ctx, Box::new(StaticHost(state.to_owned())), Some("test".into()), Orbit::Interactive);
+        let mut t = 0.0;
+        for _ in 0..3 {
+            frame(&ctx, &mut app, size, &mut t, vec![]);
+        }
+        let keys = printable();
+        let mut seen = Vec::new();
+        for _ in 0..80 {
+            frame(&ctx, &mut app, size, &mut t, vec![key(Key::Tab)]);
+            frame(&ctx, &mut app, size, &mut t, vec![]);
+            let Some(id) = ctx.memory(|m| m.focused()) else { continue };
+            if !ctx.text_edit_focused() || seen.contains(&id) {
+                continue;
+            }
+            seen.push(id);
+            let before = shortcuts(&ctx, &mut app);
+            for (k, text) in &keys {
+                let focus = ctx.memory(|m| m.focused());
+                assert_eq!(focus, Some(id), "{state} at {size:?}: the key before {text:?} took the field's focus");
+                frame(&ctx, &mut app, size, &mut t, vec![key(*k), Event::Text(text.clone())]);
+                let after = shortcuts(&ctx, &mut app);
+                assert_eq!(after, before, "{state} at {size:?}: typing {text:?} into a field was a shortcut");
+            }
+            // A click on the field and a key typed within one frame (a quick student, or a slow
+            // frame): the key is still the field's.
+            frame(&ctx, &mut app, size, &mut t, vec![key(Key::Escape)]);
+            frame(&ctx, &mut app, size, &mut t, vec![]);
+            // (A number box is a narrow button again once it lets go of the keys.)
+            // A field scrolled out of sight cannot be clicked.
+            let screen = Rect::from_min_size(Pos2::ZERO, size);
+            if let Some(r) = ctx
+                .read_response(id)
+                .filter(|r| r.interact_rect.is_positive() && screen.contains(r.interact_rect.center()))
+            {
+                let at = r.interact_rect.center();
+                let press = |pressed| Event::PointerButton {
+                    pos: at,
+                    button: egui::PointerButton::Primary,
+                    pressed,
+                    modifiers: Default::default(),
+                };
+                frame(&ctx, &mut app, size, &mut t, vec![Event::PointerMoved(at)]);
+                frame(
+                    &ctx,
+                    &mut app,
+                    size,
+                    &mut t,
+                    vec![press(true), press(false), key(Key::Minus), Event::Text("-".into())],
+                );
+                let after = shortcuts(&ctx, &mut app);
+                assert_eq!(after, before, "{state} at {size:?}: click then `-` in a field was a shortcut");
+                // Back to where the Tab walk was.
+                ctx.memory_mut(|m| m.request_focus(id));
+                frame(&ctx, &mut app, size, &mut t, vec![]);
+            }
+        }
+        seen.len()
+    }
+
+    #[test]
+    fn typing_into_any_field_is_never_a_shortcut() {
+        let mut states: Vec<String> = scenes::names().map(|n| format!("scene={n}")).collect();
+        // The answer box of a compute exercise, and a make exercise's panel of sliders.
+        states.push(crate::exercise::problem("quat-product", 3).expect("known").link);
+        states.push(crate::exercise::problem("gimbal-lock", 5).expect("known").link);
+        let mut total = 0;
+        for state in &states {
+            for size in [Vec2::new(1280.0, 720.0), Vec2::new(360.0, 640.0)] {
+                total += type_everywhere(state, size);
+            }
+        }
+        // Number boxes beside every slider, key editors, the answer box: dozens in all.
+        assert!(total >= 20, "only {total} fields reached by Tab");
+    }
+
+    #[test]
+    fn keys_are_still_shortcuts_when_no_field_has_them() {
+        let ctx = egui::Context::default();
+        let mut app = RotlabApp::with_host(
+            &ctx,
+            Box::new(StaticHost("scene=gimbal".to_owned())),
+            Some("test".into()),
+            Orbit::Interactive,
+        );
+        let size = Vec2::new(1280.0, 720.0);
+        let mut t = 0.0;
+        frame(&ctx, &mut app, size, &mut t, vec![]);
+        frame(&ctx, &mut app, size, &mut t, vec![key(Key::Minus), Event::Text("-".into())]);
+        let zoom = &app.cameras[app.current].zoom;
+        assert!(!zoom.is_empty() && zoom.iter().all(|&z| z < 1.0), "{zoom:?}");
+        frame(&ctx, &mut app, size, &mut t, vec![key(Key::P), Event::Text("p".into())]);
+        assert!(app.presenter);
     }
 }

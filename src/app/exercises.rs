@@ -13,21 +13,25 @@ pub struct Session {
     pub problem: Problem,
     /// The answer box's text.
     pub answer: String,
-    /// Answers that parsed (an answer that does not parse is no attempt).
+    /// Answers that parsed at this (id, seed), in this browser (an answer that does not parse is
+    /// no attempt): carried over a reload, so a course page's count never goes back.
     pub attempts: u32,
+    /// Answered right at least once (with or without credit).
     pub solved: bool,
-    /// Hints shown: 0, 1 or 2.
+    /// Hints shown: 0, 1 or 2 (kept over a reload, like the reveal).
     pub hints: usize,
-    /// The solution was shown in the scene.
+    /// The solution was shown for this (id, seed): later right answers earn no credit.
     pub revealed: bool,
+    /// Under `lock=1`: the course page's graded seed. A problem at another seed is practice.
+    pub graded: Option<u64>,
     /// The last answer's verdict, or why it did not parse.
     pub last: Option<Result<Verdict, AnswerError>>,
     /// For an exercise answered in the view: the state last measured and how far it is.
     pub live: Option<(String, Verdict)>,
-    /// App time when it was opened (seconds).
-    pub opened: f64,
-    /// Solved in this browser before it was opened (the progress): the card keeps its ✓ over
-    /// a reload or another visit.
+    /// App time (seconds) of the last attempt, or of the opening: time spent is summed from it.
+    since: f64,
+    /// Solved with credit in this browser before it was opened (the progress): the card keeps
+    /// its ✓ over a reload or another visit.
     pub solved_before: bool,
 }
 
@@ -42,24 +46,38 @@ struct Report<'a> {
     attempts: u32,
     answer: &'a str,
     score: f64,
+    hints: usize,
+    revealed: bool,
+    /// An attempt at a practice seed beside a course page's graded one (`lock=1`).
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    practice: bool,
     #[serde(skip_serializing_if = "Option::is_none")]
     error: Option<String>,
 }
 
 impl Session {
-    pub fn new(problem: Problem, now: f64) -> Self {
+    /// Opens `problem` where this browser left it: the attempts, hints and reveal recorded
+    /// for its (id, seed) in `progress` come back, so a reload never clears a shown solution.
+    pub fn open(problem: Problem, now: f64, progress: &Progress, graded: Option<u64>) -> Self {
+        let r = progress.record(problem.id, problem.seed).cloned().unwrap_or_default();
         Self {
             problem,
             answer: String::new(),
-            attempts: 0,
-            solved: false,
-            hints: 0,
-            revealed: false,
+            attempts: r.attempts,
+            solved: r.solved || r.correct,
+            hints: usize::from(r.hints.min(2)),
+            revealed: r.revealed,
+            graded,
             last: None,
             live: None,
-            opened: now,
-            solved_before: false,
+            since: now,
+            solved_before: r.solved,
         }
+    }
+
+    /// A practice problem beside a course page's graded seed (`lock=1`, another seed).
+    pub fn is_practice(&self) -> bool {
+        self.graded.is_some_and(|g| g != self.problem.seed)
     }
 
     /// A question still open: predicted or computed, not yet answered right nor shown. The
@@ -73,20 +91,42 @@ impl Session {
         self.problem.answer == AnswerKind::State
     }
 
+    /// One more hint (at most two), recorded so a reload shows it and the report counts it.
+    pub fn hint(&mut self, progress: &mut Progress) {
+        self.hints = (self.hints + 1).min(2);
+        progress.entry(&self.problem, self.is_practice()).hints = self.hints as u8;
+    }
+
+    /// The solution is shown: recorded for this (id, seed), so no later answer earns credit.
+    pub fn reveal(&mut self, progress: &mut Progress) {
+        self.revealed = true;
+        progress.entry(&self.problem, self.is_practice()).revealed = true;
+    }
+
     /// Checks `answer` (typed, the view's state, or sent by a course page): one that parses is
     /// an attempt and is recorded in `progress`. Returns the `rotlab:exercise` message (JSON).
     pub fn submit(&mut self, answer: &str, now: f64, progress: &mut Progress) -> String {
         let result = self.problem.check(answer);
-        let error = match &result {
+        let practice = self.is_practice();
+        let (error, score) = match &result {
             Ok(v) => {
                 self.attempts += 1;
                 self.solved |= v.correct;
-                progress.record(self.problem.id, v.correct, now - self.opened);
-                None
+                // Credit only for an answer of the student's own: none once the solution was shown.
+                let credit = v.correct && !self.revealed;
+                let spent = now - self.since;
+                self.since = now;
+                let r = progress.entry(&self.problem, practice);
+                r.attempts = self.attempts;
+                r.correct |= v.correct;
+                r.solved |= credit;
+                if spent.is_finite() && spent > 0.0 {
+                    r.seconds += spent;
+                }
+                (None, if self.revealed { 0.0 } else { v.score })
             }
-            Err(e) => Some(e.to_string()),
+            Err(e) => (Some(e.to_string()), 0.0),
         };
-        let score = result.as_ref().map_or(0.0, |v| v.score);
         let report = Report {
             kind: "rotlab:exercise",
             id: self.problem.id,
@@ -95,6 +135,9 @@ impl Session {
             attempts: self.attempts,
             answer,
             score,
+            hints: self.hints,
+            revealed: self.revealed,
+            practice,
             error,
         };
         self.last = Some(result);
@@ -110,15 +153,33 @@ impl Session {
         self.live = self.problem.check(state).ok().map(|v| (state.to_owned(), v));
     }
 
+    /// What the last verdict means for credit, where it is not plain: "(after the solution was
+    /// shown: no credit)".
+    fn credit_note(&self) -> Option<&'static str> {
+        let right = matches!(&self.last, Some(Ok(v)) if v.correct);
+        (right && self.revealed && !self.solved_before).then_some("(after the solution was shown: no credit)")
+    }
+
     /// The question and where the student stands, in words (for screen readers).
     pub fn describe(&self) -> String {
         let mut s = format!("Exercise: {} {}", self.problem.title, self.problem.question);
         if self.solved_before && !self.solved {
             s.push_str(" (Solved before in this browser.)");
         }
+        if let Some(g) = self.graded.filter(|_| self.is_practice()) {
+            s.push_str(&format!(" Practice: the course page grades seed {g}."));
+        }
+        if self.revealed {
+            s.push_str(" The solution is shown.");
+        }
         match &self.last {
             // How far off too, as the card says it: "incorrect" alone gives nothing to go on.
-            Some(Ok(v)) => s.push_str(&format!(" Last answer: {}", verdict_line(v))),
+            Some(Ok(v)) => {
+                s.push_str(&format!(" Last answer: {}", verdict_line(v)));
+                if let Some(n) = self.credit_note() {
+                    s.push_str(&format!(" {n}"));
+                }
+            }
             Some(Err(e)) => s.push_str(&format!(" The answer did not parse: {e}.")),
             None => {}
         }
@@ -137,20 +198,47 @@ pub fn verdict_line(v: &Verdict) -> String {
     if parts.is_empty() { format!("{mark}.") } else { format!("{mark}: {}.", parts.join("; ")) }
 }
 
-/// Per exercise id: solved, attempts and time spent, kept in this browser (localStorage).
+/// The student's exercises in this browser (localStorage): one [`Record`] per (id, seed), so
+/// another seed never overwrites the one a course page grades.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Progress {
+    /// Per exercise id, per seed.
+    #[serde(default)]
+    pub attempts: BTreeMap<String, BTreeMap<u64, Record>>,
+    /// Progress saved before it was kept per seed: per id, solved or not (its ✓ stays).
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     pub exercises: BTreeMap<String, Entry>,
     /// Scenes opened at least once (the route's ✓).
     #[serde(default)]
     pub visited: std::collections::BTreeSet<String>,
 }
 
+/// What one (id, seed) came to.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Record {
+    /// Solved with credit: answered right before the solution was shown.
+    pub solved: bool,
+    /// Answered right at all (after the solution too).
+    pub correct: bool,
+    pub attempts: u32,
+    /// Seconds spent, summed over the sittings (from opening, or the attempt before, to each attempt).
+    pub seconds: f64,
+    /// Hints shown (0–2).
+    pub hints: u8,
+    /// The solution was shown.
+    pub revealed: bool,
+    /// A practice seed beside a course page's graded one.
+    pub practice: bool,
+}
+
+/// Progress as saved before records were kept per seed.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Entry {
     pub solved: bool,
+    #[serde(default)]
     pub attempts: u32,
-    /// Seconds from opening to the last attempt, summed over sessions.
+    #[serde(default)]
     pub seconds: f64,
 }
 
@@ -164,17 +252,21 @@ impl Progress {
         serde_json::to_string(self).unwrap_or_default()
     }
 
-    fn record(&mut self, id: &str, correct: bool, seconds: f64) {
-        let e = self.exercises.entry(id.to_owned()).or_default();
-        e.attempts += 1;
-        e.solved |= correct;
-        if seconds.is_finite() && seconds > 0.0 {
-            e.seconds = seconds;
-        }
+    /// The record of (id, seed), if any.
+    pub fn record(&self, id: &str, seed: u64) -> Option<&Record> {
+        self.attempts.get(id)?.get(&seed)
     }
 
+    fn entry(&mut self, p: &Problem, practice: bool) -> &mut Record {
+        let r = self.attempts.entry(p.id.to_owned()).or_default().entry(p.seed).or_default();
+        r.practice |= practice;
+        r
+    }
+
+    /// Solved with credit at some seed (or before progress was kept per seed).
     pub fn is_solved(&self, id: &str) -> bool {
-        self.exercises.get(id).is_some_and(|e| e.solved)
+        self.attempts.get(id).is_some_and(|seeds| seeds.values().any(|r| r.solved))
+            || self.exercises.get(id).is_some_and(|e| e.solved)
     }
 
     /// "3 of 29 solved".
@@ -193,7 +285,10 @@ pub enum Action {
     CheckView,
     Hint,
     Reveal,
+    /// New numbers: under a course page's lock, a practice seed beside the graded one.
     Another,
+    /// Back from practice to the course page's graded seed.
+    Graded,
     Close,
 }
 
@@ -210,6 +305,9 @@ pub fn card(ui: &mut Ui, s: &mut Session, theme: &Theme) -> Option<Action> {
         }
     });
     ui.label(RichText::new(format!("{} · slide “{}” · seed {}", p.kind.name(), p.slide, p.seed)).small());
+    if let Some(g) = s.graded.filter(|_| s.is_practice()) {
+        ui.label(RichText::new(format!("Practice: the course page grades seed {g}.")).small());
+    }
     ui.label(&p.question);
     match (p.answer, p.target()) {
         (AnswerKind::State, _) => {
@@ -253,6 +351,9 @@ pub fn card(ui: &mut Ui, s: &mut Session, theme: &Theme) -> Option<Action> {
     match &s.last {
         Some(Ok(v)) => {
             ui.label(RichText::new(verdict_line(v)).strong());
+            if let Some(n) = s.credit_note() {
+                ui.label(RichText::new(n).small());
+            }
         }
         Some(Err(e)) => {
             ui.label(
@@ -271,6 +372,9 @@ pub fn card(ui: &mut Ui, s: &mut Session, theme: &Theme) -> Option<Action> {
     if s.revealed {
         ui.label(RichText::new(format!("Solution: {}", p.solution)).monospace());
         ui.label(&p.why);
+        if !s.solved_before {
+            ui.label(RichText::new("The solution was shown: answers to these numbers earn no credit.").small());
+        }
     }
     ui.horizontal_wrapped(|ui| {
         if s.hints < 2 && target_button(ui, if s.hints == 0 { "Hint" } else { "Another hint" }).clicked() {
@@ -281,8 +385,15 @@ pub fn card(ui: &mut Ui, s: &mut Session, theme: &Theme) -> Option<Action> {
         {
             action = Some(Action::Reveal);
         }
-        if target_button(ui, "Another one").on_hover_text("The same exercise with new numbers").clicked() {
+        let (another, why) = match s.graded {
+            Some(_) => ("Practise another", "New numbers to practise on; the graded one stays as it is"),
+            None => ("Another one", "The same exercise with new numbers"),
+        };
+        if target_button(ui, another).on_hover_text(why).clicked() {
             action = Some(Action::Another);
+        }
+        if s.is_practice() && target_button(ui, "Back to the graded one").clicked() {
+            action = Some(Action::Graded);
         }
     });
     action
@@ -321,8 +432,8 @@ mod tests {
     #[test]
     fn an_answer_that_parses_is_an_attempt_and_one_that_does_not_is_not() {
         let p = exercise::problem("quat-product", 7).expect("a known exercise");
-        let mut s = Session::new(p.clone(), 0.0);
         let mut progress = Progress::default();
+        let mut s = Session::open(p.clone(), 0.0, &progress, None);
         let bad = s.submit("wxyz:1,2", 1.0, &mut progress);
         assert_eq!(s.attempts, 0);
         assert!(bad.contains("\"error\""), "{bad}");
@@ -337,6 +448,8 @@ mod tests {
         assert_eq!(v["solved"], true);
         assert_eq!(v["attempts"], 2);
         assert_eq!(v["score"], 1.0);
+        assert_eq!((v["hints"].as_u64(), v["revealed"].as_bool()), (Some(0), Some(false)));
+        assert!(v.get("practice").is_none(), "{right}");
         assert!(progress.is_solved("quat-product"));
         // Progress survives its JSON, and unreadable JSON starts afresh.
         assert_eq!(Progress::from_json(&progress.to_json()), progress);
@@ -349,5 +462,72 @@ mod tests {
         let line = |answer: &str| verdict_line(&p.check(answer).expect("parses"));
         assert_eq!(line("wxyz:1,0,0,0"), "✗ Not yet: 173° away.");
         assert!(line(&p.solution).starts_with("✓ Correct"), "{}", line(&p.solution));
+    }
+
+    fn report(json: &str) -> serde_json::Value {
+        serde_json::from_str(json).expect("JSON")
+    }
+
+    #[test]
+    fn a_right_answer_after_the_solution_was_shown_earns_no_credit_even_after_a_reload() {
+        let p = exercise::problem("quat-product", 3).expect("a known exercise");
+        let mut progress = Progress::default();
+        let mut s = Session::open(p.clone(), 0.0, &progress, None);
+        s.hint(&mut progress);
+        let v = report(&s.submit(&p.near_miss(), 5.0, &mut progress));
+        assert_eq!((v["hints"].as_u64(), v["revealed"].as_bool()), (Some(1), Some(false)));
+        s.reveal(&mut progress);
+        let v = report(&s.submit(&p.solution, 9.0, &mut progress));
+        assert_eq!(v["solved"], true, "the answer is right");
+        assert_eq!((v["score"].as_f64(), v["revealed"].as_bool()), (Some(0.0), Some(true)));
+        assert_eq!(v["attempts"], 2);
+        assert!(!progress.is_solved("quat-product"), "no ✓ for a shown solution");
+        assert!(s.describe().contains("no credit"), "{}", s.describe());
+        // A reload (progress read back) opens the same numbers as they were left: the reveal
+        // and the hint stay, attempts go on counting, and a right answer still earns nothing.
+        let progress2 = Progress::from_json(&progress.to_json());
+        let mut again = Session::open(p.clone(), 20.0, &progress2, None);
+        assert!(again.revealed && again.hints == 1 && again.attempts == 2);
+        let mut progress2 = progress2;
+        let v = report(&again.submit(&p.solution, 21.0, &mut progress2));
+        assert_eq!((v["score"].as_f64(), v["attempts"].as_u64()), (Some(0.0), Some(3)));
+        let r = progress2.record("quat-product", 3).expect("a record");
+        assert!(r.revealed && r.correct && !r.solved && r.attempts == 3 && r.hints == 1, "{r:?}");
+        assert!((r.seconds - 10.0).abs() < 1e-9, "5 s + 4 s + 1 s: {r:?}");
+    }
+
+    #[test]
+    fn each_seed_keeps_its_own_record_and_practice_is_said() {
+        let graded = exercise::problem("quat-product", 3).expect("a known exercise");
+        let mut progress = Progress::default();
+        let mut s = Session::open(graded.clone(), 0.0, &progress, Some(3));
+        assert!(!s.is_practice());
+        let v = report(&s.submit(&graded.solution, 1.0, &mut progress));
+        assert_eq!((v["seed"].as_u64(), v["score"].as_f64()), (Some(3), Some(1.0)));
+        assert!(v.get("practice").is_none());
+        let other = exercise::problem("quat-product", 603_164).expect("a known exercise");
+        let mut practice = Session::open(other.clone(), 2.0, &progress, Some(3));
+        assert!(practice.is_practice() && practice.attempts == 0 && !practice.solved_before);
+        for _ in 0..2 {
+            let v = report(&practice.submit(&other.near_miss(), 3.0, &mut progress));
+            assert_eq!((v["seed"].as_u64(), v["practice"].as_bool()), (Some(603_164), Some(true)));
+        }
+        let g = progress.record("quat-product", 3).expect("the graded record");
+        assert!(g.solved && g.attempts == 1 && !g.practice, "the graded row is untouched: {g:?}");
+        let p = progress.record("quat-product", 603_164).expect("the practice record");
+        assert!(!p.solved && p.attempts == 2 && p.practice, "{p:?}");
+        // Back on the graded seed: it opens solved, as it was.
+        let back = Session::open(graded, 4.0, &progress, Some(3));
+        assert!(back.solved_before && back.attempts == 1);
+    }
+
+    #[test]
+    fn progress_saved_before_seeds_keeps_its_ticks() {
+        let old =
+            r#"{"exercises":{"quat-product":{"solved":true,"attempts":2,"seconds":31.0}},"visited":["quaternion"]}"#;
+        let p = Progress::from_json(old);
+        assert!(p.is_solved("quat-product") && !p.is_solved("quat-order"));
+        assert!(p.visited.contains("quaternion"));
+        assert_eq!(Progress::from_json(&p.to_json()), p);
     }
 }

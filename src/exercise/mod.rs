@@ -274,6 +274,25 @@ pub fn from_hash(state: &HashState) -> Option<Result<Problem, String>> {
     Some(Ok(ex.problem(seed)))
 }
 
+/// The course page's graded seed in `state`, for `ex=ID&seed=N&lock=1`: `N`, or the `graded`
+/// key's seed while the student practises on another seed (`…&seed=M&lock=1&graded=N`, what
+/// "Another one" opens under a lock). `None` without `lock` (or `lock=0`); `Err` with a note
+/// for a bad `lock` or `graded` value (the exercise then opens unlocked).
+pub fn graded_seed(state: &HashState) -> Result<Option<u64>, String> {
+    match state.get_bool("lock") {
+        None | Some(Ok(false)) => return Ok(None),
+        Some(Err(e)) => return Err(format!("{e} (the exercise opens without a graded seed)")),
+        Some(Ok(true)) => {}
+    }
+    let seed = |key: &str| state.get(key).map(parse_seed).transpose();
+    match (seed("graded"), seed("seed")) {
+        (Err(e), _) => Err(format!("graded: {e} (the exercise opens without a graded seed)")),
+        (Ok(Some(g)), _) => Ok(Some(g)),
+        (Ok(None), Ok(s)) => Ok(Some(s.unwrap_or(0))),
+        (Ok(None), Err(e)) => Err(e),
+    }
+}
+
 fn state_string(scene: &str, keys: &[(&'static str, String)], id: &str, seed: u64) -> String {
     let mut st = HashState::new();
     st.set("scene", scene);
@@ -423,6 +442,20 @@ mod tests {
         assert_eq!(parse_seed(" 42 "), Ok(42));
         assert!(problem("nope", 0).is_err());
         assert!(next_seed(3) < 1_000_000 && next_seed(3) != next_seed(4));
+    }
+
+    #[test]
+    fn lock_names_the_graded_seed_and_practice_keeps_it() {
+        let graded = |s: &str| graded_seed(&HashState::parse(s));
+        assert_eq!(graded("scene=quaternion&ex=quat-product&seed=3"), Ok(None));
+        assert_eq!(graded("scene=quaternion&ex=quat-product&seed=3&lock=0"), Ok(None));
+        assert_eq!(graded("scene=quaternion&ex=quat-product&seed=3&lock=1"), Ok(Some(3)));
+        assert_eq!(graded("scene=quaternion&ex=quat-product&seed=77&lock=1&graded=3"), Ok(Some(3)));
+        assert_eq!(graded("scene=quaternion&ex=quat-product&lock=1"), Ok(Some(0)));
+        for bad in ["lock=yes", "lock=1&graded=-2", "lock=1&graded=x"] {
+            let e = graded(&format!("scene=quaternion&ex=quat-product&seed=3&{bad}"));
+            assert!(e.is_err(), "{bad}: {e:?}");
+        }
     }
 
     #[test]

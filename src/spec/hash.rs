@@ -25,9 +25,9 @@ use crate::math::{EulerSeq, InterpMethod};
 pub const DEFAULT_SCENE: &str = "slerp";
 
 /// The common keys of the spec; [`HashState::unknown_keys`] reports the others.
-pub const KNOWN_KEYS: [&str; 17] = [
+pub const KNOWN_KEYS: [&str; 19] = [
     "scene", "rot", "from", "to", "keys", "t", "seq", "method", "proj", "cam", "zoom", "embed", "controls", "play",
-    "backend", "ex", "seed",
+    "backend", "ex", "seed", "lock", "graded",
 ];
 
 /// Longest hash accepted, in bytes; beyond it the rest is ignored (and reported).

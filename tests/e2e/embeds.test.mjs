@@ -393,9 +393,10 @@ describe('webgpu', () => {
         return { ok: r && r.solved === true, r };
       }, 10_000, 'the right answer recorded as solved');
       assert.equal(right.r.attempts, 2);
-      assert.equal(right.r.score, 1);
+      assert.equal(right.r.credit, 1);
+      assert.deepEqual([right.r.hints, right.r.revealed], [0, false]);
       const progress = JSON.parse((await dataset(quat)).rotlabProgress || '{}');
-      assert.equal(progress.exercises?.['quat-product']?.solved, true, JSON.stringify(progress));
+      assert.equal(progress.attempts?.['quat-product']?.['3']?.solved, true, JSON.stringify(progress));
       await page.screenshot({ path: path.join(ARTIFACTS, 'embeds-exercises.png'), fullPage: true });
       // Reload: the course page's table and the embed's own progress are still there.
       await page.reload({ waitUntil: 'load' });
@@ -403,7 +404,7 @@ describe('webgpu', () => {
       await waitReady(again, 'exercise iframe after reload');
       assert.equal((await results())['quat-product']?.solved, true, 'the course page lost its record');
       const stored = await again.evaluate(() => localStorage.getItem('rotlab-progress'));
-      assert.ok(JSON.parse(stored || '{}').exercises?.['quat-product']?.solved, `progress not kept: ${stored}`);
+      assert.ok(JSON.parse(stored || '{}').attempts?.['quat-product']?.['3']?.solved, `progress not kept: ${stored}`);
       assert.deepEqual(watcher.problems, [], `console errors:\n${watcher.problems.join('\n')}`);
     } finally {
       await done();

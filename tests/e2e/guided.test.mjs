@@ -359,8 +359,9 @@ describe('guided: exercises answered through the page itself', () => {
         const frame = embed ? await (await app.page.$('iframe')).contentFrame() : app.page.mainFrame();
         await waitReady(frame, `${name} after a reload`);
         const stored = JSON.parse((await frame.evaluate(() => localStorage.getItem('rotlab-progress'))) || '{}');
-        assert.equal(stored.exercises?.[COMPUTE.id]?.solved, true, `the ✓ did not survive a reload: ${JSON.stringify(stored)}`);
-        assert.equal(stored.exercises?.[COMPUTE.id]?.attempts, 2);
+        const record = stored.attempts?.[COMPUTE.id]?.[String(COMPUTE.seed)];
+        assert.equal(record?.solved, true, `the ✓ did not survive a reload: ${JSON.stringify(stored)}`);
+        assert.equal(record?.attempts, 2);
         // The reopened card says so too (its title's ✓; the screen reader hears it).
         await pollUntil(async () => {
           const text = await spoken(frame);
@@ -412,6 +413,76 @@ describe('guided: exercises answered through the page itself', () => {
       }
     });
   }
+});
+
+// A course page that grades: the embed's seed is locked (`lock=1`). The student shows the
+// solution, practises on other numbers, goes back and answers the graded one: the page hears
+// `revealed: true` and score 0 for it, `practice: true` for the others, and the embed stays an
+// embed throughout. The card's buttons are reached by Tab, as a keyboard user would.
+describe('guided: grades a course can trust', () => {
+  const GRADED = { id: 'quat-product', seed: 3, scene: 'quaternion' };
+  test('show the solution, practise another, back to the graded one: no credit after the reveal, practice apart', async () => {
+    const key = answerKey(GRADED.id, GRADED.seed);
+    const app = await openApp(browser, 'grading', `scene=${GRADED.scene}&ex=${GRADED.id}&seed=${GRADED.seed}&lock=1`, {
+      viewport: { width: 1280, height: 720 },
+      embed: true,
+    });
+    const state = async () => parseState((await dataset(app.frame)).rotlabState);
+    const post = (answer) => app.page.evaluate((a) => document.querySelector('iframe').contentWindow.postMessage({ type: 'rotlab:answer', answer: a }, '*'), answer);
+    const heardLast = (n, what) => pollUntil(async () => {
+      const h = await app.page.evaluate(() => window.heard);
+      return { ok: h.length >= n, h };
+    }, 15_000, what).then((x) => x.h[n - 1]);
+    // Presses the card's button `nth` (in Tab order) and waits until `ok(state)` holds.
+    const press = async (nth, ok, what) => {
+      await focusApp(app, { x: app.offset.x + 320, y: app.offset.y + 120 });
+      const tabs = await tabToCardWidget(app, cardRegion(app, true), nth);
+      await pressAndSettle(app.page, 'Space', app.frame);
+      const r = await pollUntil(async () => {
+        const st = await state();
+        return { ok: ok(st), st: [...st].join('&') };
+      }, 10_000, what);
+      log(`grading: ${what} after ${tabs} Tabs: ${r.st}`);
+    };
+    const progress = async () => JSON.parse((await dataset(app.frame)).rotlabProgress || '{}');
+    try {
+      // Close, the answer box, Check, Hint, Show the solution.
+      await press(5, () => true, '"Show the solution"');
+      await pollUntil(async () => {
+        const p = await progress();
+        return { ok: p.attempts?.[GRADED.id]?.[String(GRADED.seed)]?.revealed === true, p };
+      }, 10_000, 'the reveal recorded for the graded seed');
+      let st = await state();
+      assert.deepEqual([st.get('embed'), st.get('lock'), st.get('seed')], ['1', '1', String(GRADED.seed)], [...st].join('&'));
+      await post(key.solution);
+      const afterReveal = await heardLast(1, 'the answer after the reveal');
+      assert.deepEqual(
+        [afterReveal.seed, afterReveal.solved, afterReveal.revealed, afterReveal.score, afterReveal.practice],
+        [GRADED.seed, true, true, 0, undefined],
+        JSON.stringify(afterReveal),
+      );
+      // Close, the answer box, Check, Hint, Practise another (the solution's button is gone).
+      await press(5, (s) => s.get('graded') === String(GRADED.seed), '"Practise another"');
+      st = await state();
+      const practiceSeed = Number(st.get('seed'));
+      assert.ok(practiceSeed !== GRADED.seed && st.get('embed') === '1', [...st].join('&'));
+      await post(answerKey(GRADED.id, practiceSeed).solution);
+      const practice = await heardLast(2, 'the practice answer');
+      assert.deepEqual([practice.seed, practice.practice, practice.solved, practice.score], [practiceSeed, true, true, 1]);
+      // Close, the answer box, Check, Hint, Show the solution, Practise another, Back to the graded one.
+      await press(7, (s) => s.get('seed') === String(GRADED.seed) && !s.has('graded'), '"Back to the graded one"');
+      await post(key.solution);
+      const graded = await heardLast(3, 'the graded answer');
+      assert.deepEqual([graded.seed, graded.revealed, graded.score, graded.practice], [GRADED.seed, true, 0, undefined]);
+      const p = await progress();
+      assert.equal(p.attempts[GRADED.id][String(GRADED.seed)].solved, false, 'a shown solution earned a ✓');
+      assert.equal(p.attempts[GRADED.id][String(practiceSeed)].practice, true);
+      await screenshot(app.page, 'guided/grading-embed.png');
+      assert.deepEqual(app.watcher.problems, [], `console errors:\n${app.watcher.problems.join('\n')}`);
+    } finally {
+      await app.done();
+    }
+  });
 });
 
 // What a student sees: three exercises (compute, predict, make) on a phone, in a course page's
