@@ -489,6 +489,38 @@ describe('guided: grades a course can trust', () => {
 // embed and on a laptop, one answered wrong on purpose and then solved. The PNGs in
 // tests/artifacts/guided/ are for a person to look at (is it clear what to do, what counts, why an
 // answer was wrong?); tests/app/layout.rs holds the card to no text over text and its targets.
+// One rule for keys: what a student types into a number box or the answer box is the field's,
+// never a shortcut (a minus sign used to zoom the view out, "?" to open the help).
+describe('guided: typing into a field is never a shortcut', () => {
+  for (const { name, hash, text } of [
+    { name: 'number-box', hash: 'scene=gimbal&ex=gimbal-lock&seed=5', text: '-60' },
+    { name: 'answer-box', hash: 'scene=quaternion&ex=quat-product&seed=3', text: '-x?phf-' },
+  ]) {
+    test(`${name}: clicked and typed "${text}", then Enter: no zoom, no help, no presenter`, async () => {
+      const app = await openApp(browser, `keys-${name}`, hash, { viewport: { width: 1280, height: 720 } });
+      try {
+        await focusApp(app, { x: 800, y: 150 });
+        const box = await tabToAnswerBox(app);
+        await pressAndSettle(app.page, 'Escape', app.frame);
+        const before = parseState((await dataset(app.frame)).rotlabState);
+        await answerInBox(app, box, text);
+        await settle(app.frame, 300);
+        const after = parseState((await dataset(app.frame)).rotlabState);
+        log(`keys ${name}: ${[...before].join('&')} → ${[...after].join('&')}`);
+        assert.equal(after.get('zoom'), undefined, `typing "${text}" zoomed the view: ${[...after].join('&')}`);
+        assert.equal(after.get('scene'), before.get('scene'));
+        if (name === 'number-box') {
+          assert.notEqual(after.get('rot'), before.get('rot'), 'the typed value did not reach the number box');
+        }
+        await screenshot(app.page, `guided/keys-${name}.png`);
+        assert.deepEqual(app.watcher.problems, [], `console errors:\n${app.watcher.problems.join('\n')}`);
+      } finally {
+        await app.done();
+      }
+    });
+  }
+});
+
 describe("guided: a student's look at three exercises", () => {
   const SIZES = [
     { label: 'phone-360x640', viewport: { width: 360, height: 640 }, embed: false, spot: { x: 180, y: 150 } },
