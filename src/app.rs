@@ -522,6 +522,9 @@ impl RotlabApp {
         if let Some(scene) = &self.scenes[self.current] {
             scene.write_state(&mut state);
         }
+        if let Some(s) = self.exercise.as_ref().filter(|s| s.is_open_question()) {
+            s.problem.mask_answer(&mut state);
+        }
         let cameras = &self.cameras[self.current];
         if cameras.orbit_moved {
             state.set("cam", &format_quat_spec(cameras.orbit));

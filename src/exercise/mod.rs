@@ -148,6 +148,11 @@ pub struct Problem {
     pub hints: [String; 2],
     /// A hash state that shows the solution in the scene (with `ex` and `seed`).
     pub reveal: String,
+    /// The keys the reveal sets, with the question's own values (`None`: the link leaves the key
+    /// out): while the question is open the state carries these, whatever the view shows
+    /// ([`Problem::mask_answer`]).
+    #[serde(skip)]
+    answer_keys: Vec<(&'static str, Option<String>)>,
     #[serde(skip)]
     target: Target,
 }
@@ -311,6 +316,11 @@ impl Exercise {
             why: s.why,
             hints: s.hints,
             reveal: state_string(self.scene, &reveal_keys, self.id, seed),
+            answer_keys: s
+                .reveal
+                .iter()
+                .map(|(k, _)| (*k, s.keys.iter().find(|(q, _)| q == k).map(|(_, v)| v.clone())))
+                .collect(),
             target: s.target,
         }
     }
@@ -320,6 +330,20 @@ impl Problem {
     /// Checks an answer (see the module docs). Never panics.
     pub fn check(&self, answer: &str) -> Result<Verdict, AnswerError> {
         self.target.check(answer)
+    }
+
+    /// While the question is open: puts the question's own values back into `state` for the keys
+    /// that show the answer (those the reveal sets), so the address bar, a course page's
+    /// `rotlab:state` and a shared link never answer it, whatever the view has been moved to.
+    pub fn mask_answer(&self, state: &mut HashState) {
+        for (k, v) in &self.answer_keys {
+            match v {
+                Some(v) => state.set(k, v),
+                None => {
+                    state.remove(k);
+                }
+            }
+        }
     }
 
     /// Hint `level` (1 or 2; others clamp).

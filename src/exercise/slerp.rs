@@ -51,9 +51,13 @@ fn short_or_long(rng: &mut Rng, _seed: u64) -> Setup {
     let dot = a.dot(b);
     let long = dot < 0.0;
     let angle = quat_angle_between(a, b).to_degrees();
+    // The keys as written (signs kept); the way itself only in the reveal.
     let mut k = keys(a, b, "slerp");
+    k[0].1 = signed_spec(a);
+    k[1].1 = signed_spec(b);
+    let mut reveal = vec![("t", "0.5".to_owned())];
     if long {
-        k.push(("long", "1".to_owned()));
+        reveal.push(("long", "1".to_owned()));
     }
     Setup {
         question: format!(
@@ -63,7 +67,7 @@ fn short_or_long(rng: &mut Rng, _seed: u64) -> Setup {
             text::quat4(b)
         ),
         keys: k,
-        reveal: vec![("t", "0.5".to_owned())],
+        reveal,
         target: Target::Choice { options: vec!["short", "long"], correct: usize::from(long) },
         hints: [
             "The arc on S³ from q0 to q1 is half the turn of the object; the arc is shorter than 90° exactly when…"

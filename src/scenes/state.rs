@@ -68,6 +68,22 @@ pub fn parsed_rotation(v: &str, input: &mut Input<'_>) -> Result<ParsedRotation,
     Ok(r)
 }
 
+/// A rotation spec whose quaternion keeps the sign it was typed with (`wxyz:` / `xyzw:`; a
+/// point of S³, for scenes about the double cover); other forms give the canonical sign.
+pub fn signed_rotation(v: &str, input: &mut Input<'_>) -> Result<DQuat, String> {
+    Ok(signed_quat(&parsed_rotation(v, input)?))
+}
+
+/// The rotation as typed: a quaternion form keeps its sign, other forms are canonical.
+pub fn signed_quat(r: &ParsedRotation) -> DQuat {
+    if let crate::spec::rotation::SpecForm::Quat { raw, .. } = &r.form
+        && let Some(q) = crate::math::quat_normalize(crate::math::quat_from_wxyz(*raw))
+    {
+        return q;
+    }
+    r.quat
+}
+
 /// Rotation specs joined by `;` (warnings reported, each with its place in the list).
 pub fn rotation_list(v: &str, input: &mut Input<'_>) -> Result<Vec<ParsedRotation>, String> {
     let list = parse_rotation_list(v, &ParseOptions::default()).map_err(|e| e.to_string())?;

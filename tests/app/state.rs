@@ -309,3 +309,22 @@ fn a_forced_backend_survives_the_state_round_trip() {
     }
     assert!(!app("scene=gimbal&backend=metal").state_string().contains("backend"));
 }
+
+/// While a predict or compute question is open the state carries nothing that answers it,
+/// whatever the view was moved to: slerp-way's `long=1` and `t` stay the question's.
+#[test]
+fn an_open_question_keeps_its_answer_out_of_the_state() {
+    let long = (0..200u64)
+        .map(|seed| rotlab::exercise::problem("slerp-way", seed).expect("known"))
+        .find(|p| p.solution == "long")
+        .expect("a long-way seed");
+    let moved = format!("{}&long=1&t=0.5", long.link);
+    let written = app(&moved).state_string();
+    let st = rotlab::spec::hash::HashState::parse(&written);
+    assert_eq!(st.get("long"), None, "{written}");
+    assert_eq!(st.get("t"), Some("0"), "{written}");
+    assert_eq!(st.get("ex"), Some("slerp-way"), "{written}");
+    // Without the exercise the same view writes its keys as ever.
+    let plain = format!("{}&long=1&t=0.5", long.link.split("&ex=").next().unwrap_or_default());
+    assert!(app(&plain).state_string().contains("long=1"), "{plain}");
+}

@@ -179,3 +179,77 @@ fn the_engine_depends_only_on_math_and_spec() {
         }
     }
 }
+
+/// The quaternions a question prints, `(w, x, y, z)` or `wxyz:w,x,y,z`, signs as written.
+fn quats_in(text: &str) -> Vec<[f64; 4]> {
+    let nums = |s: &str| -> Option<[f64; 4]> {
+        let v: Vec<f64> =
+            s.split(',').map(|p| p.trim().replace('−', "-").parse::<f64>()).collect::<Result<_, _>>().ok()?;
+        <[f64; 4]>::try_from(v).ok()
+    };
+    let mut out = Vec::new();
+    for (i, _) in text.match_indices('(') {
+        if let Some(end) = text[i + 1..].find(')') {
+            out.extend(nums(&text[i + 1..i + 1 + end]));
+        }
+    }
+    for (i, _) in text.match_indices("wxyz:") {
+        let rest = &text[i + 5..];
+        let end = rest.find(|c: char| !(c.is_ascii_digit() || ",.-e".contains(c))).unwrap_or(rest.len());
+        out.extend(nums(rest[..end].trim_end_matches(['.', ','])));
+    }
+    out
+}
+
+/// After the reveal (answered or shown), the scene holds the question's own numbers and signs:
+/// every quaternion the question prints is one the scene's state carries, sign for sign (so
+/// its readouts, q0·q1 included, are the question's). (A make exercise's reveal puts the answer
+/// where the student makes it: quat-other's q becomes −q there.)
+#[test]
+fn the_reveal_shows_the_questions_own_quaternions_sign_for_sign() {
+    let mut checked = 0;
+    for e in exercise::all().iter().filter(|e| e.kind != exercise::Kind::Make) {
+        let entry = rotlab::scenes::REGISTRY.iter().find(|r| r.info.name == e.scene).unwrap();
+        for seed in [0, 1, 2, 3, 7, 50, 634689] {
+            let p = e.problem(seed);
+            let asked = quats_in(&p.question);
+            if asked.is_empty() {
+                continue;
+            }
+            let mut scene = (entry.make)();
+            scene.read_state(&HashState::parse(&p.reveal), &mut Vec::new());
+            let mut st = HashState::new();
+            scene.write_state(&mut st);
+            let held: Vec<[f64; 4]> = st.iter().flat_map(|(_, v)| quats_in(v)).collect();
+            for q in asked {
+                let near = |h: &[f64; 4]| h.iter().zip(q).all(|(a, b)| (a - b).abs() < 6e-4);
+                assert!(held.iter().any(near), "{} seed {seed}: {q:?} of the question is not in {st:?}", e.id);
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 50, "only {checked} quaternions checked");
+}
+
+/// The link carries the question, never its answer: its keys are the same whatever the answer
+/// is (slerp-way's `long=1` belongs to the reveal), and the reveal, masked as the app masks
+/// it while the question is open, is the link again.
+#[test]
+fn the_link_never_carries_the_answer_and_the_masked_reveal_is_the_link() {
+    let sorted = |s: &HashState| {
+        let mut v: Vec<(String, String)> = s.iter().map(|(k, v)| (k.to_owned(), v.to_owned())).collect();
+        v.sort();
+        v
+    };
+    for e in exercise::all() {
+        let keys = |seed| HashState::parse(&e.problem(seed).link).keys().map(str::to_owned).collect::<Vec<_>>();
+        let first = keys(1);
+        for seed in 1..60 {
+            let p = e.problem(seed);
+            assert_eq!(keys(seed), first, "{} seed {seed}: the link's keys depend on the seed: {}", e.id, p.link);
+            let mut reveal = HashState::parse(&p.reveal);
+            p.mask_answer(&mut reveal);
+            assert_eq!(sorted(&reveal), sorted(&HashState::parse(&p.link)), "{} seed {seed}", e.id);
+        }
+    }
+}

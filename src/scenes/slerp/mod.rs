@@ -17,7 +17,7 @@ use super::{Lesson, Scene, SceneCx, SceneInfo};
 /// How S³ is squashed into 3-D (`proj` in the URL).
 use crate::math::S3Projection as Projection;
 use crate::math::{self, EulerSeq, InterpMethod, RotationPath};
-use crate::spec::rotation::{format_number, format_quat_spec};
+use crate::spec::rotation::{format_number, format_quat_spec, format_signed_quat_spec};
 use crate::ui::Theme;
 use crate::ui::s3::{FibreCache, S3Picture};
 use crate::ui::widgets::fmt_num;
@@ -42,13 +42,14 @@ pub static INFO: SceneInfo = SceneInfo {
 static KEYS: &[Key<Slerp>] = &[
     Key {
         name: "from",
-        read: |s, v, w| state::set(&mut s.from, math::to_canonical(state::rotation(v, w)?)),
-        write: |s| Some(format_quat_spec(s.from)),
+        // Signs as typed: q0 · q1 < 0 is what the long way is about.
+        read: |s, v, w| state::set(&mut s.from, state::signed_rotation(v, w)?),
+        write: |s| Some(format_signed_quat_spec(s.from)),
     },
     Key {
         name: "to",
-        read: |s, v, w| state::set(&mut s.to, math::to_canonical(state::rotation(v, w)?)),
-        write: |s| Some(format_quat_spec(s.to)),
+        read: |s, v, w| state::set(&mut s.to, state::signed_rotation(v, w)?),
+        write: |s| Some(format_signed_quat_spec(s.to)),
     },
     Key {
         name: "t",
@@ -146,6 +147,8 @@ pub struct Slerp {
     fibres: usize,
     s3_grab: Option<S3Grab>,
     fibre_cache: FibreCache,
+    /// A question about the way or the speed is open: no arc, trail or speed plot answers it.
+    answers_hidden: bool,
 }
 
 /// Default keys: 120° about y and 140° about a tilted x, far enough apart that the arc curves
@@ -180,6 +183,7 @@ impl Default for Slerp {
             fibres: 0,
             s3_grab: None,
             fibre_cache: FibreCache::default(),
+            answers_hidden: false,
         }
     }
 }
@@ -234,8 +238,8 @@ impl Lesson for Slerp {
     }
 
     fn after_read(&mut self, _notes: &mut Vec<String>) {
-        self.from_text = format_quat_spec(self.from);
-        self.to_text = format_quat_spec(self.to);
+        self.from_text = format_signed_quat_spec(self.from);
+        self.to_text = format_signed_quat_spec(self.to);
     }
 }
 
@@ -253,6 +257,10 @@ impl Scene for Slerp {
             self.proj = proj;
             self.long_way = long;
         }
+    }
+
+    fn hide_answers(&mut self, hidden: bool) {
+        self.answers_hidden = hidden;
     }
 
     fn describe(&self) -> String {

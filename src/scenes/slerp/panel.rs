@@ -93,8 +93,8 @@ impl Slerp {
         ];
         let title = "Keys (any spec, Enter to apply)";
         if let Some([a, b]) = key_editor(ui, theme, title, fields, parse_rotation, &mut self.text_error) {
-            self.from = math::to_canonical(a.quat);
-            self.to = math::to_canonical(b.quat);
+            self.from = crate::scenes::state::signed_quat(&a);
+            self.to = crate::scenes::state::signed_quat(&b);
         }
         ui.horizontal(|ui| {
             ui.label("Drag in the gimbal view turns:");

@@ -17,6 +17,12 @@ impl Slerp {
         let s = if self.has_pole() { self.pole_backdrop(s, theme) } else { self.reference_backdrop(s) };
         let s = if self.fibres > 0 { s.fibres(self.fibres, S3Side::Right, DVec3::Z) } else { s };
         let s = self.keys(s, theme);
+        if self.answers_hidden {
+            // Which way round is the open question: the whole great circle, evenly dashed.
+            let Some(slerp) = self.path(InterpMethod::Slerp) else { return s };
+            let dashed = Stroke::new(theme.foreground().with_alpha(0.45), 1.5).dashed(0.06);
+            return s.curve(self.arc(&slerp), dashed).marker(self.current(), theme, (16.0, 7.0), None);
+        }
         let s = self.slerp_arc(s, theme);
         let s = self.nlerp_ticks(s, theme);
         self.chord(s, theme).marker(self.current(), theme, (16.0, 7.0), None)
@@ -40,12 +46,17 @@ impl Slerp {
     /// The rest of the great circle (through −q0 and −q1) dashed, and the keys with their
     /// antipodes (the double cover).
     fn keys(&self, s: S3Scene, theme: &Theme) -> S3Scene {
-        let to_drawn = self.to_drawn();
+        // While the way is asked, q1 stands as given: which end the arc takes is the answer.
+        let to_drawn = if self.answers_hidden { self.to } else { self.to_drawn() };
         let mut s = s.long_arc(self.from, to_drawn, Stroke::new(theme.foreground().with_alpha(0.45), 1.5).dashed(0.06));
-        for (q, name, color) in [(self.from, "q0", theme.key_start()), (to_drawn, "q1", theme.key_end())] {
+        // The end of the arc is q1 as given or its antipode: each dot says which it is.
+        let end = if to_drawn.dot(self.to) >= 0.0 { ("q1", "−q1") } else { ("−q1", "q1") };
+        for (q, (name, anti), color) in
+            [(self.from, ("q0", "−q0"), theme.key_start()), (to_drawn, end, theme.key_end())]
+        {
             s = s
                 .dot(S3Dot::of(q, color, 14.0).label(name))
-                .dot(S3Dot::of(-q, color.with_alpha(0.55), 10.0).near().label_in(format!("−{name}"), color));
+                .dot(S3Dot::of(-q, color.with_alpha(0.55), 10.0).near().label_in(anti, color));
         }
         s
     }

@@ -26,7 +26,17 @@ impl Slerp {
         self.s3_view(ui, rects[0], cx);
         self.gimbal_view(ui, rects[1], cx);
         crate::ui::viewport::paint_split_lines(ui, &rects, &cx.theme);
-        self.speed_plot(plot_rect, &cx.theme).paint(&ui.painter_at(plot_rect), plot_rect, &cx.theme);
+        if self.answers_hidden {
+            ui.painter().text(
+                plot_rect.center(),
+                Align2::CENTER_CENTER,
+                "The speed plot comes back once you answer.",
+                egui::FontId::proportional(14.0),
+                cx.theme.ink(cx.theme.faint()),
+            );
+        } else {
+            self.speed_plot(plot_rect, &cx.theme).paint(&ui.painter_at(plot_rect), plot_rect, &cx.theme);
+        }
     }
 
     /// While playing, `t` runs once round in five seconds.
@@ -42,7 +52,8 @@ impl Slerp {
         let theme = cx.theme;
         let framing = Framing::at(5.2);
         let camera = cx.next_camera(framing);
-        self.s3_grab = if cx.is_interactive() {
+        // While a question is open the arc is not drawn, so there is nothing to slide along.
+        self.s3_grab = if cx.is_interactive() && !self.answers_hidden {
             let handles = [(self.current(), S3Grab::Marker), (self.from, S3Grab::From), (self.to_drawn(), S3Grab::To)];
             self.picture().grab(ui, rect, &camera, &handles, S3Grab::Turn, self.s3_grab)
         } else {
@@ -77,7 +88,9 @@ impl Slerp {
         for (q, c) in [(self.from, theme.key_start()), (self.to, theme.key_end())] {
             v.draw.airplane(q, 0.41, c.with_alpha(0.4), c.with_alpha(0.4));
         }
-        self.draw_tracer(&mut v, &theme);
+        if !self.answers_hidden {
+            self.draw_tracer(&mut v, &theme);
+        }
         for (at, text, color) in labels {
             v.label_offset(at, text, color, Vec2::new(6.0, -6.0), Align2::LEFT_BOTTOM);
         }
