@@ -126,6 +126,21 @@ impl Session {
     }
 }
 
+/// The live line under an exercise answered in the view: where the view stands now, and
+/// whether that is the answer (true: in the text colour). Once solved it never says "not
+/// yet": moving on after a ✓ is exploring, not a wrong answer.
+pub fn live_line(s: &Session) -> Option<(String, bool)> {
+    let (_, v) = s.live.as_ref()?;
+    let how = v.off_by.as_deref().map_or(String::new(), |o| format!(" ({o})"));
+    Some(if v.correct {
+        ("The view is there now.".to_owned(), true)
+    } else if s.solved {
+        (format!("Solved; the view has moved on since{how}."), false)
+    } else {
+        (format!("Not yet{how}."), false)
+    })
+}
+
 /// A verdict in one line, for the card and the screen reader alike: "✓ Correct: it matches.",
 /// "✗ Not yet: 173° away.". The checker's bare words ("incorrect", "not yet") only repeat the
 /// mark and are left out; its reasons (a trap's, "turn only the middle ring") are kept.
@@ -213,10 +228,8 @@ pub fn card(ui: &mut Ui, s: &mut Session, theme: &Theme) -> Option<Action> {
     ui.label(&p.question);
     match (p.answer, p.target()) {
         (AnswerKind::State, _) => {
-            if let Some((_, v)) = &s.live {
-                let how = v.off_by.as_deref().map_or(String::new(), |o| format!(" ({o})"));
-                let text = if v.correct { "The view is there now.".to_owned() } else { format!("Not yet{how}.") };
-                ui.label(RichText::new(text).color(if v.correct { theme.text() } else { theme.ink(theme.faint()) }));
+            if let Some((text, strong)) = live_line(s) {
+                ui.label(RichText::new(text).color(if strong { theme.text() } else { theme.ink(theme.faint()) }));
             }
             if target_button(ui, "Check my view").on_hover_text("Counts as an attempt").clicked() {
                 action = Some(Action::CheckView);
@@ -341,6 +354,23 @@ mod tests {
         // Progress survives its JSON, and unreadable JSON starts afresh.
         assert_eq!(Progress::from_json(&progress.to_json()), progress);
         assert_eq!(Progress::from_json("{not json"), Progress::default());
+    }
+
+    #[test]
+    fn once_solved_the_live_line_never_says_not_yet() {
+        let p = exercise::problem("gimbal-lock", 5).expect("a known exercise");
+        let mut s = Session::new(p.clone(), 0.0);
+        let mut progress = Progress::default();
+        s.measure(&p.near_miss());
+        assert!(live_line(&s).is_some_and(|(l, _)| l.starts_with("Not yet")), "{:?}", live_line(&s));
+        s.submit(&p.solution, 1.0, &mut progress);
+        s.measure(&p.solution);
+        assert!(live_line(&s).is_some_and(|(l, strong)| strong && l.contains("there now")));
+        // θ3 moved after the ✓: the view moved on; the ✓ stands.
+        s.measure(&p.near_miss());
+        let (line, _) = live_line(&s).expect("measured");
+        assert!(!line.contains("Not yet") && line.contains("moved on"), "{line}");
+        assert!(s.last.as_ref().is_some_and(|v| v.as_ref().is_ok_and(|v| v.correct)));
     }
 
     #[test]

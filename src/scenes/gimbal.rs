@@ -85,6 +85,8 @@ pub struct Gimbal {
     play_started: Option<f64>,
     /// Ring being dragged (0 = outer).
     dragging: Option<usize>,
+    /// A question about the lock is open: the meter says "lock", not which rings match.
+    answers_hidden: bool,
 }
 
 impl Default for Gimbal {
@@ -99,6 +101,7 @@ impl Default for Gimbal {
             playing: false,
             play_started: None,
             dragging: None,
+            answers_hidden: false,
         }
     }
 }
@@ -190,6 +193,26 @@ impl Gimbal {
         }
     }
 
+    /// At lock, why the readout's Euler triple is not the rings' angles: only θ1 ± θ3 is fixed
+    /// by the orientation, and the readout gives the canonical triple (third angle 0).
+    fn lock_readout_note(&self) -> Option<String> {
+        if self.rig.freedom() >= LOCKED {
+            return None;
+        }
+        let a = self.rig.angles_deg;
+        let s = self.rig.lock_sign();
+        let (op, sum) = if s > 0.0 { ("+", a[0] + a[2]) } else { ("−", a[0] - a[2]) };
+        Some(format!(
+            "At lock the orientation fixes only θ1 {op} θ3 (here {}°), not θ1 and θ3 apart: the rings at ({}°, {}°, {}°) \
+             and every other split of it are the same orientation. The readout below gives the canonical triple, \
+             third angle 0 and the first carrying all of θ1 {op} θ3 (scipy's choice).",
+            fmt_num(sum, 1),
+            fmt_num(a[0], 1),
+            fmt_num(a[1], 1),
+            fmt_num(a[2], 1),
+        ))
+    }
+
     /// The demonstration's ghosts: the third angle turned by δ, and the first by ±δ (the sign
     /// that matches it at lock).
     fn ghosts(&self) -> [DQuat; 2] {
@@ -236,6 +259,8 @@ impl Gimbal {
         let place = Place::Offset(LABEL_OFFSET, Align2::LEFT_BOTTOM);
         let (c3, c1) = (theme.key_start(), theme.key_end());
         vec![
+            // The ghosts' names sit at their noses, on the object in a small view: keep them off.
+            Mark::KeepClear { centre: DVec3::ZERO, radius: 0.4 },
             Mark::ghost(q3, 0.42, c3, 0.45),
             Mark::ghost(q1, 0.4, c1, 0.45),
             Mark::Label { at: math::quat_rotate_vector(q3, nose), tag: Tag::new("θ3 + δ", c3, place) },
@@ -251,7 +276,9 @@ impl Gimbal {
         let origin = rect.left_bottom() + Vec2::new(12.0, -16.0);
         let bar = egui::Rect::from_min_size(origin - Vec2::new(0.0, 10.0), Vec2::new(140.0, 10.0));
         crate::ui::viewport::keep_clear(ui.ctx(), bar.expand(3.0));
-        let words = if freedom < LOCKED {
+        let words = if freedom < LOCKED && self.answers_hidden {
+            "GIMBAL LOCK".to_owned()
+        } else if freedom < LOCKED {
             // In words too: which two turns have become the same.
             let axes = self.rig.ring_axes();
             let names = ["x", "y", "z"];
@@ -301,6 +328,10 @@ impl Scene for Gimbal {
         self.demo = demo;
     }
 
+    fn hide_answers(&mut self, hidden: bool) {
+        self.answers_hidden = hidden;
+    }
+
     fn describe(&self) -> String {
         let a = self.rig.angles_deg;
         let f = self.rig.freedom();
@@ -342,6 +373,9 @@ impl Scene for Gimbal {
         self.lock_demo(&mut p);
         p.section();
         p.heading("The same rotation, every way");
+        if let Some(note) = self.lock_readout_note() {
+            p.note(&note);
+        }
         representation_readout(p.ui, self.rig.rotation(), self.rig.seq, theme.ink(theme.warning()));
     }
 
@@ -444,6 +478,46 @@ mod tests {
         for i in 0..3 {
             assert!((g.rig.angles_deg[i] - g2.rig.angles_deg[i]).abs() < 1e-9);
         }
+    }
+
+    #[test]
+    fn the_route_names_the_ghosts_as_the_view_labels_them() {
+        let task = crate::scenes::route::stop("gimbal").and_then(|s| s.tasks.get(4)).copied().unwrap_or_default();
+        let theme = Theme { dark: false };
+        for seq in ["xyz", "XYZ", "zyx", "zxz"] {
+            let mut g = scene(&format!("seq={seq}"));
+            g.show_step(4);
+            let labels: Vec<String> = g
+                .demo_ghosts(&theme)
+                .into_iter()
+                .filter_map(|m| if let Mark::Label { tag, .. } = m { Some(tag.text) } else { None })
+                .collect();
+            assert_eq!(labels.len(), 2, "{seq}");
+            for l in labels {
+                assert!(task.contains(&l), "{seq}: the view labels a ghost {l:?}; the route says {task:?}");
+            }
+        }
+        // The default walk's own sign comes first.
+        let mut g = Gimbal::default();
+        g.show_step(4);
+        let first = if g.rig.lock_sign() > 0.0 { "θ1 + δ" } else { "θ1 − δ" };
+        assert!(task.find(first) < task.find(if first == "θ1 + δ" { "θ1 − δ" } else { "θ1 + δ" }), "{task}");
+    }
+
+    #[test]
+    fn at_lock_the_panel_says_why_the_readout_differs_from_the_rings() {
+        for state in
+            ["seq=XYZ&rot=euler:XYZ:30,90,20", "seq=xyz&rot=euler:xyz:30,-90,20", "seq=zxz&rot=euler:zxz:50,0,25"]
+        {
+            let g = scene(state);
+            let note = g.lock_readout_note().unwrap_or_else(|| panic!("{state}: no note at lock"));
+            // The readout's canonical triple: its first angle carries θ1 ± θ3, its third is 0.
+            let canon = math::euler_from_quat_deg(g.rig.seq, g.rig.rotation()).angles;
+            let first = fmt_num(canon[0], 1);
+            assert!(note.contains(&format!("(here {first}°)")), "{state}: {note} vs readout {canon:?}");
+            assert!(canon[2].abs() < 1e-6 && note.contains("canonical"), "{state}: {note}");
+        }
+        assert!(scene("seq=xyz&rot=euler:xyz:30,40,20").lock_readout_note().is_none());
     }
 
     #[test]

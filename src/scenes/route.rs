@@ -55,7 +55,8 @@ pub static ROUTE: &[Stop] = &[
              ways?",
             "5° from lock: how different are those two turns now?",
             "At lock: set θ2 = 90°, then turn θ1 and θ3. What do you notice?",
-            "The ghosts show θ3 + δ and θ1 ∓ δ, one orientation. Which way of turning can no ring give now?",
+            "The ghosts, labelled θ3 + δ and θ1 − δ (θ1 + δ in orders whose lock takes the other sign: the \
+             labels say which), are one orientation. Which way of turning can no ring give now?",
         ],
     },
     Stop {

@@ -126,6 +126,12 @@ pub enum Mark {
         at: DVec3,
         tag: Tag,
     },
+    /// No label covers the ball of `radius` about `centre` (the object the picture is about):
+    /// labels move off it along a leader line, or are left out ([`View::keep_labels_off`]).
+    KeepClear {
+        centre: DVec3,
+        radius: f64,
+    },
 }
 
 impl Mark {
@@ -170,6 +176,7 @@ fn draw_mark(view: &mut View, mark: Mark, theme: &Theme) {
         Mark::Disc { centre, normal, radius, color } => d.disc(centre, normal, radius, color).unlit = true,
         Mark::Circle { centre, normal, radius, segments, stroke } => d.circle(centre, normal, radius, segments, stroke),
         Mark::Label { at, tag } => tag.put(view, at),
+        Mark::KeepClear { centre, radius } => view.keep_labels_off(centre, radius),
     }
 }
 

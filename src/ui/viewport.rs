@@ -283,6 +283,8 @@ pub struct View {
     pub draw: DrawData,
     pub response: Response,
     labels: Vec<Label>,
+    /// Screen areas (points) no label may cover: the object a view is about ([`View::keep_labels_off`]).
+    keep_off: Vec<Rect>,
     label_size: f32,
     halo: egui::Color32,
     /// For label text shades.
@@ -497,6 +499,7 @@ impl View {
             draw: DrawData::new(camera, theme.background()),
             response,
             labels: Vec::new(),
+            keep_off: Vec::new(),
             label_size: 16.0,
             halo: theme.halo(),
             theme: *theme,
@@ -512,6 +515,21 @@ impl View {
     pub fn project(&self, p: DVec3) -> Option<Pos2> {
         let s = self.draw.camera.project(p, self.size())?;
         Some(self.rect.min + Vec2::new(s.x as f32, s.y as f32))
+    }
+
+    /// Keeps this view's labels off the ball of `radius` about `centre` (world units): the object
+    /// the lesson is about, which a name laid over it would hide (in a small view a label's
+    /// usual place next to its point often is on it). Labels move along a leader line, or are
+    /// left out where there is no room.
+    pub fn keep_labels_off(&mut self, centre: DVec3, radius: f64) {
+        let Some(c) = self.project(centre) else { return };
+        let right = self.draw.camera.world_from_camera * DVec3::X;
+        let up = self.draw.camera.world_from_camera * DVec3::Y;
+        let reach = [right, up].map(|d| self.project(centre + d * radius).map_or(0.0, |p| p.distance(c)));
+        let r = reach[0].max(reach[1]);
+        if r > 0.0 {
+            self.keep_off.push(Rect::from_center_size(c, Vec2::splat(2.0 * r)));
+        }
     }
 
     /// A label centred on the world point `at`.
@@ -583,6 +601,7 @@ impl View {
                 .map(|k| k.rects.into_iter().filter(|r| r.intersects(self.rect)).collect())
                 .unwrap_or_default()
         });
+        let clear: Vec<Rect> = clear.into_iter().chain(self.keep_off.iter().copied()).collect();
         let mut placed: Vec<Rect> = clear.clone();
         let mut colors = Vec::with_capacity(order.len());
         let mut dropped = 0;

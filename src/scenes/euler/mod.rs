@@ -102,6 +102,8 @@ pub struct Euler {
     last_time: Option<f64>,
     edit_text: String,
     edit_error: Option<String>,
+    /// "Where does +x go?" is open: the objects wait unturned, with no image of +x.
+    answers_hidden: bool,
 }
 
 impl Default for Euler {
@@ -125,6 +127,7 @@ impl Euler {
             last_time: None,
             edit_text: String::new(),
             edit_error: None,
+            answers_hidden: false,
         }
     }
 
@@ -207,6 +210,10 @@ impl Scene for Euler {
             1 => *self = Self::for_part(Part::Paths),
             _ => {}
         }
+    }
+
+    fn hide_answers(&mut self, hidden: bool) {
+        self.answers_hidden = hidden;
     }
 
     fn describe(&self) -> String {

@@ -47,6 +47,12 @@ pub(super) fn view(s: &mut Euler, ui: &mut Ui, rect: egui::Rect, cx: &mut SceneC
 
 /// Triple `i`'s object, where it sends +x and its own y axis; its title.
 fn same_image(s: &Euler, view: &mut View, i: usize, theme: &Theme) -> String {
+    let title = format!("{} {}", s.seq.name(), degrees3(s.keys[i], 1));
+    if s.answers_hidden {
+        // Predict, then see: the object waits unturned until the question is answered.
+        view.draw.airplane(glam::DQuat::IDENTITY, 0.8, theme.foreground(), theme.accent());
+        return title;
+    }
     let q = s.quat(s.keys[i]);
     view.draw.airplane(q, 0.8, theme.foreground(), theme.accent());
     let img = q * DVec3::X;
@@ -65,7 +71,7 @@ fn same_image(s: &Euler, view: &mut View, i: usize, theme: &Theme) -> String {
     let y = q * DVec3::Y;
     view.draw.line(DVec3::ZERO, y * 1.2, Stroke::new(theme.axis(1), 2.5).on_top());
     view.label_offset(y * 1.2, "y'", theme.axis(1), Vec2::new(6.0, -4.0), Align2::LEFT_BOTTOM);
-    format!("{} {}", s.seq.name(), degrees3(s.keys[i], 1))
+    title
 }
 
 /// Path `i` at t: the tracer's curve (done part solid), the ghosts at its ends; its title.
