@@ -215,6 +215,10 @@ const EXPORT_SIZES: [[u32; 2]; 4] = [[1280, 720], [1920, 1080], [400, 300], [384
 /// The help window's egui id (tests look for it).
 pub const HELP_WINDOW_ID: &str = "rotlab help";
 
+/// The caption while a predict or compute question is open (see `RotlabApp::caption`).
+const QUESTION_CAPTION: &str = "What the views show is explained here once you answer the question or show \
+    its solution.";
+
 /// The help overlay's key table: key, what it does.
 const HELP_KEYS: &[(&str, &str)] = &[
     (
@@ -418,6 +422,13 @@ impl RotlabApp {
     /// scene's readouts.
     fn question_open(&self) -> bool {
         self.exercise.as_ref().is_some_and(exercises::Session::is_open_question)
+    }
+
+    /// The caption under the views: the scene's (its step's), or while a question is open a
+    /// line saying where it went — a scene's caption is its lesson, which is what the question
+    /// asks about (quat-product's trap, nlerp's fast middle, the slide's worked example).
+    fn caption(&mut self) -> &'static str {
+        if self.question_open() { QUESTION_CAPTION } else { self.scene().caption() }
     }
 
     /// The scene's side panel, or while a question is open a line saying where it went.
@@ -719,7 +730,7 @@ impl RotlabApp {
             touch_style(ui.style_mut());
         }
         self.top_bar(ui, narrow);
-        let caption = self.scene().caption();
+        let caption = self.caption();
         let counter = self.presenter.then(|| self.step_counter()).flatten();
         let caption_panel = |ui: &mut Ui, guide: &mut guide::Guide| {
             egui::Panel::bottom("caption").show(ui, |ui| {
@@ -951,7 +962,9 @@ impl RotlabApp {
     /// that limit is announced on a repaint scheduled for when the limit ends.
     fn announce(&mut self, ctx: &egui::Context, now: f64) {
         let mut text = format!("{}. ", self.info().title);
-        let described = self.scene().describe();
+        // While a question is open the views' values in words would answer it (the exercise's
+        // own description, with the question, follows).
+        let described = if self.question_open() { String::new() } else { self.scene().describe() };
         text.push_str(&described);
         if let Some(s) = &self.exercise {
             text.push(' ');
@@ -1119,7 +1132,7 @@ impl RotlabApp {
             .show(ui.ctx(), |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     ui.label(RichText::new(format!("Slides: {}", info.slides)).strong());
-                    ui.label(self.scene().caption());
+                    ui.label(self.caption());
                     ui.add_space(6.0);
                     ui.label(RichText::new("Keys").strong());
                     egui::Grid::new("help keys").num_columns(2).spacing([12.0, 4.0]).striped(true).show(ui, |ui| {
@@ -1711,6 +1724,35 @@ mod exercise_tests {
         // Progress was saved, and a new app (a reload) reads it back.
         let again = RotlabApp::with_host(&ctx, Box::new(host.clone()), None, Orbit::Fixed);
         assert!(again.progress.is_solved("quat-product"));
+    }
+
+    /// While a predict or compute question is open, the caption under the views and the views'
+    /// values in words hold back the lesson (quat-product's caption names its very trap); once
+    /// the solution is shown they come back, and the state carries the reveal's keys.
+    #[test]
+    fn an_open_question_holds_back_the_caption_until_answered_or_shown() {
+        for (id, seed) in [("quat-product", 3), ("quat-order", 0), ("slerp-nlerp-fastest", 2), ("euler-where", 0)] {
+            let p = crate::exercise::problem(id, seed).expect("known");
+            let host = CourseHost { start: p.link.clone(), ..Default::default() };
+            let ctx = egui::Context::default();
+            let mut app = RotlabApp::with_host(&ctx, Box::new(host), None, Orbit::Fixed);
+            assert_eq!(app.caption(), QUESTION_CAPTION, "{id}");
+            app.exercise_action(exercises::Action::Reveal, 1.0);
+            assert!(app.exercise.as_ref().is_some_and(|s| s.revealed), "{id}");
+            assert_ne!(app.caption(), QUESTION_CAPTION, "{id}");
+            let state = HashState::parse(&app.state_string());
+            for (k, v) in HashState::parse(&p.reveal).iter() {
+                assert_eq!(state.get(k), Some(v), "{id}: {k} in {}", app.state_string());
+            }
+        }
+        let p = crate::exercise::problem("quat-product", 3).expect("known");
+        let app = RotlabApp::with_host(
+            &egui::Context::default(),
+            Box::new(StaticHost(p.link.split("&ex=").next().unwrap_or_default().to_owned())),
+            None,
+            Orbit::Fixed,
+        );
+        assert!(app.info().caption.contains("q2 * q1"), "the scene's own caption names the order");
     }
 
     #[test]

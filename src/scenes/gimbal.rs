@@ -74,6 +74,25 @@ const LABEL_OFFSET: Vec2 = Vec2::new(6.0, -6.0);
 /// (degrees), and whether the lock demonstration shows.
 const LOCK_STEPS: [(f64, bool); 5] = [(50.0, false), (30.0, false), (5.0, false), (0.0, false), (0.0, true)];
 const DEFAULT_ANGLES: [f64; 3] = [30.0, 40.0, 20.0];
+/// What each of the steps towards lock shows (the caption at that step).
+const STEP_CAPTIONS: [&str; 5] = [
+    "Far from lock: the middle angle is 50° from its singular value, the three rings' axes are well \
+     apart, and each ring turns the object its own way — together they reach any small turn (the \
+     freedom bar is high). Drag a ring: only its own angle changes.",
+    "30° from lock: the middle ring has tilted the outer and inner axes towards each other. Turning \
+     the first ring and turning the third still move the object differently, but less so, and the \
+     freedom bar has dropped.",
+    "5° from lock: the outer and inner axes nearly line up, so the first and third rings turn the \
+     object almost the same way, and a small turn about the direction left out needs large swings \
+     of all three angles (freedom near 0).",
+    "Gimbal lock: the middle angle is at its singular value (90° for Tait–Bryan orders, 0° or 180° \
+     for proper Euler orders). The outer and inner axes coincide — drawn dashed in the warning \
+     colour, and named — so turning the first ring or the third does the same thing: one degree of \
+     freedom is lost.",
+    "At lock, two rings do one job: the orange ghost turns the third ring by δ, the sky-blue one the \
+     first by ±δ (as labelled), and as δ plays they stay one orientation. Only θ1 ± θ3 is fixed by \
+     the orientation, which is why the Euler readout shows a canonical triple, third angle 0.",
+];
 
 pub struct Gimbal {
     /// The rings and their angles.
@@ -313,6 +332,10 @@ impl Scene for Gimbal {
             "Gimbal lock",
             "At lock, two rings turn the object the same way",
         ]
+    }
+
+    fn step_caption(&self, i: usize) -> Option<&'static str> {
+        STEP_CAPTIONS.get(i).copied()
     }
 
     fn current_step(&self) -> Option<usize> {

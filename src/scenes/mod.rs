@@ -151,10 +151,16 @@ impl<T: Lesson> SceneState for T {
 }
 
 pub trait Scene: SceneState {
-    /// The paragraph under the view: the scene's caption, or the part of it about the chosen
-    /// part, preset or step where the scene has them.
+    /// The paragraph under the view: at a step, what that step shows ([`Scene::step_caption`]),
+    /// else the scene's caption (a scene whose parts have their own may override this).
     fn caption(&self) -> &'static str {
-        self.info().caption
+        self.current_step().and_then(|i| self.step_caption(i)).unwrap_or(self.info().caption)
+    }
+
+    /// What step `i` of [`Scene::steps`] shows, in one short paragraph: the caption while the
+    /// scene is at that step. `None`: the scene's caption.
+    fn step_caption(&self, _i: usize) -> Option<&'static str> {
+        None
     }
 
     /// The side panel's controls.
@@ -284,6 +290,35 @@ pub fn read_rotation(state: &HashState, key: &str, default: glam::DQuat, notes: 
         Some(Err(e)) => {
             notes.push(format!("{key}: {e} (using the default)"));
             default
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every step of every scene has a caption of its own: walking the steps, the text under the
+    /// views changes with each, and none is empty (a step's title alone is not enough).
+    #[test]
+    fn each_step_has_its_own_caption() {
+        for e in REGISTRY {
+            let mut s = (e.make)();
+            let n = s.steps().len();
+            let mut seen: Vec<&'static str> = Vec::new();
+            for i in 0..n {
+                s.show_step(i);
+                let c = s.caption();
+                assert!(c.len() > 60, "{} step {}: caption {c:?}", e.info.name, i + 1);
+                assert!(
+                    !seen.contains(&c),
+                    "{} step {} ({}): the same caption as an earlier step",
+                    e.info.name,
+                    i + 1,
+                    s.steps()[i]
+                );
+                seen.push(c);
+            }
         }
     }
 }

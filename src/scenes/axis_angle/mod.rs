@@ -117,6 +117,20 @@ const STEP_TITLES: [&str; 5] = [
     "Concatenation: rotation vectors do not add",
 ];
 
+/// What each of Rodrigues' four steps shows (the caption at that step).
+const RODRIGUES_CAPTIONS: [&str; 4] = [
+    "An axis-angle rotation turns r by θ about the unit axis n (4 numbers for 3 degrees of freedom: n \
+     must have length 1). Step 1, the part along the axis: r_par = (n·r) n, the shadow of r on the \
+     axis. It does not move under the rotation.",
+    "Step 2, the part that turns: r_perp = r − r_par lies in the plane across the axis, and it is \
+     all that the rotation moves: it sweeps a circle about n while r_par stays put.",
+    "Step 3: v = n × r_perp (which equals n × r) is r_perp turned 90° about n, the same length: with \
+     r_perp it spans the plane of the turn. (The slide's \"v = r_k × r_?\" is garbled: it is this \
+     n × r_perp.)",
+    "Step 4: turn r_perp by θ in its plane, cos θ r_perp + sin θ v, and add back r_par: R r = cos θ \
+     r_perp + sin θ v + r_par, Rodrigues' formula. Move θ and the tip runs round the circle.",
+];
+
 /// What each drawn vector is (colour and label follow the role).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(super) enum Role {
@@ -319,21 +333,12 @@ impl Lesson for AxisAngle {
 }
 
 impl Scene for AxisAngle {
-    fn caption(&self) -> &'static str {
-        match self.part {
-            Part::Rodrigues => {
-                "An axis-angle rotation turns r by θ about the unit axis n (4 numbers for 3 degrees of \
-                 freedom: n must have length 1). Rodrigues' construction: split r into r_par = (n·r) n along \
-                 the axis, which does not move, and r_perp = r − r_par, which sweeps a circle about n; \
-                 v = n × r is r_perp turned 90° about n; then R r = cosθ r_perp + sinθ v + r_par. (The \
-                 slide's \"v = r_k × r_?\" is garbled: it is n × r_perp, which equals n × r.)"
-            }
-            Part::Concat => {
-                "Two axis-angle rotations compose into a third, but there is no easy rule for it: adding \
-                 θ1 n1 + θ2 n2 (right) is wrong, and the true axis and angle come out of the \
-                 matrices or, far more simply, from multiplying quaternions."
-            }
-        }
+    fn step_caption(&self, i: usize) -> Option<&'static str> {
+        RODRIGUES_CAPTIONS.get(i).copied().or((i == 4).then_some(
+            "Two axis-angle rotations compose into a third, but there is no easy rule for it: adding \
+             θ1 n1 + θ2 n2 (right) is wrong, and the true axis and angle come out of the \
+             matrices or, far more simply, from multiplying quaternions.",
+        ))
     }
 
     fn essentials(&mut self, ui: &mut Ui, _theme: &Theme) {

@@ -298,6 +298,11 @@ impl Lesson for Hypersphere {
 }
 
 impl Scene for Hypersphere {
+    fn step_caption(&self, i: usize) -> Option<&'static str> {
+        let step = u8::try_from(i + 1).ok().filter(|s| *s <= STEPS)?;
+        Some(step_text(step, self.act).1)
+    }
+
     fn steps(&self) -> &'static [&'static str] {
         &STEP_TITLES
     }

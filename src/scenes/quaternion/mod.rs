@@ -185,6 +185,26 @@ impl Preset {
 
 const DEFAULT_PRESET: Preset = Preset::YThenZ;
 
+/// What each preset step shows (the caption at that step), in the order of `Preset::ALL`.
+const STEP_CAPTIONS: [&str; 6] = [
+    "q1 = (0, (1, 0, 0)) is a half turn about x: w = cos(θ/2) = cos 90° = 0, and the axis x scaled \
+     by sin 90° = 1 (q2 = 1 does nothing). Left: the object after q1 (orange ghost); right: the \
+     same as one rotation. The card reads the axis and half-angle off the four numbers.",
+    "q1 = (0, (0, 1, 0)): a half turn about y, the lecture's Ry(π). Only the vector part says which \
+     axis; w = 0 says the angle is 180°. Compare the X-roll: the same angle, another axis.",
+    "q1 = (0, (0, 0, 1)): a half turn about z, Rz(π). Each half turn is a pure vector quaternion, \
+     i, j or k: the next two steps multiply two of them.",
+    "The slide's example: Ry(π), then Rz(π). Applying q1 then q2 is q2 * q1 = k j = −i = (0, (−1, 0, \
+     0)) with our column vectors; the slide's q1 * q2 = j k = i = (0, (1, 0, 0)). The two are q and \
+     −q: the same rotation, 180° about x, and the card works the product term by term.",
+    "The other order: Rz(π), then Ry(π) is j k = i = (0, (1, 0, 0)), the negative of the step \
+     before. Half turns about perpendicular axes commute as rotations, but their quaternions differ \
+     in sign: ij = −ji.",
+    "A half turn about x twice: i i = −1 = (−1, (0, 0, 0)). A 360° turn leaves every object as it \
+     was, yet its quaternion is −1, not 1: θ/2 has reached 180°. Turning another 360° brings it \
+     back to 1.",
+];
+
 /// How `q1 * q2` (the slide's written order) relates to `q2 * q1` (apply q1, then q2).
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Order {
@@ -341,6 +361,10 @@ impl Scene for Quaternion {
 
     fn steps(&self) -> &'static [&'static str] {
         &Preset::LABELS
+    }
+
+    fn step_caption(&self, i: usize) -> Option<&'static str> {
+        STEP_CAPTIONS.get(i).copied()
     }
 
     fn current_step(&self) -> Option<usize> {

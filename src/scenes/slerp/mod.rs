@@ -105,6 +105,23 @@ static KEYS: &[Key<Slerp>] = &[
 const SLERP_STEPS: [(Projection, bool); 3] =
     [(Projection::Stereo, false), (Projection::Ortho, false), (Projection::Ortho, true)];
 
+/// What each step shows (the caption at that step).
+const STEP_CAPTIONS: [&str; 3] = [
+    "S³ squashed into 3-D stereographically: the identity 1 at the centre, rotations by θ on the \
+     shell of radius tan(θ/4), 180° turns on the unit sphere, −1 at infinity. Slerp follows the \
+     great arc from q0 to q1 at constant speed: its ticks for equal steps of t are evenly spaced \
+     and its speed (below) is flat; nlerp's ticks are not, and its speed bumps in the middle. \
+     Right: the gimbal holds the object at q(t).",
+    "The same arc with w dropped (orthographic): S³ lands on the unit ball, q and −q mirrored \
+     through the centre. Straight lines stay straight, so the raw chord (1 − t) q0 + t q1 is the \
+     dashed segment inside the ball: lerp runs along it, off the sphere (|q| < 1), and nlerp \
+     pushes each point back out to the arc, unevenly.",
+    "The long way round: slerp to −q1 instead of q1 — the same rotation, the other point of S³ — \
+     so the arc runs more than half the great circle and the object turns more than 180°, still \
+     at constant speed (the flat line below is higher). Slerp normally takes the short way by \
+     flipping q1 when q0 · q1 < 0; here q1 stays on the far side.",
+];
+
 const SAMPLES: usize = 128;
 const TICKS: usize = 10;
 
@@ -250,6 +267,10 @@ impl Scene for Slerp {
 
     fn current_step(&self) -> Option<usize> {
         SLERP_STEPS.iter().position(|s| *s == (self.proj, self.long_way))
+    }
+
+    fn step_caption(&self, i: usize) -> Option<&'static str> {
+        STEP_CAPTIONS.get(i).copied()
     }
 
     fn show_step(&mut self, i: usize) {
