@@ -654,11 +654,15 @@ impl RotlabApp {
         }
     }
 
+    /// The title of what is shown: the scene's, as its state has it ([`Scene::title`]).
+    pub fn scene_title(&self) -> String {
+        self.scenes[self.current].as_ref().map_or_else(|| self.info().title.to_owned(), |s| s.title())
+    }
+
     /// Where an embed's title and "open in rotlab" go, top left over the view; laid out before
     /// the scene so its labels keep out of them.
     fn embed_title(&self, ui: &Ui, rect: egui::Rect, theme: &Theme) -> EmbedTitle {
-        let galley =
-            ui.painter().layout_no_wrap(self.info().title.to_owned(), egui::FontId::proportional(15.0), theme.text());
+        let galley = ui.painter().layout_no_wrap(self.scene_title(), egui::FontId::proportional(15.0), theme.text());
         let title = egui::Rect::from_min_size(rect.left_top() + egui::vec2(10.0, 8.0), galley.size());
         let link_size = ui
             .painter()
@@ -949,7 +953,7 @@ impl RotlabApp {
     pub fn embed_snippet(&self) -> String {
         let mut state = HashState::parse(&self.state_string());
         state.set("embed", "1");
-        let title = self.info().title.replace('"', "&quot;");
+        let title = self.scene_title().replace('"', "&quot;");
         format!(
             "<iframe src=\"{}#{}\" width=\"640\" height=\"400\" title=\"rotlab: {title}\" \
              style=\"border:0\" loading=\"lazy\" allow=\"fullscreen; clipboard-write\"></iframe>",

@@ -356,6 +356,45 @@ mod tests {
         assert_eq!(Progress::from_json("{not json"), Progress::default());
     }
 
+    /// Every wrong answer says why: each wrong option of a choice (the misconception it
+    /// matches), and every near miss (how far off, or which slip), never the bare mark alone.
+    #[test]
+    fn every_wrong_answer_says_why() {
+        for e in exercise::all() {
+            for seed in [0, 1, 2, 5, 17, 634689] {
+                let p = e.problem(seed);
+                let mut wrong = vec![p.near_miss()];
+                match p.target() {
+                    Target::Choice { options, correct, .. } => {
+                        wrong.extend(
+                            options.iter().enumerate().filter(|(i, _)| i != correct).map(|(_, o)| o.to_string()),
+                        );
+                    }
+                    Target::Number { x, .. } if x.abs() > 1.0 => {
+                        wrong.extend([format!("{}", -x), format!("{}", x / 2.0), format!("{}", 2.0 * x)]);
+                    }
+                    _ => {}
+                }
+                for w in wrong {
+                    let v = p.check(&w).unwrap_or_else(|err| panic!("{} seed {seed}: {w:?}: {err}", e.id));
+                    if v.correct {
+                        continue; // −x may be right modulo a period
+                    }
+                    let line = verdict_line(&v);
+                    assert!(line.len() > "✗ Not yet.".len() + 8, "{} seed {seed}: {w:?} → {line:?}", e.id);
+                }
+            }
+        }
+        // The slips are named.
+        let p = exercise::problem("quat-order", 0).expect("known");
+        let v = p.check("+x").expect("parses");
+        assert!(verdict_line(&v).contains("row-vector order"), "{}", verdict_line(&v));
+        let p = exercise::problem("gimbal-same-effect", 0).expect("known");
+        let Target::Number { x, .. } = p.target() else { panic!("a number") };
+        let v = p.check(&format!("{}", -x)).expect("parses");
+        assert!(verdict_line(&v).contains("wrong sign"), "{}", verdict_line(&v));
+    }
+
     #[test]
     fn once_solved_the_live_line_never_says_not_yet() {
         let p = exercise::problem("gimbal-lock", 5).expect("a known exercise");

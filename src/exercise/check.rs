@@ -44,8 +44,9 @@ pub enum Target {
     /// A number within `tol`; `degrees`: an angle (`°`/`deg` allowed, `rad` converted); `period`:
     /// values that differ by a multiple of it are the same answer.
     Number { x: f64, tol: f64, degrees: bool, period: Option<f64> },
-    /// One of `options` (case-insensitive).
-    Choice { options: Vec<&'static str>, correct: usize },
+    /// One of `options` (case-insensitive); `why_not[i]`: why option `i` is wrong, the
+    /// misconception it matches (said when it is chosen; empty for the correct one).
+    Choice { options: Vec<&'static str>, correct: usize, why_not: Vec<String> },
     /// Another Euler triple in `seq` of the rotation that `given` (degrees) is.
     EulerOther { seq: EulerSeq, given: [f64; 3], tol_deg: f64 },
     /// A gimbal state (`scene=gimbal&seq=…&rot=…`) at lock in `seq`, reached by turning only the
@@ -217,7 +218,9 @@ impl Target {
                     let ang = a.normalize().dot(v.normalize()).clamp(-1.0, 1.0).acos().to_degrees();
                     off.push_str(&format!(" ({} off in direction)", deg_text(ang)));
                 }
-                let msg = if (a.length() - v.length()).abs() > *tol {
+                let msg = if (a + *v).length() <= *tol {
+                    "incorrect: the opposite vector (turned the other way round?)"
+                } else if (a.length() - v.length()).abs() > *tol {
                     "incorrect: a rotation keeps lengths, and this vector's length is not the original's"
                 } else {
                     "incorrect"
@@ -238,9 +241,20 @@ impl Target {
                 } else {
                     "too large"
                 };
-                Ok(verdict(false, partial(err, *tol), format!("incorrect: {dir}"), Some(off), norm))
+                // The slips worth naming: the sign, or a factor of two (θ against θ/2).
+                let near = |y: f64| num_distance(a, y, *period) <= *tol && num_distance(y, *x, *period) > *tol;
+                let how = if near(-x) {
+                    "the right size with the wrong sign".to_owned()
+                } else if near(x / 2.0) {
+                    format!("{dir}: half the right value")
+                } else if near(2.0 * x) {
+                    format!("{dir}: twice the right value")
+                } else {
+                    dir.to_owned()
+                };
+                Ok(verdict(false, partial(err, *tol), format!("incorrect: {how}"), Some(off), norm))
             }
-            Target::Choice { options, correct } => {
+            Target::Choice { options, correct, why_not } => {
                 let k = choice_key(answer);
                 let Some(i) = options.iter().position(|o| choice_key(o) == k) else {
                     return Err(bad(
@@ -252,7 +266,8 @@ impl Target {
                 Ok(if i == *correct {
                     verdict(true, 1.0, "correct", None, norm)
                 } else {
-                    verdict(false, 0.0, "incorrect", None, norm)
+                    let why = why_not.get(i).filter(|w| !w.is_empty()).map_or("incorrect", String::as_str);
+                    verdict(false, 0.0, why, None, norm)
                 })
             }
             Target::EulerOther { seq, given, tol_deg } => check_euler_other(answer, *seq, *given, *tol_deg),
@@ -288,7 +303,7 @@ impl Target {
             },
             Target::Vector { v, .. } => fmt_vec(*v),
             Target::Number { x, .. } => format_number(*x),
-            Target::Choice { options, correct } => options.get(*correct).copied().unwrap_or_default().to_owned(),
+            Target::Choice { options, correct, .. } => options.get(*correct).copied().unwrap_or_default().to_owned(),
             Target::EulerOther { seq, given, .. } => format_euler_spec(*seq, other_triple(*seq, *given)),
             Target::GimbalLock { seq, start, .. } => gimbal_state(*seq, locked_triple(*seq, *start, false)),
             Target::StateRotation { scene, key, q, .. } => format!("scene={scene}&{key}={}", format_quat_spec(*q)),
@@ -352,7 +367,7 @@ impl Target {
                 }
                 v
             }
-            Target::Choice { options, correct } => {
+            Target::Choice { options, correct, .. } => {
                 let o = options.get(*correct).copied().unwrap_or_default();
                 vec![o.to_uppercase(), format!("  {o} ")]
             }
@@ -394,7 +409,7 @@ impl Target {
                 fmt_vec(*v + dir * 2.5 * tol)
             }
             Target::Number { x, tol, .. } => format_number(*x + 2.5 * tol),
-            Target::Choice { options, correct } => {
+            Target::Choice { options, correct, .. } => {
                 options.get((*correct + 1) % options.len().max(1)).copied().unwrap_or_default().to_owned()
             }
             Target::EulerOther { seq, given, tol_deg } => {

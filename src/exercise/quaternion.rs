@@ -180,7 +180,38 @@ fn order(rng: &mut Rng, seed: u64) -> Setup {
         ),
         keys: vec![("part", "product".to_owned()), ("from", signed_spec(qa)), ("to", signed_spec(qb))],
         reveal: Vec::new(),
-        target: Target::Choice { options, correct },
+        target: Target::Choice {
+            why_not: options
+                .iter()
+                .enumerate()
+                .map(|(i, _)| {
+                    let (axis, minus) = (i / 2, i % 2 == 1);
+                    if i == correct {
+                        String::new()
+                    } else if axis == c {
+                        // The same axis, the other sign: the other order of the product.
+                        format!(
+                            "that is {} * {}, first times second: the slide's row-vector order. With column \
+                             vectors the second rotation stands on the left; both orders are 180° about {} \
+                             (q and −q)",
+                            ["i", "j", "k"][a],
+                            ["i", "j", "k"][b],
+                            NAMES[c]
+                        )
+                    } else {
+                        format!(
+                            "a half turn about {}{} is one of the two factors, not their product: two half \
+                             turns about perpendicular axes make a half turn about the third axis, {}",
+                            if minus { "−" } else { "" },
+                            NAMES[axis],
+                            NAMES[c]
+                        )
+                    }
+                })
+                .collect(),
+            options,
+            correct,
+        },
         hints: [
             "First then second is second * first. Use ij = k, jk = i, ki = j and ji = −k, kj = −i, ik = −j.".to_owned(),
             format!("The product is {} * {} with i, j, k for x, y, z.", ["i", "j", "k"][b], ["i", "j", "k"][a]),

@@ -68,7 +68,25 @@ fn short_or_long(rng: &mut Rng, _seed: u64) -> Setup {
         ),
         keys: k,
         reveal,
-        target: Target::Choice { options: vec!["short", "long"], correct: usize::from(long) },
+        target: Target::Choice {
+            options: vec!["short", "long"],
+            correct: usize::from(long),
+            why_not: if long {
+                vec![
+                    "slerp code usually flips q1 to take the short way, but this q(t) = q0 (q0⁻¹ q1)^t keeps the \
+                     signs as written: what is the sign of q0 · q1?"
+                        .to_owned(),
+                    String::new(),
+                ]
+            } else {
+                vec![
+                    String::new(),
+                    "the long way needs q0 · q1 < 0 with the signs as written (q1 on the far side of S³); \
+                     compute the 4-D dot product"
+                        .to_owned(),
+                ]
+            },
+        },
         hints: [
             "The arc on S³ from q0 to q1 is half the turn of the object; the arc is shorter than 90° exactly when…"
                 .to_owned(),

@@ -163,6 +163,12 @@ pub trait Scene: SceneState {
         None
     }
 
+    /// The title an embed shows over the view: the scene's, or one that says what this state
+    /// shows where that differs from the scene's usual view (a long-way slerp says so).
+    fn title(&self) -> String {
+        self.info().title.to_owned()
+    }
+
     /// The side panel's controls.
     fn panel(&mut self, ui: &mut egui::Ui, theme: &Theme);
 

@@ -328,3 +328,24 @@ fn an_open_question_keeps_its_answer_out_of_the_state() {
     let plain = format!("{}&long=1&t=0.5", long.link.split("&ex=").next().unwrap_or_default());
     assert!(app(&plain).state_string().contains("long=1"), "{plain}");
 }
+
+/// An embed's title comes from its state: the example course page's three slerp embeds each
+/// say what they show, and the long way round says so.
+#[test]
+fn embed_titles_follow_the_state() {
+    let page = include_str!("../../web/many-embeds.html");
+    let slerps: Vec<String> = page
+        .split("#scene=slerp")
+        .skip(1)
+        .filter_map(|rest| rest.split('"').next())
+        .map(|s| format!("scene=slerp{}", s.replace("&amp;", "&")))
+        .collect();
+    assert!(slerps.len() >= 3, "{slerps:?}");
+    let titles: Vec<String> = slerps.iter().map(|s| app(s).scene_title()).collect();
+    for (i, t) in titles.iter().enumerate() {
+        assert!(!titles[i + 1..].contains(t), "two slerp embeds share the title {t:?}: {slerps:?}");
+        let long = rotlab::spec::hash::HashState::parse(&slerps[i]).get("long") == Some("1");
+        assert_eq!(t.contains("long way"), long, "{}: {t}", slerps[i]);
+    }
+    assert_eq!(app("scene=gimbal").scene_title(), rotlab::scenes::gimbal::INFO.title);
+}

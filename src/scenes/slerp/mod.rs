@@ -273,6 +273,16 @@ impl Scene for Slerp {
         STEP_CAPTIONS.get(i).copied()
     }
 
+    fn title(&self) -> String {
+        match (self.long_way, self.proj) {
+            (false, Projection::Stereo) => INFO.title,
+            (false, Projection::Ortho) => "Slerp on S³, orthographic (w dropped)",
+            (true, Projection::Stereo) => "Slerp the long way round on S³",
+            (true, Projection::Ortho) => "Slerp the long way round, w dropped",
+        }
+        .to_owned()
+    }
+
     fn show_step(&mut self, i: usize) {
         if let Some(&(proj, long)) = SLERP_STEPS.get(i) {
             self.proj = proj;
