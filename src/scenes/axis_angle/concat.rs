@@ -45,10 +45,17 @@ pub(super) fn view(s: &AxisAngle, ui: &mut Ui, rect: Rect, cx: &mut SceneCx<'_>)
         let framing = Framing::at(if narrow { 6.8 } else { 5.6 });
         let mut view = cx.view(ui, egui::Id::unique(("axis-angle concat", i)), *r, framing);
         let mut marks = keys_marks(s, &theme);
-        marks.extend(if i == 0 { truth_marks(truth, &theme) } else { naive_marks(s, truth, naive, &theme) });
+        match (i, s.answers_hidden) {
+            // The composition is the open question: the keys only, the object unturned.
+            (0, true) => marks.push(Mark::object(DQuat::IDENTITY, 0.5, &theme)),
+            (0, false) => marks.extend(truth_marks(truth, &theme)),
+            (_, hidden) => marks.extend(naive_marks(s, (!hidden).then_some(truth), naive, &theme)),
+        }
         figure::draw(&mut view, marks, &theme);
         view.finish(ui);
-        let (title, color) = if i == 0 {
+        let (title, color) = if i == 0 && s.answers_hidden {
+            ("true: apply 1, then 2 — once you answer", theme.text())
+        } else if i == 0 {
             ("true: apply 1, then 2 (q2 q1)", theme.text())
         } else {
             ("naive: add the rotation vectors", to_egui(theme.warning()))
@@ -92,22 +99,26 @@ fn truth_marks(truth: DQuat, theme: &Theme) -> Vec<Mark> {
 }
 
 /// The naive sum: its object over a ghost of the truth, the parallelogram of the sum, and the
-/// truth's rotation vector dashed.
-fn naive_marks(s: &AxisAngle, truth: DQuat, naive: DQuat, theme: &Theme) -> Vec<Mark> {
+/// truth's rotation vector dashed (no truth while it is the open question's answer).
+fn naive_marks(s: &AxisAngle, truth: Option<DQuat>, naive: DQuat, theme: &Theme) -> Vec<Mark> {
     let k = UNITS_PER_RADIAN;
     let (r1, r2) = (rotvec(s.keys[0]), rotvec(s.keys[1]));
-    let (a1, a2, sum, at) = (r1 * k, r2 * k, (r1 + r2) * k, math::rotvec_from_quat(truth) * k);
+    let (a1, a2, sum) = (r1 * k, r2 * k, (r1 + r2) * k);
     let fg = theme.foreground();
     let dashed = |c: Color, w: f32| Stroke::new(c, w).dashed(0.06);
-    vec![
+    let mut marks = vec![
         Mark::Object { rotation: naive, scale: 0.5, body: theme.accent(), accent: theme.faint() },
-        Mark::ghost(truth, 0.49, fg, 0.25),
         Mark::Line { from: a1, to: sum, stroke: dashed(theme.key_end(), 1.5) },
         Mark::Line { from: a2, to: sum, stroke: dashed(theme.key_start(), 1.5) },
         vector(r1 + r2, 0.026, theme.warning(), "θ1 n1 + θ2 n2"),
-        Mark::Line { from: DVec3::ZERO, to: at, stroke: dashed(fg, 2.0) },
-        Mark::Label { at, tag: Tag::new("truth", fg, Place::BelowRight) },
-    ]
+    ];
+    if let Some(truth) = truth {
+        let at = math::rotvec_from_quat(truth) * k;
+        marks.insert(1, Mark::ghost(truth, 0.49, fg, 0.25));
+        marks.push(Mark::Line { from: DVec3::ZERO, to: at, stroke: dashed(fg, 2.0) });
+        marks.push(Mark::Label { at, tag: Tag::new("truth", fg, Place::BelowRight) });
+    }
+    marks
 }
 
 impl AxisAngle {
@@ -138,6 +149,13 @@ impl AxisAngle {
             ]
         };
         let [first, then, composed, naive] = texts;
+        if self.answers_hidden {
+            return vec![
+                CardLine::coloured(first, dark),
+                CardLine::coloured(then, sky),
+                CardLine::new("q2 q1: once you answer".to_owned()),
+            ];
+        }
         vec![
             CardLine::coloured(first, dark),
             CardLine::coloured(then, sky),

@@ -194,6 +194,8 @@ pub struct AxisAngle {
     r_text: String,
     keys_text: [String; 2],
     text_error: Option<String>,
+    /// A question about these numbers is open: the pieces and the composition wait.
+    answers_hidden: bool,
 }
 
 impl Default for AxisAngle {
@@ -211,6 +213,7 @@ impl Default for AxisAngle {
             r_text: String::new(),
             keys_text: [String::new(), String::new()],
             text_error: None,
+            answers_hidden: false,
         };
         s.refresh_texts();
         s
@@ -343,6 +346,10 @@ impl Scene for AxisAngle {
 
     fn essentials(&mut self, ui: &mut Ui, _theme: &Theme) {
         self.essentials_strip(ui);
+    }
+
+    fn hide_answers(&mut self, hidden: bool) {
+        self.answers_hidden = hidden;
     }
 
     fn has_essentials(&self) -> bool {

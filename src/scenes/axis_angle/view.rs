@@ -132,7 +132,8 @@ fn numbers(s: &AxisAngle, p: &RodriguesPieces, ui: &Ui, rect: Rect, theme: &Them
     let mut lines = vec![(n_deg, theme.foreground()), (format!("r = {}", fmt_vec(p.r, 3)), Role::R.color(theme))];
     let shown = [(1, Role::RPar, p.r_par), (2, Role::RPerp, p.r_perp), (3, Role::V, p.v), (4, Role::Result, p.result)];
     for (step, role, v) in shown {
-        if s.step >= step {
+        // While a question is open only what it gives: n, θ and r.
+        if s.step >= step && !s.answers_hidden {
             let name = if role == Role::Result { "R r" } else { role.label().split(' ').next().unwrap_or("") };
             lines.push((format!("{name} = {}", fmt_vec(v, 3)), role.color(theme)));
         }

@@ -215,6 +215,8 @@ pub struct MatrixDrift {
     from_text: String,
     to_text: String,
     text_error: Option<String>,
+    /// A question about det or the drift is open: no plot over t answers it.
+    answers_hidden: bool,
 }
 
 impl Default for MatrixDrift {
@@ -236,6 +238,7 @@ impl Default for MatrixDrift {
             from_text: format_quat_spec(default_from()),
             to_text: format_quat_spec(default_to()),
             text_error: None,
+            answers_hidden: false,
         };
         s.sync();
         s
@@ -420,6 +423,10 @@ impl Scene for MatrixDrift {
 
     fn essentials(&mut self, ui: &mut Ui, _theme: &Theme) {
         panel::essentials(self, ui);
+    }
+
+    fn hide_answers(&mut self, hidden: bool) {
+        self.answers_hidden = hidden;
     }
 
     fn has_essentials(&self) -> bool {

@@ -284,6 +284,8 @@ pub struct Squad {
     /// Whether a drag in the right view turns the selected key (else it orbits the camera).
     drag_key: bool,
     cache: RefCell<Option<(Rc<Curves>, Energies)>>,
+    /// A question about the speeds or the control points is open: no plot or s_i answers it.
+    answers_hidden: bool,
 }
 
 impl Default for Squad {
@@ -303,6 +305,7 @@ impl Default for Squad {
             last_time: None,
             drag_key: false,
             cache: RefCell::new(None),
+            answers_hidden: false,
         };
         s.sync_texts();
         s
@@ -438,6 +441,10 @@ impl Scene for Squad {
 
     fn view(&mut self, ui: &mut Ui, rect: Rect, cx: &mut SceneCx<'_>) {
         view::view(self, ui, rect, cx);
+    }
+
+    fn hide_answers(&mut self, hidden: bool) {
+        self.answers_hidden = hidden;
     }
 
     fn is_animating(&self) -> bool {

@@ -40,7 +40,14 @@ pub(super) fn view(s: &mut Squad, ui: &mut Ui, rect: Rect, cx: &mut SceneCx<'_>)
     s3_view(s, ui, rects[0], cx, turning);
     object_view(s, ui, rects[1], cx, turning);
     crate::ui::viewport::paint_split_lines(ui, &rects, &cx.theme);
-    rate_plots(s, ui, rect, cx);
+    if s.answers_hidden {
+        let plots = Rect::from_min_max(Pos2::new(rect.min.x, split_y), rect.max);
+        let note = "The speed and acceleration plots come back once you answer.";
+        let font = egui::FontId::proportional(14.0);
+        ui.painter().text(plots.center(), egui::Align2::CENTER_CENTER, note, font, cx.theme.ink(cx.theme.faint()));
+    } else {
+        rate_plots(s, ui, rect, cx);
+    }
 }
 
 /// The curves on S³; while `turning`, a drag moves the selected key's point.
@@ -156,7 +163,8 @@ impl Squad {
                 labels.push(ViewLabel::new(p, format!("q{i}"), key_c));
             }
         }
-        if self.show.contains(Method::Squad) {
+        // Squad's control points are an open question's answer (squad-control).
+        if self.show.contains(Method::Squad) && !self.answers_hidden {
             let n = spline.controls.len();
             for (i, s) in spline.controls.iter().enumerate().take(n.saturating_sub(1)).skip(1) {
                 if let Some(p) = project_s3(self.proj, *s).filter(|p| p.length() < FAR) {
