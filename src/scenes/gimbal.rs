@@ -279,7 +279,7 @@ impl Gimbal {
         let (c3, c1) = (theme.key_start(), theme.key_end());
         vec![
             // The ghosts' names sit at their noses, on the object in a small view: keep them off.
-            Mark::KeepClear { centre: DVec3::ZERO, radius: 0.4 },
+            Mark::KeepClear { centre: DVec3::ZERO, radius: 0.3 },
             Mark::ghost(q3, 0.42, c3, 0.45),
             Mark::ghost(q1, 0.4, c1, 0.45),
             Mark::Label { at: math::quat_rotate_vector(q3, nose), tag: Tag::new("θ3 + δ", c3, place) },
@@ -430,11 +430,13 @@ impl Scene for Gimbal {
         let mut view = cx.view_held(ui, egui::Id::unique("gimbal view"), rect, framing, self.dragging.is_some());
         let mut labels = Vec::new();
         self.rig.draw(&mut view.draw, &mut labels, &theme);
-        for (at, text, color) in labels {
-            view.label_offset(at, text, color, LABEL_OFFSET, Align2::LEFT_BOTTOM);
-        }
+        // The demonstration's ghost names first: in a small view they are the step's point, and
+        // a ring's angle the placer leaves out is still in the readout and the sliders.
         if self.demo {
             figure::draw(&mut view, self.demo_ghosts(&theme), &theme);
+        }
+        for (at, text, color) in labels {
+            view.label_offset(at, text, color, LABEL_OFFSET, Align2::LEFT_BOTTOM);
         }
         // Over the view: the Euler readout top right (below an embed's title where they would
         // meet), the freedom meter bottom left; the view's labels keep out of both.

@@ -19,6 +19,8 @@ const STATES: &[&str] = &[
     "scene=gimbal",
     "scene=gimbal&rot=euler:xyz:30,90,20",
     "scene=gimbal&demo=1&rot=euler:xyz:30,90,20",
+    // The example course page's demonstration (web/many-embeds.html): no name on the object.
+    "scene=gimbal&seq=xyz&rot=euler:xyz:20,90,0&demo=1",
     "scene=axis-angle&step=1",
     "scene=axis-angle&step=2",
     "scene=axis-angle&step=3",
