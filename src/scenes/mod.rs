@@ -205,8 +205,10 @@ pub trait Scene: SceneState {
     fn show_step(&mut self, _i: usize) {}
 
     /// While a question about this scene is open (a predict or compute exercise, before it is
-    /// answered), the scene leaves out of its view the readouts that would give the answer
-    /// away. The app hides the side panel's readouts itself.
+    /// answered or shown), the scene leaves out of its view what would give the answer away:
+    /// readouts, plots, paths, the object already turned. The app holds back the rest itself:
+    /// the side panel, the caption, the description for screen readers, and in the state the
+    /// keys the exercise's reveal sets (`exercise::Problem::mask_answer`).
     fn hide_answers(&mut self, _hidden: bool) {}
 
     /// The key values in words and numbers, for screen readers (mirrored into a DOM live region

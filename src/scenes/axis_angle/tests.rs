@@ -122,3 +122,17 @@ fn bad_values_fall_back_with_notes() {
     assert!(!scene("").is_animating());
     assert!(scene("play=1").is_animating());
 }
+
+#[test]
+fn an_open_question_keeps_the_composition_out_of_the_readout() {
+    let p = crate::exercise::problem("aa-compose", 3).expect("known");
+    let mut s = scene(p.link.split("scene=axis-angle&").nth(1).unwrap_or_default());
+    let (truth, naive) = concat(&s.keys).expect("keys");
+    let angle = fmt_num(math::axis_angle_from_quat(truth).angle.to_degrees(), 1);
+    let shown = |s: &AxisAngle| s.concat_lines(truth, naive, false).iter().map(|l| l.text.clone()).collect::<Vec<_>>();
+    assert!(shown(&s).iter().any(|l| l.contains(&format!("{angle}° about"))), "{:?}", shown(&s));
+    s.hide_answers(true);
+    let hidden = shown(&s);
+    assert!(!hidden.iter().any(|l| l.contains(&format!("{angle}° about")) || l.contains("truth")), "{hidden:?}");
+    assert!(hidden.len() >= 2, "the keys stay: {hidden:?}");
+}
