@@ -42,8 +42,9 @@ pub enum Target {
     /// A vector `x,y,z` within `tol` (Euclidean distance).
     Vector { v: DVec3, tol: f64 },
     /// A number within `tol`; `degrees`: an angle (`°`/`deg` allowed, `rad` converted); `period`:
-    /// values that differ by a multiple of it are the same answer.
-    Number { x: f64, tol: f64, degrees: bool, period: Option<f64> },
+    /// values that differ by a multiple of it are the same answer; `traps`: wrong values worth
+    /// naming (within `tol` of one, its message is the verdict's).
+    Number { x: f64, tol: f64, degrees: bool, period: Option<f64>, traps: Vec<(f64, String)> },
     /// One of `options` (case-insensitive); `why_not[i]`: why option `i` is wrong, the
     /// misconception it matches (said when it is chosen; empty for the correct one).
     Choice { options: Vec<&'static str>, correct: usize, why_not: Vec<String> },
@@ -227,7 +228,7 @@ impl Target {
                 };
                 Ok(verdict(false, partial(err, *tol), msg, Some(off), norm))
             }
-            Target::Number { x, tol, degrees, period } => {
+            Target::Number { x, tol, degrees, period, traps } => {
                 let a = parse_answer_number(answer, *degrees)?;
                 let err = num_distance(a, *x, *period);
                 let norm = format_number(a);
@@ -241,9 +242,12 @@ impl Target {
                 } else {
                     "too large"
                 };
-                // The slips worth naming: the sign, or a factor of two (θ against θ/2).
+                // The slips worth naming: the exercise's own traps, the sign, or a factor of two
+                // (θ against θ/2).
                 let near = |y: f64| num_distance(a, y, *period) <= *tol && num_distance(y, *x, *period) > *tol;
-                let how = if near(-x) {
+                let how = if let Some((_, m)) = traps.iter().find(|(y, _)| near(*y)) {
+                    m.clone()
+                } else if near(-x) {
                     "the right size with the wrong sign".to_owned()
                 } else if near(x / 2.0) {
                     format!("{dir}: half the right value")

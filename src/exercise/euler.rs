@@ -197,7 +197,7 @@ fn paths_apart(rng: &mut Rng, seed: u64) -> Setup {
             ("t", "0".to_owned()),
         ],
         reveal: vec![("t", text::num(t))],
-        target: Target::Number { x: gap, tol: 0.5, degrees: true, period: None },
+        target: Target::Number { x: gap, tol: 0.5, degrees: true, period: None, traps: Vec::new() },
         hints: [
             "Lerp each angle on its own, build the two rotations at t, and measure the rotation between them."
                 .to_owned(),

@@ -95,7 +95,7 @@ fn same_effect(rng: &mut Rng, seed: u64) -> Setup {
         ),
         keys: keys(seq, a),
         reveal: keys(seq, [a[0], a[1], a[2] + k]),
-        target: Target::Number { x: k, tol: 0.5, degrees: true, period: Some(360.0) },
+        target: Target::Number { x: k, tol: 0.5, degrees: true, period: Some(360.0), traps: Vec::new() },
         hints: [
             format!(
                 "At lock the middle ring has turned the {first} axis onto the {third} axis: do they now point the \

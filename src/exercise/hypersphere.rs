@@ -80,7 +80,22 @@ fn double_cover(rng: &mut Rng, _seed: u64) -> Setup {
         ),
         keys: vec![("step", "4".to_owned()), ("rot", text::axis_angle(axis, theta))],
         reveal: Vec::new(),
-        target: Target::Number { x: w, tol: 0.01, degrees: false, period: None },
+        target: Target::Number {
+            x: w,
+            tol: 0.01,
+            degrees: false,
+            period: None,
+            traps: vec![
+                (
+                    phi.to_radians().cos(),
+                    "that is cos φ: the quaternion's w is cos(φ/2) — it turns half as fast as the object".to_owned(),
+                ),
+                (
+                    (theta.to_radians() / 2.0).cos(),
+                    format!("that is w at {}: the extra turns flip the sign each 360°", text::deg(theta)),
+                ),
+            ],
+        },
         hints: [
             "The quaternion uses half the angle: 360° of turning is 180° along the great circle of S³.".to_owned(),
             "Each extra 360° flips the sign of the quaternion; 720° brings it back.".to_owned(),
@@ -119,7 +134,24 @@ fn shell(rng: &mut Rng, _seed: u64) -> Setup {
         ),
         keys: vec![("step", "2".to_owned()), ("shells", "1".to_owned()), ("rot", format_quat_spec(q))],
         reveal: Vec::new(),
-        target: Target::Number { x: r, tol: 0.005, degrees: false, period: None },
+        target: Target::Number {
+            x: r,
+            tol: 0.005,
+            degrees: false,
+            period: None,
+            traps: vec![
+                (
+                    (theta / 2.0).tan(),
+                    "that is tan(θ/2): the stereographic radius is tan(θ/4), a quarter of θ".to_owned(),
+                ),
+                (
+                    (theta / 2.0).sin(),
+                    "that is |(x, y, z)| = sin(θ/2), where q sits with w dropped (orthographic); stereographic is \
+                     tan(θ/4)"
+                        .to_owned(),
+                ),
+            ],
+        },
         hints: [
             "First the rotation angle: w = cos(θ/2).".to_owned(),
             format!("θ = 2 acos({}) = {}°; now tan(θ/4).", text::round(q.w, 4), text::round(theta.to_degrees(), 2)),

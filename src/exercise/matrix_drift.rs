@@ -70,7 +70,7 @@ fn steps_to_drift(rng: &mut Rng, _seed: u64) -> Setup {
         ),
         keys: drift_keys(axis, rate, dt),
         reveal: vec![("steps", format!("{n}"))],
-        target: Target::Number { x: n, tol: (0.03 * n).max(1.0), degrees: false, period: None },
+        target: Target::Number { x: n, tol: (0.03 * n).max(1.0), degrees: false, period: None, traps: Vec::new() },
         hints: [
             "Each step multiplies R by M = I + dt [ω]×, so RᵀR picks up MᵀM = I − dt² [ω]×² every step.".to_owned(),
             format!(
@@ -119,7 +119,18 @@ fn det_after_steps(rng: &mut Rng, _seed: u64) -> Setup {
         ),
         keys: drift_keys(axis, rate, dt),
         reveal: vec![("steps", format!("{n}"))],
-        target: Target::Number { x: det, tol: 0.002 * det, degrees: false, period: None },
+        target: Target::Number {
+            x: det,
+            tol: 0.002 * det,
+            degrees: false,
+            period: None,
+            traps: vec![(
+                1.0,
+                "1 is a rotation's determinant, but I + dt [ω]× is no rotation: each step multiplies det by \
+                 1 + dt²|ω|²"
+                    .to_owned(),
+            )],
+        },
         hints: [
             "Each step multiplies R by I + dt [ω]×; the determinant of a product is the product of determinants."
                 .to_owned(),
@@ -162,7 +173,16 @@ fn lerp_det(rng: &mut Rng, _seed: u64) -> Setup {
             ("t", "0".to_owned()),
         ],
         reveal: vec![("t", text::num(t))],
-        target: Target::Number { x: det, tol: 0.002, degrees: false, period: None },
+        target: Target::Number {
+            x: det,
+            tol: 0.002,
+            degrees: false,
+            period: None,
+            traps: vec![(
+                1.0,
+                "1 is a rotation's determinant; a mix of two rotations' entries is no rotation".to_owned(),
+            )],
+        },
         hints: [
             "In a frame with the rotation axis first, R has eigenvalues 1 and e^{±iθ}; so does the lerp's M, \
              mixed with I."

@@ -485,6 +485,33 @@ mod tests {
         assert!(!v.correct && v.message.contains("you were given"), "{v:?}");
         let v = p.check(&p.near_miss()).unwrap();
         assert!(v.off_by.as_deref().is_some_and(|o| o.ends_with("° away")), "{v:?}");
+        // Numbers name their slips: a half angle, the other shell, the ends of nlerp.
+        for (id, wrong, says) in
+            [("quat-angle", 0.5, "θ/2"), ("s3-shell", 2.0, "tan(θ/4)"), ("drift-det", 0.0, "rotation's determinant")]
+        {
+            for seed in 0..20 {
+                let p = problem(id, seed).unwrap();
+                let Target::Number { x, .. } = p.target() else { panic!("{id}") };
+                let answer = if wrong == 0.0 {
+                    "1".to_owned()
+                } else if id == "s3-shell" {
+                    let theta = 4.0 * x.atan();
+                    format!("{}", (theta / 2.0).tan())
+                } else {
+                    format!("{}", x * wrong)
+                };
+                let v = p.check(&answer).unwrap();
+                assert!(!v.correct && v.message.contains(says), "{id} seed {seed}: {answer} → {v:?}");
+            }
+        }
+        let p = problem("slerp-at-t", 4).unwrap();
+        let Target::Rotation { traps, .. } = p.target() else { panic!() };
+        for t in traps {
+            let v = p.check(&crate::spec::rotation::format_quat_spec(t.q)).unwrap();
+            assert!(!v.correct && v.message == t.message, "{v:?}");
+        }
+        let v = problem("slerp-nlerp-fastest", 3).unwrap().check("0").unwrap();
+        assert!(v.message.contains("slowest"), "{v:?}");
         let p = problem("gimbal-lock", 4).unwrap();
         assert!(p.check("scene=slerp&t=0.5").is_err());
         assert!(p.check("scene=gimbal&rot=bogus").is_err_and(|e| e.part.starts_with("rot=")));

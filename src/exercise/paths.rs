@@ -65,7 +65,7 @@ fn euler_vs_slerp(rng: &mut Rng, _seed: u64) -> Setup {
         ),
         keys: keys(seq, &k),
         reveal: vec![("t", text::num(t))],
-        target: Target::Number { x: gap, tol: 0.5, degrees: true, period: None },
+        target: Target::Number { x: gap, tol: 0.5, degrees: true, period: None, traps: Vec::new() },
         hints: [
             format!("t = {} is {} of the way from key 0 to key 1.", text::num(t), text::num(h)),
             "Build both rotations at that point and take the angle of q_a⁻¹ q_b: 2 acos |q_a · q_b|.".to_owned(),

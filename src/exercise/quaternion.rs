@@ -114,7 +114,16 @@ fn angle(rng: &mut Rng, _seed: u64) -> Setup {
         ),
         keys: vec![("part", "angle".to_owned()), ("from", signed_spec(q))],
         reveal: Vec::new(),
-        target: Target::Number { x: theta, tol: 0.5, degrees: true, period: Some(360.0) },
+        target: Target::Number {
+            x: theta,
+            tol: 0.5,
+            degrees: true,
+            period: Some(360.0),
+            traps: vec![
+                (theta / 2.0, "that is θ/2: w = cos(θ/2), so the angle is twice atan2(|v|, w)".to_owned()),
+                (-theta, "that is the angle about −n; the axis asked for is n = (x, y, z) / |(x, y, z)|".to_owned()),
+            ],
+        },
         hints: [
             "w = cos(θ/2) and (x, y, z) = sin(θ/2) n.".to_owned(),
             format!(

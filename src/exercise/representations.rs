@@ -34,7 +34,17 @@ fn matrix_to_axis_angle(rng: &mut Rng, _seed: u64) -> Setup {
         ),
         keys: vec![("seq", "xyz".to_owned())],
         reveal: vec![("rot", format_quat_spec(q))],
-        target: Target::Rotation { q, tol_deg: 0.5, rule: RotRule::NotForm("matrix"), traps: Vec::new() },
+        target: Target::Rotation {
+            q,
+            tol_deg: 0.5,
+            rule: RotRule::NotForm("matrix"),
+            traps: vec![super::Trap {
+                q: q.inverse(),
+                message: "that is the inverse, Rᵀ: the axis from (m12 − m21, …) or the rows read as columns turns \
+                          the other way"
+                    .to_owned(),
+            }],
+        },
         hints: [
             "The trace gives the angle: tr R = 1 + 2 cos θ. The axis is the vector that R leaves where it is."
                 .to_owned(),

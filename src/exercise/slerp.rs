@@ -6,7 +6,7 @@ use super::check::signed_spec;
 use super::rng::Rng;
 use super::text;
 use super::{AnswerKind, Exercise, Kind, RotRule, Setup, Target};
-use crate::math::{quat_angle_between, slerp, to_canonical};
+use crate::math::{quat_angle_between, slerp, slerp_long, to_canonical};
 use crate::spec::rotation::format_quat_spec;
 
 /// Two rotations at least 40° apart, canonical.
@@ -132,7 +132,15 @@ fn nlerp_fastest(rng: &mut Rng, _seed: u64) -> Setup {
         ),
         keys: keys(a, b, "nlerp"),
         reveal: vec![("t", "0.5".to_owned())],
-        target: Target::Number { x: 0.5, tol: 0.02, degrees: false, period: None },
+        target: Target::Number {
+            x: 0.5,
+            tol: 0.02,
+            degrees: false,
+            period: None,
+            traps: [0.0, 1.0]
+                .map(|t| (t, "at the ends nlerp is slowest: there the chord is farthest from the centre".to_owned()))
+                .to_vec(),
+        },
         hints: [
             "The chord's points move at an even pace; their projections onto the sphere do not.".to_owned(),
             "Swap q0 and q1 and run t backwards: the same path. What does that say about the speed curve?".to_owned(),
@@ -169,7 +177,24 @@ fn midway(rng: &mut Rng, _seed: u64) -> Setup {
         ),
         keys: keys(a, b, "slerp"),
         reveal: vec![("t", text::num(t))],
-        target: Target::Rotation { q, tol_deg: 0.5, rule: RotRule::Any, traps: Vec::new() },
+        target: Target::Rotation {
+            q,
+            tol_deg: 0.5,
+            rule: RotRule::Any,
+            traps: vec![
+                super::Trap {
+                    q: slerp(a, b, 1.0 - t),
+                    message: format!(
+                        "that is t = {} from q0: slerp(q0, q1, t) starts at q0 at t = 0",
+                        text::num(1.0 - t)
+                    ),
+                },
+                super::Trap {
+                    q: slerp_long(a, b, t),
+                    message: "that is the long way round, through −q1: the short way keeps q0 · q1 ≥ 0".to_owned(),
+                },
+            ],
+        },
         hints: [
             "slerp(q0, q1, t) = q0 (q0⁻¹ q1)^t: a rotation about one axis at constant speed.".to_owned(),
             format!(

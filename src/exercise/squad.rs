@@ -94,7 +94,19 @@ fn slerp_speed(rng: &mut Rng, _seed: u64) -> Setup {
         ),
         keys: vec![("keys", keys_value(&keys)), ("method", "slerp".to_owned()), ("t", "0".to_owned())],
         reveal: vec![("t", text::num(t_mid))],
-        target: Target::Number { x: speed, tol: (0.01 * speed).max(0.5), degrees: false, period: None },
+        target: Target::Number {
+            x: speed,
+            tol: (0.01 * speed).max(0.5),
+            degrees: false,
+            period: None,
+            traps: vec![(
+                angle,
+                format!(
+                    "that is the angle between the keys; it is covered in 1/{} of t, so per unit t it is more",
+                    n - 1
+                ),
+            )],
+        },
         hints: [
             "Slerp turns at a constant rate on each segment: the segment's angle over its length in t.".to_owned(),
             format!("The segment is 1/{} of t long; the angle between the keys is 2 acos |q_i · q_(i+1)|.", n - 1),
