@@ -232,6 +232,20 @@ impl Gimbal {
         ))
     }
 
+    /// The demonstration in words (its ghosts' names may be left out of a small view).
+    fn demo_words(&self) -> String {
+        if !self.demo {
+            return String::new();
+        }
+        let s = if self.rig.lock_sign() > 0.0 { "+" } else { "−" };
+        let [q3, q1] = self.ghosts();
+        format!(
+            " Lock demonstration, δ = {}°: the ghosts θ3 + δ (orange) and θ1 {s} δ (sky blue) are {}° apart.",
+            fmt_num(self.demo_delta_deg, 1),
+            fmt_num(math::quat_angle_between(q3, q1).to_degrees(), 1)
+        )
+    }
+
     /// The demonstration's ghosts: the third angle turned by δ, and the first by ±δ (the sign
     /// that matches it at lock).
     fn ghosts(&self) -> [DQuat; 2] {
@@ -367,7 +381,7 @@ impl Scene for Gimbal {
             fmt_num(f, 2),
             if f < LOCKED { ": gimbal lock, one degree of freedom lost" } else { "" },
             super::describe_rotation(self.rig.rotation())
-        )
+        ) + &self.demo_words()
     }
 
     fn essentials(&mut self, ui: &mut Ui, theme: &Theme) {
