@@ -318,6 +318,8 @@ mod tests {
                 s.show_step(i);
                 let c = s.caption();
                 assert!(c.len() > 60, "{} step {}: caption {c:?}", e.info.name, i + 1);
+                // The glossary's "Terms" row under it still has something to offer.
+                assert!(!glossary::terms_in(c).is_empty(), "{} step {}: no glossary term in {c:?}", e.info.name, i + 1);
                 assert!(
                     !seen.contains(&c),
                     "{} step {} ({}): the same caption as an earlier step",

@@ -123,9 +123,10 @@ const RODRIGUES_CAPTIONS: [&str; 4] = [
      must have length 1). Step 1, the part along the axis: r_par = (n·r) n, the shadow of r on the \
      axis. It does not move under the rotation.",
     "Step 2, the part that turns: r_perp = r − r_par lies in the plane across the axis, and it is \
-     all that the rotation moves: it sweeps a circle about n while r_par stays put.",
-    "Step 3: v = n × r_perp (which equals n × r) is r_perp turned 90° about n, the same length: with \
-     r_perp it spans the plane of the turn. (The slide's \"v = r_k × r_?\" is garbled: it is this \
+     all that the rotation moves: it sweeps a circle about n while r_par stays put (Rodrigues' \
+     formula turns only this part).",
+    "Step 3: v = n × r_perp (which equals n × r) is r_perp turned 90° about the axis n, the same \
+     length: with r_perp it spans the plane of the axis-angle turn. (The slide's \"v = r_k × r_?\" is garbled: it is this \
      n × r_perp.)",
     "Step 4: turn r_perp by θ in its plane, cos θ r_perp + sin θ v, and add back r_par: R r = cos θ \
      r_perp + sin θ v + r_par, Rodrigues' formula. Move θ and the tip runs round the circle.",

@@ -187,10 +187,10 @@ const DEFAULT_PRESET: Preset = Preset::YThenZ;
 
 /// What each preset step shows (the caption at that step), in the order of `Preset::ALL`.
 const STEP_CAPTIONS: [&str; 6] = [
-    "q1 = (0, (1, 0, 0)) is a half turn about x: w = cos(θ/2) = cos 90° = 0, and the axis x scaled \
+    "q1 = (0, (1, 0, 0)) is the quaternion of a half turn about x: w = cos(θ/2) = cos 90° = 0, and the axis x scaled \
      by sin 90° = 1 (q2 = 1 does nothing). Left: the object after q1 (orange ghost), then after \
      q2; right: the same as one rotation. Under the views, the card works q1 * q2 term by term.",
-    "q1 = (0, (0, 1, 0)): a half turn about y, the lecture's Ry(π). Only the vector part says which \
+    "q1 = (0, (0, 1, 0)): the quaternion of a half turn about y, the lecture's Ry(π). Only the vector part says which \
      axis; w = 0 says the angle is 180°. Compare the X-roll: the same angle, another axis.",
     "q1 = (0, (0, 0, 1)): a half turn about z, Rz(π). Each half turn is a pure vector quaternion, \
      i, j or k: the next two steps multiply two of them.",
