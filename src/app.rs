@@ -496,9 +496,18 @@ impl RotlabApp {
             self.host.report_exercise(none);
             return;
         };
+        let was_open = s.is_open_question();
         let report = s.submit(answer, now, &mut self.progress);
+        // Predict, then see: a question just answered right shows its solution in the scene
+        // (the reveal's keys: slerp-way's long way, the t asked about), with the question's
+        // own numbers; only the scene's keys move (an embed stays an embed).
+        let reveal = (was_open && s.solved).then(|| s.problem.reveal.clone());
         self.host.save_progress(&self.progress.to_json());
         self.host.report_exercise(&report);
+        if let Some(reveal) = reveal {
+            self.scene().read_state(&HashState::parse(&reveal), &mut Vec::new());
+            self.new_entry = true;
+        }
     }
 
     /// Opens exercise `id` of this scene with a fresh seed (from the list in the panel).
@@ -1757,6 +1766,31 @@ mod exercise_tests {
             Orbit::Fixed,
         );
         assert!(app.info().caption.contains("q2 * q1"), "the scene's own caption names the order");
+    }
+
+    /// A predict question answered right shows what was predicted: slerp-way's long way round,
+    /// with q1's sign as the question wrote it; the embed stays an embed.
+    #[test]
+    fn a_right_prediction_then_shows_it_in_the_scene() {
+        let p = (0..200u64)
+            .map(|seed| crate::exercise::problem("slerp-way", seed).expect("known"))
+            .find(|p| p.solution == "long")
+            .expect("a long-way seed");
+        let host = CourseHost { start: format!("{}&embed=1", p.link), ..Default::default() };
+        let ctx = egui::Context::default();
+        let mut app = RotlabApp::with_host(&ctx, Box::new(host.clone()), None, Orbit::Fixed);
+        assert!(!app.state_string().contains("long=1"), "{}", app.state_string());
+        host.answers.borrow_mut().push("short".to_owned());
+        frame(&ctx, &mut app, 0.0);
+        assert!(!app.state_string().contains("long=1"), "a wrong answer moves nothing: {}", app.state_string());
+        host.answers.borrow_mut().push("long".to_owned());
+        frame(&ctx, &mut app, 1.0);
+        let state = HashState::parse(&app.state_string());
+        for (k, v) in HashState::parse(&p.reveal).iter() {
+            assert_eq!(state.get(k), Some(v), "{k} in {}", app.state_string());
+        }
+        assert_eq!(state.get("embed"), Some("1"));
+        assert!(app.exercise.as_ref().is_some_and(|s| s.solved && !s.revealed));
     }
 
     #[test]
