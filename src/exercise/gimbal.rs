@@ -94,7 +94,9 @@ fn same_effect(rng: &mut Rng, seed: u64) -> Setup {
             text::deg(d)
         ),
         keys: keys(seq, a),
-        reveal: keys(seq, [a[0], a[1], a[2] + k]),
+        // At the question's own lock, the demonstration with δ = k: its ghosts "θ3 + δ" and
+        // "θ1 ± δ" (that is θ1 + d) are one orientation.
+        reveal: vec![("demo", "1".to_owned()), ("delta", text::num(k))],
         target: Target::Number { x: k, tol: 0.5, degrees: true, period: Some(360.0), traps: Vec::new() },
         hints: [
             format!(

@@ -5,7 +5,7 @@
 use super::state::{self, Key};
 use super::{Framing, Lesson, Scene, SceneCx, SceneInfo};
 use crate::math::{self, EulerSeq};
-use crate::spec::rotation::format_euler_spec;
+use crate::spec::rotation::{format_euler_spec, format_number};
 use crate::ui::Theme;
 use crate::ui::figure::{self, Mark, Place, Tag};
 use crate::ui::gimbal::{GimbalRig, LOCKED, NEAR_LOCK};
@@ -59,6 +59,13 @@ static KEYS: &[Key<Gimbal>] = &[
         read: |s, v, _| state::set(&mut s.demo, state::flag(v)?),
         write: |s| state::write_flag(s.demo),
     },
+    // The demonstration's δ, where it is not the default and not playing (a played δ changes
+    // every frame).
+    Key {
+        name: "delta",
+        read: |s, v, _| state::set(&mut s.demo_delta_deg, state::f64_in(v, -90.0..=90.0)?),
+        write: |s| (s.demo && !s.playing && s.demo_delta_deg != DEFAULT_DELTA).then(|| format_number(s.demo_delta_deg)),
+    },
     // Only the lock demonstration plays.
     Key {
         name: "play",
@@ -74,6 +81,8 @@ const LABEL_OFFSET: Vec2 = Vec2::new(6.0, -6.0);
 /// (degrees), and whether the lock demonstration shows.
 const LOCK_STEPS: [(f64, bool); 5] = [(50.0, false), (30.0, false), (5.0, false), (0.0, false), (0.0, true)];
 const DEFAULT_ANGLES: [f64; 3] = [30.0, 40.0, 20.0];
+/// The lock demonstration's δ before it plays (degrees).
+const DEFAULT_DELTA: f64 = 30.0;
 /// What each of the steps towards lock shows (the caption at that step).
 const STEP_CAPTIONS: [&str; 5] = [
     "Far from lock: the middle angle is 50° from its singular value, the three rings' axes are well \
@@ -116,7 +125,7 @@ impl Default for Gimbal {
                 angles_deg: DEFAULT_ANGLES,
             },
             demo: false,
-            demo_delta_deg: 30.0,
+            demo_delta_deg: DEFAULT_DELTA,
             playing: false,
             play_started: None,
             dragging: None,
@@ -541,6 +550,24 @@ mod tests {
         g.show_step(4);
         let first = if g.rig.lock_sign() > 0.0 { "θ1 + δ" } else { "θ1 − δ" };
         assert!(task.find(first) < task.find(if first == "θ1 + δ" { "θ1 − δ" } else { "θ1 + δ" }), "{task}");
+    }
+
+    #[test]
+    fn the_same_effect_reveal_keeps_the_questions_lock_and_shows_k_as_delta() {
+        for seed in 0..20 {
+            let p = crate::exercise::problem("gimbal-same-effect", seed).expect("known");
+            let asked = scene(&p.link);
+            let g = scene(&p.reveal);
+            assert_eq!(g.rig.angles_deg, asked.rig.angles_deg, "seed {seed}: the question's triple");
+            assert!(g.demo && !g.playing, "seed {seed}");
+            assert!((g.demo_delta_deg - p.solution.parse::<f64>().unwrap_or(f64::NAN)).abs() < 1e-9, "seed {seed}");
+            let [q3, q1] = g.ghosts();
+            assert!(math::quat_angle_between(q3, q1) < 1e-9, "seed {seed}: the two ghosts are one orientation");
+            // δ survives the state (written while the demonstration stands still).
+            let mut st = HashState::new();
+            g.write_state(&mut st);
+            assert_eq!(scene(&st.to_hash_string()).demo_delta_deg, g.demo_delta_deg, "seed {seed}");
+        }
     }
 
     #[test]
