@@ -217,6 +217,10 @@ const EXPORT_SIZES: [[u32; 2]; 4] = [[1280, 720], [1920, 1080], [400, 300], [384
 /// The help window's egui id (tests look for it).
 pub const HELP_WINDOW_ID: &str = "rotlab help";
 
+/// The caption while a predict or compute question is open (see `RotlabApp::caption`).
+const QUESTION_CAPTION: &str = "What the views show is explained here once you answer the question or show \
+    its solution.";
+
 /// The help overlay's key table: key, what it does.
 const HELP_KEYS: &[(&str, &str)] = &[
     (
@@ -456,6 +460,13 @@ impl RotlabApp {
         self.exercise.as_ref().is_some_and(exercises::Session::is_open_question)
     }
 
+    /// The caption under the views: the scene's (its step's), or while a question is open a
+    /// line saying where it went — a scene's caption is its lesson, which is what the question
+    /// asks about (quat-product's trap, nlerp's fast middle, the slide's worked example).
+    fn caption(&mut self) -> &'static str {
+        if self.question_open() { QUESTION_CAPTION } else { self.scene().caption() }
+    }
+
     /// The scene's side panel, or while a question is open a line saying where it went.
     fn scene_panel(&mut self, ui: &mut Ui, theme: &Theme) {
         if self.question_open() {
@@ -521,9 +532,18 @@ impl RotlabApp {
             self.host.report_exercise(none);
             return;
         };
+        let was_open = s.is_open_question();
         let report = s.submit(answer, now, &mut self.progress);
+        // Predict, then see: a question just answered right shows its solution in the scene
+        // (the reveal's keys: slerp-way's long way, the t asked about), with the question's
+        // own numbers; only the scene's keys move (an embed stays an embed).
+        let reveal = (was_open && s.solved).then(|| s.problem.reveal.clone());
         self.host.save_progress(&self.progress.to_json());
         self.host.report_exercise(&report);
+        if let Some(reveal) = reveal {
+            self.scene().read_state(&HashState::parse(&reveal), &mut Vec::new());
+            self.new_entry = true;
+        }
     }
 
     /// Opens exercise `id` of this scene with a fresh seed (from the list in the panel).
@@ -556,6 +576,9 @@ impl RotlabApp {
         // `apply_state` always builds the current scene; an unbuilt one would write defaults.
         if let Some(scene) = &self.scenes[self.current] {
             scene.write_state(&mut state);
+        }
+        if let Some(s) = self.exercise.as_ref().filter(|s| s.is_open_question()) {
+            s.problem.mask_answer(&mut state);
         }
         let cameras = &self.cameras[self.current];
         if cameras.orbit_moved {
@@ -690,11 +713,15 @@ impl RotlabApp {
         }
     }
 
+    /// The title of what is shown: the scene's, as its state has it ([`Scene::title`]).
+    pub fn scene_title(&self) -> String {
+        self.scenes[self.current].as_ref().map_or_else(|| self.info().title.to_owned(), |s| s.title())
+    }
+
     /// Where an embed's title and "open in rotlab" go, top left over the view; laid out before
     /// the scene so its labels keep out of them.
     fn embed_title(&self, ui: &Ui, rect: egui::Rect, theme: &Theme) -> EmbedTitle {
-        let galley =
-            ui.painter().layout_no_wrap(self.info().title.to_owned(), egui::FontId::proportional(15.0), theme.text());
+        let galley = ui.painter().layout_no_wrap(self.scene_title(), egui::FontId::proportional(15.0), theme.text());
         let title = egui::Rect::from_min_size(rect.left_top() + egui::vec2(10.0, 8.0), galley.size());
         let link_size = ui
             .painter()
@@ -766,7 +793,7 @@ impl RotlabApp {
             touch_style(ui.style_mut());
         }
         self.top_bar(ui, narrow);
-        let caption = self.scene().caption();
+        let caption = self.caption();
         let counter = self.presenter.then(|| self.step_counter()).flatten();
         let caption_panel = |ui: &mut Ui, guide: &mut guide::Guide| {
             egui::Panel::bottom("caption").show(ui, |ui| {
@@ -996,7 +1023,7 @@ impl RotlabApp {
     pub fn embed_snippet(&self) -> String {
         let mut state = HashState::parse(&self.state_string());
         state.set("embed", "1");
-        let title = self.info().title.replace('"', "&quot;");
+        let title = self.scene_title().replace('"', "&quot;");
         format!(
             "<iframe src=\"{}#{}\" width=\"640\" height=\"400\" title=\"rotlab: {title}\" \
              style=\"border:0\" loading=\"lazy\" allow=\"fullscreen; clipboard-write\"></iframe>",
@@ -1009,7 +1036,9 @@ impl RotlabApp {
     /// that limit is announced on a repaint scheduled for when the limit ends.
     fn announce(&mut self, ctx: &egui::Context, now: f64) {
         let mut text = format!("{}. ", self.info().title);
-        let described = self.scene().describe();
+        // While a question is open the views' values in words would answer it (the exercise's
+        // own description, with the question, follows).
+        let described = if self.question_open() { String::new() } else { self.scene().describe() };
         text.push_str(&described);
         if let Some(s) = &self.exercise {
             text.push(' ');
@@ -1177,7 +1206,7 @@ impl RotlabApp {
             .show(ui.ctx(), |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     ui.label(RichText::new(format!("Slides: {}", info.slides)).strong());
-                    ui.label(self.scene().caption());
+                    ui.label(self.caption());
                     ui.add_space(6.0);
                     ui.label(RichText::new("Keys").strong());
                     egui::Grid::new("help keys").num_columns(2).spacing([12.0, 4.0]).striped(true).show(ui, |ui| {
@@ -1769,6 +1798,60 @@ mod exercise_tests {
         // Progress was saved, and a new app (a reload) reads it back.
         let again = RotlabApp::with_host(&ctx, Box::new(host.clone()), None, Orbit::Fixed);
         assert!(again.progress.is_solved("quat-product"));
+    }
+
+    /// While a predict or compute question is open, the caption under the views and the views'
+    /// values in words hold back the lesson (quat-product's caption names its very trap); once
+    /// the solution is shown they come back, and the state carries the reveal's keys.
+    #[test]
+    fn an_open_question_holds_back_the_caption_until_answered_or_shown() {
+        for (id, seed) in [("quat-product", 3), ("quat-order", 0), ("slerp-nlerp-fastest", 2), ("euler-where", 0)] {
+            let p = crate::exercise::problem(id, seed).expect("known");
+            let host = CourseHost { start: p.link.clone(), ..Default::default() };
+            let ctx = egui::Context::default();
+            let mut app = RotlabApp::with_host(&ctx, Box::new(host), None, Orbit::Fixed);
+            assert_eq!(app.caption(), QUESTION_CAPTION, "{id}");
+            app.exercise_action(exercises::Action::Reveal, 1.0);
+            assert!(app.exercise.as_ref().is_some_and(|s| s.revealed), "{id}");
+            assert_ne!(app.caption(), QUESTION_CAPTION, "{id}");
+            let state = HashState::parse(&app.state_string());
+            for (k, v) in HashState::parse(&p.reveal).iter() {
+                assert_eq!(state.get(k), Some(v), "{id}: {k} in {}", app.state_string());
+            }
+        }
+        let p = crate::exercise::problem("quat-product", 3).expect("known");
+        let app = RotlabApp::with_host(
+            &egui::Context::default(),
+            Box::new(StaticHost(p.link.split("&ex=").next().unwrap_or_default().to_owned())),
+            None,
+            Orbit::Fixed,
+        );
+        assert!(app.info().caption.contains("q2 * q1"), "the scene's own caption names the order");
+    }
+
+    /// A predict question answered right shows what was predicted: slerp-way's long way round,
+    /// with q1's sign as the question wrote it; the embed stays an embed.
+    #[test]
+    fn a_right_prediction_then_shows_it_in_the_scene() {
+        let p = (0..200u64)
+            .map(|seed| crate::exercise::problem("slerp-way", seed).expect("known"))
+            .find(|p| p.solution == "long")
+            .expect("a long-way seed");
+        let host = CourseHost { start: format!("{}&embed=1", p.link), ..Default::default() };
+        let ctx = egui::Context::default();
+        let mut app = RotlabApp::with_host(&ctx, Box::new(host.clone()), None, Orbit::Fixed);
+        assert!(!app.state_string().contains("long=1"), "{}", app.state_string());
+        host.answers.borrow_mut().push("short".to_owned());
+        frame(&ctx, &mut app, 0.0);
+        assert!(!app.state_string().contains("long=1"), "a wrong answer moves nothing: {}", app.state_string());
+        host.answers.borrow_mut().push("long".to_owned());
+        frame(&ctx, &mut app, 1.0);
+        let state = HashState::parse(&app.state_string());
+        for (k, v) in HashState::parse(&p.reveal).iter() {
+            assert_eq!(state.get(k), Some(v), "{k} in {}", app.state_string());
+        }
+        assert_eq!(state.get("embed"), Some("1"));
+        assert!(app.exercise.as_ref().is_some_and(|s| s.solved && !s.revealed));
     }
 
     #[test]

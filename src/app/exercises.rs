@@ -187,6 +187,21 @@ impl Session {
     }
 }
 
+/// The live line under an exercise answered in the view: where the view stands now, and
+/// whether that is the answer (true: in the text colour). Once solved it never says "not
+/// yet": moving on after a ✓ is exploring, not a wrong answer.
+pub fn live_line(s: &Session) -> Option<(String, bool)> {
+    let (_, v) = s.live.as_ref()?;
+    let how = v.off_by.as_deref().map_or(String::new(), |o| format!(" ({o})"));
+    Some(if v.correct {
+        ("The view is there now.".to_owned(), true)
+    } else if s.solved {
+        (format!("Solved; the view has moved on since{how}."), false)
+    } else {
+        (format!("Not yet{how}."), false)
+    })
+}
+
 /// A verdict in one line, for the card and the screen reader alike: "✓ Correct: it matches.",
 /// "✗ Not yet: 173° away.". The checker's bare words ("incorrect", "not yet") only repeat the
 /// mark and are left out; its reasons (a trap's, "turn only the middle ring") are kept.
@@ -311,10 +326,8 @@ pub fn card(ui: &mut Ui, s: &mut Session, theme: &Theme) -> Option<Action> {
     ui.label(&p.question);
     match (p.answer, p.target()) {
         (AnswerKind::State, _) => {
-            if let Some((_, v)) = &s.live {
-                let how = v.off_by.as_deref().map_or(String::new(), |o| format!(" ({o})"));
-                let text = if v.correct { "The view is there now.".to_owned() } else { format!("Not yet{how}.") };
-                ui.label(RichText::new(text).color(if v.correct { theme.text() } else { theme.ink(theme.faint()) }));
+            if let Some((text, strong)) = live_line(s) {
+                ui.label(RichText::new(text).color(if strong { theme.text() } else { theme.ink(theme.faint()) }));
             }
             if target_button(ui, "Check my view").on_hover_text("Counts as an attempt").clicked() {
                 action = Some(Action::CheckView);
@@ -454,6 +467,62 @@ mod tests {
         // Progress survives its JSON, and unreadable JSON starts afresh.
         assert_eq!(Progress::from_json(&progress.to_json()), progress);
         assert_eq!(Progress::from_json("{not json"), Progress::default());
+    }
+
+    /// Every wrong answer says why: each wrong option of a choice (the misconception it
+    /// matches), and every near miss (how far off, or which slip), never the bare mark alone.
+    #[test]
+    fn every_wrong_answer_says_why() {
+        for e in exercise::all() {
+            for seed in [0, 1, 2, 5, 17, 634689] {
+                let p = e.problem(seed);
+                let mut wrong = vec![p.near_miss()];
+                match p.target() {
+                    Target::Choice { options, correct, .. } => {
+                        wrong.extend(
+                            options.iter().enumerate().filter(|(i, _)| i != correct).map(|(_, o)| o.to_string()),
+                        );
+                    }
+                    Target::Number { x, .. } if x.abs() > 1.0 => {
+                        wrong.extend([format!("{}", -x), format!("{}", x / 2.0), format!("{}", 2.0 * x)]);
+                    }
+                    _ => {}
+                }
+                for w in wrong {
+                    let v = p.check(&w).unwrap_or_else(|err| panic!("{} seed {seed}: {w:?}: {err}", e.id));
+                    if v.correct {
+                        continue; // −x may be right modulo a period
+                    }
+                    let line = verdict_line(&v);
+                    assert!(line.len() > "✗ Not yet.".len() + 8, "{} seed {seed}: {w:?} → {line:?}", e.id);
+                }
+            }
+        }
+        // The slips are named.
+        let p = exercise::problem("quat-order", 0).expect("known");
+        let v = p.check("+x").expect("parses");
+        assert!(verdict_line(&v).contains("row-vector order"), "{}", verdict_line(&v));
+        let p = exercise::problem("gimbal-same-effect", 0).expect("known");
+        let Target::Number { x, .. } = p.target() else { panic!("a number") };
+        let v = p.check(&format!("{}", -x)).expect("parses");
+        assert!(verdict_line(&v).contains("wrong sign"), "{}", verdict_line(&v));
+    }
+
+    #[test]
+    fn once_solved_the_live_line_never_says_not_yet() {
+        let p = exercise::problem("gimbal-lock", 5).expect("a known exercise");
+        let mut s = Session::new(p.clone(), 0.0);
+        let mut progress = Progress::default();
+        s.measure(&p.near_miss());
+        assert!(live_line(&s).is_some_and(|(l, _)| l.starts_with("Not yet")), "{:?}", live_line(&s));
+        s.submit(&p.solution, 1.0, &mut progress);
+        s.measure(&p.solution);
+        assert!(live_line(&s).is_some_and(|(l, strong)| strong && l.contains("there now")));
+        // θ3 moved after the ✓: the view moved on; the ✓ stands.
+        s.measure(&p.near_miss());
+        let (line, _) = live_line(&s).expect("measured");
+        assert!(!line.contains("Not yet") && line.contains("moved on"), "{line}");
+        assert!(s.last.as_ref().is_some_and(|v| v.as_ref().is_ok_and(|v| v.correct)));
     }
 
     #[test]

@@ -6,7 +6,7 @@ use super::check::signed_spec;
 use super::rng::Rng;
 use super::text;
 use super::{AnswerKind, Exercise, Kind, RotRule, Setup, Target};
-use crate::math::{quat_angle_between, slerp, to_canonical};
+use crate::math::{quat_angle_between, slerp, slerp_long, to_canonical};
 use crate::spec::rotation::format_quat_spec;
 
 /// Two rotations at least 40° apart, canonical.
@@ -51,9 +51,13 @@ fn short_or_long(rng: &mut Rng, _seed: u64) -> Setup {
     let dot = a.dot(b);
     let long = dot < 0.0;
     let angle = quat_angle_between(a, b).to_degrees();
+    // The keys as written (signs kept); the way itself only in the reveal.
     let mut k = keys(a, b, "slerp");
+    k[0].1 = signed_spec(a);
+    k[1].1 = signed_spec(b);
+    let mut reveal = vec![("t", "0.5".to_owned())];
     if long {
-        k.push(("long", "1".to_owned()));
+        reveal.push(("long", "1".to_owned()));
     }
     Setup {
         question: format!(
@@ -63,8 +67,26 @@ fn short_or_long(rng: &mut Rng, _seed: u64) -> Setup {
             text::quat4(b)
         ),
         keys: k,
-        reveal: vec![("t", "0.5".to_owned())],
-        target: Target::Choice { options: vec!["short", "long"], correct: usize::from(long) },
+        reveal,
+        target: Target::Choice {
+            options: vec!["short", "long"],
+            correct: usize::from(long),
+            why_not: if long {
+                vec![
+                    "slerp code usually flips q1 to take the short way, but this q(t) = q0 (q0⁻¹ q1)^t keeps the \
+                     signs as written: what is the sign of q0 · q1?"
+                        .to_owned(),
+                    String::new(),
+                ]
+            } else {
+                vec![
+                    String::new(),
+                    "the long way needs q0 · q1 < 0 with the signs as written (q1 on the far side of S³); \
+                     compute the 4-D dot product"
+                        .to_owned(),
+                ]
+            },
+        },
         hints: [
             "The arc on S³ from q0 to q1 is half the turn of the object; the arc is shorter than 90° exactly when…"
                 .to_owned(),
@@ -110,7 +132,15 @@ fn nlerp_fastest(rng: &mut Rng, _seed: u64) -> Setup {
         ),
         keys: keys(a, b, "nlerp"),
         reveal: vec![("t", "0.5".to_owned())],
-        target: Target::Number { x: 0.5, tol: 0.02, degrees: false, period: None },
+        target: Target::Number {
+            x: 0.5,
+            tol: 0.02,
+            degrees: false,
+            period: None,
+            traps: [0.0, 1.0]
+                .map(|t| (t, "at the ends nlerp is slowest: there the chord is farthest from the centre".to_owned()))
+                .to_vec(),
+        },
         hints: [
             "The chord's points move at an even pace; their projections onto the sphere do not.".to_owned(),
             "Swap q0 and q1 and run t backwards: the same path. What does that say about the speed curve?".to_owned(),
@@ -147,7 +177,24 @@ fn midway(rng: &mut Rng, _seed: u64) -> Setup {
         ),
         keys: keys(a, b, "slerp"),
         reveal: vec![("t", text::num(t))],
-        target: Target::Rotation { q, tol_deg: 0.5, rule: RotRule::Any, traps: Vec::new() },
+        target: Target::Rotation {
+            q,
+            tol_deg: 0.5,
+            rule: RotRule::Any,
+            traps: vec![
+                super::Trap {
+                    q: slerp(a, b, 1.0 - t),
+                    message: format!(
+                        "that is t = {} from q0: slerp(q0, q1, t) starts at q0 at t = 0",
+                        text::num(1.0 - t)
+                    ),
+                },
+                super::Trap {
+                    q: slerp_long(a, b, t),
+                    message: "that is the long way round, through −q1: the short way keeps q0 · q1 ≥ 0".to_owned(),
+                },
+            ],
+        },
         hints: [
             "slerp(q0, q1, t) = q0 (q0⁻¹ q1)^t: a rotation about one axis at constant speed.".to_owned(),
             format!(

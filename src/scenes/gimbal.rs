@@ -5,7 +5,7 @@
 use super::state::{self, Key};
 use super::{Framing, Lesson, Scene, SceneCx, SceneInfo};
 use crate::math::{self, EulerSeq};
-use crate::spec::rotation::format_euler_spec;
+use crate::spec::rotation::{format_euler_spec, format_number};
 use crate::ui::Theme;
 use crate::ui::figure::{self, Mark, Place, Tag};
 use crate::ui::gimbal::{GimbalRig, LOCKED, NEAR_LOCK};
@@ -59,6 +59,13 @@ static KEYS: &[Key<Gimbal>] = &[
         read: |s, v, _| state::set(&mut s.demo, state::flag(v)?),
         write: |s| state::write_flag(s.demo),
     },
+    // The demonstration's δ, where it is not the default and not playing (a played δ changes
+    // every frame).
+    Key {
+        name: "delta",
+        read: |s, v, _| state::set(&mut s.demo_delta_deg, state::f64_in(v, -90.0..=90.0)?),
+        write: |s| (s.demo && !s.playing && s.demo_delta_deg != DEFAULT_DELTA).then(|| format_number(s.demo_delta_deg)),
+    },
     // Only the lock demonstration plays.
     Key {
         name: "play",
@@ -74,6 +81,27 @@ const LABEL_OFFSET: Vec2 = Vec2::new(6.0, -6.0);
 /// (degrees), and whether the lock demonstration shows.
 const LOCK_STEPS: [(f64, bool); 5] = [(50.0, false), (30.0, false), (5.0, false), (0.0, false), (0.0, true)];
 const DEFAULT_ANGLES: [f64; 3] = [30.0, 40.0, 20.0];
+/// The lock demonstration's δ before it plays (degrees).
+const DEFAULT_DELTA: f64 = 30.0;
+/// What each of the steps towards lock shows (the caption at that step).
+const STEP_CAPTIONS: [&str; 5] = [
+    "Far from lock: the middle angle is 50° from its singular value, the three rings' axes are well \
+     apart, and each ring turns the object its own way — together they reach any small turn (the \
+     freedom bar is high). Drag a ring: only its own angle changes.",
+    "30° from lock: the middle ring has tilted the outer and inner axes towards each other. Turning \
+     the first ring and turning the third still move the object differently, but less so, and the \
+     freedom bar has dropped.",
+    "5° from lock: the outer and inner axes nearly line up, so the first and third rings turn the \
+     object almost the same way, and a small turn about the direction left out needs large swings \
+     of all three angles (freedom near 0).",
+    "Gimbal lock: the middle angle is at its singular value (90° for Tait–Bryan orders, 0° or 180° \
+     for proper Euler orders). The outer and inner axes coincide — drawn dashed in the warning \
+     colour, and named — so turning the first ring or the third does the same thing: one degree of \
+     freedom is lost.",
+    "At lock, two rings do one job: the orange ghost turns the third ring by δ, the sky-blue one the \
+     first by ±δ (as labelled), and as δ plays they stay one orientation. Only θ1 ± θ3 is fixed by \
+     the orientation, which is why the Euler readout shows a canonical triple, third angle 0.",
+];
 
 pub struct Gimbal {
     /// The rings and their angles.
@@ -85,6 +113,8 @@ pub struct Gimbal {
     play_started: Option<f64>,
     /// Ring being dragged (0 = outer).
     dragging: Option<usize>,
+    /// A question about the lock is open: the meter says "lock", not which rings match.
+    answers_hidden: bool,
 }
 
 impl Default for Gimbal {
@@ -95,10 +125,11 @@ impl Default for Gimbal {
                 angles_deg: DEFAULT_ANGLES,
             },
             demo: false,
-            demo_delta_deg: 30.0,
+            demo_delta_deg: DEFAULT_DELTA,
             playing: false,
             play_started: None,
             dragging: None,
+            answers_hidden: false,
         }
     }
 }
@@ -190,6 +221,40 @@ impl Gimbal {
         }
     }
 
+    /// At lock, why the readout's Euler triple is not the rings' angles: only θ1 ± θ3 is fixed
+    /// by the orientation, and the readout gives the canonical triple (third angle 0).
+    fn lock_readout_note(&self) -> Option<String> {
+        if self.rig.freedom() >= LOCKED {
+            return None;
+        }
+        let a = self.rig.angles_deg;
+        let s = self.rig.lock_sign();
+        let (op, sum) = if s > 0.0 { ("+", a[0] + a[2]) } else { ("−", a[0] - a[2]) };
+        Some(format!(
+            "At lock the orientation fixes only θ1 {op} θ3 (here {}°), not θ1 and θ3 apart: the rings at ({}°, {}°, {}°) \
+             and every other split of it are the same orientation. The readout below gives the canonical triple, \
+             third angle 0 and the first carrying all of θ1 {op} θ3 (scipy's choice).",
+            fmt_num(sum, 1),
+            fmt_num(a[0], 1),
+            fmt_num(a[1], 1),
+            fmt_num(a[2], 1),
+        ))
+    }
+
+    /// The demonstration in words (its ghosts' names may be left out of a small view).
+    fn demo_words(&self) -> String {
+        if !self.demo {
+            return String::new();
+        }
+        let s = if self.rig.lock_sign() > 0.0 { "+" } else { "−" };
+        let [q3, q1] = self.ghosts();
+        format!(
+            " Lock demonstration, δ = {}°: the ghosts θ3 + δ (orange) and θ1 {s} δ (sky blue) are {}° apart.",
+            fmt_num(self.demo_delta_deg, 1),
+            fmt_num(math::quat_angle_between(q3, q1).to_degrees(), 1)
+        )
+    }
+
     /// The demonstration's ghosts: the third angle turned by δ, and the first by ±δ (the sign
     /// that matches it at lock).
     fn ghosts(&self) -> [DQuat; 2] {
@@ -236,6 +301,8 @@ impl Gimbal {
         let place = Place::Offset(LABEL_OFFSET, Align2::LEFT_BOTTOM);
         let (c3, c1) = (theme.key_start(), theme.key_end());
         vec![
+            // The ghosts' names sit at their noses, on the object in a small view: keep them off.
+            Mark::KeepClear { centre: DVec3::ZERO, radius: 0.3 },
             Mark::ghost(q3, 0.42, c3, 0.45),
             Mark::ghost(q1, 0.4, c1, 0.45),
             Mark::Label { at: math::quat_rotate_vector(q3, nose), tag: Tag::new("θ3 + δ", c3, place) },
@@ -251,7 +318,9 @@ impl Gimbal {
         let origin = rect.left_bottom() + Vec2::new(12.0, -16.0);
         let bar = egui::Rect::from_min_size(origin - Vec2::new(0.0, 10.0), Vec2::new(140.0, 10.0));
         crate::ui::viewport::keep_clear(ui.ctx(), bar.expand(3.0));
-        let words = if freedom < LOCKED {
+        let words = if freedom < LOCKED && self.answers_hidden {
+            "GIMBAL LOCK".to_owned()
+        } else if freedom < LOCKED {
             // In words too: which two turns have become the same.
             let axes = self.rig.ring_axes();
             let names = ["x", "y", "z"];
@@ -288,6 +357,10 @@ impl Scene for Gimbal {
         ]
     }
 
+    fn step_caption(&self, i: usize) -> Option<&'static str> {
+        STEP_CAPTIONS.get(i).copied()
+    }
+
     fn current_step(&self) -> Option<usize> {
         let from_lock = (self.rig.angles_deg[1] - self.rig.lock_angle()).abs();
         LOCK_STEPS.iter().position(|&(d, demo)| (from_lock - d).abs() < 1e-9 && demo == self.demo)
@@ -299,6 +372,10 @@ impl Scene for Gimbal {
         let sign = if self.rig.seq.is_tait_bryan() { -1.0 } else { 1.0 };
         self.rig.angles_deg[1] = self.rig.lock_angle() + sign * d;
         self.demo = demo;
+    }
+
+    fn hide_answers(&mut self, hidden: bool) {
+        self.answers_hidden = hidden;
     }
 
     fn describe(&self) -> String {
@@ -313,7 +390,7 @@ impl Scene for Gimbal {
             fmt_num(f, 2),
             if f < LOCKED { ": gimbal lock, one degree of freedom lost" } else { "" },
             super::describe_rotation(self.rig.rotation())
-        )
+        ) + &self.demo_words()
     }
 
     fn essentials(&mut self, ui: &mut Ui, theme: &Theme) {
@@ -342,6 +419,9 @@ impl Scene for Gimbal {
         self.lock_demo(&mut p);
         p.section();
         p.heading("The same rotation, every way");
+        if let Some(note) = self.lock_readout_note() {
+            p.note(&note);
+        }
         representation_readout(p.ui, self.rig.rotation(), self.rig.seq, theme.ink(theme.warning()));
     }
 
@@ -373,11 +453,13 @@ impl Scene for Gimbal {
         let mut view = cx.view_held(ui, egui::Id::unique("gimbal view"), rect, framing, self.dragging.is_some());
         let mut labels = Vec::new();
         self.rig.draw(&mut view.draw, &mut labels, &theme);
-        for (at, text, color) in labels {
-            view.label_offset(at, text, color, LABEL_OFFSET, Align2::LEFT_BOTTOM);
-        }
+        // The demonstration's ghost names first: in a small view they are the step's point, and
+        // a ring's angle the placer leaves out is still in the readout and the sliders.
         if self.demo {
             figure::draw(&mut view, self.demo_ghosts(&theme), &theme);
+        }
+        for (at, text, color) in labels {
+            view.label_offset(at, text, color, LABEL_OFFSET, Align2::LEFT_BOTTOM);
         }
         // Over the view: the Euler readout top right (below an embed's title where they would
         // meet), the freedom meter bottom left; the view's labels keep out of both.
@@ -444,6 +526,64 @@ mod tests {
         for i in 0..3 {
             assert!((g.rig.angles_deg[i] - g2.rig.angles_deg[i]).abs() < 1e-9);
         }
+    }
+
+    #[test]
+    fn the_route_names_the_ghosts_as_the_view_labels_them() {
+        let task = crate::scenes::route::stop("gimbal").and_then(|s| s.tasks.get(4)).copied().unwrap_or_default();
+        let theme = Theme { dark: false };
+        for seq in ["xyz", "XYZ", "zyx", "zxz"] {
+            let mut g = scene(&format!("seq={seq}"));
+            g.show_step(4);
+            let labels: Vec<String> = g
+                .demo_ghosts(&theme)
+                .into_iter()
+                .filter_map(|m| if let Mark::Label { tag, .. } = m { Some(tag.text) } else { None })
+                .collect();
+            assert_eq!(labels.len(), 2, "{seq}");
+            for l in labels {
+                assert!(task.contains(&l), "{seq}: the view labels a ghost {l:?}; the route says {task:?}");
+            }
+        }
+        // The default walk's own sign comes first.
+        let mut g = Gimbal::default();
+        g.show_step(4);
+        let first = if g.rig.lock_sign() > 0.0 { "θ1 + δ" } else { "θ1 − δ" };
+        assert!(task.find(first) < task.find(if first == "θ1 + δ" { "θ1 − δ" } else { "θ1 + δ" }), "{task}");
+    }
+
+    #[test]
+    fn the_same_effect_reveal_keeps_the_questions_lock_and_shows_k_as_delta() {
+        for seed in 0..20 {
+            let p = crate::exercise::problem("gimbal-same-effect", seed).expect("known");
+            let asked = scene(&p.link);
+            let g = scene(&p.reveal);
+            assert_eq!(g.rig.angles_deg, asked.rig.angles_deg, "seed {seed}: the question's triple");
+            assert!(g.demo && !g.playing, "seed {seed}");
+            assert!((g.demo_delta_deg - p.solution.parse::<f64>().unwrap_or(f64::NAN)).abs() < 1e-9, "seed {seed}");
+            let [q3, q1] = g.ghosts();
+            assert!(math::quat_angle_between(q3, q1) < 1e-9, "seed {seed}: the two ghosts are one orientation");
+            // δ survives the state (written while the demonstration stands still).
+            let mut st = HashState::new();
+            g.write_state(&mut st);
+            assert_eq!(scene(&st.to_hash_string()).demo_delta_deg, g.demo_delta_deg, "seed {seed}");
+        }
+    }
+
+    #[test]
+    fn at_lock_the_panel_says_why_the_readout_differs_from_the_rings() {
+        for state in
+            ["seq=XYZ&rot=euler:XYZ:30,90,20", "seq=xyz&rot=euler:xyz:30,-90,20", "seq=zxz&rot=euler:zxz:50,0,25"]
+        {
+            let g = scene(state);
+            let note = g.lock_readout_note().unwrap_or_else(|| panic!("{state}: no note at lock"));
+            // The readout's canonical triple: its first angle carries θ1 ± θ3, its third is 0.
+            let canon = math::euler_from_quat_deg(g.rig.seq, g.rig.rotation()).angles;
+            let first = fmt_num(canon[0], 1);
+            assert!(note.contains(&format!("(here {first}°)")), "{state}: {note} vs readout {canon:?}");
+            assert!(canon[2].abs() < 1e-6 && note.contains("canonical"), "{state}: {note}");
+        }
+        assert!(scene("seq=xyz&rot=euler:xyz:30,40,20").lock_readout_note().is_none());
     }
 
     #[test]

@@ -151,10 +151,22 @@ impl<T: Lesson> SceneState for T {
 }
 
 pub trait Scene: SceneState {
-    /// The paragraph under the view: the scene's caption, or the part of it about the chosen
-    /// part, preset or step where the scene has them.
+    /// The paragraph under the view: at a step, what that step shows ([`Scene::step_caption`]),
+    /// else the scene's caption (a scene whose parts have their own may override this).
     fn caption(&self) -> &'static str {
-        self.info().caption
+        self.current_step().and_then(|i| self.step_caption(i)).unwrap_or(self.info().caption)
+    }
+
+    /// What step `i` of [`Scene::steps`] shows, in one short paragraph: the caption while the
+    /// scene is at that step. `None`: the scene's caption.
+    fn step_caption(&self, _i: usize) -> Option<&'static str> {
+        None
+    }
+
+    /// The title an embed shows over the view: the scene's, or one that says what this state
+    /// shows where that differs from the scene's usual view (a long-way slerp says so).
+    fn title(&self) -> String {
+        self.info().title.to_owned()
     }
 
     /// The side panel's controls.
@@ -193,8 +205,10 @@ pub trait Scene: SceneState {
     fn show_step(&mut self, _i: usize) {}
 
     /// While a question about this scene is open (a predict or compute exercise, before it is
-    /// answered), the scene leaves out of its view the readouts that would give the answer
-    /// away. The app hides the side panel's readouts itself.
+    /// answered or shown), the scene leaves out of its view what would give the answer away:
+    /// readouts, plots, paths, the object already turned. The app holds back the rest itself:
+    /// the side panel, the caption, the description for screen readers, and in the state the
+    /// keys the exercise's reveal sets (`exercise::Problem::mask_answer`).
     fn hide_answers(&mut self, _hidden: bool) {}
 
     /// The key values in words and numbers, for screen readers (mirrored into a DOM live region
@@ -284,6 +298,37 @@ pub fn read_rotation(state: &HashState, key: &str, default: glam::DQuat, notes: 
         Some(Err(e)) => {
             notes.push(format!("{key}: {e} (using the default)"));
             default
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every step of every scene has a caption of its own: walking the steps, the text under the
+    /// views changes with each, and none is empty (a step's title alone is not enough).
+    #[test]
+    fn each_step_has_its_own_caption() {
+        for e in REGISTRY {
+            let mut s = (e.make)();
+            let n = s.steps().len();
+            let mut seen: Vec<&'static str> = Vec::new();
+            for i in 0..n {
+                s.show_step(i);
+                let c = s.caption();
+                assert!(c.len() > 60, "{} step {}: caption {c:?}", e.info.name, i + 1);
+                // The glossary's "Terms" row under it still has something to offer.
+                assert!(!glossary::terms_in(c).is_empty(), "{} step {}: no glossary term in {c:?}", e.info.name, i + 1);
+                assert!(
+                    !seen.contains(&c),
+                    "{} step {} ({}): the same caption as an earlier step",
+                    e.info.name,
+                    i + 1,
+                    s.steps()[i]
+                );
+                seen.push(c);
+            }
         }
     }
 }

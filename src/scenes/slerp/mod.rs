@@ -17,7 +17,7 @@ use super::{Lesson, Scene, SceneCx, SceneInfo};
 /// How S³ is squashed into 3-D (`proj` in the URL).
 use crate::math::S3Projection as Projection;
 use crate::math::{self, EulerSeq, InterpMethod, RotationPath};
-use crate::spec::rotation::{format_number, format_quat_spec};
+use crate::spec::rotation::{format_number, format_quat_spec, format_signed_quat_spec};
 use crate::ui::Theme;
 use crate::ui::s3::{FibreCache, S3Picture};
 use crate::ui::widgets::fmt_num;
@@ -42,13 +42,14 @@ pub static INFO: SceneInfo = SceneInfo {
 static KEYS: &[Key<Slerp>] = &[
     Key {
         name: "from",
-        read: |s, v, w| state::set(&mut s.from, math::to_canonical(state::rotation(v, w)?)),
-        write: |s| Some(format_quat_spec(s.from)),
+        // Signs as typed: q0 · q1 < 0 is what the long way is about.
+        read: |s, v, w| state::set(&mut s.from, state::signed_rotation(v, w)?),
+        write: |s| Some(format_signed_quat_spec(s.from)),
     },
     Key {
         name: "to",
-        read: |s, v, w| state::set(&mut s.to, math::to_canonical(state::rotation(v, w)?)),
-        write: |s| Some(format_quat_spec(s.to)),
+        read: |s, v, w| state::set(&mut s.to, state::signed_rotation(v, w)?),
+        write: |s| Some(format_signed_quat_spec(s.to)),
     },
     Key {
         name: "t",
@@ -104,6 +105,23 @@ static KEYS: &[Key<Slerp>] = &[
 const SLERP_STEPS: [(Projection, bool); 3] =
     [(Projection::Stereo, false), (Projection::Ortho, false), (Projection::Ortho, true)];
 
+/// What each step shows (the caption at that step).
+const STEP_CAPTIONS: [&str; 3] = [
+    "S³ squashed into 3-D stereographically: the identity 1 at the centre, rotations by θ on the \
+     shell of radius tan(θ/4), 180° turns on the unit sphere, −1 at infinity. Slerp follows the \
+     great arc from q0 to q1 at constant speed: its ticks for equal steps of t are evenly spaced \
+     and its speed (below) is flat; nlerp's ticks are not, and its speed bumps in the middle. \
+     Right: the gimbal holds the object at q(t).",
+    "The same arc with w dropped (orthographic): S³ lands on the unit ball, q and −q mirrored \
+     through the centre. Straight lines stay straight, so the raw chord (1 − t) q0 + t q1 is the \
+     dashed segment inside the ball: lerp runs along it, off the sphere (|q| < 1), and nlerp \
+     pushes each point back out to the arc, unevenly.",
+    "The long way round: slerp to −q1 instead of q1 — the same rotation, the other point of S³ — \
+     so the arc runs more than half the great circle and the object turns more than 180°, still \
+     at constant speed (the flat line below is higher). Slerp normally takes the short way by \
+     flipping q1 when q0 · q1 < 0; here q1 stays on the far side.",
+];
+
 const SAMPLES: usize = 128;
 const TICKS: usize = 10;
 
@@ -146,6 +164,8 @@ pub struct Slerp {
     fibres: usize,
     s3_grab: Option<S3Grab>,
     fibre_cache: FibreCache,
+    /// A question about the way or the speed is open: no arc, trail or speed plot answers it.
+    answers_hidden: bool,
 }
 
 /// Default keys: 120° about y and 140° about a tilted x, far enough apart that the arc curves
@@ -180,6 +200,7 @@ impl Default for Slerp {
             fibres: 0,
             s3_grab: None,
             fibre_cache: FibreCache::default(),
+            answers_hidden: false,
         }
     }
 }
@@ -234,8 +255,8 @@ impl Lesson for Slerp {
     }
 
     fn after_read(&mut self, _notes: &mut Vec<String>) {
-        self.from_text = format_quat_spec(self.from);
-        self.to_text = format_quat_spec(self.to);
+        self.from_text = format_signed_quat_spec(self.from);
+        self.to_text = format_signed_quat_spec(self.to);
     }
 }
 
@@ -248,11 +269,29 @@ impl Scene for Slerp {
         SLERP_STEPS.iter().position(|s| *s == (self.proj, self.long_way))
     }
 
+    fn step_caption(&self, i: usize) -> Option<&'static str> {
+        STEP_CAPTIONS.get(i).copied()
+    }
+
+    fn title(&self) -> String {
+        match (self.long_way, self.proj) {
+            (false, Projection::Stereo) => INFO.title,
+            (false, Projection::Ortho) => "Slerp on S³, orthographic (w dropped)",
+            (true, Projection::Stereo) => "Slerp the long way round on S³",
+            (true, Projection::Ortho) => "Slerp the long way round, w dropped",
+        }
+        .to_owned()
+    }
+
     fn show_step(&mut self, i: usize) {
         if let Some(&(proj, long)) = SLERP_STEPS.get(i) {
             self.proj = proj;
             self.long_way = long;
         }
+    }
+
+    fn hide_answers(&mut self, hidden: bool) {
+        self.answers_hidden = hidden;
     }
 
     fn describe(&self) -> String {
