@@ -361,34 +361,32 @@ pub fn card(ui: &mut Ui, s: &mut Session, theme: &Theme) -> Option<Action> {
             });
         }
     }
-    match &s.last {
-        Some(Ok(v)) => {
-            ui.label(RichText::new(verdict_line(v)).strong());
-            if let Some(n) = s.credit_note() {
-                ui.label(RichText::new(n).small());
+    if s.last.is_some() || s.attempts > 0 {
+        // One wrapped row: the verdict, what it earns and the count (a small embed has few rows).
+        ui.horizontal_wrapped(|ui| {
+            match &s.last {
+                Some(Ok(v)) => {
+                    ui.label(RichText::new(verdict_line(v)).strong());
+                    if let Some(n) = s.credit_note() {
+                        ui.label(RichText::new(n).small());
+                    }
+                }
+                Some(Err(e)) => {
+                    ui.label(
+                        RichText::new(format!("Could not read the answer: {e}. (Not counted.)"))
+                            .color(theme.ink(theme.warning())),
+                    );
+                }
+                None => {}
             }
-        }
-        Some(Err(e)) => {
-            ui.label(
-                RichText::new(format!("Could not read the answer: {e}. (Not counted.)"))
-                    .color(theme.ink(theme.warning())),
-            );
-        }
-        None => {}
+            if s.attempts > 0 {
+                let n = s.attempts;
+                ui.label(RichText::new(format!("{n} attempt{}", if n == 1 { "" } else { "s" })).small());
+            }
+        });
     }
-    if s.attempts > 0 {
-        ui.label(RichText::new(format!("{} attempt{}", s.attempts, if s.attempts == 1 { "" } else { "s" })).small());
-    }
-    for level in 1..=s.hints {
-        ui.label(format!("Hint {level}: {}", p.hint(level)));
-    }
-    if s.revealed {
-        ui.label(RichText::new(format!("Solution: {}", p.solution)).monospace());
-        ui.label(&p.why);
-        if !s.solved_before {
-            ui.label(RichText::new("The solution was shown: answers to these numbers earn no credit.").small());
-        }
-    }
+    // The buttons before the hints and the solution: in a small embed the card scrolls, and
+    // its actions stay in sight however long the worked solution is.
     ui.horizontal_wrapped(|ui| {
         if s.hints < 2 && target_button(ui, if s.hints == 0 { "Hint" } else { "Another hint" }).clicked() {
             action = Some(Action::Hint);
@@ -409,6 +407,16 @@ pub fn card(ui: &mut Ui, s: &mut Session, theme: &Theme) -> Option<Action> {
             action = Some(Action::Graded);
         }
     });
+    for level in 1..=s.hints {
+        ui.label(format!("Hint {level}: {}", p.hint(level)));
+    }
+    if s.revealed {
+        ui.label(RichText::new(format!("Solution: {}", p.solution)).monospace());
+        ui.label(&p.why);
+        if !s.solved_before {
+            ui.label(RichText::new("The solution was shown: answers to these numbers earn no credit.").small());
+        }
+    }
     action
 }
 
@@ -511,8 +519,8 @@ mod tests {
     #[test]
     fn once_solved_the_live_line_never_says_not_yet() {
         let p = exercise::problem("gimbal-lock", 5).expect("a known exercise");
-        let mut s = Session::new(p.clone(), 0.0);
         let mut progress = Progress::default();
+        let mut s = Session::open(p.clone(), 0.0, &progress, None);
         s.measure(&p.near_miss());
         assert!(live_line(&s).is_some_and(|(l, _)| l.starts_with("Not yet")), "{:?}", live_line(&s));
         s.submit(&p.solution, 1.0, &mut progress);

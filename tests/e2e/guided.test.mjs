@@ -437,6 +437,7 @@ describe('guided: grades a course can trust', () => {
     const press = async (nth, ok, what) => {
       await focusApp(app, { x: app.offset.x + 320, y: app.offset.y + 120 });
       const tabs = await tabToCardWidget(app, cardRegion(app, true), nth);
+      await screenshot(app.page, `guided/grading-before-${what.replace(/[^a-z]+/gi, '-')}.png`);
       await pressAndSettle(app.page, 'Space', app.frame);
       const r = await pollUntil(async () => {
         const st = await state();
