@@ -33,6 +33,8 @@ pub struct Session {
     /// Solved with credit in this browser before it was opened (the progress): the card keeps
     /// its ✓ over a reload or another visit.
     pub solved_before: bool,
+    /// Solved with credit: before now, or in this sitting before the solution was shown.
+    pub credited: bool,
 }
 
 /// A `rotlab:exercise` message: what a course page records of one attempt.
@@ -72,6 +74,7 @@ impl Session {
             live: None,
             since: now,
             solved_before: r.solved,
+            credited: r.solved,
         }
     }
 
@@ -120,6 +123,7 @@ impl Session {
                 r.attempts = self.attempts;
                 r.correct |= v.correct;
                 r.solved |= credit;
+                self.credited |= credit;
                 if spent.is_finite() && spent > 0.0 {
                     r.seconds += spent;
                 }
@@ -157,13 +161,13 @@ impl Session {
     /// shown: no credit)".
     fn credit_note(&self) -> Option<&'static str> {
         let right = matches!(&self.last, Some(Ok(v)) if v.correct);
-        (right && self.revealed && !self.solved_before).then_some("(after the solution was shown: no credit)")
+        (right && self.revealed && !self.credited).then_some("(after the solution was shown: no credit)")
     }
 
     /// The question and where the student stands, in words (for screen readers).
     pub fn describe(&self) -> String {
         let mut s = format!("Exercise: {} {}", self.problem.title, self.problem.question);
-        if self.solved_before && !self.solved {
+        if self.solved_before && self.last.is_none() {
             s.push_str(" (Solved before in this browser.)");
         }
         if let Some(g) = self.graded.filter(|_| self.is_practice()) {
@@ -313,7 +317,7 @@ pub fn card(ui: &mut Ui, s: &mut Session, theme: &Theme) -> Option<Action> {
     let mut action = None;
     let p = &s.problem;
     ui.horizontal(|ui| {
-        let done = if s.solved || s.solved_before { "✓ " } else { "" };
+        let done = if s.credited { "✓ " } else { "" };
         ui.label(RichText::new(format!("{done}Exercise: {}", p.title)).strong());
         if target_button(ui, "Close").on_hover_text("Close the exercise (the scene stays)").clicked() {
             action = Some(Action::Close);
@@ -413,7 +417,7 @@ pub fn card(ui: &mut Ui, s: &mut Session, theme: &Theme) -> Option<Action> {
     if s.revealed {
         ui.label(RichText::new(format!("Solution: {}", p.solution)).monospace());
         ui.label(&p.why);
-        if !s.solved_before {
+        if !s.credited {
             ui.label(RichText::new("The solution was shown: answers to these numbers earn no credit.").small());
         }
     }
@@ -558,7 +562,7 @@ mod tests {
         assert_eq!(v["solved"], true, "the answer is right");
         assert_eq!((v["score"].as_f64(), v["revealed"].as_bool()), (Some(0.0), Some(true)));
         assert_eq!(v["attempts"], 2);
-        assert!(!progress.is_solved("quat-product"), "no ✓ for a shown solution");
+        assert!(!progress.is_solved("quat-product") && !s.credited, "no ✓ for a shown solution");
         assert!(s.describe().contains("no credit"), "{}", s.describe());
         // A reload (progress read back) opens the same numbers as they were left: the reveal
         // and the hint stay, attempts go on counting, and a right answer still earns nothing.
@@ -595,7 +599,8 @@ mod tests {
         assert!(!p.solved && p.attempts == 2 && p.practice, "{p:?}");
         // Back on the graded seed: it opens solved, as it was.
         let back = Session::open(graded, 4.0, &progress, Some(3));
-        assert!(back.solved_before && back.attempts == 1);
+        assert!(back.solved_before && back.credited && back.attempts == 1);
+        assert!(back.describe().contains("Solved before in this browser"), "{}", back.describe());
     }
 
     #[test]
