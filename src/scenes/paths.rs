@@ -212,7 +212,9 @@ impl Paths {
             for (i, key) in self.keys.iter_mut().enumerate() {
                 ui.label(RichText::new(format!("key {}", i + 1)).color(theme.ink(theme.key_start())));
                 for v in key.iter_mut() {
-                    ui.add(egui::DragValue::new(v).speed(0.5).range(-360.0..=360.0).suffix("°").max_decimals(1));
+                    crate::ui::widgets::value_box(ui, v, |d| {
+                        d.speed(0.5).range(-360.0..=360.0).suffix("°").max_decimals(1)
+                    });
                 }
                 ui.end_row();
             }

@@ -101,7 +101,7 @@ fn header(ui: &mut Ui, title: &str, dof: &str) {
 }
 
 fn num(ui: &mut Ui, v: &mut f64, speed: f64) -> bool {
-    ui.add(egui::DragValue::new(v).speed(speed).fixed_decimals(4)).changed()
+    crate::ui::widgets::value_box(ui, v, |d| d.speed(speed).fixed_decimals(4)).changed()
 }
 
 impl Representations {
@@ -241,7 +241,8 @@ impl Representations {
         ui.horizontal(|ui| {
             ui.label("angle");
             changed |=
-                ui.add(egui::DragValue::new(&mut self.angle_deg).speed(0.5).suffix("°").max_decimals(2)).changed();
+                crate::ui::widgets::value_box(ui, &mut self.angle_deg, |d| d.speed(0.5).suffix("°").max_decimals(2))
+                    .changed();
         });
         let n = DVec3::from_array(self.axis);
         let len = n.length();

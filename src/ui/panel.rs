@@ -185,8 +185,10 @@ impl<'a> Panel<'a> {
                 let mut changed = false;
                 for (a, name) in angles.iter_mut().zip(names) {
                     ui.label(name);
-                    let drag = egui::DragValue::new(a).speed(0.5).range(-360.0..=360.0).suffix("°").max_decimals(2);
-                    changed |= ui.add(drag).changed();
+                    changed |= super::widgets::value_box(ui, a, |d| {
+                        d.speed(0.5).range(-360.0..=360.0).suffix("°").max_decimals(2)
+                    })
+                    .changed();
                 }
                 changed
             })

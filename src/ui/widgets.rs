@@ -10,10 +10,11 @@ use egui::{RichText, Ui, emath::Numeric};
 const TOUCH_HANDLE_HALF_WIDTH: f32 = 22.0;
 
 /// An `egui::Slider` over `range` (linear or `log`arithmic), styled by `style` (text, suffix,
-/// decimals), that a touch screen cannot change by accident: a finger that lands on the rail
-/// away from the handle, or on the number field, and moves scrolls the panel instead and
-/// leaves the value as it was. Only a drag that starts on the handle moves it (a mouse still
-/// jumps to where it clicks, and keyboard arrows on the focused slider still step it).
+/// decimals), that a touch screen cannot change by accident (see [`touch_guard`]): a finger
+/// that moves mostly up or down scrolls the panel and leaves the value as it was, wherever it
+/// landed; one that moves along the rail moves the slider only from the handle or the number
+/// field (a finger landing elsewhere on the rail does not make the value jump). A mouse still
+/// jumps to where it clicks, and keyboard arrows on the focused slider still step it.
 pub fn slider<T: Numeric>(
     ui: &mut Ui,
     value: &mut T,
@@ -23,67 +24,130 @@ pub fn slider<T: Numeric>(
 ) -> egui::Response {
     let before = *value;
     let (lo, hi) = (range.start().to_f64(), range.end().to_f64());
-    // Whether the finger's gesture scrolls, decided when it lands: once the panel scrolls
-    // under it, the finger is no longer over the slider.
     let gesture = ui.next_auto_id().with("touch scroll");
     let rail_width = ui.spacing().slider_width;
     let thickness = ui.text_style_height(&egui::TextStyle::Body).max(ui.spacing().interact_size.y);
     let mut response = ui.add(style(egui::Slider::new(value, range).logarithmic(log)));
-    let (touch, origin, delta) = ui.input(|i| {
+    // The rail is the first thing the slider lays out: `slider_width` wide, at the left; the
+    // number field follows it.
+    let left = response.rect.left();
+    let grabs = |origin: egui::Pos2| {
+        let radius = thickness / 2.5;
+        let frac = slider_fraction(before.to_f64(), lo, hi, log) as f32;
+        let handle_x = egui::lerp(left + radius..=left + rail_width - radius, frac);
+        origin.x > left + rail_width || (origin.x - handle_x).abs() <= TOUCH_HANDLE_HALF_WIDTH.max(radius)
+    };
+    touch_guard(ui, &mut response, value, before, gesture, grabs);
+    response
+}
+
+/// An `egui::DragValue` (a value box) styled by `style`, that a touch swipe scrolls past as
+/// [`slider`] does: a finger moving mostly up or down scrolls the panel (egui's box would
+/// count that as a drag of the value), one moving sideways drags the value.
+pub fn value_box<T: Numeric>(
+    ui: &mut Ui,
+    value: &mut T,
+    style: impl FnOnce(egui::DragValue<'_>) -> egui::DragValue<'_>,
+) -> egui::Response {
+    let before = *value;
+    let gesture = ui.next_auto_id().with("touch scroll");
+    let mut response = ui.add(style(egui::DragValue::new(value)));
+    touch_guard(ui, &mut response, value, before, gesture, |_| true);
+    response
+}
+
+/// How far (points) a finger moves on a value control before its direction decides what it
+/// does: far enough to tell a swipe from a slide, short of a visible lag.
+const DECIDE_AFTER: f32 = 8.0;
+
+/// What a touch on a value control turned out to be.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Claim {
+    /// Not moved [`DECIDE_AFTER`] yet: the value waits at where it was.
+    Undecided,
+    /// A swipe (mostly vertical, or sideways from where the control does not grab): the
+    /// panel scrolls with the finger, the value stays.
+    Scroll,
+    /// A slide along the control from where it `grabs`: the control has it.
+    Control,
+}
+
+/// A press on a value control, remembered while it is held.
+#[derive(Clone, Copy)]
+struct Gesture {
+    claim: Claim,
+    /// A finger (a browser reports the press, pointerdown, a frame before the touch itself).
+    touch: bool,
+    /// Landed where a sideways slide moves the control (the handle, a value box).
+    grabs: bool,
+    /// The value when it landed.
+    press_value: f64,
+}
+
+/// The touch rule of every value control (its `response`, `value` after it drew, `before` it):
+/// a finger's gesture is decided by its first [`DECIDE_AFTER`] points. Until then the value
+/// waits; mostly vertical, the panel's scroll area scrolls (the whole way moved so far, then
+/// with the finger) and the value goes back to where it was; mostly horizontal from where
+/// `grabs` says the control takes a slide, the control has the rest of it. A tap leaves the
+/// value as it was. A mouse is never guarded.
+fn touch_guard<T: Numeric>(
+    ui: &Ui,
+    response: &mut egui::Response,
+    value: &mut T,
+    before: T,
+    id: egui::Id,
+    grabs: impl FnOnce(egui::Pos2) -> bool,
+) {
+    let (touch, origin, pos, delta) = ui.input(|i| {
         let touch = i.any_touches() || i.events.iter().any(|e| matches!(e, egui::Event::Touch { .. }));
-        (touch, i.pointer.press_origin(), i.pointer.delta())
+        (touch, i.pointer.press_origin(), i.pointer.latest_pos(), i.pointer.delta())
     });
     let held = response.dragged() || response.is_pointer_button_down_on();
-    let known = ui.data(|d| d.get_temp::<Gesture>(gesture));
-    let scroll_to = match (held, origin, known) {
+    let known = ui.data(|d| d.get_temp::<Gesture>(id));
+    let (put_back, scroll) = match (held, origin) {
         // The release frame still sets the value where the finger left: undo that too.
-        (false, ..) | (_, None, _) => {
-            ui.data_mut(|d| d.remove::<Gesture>(gesture));
-            known.filter(|g| g.scroll).map(|g| g.press_value)
+        (false, _) | (_, None) => {
+            ui.data_mut(|d| d.remove::<Gesture>(id));
+            (known.filter(|g| g.touch && g.claim != Claim::Control).map(|g| g.press_value), 0.0)
         }
-        (true, Some(origin), known) => {
-            let mut g = known.unwrap_or_else(|| {
-                // The rail is the first thing the slider lays out: `slider_width` wide, at the left.
-                let left = response.rect.left();
-                let radius = thickness / 2.5;
-                let frac = slider_fraction(before.to_f64(), lo, hi, log) as f32;
-                let handle_x = egui::lerp(left + radius..=left + rail_width - radius, frac);
-                let on_handle =
-                    origin.x <= left + rail_width && (origin.x - handle_x).abs() <= TOUCH_HANDLE_HALF_WIDTH.max(radius);
-                Gesture {
-                    scroll: false,
-                    // (egui decided the press is this slider's, with its margin round the rect.)
-                    off_handle: !on_handle,
-                    press_value: before.to_f64(),
-                }
+        (true, Some(origin)) => {
+            let mut g = known.unwrap_or_else(|| Gesture {
+                claim: Claim::Undecided,
+                touch: false,
+                grabs: grabs(origin),
+                press_value: before.to_f64(),
             });
-            // A browser reports the press (pointerdown) a frame before the touch itself, so a
-            // press that turns out to be a finger becomes a scroll when the touch arrives.
-            g.scroll |= touch && g.off_handle;
-            ui.data_mut(|d| d.insert_temp(gesture, g));
-            g.scroll.then_some(g.press_value)
+            g.touch |= touch;
+            let mut scroll = delta.y;
+            if g.touch && g.claim == Claim::Undecided {
+                let moved = pos.unwrap_or(origin) - origin;
+                if moved.length() >= DECIDE_AFTER {
+                    let sideways = moved.x.abs() >= moved.y.abs();
+                    g.claim = if sideways && g.grabs { Claim::Control } else { Claim::Scroll };
+                    // The content catches up with the finger.
+                    scroll = moved.y;
+                }
+            }
+            ui.data_mut(|d| d.insert_temp(id, g));
+            match g.claim {
+                _ if !g.touch => (None, 0.0),
+                Claim::Undecided => (Some(g.press_value), 0.0),
+                Claim::Scroll => (Some(g.press_value), scroll),
+                Claim::Control => (None, 0.0),
+            }
         }
     };
-    if let Some(v) = scroll_to {
+    if let Some(v) = put_back {
         *value = T::from_f64(v);
         // The press may have moved it a frame ago (see above): then this is a change back.
         if value.to_f64() != before.to_f64() {
             response.mark_changed();
         }
-        ui.scroll_with_delta(egui::vec2(0.0, delta.y));
     }
-    response
-}
-
-/// A press on a slider, remembered while it is held.
-#[derive(Clone, Copy)]
-struct Gesture {
-    /// A finger that landed off the handle: the panel scrolls, the value stays.
-    scroll: bool,
-    /// Landed on the rail away from the handle, or on the number field or label.
-    off_handle: bool,
-    /// The value when it landed.
-    press_value: f64,
+    if scroll != 0.0 {
+        // The content follows the finger exactly, as a swipe on the panel's background does.
+        ui.scroll_with_delta_animation(egui::vec2(0.0, scroll), egui::style::ScrollAnimation::none());
+    }
 }
 
 /// Where `v` sits along a slider over `lo..=hi`, 0 to 1 (log: in log10, for positive ranges,
@@ -416,6 +480,18 @@ mod tests {
     /// As [`gesture`]; `late`: the press comes a frame before its touch, as in a browser
     /// (pointerdown runs a frame before touchstart).
     fn gesture_with(from: egui::Pos2, to: egui::Pos2, touch: bool, late: bool) -> (f64, f32, egui::Rect) {
+        let a_slider = |ui: &mut Ui, v: &mut f64| slider(ui, v, -180.0..=180.0, false, |s| s.suffix("°"));
+        gesture_on(a_slider, from, to, touch, late)
+    }
+
+    /// As [`gesture_with`], on the value control that `widget` draws.
+    fn gesture_on(
+        mut widget: impl FnMut(&mut Ui, &mut f64) -> egui::Response,
+        from: egui::Pos2,
+        to: egui::Pos2,
+        touch: bool,
+        late: bool,
+    ) -> (f64, f32, egui::Rect) {
         let ctx = egui::Context::default();
         let mut value = 30.0_f64;
         let mut offset = 0.0;
@@ -468,7 +544,7 @@ mod tests {
                 let out = egui::ScrollArea::vertical().show(ui, |ui| {
                     // As the scenes use it: a copy of the model, written back only on `changed`.
                     let mut v = value;
-                    let r = slider(ui, &mut v, -180.0..=180.0, false, |s| s.suffix("°"));
+                    let r = widget(ui, &mut v);
                     if r.changed() {
                         value = v;
                     }
@@ -517,6 +593,46 @@ mod tests {
         let handle = egui::pos2(rail.left() + radius + frac * (width - 2.0 * radius), rail.center().y);
         let (value, _, _) = gesture(handle, handle + egui::vec2(40.0, 0.0), true);
         assert!(value > 40.0, "dragging the handle right by 40 points left it at {value}");
+    }
+
+    #[test]
+    fn a_touch_swipe_from_the_handle_scrolls_and_a_slide_along_it_moves_it() {
+        let (_, _, rail) = gesture(egui::Pos2::ZERO, egui::Pos2::ZERO, false);
+        let width = egui::Spacing::default().slider_width;
+        let radius = rail.height().max(18.0) / 2.5;
+        let frac = slider_fraction(30.0, -180.0, 180.0, false) as f32;
+        let handle = egui::pos2(rail.left() + radius + frac * (width - 2.0 * radius), rail.center().y);
+        // Mostly up (a little sideways, as a thumb swipes): the panel scrolls, the value stays.
+        let (value, offset, _) = gesture(handle, handle + egui::vec2(12.0, -150.0), true);
+        assert_eq!(value, 30.0, "a swipe up from the handle moved the slider");
+        assert!(offset > 100.0, "a swipe up from the handle did not scroll the panel (offset {offset})");
+        // Mostly along the rail, with some wobble: the slider moves, the panel does not.
+        let (value, offset, _) = gesture(handle, handle + egui::vec2(40.0, -8.0), true);
+        assert!(value > 40.0, "a slide along the rail from the handle left it at {value}");
+        assert_eq!(offset, 0.0, "a slide along the rail scrolled the panel");
+        // Along the rail but from away from the handle: no jump.
+        let start = egui::pos2(rail.left() + 10.0, rail.center().y);
+        let (value, _, _) = gesture(start, start + egui::vec2(60.0, 0.0), true);
+        assert_eq!(value, 30.0, "a slide that starts off the handle moved the slider");
+        // A tap on the rail leaves the value too.
+        let (value, _, _) = gesture(start, start, true);
+        assert_eq!(value, 30.0, "a tap on the rail moved the slider");
+    }
+
+    #[test]
+    fn a_touch_swipe_on_a_value_box_scrolls_and_a_sideways_drag_changes_it() {
+        let a_box = |ui: &mut Ui, v: &mut f64| value_box(ui, v, |d| d.speed(0.5).suffix("°"));
+        let (_, _, field) = gesture_on(a_box, egui::Pos2::ZERO, egui::Pos2::ZERO, false, false);
+        let at = field.center();
+        let (value, offset, _) = gesture_on(a_box, at, at - egui::vec2(0.0, 150.0), true, false);
+        assert_eq!(value, 30.0, "a swipe up over a value box changed it");
+        assert!(offset > 100.0, "a swipe up over a value box did not scroll (offset {offset})");
+        let (value, offset, _) = gesture_on(a_box, at, at + egui::vec2(60.0, 4.0), true, false);
+        assert!(value > 40.0, "a sideways drag on a value box left it at {value}");
+        assert_eq!(offset, 0.0, "a sideways drag on a value box scrolled the panel");
+        // A mouse drags it as egui does (up is more).
+        let (value, _, _) = gesture_on(a_box, at, at - egui::vec2(0.0, 40.0), false, false);
+        assert!(value > 30.0, "a mouse drag up on a value box left it at {value}");
     }
 
     #[test]

@@ -84,7 +84,8 @@ fn omega_axis(s: &mut MatrixDrift, ui: &mut Ui, theme: &Theme) {
         ui.label("axis");
         for (i, a) in axis.iter_mut().enumerate() {
             ui.label(RichText::new(["x", "y", "z"][i]).color(theme.ink(theme.axis(i))).strong());
-            changed |= ui.add(egui::DragValue::new(a).speed(0.02).range(-10.0..=10.0).max_decimals(3)).changed();
+            changed |=
+                crate::ui::widgets::value_box(ui, a, |d| d.speed(0.02).range(-10.0..=10.0).max_decimals(3)).changed();
         }
     });
     let new_axis = DVec3::from_array(axis);
