@@ -301,6 +301,38 @@ pub enum Orbit {
 /// The zoom factors a view accepts (`zoom` in the URL): 1 is the scene's framing.
 pub const ZOOM_RANGE: std::ops::RangeInclusive<f64> = 0.25..=8.0;
 
+/// Zoom factor of one wheel notch (in; out is its inverse): a few notches frame a detail
+/// without overshooting it.
+pub const WHEEL_NOTCH_ZOOM: f64 = 1.12;
+
+/// What one notch of a wheel sends, per unit: browsers send 100 CSS pixels (Chrome, Edge;
+/// 120 on some systems, 200 on high-resolution wheels), 3 lines (Firefox) or 1 line (native
+/// windows); trackpads send many small pixel deltas.
+const POINTS_PER_NOTCH: f32 = 50.0;
+
+/// Wheel notches in `events` (positive: in, toward the content), whatever their unit: each event
+/// counts at most one notch, so a notch is [`WHEEL_NOTCH_ZOOM`] however large the platform's
+/// delta, while small trackpad deltas add up smoothly. Ctrl/Cmd+wheel is egui's zoom gesture
+/// (`zoom_delta`, as a trackpad pinch), so it is left to that.
+pub fn wheel_notches(events: &[egui::Event]) -> f64 {
+    events
+        .iter()
+        .filter_map(|e| match e {
+            egui::Event::MouseWheel { unit, delta, modifiers, .. } if !modifiers.command && !modifiers.ctrl => {
+                // A horizontal wheel (or Shift+wheel, which some browsers turn sideways) zooms too.
+                let d = if delta.y != 0.0 { delta.y } else { delta.x };
+                let notches = match unit {
+                    egui::MouseWheelUnit::Point => d / POINTS_PER_NOTCH,
+                    egui::MouseWheelUnit::Line | egui::MouseWheelUnit::Page => d,
+                };
+                Some(f64::from(notches.clamp(-1.0, 1.0)))
+            }
+            _ => None,
+        })
+        .filter(|n| n.is_finite())
+        .sum()
+}
+
 /// How a scene frames one view's content, before the user's zoom: the scene says what fits,
 /// the view owns the camera.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -467,8 +499,8 @@ impl ViewCameras {
         }
         let mut factor = 1.0;
         if response.hovered() || response.dragged() {
-            let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta().y, i.zoom_delta()));
-            factor *= (f64::from(scroll) * 0.002).exp() * f64::from(zoom);
+            let (notches, zoom) = ui.input(|i| (wheel_notches(&i.events), i.zoom_delta()));
+            factor *= WHEEL_NOTCH_ZOOM.powf(notches) * f64::from(zoom);
         }
         if let Some(k) = self.key_zoom
             && (k.every_view || response.hovered())
@@ -950,6 +982,39 @@ pub fn paint_split_lines(ui: &egui::Ui, rects: &[Rect], theme: &super::Theme) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn wheel(unit: egui::MouseWheelUnit, dy: f32, modifiers: egui::Modifiers) -> egui::Event {
+        egui::Event::MouseWheel {
+            unit,
+            delta: Vec2::new(0.0, dy),
+            phase: egui::TouchPhase::Move,
+            source: egui::MouseWheelSource::Unknown,
+            modifiers,
+        }
+    }
+
+    #[test]
+    fn one_wheel_notch_zooms_about_twelve_percent_whatever_its_unit() {
+        use egui::MouseWheelUnit::{Line, Page, Point};
+        let none = egui::Modifiers::default();
+        // What one notch sends: native (1 line), Firefox (3 lines), Chrome (100, 120 px), a
+        // high-resolution wheel or a zoomed page (200 px), a page.
+        for (unit, dy) in [(Line, 1.0), (Line, 3.0), (Point, 100.0), (Point, 120.0), (Point, 200.0), (Page, 1.0)] {
+            let zoom_in = WHEEL_NOTCH_ZOOM.powf(wheel_notches(&[wheel(unit, dy, none)]));
+            assert!((1.10..=1.15).contains(&zoom_in), "{unit:?} {dy}: one notch zooms by {zoom_in}");
+            let zoom_out = WHEEL_NOTCH_ZOOM.powf(wheel_notches(&[wheel(unit, -dy, none)]));
+            assert!((zoom_in * zoom_out - 1.0).abs() < 1e-12, "{unit:?} {dy}: out is not the inverse of in");
+        }
+        // Three notches stay near 1.4×, not 3.3×.
+        let three = WHEEL_NOTCH_ZOOM
+            .powf(wheel_notches(&std::iter::repeat_n(wheel(Point, 200.0, none), 3).collect::<Vec<_>>()));
+        assert!((1.3..=1.55).contains(&three), "three notches zoom by {three}");
+        // A trackpad's small deltas add up proportionally.
+        let small = wheel_notches(&std::iter::repeat_n(wheel(Point, 5.0, none), 10).collect::<Vec<_>>());
+        assert!((small - 1.0).abs() < 1e-6, "ten 5-point deltas are {small} notches");
+        // Ctrl+wheel is egui's pinch-zoom gesture (`zoom_delta`), not counted twice.
+        assert_eq!(wheel_notches(&[wheel(Point, 100.0, egui::Modifiers::CTRL)]), 0.0);
+    }
 
     #[test]
     fn labels_keep_their_place_when_free_and_move_apart_when_not() {
