@@ -14,6 +14,7 @@ use egui::{Align2, Color32, RichText, Ui};
 
 pub mod exercises;
 pub mod guide;
+pub mod steps;
 
 /// Where the app lives: the page, the desktop or a headless render.
 pub trait Host {
@@ -212,14 +213,19 @@ struct Export {
 /// Export sizes offered (physical pixels): projector, full HD, a course-page iframe, 4K.
 const EXPORT_SIZES: [[u32; 2]; 4] = [[1280, 720], [1920, 1080], [400, 300], [3840, 2160]];
 
+/// The least height (points) an embed's view must have left, under its title and over its
+/// controls, to take the step bar as well.
+const EMBED_VIEW_WITH_STEP_BAR: f32 = 260.0;
+
 /// The help window's egui id (tests look for it).
 pub const HELP_WINDOW_ID: &str = "rotlab help";
 
 /// The help overlay's key table: key, what it does.
-const HELP_KEYS: &[(&str, &str)] = &[
+pub const HELP_KEYS: &[(&str, &str)] = &[
     (
         "PageDown / PageUp",
-        "next / previous step of the lecture: every step of this scene, then the next scene from its first step",
+        "next / previous step of the lecture (as the Next / Previous buttons): every step of this scene, then \
+         the next scene from its first step",
     ),
     ("P", "presenter mode on/off: then → / ← step too (when no control has focus)"),
     ("F2", "large type, for the back of a lecture hall"),
@@ -440,13 +446,24 @@ impl RotlabApp {
             self.host.save_progress(&self.progress.to_json());
         }
         if self.guide.route_open {
-            match guide::route_window(ui.ctx(), &mut self.guide, &self.progress, self.current) {
+            let bar = self.step_bar(false);
+            let touch = ui.ctx().content_rect().width() < NARROW;
+            match guide::route_window(ui.ctx(), &mut self.guide, &self.progress, self.current, bar.as_ref(), touch) {
                 Some(guide::RouteAction::Scene(i)) => {
                     self.switch_scene(i);
                     if !self.scene().steps().is_empty() {
                         self.scene().show_step(0);
                     }
                 }
+                Some(guide::RouteAction::Step(i, k)) => {
+                    self.switch_scene(i);
+                    if k < self.scene().steps().len() {
+                        self.scene().show_step(k);
+                        self.walked[i] = Some(k);
+                        self.new_entry = true;
+                    }
+                }
+                Some(guide::RouteAction::Walk(delta)) => self.walk(delta, now),
                 Some(guide::RouteAction::Exercise(id)) => {
                     if let Some(i) = crate::exercise::find(id).and_then(|e| self.scene_index(e.scene)) {
                         self.switch_scene(i);
@@ -717,22 +734,30 @@ impl RotlabApp {
         }
         self.top_bar(ui, narrow);
         let caption = self.scene().caption();
-        let counter = self.presenter.then(|| self.step_counter()).flatten();
-        let caption_panel = |ui: &mut Ui, guide: &mut guide::Guide| {
+        let bar = self.step_bar(false);
+        let mut walk_by = None;
+        // Beside the views the caption is read from across a room: its type grows with the
+        // screen (on a phone it scrolls with the panel, at the body's size).
+        let size = caption_size(ui);
+        let caption_panel = |ui: &mut Ui, guide: &mut guide::Guide, walk_by: &mut Option<i32>| {
             egui::Panel::bottom("caption").show(ui, |ui| {
                 ui.add_space(4.0);
-                if let Some(c) = &counter {
-                    ui.label(RichText::new(c).strong());
+                if let Some(b) = &bar {
+                    *walk_by = steps::step_bar(ui, b, Some(size));
                 }
-                ui.label(caption);
+                ui.label(RichText::new(caption).size(size));
                 guide::terms_row(ui, caption, guide);
                 ui.add_space(4.0);
             });
         };
         if self.panel_hidden {
-            caption_panel(ui, &mut self.guide);
+            caption_panel(ui, &mut self.guide, &mut walk_by);
         } else if narrow {
-            // Phones: the view on top, controls and then the caption below, scrolling.
+            // Phones: the step bar at the foot, always in reach of a thumb; above it the
+            // controls and then the caption, scrolling; the view on top.
+            if let Some(b) = &bar {
+                egui::Panel::bottom("step bar").show(ui, |ui| walk_by = steps::step_bar(ui, b, None));
+            }
             egui::Panel::bottom("scene panel").resizable(true).default_size(ui.available_height() * 0.45).show(
                 ui,
                 |ui| {
@@ -762,7 +787,10 @@ impl RotlabApp {
                     });
                 });
             self.layout.side_panel = Some(side.response.rect);
-            caption_panel(ui, &mut self.guide);
+            caption_panel(ui, &mut self.guide, &mut walk_by);
+        }
+        if let Some(delta) = walk_by {
+            self.walk(delta, now);
         }
         self.snippet_window(ui);
         self.help_window(ui);
@@ -844,15 +872,32 @@ impl RotlabApp {
         }
     }
 
-    /// "Step 2 of 6: title" for presenter mode (or how many steps, when the state left them).
-    fn step_counter(&mut self) -> Option<String> {
+    /// The step bar for the current scene: its words, and which buttons lead anywhere.
+    /// `within`: only through this scene's own steps (an embed is one scene; it gets no bar
+    /// where the scene has no steps).
+    fn step_bar(&mut self, within: bool) -> Option<steps::StepBar> {
+        let current = self.current;
+        let walked = self.walked[current];
         let scene = self.scene();
-        let steps = scene.steps();
-        match scene.current_step() {
-            _ if steps.is_empty() => None,
-            Some(i) => Some(format!("Step {} of {}: {}", i + 1, steps.len(), steps.get(i).unwrap_or(&""))),
-            None => Some(format!("{} steps (PageDown goes on from the last one shown)", steps.len())),
+        let (list, at) = (scene.steps(), scene.current_step());
+        let n = list.len();
+        if within && n == 0 {
+            return None;
         }
+        // Whether a step leads anywhere does not depend on the other scenes' steps: a count
+        // of 1 for them builds none.
+        let mut count = |i: usize| if i == current { n } else { 1 };
+        let goes = |w: Walk| match w {
+            Walk::To { scene, .. } => !within || scene == current,
+            Walk::End | Walk::Start => false,
+        };
+        let from = at.or(walked);
+        let back = goes(walk(&mut count, scenes::REGISTRY.len(), current, from, -1));
+        let next = goes(walk(&mut count, scenes::REGISTRY.len(), current, from, 1));
+        let title = at.and_then(|i| list.get(i)).copied().unwrap_or_default();
+        let next_scene = scenes::REGISTRY.get(current + 1).map(|e| e.info.title);
+        let label = steps::label(n, at, title, from.map_or(0, |i| i + 1), next_scene);
+        Some(steps::StepBar { label, back, next })
     }
 
     /// How many steps scene `i` has (building it if it was never shown).
@@ -1080,10 +1125,12 @@ impl RotlabApp {
             Controls::Full => true,
         };
         if !show {
+            self.embed_step_bar(ui, ui.available_height(), now);
             return;
         }
         let full = self.controls == Controls::Full;
-        let max = ui.available_height() * 0.5;
+        let before = ui.available_height();
+        let max = before * 0.5;
         egui::Panel::bottom("embed controls").resizable(false).show(ui, |ui| {
             ui.add_space(2.0);
             if full {
@@ -1097,6 +1144,24 @@ impl RotlabApp {
                 self.scene().essentials(ui, theme);
             }
         });
+        // A whole panel's strip may grow to its most over the next frames (its scroll area
+        // settles): the view's room is counted without it.
+        let left = if full { ui.available_height().min(before - max) } else { ui.available_height() };
+        self.embed_step_bar(ui, left, now);
+    }
+
+    /// An embed walks its own scene's steps: the step bar over its controls, where the view
+    /// (`view_height` points tall without it) keeps room for its picture and labels (not in a 400×300 embed, nor over a whole panel
+    /// in a 640×400 one).
+    fn embed_step_bar(&mut self, ui: &mut Ui, view_height: f32, now: f64) {
+        if view_height < EMBED_VIEW_WITH_STEP_BAR {
+            return;
+        }
+        let Some(bar) = self.step_bar(true) else { return };
+        let walk_by = egui::Panel::bottom("embed steps").show(ui, |ui| steps::step_bar(ui, &bar, None)).inner;
+        if let Some(delta) = walk_by {
+            self.walk(delta, now);
+        }
     }
 
     /// The help overlay: what the scene shows, the keys, presenter mode, sharing and embedding.
@@ -1107,25 +1172,41 @@ impl RotlabApp {
         let info = self.info();
         let mut open = true;
         let (mut chosen, mut reset) = (None, false);
-        egui::Window::new(format!("Help: {}", info.title))
+        // Read from as far off as the caption: its type size, and about 45 of its ems wide, so
+        // every key row shows at once on a 1080p screen (on a phone: the screen's width).
+        let size = caption_size(ui);
+        let screen = ui.ctx().content_rect();
+        let width = (size * 45.0).min(screen.width() * 0.92);
+        egui::Window::new(RichText::new(format!("Help: {}", info.title)).size(size))
             .id(egui::Id::unique(HELP_WINDOW_ID))
             .open(&mut open)
             .collapsible(false)
-            .default_width(440.0)
-            .max_height(ui.available_height() * 0.9)
+            .default_width(width)
+            .default_height(screen.height() * 0.85)
+            .max_width(screen.width() * 0.96)
+            .max_height(screen.height() * 0.9)
             .show(ui.ctx(), |ui| {
+                help_type(ui.style_mut(), size);
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     ui.label(RichText::new(format!("Slides: {}", info.slides)).strong());
                     ui.label(self.scene().caption());
                     ui.add_space(6.0);
                     ui.label(RichText::new("Keys").strong());
-                    egui::Grid::new("help keys").num_columns(2).spacing([12.0, 4.0]).striped(true).show(ui, |ui| {
-                        for (key, what) in HELP_KEYS {
-                            ui.label(RichText::new(*key).monospace());
-                            ui.label(*what);
-                            ui.end_row();
-                        }
-                    });
+                    // The keys' column as wide as its widest key; each row's words wrap beside it.
+                    let font = egui::TextStyle::Monospace.resolve(ui.style());
+                    let key_width = HELP_KEYS
+                        .iter()
+                        .map(|(k, _)| {
+                            ui.painter().layout_no_wrap((*k).to_owned(), font.clone(), Color32::WHITE).size().x
+                        })
+                        .fold(0.0, f32::max);
+                    for (key, what) in HELP_KEYS {
+                        ui.horizontal(|ui| {
+                            let key = ui.add(egui::Label::new(RichText::new(*key).monospace()).extend());
+                            ui.add_space((key_width - key.rect.width()).max(0.0));
+                            ui.add(egui::Label::new(*what).wrap());
+                        });
+                    }
                     ui.add_space(6.0);
                     ui.horizontal(|ui| {
                         if ui.button("Start here").on_hover_text("The lecture as a route").clicked() {
@@ -1488,6 +1569,28 @@ fn legible_style(ctx: &egui::Context) {
 /// drag on a tablet; with no limit, a press becomes a drag once it moves, however long it rested.
 fn resting_finger_drags(ctx: &egui::Context) {
     ctx.options_mut(|o| o.input_options.max_click_duration = f64::INFINITY);
+}
+
+/// The caption's type size beside the views (points): about a 52nd of the screen's height,
+/// so 20 px on a 1080p screen (read from the back of a room) and 14 at 1280×720; never under
+/// the body text (with large type, F2, it is the body's, zoomed), never over 26.
+fn caption_size(ui: &Ui) -> f32 {
+    let screen = ui.ctx().content_rect().size();
+    let body = egui::TextStyle::Body.resolve(ui.style()).size;
+    (screen.y / 52.0).min(screen.x / 90.0).clamp(body, body.max(26.0))
+}
+
+/// The help window's type: body, buttons and monospace at `size` points (the caption's),
+/// small print in proportion.
+fn help_type(style: &mut egui::Style, size: f32) {
+    let body = egui::TextStyle::Body;
+    let scale = style.text_styles.get(&body).map_or(1.0, |f| size / f.size.max(1.0));
+    if scale <= 1.0 {
+        return;
+    }
+    for font in style.text_styles.values_mut() {
+        font.size *= scale;
+    }
 }
 
 /// `text` cut with "…" to fit `width` points in the body font.

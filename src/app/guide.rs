@@ -2,6 +2,7 @@
 //! and the glossary, reachable from the top bar, the help and every term a caption uses.
 
 use super::exercises::Progress;
+use super::steps::{StepBar, step_bar};
 use crate::scenes::{self, glossary, route};
 use egui::{RichText, Ui};
 
@@ -22,6 +23,10 @@ pub struct Guide {
 pub enum RouteAction {
     /// Go to scene `i` (registry index), at its first step.
     Scene(usize),
+    /// Go to scene `i` at its step `k` (0-based).
+    Step(usize, usize),
+    /// One step of the walk, as PageDown (+1) or PageUp (−1).
+    Walk(i32),
     /// Open this exercise (in its scene).
     Exercise(&'static str),
 }
@@ -35,13 +40,16 @@ impl Guide {
     }
 }
 
-/// The route window: every scene in lecture order with its paragraph, a task per step and
-/// its exercises, ✓ where done.
+/// The route window: the step bar (where the walk is, and Previous / Next), then every scene
+/// in lecture order with its paragraph, a task per step (each step a button that shows it) and
+/// its exercises, ✓ where done. `touch`: buttons at the touch target size.
 pub fn route_window(
     ctx: &egui::Context,
     guide: &mut Guide,
     progress: &Progress,
     current: usize,
+    bar: Option<&StepBar>,
+    touch: bool,
 ) -> Option<RouteAction> {
     let mut action = None;
     let mut open = guide.route_open;
@@ -52,13 +60,21 @@ pub fn route_window(
         .default_width(520.0)
         .max_height(ctx.content_rect().height() * 0.85)
         .show(ctx, |ui| {
+            if touch {
+                super::touch_style(ui.style_mut());
+            }
             ui.label(format!(
                 "Eleven scenes, in the lecture's order. Each has a short explanation, a task for each of its \
-                 steps (PageDown walks them) and exercises that check themselves. So far: {visited} of {} \
-                 scenes visited, {}.",
+                 steps (Next and Previous walk them, as PageDown and PageUp do) and exercises that check \
+                 themselves. So far: {visited} of {} scenes visited, {}.",
                 scenes::REGISTRY.len(),
                 progress.summary()
             ));
+            if let Some(bar) = bar
+                && let Some(delta) = step_bar(ui, bar, None)
+            {
+                action = Some(RouteAction::Walk(delta));
+            }
             egui::ScrollArea::vertical().show(ui, |ui| {
                 for (i, (e, stop)) in scenes::REGISTRY.iter().zip(route::ROUTE).enumerate() {
                     ui.separator();
@@ -72,8 +88,17 @@ pub fn route_window(
                     });
                     ui.label(stop.intro);
                     for (k, task) in stop.tasks.iter().enumerate() {
-                        let step = if stop.tasks.len() > 1 { format!("Step {}: ", k + 1) } else { String::new() };
-                        ui.label(format!("• {step}{task}"));
+                        if stop.tasks.len() > 1 {
+                            ui.horizontal_wrapped(|ui| {
+                                let go = ui.button(format!("Step {}", k + 1)).on_hover_text("Show this step");
+                                if go.clicked() {
+                                    action = Some(RouteAction::Step(i, k));
+                                }
+                                ui.label(*task);
+                            });
+                        } else {
+                            ui.label(format!("• {task}"));
+                        }
                     }
                     ui.horizontal_wrapped(|ui| {
                         for x in crate::exercise::for_scene(e.info.name) {
@@ -86,7 +111,8 @@ pub fn route_window(
                 }
             });
         });
-    guide.route_open = open && action.is_none();
+    // Walking keeps the route open beside the view; going to a place closes it.
+    guide.route_open = open && matches!(action, None | Some(RouteAction::Walk(_)));
     action
 }
 

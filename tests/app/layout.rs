@@ -273,3 +273,43 @@ fn large_type_on_a_1080p_projector_is_legible_and_the_top_bar_stays_one_row() {
         );
     }
 }
+
+/// On a 1080p screen without large type the caption reads from the back of a room: at least
+/// 20 pixels, in every scene.
+#[test]
+fn the_caption_on_a_1080p_screen_is_at_least_20_px_without_large_type() {
+    for name in rotlab::scenes::names() {
+        let (drawn, ctx, _) = full_app(&format!("scene={name}"), 1920.0, 1080.0, &[]);
+        assert!((ctx.zoom_factor() - 1.0).abs() < 1e-6, "{name}: large type is on without F2");
+        let caption = drawn
+            .iter()
+            .filter(|(d, _)| d.visible.is_positive() && d.rect.top() > 1080.0 * 0.6 && d.text.len() > 60)
+            .max_by(|a, b| a.0.rect.area().total_cmp(&b.0.rect.area()));
+        let (caption, px) = caption.unwrap_or_else(|| panic!("{name}: no caption at the foot of the screen"));
+        assert!(*px >= 20.0, "{name}: the caption {:?} is {px} px at 1920×1080", caption.text);
+    }
+}
+
+/// The help (F1) on a 1080p screen shows every key row whole, without scrolling.
+#[test]
+fn the_help_on_a_1080p_screen_shows_every_key_without_scrolling() {
+    let (drawn, ctx, _) = full_app("scene=gimbal", 1920.0, 1080.0, &[egui::Key::F1]);
+    let window = ctx.memory(|m| m.area_rect(egui::Id::unique(rotlab::app::HELP_WINDOW_ID)));
+    let window = window.expect("F1 opened the help");
+    for (key, what) in rotlab::app::HELP_KEYS {
+        for text in [*key, *what] {
+            let shown = drawn.iter().find(|(d, _)| d.text == text);
+            let Some((d, px)) = shown else { panic!("the help does not show {text:?} ({window:?})") };
+            assert!(
+                d.visible.is_positive() && d.visible.height() + 0.5 >= d.rect.height(),
+                "the help's {text:?} is cut ({:?} of {:?}) in a {:.0}×{:.0} window",
+                d.visible,
+                d.rect,
+                window.width(),
+                window.height()
+            );
+            assert!(*px >= 18.0, "the help's {text:?} is {px} px");
+        }
+    }
+    eprintln!("help at 1920×1080: {:.0}×{:.0} px", window.width(), window.height());
+}

@@ -5,3 +5,4 @@ mod architecture;
 mod bad_input;
 mod layout;
 mod state;
+mod touch;

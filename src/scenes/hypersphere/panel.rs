@@ -23,7 +23,8 @@ impl Hypersphere {
         self.quaternion_readout(ui);
     }
 
-    /// The step row, and `t` with play where the step animates (step 5: which side multiplies).
+    /// The step row (a button per step; Previous / Next are the app's step bar, shared by
+    /// every scene), and `t` with play where the step animates (step 5: which side multiplies).
     pub(super) fn essentials_row(&mut self, ui: &mut Ui) {
         self.step_row(ui);
         if matches!(self.step, 1 | 4 | 5) {
@@ -47,12 +48,6 @@ impl Hypersphere {
                 if r.clicked() {
                     self.go_to(s);
                 }
-            }
-            if ui.button("Back").on_hover_text("previous step").clicked() {
-                self.go_to(self.step.saturating_sub(1).max(1));
-            }
-            if ui.button("Next").on_hover_text("next step").clicked() {
-                self.go_to((self.step + 1).min(STEPS));
             }
         });
     }
