@@ -119,7 +119,8 @@ pub struct RotlabApp {
     focus_before_help: Option<egui::Id>,
     /// What an embed shows of the controls (`controls` in the URL).
     controls: Controls,
-    /// Embed mode draws the "open in rotlab" link (not in exported images, where it is dead).
+    /// Embed mode draws the "open in rotlab" link and the step bar (not in exported images,
+    /// where they are dead).
     open_link: bool,
     /// The side panel is hidden (H), leaving the view the whole width for a projector.
     panel_hidden: bool,
@@ -213,9 +214,10 @@ struct Export {
 /// Export sizes offered (physical pixels): projector, full HD, a course-page iframe, 4K.
 const EXPORT_SIZES: [[u32; 2]; 4] = [[1280, 720], [1920, 1080], [400, 300], [3840, 2160]];
 
-/// The least height (points) an embed's view must have left, under its title and over its
-/// controls, to take the step bar as well.
-const EMBED_VIEW_WITH_STEP_BAR: f32 = 260.0;
+/// The least height (points) of an embed with the step bar (a 400×300 one keeps its view),
+/// and the least its view must have left over its controls to take the bar as well.
+const EMBED_HEIGHT_WITH_STEP_BAR: f32 = 360.0;
+const EMBED_VIEW_WITH_STEP_BAR: f32 = 220.0;
 
 /// The help window's egui id (tests look for it).
 pub const HELP_WINDOW_ID: &str = "rotlab help";
@@ -1151,10 +1153,13 @@ impl RotlabApp {
     }
 
     /// An embed walks its own scene's steps: the step bar over its controls, where the view
-    /// (`view_height` points tall without it) keeps room for its picture and labels (not in a 400×300 embed, nor over a whole panel
-    /// in a 640×400 one).
+    /// (`view_height` points tall without it) keeps room for its picture and labels (not in a
+    /// 400×300 embed, nor over a whole panel in a 640×400 one).
     fn embed_step_bar(&mut self, ui: &mut Ui, view_height: f32, now: f64) {
-        if view_height < EMBED_VIEW_WITH_STEP_BAR {
+        // Buttons are dead in a picture (`rotlab render`, Export PNG), as the link is.
+        let room =
+            ui.ctx().content_rect().height() >= EMBED_HEIGHT_WITH_STEP_BAR && view_height >= EMBED_VIEW_WITH_STEP_BAR;
+        if !self.open_link || !room {
             return;
         }
         let Some(bar) = self.step_bar(true) else { return };

@@ -242,17 +242,67 @@ pub struct Card {
     pub look: CardLook,
 }
 
-/// A [`CardLook::Swatched`] card's line pitch, in ems, and its inset (points).
+/// A [`CardLook::Swatched`] card's line pitch, in ems, its inset and its swatch column (points).
 const PITCH: f32 = 1.22;
 const PAD: f32 = 8.0;
+const SWATCH: f32 = 14.0;
+
+/// `text` as rows that each `fits`: whole where it fits; else broken before an ` = ` (the
+/// rest reads on as "= …" under it), else at a space outside brackets (a tuple stays whole),
+/// else at any space; continuation rows indented. A piece that fits nowhere stays whole.
+pub fn break_line(text: &str, fits: impl Fn(&str) -> bool) -> Vec<String> {
+    const INDENT: &str = "    ";
+    let mut rows = Vec::new();
+    let mut rest = text.to_owned();
+    loop {
+        let lead = if rows.is_empty() { "" } else { INDENT };
+        if fits(&format!("{lead}{rest}")) {
+            rows.push(format!("{lead}{rest}"));
+            return rows;
+        }
+        // Candidate breaks (byte index where the next row starts), best kind first.
+        let mut depth = 0i32;
+        let (mut equals, mut outside, mut spaces) = (Vec::new(), Vec::new(), Vec::new());
+        for (i, c) in rest.char_indices() {
+            match c {
+                '(' | '[' => depth += 1,
+                ')' | ']' => depth -= 1,
+                ' ' if i > 0 => {
+                    spaces.push(i + 1);
+                    if depth <= 0 {
+                        outside.push(i + 1);
+                    }
+                    if rest[i + 1..].starts_with("= ") {
+                        equals.push(i + 1);
+                    }
+                }
+                _ => {}
+            }
+        }
+        let cut = [equals, outside, spaces].into_iter().find_map(|points| {
+            points.into_iter().rev().find(|&b| b < rest.len() && fits(&format!("{lead}{}", rest[..b].trim_end())))
+        });
+        let Some(b) = cut else {
+            rows.push(format!("{lead}{rest}"));
+            return rows;
+        };
+        rows.push(format!("{lead}{}", rest[..b].trim_end()));
+        rest = rest[b..].trim_start().to_owned();
+    }
+}
 
 impl Card {
-    /// The height a swatched card wants for its lines at full size (points).
-    pub fn wanted_height(&self) -> f32 {
-        let max = match self.look {
-            CardLook::Swatched { max } | CardLook::Plain { max } => max,
-        };
-        self.lines.len() as f32 * max * PITCH + 2.0 * PAD
+    /// The height (points) a card `width` points wide wants for its lines: at full size, or
+    /// for a swatched card, at the size its widest line fits, with the rows that lines too
+    /// long even at the smallest size break into.
+    pub fn wanted_height(&self, ui: &Ui, width: f32) -> f32 {
+        match self.look {
+            CardLook::Swatched { max } => {
+                let (size, rows) = self.swatched_rows(ui.painter(), width, None, max);
+                rows.len() as f32 * size * PITCH + 2.0 * PAD
+            }
+            CardLook::Plain { max } => self.lines.len() as f32 * max * PITCH + 2.0 * PAD,
+        }
     }
 
     /// Paints the card into `rect`.
@@ -266,27 +316,54 @@ impl Card {
         }
     }
 
+    /// A swatched card's type size and rows in `width` (and `height`, where bounded): the
+    /// size that fits the widest line and the height, at most `max` and at least
+    /// [`MIN_VIEW_TEXT`]; a line still too wide at that size breaks (see [`break_line`]), its
+    /// swatch on its first row.
+    fn swatched_rows(
+        &self,
+        painter: &egui::Painter,
+        width: f32,
+        height: Option<f32>,
+        max: f32,
+    ) -> (f32, Vec<CardLine>) {
+        let room = width - 2.0 * PAD - SWATCH;
+        let measure =
+            |t: &str, size: f32| painter.layout_no_wrap(t.to_owned(), FontId::monospace(size), Color32::WHITE).size().x;
+        let widest = self.lines.iter().map(|l| measure(&l.text, max)).fold(1.0f32, f32::max);
+        let by_width = max * (0.96 * room / widest).min(1.0);
+        let by_height = |rows: usize| height.map_or(f32::INFINITY, |h| (h - 2.0 * PAD) / (rows.max(1) as f32 * PITCH));
+        let rows_at = |size: f32| -> Vec<CardLine> {
+            self.lines
+                .iter()
+                .flat_map(|l| {
+                    break_line(&l.text, |t| measure(t, size) <= room).into_iter().enumerate().map(|(i, text)| {
+                        CardLine { text, color: l.color, swatch: if i == 0 { l.swatch } else { None } }
+                    })
+                })
+                .collect()
+        };
+        let mut size = by_width.min(by_height(self.lines.len())).clamp(MIN_VIEW_TEXT, max.max(MIN_VIEW_TEXT));
+        let mut rows = rows_at(size);
+        if rows.len() > self.lines.len() && by_height(rows.len()) < size {
+            size = by_height(rows.len()).clamp(MIN_VIEW_TEXT, size);
+            rows = rows_at(size);
+        }
+        (size, rows)
+    }
+
     fn paint_swatched(&self, painter: &egui::Painter, rect: Rect, theme: &Theme, max: f32) {
         if self.lines.is_empty() || rect.width() < 40.0 || rect.height() < 12.0 {
             return;
         }
-        let swatch = 14.0;
-        let probe = FontId::monospace(max);
-        let widest = self
-            .lines
-            .iter()
-            .map(|l| painter.layout_no_wrap(l.text.clone(), probe.clone(), theme.text()).size().x)
-            .fold(1.0f32, f32::max);
-        let by_width = max * (0.96 * (rect.width() - 2.0 * PAD - swatch) / widest).min(1.0);
-        let by_height = (rect.height() - 2.0 * PAD) / (self.lines.len() as f32 * PITCH);
-        let size = by_width.min(by_height).clamp(MIN_VIEW_TEXT, max.max(MIN_VIEW_TEXT));
+        let (size, rows) = self.swatched_rows(painter, rect.width(), Some(rect.height()), max);
         let mut y = rect.top() + PAD;
-        for l in &self.lines {
+        for l in &rows {
             if let Some(c) = l.swatch {
                 let r = Rect::from_min_size(Pos2::new(rect.left() + PAD, y + size * 0.2), Vec2::new(9.0, size * 0.75));
                 painter.rect_filled(r, 2.0, c);
             }
-            let at = Pos2::new(rect.left() + PAD + swatch, y);
+            let at = Pos2::new(rect.left() + PAD + SWATCH, y);
             painter.text(at, Align2::LEFT_TOP, &l.text, FontId::monospace(size), l.color.unwrap_or(theme.text()));
             y += size * PITCH;
         }
@@ -300,6 +377,27 @@ impl Card {
             let at = Pos2::new(rect.left() + 10.0, y);
             painter.text(at, Align2::LEFT_TOP, &l.text, FontId::monospace(size), l.color.unwrap_or(theme.text()));
             y += size + 5.0;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::break_line;
+
+    #[test]
+    fn a_long_card_line_breaks_before_an_equals_then_outside_brackets() {
+        let fits = |n: usize| move |t: &str| t.chars().count() <= n;
+        let line = "q2 = [v2, w2] = [(0.211, 0.316, −0.632), 0.676]";
+        assert_eq!(break_line(line, fits(60)), [line]);
+        assert_eq!(break_line(line, fits(40)), ["q2 = [v2, w2]", "    = [(0.211, 0.316, −0.632), 0.676]"]);
+        // No equals that helps: a space outside the brackets, the tuple whole.
+        assert_eq!(break_line("angle 30° (0.1, 0.2, 0.3) of", fits(26)), ["angle 30° (0.1, 0.2, 0.3)", "    of"]);
+        // Nothing fits: the words stay whole, however long.
+        assert_eq!(break_line("abcdefgh", fits(3)), ["abcdefgh"]);
+        // Every row fits where it can.
+        for row in break_line("w1w2 − v1·v2 = 0.5 − 0.25 = 0.25 and so on and so on", fits(20)) {
+            assert!(row.chars().count() <= 20, "{row:?}");
         }
     }
 }

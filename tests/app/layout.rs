@@ -15,6 +15,8 @@ struct Drawn {
     visible: Rect,
     /// Set in monospace (a readout of numbers).
     mono: bool,
+    /// Where its clip allows it: a scroll area's, a text field's own.
+    clip: Rect,
 }
 
 /// Lays `state` out at `w`×`h` points (a few passes, as the page settles) and returns the texts
@@ -62,7 +64,13 @@ fn drawn(state: &str, w: f32, h: f32) -> (Vec<Drawn>, Vec<Rect>) {
         if !rect.is_positive() {
             continue;
         }
-        drawn.push(Drawn { text: t.galley.text().to_owned(), rect, visible: rect.intersect(s.clip_rect), mono: false });
+        drawn.push(Drawn {
+            text: t.galley.text().to_owned(),
+            rect,
+            visible: rect.intersect(s.clip_rect),
+            mono: false,
+            clip: s.clip_rect,
+        });
     }
     (drawn, frames)
 }
@@ -138,9 +146,7 @@ fn an_open_exercise_card_draws_no_text_over_text_and_keeps_its_targets() {
     for (card, buttons) in CARDS {
         for (w, h, embed) in AT {
             let state = if embed { format!("{card}&embed=1") } else { card.to_owned() };
-            // Known, and the scene's, not the card's: the quaternion scene's q1/q2 readout at its
-            // smallest type is a point wider than a 360 px phone.
-            for p in problems(&state, w, h).into_iter().filter(|p| !(w < 400.0 && p.starts_with("\"q2 = "))) {
+            for p in problems(&state, w, h) {
                 all.push(format!("{state} {w}x{h}: {p}"));
             }
             // A 400×300 embed shows the card's first rows and scrolls for its buttons.
@@ -221,7 +227,10 @@ fn full_app(
         let mono = t.galley.job.sections.iter().all(|sec| sec.format.font_id.family == egui::FontFamily::Monospace);
         let text = t.galley.text().to_owned();
         if !text.trim().is_empty() {
-            drawn.push((Drawn { text, rect, visible: rect.intersect(s.clip_rect), mono }, size * ppp));
+            drawn.push((
+                Drawn { text, rect, visible: rect.intersect(s.clip_rect), mono, clip: s.clip_rect },
+                size * ppp,
+            ));
         }
     }
     let layout = app.layout();
@@ -312,4 +321,56 @@ fn the_help_on_a_1080p_screen_shows_every_key_without_scrolling() {
         }
     }
     eprintln!("help at 1920×1080: {:.0}×{:.0} px", window.width(), window.height());
+}
+
+/// Texts cut at the right at `w` points wide: past the screen's edge or past their clip's
+/// right side (the panel's scroll area, the card under the views). A text field's own contents
+/// (clipped to the one-line field) scroll inside it and are left alone. Laid out `h` points
+/// tall: a tall layout draws every row of the panel at once.
+fn cut_at_the_right(state: &str, w: f32, h: f32) -> Vec<String> {
+    let (drawn, _, _) = full_app(state, w, h, &[]);
+    drawn
+        .iter()
+        .map(|(d, _)| d)
+        .filter(|d| d.visible.height() > 0.0 && d.clip.height() > 60.0)
+        .filter(|d| d.rect.right() > w.min(d.clip.right()) + 0.5)
+        .map(|d| format!("{:?} runs {:.0} points past the right edge", d.text, d.rect.right() - w.min(d.clip.right())))
+        .collect()
+}
+
+/// On a 360-point phone nothing is cut at the right edge: every scene's panel and the card
+/// under its views, and an open compute card. Laid out both at the phone's height and tall
+/// enough that every row of the panel is drawn at once.
+#[test]
+fn nothing_is_cut_at_the_right_edge_of_a_360_px_phone() {
+    let mut all = Vec::new();
+    let mut states: Vec<String> = rotlab::scenes::names().map(|n| format!("scene={n}")).collect();
+    states.push("scene=quaternion&ex=quat-product&seed=3".to_owned());
+    states.push("scene=representations&ex=rep-matrix-axis-angle&seed=4".to_owned());
+    for state in &states {
+        for h in [640.0, 6000.0] {
+            for p in cut_at_the_right(state, 360.0, h) {
+                all.push(format!("{state} 360x{h}: {p}"));
+            }
+        }
+    }
+    // The compute card with both hints and the solution shown: its longest lines.
+    for (state, buttons) in [
+        ("scene=quaternion&ex=quat-product&seed=3", ["Hint", "Another hint", "Show the solution"]),
+        ("scene=representations&ex=rep-matrix-axis-angle&seed=4", ["Hint", "Another hint", "Show the solution"]),
+    ] {
+        let mut rig = crate::touch::Rig::new(state, 360.0, 6000.0, rotlab::ui::viewport::Orbit::Fixed);
+        for b in buttons {
+            match rig.find(b).first().cloned() {
+                Some(t) => rig.click(t.rect.center()),
+                None => all.push(format!("{state}: no {b:?} on the card")),
+            }
+        }
+        for t in rig.texts().iter().filter(|t| t.visible.height() > 0.0 && t.clip.height() > 60.0) {
+            if t.rect.right() > 360.0f32.min(t.clip.right()) + 0.5 {
+                all.push(format!("{state} with hints and solution: {:?} is cut at the right", t.text));
+            }
+        }
+    }
+    assert!(all.is_empty(), "{} texts cut at the right:\n{}", all.len(), all.join("\n"));
 }

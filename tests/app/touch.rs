@@ -32,6 +32,8 @@ pub struct Text {
     pub text: String,
     pub rect: Rect,
     pub visible: Rect,
+    /// Its clip: a scroll area's, or a text field's own.
+    pub clip: Rect,
 }
 
 impl Text {
@@ -100,7 +102,12 @@ impl Rig {
                 }
             }
             if rect.is_positive() {
-                out.push(Text { text: t.galley.text().to_owned(), rect, visible: rect.intersect(s.clip_rect) });
+                out.push(Text {
+                    text: t.galley.text().to_owned(),
+                    rect,
+                    visible: rect.intersect(s.clip_rect),
+                    clip: s.clip_rect,
+                });
             }
         }
         out

@@ -6,7 +6,7 @@ use crate::render::draw::Stroke;
 use crate::scenes::{Framing, SceneCx};
 use crate::ui::panel::degrees3;
 use crate::ui::viewport::{paint_split_lines, split_rect};
-use crate::ui::widgets::{fit_size, fmt_num};
+use crate::ui::widgets::{MIN_VIEW_TEXT, fit_size, fmt_num};
 use crate::ui::{Theme, View};
 use egui::{Align2, Ui, Vec2};
 use glam::DVec3;
@@ -65,7 +65,11 @@ fn same_image(s: &Euler, view: &mut View, i: usize, theme: &Theme) -> String {
     let y = q * DVec3::Y;
     view.draw.line(DVec3::ZERO, y * 1.2, Stroke::new(theme.axis(1), 2.5).on_top());
     view.label_offset(y * 1.2, "y'", theme.axis(1), Vec2::new(6.0, -4.0), Align2::LEFT_BOTTOM);
-    format!("{} {}", s.seq.name(), degrees3(s.keys[i], 1))
+    // A phone's halves are 180 points wide: whole degrees where a decimal would not fit at
+    // the smallest view type.
+    let title = |decimals| format!("{} {}", s.seq.name(), degrees3(s.keys[i], decimals));
+    let fits = |t: &String| t.chars().count() as f32 * 0.62 * MIN_VIEW_TEXT <= view.rect.width() - 8.0;
+    Some(title(1)).filter(fits).unwrap_or_else(|| title(0))
 }
 
 /// Path `i` at t: the tracer's curve (done part solid), the ghosts at its ends; its title.

@@ -25,7 +25,15 @@ pub(super) fn view(s: &Quaternion, ui: &mut Ui, rect: Rect, cx: &mut SceneCx<'_>
     let theme = cx.theme;
     let compact = rect.width() < 760.0;
     let card = s.card(compact, &theme);
-    let card_h = card.wanted_height().min(rect.height() * if compact { 0.42 } else { 0.46 });
+    // A phone's card may take half the height: its lines wrap there, and they are the lesson.
+    let share = if rect.width() < 400.0 {
+        0.5
+    } else if compact {
+        0.42
+    } else {
+        0.46
+    };
+    let card_h = card.wanted_height(ui, rect.width()).min(rect.height() * share);
     let split_y = rect.max.y - card_h;
     let rects = split_rect(Rect::from_min_max(rect.min, Pos2::new(rect.max.x, split_y)), 2);
     for (i, r) in rects.iter().enumerate() {
