@@ -448,7 +448,9 @@ impl RotlabApp {
             self.host.save_progress(&self.progress.to_json());
         }
         if self.guide.route_open {
-            let bar = self.step_bar(false);
+            // Over the whole lecture's list the bar says which scene its steps are of.
+            let tab = self.info().tab;
+            let bar = self.step_bar(false).map(|b| steps::StepBar { label: format!("{tab}: {}", b.label), ..b });
             let touch = ui.ctx().content_rect().width() < NARROW;
             match guide::route_window(ui.ctx(), &mut self.guide, &self.progress, self.current, bar.as_ref(), touch) {
                 Some(guide::RouteAction::Scene(i)) => {

@@ -58,6 +58,8 @@ pub fn route_window(
         .open(&mut open)
         .collapsible(false)
         .default_width(520.0)
+        // The route is long: the window takes the height it may (egui's default is a strip).
+        .default_height(ctx.content_rect().height() * 0.85)
         .max_height(ctx.content_rect().height() * 0.85)
         .show(ctx, |ui| {
             if touch {
