@@ -6,7 +6,7 @@ use crate::render::draw::Stroke;
 use crate::scenes::{Framing, SceneCx};
 use crate::ui::panel::degrees3;
 use crate::ui::viewport::{paint_split_lines, split_rect};
-use crate::ui::widgets::{fit_size, fmt_num};
+use crate::ui::widgets::{MIN_VIEW_TEXT, fit_size, fmt_num};
 use crate::ui::{Theme, View};
 use egui::{Align2, Ui, Vec2};
 use glam::DVec3;
@@ -47,7 +47,11 @@ pub(super) fn view(s: &mut Euler, ui: &mut Ui, rect: egui::Rect, cx: &mut SceneC
 
 /// Triple `i`'s object, where it sends +x and its own y axis; its title.
 fn same_image(s: &Euler, view: &mut View, i: usize, theme: &Theme) -> String {
-    let title = format!("{} {}", s.seq.name(), degrees3(s.keys[i], 1));
+    // A phone's halves are 180 points wide: whole degrees where a decimal would not fit at
+    // the smallest view type.
+    let title = |decimals| format!("{} {}", s.seq.name(), degrees3(s.keys[i], decimals));
+    let fits = |t: &String| t.chars().count() as f32 * 0.62 * MIN_VIEW_TEXT <= view.rect.width() - 8.0;
+    let title = Some(title(1)).filter(fits).unwrap_or_else(|| title(0));
     if s.answers_hidden {
         // Predict, then see: the object waits unturned until the question is answered.
         view.draw.airplane(glam::DQuat::IDENTITY, 0.8, theme.foreground(), theme.accent());
