@@ -315,6 +315,15 @@ impl Plot {
         self.layout(rect, &mut |s, size| text_width(ctx, s, size)).map(|l| l.frame)
     }
 
+    /// Paints, in place of a plot held back while a question is open, the plot's background
+    /// and `note` (what brings it back): the place stays a plot's, never an empty hole.
+    pub fn paint_withheld(painter: &Painter, rect: Rect, theme: &Theme, note: &str) {
+        let painter = painter.with_clip_rect(painter.clip_rect().intersect(rect));
+        painter.rect_filled(rect, 0.0, to_egui(theme.background()));
+        let size = crate::ui::widgets::fit_size(rect.width() - 16.0, note.chars().count(), 0.5, 14.0);
+        painter.text(rect.center(), egui::Align2::CENTER_CENTER, note, FontId::proportional(size), theme.text());
+    }
+
     /// Paints the plot into `rect` (points; its background included) and returns its mapping.
     pub fn paint(&self, painter: &Painter, rect: Rect, theme: &Theme) -> Option<Frame> {
         let painter = painter.with_clip_rect(painter.clip_rect().intersect(rect));

@@ -415,38 +415,50 @@ describe('guided: exercises answered through the page itself', () => {
   }
 });
 
-// A course page that grades: the embed's seed is locked (`lock=1`). The student shows the
-// solution, practises on other numbers, goes back and answers the graded one: the page hears
-// `revealed: true` and score 0 for it, `practice: true` for the others, and the embed stays an
+// A course page that grades (web/exercise-example.html, each embed's seed locked with `lock=1`):
+// the student shows the solution of the graded quat-product, practises on other numbers, goes
+// back and answers the graded one. The page hears `revealed: true` and score 0 for it and
+// `practice: true` for the others, its table keeps the graded row apart, and the embed stays an
 // embed throughout. The card's buttons are reached by Tab, as a keyboard user would.
 describe('guided: grades a course can trust', () => {
-  const GRADED = { id: 'quat-product', seed: 3, scene: 'quaternion' };
-  test('show the solution, practise another, back to the graded one: no credit after the reveal, practice apart', async () => {
+  const GRADED = { id: 'quat-product', seed: 3 };
+  test('exercise-example: show the solution, practise another, back to the graded one: no credit after the reveal, practice apart', async () => {
     const key = answerKey(GRADED.id, GRADED.seed);
-    const app = await openApp(browser, 'grading', `scene=${GRADED.scene}&ex=${GRADED.id}&seed=${GRADED.seed}&lock=1`, {
-      viewport: { width: 1280, height: 720 },
-      embed: true,
-    });
-    const state = async () => parseState((await dataset(app.frame)).rotlabState);
-    const post = (answer) => app.page.evaluate((a) => document.querySelector('iframe').contentWindow.postMessage({ type: 'rotlab:answer', answer: a }, '*'), answer);
-    const heardLast = (n, what) => pollUntil(async () => {
-      const h = await app.page.evaluate(() => window.heard);
-      return { ok: h.length >= n, h };
-    }, 15_000, what).then((x) => x.h[n - 1]);
-    // Presses the card's button `nth` (in Tab order) and waits until `ok(state)` holds.
-    const press = async (nth, ok, what) => {
-      await focusApp(app, { x: app.offset.x + 320, y: app.offset.y + 120 });
-      const tabs = await tabToCardWidget(app, cardRegion(app, true), nth);
-      await screenshot(app.page, `guided/grading-before-${what.replace(/[^a-z]+/gi, '-')}.png`);
-      await pressAndSettle(app.page, 'Space', app.frame);
-      const r = await pollUntil(async () => {
-        const st = await state();
-        return { ok: ok(st), st: [...st].join('&') };
-      }, 10_000, what);
-      log(`grading: ${what} after ${tabs} Tabs: ${r.st}`);
-    };
-    const progress = async () => JSON.parse((await dataset(app.frame)).rotlabProgress || '{}');
+    const opened = await openPage(browser, 'guided/grading', null, { viewport: { width: 900, height: 1400 } });
+    const { page } = opened;
     try {
+      await page.goto(`${server.url}web/exercise-example.html`, { waitUntil: 'load' });
+      const el = await page.$(`.problem[data-ex="${GRADED.id}"] iframe`);
+      const frame = await el.contentFrame();
+      await waitReady(frame, 'the graded quat-product embed');
+      await el.scrollIntoViewIfNeeded();
+      const box = await el.boundingBox();
+      const app = { ...opened, frame, offset: { x: box.x, y: box.y }, size: { width: box.width, height: box.height } };
+      const state = async () => parseState((await dataset(frame)).rotlabState);
+      const results = async () => JSON.parse((await page.evaluate(() => document.body.dataset.results)) || '{}');
+      // The course page's own answer box under the embed (rotlab:answer), as a student would use it.
+      const submit = async (answer) => {
+        const form = page.locator(`.problem[data-ex="${GRADED.id}"] form`);
+        await form.locator('input').fill(answer);
+        await form.locator('button').click();
+      };
+      const reported = (seed, attempts, what) => pollUntil(async () => {
+        const r = JSON.parse((await dataset(frame)).rotlabExercise || 'null');
+        return { ok: r?.seed === seed && r?.attempts === attempts, r };
+      }, 15_000, what).then((x) => x.r);
+      // Presses the card's button `nth` (in Tab order) and waits until `ok(state)` holds.
+      const press = async (nth, ok, what) => {
+        await focusApp(app, { x: box.x + box.width / 2, y: box.y + 100 });
+        const tabs = await tabToCardWidget(app, cardRegion(app, true), nth);
+        await pressAndSettle(page, 'Space', frame);
+        const r = await pollUntil(async () => {
+          const st = await state();
+          return { ok: ok(st), st: [...st].join('&') };
+        }, 10_000, what);
+        log(`grading: ${what} after ${tabs} Tabs: ${r.st}`);
+      };
+      const progress = async () => JSON.parse((await dataset(frame)).rotlabProgress || '{}');
+
       // Close, the answer box, Check, Hint, Show the solution.
       await press(5, () => true, '"Show the solution"');
       await pollUntil(async () => {
@@ -455,41 +467,46 @@ describe('guided: grades a course can trust', () => {
       }, 10_000, 'the reveal recorded for the graded seed');
       let st = await state();
       assert.deepEqual([st.get('embed'), st.get('lock'), st.get('seed')], ['1', '1', String(GRADED.seed)], [...st].join('&'));
-      await post(key.solution);
-      const afterReveal = await heardLast(1, 'the answer after the reveal');
+      await submit(key.solution);
+      const afterReveal = await reported(GRADED.seed, 1, 'the answer after the reveal');
       assert.deepEqual(
         [afterReveal.seed, afterReveal.solved, afterReveal.revealed, afterReveal.score, afterReveal.practice],
         [GRADED.seed, true, true, 0, undefined],
         JSON.stringify(afterReveal),
       );
+
       // Close, the answer box, Check, Hint, Practise another (the solution's button is gone).
       await press(5, (s) => s.get('graded') === String(GRADED.seed), '"Practise another"');
       st = await state();
       const practiceSeed = Number(st.get('seed'));
       assert.ok(practiceSeed !== GRADED.seed && st.get('embed') === '1', [...st].join('&'));
-      await post(answerKey(GRADED.id, practiceSeed).solution);
-      const practice = await heardLast(2, 'the practice answer');
+      await submit(answerKey(GRADED.id, practiceSeed).solution);
+      const practice = await reported(practiceSeed, 1, 'the practice answer');
       assert.deepEqual([practice.seed, practice.practice, practice.solved, practice.score], [practiceSeed, true, true, 1]);
+      const duringPractice = (await results())[GRADED.id];
+      assert.deepEqual([duringPractice.attempts, duringPractice.practice], [1, 1], JSON.stringify(duringPractice));
+
       // Close, the answer box, Check, Hint, Show the solution, Practise another, Back to the graded one.
       await press(7, (s) => s.get('seed') === String(GRADED.seed) && !s.has('graded'), '"Back to the graded one"');
-      await post(key.solution);
-      const graded = await heardLast(3, 'the graded answer');
+      await submit(key.solution);
+      const graded = await reported(GRADED.seed, 2, 'the graded answer');
       assert.deepEqual([graded.seed, graded.revealed, graded.score, graded.practice], [GRADED.seed, true, 0, undefined]);
+      const row = (await results())[GRADED.id];
+      assert.deepEqual([row.seed, row.attempts, row.solved, row.revealed, row.credit, row.practice], [GRADED.seed, 2, true, true, 0, 1], JSON.stringify(row));
       const p = await progress();
       assert.equal(p.attempts[GRADED.id][String(GRADED.seed)].solved, false, 'a shown solution earned a ✓');
       assert.equal(p.attempts[GRADED.id][String(practiceSeed)].practice, true);
-      await screenshot(app.page, 'guided/grading-embed.png');
-      assert.deepEqual(app.watcher.problems, [], `console errors:\n${app.watcher.problems.join('\n')}`);
+      const table = await page.locator('#results').innerText();
+      log(`grading: the course page's table:\n${table}`);
+      await page.locator('#results').scrollIntoViewIfNeeded();
+      await screenshot(page, 'guided/grading-exercise-example.png');
+      assert.deepEqual(opened.watcher.problems, [], `console errors:\n${opened.watcher.problems.join('\n')}`);
     } finally {
-      await app.done();
+      await opened.done();
     }
   });
 });
 
-// What a student sees: three exercises (compute, predict, make) on a phone, in a course page's
-// embed and on a laptop, one answered wrong on purpose and then solved. The PNGs in
-// tests/artifacts/guided/ are for a person to look at (is it clear what to do, what counts, why an
-// answer was wrong?); tests/app/layout.rs holds the card to no text over text and its targets.
 // One rule for keys: what a student types into a number box or the answer box is the field's,
 // never a shortcut (a minus sign used to zoom the view out, "?" to open the help).
 describe('guided: typing into a field is never a shortcut', () => {

@@ -34,8 +34,7 @@ impl MatrixDrift {
         }
         let graph = Rect::from_min_max(Pos2::new(plot_rect.left(), y + 2.0), plot_rect.max);
         if self.answers_hidden {
-            let note = "The plot over t comes back once you answer.";
-            painter.text(graph.center(), Align2::CENTER_CENTER, note, FontId::proportional(13.0), theme.text());
+            Plot::paint_withheld(&painter, graph, &theme, "The plot over t comes back once you answer.");
         } else if graph.height() > 50.0 {
             self.lerp_plot(narrow, &theme).paint(&painter, graph, &theme);
         }

@@ -27,13 +27,7 @@ impl Slerp {
         self.gimbal_view(ui, rects[1], cx);
         crate::ui::viewport::paint_split_lines(ui, &rects, &cx.theme);
         if self.answers_hidden {
-            ui.painter().text(
-                plot_rect.center(),
-                Align2::CENTER_CENTER,
-                "The speed plot comes back once you answer.",
-                egui::FontId::proportional(14.0),
-                cx.theme.ink(cx.theme.faint()),
-            );
+            Plot::paint_withheld(ui.painter(), plot_rect, &cx.theme, "The speed plot comes back once you answer.");
         } else {
             self.speed_plot(plot_rect, &cx.theme).paint(&ui.painter_at(plot_rect), plot_rect, &cx.theme);
         }
