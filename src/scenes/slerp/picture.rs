@@ -54,9 +54,11 @@ impl Slerp {
         for (q, (name, anti), color) in
             [(self.from, ("q0", "−q0"), theme.key_start()), (to_drawn, end, theme.key_end())]
         {
-            s = s
-                .dot(S3Dot::of(q, color, 14.0).label(name))
-                .dot(S3Dot::of(-q, color.with_alpha(0.55), 10.0).near().label_in(anti, color));
+            s = s.dot(S3Dot::of(q, color, 14.0).label(name));
+            // While the way is asked the antipodes wait too: −q1 beside q0 says "the long way".
+            if !self.answers_hidden {
+                s = s.dot(S3Dot::of(-q, color.with_alpha(0.55), 10.0).near().label_in(anti, color));
+            }
         }
         s
     }
