@@ -12,8 +12,8 @@
 // buffer stays at CSS pixels while egui draws at the ratio (the UI 3× too large); with both,
 // the buffer is at device pixels and the picture is what a real screen shows.
 //
-// The views, the t slider and the key field are found at positions measured on the layouts of
-// these two sizes (slerp and arcball scenes); each test then proves what it hit through the
+// The views, the t slider, the key field and the step bar are found at positions measured on
+// the layouts of these two sizes (slerp, arcball and gimbal scenes); each test then proves what it hit through the
 // app's state (`data-rotlab-state`), so a layout change fails with a message, never passes
 // silently. Environment as in common.mjs and chromium.mjs (ROTLAB_DIST, ROTLAB_ARTIFACTS, CHROMIUM, …).
 
@@ -34,29 +34,36 @@ const DEVICES = [
     viewport: { width: 390, height: 844 },
     dpr: 3,
     slerp: {
-      ...{ s3: [4, 56, 186, 320], object: [200, 56, 186, 320], s3Pinch: [97, 150], objectPinch: [291, 150] },
-      ...{ orbit: [[245, 330], [335, 330]], tHandle: [21, 560] },
+      ...{ s3: [4, 56, 186, 300], object: [200, 56, 186, 300], s3Pinch: [97, 150], objectPinch: [291, 150] },
+      ...{ orbit: [[245, 330], [335, 330]], tHandle: [21, 533] },
       // The panel's text fields lie below the fold, where neither a search down a column nor
       // Tab then a tap on eframe's text agent edited a key here: the tablet's test covers the
       // field, this size skips it (said in the test's output).
       keyField: null,
     },
-    arcball: { view: [4, 56, 382, 208], drag: [[165, 133], [235, 133]] },
+    // The step bar at the screen's foot leaves the scene 408 px tall: the arcball's views
+    // stand side by side.
+    arcball: { view: [4, 56, 186, 400], drag: [[62, 229], [132, 229]] },
+    // The gimbal's step bar: Previous and Next at the foot of the screen.
+    steps: { previous: [41, 820], next: [360, 820] },
   },
   {
     name: 'tablet 1024×1366 at DPR 2',
     viewport: { width: 1024, height: 1366 },
     dpr: 2,
     slerp: {
-      ...{ s3: [340, 33, 680, 500], object: [340, 545, 680, 492], s3Pinch: [680, 110], objectPinch: [680, 600] },
+      ...{ s3: [340, 33, 680, 487], object: [340, 531, 680, 487], s3Pinch: [680, 110], objectPinch: [680, 600] },
       ...{ orbit: [[430, 985], [560, 985]], tHandle: [15, 69], keyField: { at: [172, 364] } },
     },
-    arcball: { view: [324, 33, 696, 600], drag: [[620, 305], [720, 305]] },
+    arcball: { view: [324, 33, 696, 587], drag: [[620, 305], [720, 305]] },
+    // The gimbal's step bar, under its caption.
+    steps: { previous: [361, 1255], next: [994, 1255] },
   },
 ];
 
 const SLERP = 'scene=slerp&t=0';
 const ARCBALL = 'scene=arcball';
+const GIMBAL = 'scene=gimbal';
 
 // --- touches (CDP) ------------------------------------------------------------------------------
 
@@ -303,6 +310,34 @@ for (const device of DEVICES) {
       await gesture(cdp, page, [[[x + 45, y], [x + 45, y + 200]]]);
       await gesture(cdp, page, [[[x + 45, y + 200], [x + 45, y - 40]]]);
       await assertPageKept(page, first, 'slider drag');
+    });
+
+    // A phone has no PageDown: the step bar's buttons walk the lecture exactly as the keys do.
+    test('the step bar walks as PageDown and PageUp do', async () => {
+      const state = () => page.evaluate(() => document.body.dataset.rotlabState || '');
+      const changedFrom = (s) =>
+        page.waitForFunction((s0) => (document.body.dataset.rotlabState || '') !== s0, s, { timeout: 30_000, polling: 100 });
+      await openState(page, GIMBAL);
+      const s0 = await state();
+      await tap(cdp, page, device.steps.next);
+      await changedFrom(s0);
+      const byNext = await state();
+      await tap(cdp, page, device.steps.previous);
+      await changedFrom(byNext);
+      const byPrevious = await state();
+      // The same two steps by the keys, from the same state.
+      await openState(page, s0);
+      await page.keyboard.press('PageDown');
+      await changedFrom(s0);
+      const byPageDown = await state();
+      await page.keyboard.press('PageUp');
+      await changedFrom(byPageDown);
+      const byPageUp = await state();
+      log(`step bar: ${s0} → Next ${byNext} → Previous ${byPrevious}`);
+      assert.ok(byNext.startsWith('scene=gimbal&'), `Next left the gimbal: ${byNext}`);
+      assert.equal(byNext, byPageDown, 'Next and PageDown went to different steps');
+      assert.equal(byPrevious, byPageUp, 'Previous and PageUp went to different steps');
+      await assertPageKept(page, first, 'the step bar');
     });
 
     test('a swipe down from the top (pull-to-refresh) and a pinch over the panel move nothing of the page', async () => {
