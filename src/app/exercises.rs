@@ -221,12 +221,9 @@ pub fn verdict_line(v: &Verdict) -> String {
 /// another seed never overwrites the one a course page grades.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Progress {
-    /// Per exercise id, per seed.
-    #[serde(default)]
-    pub attempts: BTreeMap<String, BTreeMap<u64, Record>>,
-    /// Progress saved before it was kept per seed: per id, solved or not (its ✓ stays).
-    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
-    pub exercises: BTreeMap<String, Entry>,
+    /// Keyed `ID@SEED` ([`record_key`]). Progress saved before records were kept per seed has
+    /// bare `ID` keys: their ✓ stays. (One map of one type: the wasm pays for one.)
+    pub exercises: BTreeMap<String, Record>,
     /// Scenes opened at least once (the route's ✓).
     #[serde(default)]
     pub visited: std::collections::BTreeSet<String>,
@@ -251,14 +248,9 @@ pub struct Record {
     pub practice: bool,
 }
 
-/// Progress as saved before records were kept per seed.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct Entry {
-    pub solved: bool,
-    #[serde(default)]
-    pub attempts: u32,
-    #[serde(default)]
-    pub seconds: f64,
+/// The progress key of exercise `id` at `seed`: `quat-product@3`.
+pub fn record_key(id: &str, seed: u64) -> String {
+    format!("{id}@{seed}")
 }
 
 impl Progress {
@@ -273,19 +265,20 @@ impl Progress {
 
     /// The record of (id, seed), if any.
     pub fn record(&self, id: &str, seed: u64) -> Option<&Record> {
-        self.attempts.get(id)?.get(&seed)
+        self.exercises.get(&record_key(id, seed))
     }
 
     fn entry(&mut self, p: &Problem, practice: bool) -> &mut Record {
-        let r = self.attempts.entry(p.id.to_owned()).or_default().entry(p.seed).or_default();
+        let r = self.exercises.entry(record_key(p.id, p.seed)).or_default();
         r.practice |= practice;
         r
     }
 
     /// Solved with credit at some seed (or before progress was kept per seed).
     pub fn is_solved(&self, id: &str) -> bool {
-        self.attempts.get(id).is_some_and(|seeds| seeds.values().any(|r| r.solved))
-            || self.exercises.get(id).is_some_and(|e| e.solved)
+        self.exercises
+            .iter()
+            .any(|(k, r)| r.solved && k.strip_prefix(id).is_some_and(|rest| rest.is_empty() || rest.starts_with('@')))
     }
 
     /// "3 of 29 solved".

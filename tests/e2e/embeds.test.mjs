@@ -396,7 +396,7 @@ describe('webgpu', () => {
       assert.equal(right.r.credit, 1);
       assert.deepEqual([right.r.hints, right.r.revealed], [0, false]);
       const progress = JSON.parse((await dataset(quat)).rotlabProgress || '{}');
-      assert.equal(progress.attempts?.['quat-product']?.['3']?.solved, true, JSON.stringify(progress));
+      assert.equal(progress.exercises?.['quat-product@3']?.solved, true, JSON.stringify(progress));
       await page.screenshot({ path: path.join(ARTIFACTS, 'embeds-exercises.png'), fullPage: true });
       // Reload: the course page's table and the embed's own progress are still there.
       await page.reload({ waitUntil: 'load' });
@@ -404,7 +404,7 @@ describe('webgpu', () => {
       await waitReady(again, 'exercise iframe after reload');
       assert.equal((await results())['quat-product']?.solved, true, 'the course page lost its record');
       const stored = await again.evaluate(() => localStorage.getItem('rotlab-progress'));
-      assert.ok(JSON.parse(stored || '{}').attempts?.['quat-product']?.['3']?.solved, `progress not kept: ${stored}`);
+      assert.ok(JSON.parse(stored || '{}').exercises?.['quat-product@3']?.solved, `progress not kept: ${stored}`);
       assert.deepEqual(watcher.problems, [], `console errors:\n${watcher.problems.join('\n')}`);
     } finally {
       await done();

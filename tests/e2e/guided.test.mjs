@@ -359,7 +359,7 @@ describe('guided: exercises answered through the page itself', () => {
         const frame = embed ? await (await app.page.$('iframe')).contentFrame() : app.page.mainFrame();
         await waitReady(frame, `${name} after a reload`);
         const stored = JSON.parse((await frame.evaluate(() => localStorage.getItem('rotlab-progress'))) || '{}');
-        const record = stored.attempts?.[COMPUTE.id]?.[String(COMPUTE.seed)];
+        const record = stored.exercises?.[`${COMPUTE.id}@${COMPUTE.seed}`];
         assert.equal(record?.solved, true, `the ✓ did not survive a reload: ${JSON.stringify(stored)}`);
         assert.equal(record?.attempts, 2);
         // The reopened card says so too (its title's ✓; the screen reader hears it).
@@ -463,7 +463,7 @@ describe('guided: grades a course can trust', () => {
       await press(5, () => true, '"Show the solution"');
       await pollUntil(async () => {
         const p = await progress();
-        return { ok: p.attempts?.[GRADED.id]?.[String(GRADED.seed)]?.revealed === true, p };
+        return { ok: p.exercises?.[`${GRADED.id}@${GRADED.seed}`]?.revealed === true, p };
       }, 10_000, 'the reveal recorded for the graded seed');
       let st = await state();
       assert.deepEqual([st.get('embed'), st.get('lock'), st.get('seed')], ['1', '1', String(GRADED.seed)], [...st].join('&'));
@@ -494,8 +494,8 @@ describe('guided: grades a course can trust', () => {
       const row = (await results())[GRADED.id];
       assert.deepEqual([row.seed, row.attempts, row.solved, row.revealed, row.credit, row.practice], [GRADED.seed, 2, true, true, 0, 1], JSON.stringify(row));
       const p = await progress();
-      assert.equal(p.attempts[GRADED.id][String(GRADED.seed)].solved, false, 'a shown solution earned a ✓');
-      assert.equal(p.attempts[GRADED.id][String(practiceSeed)].practice, true);
+      assert.equal(p.exercises[`${GRADED.id}@${GRADED.seed}`].solved, false, 'a shown solution earned a ✓');
+      assert.equal(p.exercises[`${GRADED.id}@${practiceSeed}`].practice, true);
       const table = await page.locator('#results').innerText();
       log(`grading: the course page's table:\n${table}`);
       await page.locator('#results').scrollIntoViewIfNeeded();
