@@ -357,9 +357,13 @@ fi
 # Raised once, on 2026-12-21, for the guided layer (issue 25: the exercise engine with its 29
 # exercises and checker, the route, the glossary and their texts in the page), measured at
 # +74 KB gzip on every path: 1.313 / 1.960 / 2.218 MB, plus ~1 % room.
-BUDGET_WEBGPU=1330000
-BUDGET_WEBGL=1980000
-BUDGET_NOSIMD=2240000
+# Raised on 2026-12-24 by the measured cost of issue 34 (grades a course can trust, the step
+# bar, touch scrolling, per-step captions, every wrong answer's reason), +14.4 KB gzip on the
+# WebGPU path after a cut of 3.1 KB (progress in one map): 1.334 MB, with 3 KB room on each path.
+# Issue 32 takes them down to its goals (1.150 MB on WebGPU); nothing else raises them.
+BUDGET_WEBGPU=1337000
+BUDGET_WEBGL=1986000
+BUDGET_NOSIMD=2245000
 gz_size() { stat -c %s "$1.gz"; }
 br_size() { stat -c %s "$1.br"; }
 size_line() { # label, files...
