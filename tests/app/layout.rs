@@ -52,15 +52,7 @@ fn drawn(state: &str, w: f32, h: f32) -> (Vec<Drawn>, Vec<Rect>) {
         if t.galley.text().trim().is_empty() {
             continue;
         }
-        // The glyphs' own box (a wrapped label's galley starts at the row's left edge, before
-        // the space the widgets before it take).
-        let mut rect = Rect::NOTHING;
-        for row in &t.galley.rows {
-            for g in row.row.glyphs.iter().filter(|g| !g.chr.is_whitespace()) {
-                let min = t.pos + row.pos.to_vec2() + g.pos.to_vec2() - Vec2::new(0.0, g.font_ascent);
-                rect = rect.union(Rect::from_min_size(min, Vec2::new(g.advance_width, g.font_height)));
-            }
-        }
+        let rect = crate::host::glyph_box(t);
         if !rect.is_positive() {
             continue;
         }

@@ -3,6 +3,7 @@
 
 mod architecture;
 mod bad_input;
+mod host;
 mod layout;
 mod state;
 mod touch;

@@ -1,6 +1,7 @@
 //! The app's URL-hash state: every scene loads from its deep link and writes back a state that
 //! loads to the same state; bad values never panic.
 
+use crate::host::Recorder;
 use rotlab::app::{RotlabApp, StaticHost};
 use rotlab::ui::viewport::Orbit;
 
@@ -165,21 +166,6 @@ fn presenter_keys_step_through_the_lecture() {
     assert!(seen[2..].iter().all(|s| s.starts_with("scene=gimbal") && s.contains("rot=")), "{seen:?}");
     // PageUp takes the last step back.
     assert_eq!(press(egui::Key::PageUp, 4.0), seen[2], "{seen:?}");
-}
-
-/// A host that records every publish and whether it asked for a new history entry.
-struct Recorder(String, std::rc::Rc<std::cell::RefCell<Vec<(String, bool)>>>);
-
-impl rotlab::app::Host for Recorder {
-    fn initial_state(&mut self) -> String {
-        std::mem::take(&mut self.0)
-    }
-    fn publish(&mut self, state: &str, new_entry: bool) {
-        let mut log = self.1.borrow_mut();
-        if log.last().is_none_or(|(s, _)| s != state) {
-            log.push((state.to_owned(), new_entry));
-        }
-    }
 }
 
 /// Work is never lost: bare arrows step nothing outside presenter mode, a step is a new history

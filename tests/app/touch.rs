@@ -3,28 +3,10 @@
 //! slider scrolls the panel while a slide along it moves it, and one wheel notch zooms a view
 //! by about 12 %.
 
+use crate::host::{Log, Recorder, glyph_box};
 use egui::{Event, Pos2, Rect, Vec2};
-use rotlab::app::{Host, RotlabApp};
+use rotlab::app::RotlabApp;
 use rotlab::ui::viewport::Orbit;
-use std::cell::RefCell;
-use std::rc::Rc;
-
-/// Every publish: the state and whether it asked for a new history entry.
-type Log = Rc<RefCell<Vec<(String, bool)>>>;
-
-struct Recorder(String, Log);
-
-impl Host for Recorder {
-    fn initial_state(&mut self) -> String {
-        std::mem::take(&mut self.0)
-    }
-    fn publish(&mut self, state: &str, new_entry: bool) {
-        let mut log = self.1.borrow_mut();
-        if log.last().is_none_or(|(s, _)| s != state) {
-            log.push((state.to_owned(), new_entry));
-        }
-    }
-}
 
 /// One text the last frame drew: what it says, its glyphs' box and the part its clip shows.
 #[derive(Clone, Debug)]
@@ -94,13 +76,7 @@ impl Rig {
             if t.galley.text().trim().is_empty() {
                 continue;
             }
-            let mut rect = Rect::NOTHING;
-            for row in &t.galley.rows {
-                for g in row.row.glyphs.iter().filter(|g| !g.chr.is_whitespace()) {
-                    let min = t.pos + row.pos.to_vec2() + g.pos.to_vec2() - Vec2::new(0.0, g.font_ascent);
-                    rect = rect.union(Rect::from_min_size(min, Vec2::new(g.advance_width, g.font_height)));
-                }
-            }
+            let rect = glyph_box(t);
             if rect.is_positive() {
                 out.push(Text {
                     text: t.galley.text().to_owned(),
