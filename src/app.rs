@@ -823,11 +823,14 @@ impl RotlabApp {
         let caption_panel = |ui: &mut Ui, guide: &mut guide::Guide, walk_by: &mut Option<i32>| {
             egui::Panel::bottom("caption").show(ui, |ui| {
                 ui.add_space(4.0);
-                if let Some(b) = &bar {
-                    *walk_by = steps::step_bar(ui, b, Some(size));
-                }
                 ui.label(RichText::new(caption).size(size));
                 guide::terms_row(ui, caption, guide);
+                // The step bar last, at the foot of the screen: however long a step's caption,
+                // Next stays where the finger or the pointer left it.
+                if let Some(b) = &bar {
+                    ui.add_space(2.0);
+                    *walk_by = steps::step_bar(ui, b, Some(size));
+                }
                 ui.add_space(4.0);
             });
         };

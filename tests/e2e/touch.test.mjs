@@ -56,8 +56,10 @@ const DEVICES = [
       ...{ orbit: [[430, 985], [560, 985]], tHandle: [15, 69], keyField: { at: [172, 364] } },
     },
     arcball: { view: [324, 33, 696, 587], drag: [[620, 305], [720, 305]] },
-    // The gimbal's step bar, under its caption.
-    steps: { previous: [361, 1255], next: [994, 1255] },
+    // The gimbal's step bar, at the foot under its caption (it stays put whatever a step's
+    // caption says). The test finds Next along its column (only text there besides) and taps
+    // Previous on the same row.
+    steps: { previous: [361, null], next: [994, null], rows: [1345, 1338, 1352, 1331, 1359] },
   },
 ];
 
@@ -315,14 +317,30 @@ for (const device of DEVICES) {
     // A phone has no PageDown: the step bar's buttons walk the lecture exactly as the keys do.
     test('the step bar walks as PageDown and PageUp do', async () => {
       const state = () => page.evaluate(() => document.body.dataset.rotlabState || '');
-      const changedFrom = (s) =>
-        page.waitForFunction((s0) => (document.body.dataset.rotlabState || '') !== s0, s, { timeout: 30_000, polling: 100 });
+      const changedFrom = (s, timeout = 30_000) =>
+        page.waitForFunction((s0) => (document.body.dataset.rotlabState || '') !== s0, s, { timeout, polling: 100 });
       await openState(page, GIMBAL);
       const s0 = await state();
-      await tap(cdp, page, device.steps.next);
-      await changedFrom(s0);
+      const { next, previous, rows } = device.steps;
+      let row = next[1];
+      if (row === null) {
+        // Each miss waits 5 s for a slow frame before the next row is tried.
+        for (const y of rows) {
+          await tap(cdp, page, [next[0], y]);
+          await changedFrom(s0, 5_000).catch(() => {});
+          if ((await state()) !== s0) {
+            row = y;
+            break;
+          }
+        }
+        assert.ok(row !== null, `no Next button along x=${next[0]} at y ${rows.join(', ')}`);
+        log(`step bar: Next found at y=${row}`);
+      } else {
+        await tap(cdp, page, next);
+        await changedFrom(s0);
+      }
       const byNext = await state();
-      await tap(cdp, page, device.steps.previous);
+      await tap(cdp, page, [previous[0], previous[1] ?? row]);
       await changedFrom(byNext);
       const byPrevious = await state();
       // The same two steps by the keys, from the same state.
