@@ -30,6 +30,9 @@ pub trait Host {
     /// change is a navigation (a scene, a preset or step) that Back should return from; otherwise
     /// (drags, slider runs) it replaces the current entry.
     fn publish(&mut self, _state: &str, _new_entry: bool) {}
+    /// The layout of the frame just drawn (`Layout::to_json`), on every frame: the host writes it
+    /// where tests and course pages read it (the page's `data-rotlab-layout`) when it changed.
+    fn publish_layout(&mut self, _json: &str) {}
     /// The student's exercise progress saved by this host (JSON), if any.
     fn load_progress(&mut self) -> Option<String> {
         None
@@ -163,18 +166,35 @@ pub struct RotlabApp {
     focus_at_start: bool,
 }
 
-/// Where the last frame put the scene and the side panel (points): for layout tests.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// Where the last frame put the scene, its views and the side panel (points): for layout tests
+/// and the page's `data-rotlab-layout`.
+#[derive(Clone, Debug, PartialEq)]
 pub struct Layout {
     /// The scene's area: its views, plots and readouts.
     pub scene: egui::Rect,
-    /// The side panel beside it, where there is one.
+    /// The 3-D views, in view order.
+    pub views: Vec<egui::Rect>,
+    /// The side panel beside it (an embed's strip of controls under it), where there is one.
     pub side_panel: Option<egui::Rect>,
 }
 
 impl Default for Layout {
     fn default() -> Self {
-        Self { scene: egui::Rect::NOTHING, side_panel: None }
+        Self { scene: egui::Rect::NOTHING, views: Vec::new(), side_panel: None }
+    }
+}
+
+impl Layout {
+    /// The spec's `data-rotlab-layout`: `{"views": [[x, y, w, h], …], "panel": [x, y, w, h] |
+    /// null}`, in CSS pixels (points times the page's zoom factor), rounded to tenths.
+    pub fn to_json(&self, zoom: f32) -> String {
+        let r = |r: &egui::Rect| {
+            let v = [r.min.x, r.min.y, r.width(), r.height()].map(|x| (f64::from(x * zoom) * 10.0).round() / 10.0);
+            format!("[{},{},{},{}]", v[0], v[1], v[2], v[3])
+        };
+        let views: Vec<String> = self.views.iter().map(r).collect();
+        let panel = self.side_panel.as_ref().map_or_else(|| "null".to_owned(), r);
+        format!("{{\"views\":[{}],\"panel\":{panel}}}", views.join(","))
     }
 }
 
@@ -639,9 +659,9 @@ impl RotlabApp {
         }
     }
 
-    /// Where the last frame put the scene and the side panel.
-    pub fn layout(&self) -> Layout {
-        self.layout
+    /// Where the last frame put the scene, its views and the side panel.
+    pub fn layout(&self) -> &Layout {
+        &self.layout
     }
 
     /// Forces embed mode (headless renders show what an iframe shows).
@@ -700,6 +720,8 @@ impl RotlabApp {
             }
             self.show_notes(ui, rect, &theme);
         });
+        self.layout.views = crate::ui::viewport::views_drawn(ui.ctx());
+        self.host.publish_layout(&self.layout.to_json(ui.ctx().zoom_factor()));
         self.count_frame(ui);
         // Shortcuts after every widget has had this frame's keys: a field clicked and typed
         // into within one frame has focus by now (see `typing`).
@@ -1205,7 +1227,7 @@ impl RotlabApp {
             // An exercise in an embed: its card above the scene's essentials (or panel).
             // A fixed share of the embed: the card's height is known before its first frame.
             let height = (ui.available_height() * 0.45).max(120.0);
-            egui::Panel::bottom("embed exercise").resizable(false).exact_size(height).show(ui, |ui| {
+            let card = egui::Panel::bottom("embed exercise").resizable(false).exact_size(height).show(ui, |ui| {
                 egui::ScrollArea::vertical().auto_shrink(false).show(ui, |ui| {
                     self.exercise_ui(ui, theme, now);
                     if self.controls != Controls::None && self.scene().has_essentials() && !self.question_open() {
@@ -1214,6 +1236,7 @@ impl RotlabApp {
                     }
                 });
             });
+            self.layout.side_panel = Some(card.response.rect);
             return;
         }
         let show = match self.controls {
@@ -1228,7 +1251,7 @@ impl RotlabApp {
         let full = self.controls == Controls::Full;
         let before = ui.available_height();
         let max = before * 0.5;
-        egui::Panel::bottom("embed controls").resizable(false).show(ui, |ui| {
+        let strip = egui::Panel::bottom("embed controls").resizable(false).show(ui, |ui| {
             ui.add_space(2.0);
             if full {
                 // The bar always shows, so a row cut at the strip's foot reads as "scroll for more".
@@ -1241,6 +1264,7 @@ impl RotlabApp {
                 self.scene().essentials(ui, theme);
             }
         });
+        self.layout.side_panel = Some(strip.response.rect);
         // A whole panel's strip may grow to its most over the next frames (its scroll area
         // settles): the view's room is counted without it.
         let left = if full { ui.available_height().min(before - max) } else { ui.available_height() };

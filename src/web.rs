@@ -4,7 +4,8 @@
 //! is `webgpu` or `webgl2` and `performance.mark("rotlab:first-frame")` is set;
 //! `body.dataset.rotlabState` and `location.hash` always hold the current state; a
 //! `hashchange` or a `rotlab:set` message from the parent applies a new state;
-//! `body.dataset.frames` counts frames laid out (idle benchmarks); a panic sets
+//! `body.dataset.rotlabLayout` holds the views' rectangles (JSON, CSS pixels; spec "Many embeds on
+//! one page"); `body.dataset.frames` counts frames laid out (idle benchmarks); a panic sets
 //! `body.dataset.appPanic` and shows a message in `#rotlab-status`.
 //!
 //! Start-up marks before that one, for `tests/bench/ffprobe.mjs` (after the loader's own, see
@@ -129,6 +130,8 @@ struct WebHost {
     /// different hash is the user's (an edit, or Back/Forward) that the app has not applied yet.
     seen: String,
     in_iframe: bool,
+    /// The `data-rotlab-layout` last written (written again only when it changes).
+    layout: String,
     _listeners: Vec<Closure<dyn FnMut(web_sys::Event)>>,
 }
 
@@ -192,7 +195,14 @@ impl WebHost {
             let _ = w.add_event_listener_with_callback("message", on_message.as_ref().unchecked_ref());
             listeners.push(on_message);
         }
-        Self { inbox, published: String::new(), seen: String::new(), in_iframe, _listeners: listeners }
+        Self {
+            inbox,
+            published: String::new(),
+            seen: String::new(),
+            in_iframe,
+            layout: String::new(),
+            _listeners: listeners,
+        }
     }
 }
 
@@ -363,6 +373,15 @@ impl Host for WebHost {
         });
         canvas.to_blob_with_type(done.unchecked_ref(), "image/png").map_err(js)?;
         Ok(format!("{name} (downloaded)"))
+    }
+
+    fn publish_layout(&mut self, json: &str) {
+        if json != self.layout
+            && let Some(body) = body()
+        {
+            let _ = body.dataset().set("rotlabLayout", json);
+            json.clone_into(&mut self.layout);
+        }
     }
 
     fn is_offscreen(&self) -> bool {

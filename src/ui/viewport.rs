@@ -472,6 +472,7 @@ impl ViewCameras {
     ) -> View {
         let index = self.next;
         self.next += 1;
+        push_pass_rect(ui.ctx(), views_id(), rect);
         let response = ui.interact(rect, id, Sense::click_and_drag());
         if self.input == Orbit::Interactive {
             self.handle_input(ui, &response, rect, index, orbit && framing.orientation.is_none());
@@ -626,14 +627,11 @@ impl View {
         let mut order: Vec<&Label> = self.labels.iter().collect();
         order.sort_by_key(|l| l.priority);
         // Text the scene or the app draws over the view (titles, captions) is no place for a label.
-        let pass = ui.ctx().cumulative_pass_nr();
-        let clear: Vec<Rect> = ui.ctx().data(|d| {
-            d.get_temp::<KeepClear>(keep_clear_id())
-                .filter(|k| k.pass == pass)
-                .map(|k| k.rects.into_iter().filter(|r| r.intersects(self.rect)).collect())
-                .unwrap_or_default()
-        });
-        let clear: Vec<Rect> = clear.into_iter().chain(self.keep_off.iter().copied()).collect();
+        let clear: Vec<Rect> = kept_clear(ui.ctx())
+            .into_iter()
+            .filter(|r| r.intersects(self.rect))
+            .chain(self.keep_off.iter().copied())
+            .collect();
         let mut placed: Vec<Rect> = clear.clone();
         let mut colors = Vec::with_capacity(order.len());
         let mut dropped = 0;
@@ -675,6 +673,7 @@ impl View {
         }
         let rects = placed.split_off(clear.len());
         let report = PlacedLabels { view: self.id, rect: self.rect, rects, colors, dropped, kept_clear: clear };
+        let pass = ui.ctx().cumulative_pass_nr();
         ui.ctx().data_mut(|d| {
             let all: &mut LabelReport = d.get_temp_mut_or_default(label_report_id());
             if all.pass != pass {
@@ -700,9 +699,10 @@ pub struct PlacedLabels {
     pub kept_clear: Vec<Rect>,
 }
 
-/// Areas of this pass that labels must stay out of.
+/// Rectangles gathered during one pass (areas kept clear, the views drawn): a new pass starts
+/// an empty list, so nothing grows from frame to frame.
 #[derive(Clone, Debug, Default)]
-struct KeepClear {
+struct PassRects {
     pass: u64,
     rects: Vec<Rect>,
 }
@@ -711,24 +711,41 @@ fn keep_clear_id() -> Id {
     Id::unique("rotlab keep clear")
 }
 
-/// Keeps the labels of views finished later in this pass out of `rect` (points): for text drawn
-/// over a view after it, such as a view's title or an embed's title and link.
-pub fn keep_clear(ctx: &egui::Context, rect: Rect) {
+fn views_id() -> Id {
+    Id::unique("rotlab views drawn")
+}
+
+fn push_pass_rect(ctx: &egui::Context, id: Id, rect: Rect) {
     let pass = ctx.cumulative_pass_nr();
     ctx.data_mut(|d| {
-        let k: &mut KeepClear = d.get_temp_mut_or_default(keep_clear_id());
+        let k: &mut PassRects = d.get_temp_mut_or_default(id);
         if k.pass != pass {
-            *k = KeepClear { pass, rects: Vec::new() };
+            *k = PassRects { pass, rects: Vec::new() };
         }
         k.rects.push(rect);
     });
 }
 
+fn pass_rects(ctx: &egui::Context, id: Id) -> Vec<Rect> {
+    let pass = ctx.cumulative_pass_nr();
+    ctx.data(|d| d.get_temp::<PassRects>(id).filter(|k| k.pass == pass).map(|k| k.rects)).unwrap_or_default()
+}
+
+/// Keeps the labels of views finished later in this pass out of `rect` (points): for text drawn
+/// over a view after it, such as a view's title or an embed's title and link.
+pub fn keep_clear(ctx: &egui::Context, rect: Rect) {
+    push_pass_rect(ctx, keep_clear_id(), rect);
+}
+
 /// The areas kept clear so far in this pass (see [`keep_clear`]).
 pub fn kept_clear(ctx: &egui::Context) -> Vec<Rect> {
-    let pass = ctx.cumulative_pass_nr();
-    ctx.data(|d| d.get_temp::<KeepClear>(keep_clear_id()).filter(|k| k.pass == pass).map(|k| k.rects))
-        .unwrap_or_default()
+    pass_rects(ctx, keep_clear_id())
+}
+
+/// The rectangles (points) of the 3-D views started so far in this pass, in view order: the
+/// page's `data-rotlab-layout`, so tests and course pages need not guess where a view is.
+pub fn views_drawn(ctx: &egui::Context) -> Vec<Rect> {
+    pass_rects(ctx, views_id())
 }
 
 /// Text a scene puts over its views (a readout in a corner, a step's caption): placed before

@@ -225,7 +225,7 @@ fn full_app(
             ));
         }
     }
-    let layout = app.layout();
+    let layout = app.layout().clone();
     (drawn, ctx, layout)
 }
 
@@ -365,4 +365,36 @@ fn nothing_is_cut_at_the_right_edge_of_a_360_px_phone() {
         }
     }
     assert!(all.is_empty(), "{} texts cut at the right:\n{}", all.len(), all.join("\n"));
+}
+
+#[test]
+fn the_page_is_told_where_each_view_is() {
+    // `data-rotlab-layout`: the views' rectangles in view order, and the panel, in CSS pixels.
+    let ctx = egui::Context::default();
+    let start = "scene=slerp&embed=1&controls=min";
+    let mut app = RotlabApp::with_host(&ctx, Box::new(StaticHost(start.to_owned())), Some("test".into()), Orbit::Fixed);
+    for i in 0..3 {
+        let input = egui::RawInput {
+            screen_rect: Some(Rect::from_min_size(Pos2::ZERO, Vec2::new(640.0, 400.0))),
+            time: Some(f64::from(i) * 0.1),
+            ..Default::default()
+        };
+        ctx.run_ui(input, |ui| app.ui_root(ui)).textures_delta.clear();
+    }
+    let layout = app.layout();
+    let json: serde_json::Value = serde_json::from_str(&layout.to_json(1.0)).expect("layout JSON");
+    let views = json["views"].as_array().expect("views");
+    assert_eq!(views.len(), 2, "slerp shows S³ beside the gimbal: {json}");
+    let panel = &json["panel"];
+    let [px, py, pw, ph] = [0, 1, 2, 3].map(|i| panel[i].as_f64().expect("the embed's strip of controls"));
+    for v in views {
+        let [x, y, w, h] = [0, 1, 2, 3].map(|i| v[i].as_f64().expect("a number"));
+        assert!(w > 100.0 && h > 100.0, "{v}");
+        assert!(x >= 0.0 && x + w <= 640.0 + 0.1 && y >= 0.0, "{v} is off the canvas");
+        assert!(y + h <= py + 0.1, "view {v} runs into the controls {panel}");
+    }
+    assert!(px >= 0.0 && pw > 600.0 && py + ph <= 400.1, "{panel}");
+    // Large type doubles every CSS size.
+    let twice: serde_json::Value = serde_json::from_str(&layout.to_json(2.0)).expect("layout JSON");
+    assert_eq!(twice["views"][0][2].as_f64().map(|w| w / 2.0), views[0][2].as_f64());
 }
