@@ -24,11 +24,67 @@ use crate::math::{EulerSeq, InterpMethod};
 /// layer) is the one list, and `scenes::from_state` checks [`HashState::scene_name`] against it.
 pub const DEFAULT_SCENE: &str = "slerp";
 
-/// The common keys of the spec; [`HashState::unknown_keys`] reports the others.
-pub const KNOWN_KEYS: [&str; 19] = [
-    "scene", "rot", "from", "to", "keys", "t", "seq", "method", "proj", "cam", "zoom", "embed", "controls", "play",
-    "backend", "ex", "seed", "lock", "graded",
+/// One of the app's own URL keys (read for every scene, beside the scene's own table).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct AppKey {
+    /// The key.
+    pub name: &'static str,
+    /// Its values, in the spec's words.
+    pub values: &'static str,
+    /// What it does.
+    pub meaning: &'static str,
+}
+
+/// The app's URL keys, the one list: the app reads and writes them (`app::keys`), `rotlab
+/// scenes --json` exports them (`app_keys`), the reference in `docs/` is written from them.
+pub static APP_KEYS: &[AppKey] = &[
+    AppKey { name: "scene", values: "a scene name", meaning: "the scene shown (default slerp)" },
+    AppKey {
+        name: "cam",
+        values: "a rotation spec",
+        meaning: "the camera's orientation (world_from_camera) shared by the scene's views",
+    },
+    AppKey {
+        name: "zoom",
+        values: "factors 0.25–8, comma-separated, in view order",
+        meaning: "the user's zoom on each view's framing (1 = the scene's; omitted when all are 1)",
+    },
+    AppKey {
+        name: "embed",
+        values: "1",
+        meaning: "chrome-less: the scene with its essential readout and controls, for iframes",
+    },
+    AppKey {
+        name: "controls",
+        values: "none | min | full",
+        meaning: "in an embed: no controls, the scene's essential few (the default), or its whole panel",
+    },
+    AppKey {
+        name: "backend",
+        values: "webgpu | webgl2",
+        meaning: "forces the page's GPU backend (otherwise the loader chooses)",
+    },
+    AppKey { name: "ex", values: "an exercise id", meaning: "opens that exercise (rotlab exercises lists them)" },
+    AppKey {
+        name: "seed",
+        values: "a non-negative integer",
+        meaning: "the exercise's parameters are drawn from this seed",
+    },
+    AppKey {
+        name: "lock",
+        values: "1",
+        meaning: "the seed is a course page's graded one: another seed is practice and never replaces it",
+    },
+    AppKey {
+        name: "graded",
+        values: "a non-negative integer",
+        meaning: "beside lock=1 on a practice seed: the graded seed it came from",
+    },
 ];
+
+/// Keys the spec names for several scenes (each scene that reads one declares it in its own
+/// table): not reported as unknown in a scene that does not read them.
+pub const SHARED_SCENE_KEYS: [&str; 9] = ["rot", "from", "to", "keys", "t", "seq", "method", "proj", "play"];
 
 /// Longest hash accepted, in bytes; beyond it the rest is ignored (and reported).
 pub const MAX_HASH_LEN: usize = 65536;
@@ -210,9 +266,13 @@ impl HashState {
         self.entries.is_empty()
     }
 
-    /// Keys that are neither in [`KNOWN_KEYS`] nor in `extra_known` (for a console warning).
+    /// Keys that are neither the app's ([`APP_KEYS`]), nor [`SHARED_SCENE_KEYS`], nor in
+    /// `extra_known` (for a console warning).
     pub fn unknown_keys(&self, extra_known: &[&str]) -> Vec<String> {
-        self.keys().filter(|k| !KNOWN_KEYS.contains(k) && !extra_known.contains(k)).map(str::to_owned).collect()
+        let known = |k: &str| {
+            APP_KEYS.iter().any(|a| a.name == k) || SHARED_SCENE_KEYS.contains(&k) || extra_known.contains(&k)
+        };
+        self.keys().filter(|k| !known(k)).map(str::to_owned).collect()
     }
 
     fn bad(&self, key: &str, value: &str, message: impl Into<String>) -> HashValueError {

@@ -5,6 +5,8 @@
 use crate::render::{Blitter, Camera, Color, DrawData, Renderer, ViewTarget};
 use eframe::egui_wgpu;
 use egui::{Align2, FontId, Id, Pos2, Rect, Response, Sense, Vec2};
+use crate::spec::hash::HashState;
+use crate::spec::rotation::{format_number, format_quat_spec};
 use glam::{DQuat, DVec2, DVec3};
 use std::collections::HashMap;
 
@@ -396,6 +398,34 @@ pub struct KeyZoom {
     pub every_view: bool,
 }
 
+/// Zoom factor a `+` or `−` press gives.
+const KEY_ZOOM_STEP: f64 = 1.25;
+
+impl KeyZoom {
+    /// A bare `+` (or `=`, its unshifted key) / `−` press this frame, while no widget has focus
+    /// (`typing`: a text field takes the keys): for the view under the pointer, or every view
+    /// when the pointer is not over the scene's `views` area.
+    pub fn pressed(ui: &egui::Ui, views: Rect, typing: bool) -> Option<Self> {
+        if typing {
+            return None;
+        }
+        ui.input(|i| {
+            if i.modifiers.ctrl || i.modifiers.command || i.modifiers.alt {
+                return None; // Ctrl +/− is the page's (egui's) own zoom
+            }
+            let zoom_in = i.key_pressed(egui::Key::Plus) || i.key_pressed(egui::Key::Equals);
+            let zoom_out = i.key_pressed(egui::Key::Minus);
+            let factor = match (zoom_in, zoom_out) {
+                (true, false) => KEY_ZOOM_STEP,
+                (false, true) => 1.0 / KEY_ZOOM_STEP,
+                _ => return None,
+            };
+            let every_view = !i.pointer.hover_pos().is_some_and(|p| views.contains(p));
+            Some(Self { factor, every_view })
+        })
+    }
+}
+
 impl Default for ViewCameras {
     fn default() -> Self {
         Self {
@@ -410,6 +440,43 @@ impl Default for ViewCameras {
 }
 
 impl ViewCameras {
+    /// The cameras a URL state asks for: `cam=` (the orbit, a rotation spec) and `zoom=` (a
+    /// factor per view, in view order, within [`ZOOM_RANGE`]). A bad value is said in `notes`
+    /// and that key keeps its default.
+    pub fn from_keys(state: &HashState, notes: &mut Vec<String>) -> Self {
+        let mut cameras = Self::default();
+        match state.get_rotation("cam") {
+            None => {}
+            Some(Ok(r)) => {
+                notes.extend(r.warnings.iter().map(|w| format!("cam: {w}")));
+                cameras.orbit = r.quat;
+                cameras.orbit_moved = true;
+            }
+            Some(Err(e)) => notes.push(format!("cam: {e} (using the default)")),
+        }
+        match state.get_f64_list_in("zoom", ZOOM_RANGE) {
+            Some(Ok(zoom)) => zoom.iter().enumerate().for_each(|(i, &z)| cameras.set_zoom(i, z)),
+            Some(Err(e)) => notes.push(format!("{e} (using the scene's framing)")),
+            None => {}
+        }
+        cameras
+    }
+
+    /// Writes `cam=` (once the orbit was moved) and `zoom=` (three decimals are plenty for a
+    /// view's scale; trailing 1s left out, the key too when all are 1).
+    pub fn write_keys(&self, state: &mut HashState) {
+        if self.orbit_moved {
+            state.set("cam", &format_quat_spec(self.orbit));
+        }
+        let mut zoom: Vec<String> = self.zoom.iter().map(|&z| format_number((z * 1000.0).round() / 1000.0)).collect();
+        while zoom.last().is_some_and(|z| z == "1") {
+            zoom.pop();
+        }
+        if !zoom.is_empty() {
+            state.set("zoom", &zoom.join(","));
+        }
+    }
+
     /// Starts a frame: views are counted from the first again; `input` says whether the
     /// pointer may orbit and zoom, `key_zoom` carries a `+`/`−` press.
     pub fn begin_frame(&mut self, input: Orbit, key_zoom: Option<KeyZoom>) {

@@ -1,0 +1,84 @@
+//! What the app knows of where it lives: the page, the desktop window or a headless render.
+
+use crate::render::RenderError;
+
+/// Where the app lives: the page, the desktop or a headless render.
+pub trait Host {
+    /// The state to start from (URL-hash grammar, without `#`).
+    fn initial_state(&mut self) -> String;
+    /// Called once with the egui context (so listeners can request repaints).
+    fn attach(&mut self, _ctx: &egui::Context) {}
+    /// A new state from outside (hash edit, parent message), if any arrived.
+    fn take_incoming(&mut self) -> Option<String> {
+        None
+    }
+    /// The current state, after every frame (the host skips unchanged values). `new_entry`: the
+    /// change is a navigation (a scene, a preset or step) that Back should return from; otherwise
+    /// (drags, slider runs) it replaces the current entry.
+    fn publish(&mut self, _state: &str, _new_entry: bool) {}
+    /// The layout of the frame just drawn (`Layout::to_json`), on every frame: the host writes it
+    /// where tests and course pages read it (the page's `data-rotlab-layout`) when it changed.
+    fn publish_layout(&mut self, _json: &str) {}
+    /// The student's exercise progress saved by this host (JSON), if any.
+    fn load_progress(&mut self) -> Option<String> {
+        None
+    }
+    /// Saves the exercise progress (the web: the browser's localStorage).
+    fn save_progress(&mut self, _json: &str) {}
+    /// An answer a course page sent for the open exercise (`rotlab:answer`), if one arrived.
+    fn take_answer(&mut self) -> Option<String> {
+        None
+    }
+    /// Tells a course page about an attempt (`rotlab:exercise`, the JSON object).
+    fn report_exercise(&mut self, _json: &str) {}
+    /// The first frame has been drawn with `backend` (`webgpu`, `webgl2`, `vulkan`, …).
+    fn first_frame(&mut self, _backend: &str) {}
+    /// Frame `n` (counting from 1) has been laid out; lets benchmarks count repaints.
+    fn frame_done(&mut self, _n: u64) {}
+    /// The address of the page without its hash (for Share and Embed), where there is one.
+    fn page_url(&self) -> Option<String> {
+        None
+    }
+    /// Mirrors the scene's key values as text for screen readers (a DOM live region on the web).
+    fn announce(&mut self, _text: &str) {}
+    /// True while the view is scrolled out of sight (an embed below the fold): animation pauses,
+    /// and the host must request a repaint when this turns false again.
+    fn is_offscreen(&self) -> bool {
+        false
+    }
+    /// Enters or leaves full screen (the page's element on the web, the window on the desktop).
+    fn toggle_fullscreen(&mut self, ctx: &egui::Context) {
+        let on = ctx.input(|i| i.viewport().fullscreen.unwrap_or(false));
+        ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(!on));
+    }
+    /// Watches the GPU device for loss (driver reset, tab in the background too long) so the
+    /// user is told instead of left with a dead canvas.
+    fn watch_device(&mut self, _device: &wgpu::Device) {}
+    /// Saves an exported file (the web downloads it; the desktop writes it to the working
+    /// directory). Returns where it went, in words.
+    fn save_file(&mut self, name: &str, _bytes: &[u8]) -> Result<String, RenderError> {
+        Err(RenderError::io(format_args!("save {name}"), std::io::ErrorKind::Unsupported.into()))
+    }
+    /// Saves an exported image (`rgba`: `width`×`height` sRGB RGBA8, tightly packed) as PNG:
+    /// by default encoded here and given to [`Host::save_file`]. The web host has the browser
+    /// encode it, so the wasm carries no PNG encoder (about 25 KB gzip).
+    fn save_png(&mut self, name: &str, width: u32, height: u32, rgba: &[u8]) -> Result<String, RenderError> {
+        #[cfg(not(target_arch = "wasm32"))]
+        return self.save_file(name, &crate::render::readback::encode_png(width, height, rgba)?);
+        #[cfg(target_arch = "wasm32")]
+        {
+            let _ = (width, height, rgba);
+            Err(RenderError::io(format_args!("save {name}"), std::io::ErrorKind::Unsupported.into()))
+        }
+    }
+}
+
+/// A host with a fixed start state and no outside world (headless renders, tests).
+pub struct StaticHost(pub String);
+
+impl Host for StaticHost {
+    fn initial_state(&mut self) -> String {
+        std::mem::take(&mut self.0)
+    }
+}
+

@@ -1,0 +1,540 @@
+//! The app shell shared by the desktop, the browser and headless rendering, in rooms: each part
+//! owns its state and its `ui`, and a change that reaches beyond its room is a [`Command`],
+//! applied here in one place ([`RotlabApp::apply`]).
+//!
+//! | room | what |
+//! |---|---|
+//! | `host` | what the app knows of the page, window or render it lives in ([`Host`]) |
+//! | `keys` | the page's URL keys (`embed`, `controls`, `backend`) |
+//! | `lecture` | the scenes (built once, kept) with their cameras, and the walk through their steps |
+//! | `steps` | the step bar |
+//! | `top_bar` | the scene picker and the actions |
+//! | `presenter` | presenter mode and the app's keys |
+//! | `help` | the help overlay |
+//! | `share` | Share, Embed and an embed's title |
+//! | `export` | Export PNG |
+//! | `study`, `exercises` | the open exercise, the progress, the card |
+//! | `guide` | "Start here" and the glossary |
+//! | `notes` | notes over the view and the screen reader's mirror |
+//! | `panels` | how the frame is laid out: the side panel and caption, or an embed's strip |
+//! | `style` | egui's look for rotlab |
+
+use eframe::egui_wgpu;
+use egui::Ui;
+
+use crate::render::RenderError;
+use crate::scenes;
+use crate::spec::hash::HashState;
+use crate::ui::viewport::{Orbit, ViewCameras};
+use crate::ui::{GpuViews, Theme};
+
+pub mod exercises;
+mod export;
+pub mod guide;
+mod help;
+mod host;
+mod keys;
+mod lecture;
+mod notes;
+mod panels;
+mod presenter;
+mod share;
+pub mod steps;
+mod study;
+mod style;
+mod top_bar;
+
+pub use help::{HELP_KEYS, HELP_WINDOW_ID};
+pub use host::{Host, StaticHost};
+
+/// A change that reaches beyond the room that asked for it. Rooms send them while they draw;
+/// the app applies them after the frame's widgets have run ([`RotlabApp::apply`]), before the
+/// state is published, and draws the next frame at once.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) enum Command {
+    /// Show scene `i` (registry index) as the user left it: a new history entry.
+    SwitchScene(usize),
+    /// Scene `i` at its step `k` (where it has one): the route's jumps.
+    ShowStep(usize, usize),
+    /// One step of the lecture forward (+1) or back (−1): PageDown, the step bar.
+    Walk(i32),
+    /// Open exercise `id` in its scene with a fresh seed.
+    StartExercise(&'static str),
+    /// What the open exercise's card asked.
+    Exercise(exercises::Action),
+    /// Forget the progress kept in this browser.
+    ResetProgress,
+    /// Open or close the help.
+    ToggleHelp,
+    /// Esc: close the help, the snippet, the export window, the route and the glossary.
+    CloseOverlays,
+    /// Copy the link to this view (Share).
+    CopyShareLink,
+    /// Open the `<iframe>` snippet of this view (Embed).
+    OpenSnippet,
+    /// Open the Export PNG window.
+    OpenExport,
+    /// Full screen on or off.
+    ToggleFullscreen,
+}
+
+pub struct RotlabApp {
+    host: Box<dyn Host>,
+    lecture: lecture::Lecture,
+    page: keys::PageKeys,
+    presenter: presenter::Presenter,
+    help: help::Help,
+    share: share::Share,
+    export: export::Export,
+    study: study::Study,
+    /// "Start here" and the glossary.
+    guide: guide::Guide,
+    notes: notes::Notes,
+    /// What the rooms asked for this frame.
+    commands: Vec<Command>,
+    /// The last change was a navigation: the next publish makes a new history entry.
+    new_entry: bool,
+    /// Backend name once known (`None` without wgpu: then no 3-D view is possible).
+    backend: Option<String>,
+    /// Frames drawn so far: egui may lay one frame out twice (a discarded first pass, e.g. for a
+    /// new grid), and that is still one frame, so only first passes count.
+    frames: u64,
+    /// Orbit control (off for headless renders).
+    orbit: Orbit,
+    start_time: Option<f64>,
+    /// Where the last frame put things.
+    layout: Layout,
+}
+
+/// Where the last frame put the scene, its views and the side panel (points): for layout tests
+/// and the page's `data-rotlab-layout`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Layout {
+    /// The scene's area: its views, plots and readouts.
+    pub scene: egui::Rect,
+    /// The 3-D views, in view order.
+    pub views: Vec<egui::Rect>,
+    /// The side panel beside it (an embed's strip of controls under it), where there is one.
+    pub side_panel: Option<egui::Rect>,
+}
+
+impl Default for Layout {
+    fn default() -> Self {
+        Self { scene: egui::Rect::NOTHING, views: Vec::new(), side_panel: None }
+    }
+}
+
+impl Layout {
+    /// The spec's `data-rotlab-layout`: `{"views": [[x, y, w, h], …], "panel": [x, y, w, h] |
+    /// null}`, in CSS pixels (points times the page's zoom factor), rounded to tenths.
+    pub fn to_json(&self, zoom: f32) -> String {
+        let r = |r: &egui::Rect| {
+            let v = [r.min.x, r.min.y, r.width(), r.height()].map(|x| (f64::from(x * zoom) * 10.0).round() / 10.0);
+            format!("[{},{},{},{}]", v[0], v[1], v[2], v[3])
+        };
+        let views: Vec<String> = self.views.iter().map(r).collect();
+        let panel = self.side_panel.as_ref().map_or_else(|| "null".to_owned(), r);
+        format!("{{\"views\":[{}],\"panel\":{panel}}}", views.join(","))
+    }
+}
+
+fn backend_name(info: &wgpu::AdapterInfo) -> String {
+    match info.backend {
+        wgpu::Backend::BrowserWebGpu => "webgpu".to_owned(),
+        wgpu::Backend::Gl if cfg!(target_arch = "wasm32") => "webgl2".to_owned(),
+        b => format!("{b:?}").to_lowercase(),
+    }
+}
+
+impl RotlabApp {
+    /// The app inside eframe: installs the GPU resources when wgpu is available.
+    pub fn new(cc: &eframe::CreationContext<'_>, host: Box<dyn Host>) -> Self {
+        let backend = cc.wgpu_render_state.as_ref().map(|rs| {
+            GpuViews::install(&rs.device, &mut rs.renderer.write(), rs.target_format);
+            backend_name(&rs.adapter.get_info())
+        });
+        let mut app = Self::with_host(&cc.egui_ctx, host, backend, Orbit::Interactive);
+        if let Some(rs) = &cc.wgpu_render_state {
+            app.host.watch_device(&rs.device);
+        }
+        app.export.render_state = cc.wgpu_render_state.clone();
+        app
+    }
+
+    /// The app with an explicit backend name (headless renders install `GpuViews` themselves).
+    pub fn with_host(ctx: &egui::Context, mut host: Box<dyn Host>, backend: Option<String>, orbit: Orbit) -> Self {
+        crate::fonts::install(ctx);
+        style::legible_style(ctx);
+        style::resting_finger_drags(ctx);
+        host.attach(ctx);
+        let initial = host.initial_state();
+        let study = study::Study::load(host.as_mut());
+        let mut app = Self {
+            host,
+            lecture: lecture::Lecture::new(),
+            page: keys::PageKeys::default(),
+            presenter: presenter::Presenter::default(),
+            help: help::Help::default(),
+            share: share::Share::default(),
+            export: export::Export::default(),
+            study,
+            guide: guide::Guide::default(),
+            notes: notes::Notes::default(),
+            commands: Vec::new(),
+            new_entry: false,
+            backend,
+            frames: 0,
+            orbit,
+            start_time: None,
+            layout: Layout::default(),
+        };
+        app.apply_state(&initial, 0.0);
+        app
+    }
+
+    /// An app that shows `state` as an iframe does (embed mode, fixed camera; without the
+    /// "open in rotlab" link, which is dead in an image), on a fresh context in the light or dark
+    /// theme: what `rotlab render` and Export PNG draw.
+    pub fn offscreen(state: &str, backend: &str, dark: bool) -> (egui::Context, Self) {
+        let ctx = egui::Context::default();
+        ctx.set_theme(if dark { egui::Theme::Dark } else { egui::Theme::Light });
+        let mut app =
+            Self::with_host(&ctx, Box::new(StaticHost(state.to_owned())), Some(backend.to_owned()), Orbit::Fixed);
+        app.set_embed(true);
+        app.share.open_link = false;
+        (ctx, app)
+    }
+
+    /// Applies a URL-hash state: unknown keys warn on the console, bad values show a note
+    /// and fall back to their defaults.
+    pub fn apply_state(&mut self, text: &str, now: f64) {
+        let state = study::with_exercise_setup(HashState::parse(text));
+        let mut notes: Vec<String> = state.issues.clone();
+        // One rule for the scene, checked against the registry (the spec's default, `slerp`,
+        // for a missing or unknown name).
+        let (scene, issue) = scenes::from_state(&state);
+        if let Some(e) = issue {
+            notes.push(format!("{e} (showing {})", scenes::REGISTRY[scene].info.name));
+        }
+        let known: Vec<&str> = (scenes::REGISTRY[scene].info.keys)();
+        for key in state.unknown_keys(&known) {
+            log::warn!("rotlab: ignoring unknown URL key {key:?}");
+        }
+        self.page = keys::PageKeys::read(&state, &mut notes);
+        let cameras = ViewCameras::from_keys(&state, &mut notes);
+        if self.lecture.open(scene, cameras, &state, &mut notes) {
+            self.left_scene();
+        }
+        self.study.open(&state, self.lecture.info().name, now, &mut notes);
+        for n in notes {
+            log::warn!("rotlab: {n}");
+            self.notes.say(&n, now, 10.0);
+        }
+    }
+
+    /// The current state in URL-hash grammar (without `#`).
+    pub fn state_string(&self) -> String {
+        let mut state = HashState::new();
+        state.set("scene", self.lecture.info().name);
+        // `apply_state` always builds the current scene; an unbuilt one would write defaults.
+        if let Some(scene) = self.lecture.built() {
+            scene.write_state(&mut state);
+        }
+        self.study.mask_answer(&mut state);
+        self.lecture.cameras().write_keys(&mut state);
+        self.page.write(&mut state);
+        self.study.write_keys(&mut state);
+        state.to_hash_string()
+    }
+
+    /// Where the last frame put the scene, its views and the side panel.
+    pub fn layout(&self) -> &Layout {
+        &self.layout
+    }
+
+    /// Forces embed mode (headless renders show what an iframe shows).
+    pub fn set_embed(&mut self, embed: bool) {
+        self.page.embed = embed;
+    }
+
+    /// The title of what is shown: the scene's, as its state has it ([`scenes::Scene::title`]).
+    pub fn scene_title(&self) -> String {
+        self.lecture.built().map_or_else(|| self.lecture.info().title.to_owned(), |s| s.title())
+    }
+
+    /// The whole UI for one frame.
+    pub fn ui_root(&mut self, ui: &mut Ui) {
+        let now = ui.input(|i| i.time);
+        let start = *self.start_time.get_or_insert(now);
+        if let Some(incoming) = self.host.take_incoming() {
+            self.apply_state(&incoming, now);
+        }
+        if let Some(answer) = self.host.take_answer() {
+            // A course page's own answer box: checked and reported as if typed here.
+            self.submit_answer(&answer, now);
+        }
+        let hidden = self.study.question_open();
+        self.lecture.scene().hide_answers(hidden);
+        let theme = Theme::from_ctx(ui.ctx());
+        self.layout = Layout::default();
+        self.notes.expire(now);
+        self.presenter.begin_frame(ui.ctx());
+        if self.page.embed {
+            self.embed_strip(ui, &theme, now);
+        } else {
+            self.chrome(ui, &theme, now);
+        }
+        if let Some(text) = self.export.poll(ui, self.host.as_mut()) {
+            self.notes.say(&text, now, 6.0);
+        }
+        if self.backend.is_some() {
+            crate::ui::viewport::mark_frame(ui, self.lecture.new_scene);
+        }
+        self.central(ui, theme, now - start);
+        self.layout.views = crate::ui::viewport::views_drawn(ui.ctx());
+        self.host.publish_layout(&self.layout.to_json(ui.ctx().zoom_factor()));
+        self.count_frame(ui);
+        // Shortcuts after every widget has had this frame's keys: a field clicked and typed
+        // into within one frame has focus by now (see `Presenter::typing`).
+        self.presenter.keys(ui, self.page.embed, &mut self.commands);
+        self.apply_commands(ui.ctx(), now);
+        let state = self.state_string();
+        if let Some(s) = self.study.exercise.as_mut() {
+            s.measure(&state);
+        }
+        self.host.publish(&state, std::mem::take(&mut self.new_entry));
+        self.announce(ui.ctx(), now);
+        self.host.frame_done(self.frames);
+    }
+
+    /// The scene's area: its views, an embed's title over them, and the notes.
+    fn central(&mut self, ui: &mut Ui, theme: Theme, time: f64) {
+        egui::CentralPanel::no_frame().show(ui, |ui| {
+            let rect = ui.max_rect();
+            self.layout.scene = rect;
+            let embed_title =
+                self.page.embed.then(|| self.share.embed_title(ui, rect, self.scene_title(), &theme));
+            let cx = lecture::ViewsCx {
+                theme,
+                time,
+                orbit: self.orbit,
+                typing: self.presenter.typing(ui.ctx()),
+                gpu: self.backend.is_some(),
+            };
+            self.lecture.views(ui, rect, cx);
+            if let Some(title) = embed_title {
+                let url = share::full_view_url(self.host.page_url(), &self.state_string());
+                self.share.paint_embed_title(ui, title, url, &theme);
+            }
+            self.notes.show(ui, rect, &theme);
+        });
+    }
+
+    /// Counts the frame, reports the first real paint to the host, and asks for the repaints an
+    /// animation or a settling scene needs.
+    fn count_frame(&mut self, ui: &Ui) {
+        let first_pass = ui.ctx().current_pass_index() == 0;
+        if first_pass {
+            self.frames += 1;
+        }
+        if self.frames == 1 {
+            // Make sure a second frame comes, so "first frame" is reported after a real paint
+            // (counting passes, it was reported before the first paint when egui re-ran a pass).
+            ui.ctx().request_repaint();
+        } else if self.frames == 2
+            && first_pass
+            && let Some(backend) = &self.backend
+        {
+            self.host.first_frame(backend);
+        }
+        // Animation repaints only while visible: an embed scrolled out of sight draws no frames
+        // at all (the host repaints it when it comes back into view).
+        if self.lecture.needs_repaint() && !self.host.is_offscreen() {
+            ui.ctx().request_repaint();
+        }
+        // Only a pass that is painted delivers the frame clock's news (see `Lecture::new_scene`).
+        if !ui.ctx().will_discard() {
+            self.lecture.new_scene = false;
+        }
+    }
+
+    /// Applies what the rooms asked for this frame, in order; the next frame shows it.
+    fn apply_commands(&mut self, ctx: &egui::Context, now: f64) {
+        if self.commands.is_empty() {
+            return;
+        }
+        for c in std::mem::take(&mut self.commands) {
+            self.apply(c, ctx, now);
+        }
+        ctx.request_repaint();
+    }
+
+    /// The one place a [`Command`] takes effect.
+    fn apply(&mut self, command: Command, ctx: &egui::Context, now: f64) {
+        match command {
+            Command::SwitchScene(i) => self.switch_scene(i),
+            Command::ShowStep(i, k) => {
+                if self.lecture.show_step(i, k) {
+                    self.left_scene();
+                }
+                self.new_entry = true;
+            }
+            Command::Walk(delta) => self.walk(delta, now),
+            Command::StartExercise(id) => {
+                if let Some(i) = crate::exercise::find(id).and_then(|e| scenes::names().position(|n| n == e.scene)) {
+                    self.switch_scene(i);
+                }
+                self.start_exercise(id, now);
+            }
+            Command::Exercise(action) => self.exercise_action(action, now),
+            Command::ResetProgress => {
+                self.study.progress = exercises::Progress::default();
+                self.study.save(self.host.as_mut());
+            }
+            Command::ToggleHelp => self.help.toggle(ctx),
+            Command::CloseOverlays => {
+                self.help.close(ctx, true);
+                self.share.snippet = None;
+                self.export.window_open = false;
+                self.guide.route_open = false;
+                self.guide.glossary_open = false;
+            }
+            Command::CopyShareLink => {
+                ctx.copy_text(share::share_url(self.host.page_url(), &self.state_string()));
+                self.notes.say("Link to this view copied.", now, 3.0);
+            }
+            Command::OpenSnippet => {
+                let snippet = share::embed_snippet(self.host.page_url(), &self.state_string(), &self.scene_title());
+                self.share.snippet = Some(snippet);
+            }
+            Command::OpenExport => self.export.window_open = true,
+            Command::ToggleFullscreen => self.host.toggle_fullscreen(ctx),
+        }
+    }
+
+    /// Shows scene `target` as the user left it: a new history entry.
+    fn switch_scene(&mut self, target: usize) {
+        if self.lecture.switch(target) {
+            self.left_scene();
+            self.new_entry = true;
+        }
+    }
+
+    /// What a scene change closes: the help, the embed snippet and an exercise are about the
+    /// scene being left.
+    fn left_scene(&mut self) {
+        self.help.open = false;
+        self.share.snippet = None;
+        self.study.exercise = None;
+    }
+
+    /// One step of the lecture (PageDown / PageUp, presenter arrows, the step bar); the ends of
+    /// the lecture say so.
+    fn walk(&mut self, delta: i32, now: f64) {
+        match self.lecture.walk(delta) {
+            lecture::Walked::Moved { left } => {
+                if left {
+                    self.left_scene();
+                }
+                self.new_entry = true;
+            }
+            lecture::Walked::End => {
+                self.notes.say("The end of the lecture: this is the last step of the last scene.", now, 4.0);
+            }
+            lecture::Walked::Start => {
+                self.notes.say("The start of the lecture: this is the first step of the first scene.", now, 4.0);
+            }
+        }
+    }
+
+    /// Opens an exercise's own link (a new seed, the reveal, the graded one) as the page is set
+    /// up now: an embed stays an embed with its controls and backend, a lock stays on.
+    fn open_exercise_link(&mut self, link: &str, graded: Option<u64>, now: f64) {
+        self.apply_state(&study::link_as_set_up(link, &self.page, graded), now);
+        self.new_entry = true;
+    }
+
+    /// Does what the exercise card asked.
+    fn exercise_action(&mut self, action: exercises::Action, now: f64) {
+        use exercises::Action;
+        let Some(s) = self.study.exercise.as_mut() else { return };
+        let link = study::action_link(s, &action);
+        match action {
+            Action::Check(answer) => self.submit_answer(&answer, now),
+            Action::CheckView => {
+                let state = self.state_string();
+                self.submit_answer(&state, now);
+            }
+            Action::Hint => {
+                s.hint(&mut self.study.progress);
+                self.study.save(self.host.as_mut());
+            }
+            Action::Reveal => {
+                s.reveal(&mut self.study.progress);
+                self.study.save(self.host.as_mut());
+            }
+            Action::Another | Action::Graded => {}
+            Action::Close => self.study.exercise = None,
+        }
+        if let Some((link, graded)) = link {
+            self.open_exercise_link(&link, graded, now);
+        }
+    }
+
+    /// Checks an answer to the open exercise, saves the progress and tells a course page; a
+    /// question just answered right shows its solution in the scene (only the scene's keys
+    /// move: an embed stays an embed).
+    fn submit_answer(&mut self, answer: &str, now: f64) {
+        if let Some(reveal) = self.study.submit(answer, now, self.host.as_mut()) {
+            self.lecture.scene().read_state(&HashState::parse(&reveal), &mut Vec::new());
+            self.new_entry = true;
+        }
+    }
+
+    /// Opens exercise `id` of this scene with a fresh seed (from the list in the panel).
+    fn start_exercise(&mut self, id: &str, now: f64) {
+        let seed = crate::exercise::next_seed((now * 1000.0) as u64 ^ self.frames);
+        if let Ok(p) = crate::exercise::problem(id, seed) {
+            self.open_exercise_link(&p.link, None, now);
+        }
+    }
+
+    /// Keeps the screen-reader mirror current: the scene's title and values in words, and the
+    /// open exercise. While a question is open the views' values in words would answer it.
+    fn announce(&mut self, ctx: &egui::Context, now: f64) {
+        let mut text = format!("{}. ", self.lecture.info().title);
+        if !self.study.question_open() {
+            text.push_str(&self.lecture.scene().describe());
+        }
+        if let Some(d) = self.study.describe() {
+            text.push(' ');
+            text.push_str(&d);
+        }
+        self.notes.announce(self.host.as_mut(), ctx, text, now);
+    }
+
+    /// Uses this GPU for Export PNG (eframe provides it; tests and other hosts may set one).
+    pub fn set_render_state(&mut self, rs: egui_wgpu::RenderState) {
+        self.export.render_state = Some(rs);
+    }
+
+    /// Renders the current state offscreen at `size` (embed view, the given theme) and starts
+    /// reading it back; a later frame hands the pixels to [`Host::save_png`].
+    pub fn request_export(&mut self, size: [u32; 2], dark: bool) -> Result<(), RenderError> {
+        let mut state = HashState::parse(&self.state_string());
+        state.set("embed", "1");
+        let state = state.to_hash_string();
+        let backend = self.backend.clone().unwrap_or_default();
+        let job = export::ExportJob { state: &state, backend: &backend, scene: self.lecture.info().name };
+        self.export.start(&job, size, dark)
+    }
+}
+
+impl eframe::App for RotlabApp {
+    fn ui(&mut self, ui: &mut Ui, _frame: &mut eframe::Frame) {
+        self.ui_root(ui);
+    }
+}
+
+#[cfg(test)]
+mod tests;
