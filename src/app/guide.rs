@@ -63,7 +63,7 @@ pub fn route_window(
         .max_height(ctx.content_rect().height() * 0.85)
         .show(ctx, |ui| {
             if touch {
-                super::touch_style(ui.style_mut());
+                super::style::touch_style(ui.style_mut());
             }
             ui.label(format!(
                 "Eleven scenes, in the lecture's order. Each has a short explanation, a task for each of its \

@@ -81,4 +81,3 @@ impl Host for StaticHost {
         std::mem::take(&mut self.0)
     }
 }
-

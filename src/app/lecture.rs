@@ -81,7 +81,13 @@ impl Lecture {
 
     /// Shows scene `scene` with `cameras` and `state`'s keys (a URL state applied); returns
     /// whether the scene changed.
-    pub(super) fn open(&mut self, scene: usize, cameras: ViewCameras, state: &HashState, notes: &mut Vec<String>) -> bool {
+    pub(super) fn open(
+        &mut self,
+        scene: usize,
+        cameras: ViewCameras,
+        state: &HashState,
+        notes: &mut Vec<String>,
+    ) -> bool {
         let changed = scene != self.current;
         if changed {
             self.left_scene();

@@ -280,9 +280,9 @@ impl RotlabApp {
         self.notes.expire(now);
         self.presenter.begin_frame(ui.ctx());
         if self.page.embed {
-            self.embed_strip(ui, &theme, now);
+            self.embed_strip(ui, &theme);
         } else {
-            self.chrome(ui, &theme, now);
+            self.chrome(ui, &theme);
         }
         if let Some(text) = self.export.poll(ui, self.host.as_mut()) {
             self.notes.say(&text, now, 6.0);
@@ -312,8 +312,7 @@ impl RotlabApp {
         egui::CentralPanel::no_frame().show(ui, |ui| {
             let rect = ui.max_rect();
             self.layout.scene = rect;
-            let embed_title =
-                self.page.embed.then(|| self.share.embed_title(ui, rect, self.scene_title(), &theme));
+            let embed_title = self.page.embed.then(|| self.share.embed_title(ui, rect, self.scene_title(), &theme));
             let cx = lecture::ViewsCx {
                 theme,
                 time,

@@ -35,6 +35,12 @@ impl Notes {
         }
     }
 
+    /// The notes shown now.
+    #[cfg(test)]
+    pub(super) fn texts(&self) -> impl Iterator<Item = &str> {
+        self.shown.iter().map(|n| n.text.as_str())
+    }
+
     /// Drops the notes whose time is up.
     pub(super) fn expire(&mut self, now: f64) {
         self.shown.retain(|n| n.until > now);

@@ -10,7 +10,7 @@ use crate::spec::hash::HashState;
 use crate::ui::Theme;
 
 /// The caption while a predict or compute question is open (see [`Study::caption`]).
-const QUESTION_CAPTION: &str = "What the views show is explained here once you answer the question or show \
+pub(super) const QUESTION_CAPTION: &str = "What the views show is explained here once you answer the question or show \
     its solution.";
 
 #[derive(Default)]
@@ -182,9 +182,7 @@ pub(super) fn action_link(s: &Session, action: &Action) -> Option<(String, Optio
             }
             crate::exercise::problem(s.problem.id, next).ok().map(|p| (p.link, graded))
         }
-        Action::Graded => {
-            graded.and_then(|g| crate::exercise::problem(s.problem.id, g).ok()).map(|p| (p.link, graded))
-        }
+        Action::Graded => graded.and_then(|g| crate::exercise::problem(s.problem.id, g).ok()).map(|p| (p.link, graded)),
         _ => None,
     }
 }

@@ -179,8 +179,7 @@ fn more_actions(ui: &mut Ui, cx: &mut TopBarCx) {
     if ui.button("Embed").on_hover_text("An <iframe> snippet for this view").clicked() {
         cx.commands.push(Command::OpenSnippet);
     }
-    if cx.can_export && ui.button("Export PNG").on_hover_text("This view as an image, at a size you choose").clicked()
-    {
+    if cx.can_export && ui.button("Export PNG").on_hover_text("This view as an image, at a size you choose").clicked() {
         cx.commands.push(Command::OpenExport);
     }
     theme_picker(ui);

@@ -3,10 +3,10 @@
 //! paint callback that carries only that frame's values.
 
 use crate::render::{Blitter, Camera, Color, DrawData, Renderer, ViewTarget};
-use eframe::egui_wgpu;
-use egui::{Align2, FontId, Id, Pos2, Rect, Response, Sense, Vec2};
 use crate::spec::hash::HashState;
 use crate::spec::rotation::{format_number, format_quat_spec};
+use eframe::egui_wgpu;
+use egui::{Align2, FontId, Id, Pos2, Rect, Response, Sense, Vec2};
 use glam::{DQuat, DVec2, DVec3};
 use std::collections::HashMap;
 
