@@ -66,9 +66,10 @@ pub fn route_window(
                 super::touch_style(ui.style_mut());
             }
             ui.label(format!(
-                "Eleven scenes, in the lecture's order. Each has a short explanation, a task for each of its \
+                "{} scenes, in the lecture's order. Each has a short explanation, a task for each of its \
                  steps (Next and Previous walk them, as PageDown and PageUp do) and exercises that check \
                  themselves. So far: {visited} of {} scenes visited, {}.",
+                route::count_in_words(),
                 scenes::REGISTRY.len(),
                 progress.summary()
             ));
@@ -78,7 +79,7 @@ pub fn route_window(
                 action = Some(RouteAction::Walk(delta));
             }
             egui::ScrollArea::vertical().show(ui, |ui| {
-                for (i, (e, stop)) in scenes::REGISTRY.iter().zip(route::ROUTE).enumerate() {
+                for (i, (e, stop)) in scenes::REGISTRY.iter().zip(route::stops()).enumerate() {
                     ui.separator();
                     ui.horizontal(|ui| {
                         let seen = if progress.visited.contains(e.info.name) { "✓ " } else { "" };

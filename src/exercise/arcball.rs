@@ -8,6 +8,9 @@ use super::{AnswerKind, Exercise, Kind, RotRule, Setup, Target};
 use crate::math::{axis_angle_from_quat, quat_from_arcball_drag, sphere_point_from_screen_arcball};
 use crate::spec::rotation::{format_axis_angle_spec, format_quat_spec};
 
+/// This scene's exercises, in the order they are listed (`exercise::all`).
+pub(super) static EXERCISES: &[&Exercise] = &[&GHOST, &DRAG];
+
 pub(super) static GHOST: Exercise = Exercise {
     id: "arcball-ghost",
     scene: "arcball",

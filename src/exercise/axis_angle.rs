@@ -10,6 +10,9 @@ use crate::math::{
 };
 use crate::spec::rotation::format_quat_spec;
 
+/// This scene's exercises, in the order they are listed (`exercise::all`).
+pub(super) static EXERCISES: &[&Exercise] = &[&RODRIGUES, &PERPENDICULAR, &COMPOSE];
+
 pub(super) static RODRIGUES: Exercise = Exercise {
     id: "aa-rodrigues",
     scene: "axis-angle",

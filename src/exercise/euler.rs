@@ -11,6 +11,9 @@ use crate::spec::rotation::format_euler_spec;
 
 const AXIS: [&str; 3] = ["x", "y", "z"];
 
+/// This scene's exercises, in the order they are listed (`exercise::all`).
+pub(super) static EXERCISES: &[&Exercise] = &[&WHERE_DOES_X_GO, &SECOND_TRIPLE, &PATHS_APART];
+
 pub(super) static WHERE_DOES_X_GO: Exercise = Exercise {
     id: "euler-where",
     scene: "euler",

@@ -9,6 +9,9 @@ use crate::spec::rotation::format_euler_spec;
 
 const AXIS: [&str; 3] = ["x", "y", "z"];
 
+/// This scene's exercises, in the order they are listed (`exercise::all`).
+pub(super) static EXERCISES: &[&Exercise] = &[&LOCK, &SAME_EFFECT];
+
 pub(super) static LOCK: Exercise = Exercise {
     id: "gimbal-lock",
     scene: "gimbal",

@@ -7,6 +7,9 @@ use super::{AnswerKind, Exercise, Kind, RotRule, Setup, Target, Trap};
 use crate::math::quat_rotation_angle;
 use crate::spec::rotation::format_quat_spec;
 
+/// This scene's exercises, in the order they are listed (`exercise::all`).
+pub(super) static EXERCISES: &[&Exercise] = &[&TO_THE_POLE, &DOUBLE_COVER, &SHELL];
+
 pub(super) static TO_THE_POLE: Exercise = Exercise {
     id: "s3-pole",
     scene: "hypersphere",

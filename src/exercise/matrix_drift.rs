@@ -11,6 +11,9 @@ use crate::math::{drift_step_f32, orthonormality_error};
 const RATES: [f64; 4] = [45.0, 90.0, 180.0, 360.0];
 const DTS: [f64; 6] = [0.002, 0.005, 0.01, 0.02, 0.05, 0.1];
 
+/// This scene's exercises, in the order they are listed (`exercise::all`).
+pub(super) static EXERCISES: &[&Exercise] = &[&STEPS_TO_DRIFT, &DET_AFTER_STEPS, &LERP_DET];
+
 pub(super) static STEPS_TO_DRIFT: Exercise = Exercise {
     id: "drift-steps",
     scene: "matrix-drift",

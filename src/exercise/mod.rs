@@ -18,6 +18,7 @@
 //!   note for an unknown id or a bad seed (the scene then opens without the exercise).
 
 use std::fmt;
+use std::sync::LazyLock;
 
 use serde::Serialize;
 
@@ -187,57 +188,42 @@ impl fmt::Display for AnswerError {
 
 impl std::error::Error for AnswerError {}
 
-/// Every exercise, in lecture order of their scenes.
-static ALL: &[&Exercise] = &[
-    &representations::MATRIX_TO_AXIS_ANGLE,
-    &representations::MATCH_AXES,
-    &matrix_drift::STEPS_TO_DRIFT,
-    &matrix_drift::DET_AFTER_STEPS,
-    &matrix_drift::LERP_DET,
-    &euler::WHERE_DOES_X_GO,
-    &euler::SECOND_TRIPLE,
-    &euler::PATHS_APART,
-    &gimbal::LOCK,
-    &gimbal::SAME_EFFECT,
-    &axis_angle::RODRIGUES,
-    &axis_angle::PERPENDICULAR,
-    &axis_angle::COMPOSE,
-    &quaternion::PRODUCT,
-    &quaternion::OTHER_QUATERNION,
-    &quaternion::ANGLE,
-    &quaternion::ORDER,
-    &hypersphere::TO_THE_POLE,
-    &hypersphere::DOUBLE_COVER,
-    &hypersphere::SHELL,
-    &slerp::SHORT_OR_LONG,
-    &slerp::NLERP_FASTEST,
-    &slerp::MIDWAY,
-    &squad::CONTROL_POINT,
-    &squad::SLERP_SPEED,
-    &paths::EULER_VS_SLERP,
-    &paths::POINT_ON_PATH,
-    &arcball::GHOST,
-    &arcball::DRAG,
+/// Each scene's exercises (its file's `EXERCISES`), in lecture order of the scenes: one line
+/// per scene. The list stays in this layer, below the scenes, so the CLI's answer key and
+/// [`from_hash`] need no scene; a test in `scenes` holds it to the registry's order.
+static BY_SCENE: &[&[&Exercise]] = &[
+    representations::EXERCISES,
+    matrix_drift::EXERCISES,
+    euler::EXERCISES,
+    gimbal::EXERCISES,
+    axis_angle::EXERCISES,
+    quaternion::EXERCISES,
+    hypersphere::EXERCISES,
+    slerp::EXERCISES,
+    squad::EXERCISES,
+    paths::EXERCISES,
+    arcball::EXERCISES,
 ];
 
 /// Every exercise, in lecture order of their scenes.
 pub fn all() -> &'static [&'static Exercise] {
-    ALL
+    static ALL: LazyLock<Vec<&'static Exercise>> = LazyLock::new(|| BY_SCENE.concat());
+    &ALL
 }
 
 /// The exercise with this id.
 pub fn find(id: &str) -> Option<&'static Exercise> {
-    ALL.iter().copied().find(|e| e.id == id)
+    all().iter().copied().find(|e| e.id == id)
 }
 
 /// The exercises of one scene.
 pub fn for_scene(scene: &str) -> impl Iterator<Item = &'static Exercise> + '_ {
-    ALL.iter().copied().filter(move |e| e.scene == scene)
+    all().iter().copied().filter(move |e| e.scene == scene)
 }
 
 /// The ids, comma-separated (for messages).
 pub fn ids() -> String {
-    ALL.iter().map(|e| e.id).collect::<Vec<_>>().join(", ")
+    all().iter().map(|e| e.id).collect::<Vec<_>>().join(", ")
 }
 
 /// Parses a seed: a non-negative whole number (`u64`).
@@ -396,18 +382,29 @@ mod tests {
     #[test]
     fn at_least_two_per_scene_24_in_all_every_kind() {
         // Two per scene of the registry: tests/spec_cli/exercises.rs (the registry is above this layer).
-        assert!(ALL.len() >= 24, "{} exercises", ALL.len());
+        assert!(all().len() >= 24, "{} exercises", all().len());
         for k in [Kind::Make, Kind::Predict, Kind::Compute] {
-            assert!(ALL.iter().any(|e| e.kind == k), "no {k:?} exercise");
+            assert!(all().iter().any(|e| e.kind == k), "no {k:?} exercise");
         }
-        for (i, e) in ALL.iter().enumerate() {
-            assert!(!ALL[i + 1..].iter().any(|o| o.id == e.id), "{} twice", e.id);
+        for (i, e) in all().iter().enumerate() {
+            assert!(!all()[i + 1..].iter().any(|o| o.id == e.id), "{} twice", e.id);
         }
+    }
+
+    /// Each scene's list names that scene only, and no scene has two lists.
+    #[test]
+    fn each_list_is_one_scenes_own() {
+        for (i, list) in BY_SCENE.iter().enumerate() {
+            let scene = list.first().map_or("", |e| e.scene);
+            assert!(!scene.is_empty() && list.iter().all(|e| e.scene == scene), "list {i}: {list:?}");
+            assert!(!BY_SCENE[..i].iter().any(|l| l.iter().any(|e| e.scene == scene)), "{scene}: two lists");
+        }
+        assert_eq!(all().len(), BY_SCENE.iter().map(|l| l.len()).sum::<usize>());
     }
 
     #[test]
     fn every_solution_checks_correct_and_every_near_miss_incorrect() {
-        for e in ALL {
+        for e in all() {
             for seed in 0..SEEDS {
                 let p = e.problem(seed);
                 let ctx = format!("{} seed {seed}", e.id);
@@ -426,7 +423,7 @@ mod tests {
 
     #[test]
     fn the_same_seed_gives_the_same_problem_and_two_seeds_differ() {
-        for e in ALL {
+        for e in all() {
             assert_eq!(e.problem(5).question, e.problem(5).question, "{}", e.id);
             assert_eq!(e.problem(5).solution, e.problem(5).solution, "{}", e.id);
             let distinct: std::collections::HashSet<String> = (0..10).map(|s| e.problem(s).question).collect();
@@ -436,7 +433,7 @@ mod tests {
 
     #[test]
     fn links_open_the_scene_with_the_exercise() {
-        for e in ALL {
+        for e in all() {
             for seed in [0, 1, 17, u64::MAX] {
                 let p = e.problem(seed);
                 for link in [&p.link, &p.reveal] {

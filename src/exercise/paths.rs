@@ -39,6 +39,9 @@ fn list(seq: EulerSeq, k: &[[f64; 3]; 3]) -> String {
     k.iter().map(|a| format_euler_spec(seq, *a)).collect::<Vec<_>>().join(", ")
 }
 
+/// This scene's exercises, in the order they are listed (`exercise::all`).
+pub(super) static EXERCISES: &[&Exercise] = &[&EULER_VS_SLERP, &POINT_ON_PATH];
+
 pub(super) static EULER_VS_SLERP: Exercise = Exercise {
     id: "paths-gap",
     scene: "paths",

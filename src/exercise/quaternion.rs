@@ -7,6 +7,9 @@ use super::{AnswerKind, Exercise, Kind, RotRule, Setup, Target, Trap};
 use crate::math::{quat_angle_between, quat_compose, quat_from_elementary};
 use crate::spec::rotation::{format_axis_angle_spec, format_quat_spec};
 
+/// This scene's exercises, in the order they are listed (`exercise::all`).
+pub(super) static EXERCISES: &[&Exercise] = &[&PRODUCT, &OTHER_QUATERNION, &ANGLE, &ORDER];
+
 pub(super) static PRODUCT: Exercise = Exercise {
     id: "quat-product",
     scene: "quaternion",

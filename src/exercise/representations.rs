@@ -8,6 +8,9 @@ use super::{AnswerKind, Exercise, Kind, RotRule, Setup, Target};
 use crate::math::{axis_angle_from_quat, matrix_from_quat, quat_from_matrix, to_canonical, to_rows};
 use crate::spec::rotation::format_quat_spec;
 
+/// This scene's exercises, in the order they are listed (`exercise::all`).
+pub(super) static EXERCISES: &[&Exercise] = &[&MATRIX_TO_AXIS_ANGLE, &MATCH_AXES];
+
 pub(super) static MATRIX_TO_AXIS_ANGLE: Exercise = Exercise {
     id: "rep-matrix-axis-angle",
     scene: "representations",

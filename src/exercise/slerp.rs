@@ -30,6 +30,9 @@ fn keys(a: DQuat, b: DQuat, method: &str) -> Vec<(&'static str, String)> {
     ]
 }
 
+/// This scene's exercises, in the order they are listed (`exercise::all`).
+pub(super) static EXERCISES: &[&Exercise] = &[&SHORT_OR_LONG, &NLERP_FASTEST, &MIDWAY];
+
 pub(super) static SHORT_OR_LONG: Exercise = Exercise {
     id: "slerp-way",
     scene: "slerp",

@@ -26,6 +26,9 @@ fn list(keys: &[DQuat]) -> String {
     keys.iter().enumerate().map(|(i, q)| format!("q{i} = {}", text::quat4(*q))).collect::<Vec<_>>().join(", ")
 }
 
+/// This scene's exercises, in the order they are listed (`exercise::all`).
+pub(super) static EXERCISES: &[&Exercise] = &[&CONTROL_POINT, &SLERP_SPEED];
+
 pub(super) static CONTROL_POINT: Exercise = Exercise {
     id: "squad-control",
     scene: "squad",

@@ -2,6 +2,7 @@
 //! "Euler Angles", "Gimbal Lock", "A Gimbal"). Drag a ring to turn it; as the middle angle
 //! nears its singular value the outer and inner axes align and one way of turning is lost.
 
+use super::route::Stop;
 use super::state::{self, Key};
 use super::{Framing, Lesson, Scene, SceneCx, SceneInfo};
 use crate::math::{self, EulerSeq};
@@ -26,7 +27,28 @@ pub static INFO: SceneInfo = SceneInfo {
               reaches its singular value (90° for Tait–Bryan orders, 0° or 180° for proper Euler \
               orders) the outer and inner axes line up, and turning either ring does the same \
               thing: one degree of freedom is lost. Drag a ring to turn it.",
-    keys: || state::names(KEYS),
+    keys: state::names_of::<Gimbal>,
+    route: Stop {
+        intro: "A gimbal is Euler angles made of metal: three rings, each turning about one axis inside \
+                the next. When the middle angle reaches its singular value (90° for orders like xyz) the \
+                outer and inner axes line up, and one way of turning is lost: gimbal lock.",
+        tasks: &[
+            "Drag each ring in turn: each one changes exactly one angle.",
+            "30° from lock: turn the first ring, then the third. Do they still turn the object different \
+             ways?",
+            "5° from lock: how different are those two turns now?",
+            "At lock: set θ2 = 90°, then turn θ1 and θ3. What do you notice?",
+            "The ghosts, labelled θ3 + δ and θ1 − δ (θ1 + δ in orders whose lock takes the other sign: the \
+             labels say which), are one orientation. Which way of turning can no ring give now?",
+        ],
+    },
+    label_states: &[
+        "",
+        "rot=euler:xyz:30,90,20",
+        "demo=1&rot=euler:xyz:30,90,20",
+        // The example course page's demonstration (web/many-embeds.html): no name on the object.
+        "seq=xyz&rot=euler:xyz:20,90,0&demo=1",
+    ],
 };
 
 /// The scene's URL keys (spec/rotations.md), each declared once, in the order they are read.
@@ -337,9 +359,7 @@ impl Gimbal {
 }
 
 impl Lesson for Gimbal {
-    fn lesson() -> &'static SceneInfo {
-        &INFO
-    }
+    const INFO: &'static SceneInfo = &INFO;
 
     fn keys() -> &'static [Key<Self>] {
         KEYS

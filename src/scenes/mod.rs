@@ -98,16 +98,23 @@ pub struct SceneInfo {
     pub slides: &'static str,
     /// One short paragraph shown under the view.
     pub caption: &'static str,
-    /// The URL keys it reads besides the common ones (from its key table, [`state::Key`]).
+    /// The URL keys it reads besides the common ones: `state::names_of::<Self>`, the names in
+    /// its key table ([`Lesson::keys`]), so they are declared once.
     pub keys: fn() -> Vec<&'static str>,
+    /// Its stop on the route ("Start here"): a paragraph and a task per step.
+    pub route: route::Stop,
+    /// The states the label tests render (`tests/render/labels.rs`), as keys after
+    /// `scene=NAME&` (`""`: the defaults): one for each preset or step that changes what is
+    /// labelled, so a new scene is checked with its own.
+    pub label_states: &'static [&'static str],
 }
 
 /// A scene's lesson as URL state: its description, its key table (each key declared once), the
 /// state the keys are read over, and what follows from them once read. [`SceneState`] — how
 /// every scene reads and writes its keys — comes from it, so that protocol is written once.
 pub trait Lesson: Default + 'static {
-    /// The scene's static description.
-    fn lesson() -> &'static SceneInfo;
+    /// The scene's static description (a `const`, so that [`entry`] builds its registry line).
+    const INFO: &'static SceneInfo;
 
     /// Its URL keys.
     fn keys() -> &'static [state::Key<Self>];
@@ -136,7 +143,7 @@ pub trait SceneState {
 
 impl<T: Lesson> SceneState for T {
     fn info(&self) -> &'static SceneInfo {
-        T::lesson()
+        T::INFO
     }
 
     fn read_state(&mut self, hash: &HashState, notes: &mut Vec<String>) {
@@ -243,23 +250,28 @@ pub struct Entry {
     pub make: fn() -> Box<dyn Scene>,
 }
 
+/// The registry line of scene `S`: its description from its [`Lesson`], so it is said once.
+pub const fn entry<S: Scene + Lesson>() -> Entry {
+    Entry { info: S::INFO, make: make::<S> }
+}
+
 fn make<S: Scene + Default + 'static>() -> Box<dyn Scene> {
     Box::new(S::default())
 }
 
 /// Every scene, in lecture order.
 pub static REGISTRY: &[Entry] = &[
-    Entry { info: &representations::INFO, make: make::<representations::Representations> },
-    Entry { info: &matrix_drift::INFO, make: make::<matrix_drift::MatrixDrift> },
-    Entry { info: &euler::INFO, make: make::<euler::Euler> },
-    Entry { info: &gimbal::INFO, make: make::<gimbal::Gimbal> },
-    Entry { info: &axis_angle::INFO, make: make::<axis_angle::AxisAngle> },
-    Entry { info: &quaternion::INFO, make: make::<quaternion::Quaternion> },
-    Entry { info: &hypersphere::INFO, make: make::<hypersphere::Hypersphere> },
-    Entry { info: &slerp::INFO, make: make::<slerp::Slerp> },
-    Entry { info: &squad::INFO, make: make::<squad::Squad> },
-    Entry { info: &paths::INFO, make: make::<paths::Paths> },
-    Entry { info: &arcball::INFO, make: make::<arcball::Arcball> },
+    entry::<representations::Representations>(),
+    entry::<matrix_drift::MatrixDrift>(),
+    entry::<euler::Euler>(),
+    entry::<gimbal::Gimbal>(),
+    entry::<axis_angle::AxisAngle>(),
+    entry::<quaternion::Quaternion>(),
+    entry::<hypersphere::Hypersphere>(),
+    entry::<slerp::Slerp>(),
+    entry::<squad::Squad>(),
+    entry::<paths::Paths>(),
+    entry::<arcball::Arcball>(),
 ];
 
 /// The scenes' URL names, in lecture order.
@@ -305,6 +317,15 @@ pub fn read_rotation(state: &HashState, key: &str, default: glam::DQuat, notes: 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The exercises (listed in `exercise`, the layer below) follow the registry: every scene
+    /// has some, each names a scene of the registry, and they come in its order.
+    #[test]
+    fn the_exercises_follow_the_registry() {
+        let mut scenes: Vec<&str> = crate::exercise::all().iter().map(|e| e.scene).collect();
+        scenes.dedup();
+        assert_eq!(scenes, names().collect::<Vec<_>>(), "the exercises' scenes and the registry disagree");
+    }
 
     /// Every step of every scene has a caption of its own: walking the steps, the text under the
     /// views changes with each, and none is empty (a step's title alone is not enough).

@@ -3,6 +3,7 @@
 //! when the Euler angles are. Left panel linear (piecewise slerp vs piecewise Euler lerp),
 //! right panel cubic (squad vs a Catmull–Rom spline through the Euler angles).
 
+use super::route::Stop;
 use super::state::{self, Key};
 use super::{Framing, Lesson, Scene, SceneCx, SceneInfo};
 use crate::math::{self, EulerSeq, SquadSpline};
@@ -27,7 +28,13 @@ pub static INFO: SceneInfo = SceneInfo {
               to key); right: cubic (squad vs a Catmull–Rom spline through the angles). Both \
               pass through R at the three keys (orange rings) but take different routes between \
               them; the dots mark t.",
-    keys: || state::names(KEYS),
+    keys: state::names_of::<Paths>,
+    route: Stop {
+        intro: "The lecture's figure: mixing Euler angles (black) against slerp (white) between the same \
+                two orientations. The Euler path wanders off; the quaternion path is the shortest turn.",
+        tasks: &["Play: how far apart are the two paths at the worst t?"],
+    },
+    label_states: &[""],
 };
 
 /// The scene's URL keys (spec/rotations.md), each declared once, in the order they are read.
@@ -223,9 +230,7 @@ impl Paths {
 }
 
 impl Lesson for Paths {
-    fn lesson() -> &'static SceneInfo {
-        &INFO
-    }
+    const INFO: &'static SceneInfo = &INFO;
 
     fn keys() -> &'static [Key<Self>] {
         KEYS

@@ -3,6 +3,7 @@
 //! angles (3), axis-angle (4) or quaternion (4); the others and the object follow. Each editor
 //! shows its DOF count and constraint, and what breaking the constraint does.
 
+use super::route::Stop;
 use super::state::{self, Key};
 use super::{Framing, Lesson, Scene, SceneCx, SceneInfo};
 use crate::math::{self, EulerSeq, OrthoMethod};
@@ -25,7 +26,15 @@ pub static INFO: SceneInfo = SceneInfo {
               numbers, no constraint), axis-angle (4 numbers, unit axis) and a unit quaternion (4 \
               numbers, unit length). Edit any of them; type a matrix that breaks its constraints \
               and the object shears. Drag to orbit the camera.",
-    keys: || state::names(KEYS),
+    keys: state::names_of::<Representations>,
+    route: Stop {
+        intro: "A rotation in 3-D has three degrees of freedom, yet we write it in several ways: a 3×3 \
+                matrix (nine numbers tied by six rules), three Euler angles, an axis and an angle, or a \
+                unit quaternion (four numbers). This scene shows one rotation in every form at once.",
+        tasks: &["Type axis-angle:0,0,1,90 into the rotation field. Which entries of the matrix tell you \
+                  that it turns about z?"],
+    },
+    label_states: &[""],
 };
 
 /// The scene's URL keys (spec/rotations.md), each declared once, in the order they are read.
@@ -310,9 +319,7 @@ enum Editor {
 }
 
 impl Lesson for Representations {
-    fn lesson() -> &'static SceneInfo {
-        &INFO
-    }
+    const INFO: &'static SceneInfo = &INFO;
 
     fn keys() -> &'static [Key<Self>] {
         KEYS

@@ -54,6 +54,11 @@ pub fn names<S>(keys: &[Key<S>]) -> Vec<&'static str> {
     keys.iter().map(|k| k.name).collect()
 }
 
+/// The URL keys of scene `S`, from its key table: what its `SceneInfo::keys` is.
+pub fn names_of<S: super::Lesson>() -> Vec<&'static str> {
+    names(S::keys())
+}
+
 // Value readers for the common kinds, for the tables' `read` functions.
 
 /// A rotation spec (its warnings, e.g. "normalised", are reported).

@@ -8,54 +8,30 @@
 use crate::common::or_skip;
 use rotlab::headless::{HeadlessRenderer, RenderOptions};
 
-/// One state per scene and per preset/step that changes what is labelled.
-const STATES: &[&str] = &[
-    "scene=representations",
-    "scene=matrix-drift",
-    "scene=matrix-drift&part=repair",
-    "scene=matrix-drift&part=lerp",
-    "scene=euler",
-    "scene=euler&part=paths",
-    "scene=gimbal",
-    "scene=gimbal&rot=euler:xyz:30,90,20",
-    "scene=gimbal&demo=1&rot=euler:xyz:30,90,20",
-    // The example course page's demonstration (web/many-embeds.html): no name on the object.
-    "scene=gimbal&seq=xyz&rot=euler:xyz:20,90,0&demo=1",
-    "scene=axis-angle&step=1",
-    "scene=axis-angle&step=2",
-    "scene=axis-angle&step=3",
-    "scene=axis-angle&step=4",
-    "scene=axis-angle&part=concat",
-    "scene=quaternion",
-    "scene=quaternion&preset=x-twice&part=angle",
-    "scene=quaternion&part=matrix",
-    "scene=hypersphere&step=1",
-    "scene=hypersphere&step=2",
-    "scene=hypersphere&step=3",
-    "scene=hypersphere&step=4",
-    "scene=hypersphere&step=5",
-    "scene=hypersphere&step=5&act=right",
-    "scene=hypersphere&step=6",
-    "scene=slerp",
-    "scene=slerp&proj=ortho",
-    "scene=slerp&proj=ortho&long=1",
-    "scene=slerp&from=wxyz:1,0,0,0",
-    "scene=squad",
-    "scene=squad&proj=ortho",
-    "scene=paths",
-    "scene=arcball",
-];
+/// One state per scene and per preset/step that changes what is labelled: each scene's
+/// `SceneInfo::label_states`, in registry order, so a new scene is checked with its own.
+fn states() -> Vec<String> {
+    let mut out = Vec::new();
+    for e in rotlab::scenes::REGISTRY {
+        for keys in e.info.label_states {
+            let sep = if keys.is_empty() { "" } else { "&" };
+            out.push(format!("scene={}{sep}{keys}", e.info.name));
+        }
+    }
+    out
+}
 
-/// `STATES` covers every scene of the registry (the one list of scenes) and names no other.
+/// Every scene of the registry (the one list of scenes) has a state, and each names its scene.
 #[test]
 fn states_cover_the_registry() {
-    let names: Vec<&str> = rotlab::scenes::names().collect();
+    let states = states();
     let scene = |s: &str| rotlab::spec::HashState::parse(s).get("scene").unwrap_or_default().to_owned();
-    for name in &names {
-        assert!(STATES.iter().any(|s| scene(s) == *name), "no state for the scene {name} in STATES");
+    for name in rotlab::scenes::names() {
+        assert!(states.iter().any(|s| scene(s) == name), "no label state for the scene {name}");
     }
-    for s in STATES {
-        assert!(names.contains(&scene(s).as_str()), "{s}: not a scene of the registry");
+    for s in &states {
+        let st = rotlab::spec::HashState::parse(s);
+        assert!(st.issues.is_empty(), "{s}: {:?}", st.issues);
     }
 }
 
@@ -65,7 +41,8 @@ fn labels_never_overlap_and_find_room_on_a_projector() {
     let mut dropped_small = Vec::new();
     let mut placed = 0;
     let mut kept_clear = 0;
-    for state in STATES {
+    let states = states();
+    for state in &states {
         for (w, h) in [(1280, 720), (400, 300)] {
             let (_, report) = r.render_with_labels(state, RenderOptions::new(w, h)).expect("renders");
             assert!(!report.views.is_empty(), "{state} at {w}x{h}: no 3-D view reported");
@@ -90,7 +67,7 @@ fn labels_never_overlap_and_find_room_on_a_projector() {
     }
     assert!(placed > 300, "only {placed} labels placed in all: is the report wired up?");
     // Every render is an embed: its title (and the quaternion views' titles) are kept clear.
-    assert!(kept_clear >= STATES.len() * 2, "only {kept_clear} kept-clear areas: are the titles registered?");
+    assert!(kept_clear >= states.len() * 2, "only {kept_clear} kept-clear areas: are the titles registered?");
     // Small iframes: left-out labels stay rare (each is a reference label or a crowded key).
     assert!(dropped_small.len() <= 4, "labels left out at 400x300: {dropped_small:?}");
     println!("labels left out at 400x300: {dropped_small:?}");
@@ -109,7 +86,7 @@ fn label_text_contrasts_with_what_is_behind_it_in_the_rendered_picture() {
     let (w, h) = (640usize, 400usize);
     let mut checked = 0;
     let mut worst = (f64::INFINITY, String::new());
-    for state in STATES {
+    for state in &states() {
         for dark in [false, true] {
             let opts = RenderOptions { dark, ..RenderOptions::new(w as u32, h as u32) };
             let (px, report) = r.render_with_labels(state, opts).expect("renders");

@@ -19,6 +19,7 @@ mod panel;
 mod tests;
 mod view;
 
+use super::route::Stop;
 use super::state::{self, Key};
 use super::{Lesson, Scene, SceneCx, SceneInfo};
 use crate::math;
@@ -42,7 +43,13 @@ pub static INFO: SceneInfo = SceneInfo {
               SGI's trackball.c): axis p0 × p1, 90° per ball radius of motion, summed step by \
               step: a closed loop leaves it turned. Run the closed loop to compare; constrain to \
               x, y or z to turn about one world axis only.",
-    keys: || state::names(KEYS),
+    keys: state::names_of::<Arcball>,
+    route: Stop {
+        intro: "Turning an object with the mouse: Shoemake's arcball maps a drag to twice the arc on a ball, \
+                so a closed loop of the pointer brings the object back; the gltb.c trackball does not.",
+        tasks: &["Run the closed loop: which trackball comes back to where it started?"],
+    },
+    label_states: &[""],
 };
 
 /// The scene's URL keys (spec/rotations.md), each declared once, in the order they are read.
@@ -335,9 +342,7 @@ impl Arcball {
 }
 
 impl Lesson for Arcball {
-    fn lesson() -> &'static SceneInfo {
-        &INFO
-    }
+    const INFO: &'static SceneInfo = &INFO;
 
     fn keys() -> &'static [Key<Self>] {
         KEYS

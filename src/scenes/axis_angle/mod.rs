@@ -16,6 +16,7 @@ mod view;
 
 use concat::concat;
 
+use super::route::Stop;
 use super::state::{self, Key};
 use super::{Lesson, Scene, SceneCx, SceneInfo};
 use crate::math::{self, RodriguesPieces};
@@ -38,7 +39,20 @@ pub static INFO: SceneInfo = SceneInfo {
               slide's \"v = r_k × r_?\" is garbled: it is n × r_perp, which equals n × r.) Two axis-angle \
               rotations compose into a third, but there is no easy rule for it: adding θ1 n1 + θ2 n2 is \
               wrong; quaternions multiply.",
-    keys: || state::names(KEYS),
+    keys: state::names_of::<AxisAngle>,
+    route: Stop {
+        intro: "Any rotation is one turn by an angle θ about one axis n. Rodrigues' formula turns a vector r \
+                in four steps: split r into the part along n and the part across it, turn the part across \
+                by θ in its plane, and add the two back.",
+        tasks: &[
+            "Move r: its part along the axis, r_par, never changes under the rotation.",
+            "r_perp = r − r_par lies in the plane across the axis: that is the part that turns.",
+            "v = n × r is r_perp turned by 90°: with r_perp it spans the plane of the turn.",
+            "Move θ: cos θ r_perp + sin θ v + r_par runs round a circle. Where is it at θ = 180°?",
+            "Add two rotation vectors and compare with doing one rotation, then the other: the same?",
+        ],
+    },
+    label_states: &["step=1", "step=2", "step=3", "step=4", "part=concat"],
 };
 
 /// The scene's URL keys (spec/rotations.md), each declared once, in the order they are read.
@@ -323,9 +337,7 @@ impl AxisAngle {
 }
 
 impl Lesson for AxisAngle {
-    fn lesson() -> &'static SceneInfo {
-        &INFO
-    }
+    const INFO: &'static SceneInfo = &INFO;
 
     fn keys() -> &'static [Key<Self>] {
         KEYS

@@ -7,6 +7,7 @@
 mod panel;
 mod view;
 
+use super::route::Stop;
 use super::state::{self, Key};
 use super::{Lesson, Scene, SceneCx, SceneInfo};
 use crate::math::{self, EulerSeq};
@@ -27,7 +28,17 @@ pub static INFO: SceneInfo = SceneInfo {
               yet they are different rotations. Right part: (0,0,0)→(180,0,0) and \
               (0,0,0)→(0,180,180) in xyz end at the same orientation by different paths, because \
               interpolating each angle on its own is not interpolating the rotation.",
-    keys: || state::names(KEYS),
+    keys: state::names_of::<Euler>,
+    route: Stop {
+        intro: "Euler angles write a rotation as three turns about coordinate axes, in one of 24 orders. \
+                The same orientation has more than one triple, and mixing the angles does not give the \
+                shortest turn between two orientations.",
+        tasks: &[
+            "Two triples, one orientation: check that both send +x to the same place.",
+            "Play both paths: they start and end alike. Why do they travel differently?",
+        ],
+    },
+    label_states: &["", "part=paths"],
 };
 
 /// The scene's URL keys (spec/rotations.md), each declared once, in the order they are read.
@@ -162,9 +173,7 @@ impl Euler {
 }
 
 impl Lesson for Euler {
-    fn lesson() -> &'static SceneInfo {
-        &INFO
-    }
+    const INFO: &'static SceneInfo = &INFO;
 
     fn keys() -> &'static [Key<Self>] {
         KEYS

@@ -19,6 +19,7 @@ mod picture;
 mod tests;
 mod view;
 
+use super::route::Stop;
 use super::state::{self, Key};
 use super::{Lesson, Scene, SceneCx, SceneInfo};
 use crate::math::{self, S3Projection, S3Side};
@@ -43,7 +44,21 @@ pub static INFO: SceneInfo = SceneInfo {
               dimension down, the shells, Hopf fibres (every circle a great circle of S³), the \
               double cover (a 720° turn goes once round a great circle, through −q at 360°), and \
               multiplication by a unit quaternion as a rotation of S³ itself.",
-    keys: || state::names(KEYS),
+    keys: state::names_of::<Hypersphere>,
+    route: Stop {
+        intro: "Unit quaternions are the points of S³, a sphere one dimension up, in 4-D. To see it, we \
+                project it into space, the way a circle is projected onto a line and a sphere onto a plane.",
+        tasks: &[
+            "Watch a point go round the circle and land on the line: the same rule brings S³ into space.",
+            "Drag q: −q is always on the far side. Both are the same rotation.",
+            "Each coloured circle holds the rotations that point the nose at its dot. Do two circles ever \
+             meet?",
+            "Play the 720° turn: where is q after 360°? After 720°?",
+            "Multiply by q(t) from the left, then from the right: how do the points move each time?",
+            "Drag the object, then its point on S³: q and −q move together.",
+        ],
+    },
+    label_states: &["step=1", "step=2", "step=3", "step=4", "step=5", "step=5&act=right", "step=6"],
 };
 
 /// The scene's URL keys (spec/rotations.md), each declared once, in the order they are read.
@@ -283,9 +298,7 @@ impl Hypersphere {
 }
 
 impl Lesson for Hypersphere {
-    fn lesson() -> &'static SceneInfo {
-        &INFO
-    }
+    const INFO: &'static SceneInfo = &INFO;
 
     fn keys() -> &'static [Key<Self>] {
         KEYS

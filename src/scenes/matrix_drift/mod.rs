@@ -12,6 +12,7 @@ mod repair;
 #[cfg(test)]
 mod tests;
 
+use super::route::Stop;
 use super::state::{self, Key};
 use super::{Lesson, Scene, SceneCx, SceneInfo};
 use crate::math;
@@ -41,7 +42,19 @@ pub static INFO: SceneInfo = SceneInfo {
               Gram–Schmidt (columns or rows), polar decomposition and a trip through a quaternion each \
               repair the matrix, into different rotations. Lerping two rotation matrices entry by entry \
               gives a matrix that is no rotation either.",
-    keys: || state::names(KEYS),
+    keys: state::names_of::<MatrixDrift>,
+    route: Stop {
+        intro: "A rotation matrix must stay orthonormal: unit columns at right angles. Updating it a little \
+                at a time (R += dt [ω]× R) slowly breaks that, faster in f32 than in f64, and the object \
+                starts to shear and grow.",
+        tasks: &[
+            "Press Play and watch det R and ‖RᵀR − I‖ for f32 and f64: which drifts first, and how fast?",
+            "Compare the four repairs of the drifted matrix: do they agree with each other, and with the \
+             exact rotation?",
+            "Move t: is the entry-by-entry mix of two rotation matrices still a rotation? Watch det.",
+        ],
+    },
+    label_states: &["", "part=repair", "part=lerp"],
 };
 
 /// The scene's URL keys (spec/rotations.md), each declared once, in the order they are read.
@@ -373,9 +386,7 @@ fn format_vec3(v: DVec3) -> String {
 }
 
 impl Lesson for MatrixDrift {
-    fn lesson() -> &'static SceneInfo {
-        &INFO
-    }
+    const INFO: &'static SceneInfo = &INFO;
 
     fn keys() -> &'static [Key<Self>] {
         KEYS

@@ -20,6 +20,7 @@ mod view;
 
 use card::{about, degrees, num, slide_form};
 
+use super::route::Stop;
 use super::state::{self, Key};
 use super::{Lesson, Scene, SceneCx, SceneInfo};
 use crate::math::{self, half_angle_from_quat as half_angle};
@@ -41,7 +42,20 @@ pub static INFO: SceneInfo = SceneInfo {
               then q2 is q2 * q1 here (column vectors, v' = q v q*); the slide writes q1 * q2. For \
               the slide's Ry(π) then Rz(π) the two orders give (0, (−1, 0, 0)) and (0, (1, 0, 0)): \
               q and −q, both 180° about x.",
-    keys: || state::names(KEYS),
+    keys: state::names_of::<Quaternion>,
+    route: Stop {
+        intro: "A unit quaternion (cos θ/2, sin θ/2 n) is the rotation by θ about n. Multiplying quaternions \
+                composes rotations, the order matters, and q and −q are the same rotation.",
+        tasks: &[
+            "X-roll of π: q = (0, 1, 0, 0). Why is w = 0?",
+            "Y-roll of π: compare its quaternion with the x-roll's.",
+            "Z-roll of π: which number moved?",
+            "Ry(π) then Rz(π): the slide writes q1 q2, but applying q1 then q2 is q2 q1. How do they differ?",
+            "Rz(π) then Ry(π): the other order. Is it the same rotation?",
+            "X-roll twice: 360° gives q = −1. Is the object back where it started?",
+        ],
+    },
+    label_states: &["", "preset=x-twice&part=angle", "part=matrix"],
 };
 
 /// The scene's URL keys (spec/rotations.md), each declared once, in the order they are read.
@@ -330,9 +344,7 @@ impl Quaternion {
 }
 
 impl Lesson for Quaternion {
-    fn lesson() -> &'static SceneInfo {
-        &INFO
-    }
+    const INFO: &'static SceneInfo = &INFO;
 
     fn keys() -> &'static [Key<Self>] {
         KEYS

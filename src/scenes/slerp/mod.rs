@@ -12,6 +12,7 @@ mod picture;
 mod tests;
 mod view;
 
+use super::route::Stop;
 use super::state::{self, Key};
 use super::{Lesson, Scene, SceneCx, SceneInfo};
 /// How S³ is squashed into 3-D (`proj` in the URL).
@@ -35,7 +36,18 @@ pub static INFO: SceneInfo = SceneInfo {
               Slerp follows the great arc from q0 to q1 at constant speed (equal ticks); nlerp \
               normalizes the straight chord and speeds up in the middle (uneven ticks). Right: the \
               gimbal holds the object at the same rotation. Below: angular speed against t.",
-    keys: || state::names(KEYS),
+    keys: state::names_of::<Slerp>,
+    route: Stop {
+        intro: "To turn smoothly from one orientation to another, slerp follows the great arc between \
+                the two quaternions on S³ at constant speed; nlerp takes the straight chord and scales it \
+                back to unit length, which runs faster in the middle.",
+        tasks: &[
+            "Move t and watch the ticks: equal steps along the arc. Switch to nlerp: where do they crowd?",
+            "The orthographic picture drops w: the same arc seen flat.",
+            "Tick Long way: slerp goes to −q1 instead and turns more than 180°.",
+        ],
+    },
+    label_states: &["", "proj=ortho", "proj=ortho&long=1", "from=wxyz:1,0,0,0"],
 };
 
 /// The scene's URL keys (spec/rotations.md), each declared once.
@@ -246,9 +258,7 @@ impl Slerp {
 }
 
 impl Lesson for Slerp {
-    fn lesson() -> &'static SceneInfo {
-        &INFO
-    }
+    const INFO: &'static SceneInfo = &INFO;
 
     fn keys() -> &'static [Key<Self>] {
         KEYS

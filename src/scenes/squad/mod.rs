@@ -22,6 +22,7 @@ use std::rc::Rc;
 
 use curves::{Curves, Energies};
 
+use super::route::Stop;
 use super::state::{self, Key};
 use super::{Lesson, Scene, SceneCx, SceneInfo};
 use crate::math::{self, InterpMethod, S3Projection as Projection};
@@ -48,7 +49,15 @@ pub static INFO: SceneInfo = SceneInfo {
               speed and acceleration continuous; min-accel (purple) is the curve with the least \
               ∫|dω/dt|² dt through the keys. Left: the curves on S³; right: the object at t and \
               the paths of a point fixed on it; below: angular speed and acceleration against t.",
-    keys: || state::names(KEYS),
+    keys: state::names_of::<Squad>,
+    route: Stop {
+        intro: "Through more than two keys, slerp turns a corner at every key. Squad, the cubic rotation \
+                spline and min-accel bend smoothly through the keys; the plots show angular speed and \
+                acceleration.",
+        tasks: &["Drag a key, or its time below, and compare the acceleration plots: which curve jumps at \
+                  the keys?"],
+    },
+    label_states: &["", "proj=ortho"],
 };
 
 /// The scene's URL keys (spec/rotations.md), each declared once, in the order they are read.
@@ -407,9 +416,7 @@ impl Squad {
 }
 
 impl Lesson for Squad {
-    fn lesson() -> &'static SceneInfo {
-        &INFO
-    }
+    const INFO: &'static SceneInfo = &INFO;
 
     fn keys() -> &'static [Key<Self>] {
         KEYS
