@@ -1,6 +1,7 @@
-//! The render layer (`rotlab::render`, `rotlab::headless`, `ui::offscreen`): golden images of
-//! every scene, WGSL validation and CPU/GPU layouts (naga), labels, the view-target pool, zoom in every view, the
-//! app's PNG export and the (ignored) soak. `cargo test --test render`.
+//! The render layer (`rotlab::render`, `rotlab::headless`, `ui::offscreen`): pixel checks of its
+//! own (each scene's golden images are in `tests/scenes/`), WGSL validation and CPU/GPU layouts
+//! (naga), labels in every scene, the view-target pool, zoom in every view, the app's PNG export
+//! and the (ignored) soak. `cargo test --test render`.
 //!
 //! Without a GPU adapter the tests that need one pass after saying "no GPU adapter: golden
 //! images skipped", unless `ROTLAB_REQUIRE_GPU=1` (see `common`).

@@ -6,8 +6,12 @@ mod common;
 
 mod arcball;
 mod axis_angle;
+mod euler;
+mod gimbal;
 mod hypersphere;
 mod matrix_drift;
 mod paths;
 mod quaternion;
+mod representations;
+mod slerp;
 mod squad;
