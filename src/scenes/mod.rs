@@ -3,25 +3,30 @@
 //! needs more than one sitting to read is a folder instead: `NAME/mod.rs` (info, keys, state,
 //! steps), `NAME/panel.rs` (its controls), `NAME/view.rs` (what its views show).
 //!
-//! Adding a scene is one file plus one registry line:
-//! 1. `src/scenes/NAME.rs` with `pub static INFO: SceneInfo` (URL name, title, slides, caption,
-//!    `keys: || state::names(KEYS)`) and a `static KEYS: &[state::Key<YourScene>]` table that
-//!    declares each URL key once: its name, how its value is read (with the shared readers in
-//!    [`state`]: rotations, numbers in a range, flags, choices, sequences, methods) and how it is
-//!    written (`None` leaves it out). `read_state` is `*self = Self::default()` and
-//!    [`state::read`]; `write_state` is [`state::write`]. Bad values are then reported the same
-//!    way in every scene, and the tests check every key of every table.
+//! Adding a scene is one file (or folder) plus one registry line:
+//! 1. `src/scenes/NAME.rs` with `pub static INFO: SceneInfo` — URL name, title, tab, slides,
+//!    caption, `keys: state::names_of::<YourScene>` (the names come from its key table), its
+//!    `route` stop (a paragraph and a task per step) and its `label_states` — and a
+//!    `static KEYS: &[state::Key<YourScene>]` table that declares each URL key once: its name,
+//!    how its value is read (with the shared readers in [`state`]: rotations, numbers in a
+//!    range, flags, choices, sequences, methods) and how it is written (`None` leaves it out).
+//!    `impl Lesson` names the two (`const INFO: &'static SceneInfo = &INFO;`, `fn keys`);
+//!    reading and writing the URL state ([`SceneState`]) comes with it. Bad values are then
+//!    reported the same way in every scene, and the tests check every key of every table.
 //! 2. `impl Scene` for it: the panel (shared widgets from `ui::widgets`: sliders that are safe on
 //!    touch, `t_and_play`, rotation readouts; plots and views from `ui`), the view (`ui::View`:
 //!    draw data, labels through the label placer), and where the scene has them its steps,
 //!    caption per part, essentials for embeds and `describe` for screen readers.
-//! 3. One line in [`REGISTRY`] (and a `pub mod` line above it), in lecture order. The registry
-//!    is the only list of scenes: the URL parser checks `scene=` against it ([`from_state`]),
-//!    `rotlab scenes [--json]` prints it (the web tests read it from `dist/scenes.json`, which
-//!    `web/build.sh` writes from that), and a test (`tests/app/state.rs`) fails until the
-//!    scene name is in the README's and `spec/rotations.md`'s lists, the fuzz dictionary and
-//!    `tests/render/labels.rs`. Math it needs lives in `crate::math`, with its tests there; the scene
-//!    file keeps only its lesson.
+//! 3. One line `entry::<NAME::YourScene>()` in [`REGISTRY`] (and a `pub mod` line above it), in
+//!    lecture order. The registry is the only list of scenes: the URL parser checks `scene=`
+//!    against it ([`from_state`]), the route walks it ([`route::stops`]), the label tests render
+//!    its `label_states`, `rotlab scenes [--json]` prints it (the web tests read it from
+//!    `dist/scenes.json`, which `web/build.sh` writes from that), and a test
+//!    (`tests/app/state.rs`) fails until the scene name is in the README's and
+//!    `spec/rotations.md`'s lists and the fuzz dictionary. Its exercises are in
+//!    `src/exercise/NAME.rs` (listed in that layer, below this one: a test here holds them to the
+//!    registry's order), its golden images in `tests/scenes/NAME.rs`. Math it needs lives in
+//!    `crate::math`, with its tests there; the scene file keeps only its lesson.
 
 use crate::render::Camera;
 use crate::spec::hash::{DEFAULT_SCENE, HashState, HashValueError};
