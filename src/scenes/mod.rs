@@ -3,25 +3,30 @@
 //! needs more than one sitting to read is a folder instead: `NAME/mod.rs` (info, keys, state,
 //! steps), `NAME/panel.rs` (its controls), `NAME/view.rs` (what its views show).
 //!
-//! Adding a scene is one file plus one registry line:
-//! 1. `src/scenes/NAME.rs` with `pub static INFO: SceneInfo` (URL name, title, slides, caption,
-//!    `keys: || state::names(KEYS)`) and a `static KEYS: &[state::Key<YourScene>]` table that
-//!    declares each URL key once: its name, how its value is read (with the shared readers in
-//!    [`state`]: rotations, numbers in a range, flags, choices, sequences, methods) and how it is
-//!    written (`None` leaves it out). `read_state` is `*self = Self::default()` and
-//!    [`state::read`]; `write_state` is [`state::write`]. Bad values are then reported the same
-//!    way in every scene, and the tests check every key of every table.
+//! Adding a scene is one file (or folder) plus one registry line:
+//! 1. `src/scenes/NAME.rs` with `pub static INFO: SceneInfo` — URL name, title, tab, slides,
+//!    caption, `keys: state::names_of::<YourScene>` (the names come from its key table), its
+//!    `route` stop (a paragraph and a task per step) and its `label_states` — and a
+//!    `static KEYS: &[state::Key<YourScene>]` table that declares each URL key once: its name,
+//!    how its value is read (with the shared readers in [`state`]: rotations, numbers in a
+//!    range, flags, choices, sequences, methods) and how it is written (`None` leaves it out).
+//!    `impl Lesson` names the two (`const INFO: &'static SceneInfo = &INFO;`, `fn keys`);
+//!    reading and writing the URL state ([`SceneState`]) comes with it. Bad values are then
+//!    reported the same way in every scene, and the tests check every key of every table.
 //! 2. `impl Scene` for it: the panel (shared widgets from `ui::widgets`: sliders that are safe on
 //!    touch, `t_and_play`, rotation readouts; plots and views from `ui`), the view (`ui::View`:
 //!    draw data, labels through the label placer), and where the scene has them its steps,
 //!    caption per part, essentials for embeds and `describe` for screen readers.
-//! 3. One line in [`REGISTRY`] (and a `pub mod` line above it), in lecture order. The registry
-//!    is the only list of scenes: the URL parser checks `scene=` against it ([`from_state`]),
-//!    `rotlab scenes [--json]` prints it (the web tests read it from `dist/scenes.json`, which
-//!    `web/build.sh` writes from that), and a test (`tests/app/state.rs`) fails until the
-//!    scene name is in the README's and `spec/rotations.md`'s lists, the fuzz dictionary and
-//!    `tests/render/labels.rs`. Math it needs lives in `crate::math`, with its tests there; the scene
-//!    file keeps only its lesson.
+//! 3. One line `entry::<NAME::YourScene>()` in [`REGISTRY`] (and a `pub mod` line above it), in
+//!    lecture order. The registry is the only list of scenes: the URL parser checks `scene=`
+//!    against it ([`from_state`]), the route walks it ([`route::stops`]), the label tests render
+//!    its `label_states`, `rotlab scenes [--json]` prints it (the web tests read it from
+//!    `dist/scenes.json`, which `web/build.sh` writes from that), and a test
+//!    (`tests/app/state.rs`) fails until the scene name is in the README's and
+//!    `spec/rotations.md`'s lists and the fuzz dictionary. Its exercises are in
+//!    `src/exercise/NAME.rs` (listed in that layer, below this one: a test here holds them to the
+//!    registry's order), its golden images in `tests/scenes/NAME.rs`. Math it needs lives in
+//!    `crate::math`, with its tests there; the scene file keeps only its lesson.
 
 use crate::render::Camera;
 use crate::spec::hash::{DEFAULT_SCENE, HashState, HashValueError};
@@ -98,16 +103,23 @@ pub struct SceneInfo {
     pub slides: &'static str,
     /// One short paragraph shown under the view.
     pub caption: &'static str,
-    /// The URL keys it reads besides the common ones (from its key table, [`state::Key`]).
+    /// The URL keys it reads besides the common ones: `state::names_of::<Self>`, the names in
+    /// its key table ([`Lesson::keys`]), so they are declared once.
     pub keys: fn() -> Vec<&'static str>,
+    /// Its stop on the route ("Start here"): a paragraph and a task per step.
+    pub route: route::Stop,
+    /// The states the label tests render (`tests/render/labels.rs`), as keys after
+    /// `scene=NAME&` (`""`: the defaults): one for each preset or step that changes what is
+    /// labelled, so a new scene is checked with its own.
+    pub label_states: &'static [&'static str],
 }
 
 /// A scene's lesson as URL state: its description, its key table (each key declared once), the
 /// state the keys are read over, and what follows from them once read. [`SceneState`] — how
 /// every scene reads and writes its keys — comes from it, so that protocol is written once.
 pub trait Lesson: Default + 'static {
-    /// The scene's static description.
-    fn lesson() -> &'static SceneInfo;
+    /// The scene's static description (a `const`, so that [`entry`] builds its registry line).
+    const INFO: &'static SceneInfo;
 
     /// Its URL keys.
     fn keys() -> &'static [state::Key<Self>];
@@ -136,7 +148,7 @@ pub trait SceneState {
 
 impl<T: Lesson> SceneState for T {
     fn info(&self) -> &'static SceneInfo {
-        T::lesson()
+        T::INFO
     }
 
     fn read_state(&mut self, hash: &HashState, notes: &mut Vec<String>) {
@@ -243,23 +255,28 @@ pub struct Entry {
     pub make: fn() -> Box<dyn Scene>,
 }
 
+/// The registry line of scene `S`: its description from its [`Lesson`], so it is said once.
+pub const fn entry<S: Scene + Lesson>() -> Entry {
+    Entry { info: S::INFO, make: make::<S> }
+}
+
 fn make<S: Scene + Default + 'static>() -> Box<dyn Scene> {
     Box::new(S::default())
 }
 
 /// Every scene, in lecture order.
 pub static REGISTRY: &[Entry] = &[
-    Entry { info: &representations::INFO, make: make::<representations::Representations> },
-    Entry { info: &matrix_drift::INFO, make: make::<matrix_drift::MatrixDrift> },
-    Entry { info: &euler::INFO, make: make::<euler::Euler> },
-    Entry { info: &gimbal::INFO, make: make::<gimbal::Gimbal> },
-    Entry { info: &axis_angle::INFO, make: make::<axis_angle::AxisAngle> },
-    Entry { info: &quaternion::INFO, make: make::<quaternion::Quaternion> },
-    Entry { info: &hypersphere::INFO, make: make::<hypersphere::Hypersphere> },
-    Entry { info: &slerp::INFO, make: make::<slerp::Slerp> },
-    Entry { info: &squad::INFO, make: make::<squad::Squad> },
-    Entry { info: &paths::INFO, make: make::<paths::Paths> },
-    Entry { info: &arcball::INFO, make: make::<arcball::Arcball> },
+    entry::<representations::Representations>(),
+    entry::<matrix_drift::MatrixDrift>(),
+    entry::<euler::Euler>(),
+    entry::<gimbal::Gimbal>(),
+    entry::<axis_angle::AxisAngle>(),
+    entry::<quaternion::Quaternion>(),
+    entry::<hypersphere::Hypersphere>(),
+    entry::<slerp::Slerp>(),
+    entry::<squad::Squad>(),
+    entry::<paths::Paths>(),
+    entry::<arcball::Arcball>(),
 ];
 
 /// The scenes' URL names, in lecture order.
@@ -305,6 +322,15 @@ pub fn read_rotation(state: &HashState, key: &str, default: glam::DQuat, notes: 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The exercises (listed in `exercise`, the layer below) follow the registry: every scene
+    /// has some, each names a scene of the registry, and they come in its order.
+    #[test]
+    fn the_exercises_follow_the_registry() {
+        let mut scenes: Vec<&str> = crate::exercise::all().iter().map(|e| e.scene).collect();
+        scenes.dedup();
+        assert_eq!(scenes, names().collect::<Vec<_>>(), "the exercises' scenes and the registry disagree");
+    }
 
     /// Every step of every scene has a caption of its own: walking the steps, the text under the
     /// views changes with each, and none is empty (a step's title alone is not enough).
