@@ -307,6 +307,31 @@ pub enum Action {
 /// The open exercise: question, answer box (or the options, or "Check my view"), the result
 /// with how far off, hints and the reveal.
 pub fn card(ui: &mut Ui, s: &mut Session, theme: &Theme) -> Option<Action> {
+    let mut action = card_head(ui, s);
+    action = answer_box(ui, s, theme).or(action);
+    if s.last.is_some() || s.attempts > 0 {
+        verdict_row(ui, s, theme);
+    }
+    // The buttons before the hints and the solution: in a small embed the card scrolls, and
+    // its actions stay in sight however long the worked solution is.
+    action = card_buttons(ui, s).or(action);
+    let p = &s.problem;
+    for level in 1..=s.hints {
+        ui.label(format!("Hint {level}: {}", p.hint(level)));
+    }
+    if s.revealed {
+        ui.label(RichText::new(format!("Solution: {}", p.solution)).monospace());
+        ui.label(&p.why);
+        if !s.credited {
+            ui.label(RichText::new("The solution was shown: answers to these numbers earn no credit.").small());
+        }
+    }
+    action
+}
+
+/// The card's title (with Close), what kind of exercise it is, a practice seed's line and the
+/// question.
+fn card_head(ui: &mut Ui, s: &Session) -> Option<Action> {
     let mut action = None;
     let p = &s.problem;
     ui.horizontal(|ui| {
@@ -321,7 +346,14 @@ pub fn card(ui: &mut Ui, s: &mut Session, theme: &Theme) -> Option<Action> {
         ui.label(RichText::new(format!("Practice: the course page grades seed {g}.")).small());
     }
     ui.label(&p.question);
-    match (p.answer, p.target()) {
+    action
+}
+
+/// Where the answer goes: "Check my view" under the live measure, a button per choice, or a
+/// text field with Check (Enter checks too).
+fn answer_box(ui: &mut Ui, s: &mut Session, theme: &Theme) -> Option<Action> {
+    let mut action = None;
+    match (s.problem.answer, s.problem.target()) {
         (AnswerKind::State, _) => {
             if let Some((text, strong)) = live_line(s) {
                 ui.label(RichText::new(text).color(if strong { theme.text() } else { theme.ink(theme.faint()) }));
@@ -358,32 +390,37 @@ pub fn card(ui: &mut Ui, s: &mut Session, theme: &Theme) -> Option<Action> {
             });
         }
     }
-    if s.last.is_some() || s.attempts > 0 {
-        // One wrapped row: the verdict, what it earns and the count (a small embed has few rows).
-        ui.horizontal_wrapped(|ui| {
-            match &s.last {
-                Some(Ok(v)) => {
-                    ui.label(RichText::new(verdict_line(v)).strong());
-                    if let Some(n) = s.credit_note() {
-                        ui.label(RichText::new(n).small());
-                    }
+    action
+}
+
+/// One wrapped row: the verdict, what it earns and the count (a small embed has few rows).
+fn verdict_row(ui: &mut Ui, s: &Session, theme: &Theme) {
+    ui.horizontal_wrapped(|ui| {
+        match &s.last {
+            Some(Ok(v)) => {
+                ui.label(RichText::new(verdict_line(v)).strong());
+                if let Some(n) = s.credit_note() {
+                    ui.label(RichText::new(n).small());
                 }
-                Some(Err(e)) => {
-                    ui.label(
-                        RichText::new(format!("Could not read the answer: {e}. (Not counted.)"))
-                            .color(theme.ink(theme.warning())),
-                    );
-                }
-                None => {}
             }
-            if s.attempts > 0 {
-                let n = s.attempts;
-                ui.label(RichText::new(format!("{n} attempt{}", if n == 1 { "" } else { "s" })).small());
+            Some(Err(e)) => {
+                ui.label(
+                    RichText::new(format!("Could not read the answer: {e}. (Not counted.)"))
+                        .color(theme.ink(theme.warning())),
+                );
             }
-        });
-    }
-    // The buttons before the hints and the solution: in a small embed the card scrolls, and
-    // its actions stay in sight however long the worked solution is.
+            None => {}
+        }
+        if s.attempts > 0 {
+            let n = s.attempts;
+            ui.label(RichText::new(format!("{n} attempt{}", if n == 1 { "" } else { "s" })).small());
+        }
+    });
+}
+
+/// Hint, the solution, another seed and the way back to the graded one.
+fn card_buttons(ui: &mut Ui, s: &Session) -> Option<Action> {
+    let mut action = None;
     ui.horizontal_wrapped(|ui| {
         if s.hints < 2 && target_button(ui, if s.hints == 0 { "Hint" } else { "Another hint" }).clicked() {
             action = Some(Action::Hint);
@@ -404,16 +441,6 @@ pub fn card(ui: &mut Ui, s: &mut Session, theme: &Theme) -> Option<Action> {
             action = Some(Action::Graded);
         }
     });
-    for level in 1..=s.hints {
-        ui.label(format!("Hint {level}: {}", p.hint(level)));
-    }
-    if s.revealed {
-        ui.label(RichText::new(format!("Solution: {}", p.solution)).monospace());
-        ui.label(&p.why);
-        if !s.credited {
-            ui.label(RichText::new("The solution was shown: answers to these numbers earn no credit.").small());
-        }
-    }
     action
 }
 

@@ -31,6 +31,8 @@ use crate::ui::{GpuViews, Theme};
 pub mod exercises;
 mod export;
 pub mod guide;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod harness;
 mod help;
 mod host;
 mod keys;

@@ -1,6 +1,7 @@
 //! The app driven frame by frame: the walk, exercises a course page grades, overlays.
 
 use super::*;
+use crate::app::harness;
 
 mod walk_tests {
     use super::*;
@@ -9,9 +10,7 @@ mod walk_tests {
     fn press(ctx: &egui::Context, app: &mut RotlabApp, key: egui::Key, time: f64) -> String {
         let ev =
             egui::Event::Key { key, physical_key: None, pressed: true, repeat: false, modifiers: Default::default() };
-        let mut out = ctx
-            .run_ui(egui::RawInput { events: vec![ev], time: Some(time), ..Default::default() }, |ui| app.ui_root(ui));
-        out.textures_delta.clear();
+        harness::run(ctx, app, egui::RawInput { events: vec![ev], time: Some(time), ..Default::default() });
         app.state_string()
     }
 
@@ -83,8 +82,7 @@ mod exercise_tests {
     }
 
     fn frame(ctx: &egui::Context, app: &mut RotlabApp, t: f64) {
-        let mut out = ctx.run_ui(egui::RawInput { time: Some(t), ..Default::default() }, |ui| app.ui_root(ui));
-        out.textures_delta.clear();
+        harness::run(ctx, app, egui::RawInput { time: Some(t), ..Default::default() });
     }
 
     #[test]
@@ -285,9 +283,7 @@ mod overlay_tests {
     fn press(ctx: &egui::Context, app: &mut RotlabApp, key: egui::Key, t: f64) {
         let ev =
             egui::Event::Key { key, physical_key: None, pressed: true, repeat: false, modifiers: Default::default() };
-        let mut out =
-            ctx.run_ui(egui::RawInput { events: vec![ev], time: Some(t), ..Default::default() }, |ui| app.ui_root(ui));
-        out.textures_delta.clear();
+        harness::run(ctx, app, egui::RawInput { events: vec![ev], time: Some(t), ..Default::default() });
     }
 
     #[test]
@@ -346,8 +342,7 @@ mod key_rule_tests {
             events,
             ..Default::default()
         };
-        let mut out = ctx.run_ui(input, |ui| app.ui_root(ui));
-        out.textures_delta.clear();
+        harness::run(ctx, app, input);
     }
 
     /// Everything a shortcut changes: the scene, its step, every view's zoom, the help, presenter

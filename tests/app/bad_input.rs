@@ -4,6 +4,7 @@
 //! non-finite may be accepted as a value: every accepted rotation is a finite unit quaternion.
 //! (The fuzz targets in `fuzz/` push the same invariants much further: `bash tests/fuzz.sh`.)
 
+use rotlab::app::harness;
 use std::ffi::OsString;
 use std::io::Cursor;
 
@@ -552,8 +553,7 @@ fn app_survives_hostile_states_and_frames() {
             time: Some(i as f64),
             ..Default::default()
         };
-        let mut out = ctx.run_ui(input, |ui| headless.ui_root(ui));
-        out.textures_delta.clear(); // nothing renders them here
+        harness::run(&ctx, &mut headless, input);
         check_app_state(s, &headless.state_string(), true);
     }
 }

@@ -4,6 +4,7 @@
 //! on a screenshot: the same text layout the page runs, without a GPU.
 
 use egui::{Pos2, Rect, Vec2};
+use rotlab::app::harness;
 use rotlab::app::{RotlabApp, StaticHost};
 use rotlab::ui::viewport::Orbit;
 
@@ -36,8 +37,7 @@ fn drawn(state: &str, w: f32, h: f32) -> (Vec<Drawn>, Vec<Rect>) {
             time: Some(f64::from(i) * 0.1),
             ..Default::default()
         };
-        let mut out = ctx.run_ui(input, |ui| app.ui_root(ui));
-        out.textures_delta.clear();
+        let out = harness::run(&ctx, &mut app, input);
         shapes = out.shapes;
     }
     let mut drawn = Vec::new();
@@ -206,8 +206,7 @@ fn full_app(
             events,
             ..Default::default()
         };
-        let mut out = ctx.run_ui(input, |ui| app.ui_root(ui));
-        out.textures_delta.clear();
+        let out = harness::run(&ctx, &mut app, input);
         shapes = out.shapes;
     }
     let ppp = ctx.pixels_per_point();
@@ -379,7 +378,7 @@ fn the_page_is_told_where_each_view_is() {
             time: Some(f64::from(i) * 0.1),
             ..Default::default()
         };
-        ctx.run_ui(input, |ui| app.ui_root(ui)).textures_delta.clear();
+        harness::run(&ctx, &mut app, input);
     }
     let layout = app.layout();
     let json: serde_json::Value = serde_json::from_str(&layout.to_json(1.0)).expect("layout JSON");

@@ -2,6 +2,7 @@
 //! loads to the same state; bad values never panic.
 
 use crate::host::Recorder;
+use rotlab::app::harness;
 use rotlab::app::{RotlabApp, StaticHost};
 use rotlab::ui::viewport::Orbit;
 
@@ -131,8 +132,7 @@ fn degenerate_windows_and_dpi_changes_never_panic() {
                 ..Default::default()
             };
             input.viewports.entry(egui::ViewportId::ROOT).or_default().native_pixels_per_point = Some(ppp);
-            let mut out = ctx.run_ui(input, |ui| app.ui_root(ui));
-            out.textures_delta.clear();
+            harness::run(&ctx, &mut app, input);
         }
         assert!(app.state_string().starts_with(&format!("scene={name}")));
     }
@@ -152,8 +152,7 @@ fn presenter_keys_step_through_the_lecture() {
     };
     let mut press = |k: egui::Key, time: f64| {
         let input = egui::RawInput { events: vec![key(k)], time: Some(time), ..Default::default() };
-        let mut out = ctx.run_ui(input, |ui| app.ui_root(ui));
-        out.textures_delta.clear();
+        harness::run(&ctx, &mut app, input);
         app.state_string()
     };
     let seen: Vec<String> = (0..4).map(|i| press(egui::Key::PageDown, f64::from(i))).collect();
@@ -187,9 +186,7 @@ fn arrows_history_entries_and_scenes_that_keep_their_state() {
             repeat: false,
             modifiers: Default::default(),
         };
-        let mut out =
-            ctx.run_ui(egui::RawInput { events: vec![ev], time: Some(t), ..Default::default() }, |ui| app.ui_root(ui));
-        out.textures_delta.clear();
+        harness::run(&ctx, app, egui::RawInput { events: vec![ev], time: Some(t), ..Default::default() });
         app.state_string()
     };
     let s0 = press(&mut app, egui::Key::ArrowRight);
@@ -238,8 +235,7 @@ fn help_opens_from_the_keyboard() {
             screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(1280.0, 720.0))),
             ..Default::default()
         };
-        let mut out = ctx.run_ui(input, |ui| app.ui_root(ui));
-        out.textures_delta.clear();
+        harness::run(&ctx, app, input);
     };
     let f1 = || {
         vec![egui::Event::Key {

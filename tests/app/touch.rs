@@ -6,6 +6,7 @@
 use crate::host::{Log, Recorder, glyph_box};
 use egui::{Event, Pos2, Rect, Vec2};
 use rotlab::app::RotlabApp;
+use rotlab::app::harness;
 use rotlab::ui::viewport::Orbit;
 
 /// One text the last frame drew: what it says, its glyphs' box and the part its clip shows.
@@ -57,8 +58,7 @@ impl Rig {
             events,
             ..Default::default()
         };
-        let mut out = self.ctx.run_ui(input, |ui| self.app.ui_root(ui));
-        out.textures_delta.clear();
+        let out = harness::run(&self.ctx, &mut self.app, input);
         self.shapes = out.shapes;
     }
 

@@ -1,6 +1,7 @@
 //! Export PNG from inside the app has the same pixels as `rotlab render` for the same state
 //! and size (both go through `ui::offscreen::OffscreenRenderer`).
 
+use rotlab::app::harness;
 use rotlab::app::{Host, RotlabApp};
 use rotlab::render::RenderError;
 use rotlab::render::offscreen::HeadlessGpu;
@@ -48,8 +49,7 @@ fn export_matches_rotlab_render() {
     app.request_export([400, 300], false).expect("export starts");
     for _ in 0..20 {
         let _ = gpu.device.poll(wgpu::PollType::wait_indefinitely());
-        let mut out = ctx.run_ui(Default::default(), |ui| app.ui_root(ui));
-        out.textures_delta.clear();
+        harness::run(&ctx, &mut app, Default::default());
         if !saved.lock().unwrap_or_else(|p| p.into_inner()).is_empty() {
             break;
         }
