@@ -3,13 +3,101 @@
 
 use std::io::Write;
 
+use clap::Subcommand;
 use serde::Serialize;
 
-use super::{CliError, to_json_line};
+use super::output::to_json_line;
+use super::{CliError, Io};
 use crate::exercise::{self, AnswerError, Exercise, Problem, Verdict};
 
+pub(super) const HELP: &str = "\
+Exercises: make (reach a target in the scene; answer: its URL-hash state or a rotation), predict
+(answer before the animation) and compute (a rotation in any SPEC form, a vector x,y,z, a number,
+a choice). The parameters come from --seed (a whole number): the same seed gives every student the
+same problem, as the deep link #scene=…&ex=ID&seed=N does on the page.
+
+Examples:
+  rotlab exercises --json
+  rotlab exercise show euler-where --seed 0          # the lecture's own example, answer key
+  rotlab exercise show gimbal-lock --seed 7 --json   # id, scene, kind, answer, question, link, solution, …
+  rotlab exercise check quat-product --seed 7 'axis-angle:1,2,3,45'
+  rotlab exercise check gimbal-lock --seed 7 'scene=gimbal&seq=xyz&rot=euler:xyz:10,90,5'
+  rotlab exercise check euler-where --seed 0 0.5,0.7071,0.5
+  rotlab exercise sheet --seed 3 --scenes gimbal,slerp > sheet.md
+
+check exits 0 when correct, 1 when incorrect (it says how far off), 2 when the answer does not
+parse (it names the part; that is no attempt) or the id or seed is bad.";
+
+// `rotlab exercises [--json]`.
+#[derive(clap::Args, Debug)]
+pub(super) struct ListArgs {
+    /// Print a JSON array.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Subcommand, Debug)]
+pub(super) enum ExerciseCmd {
+    /// Print one exercise at a seed: the question, its deep link, hints and the solution.
+    #[command(after_help = HELP)]
+    Show {
+        /// The exercise id (rotlab exercises lists them).
+        #[arg(value_name = "ID")]
+        id: String,
+        /// The seed its parameters are drawn from.
+        #[arg(long, value_name = "N", value_parser = crate::exercise::parse_seed)]
+        seed: u64,
+        /// Print one JSON object.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Check an answer: exit 0 correct, 1 incorrect, 2 bad input.
+    #[command(after_help = HELP)]
+    Check {
+        /// The exercise id.
+        #[arg(value_name = "ID")]
+        id: String,
+        /// The seed its parameters are drawn from.
+        #[arg(long, value_name = "N", value_parser = crate::exercise::parse_seed)]
+        seed: u64,
+        /// The answer as a student would type it (a spec, x,y,z, a number, a choice or a state).
+        #[arg(value_name = "ANSWER", allow_hyphen_values = true)]
+        answer: String,
+        /// Print one JSON object.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Write a Markdown problem sheet (a deep link per problem), then its answer key.
+    #[command(after_help = HELP)]
+    Sheet {
+        /// The seed every problem's parameters are drawn from.
+        #[arg(long, value_name = "N", value_parser = crate::exercise::parse_seed)]
+        seed: u64,
+        /// Only these scenes, comma-separated (default: all).
+        #[arg(long, value_name = "A,B,…")]
+        scenes: Option<String>,
+        /// What the links start with, before `#` (your copy of the page).
+        #[arg(long, value_name = "URL", default_value = "index.html")]
+        base: String,
+    },
+}
+
+/// `rotlab exercises`.
+pub(super) fn run_list(a: ListArgs, io: Io<'_>) -> Result<(), CliError> {
+    list(a.json, io.out)
+}
+
+/// `rotlab exercise show|check|sheet`.
+pub(super) fn run(cmd: ExerciseCmd, io: Io<'_>) -> Result<(), CliError> {
+    match cmd {
+        ExerciseCmd::Show { id, seed, json } => show(&id, seed, json, io.out),
+        ExerciseCmd::Check { id, seed, answer, json } => check(&id, seed, &answer, json, io.out, io.err),
+        ExerciseCmd::Sheet { seed, scenes, base } => sheet(seed, scenes.as_deref(), &base, io.out),
+    }
+}
+
 /// `rotlab exercises [--json]`.
-pub(super) fn list(json: bool, out: &mut dyn Write) -> Result<(), CliError> {
+fn list(json: bool, out: &mut dyn Write) -> Result<(), CliError> {
     let all = exercise::all();
     if json {
         writeln!(out, "{}", to_json_line(&all))?;
@@ -30,7 +118,7 @@ fn find(id: &str) -> Result<&'static Exercise, CliError> {
 }
 
 /// `rotlab exercise show ID --seed N [--json]`.
-pub(super) fn show(id: &str, seed: u64, json: bool, out: &mut dyn Write) -> Result<(), CliError> {
+fn show(id: &str, seed: u64, json: bool, out: &mut dyn Write) -> Result<(), CliError> {
     let p = find(id)?.problem(seed);
     if json {
         writeln!(out, "{}", to_json_line(&p))?;
@@ -68,7 +156,7 @@ struct ErrorJson<'a> {
 }
 
 /// `rotlab exercise check ID --seed N ANSWER [--json]`: exit 0 correct, 1 incorrect, 2 bad input.
-pub(super) fn check(
+fn check(
     id: &str,
     seed: u64,
     answer: &str,
@@ -104,7 +192,7 @@ pub(super) fn check(
 
 /// `rotlab exercise sheet --seed N [--scenes a,b] [--base URL]`: Markdown problems with deep
 /// links, then an answer key.
-pub(super) fn sheet(seed: u64, scenes: Option<&str>, base: &str, out: &mut dyn Write) -> Result<(), CliError> {
+fn sheet(seed: u64, scenes: Option<&str>, base: &str, out: &mut dyn Write) -> Result<(), CliError> {
     let known: Vec<&str> = {
         let mut v: Vec<&str> = exercise::all().iter().map(|e| e.scene).collect();
         v.dedup();

@@ -1,0 +1,300 @@
+//! The generated documentation: `rotlab scenes --write-docs` writes it, `--check-docs` names
+//! what is stale, and a test (`tests/app/docs.rs`) runs the same check in-process.
+//!
+//! What is generated, from the code that is the truth for it:
+//! - `docs/scenes.md` (whole): every scene of [`crate::scenes::REGISTRY`] in lecture order, its
+//!   title, slides, steps, caption and URL keys with their defaults, and the common keys.
+//! - `README.md`, between `<!-- scenes:begin -->` and `<!-- scenes:end -->`: the scene list.
+//! - `fuzz/dict/rotlab.dict`, between `# scenes:begin` and `# scenes:end`: the scene names and
+//!   every URL key (`"key="`).
+//! - `docs/cli.md`, between `<!-- usage:ID:begin -->` and `<!-- usage:ID:end -->`: each verb's
+//!   `--help` as clap renders it (`ID` is the verb, `exercise-show` for a nested one). A verb
+//!   without its markers is appended at the end by `--write-docs`.
+//!
+//! The common keys' list is [`KNOWN_KEYS`]; their one-line meanings are [`COMMON_KEYS`] here,
+//! until the app layer has a typed table of them (then read that instead).
+
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+use clap::CommandFactory;
+
+use crate::scenes::REGISTRY;
+use crate::spec::hash::{DEFAULT_SCENE, HashState, KNOWN_KEYS};
+
+/// One line of meaning for each common key (every one of [`KNOWN_KEYS`] must be here).
+pub const COMMON_KEYS: &[(&str, &str)] = &[
+    ("scene", "the scene's URL name (the list below); an unknown or missing one opens `slerp`"),
+    ("rot", "a rotation spec: the scene's rotation"),
+    ("from", "a rotation spec: where an interpolation starts"),
+    ("to", "a rotation spec: where an interpolation ends"),
+    ("keys", "rotation specs joined by `;`: the keys of a path"),
+    ("t", "the interpolation parameter, 0..1"),
+    ("seq", "an Euler sequence (`xyz` … `ZYX`, `zxz` …: lowercase extrinsic, UPPERCASE intrinsic)"),
+    ("method", "an interpolation method: `slerp`, `nlerp`, `lerp`, `euler`, `squad`, `spline`, `min-accel`"),
+    ("proj", "how S³ is drawn: `stereo` | `ortho`"),
+    ("cam", "the camera's orientation, a rotation spec (the user's orbit)"),
+    (
+        "zoom",
+        "the user's zoom per view, in view order, comma-separated (`zoom=1.6,1`; 1 = the scene's framing; 0.25–8; left out when all are 1)",
+    ),
+    ("embed", "`1`: chrome-less, the scene with its essential readout and controls, for iframes"),
+    ("controls", "in an embed: `none`, `min` (the scene's essential few, the default) or `full` (its whole panel)"),
+    ("play", "`1`: the scene's animation plays"),
+    ("backend", "`webgpu` | `webgl2`: force a backend (read by the page's loader; otherwise it chooses)"),
+    ("ex", "open exercise ID (`rotlab exercises` lists them), with `seed`"),
+    ("seed", "the seed the open exercise's parameters are drawn from, a non-negative integer"),
+    (
+        "lock",
+        "`1` beside `ex` and `seed`: that seed is a course page's graded one; \"Another one\" then opens practice seeds without replacing it",
+    ),
+    ("graded", "under `lock=1`, while the student practises on another `seed`: the graded seed"),
+];
+
+/// Keys of the contract that [`KNOWN_KEYS`] does not list (read elsewhere, or coming).
+pub const OTHER_KEYS: &[(&str, &str)] = &[
+    ("step", "1-based step, in scenes with steps (each such scene reads it: see its keys below)"),
+    ("deck", "a deck to play, `deck=1.DATA` or `deck=@URL`, with `step=ID|K` (coming: issue 31; see decks.md)"),
+];
+
+/// A file `--check-docs` found stale or could not check.
+#[derive(Debug)]
+pub enum DocsError {
+    /// A file could not be read or written.
+    Io { path: PathBuf, error: std::io::Error },
+    /// A file lacks the marker a generated block needs.
+    NoMarker { path: &'static str, marker: String },
+    /// A common key without its line in [`COMMON_KEYS`].
+    Undescribed(&'static str),
+    /// The root is not a rotlab checkout.
+    NotARoot(PathBuf),
+}
+
+impl fmt::Display for DocsError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            DocsError::Io { path, error } => write!(f, "{}: {error}", path.display()),
+            DocsError::NoMarker { path, marker } => {
+                write!(f, "{path}: no {marker:?} line (the generated block's marker)")
+            }
+            DocsError::Undescribed(k) => write!(f, "the common key {k:?} has no line in src/cli/docs.rs COMMON_KEYS"),
+            DocsError::NotARoot(p) => {
+                write!(f, "{}: not the rotlab repository (no Cargo.toml and README.md)", p.display())
+            }
+        }
+    }
+}
+
+impl std::error::Error for DocsError {}
+
+/// The generated files: path (relative to the root) and its text as it should be.
+pub struct Generated {
+    pub path: &'static str,
+    pub text: String,
+    /// Whether the file on disk differs (or is missing).
+    pub stale: bool,
+}
+
+/// Every generated file under `root`, as it should read, each marked stale or not.
+pub fn generate(root: &Path) -> Result<Vec<Generated>, DocsError> {
+    if !root.join("Cargo.toml").is_file() || !root.join("README.md").is_file() {
+        return Err(DocsError::NotARoot(root.to_path_buf()));
+    }
+    let scenes = scenes_md()?;
+    let readme = with_block(
+        &read(root, "README.md")?,
+        "README.md",
+        "<!-- scenes:begin -->",
+        "<!-- scenes:end -->",
+        &readme_list(),
+    )?;
+    let dict = with_block(&read(root, DICT)?, DICT, "# scenes:begin", "# scenes:end", &dict_block())?;
+    let cli_now = read(root, CLI_MD).unwrap_or_else(|_| "# The rotlab CLI\n".to_owned());
+    let cli = cli_md(&cli_now)?;
+    let files = [("docs/scenes.md", scenes), ("README.md", readme), (DICT, dict), (CLI_MD, cli)];
+    Ok(files
+        .into_iter()
+        .map(|(path, text)| {
+            let stale = std::fs::read_to_string(root.join(path)).map_or(true, |now| now != text);
+            Generated { path, text, stale }
+        })
+        .collect())
+}
+
+/// The stale files under `root` (empty: all up to date).
+pub fn check(root: &Path) -> Result<Vec<&'static str>, DocsError> {
+    Ok(generate(root)?.into_iter().filter(|g| g.stale).map(|g| g.path).collect())
+}
+
+/// Writes every stale file under `root`; returns those written.
+pub fn write(root: &Path) -> Result<Vec<&'static str>, DocsError> {
+    let mut written = Vec::new();
+    for g in generate(root)?.into_iter().filter(|g| g.stale) {
+        let path = root.join(g.path);
+        let io = |error| DocsError::Io { path: path.clone(), error };
+        if let Some(dir) = path.parent() {
+            std::fs::create_dir_all(dir).map_err(io)?;
+        }
+        std::fs::write(&path, &g.text).map_err(io)?;
+        written.push(g.path);
+    }
+    Ok(written)
+}
+
+const DICT: &str = "fuzz/dict/rotlab.dict";
+const CLI_MD: &str = "docs/cli.md";
+const GENERATED: &str = "Generated by `rotlab scenes --write-docs`";
+
+fn read(root: &Path, rel: &str) -> Result<String, DocsError> {
+    let path = root.join(rel);
+    std::fs::read_to_string(&path).map_err(|error| DocsError::Io { path, error })
+}
+
+/// `text` with the lines between the `begin` and `end` marker lines replaced by `body`.
+fn with_block(text: &str, path: &'static str, begin: &str, end: &str, body: &str) -> Result<String, DocsError> {
+    let no = |m: &str| DocsError::NoMarker { path, marker: m.to_owned() };
+    let b = text.find(begin).ok_or_else(|| no(begin))?;
+    let after = b + begin.len();
+    let e = after + text[after..].find(end).ok_or_else(|| no(end))?;
+    Ok(format!("{}\n{body}{}", &text[..after], &text[e..]))
+}
+
+/// `s` fit for a Markdown table cell.
+fn cell(s: &str) -> String {
+    s.replace('|', "\\|")
+}
+
+/// A scene's state at its defaults: the keys it writes with their values.
+fn defaults(i: usize) -> HashState {
+    let mut scene = (REGISTRY[i].make)();
+    scene.read_state(&HashState::new(), &mut Vec::new());
+    let mut out = HashState::new();
+    scene.write_state(&mut out);
+    out
+}
+
+/// The common keys' table (every [`KNOWN_KEYS`] key described, else an error).
+fn common_keys_table() -> Result<String, DocsError> {
+    let mut s = String::from("| key | meaning |\n|---|---|\n");
+    for k in KNOWN_KEYS {
+        let d = COMMON_KEYS.iter().find(|(n, _)| *n == k).ok_or(DocsError::Undescribed(k))?;
+        s.push_str(&format!("| `{k}` | {} |\n", cell(d.1)));
+    }
+    for (k, d) in OTHER_KEYS {
+        s.push_str(&format!("| `{k}` | {} |\n", cell(d)));
+    }
+    Ok(s)
+}
+
+/// `docs/scenes.md`.
+fn scenes_md() -> Result<String, DocsError> {
+    let mut s = format!(
+        "# Scenes\n\n<!-- {GENERATED} from `scenes::REGISTRY`; `rotlab scenes --check-docs` fails while it is \
+         stale. Do not edit by hand. -->\n\n\
+         The scenes in lecture order (the order PageDown walks them). Each opens at `index.html#scene=NAME`, \
+         `{DEFAULT_SCENE}` when the name is missing or unknown; the state grammar and the page's other keys \
+         are in [embedding.md](embedding.md).\n\n## Common keys\n\nEvery scene reads these (a scene's own \
+         table below may read some of them as well, with its own default):\n\n{}",
+        common_keys_table()?
+    );
+    for (i, e) in REGISTRY.iter().enumerate() {
+        s.push_str(&scene_section(i, e));
+    }
+    Ok(s)
+}
+
+/// One scene's section of `docs/scenes.md`.
+fn scene_section(i: usize, e: &crate::scenes::Entry) -> String {
+    let info = e.info;
+    let default = if info.name == DEFAULT_SCENE { " (the default scene)" } else { "" };
+    let mut s = format!("\n## {}. `{}`: {}{default}\n\n", i + 1, info.name, info.title);
+    s.push_str(&format!("Slides: {}.\n\n> {}\n\n", info.slides, info.caption.replace('\n', "\n> ")));
+    let steps = (e.make)().steps();
+    if !steps.is_empty() {
+        s.push_str("Steps (`step=1` … PageDown):\n\n");
+        for (k, t) in steps.iter().enumerate() {
+            s.push_str(&format!("{}. {t}\n", k + 1));
+        }
+        s.push('\n');
+    }
+    let keys = (info.keys)();
+    if keys.is_empty() {
+        s.push_str("Keys: none of its own.\n");
+        return s;
+    }
+    let d = defaults(i);
+    s.push_str("| key | default |\n|---|---|\n");
+    for k in keys {
+        let v = d.get(k).map_or_else(|| "(left out at its default)".to_owned(), |v| format!("`{}`", cell(v)));
+        s.push_str(&format!("| `{k}` | {v} |\n"));
+    }
+    s.push_str(&format!("\nLink at its defaults: `#scene={}", info.name));
+    if !d.to_hash_string().is_empty() {
+        s.push_str(&format!("&{}", d.to_hash_string()));
+    }
+    s.push_str("`\n");
+    s
+}
+
+/// The README's scene list.
+fn readme_list() -> String {
+    let mut s = format!(
+        "<!-- {GENERATED}; the details of each are in docs/scenes.md. -->\nScenes, in lecture order \
+         ([docs/scenes.md](docs/scenes.md) has each one's slides, steps and URL keys):\n\n"
+    );
+    for e in REGISTRY {
+        let default = if e.info.name == DEFAULT_SCENE { " (the default)" } else { "" };
+        s.push_str(&format!("- `{}`{default}: {}\n", e.info.name, e.info.title));
+    }
+    s
+}
+
+/// The fuzz dictionary's block: the scene names, then every URL key as `"key="`.
+fn dict_block() -> String {
+    let mut s = format!("# {GENERATED} from the scene registry and the common keys.\n");
+    let mut seen: Vec<String> = Vec::new();
+    let names = REGISTRY.iter().map(|e| e.info.name.to_owned());
+    let common = KNOWN_KEYS.iter().map(|k| format!("{k}="));
+    let scene_keys = REGISTRY.iter().flat_map(|e| (e.info.keys)()).map(|k| format!("{k}="));
+    for entry in names.chain(common).chain(scene_keys) {
+        if !seen.contains(&entry) {
+            s.push_str(&format!("\"{entry}\"\n"));
+            seen.push(entry);
+        }
+    }
+    s
+}
+
+/// Every verb's help as clap renders it, with its marker id: `convert`, `exercise-show`, ….
+fn usages() -> Vec<(String, String)> {
+    let mut cmd = super::Cli::command();
+    cmd.build();
+    let mut out = Vec::new();
+    fn walk(c: &mut clap::Command, id: &str, out: &mut Vec<(String, String)>) {
+        let names: Vec<String> = c.get_subcommands().map(|s| s.get_name().to_owned()).filter(|n| n != "help").collect();
+        for n in names {
+            let full = if id.is_empty() { n.clone() } else { format!("{id}-{n}") };
+            if let Some(sub) = c.find_subcommand_mut(&n) {
+                out.push((full.clone(), sub.render_long_help().to_string()));
+                walk(sub, &full, out);
+            }
+        }
+    }
+    walk(&mut cmd, "", &mut out);
+    out
+}
+
+/// `docs/cli.md` from its text `now`: each verb's usage block refreshed (or appended).
+fn cli_md(now: &str) -> Result<String, DocsError> {
+    let mut text = now.to_owned();
+    for (id, help) in usages() {
+        let (begin, end) = (format!("<!-- usage:{id}:begin -->"), format!("<!-- usage:{id}:end -->"));
+        if !text.contains(&begin) {
+            let title = id.replace('-', " ");
+            text.push_str(&format!("\n### `rotlab {title}`\n\n{begin}\n{end}\n"));
+        }
+        let body = format!("```text\n{}\n```\n", help.trim_end());
+        text = with_block(&text, CLI_MD, &begin, &end, &body)?;
+    }
+    Ok(text)
+}
