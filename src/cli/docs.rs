@@ -193,8 +193,10 @@ fn scenes_md() -> Result<String, DocsError> {
          stale. Do not edit by hand. -->\n\n\
          The scenes in lecture order (the order PageDown walks them). Each opens at `index.html#scene=NAME`, \
          `{DEFAULT_SCENE}` when the name is missing or unknown; the state grammar and the page's other keys \
-         are in [embedding.md](embedding.md).\n\n## Common keys\n\nEvery scene reads these (a scene's own \
-         table below may read some of them as well, with its own default):\n\n{}",
+         are in [embedding.md](embedding.md).\n\n## Common keys\n\nThe keys the page knows whatever the \
+         scene (never warned about as unknown). The app reads the view and exercise keys for every scene; \
+         the value keys (`rot`, `from`, `t`, `play`, …) are read by the scenes that list them below, with \
+         the defaults given there.\n\n{}",
         common_keys_table()?
     );
     for (i, e) in REGISTRY.iter().enumerate() {
@@ -211,7 +213,7 @@ fn scene_section(i: usize, e: &crate::scenes::Entry) -> String {
     s.push_str(&format!("Slides: {}.\n\n> {}\n\n", info.slides, info.caption.replace('\n', "\n> ")));
     let steps = (e.make)().steps();
     if !steps.is_empty() {
-        s.push_str("Steps (`step=1` … PageDown):\n\n");
+        s.push_str("Steps (PageDown walks them in this order):\n\n");
         for (k, t) in steps.iter().enumerate() {
             s.push_str(&format!("{}. {t}\n", k + 1));
         }
@@ -225,7 +227,7 @@ fn scene_section(i: usize, e: &crate::scenes::Entry) -> String {
     let d = defaults(i);
     s.push_str("| key | default |\n|---|---|\n");
     for k in keys {
-        let v = d.get(k).map_or_else(|| "(left out at its default)".to_owned(), |v| format!("`{}`", cell(v)));
+        let v = d.get(k).map_or_else(|| "(not written at the defaults)".to_owned(), |v| format!("`{}`", cell(v)));
         s.push_str(&format!("| `{k}` | {v} |\n"));
     }
     s.push_str(&format!("\nLink at its defaults: `#scene={}", info.name));
@@ -297,4 +299,38 @@ fn cli_md(now: &str) -> Result<String, DocsError> {
         text = with_block(&text, CLI_MD, &begin, &end, &body)?;
     }
     Ok(text)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_block_is_replaced_between_its_markers_only() {
+        let text = "a\n<!-- x:begin -->\nold\n<!-- x:end -->\nb\n";
+        let got = with_block(text, "t", "<!-- x:begin -->", "<!-- x:end -->", "new\n");
+        assert_eq!(got.ok().as_deref(), Some("a\n<!-- x:begin -->\nnew\n<!-- x:end -->\nb\n"));
+        assert!(matches!(
+            with_block("a\n", "t", "<!-- x:begin -->", "<!-- x:end -->", ""),
+            Err(DocsError::NoMarker { .. })
+        ));
+    }
+
+    #[test]
+    fn every_common_key_is_described_and_every_verb_has_its_usage() {
+        assert!(common_keys_table().is_ok());
+        let ids: Vec<String> = usages().into_iter().map(|(id, _)| id).collect();
+        for id in ["convert", "interpolate", "scenes", "exercise", "exercise-check"] {
+            assert!(ids.iter().any(|i| i == id), "{id} in {ids:?}");
+        }
+        assert!(!ids.iter().any(|i| i.ends_with("help")), "{ids:?}");
+    }
+
+    #[test]
+    fn cli_md_gains_a_block_for_a_verb_without_one() {
+        let text = cli_md("# CLI\n").unwrap_or_default();
+        assert!(text.contains("### `rotlab exercise show`\n\n<!-- usage:exercise-show:begin -->\n```text\n"), "{text}");
+        assert!(text.contains("Usage: rotlab convert"), "{text}");
+        assert_eq!(cli_md(&text).ok().as_deref(), Some(text.as_str()), "a second pass changes nothing");
+    }
 }

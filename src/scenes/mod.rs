@@ -18,9 +18,9 @@
 //! 3. One line in [`REGISTRY`] (and a `pub mod` line above it), in lecture order. The registry
 //!    is the only list of scenes: the URL parser checks `scene=` against it ([`from_state`]),
 //!    `rotlab scenes [--json]` prints it (the web tests read it from `dist/scenes.json`, which
-//!    `web/build.sh` writes from that), and a test (`tests/app/state.rs`) fails until the
-//!    scene name is in the README's and `spec/rotations.md`'s lists, the fuzz dictionary and
-//!    `tests/render/labels.rs`. Math it needs lives in `crate::math`, with its tests there; the scene
+//!    `web/build.sh` writes from that), `rotlab scenes --write-docs` writes docs/scenes.md, the
+//!    README's list and the fuzz dictionary's from it (a test, `tests/app/docs.rs`, fails while
+//!    they are stale), and `tests/render/labels.rs` names every scene. Math it needs lives in `crate::math`, with its tests there; the scene
 //!    file keeps only its lesson.
 
 use crate::render::Camera;

@@ -70,43 +70,8 @@ fn unknown_scene_falls_back_to_the_default_scene() {
     }
 }
 
-/// The backticked names in the sentence of `text` that starts with `lead`, up to its full stop.
-fn listed_after(text: &str, lead: &str) -> Option<(Vec<String>, String)> {
-    let rest = &text[text.find(lead)? + lead.len()..];
-    let end = rest.char_indices().find(|&(i, c)| c == '.' && rest[i + 1..].starts_with(char::is_whitespace));
-    let sentence = &rest[..end.map_or(rest.len(), |(i, _)| i)];
-    let names = sentence.split('`').skip(1).step_by(2).map(str::to_owned).collect();
-    Some((names, sentence.to_owned()))
-}
-
-/// The scene registry is the one list of scenes: the README's and the spec's lists (the spec
-/// only where it exists, beside the clone as in CI), the fuzz dictionary and `rotlab scenes`
-/// (tests/cli.rs) follow it; the web tests read it from dist/scenes.json (`rotlab scenes
-/// --json`, written by web/build.sh) and tests/labels.rs checks its own states against it.
-#[test]
-fn every_list_of_scenes_follows_the_registry() {
-    let names: Vec<&str> = rotlab::scenes::names().collect();
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-    let default = format!("`{}` (the default", rotlab::spec::hash::DEFAULT_SCENE);
-    let spec = root.join("../shared/spec/rotations.md");
-    let mut docs = vec![(root.join("README.md"), "Scenes: ")];
-    if spec.exists() {
-        docs.push((spec, "Scene names: "));
-    }
-    for (path, lead) in docs {
-        let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-        let Some((listed, sentence)) = listed_after(&text, lead) else {
-            panic!("{}: no sentence starting {lead:?} (the list of scenes)", path.display())
-        };
-        assert_eq!(listed, names, "{}: the scenes listed after {lead:?} are not the registry's", path.display());
-        assert!(sentence.contains(&default), "{}: the list does not mark {default}…)", path.display());
-    }
-    let dict = std::fs::read_to_string(root.join("fuzz/dict/rotlab.dict")).unwrap();
-    let entries: Vec<&str> = dict.lines().map(str::trim).collect();
-    for name in &names {
-        assert!(entries.contains(&format!("\"{name}\"").as_str()), "fuzz/dict/rotlab.dict lacks the scene \"{name}\"");
-    }
-}
+// The lists of scenes outside the registry (the README's, docs/scenes.md, the fuzz
+// dictionary's) are generated from it and checked in docs.rs.
 
 /// Window resized to 0×0 or tiny, minimised, DPI changes: every scene keeps running, no panic.
 #[test]
