@@ -289,6 +289,22 @@ pub fn push_json_object(
             Values::Euler(..) => {}
         }
     }
+    push_json_euler(buf, fmt, q, forms);
+    for (k, v) in extra {
+        buf.extend_from_slice(format!(",\"{k}\":{v}").as_bytes());
+    }
+    buf.extend_from_slice(b",\"warnings\":[");
+    for (i, w) in warnings.iter().enumerate() {
+        if i > 0 {
+            buf.push(b',');
+        }
+        push_json_str(buf, w);
+    }
+    buf.extend_from_slice(b"]}");
+}
+
+/// Appends the `euler` (degrees) and `euler_rad` (radians) members that `forms` asks for.
+fn push_json_euler(buf: &mut Vec<u8>, fmt: &mut zmij::Buffer, q: DQuat, forms: &[OutForm]) {
     for (degrees, key, unit) in [(true, "euler", "angles_deg"), (false, "euler_rad", "angles_rad")] {
         let seqs: Vec<EulerSeq> = forms
             .iter()
@@ -313,17 +329,6 @@ pub fn push_json_object(
         }
         buf.push(b'}');
     }
-    for (k, v) in extra {
-        buf.extend_from_slice(format!(",\"{k}\":{v}").as_bytes());
-    }
-    buf.extend_from_slice(b",\"warnings\":[");
-    for (i, w) in warnings.iter().enumerate() {
-        if i > 0 {
-            buf.push(b',');
-        }
-        push_json_str(buf, w);
-    }
-    buf.extend_from_slice(b"]}");
 }
 
 /// Appends `{"input": …, "error": …}` (no newline).
@@ -436,6 +441,42 @@ fn read_line_capped(input: &mut dyn BufRead, buf: &mut Vec<u8>) -> io::Result<Op
     }
 }
 
+/// Appends the output row of one input line (`s`, line `line_no`) and reports its warnings or
+/// error on `err`; false when the line failed.
+fn push_result(
+    batch: &Batch,
+    row: &mut Vec<u8>,
+    fmt: &mut zmij::Buffer,
+    s: &str,
+    line_no: usize,
+    result: Result<ParsedRotation, String>,
+    err: &mut dyn Write,
+) -> bool {
+    let ok = result.is_ok();
+    match result {
+        Ok(p) => {
+            let q = clean_quat(p.quat);
+            match batch.format {
+                Format::Csv => {
+                    push_csv_row(row, fmt, q, &batch.to);
+                    for w in &p.warnings {
+                        let _ = writeln!(err, "line {line_no}: warning: {w}");
+                    }
+                }
+                Format::Jsonl => push_json_object(row, fmt, s, q, &batch.to, &[], &p.warnings),
+            }
+        }
+        Err(e) => match batch.format {
+            Format::Csv => {
+                push_empty_row(row, &batch.to);
+                let _ = writeln!(err, "line {line_no}: {e}");
+            }
+            Format::Jsonl => push_json_error(row, s, &e),
+        },
+    }
+    ok
+}
+
 /// Runs the batch over `input`; returns the exit code (0 all lines ok, 1 a line failed or the
 /// input could not be read).
 pub fn run(batch: &Batch, input: &mut dyn BufRead, out: &mut dyn Write, err: &mut dyn Write) -> i32 {
@@ -486,30 +527,7 @@ pub fn run(batch: &Batch, input: &mut dyn BufRead, out: &mut dyn Write, err: &mu
             };
             r.map_err(|e| e.to_string())
         };
-        match result {
-            Ok(p) => {
-                let q = clean_quat(p.quat);
-                match batch.format {
-                    Format::Csv => {
-                        push_csv_row(&mut row, &mut fmt, q, &batch.to);
-                        for w in &p.warnings {
-                            let _ = writeln!(err, "line {line_no}: warning: {w}");
-                        }
-                    }
-                    Format::Jsonl => push_json_object(&mut row, &mut fmt, s, q, &batch.to, &[], &p.warnings),
-                }
-            }
-            Err(e) => {
-                failed = true;
-                match batch.format {
-                    Format::Csv => {
-                        push_empty_row(&mut row, &batch.to);
-                        let _ = writeln!(err, "line {line_no}: {e}");
-                    }
-                    Format::Jsonl => push_json_error(&mut row, s, &e),
-                }
-            }
-        }
+        failed |= !push_result(batch, &mut row, &mut fmt, s, line_no, result, &mut err);
         row.push(b'\n');
         if out.write_all(&row).is_err() {
             return 1;

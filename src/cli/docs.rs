@@ -8,7 +8,8 @@
 //! - `fuzz/dict/rotlab.dict`, between `# scenes:begin` and `# scenes:end`: the scene names and
 //!   every URL key (`"key="`).
 //! - `docs/cli.md`, between `<!-- usage:ID:begin -->` and `<!-- usage:ID:end -->`: each verb's
-//!   `--help` as clap renders it (`ID` is the verb, `exercise-show` for a nested one). A verb
+//!   `--help` as clap renders it (`ID` is the verb, `exercise-show` for a nested one, `rotlab`
+//!   for `rotlab --help` itself, whose verb list is clap's). A verb
 //!   without its markers is appended at the end by `--write-docs`.
 //!
 //! The common keys' list is [`KNOWN_KEYS`]; their one-line meanings are [`COMMON_KEYS`] here,
@@ -79,7 +80,11 @@ impl fmt::Display for DocsError {
             }
             DocsError::Undescribed(k) => write!(f, "the common key {k:?} has no line in src/cli/docs.rs COMMON_KEYS"),
             DocsError::NotARoot(p) => {
-                write!(f, "{}: not the rotlab repository (no Cargo.toml and README.md)", p.display())
+                write!(
+                    f,
+                    "{}: not the rotlab repository (no Cargo.toml and README.md; run from its root or give --root DIR)",
+                    p.display()
+                )
             }
         }
     }
@@ -267,11 +272,12 @@ fn dict_block() -> String {
     s
 }
 
-/// Every verb's help as clap renders it, with its marker id: `convert`, `exercise-show`, ….
+/// `rotlab --help` (id `rotlab`), then every verb's help as clap renders it, with its marker
+/// id: `convert`, `exercise-show`, ….
 fn usages() -> Vec<(String, String)> {
     let mut cmd = super::Cli::command();
     cmd.build();
-    let mut out = Vec::new();
+    let mut out = vec![("rotlab".to_owned(), cmd.render_long_help().to_string())];
     fn walk(c: &mut clap::Command, id: &str, out: &mut Vec<(String, String)>) {
         let names: Vec<String> = c.get_subcommands().map(|s| s.get_name().to_owned()).filter(|n| n != "help").collect();
         for n in names {
@@ -292,8 +298,8 @@ fn cli_md(now: &str) -> Result<String, DocsError> {
     for (id, help) in usages() {
         let (begin, end) = (format!("<!-- usage:{id}:begin -->"), format!("<!-- usage:{id}:end -->"));
         if !text.contains(&begin) {
-            let title = id.replace('-', " ");
-            text.push_str(&format!("\n### `rotlab {title}`\n\n{begin}\n{end}\n"));
+            let title = if id == "rotlab" { id.clone() } else { format!("rotlab {}", id.replace('-', " ")) };
+            text.push_str(&format!("\n### `{title}`\n\n{begin}\n{end}\n"));
         }
         let body = format!("```text\n{}\n```\n", help.trim_end());
         text = with_block(&text, CLI_MD, &begin, &end, &body)?;

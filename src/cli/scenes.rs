@@ -40,9 +40,9 @@ pub(super) struct Args {
     /// Exit 1 naming every generated file that is stale; write nothing.
     #[arg(long, conflicts_with = "json")]
     check_docs: bool,
-    /// The repository root for --write-docs / --check-docs.
-    #[arg(long, value_name = "DIR", default_value = ".")]
-    root: PathBuf,
+    /// The repository root for --write-docs / --check-docs (default: the current directory).
+    #[arg(long, value_name = "DIR")]
+    root: Option<PathBuf>,
 }
 
 /// One scene as `rotlab scenes --json` prints it.
@@ -56,14 +56,18 @@ struct SceneJson {
 
 pub(super) fn run(a: Args, io: Io<'_>) -> Result<(), CliError> {
     let docs_err = |e: docs::DocsError| CliError::Usage(e.to_string());
+    if a.root.is_some() && !a.write_docs && !a.check_docs {
+        return Err(CliError::Usage("--root goes with --write-docs or --check-docs".to_owned()));
+    }
+    let root = a.root.unwrap_or_else(|| PathBuf::from("."));
     if a.write_docs {
-        for path in docs::write(&a.root).map_err(docs_err)? {
+        for path in docs::write(&root).map_err(docs_err)? {
             writeln!(io.out, "wrote {path}")?;
         }
         return Ok(());
     }
     if a.check_docs {
-        let stale = docs::check(&a.root).map_err(docs_err)?;
+        let stale = docs::check(&root).map_err(docs_err)?;
         if stale.is_empty() {
             return Ok(());
         }

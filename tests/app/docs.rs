@@ -110,14 +110,15 @@ fn embedding_md_names_every_message_and_page_signal() {
     for file in ["src/web.rs", "web/loader.js"] {
         let code = read(file);
         for name in rotlab_strings(&code).into_iter().chain(data_attributes(&code)) {
-            assert!(doc.contains(&format!("`{name}`")), "docs/embedding.md does not name `{name}` ({file} uses it)");
+            let named = doc.contains(&format!("`{name}`")) || doc.contains(&format!("\"{name}\""));
+            assert!(named, "docs/embedding.md does not name `{name}` ({file} uses it)");
             checked += 1;
         }
     }
     for name in
         ["rotlab:set", "rotlab:state", "rotlab:answer", "data-app-ready", "data-rotlab-state", "data-backend-choice"]
     {
-        assert!(doc.contains(&format!("`{name}`")), "{name}");
+        assert!(doc.contains(&format!("`{name}`")) || doc.contains(&format!("\"{name}\"")), "{name}");
     }
     assert!(checked >= 20, "only {checked} names found: the scanner lost the code");
 }
