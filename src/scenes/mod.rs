@@ -21,9 +21,9 @@
 //!    lecture order. The registry is the only list of scenes: the URL parser checks `scene=`
 //!    against it ([`from_state`]), the route walks it ([`route::stops`]), the label tests render
 //!    its `label_states`, `rotlab scenes [--json]` prints it (the web tests read it from
-//!    `dist/scenes.json`, which `web/build.sh` writes from that), and a test
-//!    (`tests/app/state.rs`) fails until the scene name is in the README's and
-//!    `spec/rotations.md`'s lists and the fuzz dictionary. Its exercises are in
+//!    `dist/scenes.json`, which `web/build.sh` writes from that), `rotlab scenes --write-docs` writes
+//!    docs/scenes.md, the README's list and the fuzz dictionary's from it (a test,
+//!    `tests/app/docs.rs`, fails while they are stale). Its exercises are in
 //!    `src/exercise/NAME.rs` (listed in that layer, below this one: a test here holds them to the
 //!    registry's order), its golden images in `tests/scenes/NAME.rs`. Math it needs lives in
 //!    `crate::math`, with its tests there; the scene file keeps only its lesson.

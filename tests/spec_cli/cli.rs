@@ -420,11 +420,14 @@ fn scenes_lists_the_registry() {
     assert_eq!(objects.len(), list.len(), "{text}");
     for line in objects {
         let at: Vec<usize> =
-            ["name", "title", "slides", "keys"].map(|k| line.find(&format!("\"{k}\":")).unwrap()).into();
+            ["name", "title", "slides", "keys", "app_keys"].map(|k| line.find(&format!("\"{k}\":")).unwrap()).into();
         assert!(at.windows(2).all(|w| w[0] < w[1]), "{line}");
     }
     for (got, e) in list.iter().zip(rotlab::scenes::REGISTRY) {
-        assert_eq!(got.as_object().expect("an object per scene").len(), 4, "{got}");
+        assert_eq!(got.as_object().expect("an object per scene").len(), 5, "{got}");
+        // The app's own keys, from their one table (the e2e tests read them here).
+        let app_keys: Vec<&str> = got["app_keys"].as_array().unwrap().iter().map(|k| k.as_str().unwrap()).collect();
+        assert_eq!(app_keys, rotlab::spec::hash::APP_KEYS.iter().map(|k| k.name).collect::<Vec<_>>());
         assert_eq!(got["name"], e.info.name);
         assert_eq!(got["title"], e.info.title);
         assert_eq!(got["slides"], e.info.slides);
