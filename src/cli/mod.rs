@@ -15,8 +15,7 @@
 //! 2. A `mod VERB;` line and a variant of [`Command`] (its doc comment is the one-line about in
 //!    `rotlab --help`), and its arm in [`dispatch`].
 //!
-//! Then `rotlab scenes --write-docs` adds its usage block to docs/cli.md. The next verb is
-//! `deck` (issue 31: `src/cli/deck.rs`, `rotlab deck check|link|render|export|builtin`).
+//! Then `rotlab scenes --write-docs` adds its usage block to docs/cli.md.
 //!
 //! Conventions in all output: column vectors, active rotations, Hamilton quaternions with the
 //! canonical sign, matrices row-major, angles in degrees (`°`) except `rotvec` (radians).
@@ -28,6 +27,7 @@ mod args;
 pub mod batch;
 mod compose;
 mod convert;
+mod deck;
 /// The generated documentation (`rotlab scenes --write-docs` / `--check-docs`).
 pub mod docs;
 mod exercises;
@@ -127,7 +127,9 @@ enum Command {
     /// List the scenes in lecture order: name, title, slides and URL keys (the registry).
     #[command(after_help = scenes::HELP)]
     Scenes(scenes::Args),
-    // Issue 31: `Deck(deck::Cmd)` (`#[command(subcommand)]`), `rotlab deck check|link|…`.
+    /// Decks, a lecturer's own sequence of views: check, link, render, export, the built-in one.
+    #[command(subcommand)]
+    Deck(deck::Cmd),
 }
 
 /// The streams a verb reads and writes.
@@ -150,6 +152,7 @@ fn dispatch(cmd: Command, io: Io<'_>) -> Result<(), CliError> {
         Command::Exercises(a) => exercises::run_list(a, io),
         Command::Exercise(c) => exercises::run(c, io),
         Command::Scenes(a) => scenes::run(a, io),
+        Command::Deck(c) => deck::run(c, io),
     }
 }
 

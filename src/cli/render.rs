@@ -25,7 +25,7 @@ pub(super) struct Args {
     size: (u32, u32),
 }
 
-fn parse_size(s: &str) -> Result<(u32, u32), String> {
+pub(super) fn parse_size(s: &str) -> Result<(u32, u32), String> {
     let (w, h) = s.split_once(['x', 'X']).ok_or_else(|| format!("expected WxH (e.g. 1280x720), got {s:?}"))?;
     // Exactly the sides rendering accepts, so a bad size is a usage error (exit 2) here.
     let range = crate::render::error::OUTPUT_SIDE;

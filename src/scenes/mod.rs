@@ -34,6 +34,7 @@ pub use crate::ui::viewport::Framing;
 use crate::ui::viewport::ViewCameras;
 use crate::ui::{Theme, View};
 
+pub mod deck;
 pub mod glossary;
 pub mod route;
 pub mod state;

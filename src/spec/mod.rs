@@ -8,6 +8,7 @@
 //! Both never panic on any input. Everything is re-exported here.
 
 pub mod code;
+pub mod deck;
 pub mod hash;
 pub mod rotation;
 

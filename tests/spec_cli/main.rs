@@ -4,6 +4,7 @@
 mod cli;
 mod cli_batch;
 mod cli_interpolate;
+mod deck;
 mod exercises;
 mod hash;
 mod rotation;
