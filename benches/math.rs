@@ -4,7 +4,8 @@
 
 use std::hint::black_box;
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::measurement::WallTime;
+use criterion::{BenchmarkGroup, Criterion, criterion_group, criterion_main};
 use glam::DQuat;
 use rotlab::math::*;
 
@@ -32,6 +33,12 @@ fn quats(n: usize) -> Vec<DQuat> {
 }
 
 fn benches(c: &mut Criterion) {
+    math_1m(c);
+    min_accel(c);
+}
+
+/// The `math_1M` group: conversions, slerp and spline sampling, each over 1 M inputs.
+fn math_1m(c: &mut Criterion) {
     let seq = EulerSeq::from_name("xyz").unwrap_or(EulerSeq::ALL[0]);
     let a = angles(N);
     let q = quats(N);
@@ -66,12 +73,18 @@ fn benches(c: &mut Criterion) {
             black_box(acc)
         })
     });
-    let spline = SquadSpline::new(&q[..64]);
+    spline_sample_benches(&mut g, &q[..64], &ts);
+    g.finish();
+}
+
+/// In `g`, sampling squad and the C² spline through `keys` (64) at `|t|` for each of `ts`.
+fn spline_sample_benches(g: &mut BenchmarkGroup<'_, WallTime>, keys: &[DQuat], ts: &[f64]) {
+    let spline = SquadSpline::new(keys);
     g.bench_function("squad_sample_64_keys", |b| {
         b.iter(|| {
             let mut acc = 0.0;
             if let Some(s) = &spline {
-                for t in &ts {
+                for t in ts {
                     acc += s.eval(t.abs()).w;
                 }
             }
@@ -79,7 +92,7 @@ fn benches(c: &mut Criterion) {
         })
     });
     let ts01: Vec<f64> = ts.iter().map(|t| t.abs()).collect();
-    let spline = RotationSpline::uniform(&q[..64]);
+    let spline = RotationSpline::uniform(keys);
     g.bench_function("spline_sample_64_keys", |b| {
         b.iter(|| {
             let mut acc = 0.0;
@@ -102,10 +115,11 @@ fn benches(c: &mut Criterion) {
             black_box(acc)
         })
     });
-    g.finish();
+}
 
-    // One min-accel solve through 8 keys (the squad scene's maximum), per call: what a key drag
-    // recomputes each frame. Keys a random walk of up to ~100° steps.
+/// The `min_accel` group: one min-accel solve through 8 keys (the squad scene's maximum), per
+/// call: what a key drag recomputes each frame. Keys a random walk of up to ~100° steps.
+fn min_accel(c: &mut Criterion) {
     let mut m = c.benchmark_group("min_accel");
     let walk = rand_vals(24, 7);
     let mut keys = vec![DQuat::IDENTITY];

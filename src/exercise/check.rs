@@ -207,93 +207,14 @@ impl Target {
     pub fn check(&self, answer: &str) -> Result<Verdict, AnswerError> {
         match self {
             Target::Rotation { q, tol_deg, rule, traps } => check_rotation(answer, *q, *tol_deg, rule, traps),
-            Target::Vector { v, tol } => {
-                let a = parse_vector(answer)?;
-                let err = (a - *v).length();
-                let norm = fmt_vec(a);
-                if err <= *tol {
-                    return Ok(verdict(true, 1.0, "correct", None, norm));
-                }
-                let mut off = format!("{} away", format_number(err));
-                if a.length() > 1e-9 && v.length() > 1e-9 {
-                    let ang = a.normalize().dot(v.normalize()).clamp(-1.0, 1.0).acos().to_degrees();
-                    off.push_str(&format!(" ({} off in direction)", deg_text(ang)));
-                }
-                let msg = if (a + *v).length() <= *tol {
-                    "incorrect: the opposite vector (turned the other way round?)"
-                } else if (a.length() - v.length()).abs() > *tol {
-                    "incorrect: a rotation keeps lengths, and this vector's length is not the original's"
-                } else {
-                    "incorrect"
-                };
-                Ok(verdict(false, partial(err, *tol), msg, Some(off), norm))
-            }
+            Target::Vector { v, tol } => check_vector(answer, *v, *tol),
             Target::Number { x, tol, degrees, period, traps } => {
-                let a = parse_answer_number(answer, *degrees)?;
-                let err = num_distance(a, *x, *period);
-                let norm = format_number(a);
-                if err <= *tol {
-                    return Ok(verdict(true, 1.0, "correct", None, norm));
-                }
-                let off =
-                    if *degrees { format!("{} off", deg_text(err)) } else { format!("off by {}", format_number(err)) };
-                let dir = if num_distance(a + err, *x, *period) < num_distance(a - err, *x, *period) {
-                    "too small"
-                } else {
-                    "too large"
-                };
-                // The slips worth naming: the exercise's own traps, the sign, or a factor of two
-                // (θ against θ/2).
-                let near = |y: f64| num_distance(a, y, *period) <= *tol && num_distance(y, *x, *period) > *tol;
-                let how = if let Some((_, m)) = traps.iter().find(|(y, _)| near(*y)) {
-                    m.clone()
-                } else if near(-x) {
-                    "the right size with the wrong sign".to_owned()
-                } else if near(x / 2.0) {
-                    format!("{dir}: half the right value")
-                } else if near(2.0 * x) {
-                    format!("{dir}: twice the right value")
-                } else {
-                    dir.to_owned()
-                };
-                Ok(verdict(false, partial(err, *tol), format!("incorrect: {how}"), Some(off), norm))
+                check_number(answer, *x, *tol, *degrees, *period, traps)
             }
-            Target::Choice { options, correct, why_not } => {
-                let k = choice_key(answer);
-                let Some(i) = options.iter().position(|o| choice_key(o) == k) else {
-                    return Err(bad(
-                        format!("choice {}", excerpt(answer)),
-                        format!("expected one of {}", options.join(", ")),
-                    ));
-                };
-                let norm = options[i].to_owned();
-                Ok(if i == *correct {
-                    verdict(true, 1.0, "correct", None, norm)
-                } else {
-                    let why = why_not.get(i).filter(|w| !w.is_empty()).map_or("incorrect", String::as_str);
-                    verdict(false, 0.0, why, None, norm)
-                })
-            }
+            Target::Choice { options, correct, why_not } => check_choice(answer, options, *correct, why_not),
             Target::EulerOther { seq, given, tol_deg } => check_euler_other(answer, *seq, *given, *tol_deg),
             Target::GimbalLock { seq, start, tol_deg } => check_gimbal_lock(answer, *seq, *start, *tol_deg),
-            Target::StateRotation { scene, key, q, tol_deg } => {
-                let st = state_of(answer, scene)?;
-                let Some(v) = st.get(key) else {
-                    return Err(bad("state", format!("no {key}= in the state")));
-                };
-                let list = parse_rotation_list(v, &Default::default())
-                    .map_err(|e| bad(format!("{key}= {}", e.part), e.message))?;
-                let Some(first) = list.first() else {
-                    return Err(bad(format!("{key}="), "empty"));
-                };
-                let err = quat_angle_between(first.quat, *q).to_degrees();
-                let norm = format!("scene={scene}&{key}={}", format_quat_spec(first.quat));
-                Ok(if err <= *tol_deg {
-                    verdict(true, 1.0, "correct: it matches", None, norm)
-                } else {
-                    verdict(false, partial(err, *tol_deg), "not yet", Some(format!("{} away", deg_text(err))), norm)
-                })
-            }
+            Target::StateRotation { scene, key, q, tol_deg } => check_state_rotation(answer, scene, key, *q, *tol_deg),
         }
     }
 
@@ -318,44 +239,8 @@ impl Target {
     /// triple, degrees/radians, …): each checks correct.
     pub fn equivalents(&self) -> Vec<String> {
         match self {
-            Target::Rotation { q, rule, .. } => match rule {
-                RotRule::Signed => {
-                    vec![
-                        format!(
-                            "xyzw:{},{},{},{}",
-                            format_number(q.x),
-                            format_number(q.y),
-                            format_number(q.z),
-                            format_number(q.w)
-                        ),
-                        format!(
-                            "wxyz:{},{},{},{}",
-                            format_number(2.0 * q.w),
-                            format_number(2.0 * q.x),
-                            format_number(2.0 * q.y),
-                            format_number(2.0 * q.z)
-                        ),
-                    ]
-                }
-                rule => {
-                    let mut v = vec![
-                        signed_spec(-to_canonical(*q)),
-                        format_quat_spec(*q),
-                        format_rotvec_spec(*q),
-                        format_matrix_spec(*q),
-                        format_euler_spec(EulerSeq::ALL[5], euler_from_quat_deg(EulerSeq::ALL[5], *q).angles),
-                        format!("euler-rad:ZXZ:{}", {
-                            let a = crate::math::euler_from_quat(EulerSeq::ALL[22], *q).angles;
-                            a.map(format_number).join(",")
-                        }),
-                        format_axis_angle_spec(*q),
-                    ];
-                    if let RotRule::NotForm(f) = rule {
-                        v.retain(|s| !s.starts_with(&format!("{f}:")));
-                    }
-                    v
-                }
-            },
+            Target::Rotation { q, rule: RotRule::Signed, .. } => signed_equivalents(*q),
+            Target::Rotation { q, rule, .. } => rotation_equivalents(*q, rule),
             Target::Vector { v, .. } => vec![
                 format!("({}, {}, {})", format_number(v.x), format_number(v.y), format_number(v.z)),
                 format!("[{} {} {}]", format_number(v.x), format_number(v.y), format_number(v.z)).replace(' ', ","),
@@ -386,18 +271,7 @@ impl Target {
                 let a = locked_triple(*seq, *start, false);
                 gimbal_state(*seq, [a[0] + 360.0, a[1], a[2] - 360.0])
             }],
-            Target::StateRotation { scene, key, q, .. } => {
-                let xyz = EulerSeq::ALL[0];
-                let mut v = vec![
-                    format!("scene={scene}&{key}={}", signed_spec(-to_canonical(*q))),
-                    format!("{key}={}&scene={scene}", format_euler_spec(xyz, euler_from_quat_deg(xyz, *q).angles)),
-                ];
-                if *scene == "arcball" {
-                    // The arcball view's rotation first, then the gltb view's.
-                    v.push(format!("scene={scene}&{key}={};wxyz:1,0,0,0", format_axis_angle_spec(*q)));
-                }
-                v
-            }
+            Target::StateRotation { scene, key, q, .. } => state_rotation_equivalents(scene, key, *q),
         }
     }
 
@@ -461,6 +335,163 @@ pub fn locked_triple(seq: EulerSeq, start: [f64; 3], other: bool) -> [f64; 3] {
 /// `scene=gimbal&seq=SEQ&rot=euler:SEQ:a,b,c`.
 pub fn gimbal_state(seq: EulerSeq, a: [f64; 3]) -> String {
     format!("scene=gimbal&seq={}&rot={}", seq.name(), format_euler_spec(seq, a))
+}
+
+/// [`Target::Vector`]'s check: within `tol` of `v`; a miss says how far off (and by what angle),
+/// and names the opposite vector or a changed length.
+fn check_vector(answer: &str, v: DVec3, tol: f64) -> Result<Verdict, AnswerError> {
+    let a = parse_vector(answer)?;
+    let err = (a - v).length();
+    let norm = fmt_vec(a);
+    if err <= tol {
+        return Ok(verdict(true, 1.0, "correct", None, norm));
+    }
+    let mut off = format!("{} away", format_number(err));
+    if a.length() > 1e-9 && v.length() > 1e-9 {
+        let ang = a.normalize().dot(v.normalize()).clamp(-1.0, 1.0).acos().to_degrees();
+        off.push_str(&format!(" ({} off in direction)", deg_text(ang)));
+    }
+    let msg = if (a + v).length() <= tol {
+        "incorrect: the opposite vector (turned the other way round?)"
+    } else if (a.length() - v.length()).abs() > tol {
+        "incorrect: a rotation keeps lengths, and this vector's length is not the original's"
+    } else {
+        "incorrect"
+    };
+    Ok(verdict(false, partial(err, tol), msg, Some(off), norm))
+}
+
+/// [`Target::Number`]'s check: within `tol` of `x` (modulo `period`); a miss says how far off,
+/// and which way or which slip ([`number_slip`]).
+fn check_number(
+    answer: &str,
+    x: f64,
+    tol: f64,
+    degrees: bool,
+    period: Option<f64>,
+    traps: &[(f64, String)],
+) -> Result<Verdict, AnswerError> {
+    let a = parse_answer_number(answer, degrees)?;
+    let err = num_distance(a, x, period);
+    let norm = format_number(a);
+    if err <= tol {
+        return Ok(verdict(true, 1.0, "correct", None, norm));
+    }
+    let off = if degrees { format!("{} off", deg_text(err)) } else { format!("off by {}", format_number(err)) };
+    let how = number_slip(a, err, x, tol, period, traps);
+    Ok(verdict(false, partial(err, tol), format!("incorrect: {how}"), Some(off), norm))
+}
+
+/// What a wrong number `a` (`err` from `x`) is: the slips worth naming are the exercise's own
+/// traps, the sign, or a factor of two (θ against θ/2); otherwise too small or too large.
+fn number_slip(a: f64, err: f64, x: f64, tol: f64, period: Option<f64>, traps: &[(f64, String)]) -> String {
+    let dir =
+        if num_distance(a + err, x, period) < num_distance(a - err, x, period) { "too small" } else { "too large" };
+    let near = |y: f64| num_distance(a, y, period) <= tol && num_distance(y, x, period) > tol;
+    if let Some((_, m)) = traps.iter().find(|(y, _)| near(*y)) {
+        m.clone()
+    } else if near(-x) {
+        "the right size with the wrong sign".to_owned()
+    } else if near(x / 2.0) {
+        format!("{dir}: half the right value")
+    } else if near(2.0 * x) {
+        format!("{dir}: twice the right value")
+    } else {
+        dir.to_owned()
+    }
+}
+
+/// [`Target::Choice`]'s check: the answer must name one of `options` (else it is an
+/// [`AnswerError`]); a wrong one gets its `why_not`.
+fn check_choice(
+    answer: &str,
+    options: &[&'static str],
+    correct: usize,
+    why_not: &[String],
+) -> Result<Verdict, AnswerError> {
+    let k = choice_key(answer);
+    let Some(i) = options.iter().position(|o| choice_key(o) == k) else {
+        return Err(bad(format!("choice {}", excerpt(answer)), format!("expected one of {}", options.join(", "))));
+    };
+    let norm = options[i].to_owned();
+    Ok(if i == correct {
+        verdict(true, 1.0, "correct", None, norm)
+    } else {
+        let why = why_not.get(i).filter(|w| !w.is_empty()).map_or("incorrect", String::as_str);
+        verdict(false, 0.0, why, None, norm)
+    })
+}
+
+/// [`Target::StateRotation`]'s check: a state of `scene` whose `key` (its first spec) is `q`
+/// within `tol` degrees.
+fn check_state_rotation(answer: &str, scene: &str, key: &str, q: DQuat, tol: f64) -> Result<Verdict, AnswerError> {
+    let st = state_of(answer, scene)?;
+    let Some(v) = st.get(key) else {
+        return Err(bad("state", format!("no {key}= in the state")));
+    };
+    let list = parse_rotation_list(v, &Default::default()).map_err(|e| bad(format!("{key}= {}", e.part), e.message))?;
+    let Some(first) = list.first() else {
+        return Err(bad(format!("{key}="), "empty"));
+    };
+    let err = quat_angle_between(first.quat, q).to_degrees();
+    let norm = format!("scene={scene}&{key}={}", format_quat_spec(first.quat));
+    Ok(if err <= tol {
+        verdict(true, 1.0, "correct: it matches", None, norm)
+    } else {
+        verdict(false, partial(err, tol), "not yet", Some(format!("{} away", deg_text(err))), norm)
+    })
+}
+
+/// Equivalent answers for a [`RotRule::Signed`] quaternion: the same point of S³ as `xyzw:`, and
+/// scaled by two (answers are normalised, the sign is kept).
+fn signed_equivalents(q: DQuat) -> Vec<String> {
+    vec![
+        format!("xyzw:{},{},{},{}", format_number(q.x), format_number(q.y), format_number(q.z), format_number(q.w)),
+        format!(
+            "wxyz:{},{},{},{}",
+            format_number(2.0 * q.w),
+            format_number(2.0 * q.x),
+            format_number(2.0 * q.y),
+            format_number(2.0 * q.z)
+        ),
+    ]
+}
+
+/// Equivalent answers for a rotation compared by `rule` (not [`RotRule::Signed`]): `−q`, and `q`
+/// in every spec form (Euler in degrees and in radians), less the form a
+/// [`RotRule::NotForm`] rules out.
+fn rotation_equivalents(q: DQuat, rule: &RotRule) -> Vec<String> {
+    let mut v = vec![
+        signed_spec(-to_canonical(q)),
+        format_quat_spec(q),
+        format_rotvec_spec(q),
+        format_matrix_spec(q),
+        format_euler_spec(EulerSeq::ALL[5], euler_from_quat_deg(EulerSeq::ALL[5], q).angles),
+        format!("euler-rad:ZXZ:{}", {
+            let a = crate::math::euler_from_quat(EulerSeq::ALL[22], q).angles;
+            a.map(format_number).join(",")
+        }),
+        format_axis_angle_spec(q),
+    ];
+    if let RotRule::NotForm(f) = rule {
+        v.retain(|s| !s.starts_with(&format!("{f}:")));
+    }
+    v
+}
+
+/// Equivalent states for [`Target::StateRotation`]: `−q`, the keys in the other order with `q`
+/// as XYZ Euler angles, and for the arcball scene a second (ignored) rotation after the first.
+fn state_rotation_equivalents(scene: &str, key: &str, q: DQuat) -> Vec<String> {
+    let xyz = EulerSeq::ALL[0];
+    let mut v = vec![
+        format!("scene={scene}&{key}={}", signed_spec(-to_canonical(q))),
+        format!("{key}={}&scene={scene}", format_euler_spec(xyz, euler_from_quat_deg(xyz, q).angles)),
+    ];
+    if scene == "arcball" {
+        // The arcball view's rotation first, then the gltb view's.
+        v.push(format!("scene={scene}&{key}={};wxyz:1,0,0,0", format_axis_angle_spec(q)));
+    }
+    v
 }
 
 fn check_rotation(answer: &str, q: DQuat, tol: f64, rule: &RotRule, traps: &[Trap]) -> Result<Verdict, AnswerError> {

@@ -173,75 +173,88 @@ fn order(rng: &mut Rng, seed: u64) -> Setup {
     let comp = [p.x, p.y, p.z][c];
     let options = vec!["+x", "-x", "+y", "-y", "+z", "-z"];
     let correct = 2 * c + usize::from(comp < 0.0);
-    let e = |i: usize| {
-        let mut v = [0.0; 3];
-        v[i] = 1.0;
-        format!("(0, ({}, {}, {}))", v[0], v[1], v[2])
-    };
     Setup {
-        question: format!(
-            "R{}(π) is {} and R{}(π) is {}. Rotate by R{}(π), then by R{}(π). Which quaternion is that, with our \
-             column vectors? +x means (0, (1, 0, 0)), −x (0, (−1, 0, 0)), and so on: answer one of +x, -x, +y, -y, \
-             +z, -z.",
-            NAMES[a],
-            e(a),
-            NAMES[b],
-            e(b),
-            NAMES[a],
-            NAMES[b]
-        ),
+        question: order_question(a, b),
         keys: vec![("part", "product".to_owned()), ("from", signed_spec(qa)), ("to", signed_spec(qb))],
         reveal: Vec::new(),
-        target: Target::Choice {
-            why_not: options
-                .iter()
-                .enumerate()
-                .map(|(i, _)| {
-                    let (axis, minus) = (i / 2, i % 2 == 1);
-                    if i == correct {
-                        String::new()
-                    } else if axis == c {
-                        // The same axis, the other sign: the other order of the product.
-                        format!(
-                            "that is {} * {}, first times second: the slide's row-vector order. With column \
-                             vectors the second rotation stands on the left; both orders are 180° about {} \
-                             (q and −q)",
-                            ["i", "j", "k"][a],
-                            ["i", "j", "k"][b],
-                            NAMES[c]
-                        )
-                    } else {
-                        format!(
-                            "a half turn about {}{} is one of the two factors, not their product: two half \
-                             turns about perpendicular axes make a half turn about the third axis, {}",
-                            if minus { "−" } else { "" },
-                            NAMES[axis],
-                            NAMES[c]
-                        )
-                    }
-                })
-                .collect(),
-            options,
-            correct,
-        },
+        target: Target::Choice { why_not: order_why_not(options.len(), correct, a, b), options, correct },
         hints: [
             "First then second is second * first. Use ij = k, jk = i, ki = j and ji = −k, kj = −i, ik = −j.".to_owned(),
             format!("The product is {} * {} with i, j, k for x, y, z.", ["i", "j", "k"][b], ["i", "j", "k"][a]),
         ],
-        why: format!(
-            "q2 * q1 = {} * {} = {}{}: (0, {}). The other order gives its negative; both are 180° about {}: q and \
-             −q.{}",
-            ["i", "j", "k"][b],
-            ["i", "j", "k"][a],
-            if comp < 0.0 { "−" } else { "" },
-            ["i", "j", "k"][c],
-            text::vec3(glam::DVec3::new(p.x, p.y, p.z)),
-            NAMES[c],
-            if seed == 0 {
-                " The slide multiplies q1 * q2 = j k = i = (0, (1, 0, 0)): the row-vector order."
-            } else {
-                ""
-            }
-        ),
+        why: order_why(a, b, p, seed),
     }
+}
+
+/// The pure quaternion of a half turn about axis `i` (x, y, z), as `(0, (…))` text.
+fn half_turn_text(i: usize) -> String {
+    let mut v = [0.0; 3];
+    v[i] = 1.0;
+    format!("(0, ({}, {}, {}))", v[0], v[1], v[2])
+}
+
+/// [`ORDER`]'s question: a half turn about axis `a`, then one about axis `b`.
+fn order_question(a: usize, b: usize) -> String {
+    format!(
+        "R{}(π) is {} and R{}(π) is {}. Rotate by R{}(π), then by R{}(π). Which quaternion is that, with our \
+         column vectors? +x means (0, (1, 0, 0)), −x (0, (−1, 0, 0)), and so on: answer one of +x, -x, +y, -y, \
+         +z, -z.",
+        NAMES[a],
+        half_turn_text(a),
+        NAMES[b],
+        half_turn_text(b),
+        NAMES[a],
+        NAMES[b]
+    )
+}
+
+/// Why each of the `n` options `±x, ±y, ±z` (in that order) is wrong, empty for `correct`: the
+/// other sign on the third axis is the other order of the product, an option on axis `a` or `b`
+/// is one of the factors.
+fn order_why_not(n: usize, correct: usize, a: usize, b: usize) -> Vec<String> {
+    let c = 3 - a - b;
+    (0..n)
+        .map(|i| {
+            let (axis, minus) = (i / 2, i % 2 == 1);
+            if i == correct {
+                String::new()
+            } else if axis == c {
+                // The same axis, the other sign: the other order of the product.
+                format!(
+                    "that is {} * {}, first times second: the slide's row-vector order. With column \
+                     vectors the second rotation stands on the left; both orders are 180° about {} \
+                     (q and −q)",
+                    ["i", "j", "k"][a],
+                    ["i", "j", "k"][b],
+                    NAMES[c]
+                )
+            } else {
+                format!(
+                    "a half turn about {}{} is one of the two factors, not their product: two half \
+                     turns about perpendicular axes make a half turn about the third axis, {}",
+                    if minus { "−" } else { "" },
+                    NAMES[axis],
+                    NAMES[c]
+                )
+            }
+        })
+        .collect()
+}
+
+/// [`ORDER`]'s explanation of the product `p = q_b q_a`; the first exercise (seed 0) is the
+/// slide's own example, so it also says what the slide computed.
+fn order_why(a: usize, b: usize, p: glam::DQuat, seed: u64) -> String {
+    let c = 3 - a - b;
+    let comp = [p.x, p.y, p.z][c];
+    format!(
+        "q2 * q1 = {} * {} = {}{}: (0, {}). The other order gives its negative; both are 180° about {}: q and \
+         −q.{}",
+        ["i", "j", "k"][b],
+        ["i", "j", "k"][a],
+        if comp < 0.0 { "−" } else { "" },
+        ["i", "j", "k"][c],
+        text::vec3(glam::DVec3::new(p.x, p.y, p.z)),
+        NAMES[c],
+        if seed == 0 { " The slide multiplies q1 * q2 = j k = i = (0, (1, 0, 0)): the row-vector order." } else { "" }
+    )
 }

@@ -204,6 +204,141 @@ fn solve_block_tridiagonal(sub: &[DMat3], diag: &[DMat3], sup: &[DMat3], b: &[DV
     y.iter().all(|v| v.is_finite()).then_some(y)
 }
 
+/// The keys normalised to unit quaternions; [`SplineError::BadKey`] names the first that is zero
+/// or not finite.
+fn unit_keys(keys: &[DQuat]) -> Result<Vec<DQuat>, SplineError> {
+    let mut q = Vec::with_capacity(keys.len());
+    for (i, key) in keys.iter().enumerate() {
+        q.push(quat_normalize(*key).ok_or(SplineError::BadKey(i))?);
+    }
+    Ok(q)
+}
+
+/// The cubic of each segment, `[c₃, c₂, c₁]` (see [`RotationSpline`]'s `coeffs`): segment `i`
+/// starts at the rate of key `i` (`first` for key 0, else `rates[i − 1]`) and ends at
+/// rotation-vector rate `A_i ω_{i+1}`, with `r(h) = rv[i]`.
+fn segment_coeffs(rv: &[DVec3], dt: &[f64], a: &[DMat3], first: DVec3, rates: &[DVec3]) -> Vec<[DVec3; 3]> {
+    (0..rv.len())
+        .map(|i| {
+            let start = if i == 0 { first } else { rates[i - 1] };
+            let end = a[i] * rates[i];
+            let (r, h) = (rv[i], dt[i]);
+            [(r * -2.0 + (start + end) * h) / (h * h * h), (r * 3.0 - (start * 2.0 + end) * h) / (h * h), start]
+        })
+        .collect()
+}
+
+/// The key-rate system of a spline with at least two segments: angular acceleration matched at
+/// each interior key, a block-tridiagonal system in the interior rates whose right-hand side
+/// carries the nonlinear term at the current rates (so it is solved by fixed-point passes).
+struct RateSystem<'a> {
+    /// Relative rotation vector of each segment.
+    rv: &'a [DVec3],
+    /// Length in time of each segment.
+    dt: &'a [f64],
+    /// `J_r(rv_i)⁻¹` per segment.
+    a: &'a [DMat3],
+    /// `J_r(rv_i)` per segment.
+    ainv: Vec<DMat3>,
+    /// Row `j` (the acceleration match at key `j + 1`): the blocks below, on and above the diagonal.
+    sub: Vec<DMat3>,
+    diag: Vec<DMat3>,
+    sup: Vec<DMat3>,
+    /// The right-hand side's linear part, before the end rates and the nonlinear term.
+    base: Vec<DVec3>,
+}
+
+impl<'a> RateSystem<'a> {
+    /// The system's blocks for segments `rv` of lengths `dt` (`rv.len() ≥ 2`), `a = J_r(rv)⁻¹`.
+    fn new(rv: &'a [DVec3], dt: &'a [f64], a: &'a [DMat3]) -> RateSystem<'a> {
+        let m = rv.len() - 1;
+        let ainv: Vec<DMat3> = rv.iter().map(|r| right_jacobian(*r)).collect();
+        // Row j is the acceleration match at key j + 1.
+        let sub: Vec<DMat3> = (0..m).map(|j| if j == 0 { DMat3::ZERO } else { ainv[j] * (2.0 / dt[j]) }).collect();
+        let diag: Vec<DMat3> = (0..m).map(|j| DMat3::IDENTITY * (4.0 * (1.0 / dt[j] + 1.0 / dt[j + 1]))).collect();
+        let sup: Vec<DMat3> =
+            (0..m).map(|j| if j + 1 < m { a[j + 1] * (2.0 / dt[j + 1]) } else { DMat3::ZERO }).collect();
+        let base: Vec<DVec3> =
+            (0..m).map(|j| (rv[j] / (dt[j] * dt[j]) + rv[j + 1] / (dt[j + 1] * dt[j + 1])) * 6.0).collect();
+        RateSystem { rv, dt, a, ainv, sub, diag, sup, base }
+    }
+
+    /// The right-hand side's linear part with the end rates moved over: `first` at key 0 and
+    /// `last` at key K−1.
+    fn ends(&self, first: DVec3, last: DVec3) -> Vec<DVec3> {
+        let (m, segs) = (self.base.len(), self.rv.len());
+        let mut b0 = self.base.clone();
+        b0[0] -= self.ainv[0] * first * (2.0 / self.dt[0]);
+        b0[m - 1] -= self.a[segs - 1] * last * (2.0 / self.dt[segs - 1]);
+        b0
+    }
+
+    /// One pass of the fixed-point iteration: solve for the interior rates with the nonlinear
+    /// term at the current ones; true when no component moved by `tol·(1 + |ω|)`.
+    fn pass(&self, rates: &mut [DVec3], b0: &[DVec3], tol: f64) -> Result<bool, SplineError> {
+        let (rv, a) = (self.rv, self.a);
+        let b: Vec<DVec3> = (0..self.base.len()).map(|j| b0[j] - accel_nonlinear(rv[j], a[j] * rates[j])).collect();
+        let new = solve_block_tridiagonal(&self.sub, &self.diag, &self.sup, &b).ok_or(SplineError::Singular)?;
+        let mut done = true;
+        for (old, n) in rates.iter_mut().zip(&new) {
+            let d = (*n - *old).abs();
+            done &= (0..3).all(|c| d[c] < tol * (1.0 + n[c].abs()));
+            *old = *n;
+        }
+        Ok(done)
+    }
+
+    /// scipy's ends: the end rates stay at the end chords' mean rates (`first`, and the last
+    /// entry of `rates`), the interior rates are iterated until they settle.
+    fn solve_chord_ends(
+        &self,
+        first: DVec3,
+        rates: &mut [DVec3],
+        max_iter: usize,
+        tol: f64,
+    ) -> Result<(), SplineError> {
+        let b0 = self.ends(first, rates[self.rv.len() - 1]);
+        for _ in 0..max_iter {
+            if self.pass(rates, &b0, tol)? {
+                break;
+            }
+        }
+        Ok(())
+    }
+
+    /// Natural ends: the end rates join the iteration, each pass setting them so the end
+    /// accelerations vanish. Start: `r''(0) = 2c₂ = 0`. End: `J_r r''(h) + n(r, r'(h)) = 0` with
+    /// `r''(h) = (−6r + 2hω_s + 4hr'_e)/h²`, solved for `r'_e` at the current `r'_e`.
+    fn solve_natural(
+        &self,
+        first: &mut DVec3,
+        rates: &mut [DVec3],
+        max_iter: usize,
+        tol: f64,
+    ) -> Result<(), SplineError> {
+        let (rv, dt, a) = (self.rv, self.dt, self.a);
+        let l = rv.len() - 1;
+        for _ in 0..max_iter {
+            let b0 = self.ends(*first, rates[l]);
+            let inner = self.pass(rates, &b0, tol)?;
+            let (r0, h0) = (rv[0], dt[0]);
+            let new_first = (r0 * (3.0 / h0) - a[0] * rates[0]) * 0.5;
+            let (r, h) = (rv[l], dt[l]);
+            let nl = a[l] * accel_nonlinear(r, a[l] * rates[l]);
+            let new_end = (r * 6.0 - rates[l - 1] * (2.0 * h) - nl * (h * h)) / (4.0 * h);
+            let new_last = jr_apply(r, new_end);
+            let moved = (new_first - *first).abs().max((new_last - rates[l]).abs());
+            let scale = DVec3::ONE + new_first.abs().max(new_last.abs());
+            *first = new_first;
+            rates[l] = new_last;
+            if inner && (0..3).all(|c| moved[c] < tol * scale[c]) {
+                break;
+            }
+        }
+        Ok(())
+    }
+}
+
 /// scipy's fixed-point iteration limits for the key rates (`RotationSpline.MAX_ITER`, `TOL`).
 const SCIPY_MAX_ITER: usize = 10;
 const SCIPY_TOL: f64 = 1e-9;
@@ -262,10 +397,7 @@ impl RotationSpline {
             return Err(SplineError::TooFewKeys(k));
         }
         check_times(times, k)?;
-        let mut q = Vec::with_capacity(k);
-        for (i, key) in keys.iter().enumerate() {
-            q.push(quat_normalize(*key).ok_or(SplineError::BadKey(i))?);
-        }
+        let q = unit_keys(keys)?;
         let segs = k - 1;
         let dt: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
         // Relative rotation vector of each segment (the short way, |r| ≤ π).
@@ -275,74 +407,14 @@ impl RotationSpline {
         let mut first = rates[0];
         let a: Vec<DMat3> = rv.iter().map(|r| right_jacobian_inv(*r)).collect();
         if segs > 1 {
-            let m = segs - 1;
-            let ainv: Vec<DMat3> = rv.iter().map(|r| right_jacobian(*r)).collect();
-            // Row j is the acceleration match at key j + 1.
-            let sub: Vec<DMat3> = (0..m).map(|j| if j == 0 { DMat3::ZERO } else { ainv[j] * (2.0 / dt[j]) }).collect();
-            let diag: Vec<DMat3> = (0..m).map(|j| DMat3::IDENTITY * (4.0 * (1.0 / dt[j] + 1.0 / dt[j + 1]))).collect();
-            let sup: Vec<DMat3> =
-                (0..m).map(|j| if j + 1 < m { a[j + 1] * (2.0 / dt[j + 1]) } else { DMat3::ZERO }).collect();
-            let base: Vec<DVec3> =
-                (0..m).map(|j| (rv[j] / (dt[j] * dt[j]) + rv[j + 1] / (dt[j + 1] * dt[j + 1])) * 6.0).collect();
-            let ends = |first: DVec3, last: DVec3| {
-                let mut b0 = base.clone();
-                b0[0] -= ainv[0] * first * (2.0 / dt[0]);
-                b0[m - 1] -= a[segs - 1] * last * (2.0 / dt[segs - 1]);
-                b0
-            };
-            // One pass of the fixed-point iteration: solve for the interior rates with the
-            // nonlinear term at the current ones; true when no component moved by tol·(1 + |ω|).
-            let pass = |rates: &mut [DVec3], b0: &[DVec3]| -> Result<bool, SplineError> {
-                let b: Vec<DVec3> = (0..m).map(|j| b0[j] - accel_nonlinear(rv[j], a[j] * rates[j])).collect();
-                let new = solve_block_tridiagonal(&sub, &diag, &sup, &b).ok_or(SplineError::Singular)?;
-                let mut done = true;
-                for (old, n) in rates.iter_mut().zip(&new) {
-                    let d = (*n - *old).abs();
-                    done &= (0..3).all(|c| d[c] < tol * (1.0 + n[c].abs()));
-                    *old = *n;
-                }
-                Ok(done)
-            };
+            let system = RateSystem::new(&rv, &dt, &a);
             if natural {
-                // The end rates join the iteration: each pass sets them so the end accelerations
-                // vanish. Start: r''(0) = 2c₂ = 0. End: J_r r''(h) + n(r, r'(h)) = 0 with
-                // r''(h) = (−6r + 2hω_s + 4hr'_e)/h², solved for r'_e at the current r'_e.
-                let l = segs - 1;
-                for _ in 0..max_iter {
-                    let b0 = ends(first, rates[l]);
-                    let inner = pass(&mut rates, &b0)?;
-                    let (r0, h0) = (rv[0], dt[0]);
-                    let new_first = (r0 * (3.0 / h0) - a[0] * rates[0]) * 0.5;
-                    let (r, h) = (rv[l], dt[l]);
-                    let nl = a[l] * accel_nonlinear(r, a[l] * rates[l]);
-                    let new_end = (r * 6.0 - rates[l - 1] * (2.0 * h) - nl * (h * h)) / (4.0 * h);
-                    let new_last = jr_apply(r, new_end);
-                    let moved = (new_first - first).abs().max((new_last - rates[l]).abs());
-                    let scale = DVec3::ONE + new_first.abs().max(new_last.abs());
-                    first = new_first;
-                    rates[l] = new_last;
-                    if inner && (0..3).all(|c| moved[c] < tol * scale[c]) {
-                        break;
-                    }
-                }
+                system.solve_natural(&mut first, &mut rates, max_iter, tol)?;
             } else {
-                let b0 = ends(first, rates[segs - 1]);
-                for _ in 0..max_iter {
-                    if pass(&mut rates, &b0)? {
-                        break;
-                    }
-                }
+                system.solve_chord_ends(first, &mut rates, max_iter, tol)?;
             }
         }
-        // Segment i starts at the rate of key i and ends at rotation-vector rate A_i ω_{i+1}.
-        let coeffs = (0..segs)
-            .map(|i| {
-                let start = if i == 0 { first } else { rates[i - 1] };
-                let end = a[i] * rates[i];
-                let (r, h) = (rv[i], dt[i]);
-                [(r * -2.0 + (start + end) * h) / (h * h * h), (r * 3.0 - (start * 2.0 + end) * h) / (h * h), start]
-            })
-            .collect();
+        let coeffs = segment_coeffs(&rv, &dt, &a, first, &rates);
         let step = (times[segs] - times[0]) / segs as f64;
         let even = dt.iter().all(|d| (d - step).abs() <= 1e-12 * step);
         Ok(RotationSpline { times: times.to_vec(), keys: q, coeffs, inv_step: even.then(|| 1.0 / step) })

@@ -122,36 +122,11 @@ impl OffscreenRenderer {
         events: Vec<egui::Event>,
         mut ui: impl FnMut(&mut egui::Ui),
     ) -> usize {
-        let mut events = Some(events);
         let [w, h] = target.size;
-        let screen =
-            egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(w as f32 / target.ppp, h as f32 / target.ppp));
-        let mut textures = egui::TexturesDelta::default();
-        let mut run = |textures: &mut egui::TexturesDelta, ui: &mut dyn FnMut(&mut egui::Ui)| {
-            let mut input = egui::RawInput {
-                screen_rect: Some(screen),
-                time: Some(time),
-                events: events.take().unwrap_or_default(),
-                max_texture_side: Some(device.limits().max_texture_dimension_2d as usize),
-                ..Default::default()
-            };
-            input.viewports.entry(egui::ViewportId::ROOT).or_default().native_pixels_per_point = Some(target.ppp);
-            let mut out = ctx.run_ui(input, ui);
-            textures.append(std::mem::take(&mut out.textures_delta));
-            out
-        };
-        let mut output = run(&mut textures, &mut ui);
-        for _ in 1..passes {
-            output = run(&mut textures, &mut ui);
-        }
+        let max_side = device.limits().max_texture_dimension_2d as usize;
+        let (output, mut textures) = run_passes(ctx, target, time, passes, events, max_side, &mut ui);
         let jobs = ctx.tessellate(output.shapes, output.pixels_per_point);
-        // Callbacks with an area are views (the frame clock, `viewport::mark_frame`, has none).
-        let views_drawn = jobs
-            .iter()
-            .filter(|j| matches!(&j.primitive, egui::epaint::Primitive::Callback(c) if c.rect.is_positive()))
-            .count();
-
-        let view = target.texture.create_view(&Default::default());
+        let views_drawn = count_views(&jobs);
         let screen_desc =
             egui_wgpu::ScreenDescriptor { size_in_pixels: [w, h], pixels_per_point: output.pixels_per_point };
         for (id, deltas) in &textures.set {
@@ -159,40 +134,106 @@ impl OffscreenRenderer {
                 self.egui.update_texture(device, queue, *id, delta);
             }
         }
-        let mut encoder = device.create_command_encoder(&Default::default());
-        let extra = self.egui.update_buffers(device, queue, &mut encoder, &jobs, &screen_desc);
-        {
-            let bg = ctx.style_of(ctx.theme()).visuals.panel_fill;
-            let mut pass = encoder
-                .begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("egui"),
-                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                        view: &view,
-                        depth_slice: None,
-                        resolve_target: None,
-                        ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(wgpu::Color {
-                                r: f64::from(bg.r()) / 255.0,
-                                g: f64::from(bg.g()) / 255.0,
-                                b: f64::from(bg.b()) / 255.0,
-                                a: 1.0,
-                            }),
-                            store: wgpu::StoreOp::Store,
-                        },
-                    })],
-                    depth_stencil_attachment: None,
-                    timestamp_writes: None,
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                })
-                .forget_lifetime();
-            self.egui.render(&mut pass, &jobs, &screen_desc);
-        }
-        queue.submit(extra.into_iter().chain([encoder.finish()]));
+        let bg = ctx.style_of(ctx.theme()).visuals.panel_fill;
+        self.paint_jobs(device, queue, target, &jobs, &screen_desc, bg);
         for id in &textures.free {
             self.egui.free_texture(id);
         }
         textures.clear(); // applied above
         views_drawn
     }
+
+    /// Paints the tessellated `jobs` over a `bg` clear into `target` and submits (with the
+    /// command buffers the callbacks' buffer updates asked for first).
+    fn paint_jobs(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        target: &OffscreenTarget,
+        jobs: &[egui::ClippedPrimitive],
+        screen_desc: &egui_wgpu::ScreenDescriptor,
+        bg: egui::Color32,
+    ) {
+        let view = target.texture.create_view(&Default::default());
+        let mut encoder = device.create_command_encoder(&Default::default());
+        let extra = self.egui.update_buffers(device, queue, &mut encoder, jobs, screen_desc);
+        {
+            let mut pass = begin_clear_pass(&mut encoder, &view, bg);
+            self.egui.render(&mut pass, jobs, screen_desc);
+        }
+        queue.submit(extra.into_iter().chain([encoder.finish()]));
+    }
+}
+
+/// Runs `ui` on `ctx` `passes` times (at least once) at app time `time` over `target`'s screen,
+/// `events` given to the first pass; returns the last pass's output and every pass's texture
+/// changes in order (each pass's must be applied, not only the last's).
+fn run_passes(
+    ctx: &egui::Context,
+    target: &OffscreenTarget,
+    time: f64,
+    passes: usize,
+    events: Vec<egui::Event>,
+    max_texture_side: usize,
+    ui: &mut dyn FnMut(&mut egui::Ui),
+) -> (egui::FullOutput, egui::TexturesDelta) {
+    let mut events = Some(events);
+    let [w, h] = target.size;
+    let screen = egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(w as f32 / target.ppp, h as f32 / target.ppp));
+    let mut textures = egui::TexturesDelta::default();
+    let mut run = |textures: &mut egui::TexturesDelta, ui: &mut dyn FnMut(&mut egui::Ui)| {
+        let mut input = egui::RawInput {
+            screen_rect: Some(screen),
+            time: Some(time),
+            events: events.take().unwrap_or_default(),
+            max_texture_side: Some(max_texture_side),
+            ..Default::default()
+        };
+        input.viewports.entry(egui::ViewportId::ROOT).or_default().native_pixels_per_point = Some(target.ppp);
+        let mut out = ctx.run_ui(input, ui);
+        textures.append(std::mem::take(&mut out.textures_delta));
+        out
+    };
+    let mut output = run(&mut textures, ui);
+    for _ in 1..passes {
+        output = run(&mut textures, ui);
+    }
+    (output, textures)
+}
+
+/// How many 3-D views `jobs` draw: callbacks with an area (the frame clock,
+/// `viewport::mark_frame`, has none).
+fn count_views(jobs: &[egui::ClippedPrimitive]) -> usize {
+    jobs.iter().filter(|j| matches!(&j.primitive, egui::epaint::Primitive::Callback(c) if c.rect.is_positive())).count()
+}
+
+/// The egui render pass into `view`, cleared to `bg` (egui's panel colour, gamma-space bytes).
+fn begin_clear_pass(
+    encoder: &mut wgpu::CommandEncoder,
+    view: &wgpu::TextureView,
+    bg: egui::Color32,
+) -> wgpu::RenderPass<'static> {
+    encoder
+        .begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("egui"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color {
+                        r: f64::from(bg.r()) / 255.0,
+                        g: f64::from(bg.g()) / 255.0,
+                        b: f64::from(bg.b()) / 255.0,
+                        a: 1.0,
+                    }),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        })
+        .forget_lifetime()
 }

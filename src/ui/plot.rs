@@ -329,8 +329,19 @@ impl Plot {
         let painter = painter.with_clip_rect(painter.clip_rect().intersect(rect));
         painter.rect_filled(rect, 0.0, to_egui(theme.background()));
         let l = self.layout(rect, &mut |s, size| text_width(painter.ctx(), s, size))?;
-        let (f, area) = (l.frame, l.frame.area);
         let font = FontId::proportional(l.font);
+        // Back to front: axes under the curves, the cursor over them, the title and legend on top.
+        self.paint_axes(&painter, &l, theme, &font);
+        self.paint_curves(&painter, &l, theme, &font);
+        self.paint_cursor(&painter, &l, theme, &font);
+        self.paint_title_and_legend(&painter, &l, theme, &font);
+        Some(l.frame)
+    }
+
+    /// The marks' dashed guides, the two axes with their ticks, and everything under the x axis
+    /// (tick labels, mark labels, the x title).
+    fn paint_axes(&self, painter: &Painter, l: &Layout, theme: &Theme, font: &FontId) {
+        let (f, area) = (l.frame, l.frame.area);
         let faint = Stroke::new(1.0, to_egui(theme.faint()));
         let ink = |c: Option<Color>| c.map_or(theme.text(), |c| theme.ink(c));
         for m in self.marks.iter().filter(|m| m.guide) {
@@ -357,6 +368,12 @@ impl Plot {
         for t in &l.bottom {
             painter.text(t.at, Align2::LEFT_TOP, &t.text, font.clone(), ink(t.ink));
         }
+    }
+
+    /// The curves, each in its runs inside the range, with an "∞" impulse line at each of its
+    /// impulses.
+    fn paint_curves(&self, painter: &Painter, l: &Layout, theme: &Theme, font: &FontId) {
+        let (f, area) = (l.frame, l.frame.area);
         // Curves stay inside the area (a fixed range may cut them), but a line on an edge shows whole.
         let curves = painter.with_clip_rect(painter.clip_rect().intersect(area.expand(3.0)));
         for c in &self.curves {
@@ -367,9 +384,15 @@ impl Plot {
             for x in c.impulses.iter().filter_map(|x| f.x_to_screen(*x)) {
                 let tip = Pos2::new(x, area.top() + 2.0);
                 stroke_run(&curves, &[Pos2::new(x, area.bottom()), tip], stroke, c.style);
-                halo_text(&painter, tip + Vec2::new(3.0, 0.0), Align2::LEFT_TOP, "∞", &font, theme.ink(c.color), theme);
+                halo_text(painter, tip + Vec2::new(3.0, 0.0), Align2::LEFT_TOP, "∞", font, theme.ink(c.color), theme);
             }
         }
+    }
+
+    /// The cursor's vertical line (clamped into the range) and its label, which flips to the
+    /// line's left where it would run past the area's right edge.
+    fn paint_cursor(&self, painter: &Painter, l: &Layout, theme: &Theme, font: &FontId) {
+        let (f, area) = (l.frame, l.frame.area);
         if let Some((x, label)) = &self.cursor
             && let Some(fx) = f.x.fraction(*x)
         {
@@ -385,9 +408,14 @@ impl Plot {
                 } else {
                     (Pos2::new(sx + 4.0, area.top()), Align2::LEFT_TOP)
                 };
-                halo_text(&painter, at, align, label, &font, theme.text(), theme);
+                halo_text(painter, at, align, label, font, theme.text(), theme);
             }
         }
+    }
+
+    /// The title and the legend (a line sample and the name of each curve), where the layout
+    /// found room for them.
+    fn paint_title_and_legend(&self, painter: &Painter, l: &Layout, theme: &Theme, font: &FontId) {
         if let Some(at) = l.title {
             painter.text(at, Align2::LEFT_TOP, &self.title, font.clone(), theme.text());
         }
@@ -396,7 +424,7 @@ impl Plot {
             let y = at.y + l.font * 0.6;
             let w = c.width.min(3.5);
             stroke_run(
-                &painter,
+                painter,
                 &[Pos2::new(at.x, y), Pos2::new(at.x + SWATCH, y)],
                 Stroke::new(w, to_egui(c.color)),
                 c.style,
@@ -409,7 +437,6 @@ impl Plot {
                 theme.ink(c.color),
             );
         }
-        Some(f)
     }
 
     /// Lays the plot out in `rect` (points), with `measure(text, size)` the width (points) of a
