@@ -5,7 +5,8 @@
 //! `body.dataset.rotlabState` and `location.hash` always hold the current state; a
 //! `hashchange` or a `rotlab:set` message from the parent applies a new state;
 //! `body.dataset.frames` counts frames laid out (idle benchmarks); a panic sets
-//! `body.dataset.appPanic` and shows a message in `#rotlab-status`.
+//! `body.dataset.appPanic` and shows a message in `#rotlab-status`; a failed [`start`] sets
+//! `body.dataset.startError` (what failed) before it rejects.
 //!
 //! Start-up marks before that one, for `tests/bench/ffprobe.mjs` (after the loader's own, see
 //! `web/loader.js`): `rotlab:start` ([`start`] called), `rotlab:gpu` (adapter and device ready,
@@ -52,6 +53,10 @@ pub async fn start(canvas: web_sys::HtmlCanvasElement, webgpu_adapter: Option<bo
     RUNNER.with(|r| *r.borrow_mut() = Some(runner));
     result.map_err(|e| {
         let detail = e.as_string().unwrap_or_else(|| format!("{e:?}"));
+        // What failed, for web/loader.js's switch to WebGL2 (structured: not parsed from prose).
+        if let Some(body) = body() {
+            let _ = body.dataset().set("startError", &detail);
+        }
         JsValue::from_str(&format!("rotlab needs WebGPU or WebGL2, and this browser offered neither ({detail})."))
     })
 }

@@ -176,6 +176,9 @@ if wanted wasm; then run_suite wasm bash web/build.sh; else skip_note wasm; fi
 e2e_suite() {
   cd tests/e2e
   local rc=0 f t0 engines art="${ROTLAB_ARTIFACTS:-$ARTIFACTS}"
+  # web/policy.js (the loader's bundle and backend choice): table tests, no browser, ~1 s.
+  node --test policy.test.mjs | tee "$LOGS/e2e-policy.tap" || rc=1
+  echo "[tests/run] e2e: policy (web/policy.js): $(grep -m1 '^# pass ' "$LOGS/e2e-policy.tap" | cut -c8-)/$(grep -m1 '^# tests ' "$LOGS/e2e-policy.tap" | cut -c9-) table tests passed"
   node --test --test-concurrency=1 e2e.test.mjs embeds.test.mjs touch.test.mjs guided.test.mjs | tee "$LOGS/e2e-chromium.tap" || rc=1
   echo "[tests/run] e2e: chromium $(chromium --version 2>/dev/null | sed 's/^Chromium //; s/ .*//'): webgpu and webgl2," \
     "$(grep -m1 '^# pass ' "$LOGS/e2e-chromium.tap" | cut -c8-)/$(grep -m1 '^# tests ' "$LOGS/e2e-chromium.tap" | cut -c9-) tests passed" \

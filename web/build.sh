@@ -66,13 +66,22 @@ done
 
 command -v cargo >/dev/null || die "cargo not found (install Rust with rustup)"
 
+# The bundle names are web/policy.js's BUNDLE_NAMES (one `role: 'name',` per line there), the
+# one place the loader, this script and the tests take them from.
+policy_name() { sed -n "s/^  $1: '\([a-z0-9_-]*\)',\$/\1/p" web/policy.js; }
+B_WEBGPU="$(policy_name webgpu)"
+B_WEBGL="$(policy_name webgl)"
+B_NOSIMD="$(policy_name webglNoSimd)"
+[[ -n "$B_WEBGPU" && -n "$B_WEBGL" && -n "$B_NOSIMD" ]] ||
+  die "web/policy.js: BUNDLE_NAMES not found (webgpu='$B_WEBGPU' webgl='$B_WEBGL' webglNoSimd='$B_NOSIMD')"
+
 # Publishing builds all three bundles size-first; --serve one bundle, fast to build.
 if [[ $serve -eq 1 ]]; then
   PROFILE=wasm-dev
-  BUNDLES=(rotlab-webgl)
+  BUNDLES=("$B_WEBGL")
 else
   PROFILE=wasm-release
-  BUNDLES=(rotlab rotlab-webgl rotlab-webgl-nosimd)
+  BUNDLES=("$B_WEBGPU" "$B_WEBGL" "$B_NOSIMD")
 fi
 t_start=$SECONDS
 
@@ -169,11 +178,11 @@ fi
 # Each bundle (BUNDLES, above): name (wasm-bindgen --out-name), cargo feature flags, WebAssembly
 # SIMD or not.
 declare -A BUNDLE_FEATURES=(
-  [rotlab]="--no-default-features"
-  [rotlab-webgl]="--no-default-features --features webgl"
-  [rotlab-webgl-nosimd]="--no-default-features --features webgl"
+  ["$B_WEBGPU"]="--no-default-features"
+  ["$B_WEBGL"]="--no-default-features --features webgl"
+  ["$B_NOSIMD"]="--no-default-features --features webgl"
 )
-declare -A BUNDLE_SIMD=([rotlab]=1 [rotlab-webgl]=1 [rotlab-webgl-nosimd]=0)
+declare -A BUNDLE_SIMD=(["$B_WEBGPU"]=1 ["$B_WEBGL"]=1 ["$B_NOSIMD"]=0)
 # The SIMD flag goes in through the wasm target's rustflags; RUSTFLAGS would override those.
 WASM_RUSTFLAGS_VAR=CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS
 [[ -z "${RUSTFLAGS:-}${CARGO_ENCODED_RUSTFLAGS:-}" ]] ||
@@ -399,8 +408,8 @@ for b in "${BUNDLES[@]}"; do
 done
 size_line "dist/ total (without .gz/.br)" "${all_files[@]}"
 log "dist/ with .gz/.br: $(du -sb "$DIST" | cut -f1) bytes"
-budget_line "WebGPU path (js+wasm)" "$BUDGET_WEBGPU" "$DIST/rotlab.js" "$DIST/rotlab_bg.wasm"
-budget_line "WebGL2 path (js+wasm)" "$BUDGET_WEBGL" "$DIST/rotlab-webgl.js" "$DIST/rotlab-webgl_bg.wasm"
-budget_line "no-SIMD path (js+wasm)" "$BUDGET_NOSIMD" "$DIST/rotlab-webgl-nosimd.js" "$DIST/rotlab-webgl-nosimd_bg.wasm"
+budget_line "WebGPU path (js+wasm)" "$BUDGET_WEBGPU" "$DIST/$B_WEBGPU.js" "$DIST/${B_WEBGPU}_bg.wasm"
+budget_line "WebGL2 path (js+wasm)" "$BUDGET_WEBGL" "$DIST/$B_WEBGL.js" "$DIST/${B_WEBGL}_bg.wasm"
+budget_line "no-SIMD path (js+wasm)" "$BUDGET_NOSIMD" "$DIST/$B_NOSIMD.js" "$DIST/${B_NOSIMD}_bg.wasm"
 [[ ${#over[@]} -eq 0 ]] || die "page-weight budget exceeded: ${over[*]} (see above; the budgets are in web/build.sh)"
 log "built in $((SECONDS - t_start)) s"

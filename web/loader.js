@@ -24,8 +24,9 @@
 // starts), `rotlab:bundle` (bundle picked, its downloads start), `rotlab:compiled` (the wasm is
 // compiled), `rotlab:init` (instantiated); then the app's (src/web.rs) up to `rotlab:first-frame`.
 //
-// Backend choice ("never a black screen"): by what has been shown to work, not by navigator.gpu
-// alone. `backend=webgpu|webgl2` in the URL hash forces one (no automatic switch then). Else
+// Backend choice ("never a black screen"; the policy itself, with the bundle names, is
+// web/policy.js, a module without DOM that tests/e2e/policy.test.mjs covers case by case): by what
+// has been shown to work, not by navigator.gpu alone. `backend=webgpu|webgl2` in the URL hash forces one (no automatic switch then). Else
 // WebKit/Safari (every iOS browser too) gets WebGL2: Safari 26's WebGPU draws black with
 // wgpu/egui. Else WebGPU when navigator.gpu gives an adapter; and when the WebGPU device request
 // fails, the device is lost or the app stops in its first frames, or no frame comes at all, the
@@ -40,20 +41,27 @@
 // JS glue, and `start` is told what the adapter request found (src/web.rs: without an adapter,
 // wgpu need not ask for one again before it falls back to WebGL2).
 
-function bundleFiles(name) {
-  return { name, js: new URL(`../${name}.js`, import.meta.url), wasm: new URL(`../${name}_bg.wasm`, import.meta.url) };
+import {
+  FALLBACK_KEY,
+  builtBundles,
+  bundleFiles,
+  chooseBundle,
+  hashBackend,
+  rememberText,
+  rememberedReason,
+  startErrorDetail,
+} from './policy.js';
+
+// The bundle's files, next to index.html (this file is in web/).
+function bundleUrls(name) {
+  const files = bundleFiles(name);
+  return { name, js: new URL(`../${files.js}`, import.meta.url), wasm: new URL(`../${files.wasm}`, import.meta.url) };
 }
-const BUNDLES = {
-  webgpu: bundleFiles('rotlab'),
-  webgl: bundleFiles('rotlab-webgl'),
-  webglNoSimd: bundleFiles('rotlab-webgl-nosimd'),
-};
 
 // The bundle names this build has (see above).
-function builtBundles() {
+function pageBundles() {
   const meta = document.querySelector('meta[name="rotlab-bundles"]');
-  const names = meta ? (meta.getAttribute('content') || '').split(/[\s,]+/).filter(Boolean) : [];
-  return names.length ? names : Object.values(BUNDLES).map((b) => b.name);
+  return builtBundles(meta ? meta.getAttribute('content') || '' : null);
 }
 const SLOW_START_MS = 20000;
 // A browser whose adapter request never settles gets the WebGL2-capable bundle (which still tries
@@ -66,7 +74,6 @@ const ADAPTER_TIMEOUT_MS = 5000;
 const FIRST_FRAME_TIMEOUT_MS = 40000;
 const FIRST_FRAMES_MS = 10000;
 const NOTE_MS = 10000;
-const FALLBACK_KEY = 'rotlab-backend';
 
 const statusEl = document.getElementById('rotlab-status');
 const canvas = document.getElementById('rotlab-canvas');
@@ -227,35 +234,10 @@ function hasWebGL2() {
   }
 }
 
-// `backend=webgpu|webgl2` in the URL hash (shared/spec/rotations.md), else null.
-function hashBackend() {
-  for (const part of location.hash.replace(/^#/, '').split('&')) {
-    const eq = part.indexOf('=');
-    if (eq < 0 || part.slice(0, eq) !== 'backend') continue;
-    let value = part.slice(eq + 1);
-    try {
-      value = decodeURIComponent(value);
-    } catch {
-      // Keep it as written.
-    }
-    value = value.trim().toLowerCase();
-    if (value === 'webgpu' || value === 'webgl2') return value;
-  }
-  return null;
-}
-
-// WebKit: Safari on macOS, iOS and iPadOS (whose desktop mode says "Macintosh"), every iOS
-// browser (CriOS, FxiOS, EdgiOS run on WebKit), Epiphany/WebKitGTK. Chromium-based browsers and
-// Firefox also say AppleWebKit or like Gecko, but name themselves (HeadlessChrome too).
-function isWebKit(ua) {
-  return /AppleWebKit\//.test(ua) && !/(Chrome|Chromium|Edg|Firefox)\//.test(ua);
-}
-
 // The switch to WebGL2 made earlier in this session (its reason), else null.
 function rememberedFallback() {
   try {
-    const saved = JSON.parse(sessionStorage.getItem(FALLBACK_KEY) || 'null');
-    return saved && saved.backend === 'webgl2' ? String(saved.reason || 'WebGPU failed') : null;
+    return rememberedReason(sessionStorage.getItem(FALLBACK_KEY));
   } catch {
     return null;
   }
@@ -263,7 +245,7 @@ function rememberedFallback() {
 
 function rememberFallback(reason) {
   try {
-    sessionStorage.setItem(FALLBACK_KEY, JSON.stringify({ backend: 'webgl2', reason }));
+    sessionStorage.setItem(FALLBACK_KEY, rememberText(reason));
     return rememberedFallback() !== null;
   } catch {
     return false; // No storage (sandboxed frame): reloading would only loop.
@@ -529,40 +511,34 @@ async function main() {
     return;
   }
 
-  // Which backend to ask for: the link's, else the one this session fell back to, else WebGL2
-  // on WebKit, else WebGPU where navigator.gpu gives an adapter.
-  const forced = hashBackend();
-  const remembered = forced ? null : rememberedFallback();
-  let why = forced ? 'forced' : remembered ? 'switched' : isWebKit(navigator.userAgent) ? 'webkit' : null;
-  let webgpu;
-  let webgl2;
-  if (forced === 'webgl2' || (why && why !== 'forced')) {
-    webgpu = 'not asked';
-    webgl2 = hasWebGL2();
-    // Nothing else to draw with: let WebGPU try after all, unless the link said WebGL2.
-    if (!webgl2 && forced !== 'webgl2') why = null;
-  }
-  if (!why || forced === 'webgpu') {
-    webgpu = await webgpuAdapter();
-    webgl2 = webgpu === 'yes' ? undefined : hasWebGL2();
-    if (!why) why = webgpu === 'yes' ? 'adapter' : 'no-adapter';
-  }
-  const wantWebGL2 = forced === 'webgl2' || why === 'switched' || why === 'webkit' || webgpu !== 'yes';
-  if (forced === 'webgpu' && webgpu !== 'yes') {
+  // Which bundle and backend: web/policy.js decides, from what the browser offers.
+  const forced = hashBackend(location.hash);
+  const built = pageBundles();
+  const choice = await chooseBundle({
+    userAgent: navigator.userAgent,
+    forced,
+    remembered: forced ? null : rememberedFallback(),
+    simd: hasWasmSimd(),
+    built,
+    webgl2: hasWebGL2,
+    adapter: webgpuAdapter,
+  });
+  const { webgpu, webgl2 } = choice;
+  if (!choice.ok && choice.reason === 'forced-webgpu') {
     showError(
       'no-gpu',
       'rotlab cannot draw with WebGPU here',
       `The link asks for WebGPU (backend=webgpu), and this browser gives no WebGPU adapter (${webgpu}). ` +
         'Without backend=webgpu in the address rotlab chooses a backend that works.',
-      capabilitySummary(webgpu, hasWebGL2()),
+      capabilitySummary(webgpu, webgl2),
     );
     return;
   }
-  if (wantWebGL2 ? !webgl2 : webgpu !== 'yes') {
+  if (!choice.ok && choice.error === 'no-gpu') {
     showError(
       'no-gpu',
       'rotlab cannot draw here',
-      forced === 'webgl2'
+      choice.reason === 'forced-webgl2'
         ? 'The link asks for WebGL2 (backend=webgl2), and this browser offers no WebGL2 right now. ' +
             'Without backend=webgl2 in the address rotlab also tries WebGPU.'
         : 'rotlab draws with WebGPU or WebGL2, and this browser offers neither right now. ' +
@@ -572,23 +548,7 @@ async function main() {
     );
     return;
   }
-  const body = document.body.dataset;
-  body.backendChoice = wantWebGL2 ? 'webgl2' : 'webgpu';
-  body.backendWhy = why;
-  if (why === 'switched') {
-    showNote(`Drawing with WebGL2: WebGPU did not work here (${remembered}).`);
-  } else if (why === 'no-adapter' && hasWebGPU() && window.isSecureContext !== false) {
-    showNote(`Drawing with WebGL2: WebGPU gave no adapter here${webgpu === 'timed out' ? ' (timed out)' : ''}.`);
-  }
-
-  // Every browser with WebGPU has SIMD; the no-SIMD bundle still has WebGPU for any that has not.
-  // The WebGL2-capable bundle stands in for the WebGPU-only one where a build lacks that (a
-  // `--serve` build): told `true`, it draws with WebGPU too.
-  const simd = hasWasmSimd();
-  const wanted = !simd ? [BUNDLES.webglNoSimd] : wantWebGL2 ? [BUNDLES.webgl] : [BUNDLES.webgpu, BUNDLES.webgl];
-  const built = builtBundles();
-  const bundle = wanted.find((b) => built.includes(b.name));
-  if (!bundle) {
+  if (!choice.ok) {
     showError(
       'no-wasm',
       'rotlab cannot run here',
@@ -599,9 +559,12 @@ async function main() {
     );
     return;
   }
-  // What `start` is told: false leaves WebGPU out of wgpu's instance (src/web.rs), so the
-  // WebGL2-capable bundle does not take WebGPU by itself; nothing: the adapter request timed out.
-  const startWith = wantWebGL2 ? (webgpu === 'timed out' ? undefined : false) : true;
+  const body = document.body.dataset;
+  body.backendChoice = choice.backend;
+  body.backendWhy = choice.why;
+  if (choice.note) showNote(choice.note);
+  const bundle = bundleUrls(choice.bundle);
+  const { startWith } = choice;
   mark('rotlab:bundle');
   showLoading('Loading rotlab…');
 
@@ -643,7 +606,7 @@ async function main() {
     mark('rotlab:init');
     await firstVisible;
     // Without an adapter (or on WebGL2 by choice) wgpu does not ask again (src/web.rs).
-    fallbackArmed = startWith !== false && forced !== 'webgpu';
+    fallbackArmed = choice.armFallback;
     startCalledAt = performance.now();
     if (fallbackArmed) watchFirstFrames();
     await app.start(canvas, startWith);
@@ -651,10 +614,8 @@ async function main() {
     clearTimeout(slow);
     if (switching) return;
     // The device request failed (or the app stopped while starting): WebGL2 may still work.
-    const detail = describe(err)
-      .replace(/^rotlab needs WebGPU or WebGL2, and this browser offered neither \((.*)\)\.$/s, '$1')
-      .replace(/^JsValue\((.*)\)$/s, '$1')
-      .split('\n')[0];
+    // src/web.rs says what failed in `data-start-error` (older bundles: only in the error's text).
+    const detail = startErrorDetail(document.body.dataset.startError, describe(err));
     const panicked = document.body.dataset.appPanic !== undefined;
     if (switchToWebGL2(panicked ? 'rotlab stopped while starting on WebGPU' : `WebGPU did not start: ${shorten(detail, 100)}`)) {
       return;

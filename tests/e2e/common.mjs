@@ -11,6 +11,7 @@ import fs from 'node:fs';
 import http from 'node:http';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { BUNDLE_NAMES, bundleFiles } from '../../web/policy.js';
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
 const ROOT = path.resolve(HERE, '..', '..');
@@ -23,11 +24,11 @@ export const VIEWPORT = { width: 1024, height: 700 };
 
 // web/build.sh writes three bundles; web/loader.js downloads the WebGPU-only one when
 // navigator.gpu gives an adapter, else the WebGL2-capable one, and that one's no-SIMD build when
-// the browser lacks WebAssembly SIMD (see web/loader.js).
+// the browser lacks WebAssembly SIMD (the policy and the names: web/policy.js).
 export const BUNDLES = {
-  webgpu: { js: 'rotlab.js', wasm: 'rotlab_bg.wasm' },
-  webgl2: { js: 'rotlab-webgl.js', wasm: 'rotlab-webgl_bg.wasm' },
-  nosimd: { js: 'rotlab-webgl-nosimd.js', wasm: 'rotlab-webgl-nosimd_bg.wasm' },
+  webgpu: bundleFiles(BUNDLE_NAMES.webgpu),
+  webgl2: bundleFiles(BUNDLE_NAMES.webgl),
+  nosimd: bundleFiles(BUNDLE_NAMES.webglNoSimd),
 };
 
 // The rotlab*.js / *.wasm files `server` sent since `from` (an index into server.served).

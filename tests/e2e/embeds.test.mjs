@@ -16,7 +16,7 @@ import path from 'node:path';
 import { execFileSync } from 'node:child_process';
 import { knownScenes, sceneNames } from './scenes.mjs';
 import * as kit from './pagekit.mjs';
-import { assertNotBlank, colourStats, cropBox, diffFraction } from './common.mjs';
+import { BUNDLES, assertNotBlank, colourStats, cropBox, diffFraction } from './common.mjs';
 import {
   ARTIFACTS,
   CHROMIUM,
@@ -81,7 +81,7 @@ function panelEdge(png, y0, y1) {
 // --- suite --------------------------------------------------------------------------------------
 
 let server;
-const distMissing = ['index.html', 'rotlab.js', 'rotlab_bg.wasm', 'web/loader.js', 'web/embed-example.html', 'web/many-embeds.html', 'web/exercise-example.html', 'scenes.json'].filter(
+const distMissing = ['index.html', BUNDLES.webgpu.js, BUNDLES.webgpu.wasm, 'web/loader.js', 'web/policy.js', 'web/embed-example.html', 'web/many-embeds.html', 'web/exercise-example.html', 'scenes.json'].filter(
   (f) => !fs.existsSync(path.join(DIST, f)),
 );
 
