@@ -1,6 +1,6 @@
 // What the Chromium tests share (playwright-core driving Debian's chromium): the launch flags
 // (shared/notes/platform.md), console watching that fails a test on errors and GPU warnings,
-// screenshots decoded with pngjs, and the app's start signal. Engine-neutral helpers (the
+// screenshots decoded with pngjs. Waiting for the app is kit.mjs's waitReady. Engine-neutral helpers (the
 // server, pixel checks, state) are in common.mjs; Firefox and WebKit drive pages in engines.mjs.
 //
 // Environment: CHROMIUM (default /usr/bin/chromium), and common.mjs's.
@@ -9,7 +9,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { chromium } from 'playwright-core';
 import { PNG } from 'pngjs';
-import { ARTIFACTS, READY_TIMEOUT_MS } from './common.mjs';
+import { ARTIFACTS } from './common.mjs';
 
 export const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
 
@@ -85,12 +85,4 @@ export async function screenshot(page, name, clip) {
     fs.writeFileSync(path.join(ARTIFACTS, name), buf);
   }
   return PNG.sync.read(buf);
-}
-
-// Resolves once the app in `page` has started (or panicked: callers check appPanic).
-export function appStarted(page) {
-  return page.waitForFunction(() => document.body.dataset.appReady || document.body.dataset.appPanic !== undefined, null, {
-    timeout: READY_TIMEOUT_MS,
-    polling: 100,
-  });
 }

@@ -144,20 +144,35 @@ export function colourStats(png, box) {
   return { distinct: counts.size, dominantFraction: total ? dominant / total : 1, total };
 }
 
-export function diffFraction(a, b, box) {
-  assert.equal(a.width, b.width);
-  assert.equal(a.height, b.height);
-  const { x0, y0, x1, y1 } = cropBox(a, box);
+// The one pixel diff: pixels whose RGB differ by more than `threshold` (sum of the three
+// channels) between box `boxA` of `a` and box `boxB` of `b` (the same box by default; a
+// different one compares a region that moved), over the smaller of the two sizes. Returns
+// { changed, total, fraction } (fraction 1 for an empty box).
+export function diffPixels(a, b, boxA = { x: 0, y: 0, width: a.width, height: a.height }, boxB = boxA, threshold = 24) {
+  if (boxB === boxA) {
+    assert.equal(a.width, b.width);
+    assert.equal(a.height, b.height);
+  }
+  const A = cropBox(a, boxA);
+  const B = cropBox(b, boxB);
+  const w = Math.min(A.x1 - A.x0, B.x1 - B.x0);
+  const h = Math.min(A.y1 - A.y0, B.y1 - B.y0);
   let changed = 0;
-  for (let y = y0; y < y1; y++) {
-    for (let x = x0; x < x1; x++) {
-      const i = (y * a.width + x) * 4;
-      const d =
-        Math.abs(a.data[i] - b.data[i]) + Math.abs(a.data[i + 1] - b.data[i + 1]) + Math.abs(a.data[i + 2] - b.data[i + 2]);
-      if (d > 24) changed++;
+  for (let y = 0; y < h; y++) {
+    for (let x = 0; x < w; x++) {
+      const i = ((A.y0 + y) * a.width + A.x0 + x) * 4;
+      const k = ((B.y0 + y) * b.width + B.x0 + x) * 4;
+      const d = Math.abs(a.data[i] - b.data[k]) + Math.abs(a.data[i + 1] - b.data[k + 1]) + Math.abs(a.data[i + 2] - b.data[k + 2]);
+      if (d > threshold) changed++;
     }
   }
-  return changed / ((x1 - x0) * (y1 - y0));
+  const total = Math.max(0, w) * Math.max(0, h);
+  return { changed, total, fraction: total > 0 ? changed / total : 1 };
+}
+
+// The fraction of `box` that changed between two screenshots of one size (diffPixels).
+export function diffFraction(a, b, box, boxB = box) {
+  return diffPixels(a, b, box, boxB).fraction;
 }
 
 // Pixels of the canvas area within ±tol per channel of rgb.
@@ -212,7 +227,7 @@ export async function settle(page, ms = 600) {
 
 // --- rotation specs (shared/spec/rotations.md), to compare the app's state with what was set ----
 
-const DEG = Math.PI / 180;
+export const DEG = Math.PI / 180;
 
 function numbers(text, count, what) {
   const parts = text.split(',').map((s) => s.trim());
@@ -317,6 +332,80 @@ export function sameRotation(specA, specB, tol = 2e-3) {
   } catch {
     return false;
   }
+}
+
+// A fixed wait: only for pacing input (a finger's moves), never to wait for the app (wait on a
+// signal: pollUntil, kit.mjs's waitReady, framesQuiet, pressAndSettle).
+export const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+// Waits until the app's frames counter (`data-frames`) has not moved for `quietMs` (no repaint
+// pending: an animation or a scheduled repaint is over), at most `timeoutMs`; returns the counter.
+// `target`: anything with evaluate(fn) (a Playwright page or frame, an engines.mjs tab).
+export async function framesQuiet(target, quietMs = 600, timeoutMs = 10_000) {
+  const frames = async () => Number(await target.evaluate(() => document.body.dataset.frames || 0));
+  const t0 = Date.now();
+  let n = await frames();
+  let since = Date.now();
+  while (Date.now() - since < quietMs && Date.now() - t0 < timeoutMs) {
+    await sleep(50);
+    const m = await frames();
+    if (m !== n) [n, since] = [m, Date.now()];
+  }
+  return n;
+}
+
+// --- the layout (`data-rotlab-layout` on <body>) ---------------------------------------------
+
+// The current layout's view rectangles and panel, in CSS px of the viewport (the attribute is in
+// CSS px of the canvas: the canvas's offset is added here), each { x, y, width, height }:
+// { views: […] in view order, panel: … | null, canvas }. Null when the page does not say (a build
+// before the attribute): callers then use their measured fallback (see layoutView).
+// `target`: anything with evaluate(fn) (a Playwright page or frame, an engines.mjs tab).
+export async function viewRects(target) {
+  const raw = await target.evaluate(() => {
+    const c = document.getElementById('rotlab-canvas');
+    const r = c ? c.getBoundingClientRect() : { x: 0, y: 0, width: 0, height: 0 };
+    return { layout: document.body.dataset.rotlabLayout ?? null, canvas: { x: r.x, y: r.y, width: r.width, height: r.height } };
+  });
+  if (!raw.layout) return null;
+  const parsed = JSON.parse(raw.layout);
+  const rect = (a) => (Array.isArray(a) && a.length === 4 ? { x: raw.canvas.x + a[0], y: raw.canvas.y + a[1], width: a[2], height: a[3] } : null);
+  return { views: (parsed.views || []).map(rect), panel: rect(parsed.panel), canvas: raw.canvas };
+}
+
+// A point `fx`, `fy` of the way across rectangle `r` (its centre by default), as [x, y].
+export const rectPoint = (r, fx = 0.5, fy = 0.5) => [r.x + fx * r.width, r.y + fy * r.height];
+
+const inRect = (r, [x, y]) => !!r && x >= r.x && x < r.x + r.width && y >= r.y && y < r.y + r.height;
+
+// The page's view rectangle that holds the centre of `measured` (a box measured by hand for
+// this layout, { x, y, width, height }); `measured` itself where the page does not say
+// (no `data-rotlab-layout`) or no view holds it. `layout`: viewRects(…), or a target to read it
+// from.
+export async function layoutView(layout, measured) {
+  const l = layout && typeof layout.evaluate === 'function' ? await viewRects(layout) : layout;
+  return l?.views.find((v) => inRect(v, rectPoint(measured))) ?? measured;
+}
+
+// --- quaternions [w, x, y, z] (the one quaternion helper of the tests) ---------------------------
+
+export const qmul = ([aw, ax, ay, az], [bw, bx, by, bz]) => [
+  aw * bw - ax * bx - ay * by - az * bz,
+  aw * bx + ax * bw + ay * bz - az * by,
+  aw * by - ax * bz + ay * bw + az * bx,
+  aw * bz + ax * by - ay * bx + az * bw,
+];
+export const qconj = ([w, x, y, z]) => [w, -x, -y, -z];
+export const qunit = (q) => q.map((v) => v / Math.hypot(...q));
+export const qaxis = (axis, angle) => [Math.cos(angle / 2), ...axis.map((v) => v * Math.sin(angle / 2))];
+export const qrotate = (q, v) => qmul(qmul(q, [0, ...v]), qconj(q)).slice(1);
+/** Angle between the rotations of two unit quaternions (radians; q and −q alike). */
+export const qangle = (a, b) => 2 * Math.acos(Math.min(1, Math.abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3])));
+/** The first `wxyz:` spec in `text`, as a unit quaternion. */
+export function quatIn(text) {
+  const m = /wxyz:([-+\d.e]+),([-+\d.e]+),([-+\d.e]+),([-+\d.e]+)/.exec(text || '');
+  assert.ok(m, `no wxyz: rotation in ${text}`);
+  return qunit(m.slice(1, 5).map(Number));
 }
 
 export async function pollUntil(fn, timeoutMs, what) {

@@ -28,12 +28,15 @@ import {
   colourStats,
   countNear,
   diffFraction,
+  framesQuiet,
+  layoutView,
   parseState,
   pollUntil,
   sameRotation,
   saveText,
   settle,
   startServer,
+  viewRects,
 } from './common.mjs';
 import { CONSOLE_HOOK } from './engines.mjs';
 import { sceneNames } from './scenes.mjs';
@@ -59,11 +62,13 @@ const WARNING_RGB = [0xcc, 0x79, 0xa7]; // palette::WARNING, the gimbal-lock hig
 // panel, and the gimbal view on the right (a drag there turns the camera: "Drag in the gimbal
 // view turns: camera").
 const SLERP = 'scene=slerp&from=wxyz:0.5,0,0.866025,0&to=wxyz:0.34202,0.886937,0,0.310428&t=0.35&method=slerp&proj=stereo&seq=xyz';
+// The boxes are the fallbacks: where the page says its layout (`data-rotlab-layout`, read by
+// common.mjs's viewRects), the view and the panel come from there. The q0 field is a widget in
+// the panel, which the layout does not locate.
 const Q0_FIELD = { x: 178, ys: [364, 358, 370] };
-const GIMBAL_VIEW = { x: 690, y: 40, width: 334, height: 380 };
-const SIDE_PANEL_WIDTH = 340;
+const GIMBAL_VIEW_MEASURED = { x: 690, y: 40, width: 334, height: 380 };
+const SIDE_PANEL_WIDTH_MEASURED = 340;
 const TYPED = 'axis-angle:0,0,1,90';
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
 // Median of numbers (the reports print it per engine and backend).
 export function median(xs) {
@@ -233,7 +238,9 @@ export function coreSuite({ label, backend, why, open, pinch = false, touch = fa
         const png = await shot(`scene-${name}`);
         const stats = assertNotBlank(png, box, `scene ${name}`);
         // Compared in the view (right of the side panel), so that a new panel alone does not count.
-        const view = { x: SIDE_PANEL_WIDTH, y: box.y + 30, width: box.width - SIDE_PANEL_WIDTH, height: box.height * 0.75 };
+        const layout = await viewRects(tab);
+        const panelWidth = layout?.panel ? layout.panel.x + layout.panel.width - box.x : SIDE_PANEL_WIDTH_MEASURED;
+        const view = { x: box.x + panelWidth, y: box.y + 30, width: box.width - panelWidth, height: box.height * 0.75 };
         const inView = colourStats(png, view).distinct; // mostly background: no dominance check
         assert.ok(inView >= 32, `scene ${name}: only ${inView} colours in the view: nothing drawn?`);
         const diff = previous ? diffFraction(previous.png, png, view) : 1;
@@ -301,6 +308,7 @@ export function coreSuite({ label, backend, why, open, pinch = false, touch = fa
     test('a drag in the gimbal view turns the camera (cam=) and the picture', async () => {
       assert.ok(started, 'the app did not start');
       await setHash(SLERP, (s) => s.get('scene') === 'slerp' && !s.has('cam'), 'the slerp scene, default camera');
+      const GIMBAL_VIEW = await layoutView(tab, GIMBAL_VIEW_MEASURED);
       const s0 = await stateNow();
       const before = await shot();
       const cx = GIMBAL_VIEW.x + GIMBAL_VIEW.width / 2;
@@ -314,11 +322,12 @@ export function coreSuite({ label, backend, why, open, pinch = false, touch = fa
       await noProblems('drag');
     });
 
-    // Zoom animates: the state is read once it has stopped changing.
+    // Zoom animates: the state is read once the app has stopped drawing (no frame for 400 ms)
+    // and has not changed since the last such read.
     async function zoomSettled(what) {
       let last = null;
       const seen = await pollUntil(async () => {
-        await sleep(400);
+        await framesQuiet(tab, 400, 5_000);
         const z = parseState(await stateNow()).get('zoom') ?? '1';
         const ok = z === last;
         last = z;
@@ -332,6 +341,7 @@ export function coreSuite({ label, backend, why, open, pinch = false, touch = fa
     test(`wheel zooms the view (zoom=)${pinch ? '; a ctrl-wheel (pinch) reaches the page and zooms' : ''}`, async () => {
       assert.ok(started, 'the app did not start');
       await setHash(SLERP, (s) => s.get('scene') === 'slerp' && !s.has('zoom') && !s.has('cam'), 'the slerp scene, no zoom');
+      const GIMBAL_VIEW = await layoutView(tab, GIMBAL_VIEW_MEASURED);
       await tab.evaluate(() => {
         window.__wheels = [];
         addEventListener('wheel', (e) => window.__wheels.push({ dy: e.deltaY, mode: e.deltaMode, ctrl: e.ctrlKey }), { capture: true });
@@ -370,6 +380,7 @@ export function coreSuite({ label, backend, why, open, pinch = false, touch = fa
       assert.ok(started, 'the app did not start');
       assert.ok(tab.pinch, `${tab.engine}: no touch pinch in this adapter`);
       await setHash(SLERP, (s) => s.get('scene') === 'slerp' && !s.has('zoom') && !s.has('cam'), 'the slerp scene, no zoom');
+      const GIMBAL_VIEW = await layoutView(tab, GIMBAL_VIEW_MEASURED);
       await tab.evaluate(() => {
         window.__touches = 0;
         addEventListener('touchmove', (e) => (window.__touches = Math.max(window.__touches, e.touches.length)), { capture: true });

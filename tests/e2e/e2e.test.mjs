@@ -36,8 +36,13 @@ import {
   saveText,
   settle,
   startServer,
-} from './common.mjs';
-import { CHROMIUM, WEBGPU_ARGS, appStarted, launch, screenshot, watch } from './chromium.mjs';
+  CHROMIUM,
+  WEBGPU_ARGS,
+  launch,
+  screenshot,
+  waitReady,
+  watch,
+} from './kit.mjs';
 import { readScenes } from './scenes.mjs';
 
 const HASH_STATE = 'scene=representations&rot=euler:XYZ:30,40,50';
@@ -166,21 +171,11 @@ for (const { backend, args, colorScheme } of [
       const servedBefore = server.served.length;
       await page.goto(`${server.url}index.html`, { waitUntil: 'load' });
       try {
-        await page.waitForFunction(
-          () => {
-            const d = document.body.dataset;
-            return d.appReady || d.appPanic !== undefined || d.appError;
-          },
-          null,
-          { timeout: READY_TIMEOUT_MS, polling: 100 },
-        );
+        await waitReady(page, backend, { state: false, fails: true });
       } catch (err) {
         await screenshot(page, `e2e-${backend}-timeout.png`).catch(() => {});
         const sig = await bodySignals(page).catch(() => ({}));
-        throw new Error(
-          `no appReady within ${READY_TIMEOUT_MS} ms (${err.message}); page signals: ${JSON.stringify(sig)}\n` +
-            `console:\n${watcher.lines.slice(-40).join('\n')}`,
-        );
+        throw new Error(`${err.message}; page signals: ${JSON.stringify(sig)}\nconsole:\n${watcher.lines.slice(-40).join('\n')}`);
       }
       const sig = await bodySignals(page);
       assert.equal(sig.appPanic, undefined, `app panicked: ${sig.appPanic}`);
@@ -299,7 +294,7 @@ for (const { backend, args, colorScheme } of [
         const deepWatcher = watch(deep);
         try {
           await deep.goto(`${server.url}index.html#scene=gimbal&rot=${rot}`, { waitUntil: 'load' });
-          await appStarted(deep);
+          await waitReady(deep, 'deep link', { state: false, fails: true });
           const seen = await pollUntil(
             async () => {
               const sig = await bodySignals(deep);
@@ -339,17 +334,10 @@ for (const { backend, args, colorScheme } of [
       const t0 = Date.now();
       await p.goto(`${server.url}index.html#${state}`, { waitUntil: 'load' });
       try {
-        await p.waitForFunction(
-          () => {
-            const d = document.body.dataset;
-            return d.appReady || d.appPanic !== undefined || d.appError;
-          },
-          null,
-          { timeout: READY_TIMEOUT_MS, polling: 100 },
-        );
+        await waitReady(p, `#${state}`, { state: false, fails: true });
       } catch (err) {
         const sig = await bodySignals(p).catch(() => ({}));
-        throw new Error(`#${state}: no appReady within ${READY_TIMEOUT_MS} ms (${err.message}); page signals: ${JSON.stringify(sig)}`);
+        throw new Error(`${err.message}; page signals: ${JSON.stringify(sig)}`);
       }
       let sig = await bodySignals(p);
       assert.equal(sig.appPanic, undefined, `#${state}: app panicked: ${sig.appPanic}`);
@@ -452,7 +440,7 @@ for (const { backend, args, colorScheme } of [
         const hi = await (await hiBrowser.newContext({ viewport: null, colorScheme })).newPage();
         const hiWatcher = watch(hi);
         await hi.goto(`${server.url}index.html#${GIMBAL_LOCKED}`, { waitUntil: 'load' });
-        await appStarted(hi);
+        await waitReady(hi, 'device pixel ratio 2', { state: false, fails: true });
         const g = await pollUntil(
           async () => {
             const r = await hi.evaluate(() => {
@@ -536,11 +524,7 @@ describe('loader messages', () => {
     const { context, page, watcher } = await pageWith(initScript);
     try {
       await page.goto(`${server.url}index.html`, { waitUntil: 'load' });
-      await page.waitForFunction(
-        () => document.body.dataset.appError || document.body.dataset.appReady || document.body.dataset.appPanic !== undefined,
-        null,
-        { timeout: READY_TIMEOUT_MS, polling: 100 },
-      );
+      await waitReady(page, `loader message ${name}`, { state: false, fails: true });
       const sig = await bodySignals(page);
       await screenshot(page, `e2e-message-${name}.png`);
       saveText(`e2e-message-${name}-console.txt`, `${watcher.lines.join('\n')}\n`);
@@ -595,11 +579,7 @@ describe('loader messages', () => {
     const before = server.served.length;
     try {
       await page.goto(`${server.url}index.html`, { waitUntil: 'load' });
-      await page.waitForFunction(
-        () => document.body.dataset.appError || document.body.dataset.appReady || document.body.dataset.appPanic !== undefined,
-        null,
-        { timeout: READY_TIMEOUT_MS, polling: 100 },
-      );
+      await waitReady(page, 'no SIMD', { state: false, fails: true });
       const sig = await bodySignals(page);
       saveText('e2e-nosimd-console.txt', `${watcher.lines.join('\n')}\n`);
       assert.equal(sig.appPanic, undefined, `app panicked: ${sig.appPanic}`);
@@ -775,7 +755,7 @@ describe('backend choice', () => {
       // A reload in the same tab stays on WebGL2 without trying WebGPU again.
       const from = server.served.length;
       await r.page.reload({ waitUntil: 'load' });
-      await appStarted(r.page);
+      await waitReady(r.page, 'device-lost after a reload', { state: false, fails: true });
       const again = await bodySignals(r.page);
       assert.equal(again.appReady, 'webgl2');
       assert.equal(again.backendWhy, 'switched');

@@ -5,7 +5,7 @@
 //   cd tests/e2e && node --test --test-concurrency=1 embeds.test.mjs
 //   (or `bash tests/run.sh`, which builds dist/ first)
 //
-// The setup (serving dist/, launching Chromium, watching the console, readiness) is pagekit.mjs's,
+// The setup (serving dist/, launching Chromium, watching the console, readiness) is kit.mjs's,
 // shared with guided.test.mjs; WebGL2 for the ten-embed page. Environment: ROTLAB_DIST,
 // ROTLAB_ARTIFACTS, CHROMIUM, ROTLAB_E2E_READY_TIMEOUT_MS as in e2e.test.mjs.
 
@@ -15,9 +15,14 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { execFileSync } from 'node:child_process';
 import { knownScenes, sceneNames } from './scenes.mjs';
-import * as kit from './pagekit.mjs';
-import { BUNDLES, assertNotBlank, colourStats, cropBox, diffFraction } from './common.mjs';
+import * as kit from './kit.mjs';
 import {
+  BUNDLES,
+  assertNotBlank,
+  colourStats,
+  cropBox,
+  diffFraction,
+  framesQuiet,
   ARTIFACTS,
   CHROMIUM,
   DIST,
@@ -36,30 +41,14 @@ import {
   settle,
   sleep,
   startServer,
+  viewRects,
   waitReady,
-} from './pagekit.mjs';
+} from './kit.mjs';
 
 const timings = {};
 const log = (...args) => console.log('[embeds]', ...args);
 
 // --- screenshot statistics ---------------------------------------------------------------------
-
-function diffMoved(a, boxA, b, boxB) {
-  const A = cropBox(a, boxA);
-  const B = cropBox(b, boxB);
-  const w = Math.min(A.x1 - A.x0, B.x1 - B.x0);
-  const h = Math.min(A.y1 - A.y0, B.y1 - B.y0);
-  let changed = 0;
-  for (let y = 0; y < h; y++) {
-    for (let x = 0; x < w; x++) {
-      const i = ((A.y0 + y) * a.width + A.x0 + x) * 4;
-      const k = ((B.y0 + y) * b.width + B.x0 + x) * 4;
-      const d = Math.abs(a.data[i] - b.data[k]) + Math.abs(a.data[i + 1] - b.data[k + 1]) + Math.abs(a.data[i + 2] - b.data[k + 2]);
-      if (d > 24) changed++;
-    }
-  }
-  return w > 0 && h > 0 ? changed / (w * h) : 1;
-}
 
 // The column x (in 40..width-40) where the most rows y0..y1 have a sharp step from x-2 to x+1:
 // a panel border runs the full height; scene drawings do not.
@@ -219,7 +208,7 @@ async function tenEmbeds(browser, backend) {
     const png = await screenshot(page, `ten-${backend}-top-again.png`, box);
     const whole = { x: 0, y: 0, width: png.width, height: png.height };
     const stats = assertNotBlank(png, whole, 'embed #1 after scrolling back');
-    const drift = diffMoved(firstShots[0].png, firstShots[0].box, png, whole);
+    const drift = diffFraction(firstShots[0].png, png, firstShots[0].box, whole);
     log(`${backend}: embed #1 after scrolling back: ${stats.distinct} colours, ${(100 * drift).toFixed(1)} % of pixels differ from its first picture`);
     // Still the same scene (a lost or frozen-blank canvas would differ almost everywhere).
     assert.ok(drift < 0.2, `embed #1 looks different after scrolling back (${(100 * drift).toFixed(1)} % of pixels differ)`);
@@ -308,10 +297,12 @@ describe('webgpu', () => {
       assert.equal(state, third);
       await page.screenshot({ path: path.join(ARTIFACTS, 'embeds-message-api.png') });
 
-      // Messages of any other shape are ignored: no change, no answer, no error.
+      // Messages of any other shape are ignored: no change, no answer, no error. They go first,
+      // then a well-formed one with the same state, which gets an answer: once it is there (and
+      // the app has drawn what it had to), an answer to any of the others would have come too.
       const before = (await messages()).length;
       const problemsBefore = watcher.problems.length;
-      await page.evaluate(() => {
+      await page.evaluate((s) => {
         const w = document.getElementById('scene').contentWindow;
         for (const m of [
           { type: 'other', state: 'scene=slerp' },
@@ -325,17 +316,9 @@ describe('webgpu', () => {
         ]) {
           w.postMessage(m, '*');
         }
-      });
-      await sleep(1200);
-      await settle(frame, 200);
-      const after = await dataset(frame);
-      assert.equal(after.rotlabState, state, 'a malformed message changed the state');
-      assert.equal(after.appPanic, undefined, `panic after malformed messages: ${after.appPanic}`);
-      assert.equal((await messages()).length, before, `malformed messages were answered: ${JSON.stringify((await messages()).slice(before))}`);
-      assert.deepEqual(watcher.problems.slice(problemsBefore), [], 'malformed messages caused console errors');
-
-      // The same state again still gets an answer.
-      await page.evaluate((s) => document.getElementById('scene').contentWindow.postMessage({ type: 'rotlab:set', state: s }, '*'), state);
+        // The same state again still gets an answer.
+        w.postMessage({ type: 'rotlab:set', state: s }, '*');
+      }, state);
       const answer = await pollUntil(
         async () => {
           const m = (await messages()).slice(before);
@@ -344,7 +327,15 @@ describe('webgpu', () => {
         5_000,
         'an answer to rotlab:set with the unchanged state',
       );
+      await framesQuiet(frame, 300, 5_000);
+      await settle(frame, 200);
+      const after = await dataset(frame);
+      assert.equal(after.rotlabState, state, 'a malformed message changed the state');
+      assert.equal(after.appPanic, undefined, `panic after malformed messages: ${after.appPanic}`);
+      const answers = (await messages()).slice(before);
+      assert.deepEqual(answers, [{ type: 'rotlab:state', state }], `malformed messages were answered (or the well-formed one was not): ${JSON.stringify(answers)}`);
       assert.deepEqual(answer.m[answer.m.length - 1], { type: 'rotlab:state', state });
+      assert.deepEqual(watcher.problems.slice(problemsBefore), [], 'malformed messages caused console errors');
       const all = await messages();
       assert.ok(all.every((m) => m && m.type === 'rotlab:state' && typeof m.state === 'string'), JSON.stringify(all));
       timings['message-api'] = { totalMs: Date.now() - t0, messagesSeen: all.length };
@@ -500,9 +491,16 @@ describe('webgpu', () => {
       assert.equal(buffer.width, Math.round(box.width * buffer.dpr), 'the drawing buffer is not at device pixels');
       const scale = png.width / 360;
       const s = assertNotBlank(png, { x: 0, y: 0, width: png.width, height: png.height }, 'mobile page');
-      // The view (upper part) and the controls (lower part) are both drawn.
-      assertNotBlank(png, { x: 0, y: 80 * scale, width: png.width, height: 200 * scale }, 'mobile: upper part (view)');
-      assertNotBlank(png, { x: 0, y: 420 * scale, width: png.width, height: 200 * scale }, 'mobile: lower part (controls)');
+      // The view (upper part) and the controls (lower part) are both drawn: where the page's
+      // layout (`data-rotlab-layout`) puts them, else where they were measured (CSS px).
+      const layout = await viewRects(page);
+      const viewArea = layout?.views[0] ?? { x: 0, y: 80, width: 360, height: 200 };
+      const panelArea = layout?.panel ?? { x: 0, y: 420, width: 360, height: 200 };
+      log(`mobile: layout ${layout ? JSON.stringify(layout) : 'not said by the page: measured boxes'}`);
+      if (layout) assert.ok(viewArea.y + viewArea.height <= panelArea.y + 1, `the view is not above the controls: ${JSON.stringify(layout)}`);
+      const dev = (r) => ({ x: r.x * scale, y: r.y * scale, width: r.width * scale, height: r.height * scale });
+      assertNotBlank(png, dev(viewArea), 'mobile: upper part (view)');
+      assertNotBlank(png, dev(panelArea), 'mobile: lower part (controls)');
       log(`mobile: ${s.distinct} colours`);
       const overflow = await page.evaluate(() => document.documentElement.scrollWidth);
       assert.ok(overflow <= 361, `the page scrolls sideways (${overflow} px wide)`);
@@ -539,15 +537,17 @@ describe('webgpu', () => {
         await touch('touchEnd');
         await settle(page, 150);
       };
-      const panelBox = { x: 0, y: 420 * scale, width: png.width, height: 200 * scale };
+      // Only the panel's part of the screen is captured (a third of the phone's pixels): what
+      // the swipes are checked against.
+      const panelClip = { x: 0, y: 420, width: 360, height: 200 };
       let scrolled = 0;
       let swipes = 0;
       for (let y = 420; y <= 620; y += 20) {
         for (const x of [100, 262]) {
-          const before = await screenshot(page, 'mobile-swipe.png');
+          const before = await screenshot(page, 'mobile-swipe.png', panelClip);
           await swipe(x, y, -60);
-          const after = await screenshot(page, 'mobile-swipe.png');
-          if (diffFraction(before, after, panelBox) > 0.01) scrolled++;
+          const after = await screenshot(page, 'mobile-swipe.png', panelClip);
+          if (diffFraction(before, after, { x: 0, y: 0, width: before.width, height: before.height }) > 0.01) scrolled++;
           await swipe(x, y, 60);
           swipes += 2;
           const now = (await dataset(page)).rotlabState;
@@ -843,7 +843,9 @@ describe('webgpu', () => {
 
       await page.evaluate(() => window.scrollTo(0, document.body.scrollHeight));
       await pollUntil(async () => ({ ok: (await dataset(frame)).offscreen === '1' }), 10_000, 'embed #3 to say offscreen');
-      await sleep(1_000); // a repaint already scheduled when it left (at most 0.5 s away) may still come
+      // A repaint already scheduled when it left (at most 0.5 s away) may still come: the window
+      // starts once no frame has come for 700 ms.
+      await framesQuiet(frame, 700, 5_000);
       const f1 = await frames();
       const t1 = Date.now();
       const drawnAt = []; // ms after the start of the window, for the failure message

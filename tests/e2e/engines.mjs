@@ -27,7 +27,7 @@ import fs from 'node:fs';
 import net from 'node:net';
 import os from 'node:os';
 import path from 'node:path';
-import { VIEWPORT, pollUntil } from './common.mjs';
+import { VIEWPORT, pollUntil, sleep } from './common.mjs';
 
 export const FIREFOX = process.env.FIREFOX || '/usr/bin/firefox-esr';
 export const MINIBROWSER = process.env.MINIBROWSER || '/usr/lib/x86_64-linux-gnu/webkit2gtk-4.1/MiniBrowser';
@@ -37,7 +37,6 @@ export const WEBKIT_WEBDRIVER = process.env.WEBKIT_WEBDRIVER || 'WebKitWebDriver
 export const FIREFOX_WEBGPU_PREFS = { 'dom.webgpu.enabled': true, 'gfx.webgpu.ignore-blocklist': true };
 
 const IGNORED_CONSOLE = [/GPU stall due to ReadPixels/];
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
 // eframe sends log::error! to console.warn("ERROR: …"); WebGL/WebGPU errors come as warnings.
 export function isProblem(type, text) {

@@ -12,7 +12,7 @@
 // the first Tab that moves it has reached the answer box, and where it went is where to click.
 // A button's focus ring is all that shows it has focus: "Check my view" is the second widget of
 // the card that lights up in the card's part of the screen (the first is "Close").
-// Environment as in pagekit.mjs; ROTLAB_BIN is the CLI (the answer key the page's checker shares).
+// Environment as in kit.mjs; ROTLAB_BIN is the CLI (the answer key the page's checker shares).
 
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -21,21 +21,30 @@ import path from 'node:path';
 import { execFileSync } from 'node:child_process';
 import {
   CHROMIUM,
+  DEG,
   DIST,
   ROTLAB_BIN,
   SUBPATH,
   WEBGPU_ARGS,
   dataset,
+  diffPixels,
   launch,
   openPage,
   parseState,
   pollUntil,
   pressAndSettle,
+  qangle,
+  qaxis,
+  qconj,
+  qmul,
+  qrotate,
+  qunit,
+  quatIn,
   screenshot,
   settle,
   startServer,
   waitReady,
-} from './pagekit.mjs';
+} from './kit.mjs';
 
 const log = (...args) => console.log('[guided]', ...args);
 const missing = ['index.html', 'web/loader.js'].filter((f) => !fs.existsSync(path.join(DIST, f)));
@@ -43,28 +52,6 @@ const missing = ['index.html', 'web/loader.js'].filter((f) => !fs.existsSync(pat
 /** The answer key of exercise `id` with seed `seed`, from the CLI. */
 function answerKey(id, seed) {
   return JSON.parse(execFileSync(ROTLAB_BIN, ['exercise', 'show', id, '--seed', String(seed), '--json']).toString());
-}
-
-// --- quaternions [w, x, y, z] -------------------------------------------------------------------
-
-const DEG = Math.PI / 180;
-const qmul = ([aw, ax, ay, az], [bw, bx, by, bz]) => [
-  aw * bw - ax * bx - ay * by - az * bz,
-  aw * bx + ax * bw + ay * bz - az * by,
-  aw * by - ax * bz + ay * bw + az * bx,
-  aw * bz + ax * by - ay * bx + az * bw,
-];
-const qconj = ([w, x, y, z]) => [w, -x, -y, -z];
-const qunit = (q) => q.map((v) => v / Math.hypot(...q));
-const qaxis = (axis, angle) => [Math.cos(angle / 2), ...axis.map((v) => v * Math.sin(angle / 2))];
-const qrotate = (q, v) => qmul(qmul(q, [0, ...v]), qconj(q)).slice(1);
-/** Angle between the rotations of two unit quaternions (radians; q and −q alike). */
-const qangle = (a, b) => 2 * Math.acos(Math.min(1, Math.abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3])));
-/** The first `wxyz:` spec in `text`. */
-function quatIn(text) {
-  const m = /wxyz:([-+\d.e]+),([-+\d.e]+),([-+\d.e]+),([-+\d.e]+)/.exec(text || '');
-  assert.ok(m, `no wxyz: rotation in ${text}`);
-  return qunit(m.slice(1, 5).map(Number));
 }
 
 // --- the arcball, as src/scenes/arcball.rs models it ---------------------------------------------
@@ -229,14 +216,8 @@ function cardRegion(app, embed) {
   return { ...r, x: r.x + app.offset.x, y: r.y + app.offset.y };
 }
 
-/** Pixels that differ noticeably between two PNGs of one size. */
-function changedPixels(a, b) {
-  let n = 0;
-  for (let i = 0; i < a.data.length; i += 4) {
-    if (Math.abs(a.data[i] - b.data[i]) + Math.abs(a.data[i + 1] - b.data[i + 1]) + Math.abs(a.data[i + 2] - b.data[i + 2]) > 40) n++;
-  }
-  return n;
-}
+/** Pixels that differ noticeably between two PNGs of one size (common.mjs's diff, threshold 40). */
+const changedPixels = (a, b) => diffPixels(a, b, undefined, undefined, 40).changed;
 
 /** Tabs until the `nth` widget in `region` shows its focus ring; that widget then has the focus. */
 async function tabToCardWidget(app, region, nth) {

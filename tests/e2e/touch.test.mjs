@@ -20,14 +20,30 @@
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import { ARTIFACTS, DIST, SUBPATH, diffFraction, parseState, saveText, settle, startServer } from './common.mjs';
-import { appStarted, launch, screenshot, watch } from './chromium.mjs';
+import {
+  ARTIFACTS,
+  DIST,
+  SUBPATH,
+  diffFraction,
+  launch,
+  layoutView,
+  parseState,
+  saveText,
+  screenshot,
+  settle,
+  sleep,
+  startServer,
+  waitReady,
+  watch,
+} from './kit.mjs';
 
 const log = (...args) => console.log('[touch]', ...args);
 
 // Boxes are [x, y, width, height] in CSS px of the viewport; points are [x, y]. Measured on the
 // slerp scene at t=0 (views side by side on the phone, stacked on the tablet) and the arcball
-// scene (stacked on both).
+// scene (stacked on both). The views' boxes, and the points in them, follow the page's own layout
+// where it says it (`data-rotlab-layout`: inLayout below); the slider, the key field and the
+// step bar are widgets the layout does not locate.
 const DEVICES = [
   {
     name: 'phone 390×844 at DPR 3',
@@ -91,7 +107,7 @@ async function gesture(cdp, page, paths, steps = 8) {
     paths.map(([[x0, y0], [x1, y1]], id) => ({ x: x0 + ((x1 - x0) * k) / steps, y: y0 + ((y1 - y0) * k) / steps, id }));
   await Promise.all([touchEvent(cdp, 'touchStart', at(0)), touchEvent(cdp, 'touchMove', at(1))]);
   for (let k = 2; k <= steps; k++) {
-    await new Promise((r) => setTimeout(r, 30));
+    await sleep(30);
     await touchEvent(cdp, 'touchMove', at(k));
   }
   await nextFrame(page);
@@ -168,6 +184,17 @@ async function assertPageKept(page, first, what) {
   assert.deepEqual([now.scrollX, now.scrollY, now.docScrollTop], [0, 0, 0], `${what}: the page scrolled`);
 }
 
+// A measured view box ([x, y, width, height]) and points in it, moved to where the page's
+// layout (`data-rotlab-layout`, common.mjs's layoutView) has the view that holds the box's
+// centre: each point keeps its place relative to the view. As measured where the page does not
+// say its layout.
+async function inLayout(page, box, points = []) {
+  const measured = { x: box[0], y: box[1], width: box[2], height: box[3] };
+  const r = await layoutView(page, measured);
+  const move = ([x, y]) => [r.x + ((x - measured.x) / measured.width) * r.width, r.y + ((y - measured.y) / measured.height) * r.height];
+  return { box: [r.x, r.y, r.width, r.height], points: points.map(move), fromPage: r !== measured };
+}
+
 // A box of CSS px as screenshot (device) px.
 const devicePx = ([x, y, width, height], dpr) => ({ x: x * dpr, y: y * dpr, width: width * dpr, height: height * dpr });
 
@@ -204,9 +231,7 @@ for (const device of DEVICES) {
       page = await context.newPage();
       watcher = watch(page);
       await page.goto(`${server.url}index.html#${SLERP}`, { waitUntil: 'load' });
-      await appStarted(page);
-      const signals = await page.evaluate(() => ({ ...document.body.dataset }));
-      assert.equal(signals.appPanic, undefined, `the app panicked: ${signals.appPanic}`);
+      await waitReady(page, device.name, { state: false });
       await settle(page, 800);
       await page.evaluate(() => {
         window.rotlabTouchMarker = `loaded ${performance.now()}`;
@@ -258,7 +283,8 @@ for (const device of DEVICES) {
 
     test('one finger orbits a 3-D view', async () => {
       await openState(page, SLERP);
-      const [s0, s1] = await dragInView('orbit', slerp.orbit, slerp.object);
+      const view = await inLayout(page, slerp.object, slerp.orbit);
+      const [s0, s1] = await dragInView('orbit', view.points, view.box);
       assert.ok(s1.get('cam') && s1.get('cam') !== s0.get('cam'), `the drag did not orbit (cam ${s0.get('cam')} → ${s1.get('cam')})`);
       for (const key of ['from', 'to', 't']) assert.equal(s1.get(key), s0.get(key), `the drag changed ${key}`);
       await assertPageKept(page, first, 'orbit');
@@ -266,7 +292,8 @@ for (const device of DEVICES) {
 
     test('one finger turns the arcball (a drag the scene owns, not the camera)', async () => {
       await openState(page, ARCBALL);
-      const [s0, s1] = await dragInView('arcball', arcball.drag, arcball.view);
+      const view = await inLayout(page, arcball.view, arcball.drag);
+      const [s0, s1] = await dragInView('arcball', view.points, view.box);
       assert.notEqual(s1.get('rot'), s0.get('rot'), 'the drag did not turn the objects');
       assert.equal(s1.get('cam'), s0.get('cam'), 'the drag orbited the camera instead');
       await assertPageKept(page, first, 'arcball drag');
@@ -274,9 +301,11 @@ for (const device of DEVICES) {
 
     test('two fingers zoom the view under them, not the other view, not the page', async () => {
       await openState(page, SLERP);
+      const [s3, object] = [await inLayout(page, slerp.s3, [slerp.s3Pinch]), await inLayout(page, slerp.object, [slerp.objectPinch])];
+      log(`pinch: views ${s3.fromPage ? 'from the page' : 'as measured'}: S³ ${s3.box}, object ${object.box}`);
       const views = [
-        { name: 'S³', box: slerp.s3, at: slerp.s3Pinch },
-        { name: 'object', box: slerp.object, at: slerp.objectPinch },
+        { name: 'S³', box: s3.box, at: s3.points[0] },
+        { name: 'object', box: object.box, at: object.points[0] },
       ];
       for (const [i, view] of views.entries()) {
         const other = views[1 - i];
@@ -425,7 +454,7 @@ for (const device of DEVICES) {
       assert.ok(!(await focused())?.editable, 'Enter left the text field focused (the keyboard stays up)');
       const after = await shot('key-after');
       {
-        const changed = diffFraction(before, after, devicePx(slerp.object, dpr));
+        const changed = diffFraction(before, after, devicePx((await inLayout(page, slerp.object)).box, dpr));
         assert.ok(changed > 0.005, `the object view did not change with q0 (${(100 * changed).toFixed(2)} %)`);
       }
       await assertPageKept(page, first, 'typing into a key field');

@@ -1,34 +1,25 @@
-// What the embed and exercise tests share beyond common.mjs and chromium.mjs: the app's data
-// attributes, a key that waits for egui's frames, readiness (appReady and a first state),
-// the canvas box, and a page in a fresh context whose console is saved.
+// The one helper module of the Chromium tests (e2e.test.mjs, embeds.test.mjs, touch.test.mjs,
+// guided.test.mjs): everything of common.mjs and chromium.mjs they use (re-exported), and the
+// page helpers on top: the app's data attributes, one `waitReady` (appReady, or a panic or a
+// loader error, and a first state), a key that waits for egui's frames, the canvas box, the
+// and a page in a fresh
+// context whose console is saved. The pixel diff, the quaternions, framesQuiet and the layout's view
+// rectangles (viewRects, from `data-rotlab-layout`) are common.mjs's (the Firefox/WebKit core
+// set uses them too).
 // Environment: ROTLAB_BIN (the CLI, whose answer key the page's checker shares), and those of
 // common.mjs and chromium.mjs.
 
 import assert from 'node:assert/strict';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { READY_TIMEOUT_MS, saveText } from './common.mjs';
+import { READY_TIMEOUT_MS, saveText, sleep } from './common.mjs';
 import { watch } from './chromium.mjs';
 
-export {
-  ARTIFACTS,
-  CSP,
-  DIST,
-  MIME,
-  READY_TIMEOUT_MS,
-  SUBPATH,
-  parseState,
-  pollUntil,
-  saveText,
-  settle,
-  startServer,
-} from './common.mjs';
-export { BASE_ARGS, CHROMIUM, GPU_ERROR_WARNINGS, IGNORED_CONSOLE, WEBGPU_ARGS, launch, screenshot, watch } from './chromium.mjs';
+export * from './common.mjs';
+export * from './chromium.mjs';
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
 export const ROTLAB_BIN = process.env.ROTLAB_BIN || path.join(HERE, '..', '..', 'target', 'debug', 'rotlab');
-
-export const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
 export const dataset = (target) => target.evaluate(() => ({ ...document.body.dataset, hash: location.hash }));
 
@@ -52,22 +43,27 @@ export async function pressAndSettle(page, key, target = page) {
   return (await dataset(target)).rotlabState;
 }
 
-export async function waitReady(target, what) {
+// Waits until the app in `target` (a page or an iframe's frame) has started: `appReady`, or a
+// panic or a loader error (which fail here unless `fails` is true: then the caller checks), and,
+// unless `state` is false, a first `rotlabState`. Returns the page's signals.
+export async function waitReady(target, what, { state = true, fails = false, timeout = READY_TIMEOUT_MS } = {}) {
   try {
     await target.waitForFunction(
-      () => {
+      (needState) => {
         const d = document.body?.dataset;
-        return d && (d.appReady || d.appPanic !== undefined || d.appError) && d.rotlabState;
+        return d && (d.appReady || d.appPanic !== undefined || d.appError) && (!needState || d.rotlabState);
       },
-      null,
-      { timeout: READY_TIMEOUT_MS, polling: 100 },
+      state,
+      { timeout, polling: 100 },
     );
   } catch (err) {
-    throw new Error(`${what}: no appReady within ${READY_TIMEOUT_MS} ms (${err.message}); ${JSON.stringify(await dataset(target).catch(() => ({})))}`);
+    throw new Error(`${what}: no appReady within ${timeout} ms (${err.message}); ${JSON.stringify(await dataset(target).catch(() => ({})))}`);
   }
   const d = await dataset(target);
-  assert.equal(d.appPanic, undefined, `${what}: app panicked: ${d.appPanic}`);
-  assert.equal(d.appError, undefined, `${what}: loader error ${d.appError}`);
+  if (!fails) {
+    assert.equal(d.appPanic, undefined, `${what}: app panicked: ${d.appPanic}`);
+    assert.equal(d.appError, undefined, `${what}: loader error ${d.appError}`);
+  }
   return d;
 }
 
