@@ -152,8 +152,7 @@ export async function chooseBundle({ userAgent, forced = null, remembered = null
 // The reason a failed start gives for switching to WebGL2: the app's own detail (src/web.rs sets
 // `data-start-error` on <body> when `start` fails), else the error's text.
 export function startErrorDetail(startError, described) {
-  if (startError !== undefined && startError !== null && startError !== '') return String(startError).split('\n')[0];
-  return String(described || '')
-    .replace(/^JsValue\((.*)\)$/s, '$1')
-    .split('\n')[0];
+  const text = startError !== undefined && startError !== null && startError !== '' ? String(startError) : String(described || '');
+  // A JsValue's Debug text (wasm-bindgen): `JsValue(OperationError: …\n<stack>)`.
+  return text.replace(/^JsValue\((.*)\)$/s, '$1').split('\n')[0];
 }

@@ -210,6 +210,8 @@ describe('startErrorDetail', () => {
   test("the app's structured detail", () => assert.equal(startErrorDetail('OperationError: refused\nmore', 'whatever'), 'OperationError: refused'));
   test('no detail: the error text', () => assert.equal(startErrorDetail(undefined, 'Error: boom\nstack'), 'Error: boom'));
   test('a JsValue wrapper', () => assert.equal(startErrorDetail('', 'JsValue(OperationError: x)'), 'OperationError: x'));
+  test("the app's detail as wasm-bindgen prints a JsValue, with its stack", () =>
+    assert.equal(startErrorDetail('JsValue(OperationError: refused for the test\nOperationError: refused\n    at f (x.js:1))', 'Error: prose'), 'OperationError: refused for the test'));
 });
 
 // The bundle names are in web/policy.js only: web/build.sh reads them from there, and the e2e

@@ -223,7 +223,10 @@ for (const device of DEVICES) {
     let watcher;
     let first; // pageHold at the start
     const { slerp, arcball, dpr } = device;
-    const shot = (name) => screenshot(page, `${tag}-${name}.png`);
+    // Only `box` (CSS px) captured: at DPR 2–3 a whole-screen capture is 5–9 Mpx to encode and
+    // decode, and a check that compares one view needs only that view. Compared whole (`all`).
+    const shotOf = (name, [x, y, width, height]) => screenshot(page, `${tag}-${name}.png`, { x, y, width, height });
+    const all = (png) => ({ x: 0, y: 0, width: png.width, height: png.height });
 
     before(async () => {
       browser = await launch([`--force-device-scale-factor=${dpr}`]);
@@ -272,10 +275,10 @@ for (const device of DEVICES) {
     // must change.
     const dragInView = async (name, path, box) => {
       const s0 = await appState(page);
-      const before = await shot(`${name}-before`);
+      const before = await shotOf(`${name}-before`, box);
       await gestureActs(cdp, page, [path], name);
       const s1 = await appState(page);
-      const changed = diffFraction(before, await shot(`${name}-after`), devicePx(box, dpr));
+      const changed = diffFraction(before, await shotOf(`${name}-after`, box), all(before));
       log(`${name}: ${s0.get('cam')}, ${s0.get('rot')} → ${s1.get('cam')}, ${s1.get('rot')}; ${(100 * changed).toFixed(1)} % of the view changed`);
       assert.ok(changed > 0.005, `${name}: the view did not change (${(100 * changed).toFixed(2)} %)`);
       return [s0, s1];
@@ -310,17 +313,21 @@ for (const device of DEVICES) {
       for (const [i, view] of views.entries()) {
         const other = views[1 - i];
         const s0 = await appState(page);
-        const before = await shot(`pinch-${i}-before`);
+        // Both views captured (their bounding box), each compared in its own part.
+        const [ux, uy] = [Math.min(view.box[0], other.box[0]), Math.min(view.box[1], other.box[1])];
+        const union = [ux, uy, Math.max(view.box[0] + view.box[2], other.box[0] + other.box[2]) - ux, Math.max(view.box[1] + view.box[3], other.box[1] + other.box[3]) - uy];
+        const inUnion = ([x, y, w, h]) => devicePx([x - ux, y - uy, w, h], dpr);
+        const before = await shotOf(`pinch-${i}-before`, union);
         await gestureActs(cdp, page, pinchOut(view.at), `pinch over the ${view.name} view`);
         const s1 = await appState(page);
-        const after = await shot(`pinch-${i}-after`);
+        const after = await shotOf(`pinch-${i}-after`, union);
         const [z0, z1] = [zoomOf(s1, 0), zoomOf(s1, 1)];
         log(`pinch over the ${view.name} view: zoom=${s1.get('zoom')} (was ${s0.get('zoom')})`);
         assert.ok(zoomOf(s1, i) > zoomOf(s0, i) * 1.2, `the ${view.name} view did not zoom in (zoom ${s0.get('zoom')} → ${s1.get('zoom')})`);
         assert.equal(zoomOf(s1, 1 - i), zoomOf(s0, 1 - i), `the ${other.name} view zoomed too (${z0}, ${z1})`);
         for (const key of ['from', 'to', 't', 'cam']) assert.equal(s1.get(key), s0.get(key), `the pinch changed ${key}`);
-        const here = diffFraction(before, after, devicePx(view.box, dpr));
-        const there = diffFraction(before, after, devicePx(other.box, dpr));
+        const here = diffFraction(before, after, inUnion(view.box));
+        const there = diffFraction(before, after, inUnion(other.box));
         log(`  picture changed: ${view.name} ${(100 * here).toFixed(1)} %, ${other.name} ${(100 * there).toFixed(2)} %`);
         assert.ok(here > 0.01, `the ${view.name} view's picture did not change (${(100 * here).toFixed(2)} %)`);
         assert.ok(there < 0.002, `the ${other.name} view's picture changed (${(100 * there).toFixed(2)} %)`);
@@ -422,7 +429,8 @@ for (const device of DEVICES) {
       assert.ok(!idle?.editable, `an editable element has the focus before any tap (${JSON.stringify(idle)}): the keyboard would be up`);
 
       const spec = 'wxyz:1,0,0,0';
-      const before = await shot('key-before');
+      const objectBox = (await inLayout(page, slerp.object)).box;
+      const before = await shotOf('key-before', objectBox);
       const typeInto = async () => {
         await page.keyboard.press('Control+A');
         await page.keyboard.insertText(spec);
@@ -452,9 +460,9 @@ for (const device of DEVICES) {
       const s1 = await appState(page);
       assert.equal(s1.get('from'), spec, `q0 is ${s1.get('from')}, typed ${spec}`);
       assert.ok(!(await focused())?.editable, 'Enter left the text field focused (the keyboard stays up)');
-      const after = await shot('key-after');
+      const after = await shotOf('key-after', objectBox);
       {
-        const changed = diffFraction(before, after, devicePx((await inLayout(page, slerp.object)).box, dpr));
+        const changed = diffFraction(before, after, all(before));
         assert.ok(changed > 0.005, `the object view did not change with q0 (${(100 * changed).toFixed(2)} %)`);
       }
       await assertPageKept(page, first, 'typing into a key field');
