@@ -145,7 +145,6 @@ for (const { backend, args, colorScheme } of [
     let browser;
     let page;
     let watcher;
-    let box;
     let scenePage; // a second tab, reloaded for every deep link below
     let sceneWatcher;
     const sceneStates = {}; // scene name -> data-rotlab-state after loading its link
@@ -158,6 +157,62 @@ for (const { backend, args, colorScheme } of [
       watcher = watch(page);
     });
 
+    // Every test stands alone (any one runs by itself, `--test-name-pattern`), without a page
+    // load per test: the first load of the page, with no hash, is made once, by whichever test
+    // asks first; a test that needs the page as it starts (no hash) gets a fresh load only when
+    // a test before it has changed the state (`dirty`). Resolves to the load's signals and the
+    // canvas geometry; rejects (every test that asks) when the app does not start.
+    let firstLoad = null;
+    let dirty = false;
+    const startApp = () =>
+      (firstLoad ??= (async () => {
+        const t0 = Date.now();
+        const servedBefore = server.served.length;
+        await page.bringToFront();
+        await page.goto(`${server.url}index.html`, { waitUntil: 'load' });
+        try {
+          await waitReady(page, backend, { state: false, fails: true });
+        } catch (err) {
+          await screenshot(page, `e2e-${backend}-timeout.png`).catch(() => {});
+          const sig = await bodySignals(page).catch(() => ({}));
+          throw new Error(`${err.message}; page signals: ${JSON.stringify(sig)}\nconsole:\n${watcher.lines.slice(-40).join('\n')}`);
+        }
+        const sig = await bodySignals(page);
+        assert.equal(sig.appPanic, undefined, `app panicked: ${sig.appPanic}`);
+        assert.equal(sig.appError, undefined, `loader reported ${sig.appError}: ${sig.statusText}`);
+        const fetched = bundleFilesServed(server, servedBefore);
+        const firstFrame = await page.evaluate(() => {
+          const mark = performance.getEntriesByName('rotlab:first-frame', 'mark')[0];
+          return mark ? mark.startTime : null;
+        });
+        const readySeenAfterMs = Date.now() - t0;
+        // The loader hides its status card once start() resolves.
+        await page.waitForFunction(
+          () => {
+            const s = document.getElementById('rotlab-status');
+            return s && (s.hidden || getComputedStyle(s).display === 'none');
+          },
+          null,
+          { timeout: 15_000 },
+        );
+        const geometry = await page.evaluate(() => {
+          const c = document.getElementById('rotlab-canvas');
+          const r = c.getBoundingClientRect();
+          return { x: r.x, y: r.y, width: r.width, height: r.height, bufW: c.width, bufH: c.height };
+        });
+        return { sig, fetched, firstFrame, readySeenAfterMs, geometry };
+      })());
+    // The canvas box of the started page.
+    const started = async () => (await startApp()).geometry;
+    // The page as it starts (no hash): reloaded only if a test before changed its state.
+    const atStart = async () => {
+      if (dirty) {
+        dirty = false;
+        firstLoad = null;
+      }
+      return started();
+    };
+
     after(async () => {
       if (sceneWatcher) saveText(`e2e-${backend}-scenes-console.txt`, `${sceneWatcher.lines.join('\n')}\n`);
       if (scenePage) await scenePage.close().catch(() => {});
@@ -167,48 +222,13 @@ for (const { backend, args, colorScheme } of [
     });
 
     test(`starts on ${backend} and reports first-frame time`, async () => {
-      const t0 = Date.now();
-      const servedBefore = server.served.length;
-      await page.goto(`${server.url}index.html`, { waitUntil: 'load' });
-      try {
-        await waitReady(page, backend, { state: false, fails: true });
-      } catch (err) {
-        await screenshot(page, `e2e-${backend}-timeout.png`).catch(() => {});
-        const sig = await bodySignals(page).catch(() => ({}));
-        throw new Error(`${err.message}; page signals: ${JSON.stringify(sig)}\nconsole:\n${watcher.lines.slice(-40).join('\n')}`);
-      }
-      const sig = await bodySignals(page);
-      assert.equal(sig.appPanic, undefined, `app panicked: ${sig.appPanic}`);
-      assert.equal(sig.appError, undefined, `loader reported ${sig.appError}: ${sig.statusText}`);
+      const { sig, fetched, firstFrame, readySeenAfterMs, geometry } = await startApp();
       assert.equal(sig.appReady, backend, `expected backend ${backend}, app reports ${sig.appReady}`);
       // Only this backend's bundle came down, no other.
-      const fetched = bundleFilesServed(server, servedBefore);
       assert.deepEqual(fetched, [BUNDLES[backend].js, BUNDLES[backend].wasm].sort(), `${backend} downloaded ${fetched}`);
-
-      const firstFrame = await page.evaluate(() => {
-        const mark = performance.getEntriesByName('rotlab:first-frame', 'mark')[0];
-        return mark ? mark.startTime : null;
-      });
       assert.ok(typeof firstFrame === 'number', 'no performance mark "rotlab:first-frame"');
-      timings[backend] = { firstFrameMs: Math.round(firstFrame), readySeenAfterMs: Date.now() - t0 };
+      timings[backend] = { firstFrameMs: Math.round(firstFrame), readySeenAfterMs };
       log(`${backend}: first frame ${Math.round(firstFrame)} ms after navigation start`);
-
-      // The loader hides its status card once start() resolves.
-      await page.waitForFunction(
-        () => {
-          const s = document.getElementById('rotlab-status');
-          return s && (s.hidden || getComputedStyle(s).display === 'none');
-        },
-        null,
-        { timeout: 15_000 },
-      );
-
-      const geometry = await page.evaluate(() => {
-        const c = document.getElementById('rotlab-canvas');
-        const r = c.getBoundingClientRect();
-        return { x: r.x, y: r.y, width: r.width, height: r.height, bufW: c.width, bufH: c.height };
-      });
-      box = geometry;
       assert.ok(
         geometry.width >= VIEWPORT.width * 0.98 && geometry.height >= VIEWPORT.height * 0.98,
         `canvas does not fill the page: ${JSON.stringify(geometry)}`,
@@ -217,7 +237,7 @@ for (const { backend, args, colorScheme } of [
     });
 
     test('with no hash, opens on the slerp scene', async () => {
-      assert.ok(box, 'the app did not start');
+      await atStart();
       const sig = await bodySignals(page);
       log(`${backend}: state with no hash: ${sig.rotlabState}`);
       assert.ok(sig.rotlabState, `no data-rotlab-state after start: ${JSON.stringify(sig)}`);
@@ -225,7 +245,7 @@ for (const { backend, args, colorScheme } of [
     });
 
     test('canvas is not blank', async () => {
-      assert.ok(box, 'the app did not start');
+      const box = await atStart();
       await settle(page);
       const png = await screenshot(page, `e2e-${backend}-initial.png`);
       const stats = colourStats(png, box);
@@ -235,7 +255,7 @@ for (const { backend, args, colorScheme } of [
     });
 
     test('follows a hash change', async () => {
-      assert.ok(box, 'the app did not start');
+      const box = await atStart();
       const initial = await bodySignals(page);
       assert.ok(initial.rotlabState, `no data-rotlab-state after start: ${JSON.stringify(initial)}`);
       const target = parseState(HASH_STATE).get('rot');
@@ -246,6 +266,7 @@ for (const { backend, args, colorScheme } of [
       await settle(page, 300);
       const before = await screenshot(page, `e2e-${backend}-before-hash.png`);
 
+      dirty = true;
       await page.evaluate((h) => {
         location.hash = h;
       }, `#${HASH_STATE}`);
@@ -288,7 +309,7 @@ for (const { backend, args, colorScheme } of [
 
     if (backend === 'webgl2') {
       test('opens a deep link (state in the hash at load)', async () => {
-        assert.ok(box, 'the app did not start');
+        await started();
         const rot = 'axis-angle:0,0,1,90';
         const deep = await page.context().newPage();
         const deepWatcher = watch(deep);
@@ -355,7 +376,7 @@ for (const { backend, args, colorScheme } of [
 
     for (const { name, state } of SCENE_LINKS) {
       test(`scene ${name}: opens from its deep link and renders`, async () => {
-        assert.ok(box, 'the app did not start');
+        await started();
         const seen = await openState(state);
         log(`${backend}: #${state} -> ${seen.state} (${seen.loadMs} ms)`);
         sceneStates[name] = seen.state;
@@ -374,7 +395,8 @@ for (const { backend, args, colorScheme } of [
       });
 
       test(`scene ${name}: deep link round-trips`, async () => {
-        const first = sceneStates[name];
+        // The state the link gave (the test above saw it; loaded here when that one did not run).
+        const first = sceneStates[name] ?? (await openState(state)).state;
         assert.ok(first, `scene ${name} did not load`);
         const again = await openState(first);
         log(`${backend}: round trip #${first} -> ${again.state}`);
@@ -384,8 +406,13 @@ for (const { backend, args, colorScheme } of [
     }
 
     test('gimbal lock is highlighted in the warning colour', async () => {
-      const locked = sceneShots.gimbal;
-      assert.ok(locked && sceneStates.gimbal, 'the gimbal scene did not load');
+      // The locked gimbal's picture from its deep-link test, or loaded here when that did not run.
+      let locked = sceneShots.gimbal;
+      if (!locked) {
+        const seen = await openState(GIMBAL_LOCKED);
+        assert.deepEqual(seen.problems, [], `#${GIMBAL_LOCKED} reported problems:\n${seen.problems.join('\n')}`);
+        locked = await screenshot(scenePage, `scene-gimbal-${backend}.png`);
+      }
       assert.equal(SCENE_LINKS.find((l) => l.name === 'gimbal').state, GIMBAL_LOCKED, 'the gimbal screenshot is not of the locked link');
       const unlockedLoad = await openState(GIMBAL_UNLOCKED);
       const unlocked = await screenshot(scenePage, `scene-gimbal-unlocked-${backend}.png`);
@@ -405,7 +432,7 @@ for (const { backend, args, colorScheme } of [
     // Faults: the canvas squeezed to 0×0 and 1×1, and hidden and shown (as an iframe or a
     // minimised window is): no panic, no GPU validation error, and the scene draws again after.
     test('canvas 0x0, 1x1, hidden and shown: no panic, still draws', async () => {
-      assert.ok(box, 'the app did not start');
+      const box = await started();
       // The scene tab opened since is in front; a background tab gets no frames (nor screenshots).
       await page.bringToFront();
       const firstProblem = watcher.problems.length;
@@ -434,7 +461,7 @@ for (const { backend, args, colorScheme } of [
     // the `(resolution)` media query that eframe listens to, so a DPR *change* is left to the
     // egui-side test in tests/app/state.rs.
     test('device pixel ratio 2: a 2x drawing buffer, and the scene draws', async () => {
-      assert.ok(box, 'the app did not start');
+      await started();
       const hiBrowser = await launch([...args, '--force-device-scale-factor=2', `--window-size=${VIEWPORT.width},${VIEWPORT.height}`]);
       try {
         const hi = await (await hiBrowser.newContext({ viewport: null, colorScheme })).newPage();
@@ -479,7 +506,7 @@ for (const { backend, args, colorScheme } of [
       // the page's WebGPU device is lost. The page must say so in words (and never panic), not
       // leave a dead canvas.
       test('GPU device lost: the page says so', async () => {
-        assert.ok(box, 'the app did not start');
+        await started();
         const cdp = await browser.newBrowserCDPSession();
         await cdp.send('Browser.crashGpuProcess');
         await cdp.detach().catch(() => {});
