@@ -9,11 +9,13 @@
 #   test     cargo test --no-fail-fast (math, naga shader validation, lavapipe golden renders),
 #            with ROTLAB_REQUIRE_GPU=1: no GPU adapter fails the golden tests instead of skipping
 #   wasm     bash web/build.sh (dist/)
-#   e2e      tests/e2e against dist/: headless Chromium, WebGPU and WebGL2 (e2e.test.mjs,
+#   e2e      tests/e2e: first the loader's policy (web/policy.js) as table tests, no browser
+#            (policy.test.mjs); then against dist/: headless Chromium, WebGPU and WebGL2 (e2e.test.mjs,
 #            embeds.test.mjs), touch at phone and tablet sizes (touch.test.mjs), exercises answered through the page
 #            (guided.test.mjs); then the core set (core.mjs) in Firefox ESR, WebGPU headless and
 #            WebGL2 headed under Xvfb (firefox.test.mjs), and in WebKitGTK's MiniBrowser, WebGL2
-#            under Xvfb (webkit.test.mjs); prints each engine's version, backend and test count
+#            under Xvfb (webkit.test.mjs); prints each engine's version, backend and test count,
+#            and each file's wall time
 #   desktop  xvfb-run: target/debug/rotlab must keep its window up for 8 s; screenshot; with no
 #            GPU adapter it must exit 1 with a clear message
 #   fuzz     bash tests/fuzz.sh: cargo-fuzz, each target ROTLAB_FUZZ_SECONDS (30) s; any crash fails
@@ -179,13 +181,19 @@ e2e_suite() {
   # web/policy.js (the loader's bundle and backend choice): table tests, no browser, ~1 s.
   node --test policy.test.mjs | tee "$LOGS/e2e-policy.tap" || rc=1
   echo "[tests/run] e2e: policy (web/policy.js): $(grep -m1 '^# pass ' "$LOGS/e2e-policy.tap" | cut -c8-)/$(grep -m1 '^# tests ' "$LOGS/e2e-policy.tap" | cut -c9-) table tests passed"
-  node --test --test-concurrency=1 e2e.test.mjs embeds.test.mjs touch.test.mjs guided.test.mjs | tee "$LOGS/e2e-chromium.tap" || rc=1
+  # One node run per file, so that each file's wall time is said (e2e-files.txt, printed below).
+  engines="$LOGS/e2e-files.txt"
+  : >"$engines"
+  : >"$LOGS/e2e-chromium.tap"
+  for f in e2e.test.mjs embeds.test.mjs touch.test.mjs guided.test.mjs; do
+    t0=$SECONDS
+    node --test --test-concurrency=1 "$f" | tee -a "$LOGS/e2e-chromium.tap" || rc=1
+    echo "$f: $((SECONDS - t0)) s" >>"$engines"
+  done
   echo "[tests/run] e2e: chromium $(chromium --version 2>/dev/null | sed 's/^Chromium //; s/ .*//'): webgpu and webgl2," \
-    "$(grep -m1 '^# pass ' "$LOGS/e2e-chromium.tap" | cut -c8-)/$(grep -m1 '^# tests ' "$LOGS/e2e-chromium.tap" | cut -c9-) tests passed" \
+    "$(awk '/^# pass /{s+=$3} END{print s+0}' "$LOGS/e2e-chromium.tap")/$(awk '/^# tests /{s+=$3} END{print s+0}' "$LOGS/e2e-chromium.tap") tests passed" \
     "(e2e.test.mjs, embeds.test.mjs, touch.test.mjs, guided.test.mjs)"
   # Firefox and WebKitGTK: the core set (core.mjs); each run writes <label>-report.json.
-  engines="$LOGS/e2e-engines.txt"
-  : >"$engines"
   rm -f "$art"/{firefox-webgpu,firefox-webgl2,firefox-touch,firefox-headless-default,webkit}-report.json
   for f in firefox.test.mjs webkit.test.mjs; do
     t0=$SECONDS
