@@ -71,6 +71,14 @@ fi
 # Release (-O) with debug assertions and overflow checks (-a), as the debug-build tests see them;
 # 16 codegen units instead of cargo-fuzz's release default of 1 make a cold build of the
 # eframe/wgpu tree much faster on 2 cores, at some cost per input (less cross-crate inlining).
+# fuzz/Cargo.toml builds the dependencies at opt-level 1 without debug info, and rotlab and the
+# small crates the targets run most (glam, serde_json, zmij) at 3. Measured 2026-12-24 on 2 cores
+# shared with other builds (so CPU seconds, user + sys; wall time said little under a load of
+# ~9): a cold build took 1007 CPU s with everything at opt-level 3 and 915 with every dependency
+# at 1 (-9 %); most of what is left is rotlab itself at opt-level 3 (~85 CPU s) and instrumenting
+# ~220 crates. Inputs per CPU second, same seeds, 15 s each (±25 % noise under that load):
+# everything at 3: spec_rotation 23.5k, hash_state 3.0k, jsonl_batch 28.6k; dependencies at 1
+# but those three at 3: 15.7k, 2.5k, 23.6k (hash_state runs egui, left at 1: a large crate).
 FUZZ_FLAGS=(-O -a -s "$SANITIZER" --codegen-units 16)
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d "${TMPDIR:-/tmp}/rotlab-xdg.XXXXXX")}"
 mkdir -p "$LOG_DIR"
