@@ -20,14 +20,30 @@
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import { ARTIFACTS, DIST, SUBPATH, diffFraction, parseState, saveText, settle, startServer } from './common.mjs';
-import { appStarted, launch, screenshot, watch } from './chromium.mjs';
+import {
+  ARTIFACTS,
+  DIST,
+  SUBPATH,
+  diffFraction,
+  launch,
+  layoutView,
+  parseState,
+  saveText,
+  screenshot,
+  settle,
+  sleep,
+  startServer,
+  waitReady,
+  watch,
+} from './kit.mjs';
 
 const log = (...args) => console.log('[touch]', ...args);
 
 // Boxes are [x, y, width, height] in CSS px of the viewport; points are [x, y]. Measured on the
 // slerp scene at t=0 (views side by side on the phone, stacked on the tablet) and the arcball
-// scene (stacked on both).
+// scene (stacked on both). The views' boxes, and the points in them, follow the page's own layout
+// where it says it (`data-rotlab-layout`: inLayout below); the slider, the key field and the
+// step bar are widgets the layout does not locate.
 const DEVICES = [
   {
     name: 'phone 390×844 at DPR 3',
@@ -91,7 +107,7 @@ async function gesture(cdp, page, paths, steps = 8) {
     paths.map(([[x0, y0], [x1, y1]], id) => ({ x: x0 + ((x1 - x0) * k) / steps, y: y0 + ((y1 - y0) * k) / steps, id }));
   await Promise.all([touchEvent(cdp, 'touchStart', at(0)), touchEvent(cdp, 'touchMove', at(1))]);
   for (let k = 2; k <= steps; k++) {
-    await new Promise((r) => setTimeout(r, 30));
+    await sleep(30);
     await touchEvent(cdp, 'touchMove', at(k));
   }
   await nextFrame(page);
@@ -168,6 +184,17 @@ async function assertPageKept(page, first, what) {
   assert.deepEqual([now.scrollX, now.scrollY, now.docScrollTop], [0, 0, 0], `${what}: the page scrolled`);
 }
 
+// A measured view box ([x, y, width, height]) and points in it, moved to where the page's
+// layout (`data-rotlab-layout`, common.mjs's layoutView) has the view that holds the box's
+// centre: each point keeps its place relative to the view. As measured where the page does not
+// say its layout.
+async function inLayout(page, box, points = []) {
+  const measured = { x: box[0], y: box[1], width: box[2], height: box[3] };
+  const r = await layoutView(page, measured);
+  const move = ([x, y]) => [r.x + ((x - measured.x) / measured.width) * r.width, r.y + ((y - measured.y) / measured.height) * r.height];
+  return { box: [r.x, r.y, r.width, r.height], points: points.map(move), fromPage: r !== measured };
+}
+
 // A box of CSS px as screenshot (device) px.
 const devicePx = ([x, y, width, height], dpr) => ({ x: x * dpr, y: y * dpr, width: width * dpr, height: height * dpr });
 
@@ -196,7 +223,10 @@ for (const device of DEVICES) {
     let watcher;
     let first; // pageHold at the start
     const { slerp, arcball, dpr } = device;
-    const shot = (name) => screenshot(page, `${tag}-${name}.png`);
+    // Only `box` (CSS px) captured: at DPR 2–3 a whole-screen capture is 5–9 Mpx to encode and
+    // decode, and a check that compares one view needs only that view. Compared whole (`all`).
+    const shotOf = (name, [x, y, width, height]) => screenshot(page, `${tag}-${name}.png`, { x, y, width, height });
+    const all = (png) => ({ x: 0, y: 0, width: png.width, height: png.height });
 
     before(async () => {
       browser = await launch([`--force-device-scale-factor=${dpr}`]);
@@ -204,9 +234,7 @@ for (const device of DEVICES) {
       page = await context.newPage();
       watcher = watch(page);
       await page.goto(`${server.url}index.html#${SLERP}`, { waitUntil: 'load' });
-      await appStarted(page);
-      const signals = await page.evaluate(() => ({ ...document.body.dataset }));
-      assert.equal(signals.appPanic, undefined, `the app panicked: ${signals.appPanic}`);
+      await waitReady(page, device.name, { state: false });
       await settle(page, 800);
       await page.evaluate(() => {
         window.rotlabTouchMarker = `loaded ${performance.now()}`;
@@ -247,10 +275,10 @@ for (const device of DEVICES) {
     // must change.
     const dragInView = async (name, path, box) => {
       const s0 = await appState(page);
-      const before = await shot(`${name}-before`);
+      const before = await shotOf(`${name}-before`, box);
       await gestureActs(cdp, page, [path], name);
       const s1 = await appState(page);
-      const changed = diffFraction(before, await shot(`${name}-after`), devicePx(box, dpr));
+      const changed = diffFraction(before, await shotOf(`${name}-after`, box), all(before));
       log(`${name}: ${s0.get('cam')}, ${s0.get('rot')} → ${s1.get('cam')}, ${s1.get('rot')}; ${(100 * changed).toFixed(1)} % of the view changed`);
       assert.ok(changed > 0.005, `${name}: the view did not change (${(100 * changed).toFixed(2)} %)`);
       return [s0, s1];
@@ -258,7 +286,8 @@ for (const device of DEVICES) {
 
     test('one finger orbits a 3-D view', async () => {
       await openState(page, SLERP);
-      const [s0, s1] = await dragInView('orbit', slerp.orbit, slerp.object);
+      const view = await inLayout(page, slerp.object, slerp.orbit);
+      const [s0, s1] = await dragInView('orbit', view.points, view.box);
       assert.ok(s1.get('cam') && s1.get('cam') !== s0.get('cam'), `the drag did not orbit (cam ${s0.get('cam')} → ${s1.get('cam')})`);
       for (const key of ['from', 'to', 't']) assert.equal(s1.get(key), s0.get(key), `the drag changed ${key}`);
       await assertPageKept(page, first, 'orbit');
@@ -266,7 +295,8 @@ for (const device of DEVICES) {
 
     test('one finger turns the arcball (a drag the scene owns, not the camera)', async () => {
       await openState(page, ARCBALL);
-      const [s0, s1] = await dragInView('arcball', arcball.drag, arcball.view);
+      const view = await inLayout(page, arcball.view, arcball.drag);
+      const [s0, s1] = await dragInView('arcball', view.points, view.box);
       assert.notEqual(s1.get('rot'), s0.get('rot'), 'the drag did not turn the objects');
       assert.equal(s1.get('cam'), s0.get('cam'), 'the drag orbited the camera instead');
       await assertPageKept(page, first, 'arcball drag');
@@ -274,24 +304,30 @@ for (const device of DEVICES) {
 
     test('two fingers zoom the view under them, not the other view, not the page', async () => {
       await openState(page, SLERP);
+      const [s3, object] = [await inLayout(page, slerp.s3, [slerp.s3Pinch]), await inLayout(page, slerp.object, [slerp.objectPinch])];
+      log(`pinch: views ${s3.fromPage ? 'from the page' : 'as measured'}: S³ ${s3.box}, object ${object.box}`);
       const views = [
-        { name: 'S³', box: slerp.s3, at: slerp.s3Pinch },
-        { name: 'object', box: slerp.object, at: slerp.objectPinch },
+        { name: 'S³', box: s3.box, at: s3.points[0] },
+        { name: 'object', box: object.box, at: object.points[0] },
       ];
       for (const [i, view] of views.entries()) {
         const other = views[1 - i];
         const s0 = await appState(page);
-        const before = await shot(`pinch-${i}-before`);
+        // Both views captured (their bounding box), each compared in its own part.
+        const [ux, uy] = [Math.min(view.box[0], other.box[0]), Math.min(view.box[1], other.box[1])];
+        const union = [ux, uy, Math.max(view.box[0] + view.box[2], other.box[0] + other.box[2]) - ux, Math.max(view.box[1] + view.box[3], other.box[1] + other.box[3]) - uy];
+        const inUnion = ([x, y, w, h]) => devicePx([x - ux, y - uy, w, h], dpr);
+        const before = await shotOf(`pinch-${i}-before`, union);
         await gestureActs(cdp, page, pinchOut(view.at), `pinch over the ${view.name} view`);
         const s1 = await appState(page);
-        const after = await shot(`pinch-${i}-after`);
+        const after = await shotOf(`pinch-${i}-after`, union);
         const [z0, z1] = [zoomOf(s1, 0), zoomOf(s1, 1)];
         log(`pinch over the ${view.name} view: zoom=${s1.get('zoom')} (was ${s0.get('zoom')})`);
         assert.ok(zoomOf(s1, i) > zoomOf(s0, i) * 1.2, `the ${view.name} view did not zoom in (zoom ${s0.get('zoom')} → ${s1.get('zoom')})`);
         assert.equal(zoomOf(s1, 1 - i), zoomOf(s0, 1 - i), `the ${other.name} view zoomed too (${z0}, ${z1})`);
         for (const key of ['from', 'to', 't', 'cam']) assert.equal(s1.get(key), s0.get(key), `the pinch changed ${key}`);
-        const here = diffFraction(before, after, devicePx(view.box, dpr));
-        const there = diffFraction(before, after, devicePx(other.box, dpr));
+        const here = diffFraction(before, after, inUnion(view.box));
+        const there = diffFraction(before, after, inUnion(other.box));
         log(`  picture changed: ${view.name} ${(100 * here).toFixed(1)} %, ${other.name} ${(100 * there).toFixed(2)} %`);
         assert.ok(here > 0.01, `the ${view.name} view's picture did not change (${(100 * here).toFixed(2)} %)`);
         assert.ok(there < 0.002, `the ${other.name} view's picture changed (${(100 * there).toFixed(2)} %)`);
@@ -393,7 +429,8 @@ for (const device of DEVICES) {
       assert.ok(!idle?.editable, `an editable element has the focus before any tap (${JSON.stringify(idle)}): the keyboard would be up`);
 
       const spec = 'wxyz:1,0,0,0';
-      const before = await shot('key-before');
+      const objectBox = (await inLayout(page, slerp.object)).box;
+      const before = await shotOf('key-before', objectBox);
       const typeInto = async () => {
         await page.keyboard.press('Control+A');
         await page.keyboard.insertText(spec);
@@ -423,9 +460,9 @@ for (const device of DEVICES) {
       const s1 = await appState(page);
       assert.equal(s1.get('from'), spec, `q0 is ${s1.get('from')}, typed ${spec}`);
       assert.ok(!(await focused())?.editable, 'Enter left the text field focused (the keyboard stays up)');
-      const after = await shot('key-after');
+      const after = await shotOf('key-after', objectBox);
       {
-        const changed = diffFraction(before, after, devicePx(slerp.object, dpr));
+        const changed = diffFraction(before, after, all(before));
         assert.ok(changed > 0.005, `the object view did not change with q0 (${(100 * changed).toFixed(2)} %)`);
       }
       await assertPageKept(page, first, 'typing into a key field');
