@@ -3,7 +3,8 @@
 #
 # Targets (fuzz/fuzz_targets/): spec_rotation (the rotation-spec parser), hash_state (URL-hash
 # getters, round trip, the app's state application), jsonl_batch (the batch CLI in-process:
-# JSON Lines with every form, `--to wxyz`, and CSV; the first input byte picks which).
+# JSON Lines with every form, `--to wxyz`, and CSV; the first input byte picks which), deck (the
+# deck reader: a file's text and a link's `deck=` value, then the round trips through both).
 # Each runs for ROTLAB_FUZZ_SECONDS (default 30) and prints one result line; any crash, panic,
 # timeout or OOM fails the script (exit 1) and names the input that caused it.
 #
@@ -37,7 +38,7 @@ TOOLCHAIN=nightly
 SECONDS_PER_TARGET="${ROTLAB_FUZZ_SECONDS:-30}"
 SANITIZER="${ROTLAB_FUZZ_SANITIZER:-none}"
 JOBS="${ROTLAB_FUZZ_JOBS:-1}"
-ALL_TARGETS=(spec_rotation hash_state jsonl_batch)
+ALL_TARGETS=(spec_rotation hash_state jsonl_batch deck)
 read -r -a TARGETS <<<"${ROTLAB_FUZZ_TARGETS:-${ALL_TARGETS[*]}}"
 LOG_DIR="$ROOT/tests/artifacts/fuzz"
 

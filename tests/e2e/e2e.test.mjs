@@ -61,8 +61,8 @@ const SCENE_LINKS = [
   // S³'s keys: the multiplication step, seen from a pole, with a dozen fibres and no shells.
   { name: 'hypersphere', state: 'scene=hypersphere&step=5&act=right&fibres=12&shells=0&pole=axis-angle:1,0,0,30&t=0.4' },
 ];
-// Keys the app reads for every scene (src/app.rs), beside each scene's own (scenes.json `keys`).
-const APP_KEYS = ['scene', 'cam', 'embed', 'controls'];
+// Keys the app reads for every scene, beside each scene's own: both from dist/scenes.json
+// (`app_keys` is the app's one table, spec::hash::APP_KEYS; `keys` the scene's own).
 const WARNING_RGB = [0xcc, 0x79, 0xa7]; // palette::WARNING, the gimbal-lock highlight
 const WARNING_TOLERANCE = 24;
 
@@ -90,7 +90,7 @@ function requireDist() {
   for (const { name, state } of SCENE_LINKS) {
     const scene = scenes.get(name);
     if (!scene) throw new Error(`SCENE_LINKS: ${name} is not in ${DIST}/scenes.json (${[...scenes.keys()].join(', ')})`);
-    const unread = [...parseState(state).keys()].filter((k) => !APP_KEYS.includes(k) && !scene.keys.includes(k));
+    const unread = [...parseState(state).keys()].filter((k) => !scene.app_keys.includes(k) && !scene.keys.includes(k));
     if (unread.length) throw new Error(`SCENE_LINKS: the ${name} link has keys ${name} does not read: ${unread.join(', ')}`);
   }
   if (!fs.existsSync(CHROMIUM)) {

@@ -12,7 +12,7 @@ export function readScenes(dist) {
     throw new Error(`${file} is missing: build dist/ with \`bash web/build.sh\` (it writes \`rotlab scenes --json\` there)`);
   }
   const list = JSON.parse(fs.readFileSync(file, 'utf8'));
-  if (!Array.isArray(list) || list.length === 0 || !list.every((s) => typeof s?.name === 'string' && Array.isArray(s.keys))) {
+  if (!Array.isArray(list) || list.length === 0 || !list.every((s) => typeof s?.name === 'string' && Array.isArray(s.keys) && Array.isArray(s.app_keys))) {
     throw new Error(`${file}: not the list \`rotlab scenes --json\` prints`);
   }
   return list;
