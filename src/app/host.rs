@@ -16,7 +16,7 @@ pub trait Host {
     /// change is a navigation (a scene, a preset or step) that Back should return from; otherwise
     /// (drags, slider runs) it replaces the current entry.
     fn publish(&mut self, _state: &str, _new_entry: bool) {}
-    /// The layout of the frame just drawn (`Layout::to_json`), on every frame: the host writes it
+    /// The layout of the frame just drawn (`Layout::to_json`), every frame: the host writes it
     /// where tests and course pages read it (the page's `data-rotlab-layout`) when it changed.
     fn publish_layout(&mut self, _json: &str) {}
     /// The student's exercise progress saved by this host (JSON), if any.
