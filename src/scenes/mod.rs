@@ -305,21 +305,6 @@ pub fn from_state(state: &HashState) -> (usize, Option<HashValueError>) {
     }
 }
 
-/// Reads a rotation key, reporting a bad value and keeping `default`.
-pub fn read_rotation(state: &HashState, key: &str, default: glam::DQuat, notes: &mut Vec<String>) -> glam::DQuat {
-    match state.get_rotation(key) {
-        None => default,
-        Some(Ok(r)) => {
-            notes.extend(r.warnings.iter().map(|w| format!("{key}: {w}")));
-            r.quat
-        }
-        Some(Err(e)) => {
-            notes.push(format!("{key}: {e} (using the default)"));
-            default
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

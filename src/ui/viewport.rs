@@ -445,6 +445,7 @@ impl ViewCameras {
     /// and that key keeps its default.
     pub fn from_keys(state: &HashState, notes: &mut Vec<String>) -> Self {
         let mut cameras = Self::default();
+        // A `cam` given counts as moved even when its value is bad: the link keeps saying `cam`.
         match state.get_rotation("cam") {
             None => {}
             Some(Ok(r)) => {
@@ -452,7 +453,10 @@ impl ViewCameras {
                 cameras.orbit = r.quat;
                 cameras.orbit_moved = true;
             }
-            Some(Err(e)) => notes.push(format!("cam: {e} (using the default)")),
+            Some(Err(e)) => {
+                notes.push(format!("cam: {e} (using the default)"));
+                cameras.orbit_moved = true;
+            }
         }
         match state.get_f64_list_in("zoom", ZOOM_RANGE) {
             Some(Ok(zoom)) => zoom.iter().enumerate().for_each(|(i, &z)| cameras.set_zoom(i, z)),
