@@ -212,6 +212,10 @@ impl WebHost {
 }
 
 impl Host for WebHost {
+    fn warn(&mut self, text: &str) {
+        web_sys::console::warn_1(&text.into());
+    }
+
     fn initial_state(&mut self) -> String {
         self.seen = location_hash();
         self.seen.clone()

@@ -13,12 +13,20 @@
 #   ROTLAB_FUZZ_SANITIZER=address bash tests/fuzz.sh     ASan build (default: none; see below)
 #   ROTLAB_FUZZ_JOBS=2 ...                               libFuzzer -fork=N workers per target
 #
-# Reproduce a failure (same flags as the build below, else cargo-fuzz rebuilds everything):
-#   cargo +nightly fuzz run -O -a -s none --codegen-units 16 TARGET fuzz/artifacts/TARGET/crash-…
-# Minimize it:  cargo +nightly fuzz tmin -O -a -s none --codegen-units 16 TARGET fuzz/artifacts/…
+# The default build is not cargo-fuzz's: stable cargo builds fuzz/ (a workspace of its own) in
+# the dev profile into the main target/, through tests/fuzz-rustc.sh, which adds cargo-fuzz's
+# coverage flags to rotlab and the fuzz targets only. Every dependency is then the very artefact
+# `cargo test` and `cargo build` made (fuzz/Cargo.toml has the same profile and features), so
+# after them the build is rotlab, libFuzzer and four links: ~1-2 min, where cargo-fuzz's
+# own tree of ~220 instrumented crates took 7-14 min from cold on 2 cores. What that costs: no
+# coverage feedback from inside dependencies (serde_json's parser, egui), and rotlab at
+# opt-level 2 with debug assertions and overflow checks (as the tests see it).
+# Reproduce a failure:  target/debug/TARGET fuzz/artifacts/TARGET/crash-…  (after this script's
+# build; TARGET's binary sits beside rotlab's).
 #
-# Installs what is missing: the nightly toolchain (minimal profile) and cargo-fuzz at a pinned
-# version. Builds into fuzz/target (a workspace of its own; the main target/ is not touched).
+# ROTLAB_FUZZ_SANITIZER=address (or any sanitizer but none) builds with cargo-fuzz instead: the
+# nightly toolchain and cargo-fuzz at a pinned version (installed if missing), release, into
+# fuzz/target; reproduce with  cargo +nightly fuzz run -O -a -s address --codegen-units 16 TARGET …
 # Seeds are committed in fuzz/corpus/<target>/seed-*, and fuzz/dict/rotlab.dict lists the
 # formats' tokens (prefixes, keys, 1e155, nan, …); what libFuzzer adds next to the seeds is
 # gitignored and kept between runs, so a warm machine starts from a better corpus.
@@ -55,21 +63,23 @@ done
 [[ -d "$HOME/.cargo/bin" ]] && export PATH="$HOME/.cargo/bin:$PATH"
 command -v cargo >/dev/null || die "cargo not found: install Rust with rustup"
 
-# --- install what is missing --------------------------------------------------------------------
-if ! cargo "+$TOOLCHAIN" --version >/dev/null 2>&1; then
+# --- install what is missing (cargo-fuzz's build only) ------------------------------------------
+CARGO_FUZZ=0
+[[ "$SANITIZER" != none ]] && CARGO_FUZZ=1
+if [[ $CARGO_FUZZ -eq 1 ]] && ! cargo "+$TOOLCHAIN" --version >/dev/null 2>&1; then
   command -v rustup >/dev/null || die "the $TOOLCHAIN toolchain is missing and rustup is not available"
   log "installing the $TOOLCHAIN toolchain (minimal profile)"
   rustup toolchain install "$TOOLCHAIN" --profile minimal
 fi
 have="$(cargo fuzz --version 2>/dev/null | awk '{ print $2 }' || true)"
-if [[ "$have" != "$CARGO_FUZZ_VERSION" ]]; then
+if [[ $CARGO_FUZZ -eq 1 && "$have" != "$CARGO_FUZZ_VERSION" ]]; then
   log "installing cargo-fuzz $CARGO_FUZZ_VERSION (found: ${have:-none}); ~1 min"
   cargo install cargo-fuzz --version "$CARGO_FUZZ_VERSION" --locked ||
     cargo install cargo-fuzz --version "$CARGO_FUZZ_VERSION"
 fi
 
 # --- build ----------------------------------------------------------------------------------------
-# Release (-O) with debug assertions and overflow checks (-a), as the debug-build tests see them;
+# cargo-fuzz's build (a sanitizer): release (-O) with debug assertions and overflow checks (-a), as the debug-build tests see them;
 # 16 codegen units instead of cargo-fuzz's release default of 1 make a cold build of the
 # eframe/wgpu tree much faster on 2 cores, at some cost per input (less cross-crate inlining).
 # fuzz/Cargo.toml builds the dependencies at opt-level 1 without debug info, and rotlab and the
@@ -83,9 +93,21 @@ fi
 FUZZ_FLAGS=(-O -a -s "$SANITIZER" --codegen-units 16)
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d "${TMPDIR:-/tmp}/rotlab-xdg.XXXXXX")}"
 mkdir -p "$LOG_DIR"
-log "cargo +$TOOLCHAIN fuzz build ${FUZZ_FLAGS[*]}"
 t0=$SECONDS
-cargo "+$TOOLCHAIN" fuzz build "${FUZZ_FLAGS[@]}" || die "the fuzz build failed"
+if [[ $CARGO_FUZZ -eq 1 ]]; then
+  log "cargo +$TOOLCHAIN fuzz build ${FUZZ_FLAGS[*]}"
+  cargo "+$TOOLCHAIN" fuzz build "${FUZZ_FLAGS[@]}" || die "the fuzz build failed"
+else
+  TARGET_DIR="$(cargo metadata --format-version 1 --no-deps --offline 2>/dev/null |
+    sed -n 's/.*"target_directory":"\([^"]*\)".*/\1/p' || true)"
+  TARGET_DIR="${TARGET_DIR:-${CARGO_TARGET_DIR:-$ROOT/target}}"
+  # The wrapper's flags are invisible to cargo: a build of fuzz/ without it would leave a plain
+  # rotlab[fuzzing] that cargo thinks fresh. Each target then refuses to start (its init calls
+  # rotlab::check_fuzzing_build) and says how to rebuild.
+  log "cargo build --manifest-path fuzz/Cargo.toml --bins (RUSTC_WRAPPER=tests/fuzz-rustc.sh, into ${TARGET_DIR#"$ROOT"/})"
+  RUSTC_WRAPPER="$ROOT/tests/fuzz-rustc.sh" CARGO_TARGET_DIR="$TARGET_DIR" \
+    cargo build --manifest-path fuzz/Cargo.toml --bins || die "the fuzz build failed"
+fi
 log "build took $((SECONDS - t0)) s"
 
 # --- run ------------------------------------------------------------------------------------------
@@ -107,8 +129,12 @@ for t in "${TARGETS[@]}"; do
   t1=$SECONDS
   set +e
   # A hard stop well past -max_total_time, in case the harness itself hangs.
-  timeout -k 10 $((SECONDS_PER_TARGET + 300)) \
-    cargo "+$TOOLCHAIN" fuzz run "${FUZZ_FLAGS[@]}" "$t" -- "${lf_args[@]}" >"$tlog" 2>&1
+  if [[ $CARGO_FUZZ -eq 1 ]]; then
+    run=(cargo "+$TOOLCHAIN" fuzz run "${FUZZ_FLAGS[@]}" "$t" -- "${lf_args[@]}")
+  else
+    run=("$TARGET_DIR/debug/$t" -artifact_prefix="$ROOT/$artifacts/" "${lf_args[@]}" "$ROOT/$corpus")
+  fi
+  timeout -k 10 $((SECONDS_PER_TARGET + 300)) "${run[@]}" >"$tlog" 2>&1
   rc=$?
   set -e
   secs=$((SECONDS - t1))
@@ -140,7 +166,11 @@ for t in "${TARGETS[@]}"; do
     grep -v -E '^#[0-9]+\s+(NEW|REDUCE|pulse|INITED)' "$tlog" | tail -40
     echo "-----"
     log "$t: $why"
-    log "reproduce: cargo +$TOOLCHAIN fuzz run ${FUZZ_FLAGS[*]} $t ${crash#"$ROOT"/}"
+    if [[ $CARGO_FUZZ -eq 1 ]]; then
+      log "reproduce: cargo +$TOOLCHAIN fuzz run ${FUZZ_FLAGS[*]} $t ${crash#"$ROOT"/}"
+    else
+      log "reproduce: ${TARGET_DIR#"$ROOT"/}/debug/$t ${crash#"$ROOT"/}"
+    fi
   fi
 done
 

@@ -18,7 +18,7 @@
 #            and each file's wall time
 #   desktop  xvfb-run: target/debug/rotlab must keep its window up for 8 s; screenshot; with no
 #            GPU adapter it must exit 1 with a clear message
-#   fuzz     bash tests/fuzz.sh: cargo-fuzz, each target ROTLAB_FUZZ_SECONDS (30) s; any crash fails
+#   fuzz     bash tests/fuzz.sh: libFuzzer, each target ROTLAB_FUZZ_SECONDS (30) s; any crash fails
 #   actions  actionlint on .github/workflows (go-installs actionlint v1.7.12 if missing)
 #
 # ROTLAB_SKIP=e2e,desktop skips suites (comma or space separated) for quick local runs.
@@ -276,7 +276,7 @@ desktop_suite() {
   done
 }
 if wanted desktop; then run_suite desktop desktop_suite; else skip_note desktop; fi
-# Nightly + cargo-fuzz (installed by the script if missing); builds into fuzz/target.
+# Stable, into target/ beside the suites above, whose dependencies it reuses (see tests/fuzz.sh).
 if wanted fuzz; then run_suite fuzz bash tests/fuzz.sh; else skip_note fuzz; fi
 
 # GitHub workflow lint. actionlint is a Go module: `go install` it (go from PATH or /usr/local/go)

@@ -370,9 +370,12 @@ fi
 # bar, touch scrolling, per-step captions, every wrong answer's reason), +14.4 KB gzip on the
 # WebGPU path after a cut of 3.1 KB (progress in one map): 1.334 MB, with 3 KB room on each path.
 # Issue 32 takes them down to its goals (1.150 MB on WebGPU); nothing else raises them.
-BUDGET_WEBGPU=1337000
-BUDGET_WEBGL=1986000
-BUDGET_NOSIMD=2245000
+# Lowered on 2026-12-24 to what was left after the page's build kept only log::error! (-5.3 KB
+# gzip on WebGPU) paid for views that are not drawn again when unchanged (+0.5 KB): 1.332 /
+# 1.978 / 2.236 MB, plus ~1 KB room.
+BUDGET_WEBGPU=1333000
+BUDGET_WEBGL=1979000
+BUDGET_NOSIMD=2237000
 gz_size() { stat -c %s "$1.gz"; }
 br_size() { stat -c %s "$1.br"; }
 size_line() { # label, files...

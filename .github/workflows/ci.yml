@@ -55,7 +55,6 @@ jobs:
         with:
           path: |
             ~/.cargo/bin/wasm-bindgen
-            ~/.cargo/bin/cargo-fuzz
             ~/.cargo/registry/index
             ~/.cargo/registry/cache
             ~/go/bin/actionlint

@@ -20,7 +20,7 @@ fn check(deck: &Deck) {
     assert_eq!(&linked, deck, "link round trip");
 }
 
-fuzz_target!(|data: &[u8]| {
+fuzz_target!(init: rotlab::check_fuzzing_build(), |data: &[u8]| {
     let text = String::from_utf8_lossy(data);
     if let Ok((deck, _)) = Deck::parse(&text) {
         check(&deck);

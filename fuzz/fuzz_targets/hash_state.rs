@@ -16,7 +16,7 @@ fn unit(r: &ParsedRotation) {
     assert!(q.is_finite() && (n - 1.0).abs() < 1e-9, "accepted a non-unit or non-finite rotation {q:?}");
 }
 
-fuzz_target!(|data: &[u8]| {
+fuzz_target!(init: rotlab::check_fuzzing_build(), |data: &[u8]| {
     let s = String::from_utf8_lossy(data);
     let st = HashState::parse(&s);
 

@@ -60,7 +60,7 @@ fn check_rejected(input: &str, line: &str) {
     assert!(parse_rotation(input).is_err(), "CLI rejected what the parser accepts: {line}");
 }
 
-fuzz_target!(|data: &[u8]| {
+fuzz_target!(init: rotlab::check_fuzzing_build(), |data: &[u8]| {
     let Some((&mode, data)) = data.split_first() else { return };
     let mode = mode % 3;
     let wxyz = || parse_to("wxyz").expect("--to wxyz");

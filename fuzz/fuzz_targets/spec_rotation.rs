@@ -35,7 +35,7 @@ fn run(s: &str, opts: &[ParseOptions]) {
     }
 }
 
-fuzz_target!(|data: &[u8]| {
+fuzz_target!(init: rotlab::check_fuzzing_build(), |data: &[u8]| {
     let opts = [
         ParseOptions { orthonormalize: None },
         ParseOptions { orthonormalize: Some(OrthoMethod::Polar) },

@@ -16,6 +16,12 @@ pub trait Host {
     /// change is a navigation (a scene, a preset or step) that Back should return from; otherwise
     /// (drags, slider runs) it replaces the current entry.
     fn publish(&mut self, _state: &str, _new_entry: bool) {}
+    /// A warning for whoever reads the log (the spec's "unknown keys are ignored with a console
+    /// warning"). The web host writes it to the browser's console itself: its wasm build keeps
+    /// only `log::error!` (Cargo.toml, `release_max_level_error`).
+    fn warn(&mut self, text: &str) {
+        log::warn!("{text}");
+    }
     /// The layout of the frame just drawn (`Layout::to_json`), every frame: the host writes it
     /// where tests and course pages read it (the page's `data-rotlab-layout`) when it changed.
     fn publish_layout(&mut self, _json: &str) {}

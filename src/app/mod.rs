@@ -220,7 +220,7 @@ impl RotlabApp {
         }
         let known: Vec<&str> = (scenes::REGISTRY[scene].info.keys)();
         for key in state.unknown_keys(&known) {
-            log::warn!("rotlab: ignoring unknown URL key {key:?}");
+            self.host.warn(&format!("rotlab: ignoring unknown URL key {key:?}"));
         }
         self.page = keys::PageKeys::read(&state, &mut notes);
         let cameras = ViewCameras::from_keys(&state, &mut notes);
@@ -229,7 +229,7 @@ impl RotlabApp {
         }
         self.study.open(&state, self.lecture.info().name, now, &mut notes);
         for n in notes {
-            log::warn!("rotlab: {n}");
+            self.host.warn(&format!("rotlab: {n}"));
             self.notes.say(&n, now, 10.0);
         }
     }

@@ -47,7 +47,7 @@ struct GpuInstance {
     normal_from_object: [[f32; 4]; 3],
     color: [f32; 4],
     accent: [f32; 4],
-    /// x: rim, y: unlit, z, w: unused.
+    /// x: rim, y: unlit, z: the mesh id (not read by the shader), w: unused.
     params: [f32; 4],
 }
 
@@ -271,6 +271,10 @@ pub struct ViewTarget {
     instance_scratch: Vec<SortedInstance>,
     upload_scratch: Vec<GpuInstance>,
     segment_scratch: Vec<GpuSegment>,
+    /// What the resolved texture shows, as the bytes its pass was drawn from (empty: nothing
+    /// yet), and the buffer the next frame's bytes are gathered in.
+    drawn: Vec<u8>,
+    next: Vec<u8>,
 }
 
 impl Renderer {
@@ -306,7 +310,11 @@ impl Renderer {
     }
 
     /// Draws `draw` into `target`: opaque meshes, then lines, then translucent meshes back to
-    /// front; the MSAA result is resolved into `target`'s texture.
+    /// front; the MSAA result is resolved into `target`'s texture. Returns `false`, drawing no
+    /// pass, when the target already shows this very picture (the same globals, instances,
+    /// segments and clear colour as its last pass): a frame that repaints only the panel (a
+    /// hover, a key typed into a field) then leaves out each view's 4×MSAA pass, which on a
+    /// software GPU is most of the frame.
     pub fn render(
         &self,
         device: &wgpu::Device,
@@ -315,12 +323,15 @@ impl Renderer {
         target: &mut ViewTarget,
         draw: &DrawData,
         pixels_per_point: f32,
-    ) {
-        write_globals(queue, target, draw, pixels_per_point);
+    ) -> bool {
+        let globals = write_globals(queue, target, draw, pixels_per_point);
         self.upload_instances(device, queue, target, draw);
         target.segment_scratch.clear();
         target.segment_scratch.extend(draw.segments.iter().filter_map(GpuSegment::from_segment));
         target.segments.write(device, queue, bytemuck::cast_slice(&target.segment_scratch));
+        if !target.remember(&globals, draw.clear) {
+            return false;
+        }
 
         let mut pass = begin_view_pass(encoder, target, draw.clear);
         pass.set_bind_group(0, &target.globals_bind, &[]);
@@ -335,6 +346,7 @@ impl Renderer {
         // Slot 1 still holds the instances (the lines only rebound slot 0).
         pass.set_pipeline(&self.mesh_translucent);
         self.draw_mesh_runs(&mut pass, &target.instance_scratch, true);
+        true
     }
 
     /// Sorts the frame's mesh instances (opaque first grouped by mesh, then translucent far to
@@ -347,7 +359,9 @@ impl Renderer {
             if (m.mesh.0 as usize) >= self.meshes.len() {
                 continue;
             }
-            if let Some(g) = GpuInstance::from_instance(m) {
+            if let Some(mut g) = GpuInstance::from_instance(m) {
+                // Unused by the shader: makes the mesh part of what `remember` compares.
+                g.params[2] = m.mesh.0 as f32;
                 let translucent = m.color.a < 0.999;
                 let centre = m.world_from_object.w_axis.truncate();
                 let key = if translucent { -(centre - eye).length() } else { 0.0 };
@@ -388,7 +402,7 @@ type SortedInstance = (bool, u32, f64, GpuInstance);
 
 /// The frame's camera and light into `target`'s globals; a non-finite camera (a bug upstream)
 /// becomes the identity projection rather than NaN on the GPU.
-fn write_globals(queue: &wgpu::Queue, target: &ViewTarget, draw: &DrawData, pixels_per_point: f32) {
+fn write_globals(queue: &wgpu::Queue, target: &ViewTarget, draw: &DrawData, pixels_per_point: f32) -> GpuGlobals {
     let [w, h] = target.size;
     let aspect = f64::from(w) / f64::from(h);
     let view = draw.camera.view_from_world();
@@ -402,16 +416,14 @@ fn write_globals(queue: &wgpu::Queue, target: &ViewTarget, draw: &DrawData, pixe
         _pad0: 0.0,
         light_dir_view: light.as_vec3().extend(0.0).to_array(),
     };
-    if finite(bytemuck::cast_slice(std::slice::from_ref(&globals))) {
-        queue.write_buffer(&target.globals, 0, bytemuck::bytes_of(&globals));
+    let globals = if finite(bytemuck::cast_slice(std::slice::from_ref(&globals))) {
+        globals
     } else {
         debug_assert!(false, "non-finite camera {:?}", draw.camera);
-        queue.write_buffer(
-            &target.globals,
-            0,
-            bytemuck::bytes_of(&GpuGlobals { clip_from_world: Mat4::IDENTITY.to_cols_array_2d(), ..globals }),
-        );
-    }
+        GpuGlobals { clip_from_world: Mat4::IDENTITY.to_cols_array_2d(), ..globals }
+    };
+    queue.write_buffer(&target.globals, 0, bytemuck::bytes_of(&globals));
+    globals
 }
 
 /// The view's render pass: MSAA colour cleared to `clear` (black without one) and resolved
@@ -499,7 +511,31 @@ impl ViewTarget {
             instance_scratch: Vec::new(),
             upload_scratch: Vec::new(),
             segment_scratch: Vec::new(),
+            drawn: Vec::new(),
+            next: Vec::new(),
         }
+    }
+
+    /// Takes the frame's uploads (globals, sorted instances with their meshes, segments) and
+    /// `clear` as what this target shows; `false` when it shows exactly that already.
+    fn remember(&mut self, globals: &GpuGlobals, clear: Option<super::Color>) -> bool {
+        let c = clear.map_or([-1.0; 4], |c| [c.r, c.g, c.b, c.a]);
+        // The counts, so that the same bytes split differently never match.
+        let head = [c[0], c[1], c[2], c[3], self.upload_scratch.len() as f32, self.segment_scratch.len() as f32];
+        self.next.clear();
+        for part in [
+            bytemuck::bytes_of(globals),
+            bytemuck::cast_slice(&head),
+            bytemuck::cast_slice(&self.upload_scratch),
+            bytemuck::cast_slice(&self.segment_scratch),
+        ] {
+            self.next.extend_from_slice(part);
+        }
+        if self.next == self.drawn {
+            return false;
+        }
+        std::mem::swap(&mut self.next, &mut self.drawn);
+        true
     }
 
     /// Size in physical pixels.

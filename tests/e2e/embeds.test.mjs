@@ -506,12 +506,16 @@ describe('webgpu', () => {
       assert.ok(overflow <= 361, `the page scrolls sideways (${overflow} px wide)`);
 
       // Controls above the fold: the θ1 number field is on screen without scrolling. Find it by
-      // tapping down its column and typing; the first row that takes the text is θ1's.
+      // tapping its column and typing; the first row that takes the text is θ1's. The taps start
+      // where it was measured (y 512) and go outward, 8 px at a time, over the lower 240 px.
       const cdp = await page.context().newCDPSession(page);
       const touch = (type, x, y) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y }] });
       const state0 = (await dataset(page)).rotlabState;
       let typedAt = null;
-      for (let y = 400; y <= 630 && typedAt === null; y += 8) {
+      const rows = [];
+      for (let d = 0; 512 - d >= 400 || 512 + d <= 630; d += 8) rows.push(...new Set([512 - d, 512 + d].filter((y) => y >= 400 && y <= 630)));
+      for (const y of rows) {
+        if (typedAt !== null) break;
         await touch('touchStart', 262, y);
         await touch('touchEnd');
         await settle(page, 150);
@@ -538,23 +542,26 @@ describe('webgpu', () => {
         await settle(page, 150);
       };
       // Only the panel's part of the screen is captured (a third of the phone's pixels): what
-      // the swipes are checked against.
+      // the swipes are checked against, until one has scrolled it (each capture costs a frame).
+      // Every 20 px row of the panel gets a swipe, starting on the slider's rail (x 100) and on
+      // the number field (x 262) by turns.
       const panelClip = { x: 0, y: 420, width: 360, height: 200 };
       let scrolled = 0;
       let swipes = 0;
       for (let y = 420; y <= 620; y += 20) {
-        for (const x of [100, 262]) {
-          const before = await screenshot(page, 'mobile-swipe.png', panelClip);
-          await swipe(x, y, -60);
+        const x = (y / 20) % 2 ? 262 : 100;
+        const before = scrolled ? null : await screenshot(page, 'mobile-swipe.png', panelClip);
+        await swipe(x, y, -60);
+        if (before) {
           const after = await screenshot(page, 'mobile-swipe.png', panelClip);
           if (diffFraction(before, after, { x: 0, y: 0, width: before.width, height: before.height }) > 0.01) scrolled++;
-          await swipe(x, y, 60);
-          swipes += 2;
-          const now = (await dataset(page)).rotlabState;
-          assert.equal(now, state1, `a vertical swipe at (${x}, ${y}) changed the state`);
         }
+        await swipe(x, y, 60);
+        swipes += 2;
+        const now = (await dataset(page)).rotlabState;
+        assert.equal(now, state1, `a vertical swipe at (${x}, ${y}) changed the state`);
       }
-      log(`mobile: ${swipes} swipes over the panel, ${scrolled} scrolled it, state kept`);
+      log(`mobile: ${swipes} swipes over the panel, ${scrolled ? 'the panel scrolled' : 'none scrolled it'}, state kept`);
       assert.ok(scrolled > 0, 'no swipe scrolled the panel');
       assert.deepEqual(watcher.problems, [], `console errors:\n${watcher.problems.join('\n')}`);
     } finally {

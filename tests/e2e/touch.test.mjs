@@ -64,9 +64,12 @@ const DEVICES = [
     steps: { previous: [41, 820], next: [360, 820] },
   },
   {
-    name: 'tablet 1024×1366 at DPR 2',
+    // At DPR 1: egui lays a tablet out in CSS px, so every box below is the same at 2, but each
+    // frame of software WebGPU costs by the device pixel (5.6 Mpx at 2, 1.4 at 1: the tablet's
+    // tests took 456 s at 2). A drawing buffer at device pixels is the phone's check (DPR 3).
+    name: 'tablet 1024×1366',
     viewport: { width: 1024, height: 1366 },
-    dpr: 2,
+    dpr: 1,
     slerp: {
       ...{ s3: [340, 33, 680, 487], object: [340, 531, 680, 487], s3Pinch: [680, 110], objectPinch: [680, 600] },
       ...{ orbit: [[430, 985], [560, 985]], tHandle: [15, 69], keyField: { at: [172, 364] } },

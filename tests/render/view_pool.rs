@@ -88,3 +88,57 @@ fn one_off_frames_can_free_their_targets() {
     off.free_view_targets();
     assert_eq!(live(&off), 0);
 }
+
+/// A view whose picture has not changed is not drawn again (a frame that repaints only the
+/// panel leaves the views' MSAA passes out), and any change to what it shows draws it anew.
+#[test]
+fn an_unchanged_view_is_not_drawn_again() {
+    use glam::{DMat4, DVec3};
+    use rotlab::render::draw::Stroke;
+    use rotlab::render::{Camera, Color, DrawData, MeshId, Renderer, ViewTarget};
+    let Some(gpu) = or_skip(HeadlessGpu::new()) else { return };
+    let renderer = Renderer::new(&gpu.device);
+    let mut target = ViewTarget::new(&gpu.device, &renderer, [96, 64]);
+    let mut draw = DrawData::new(Camera::default(), Color::from_srgb_hex(0x202020));
+    draw.mesh(MeshId::CUBE, DMat4::from_scale(DVec3::splat(0.5)), Color::from_srgb_hex(0xD55E00));
+    draw.polyline(&[DVec3::ZERO, DVec3::X], Stroke::new(Color::from_srgb_hex(0x0072B2), 2.0));
+    let pass = |draw: &DrawData, ppp: f32, target: &mut ViewTarget| {
+        let mut encoder = gpu.device.create_command_encoder(&Default::default());
+        let drawn = renderer.render(&gpu.device, &gpu.queue, &mut encoder, target, draw, ppp);
+        gpu.queue.submit([encoder.finish()]);
+        let pixels = gpu.read_rgba8(target.texture()).expect("read back");
+        (drawn, pixels)
+    };
+    let (drawn, first) = pass(&draw, 1.0, &mut target);
+    assert!(drawn, "a new target is drawn");
+    let (drawn, again) = pass(&draw, 1.0, &mut target);
+    assert!(!drawn, "the same draw data was drawn again");
+    assert!(first == again, "the kept picture is not the one drawn");
+
+    // Each part of what the view shows draws it anew.
+    let mut turned = draw.clone();
+    turned.camera.distance *= 1.5;
+    let mut recoloured = draw.clone();
+    recoloured.meshes[0].color = Color::from_srgb_hex(0x009E73);
+    let mut moved = draw.clone();
+    moved.segments[0].b = DVec3::Y;
+    let mut cleared = draw.clone();
+    cleared.clear = None;
+    let mut more = draw.clone();
+    more.sphere(DVec3::new(0.0, 0.9, 0.0), 0.3, Color::from_srgb_hex(0xF0E442));
+    for (what, changed, ppp) in [
+        ("camera", &turned, 1.0),
+        ("colour", &recoloured, 1.0),
+        ("segment", &moved, 1.0),
+        ("clear", &cleared, 1.0),
+        ("a mesh", &more, 1.0),
+        ("scale", &draw, 2.0),
+    ] {
+        let (drawn, pixels) = pass(changed, ppp, &mut target);
+        assert!(drawn, "{what}: a changed view was not drawn");
+        assert!(pixels != first, "{what}: the picture did not change");
+        let (drawn, back) = pass(&draw, 1.0, &mut target);
+        assert!(drawn, "{what}: back to the first draw data, not drawn");
+        assert!(back == first, "{what}: back to the first draw data, another picture");
+    }
+}
