@@ -111,9 +111,17 @@ fi
 log "build took $((SECONDS - t0)) s"
 
 # --- run ------------------------------------------------------------------------------------------
-failed=0
-results=()
-for t in "${TARGETS[@]}"; do
+# libFuzzer runs on one core, so the targets run ROTLAB_FUZZ_PARALLEL at a time (default: one
+# per core): each still gets its full ROTLAB_FUZZ_SECONDS of a core, in half the wall time on 2.
+PARALLEL="${ROTLAB_FUZZ_PARALLEL:-$(nproc 2>/dev/null || echo 1)}"
+[[ "$PARALLEL" =~ ^[0-9]+$ && "$PARALLEL" -ge 1 ]] || die "ROTLAB_FUZZ_PARALLEL must be >= 1, got '$PARALLEL'"
+[[ "$JOBS" -gt 1 ]] && PARALLEL=1 # -fork already spreads one target over JOBS cores
+
+# One target: runs it, then writes its PASS/FAIL line to $LOG_DIR/.<target>.result (what went
+# wrong, if anything, is printed with it: the runs in parallel print in turn at the end).
+fuzz_one() {
+  local t="$1" corpus artifacts before_corpus before_art tlog stamp t1 rc secs runs cov after_corpus after_art rate summary crash why pat f
+  local -a lf_args run new_art
   corpus="fuzz/corpus/$t"
   artifacts="fuzz/artifacts/$t"
   mkdir -p "$corpus" "$artifacts"
@@ -149,9 +157,8 @@ for t in "${TARGETS[@]}"; do
   [[ -n "$runs" && $secs -gt 0 ]] && rate=$((runs / secs))
   summary="runs ${runs:-?} in ${secs} s (${rate}/s), cov ${cov:-?}, corpus $after_corpus (+$((after_corpus - before_corpus)))"
   if [[ $rc -eq 0 && $after_art -eq $before_art ]]; then
-    results+=("PASS  $t: $summary")
+    echo "PASS  $t: $summary" >"$LOG_DIR/.$t.result"
   else
-    failed=1
     crash="$(grep -oE "Test unit written to [^ ]+" "$tlog" | tail -1 | sed 's/Test unit written to //')"
     [[ -n "$crash" ]] || crash="${new_art[0]:-none}"
     why=""
@@ -161,7 +168,7 @@ for t in "${TARGETS[@]}"; do
     done
     [[ -n "$why" ]] || why="exit $rc"
     why="${why:0:400}"
-    results+=("FAIL  $t: exit $rc; $summary; input: $crash")
+    echo "FAIL  $t: exit $rc; $summary; input: $crash" >"$LOG_DIR/.$t.result"
     echo "----- $t: last lines of ${tlog#"$ROOT"/} -----"
     grep -v -E '^#[0-9]+\s+(NEW|REDUCE|pulse|INITED)' "$tlog" | tail -40
     echo "-----"
@@ -172,6 +179,25 @@ for t in "${TARGETS[@]}"; do
       log "reproduce: ${TARGET_DIR#"$ROOT"/}/debug/$t ${crash#"$ROOT"/}"
     fi
   fi
+}
+
+for t in "${TARGETS[@]}"; do rm -f "$LOG_DIR/.$t.result"; done
+running=0
+for t in "${TARGETS[@]}"; do
+  fuzz_one "$t" >"$LOG_DIR/.$t.out" 2>&1 &
+  running=$((running + 1))
+  if [[ $running -ge $PARALLEL ]]; then
+    wait -n || true
+    running=$((running - 1))
+  fi
+done
+wait || true
+failed=0
+results=()
+for t in "${TARGETS[@]}"; do
+  cat "$LOG_DIR/.$t.out"
+  if [[ -f "$LOG_DIR/.$t.result" ]]; then results+=("$(cat "$LOG_DIR/.$t.result")"); else results+=("FAIL  $t: no result (the run itself failed)"); fi
+  [[ "${results[-1]}" == PASS* ]] || failed=1
 done
 
 echo
