@@ -8,7 +8,7 @@
 #   clippy   cargo clippy --all-targets -- -D warnings
 #   test     cargo test --no-fail-fast (math, naga shader validation, lavapipe golden renders),
 #            with ROTLAB_REQUIRE_GPU=1: no GPU adapter fails the golden tests instead of skipping
-#   wasm     bash web/build.sh (dist/)
+#   wasm     bash web/build.sh (dist/), beside clippy and test (its log printed after them)
 #   e2e      tests/e2e: first the loader's policy (web/policy.js) as table tests, no browser
 #            (policy.test.mjs); then against dist/: headless Chromium, WebGPU and WebGL2 (e2e.test.mjs,
 #            embeds.test.mjs), touch at phone and tablet sizes (touch.test.mjs), exercises answered through the page
@@ -169,11 +169,35 @@ TARGET_DIR="${TARGET_DIR:-${CARGO_TARGET_DIR:-$ROOT/target}}"
 skip_note() { record "$1" SKIP 0 "ROTLAB_SKIP"; }
 
 if wanted fmt; then run_suite fmt cargo fmt --all --check; else skip_note fmt; fi
+# The wasm build runs beside clippy and test: its crates build one codegen unit each and its
+# link is one long LTO, so a core is often idle there, and cargo locks each profile's directory
+# on its own (target/debug vs the wasm32 target's), so neither waits for the other except
+# web/build.sh's native `rotlab scenes --json` at its end. Its output is printed after test's.
+wasm_pid=""
+if wanted wasm; then
+  wasm_t0=$SECONDS
+  (set -euo pipefail; bash web/build.sh) >"$LOGS/wasm.log" 2>&1 &
+  wasm_pid=$!
+fi
 # clippy and test share the dev profile and the one target dir.
 if wanted clippy; then run_suite clippy cargo clippy --all-targets -- -D warnings; else skip_note clippy; fi
 # Lavapipe is installed above, so a missing adapter is a failure here, not a skip.
 if wanted test; then run_suite test env ROTLAB_REQUIRE_GPU=1 cargo test --no-fail-fast; else skip_note test; fi
-if wanted wasm; then run_suite wasm bash web/build.sh; else skip_note wasm; fi
+if [[ -n "$wasm_pid" ]]; then
+  say "wasm: bash web/build.sh (ran beside clippy and test; its log follows)"
+  set +e
+  wait "$wasm_pid"
+  wasm_rc=$?
+  set -e
+  cat "$LOGS/wasm.log"
+  if [[ $wasm_rc -eq 0 ]]; then
+    record wasm PASS $((SECONDS - wasm_t0)) "beside clippy and test"
+  else
+    record wasm FAIL $((SECONDS - wasm_t0)) "exit $wasm_rc; log: ${LOGS#"$ROOT"/}/wasm.log"
+  fi
+else
+  skip_note wasm
+fi
 
 e2e_suite() {
   cd tests/e2e
