@@ -7,19 +7,6 @@
 pub mod math;
 pub mod render;
 
-/// The fuzz targets' first step: panics unless this rotlab carries libFuzzer's coverage
-/// instrumentation (`--cfg fuzzing`, which tests/fuzz-rustc.sh and cargo-fuzz pass). Cargo
-/// cannot tell an instrumented build of the `fuzzing` feature from a plain one, and fuzzing a
-/// plain one would look fine while finding nothing.
-#[cfg(feature = "fuzzing")]
-pub fn check_fuzzing_build() {
-    assert!(
-        cfg!(fuzzing),
-        "rotlab was built without libFuzzer's coverage instrumentation (fuzz/ built without \
-         tests/fuzz-rustc.sh?): cargo clean -p rotlab --manifest-path fuzz/Cargo.toml, then bash tests/fuzz.sh"
-    );
-}
-
 pub mod spec;
 pub mod ui;
 
@@ -38,3 +25,16 @@ pub mod scenes;
 
 #[cfg(target_arch = "wasm32")]
 pub mod web;
+
+/// The fuzz targets' first step: panics unless this rotlab carries libFuzzer's coverage
+/// instrumentation (`--cfg fuzzing`, which tests/fuzz-rustc.sh and cargo-fuzz pass). Cargo
+/// cannot tell an instrumented build of the `fuzzing` feature from a plain one, and fuzzing a
+/// plain one would look fine while finding nothing.
+#[cfg(feature = "fuzzing")]
+pub fn check_fuzzing_build() {
+    assert!(
+        cfg!(fuzzing),
+        "rotlab was built without libFuzzer's coverage instrumentation (fuzz/ built without \
+         tests/fuzz-rustc.sh?): cargo clean -p rotlab --manifest-path fuzz/Cargo.toml, then bash tests/fuzz.sh"
+    );
+}

@@ -324,14 +324,16 @@ impl Renderer {
         draw: &DrawData,
         pixels_per_point: f32,
     ) -> bool {
-        let globals = write_globals(queue, target, draw, pixels_per_point);
-        self.upload_instances(device, queue, target, draw);
+        let globals = globals_of(target, draw, pixels_per_point);
+        self.sort_instances(target, draw);
         target.segment_scratch.clear();
         target.segment_scratch.extend(draw.segments.iter().filter_map(GpuSegment::from_segment));
-        target.segments.write(device, queue, bytemuck::cast_slice(&target.segment_scratch));
         if !target.remember(&globals, draw.clear) {
-            return false;
+            return false; // its buffers already hold these very bytes: nothing to upload either
         }
+        queue.write_buffer(&target.globals, 0, bytemuck::bytes_of(&globals));
+        target.instances.write(device, queue, bytemuck::cast_slice(&target.upload_scratch));
+        target.segments.write(device, queue, bytemuck::cast_slice(&target.segment_scratch));
 
         let mut pass = begin_view_pass(encoder, target, draw.clear);
         pass.set_bind_group(0, &target.globals_bind, &[]);
@@ -350,9 +352,9 @@ impl Renderer {
     }
 
     /// Sorts the frame's mesh instances (opaque first grouped by mesh, then translucent far to
-    /// near) into `target`'s scratch and uploads them; unknown meshes and non-finite
+    /// near) into `target`'s scratch (what `render` uploads); unknown meshes and non-finite
     /// transforms are left out.
-    fn upload_instances(&self, device: &wgpu::Device, queue: &wgpu::Queue, target: &mut ViewTarget, draw: &DrawData) {
+    fn sort_instances(&self, target: &mut ViewTarget, draw: &DrawData) {
         let eye = draw.camera.eye();
         target.instance_scratch.clear();
         for m in &draw.meshes {
@@ -373,7 +375,6 @@ impl Renderer {
         });
         target.upload_scratch.clear();
         target.upload_scratch.extend(target.instance_scratch.iter().map(|x| x.3));
-        target.instances.write(device, queue, bytemuck::cast_slice(&target.upload_scratch));
     }
 
     /// One instanced draw per run of equal (translucent, mesh) in the sorted `items`, for the
@@ -400,9 +401,9 @@ impl Renderer {
 /// A mesh instance as sorted for drawing: (translucent, mesh id, depth key, GPU data).
 type SortedInstance = (bool, u32, f64, GpuInstance);
 
-/// The frame's camera and light into `target`'s globals; a non-finite camera (a bug upstream)
+/// The frame's camera and light as `target`'s globals; a non-finite camera (a bug upstream)
 /// becomes the identity projection rather than NaN on the GPU.
-fn write_globals(queue: &wgpu::Queue, target: &ViewTarget, draw: &DrawData, pixels_per_point: f32) -> GpuGlobals {
+fn globals_of(target: &ViewTarget, draw: &DrawData, pixels_per_point: f32) -> GpuGlobals {
     let [w, h] = target.size;
     let aspect = f64::from(w) / f64::from(h);
     let view = draw.camera.view_from_world();
@@ -416,14 +417,12 @@ fn write_globals(queue: &wgpu::Queue, target: &ViewTarget, draw: &DrawData, pixe
         _pad0: 0.0,
         light_dir_view: light.as_vec3().extend(0.0).to_array(),
     };
-    let globals = if finite(bytemuck::cast_slice(std::slice::from_ref(&globals))) {
+    if finite(bytemuck::cast_slice(std::slice::from_ref(&globals))) {
         globals
     } else {
         debug_assert!(false, "non-finite camera {:?}", draw.camera);
         GpuGlobals { clip_from_world: Mat4::IDENTITY.to_cols_array_2d(), ..globals }
-    };
-    queue.write_buffer(&target.globals, 0, bytemuck::bytes_of(&globals));
-    globals
+    }
 }
 
 /// The view's render pass: MSAA colour cleared to `clear` (black without one) and resolved
