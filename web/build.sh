@@ -196,8 +196,9 @@ build_bundle() { # name: cargo build, then wasm-bindgen into $BINDGEN_DIR-<name>
   local -a features
   read -r -a features <<<"${BUNDLE_FEATURES[$name]}"
   if [[ ${BUNDLE_SIMD[$name]} -eq 1 ]]; then rustflags="${rustflags:+$rustflags }-Ctarget-feature=+simd128"; fi
-  log "$name: $WASM_RUSTFLAGS_VAR='$rustflags' cargo build --lib --target $TARGET --profile $PROFILE ${features[*]}"
-  env "$WASM_RUSTFLAGS_VAR=$rustflags" cargo build --lib --target "$TARGET" --profile "$PROFILE" "${features[@]}"
+  # The cdylib only here (Cargo.toml's [lib] is an rlib): native builds link no shared library.
+  log "$name: $WASM_RUSTFLAGS_VAR='$rustflags' cargo rustc --lib --crate-type cdylib --target $TARGET --profile $PROFILE ${features[*]}"
+  env "$WASM_RUSTFLAGS_VAR=$rustflags" cargo rustc --lib --crate-type cdylib --target "$TARGET" --profile "$PROFILE" "${features[@]}"
   log "$name: cargo build took $((SECONDS - t0)) s"
   # All bundles share the uplifted $WASM_IN: take it now, before the next build overwrites it.
   [[ -f "$WASM_IN" ]] || die "cargo did not produce $WASM_IN"
@@ -373,9 +374,13 @@ fi
 # Lowered on 2026-12-24 to what was left after the page's build kept only log::error! (-5.3 KB
 # gzip on WebGPU) paid for views that are not drawn again when unchanged (+0.5 KB): 1.332 /
 # 1.978 / 2.236 MB, plus ~1 KB room.
-BUDGET_WEBGPU=1333000
-BUDGET_WEBGL=1979000
-BUDGET_NOSIMD=2237000
+# Lowered on 2026-12-24 when the wasm became a cdylib alone (Cargo.toml's [lib] an rlib, this
+# script asking `cargo rustc --crate-type cdylib`): built beside an rlib, rotlab's public items
+# stayed exported and fat LTO kept them, -80.0 KB gzip (-16.7 % raw) on WebGPU: 1.252 / 1.886 /
+# 2.112 MB, plus ~1 KB room.
+BUDGET_WEBGPU=1253000
+BUDGET_WEBGL=1887000
+BUDGET_NOSIMD=2113000
 gz_size() { stat -c %s "$1.gz"; }
 br_size() { stat -c %s "$1.br"; }
 size_line() { # label, files...

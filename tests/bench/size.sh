@@ -30,8 +30,8 @@ done
 cp Cargo.lock tests/bench/floor/Cargo.lock
 echo "[size] floor: cargo build ${FLAGS[*]}"
 CARGO_TARGET_DIR="$TARGET" cargo build --manifest-path tests/bench/floor/Cargo.toml "${FLAGS[@]}"
-echo "[size] rotlab: cargo build ${FLAGS[*]}"
-cargo build "${FLAGS[@]}"
+echo "[size] rotlab: cargo rustc ${FLAGS[*]} --crate-type cdylib"
+cargo rustc "${FLAGS[@]}" --crate-type cdylib
 
 bindgen() { # wasm, name, dir, extra flags
   rm -rf "$3"
