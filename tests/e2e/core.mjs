@@ -91,7 +91,10 @@ const signals = (tab) =>
     };
   });
 
-export function coreSuite({ label, backend, why, open, pinch = false, touch = false, only = null, cannotDrawQuery = '?inject=no-gpu' }) {
+// `engineFault`: a page error that is the engine's, not the app's (a pattern). A test whose page
+// reports it runs once more on a fresh load, and the report counts it; any other failure, or the
+// fault twice, fails the test.
+export function coreSuite({ label, backend, why, open, pinch = false, touch = false, only = null, cannotDrawQuery = '?inject=no-gpu', engineFault = null }) {
   describe(`${label}: core set${backend ? ` on ${backend}` : ''}${only ? ` (${only.join(', ')})` : ''}`, () => {
     let server;
     let tab;
@@ -107,9 +110,24 @@ export function coreSuite({ label, backend, why, open, pinch = false, touch = fa
       (!only || only.some((part) => name.includes(part))) &&
       nodeTest(name, async () => {
         report.tests++;
-        await fn();
+        try {
+          await fn();
+        } catch (err) {
+          const fault = engineFault && (await faultSeen());
+          if (!fault) throw err;
+          log(`${name}: the page said "${fault}" (${engineFault.why}); this test runs once more on a fresh load`);
+          (report.engineFaults ??= []).push({ test: name, fault, failure: String(err.message).split('\n')[0] });
+          // What the crashed document said is that fault's, not the retry's.
+          tab.problems.length = 0;
+          await load();
+          await fn();
+        }
         report.passed++;
       });
+    async function faultSeen() {
+      await tab.collect().catch(() => {});
+      return tab.problems.find((p) => engineFault.pattern.test(p));
+    }
 
     before(async () => {
       t0 = Date.now();
@@ -137,7 +155,7 @@ export function coreSuite({ label, backend, why, open, pinch = false, touch = fa
       saveText(`${label}-report.json`, `${JSON.stringify(report, null, 2)}\n`);
       log(
         `summary: ${report.version}, backend ${report.backendTaken ?? '(none)'}, first frame ${report.firstFrameMs ?? '?'} ms, ` +
-          `${report.passed}/${report.tests} tests passed, ${(report.wallMs / 1000).toFixed(0)} s`,
+          `${report.passed}/${report.tests} tests passed${report.engineFaults ? ` (${report.engineFaults.length} after an engine fault, run again)` : ''}, ${(report.wallMs / 1000).toFixed(0)} s`,
       );
     });
 
