@@ -49,6 +49,10 @@ const DEVICES = [
     name: 'phone 390×844 at DPR 3',
     viewport: { width: 390, height: 844 },
     dpr: 3,
+    // The page-level checks (a swipe from the top, a pinch over the panel, and their control)
+    // ask what the page's CSS and listeners let the browser do, the same at every size: they run
+    // on the tablet, whose frames cost a third of this phone's 3 Mpx (52 s less here).
+    pageLevel: false,
     slerp: {
       ...{ s3: [4, 56, 186, 300], object: [200, 56, 186, 300], s3Pinch: [97, 150], objectPinch: [291, 150] },
       ...{ orbit: [[245, 330], [335, 330]], tHandle: [21, 533] },
@@ -70,6 +74,7 @@ const DEVICES = [
     name: 'tablet 1024×1366',
     viewport: { width: 1024, height: 1366 },
     dpr: 1,
+    pageLevel: true,
     slerp: {
       ...{ s3: [340, 33, 680, 487], object: [340, 531, 680, 487], s3Pinch: [680, 110], objectPinch: [680, 600] },
       ...{ orbit: [[430, 985], [560, 985]], tHandle: [15, 69], keyField: { at: [172, 364] } },
@@ -397,7 +402,7 @@ for (const device of DEVICES) {
       await assertPageKept(page, first, 'the step bar');
     });
 
-    test('a swipe down from the top (pull-to-refresh) and a pinch over the panel move nothing of the page', async () => {
+    test('a swipe down from the top (pull-to-refresh) and a pinch over the panel move nothing of the page', { skip: !device.pageLevel && 'page-level: checked on the tablet' }, async () => {
       await openState(page, SLERP);
       const { width, height } = device.viewport;
       await gesture(cdp, page, [[[width / 2, 60], [width / 2, 60 + height / 2]]]);
@@ -476,7 +481,7 @@ for (const device of DEVICES) {
     // emulation does pinch-zoom a page), so the pinch tests above pass for the right reason. Both
     // guards go: in Chromium either one alone keeps the page still (measured: without the CSS,
     // eframe's preventDefault on touchstart still does), which is why the CSS has its own test.
-    test('control: with touch handed back to the browser, the same pinch zooms the page', async () => {
+    test('control: with touch handed back to the browser, the same pinch zooms the page', { skip: !device.pageLevel && 'page-level: checked on the tablet' }, async () => {
       await openState(page, SLERP);
       await page.evaluate(() => {
         for (const el of [document.documentElement, document.body, document.getElementById('rotlab-canvas')]) {
