@@ -201,6 +201,8 @@ fi
 
 e2e_suite() {
   cd tests/e2e
+  # The CLI (its answer key is the page checker's): where this run's cargo put it.
+  export ROTLAB_BIN="${ROTLAB_BIN:-$TARGET_DIR/debug/rotlab}"
   local rc=0 f t0 engines art="${ROTLAB_ARTIFACTS:-$ARTIFACTS}"
   # web/policy.js (the loader's bundle and backend choice): table tests, no browser, ~1 s.
   node --test policy.test.mjs | tee "$LOGS/e2e-policy.tap" || rc=1
