@@ -14,7 +14,7 @@ import { openWebKit } from './engines.mjs';
 // No touch pinch (selenium's actions here have no touch pointer for WebKitGTK): the pinch is a
 // ctrl-wheel.
 // WebKitGTK's JavaScriptCore now and then traps in wasm that runs clean in Chromium and Firefox
-// (the same bundle, the same steps): seen 2 in about 10 runs of this file, at different steps,
+// (the same bundle, the same steps): seen 2 in about 12 runs of this file, at different steps,
 // never reproduced on demand; others see it too on WebKit for Linux (tauri-apps/tauri#7154,
 // bugs.webkit.org 259441, oven-sh/bun#17146). Such a test runs once more; the report counts it.
 const engineFault = {
