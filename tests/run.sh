@@ -36,6 +36,8 @@ ALL_SUITES=(fmt clippy test wasm e2e desktop fuzz actions)
 APT_PACKAGES_TEST=(mesa-vulkan-drivers libvulkan1)
 APT_PACKAGES_E2E=(chromium mesa-vulkan-drivers libvulkan1 firefox-esr webkit2gtk-driver libwebkit2gtk-4.1-0 libgl1-mesa-dri xvfb xauth)
 APT_PACKAGES_DESKTOP=(xvfb xauth imagemagick mesa-vulkan-drivers libvulkan1)
+# web/build.sh renders the embeds' posters on lavapipe and encodes them as WebP (cwebp).
+APT_PACKAGES_WASM=(webp mesa-vulkan-drivers libvulkan1)
 
 if [[ -t 1 ]]; then
   say() { printf '\n\033[1m[tests/run] %s\033[0m\n' "$*"; }
@@ -93,6 +95,7 @@ setup() {
   wanted test && need+=("${APT_PACKAGES_TEST[@]}")
   wanted e2e && need+=("${APT_PACKAGES_E2E[@]}")
   wanted desktop && need+=("${APT_PACKAGES_DESKTOP[@]}")
+  wanted wasm && need+=("${APT_PACKAGES_WASM[@]}")
   local p
   for p in $(printf '%s\n' "${need[@]}" | sort -u); do
     dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
@@ -205,8 +208,10 @@ e2e_suite() {
   export ROTLAB_BIN="${ROTLAB_BIN:-$TARGET_DIR/debug/rotlab}"
   local rc=0 f t0 engines art="${ROTLAB_ARTIFACTS:-$ARTIFACTS}"
   # web/policy.js (the loader's bundle and backend choice): table tests, no browser, ~1 s.
-  node --test policy.test.mjs | tee "$LOGS/e2e-policy.tap" || rc=1
-  echo "[tests/run] e2e: policy (web/policy.js): $(grep -m1 '^# pass ' "$LOGS/e2e-policy.tap" | cut -c8-)/$(grep -m1 '^# tests ' "$LOGS/e2e-policy.tap" | cut -c9-) table tests passed"
+  # web/slots.js (the live-slot agreement of many embeds): documents on Node's BroadcastChannel
+  # with a fake of Web Locks, ~2 s.
+  node --test policy.test.mjs slots.test.mjs | tee "$LOGS/e2e-policy.tap" || rc=1
+  echo "[tests/run] e2e: policy and slots (web/policy.js, web/slots.js): $(grep -m1 '^# pass ' "$LOGS/e2e-policy.tap" | cut -c8-)/$(grep -m1 '^# tests ' "$LOGS/e2e-policy.tap" | cut -c9-) tests passed"
   # One node run per file, so that each file's wall time is said (e2e-files.txt, printed below).
   engines="$LOGS/e2e-files.txt"
   : >"$engines"

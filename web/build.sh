@@ -45,6 +45,7 @@ cd "$ROOT"
 TARGET=wasm32-unknown-unknown
 
 log() { printf '[web/build] %s\n' "$*" >&2; }
+warn() { printf '[web/build] warning: %s\n' "$*" >&2; }
 die() { printf '[web/build] error: %s\n' "$*" >&2; exit 1; }
 
 serve=0
@@ -236,6 +237,33 @@ t_all=$SECONDS
 for b in "${BUNDLES[@]}"; do build_bundle "$b"; done
 log "${#BUNDLES[@]} bundles built in $((SECONDS - t_all)) s"
 
+# --- reveal.js (web/reveal-example.html) ------------------------------------------------------
+REVEAL_VERSION=6.0.2
+REVEAL_INTEGRITY='sha512-JYIg5D9aoxoaLeb84O+OvAwsKWdIavVgEDScxtYEXFCT6t6TQrhNtSgogcjdCpdLsWglhJn3zyE3fUOwiH5KEg=='
+reveal_js() { # dest dir: reveal.js's player, styles and licence, from the npm tarball (kept in the target dir)
+  local cache="$TARGET_DIR/rotlab-web/npm" tgz got tmp
+  tgz="$cache/reveal.js-$REVEAL_VERSION.tgz"
+  if [[ ! -f "$tgz" ]]; then
+    command -v npm >/dev/null || return 1
+    mkdir -p "$cache"
+    (cd "$cache" && npm pack --silent "reveal.js@$REVEAL_VERSION" >/dev/null) || return 1
+  fi
+  got="sha512-$(openssl dgst -sha512 -binary "$tgz" | base64 -w0)"
+  if [[ "$got" != "$REVEAL_INTEGRITY" ]]; then
+    rm -f "$tgz"
+    warn "reveal.js-$REVEAL_VERSION.tgz: integrity $got, expected $REVEAL_INTEGRITY"
+    return 1
+  fi
+  tmp="$(mktemp -d)"
+  tar -xzf "$tgz" -C "$tmp" || { rm -rf "$tmp"; return 1; }
+  mkdir -p "$1/dist"
+  cp "$tmp/package/dist/reveal.js" "$tmp/package/dist/reveal.css" "$tmp/package/dist/reset.css" "$1/dist/" &&
+    cp "$tmp/package/LICENSE" "$1/"
+  local rc=$?
+  rm -rf "$tmp"
+  return $rc
+}
+
 # --- assemble dist/ ---------------------------------------------------------------------------
 # Staged in the target dir and swapped in, so a failed build never leaves a half-written dist/.
 NEW="$TARGET_DIR/rotlab-web/dist.new.$$"
@@ -264,6 +292,34 @@ if [[ $serve -eq 0 ]]; then
   # The list of scenes, from the registry itself (the web tests and tools read it from here).
   log "scenes.json: cargo run --bin rotlab -- scenes --json (native; a full build the first time)"
   cargo run --bin rotlab -- scenes --json >"$NEW/scenes.json" || die "rotlab scenes --json failed"
+  # The posters an embed shows before its first frame (web/figure.js): each scene's default embed
+  # and every embed of the example pages, light and dark, 1× and 2×, by the headless renderer.
+  # WebP where cwebp is installed (tests/run.sh installs it), else PNG. Without a GPU adapter
+  # (no lavapipe) the embeds show their skeletons instead: a warning, not a failure.
+  t_posters=$SECONDS
+  if cargo run --quiet --bin rotlab -- posters --out "$NEW/posters" web/*.html; then
+    if command -v cwebp >/dev/null; then
+      for f in "$NEW"/posters/*.png; do
+        cwebp -quiet -q 80 -m 4 "$f" -o "${f%.png}.webp" && rm "$f" || die "cwebp $f failed"
+      done
+      sed -i 's/\.png"/.webp"/' "$NEW/posters/index.json"
+    else
+      warn "cwebp not found (Debian: apt-get install webp): the posters stay PNG"
+    fi
+    log "posters: $(find "$NEW/posters" -type f ! -name index.json | wc -l) files, $(du -sk "$NEW/posters" | cut -f1) KB, in $((SECONDS - t_posters)) s"
+  else
+    rm -rf "$NEW/posters"
+    warn "rotlab posters failed (no GPU adapter? Debian: apt-get install mesa-vulkan-drivers): embeds show their skeletons until live"
+  fi
+  # reveal.js for web/reveal-example.html, from npm, pinned by version and integrity: it lives
+  # beside the page (dist/web/reveal.js/, with its MIT licence), so nothing is fetched from
+  # elsewhere at run time. Without npm the example page is left out.
+  if reveal_js "$NEW/web/reveal.js"; then
+    log "reveal.js $REVEAL_VERSION: $(du -sk "$NEW/web/reveal.js" | cut -f1) KB in web/reveal.js/"
+  else
+    rm -rf "$NEW/web/reveal.js" "$NEW/web/reveal-example.html" "$NEW/web/reveal-example.js" "$NEW/web/reveal-example.css"
+    warn "no reveal.js (npm pack reveal.js@$REVEAL_VERSION failed): web/reveal-example.html left out"
+  fi
 fi
 
 # Precompressed copies beside every file (publishing only: python's http.server, which --serve
@@ -279,7 +335,8 @@ precompress() { # file: writes file.gz and file.br, or fails
 precompress_all() {
   local f rel t_zip=$SECONDS zip_jobs made=0
   local -a plain_files zip_pids=()
-  mapfile -t plain_files < <(find "$NEW" -type f | sort)
+  # Not the posters: WebP and PNG are compressed already.
+  mapfile -t plain_files < <(find "$NEW" -type f ! -name '*.webp' ! -name '*.png' | sort)
   zip_jobs="$(nproc 2>/dev/null || echo 2)"
   for f in "${plain_files[@]}"; do
     rel="${f#"$NEW"/}"
@@ -381,8 +438,9 @@ fi
 BUDGET_WEBGPU=1253000
 BUDGET_WEBGL=1887000
 BUDGET_NOSIMD=2113000
-gz_size() { stat -c %s "$1.gz"; }
-br_size() { stat -c %s "$1.br"; }
+# Files without precompressed copies (the WebP/PNG posters) are served as they are.
+gz_size() { if [[ -f "$1.gz" ]]; then stat -c %s "$1.gz"; else stat -c %s "$1"; fi; }
+br_size() { if [[ -f "$1.br" ]]; then stat -c %s "$1.br"; else stat -c %s "$1"; fi; }
 size_line() { # label, files...
   local label="$1" raw=0 gz=0 br=0 f
   shift

@@ -51,6 +51,7 @@ import {
   rememberedReason,
   startErrorDetail,
 } from './policy.js';
+import { Figure } from './figure.js';
 
 // The bundle's files, next to index.html (this file is in web/).
 function bundleUrls(name) {
@@ -99,6 +100,11 @@ let progressText = null;
 
 function showLoading(text, fraction) {
   if (!statusEl || started || document.body.dataset.appError) return;
+  // An embed shows its poster (or its scene's skeleton) while it loads: no card over it.
+  if (figure && figure.embed) {
+    statusEl.hidden = true;
+    return;
+  }
   if (!progressText || !statusEl.contains(progressText)) {
     progressText = el('p', 'rotlab-message rotlab-loading');
     progressBar = el('progress');
@@ -228,7 +234,11 @@ async function webgpuAdapter() {
 function hasWebGL2() {
   try {
     const probe = document.createElement('canvas');
-    return !!(window.WebGL2RenderingContext && probe.getContext('webgl2'));
+    const gl = window.WebGL2RenderingContext ? probe.getContext('webgl2') : null;
+    // The probe would count against the site's few live contexts until collected (many-embed
+    // pages): let it go at once.
+    gl?.getExtension('WEBGL_lose_context')?.loseContext();
+    return !!gl;
   } catch {
     return false;
   }
@@ -253,10 +263,12 @@ function rememberFallback(reason) {
 }
 
 let noteEl = null;
-// One quiet line (not the status card): which backend, and why.
+// One quiet line (not the status card): which backend, and why. Not over an embed: a course
+// page of many would show it on each, again at every restart; the body and console keep it.
 function showNote(text) {
   document.body.dataset.backendNote = text;
   console.info(`rotlab: ${text}`);
+  if (figure?.embed) return;
   if (!noteEl) {
     noteEl = el('p');
     noteEl.id = 'rotlab-note';
@@ -457,45 +469,18 @@ window.addEventListener('unhandledrejection', (event) => {
 
 // --- main -------------------------------------------------------------------------------------
 
-// Visibility. IntersectionObserver reports against the top-level viewport even inside an
-// iframe, so an embed knows when it is scrolled out of sight: it then sets
-// `data-offscreen="1"` (the app draws no frames until the `rotlab:visibility` event wakes it),
-// and it starts the app only when first near the viewport, so a course page with many embeds
-// does not start them all at once.
-let markVisible;
-const firstVisible = new Promise((resolve) => {
-  markVisible = resolve;
-});
-function watchVisibility() {
-  if (typeof IntersectionObserver !== 'function' || !canvas) {
-    markVisible();
-    return;
-  }
-  const io = new IntersectionObserver(
-    (entries) => {
-      for (const entry of entries) {
-        if (entry.isIntersecting) {
-          delete document.body.dataset.offscreen;
-          markVisible();
-          // Out of sight the app draws no frames; this wakes it.
-          window.dispatchEvent(new Event('rotlab:visibility'));
-        } else {
-          document.body.dataset.offscreen = '1';
-        }
-      }
-    },
-    { rootMargin: '150px' },
-  );
-  io.observe(canvas);
-}
+// Sight, live slots, posters, release and restart: web/figure.js. An embed starts only when
+// first near the viewport and a live slot is free, so a course page with many embeds neither
+// starts them all at once nor holds more GPU contexts than the browser keeps.
+let figure = null;
 
 async function main() {
   mark('rotlab:loader');
-  watchVisibility();
   if (!canvas || !(canvas instanceof HTMLCanvasElement)) {
     showError('start', 'rotlab could not start', 'The page has no <canvas id="rotlab-canvas">.');
     return;
   }
+  figure = new Figure({ canvas });
 
   const wasm = wasmSupport();
   if (wasm !== 'ok') {
@@ -565,8 +550,10 @@ async function main() {
   if (choice.note) showNote(choice.note);
   const bundle = bundleUrls(choice.bundle);
   const { startWith } = choice;
-  mark('rotlab:bundle');
   showLoading('Loading rotlab…');
+  // Nothing is downloaded before this figure is in sight with a live slot (web/slots.js).
+  await figure.live(choice.backend);
+  mark('rotlab:bundle');
 
   // The wasm is compiled as it streams in (`compileStreaming` on the response, as soon as its
   // headers are there), while the JS glue downloads beside it: neither waits for the other, and
@@ -587,6 +574,7 @@ async function main() {
   try {
     [, app] = await Promise.all([wasmResponse, import(bundle.js.href)]);
   } catch (err) {
+    figure.dropSlot();
     showError(
       'download',
       'rotlab could not be loaded',
@@ -604,7 +592,7 @@ async function main() {
   try {
     await app.default({ module_or_path: await wasmModule });
     mark('rotlab:init');
-    await firstVisible;
+    await figure.firstVisible;
     // Without an adapter (or on WebGL2 by choice) wgpu does not ask again (src/web.rs).
     fallbackArmed = choice.armFallback;
     startCalledAt = performance.now();
@@ -613,6 +601,7 @@ async function main() {
   } catch (err) {
     clearTimeout(slow);
     if (switching) return;
+    figure.dropSlot();
     // The device request failed (or the app stopped while starting): WebGL2 may still work.
     // src/web.rs says what failed in `data-start-error` (older bundles: only in the error's text).
     const detail = startErrorDetail(document.body.dataset.startError, describe(err));
