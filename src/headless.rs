@@ -49,6 +49,16 @@ impl HeadlessRenderer {
         self.gpu.read_rgba8(session.target.texture())
     }
 
+    /// The poster a course page shows for `state` until the embed's first frame: [`Self::render`]
+    /// with the embed's live chrome (step bar, "open in rotlab"), so that the live view replaces
+    /// it in place (`rotlab posters`).
+    pub fn render_poster(&mut self, state: &str, opts: RenderOptions) -> Result<Vec<u8>, RenderError> {
+        let mut session = self.session(state, opts)?;
+        session.app.set_live_chrome(true);
+        self.frame(&mut session, 0.0, 2);
+        self.gpu.read_rgba8(session.target.texture())
+    }
+
     /// [`Self::render`], and where each view put its labels (points) in the picture.
     pub fn render_with_labels(
         &mut self,

@@ -126,6 +126,8 @@ struct Inbox {
     answer: Option<String>,
     ctx: Option<egui::Context>,
     force_publish: bool,
+    /// The loader asked for a poster (`rotlab:capture`).
+    poster_request: bool,
 }
 
 struct WebHost {
@@ -154,27 +156,26 @@ impl WebHost {
         let window = web_sys::window();
         let in_iframe = window.as_ref().is_some_and(|w| w.parent().ok().flatten().is_some_and(|p| p != *w));
         if let Some(w) = &window {
+            // The page's simple signals, one listener: an edited hash (or Back/Forward); the
+            // loader's `rotlab:visibility` when the embed comes back into view (out of sight it
+            // draws no frames, see `is_offscreen`, so it needs a repaint); web/figure.js's
+            // `rotlab:capture`, a poster of this view before it may release the embed.
             let ib = inbox.clone();
-            let on_hash = Closure::<dyn FnMut(web_sys::Event)>::new(move |_e: web_sys::Event| {
+            let on_signal = Closure::<dyn FnMut(web_sys::Event)>::new(move |e: web_sys::Event| {
                 let mut ib = ib.borrow_mut();
-                ib.pending = Some(location_hash());
+                match e.type_().as_str() {
+                    "hashchange" => ib.pending = Some(location_hash()),
+                    "rotlab:capture" => ib.poster_request = true,
+                    _ => {}
+                }
                 if let Some(ctx) = &ib.ctx {
                     ctx.request_repaint();
                 }
             });
-            let _ = w.add_event_listener_with_callback("hashchange", on_hash.as_ref().unchecked_ref());
-            listeners.push(on_hash);
-
-            // The loader fires this when the embed scrolls into or out of view: an embed out of
-            // sight draws no frames (see `is_offscreen`), so coming back needs a repaint.
-            let ib = inbox.clone();
-            let on_visibility = Closure::<dyn FnMut(web_sys::Event)>::new(move |_e: web_sys::Event| {
-                if let Some(ctx) = &ib.borrow().ctx {
-                    ctx.request_repaint();
-                }
-            });
-            let _ = w.add_event_listener_with_callback("rotlab:visibility", on_visibility.as_ref().unchecked_ref());
-            listeners.push(on_visibility);
+            for signal in ["hashchange", "rotlab:visibility", "rotlab:capture"] {
+                let _ = w.add_event_listener_with_callback(signal, on_signal.as_ref().unchecked_ref());
+            }
+            listeners.push(on_signal);
 
             let ib = inbox.clone();
             let on_message = Closure::<dyn FnMut(web_sys::Event)>::new(move |e: web_sys::Event| {
@@ -353,35 +354,32 @@ impl Host for WebHost {
         });
     }
 
-    /// The browser encodes the PNG (a 2-D canvas's `toBlob`), then downloads it.
+    /// The page encodes the PNG and downloads it (web/figure.js, `rotlabImage`).
     fn save_png(&mut self, name: &str, width: u32, height: u32, rgba: &[u8]) -> Result<String, RenderError> {
-        let fail = |e: &dyn std::fmt::Debug| {
-            RenderError::io(format_args!("download {name}"), std::io::Error::other(format!("{e:?}")))
-        };
-        let js = |e: JsValue| fail(&e);
-        let document = web_sys::window().and_then(|w| w.document()).ok_or_else(|| fail(&"no document"))?;
-        let canvas: web_sys::HtmlCanvasElement =
-            document.create_element("canvas").map_err(js)?.dyn_into().map_err(|_| fail(&"no canvas element"))?;
-        canvas.set_width(width);
-        canvas.set_height(height);
-        let context: web_sys::CanvasRenderingContext2d = canvas
-            .get_context("2d")
-            .map_err(js)?
-            .ok_or_else(|| fail(&"no 2-D context"))?
-            .dyn_into()
-            .map_err(|_| fail(&"no 2-D context"))?;
-        let image = web_sys::ImageData::new_with_u8_clamped_array_and_sh(wasm_bindgen::Clamped(rgba), width, height)
-            .map_err(js)?;
-        context.put_image_data(&image, 0.0, 0.0).map_err(js)?;
-        let file = name.to_owned();
-        let done = Closure::once_into_js(move |blob: Option<web_sys::Blob>| {
-            let saved = blob.ok_or(JsValue::NULL).and_then(|blob| download(&file, &blob));
-            if let Err(e) = saved {
-                web_sys::console::error_1(&format!("rotlab: saving {file} failed: {e:?}").into());
-            }
-        });
-        canvas.to_blob_with_type(done.unchecked_ref(), "image/png").map_err(js)?;
+        page_image("png", name, width, height, rgba)
+            .map_err(|e| RenderError::io(format_args!("download {name}"), std::io::Error::other(format!("{e:?}"))))?;
         Ok(format!("{name} (downloaded)"))
+    }
+
+    fn take_poster_request(&mut self) -> bool {
+        std::mem::take(&mut self.inbox.borrow_mut().poster_request)
+    }
+
+    /// Hands the poster to web/figure.js, which encodes and keeps it.
+    fn poster(&mut self, w: u32, h: u32, rgba: &[u8]) {
+        if let Err(e) = page_image("poster", "", w, h, rgba) {
+            web_sys::console::warn_1(&format!("rotlab: no poster: {e:?}").into());
+        }
+    }
+
+    fn load_extra(&mut self) -> Option<String> {
+        session_storage()?.get_item(&extra_key()?).ok().flatten()
+    }
+
+    fn save_extra(&mut self, json: &str) {
+        if let (Some(storage), Some(key)) = (session_storage(), extra_key()) {
+            let _ = storage.set_item(&key, json);
+        }
     }
 
     fn publish_layout(&mut self, json: &str) {
@@ -420,13 +418,21 @@ impl Host for WebHost {
     }
 }
 
-/// Downloads `blob` as a file called `name` (a link to it, clicked).
-fn download(name: &str, blob: &web_sys::Blob) -> Result<(), JsValue> {
-    let document = web_sys::window().and_then(|w| w.document()).ok_or(JsValue::NULL)?;
-    let url = web_sys::Url::create_object_url_with_blob(blob)?;
-    let a: web_sys::HtmlAnchorElement = document.create_element("a")?.dyn_into()?;
-    a.set_href(&url);
-    a.set_download(name);
-    a.click();
-    web_sys::Url::revoke_object_url(&url)
+#[wasm_bindgen]
+extern "C" {
+    /// web/figure.js's `window.rotlabImage`: the browser encodes `rgba` (`w`×`h` sRGB RGBA8,
+    /// read at once) and, for `"png"`, downloads it as `name`; for `"poster"` keeps it as this
+    /// figure's poster. One import for both keeps canvas and download glue out of the wasm.
+    #[wasm_bindgen(js_namespace = window, js_name = rotlabImage, catch)]
+    fn page_image(purpose: &str, name: &str, w: u32, h: u32, rgba: &[u8]) -> Result<(), JsValue>;
+}
+
+fn session_storage() -> Option<web_sys::Storage> {
+    web_sys::window()?.session_storage().ok().flatten()
+}
+
+/// Where this figure's extra state is kept: the key web/figure.js gives the frame
+/// (`data-rotlab-figure`, the same over a reload of the frame), plus `:extra`.
+fn extra_key() -> Option<String> {
+    body()?.dataset().get("rotlabFigure").map(|k| format!("{k}:extra"))
 }

@@ -57,6 +57,22 @@ pub trait Host {
         let on = ctx.input(|i| i.viewport().fullscreen.unwrap_or(false));
         ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(!on));
     }
+    /// True once after the page asked for a poster of this view (web: web/figure.js's
+    /// `rotlab:capture`, before it may release the embed): the app renders one offscreen.
+    fn take_poster_request(&mut self) -> bool {
+        false
+    }
+    /// The poster asked for: `rgba` is `width`×`height` sRGB RGBA8, tightly packed (the
+    /// canvas's size in physical pixels, at most 2×).
+    fn poster(&mut self, _width: u32, _height: u32, _rgba: &[u8]) {}
+    /// What this figure kept beyond its state string (JSON from [`Host::save_extra`]) before it
+    /// was released or restarted, if anything.
+    fn load_extra(&mut self) -> Option<String> {
+        None
+    }
+    /// Keeps what the state string does not hold (the answer being typed), so that a released
+    /// or restarted embed comes back as the student left it.
+    fn save_extra(&mut self, _json: &str) {}
     /// Watches the GPU device for loss (driver reset, tab in the background too long) so the
     /// user is told instead of left with a dead canvas.
     fn watch_device(&mut self, _device: &wgpu::Device) {}

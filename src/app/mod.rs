@@ -13,6 +13,7 @@
 //! | `help` | the help overlay |
 //! | `share` | Share, Embed and an embed's title |
 //! | `export` | Export PNG |
+//! | `figure` | a course page's many embeds: the poster asked for, the work kept for a restart |
 //! | `study`, `exercises` | the open exercise, the progress, the card |
 //! | `guide` | "Start here" and the glossary |
 //! | `notes` | notes over the view and the screen reader's mirror |
@@ -30,6 +31,7 @@ use crate::ui::{GpuViews, Theme};
 
 pub mod exercises;
 mod export;
+mod figure;
 pub mod guide;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod harness;
@@ -92,6 +94,7 @@ pub struct RotlabApp {
     /// "Start here" and the glossary.
     guide: guide::Guide,
     notes: notes::Notes,
+    figure: figure::Figure,
     /// What the rooms asked for this frame.
     commands: Vec<Command>,
     /// The last change was a navigation: the next publish makes a new history entry.
@@ -182,6 +185,7 @@ impl RotlabApp {
             study,
             guide: guide::Guide::default(),
             notes: notes::Notes::default(),
+            figure: figure::Figure::default(),
             commands: Vec::new(),
             new_entry: false,
             backend,
@@ -191,6 +195,7 @@ impl RotlabApp {
             layout: Layout::default(),
         };
         app.apply_state(&initial, 0.0);
+        app.figure.restore(app.host.as_mut(), &mut app.study);
         app
     }
 
@@ -205,6 +210,13 @@ impl RotlabApp {
         app.set_embed(true);
         app.share.open_link = false;
         (ctx, app)
+    }
+
+    /// An embed's live chrome in an offscreen picture: its step bar and "open in rotlab". A
+    /// poster shows them (the live view then takes its place without a jump); an exported image
+    /// does not (they are dead there).
+    pub fn set_live_chrome(&mut self, on: bool) {
+        self.share.open_link = on;
     }
 
     /// Applies a URL-hash state: unknown keys warn on the console, bad values show a note
@@ -305,6 +317,9 @@ impl RotlabApp {
             s.measure(&state);
         }
         self.host.publish(&state, std::mem::take(&mut self.new_entry));
+        if self.figure.frame(self.host.as_mut(), &self.study) {
+            self.request_poster(ui.ctx());
+        }
         self.announce(ui.ctx(), now);
         self.host.frame_done(self.frames);
     }
@@ -519,15 +534,35 @@ impl RotlabApp {
         self.export.render_state = Some(rs);
     }
 
-    /// Renders the current state offscreen at `size` (embed view, the given theme) and starts
-    /// reading it back; a later frame hands the pixels to [`Host::save_png`].
-    pub fn request_export(&mut self, size: [u32; 2], dark: bool) -> Result<(), RenderError> {
+    /// Renders the current state offscreen at `size` physical pixels and `pixels_per_point`
+    /// (embed view, the given theme) and starts reading it back; a later frame hands the pixels
+    /// to [`Host::save_png`].
+    pub fn request_export(&mut self, size: [u32; 2], pixels_per_point: f32, dark: bool) -> Result<(), RenderError> {
+        let [width, height] = size;
+        self.render_view(&crate::ui::offscreen::RenderOptions { width, height, pixels_per_point, dark }, false)
+    }
+
+    /// Renders this view as the page's poster: the canvas's size and scale (at most 2×, which
+    /// is sharp and keeps the page's record small), in the current theme.
+    fn request_poster(&mut self, ctx: &egui::Context) {
+        let ppp = ctx.pixels_per_point().clamp(1.0, 2.0);
+        let size = ctx.content_rect().size() * ppp;
+        let dark = ctx.theme() == egui::Theme::Dark;
+        let (width, height) = (size.x.round().max(1.0) as u32, size.y.round().max(1.0) as u32);
+        let opts = crate::ui::offscreen::RenderOptions { width, height, pixels_per_point: ppp, dark };
+        if let Err(e) = self.render_view(&opts, true) {
+            self.host.warn(&format!("rotlab: no poster: {e}"));
+        }
+    }
+
+    /// The current state as an embed shows it, rendered offscreen (`Export::start`).
+    fn render_view(&mut self, opts: &crate::ui::offscreen::RenderOptions, poster: bool) -> Result<(), RenderError> {
         let mut state = HashState::parse(&self.state_string());
         state.set("embed", "1");
         let state = state.to_hash_string();
         let backend = self.backend.clone().unwrap_or_default();
         let job = export::ExportJob { state: &state, backend: &backend, scene: self.lecture.info().name };
-        self.export.start(&job, size, dark)
+        self.export.start(&job, opts, poster)
     }
 }
 

@@ -5,7 +5,7 @@
 use egui::{RichText, Ui};
 
 use super::style::{NARROW, caption_size, touch_style};
-use super::{Command, RotlabApp, guide, steps, top_bar};
+use super::{Command, RotlabApp, guide, share, steps, top_bar};
 use crate::ui::Theme;
 
 /// The least height (points) of an embed with the step bar (a 400×300 one keeps its view),
@@ -58,13 +58,15 @@ impl RotlabApp {
 
     /// The windows over the app: the snippet, the help, the route and glossary, Export PNG.
     fn windows(&mut self, ui: &mut Ui, dark: bool) {
-        self.share.snippet_window(ui);
+        // The snippet's poster: the embed's own size at 2×, sharp on any screen.
+        let poster =
+            self.share.snippet_window(ui, self.export.is_available()).then_some(share::SNIPPET_SIZE.map(|v| v * 2));
         let caption = self.caption();
         let about = (self.lecture.info(), caption);
         self.help.window(ui, about, &self.study.progress, &mut self.guide, &mut self.commands);
         self.guide_windows(ui);
-        if let Some(size) = self.export.window(ui)
-            && let Err(e) = self.request_export(size, dark)
+        if let Some((size, ppp)) = self.export.window(ui).map(|size| (size, 1.0)).or(poster.map(|size| (size, 2.0)))
+            && let Err(e) = self.request_export(size, ppp, dark)
         {
             self.notes.say(&format!("Export failed: {e}"), ui.input(|i| i.time), 8.0);
         }

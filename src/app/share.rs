@@ -32,13 +32,17 @@ pub(super) fn full_view_url(page: Option<String>, state: &str) -> String {
     share_url(page, &state.to_hash_string())
 }
 
+/// The snippet's iframe size (CSS pixels): a course page's column.
+pub(super) const SNIPPET_SIZE: [u32; 2] = [640, 400];
+
 /// An `<iframe>` that shows `state` in embed mode, titled after the view's `title`.
 pub(super) fn embed_snippet(page: Option<String>, state: &str, title: &str) -> String {
     let mut state = HashState::parse(state);
     state.set("embed", "1");
     let title = title.replace('"', "&quot;");
+    let [w, h] = SNIPPET_SIZE;
     format!(
-        "<iframe src=\"{}#{}\" width=\"640\" height=\"400\" title=\"rotlab: {title}\" \
+        "<iframe src=\"{}#{}\" width=\"{w}\" height=\"{h}\" title=\"rotlab: {title}\" \
          style=\"border:0\" loading=\"lazy\" allow=\"fullscreen; clipboard-write\"></iframe>",
         page.unwrap_or_else(|| "index.html".to_owned()),
         state.to_hash_string().replace('&', "&amp;")
@@ -46,17 +50,27 @@ pub(super) fn embed_snippet(page: Option<String>, state: &str, title: &str) -> S
 }
 
 impl Share {
-    /// The snippet's window, while open: the text to copy and a Copy button.
-    pub(super) fn snippet_window(&mut self, ui: &mut Ui) {
-        let Some(snippet) = self.snippet.as_mut() else { return };
+    /// The snippet's window, while open: the text to copy, a Copy button and, where the app
+    /// can render offscreen (`can_render`), a poster image of the view at the snippet's size.
+    /// Returns whether the poster was asked for.
+    pub(super) fn snippet_window(&mut self, ui: &mut Ui, can_render: bool) -> bool {
+        let Some(snippet) = self.snippet.as_mut() else { return false };
         let mut open = true;
         let mut copy = false;
+        let mut poster = false;
         egui::Window::new("Embed this view").open(&mut open).collapsible(false).default_width(420.0).show(
             ui.ctx(),
             |ui| {
                 ui.label("Paste this into a course page (plain HTML, Moodle, Canvas, a slide deck):");
                 ui.add(egui::TextEdit::multiline(snippet).font(egui::TextStyle::Monospace).desired_rows(4));
-                copy = ui.button("Copy snippet").clicked();
+                ui.horizontal(|ui| {
+                    copy = ui.button("Copy snippet").clicked();
+                    poster = can_render
+                        && ui
+                            .button("Poster image")
+                            .on_hover_text("This view as the embed shows it, a PNG at 2× its size")
+                            .clicked();
+                });
             },
         );
         if copy {
@@ -65,6 +79,7 @@ impl Share {
         if !open {
             self.snippet = None;
         }
+        poster
     }
 
     /// Where an embed's `title` and "open in rotlab" go, top left over the view `rect`; laid

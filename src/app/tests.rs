@@ -472,3 +472,75 @@ mod key_rule_tests {
         assert!(app.presenter.on);
     }
 }
+
+mod figure_tests {
+    use super::*;
+    use std::cell::RefCell;
+    use std::rc::Rc;
+
+    /// A page that keeps what a figure hands it (web/figure.js's sessionStorage record).
+    #[derive(Clone)]
+    struct KeepingHost {
+        start: String,
+        extra: Rc<RefCell<Option<String>>>,
+    }
+
+    impl Host for KeepingHost {
+        fn initial_state(&mut self) -> String {
+            self.start.clone()
+        }
+        fn load_extra(&mut self) -> Option<String> {
+            self.extra.borrow().clone()
+        }
+        fn save_extra(&mut self, text: &str) {
+            *self.extra.borrow_mut() = Some(text.to_owned());
+        }
+    }
+
+    fn open(host: &KeepingHost) -> (egui::Context, RotlabApp) {
+        let ctx = egui::Context::default();
+        let app = RotlabApp::with_host(&ctx, Box::new(host.clone()), None, Orbit::Fixed);
+        (ctx, app)
+    }
+
+    fn answer(app: &RotlabApp) -> Option<&str> {
+        app.study.exercise.as_ref().map(|s| s.answer.as_str())
+    }
+
+    #[test]
+    fn a_restarted_figure_gets_back_the_answer_being_typed_and_only_for_its_exercise() {
+        let host = KeepingHost { start: "scene=matrix-drift&ex=drift-det&seed=7".into(), extra: Rc::default() };
+        let (ctx, mut app) = open(&host);
+        harness::run(&ctx, &mut app, egui::RawInput { time: Some(0.1), ..Default::default() });
+        app.study.exercise.as_mut().expect("drift-det is open").answer = "1.0\nand a second line".into();
+        harness::run(&ctx, &mut app, egui::RawInput { time: Some(0.2), ..Default::default() });
+        let kept = host.extra.borrow().clone().expect("the figure handed its extra state to the page");
+        assert!(kept.contains("drift-det 7"), "{kept}");
+
+        // The embed was released and reloads: the same state, the same record.
+        let (_ctx, again) = open(&host);
+        assert_eq!(answer(&again), Some("1.0\nand a second line"));
+
+        // Another seed is another problem: its answer box starts empty.
+        let other = KeepingHost { start: "scene=matrix-drift&ex=drift-det&seed=8".into(), ..host.clone() };
+        assert_eq!(answer(&open(&other).1), Some(""));
+
+        // A record this build cannot read is a lost draft, not an error.
+        for broken in ["{not ours", "rotlab-extra 1", "rotlab-extra 9\ndrift-det 7\n1.0", ""] {
+            *host.extra.borrow_mut() = Some(broken.into());
+            assert_eq!(answer(&open(&host).1), Some(""), "{broken:?}");
+        }
+    }
+
+    #[test]
+    fn an_emptied_answer_box_is_kept_empty() {
+        let host = KeepingHost { start: "scene=matrix-drift&ex=drift-det&seed=7".into(), extra: Rc::default() };
+        let (ctx, mut app) = open(&host);
+        app.study.exercise.as_mut().expect("open").answer = "0.5".into();
+        harness::run(&ctx, &mut app, egui::RawInput { time: Some(0.1), ..Default::default() });
+        app.study.exercise.as_mut().expect("open").answer.clear();
+        harness::run(&ctx, &mut app, egui::RawInput { time: Some(0.2), ..Default::default() });
+        assert_eq!(host.extra.borrow().as_deref(), Some(""));
+        assert_eq!(answer(&open(&host).1), Some(""));
+    }
+}

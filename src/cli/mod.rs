@@ -35,6 +35,7 @@ mod interpolate;
 mod inverse;
 mod mean;
 mod output;
+pub mod posters;
 mod render;
 mod scenes;
 
@@ -118,6 +119,9 @@ enum Command {
     /// Render a URL-hash state offscreen to a PNG, as the page shows it in embed mode.
     #[command(after_help = render::HELP)]
     Render(render::Args),
+    /// Render the posters a course page shows before an embed's first frame (web/figure.js).
+    #[command(after_help = posters::HELP)]
+    Posters(posters::Args),
     /// List the exercises (id, scene, kind, answer, slide, title).
     #[command(after_help = exercises::HELP)]
     Exercises(exercises::ListArgs),
@@ -149,6 +153,7 @@ fn dispatch(cmd: Command, io: Io<'_>) -> Result<(), CliError> {
         Command::Compose(a) => compose::run(a, io),
         Command::Interpolate(a) => interpolate::run(a, io),
         Command::Render(a) => render::run(a, io),
+        Command::Posters(a) => posters::run(a, io),
         Command::Exercises(a) => exercises::run_list(a, io),
         Command::Exercise(c) => exercises::run(c, io),
         Command::Scenes(a) => scenes::run(a, io),
