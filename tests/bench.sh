@@ -11,6 +11,9 @@
 #   5 math          cargo bench --bench math vs python3 benches/scipy_compare.py (ns/op)
 #   6 soak          cargo test --release --test render -- --ignored soak:: (offscreen RSS) and 60 s in
 #                   Chromium (JS heap, wasm memory)
+#   7 many embeds   web/many-embeds.html (30 embeds) scrolled twice in Chromium, WebGPU and WebGL2:
+#                   ms from in view to the first picture and to live, most live at once, peak
+#                   browser memory against 6 embeds, GPU memory per live embed
 #
 #   ROTLAB_BENCH_ONLY="1 5"   run only some sections
 #   ROTLAB_SOAK_FRAMES=N      offscreen soak frames (here default 10000; the test's own default
@@ -35,7 +38,7 @@ if [[ -z "${XDG_RUNTIME_DIR:-}" || ! -d "${XDG_RUNTIME_DIR:-}" ]]; then
   export XDG_RUNTIME_DIR
 fi
 export ROTLAB_SOAK_FRAMES="${ROTLAB_SOAK_FRAMES:-10000}"
-ONLY="${ROTLAB_BENCH_ONLY:-1 2 3 4 5 6}"
+ONLY="${ROTLAB_BENCH_ONLY:-1 2 3 4 5 6 7}"
 want() { [[ " $ONLY " == *" $1 "* ]]; }
 
 ROWS=()    # section \t metric \t value \t command
@@ -53,7 +56,7 @@ BUDGET_NOSIMD="$(budget_of BUDGET_NOSIMD)"
 BUDGET_WEBGPU="${BUDGET_WEBGPU:-1200000}"
 BUDGET_FALLBACK="${BUDGET_FALLBACK:-1800000}"
 BUDGET_NOSIMD="${BUDGET_NOSIMD:-$BUDGET_FALLBACK}"
-if want 1 || want 2 || want 3 || want 4 || want 6; then
+if want 1 || want 2 || want 3 || want 4 || want 6 || want 7; then
   if [[ ! -f dist/index.html ]] || ! compgen -G 'dist/*_bg.wasm' >/dev/null; then
     say "dist/ is missing: bash web/build.sh"
     bash web/build.sh >"$OUT/web-build.log" 2>&1 || say "web/build.sh failed (see $OUT/web-build.log)"
@@ -118,6 +121,7 @@ want 2 && node_sections+=(first-frame)
 want 3 && node_sections+=(idle)
 want 4 && node_sections+=(frame)
 want 6 && node_sections+=(soak gpu-memory)
+want 7 && node_sections+=(many-embeds)
 if [[ ${#node_sections[@]} -gt 0 ]]; then
   say "browser: node tests/bench/bench.mjs ${node_sections[*]} (~$((2 * ${#node_sections[@]} * 25 + ${ROTLAB_BENCH_SOAK_S:-60})) s)"
   if [[ ! -d tests/e2e/node_modules/playwright-core ]]; then

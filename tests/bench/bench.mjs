@@ -20,6 +20,10 @@
 //   frame        requestAnimationFrame deltas (median) while `scene=euler&part=paths&play=1` plays
 //   soak         ROTLAB_BENCH_SOAK_S (60) s animating: JS heap (performance.memory) and wasm
 //                memory growth
+//   many-embeds  web/many-embeds.html (30 embeds) scrolled through twice, WebGPU and WebGL2: per
+//                pass the median ms from scrolling an embed to the middle to its first picture
+//                (poster) and to live; the most live at once; the browser's peak RSS against the
+//                page cut to its first 6 embeds; the GPU process's RSS per live embed
 //   gpu-memory   the full app, WebGPU and WebGL2, at device-pixel-ratio 1 and 2: every scene
 //                twice, then back to the first; the GPU process's RSS (SwiftShader's GPU memory,
 //                see shared/notes/platform.md) at the start, its peak, 3 s after the tour, at the
@@ -39,7 +43,7 @@ const HERE = path.dirname(fileURLToPath(import.meta.url));
 const ROOT = path.resolve(HERE, '..', '..');
 import { sceneNames } from '../e2e/scenes.mjs';
 import { BASE_ARGS as E2E_ARGS, WEBGPU_ARGS } from '../e2e/chromium.mjs';
-import { MIME } from '../e2e/common.mjs';
+import { MIME, pictureOf } from '../e2e/common.mjs';
 
 const require = createRequire(path.join(ROOT, 'tests', 'e2e', 'package.json'));
 const { chromium } = require('playwright-core');
@@ -72,17 +76,19 @@ const median = (v) => {
 };
 const fmt = (x, d = 1) => (Number.isFinite(x) ? x.toFixed(d) : 'n/a');
 
-function serve(root) {
+// Serves `root`; `pages` maps a path (e.g. `web/six.html`) to a page made in memory.
+function serve(root, pages = {}) {
   const server = http.createServer((req, res) => {
     const url = new URL(req.url, 'http://127.0.0.1');
     let rel = decodeURIComponent(url.pathname).replace(/^\/+/, '');
     if (rel === '' || rel.endsWith('/')) rel += 'index.html';
     const file = path.resolve(root, rel);
-    if (!file.startsWith(root + path.sep) || !fs.existsSync(file) || !fs.statSync(file).isFile()) {
+    const made = pages[rel];
+    if (made === undefined && (!file.startsWith(root + path.sep) || !fs.existsSync(file) || !fs.statSync(file).isFile())) {
       res.writeHead(404).end();
       return;
     }
-    const body = fs.readFileSync(file);
+    const body = made === undefined ? fs.readFileSync(file) : Buffer.from(made);
     res.writeHead(200, {
       'Content-Type': MIME[path.extname(file)] || 'application/octet-stream',
       'Content-Length': body.length,
@@ -274,8 +280,9 @@ async function soak(browser, base, mode) {
   await context.close();
 }
 
-// RSS (bytes) of the GPU process of the browser launched with `--rotlab-bench=<marker>`.
-function gpuProcessRss(marker) {
+// RSS (bytes) of the GPU process of the browser launched with `--rotlab-bench=<marker>` (with
+// `all`, of the browser and every process of it: its peak memory as the system sees it).
+function gpuProcessRss(marker, all = false) {
   const procs = execFileSync('ps', ['-eo', 'pid=,ppid=,rss=,args='], { encoding: 'utf8' })
     .split('\n')
     .map((l) => l.trim().match(/^(\d+)\s+(\d+)\s+(\d+)\s+(.*)$/))
@@ -288,7 +295,7 @@ function gpuProcessRss(marker) {
     for (let i = 0; i < 4 && pid; i++, pid = parent.get(pid)) if (browsers.has(pid)) return true;
     return false;
   };
-  const gpu = procs.filter((p) => p.args.includes('--type=gpu-process') && ours(p.ppid));
+  const gpu = procs.filter((p) => (all ? browsers.has(p.pid) || ours(p.ppid) : p.args.includes('--type=gpu-process') && ours(p.ppid)));
   return gpu.reduce((sum, p) => sum + p.rss, 0) || NaN;
 }
 
@@ -389,11 +396,95 @@ async function gpuMemory(base, mode, dpr) {
   }
 }
 
+// web/many-embeds.html cut to its first `n` embeds (the same figures, for the memory ratio).
+function manyEmbedsPage(n) {
+  let kept = 0;
+  const page = fs.readFileSync(path.join(DIST, 'web', 'many-embeds.html'), 'utf8');
+  return page.replace(/<h2>[^<]*<\/h2>\s*<p>[\s\S]*?<\/p>\s*<iframe[^>]*><\/iframe>/g, (m) => (++kept <= n ? m : ''));
+}
+
+
+// A course page of embeds scrolled through twice, one embed at a time brought to the middle:
+// per embed the ms from scrolling to its first picture (poster or live) and to live; the
+// browser's peak memory (all its processes' RSS, sampled every 250 ms) against the same page
+// cut to 6 embeds; the GPU process's RSS over its start per live embed.
+async function manyEmbeds(base, mode) {
+  const one = async (page_, n) => {
+    const marker = `${process.pid}-many-${mode}-${n}`;
+    const args = [...BASE_ARGS, ...MODES[mode], `--rotlab-bench=${marker}`];
+    const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args });
+    let peak = 0;
+    let gpuPeak = 0;
+    const sample = setInterval(() => {
+      peak = Math.max(peak, gpuProcessRss(marker, true) || 0);
+      gpuPeak = Math.max(gpuPeak, gpuProcessRss(marker) || 0);
+    }, 250);
+    try {
+      const context = await browser.newContext({ viewport: { width: 1000, height: 800 } });
+      const page = await context.newPage();
+      await page.goto(`${base}${page_}`, { waitUntil: 'load' });
+      await sleep(1000);
+      const gpuStart = gpuProcessRss(marker);
+      const iframes = await page.$$('iframe');
+      let maxLive = 0;
+      const passes = [];
+      for (const pass of [1, 2]) {
+        const seen = [];
+        for (const el of iframes) {
+          const t0 = Date.now();
+          await el.evaluate((e) => e.scrollIntoView({ block: 'center' }));
+          let first = null;
+          let firstMs = NaN;
+          let liveMs = NaN;
+          while (Date.now() - t0 < READY_TIMEOUT_MS) {
+            const f = await el.contentFrame();
+            const pic = f && f.url().includes('index.html') ? await f.evaluate(pictureOf).catch(() => null) : null;
+            if (pic && first === null) {
+              first = pic;
+              firstMs = Date.now() - t0;
+            }
+            if (pic === 'live') {
+              liveMs = Date.now() - t0;
+              break;
+            }
+            await sleep(20);
+          }
+          const live = await page.evaluate(
+            () => [...document.querySelectorAll('iframe')].filter((f) => f.contentDocument?.body?.dataset.rotlabLive === '1').length,
+          );
+          maxLive = Math.max(maxLive, live);
+          seen.push({ first, firstMs, liveMs });
+        }
+        passes.push(seen);
+        await page.evaluate(() => window.scrollTo(0, 0));
+      }
+      await sleep(500);
+      return { passes, peak, gpuStart, gpuPeak, maxLive, n: iframes.length };
+    } finally {
+      clearInterval(sample);
+      await browser.close();
+    }
+  };
+  const all = await one('web/many-embeds.html', 30);
+  const six = await one('web/six-embeds.html', 6);
+  const mb = (b) => fmt(b / 1e6, 0);
+  const cmd = `${SELF} many-embeds`;
+  const label = `${mode}, web/many-embeds.html (${all.n} embeds, 1000×800)`;
+  for (const [k, pass] of all.passes.entries()) {
+    const posters = pass.filter((e) => e.first !== 'live');
+    row('7 many embeds', `${label} pass ${k + 1}: median ms in view → first picture (poster; ${posters.length} of ${pass.length})`, posters.length ? fmt(median(posters.map((e) => e.firstMs)), 0) : 'n/a', cmd);
+    row('7 many embeds', `${label} pass ${k + 1}: median ms in view → live (max ${fmt(Math.max(...pass.map((e) => e.liveMs)), 0)})`, fmt(median(pass.map((e) => e.liveMs)), 0), cmd);
+  }
+  row('7 many embeds', `${label}: most live at once`, String(all.maxLive), cmd);
+  row('7 many embeds', `${mode}: browser peak RSS, 30 embeds / 6 embeds (the first 6)`, `${mb(all.peak)} / ${mb(six.peak)} MB = ${fmt(all.peak / six.peak, 2)}×`, cmd);
+  row('7 many embeds', `${mode}: GPU process RSS over its start, per live embed (6-embed page, all live)`, `${fmt((six.gpuPeak - six.gpuStart) / 1e6 / Math.max(1, six.maxLive), 1)} MB (${mb(six.gpuPeak - six.gpuStart)} MB / ${six.maxLive})`, cmd);
+}
+
 // --- main -------------------------------------------------------------------------------------------
 
 async function main() {
   const wanted = process.argv.slice(2);
-  const all = ['first-frame', 'idle', 'frame', 'soak', 'gpu-memory'];
+  const all = ['first-frame', 'idle', 'frame', 'soak', 'gpu-memory', 'many-embeds'];
   const known = [...all, 'first-frame-pair'];
   const sections = wanted.length ? wanted : all;
   for (const s of sections) if (!known.includes(s)) throw new Error(`unknown section ${s} (${known.join(', ')})`);
@@ -404,7 +495,7 @@ async function main() {
       if (!fs.existsSync(path.join(d, f))) throw new Error(`${d}/${f} is missing: build with bash web/build.sh`);
     }
   }
-  const server = await serve(DIST);
+  const server = await serve(DIST, sections.includes('many-embeds') ? { 'web/six-embeds.html': manyEmbedsPage(6) } : {});
   const base = `http://127.0.0.1:${server.address().port}/`;
   const baseServer = pair ? await serve(DIST_BASE) : null;
   const bases = pair ? { base: `http://127.0.0.1:${baseServer.address().port}/`, new: base } : null;
@@ -420,8 +511,17 @@ async function main() {
         }
       }
     }
+    if (sections.includes('many-embeds')) {
+      for (const mode of Object.keys(MODES)) {
+        try {
+          await manyEmbeds(base, mode);
+        } catch (e) {
+          row('7 many embeds', `${mode}: FAILED`, String(e.message || e).split('\n')[0], `${SELF} many-embeds`);
+        }
+      }
+    }
     for (const [mode, args] of Object.entries(MODES)) {
-      if (sections.every((s) => s === 'gpu-memory')) break;
+      if (sections.every((s) => s === 'gpu-memory' || s === 'many-embeds')) break;
       const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args: [...BASE_ARGS, ...args] });
       try {
         for (const s of sections) {

@@ -419,3 +419,13 @@ export async function pollUntil(fn, timeoutMs, what) {
   }
 }
 
+// In an embed's frame (run with frame.evaluate): what it shows now, 'live' or its poster's kind
+// ('kept', 'built', 'skeleton'), or null while it shows nothing yet (web/figure.js).
+export const pictureOf = () => {
+  const d = document.body?.dataset;
+  if (!d) return null;
+  const p = document.getElementById('rotlab-poster');
+  if (d.appReady && (!p || p.hidden)) return 'live';
+  if (!p || p.hidden || p.dataset.ready !== '1') return null;
+  return p.dataset.kind === 'skeleton' && !p.textContent.trim() ? null : p.dataset.kind || null;
+};

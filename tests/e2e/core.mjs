@@ -88,6 +88,7 @@ const signals = (tab) =>
       firstFrame: mark ? mark.startTime : null,
       statusHidden: !status || status.hidden || getComputedStyle(status).display === 'none',
       statusText: status ? status.innerText : null,
+      posterGone: !document.getElementById('rotlab-poster') || document.getElementById('rotlab-poster').hidden,
     };
   });
 
@@ -173,7 +174,7 @@ export function coreSuite({ label, backend, why, open, pinch = false, touch = fa
         await pollUntil(
           async () => {
             const d = await signals(tab);
-            return { ok: !!(d.appReady && d.rotlabState) || d.appPanic !== undefined || !!d.appError, ...d };
+            return { ok: !!(d.appReady && d.rotlabState && d.posterGone) || d.appPanic !== undefined || !!d.appError, ...d };
           },
           READY_TIMEOUT_MS,
           `${label}: the app to start`,

@@ -34,6 +34,7 @@ import {
   dataset,
   launch,
   parseState,
+  pictureOf,
   pollUntil,
   pressAndSettle,
   saveText,
@@ -93,130 +94,192 @@ after(async () => {
 // A fresh context whose console is saved as embeds-<name>-console.txt.
 const openPage = (browser, name, ...rest) => kit.openPage(browser, `embeds-${name}`, ...rest);
 
-// Test 1: ten embeds on one page. Scrolls through them one by one; each must start, say
-// embed=1 and draw something; then, back at the top, the first must still draw and those out of
-// sight must say data-offscreen="1".
-async function tenEmbeds(browser, backend) {
+// Test 1: the whole lecture on one page (web/many-embeds.html, 30 embeds), scrolled through
+// twice. Every embed must show a picture each time it is in view (its skeleton or a poster at
+// once, then live), go live, and on the second pass show the poster it kept and come back live in
+// the state it had; no more than the cap may be live at once (sampled by the page every 50 ms:
+// the embeds are same-origin, so the parent reads their `data-rotlab-live`); the browser must
+// never lose a WebGL context ("Too many active WebGL contexts" is a console problem, see
+// chromium.mjs). The time from scrolling to the first picture goes to embeds-timings.json (the
+// benchmark's, never an assert).
+const CAP = { webgpu: 8, webgl2: 6 };
+
+
+// Mean luminance (0..255, Rec. 709 weights) of box `box` of a screenshot.
+function meanLuminance(png, box) {
+  const { x0, y0, x1, y1 } = cropBox(png, box);
+  let sum = 0;
+  for (let y = y0; y < y1; y++) {
+    for (let x = x0; x < x1; x++) {
+      const i = (y * png.width + x) * 4;
+      sum += 0.2126 * png.data[i] + 0.7152 * png.data[i + 1] + 0.0722 * png.data[i + 2];
+    }
+  }
+  return sum / Math.max(1, (x1 - x0) * (y1 - y0));
+}
+
+async function manyEmbeds(browser, backend) {
   const t0 = Date.now();
-  const { page, watcher, done } = await openPage(browser, `ten-${backend}`, `${server.url}web/many-embeds.html`, {
+  const { page, watcher, done } = await openPage(browser, `many-${backend}`, `${server.url}web/many-embeds.html`, {
     viewport: { width: 1000, height: 800 },
   });
   try {
     const iframes = await page.$$('iframe');
-    assert.equal(iframes.length, 10, 'many-embeds.html should have 10 iframes');
-    const VIEW_H = 800;
-    const MARGIN = 150; // the loader's IntersectionObserver rootMargin
-    const readyMs = [];
-    const phases = [];
-    const firstShots = [];
-
-    // The embed documents that have loaded: index, rect in the viewport, dataset.
-    async function embedSignals() {
-      const rects = await page.evaluate(() =>
-        [...document.querySelectorAll('iframe')].map((e) => {
-          const r = e.getBoundingClientRect();
-          return { top: r.top, bottom: r.bottom };
-        }),
-      );
-      return Promise.all(
-        iframes.map(async (el, j) => {
-          const f = await el.contentFrame();
-          const d = f && f.url().includes('index.html') ? await dataset(f).catch(() => null) : null;
-          return { j, rect: rects[j], d };
-        }),
-      );
-    }
-    // Every started embed well outside viewport + margin says offscreen; every one in view does not.
-    async function checkOffscreen(when) {
-      const t = Date.now();
-      const result = await pollUntil(
-        async () => {
-          const wrong = [];
-          let far = 0;
-          for (const { j, rect, d } of await embedSignals()) {
-            if (!d?.appReady) continue;
-            const outside = rect.bottom < -MARGIN - 20 || rect.top > VIEW_H + MARGIN + 20;
-            const inside = rect.bottom > 20 && rect.top < VIEW_H - 20;
-            if (outside) far++;
-            if (outside && d.offscreen !== '1') wrong.push(`#${j + 1} out of view but offscreen=${d.offscreen}`);
-            if (inside && d.offscreen === '1') wrong.push(`#${j + 1} in view but offscreen=1`);
+    assert.equal(iframes.length, 30, 'many-embeds.html should have 30 iframes');
+    await page.evaluate(() => {
+      const live = { max: 0, over: [] };
+      window.__rotlabLive = live;
+      setInterval(() => {
+        const on = [];
+        document.querySelectorAll('iframe').forEach((f, i) => {
+          try {
+            if (f.contentDocument?.body?.dataset.rotlabLive === '1') on.push(i + 1);
+          } catch {
+            // not loaded yet
           }
-          return { ok: wrong.length === 0, wrong, far };
-        },
-        // Generous: ten software-GPU embeds on two cores take a while to report a scroll.
-        25_000,
-        `data-offscreen to follow visibility (${when})`,
-      );
-      log(`${backend}: data-offscreen right for all started embeds ${Date.now() - t} ms after ${when} (${result.far} far out of view)`);
-      return result;
-    }
-
-    for (let i = 0; i < iframes.length; i++) {
-      const el = iframes[i];
-      const ts = Date.now();
-      await el.evaluate((e) => e.scrollIntoView({ block: 'center' }));
-      const d = (
-        await pollUntil(
+        });
+        live.max = Math.max(live.max, on.length);
+        if (on.length > live.cap && live.over.length < 5) live.over.push(on.join(','));
+      }, 50);
+    });
+    await page.evaluate((cap) => {
+      window.__rotlabLive.cap = cap;
+    }, CAP[backend]);
+    const frameOf = async (i) => {
+      const f = await iframes[i].contentFrame();
+      return f && f.url().includes('index.html') ? f : null;
+    };
+    const states = [];
+    const passes = [];
+    let lightLuminance = null;
+    for (const pass of [1, 2]) {
+      const seen = [];
+      for (let i = 0; i < iframes.length; i++) {
+        const el = iframes[i];
+        const ts = Date.now();
+        await el.evaluate((e) => e.scrollIntoView({ block: 'center' }));
+        const first = await pollUntil(
           async () => {
-            const f = await el.contentFrame();
-            if (!f || !f.url().includes('index.html')) return { ok: false, url: f?.url() };
-            const ds = await dataset(f).catch(() => null);
-            return { ok: !!(ds && (ds.appReady || ds.appPanic !== undefined || ds.appError) && ds.rotlabState), d: ds };
+            const f = await frameOf(i);
+            const pic = f ? await f.evaluate(pictureOf).catch(() => null) : null;
+            return { ok: !!pic, pic };
           },
           READY_TIMEOUT_MS,
-          `embed #${i + 1} to start`,
-        )
-      ).d;
-      readyMs.push(Date.now() - ts);
-      const tReady = Date.now();
-      const src = await el.getAttribute('src');
-      assert.equal(d.appPanic, undefined, `embed #${i + 1} (${src}) panicked: ${d.appPanic}`);
-      assert.equal(d.appError, undefined, `embed #${i + 1} (${src}): loader error ${d.appError}`);
-      assert.equal(d.appReady, backend, `embed #${i + 1} (${src}) runs on ${d.appReady}`);
-      assert.equal(parseState(d.rotlabState).get('embed'), '1', `embed #${i + 1} (${src}): state without embed=1: ${d.rotlabState}`);
-      // appReady comes after the second frame has been laid out and painted: capture right away.
-      await sleep(100);
-      const box = await el.boundingBox();
-      const tSettled = Date.now();
-      // Only the iframe's area (whole-page captures of ten GPU iframes are slow on SwiftShader).
-      const png = await screenshot(page, `ten-${backend}-${String(i + 1).padStart(2, '0')}.png`, box);
-      const whole = { x: 0, y: 0, width: png.width, height: png.height };
-      const stats = assertNotBlank(png, whole, `embed #${i + 1} (${d.rotlabState})`);
-      firstShots.push({ png, box: whole });
-      log(`${backend}: embed #${i + 1} ready ${readyMs[i]} ms after scrolling to it, ${stats.distinct} colours, state ${d.rotlabState}`);
-      const tShot = Date.now();
-      if (i === 0) {
-        // Lazy start: embeds already loaded but far below the fold have not started their app.
-        const early = (await embedSignals()).filter(({ rect, d }) => d && rect.top > VIEW_H + MARGIN + 20);
-        const started = early.filter(({ d }) => d.appReady).map(({ j }) => `#${j + 1}`);
-        log(`${backend}: at the top, ${early.length} embeds below the fold have loaded, started: ${started.join(', ') || 'none'}`);
-        assert.deepEqual(started, [], 'embeds below the fold started before they came near the viewport');
+          `embed #${i + 1} (pass ${pass}) to show a picture`,
+        );
+        const pictureMs = Date.now() - ts;
+        const d = (
+          await pollUntil(
+            async () => {
+              const f = await frameOf(i);
+              const ds = f ? await dataset(f).catch(() => null) : null;
+              const pic = f ? await f.evaluate(pictureOf).catch(() => null) : null;
+              return { ok: !!(ds && (ds.appPanic !== undefined || ds.appError || (ds.appReady && ds.rotlabState && pic === 'live'))), d: ds };
+            },
+            READY_TIMEOUT_MS,
+            `embed #${i + 1} (pass ${pass}) to go live`,
+          )
+        ).d;
+        const liveMs = Date.now() - ts;
+        const src = await el.getAttribute('src');
+        assert.equal(d.appPanic, undefined, `embed #${i + 1} (${src}) panicked: ${d.appPanic}`);
+        assert.equal(d.appError, undefined, `embed #${i + 1} (${src}): loader error ${d.appError}`);
+        assert.equal(d.appReady, backend, `embed #${i + 1} (${src}) runs on ${d.appReady}`);
+        assert.equal(d.rotlabLive, '1', `embed #${i + 1} is live without data-rotlab-live="1"`);
+        if (pass === 1) {
+          states.push(d.rotlabState);
+        } else {
+          // Restored exactly: the state it had when it let go (the embeds here are not touched).
+          // A playing one has moved on since pass 1's reading: all but its clock must match,
+          // and a drift's step count goes on from there (it did not restart at its link's).
+          const [now, then] = [d.rotlabState, states[i]].map((x) => Object.fromEntries(parseState(x)));
+          if (then.play === '1') {
+            for (const k of ['t', 'steps']) {
+              if (k === 'steps' && then.steps !== undefined) assert.ok(Number(now.steps) >= Number(then.steps), `embed #${i + 1} restarted its drift: steps ${now.steps} < ${then.steps}`);
+              delete now[k];
+              delete then[k];
+            }
+            assert.deepEqual(now, then, `embed #${i + 1} (playing) came back in another state`);
+          } else {
+            assert.equal(d.rotlabState, states[i], `embed #${i + 1} came back in another state`);
+          }
+          // A released embed shows the poster it kept, not its skeleton.
+          assert.ok(first.pic !== 'skeleton', `embed #${i + 1} showed its skeleton on the second pass (no kept poster)`);
+        }
+        seen.push({ embed: i + 1, first: first.pic, pictureMs, liveMs });
+        if (pass === 1 && i === 0) {
+          await sleep(400); // the poster's fade
+          lightLuminance = meanLuminance(await screenshot(page), await el.boundingBox());
+        }
+        if (i === 14) {
+          await screenshot(page, `many-${backend}-pass${pass}-mid.png`);
+        }
       }
-      if (i === iframes.length - 1) {
-        const c = await checkOffscreen(`scrolling to embed #${i + 1}`);
-        assert.ok(c.far >= 3, `at embed #${i + 1}: only ${c.far} embeds far out of view`);
-      }
-      phases.push({ ready: readyMs[i], settle: tSettled - tReady, shot: tShot - tSettled, check: Date.now() - tShot });
+      passes.push(seen);
+      await page.evaluate(() => window.scrollTo(0, 0));
     }
+    // Released for real: every embed not live now has reloaded (a document that let go of its
+    // context reloads into poster mode), and all but the cap were released at least once.
+    const ends = [];
+    for (let i = 0; i < iframes.length; i++) {
+      const end = await pollUntil(
+        async () => {
+          const f = await frameOf(i);
+          const e = f ? await f.evaluate(() => ({ live: document.body.dataset.rotlabLive, nav: performance.getEntriesByType('navigation')[0]?.type })).catch(() => null) : null;
+          return { ok: !!e?.nav, e };
+        },
+        10_000,
+        `embed #${i + 1}'s document`,
+      );
+      ends.push(end.e);
+    }
+    const reloaded = ends.filter((e) => e.nav === 'reload').length;
+    const idle = ends.map((e, i) => (e.live !== '1' && e.nav !== 'reload' ? i + 1 : 0)).filter(Boolean);
+    assert.deepEqual(idle, [], 'embeds without a slot that never let one go (never started?)');
+    assert.ok(reloaded >= 30 - CAP[backend], `only ${reloaded} embeds were released (reloaded) at least once`);
+    // Both themes: the reader switches to dark; the first embed, back in view, is drawn dark
+    // (a live one follows at once, a released one comes back dark).
+    await page.emulateMedia({ colorScheme: 'dark' });
+    await iframes[0].evaluate((e) => e.scrollIntoView({ block: 'center' }));
+    await pollUntil(
+      async () => {
+        const f = await frameOf(0);
+        const pic = f ? await f.evaluate(pictureOf).catch(() => null) : null;
+        return { ok: pic === 'live', pic };
+      },
+      READY_TIMEOUT_MS,
+      'embed #1 live after the Dark switch',
+    );
+    await sleep(600);
+    const darkLuminance = meanLuminance(await screenshot(page, `many-${backend}-dark.png`), await iframes[0].boundingBox());
+    log(`${backend}: embed #1's mean luminance light ${lightLuminance?.toFixed(0)}, dark ${darkLuminance.toFixed(0)}`);
+    assert.ok(lightLuminance > 150 && darkLuminance < 100, `embed #1 is not light then dark: luminance ${lightLuminance} then ${darkLuminance}`);
+    const live = await page.evaluate(() => window.__rotlabLive);
+    const released = passes[1].filter((e) => e.first !== 'live').length;
+    const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+    const second = passes[1];
+    const posterMs = second.filter((e) => e.first !== 'live').map((e) => e.pictureMs);
+    timings[`many-embeds-${backend}`] = {
+      totalMs: Date.now() - t0,
+      cap: CAP[backend],
+      maxLive: live.max,
+      releasedByPass2: released,
+      reloaded,
+      medianPictureMsPass1: median(passes[0].map((e) => e.pictureMs)),
+      medianPictureMsPass2Poster: posterMs.length ? median(posterMs) : null,
+      medianLiveMsPass2: median(second.map((e) => e.liveMs)),
+      passes,
+    };
+    log(
+      `${backend}: 30 embeds twice in ${Date.now() - t0} ms; at most ${live.max} live (cap ${CAP[backend]}); ` +
+        `${reloaded} released at least once, ${released} showed a kept poster on the second pass; median first picture ${timings[`many-embeds-${backend}`].medianPictureMsPass2Poster} ms (poster), ` +
+        `live ${timings[`many-embeds-${backend}`].medianLiveMsPass2} ms`,
+    );
+    assert.deepEqual(live.over, [], `more than ${CAP[backend]} embeds live at once: ${live.over.join(' | ')}`);
+    assert.ok(live.max >= Math.min(3, CAP[backend]), `only ${live.max} embeds were ever live at once`);
 
-    await page.evaluate(() => window.scrollTo(0, 0));
-    const back = await checkOffscreen('scrolling back to the top');
-    assert.ok(back.far >= 5, `only ${back.far} embeds far out of view at the top`);
-    const first = iframes[0];
-    await settle(await first.contentFrame(), 500);
-    const box = await first.boundingBox();
-    const png = await screenshot(page, `ten-${backend}-top-again.png`, box);
-    const whole = { x: 0, y: 0, width: png.width, height: png.height };
-    const stats = assertNotBlank(png, whole, 'embed #1 after scrolling back');
-    const drift = diffFraction(firstShots[0].png, png, firstShots[0].box, whole);
-    log(`${backend}: embed #1 after scrolling back: ${stats.distinct} colours, ${(100 * drift).toFixed(1)} % of pixels differ from its first picture`);
-    // Still the same scene (a lost or frozen-blank canvas would differ almost everywhere).
-    assert.ok(drift < 0.2, `embed #1 looks different after scrolling back (${(100 * drift).toFixed(1)} % of pixels differ)`);
     const problems = [...watcher.problems];
-    const fromEmbeds = watcher.lines.filter((l) => /\((index\.html|loader\.js|rotlab\.js)/.test(l)).length;
-    timings[`ten-embeds-${backend}`] = { totalMs: Date.now() - t0, phasesMs: phases, consoleLinesFromEmbeds: fromEmbeds };
-    log(`${backend}: ten embeds took ${Date.now() - t0} ms in all; ${watcher.lines.length} console lines (${fromEmbeds} from the embeds), ${problems.length} problems`);
-    assert.deepEqual(problems, [], `console errors on the ten-embed page:\n${problems.join('\n')}`);
+    assert.deepEqual(problems, [], `console problems on the 30-embed page:\n${problems.join('\n')}`);
   } finally {
     await done();
   }
@@ -231,8 +294,8 @@ describe('webgpu', () => {
     if (browser) await browser.close();
   });
 
-  test('ten embeds: each starts when scrolled to, draws, and goes offscreen when out of view', async () => {
-    await tenEmbeds(browser, 'webgpu');
+  test('30 embeds, scrolled through twice: a picture each time, at most 8 live, each restored as it was', async () => {
+    await manyEmbeds(browser, 'webgpu');
   });
 
   test('message API: the example page drives the embed and sees its reports', async () => {
@@ -833,23 +896,24 @@ describe('webgpu', () => {
     }
   });
   test('an embed out of sight draws no frames, and draws again when scrolled back', async () => {
-    // Embed #3 plays (Euler paths, play=1): on screen it draws every frame; scrolled far away it
+    // The Euler paths embed plays (play=1): on screen it draws every frame; scrolled far away it
     // must draw none at all (no slow polling), and coming back must wake it.
     const { page, watcher, done } = await openPage(browser, 'offscreen-frames', `${server.url}web/many-embeds.html`, {
       viewport: { width: 1000, height: 800 },
     });
     try {
-      const el = (await page.$$('iframe'))[2];
+      const el = await page.$('iframe[src*="part=paths"][src*="play=1"]');
+      assert.ok(el, 'many-embeds.html has no playing Euler paths embed');
       await el.evaluate((e) => e.scrollIntoView({ block: 'center' }));
-      await pollUntil(async () => ({ ok: !!(await el.contentFrame())?.url().includes('index.html') }), READY_TIMEOUT_MS, 'embed #3 to load');
+      await pollUntil(async () => ({ ok: !!(await el.contentFrame())?.url().includes('index.html') }), READY_TIMEOUT_MS, 'the paths embed to load');
       const frame = await el.contentFrame();
-      await waitReady(frame, 'embed #3');
+      await waitReady(frame, 'the paths embed');
       const frames = async () => Number((await dataset(frame)).frames);
       const f0 = await frames();
-      await pollUntil(async () => ({ ok: (await frames()) > f0 + 3, frames: await frames() }), 10_000, 'embed #3 to animate in view');
+      await pollUntil(async () => ({ ok: (await frames()) > f0 + 3, frames: await frames() }), 10_000, 'the paths embed to animate in view');
 
       await page.evaluate(() => window.scrollTo(0, document.body.scrollHeight));
-      await pollUntil(async () => ({ ok: (await dataset(frame)).offscreen === '1' }), 10_000, 'embed #3 to say offscreen');
+      await pollUntil(async () => ({ ok: (await dataset(frame)).offscreen === '1' }), 10_000, 'the paths embed to say offscreen');
       // A repaint already scheduled when it left (at most 0.5 s away) may still come: the window
       // starts once no frame has come for 700 ms.
       await framesQuiet(frame, 700, 5_000);
@@ -864,8 +928,8 @@ describe('webgpu', () => {
         last = f;
       }
       const f2 = await frames();
-      log(`offscreen: embed #3 drew ${f2 - f1} frames in 5 s out of sight ${drawnAt.join(', ')}`);
-      assert.equal(f2 - f1, 0, `embed #3 drew ${f2 - f1} frames in 5 s while out of sight (${drawnAt.join(', ')})`);
+      log(`offscreen: the paths embed drew ${f2 - f1} frames in 5 s out of sight ${drawnAt.join(', ')}`);
+      assert.equal(f2 - f1, 0, `the paths embed drew ${f2 - f1} frames in 5 s while out of sight (${drawnAt.join(', ')})`);
 
       await el.evaluate((e) => e.scrollIntoView({ block: 'center' }));
       const back = await pollUntil(
@@ -874,9 +938,9 @@ describe('webgpu', () => {
           return { ok: d.offscreen === undefined && Number(d.frames) > f2 + 3, frames: Number(d.frames), offscreen: d.offscreen };
         },
         10_000,
-        'embed #3 to animate again after scrolling back',
+        'the paths embed to animate again after scrolling back',
       );
-      log(`offscreen: embed #3 drew ${back.frames - f2} frames soon after scrolling back`);
+      log(`offscreen: the paths embed drew ${back.frames - f2} frames soon after scrolling back`);
       assert.deepEqual(watcher.problems, [], `console errors:\n${watcher.problems.join('\n')}`);
     } finally {
       await done();
@@ -893,7 +957,126 @@ describe('webgl2', () => {
     if (browser) await browser.close();
   });
 
-  test('ten embeds on WebGL2: each starts, draws, and the first still draws at the end', async () => {
-    await tenEmbeds(browser, 'webgl2');
+  test('30 embeds on WebGL2, scrolled through twice: a picture each time, at most 6 live, no context lost', async () => {
+    await manyEmbeds(browser, 'webgl2');
+  });
+
+  // Fault: the embed's WebGL context is lost (WEBGL_lose_context on the app's own context, as a
+  // GPU reset or the browser's eviction does). The embed must show its poster with a quiet
+  // line, never a blank box, and come back live in the state it had.
+  test('a lost WebGL context: the embed shows its poster, says so, and restarts as it was', async () => {
+    const { page, watcher, done } = await openPage(browser, 'context-lost', `${server.url}web/embed-example.html`);
+    try {
+      const frame = await (await page.$('#scene')).contentFrame();
+      const before = await waitReady(frame, 'embed-example iframe');
+      // Its first poster is taken a moment after the first frame.
+      await pollUntil(async () => ({ ok: (await dataset(frame)).rotlabPoster === 'kept' }), 15_000, 'a kept poster');
+      await frame.evaluate(() => {
+        const gl = document.getElementById('rotlab-canvas').getContext('webgl2');
+        gl.getExtension('WEBGL_lose_context').loseContext();
+      });
+      const lost = await pollUntil(
+        async () =>
+          frame
+            .evaluate(() => {
+              const p = document.getElementById('rotlab-poster');
+              const note = document.getElementById('rotlab-figure-note');
+              return { ok: !!(p && !p.hidden && note?.textContent), note: note?.textContent, fault: document.body.dataset.rotlabFault };
+            })
+            .catch(() => ({ ok: false })),
+        10_000,
+        'the poster and a quiet line after the context was lost',
+      );
+      log(`context lost: the embed says "${lost.note}" (${lost.fault})`);
+      const again = await pollUntil(
+        async () => {
+          const d = await dataset(frame).catch(() => null);
+          return { ok: !!(d?.appReady && d.rotlabLive === '1' && !d.rotlabFault), d };
+        },
+        READY_TIMEOUT_MS,
+        'the embed to restart',
+      );
+      assert.equal(again.d.rotlabState, before.rotlabState, 'the embed restarted in another state');
+      const problems = watcher.problems.filter((p) => !/CONTEXT_LOST_WEBGL|context lost|Device was lost/i.test(p));
+      assert.deepEqual(problems, [], `console problems:\n${problems.join('\n')}`);
+    } finally {
+      await done();
+    }
+  });
+
+  // reveal.js posts slide:start / slide:stop to a slide's iframes (web/reveal-example.html,
+  // twelve embeds): the slide shown goes live, the one left goes out of sight, the cap holds,
+  // and going back finds the first slide's embed as it was.
+  test('reveal.js deck: the slide shown is live, slides left are out of sight, back finds it as left', async () => {
+    const { page, watcher, done } = await openPage(browser, 'reveal', `${server.url}web/reveal-example.html`, {
+      viewport: { width: 1280, height: 800 },
+    });
+    try {
+      const iframes = await page.$$('.reveal .slides iframe');
+      assert.equal(iframes.length, 12, 'reveal-example.html should have 12 embeds');
+      const frameOf = async (i) => {
+        const f = await iframes[i].contentFrame();
+        return f && f.url().includes('index.html') ? f : null;
+      };
+      const liveCount = () =>
+        page.evaluate(() =>
+          [...document.querySelectorAll('iframe')].filter((f) => {
+            try {
+              return f.contentDocument?.body?.dataset.rotlabLive === '1';
+            } catch {
+              return false;
+            }
+          }).length,
+        );
+      const states = [];
+      let maxLive = 0;
+      const SHOWN = 8;
+      for (let i = 0; i < SHOWN; i++) {
+        const d = (
+          await pollUntil(
+            async () => {
+              const f = await frameOf(i);
+              const ds = f ? await dataset(f).catch(() => null) : null;
+              return { ok: !!(ds?.appReady && ds.rotlabLive === '1' && ds.offscreen === undefined), d: ds };
+            },
+            READY_TIMEOUT_MS,
+            `slide ${i + 1}'s embed to be live and in sight`,
+          )
+        ).d;
+        assert.equal(d.appPanic, undefined, `slide ${i + 1}: panicked: ${d.appPanic}`);
+        states.push(d.rotlabState);
+        if (i > 0) {
+          const prev = await frameOf(i - 1);
+          await pollUntil(
+            async () => ({ ok: (await dataset(prev)).offscreen === '1' }),
+            10_000,
+            `slide ${i}'s embed to be out of sight once left (slide:stop)`,
+          );
+        }
+        maxLive = Math.max(maxLive, await liveCount());
+        assert.ok(maxLive <= 6, `${maxLive} embeds live at once on WebGL2 (cap 6)`);
+        if (i === 3) await screenshot(page, 'reveal-slide-4.png');
+        if (i < SHOWN - 1) await page.keyboard.press('ArrowRight');
+      }
+      // Home: back to the first slide; its embed (released by now) shows its kept poster and
+      // comes back live in the state it had.
+      await page.keyboard.press('Home');
+      const first = await frameOf(0);
+      const back = (
+        await pollUntil(
+          async () => {
+            const ds = await dataset(first).catch(() => null);
+            return { ok: !!(ds?.appReady && ds.rotlabLive === '1' && ds.offscreen === undefined), d: ds };
+          },
+          READY_TIMEOUT_MS,
+          "the first slide's embed to be live again",
+        )
+      ).d;
+      assert.equal(back.rotlabState, states[0], 'the first slide came back in another state');
+      log(`reveal: ${SHOWN} slides shown, at most ${maxLive} live; back at slide 1 its embed showed ${back.rotlabPoster} first`);
+      assert.deepEqual(watcher.problems, [], `console problems:\n${watcher.problems.join('\n')}`);
+    } finally {
+      await done();
+    }
   });
 });

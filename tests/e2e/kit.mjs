@@ -51,7 +51,10 @@ export async function waitReady(target, what, { state = true, fails = false, tim
     await target.waitForFunction(
       (needState) => {
         const d = document.body?.dataset;
-        return d && (d.appReady || d.appPanic !== undefined || d.appError) && (!needState || d.rotlabState);
+        // Ready means drawn and seen: the poster over the canvas has faded out (web/figure.js).
+        const poster = document.getElementById('rotlab-poster');
+        const shown = !d?.appReady || !poster || poster.hidden;
+        return d && (d.appReady || d.appPanic !== undefined || d.appError) && (!needState || d.rotlabState) && shown;
       },
       state,
       { timeout, polling: 100 },
