@@ -13,7 +13,7 @@
 #                   Chromium (JS heap, wasm memory)
 #   7 many embeds   web/many-embeds.html (30 embeds) scrolled twice in Chromium, WebGPU and WebGL2:
 #                   ms from in view to the first picture and to live, most live at once, peak
-#                   browser memory against 6 embeds, GPU memory per live embed
+#                   browser memory against 6 embeds, GPU memory per live embed; a phone's scroll
 #
 #   ROTLAB_BENCH_ONLY="1 5"   run only some sections
 #   ROTLAB_SOAK_FRAMES=N      offscreen soak frames (here default 10000; the test's own default

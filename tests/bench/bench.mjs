@@ -23,7 +23,8 @@
 //   many-embeds  web/many-embeds.html (30 embeds) scrolled through twice, WebGPU and WebGL2: per
 //                pass the median ms from scrolling an embed to the middle to its first picture
 //                (poster) and to live; the most live at once; the browser's peak RSS against the
-//                page cut to its first 6 embeds; the GPU process's RSS per live embed
+//                page cut to its first 6 embeds; the GPU process's RSS per live embed; then a
+//                phone (360×640, touch, WebGL2) scrolling it: most live, in-view embeds blank
 //   gpu-memory   the full app, WebGPU and WebGL2, at device-pixel-ratio 1 and 2: every scene
 //                twice, then back to the first; the GPU process's RSS (SwiftShader's GPU memory,
 //                see shared/notes/platform.md) at the start, its peak, 3 s after the tour, at the
@@ -480,6 +481,40 @@ async function manyEmbeds(base, mode) {
   row('7 many embeds', `${mode}: GPU process RSS over its start, per live embed (6-embed page, all live)`, `${fmt((six.gpuPeak - six.gpuStart) / 1e6 / Math.max(1, six.maxLive), 1)} MB (${mb(six.gpuPeak - six.gpuStart)} MB / ${six.maxLive})`, cmd);
 }
 
+// The same page on a phone (360×640, touch, DPR 2, WebGL2 as iOS gets it), scrolled by a thumb:
+// 60 scrolls of 350 px, 0.7 s apart; after each, how many embeds are live and how many of those
+// in view show no picture (poster or live) yet.
+async function phoneWalk(base) {
+  const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args: BASE_ARGS });
+  try {
+    const context = await browser.newContext({ viewport: { width: 360, height: 640 }, deviceScaleFactor: 2, isMobile: true, hasTouch: true });
+    const page = await context.newPage();
+    await page.goto(`${base}web/many-embeds.html`, { waitUntil: 'load' });
+    let maxLive = 0;
+    let seen = 0;
+    let blank = 0;
+    for (let step = 0; step < 60; step++) {
+      await page.mouse.wheel(0, 350);
+      await sleep(700);
+      let live = 0;
+      for (const el of await page.$$('iframe')) {
+        const f = await el.contentFrame();
+        const box = await el.boundingBox();
+        const state = f ? await f.evaluate(pictureOf).catch(() => null) : null;
+        if ((await f?.evaluate(() => document.body?.dataset.rotlabLive).catch(() => null)) === '1') live++;
+        if (box && box.y + box.height > 0 && box.y < 640) {
+          seen++;
+          if (!state) blank++;
+        }
+      }
+      maxLive = Math.max(maxLive, live);
+    }
+    row('7 many embeds', 'phone 360×640 (touch, DPR 2, WebGL2), 60 thumb scrolls: most live at once (cap 4) / in-view samples without a picture', `${maxLive} / ${blank} of ${seen}`, `${SELF} many-embeds`);
+  } finally {
+    await browser.close();
+  }
+}
+
 // --- main -------------------------------------------------------------------------------------------
 
 async function main() {
@@ -518,6 +553,11 @@ async function main() {
         } catch (e) {
           row('7 many embeds', `${mode}: FAILED`, String(e.message || e).split('\n')[0], `${SELF} many-embeds`);
         }
+      }
+      try {
+        await phoneWalk(base);
+      } catch (e) {
+        row('7 many embeds', 'phone: FAILED', String(e.message || e).split('\n')[0], `${SELF} many-embeds`);
       }
     }
     for (const [mode, args] of Object.entries(MODES)) {
