@@ -128,6 +128,8 @@ struct Inbox {
     force_publish: bool,
     /// The loader asked for a poster (`rotlab:capture`).
     poster_request: bool,
+    /// A parent page's `rotlab:goto` step.
+    goto: Option<String>,
 }
 
 struct WebHost {
@@ -181,10 +183,25 @@ impl WebHost {
             let on_message = Closure::<dyn FnMut(web_sys::Event)>::new(move |e: web_sys::Event| {
                 let Some(e) = e.dyn_ref::<web_sys::MessageEvent>() else { return };
                 let data = e.data();
-                // Only {"type": "rotlab:set", "state": "…"} and {"type": "rotlab:answer",
-                // "answer": "…"} are ours; anything else is ignored.
-                let get = |k: &str| js_sys::Reflect::get(&data, &JsValue::from_str(k)).ok().and_then(|v| v.as_string());
+                // Only {"type": "rotlab:set", "state": "…"}, {"type": "rotlab:answer", "answer":
+                // "…"} and {"type": "rotlab:goto", "step": "ID" | K} are ours; anything else is
+                // ignored.
+                let field = |k: &str| js_sys::Reflect::get(&data, &JsValue::from_str(k)).ok();
+                let get = |k: &str| field(k).and_then(|v| v.as_string());
                 let mut ib = ib.borrow_mut();
+                // (Only where this build plays decks: see `app::PLAYS_DECKS`.)
+                if crate::app::PLAYS_DECKS && get("type").as_deref() == Some("rotlab:goto") {
+                    // `"step": "ID"` or a 1-based index.
+                    let step = field("step");
+                    match step.as_ref().and_then(|v| v.as_string().or_else(|| v.as_f64().map(|n| n.to_string()))) {
+                        Some(s) => ib.goto = Some(s),
+                        None => return,
+                    }
+                    if let Some(ctx) = &ib.ctx {
+                        ctx.request_repaint();
+                    }
+                    return;
+                }
                 match (get("type").as_deref(), get("state"), get("answer")) {
                     (Some("rotlab:set"), Some(state), _) => {
                         ib.pending = Some(state);
@@ -234,13 +251,14 @@ impl Host for WebHost {
         incoming
     }
 
-    fn publish(&mut self, state: &str, new_entry: bool) {
+    fn publish(&mut self, p: &crate::app::Published<'_>) {
         let forced = std::mem::take(&mut self.inbox.borrow_mut().force_publish);
         let hash = location_hash();
+        let address = p.address;
         // A hash the user edited, or went Back or Forward to, that the app has not applied yet
         // (its `hashchange` is still queued): take it as incoming instead of writing the old
         // state over it.
-        if hash != state && hash != self.seen {
+        if hash != address && hash != self.seen {
             let mut ib = self.inbox.borrow_mut();
             ib.pending = Some(hash);
             if let Some(ctx) = &ib.ctx {
@@ -250,20 +268,21 @@ impl Host for WebHost {
         }
         // A hash edit that the app rewrote (unknown keys dropped, values re-printed) must be
         // written back too, so the address bar stays a true deep link.
-        if state == self.published && !forced && hash == state {
+        let record = format!("{address}\n{}\n{}", p.state, p.step.unwrap_or_default());
+        if record == self.published && !forced && hash == address {
             self.seen = hash;
             return;
         }
-        self.published = state.to_owned();
+        self.published = record;
         let Some(window) = web_sys::window() else { return };
-        if location_hash() != state
+        if hash != address
             && let Ok(history) = window.history()
         {
             // Neither call fires `hashchange`, so this never loops back. A navigation (scene,
             // preset, step) is a new entry that Back returns from; inside an iframe every
             // change replaces, as an entry there would hijack the course page's Back button.
-            let url = format!("#{state}");
-            let _ = if new_entry && !self.in_iframe {
+            let url = format!("#{address}");
+            let _ = if p.new_entry && !self.in_iframe {
                 history.push_state_with_url(&JsValue::NULL, "", Some(&url))
             } else {
                 history.replace_state_with_url(&JsValue::NULL, "", Some(&url))
@@ -271,16 +290,31 @@ impl Host for WebHost {
         }
         self.seen = location_hash();
         if let Some(body) = body() {
-            let _ = body.dataset().set("rotlabState", state);
+            let data = body.dataset();
+            let _ = data.set("rotlabState", p.state);
+            let _ = match p.step {
+                Some(step) => data.set("rotlabStep", step),
+                None => {
+                    data.delete("rotlabStep");
+                    Ok(())
+                }
+            };
         }
         if self.in_iframe
             && let Ok(Some(parent)) = window.parent()
         {
             let msg = js_sys::Object::new();
             let _ = js_sys::Reflect::set(&msg, &"type".into(), &"rotlab:state".into());
-            let _ = js_sys::Reflect::set(&msg, &"state".into(), &state.into());
+            let _ = js_sys::Reflect::set(&msg, &"state".into(), &p.state.into());
+            if let Some(step) = p.step {
+                let _ = js_sys::Reflect::set(&msg, &"step".into(), &step.into());
+            }
             let _ = parent.post_message(&msg, "*");
         }
+    }
+
+    fn take_goto(&mut self) -> Option<String> {
+        self.inbox.borrow_mut().goto.take()
     }
 
     fn take_answer(&mut self) -> Option<String> {

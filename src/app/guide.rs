@@ -16,7 +16,7 @@ pub struct Guide {
     /// The glossary's search text.
     pub filter: String,
     /// The terms of the caption last shown (found once per caption, not every frame).
-    caption_terms: Option<(&'static str, Vec<&'static glossary::Term>)>,
+    caption_terms: Option<(String, Vec<&'static glossary::Term>)>,
 }
 
 /// What the route asked for.
@@ -154,7 +154,7 @@ pub fn glossary_window(ctx: &egui::Context, guide: &mut Guide) {
 }
 
 /// "Terms:" and a button per glossary term that `text` uses, opening its entry.
-pub fn terms_row(ui: &mut Ui, text: &'static str, guide: &mut Guide) {
+pub fn terms_row(ui: &mut Ui, text: &str, guide: &mut Guide) {
     let terms = match guide.caption_terms.take() {
         Some((t, terms)) if t == text => terms,
         _ => glossary::terms_in(text),
@@ -162,7 +162,7 @@ pub fn terms_row(ui: &mut Ui, text: &'static str, guide: &mut Guide) {
     if !terms.is_empty() {
         draw_terms(ui, &terms, guide);
     }
-    guide.caption_terms = Some((text, terms));
+    guide.caption_terms = Some((text.to_owned(), terms));
 }
 
 fn draw_terms(ui: &mut Ui, terms: &[&'static glossary::Term], guide: &mut Guide) {

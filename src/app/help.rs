@@ -15,9 +15,10 @@ pub const HELP_KEYS: &[(&str, &str)] = &[
     (
         "PageDown / PageUp",
         "next / previous step of the lecture (as the Next / Previous buttons): every step of this scene, then \
-         the next scene from its first step",
+         the next scene from its first step; while a deck plays, its steps",
     ),
-    ("P", "presenter mode on/off: then → / ← step too (when no control has focus)"),
+    ("Home / End", "a deck's first / last step (while a deck plays)"),
+    ("P", "presenter mode on/off: then → / ←, Space and N step too (when no control has focus)"),
     ("F2", "large type, for the back of a lecture hall"),
     ("H", "hide / show the side panel"),
     ("F", "full screen on/off"),

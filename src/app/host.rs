@@ -2,6 +2,21 @@
 
 use crate::render::RenderError;
 
+/// What the app publishes after every frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Published<'a> {
+    /// The address bar's hash (without `#`): the view's state, or while a deck plays
+    /// `deck=…&step=ID` (a reload resumes the deck there).
+    pub address: &'a str,
+    /// The view's state: the page's `data-rotlab-state`, `rotlab:state`'s `state`.
+    pub state: &'a str,
+    /// The deck step shown, while a deck plays: `data-rotlab-step`, `rotlab:state`'s `step`.
+    pub step: Option<&'a str>,
+    /// The change is a navigation (a scene, a preset or step) that Back should return from;
+    /// otherwise (drags, slider runs) it replaces the current entry.
+    pub new_entry: bool,
+}
+
 /// Where the app lives: the page, the desktop or a headless render.
 pub trait Host {
     /// The state to start from (URL-hash grammar, without `#`).
@@ -12,10 +27,12 @@ pub trait Host {
     fn take_incoming(&mut self) -> Option<String> {
         None
     }
-    /// The current state, after every frame (the host skips unchanged values). `new_entry`: the
-    /// change is a navigation (a scene, a preset or step) that Back should return from; otherwise
-    /// (drags, slider runs) it replaces the current entry.
-    fn publish(&mut self, _state: &str, _new_entry: bool) {}
+    /// The current state, after every frame (the host skips unchanged values).
+    fn publish(&mut self, _p: &Published<'_>) {}
+    /// A parent page's `rotlab:goto` step (an id or a 1-based index), if one arrived.
+    fn take_goto(&mut self) -> Option<String> {
+        None
+    }
     /// A warning for whoever reads the log (the spec's "unknown keys are ignored with a console
     /// warning"). The web host writes it to the browser's console itself: its wasm build keeps
     /// only `log::error!` (Cargo.toml, `release_max_level_error`).

@@ -7,6 +7,7 @@
 //! | `host` | what the app knows of the page, window or render it lives in ([`Host`]) |
 //! | `keys` | the page's URL keys (`embed`, `controls`, `backend`) |
 //! | `lecture` | the scenes (built once, kept) with their cameras, and the walk through their steps |
+//! | `deck` | the deck player: a lecturer's own steps, their transitions, captions and keys |
 //! | `steps` | the step bar |
 //! | `top_bar` | the scene picker and the actions |
 //! | `presenter` | presenter mode and the app's keys |
@@ -29,6 +30,9 @@ use crate::spec::hash::HashState;
 use crate::ui::viewport::{Orbit, ViewCameras};
 use crate::ui::{GpuViews, Theme};
 
+mod deck;
+#[cfg(target_arch = "wasm32")]
+pub(crate) use deck::PLAYS as PLAYS_DECKS;
 pub mod exercises;
 mod export;
 mod figure;
@@ -49,7 +53,7 @@ mod style;
 mod top_bar;
 
 pub use help::{HELP_KEYS, HELP_WINDOW_ID};
-pub use host::{Host, StaticHost};
+pub use host::{Host, Published, StaticHost};
 
 /// A change that reaches beyond the room that asked for it. Rooms send them while they draw;
 /// the app applies them after the frame's widgets have run ([`RotlabApp::apply`]), before the
@@ -60,8 +64,13 @@ pub(crate) enum Command {
     SwitchScene(usize),
     /// Scene `i` at its step `k` (where it has one): the route's jumps.
     ShowStep(usize, usize),
-    /// One step of the lecture forward (+1) or back (−1): PageDown, the step bar.
+    /// One step forward (+1) or back (−1): PageDown, the step bar. Through the deck while one
+    /// plays, else through the lecture.
     Walk(i32),
+    /// One step of the lecture itself (the route's bar), deck or not.
+    WalkLecture(i32),
+    /// Home / End (and PageDown's kin) in a deck.
+    Deck(deck::Go),
     /// Open exercise `id` in its scene with a fresh seed.
     StartExercise(&'static str),
     /// What the open exercise's card asked.
@@ -95,6 +104,7 @@ pub struct RotlabApp {
     guide: guide::Guide,
     notes: notes::Notes,
     figure: figure::Figure,
+    deck: deck::DeckPlayer,
     /// What the rooms asked for this frame.
     commands: Vec<Command>,
     /// The last change was a navigation: the next publish makes a new history entry.
@@ -186,6 +196,7 @@ impl RotlabApp {
             guide: guide::Guide::default(),
             notes: notes::Notes::default(),
             figure: figure::Figure::default(),
+            deck: deck::DeckPlayer::default(),
             commands: Vec::new(),
             new_entry: false,
             backend,
@@ -220,10 +231,40 @@ impl RotlabApp {
     }
 
     /// Applies a URL-hash state: unknown keys warn on the console, bad values show a note
-    /// and fall back to their defaults.
+    /// and fall back to their defaults. A state with `deck=` plays that deck from its `step=`
+    /// (the step's view, with the link's `embed`, `controls` and `backend`); one without stops
+    /// the deck playing.
     pub fn apply_state(&mut self, text: &str, now: f64) {
-        let state = study::with_exercise_setup(HashState::parse(text));
-        let mut notes: Vec<String> = state.issues.clone();
+        let mut state = HashState::parse(text);
+        let mut notes = Vec::new();
+        let current = self.state_string();
+        match self.deck.open(&state, &current, now, &mut notes) {
+            deck::Opened::Cut(view) => {
+                let mut view = HashState::parse(&view);
+                for k in ["embed", "controls", "backend"] {
+                    if let Some(v) = state.get(k) {
+                        view.set(k, v);
+                    }
+                }
+                self.apply_view(view, now, notes);
+            }
+            deck::Opened::Moving => self.say(&notes, now),
+            deck::Opened::NoDeck => {
+                // A deck that did not read leaves its keys behind: its `step=` is no scene's.
+                if state.remove("deck").is_some() {
+                    state.remove("step");
+                }
+                self.apply_view(state, now, notes);
+            }
+        }
+    }
+
+    /// Applies a view's state (see [`Self::apply_state`]), saying `notes` from before with its own.
+    // Not inlined: its callers would each get a copy in the wasm.
+    #[inline(never)]
+    fn apply_view(&mut self, state: HashState, now: f64, mut notes: Vec<String>) {
+        let state = study::with_exercise_setup(state);
+        notes.extend(state.issues.iter().cloned());
         // One rule for the scene, checked against the registry (the spec's default, `slerp`,
         // for a missing or unknown name).
         let (scene, issue) = scenes::from_state(&state);
@@ -240,10 +281,38 @@ impl RotlabApp {
             self.left_scene();
         }
         self.study.open(&state, self.lecture.info().name, now, &mut notes);
+        self.say(&notes, now);
+    }
+
+    /// Says each of `notes` over the view and on the console.
+    fn say(&mut self, notes: &[String], now: f64) {
         for n in notes {
             self.host.warn(&format!("rotlab: {n}"));
-            self.notes.say(&n, now, 10.0);
+            self.notes.say(n, now, 10.0);
         }
+    }
+
+    /// One frame of a deck's transition: the scene's keys and the cameras as the move has
+    /// them now (no notes: the ends were checked when the deck was read).
+    fn show_moving(&mut self, view: &str) {
+        let state = HashState::parse(view);
+        let (scene, _) = scenes::from_state(&state);
+        let cameras = ViewCameras::from_keys(&state, &mut Vec::new());
+        if self.lecture.open(scene, cameras, &state, &mut Vec::new()) {
+            self.left_scene();
+        }
+    }
+
+    /// The address bar's hash: the view's state, or while a deck plays its link and step with
+    /// the page's own keys.
+    fn address(&self, state: &str) -> String {
+        if !self.deck.is_playing() {
+            return state.to_owned();
+        }
+        let mut address = HashState::new();
+        self.deck.write_keys(&mut address);
+        self.page.write(&mut address);
+        address.to_hash_string()
     }
 
     /// The current state in URL-hash grammar (without `#`).
@@ -287,6 +356,7 @@ impl RotlabApp {
             // A course page's own answer box: checked and reported as if typed here.
             self.submit_answer(&answer, now);
         }
+        self.deck_frame(ui, now);
         let hidden = self.study.question_open();
         self.lecture.scene().hide_answers(hidden);
         let theme = Theme::from_ctx(ui.ctx());
@@ -316,12 +386,45 @@ impl RotlabApp {
         if let Some(s) = self.study.exercise.as_mut() {
             s.measure(&state);
         }
-        self.host.publish(&state, std::mem::take(&mut self.new_entry));
+        let address = self.address(&state);
+        let step = self.deck.step().map(|s| s.id.as_str());
+        let new_entry = std::mem::take(&mut self.new_entry);
+        self.host.publish(&Published { address: &address, state: &state, step, new_entry });
         if self.figure.frame(self.host.as_mut(), &self.study) {
             self.request_poster(ui.ctx());
         }
         self.announce(ui.ctx(), now);
         self.host.frame_done(self.frames);
+    }
+
+    /// The deck's part of a frame: a parent page's `rotlab:goto`, and the transition under way
+    /// (a press or drag in the view stops it where it is: the student takes over).
+    fn deck_frame(&mut self, ui: &Ui, now: f64) {
+        if let Some(step) = self.host.take_goto() {
+            let current = self.state_string();
+            match self.deck.go_to(&step, &current, now) {
+                Ok(cut) => self.deck_moved(cut, now),
+                Err(e) => self.host.warn(&e),
+            }
+        }
+        if self.deck.is_moving() && ui.input(|i| i.pointer.any_pressed() || i.pointer.is_decidedly_dragging()) {
+            self.deck.stop_moving();
+        }
+        if let Some(view) = self.deck.frame(now) {
+            self.show_moving(&view);
+            ui.ctx().request_repaint();
+        }
+    }
+
+    /// After the deck moved to a step: a cut shows its view now (a transition runs from the
+    /// next frame); either is a new history entry.
+    fn deck_moved(&mut self, cut: Option<String>, now: f64) {
+        if let Some(view) = cut {
+            let mut state = HashState::parse(&view);
+            self.page.write(&mut state);
+            self.apply_view(state, now, Vec::new());
+        }
+        self.new_entry = true;
     }
 
     /// The scene's area: its views, an embed's title over them, and the notes.
@@ -395,7 +498,9 @@ impl RotlabApp {
                 }
                 self.new_entry = true;
             }
-            Command::Walk(delta) => self.walk(delta, now),
+            Command::Walk(delta) if self.deck.is_playing() => self.deck_go(deck::Go::By(delta), now),
+            Command::Walk(delta) | Command::WalkLecture(delta) => self.walk(delta, now),
+            Command::Deck(go) => self.deck_go(go, now),
             Command::StartExercise(id) => {
                 if let Some(i) = crate::exercise::find(id).and_then(|e| scenes::names().position(|n| n == e.scene)) {
                     self.switch_scene(i);
@@ -460,6 +565,18 @@ impl RotlabApp {
             lecture::Walked::Start => {
                 self.notes.say("The start of the lecture: this is the first step of the first scene.", now, 4.0);
             }
+        }
+    }
+
+    /// A deck key (PageDown, Home, …): on through the deck, or a note at its ends.
+    fn deck_go(&mut self, go: deck::Go, now: f64) {
+        if !self.deck.is_playing() {
+            return;
+        }
+        let current = self.state_string();
+        match self.deck.go(go, &current, now) {
+            Ok(cut) => self.deck_moved(cut, now),
+            Err(end) => self.notes.say(end, now, 4.0),
         }
     }
 

@@ -2,6 +2,8 @@
 //! view on a phone) and caption with its step bar, and the windows; or an embed's strip of
 //! controls under its view. The rooms draw their parts; this file only places them.
 
+use std::borrow::Cow;
+
 use egui::{RichText, Ui};
 
 use super::style::{NARROW, caption_size, touch_style};
@@ -62,7 +64,7 @@ impl RotlabApp {
         let poster =
             self.share.snippet_window(ui, self.export.is_available()).then_some(share::SNIPPET_SIZE.map(|v| v * 2));
         let caption = self.caption();
-        let about = (self.lecture.info(), caption);
+        let about = (self.lecture.info(), &*caption);
         self.help.window(ui, about, &self.study.progress, &mut self.guide, &mut self.commands);
         self.guide_windows(ui);
         if let Some((size, ppp)) = self.export.window(ui).map(|size| (size, 1.0)).or(poster.map(|size| (size, 2.0)))
@@ -75,7 +77,7 @@ impl RotlabApp {
     /// Phones: the step bar at the foot, always in reach of a thumb; above it the controls and
     /// then the caption, scrolling; the view on top.
     fn phone_panel(&mut self, ui: &mut Ui, theme: &Theme) {
-        if let Some(b) = self.lecture.step_bar(false) {
+        if let Some(b) = self.step_bar(false) {
             let walk = egui::Panel::bottom("step bar").show(ui, |ui| steps::step_bar(ui, &b, None)).inner;
             self.commands.extend(walk.map(Command::Walk));
         }
@@ -86,8 +88,8 @@ impl RotlabApp {
                 self.exercise_ui(ui, theme);
                 self.scene_panel(ui, theme);
                 ui.separator();
-                ui.label(caption);
-                guide::terms_row(ui, caption, &mut self.guide);
+                ui.label(&*caption);
+                guide::terms_row(ui, &caption, &mut self.guide);
             });
         });
     }
@@ -97,13 +99,18 @@ impl RotlabApp {
     /// stays where the finger or the pointer left it.
     fn caption_panel(&mut self, ui: &mut Ui) {
         let caption = self.caption();
-        let bar = self.lecture.step_bar(false);
+        let bar = self.step_bar(false);
         let size = caption_size(ui);
         let walk = egui::Panel::bottom("caption")
             .show(ui, |ui| {
                 ui.add_space(4.0);
-                ui.label(RichText::new(caption).size(size));
-                guide::terms_row(ui, caption, &mut self.guide);
+                ui.label(RichText::new(&*caption).size(size));
+                guide::terms_row(ui, &caption, &mut self.guide);
+                // A deck step's notes are the presenter's: shown in presenter mode, never in an
+                // embed (this panel is the full app's).
+                if let Some(notes) = self.deck.step().and_then(|s| s.notes.as_deref()).filter(|_| self.presenter.on) {
+                    ui.label(RichText::new(format!("Notes: {notes}")).italics());
+                }
                 let walk = bar.as_ref().and_then(|b| {
                     ui.add_space(2.0);
                     steps::step_bar(ui, b, Some(size))
@@ -115,11 +122,24 @@ impl RotlabApp {
         self.commands.extend(walk.map(Command::Walk));
     }
 
-    /// The caption under the views: the scene's (its step's), or while a question is open a
-    /// line saying where it went.
-    pub(super) fn caption(&mut self) -> &'static str {
+    /// The caption under the views: a deck step's own, else the scene's (its step's); while a
+    /// question is open, a line saying where it went.
+    pub(super) fn caption(&mut self) -> Cow<'static, str> {
         let scene = self.lecture.scene().caption();
-        self.study.caption(scene)
+        let caption = self.study.caption(scene);
+        if caption != scene {
+            return Cow::Borrowed(caption);
+        }
+        match self.deck.step().and_then(|s| s.caption.clone()) {
+            Some(own) => Cow::Owned(own),
+            None => Cow::Borrowed(caption),
+        }
+    }
+
+    /// The step bar: a deck's while one plays, else the lecture's walk (`within`: only through
+    /// this scene's own steps, for an embed).
+    fn step_bar(&mut self, within: bool) -> Option<steps::StepBar> {
+        self.deck.step_bar().or_else(|| self.lecture.step_bar(within))
     }
 
     /// The scene's side panel, or while a question is open a line saying where it went.
@@ -157,7 +177,7 @@ impl RotlabApp {
             self.commands.extend(asked.map(|a| match a {
                 guide::RouteAction::Scene(i) => Command::ShowStep(i, 0),
                 guide::RouteAction::Step(i, k) => Command::ShowStep(i, k),
-                guide::RouteAction::Walk(delta) => Command::Walk(delta),
+                guide::RouteAction::Walk(delta) => Command::WalkLecture(delta),
                 guide::RouteAction::Exercise(id) => Command::StartExercise(id),
             }));
         }
@@ -229,7 +249,7 @@ impl RotlabApp {
         if !self.share.open_link || !room {
             return;
         }
-        let Some(bar) = self.lecture.step_bar(true) else { return };
+        let Some(bar) = self.step_bar(true) else { return };
         let walk = egui::Panel::bottom("embed steps").show(ui, |ui| steps::step_bar(ui, &bar, None)).inner;
         self.commands.extend(walk.map(Command::Walk));
     }

@@ -1,6 +1,7 @@
-//! Presenter mode and the app's keys: PageDown / PageUp walk the lecture, P turns presenter
-//! mode on (then → / ← walk too), F2 large type, H hides the panel, F full screen, ? / F1 help,
-//! Esc closes what is open. One rule for all of them: while a field takes the keys, none is a
+//! Presenter mode and the app's keys: PageDown / PageUp walk the lecture (or the deck playing),
+//! Home / End go to a deck's ends, P turns presenter mode on (then → / ←, Space and N walk too;
+//! P stays presenter mode's own key, not "previous" as in some clickers' layouts), F2 large
+//! type, H hides the panel, F full screen, ? / F1 help, Esc closes what is open. One rule for all of them: while a field takes the keys, none is a
 //! shortcut.
 
 use egui::Ui;
@@ -21,6 +22,8 @@ pub(super) struct Presenter {
 struct Pressed {
     next: bool,
     prev: bool,
+    first: bool,
+    last: bool,
     big: bool,
     toggle: bool,
     help: bool,
@@ -73,6 +76,10 @@ impl Presenter {
             commands.push(Command::Walk(1));
         } else if p.prev {
             commands.push(Command::Walk(-1));
+        } else if p.first {
+            commands.push(Command::Deck(super::deck::Go::First));
+        } else if p.last {
+            commands.push(Command::Deck(super::deck::Go::Last));
         }
     }
 
@@ -82,8 +89,13 @@ impl Presenter {
             // Letter keys only while no widget has focus (a text field takes them) and bare.
             let bare = |k| free && i.key_pressed(k) && !i.modifiers.ctrl && !i.modifiers.alt && !i.modifiers.command;
             Pressed {
-                next: i.key_pressed(egui::Key::PageDown) || (arrows && i.key_pressed(egui::Key::ArrowRight)),
+                next: i.key_pressed(egui::Key::PageDown)
+                    || (arrows && (i.key_pressed(egui::Key::ArrowRight) || i.key_pressed(egui::Key::Space)))
+                    || (self.on && bare(egui::Key::N)),
                 prev: i.key_pressed(egui::Key::PageUp) || (arrows && i.key_pressed(egui::Key::ArrowLeft)),
+                // A deck's ends (a field's Home and End are its own).
+                first: free && i.key_pressed(egui::Key::Home),
+                last: free && i.key_pressed(egui::Key::End),
                 big: i.key_pressed(egui::Key::F2),
                 toggle: bare(egui::Key::P),
                 help: i.key_pressed(egui::Key::F1) || bare(egui::Key::Questionmark),

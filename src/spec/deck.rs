@@ -14,6 +14,7 @@ use std::fmt;
 use serde_json::{Map, Value};
 
 use super::hash::HashState;
+use super::rotation::{format_number, format_quat_spec, parse_rotation};
 
 /// Largest deck file (bytes), and largest inflated link.
 pub const MAX_DECK_BYTES: usize = 1 << 20;
@@ -104,7 +105,7 @@ impl Deck {
         let Value::Object(top) = value else { return Err(DeckError::NotADeck("not a JSON object".into())) };
         match top.get("rotlab_deck") {
             Some(v) if v.as_u64() == Some(1) => {}
-            Some(v) => return Err(DeckError::NotADeck(format!("\"rotlab_deck\": {v} (this reader knows 1)"))),
+            Some(_) => return Err(DeckError::NotADeck("this reader knows \"rotlab_deck\": 1 only".into())),
             None => return Err(DeckError::NotADeck("no \"rotlab_deck\": 1".into())),
         }
         let title = top.get("title").and_then(Value::as_str).unwrap_or_default().to_owned();
@@ -223,6 +224,81 @@ fn step_json(s: &Step) -> Value {
     Value::Object(o)
 }
 
+/// Keys whose values are choices, not quantities, even where they are numbers: during a
+/// transition they take the step's value at once.
+const DISCRETE_KEYS: [&str; 6] = ["scene", "step", "ex", "seed", "lock", "embed"];
+
+/// Keys whose numbers are counts (fibres drawn, steps of a drift): they move by whole numbers.
+const WHOLE_KEYS: [&str; 3] = ["fibres", "spf", "steps"];
+
+/// The view `s` of the way (0..1, eased by the caller) from state `from` to state `to`, for a
+/// transition within one scene (spec "Decks"): a key both give as rotation specs is slerped the
+/// short way (a `;`-list item by item), numbers (a `,`-list number by number) move linearly
+/// (counts by whole numbers; a `zoom` left out is 1 for each view), and anything else takes
+/// `to`'s value. Keys only `from` has are left out; `s` ≥ 1 (or NaN) is exactly `to`.
+pub fn between(from: &HashState, to: &HashState, s: f64) -> HashState {
+    if s.is_nan() || s >= 1.0 {
+        return to.clone();
+    }
+    let s = s.max(0.0);
+    let mut out = HashState::new();
+    for (key, b) in to.iter() {
+        let a = from.get(key).map(str::to_owned).or_else(|| (key == "zoom").then(|| ones_like(b)));
+        let mixed = match a.as_deref() {
+            Some(a) if a != b && !DISCRETE_KEYS.contains(&key) => {
+                mix_rotations(a, b, s).or_else(|| mix_numbers(a, b, s, WHOLE_KEYS.contains(&key)))
+            }
+            _ => None,
+        };
+        out.set(key, mixed.as_deref().unwrap_or(b));
+    }
+    // A zoom the step leaves out (1 for each view) is reached the same way.
+    if let Some(a) = from.get("zoom").filter(|_| to.get("zoom").is_none()) {
+        let ones = ones_like(a);
+        if let Some(z) = mix_numbers(a, &ones, s, false) {
+            out.set("zoom", &z);
+        }
+    }
+    out
+}
+
+/// `1,1,…` with as many items as `list`.
+fn ones_like(list: &str) -> String {
+    vec!["1"; list.split(',').count()].join(",")
+}
+
+/// `a` to `b` by slerp, where both are rotation specs (or `;`-lists of as many).
+fn mix_rotations(a: &str, b: &str, s: f64) -> Option<String> {
+    let (a, b): (Vec<&str>, Vec<&str>) = (a.split(';').collect(), b.split(';').collect());
+    if a.len() != b.len() {
+        return None;
+    }
+    let mut out = Vec::with_capacity(a.len());
+    for (x, y) in a.iter().zip(&b) {
+        let (p, q) = (parse_rotation(x).ok()?.quat, parse_rotation(y).ok()?.quat);
+        out.push(format_quat_spec(crate::math::slerp(p, q, s)));
+    }
+    Some(out.join(";"))
+}
+
+/// `a` to `b` linearly, where both are numbers (or `,`-lists of as many); `whole`: rounded.
+fn mix_numbers(a: &str, b: &str, s: f64, whole: bool) -> Option<String> {
+    let (a, b): (Vec<&str>, Vec<&str>) = (a.split(',').collect(), b.split(',').collect());
+    if a.len() != b.len() {
+        return None;
+    }
+    let mut out = Vec::with_capacity(a.len());
+    for (x, y) in a.iter().zip(&b) {
+        let (p, q) = (x.trim().parse::<f64>().ok()?, y.trim().parse::<f64>().ok()?);
+        if !(p.is_finite() && q.is_finite()) {
+            return None;
+        }
+        let v = p + (q - p) * s;
+        out.push(format_number(if whole { v.round() } else { v }));
+    }
+    Some(out.join(","))
+}
+
 const B64: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_";
 
 /// base64url without padding (RFC 4648 §5).
@@ -334,5 +410,50 @@ mod tests {
         assert_eq!(base64url_encode(b"foobar"), "Zm9vYmFy");
         assert_eq!(base64url_encode(b"fo"), "Zm8");
         assert_eq!(base64url_encode(&[0xfb, 0xff]), "-_8");
+    }
+
+    #[test]
+    fn a_transition_slerps_rotations_lerps_numbers_and_ends_exactly_at_the_step() {
+        let from = HashState::parse("scene=gimbal&seq=XYZ&rot=euler:XYZ:30,40,20&zoom=1,2&fibres=4&proj=stereo&t=0");
+        let to =
+            HashState::parse("scene=gimbal&seq=XYZ&rot=euler:XYZ:30,90,20&zoom=2,2&fibres=12&proj=ortho&t=1&new=x");
+        let mid = between(&from, &to, 0.5);
+        assert_eq!(mid.get("zoom"), Some("1.5,2"));
+        assert_eq!(mid.get("fibres"), Some("8"), "a count stays whole");
+        assert_eq!(mid.get("t"), Some("0.5"));
+        assert_eq!(mid.get("proj"), Some("ortho"), "a choice takes the step's value at once");
+        assert_eq!(mid.get("new"), Some("x"));
+        // One Euler angle moving alone: the short-way slerp is that angle's own lerp (65°).
+        let q = parse_rotation(mid.get("rot").expect("rot")).expect("a spec").quat;
+        let want = parse_rotation("euler:XYZ:30,65,20").expect("a spec").quat;
+        assert!(q.dot(want).abs() > 1.0 - 1e-9, "{q:?} vs {want:?}");
+        assert_eq!(between(&from, &to, 1.0), to);
+        assert_eq!(between(&from, &to, f64::NAN), to);
+        // The start is the step before, as the scene reads it.
+        let start = between(&from, &to, 0.0);
+        let q0 = parse_rotation(start.get("rot").expect("rot")).expect("a spec").quat;
+        let a = parse_rotation("euler:XYZ:30,40,20").expect("a spec").quat;
+        assert!(q0.dot(a).abs() > 1.0 - 1e-9);
+        assert_eq!(start.get("step"), None);
+        // A zoom left out at one end is 1 for each view.
+        let zoomed = HashState::parse("zoom=3,1");
+        assert_eq!(between(&zoomed, &HashState::new(), 0.5).get("zoom"), Some("2,1"));
+        assert_eq!(between(&HashState::new(), &zoomed, 0.5).get("zoom"), Some("2,1"));
+        assert_eq!(between(&zoomed, &HashState::new(), 1.0).get("zoom"), None);
+    }
+
+    #[test]
+    fn a_transition_takes_the_short_way_and_never_mixes_what_does_not_match() {
+        let from = HashState::parse("rot=wxyz:1,0,0,0&keys=wxyz:1,0,0,0;wxyz:0,1,0,0&step=2");
+        let to = HashState::parse("rot=wxyz:-0.7071068,0,0,0.7071068&keys=wxyz:1,0,0,0&step=4");
+        let mid = between(&from, &to, 0.5);
+        // −q is q: the way is 45° about z, not 315°.
+        let q = parse_rotation(mid.get("rot").expect("rot")).expect("a spec").quat;
+        assert!((q.w.abs() - (22.5f64).to_radians().cos()).abs() < 1e-6, "{q:?}");
+        assert_eq!(mid.get("keys"), Some("wxyz:1,0,0,0"), "lists of other lengths are not mixed");
+        assert_eq!(mid.get("step"), Some("4"), "a step is a choice");
+        let bad = between(&HashState::parse("t=nan&rot=euler:XYZ:1,2"), &HashState::parse("t=1&rot=wxyz:1,0,0,0"), 0.5);
+        assert_eq!(bad.get("t"), Some("1"));
+        assert_eq!(bad.get("rot"), Some("wxyz:1,0,0,0"));
     }
 }

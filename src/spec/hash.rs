@@ -76,6 +76,11 @@ pub static APP_KEYS: &[AppKey] = &[
         meaning: "the seed is a course page's graded one: another seed is practice and never replaces it",
     },
     AppKey {
+        name: "deck",
+        values: "1.DATA (a deck in the link) | @URL (a deck file)",
+        meaning: "plays a deck from its step= (an id or a 1-based index); see docs/decks.md",
+    },
+    AppKey {
         name: "graded",
         values: "a non-negative integer",
         meaning: "beside lock=1 on a practice seed: the graded seed it came from",

@@ -123,3 +123,28 @@ fn embedding_md_names_every_message_and_page_signal() {
     }
     assert!(checked >= 20, "only {checked} names found: the scanner lost the code");
 }
+
+/// The example decks in docs/decks/ (a lecturer copies them) read whole, every step's state is
+/// good in its scene, and docs/decks.md names each.
+#[test]
+fn the_example_decks_check_clean() {
+    let dir = root().join("docs/decks");
+    let guide = read("docs/decks.md");
+    let mut seen = 0;
+    for entry in std::fs::read_dir(&dir).unwrap_or_else(|e| panic!("docs/decks: {e}")) {
+        let path = entry.unwrap_or_else(|e| panic!("docs/decks: {e}")).path();
+        let name = path.file_name().and_then(|n| n.to_str()).unwrap_or_default().to_owned();
+        if !name.ends_with(".rotlab.json") {
+            continue;
+        }
+        let (deck, problems) = rotlab::spec::deck::Deck::parse(&read(&format!("docs/decks/{name}")))
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert!(problems.is_empty(), "{name}: {problems:?}");
+        let bad = rotlab::scenes::deck::check(&deck);
+        assert!(bad.is_empty(), "{name}: {bad:?}");
+        assert!(deck.steps.len() >= 6, "{name}: {} steps", deck.steps.len());
+        assert!(guide.contains(&format!("decks/{name}")), "docs/decks.md does not name {name}");
+        seen += 1;
+    }
+    assert!(seen > 0, "no example deck in docs/decks/");
+}

@@ -5,7 +5,8 @@ use egui::{Rect, Vec2};
 use std::cell::RefCell;
 use std::rc::Rc;
 
-/// Every publish: the state and whether it asked for a new history entry.
+/// Every publish: the address (the view's state, or a deck's link and step) and whether it
+/// asked for a new history entry.
 pub type Log = Rc<RefCell<Vec<(String, bool)>>>;
 
 /// A host that starts on its state and records every change it is told to publish.
@@ -15,10 +16,10 @@ impl rotlab::app::Host for Recorder {
     fn initial_state(&mut self) -> String {
         std::mem::take(&mut self.0)
     }
-    fn publish(&mut self, state: &str, new_entry: bool) {
+    fn publish(&mut self, p: &rotlab::app::Published<'_>) {
         let mut log = self.1.borrow_mut();
-        if log.last().is_none_or(|(s, _)| s != state) {
-            log.push((state.to_owned(), new_entry));
+        if log.last().is_none_or(|(s, _)| s != p.address) {
+            log.push((p.address.to_owned(), p.new_entry));
         }
     }
 }

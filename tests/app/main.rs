@@ -3,6 +3,7 @@
 
 mod architecture;
 mod bad_input;
+mod deck;
 mod docs;
 mod host;
 mod layout;

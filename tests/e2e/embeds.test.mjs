@@ -14,6 +14,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { execFileSync } from 'node:child_process';
+import zlib from 'node:zlib';
 import { knownScenes, sceneNames } from './scenes.mjs';
 import * as kit from './kit.mjs';
 import {
@@ -403,6 +404,34 @@ describe('webgpu', () => {
       assert.ok(all.every((m) => m && m.type === 'rotlab:state' && typeof m.state === 'string'), JSON.stringify(all));
       timings['message-api'] = { totalMs: Date.now() - t0, messagesSeen: all.length };
       log(`message API: ${all.length} rotlab:state messages seen by the parent; ${Date.now() - t0} ms`);
+      assert.deepEqual(watcher.problems, [], `console errors:\n${watcher.problems.join('\n')}`);
+    } finally {
+      await done();
+    }
+  });
+
+  // A deck link made here from the spec alone (raw DEFLATE, base64url), as a lecturer's tool would.
+  // The page's bundle does not play decks yet (docs/decks.md: the player is over its size
+  // budget): it must say so in words and stay a working page, never blank or broken.
+  test('a deck link on the page: a note says decks play in the desktop app, and the page works on', async () => {
+    const deck = {
+      rotlab_deck: 1,
+      title: 'Gimbal lock',
+      steps: [
+        { id: 'rings', state: 'scene=gimbal&seq=XYZ&rot=euler:XYZ:30,40,20', caption: 'Three rings, three angles.' },
+        { id: 'lock', state: 'scene=gimbal&seq=XYZ&rot=euler:XYZ:30,90,20', transition: { ms: 600 } },
+      ],
+    };
+    const value = `1.${zlib.deflateRawSync(Buffer.from(JSON.stringify(deck))).toString('base64url')}`;
+    const { page, watcher, done } = await openPage(browser, 'deck', `${server.url}index.html#deck=${value}&step=rings`);
+    try {
+      const d0 = await waitReady(page, 'deck');
+      assert.equal(d0.rotlabStep, undefined, JSON.stringify(d0));
+      assert.equal(parseState(d0.rotlabState).get('scene'), 'slerp', d0.rotlabState);
+      assert.ok(!d0.hash.includes('deck='), `the address bar is the view shown: ${d0.hash}`);
+      const said = watcher.lines.filter((l) => /does not play decks yet/.test(l));
+      assert.ok(said.length > 0, `no note about decks:\n${watcher.lines.join('\n')}`);
+      assert.notEqual(await pressAndSettle(page, 'PageDown'), d0.rotlabState, 'PageDown walks the lecture on');
       assert.deepEqual(watcher.problems, [], `console errors:\n${watcher.problems.join('\n')}`);
     } finally {
       await done();

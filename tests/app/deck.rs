@@ -1,0 +1,164 @@
+//! Playing a deck (spec "Decks"): a `deck=1.DATA&step=S` link opens at its step, PageDown moves
+//! within a scene by a transition and across scenes by a cut, PageUp goes back, Home / End go
+//! to the ends, the ends say so, the address bar carries the deck and its step while the view's
+//! own state is reported beside it, and a link that does not read is a note, never a panic.
+
+use crate::host::Recorder;
+use rotlab::app::harness::{self, Harness};
+use rotlab::spec::deck::{Deck, Step};
+use rotlab::spec::hash::HashState;
+use rotlab::spec::rotation::parse_rotation;
+use rotlab::ui::viewport::Orbit;
+
+fn step(id: &str, state: &str, caption: &str, ms: u32) -> Step {
+    Step { id: id.into(), state: state.into(), caption: Some(caption.into()), notes: None, transition_ms: ms }
+}
+
+/// The spec's gimbal story, three steps: two in the gimbal (a 1 s move), then a cut to slerp.
+fn gimbal_deck() -> Deck {
+    Deck {
+        title: "Gimbal lock".into(),
+        steps: vec![
+            step("rings", "scene=gimbal&seq=XYZ&rot=euler:XYZ:30,40,20", "Three rings, three angles.", 0),
+            step("lock", "scene=gimbal&seq=XYZ&rot=euler:XYZ:30,90,20", "Two rings in one plane.", 1000),
+            step("way-out", "scene=slerp", "Quaternions have no such pose.", 800),
+        ],
+    }
+}
+
+/// Every text drawn in a frame.
+fn texts(out: &egui::FullOutput) -> Vec<String> {
+    fn walk(shape: &egui::Shape, out: &mut Vec<String>) {
+        match shape {
+            egui::Shape::Text(t) => out.push(t.galley.text().to_owned()),
+            egui::Shape::Vec(v) => v.iter().for_each(|s| walk(s, out)),
+            _ => {}
+        }
+    }
+    let mut all = Vec::new();
+    for c in &out.shapes {
+        walk(&c.shape, &mut all);
+    }
+    all
+}
+
+fn says(out: &egui::FullOutput, what: &str) -> bool {
+    texts(out).iter().any(|t| t.contains(what))
+}
+
+/// The state's `rot=` (NaN where it has none, which no rotation matches).
+fn rotation(state: &str) -> glam::DQuat {
+    let s = HashState::parse(state);
+    s.get("rot").and_then(|r| parse_rotation(r).ok()).map_or(glam::DQuat::NAN, |r| r.quat)
+}
+
+fn same_rotation(a: glam::DQuat, b: glam::DQuat) -> bool {
+    a.dot(b).abs() > 1.0 - 1e-9
+}
+
+fn app_on(link: &str) -> (Harness, crate::host::Log) {
+    let log = crate::host::Log::default();
+    let h = Harness::with_host(Box::new(Recorder(link.to_owned(), log.clone())), Some("test"), Orbit::Fixed);
+    (h, log)
+}
+
+#[test]
+fn a_deck_link_plays_with_page_keys_transitions_cuts_and_its_ends() {
+    let deck = gimbal_deck();
+    let link = format!("deck={}&step=rings", deck.to_link_value());
+    let (mut h, log) = app_on(&link);
+    let out = h.frames(2);
+    let at_rings = h.state();
+    assert!(at_rings.starts_with("scene=gimbal"), "{at_rings}");
+    assert!(same_rotation(rotation(&at_rings), parse_rotation("euler:XYZ:30,40,20").unwrap().quat), "{at_rings}");
+    assert!(says(&out, "Three rings, three angles."), "the step's caption: {:?}", texts(&out));
+    assert!(says(&out, "Step 1 of 3 · Gimbal lock"), "the counter: {:?}", texts(&out));
+    let address = |log: &crate::host::Log| log.borrow().last().cloned().expect("a publish");
+    assert_eq!(address(&log).0, link, "the address bar carries the deck and its step");
+
+    // PageDown within the gimbal: a 1 s transition, the rotation half way in the middle.
+    h.press(egui::Key::PageDown);
+    assert_eq!(address(&log), (format!("deck={}&step=lock", deck.to_link_value()), true), "a new entry");
+    let lock = parse_rotation("euler:XYZ:30,90,20").unwrap().quat;
+    let mut seen = Vec::new();
+    for _ in 0..12 {
+        h.frame();
+        seen.push(rotation(&h.state()));
+    }
+    let start = parse_rotation("euler:XYZ:30,40,20").unwrap().quat;
+    let mid = seen[4];
+    assert!(!same_rotation(mid, start) && !same_rotation(mid, lock), "no move was drawn: {seen:?}");
+    let (a, b) = (start.angle_between(mid), mid.angle_between(lock));
+    assert!(a > 0.1 && b > 0.1, "the middle frame is between the ends: {a} {b}");
+    assert!(same_rotation(*seen.last().unwrap(), lock), "the move ends at the step: {seen:?}");
+    let out = h.frame();
+    assert!(says(&out, "Two rings in one plane."), "{:?}", texts(&out));
+    assert!(says(&out, "Step 2 of 3"), "{:?}", texts(&out));
+
+    // Into another scene: a cut, at once.
+    h.press(egui::Key::PageDown);
+    assert!(h.state().starts_with("scene=slerp"), "{}", h.state());
+    let out = h.frame();
+    assert!(says(&out, "Quaternions have no such pose."), "{:?}", texts(&out));
+    // The end says so and stays.
+    h.press(egui::Key::PageDown);
+    let out = h.frame();
+    assert!(h.state().starts_with("scene=slerp"));
+    assert!(says(&out, "The end of the deck"), "{:?}", texts(&out));
+
+    // PageUp plays the move back: a cut into the gimbal at the lock.
+    h.press(egui::Key::PageUp);
+    h.frames(2);
+    assert!(same_rotation(rotation(&h.state()), lock), "{}", h.state());
+    // Home and End.
+    h.press(egui::Key::Home);
+    h.frames(15);
+    assert!(same_rotation(rotation(&h.state()), start), "Home: {}", h.state());
+    assert!(address(&log).0.ends_with("&step=rings"));
+    let out = h.run(vec![harness::key_event(egui::Key::PageUp, true)]);
+    let out2 = h.frame();
+    assert!(says(&out, "The start of the deck") || says(&out2, "The start of the deck"));
+    h.press(egui::Key::End);
+    h.frame();
+    assert!(h.state().starts_with("scene=slerp"), "End: {}", h.state());
+}
+
+#[test]
+fn a_detour_is_kept_out_of_the_deck_and_back_and_forward_walk_its_steps() {
+    let deck = gimbal_deck();
+    let value = deck.to_link_value();
+    let (mut h, log) = app_on(&format!("deck={value}&step=2&embed=1"));
+    h.frames(2);
+    assert!(same_rotation(rotation(&h.state()), parse_rotation("euler:XYZ:30,90,20").unwrap().quat));
+    assert!(h.state().contains("embed=1"), "{}", h.state());
+    // Back to step 1: the page hands the app the address it went back to.
+    h.app.apply_state(&format!("deck={value}&step=rings&embed=1"), h.time);
+    h.frames(3);
+    let last = log.borrow().last().cloned().unwrap();
+    assert_eq!(last.0, format!("deck={value}&step=rings&embed=1"), "an embed keeps embed=1 beside the deck");
+    assert!(h.state().contains("embed=1"), "{}", h.state());
+    // A transition of 0 ms (step 1's) is a cut: Back arrived at once.
+    assert!(same_rotation(rotation(&h.state()), parse_rotation("euler:XYZ:30,40,20").unwrap().quat));
+    // A link without the deck stops it: PageDown walks the lecture again.
+    h.app.apply_state("scene=euler", h.time);
+    h.frame();
+    assert_eq!(log.borrow().last().unwrap().0, h.state(), "no deck in the address once it stopped");
+}
+
+#[test]
+fn a_deck_that_does_not_read_or_has_bad_steps_is_a_note_and_the_good_steps_play() {
+    for bad in ["deck=1.***", "deck=2.abc&step=3", "deck=@nowhere.rotlab.json", "deck=1."] {
+        let (mut h, _) = app_on(bad);
+        let out = h.frames(2);
+        assert!(h.state().starts_with("scene=slerp"), "{bad}: {}", h.state());
+        assert!(texts(&out).iter().any(|t| t.contains("deck")), "{bad}: no note: {:?}", texts(&out));
+        h.press(egui::Key::PageDown);
+    }
+    let mut deck = gimbal_deck();
+    deck.steps.insert(1, step("nowhere", "scene=nowhere", "", 0));
+    let (mut h, _) = app_on(&format!("deck={}&step=zzz", deck.to_link_value()));
+    let out = h.frames(2);
+    assert!(says(&out, "step 2 (nowhere)"), "the bad step is named: {:?}", texts(&out));
+    assert!(says(&out, "step=zzz"), "{:?}", texts(&out));
+    assert!(h.state().starts_with("scene=gimbal"), "step 1 plays: {}", h.state());
+}
