@@ -485,7 +485,9 @@ async function manyEmbeds(base, mode) {
 // 60 scrolls of 350 px, 0.7 s apart; after each, how many embeds are live and how many of those
 // in view show no picture (poster or live) yet.
 async function phoneWalk(base) {
-  const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args: BASE_ARGS });
+  // The ratio twice, as touch.test.mjs gives it: with the emulation alone the drawing buffer
+  // stays at CSS pixels while egui draws at the ratio.
+  const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args: [...BASE_ARGS, '--force-device-scale-factor=2'] });
   try {
     const context = await browser.newContext({ viewport: { width: 360, height: 640 }, deviceScaleFactor: 2, isMobile: true, hasTouch: true });
     const page = await context.newPage();
