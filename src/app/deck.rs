@@ -147,17 +147,19 @@ impl DeckPlayer {
         Ok(p.to(target, current, now))
     }
 
-    /// The view for this frame while a transition runs (its last frame is the step exactly),
-    /// or `None` when none runs.
-    pub(super) fn frame(&mut self, now: f64) -> Option<String> {
+    /// The view for this frame while a transition runs, or `None` when none runs. The last
+    /// frame is the step exactly, marked `true` (the app applies it whole: its notes, an
+    /// exercise it opens).
+    pub(super) fn frame(&mut self, now: f64) -> Option<(String, bool)> {
         let p = self.playing_mut()?;
         let m = p.moving.as_ref()?;
         let s = ((now - m.start) / m.length).clamp(0.0, 1.0);
         let view = between(&m.from, &m.to, ease(s)).to_hash_string();
-        if s >= 1.0 {
+        let done = s >= 1.0;
+        if done {
             p.moving = None;
         }
-        Some(view)
+        Some((view, done))
     }
 
     /// Whether a transition is under way (it needs the next frame).

@@ -410,21 +410,28 @@ impl RotlabApp {
         if self.deck.is_moving() && ui.input(|i| i.pointer.any_pressed() || i.pointer.is_decidedly_dragging()) {
             self.deck.stop_moving();
         }
-        if let Some(view) = self.deck.frame(now) {
-            self.show_moving(&view);
-            ui.ctx().request_repaint();
+        match self.deck.frame(now) {
+            Some((view, false)) => self.show_moving(&view),
+            Some((step, true)) => self.apply_step_view(&step, now),
+            None => return,
         }
+        ui.ctx().request_repaint();
     }
 
     /// After the deck moved to a step: a cut shows its view now (a transition runs from the
     /// next frame); either is a new history entry.
     fn deck_moved(&mut self, cut: Option<String>, now: f64) {
         if let Some(view) = cut {
-            let mut state = HashState::parse(&view);
-            self.page.write(&mut state);
-            self.apply_view(state, now, Vec::new());
+            self.apply_step_view(&view, now);
         }
         self.new_entry = true;
+    }
+
+    /// A deck step's view applied whole, with the page's own keys (an embed stays an embed).
+    fn apply_step_view(&mut self, view: &str, now: f64) {
+        let mut state = HashState::parse(view);
+        self.page.write(&mut state);
+        self.apply_view(state, now, Vec::new());
     }
 
     /// The scene's area: its views, an embed's title over them, and the notes.

@@ -162,3 +162,23 @@ fn a_deck_that_does_not_read_or_has_bad_steps_is_a_note_and_the_good_steps_play(
     assert!(says(&out, "step=zzz"), "{:?}", texts(&out));
     assert!(h.state().starts_with("scene=gimbal"), "step 1 plays: {}", h.state());
 }
+
+#[test]
+fn a_step_reached_by_a_transition_is_applied_whole_at_its_end() {
+    // The second step opens an exercise: it opens when the move ends, as a cut to it would.
+    let deck = Deck {
+        title: String::new(),
+        steps: vec![
+            step("rings", "scene=gimbal&seq=XYZ&rot=euler:XYZ:30,40,20", "Rings.", 0),
+            step("try", "scene=gimbal&seq=XYZ&rot=euler:XYZ:30,60,20&ex=gimbal-lock&seed=3", "Now you.", 500),
+        ],
+    };
+    let (mut h, _) = app_on(&format!("deck={}", deck.to_link_value()));
+    h.frames(2);
+    assert!(!h.state().contains("ex="), "{}", h.state());
+    h.press(egui::Key::PageDown);
+    h.frame();
+    assert!(!h.state().contains("ex=gimbal-lock"), "mid-move: {}", h.state());
+    h.frames(8);
+    assert!(h.state().contains("ex=gimbal-lock") && h.state().contains("seed=3"), "at the end: {}", h.state());
+}
