@@ -134,7 +134,9 @@ struct Inbox {
 
 struct WebHost {
     inbox: Rc<RefCell<Inbox>>,
-    published: String,
+    /// What was last published: the address, the view's state and the deck step (each frame
+    /// compares against it, so it is kept as it was given rather than formatted anew).
+    published: (String, String, Option<String>),
     /// The address bar's hash as the app last left it (written by it, or applied from it). A
     /// different hash is the user's (an edit, or Back/Forward) that the app has not applied yet.
     seen: String,
@@ -220,7 +222,7 @@ impl WebHost {
         }
         Self {
             inbox,
-            published: String::new(),
+            published: Default::default(),
             seen: String::new(),
             in_iframe,
             layout: String::new(),
@@ -268,12 +270,13 @@ impl Host for WebHost {
         }
         // A hash edit that the app rewrote (unknown keys dropped, values re-printed) must be
         // written back too, so the address bar stays a true deep link.
-        let record = format!("{address}\n{}\n{}", p.state, p.step.unwrap_or_default());
-        if record == self.published && !forced && hash == address {
+        let (a, st, sp) = &self.published;
+        let same = a == address && st == p.state && sp.as_deref() == p.step;
+        if same && !forced && hash == address {
             self.seen = hash;
             return;
         }
-        self.published = record;
+        self.published = (address.to_owned(), p.state.to_owned(), p.step.map(str::to_owned));
         let Some(window) = web_sys::window() else { return };
         if hash != address
             && let Ok(history) = window.history()

@@ -123,8 +123,8 @@ impl DeckPlayer {
         Opened::Cut(view)
     }
 
-    /// Moves as `go` asks from the view `current` (scene `scene`, the view as it is now: where
-    /// the student explored to). Returns the target's view when it is a cut (another scene, or
+    /// Moves as `go` asks from the view `current` (as it is now: where the student explored
+    /// to). Returns the target's view when it is a cut (another scene, or
     /// a transition of 0 ms); a transition instead runs over the coming frames ([`Self::frame`]).
     /// `Err` says why it did not move (the deck's ends).
     pub(super) fn go(&mut self, go: Go, current: &str, now: f64) -> Result<Option<String>, &'static str> {

@@ -237,7 +237,8 @@ impl RotlabApp {
     pub fn apply_state(&mut self, text: &str, now: f64) {
         let mut state = HashState::parse(text);
         let mut notes = Vec::new();
-        let current = self.state_string();
+        // The view a deck's move starts from (only a deck link needs it).
+        let current = if state.get("deck").is_some() { self.state_string() } else { String::new() };
         match self.deck.open(&state, &current, now, &mut notes) {
             deck::Opened::Cut(view) => {
                 let mut view = HashState::parse(&view);
