@@ -176,7 +176,8 @@ impl WebHost {
                     ctx.request_repaint();
                 }
             });
-            for signal in ["hashchange", "rotlab:visibility", "rotlab:capture"] {
+            // web/deck.js's `rotlab:deck`: a deck link it was asked for has been read.
+            for signal in ["hashchange", "rotlab:visibility", "rotlab:capture", "rotlab:deck"] {
                 let _ = w.add_event_listener_with_callback(signal, on_signal.as_ref().unchecked_ref());
             }
             listeners.push(on_signal);
@@ -191,8 +192,7 @@ impl WebHost {
                 let field = |k: &str| js_sys::Reflect::get(&data, &JsValue::from_str(k)).ok();
                 let get = |k: &str| field(k).and_then(|v| v.as_string());
                 let mut ib = ib.borrow_mut();
-                // (Only where this build plays decks: see `app::PLAYS_DECKS`.)
-                if crate::app::PLAYS_DECKS && get("type").as_deref() == Some("rotlab:goto") {
+                if get("type").as_deref() == Some("rotlab:goto") {
                     // `"step": "ID"` or a 1-based index.
                     let step = field("step");
                     match step.as_ref().and_then(|v| v.as_string().or_else(|| v.as_f64().map(|n| n.to_string()))) {
@@ -316,6 +316,24 @@ impl Host for WebHost {
         }
     }
 
+    /// web/deck.js reads it (the browser inflates, fetches and parses); this walks its answer.
+    fn read_deck(&mut self, link: &str) -> crate::app::DeckFetch {
+        use crate::app::DeckFetch;
+        use crate::spec::deck::DeckError;
+        let answer = match page_deck(link) {
+            Ok(a) => a,
+            Err(e) => return DeckFetch::Ready(Err(DeckError::Page(format!("the page's deck reader failed: {e:?}")))),
+        };
+        let field = |k: &str| js_sys::Reflect::get(&answer, &JsValue::from_str(k)).ok().filter(|v| !v.is_undefined());
+        if let Some(error) = field("error") {
+            return DeckFetch::Ready(Err(DeckError::Page(error.as_string().unwrap_or_default())));
+        }
+        match field("deck") {
+            Some(deck) => DeckFetch::Ready(Ok(json_from_js(&deck, 0))),
+            None => DeckFetch::Pending,
+        }
+    }
+
     fn take_goto(&mut self) -> Option<String> {
         self.inbox.borrow_mut().goto.take()
     }
@@ -340,8 +358,10 @@ impl Host for WebHost {
         }
     }
 
-    fn load_progress(&mut self) -> Option<String> {
-        web_sys::window()?.local_storage().ok()??.get_item(PROGRESS_KEY).ok()?
+    /// The browser parses it (the wasm carries no JSON reader).
+    fn load_progress(&mut self) -> Option<crate::spec::json::Json> {
+        let text = web_sys::window()?.local_storage().ok()??.get_item(PROGRESS_KEY).ok()??;
+        js_sys::JSON::parse(&text).ok().map(|v| json_from_js(&v, 0))
     }
 
     fn save_progress(&mut self, json: &str) {
@@ -462,6 +482,37 @@ extern "C" {
     /// figure's poster. One import for both keeps canvas and download glue out of the wasm.
     #[wasm_bindgen(js_namespace = window, js_name = rotlabImage, catch)]
     fn page_image(purpose: &str, name: &str, w: u32, h: u32, rgba: &[u8]) -> Result<(), JsValue>;
+
+    /// web/deck.js's `window.rotlabDeck`: `{deck}` (the parsed JSON), `{error}` (a sentence),
+    /// or `{}` while it is still being read (then it fires `rotlab:deck` on the window).
+    #[wasm_bindgen(js_namespace = window, js_name = rotlabDeck, catch)]
+    fn page_deck(link: &str) -> Result<JsValue, JsValue>;
+}
+
+/// `JSON.parse`'s result as a [`Json`](crate::spec::json::Json) tree, `depth` levels down.
+fn json_from_js(v: &JsValue, depth: usize) -> crate::spec::json::Json {
+    use crate::spec::json::{Json, MAX_DEPTH};
+    if depth > MAX_DEPTH {
+        return Json::Null;
+    }
+    if let Some(s) = v.as_string() {
+        Json::Text(s)
+    } else if let Some(n) = v.as_f64() {
+        Json::Number(n)
+    } else if let Some(b) = v.as_bool() {
+        Json::Bool(b)
+    } else if js_sys::Array::is_array(v) {
+        Json::List(js_sys::Array::from(v).iter().map(|x| json_from_js(&x, depth + 1)).collect())
+    } else if v.is_object() {
+        let entries = js_sys::Object::entries(v.unchecked_ref());
+        let field = |e: JsValue| {
+            let pair = js_sys::Array::from(&e);
+            (pair.get(0).as_string().unwrap_or_default(), json_from_js(&pair.get(1), depth + 1))
+        };
+        Json::Object(entries.iter().map(field).collect())
+    } else {
+        Json::Null
+    }
 }
 
 fn session_storage() -> Option<web_sys::Storage> {

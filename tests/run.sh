@@ -209,9 +209,9 @@ e2e_suite() {
   local rc=0 f t0 engines art="${ROTLAB_ARTIFACTS:-$ARTIFACTS}"
   # web/policy.js (the loader's bundle and backend choice): table tests, no browser, ~1 s.
   # web/slots.js (the live-slot agreement of many embeds): documents on Node's BroadcastChannel
-  # with a fake of Web Locks, ~2 s.
-  node --test policy.test.mjs slots.test.mjs | tee "$LOGS/e2e-policy.tap" || rc=1
-  echo "[tests/run] e2e: policy and slots (web/policy.js, web/slots.js): $(grep -m1 '^# pass ' "$LOGS/e2e-policy.tap" | cut -c8-)/$(grep -m1 '^# tests ' "$LOGS/e2e-policy.tap" | cut -c9-) tests passed"
+  # with a fake of Web Locks, ~2 s. web/deck.js (the page's deck reader) against the CLI's links.
+  node --test policy.test.mjs slots.test.mjs deck.test.mjs | tee "$LOGS/e2e-policy.tap" || rc=1
+  echo "[tests/run] e2e: policy, slots and decks (web/policy.js, web/slots.js, web/deck.js): $(grep -m1 '^# pass ' "$LOGS/e2e-policy.tap" | cut -c8-)/$(grep -m1 '^# tests ' "$LOGS/e2e-policy.tap" | cut -c9-) tests passed"
   # One node run per file, so that each file's wall time is said (e2e-files.txt, printed below).
   engines="$LOGS/e2e-files.txt"
   : >"$engines"

@@ -256,8 +256,11 @@ reveal_js() { # dest dir: reveal.js's player, styles and licence, from the npm t
   fi
   tmp="$(mktemp -d)"
   tar -xzf "$tgz" -C "$tmp" || { rm -rf "$tmp"; return 1; }
-  mkdir -p "$1/dist"
+  # The white theme and the notes plugin too: what `rotlab deck export --to revealjs` links.
+  mkdir -p "$1/dist/theme" "$1/dist/plugin"
   cp "$tmp/package/dist/reveal.js" "$tmp/package/dist/reveal.css" "$tmp/package/dist/reset.css" "$1/dist/" &&
+    cp "$tmp/package/dist/theme/white.css" "$1/dist/theme/" &&
+    cp "$tmp/package/dist/plugin/notes.js" "$1/dist/plugin/" &&
     cp "$tmp/package/LICENSE" "$1/"
   local rc=$?
   rm -rf "$tmp"
@@ -435,9 +438,13 @@ fi
 # script asking `cargo rustc --crate-type cdylib`): built beside an rlib, rotlab's public items
 # stayed exported and fat LTO kept them, -80.0 KB gzip (-16.7 % raw) on WebGPU: 1.252 / 1.886 /
 # 2.112 MB, plus ~1 KB room.
-BUDGET_WEBGPU=1253000
-BUDGET_WEBGL=1887000
-BUDGET_NOSIMD=2113000
+# Lowered on 2026-12-25: the page plays decks (+7.4 KB gzip on WebGPU; the browser inflates and
+# parses the deck, web/deck.js), paid for by the exercises' JSON leaving serde_json for the
+# deck's own small tree (-13.1 KB; the browser parses the saved progress): 1.247 / 1.880 /
+# 2.108 MB, plus ~1 KB room.
+BUDGET_WEBGPU=1248000
+BUDGET_WEBGL=1880500
+BUDGET_NOSIMD=2108500
 # Files without precompressed copies (the WebP/PNG posters) are served as they are.
 gz_size() { if [[ -f "$1.gz" ]]; then stat -c %s "$1.gz"; else stat -c %s "$1"; fi; }
 br_size() { if [[ -f "$1.br" ]]; then stat -c %s "$1.br"; else stat -c %s "$1"; fi; }

@@ -66,6 +66,24 @@ export function posterKey(hash) {
     .join('&');
 }
 
+// In a reveal.js presentation (its `slide:start` tells an embed it is on a slide), a clicker's
+// keys pressed while the embed has focus move the presentation, not the embed: PageDown and
+// PageUp go to reveal.js as its postMessage API's `next` / `prev` before the app sees them.
+function forwardClickerKeys() {
+  const methods = { PageDown: 'next', PageUp: 'prev' };
+  window.addEventListener(
+    'keydown',
+    (e) => {
+      const method = methods[e.key];
+      if (!method || e.altKey || e.ctrlKey || e.metaKey) return;
+      e.preventDefault();
+      e.stopImmediatePropagation();
+      window.parent.postMessage(JSON.stringify({ method }), '*');
+    },
+    true,
+  );
+}
+
 // An embed takes no focus until the student uses it. eframe focuses its text agent as it
 // starts; in a frame that would take the keyboard from the course page around it (its
 // scrolling, reveal.js's arrow keys, a presenter's clicker) every time an embed starts or
@@ -358,6 +376,10 @@ export class Figure {
     window.addEventListener('message', (event) => {
       if (event.data === 'slide:start' || event.data === 'slide:stop') {
         this.slideShown = event.data === 'slide:start';
+        if (!this.inReveal && event.source === window.parent) {
+          this.inReveal = true;
+          forwardClickerKeys();
+        }
         update();
       }
     });

@@ -52,6 +52,7 @@ import {
   startErrorDetail,
 } from './policy.js';
 import { Figure } from './figure.js';
+import { installDeckReader } from './deck.js';
 
 // The bundle's files, next to index.html (this file is in web/).
 function bundleUrls(name) {
@@ -476,6 +477,8 @@ let figure = null;
 
 async function main() {
   mark('rotlab:loader');
+  // A deck link is read (inflated, or fetched) while the wasm downloads.
+  installDeckReader();
   if (!canvas || !(canvas instanceof HTMLCanvasElement)) {
     showError('start', 'rotlab could not start', 'The page has no <canvas id="rotlab-canvas">.');
     return;

@@ -4,6 +4,7 @@
 //! reached by a transition ([`crate::spec::deck::between`]), one in another scene by a cut.
 //! Between steps the student may explore: the next step starts from wherever they are.
 
+use super::host::DeckFetch;
 use crate::spec::deck::{Deck, between};
 use crate::spec::hash::HashState;
 
@@ -46,45 +47,54 @@ pub(super) enum Opened {
     Cut(String),
     /// A transition to the step has started ([`DeckPlayer::frame`] draws it).
     Moving,
+    /// The deck is still being read (the page inflates or fetches it): the view stays as it is
+    /// and the state is opened again once it has ([`DeckPlayer::waiting`]).
+    Waiting,
 }
-
-/// Whether this build plays decks. The page's does not yet: the reader (11 KB of gzip) and the
-/// player (6 KB) are over its size budget (web/build.sh, issue 32); with this `false` the
-/// compiler leaves all of it out of the wasm.
-pub(crate) const PLAYS: bool = !cfg!(target_arch = "wasm32");
 
 #[derive(Default)]
 pub(super) struct DeckPlayer {
     playing: Option<Playing>,
+    /// A state whose deck is still being read: the address bar keeps it meanwhile.
+    waiting: Option<String>,
 }
 
 impl DeckPlayer {
     /// Whether a deck plays.
     pub(super) fn is_playing(&self) -> bool {
-        self.playing().is_some()
+        self.playing.is_some()
     }
 
-    /// The deck playing (never, where this build plays none).
     fn playing(&self) -> Option<&Playing> {
-        if PLAYS { self.playing.as_ref() } else { None }
+        self.playing.as_ref()
     }
 
     fn playing_mut(&mut self) -> Option<&mut Playing> {
-        if PLAYS { self.playing.as_mut() } else { None }
+        self.playing.as_mut()
     }
 
-    /// Reads `state`'s `deck=` (and `step=`): another deck starts at that step; the deck
-    /// playing moves there from the view `current` (Back, Forward, an edited step), as PageDown
-    /// would. Problems (a link that does not read, bad steps) are said in `notes`.
-    pub(super) fn open(&mut self, state: &HashState, current: &str, now: f64, notes: &mut Vec<String>) -> Opened {
+    /// The state (URL-hash text) waiting for its deck to be read, if any.
+    pub(super) fn waiting(&self) -> Option<&str> {
+        self.waiting.as_deref()
+    }
+
+    /// Reads `state` (whose text is `text`)'s `deck=` (and `step=`) through `read`: another
+    /// deck starts at that step; the deck playing moves there from the view `current` (Back,
+    /// Forward, an edited step), as PageDown would. Problems (a link that does not read, bad
+    /// steps) are said in `notes`.
+    pub(super) fn open(
+        &mut self,
+        (state, text): (&HashState, &str),
+        current: &str,
+        now: f64,
+        read: &mut dyn FnMut(&str) -> DeckFetch,
+        notes: &mut Vec<String>,
+    ) -> Opened {
+        self.waiting = None;
         let Some(link) = state.get("deck") else {
             self.playing = None;
             return Opened::NoDeck;
         };
-        if !PLAYS {
-            notes.push("this page does not play decks yet; the desktop app does (see docs/decks.md)".to_owned());
-            return Opened::NoDeck;
-        }
         let step = state.get("step").unwrap_or("1");
         if let Some(p) = self.playing_mut().filter(|p| p.link == link) {
             return match p.deck.step_index(step) {
@@ -96,12 +106,14 @@ impl DeckPlayer {
             };
         }
         self.playing = None;
-        if link.starts_with('@') {
-            // A deck file by URL is the page's to fetch (it reads it into a `1.` link).
-            notes.push("deck=@URL: this page cannot fetch deck files yet; use a deck=1. link".to_owned());
-            return Opened::NoDeck;
-        }
-        let (deck, problems) = match Deck::from_link_value(link) {
+        let json = match read(link) {
+            DeckFetch::Pending => {
+                self.waiting = Some(text.to_owned());
+                return Opened::Waiting;
+            }
+            DeckFetch::Ready(r) => r,
+        };
+        let (deck, problems) = match json.and_then(|j| Deck::from_json(&j)) {
             Ok(r) => r,
             Err(e) => {
                 notes.push(e.to_string());
@@ -202,12 +214,15 @@ impl DeckPlayer {
 
 impl Playing {
     /// To step `target` from the view `current`: a transition where both are in one scene and
-    /// the step gives it time, else a cut (the step's view, returned).
+    /// the step gives it time (going back, the step left gives it), else a cut (the step's
+    /// view, returned).
     fn to(&mut self, target: usize, current: &str, now: f64) -> Option<String> {
+        // Back is the move forward played in reverse: the step after the target says its time.
+        let timed = if target < self.at { target + 1 } else { target };
         self.at = target;
         let view = step_view(&self.deck, target);
         let (from, to) = (HashState::parse(current), HashState::parse(&view));
-        let ms = self.deck.steps[target].transition_ms;
+        let ms = self.deck.steps[timed].transition_ms;
         if ms == 0 || from.get("scene") != to.get("scene") {
             self.moving = None;
             return Some(view);

@@ -3,9 +3,9 @@
 //! The checking itself is `crate::exercise`'s, the same code the CLI's answer key uses.
 
 use crate::exercise::{self, AnswerError, AnswerKind, Problem, Target, Verdict};
+use crate::spec::json::Json;
 use crate::ui::Theme;
 use egui::{RichText, Ui};
-use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
 /// One exercise being worked on.
@@ -35,26 +35,6 @@ pub struct Session {
     pub solved_before: bool,
     /// Solved with credit: before now, or in this sitting before the solution was shown.
     pub credited: bool,
-}
-
-/// A `rotlab:exercise` message: what a course page records of one attempt.
-#[derive(Serialize)]
-struct Report<'a> {
-    #[serde(rename = "type")]
-    kind: &'static str,
-    id: &'a str,
-    seed: u64,
-    solved: bool,
-    attempts: u32,
-    answer: &'a str,
-    score: f64,
-    hints: usize,
-    revealed: bool,
-    /// An attempt at a practice seed beside a course page's graded one (`lock=1`).
-    #[serde(skip_serializing_if = "std::ops::Not::not")]
-    practice: bool,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    error: Option<String>,
 }
 
 impl Session {
@@ -131,21 +111,30 @@ impl Session {
             }
             Err(e) => (Some(e.to_string()), 0.0),
         };
-        let report = Report {
-            kind: "rotlab:exercise",
-            id: self.problem.id,
-            seed: self.problem.seed,
-            solved: self.solved,
-            attempts: self.attempts,
-            answer,
-            score,
-            hints: self.hints,
-            revealed: self.revealed,
-            practice,
-            error,
-        };
+        // A `rotlab:exercise` message (spec "Iframe message API"): what a course page records
+        // of one attempt; `practice` (a practice seed beside a graded one) and `error` only
+        // where they apply.
+        let mut report = Json::object([
+            ("type", Json::text("rotlab:exercise")),
+            ("id", Json::text(self.problem.id)),
+            ("seed", Json::Whole(self.problem.seed)),
+            ("solved", Json::Bool(self.solved)),
+            ("attempts", Json::Whole(u64::from(self.attempts))),
+            ("answer", Json::text(answer)),
+            ("score", Json::Number(score)),
+            ("hints", Json::Whole(self.hints as u64)),
+            ("revealed", Json::Bool(self.revealed)),
+        ]);
+        if let Json::Object(fields) = &mut report {
+            if practice {
+                fields.push(("practice".to_owned(), Json::Bool(true)));
+            }
+            if let Some(e) = error {
+                fields.push(("error".to_owned(), Json::Text(e)));
+            }
+        }
         self.last = Some(result);
-        serde_json::to_string(&report).unwrap_or_default()
+        report.to_text(false)
     }
 
     /// Measures the view's `state` (for an exercise answered in the view), when it changed: the
@@ -219,19 +208,17 @@ pub fn verdict_line(v: &Verdict) -> String {
 
 /// The student's exercises in this browser (localStorage): one [`Record`] per (id, seed), so
 /// another seed never overwrites the one a course page grades.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Progress {
     /// Keyed `ID@SEED` ([`record_key`]). Progress saved before records were kept per seed has
     /// bare `ID` keys: their ✓ stays. (One map of one type: the wasm pays for one.)
     pub exercises: BTreeMap<String, Record>,
     /// Scenes opened at least once (the route's ✓).
-    #[serde(default)]
     pub visited: std::collections::BTreeSet<String>,
 }
 
 /// What one (id, seed) came to.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Record {
     /// Solved with credit: answered right before the solution was shown.
     pub solved: bool,
@@ -248,19 +235,68 @@ pub struct Record {
     pub practice: bool,
 }
 
+impl Record {
+    fn from_tree(json: &Json) -> Self {
+        let flag = |k: &str| json.get(k).and_then(Json::as_bool).unwrap_or(false);
+        let number = |k: &str| json.get(k).and_then(Json::as_f64).filter(|n| n.is_finite() && *n >= 0.0);
+        Record {
+            solved: flag("solved"),
+            correct: flag("correct"),
+            // `as` saturates: a count beyond the type stays its largest.
+            attempts: number("attempts").map_or(0, |n| n as u32),
+            seconds: number("seconds").unwrap_or(0.0),
+            hints: number("hints").map_or(0, |n| n as u8),
+            revealed: flag("revealed"),
+            practice: flag("practice"),
+        }
+    }
+
+    fn to_tree(&self) -> Json {
+        Json::object([
+            ("solved", Json::Bool(self.solved)),
+            ("correct", Json::Bool(self.correct)),
+            ("attempts", Json::Whole(u64::from(self.attempts))),
+            ("seconds", Json::Number(self.seconds)),
+            ("hints", Json::Whole(u64::from(self.hints))),
+            ("revealed", Json::Bool(self.revealed)),
+            ("practice", Json::Bool(self.practice)),
+        ])
+    }
+}
+
 /// The progress key of exercise `id` at `seed`: `quat-product@3`.
 pub fn record_key(id: &str, seed: u64) -> String {
     format!("{id}@{seed}")
 }
 
 impl Progress {
-    /// Progress saved as JSON; anything unreadable starts afresh (a note is not worth it).
+    /// Progress saved as JSON text; anything unreadable starts afresh (a note is not worth it).
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn from_json(json: &str) -> Self {
-        serde_json::from_str(json).unwrap_or_default()
+        Json::from_text(json).map(|j| Progress::from_tree(&j)).unwrap_or_default()
     }
 
+    /// Progress from its parsed JSON, `{"exercises": {"ID@SEED": Record}, "visited": [NAME]}`:
+    /// a field missing or of another type takes its default, and the rest is kept (a student's
+    /// progress is never dropped for one odd field).
+    pub fn from_tree(json: &Json) -> Self {
+        let mut p = Progress::default();
+        if let Some(Json::Object(records)) = json.get("exercises") {
+            for (key, r) in records {
+                p.exercises.insert(key.clone(), Record::from_tree(r));
+            }
+        }
+        if let Some(Json::List(names)) = json.get("visited") {
+            p.visited.extend(names.iter().filter_map(Json::as_str).map(str::to_owned));
+        }
+        p
+    }
+
+    /// As JSON text, the form [`Progress::from_tree`] reads.
     pub fn to_json(&self) -> String {
-        serde_json::to_string(self).unwrap_or_default()
+        let records = self.exercises.iter().map(|(k, r)| (k.clone(), r.to_tree())).collect();
+        let visited = self.visited.iter().map(|v| Json::text(v)).collect();
+        Json::object([("exercises", Json::Object(records)), ("visited", Json::List(visited))]).to_text(false)
     }
 
     /// The record of (id, seed), if any.

@@ -1,6 +1,17 @@
 //! What the app knows of where it lives: the page, the desktop window or a headless render.
 
 use crate::render::RenderError;
+use crate::spec::deck::DeckError;
+use crate::spec::json::Json;
+
+/// What reading a deck link (`deck=` without `step=`) came to.
+#[derive(Clone, Debug, PartialEq)]
+pub enum DeckFetch {
+    /// Still being read (the page inflates and fetches asynchronously); ask again next frame.
+    Pending,
+    /// The deck's JSON, or why there is none.
+    Ready(Result<Json, DeckError>),
+}
 
 /// What the app publishes after every frame.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -29,6 +40,11 @@ pub trait Host {
     }
     /// The current state, after every frame (the host skips unchanged values).
     fn publish(&mut self, _p: &Published<'_>) {}
+    /// The JSON of the deck behind a `deck=` value: `1.DATA` decoded, `@URL` fetched (the page,
+    /// relative to itself) or read from disk (the desktop, relative to the working directory).
+    fn read_deck(&mut self, link: &str) -> DeckFetch {
+        DeckFetch::Ready(read_deck_here(link))
+    }
     /// A parent page's `rotlab:goto` step (an id or a 1-based index), if one arrived.
     fn take_goto(&mut self) -> Option<String> {
         None
@@ -42,8 +58,8 @@ pub trait Host {
     /// The layout of the frame just drawn (`Layout::to_json`), every frame: the host writes it
     /// where tests and course pages read it (the page's `data-rotlab-layout`) when it changed.
     fn publish_layout(&mut self, _json: &str) {}
-    /// The student's exercise progress saved by this host (JSON), if any.
-    fn load_progress(&mut self) -> Option<String> {
+    /// The student's exercise progress saved by this host (its JSON, parsed), if any.
+    fn load_progress(&mut self) -> Option<Json> {
         None
     }
     /// Saves the exercise progress (the web: the browser's localStorage).
@@ -119,4 +135,28 @@ impl Host for StaticHost {
     fn initial_state(&mut self) -> String {
         std::mem::take(&mut self.0)
     }
+}
+
+/// A deck read in this process: a `1.` link decoded, an `@FILE` read from disk (the page's host
+/// has the browser do both instead).
+#[cfg(not(target_arch = "wasm32"))]
+fn read_deck_here(link: &str) -> Result<Json, DeckError> {
+    use crate::spec::deck::{MAX_DECK_BYTES, json_from_link_value, json_from_text};
+    let Some(path) = link.strip_prefix('@') else { return json_from_link_value(link) };
+    if path.contains("://") {
+        return Err(DeckError::Page(format!(
+            "deck=@{path}: the desktop app reads deck files from disk (deck=@FILE); save it and give its path"
+        )));
+    }
+    let unread = |e: std::io::Error| DeckError::Page(format!("deck=@{path}: {e}"));
+    let size = std::fs::metadata(path).map_err(unread)?.len();
+    if size > MAX_DECK_BYTES as u64 {
+        return Err(DeckError::TooLarge(usize::try_from(size).unwrap_or(usize::MAX)));
+    }
+    json_from_text(&std::fs::read_to_string(path).map_err(unread)?)
+}
+
+#[cfg(target_arch = "wasm32")]
+fn read_deck_here(_link: &str) -> Result<Json, DeckError> {
+    Err(DeckError::Page("this host reads no decks".to_owned()))
 }

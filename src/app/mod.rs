@@ -31,8 +31,6 @@ use crate::ui::viewport::{Orbit, ViewCameras};
 use crate::ui::{GpuViews, Theme};
 
 mod deck;
-#[cfg(target_arch = "wasm32")]
-pub(crate) use deck::PLAYS as PLAYS_DECKS;
 pub mod exercises;
 mod export;
 mod figure;
@@ -53,7 +51,7 @@ mod style;
 mod top_bar;
 
 pub use help::{HELP_KEYS, HELP_WINDOW_ID};
-pub use host::{Host, Published, StaticHost};
+pub use host::{DeckFetch, Host, Published, StaticHost};
 
 /// A change that reaches beyond the room that asked for it. Rooms send them while they draw;
 /// the app applies them after the frame's widgets have run ([`RotlabApp::apply`]), before the
@@ -239,7 +237,8 @@ impl RotlabApp {
         let mut notes = Vec::new();
         // The view a deck's move starts from (only a deck link needs it).
         let current = if state.get("deck").is_some() { self.state_string() } else { String::new() };
-        match self.deck.open(&state, &current, now, &mut notes) {
+        let host = &mut self.host;
+        match self.deck.open((&state, text), &current, now, &mut |link| host.read_deck(link), &mut notes) {
             deck::Opened::Cut(view) => {
                 let mut view = HashState::parse(&view);
                 for k in ["embed", "controls", "backend"] {
@@ -250,6 +249,8 @@ impl RotlabApp {
                 self.apply_view(view, now, notes);
             }
             deck::Opened::Moving => self.say(&notes, now),
+            // Opened again by `deck_frame` once read.
+            deck::Opened::Waiting => {}
             deck::Opened::NoDeck => {
                 // A deck that did not read leaves its keys behind: its `step=` is no scene's.
                 if state.remove("deck").is_some() {
@@ -307,6 +308,9 @@ impl RotlabApp {
     /// The address bar's hash: the view's state, or while a deck plays its link and step with
     /// the page's own keys.
     fn address(&self, state: &str) -> String {
+        if let Some(waiting) = self.deck.waiting() {
+            return waiting.to_owned();
+        }
         if !self.deck.is_playing() {
             return state.to_owned();
         }
@@ -401,6 +405,14 @@ impl RotlabApp {
     /// The deck's part of a frame: a parent page's `rotlab:goto`, and the transition under way
     /// (a press or drag in the view stops it where it is: the student takes over).
     fn deck_frame(&mut self, ui: &Ui, now: f64) {
+        if let Some(text) = self.deck.waiting().map(str::to_owned) {
+            self.apply_state(&text, now);
+            if self.deck.waiting().is_some() {
+                // The host asks for a repaint when the read ends; this is its backstop.
+                ui.ctx().request_repaint_after(std::time::Duration::from_millis(100));
+                return;
+            }
+        }
         if let Some(step) = self.host.take_goto() {
             let current = self.state_string();
             match self.deck.go_to(&step, &current, now) {

@@ -24,7 +24,7 @@ pub(super) struct Study {
 impl Study {
     /// The progress the host saved (none yet: a fresh record).
     pub(super) fn load(host: &mut dyn Host) -> Self {
-        let progress = host.load_progress().map(|j| Progress::from_json(&j)).unwrap_or_default();
+        let progress = host.load_progress().map(|j| Progress::from_tree(&j)).unwrap_or_default();
         Self { exercise: None, progress }
     }
 

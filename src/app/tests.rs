@@ -73,8 +73,8 @@ mod exercise_tests {
         fn report_exercise(&mut self, json: &str) {
             self.reports.borrow_mut().push(json.to_owned());
         }
-        fn load_progress(&mut self) -> Option<String> {
-            self.saved.borrow().clone()
+        fn load_progress(&mut self) -> Option<crate::spec::json::Json> {
+            self.saved.borrow().as_deref().and_then(crate::spec::json::Json::from_text)
         }
         fn save_progress(&mut self, json: &str) {
             *self.saved.borrow_mut() = Some(json.to_owned());

@@ -175,7 +175,10 @@ fn embed_src(link: &str, id: &str) -> String {
 
 /// A reveal.js page, a slide per step, each an embed of the deck at that step; notes become
 /// speaker notes. reveal.js itself is the lecturer's copy (`reveal.js/` beside the page, from
-/// npm), so nothing is fetched from elsewhere.
+/// npm: `dist/reveal.js`, its css and white theme, `dist/plugin/notes.js`), so nothing is
+/// fetched from elsewhere. A clicker's PageDown / PageUp inside an embed reach reveal.js (the
+/// embed forwards them, web/figure.js). The start is one inline script: a host whose CSP
+/// forbids inline scripts needs it moved to a file (docs/decks.md).
 fn revealjs(deck: &Deck, base: &str) -> String {
     let link = format!("{base}#deck={}", deck.to_link_value());
     let mut slides = String::new();
@@ -196,12 +199,15 @@ fn revealjs(deck: &Deck, base: &str) -> String {
         );
     }
     format!(
-        "<!doctype html>\n<html lang=\"en\">\n<head>\n  <meta charset=\"utf-8\">\n  <title>{title}</title>\n  \
+        "<!doctype html>\n<html lang=\"en\">\n<head>\n  <meta charset=\"utf-8\">\n  <title>{title}</title>\n  <link rel=\"icon\" href=\"data:,\">\n  \
          <link rel=\"stylesheet\" href=\"reveal.js/dist/reveal.css\">\n  <link rel=\"stylesheet\" \
          href=\"reveal.js/dist/theme/white.css\">\n  <style>.reveal iframe {{ width: 100%; height: 78vh; border: 0; }} \
          .reveal .caption {{ font-size: 0.6em; }}</style>\n</head>\n<body>\n<div class=\"reveal\">\n  <div class=\"slides\">\
-         {slides}\n  </div>\n</div>\n<script src=\"reveal.js/dist/reveal.js\"></script>\n<script src=\"reveal.js/plugin/notes/notes.js\">\
-         </script>\n<script>Reveal.initialize({{ hash: true, plugins: [RevealNotes] }});</script>\n</body>\n</html>\n",
+         {slides}\n  </div>\n</div>\n<script src=\"reveal.js/dist/reveal.js\"></script>\n<script src=\"reveal.js/dist/plugin/notes.js\">\
+         </script>\n<script>Reveal.initialize({{ hash: true, plugins: typeof RevealNotes === 'undefined' ? [] : \
+         [RevealNotes] }});\n// A slide left with the focus in its embed (a clicker's key it passed on) gives the focus back,\n\
+         // so the next key reaches the presentation.\nReveal.on('slidechanged', () => {{ const f = document.activeElement; \
+         if (f && f.tagName === 'IFRAME') f.blur(); }});</script>\n</body>\n</html>\n",
         title = html(&deck.title),
     )
 }

@@ -40,7 +40,7 @@ pub const COMMON_KEYS: &[(&str, &str)] = &[
 /// Keys of the contract in neither table (read elsewhere, or coming).
 pub const OTHER_KEYS: &[(&str, &str)] = &[
     ("step", "1-based step, in scenes with steps (each such scene reads it: see its keys below)"),
-    ("deck", "a deck to play, `deck=1.DATA` or `deck=@URL`, with `step=ID|K` (coming: issue 31; see decks.md)"),
+    ("deck", "a deck to play, `deck=1.DATA` or `deck=@URL`, with `step=ID|K` (see decks.md)"),
 ];
 
 /// A file `--check-docs` found stale or could not check.

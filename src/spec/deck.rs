@@ -6,14 +6,16 @@
 //!
 //! Reading never panics: a file that is not a deck is a [`DeckError`]; a bad step is a
 //! [`StepProblem`] naming it, and the good steps still play. Unknown fields are ignored.
+//! The checks read a [`Json`] tree, whoever parsed the text: serde_json in the CLI and the
+//! desktop app, the browser's own `JSON.parse` (and `DecompressionStream`) on the page, so the
+//! page's wasm carries no JSON reader or inflate for decks.
 //! Whether a step's scene exists is the scene registry's to say (a layer above): the CLI and
 //! the app check it.
 
 use std::fmt;
 
-use serde_json::{Map, Value};
-
 use super::hash::HashState;
+use super::json::Json;
 use super::rotation::{format_number, format_quat_spec, parse_rotation};
 
 /// Largest deck file (bytes), and largest inflated link.
@@ -78,6 +80,9 @@ pub enum DeckError {
     NotADeck(String),
     /// A `deck=` link value that does not decode.
     BadLink(String),
+    /// What the page's reader said (a link that does not inflate, a file that did not fetch),
+    /// a sentence as it is.
+    Page(String),
 }
 
 impl fmt::Display for DeckError {
@@ -86,6 +91,7 @@ impl fmt::Display for DeckError {
             DeckError::TooLarge(n) => write!(f, "the deck is {n} bytes; at most {MAX_DECK_BYTES} are read"),
             DeckError::NotADeck(why) => write!(f, "not a rotlab deck: {why}"),
             DeckError::BadLink(why) => write!(f, "the deck link does not read: {why}"),
+            DeckError::Page(said) => f.write_str(said),
         }
     }
 }
@@ -97,19 +103,21 @@ pub type Read = (Deck, Vec<StepProblem>);
 
 impl Deck {
     /// Reads a deck file's text.
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn parse(text: &str) -> Result<Read, DeckError> {
-        if text.len() > MAX_DECK_BYTES {
-            return Err(DeckError::TooLarge(text.len()));
-        }
-        let value: Value = serde_json::from_str(text).map_err(|e| DeckError::NotADeck(e.to_string()))?;
-        let Value::Object(top) = value else { return Err(DeckError::NotADeck("not a JSON object".into())) };
-        match top.get("rotlab_deck") {
-            Some(v) if v.as_u64() == Some(1) => {}
+        Deck::from_json(&json_from_text(text)?)
+    }
+
+    /// Reads a deck from its parsed JSON: `{"rotlab_deck": 1, "title", "steps": […]}`.
+    pub fn from_json(value: &Json) -> Result<Read, DeckError> {
+        let Json::Object(_) = value else { return Err(DeckError::NotADeck("not a JSON object".into())) };
+        match value.get("rotlab_deck") {
+            Some(v) if v.as_f64() == Some(1.0) => {}
             Some(_) => return Err(DeckError::NotADeck("this reader knows \"rotlab_deck\": 1 only".into())),
             None => return Err(DeckError::NotADeck("no \"rotlab_deck\": 1".into())),
         }
-        let title = top.get("title").and_then(Value::as_str).unwrap_or_default().to_owned();
-        let Some(list) = top.get("steps").and_then(Value::as_array) else {
+        let title = value.get("title").and_then(Json::as_str).unwrap_or_default().to_owned();
+        let Some(Json::List(list)) = value.get("steps") else {
             return Err(DeckError::NotADeck("no \"steps\" list".into()));
         };
         let mut deck = Deck { title, steps: Vec::with_capacity(list.len()) };
@@ -123,34 +131,47 @@ impl Deck {
         Ok((deck, problems))
     }
 
-    /// The deck as a file (pretty JSON; fields in the spec's order, defaults left out).
+    /// The deck as JSON, fields in the spec's order, defaults left out.
+    pub fn to_json_value(&self) -> Json {
+        let step = |s: &Step| {
+            let mut o = vec![("id".to_owned(), Json::text(&s.id)), ("state".to_owned(), Json::text(&s.state))];
+            if let Some(c) = &s.caption {
+                o.push(("caption".to_owned(), Json::text(c)));
+            }
+            if let Some(n) = &s.notes {
+                o.push(("notes".to_owned(), Json::text(n)));
+            }
+            if s.transition_ms != DEFAULT_TRANSITION_MS {
+                let ms = Json::Object(vec![("ms".to_owned(), Json::Number(f64::from(s.transition_ms)))]);
+                o.push(("transition".to_owned(), ms));
+            }
+            Json::Object(o)
+        };
+        Json::Object(vec![
+            ("rotlab_deck".to_owned(), Json::Number(1.0)),
+            ("title".to_owned(), Json::text(&self.title)),
+            ("steps".to_owned(), Json::List(self.steps.iter().map(step).collect())),
+        ])
+    }
+
+    /// The deck as a file (pretty JSON, two-space indent).
     pub fn to_json(&self) -> String {
-        let steps: Vec<Value> = self.steps.iter().map(step_json).collect();
-        let mut top = Map::new();
-        top.insert("rotlab_deck".into(), Value::from(1));
-        top.insert("title".into(), Value::from(self.title.clone()));
-        top.insert("steps".into(), Value::Array(steps));
-        serde_json::to_string_pretty(&Value::Object(top)).unwrap_or_default()
+        let mut out = self.to_json_value().to_text(true);
+        out.push('\n');
+        out
     }
 
     /// The `deck=` value of a link: `1.` and the compact JSON, deflated and base64url-coded.
     pub fn to_link_value(&self) -> String {
-        let steps: Vec<Value> = self.steps.iter().map(step_json).collect();
-        let json = serde_json::json!({"rotlab_deck": 1, "title": self.title, "steps": steps}).to_string();
+        let json = self.to_json_value().to_text(false);
         let packed = miniz_oxide::deflate::compress_to_vec(json.as_bytes(), 10);
         format!("1.{}", base64url_encode(&packed))
     }
 
-    /// Reads a `deck=1.DATA` value (the `@URL` form is fetched by the page, then [`Deck::parse`]d).
+    /// Reads a `deck=1.DATA` value (the `@URL` form is fetched by the host, then read).
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn from_link_value(value: &str) -> Result<Read, DeckError> {
-        let Some(data) = value.strip_prefix("1.") else {
-            return Err(DeckError::BadLink("it does not start with 1. (nor @ for a file)".into()));
-        };
-        let packed = base64url_decode(data).ok_or_else(|| DeckError::BadLink("not base64url".into()))?;
-        let json = miniz_oxide::inflate::decompress_to_vec_with_limit(&packed, MAX_DECK_BYTES)
-            .map_err(|_| DeckError::BadLink(format!("not raw DEFLATE, or over {MAX_DECK_BYTES} bytes inflated")))?;
-        let text = String::from_utf8(json).map_err(|_| DeckError::BadLink("not UTF-8".into()))?;
-        Deck::parse(&text)
+        Deck::from_json(&json_from_link_value(value)?)
     }
 
     /// Step `s` of a link's `step=`: an id, or a 1-based index.
@@ -162,10 +183,33 @@ impl Deck {
     }
 }
 
+/// A deck file's text parsed (serde_json), at most [`MAX_DECK_BYTES`].
+#[cfg(not(target_arch = "wasm32"))]
+pub fn json_from_text(text: &str) -> Result<Json, DeckError> {
+    if text.len() > MAX_DECK_BYTES {
+        return Err(DeckError::TooLarge(text.len()));
+    }
+    let value: serde_json::Value = serde_json::from_str(text).map_err(|e| DeckError::NotADeck(e.to_string()))?;
+    Ok(Json::from_serde(&value, 0))
+}
+
+/// A `deck=1.DATA` value's JSON: base64url, raw DEFLATE, UTF-8, JSON.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn json_from_link_value(value: &str) -> Result<Json, DeckError> {
+    let Some(data) = value.strip_prefix("1.") else {
+        return Err(DeckError::BadLink("it does not start with 1. (nor @ for a file)".into()));
+    };
+    let packed = base64url_decode(data).ok_or_else(|| DeckError::BadLink("not base64url".into()))?;
+    let json = miniz_oxide::inflate::decompress_to_vec_with_limit(&packed, MAX_DECK_BYTES)
+        .map_err(|_| DeckError::BadLink(format!("not raw DEFLATE, or over {MAX_DECK_BYTES} bytes inflated")))?;
+    let text = String::from_utf8(json).map_err(|_| DeckError::BadLink("not UTF-8".into()))?;
+    json_from_text(&text)
+}
+
 /// One step from its JSON, checked against the steps read before it; a problem names its id.
-fn read_step(v: &Value, before: &[Step]) -> Result<Step, (Option<String>, String)> {
-    let Value::Object(o) = v else { return Err((None, "not a JSON object".into())) };
-    let id = o.get("id").and_then(Value::as_str).map(str::to_owned);
+fn read_step(v: &Json, before: &[Step]) -> Result<Step, (Option<String>, String)> {
+    let Json::Object(_) = v else { return Err((None, "not a JSON object".into())) };
+    let id = v.get("id").and_then(Json::as_str).map(str::to_owned);
     let fail = |m: String| (id.clone(), m);
     let Some(id_text) = id.as_deref() else { return Err(fail("no \"id\"".into())) };
     if !is_step_id(id_text) {
@@ -174,15 +218,15 @@ fn read_step(v: &Value, before: &[Step]) -> Result<Step, (Option<String>, String
     if before.iter().any(|s| s.id == id_text) {
         return Err(fail("the id is used by an earlier step".into()));
     }
-    let state = o.get("state").and_then(Value::as_str).ok_or_else(|| fail("no \"state\" string".into()))?;
+    let state = v.get("state").and_then(Json::as_str).ok_or_else(|| fail("no \"state\" string".into()))?;
     let parsed = HashState::parse(state);
     if let Some(issue) = parsed.issues.first() {
         return Err(fail(format!("state: {issue}")));
     }
     let text = |k: &str| -> Result<Option<String>, (Option<String>, String)> {
-        match o.get(k) {
-            None | Some(Value::Null) => Ok(None),
-            Some(Value::String(s)) => Ok(Some(s.clone())),
+        match v.get(k) {
+            None | Some(Json::Null) => Ok(None),
+            Some(Json::Text(s)) => Ok(Some(s.clone())),
             Some(_) => Err(fail(format!("\"{k}\" must be text"))),
         }
     };
@@ -191,11 +235,11 @@ fn read_step(v: &Value, before: &[Step]) -> Result<Step, (Option<String>, String
         return Err(fail(format!("the caption is over {MAX_CAPTION_CHARS} characters")));
     }
     let notes = text("notes")?;
-    let transition_ms = match o.get("transition").map(|t| t.get("ms")) {
+    let transition_ms = match v.get("transition").map(|t| t.get("ms")) {
         None | Some(None) => DEFAULT_TRANSITION_MS,
         Some(Some(ms)) => ms
-            .as_u64()
-            .filter(|&m| m <= u64::from(MAX_TRANSITION_MS))
+            .as_f64()
+            .filter(|m| m.fract() == 0.0 && (0.0..=f64::from(MAX_TRANSITION_MS)).contains(m))
             .map(|m| m as u32)
             .ok_or_else(|| fail(format!("transition.ms must be a whole number 0–{MAX_TRANSITION_MS}")))?,
     };
@@ -205,23 +249,6 @@ fn read_step(v: &Value, before: &[Step]) -> Result<Step, (Option<String>, String
 /// `[a-z0-9-]{1,40}`.
 pub fn is_step_id(s: &str) -> bool {
     (1..=40).contains(&s.len()) && s.bytes().all(|b| b.is_ascii_lowercase() || b.is_ascii_digit() || b == b'-')
-}
-
-/// A step as JSON, defaults left out.
-fn step_json(s: &Step) -> Value {
-    let mut o = Map::new();
-    o.insert("id".into(), Value::from(s.id.clone()));
-    o.insert("state".into(), Value::from(s.state.clone()));
-    if let Some(c) = &s.caption {
-        o.insert("caption".into(), Value::from(c.clone()));
-    }
-    if let Some(n) = &s.notes {
-        o.insert("notes".into(), Value::from(n.clone()));
-    }
-    if s.transition_ms != DEFAULT_TRANSITION_MS {
-        o.insert("transition".into(), serde_json::json!({"ms": s.transition_ms}));
-    }
-    Value::Object(o)
 }
 
 /// Keys whose values are choices, not quantities, even where they are numbers: during a

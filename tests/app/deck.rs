@@ -137,7 +137,9 @@ fn a_detour_is_kept_out_of_the_deck_and_back_and_forward_walk_its_steps() {
     let last = log.borrow().last().cloned().unwrap();
     assert_eq!(last.0, format!("deck={value}&step=rings&embed=1"), "an embed keeps embed=1 beside the deck");
     assert!(h.state().contains("embed=1"), "{}", h.state());
-    // A transition of 0 ms (step 1's) is a cut: Back arrived at once.
+    // Back plays the move to the lock in reverse, over its 1 s (not step 1's 0 ms, a cut).
+    assert!(!same_rotation(rotation(&h.state()), parse_rotation("euler:XYZ:30,40,20").unwrap().quat));
+    h.frames(10);
     assert!(same_rotation(rotation(&h.state()), parse_rotation("euler:XYZ:30,40,20").unwrap().quat));
     // A link without the deck stops it: PageDown walks the lecture again.
     h.app.apply_state("scene=euler", h.time);
@@ -181,4 +183,74 @@ fn a_step_reached_by_a_transition_is_applied_whole_at_its_end() {
     assert!(!h.state().contains("ex=gimbal-lock"), "mid-move: {}", h.state());
     h.frames(8);
     assert!(h.state().contains("ex=gimbal-lock") && h.state().contains("seed=3"), "at the end: {}", h.state());
+}
+
+/// A host that reads decks as the page does: `Pending` for its first `n` asks (the browser
+/// inflating), then the deck's JSON; it records the address bar.
+struct SlowReader {
+    start: String,
+    pending: u32,
+    log: crate::host::Log,
+}
+
+impl rotlab::app::Host for SlowReader {
+    fn initial_state(&mut self) -> String {
+        std::mem::take(&mut self.start)
+    }
+    fn publish(&mut self, p: &rotlab::app::Published<'_>) {
+        let mut log = self.log.borrow_mut();
+        if log.last().is_none_or(|(s, _)| s != p.address) {
+            log.push((p.address.to_owned(), p.new_entry));
+        }
+    }
+    fn read_deck(&mut self, link: &str) -> rotlab::app::DeckFetch {
+        if self.pending > 0 {
+            self.pending -= 1;
+            return rotlab::app::DeckFetch::Pending;
+        }
+        let json = rotlab::spec::deck::json_from_link_value(link);
+        rotlab::app::DeckFetch::Ready(json)
+    }
+}
+
+#[test]
+fn a_deck_the_page_is_still_reading_opens_at_its_step_once_read_and_the_address_keeps_it() {
+    let deck = gimbal_deck();
+    let link = format!("deck={}&step=lock&embed=1", deck.to_link_value());
+    let log = crate::host::Log::default();
+    let host = SlowReader { start: link.clone(), pending: 3, log: log.clone() };
+    let mut h = Harness::with_host(Box::new(host), Some("test"), Orbit::Fixed);
+    h.frames(1);
+    // While it reads, the address bar is the link as given (never the view shown meanwhile).
+    assert!(log.borrow().iter().all(|(a, _)| *a == link), "{:?}", log.borrow());
+    let out = h.frames(6);
+    let state = h.state();
+    assert!(state.starts_with("scene=gimbal"), "{state}");
+    assert!(same_rotation(rotation(&state), parse_rotation("euler:XYZ:30,90,20").unwrap().quat), "{state}");
+    assert!(state.contains("embed=1"), "an embed stays an embed: {state}");
+    assert!(says(&out, "Step 2 of 3 · Gimbal lock"), "{:?}", texts(&out));
+    let (address, _) = log.borrow().last().cloned().expect("published");
+    assert_eq!(HashState::parse(&address).get("step"), Some("lock"), "{address}");
+}
+
+/// What the page's reader answers for a link that does not read is a note, and the view works.
+struct FailingReader(String);
+
+impl rotlab::app::Host for FailingReader {
+    fn initial_state(&mut self) -> String {
+        std::mem::take(&mut self.0)
+    }
+    fn read_deck(&mut self, _link: &str) -> rotlab::app::DeckFetch {
+        let said = "deck=@x.json: http://example.edu/x.json answered 404 Not Found".to_owned();
+        rotlab::app::DeckFetch::Ready(Err(rotlab::spec::deck::DeckError::Page(said)))
+    }
+}
+
+#[test]
+fn a_deck_file_that_did_not_fetch_is_a_note_and_the_page_works_on() {
+    let mut h = Harness::with_host(Box::new(FailingReader("deck=@x.json&step=2".into())), Some("test"), Orbit::Fixed);
+    let out = h.frames(2);
+    assert!(says(&out, "answered 404 Not Found"), "{:?}", texts(&out));
+    let state = h.state();
+    assert!(!state.contains("deck=") && !state.contains("step=2"), "{state}");
 }

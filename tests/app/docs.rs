@@ -108,7 +108,7 @@ fn data_attributes(code: &str) -> Vec<String> {
 fn embedding_md_names_every_message_and_page_signal() {
     let doc = read("docs/embedding.md");
     let mut checked = 0;
-    for file in ["src/web.rs", "web/loader.js", "web/figure.js", "web/slots.js"] {
+    for file in ["src/web.rs", "web/loader.js", "web/figure.js", "web/slots.js", "web/deck.js"] {
         let code = read(file);
         for name in rotlab_strings(&code).into_iter().chain(data_attributes(&code)) {
             let named = doc.contains(&format!("`{name}`")) || doc.contains(&format!("\"{name}\""));

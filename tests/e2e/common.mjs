@@ -14,7 +14,7 @@ import { fileURLToPath } from 'node:url';
 import { BUNDLE_NAMES, bundleFiles } from '../../web/policy.js';
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
-const ROOT = path.resolve(HERE, '..', '..');
+export const ROOT = path.resolve(HERE, '..', '..');
 export const DIST = path.resolve(process.env.ROTLAB_DIST || path.join(ROOT, 'dist'));
 export const ARTIFACTS = path.resolve(process.env.ROTLAB_ARTIFACTS || path.join(ROOT, 'tests', 'artifacts'));
 export const READY_TIMEOUT_MS = Number(process.env.ROTLAB_E2E_READY_TIMEOUT_MS || 120_000);
@@ -56,7 +56,7 @@ export const MIME = {
 // cannot run a script before the page's own (WebKitGTK's WebDriver has no preload scripts):
 // `index.html?inject=a,b` gets <script src="__inject/a.js"> etc. first in its <head>, served
 // from `inject` (same origin, so the page's CSP allows them).
-export function startServer(root, prefix, { inject = {} } = {}) {
+export function startServer(root, prefix, { inject = {}, csp = CSP } = {}) {
   const served = [];
   const server = http.createServer((req, res) => {
     const url = new URL(req.url, 'http://127.0.0.1');
@@ -95,7 +95,7 @@ export function startServer(root, prefix, { inject = {} } = {}) {
       'Content-Length': body.length,
       'X-Content-Type-Options': 'nosniff',
     };
-    if (CSP) headers['Content-Security-Policy'] = CSP;
+    if (csp) headers['Content-Security-Policy'] = csp;
     served.push({ path: url.pathname, status: 200 });
     res.writeHead(200, headers);
     res.end(req.method === 'HEAD' ? undefined : body);

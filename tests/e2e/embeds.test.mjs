@@ -27,6 +27,7 @@ import {
   ARTIFACTS,
   CHROMIUM,
   DIST,
+  ROOT,
   READY_TIMEOUT_MS,
   ROTLAB_BIN,
   SUBPATH,
@@ -411,30 +412,154 @@ describe('webgpu', () => {
   });
 
   // A deck link made here from the spec alone (raw DEFLATE, base64url), as a lecturer's tool would.
-  // The page's bundle does not play decks yet (docs/decks.md: the player is over its size
-  // budget): it must say so in words and stay a working page, never blank or broken.
-  test('a deck link on the page: a note says decks play in the desktop app, and the page works on', async () => {
+  // The page reads it (web/deck.js: the browser inflates and parses), plays it with PageDown (a
+  // transition within the scene, seen mid-way), PageUp, End (a cut into another scene) and Home;
+  // Back and Forward walk the steps; a bad step is named and skipped; a parent page moves an
+  // embed of it with rotlab:goto.
+  test('a deck link plays on the page: PageDown moves there, Back returns, a bad step is named, rotlab:goto moves an embed', async () => {
     const deck = {
       rotlab_deck: 1,
       title: 'Gimbal lock',
       steps: [
-        { id: 'rings', state: 'scene=gimbal&seq=XYZ&rot=euler:XYZ:30,40,20', caption: 'Three rings, three angles.' },
-        { id: 'lock', state: 'scene=gimbal&seq=XYZ&rot=euler:XYZ:30,90,20', transition: { ms: 600 } },
+        { id: 'rings', state: 'scene=gimbal&seq=xyz&rot=euler:xyz:30,40,20', caption: 'Three rings, three angles.' },
+        { id: 'Bad Id', state: 'scene=gimbal' },
+        // Long enough that software WebGPU draws frames on the way.
+        { id: 'lock', state: 'scene=gimbal&seq=xyz&rot=euler:xyz:30,90,20', transition: { ms: 3000 } },
+        { id: 'far', state: 'scene=slerp' },
       ],
     };
     const value = `1.${zlib.deflateRawSync(Buffer.from(JSON.stringify(deck))).toString('base64url')}`;
     const { page, watcher, done } = await openPage(browser, 'deck', `${server.url}index.html#deck=${value}&step=rings`);
+    const atStep = async (target, id, rot, what) =>
+      pollUntil(
+        async () => {
+          const d = await dataset(target);
+          const s = parseState(d.rotlabState);
+          return { ok: d.rotlabStep === id && (!rot || s.get('rot') === rot), step: d.rotlabStep, state: d.rotlabState, hash: d.hash };
+        },
+        15_000,
+        `${what}: step ${id}${rot ? ` at ${rot}` : ''}`,
+      );
     try {
-      const d0 = await waitReady(page, 'deck');
-      assert.equal(d0.rotlabStep, undefined, JSON.stringify(d0));
-      assert.equal(parseState(d0.rotlabState).get('scene'), 'slerp', d0.rotlabState);
-      assert.ok(!d0.hash.includes('deck='), `the address bar is the view shown: ${d0.hash}`);
-      const said = watcher.lines.filter((l) => /does not play decks yet/.test(l));
-      assert.ok(said.length > 0, `no note about decks:\n${watcher.lines.join('\n')}`);
-      assert.notEqual(await pressAndSettle(page, 'PageDown'), d0.rotlabState, 'PageDown walks the lecture on');
+      await waitReady(page, 'deck');
+      let d = await atStep(page, 'rings', 'euler:xyz:30,40,20', 'the link');
+      assert.equal(parseState(d.state).get('scene'), 'gimbal', d.state);
+      assert.equal(parseState(d.hash).get('deck'), value, `the address bar carries the deck: ${d.hash}`);
+      assert.equal(parseState(d.hash).get('step'), 'rings', d.hash);
+      const said = watcher.lines.filter((l) => /step 2 \(Bad Id\): the id must be/.test(l));
+      assert.ok(said.length > 0, `the bad step is not named:\n${watcher.lines.join('\n')}`);
+
+      // PageDown: the rings turn there over 3 s; the view is seen between the two steps.
+      await page.keyboard.press('PageDown');
+      const middles = new Set();
+      await pollUntil(
+        async () => {
+          const dd = await dataset(page);
+          const m = /euler:xyz:30,([-\d.]+),20/.exec(parseState(dd.rotlabState).get('rot') || '');
+          if (m && Number(m[1]) > 41 && Number(m[1]) < 89) middles.add(m[1]);
+          return { ok: dd.rotlabStep === 'lock' && parseState(dd.rotlabState).get('rot') === 'euler:xyz:30,90,20', middles: [...middles] };
+        },
+        15_000,
+        'the move to the lock',
+      );
+      assert.ok(middles.size >= 1, 'no view between the steps: a cut, not a transition');
+      d = await atStep(page, 'lock', 'euler:xyz:30,90,20', 'PageDown');
+      assert.equal(parseState(d.hash).get('step'), 'lock', d.hash);
+      // End: a cut across scenes; Home: back to the first.
+      await page.keyboard.press('End');
+      d = await atStep(page, 'far', null, 'End');
+      assert.equal(parseState(d.state).get('scene'), 'slerp', d.state);
+      // Back and Forward walk the steps.
+      await page.goBack();
+      await atStep(page, 'lock', 'euler:xyz:30,90,20', 'Back');
+      await page.goForward();
+      await atStep(page, 'far', null, 'Forward');
+      await page.keyboard.press('Home');
+      await atStep(page, 'rings', 'euler:xyz:30,40,20', 'Home');
+      // A student's detour, then PageDown: on along the authored path from where they are.
+      await page.keyboard.press('PageDown');
+      await atStep(page, 'lock', 'euler:xyz:30,90,20', 'PageDown again');
+      await page.keyboard.press('PageUp');
+      await atStep(page, 'rings', 'euler:xyz:30,40,20', 'PageUp');
+      await page.screenshot({ path: path.join(ARTIFACTS, 'deck-page.png') });
+
+      // An embed of the deck in a course page, moved by the parent.
+      await page.goto(`${server.url}web/embed-example.html`, { waitUntil: 'load' });
+      await page.evaluate((v) => {
+        document.getElementById('scene').src = `../index.html#deck=${v}&step=1&embed=1`;
+      }, value);
+      const frame = await (await page.$('#scene')).contentFrame();
+      await pollUntil(async () => ({ ok: /deck=/.test(frame.url()) }), 10_000, 'the embed loads the deck');
+      await waitReady(frame, 'deck embed');
+      await atStep(frame, 'rings', 'euler:xyz:30,40,20', 'the embed');
+      await page.evaluate(() => document.getElementById('scene').contentWindow.postMessage({ type: 'rotlab:goto', step: 'far' }, '*'));
+      d = await atStep(frame, 'far', null, 'rotlab:goto "far"');
+      assert.equal(parseState(d.state).get('embed'), '1', `an embed stays an embed: ${d.state}`);
+      await page.evaluate(() => document.getElementById('scene').contentWindow.postMessage({ type: 'rotlab:goto', step: 2 }, '*'));
+      await atStep(frame, 'lock', 'euler:xyz:30,90,20', 'rotlab:goto 2 (the second step that plays)');
       assert.deepEqual(watcher.problems, [], `console errors:\n${watcher.problems.join('\n')}`);
     } finally {
       await done();
+    }
+  });
+
+  // `rotlab deck export --to revealjs` of the example deck, beside the build's reveal.js: its own
+  // keys walk the slides (each an embed of the deck at its step), and a clicker's PageDown
+  // pressed while an embed has focus reaches reveal.js (web/figure.js forwards it). The export
+  // starts reveal.js with one inline script (as a lecturer's page would), so this server sends
+  // no CSP.
+  test('the exported reveal.js page: its keys walk the deck, and PageDown inside an embed reaches reveal.js', async (t) => {
+    if (!fs.existsSync(path.join(DIST, 'web/reveal.js/dist/reveal.js'))) {
+      t.skip('the build has no reveal.js (npm pack failed: web/build.sh said so)');
+      return;
+    }
+    const file = path.join(DIST, 'web', 'deck-export-e2e.html');
+    const html = execFileSync(
+      kit.ROTLAB_BIN,
+      ['deck', 'export', path.join(ROOT, 'docs/decks/gimbal-lock.rotlab.json'), '--to', 'revealjs', '--base', '../index.html'],
+      { encoding: 'utf8' },
+    );
+    fs.writeFileSync(file, html);
+    const plain = await startServer(DIST, SUBPATH, { csp: null });
+    const { page, watcher, done } = await openPage(browser, 'deck-reveal', null, { viewport: { width: 1280, height: 800 } });
+    const ids = JSON.parse(fs.readFileSync(path.join(ROOT, 'docs/decks/gimbal-lock.rotlab.json'), 'utf8')).steps.map((s) => s.id);
+    const slide = () => page.evaluate(() => window.Reveal?.getIndices?.().h);
+    const embedAt = async (i) => {
+      await pollUntil(async () => ({ ok: (await slide()) === i, at: await slide() }), 10_000, `reveal.js at slide ${i + 1}`);
+      const frame = await (await page.$(`section:nth-of-type(${i + 1}) iframe`)).contentFrame();
+      await pollUntil(async () => ({ ok: /deck=/.test(frame?.url() || '') }), 10_000, `slide ${i + 1}'s embed loads`);
+      await waitReady(frame, `slide ${i + 1}'s embed`);
+      const d = await pollUntil(
+        async () => {
+          const dd = await dataset(frame);
+          return { ok: dd.rotlabStep === ids[i], step: dd.rotlabStep };
+        },
+        10_000,
+        `slide ${i + 1}'s embed at step ${ids[i]}`,
+      );
+      return { frame, d };
+    };
+    try {
+      await page.goto(`${plain.url}web/deck-export-e2e.html`, { waitUntil: 'load' });
+      await embedAt(0);
+      // reveal.js's own key, pressed on the presentation.
+      await page.keyboard.press('PageDown');
+      const { frame } = await embedAt(1);
+      // The embed takes focus (a click into it), then a clicker's PageDown.
+      const box = await (await page.$('section:nth-of-type(2) iframe')).boundingBox();
+      await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
+      await pollUntil(async () => ({ ok: await frame.evaluate(() => document.hasFocus()) }), 5_000, 'the embed has focus');
+      await page.keyboard.press('PageDown');
+      await embedAt(2);
+      // The next press reaches the presentation again (the export's page takes the focus back).
+      await page.keyboard.press('PageUp');
+      await embedAt(1);
+      await page.screenshot({ path: path.join(ARTIFACTS, 'deck-reveal-export.png') });
+      assert.deepEqual(watcher.problems, [], `console errors:\n${watcher.problems.join('\n')}`);
+    } finally {
+      await done();
+      await plain.close();
+      fs.rmSync(file, { force: true });
     }
   });
 
