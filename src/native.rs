@@ -22,6 +22,30 @@ impl Host for NativeHost {
         std::fs::write(&path, bytes).map_err(|e| RenderError::io(format_args!("write {}", path.display()), e))?;
         Ok(path.display().to_string())
     }
+
+    fn load_deck_draft(&mut self) -> Option<crate::spec::json::Json> {
+        self.parse_json(&std::fs::read_to_string(deck_draft_path()?).ok()?)
+    }
+
+    fn save_deck_draft(&mut self, json: &str) {
+        let Some(path) = deck_draft_path() else { return };
+        // Written beside and renamed: a crash mid-write never leaves half a deck.
+        let tmp = path.with_extension("tmp");
+        let saved = path.parent().map_or(Ok(()), std::fs::create_dir_all).and_then(|()| std::fs::write(&tmp, json));
+        if let Err(e) = saved.and_then(|()| std::fs::rename(&tmp, &path)) {
+            eprintln!("rotlab: the deck draft was not kept ({}): {e}", path.display());
+        }
+    }
+}
+
+/// Where the desktop keeps the deck editor's draft: `$XDG_DATA_HOME/rotlab/` (else
+/// `~/.local/share/rotlab/`), `deck-draft.rotlab.json`; `ROTLAB_DATA_DIR` overrides the folder.
+fn deck_draft_path() -> Option<std::path::PathBuf> {
+    let var = |k: &str| std::env::var_os(k).filter(|v| !v.is_empty()).map(std::path::PathBuf::from);
+    let dir = var("ROTLAB_DATA_DIR")
+        .or_else(|| var("XDG_DATA_HOME").map(|d| d.join("rotlab")))
+        .or_else(|| var("HOME").map(|h| h.join(".local/share/rotlab")))?;
+    Some(dir.join("deck-draft.rotlab.json"))
 }
 
 /// Opens the desktop window; returns the process exit code.

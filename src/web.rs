@@ -118,6 +118,8 @@ fn install_panic_hook() {
 /// Incoming state changes (hash edits, parent messages), shared with the JS listeners.
 /// localStorage key of the student's exercise progress.
 const PROGRESS_KEY: &str = "rotlab-progress";
+/// localStorage: the deck editor's draft (a deck file's text), kept after every edit.
+const DECK_DRAFT_KEY: &str = "rotlab-deck-draft";
 
 #[derive(Default)]
 struct Inbox {
@@ -334,6 +336,49 @@ impl Host for WebHost {
         }
     }
 
+    fn parse_json(&self, text: &str) -> Option<crate::spec::json::Json> {
+        js_sys::JSON::parse(text).ok().map(|v| json_from_js(&v, 0))
+    }
+
+    /// web/deck.js deflates it (CompressionStream): the wasm carries no deflate of its own.
+    fn deck_link(&mut self, json: &str) -> Option<String> {
+        page_deck_link(json).ok()?.as_string()
+    }
+
+    fn load_deck_draft(&mut self) -> Option<crate::spec::json::Json> {
+        let text = web_sys::window()?.local_storage().ok()??.get_item(DECK_DRAFT_KEY).ok()??;
+        self.parse_json(&text)
+    }
+
+    fn save_deck_draft(&mut self, json: &str) {
+        // Private browsing or a full quota: the draft lives as long as the page.
+        if let Some(Ok(Some(store))) = web_sys::window().map(|w| w.local_storage()) {
+            let _ = store.set_item(DECK_DRAFT_KEY, json);
+        }
+    }
+
+    fn can_pick_file(&self) -> bool {
+        true
+    }
+
+    fn pick_file(&mut self) {
+        if let Err(e) = page_pick_deck() {
+            web_sys::console::warn_1(&format!("rotlab: no file picker: {e:?}").into());
+        }
+    }
+
+    fn take_picked_file(&mut self) -> Option<(String, String)> {
+        let file = page_take_deck_file().ok()?;
+        let field = |k: &str| js_sys::Reflect::get(&file, &JsValue::from_str(k)).ok()?.as_string();
+        Some((field("name")?, field("text")?))
+    }
+
+    fn save_file(&mut self, name: &str, bytes: &[u8]) -> Result<String, RenderError> {
+        page_download(name, bytes)
+            .map_err(|e| RenderError::io(format_args!("download {name}"), std::io::Error::other(format!("{e:?}"))))?;
+        Ok(format!("{name} (downloaded)"))
+    }
+
     fn take_goto(&mut self) -> Option<String> {
         self.inbox.borrow_mut().goto.take()
     }
@@ -487,6 +532,23 @@ extern "C" {
     /// or `{}` while it is still being read (then it fires `rotlab:deck` on the window).
     #[wasm_bindgen(js_namespace = window, js_name = rotlabDeck, catch)]
     fn page_deck(link: &str) -> Result<JsValue, JsValue>;
+
+    /// web/deck.js: the `deck=` value of a deck's JSON, or null while the browser deflates it
+    /// (then it fires `rotlab:deck`).
+    #[wasm_bindgen(js_namespace = window, js_name = rotlabDeckLink, catch)]
+    fn page_deck_link(json: &str) -> Result<JsValue, JsValue>;
+
+    /// web/deck.js: the browser's file picker for a deck file (its text arrives later).
+    #[wasm_bindgen(js_namespace = window, js_name = rotlabPickDeck, catch)]
+    fn page_pick_deck() -> Result<(), JsValue>;
+
+    /// web/deck.js: a deck file picked or dropped since the last ask, `{name, text}`, or null.
+    #[wasm_bindgen(js_namespace = window, js_name = rotlabTakeDeckFile, catch)]
+    fn page_take_deck_file() -> Result<JsValue, JsValue>;
+
+    /// web/deck.js: downloads `bytes` as a file `name`.
+    #[wasm_bindgen(js_namespace = window, js_name = rotlabDownload, catch)]
+    fn page_download(name: &str, bytes: &[u8]) -> Result<(), JsValue>;
 }
 
 /// `JSON.parse`'s result as a [`Json`](crate::spec::json::Json) tree, `depth` levels down.

@@ -438,13 +438,13 @@ fi
 # script asking `cargo rustc --crate-type cdylib`): built beside an rlib, rotlab's public items
 # stayed exported and fat LTO kept them, -80.0 KB gzip (-16.7 % raw) on WebGPU: 1.252 / 1.886 /
 # 2.112 MB, plus ~1 KB room.
-# Lowered on 2026-12-25: the page plays decks (+7.4 KB gzip on WebGPU; the browser inflates and
-# parses the deck, web/deck.js), paid for by the exercises' JSON leaving serde_json for the
-# deck's own small tree (-13.1 KB; the browser parses the saved progress): 1.247 / 1.880 /
-# 2.108 MB, plus ~1 KB room.
-BUDGET_WEBGPU=1248000
-BUDGET_WEBGL=1880500
-BUDGET_NOSIMD=2108500
+# Held on 2026-12-25 while decks came to the page: the player (+7.4 KB gzip on WebGPU; the
+# browser inflates and parses a deck, web/deck.js) and the editor (+5.8 KB; the browser deflates
+# its links) were paid for by the exercises' JSON leaving serde_json for the deck's small tree
+# (-13.1 KB; the browser parses the saved progress) and one copy of egui's menu code (-0.8 KB).
+BUDGET_WEBGPU=1253000
+BUDGET_WEBGL=1887000
+BUDGET_NOSIMD=2113000
 # Files without precompressed copies (the WebP/PNG posters) are served as they are.
 gz_size() { if [[ -f "$1.gz" ]]; then stat -c %s "$1.gz"; else stat -c %s "$1"; fi; }
 br_size() { if [[ -f "$1.br" ]]; then stat -c %s "$1.br"; else stat -c %s "$1"; fi; }

@@ -43,13 +43,7 @@ async function inflate(bytes) {
     }
     parts.push(value);
   }
-  const out = new Uint8Array(n);
-  let at = 0;
-  for (const p of parts) {
-    out.set(p, at);
-    at += p.length;
-  }
-  return out;
+  return new Uint8Array(await new Blob(parts).arrayBuffer());
 }
 
 // The text of a deck link's JSON; throws an Error whose message is the page's note.
@@ -139,9 +133,91 @@ export function hashDeck(hash) {
   return null;
 }
 
-// Installs `window.rotlabDeck` and starts reading the address's deck, if it has one.
+// --- links: the deck editor's Copy and Play ---------------------------------------------------
+
+// bytes → base64url without padding.
+export function base64url(bytes) {
+  let bin = '';
+  for (let i = 0; i < bytes.length; i += 0x8000) bin += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+  return btoa(bin).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
+}
+
+// The `deck=` value of a deck's JSON text: `1.` and base64url of its raw DEFLATE.
+export async function linkValue(json) {
+  const stream = new Blob([new TextEncoder().encode(json)]).stream().pipeThrough(new CompressionStream('deflate-raw'));
+  return `1.${base64url(new Uint8Array(await new Response(stream).arrayBuffer()))}`;
+}
+
+// json → its value, or null while the browser deflates it; the last few only.
+const links = new Map();
+
+export function deckLink(json) {
+  if (links.has(json)) return links.get(json);
+  links.set(json, null);
+  while (links.size > KEPT) links.delete(links.keys().next().value);
+  linkValue(json).then(
+    (value) => {
+      links.set(json, value);
+      window.dispatchEvent(new Event('rotlab:deck'));
+    },
+    () => links.delete(json),
+  );
+  return null;
+}
+
+// --- files: the deck editor's open, drop and download ----------------------------------------
+
+// A deck file picked or dropped, waiting for the app to take it: {name, text}.
+let picked = null;
+
+async function takeFile(file) {
+  if (!file) return;
+  const text = file.size > MAX_DECK_BYTES ? '' : await file.text().catch(() => '');
+  picked = { name: file.name, text };
+  window.dispatchEvent(new Event('rotlab:deck'));
+}
+
+// The browser's file picker, for a .rotlab.json file.
+function pickDeck() {
+  const input = document.createElement('input');
+  input.type = 'file';
+  input.accept = '.json,application/json';
+  input.addEventListener('change', () => takeFile(input.files?.[0]));
+  input.click();
+}
+
+// Downloads `bytes` (a Uint8Array) as `name`.
+function download(name, bytes) {
+  const url = URL.createObjectURL(new Blob([bytes], { type: 'application/json' }));
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = name;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 10_000);
+}
+
+// Installs `window.rotlabDeck` (and the editor's: `rotlabDeckLink`, `rotlabPickDeck`,
+// `rotlabTakeDeckFile`, `rotlabDownload`, and a .json file dropped on the page) and starts reading
+// the address's deck, if it has one.
 export function installDeckReader() {
   window.rotlabDeck = (link) => deckAnswer(String(link));
+  window.rotlabDeckLink = (json) => deckLink(String(json));
+  window.rotlabPickDeck = pickDeck;
+  window.rotlabTakeDeckFile = () => {
+    const file = picked;
+    picked = null;
+    return file;
+  };
+  window.rotlabDownload = download;
+  window.addEventListener('dragover', (e) => e.preventDefault());
+  window.addEventListener('drop', (e) => {
+    const file = [...(e.dataTransfer?.files || [])].find((f) => /\.json$/i.test(f.name));
+    if (!file) return;
+    e.preventDefault();
+    takeFile(file);
+  });
   const link = hashDeck(location.hash);
   if (link) deckAnswer(link);
 }

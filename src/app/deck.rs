@@ -186,6 +186,11 @@ impl DeckPlayer {
         }
     }
 
+    /// The deck playing, if one does.
+    pub(super) fn deck(&self) -> Option<&Deck> {
+        self.playing().map(|p| &p.deck)
+    }
+
     /// The step shown, for the caption, the counter and the page's signals.
     pub(super) fn step(&self) -> Option<&crate::spec::deck::Step> {
         self.playing().map(|p| &p.deck.steps[p.at])
@@ -239,7 +244,7 @@ fn step_view(deck: &Deck, i: usize) -> String {
         state.set("scene", crate::scenes::REGISTRY[crate::scenes::from_state(&state).0].info.name);
     }
     // The page's own keys are the link's, not a step's.
-    for k in ["deck", "embed", "controls", "backend"] {
+    for k in super::deck_editor::PAGE_KEYS {
         state.remove(k);
     }
     state.to_hash_string()

@@ -54,6 +54,20 @@ impl Harness {
         run(&self.ctx, &mut self.app, input)
     }
 
+    /// A mouse click at `at` (move there, press, release); returns the frame of the release,
+    /// where a button acts (what it copied, for one).
+    pub fn click(&mut self, at: Pos2) -> FullOutput {
+        let button = |pressed| Event::PointerButton {
+            pos: at,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: Default::default(),
+        };
+        self.run(vec![Event::PointerMoved(at)]);
+        self.run(vec![button(true)]);
+        self.run(vec![button(false)])
+    }
+
     /// One frame without input.
     pub fn frame(&mut self) -> FullOutput {
         self.run(Vec::new())

@@ -45,6 +45,46 @@ pub trait Host {
     fn read_deck(&mut self, link: &str) -> DeckFetch {
         DeckFetch::Ready(read_deck_here(link))
     }
+    /// Parses JSON text (a deck file opened or dropped): `None` where it is none. The page's
+    /// host has the browser parse it (the wasm carries no JSON reader).
+    fn parse_json(&self, text: &str) -> Option<Json> {
+        #[cfg(not(target_arch = "wasm32"))]
+        return Json::from_text(text);
+        #[cfg(target_arch = "wasm32")]
+        {
+            let _ = text;
+            None
+        }
+    }
+    /// The `deck=` value of a deck's compact JSON (`1.` and base64url of its raw DEFLATE), or
+    /// `None` while the host is still making it (the page has the browser's CompressionStream
+    /// deflate it: ask again next frame).
+    fn deck_link(&mut self, json: &str) -> Option<String> {
+        #[cfg(not(target_arch = "wasm32"))]
+        return Some(crate::spec::deck::link_value_of(json));
+        #[cfg(target_arch = "wasm32")]
+        {
+            let _ = json;
+            None
+        }
+    }
+    /// The deck editor's draft as this host kept it (its JSON, parsed), if any.
+    fn load_deck_draft(&mut self) -> Option<Json> {
+        None
+    }
+    /// Keeps the deck editor's draft (a deck file's text) over a reload or a crash.
+    fn save_deck_draft(&mut self, _json: &str) {}
+    /// Opens the system's file picker for a deck file, where this host has one (the page,
+    /// [`Host::can_pick_file`]). The file arrives later through [`Host::take_picked_file`].
+    fn pick_file(&mut self) {}
+    /// Whether [`Host::pick_file`] shows a picker here.
+    fn can_pick_file(&self) -> bool {
+        false
+    }
+    /// A file the picker gave: its name and text.
+    fn take_picked_file(&mut self) -> Option<(String, String)> {
+        None
+    }
     /// A parent page's `rotlab:goto` step (an id or a 1-based index), if one arrived.
     fn take_goto(&mut self) -> Option<String> {
         None

@@ -8,6 +8,7 @@
 //! | `keys` | the page's URL keys (`embed`, `controls`, `backend`) |
 //! | `lecture` | the scenes (built once, kept) with their cameras, and the walk through their steps |
 //! | `deck` | the deck player: a lecturer's own steps, their transitions, captions and keys |
+//! | `deck_editor` | the deck editor: steps made from views, their words and order, the link and file |
 //! | `steps` | the step bar |
 //! | `top_bar` | the scene picker and the actions |
 //! | `presenter` | presenter mode and the app's keys |
@@ -31,6 +32,7 @@ use crate::ui::viewport::{Orbit, ViewCameras};
 use crate::ui::{GpuViews, Theme};
 
 mod deck;
+mod deck_editor;
 pub mod exercises;
 mod export;
 mod figure;
@@ -87,6 +89,13 @@ pub(crate) enum Command {
     OpenExport,
     /// Full screen on or off.
     ToggleFullscreen,
+    /// Show this state as a link would (a deck editor's step, or its deck played): a new
+    /// history entry.
+    Open(String),
+    /// Save a file (name, text) through the host: the deck editor's "Download deck".
+    SaveFile(String, String),
+    /// Show the host's file picker for a deck file.
+    PickFile,
 }
 
 pub struct RotlabApp {
@@ -103,6 +112,7 @@ pub struct RotlabApp {
     notes: notes::Notes,
     figure: figure::Figure,
     deck: deck::DeckPlayer,
+    deck_editor: deck_editor::DeckEditor,
     /// What the rooms asked for this frame.
     commands: Vec<Command>,
     /// The last change was a navigation: the next publish makes a new history entry.
@@ -182,6 +192,7 @@ impl RotlabApp {
         host.attach(ctx);
         let initial = host.initial_state();
         let study = study::Study::load(host.as_mut());
+        let deck_editor = deck_editor::DeckEditor::load(host.as_mut());
         let mut app = Self {
             host,
             lecture: lecture::Lecture::new(),
@@ -195,6 +206,7 @@ impl RotlabApp {
             notes: notes::Notes::default(),
             figure: figure::Figure::default(),
             deck: deck::DeckPlayer::default(),
+            deck_editor,
             commands: Vec::new(),
             new_entry: false,
             backend,
@@ -387,6 +399,9 @@ impl RotlabApp {
         // into within one frame has focus by now (see `Presenter::typing`).
         self.presenter.keys(ui, self.page.embed, &mut self.commands);
         self.apply_commands(ui.ctx(), now);
+        self.deck_files(ui.ctx());
+        self.deck_link(ui.ctx());
+        self.deck_editor.keep(self.host.as_mut());
         let state = self.state_string();
         if let Some(s) = self.study.exercise.as_mut() {
             s.measure(&state);
@@ -400,6 +415,46 @@ impl RotlabApp {
         }
         self.announce(ui.ctx(), now);
         self.host.frame_done(self.frames);
+    }
+
+    /// A deck file picked or dropped on the window opens in the deck editor. (The page takes
+    /// drops itself, web/deck.js, as the browser reads a dropped file only asynchronously.)
+    fn deck_files(&mut self, ctx: &egui::Context) {
+        #[cfg(not(target_arch = "wasm32"))]
+        let mut files: Vec<(String, Option<String>)> = ctx.input(|i| {
+            let name = |f: &egui::DroppedFileHandle| f.path().file_name().map(|n| n.to_string_lossy().into_owned());
+            let text = |f: &egui::DroppedFileHandle| f.bytes().ok().and_then(|b| String::from_utf8(b).ok());
+            i.raw.dropped_files.iter().map(|f| (name(f).unwrap_or_default(), text(f))).collect()
+        });
+        #[cfg(target_arch = "wasm32")]
+        let mut files: Vec<(String, Option<String>)> = {
+            let _ = ctx;
+            Vec::new()
+        };
+        files.extend(self.host.take_picked_file().map(|(name, text)| (name, Some(text))));
+        for (name, text) in files {
+            let json = text.as_deref().and_then(|t| self.host.parse_json(t));
+            self.deck_editor.open_file(if name.is_empty() { "the file" } else { &name }, json);
+            self.deck_editor.window_open = true;
+        }
+    }
+
+    /// The deck editor's link, once the host has made it (Copy, Play).
+    fn deck_link(&mut self, ctx: &egui::Context) {
+        if self.deck_editor.pending_link.is_none() {
+            return;
+        }
+        match self.host.deck_link(&self.deck_editor.draft.to_link_json()) {
+            Some(value) => {
+                let page = self.host.page_url();
+                if let Some(c) = self.deck_editor.link_made(ctx, &value, page) {
+                    self.commands.push(c);
+                    ctx.request_repaint();
+                }
+            }
+            // The host asks for a repaint when it is made; this is its backstop.
+            None => ctx.request_repaint_after(std::time::Duration::from_millis(100)),
+        }
     }
 
     /// The deck's part of a frame: a parent page's `rotlab:goto`, and the transition under way
@@ -550,6 +605,20 @@ impl RotlabApp {
             }
             Command::OpenExport => self.export.window_open = true,
             Command::ToggleFullscreen => self.host.toggle_fullscreen(ctx),
+            Command::Open(state) => {
+                self.apply_state(&state, now);
+                self.new_entry = true;
+            }
+            Command::SaveFile(name, text) => {
+                let said = match self.host.save_file(&name, text.as_bytes()) {
+                    Ok(to) => format!("Saved {to}."),
+                    Err(e) => format!("Could not save {name}: {e}"),
+                };
+                self.deck_editor.note = Some(said);
+            }
+            Command::PickFile => {
+                self.host.pick_file();
+            }
         }
     }
 

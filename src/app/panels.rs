@@ -26,6 +26,7 @@ impl RotlabApp {
         }
         let cx = top_bar::TopBarCx {
             current: self.lecture.current(),
+            deck_editor: &mut self.deck_editor.window_open,
             presenter: &mut self.presenter,
             guide: &mut self.guide,
             help_open: self.help.open,
@@ -66,6 +67,16 @@ impl RotlabApp {
         let caption = self.caption();
         let about = (self.lecture.info(), &*caption);
         self.help.window(ui, about, &self.study.progress, &mut self.guide, &mut self.commands);
+        if self.deck_editor.window_open {
+            let current = self.state_string();
+            let cx = super::deck_editor::EditorCx {
+                current: &current,
+                playing: self.deck.deck(),
+                can_pick: self.host.can_pick_file(),
+                commands: &mut self.commands,
+            };
+            self.deck_editor.window(ui, cx);
+        }
         self.guide_windows(ui);
         if let Some((size, ppp)) = self.export.window(ui).map(|size| (size, 1.0)).or(poster.map(|size| (size, 2.0)))
             && let Err(e) = self.request_export(size, ppp, dark)

@@ -13,6 +13,8 @@ pub(super) struct TopBarCx<'a> {
     /// The scene shown (registry index).
     pub current: usize,
     pub presenter: &'a mut Presenter,
+    /// The deck editor's window is open.
+    pub deck_editor: &'a mut bool,
     pub guide: &'a mut guide::Guide,
     pub help_open: bool,
     /// Export PNG is offered (the app has a GPU of its own).
@@ -48,11 +50,9 @@ pub(super) fn top_bar(ui: &mut Ui, narrow: bool, mut cx: TopBarCx) {
                     match fold {
                         Fold::TabsAndMenu { guide: true } => {
                             guide_actions(ui, &mut cx);
-                            ui.menu_button("Menu", |ui| more_actions(ui, &mut cx));
+                            menu(ui, &mut cx, false);
                         }
-                        Fold::TabsAndMenu { guide: false } => {
-                            ui.menu_button("Menu", |ui| actions(ui, &mut cx));
-                        }
+                        Fold::TabsAndMenu { guide: false } => menu(ui, &mut cx, true),
                         _ => actions(ui, &mut cx),
                     }
                     chosen
@@ -60,11 +60,11 @@ pub(super) fn top_bar(ui: &mut Ui, narrow: bool, mut cx: TopBarCx) {
                 Fold::MenuOnly => {
                     let rest = ui.max_rect().right() - ui.cursor().left();
                     // Room for "Menu" and the combo box's own arrow and padding beside the text.
-                    let menu = 2.0 * ui.spacing().button_padding.x + 48.0;
+                    let menu_width = 2.0 * ui.spacing().button_padding.x + 48.0;
                     let arrow = ui.spacing().icon_width + 3.0 * ui.spacing().button_padding.x;
-                    let width = (rest - menu - arrow - 3.0 * ui.spacing().item_spacing.x).clamp(90.0, 320.0);
+                    let width = (rest - menu_width - arrow - 3.0 * ui.spacing().item_spacing.x).clamp(90.0, 320.0);
                     let chosen = scene_menu(ui, cx.current, width);
-                    ui.menu_button("Menu", |ui| actions(ui, &mut cx));
+                    menu(ui, &mut cx, true);
                     chosen
                 }
             };
@@ -100,7 +100,8 @@ fn tabs(ui: &mut Ui, current: usize) -> Option<usize> {
     let mut chosen = None;
     for (i, e) in scenes::REGISTRY.iter().enumerate() {
         let tab = ui.selectable_label(i == current, e.info.tab);
-        if tab.on_hover_text(format!("{}: {}", e.info.title, e.info.slides)).clicked() {
+        // `&str`, as every hover text here: egui's hover code is generic, one copy in the wasm.
+        if tab.on_hover_text(format!("{}: {}", e.info.title, e.info.slides).as_str()).clicked() {
             chosen = Some(i);
         }
     }
@@ -127,7 +128,7 @@ fn actions_width(ui: &Ui, cx: &TopBarCx) -> f32 {
     if cx.presenter.on {
         labels.extend(["Hide panel", "Full screen"]);
     }
-    labels.extend(["Share", "Embed"]);
+    labels.extend(["Share", "Embed", "Deck"]);
     if cx.can_export {
         labels.push("Export PNG");
     }
@@ -141,6 +142,17 @@ fn actions_width(ui: &Ui, cx: &TopBarCx) -> f32 {
 fn actions(ui: &mut Ui, cx: &mut TopBarCx) {
     guide_actions(ui, cx);
     more_actions(ui, cx);
+}
+
+/// "Menu", holding the actions (`guide`: "Start here" and help too). One call of egui's
+/// generic `menu_button`, so its code is in the wasm once (9 KB a copy).
+fn menu(ui: &mut Ui, cx: &mut TopBarCx, guide: bool) {
+    ui.menu_button("Menu", |ui| {
+        if guide {
+            guide_actions(ui, cx);
+        }
+        more_actions(ui, cx);
+    });
 }
 
 /// "Start here" and help: where a student begins, kept in the bar beside the tabs.
@@ -179,6 +191,8 @@ fn more_actions(ui: &mut Ui, cx: &mut TopBarCx) {
     if ui.button("Embed").on_hover_text("An <iframe> snippet for this view").clicked() {
         cx.commands.push(Command::OpenSnippet);
     }
+    ui.toggle_value(cx.deck_editor, "Deck")
+        .on_hover_text("Make a deck of your own views: captions, notes, order; share it as a link or a file");
     if cx.can_export && ui.button("Export PNG").on_hover_text("This view as an image, at a size you choose").clicked() {
         cx.commands.push(Command::OpenExport);
     }

@@ -13,6 +13,7 @@ pub mod mesh;
 pub mod offscreen;
 pub mod readback;
 pub mod shaders;
+pub mod wgsl_min;
 
 pub use camera::Camera;
 pub use color::Color;

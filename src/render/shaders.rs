@@ -1,10 +1,24 @@
 //! WGSL sources, included at compile time. 3-D shaders get `shaders/common.wgsl` (the
 //! globals) prepended; [`all`] lists every module so one test validates each of them.
 
-const COMMON: &str = include_str!("../../shaders/common.wgsl");
-const MESH: &str = include_str!("../../shaders/mesh.wgsl");
-const LINE: &str = include_str!("../../shaders/line.wgsl");
-const BLIT: &str = include_str!("../../shaders/blit.wgsl");
+/// `shaders/NAME.wgsl`: as written natively; on the page without its comments (src/build.rs).
+#[cfg(not(target_arch = "wasm32"))]
+macro_rules! wgsl {
+    ($name:literal) => {
+        include_str!(concat!("../../shaders/", $name, ".wgsl"))
+    };
+}
+#[cfg(target_arch = "wasm32")]
+macro_rules! wgsl {
+    ($name:literal) => {
+        include_str!(concat!(env!("OUT_DIR"), "/", $name, ".wgsl"))
+    };
+}
+
+const COMMON: &str = wgsl!("common");
+const MESH: &str = wgsl!("mesh");
+const LINE: &str = wgsl!("line");
+const BLIT: &str = wgsl!("blit");
 
 /// A shader module as the GPU sees it.
 pub struct ShaderSource {

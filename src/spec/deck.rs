@@ -161,11 +161,16 @@ impl Deck {
         out
     }
 
+    /// The JSON a link carries: compact.
+    pub fn to_link_json(&self) -> String {
+        self.to_json_value().to_text(false)
+    }
+
     /// The `deck=` value of a link: `1.` and the compact JSON, deflated and base64url-coded.
+    /// (The page has the browser deflate it: `app::Host::deck_link`.)
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn to_link_value(&self) -> String {
-        let json = self.to_json_value().to_text(false);
-        let packed = miniz_oxide::deflate::compress_to_vec(json.as_bytes(), 10);
-        format!("1.{}", base64url_encode(&packed))
+        link_value_of(&self.to_link_json())
     }
 
     /// Reads a `deck=1.DATA` value (the `@URL` form is fetched by the host, then read).
@@ -191,6 +196,13 @@ pub fn json_from_text(text: &str) -> Result<Json, DeckError> {
     }
     let value: serde_json::Value = serde_json::from_str(text).map_err(|e| DeckError::NotADeck(e.to_string()))?;
     Ok(Json::from_serde(&value, 0))
+}
+
+/// The `deck=` value of a deck's JSON text: `1.` and its raw DEFLATE, base64url-coded.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn link_value_of(json: &str) -> String {
+    let packed = miniz_oxide::deflate::compress_to_vec(json.as_bytes(), 10);
+    format!("1.{}", base64url_encode(&packed))
 }
 
 /// A `deck=1.DATA` value's JSON: base64url, raw DEFLATE, UTF-8, JSON.

@@ -254,3 +254,120 @@ fn a_deck_file_that_did_not_fetch_is_a_note_and_the_page_works_on() {
     let state = h.state();
     assert!(!state.contains("deck=") && !state.contains("step=2"), "{state}");
 }
+
+/// Where a text (a button's label) was drawn in `out`: the centre of the first galley that is
+/// exactly `label`.
+fn text_at(out: &egui::FullOutput, label: &str) -> Option<egui::Pos2> {
+    fn walk(shape: &egui::Shape, label: &str, found: &mut Option<egui::Pos2>) {
+        match shape {
+            egui::Shape::Text(t) if found.is_none() && t.galley.text() == label => {
+                *found = Some(t.pos + t.galley.rect.center().to_vec2());
+            }
+            egui::Shape::Vec(v) => v.iter().for_each(|s| walk(s, label, found)),
+            _ => {}
+        }
+    }
+    let mut found = None;
+    for c in &out.shapes {
+        walk(&c.shape, label, &mut found);
+    }
+    found
+}
+
+/// Clicks the button labelled `label` in the frame drawn last (`out`); returns a frame after.
+fn click(h: &mut Harness, out: &egui::FullOutput, label: &str) -> egui::FullOutput {
+    click_frames(h, out, label).1
+}
+
+/// As [`click`], also returning the frame of the release (where a click acts).
+fn click_frames(h: &mut Harness, out: &egui::FullOutput, label: &str) -> (egui::FullOutput, egui::FullOutput) {
+    let at = text_at(out, label).unwrap_or_else(|| panic!("no {label:?} drawn: {:?}", texts(out)));
+    let release = h.click(at);
+    (release, h.frames(2))
+}
+
+/// The text a frame copied to the clipboard, if it copied any.
+fn copied(out: &egui::FullOutput) -> Option<String> {
+    out.platform_output.commands.iter().find_map(|c| match c {
+        egui::OutputCommand::CopyText(t) => Some(t.clone()),
+        _ => None,
+    })
+}
+
+#[test]
+fn a_lecturer_authors_a_three_step_deck_in_the_app_and_its_link_plays_the_same_deck() {
+    let (mut h, _) = app_on("scene=gimbal&seq=xyz&rot=euler:xyz:30,40,20");
+    let mut out = h.frames(2);
+    out = click(&mut h, &out, "Menu");
+    out = click(&mut h, &out, "Deck");
+    click(&mut h, &out, "Add this view as a step");
+    h.app.apply_state("scene=gimbal&seq=xyz&rot=euler:xyz:30,90,20", h.time);
+    out = h.frames(2);
+    click(&mut h, &out, "Add this view as a step");
+    h.app.apply_state("scene=slerp", h.time);
+    out = h.frames(2);
+    out = click(&mut h, &out, "Add this view as a step");
+    assert!(says(&out, "3. slerp · "), "{:?}", texts(&out));
+    // A caption for the selected step (the third), then it moves up one place.
+    let field = text_at(&out, "Caption (in place of the scene's own)").expect("the caption field's label");
+    h.click(field + egui::vec2(0.0, 24.0));
+    h.run(vec![egui::Event::Text("Quaternions have no such pose.".into())]);
+    out = h.frames(2);
+    out = click(&mut h, &out, "Up");
+    assert!(says(&out, "2. slerp · Quaternions have no such pose."), "{:?}", texts(&out));
+    let (release, out) = click_frames(&mut h, &out, "Copy deck link");
+    let link = copied(&release).expect("the deck link was copied");
+    assert!(says(&out, "Deck link copied ("), "{:?}", texts(&out));
+    let value = link.split("#deck=").nth(1).expect("a deck link").to_owned();
+
+    // A fresh app on that link: the same deck, in the order made.
+    let (deck, problems) = Deck::from_link_value(&value).expect("the link reads");
+    assert!(problems.is_empty(), "{problems:?}");
+    assert_eq!(deck.steps.iter().map(|s| s.id.as_str()).collect::<Vec<_>>(), ["gimbal", "slerp", "gimbal-2"]);
+    assert_eq!(deck.steps[1].caption.as_deref(), Some("Quaternions have no such pose."));
+    let (mut fresh, _) = app_on(&format!("deck={value}"));
+    let out = fresh.frames(2);
+    assert!(says(&out, "Step 1 of 3"), "{:?}", texts(&out));
+    assert!(same_rotation(rotation(&fresh.state()), parse_rotation("euler:xyz:30,40,20").unwrap().quat));
+    fresh.press(egui::Key::PageDown);
+    let out = fresh.frames(3);
+    assert!(fresh.state().starts_with("scene=slerp"), "{}", fresh.state());
+    assert!(says(&out, "Quaternions have no such pose."), "{:?}", texts(&out));
+}
+
+/// A host that keeps the deck editor's draft as the page's localStorage does.
+struct DraftHost(String, std::rc::Rc<std::cell::RefCell<Option<String>>>);
+
+impl rotlab::app::Host for DraftHost {
+    fn initial_state(&mut self) -> String {
+        std::mem::take(&mut self.0)
+    }
+    fn load_deck_draft(&mut self) -> Option<rotlab::spec::json::Json> {
+        self.1.borrow().as_deref().and_then(rotlab::spec::json::Json::from_text)
+    }
+    fn save_deck_draft(&mut self, json: &str) {
+        *self.1.borrow_mut() = Some(json.to_owned());
+    }
+}
+
+#[test]
+fn the_deck_being_made_survives_a_reload() {
+    let kept = std::rc::Rc::new(std::cell::RefCell::new(None));
+    let host = DraftHost("scene=euler".into(), kept.clone());
+    let mut h = Harness::with_host(Box::new(host), Some("test"), Orbit::Fixed);
+    let mut out = h.frames(2);
+    out = click(&mut h, &out, "Menu");
+    out = click(&mut h, &out, "Deck");
+    out = click(&mut h, &out, "Add this view as a step");
+    assert!(says(&out, "1. euler · "), "{:?}", texts(&out));
+    let saved = kept.borrow().clone().expect("the draft was kept at once");
+    let (deck, _) = Deck::parse(&saved).expect("a deck file");
+    assert_eq!(deck.steps.len(), 1);
+    assert!(deck.steps[0].state.starts_with("scene=euler"), "{}", deck.steps[0].state);
+    // The page again (a reload, or the browser after a crash): the draft is there.
+    let mut again = Harness::with_host(Box::new(DraftHost("scene=slerp".into(), kept)), Some("test"), Orbit::Fixed);
+    let mut out = again.frames(2);
+    out = click(&mut again, &out, "Menu");
+    out = click(&mut again, &out, "Deck");
+    assert!(says(&out, "1. euler · "), "{:?}", texts(&out));
+}

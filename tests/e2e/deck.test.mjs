@@ -13,7 +13,7 @@ import http from 'node:http';
 import path from 'node:path';
 import zlib from 'node:zlib';
 import { fileURLToPath } from 'node:url';
-import { MAX_DECK_BYTES, base64urlBytes, deckAnswer, hashDeck, readDeck } from '../../web/deck.js';
+import { MAX_DECK_BYTES, base64url, base64urlBytes, deckAnswer, deckLink, hashDeck, linkValue, readDeck } from '../../web/deck.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const FILE = path.join(ROOT, 'docs/decks/gimbal-lock.rotlab.json');
@@ -43,6 +43,19 @@ describe('deck links', () => {
       read.deck.steps.map((s) => [s.id, s.state, s.caption]),
       JSON.parse(TEXT).steps.map((s) => [s.id, s.state, s.caption]),
     );
+  });
+
+  test("the editor's link (the browser deflates) reads back, by this reader and by zlib", async () => {
+    const json = JSON.stringify(JSON.parse(TEXT));
+    const value = await linkValue(json);
+    assert.match(value, /^1\.[A-Za-z0-9_-]+$/);
+    assert.deepEqual(await readDeck(value), { deck: JSON.parse(TEXT) });
+    assert.equal(zlib.inflateRawSync(Buffer.from(value.slice(2), 'base64url')).toString('utf8'), json);
+    assert.ok(value.length < json.length, `${value.length} vs ${json.length}: deflated`);
+    for (let n = 0; n < 300; n += 37) {
+      const bytes = Uint8Array.from({ length: n }, (_, i) => (i * 91 + 7) % 256);
+      assert.deepEqual([...base64urlBytes(base64url(bytes))], [...bytes], `${n} bytes`);
+    }
   });
 
   test('base64url with and without padding, and what is not', () => {
@@ -105,6 +118,14 @@ describe('deck files by URL', () => {
     assert.match((await readDeck('@missing.json')).error, /^deck=@missing\.json: .* answered 404 Not Found$/);
     assert.match((await readDeck('@/huge.json')).error, /^the deck is 1048577 bytes; at most 1048576 are read$/);
     assert.match((await readDeck('@http://127.0.0.1:1/x.json')).error, /could not be fetched .*CORS/);
+  });
+
+  test('the app asks each frame for a link: null until made, then the value, and a rotlab:deck event', async () => {
+    const json = `{"rotlab_deck":1,"title":"${Date.now()}","steps":[]}`;
+    const made = new Promise((r) => window.addEventListener('rotlab:deck', r, { once: true }));
+    assert.equal(deckLink(json), null);
+    await made;
+    assert.equal(deckLink(json), await linkValue(json));
   });
 
   test('the app asks each frame: {} until read, then the answer, and a rotlab:deck event', async () => {

@@ -138,17 +138,9 @@ fn text_at(out: &egui::FullOutput, label: &str) -> Option<egui::Pos2> {
     })
 }
 
-/// A click at `at`: move there, press, release; returns the frame after it.
+/// A click at `at`; returns the frame after it.
 fn click(h: &mut harness::Harness, at: egui::Pos2) -> egui::FullOutput {
-    let button = |pressed| egui::Event::PointerButton {
-        pos: at,
-        button: egui::PointerButton::Primary,
-        pressed,
-        modifiers: Default::default(),
-    };
-    h.run(vec![egui::Event::PointerMoved(at)]);
-    h.run(vec![button(true)]);
-    h.run(vec![button(false)]);
+    h.click(at);
     h.frames(2)
 }
 

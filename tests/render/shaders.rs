@@ -25,6 +25,36 @@ fn every_shader_module_validates() {
     }
 }
 
+/// What the page's wasm carries (src/build.rs): the same modules without comments, which must
+/// validate alike and keep every entry point; the sources give minify nothing it cannot cut
+/// (no block comments).
+#[test]
+fn the_pages_shaders_without_comments_validate_and_keep_their_entry_points() {
+    use rotlab::render::wgsl_min::minify;
+    for m in &shaders::all() {
+        assert!(!m.source.contains("/*"), "{:?}: a block comment (minify cuts line comments only)", m.files);
+        let small = minify(&m.source);
+        assert!(
+            small.len() * 10 < m.source.len() * 9,
+            "{:?}: only {} of {} bytes",
+            m.files,
+            small.len(),
+            m.source.len()
+        );
+        let parse = |s: &str| {
+            naga::front::wgsl::parse_str(s).unwrap_or_else(|e| panic!("{:?}: {}", m.files, e.emit_to_string(s)))
+        };
+        let (module, full) = (parse(&small), parse(&m.source));
+        let mut validator =
+            naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::default());
+        if let Err(e) = validator.validate(&module) {
+            panic!("{:?} without comments does not validate:\n{}", m.files, e.emit_to_string(&small));
+        }
+        let names = |m: &naga::Module| m.entry_points.iter().map(|e| (e.name.clone(), e.stage)).collect::<Vec<_>>();
+        assert_eq!(names(&module), names(&full), "{:?}", m.files);
+    }
+}
+
 #[test]
 fn every_file_in_shaders_dir_is_validated() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders");
