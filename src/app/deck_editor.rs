@@ -72,10 +72,7 @@ impl DeckEditor {
 
     /// Adds the view `state` (the app's current state) as a step after the one selected.
     pub fn add_view(&mut self, state: &str) {
-        let mut view = HashState::parse(state);
-        for k in PAGE_KEYS {
-            view.remove(k);
-        }
+        let view = HashState::parse(&view_of(state));
         let base = view.get("scene").unwrap_or("view").to_owned();
         let step = Step {
             id: self.unique_id(&base),
@@ -231,7 +228,7 @@ impl DeckEditor {
         });
         if let Some(i) = (self.selected < n).then_some(self.selected) {
             ui.separator();
-            self.step_ui(ui, i, cx.commands);
+            self.step_ui(ui, i, cx.current, cx.commands);
         }
         ui.separator();
         ui.horizontal_wrapped(|ui| self.share_ui(ui, cx));
@@ -241,7 +238,7 @@ impl DeckEditor {
     }
 
     /// The selected step: its words, its time, its place.
-    fn step_ui(&mut self, ui: &mut Ui, i: usize, commands: &mut Vec<Command>) {
+    fn step_ui(&mut self, ui: &mut Ui, i: usize, current: &str, commands: &mut Vec<Command>) {
         let n = self.draft.steps.len();
         let s = &mut self.draft.steps[i];
         ui.label(format!("Step {} of {n}: {}", i + 1, s.id));
@@ -264,10 +261,14 @@ impl DeckEditor {
             if ui.button("Show").on_hover_text("Show this step's view").clicked() {
                 commands.push(Command::Open(state));
             }
+            let retake = ui.button("Use this view").on_hover_text("This step becomes the view as it is now").clicked();
             let up = ui.add_enabled(i > 0, egui::Button::new("Up")).clicked();
             let down = ui.add_enabled(i + 1 < n, egui::Button::new("Down")).clicked();
             let copy = ui.button("Duplicate").clicked();
             let delete = ui.button("Delete").clicked();
+            if retake {
+                self.draft.steps[i].state = view_of(current);
+            }
             match (up, down, copy, delete) {
                 (true, ..) => self.move_step(i, -1),
                 (_, true, ..) => self.move_step(i, 1),
@@ -313,6 +314,15 @@ impl DeckEditor {
             self.replace(before);
         }
     }
+}
+
+/// A view's state as a step keeps it: without the page's own keys.
+fn view_of(state: &str) -> String {
+    let mut view = HashState::parse(state);
+    for k in PAGE_KEYS {
+        view.remove(k);
+    }
+    view.to_hash_string()
 }
 
 /// What the editor's window needs of the app.

@@ -315,6 +315,10 @@ fn a_lecturer_authors_a_three_step_deck_in_the_app_and_its_link_plays_the_same_d
     out = h.frames(2);
     out = click(&mut h, &out, "Up");
     assert!(says(&out, "2. slerp · Quaternions have no such pose."), "{:?}", texts(&out));
+    // The step retaken from the view as it is now (interpolating with nlerp).
+    h.app.apply_state("scene=slerp&method=nlerp", h.time);
+    out = h.frames(2);
+    out = click(&mut h, &out, "Use this view");
     let (release, out) = click_frames(&mut h, &out, "Copy deck link");
     let link = copied(&release).expect("the deck link was copied");
     assert!(says(&out, "Deck link copied ("), "{:?}", texts(&out));
@@ -325,6 +329,7 @@ fn a_lecturer_authors_a_three_step_deck_in_the_app_and_its_link_plays_the_same_d
     assert!(problems.is_empty(), "{problems:?}");
     assert_eq!(deck.steps.iter().map(|s| s.id.as_str()).collect::<Vec<_>>(), ["gimbal", "slerp", "gimbal-2"]);
     assert_eq!(deck.steps[1].caption.as_deref(), Some("Quaternions have no such pose."));
+    assert!(HashState::parse(&deck.steps[1].state).get("method") == Some("nlerp"), "{}", deck.steps[1].state);
     let (mut fresh, _) = app_on(&format!("deck={value}"));
     let out = fresh.frames(2);
     assert!(says(&out, "Step 1 of 3"), "{:?}", texts(&out));
