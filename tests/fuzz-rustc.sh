@@ -13,6 +13,11 @@ SANCOV=(-Cpasses=sancov-module -Cllvm-args=-sanitizer-coverage-level=4
   -Cllvm-args=-sanitizer-coverage-inline-8bit-counters -Cllvm-args=-sanitizer-coverage-pc-table
   -Cllvm-args=-sanitizer-coverage-trace-compares -Cllvm-args=-sanitizer-coverage-stack-depth
   -Cllvm-args=-simplifycfg-branch-fold-threshold=0 --cfg fuzzing)
+# A build script (src/build.rs) is a program cargo runs, not fuzzed code: it links without
+# libFuzzer's runtime, so it stays plain even with rotlab's `fuzzing` feature.
+for a in "$@"; do
+  [[ "$a" == build_script_build ]] && exec "$rustc" "$@"
+done
 for a in "$@"; do
   case "$a" in
     'feature="fuzzing"' | *fuzz_targets/*.rs) exec "$rustc" "$@" "${SANCOV[@]}" ;;
