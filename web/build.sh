@@ -256,10 +256,10 @@ reveal_js() { # dest dir: reveal.js's player, styles and licence, from the npm t
   fi
   tmp="$(mktemp -d)"
   tar -xzf "$tgz" -C "$tmp" || { rm -rf "$tmp"; return 1; }
-  # The notes plugin too, which `rotlab deck export --to revealjs` links (its white theme, 0.58 MB
-  # of embedded fonts, is left to the lecturer's own copy: the exported page works without it).
-  mkdir -p "$1/dist/plugin"
+  # The white theme and the notes plugin too: what `rotlab deck export --to revealjs` links.
+  mkdir -p "$1/dist/theme" "$1/dist/plugin"
   cp "$tmp/package/dist/reveal.js" "$tmp/package/dist/reveal.css" "$tmp/package/dist/reset.css" "$1/dist/" &&
+    cp "$tmp/package/dist/theme/white.css" "$1/dist/theme/" &&
     cp "$tmp/package/dist/plugin/notes.js" "$1/dist/plugin/" &&
     cp "$tmp/package/LICENSE" "$1/"
   local rc=$?
