@@ -65,14 +65,6 @@ impl DeckPlayer {
         self.playing.is_some()
     }
 
-    fn playing(&self) -> Option<&Playing> {
-        self.playing.as_ref()
-    }
-
-    fn playing_mut(&mut self) -> Option<&mut Playing> {
-        self.playing.as_mut()
-    }
-
     /// The state (URL-hash text) waiting for its deck to be read, if any.
     pub(super) fn waiting(&self) -> Option<&str> {
         self.waiting.as_deref()
@@ -96,7 +88,7 @@ impl DeckPlayer {
             return Opened::NoDeck;
         };
         let step = state.get("step").unwrap_or("1");
-        if let Some(p) = self.playing_mut().filter(|p| p.link == link) {
+        if let Some(p) = self.playing.as_mut().filter(|p| p.link == link) {
             return match p.deck.step_index(step) {
                 Some(target) => p.to(target, current, now).map_or(Opened::Moving, Opened::Cut),
                 None => {
@@ -140,7 +132,7 @@ impl DeckPlayer {
     /// a transition of 0 ms); a transition instead runs over the coming frames ([`Self::frame`]).
     /// `Err` says why it did not move (the deck's ends).
     pub(super) fn go(&mut self, go: Go, current: &str, now: f64) -> Result<Option<String>, &'static str> {
-        let Some(p) = self.playing_mut() else { return Ok(None) };
+        let Some(p) = self.playing.as_mut() else { return Ok(None) };
         let last = p.deck.steps.len() - 1;
         let target = match go {
             Go::By(n) if n > 0 && p.at == last => return Err("The end of the deck: this is its last step."),
@@ -154,7 +146,7 @@ impl DeckPlayer {
 
     /// Moves to step `s` (an id or a 1-based index: `rotlab:goto`), from the view `current`.
     pub(super) fn go_to(&mut self, s: &str, current: &str, now: f64) -> Result<Option<String>, String> {
-        let Some(p) = self.playing_mut() else { return Err("rotlab:goto: no deck is playing".to_owned()) };
+        let Some(p) = self.playing.as_mut() else { return Err("rotlab:goto: no deck is playing".to_owned()) };
         let Some(target) = p.deck.step_index(s) else { return Err(format!("rotlab:goto: the deck has no step {s}")) };
         Ok(p.to(target, current, now))
     }
@@ -163,7 +155,7 @@ impl DeckPlayer {
     /// frame is the step exactly, marked `true` (the app applies it whole: its notes, an
     /// exercise it opens).
     pub(super) fn frame(&mut self, now: f64) -> Option<(String, bool)> {
-        let p = self.playing_mut()?;
+        let p = self.playing.as_mut()?;
         let m = p.moving.as_ref()?;
         let s = ((now - m.start) / m.length).clamp(0.0, 1.0);
         let view = between(&m.from, &m.to, ease(s)).to_hash_string();
@@ -176,29 +168,29 @@ impl DeckPlayer {
 
     /// Whether a transition is under way (it needs the next frame).
     pub(super) fn is_moving(&self) -> bool {
-        self.playing().is_some_and(|p| p.moving.is_some())
+        self.playing.as_ref().is_some_and(|p| p.moving.is_some())
     }
 
     /// The student took the view elsewhere mid-transition (a drag, a key): it stops there.
     pub(super) fn stop_moving(&mut self) {
-        if let Some(p) = self.playing_mut() {
+        if let Some(p) = self.playing.as_mut() {
             p.moving = None;
         }
     }
 
     /// The deck playing, if one does.
     pub(super) fn deck(&self) -> Option<&Deck> {
-        self.playing().map(|p| &p.deck)
+        self.playing.as_ref().map(|p| &p.deck)
     }
 
     /// The step shown, for the caption, the counter and the page's signals.
     pub(super) fn step(&self) -> Option<&crate::spec::deck::Step> {
-        self.playing().map(|p| &p.deck.steps[p.at])
+        self.playing.as_ref().map(|p| &p.deck.steps[p.at])
     }
 
     /// "Step 3 of 12 · title", and whether Previous and Next lead anywhere.
     pub(super) fn step_bar(&self) -> Option<super::steps::StepBar> {
-        let p = self.playing()?;
+        let p = self.playing.as_ref()?;
         let n = p.deck.steps.len();
         let title = if p.deck.title.is_empty() { String::new() } else { format!(" · {}", p.deck.title) };
         Some(super::steps::StepBar {
@@ -210,7 +202,7 @@ impl DeckPlayer {
 
     /// The address bar while a deck plays: `deck=…&step=ID` (a reload resumes there).
     pub(super) fn write_keys(&self, state: &mut HashState) {
-        if let Some(p) = self.playing() {
+        if let Some(p) = self.playing.as_ref() {
             state.set("deck", &p.link);
             state.set("step", &p.deck.steps[p.at].id);
         }

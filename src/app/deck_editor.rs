@@ -42,8 +42,8 @@ pub(super) struct DeckEditor {
     before: Option<Deck>,
     /// What the last action came to (a link's length, a file that did not read).
     pub note: Option<String>,
-    /// The window closed this frame (its last edits are still to be kept).
-    closed: bool,
+    /// The draft changed since it was last handed to the host.
+    edited: bool,
 }
 
 impl DeckEditor {
@@ -57,10 +57,9 @@ impl DeckEditor {
         editor
     }
 
-    /// Hands the draft to the host when it changed since it was last kept. Edits happen in the
-    /// window (a file opened opens it), so a closed editor has nothing to keep.
+    /// Hands the draft to the host when an edit changed it (written only then, not per frame).
     pub(super) fn keep(&mut self, host: &mut dyn Host) {
-        if !(self.window_open || std::mem::take(&mut self.closed)) {
+        if !std::mem::take(&mut self.edited) {
             return;
         }
         let text = self.draft.to_json();
@@ -84,6 +83,15 @@ impl DeckEditor {
         let at = if self.draft.steps.is_empty() { 0 } else { (self.selected + 1).min(self.draft.steps.len()) };
         self.draft.steps.insert(at, step);
         self.selected = at;
+        self.edited = true;
+    }
+
+    /// Step `i` becomes the view `state` (the app's current state).
+    pub fn retake(&mut self, i: usize, state: &str) {
+        if let Some(s) = self.draft.steps.get_mut(i) {
+            s.state = view_of(state);
+            self.edited = true;
+        }
     }
 
     /// An id like `base` (made a valid one) that no step has: `base`, `base-2`, `base-3`, …
@@ -109,6 +117,7 @@ impl DeckEditor {
         if i < self.draft.steps.len() && j < self.draft.steps.len() {
             self.draft.steps.swap(i, j);
             self.selected = j;
+            self.edited = true;
         }
     }
 
@@ -118,6 +127,7 @@ impl DeckEditor {
             let id = self.unique_id(&step.id);
             self.draft.steps.insert(i + 1, Step { id, ..step });
             self.selected = i + 1;
+            self.edited = true;
         }
     }
 
@@ -125,6 +135,7 @@ impl DeckEditor {
         if i < self.draft.steps.len() {
             self.draft.steps.remove(i);
             self.selected = self.selected.min(self.draft.steps.len().saturating_sub(1));
+            self.edited = true;
         }
     }
 
@@ -135,6 +146,7 @@ impl DeckEditor {
             self.before = Some(old);
         }
         self.selected = 0;
+        self.edited = true;
     }
 
     /// Reads a deck file's JSON (opened or dropped) into the draft; says what it came to.
@@ -199,23 +211,21 @@ impl DeckEditor {
         }
     }
 
-    /// The editor's window, while open. `current` is the view shown (for "Add this view");
-    /// `playing` the deck that plays, if one does.
+    /// The editor's window, while open.
     pub(super) fn window(&mut self, ui: &mut Ui, cx: EditorCx<'_>) {
         let mut open = self.window_open;
         egui::Window::new("Deck").open(&mut open).default_width(360.0).show(ui.ctx(), |ui| self.body(ui, cx));
-        // The last frame's edits are kept as it closes.
-        self.closed |= self.window_open && !open;
         self.window_open &= open;
     }
 
     fn body(&mut self, ui: &mut Ui, cx: EditorCx<'_>) {
         ui.horizontal(|ui| {
             ui.label("Title");
-            ui.text_edit_singleline(&mut self.draft.title);
+            self.edited |= ui.text_edit_singleline(&mut self.draft.title).changed();
         });
         if ui.button("Add this view as a step").on_hover_text("The view as it is now: camera and zoom too").clicked() {
-            self.add_view(cx.current);
+            // The app's state, read only when asked for (the app adds it: `add_view`).
+            cx.commands.push(Command::AddDeckView);
         }
         let n = self.draft.steps.len();
         egui::ScrollArea::vertical().max_height(160.0).show(ui, |ui| {
@@ -228,7 +238,7 @@ impl DeckEditor {
         });
         if let Some(i) = (self.selected < n).then_some(self.selected) {
             ui.separator();
-            self.step_ui(ui, i, cx.current, cx.commands);
+            self.step_ui(ui, i, cx.commands);
         }
         ui.separator();
         ui.horizontal_wrapped(|ui| self.share_ui(ui, cx));
@@ -238,24 +248,29 @@ impl DeckEditor {
     }
 
     /// The selected step: its words, its time, its place.
-    fn step_ui(&mut self, ui: &mut Ui, i: usize, current: &str, commands: &mut Vec<Command>) {
+    fn step_ui(&mut self, ui: &mut Ui, i: usize, commands: &mut Vec<Command>) {
         let n = self.draft.steps.len();
         let s = &mut self.draft.steps[i];
         ui.label(format!("Step {} of {n}: {}", i + 1, s.id));
         let mut caption = s.caption.clone().unwrap_or_default();
         ui.label("Caption (in place of the scene's own)");
+        let mut edited = false;
         if ui.add(egui::TextEdit::multiline(&mut caption).desired_rows(2).char_limit(600)).changed() {
             s.caption = (!caption.is_empty()).then_some(caption);
+            edited = true;
         }
         let mut notes = s.notes.clone().unwrap_or_default();
         ui.label("Notes (for the presenter only)");
         if ui.add(egui::TextEdit::multiline(&mut notes).desired_rows(2)).changed() {
             s.notes = (!notes.is_empty()).then_some(notes);
+            edited = true;
         }
         ui.horizontal(|ui| {
             ui.label("Transition");
-            ui.add(egui::DragValue::new(&mut s.transition_ms).range(0..=MAX_TRANSITION_MS).suffix(" ms").speed(10.0));
+            let ms = egui::DragValue::new(&mut s.transition_ms).range(0..=MAX_TRANSITION_MS).suffix(" ms").speed(10.0);
+            edited |= ui.add(ms).changed();
         });
+        self.edited |= edited;
         let state = s.state.clone();
         ui.horizontal_wrapped(|ui| {
             if ui.button("Show").on_hover_text("Show this step's view").clicked() {
@@ -267,7 +282,7 @@ impl DeckEditor {
             let copy = ui.button("Duplicate").clicked();
             let delete = ui.button("Delete").clicked();
             if retake {
-                self.draft.steps[i].state = view_of(current);
+                commands.push(Command::RetakeDeckStep(i));
             }
             match (up, down, copy, delete) {
                 (true, ..) => self.move_step(i, -1),
@@ -327,8 +342,6 @@ fn view_of(state: &str) -> String {
 
 /// What the editor's window needs of the app.
 pub(super) struct EditorCx<'a> {
-    /// The view shown (the app's state).
-    pub current: &'a str,
     /// The deck playing, if any.
     pub playing: Option<&'a Deck>,
     /// The host can show a file picker (the page); else files are dropped.

@@ -96,6 +96,10 @@ pub(crate) enum Command {
     SaveFile(String, String),
     /// Show the host's file picker for a deck file.
     PickFile,
+    /// The deck editor's "Add this view as a step": the view shown now.
+    AddDeckView,
+    /// The deck editor's "Use this view": step `i` becomes the view shown now.
+    RetakeDeckStep(usize),
 }
 
 pub struct RotlabApp {
@@ -618,6 +622,14 @@ impl RotlabApp {
             }
             Command::PickFile => {
                 self.host.pick_file();
+            }
+            Command::AddDeckView => {
+                let state = self.state_string();
+                self.deck_editor.add_view(&state);
+            }
+            Command::RetakeDeckStep(i) => {
+                let state = self.state_string();
+                self.deck_editor.retake(i, &state);
             }
         }
     }

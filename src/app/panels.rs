@@ -68,9 +68,7 @@ impl RotlabApp {
         let about = (self.lecture.info(), &*caption);
         self.help.window(ui, about, &self.study.progress, &mut self.guide, &mut self.commands);
         if self.deck_editor.window_open {
-            let current = self.state_string();
             let cx = super::deck_editor::EditorCx {
-                current: &current,
                 playing: self.deck.deck(),
                 can_pick: self.host.can_pick_file(),
                 commands: &mut self.commands,
