@@ -282,6 +282,10 @@ for b in "${BUNDLES[@]}"; do
 done
 # Page assets: everything in web/ except build tooling and docs.
 find web -maxdepth 1 -type f ! -name '*.sh' ! -name '*.md' ! -name '.*' -exec cp {} "$NEW/web/" \;
+# The example decks and the lecture as a deck (docs/decks/, the latter generated): a short
+# `#deck=@decks/NAME.rotlab.json` link plays one.
+mkdir -p "$NEW/decks"
+cp docs/decks/*.rotlab.json "$NEW/decks/"
 # The licences of the fonts inside the wasm (their name tables only name them and point here).
 mkdir -p "$NEW/licenses"
 cp src/fonts/*.txt "$NEW/licenses/"

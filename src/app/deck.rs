@@ -3,6 +3,8 @@
 //! and Forward, and a parent page's `rotlab:goto`. A step in the scene of the view shown is
 //! reached by a transition ([`crate::spec::deck::between`]), one in another scene by a cut.
 //! Between steps the student may explore: the next step starts from wherever they are.
+//! The lecture's own walk (no deck playing) moves between a scene's steps the same way
+//! ([`DeckPlayer::glide`]): one step model, whether the steps are a deck's or the scenes'.
 
 use super::host::DeckFetch;
 use crate::spec::deck::{Deck, between};
@@ -23,6 +25,8 @@ pub(crate) enum Go {
 struct Move {
     from: HashState,
     to: HashState,
+    /// `to` as text: where the move is heading (the address bar's, while it runs).
+    target: String,
     /// Page time (s) it started, and its length (s).
     start: f64,
     length: f64,
@@ -35,7 +39,6 @@ struct Playing {
     link: String,
     /// The step shown (index into `deck.steps`).
     at: usize,
-    moving: Option<Move>,
 }
 
 /// What reading a state's `deck=` came to.
@@ -55,6 +58,8 @@ pub(super) enum Opened {
 #[derive(Default)]
 pub(super) struct DeckPlayer {
     playing: Option<Playing>,
+    /// The transition under way (a deck's, or the lecture walk's within a scene).
+    moving: Option<Move>,
     /// A state whose deck is still being read: the address bar keeps it meanwhile.
     waiting: Option<String>,
 }
@@ -83,6 +88,8 @@ impl DeckPlayer {
         notes: &mut Vec<String>,
     ) -> Opened {
         self.waiting = None;
+        // Whatever the state is, it takes the place of a move under way (Back, a parent's set).
+        self.moving = None;
         let Some(link) = state.get("deck") else {
             self.playing = None;
             return Opened::NoDeck;
@@ -90,7 +97,10 @@ impl DeckPlayer {
         let step = state.get("step").unwrap_or("1");
         if let Some(p) = self.playing.as_mut().filter(|p| p.link == link) {
             return match p.deck.step_index(step) {
-                Some(target) => p.to(target, current, now).map_or(Opened::Moving, Opened::Cut),
+                Some(target) => {
+                    let (view, ms) = p.to(target);
+                    self.glide(current, view, ms, now).map_or(Opened::Moving, Opened::Cut)
+                }
                 None => {
                     notes.push(format!("step={step}: the deck has no such step"));
                     Opened::Cut(step_view(&p.deck, p.at))
@@ -123,7 +133,7 @@ impl DeckPlayer {
             0
         });
         let view = step_view(&deck, at);
-        self.playing = Some(Playing { deck, link: link.to_owned(), at, moving: None });
+        self.playing = Some(Playing { deck, link: link.to_owned(), at });
         Opened::Cut(view)
     }
 
@@ -141,41 +151,58 @@ impl DeckPlayer {
             Go::First => 0,
             Go::Last => last,
         };
-        Ok(p.to(target, current, now))
+        let (view, ms) = p.to(target);
+        Ok(self.glide(current, view, ms, now))
     }
 
     /// Moves to step `s` (an id or a 1-based index: `rotlab:goto`), from the view `current`.
     pub(super) fn go_to(&mut self, s: &str, current: &str, now: f64) -> Result<Option<String>, String> {
         let Some(p) = self.playing.as_mut() else { return Err("rotlab:goto: no deck is playing".to_owned()) };
         let Some(target) = p.deck.step_index(s) else { return Err(format!("rotlab:goto: the deck has no step {s}")) };
-        Ok(p.to(target, current, now))
+        let (view, ms) = p.to(target);
+        Ok(self.glide(current, view, ms, now))
+    }
+
+    /// From the view `current` to the view `view` over `ms` milliseconds where both are in one
+    /// scene (the coming frames draw it, [`Self::frame`]); else, or at 0 ms, a cut: `view` is
+    /// returned for the caller to show now.
+    pub(super) fn glide(&mut self, current: &str, view: String, ms: u32, now: f64) -> Option<String> {
+        let (from, to) = (HashState::parse(current), HashState::parse(&view));
+        if ms == 0 || from.get("scene") != to.get("scene") {
+            self.moving = None;
+            return Some(view);
+        }
+        self.moving = Some(Move { from, to, target: view, start: now, length: f64::from(ms) / 1000.0 });
+        None
     }
 
     /// The view for this frame while a transition runs, or `None` when none runs. The last
-    /// frame is the step exactly, marked `true` (the app applies it whole: its notes, an
-    /// exercise it opens).
+    /// frame is the step exactly, marked `true` (a deck's step the app then applies whole: its
+    /// notes, an exercise it opens).
     pub(super) fn frame(&mut self, now: f64) -> Option<(String, bool)> {
-        let p = self.playing.as_mut()?;
-        let m = p.moving.as_ref()?;
+        let m = self.moving.as_ref()?;
         let s = ((now - m.start) / m.length).clamp(0.0, 1.0);
         let view = between(&m.from, &m.to, ease(s)).to_hash_string();
         let done = s >= 1.0;
         if done {
-            p.moving = None;
+            self.moving = None;
         }
         Some((view, done))
     }
 
     /// Whether a transition is under way (it needs the next frame).
     pub(super) fn is_moving(&self) -> bool {
-        self.playing.as_ref().is_some_and(|p| p.moving.is_some())
+        self.moving.is_some()
+    }
+
+    /// Where the transition under way is heading (its last view), if one runs.
+    pub(super) fn heading(&self) -> Option<&str> {
+        self.moving.as_ref().map(|m| m.target.as_str())
     }
 
     /// The student took the view elsewhere mid-transition (a drag, a key): it stops there.
     pub(super) fn stop_moving(&mut self) {
-        if let Some(p) = self.playing.as_mut() {
-            p.moving = None;
-        }
+        self.moving = None;
     }
 
     /// The deck playing, if one does.
@@ -210,22 +237,12 @@ impl DeckPlayer {
 }
 
 impl Playing {
-    /// To step `target` from the view `current`: a transition where both are in one scene and
-    /// the step gives it time (going back, the step left gives it), else a cut (the step's
-    /// view, returned).
-    fn to(&mut self, target: usize, current: &str, now: f64) -> Option<String> {
-        // Back is the move forward played in reverse: the step after the target says its time.
+    /// To step `target`: its view, and the time the move there takes (going back, the step
+    /// left gives it: Back is the move forward played in reverse).
+    fn to(&mut self, target: usize) -> (String, u32) {
         let timed = if target < self.at { target + 1 } else { target };
         self.at = target;
-        let view = step_view(&self.deck, target);
-        let (from, to) = (HashState::parse(current), HashState::parse(&view));
-        let ms = self.deck.steps[timed].transition_ms;
-        if ms == 0 || from.get("scene") != to.get("scene") {
-            self.moving = None;
-            return Some(view);
-        }
-        self.moving = Some(Move { from, to, start: now, length: f64::from(ms) / 1000.0 });
-        None
+        (step_view(&self.deck, target), self.deck.steps[timed].transition_ms)
     }
 }
 

@@ -7,8 +7,8 @@
 
 use egui::Ui;
 
-use super::Command;
 use super::host::Host;
+use super::{Command, Controls, mark};
 use crate::spec::deck::{Deck, MAX_TRANSITION_MS, Step, is_step_id};
 use crate::spec::hash::HashState;
 use crate::spec::json::Json;
@@ -223,7 +223,10 @@ impl DeckEditor {
             ui.label("Title");
             self.edited |= ui.text_edit_singleline(&mut self.draft.title).changed();
         });
-        if ui.button("Add this view as a step").on_hover_text("The view as it is now: camera and zoom too").clicked() {
+        if mark(cx.controls, ui.button("Add this view as a step"), "Add this view as a step")
+            .on_hover_text("The view as it is now: camera and zoom too")
+            .clicked()
+        {
             // The app's state, read only when asked for (the app adds it: `add_view`).
             cx.commands.push(Command::AddDeckView);
         }
@@ -238,7 +241,7 @@ impl DeckEditor {
         });
         if let Some(i) = (self.selected < n).then_some(self.selected) {
             ui.separator();
-            self.step_ui(ui, i, cx.commands);
+            self.step_ui(ui, i, cx.commands, cx.controls);
         }
         ui.separator();
         ui.horizontal_wrapped(|ui| self.share_ui(ui, cx));
@@ -248,14 +251,16 @@ impl DeckEditor {
     }
 
     /// The selected step: its words, its time, its place.
-    fn step_ui(&mut self, ui: &mut Ui, i: usize, commands: &mut Vec<Command>) {
+    fn step_ui(&mut self, ui: &mut Ui, i: usize, commands: &mut Vec<Command>, controls: &mut Controls) {
         let n = self.draft.steps.len();
         let s = &mut self.draft.steps[i];
         ui.label(format!("Step {} of {n}: {}", i + 1, s.id));
         let mut caption = s.caption.clone().unwrap_or_default();
         ui.label("Caption (in place of the scene's own)");
         let mut edited = false;
-        if ui.add(egui::TextEdit::multiline(&mut caption).desired_rows(2).char_limit(600)).changed() {
+        if mark(controls, ui.add(egui::TextEdit::multiline(&mut caption).desired_rows(2).char_limit(600)), "Caption")
+            .changed()
+        {
             s.caption = (!caption.is_empty()).then_some(caption);
             edited = true;
         }
@@ -277,7 +282,7 @@ impl DeckEditor {
                 commands.push(Command::Open(state));
             }
             let retake = ui.button("Use this view").on_hover_text("This step becomes the view as it is now").clicked();
-            let up = ui.add_enabled(i > 0, egui::Button::new("Up")).clicked();
+            let up = mark(controls, ui.add_enabled(i > 0, egui::Button::new("Up")), "Up").clicked();
             let down = ui.add_enabled(i + 1 < n, egui::Button::new("Down")).clicked();
             let copy = ui.button("Duplicate").clicked();
             let delete = ui.button("Delete").clicked();
@@ -304,7 +309,8 @@ impl DeckEditor {
         {
             self.pending_link = Some(LinkUse::Play);
         }
-        if ui.add_enabled(has_steps, egui::Button::new("Copy deck link")).clicked() {
+        if mark(cx.controls, ui.add_enabled(has_steps, egui::Button::new("Copy deck link")), "Copy deck link").clicked()
+        {
             self.pending_link = Some(LinkUse::Copy);
         }
         if ui.add_enabled(has_steps, egui::Button::new("Download deck")).clicked() {
@@ -347,6 +353,8 @@ pub(super) struct EditorCx<'a> {
     /// The host can show a file picker (the page); else files are dropped.
     pub can_pick: bool,
     pub commands: &'a mut Vec<Command>,
+    /// Its named controls, for the layout ([`mark`]).
+    pub controls: &'a mut Controls,
 }
 
 #[cfg(test)]

@@ -65,7 +65,19 @@ impl Harness {
         };
         self.run(vec![Event::PointerMoved(at)]);
         self.run(vec![button(true)]);
-        self.run(vec![button(false)])
+        let out = self.run(vec![button(false)]);
+        self.settle();
+        out
+    }
+
+    /// Frames until a transition the last input started (a step's) has ended.
+    pub fn settle(&mut self) {
+        for _ in 0..200 {
+            if !self.app.is_moving() {
+                break;
+            }
+            self.frame();
+        }
     }
 
     /// One frame without input.
@@ -81,7 +93,8 @@ impl Harness {
         self.frame()
     }
 
-    /// Presses `key` (no modifiers) in one frame; returns the state after it.
+    /// Presses `key` (no modifiers) in one frame; returns the state after it (a transition it
+    /// started has only begun: [`Self::settle`]).
     pub fn press(&mut self, key: Key) -> String {
         self.run(vec![key_event(key, true)]);
         self.app.state_string()

@@ -127,8 +127,15 @@ pub trait Host {
     }
     /// Enters or leaves full screen (the page's element on the web, the window on the desktop).
     fn toggle_fullscreen(&mut self, ctx: &egui::Context) {
-        let on = ctx.input(|i| i.viewport().fullscreen.unwrap_or(false));
-        ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(!on));
+        // The page's host has its own (the document's element); a picture made in the page
+        // (Export PNG's offscreen app) has no screen to fill, so the wasm carries no default.
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            let on = ctx.input(|i| i.viewport().fullscreen.unwrap_or(false));
+            ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(!on));
+        }
+        #[cfg(target_arch = "wasm32")]
+        let _ = ctx;
     }
     /// True once after the page asked for a poster of this view (web: web/figure.js's
     /// `rotlab:capture`, before it may release the embed): the app renders one offscreen.

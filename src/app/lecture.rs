@@ -138,8 +138,10 @@ impl Lecture {
 
     /// One step of the lecture forward (`delta` > 0) or back. A scene entered forward starts at
     /// its first step, backward at its last; the ends of the lecture say so instead of wrapping.
-    pub(super) fn walk(&mut self, delta: i32) -> Walked {
-        let at = self.scene().current_step().or(self.walked[self.current]);
+    /// `moving`: on the way to the step walked last (it goes on from there).
+    pub(super) fn walk(&mut self, delta: i32, moving: bool) -> Walked {
+        let walked = self.walked[self.current];
+        let at = if moving { walked } else { self.scene().current_step().or(walked) };
         // Only the scene walked into is built (it is shown next anyway).
         let current = self.current;
         let mut count = |i: usize| self.step_count(i);
@@ -157,14 +159,24 @@ impl Lecture {
         }
     }
 
+    /// The caption under the views: the scene's; while the walk `moving` to a step, that
+    /// step's (the views between two steps are at neither).
+    pub(super) fn caption(&mut self, moving: bool) -> &'static str {
+        let walked = self.walked[self.current].filter(|_| moving);
+        let scene = self.scene();
+        walked.and_then(|i| scene.step_caption(i)).unwrap_or_else(|| scene.caption())
+    }
+
     /// The step bar for the current scene: its words, and which buttons lead anywhere.
     /// `within`: only through this scene's own steps (an embed is one scene; it gets no bar
-    /// where the scene has no steps).
-    pub(super) fn step_bar(&mut self, within: bool) -> Option<steps::StepBar> {
+    /// where the scene has no steps). `moving`: the walk is on its way to a step, which the
+    /// bar names already.
+    pub(super) fn step_bar(&mut self, within: bool, moving: bool) -> Option<steps::StepBar> {
         let current = self.current;
         let walked = self.walked[current];
         let scene = self.scene();
-        let (list, at) = (scene.steps(), scene.current_step());
+        let list = scene.steps();
+        let at = if moving { walked } else { scene.current_step() };
         let n = list.len();
         if within && n == 0 {
             return None;

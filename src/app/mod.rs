@@ -143,17 +143,33 @@ pub struct Layout {
     pub views: Vec<egui::Rect>,
     /// The side panel beside it (an embed's strip of controls under it), where there is one.
     pub side_panel: Option<egui::Rect>,
+    /// Named controls drawn this frame ([`mark`]: the top bar's menu and deck toggle, the deck
+    /// editor's), where they can be pressed.
+    pub controls: Controls,
 }
 
 impl Default for Layout {
     fn default() -> Self {
-        Self { scene: egui::Rect::NOTHING, views: Vec::new(), side_panel: None }
+        Self { scene: egui::Rect::NOTHING, views: Vec::new(), side_panel: None, controls: Vec::new() }
     }
+}
+
+/// Named controls and where they can be pressed (see [`Layout::controls`]).
+pub(crate) type Controls = Vec<(&'static str, egui::Rect)>;
+
+/// Publishes `r` as the control `name` in `data-rotlab-layout` (its rectangle as clipped), so
+/// tests and course pages find it by name, not by guessing where.
+pub(crate) fn mark(controls: &mut Controls, r: egui::Response, name: &'static str) -> egui::Response {
+    if r.interact_rect.is_positive() {
+        controls.push((name, r.interact_rect));
+    }
+    r
 }
 
 impl Layout {
     /// The spec's `data-rotlab-layout`: `{"views": [[x, y, w, h], …], "panel": [x, y, w, h] |
-    /// null}`, in CSS pixels (points times the page's zoom factor), rounded to tenths.
+    /// null}`, in CSS pixels (points times the page's zoom factor), rounded to tenths; with
+    /// `"controls": {"NAME": [x, y, w, h], …}` beside them where controls were marked.
     pub fn to_json(&self, zoom: f32) -> String {
         let r = |r: &egui::Rect| {
             let v = [r.min.x, r.min.y, r.width(), r.height()].map(|x| (f64::from(x * zoom) * 10.0).round() / 10.0);
@@ -161,7 +177,15 @@ impl Layout {
         };
         let views: Vec<String> = self.views.iter().map(r).collect();
         let panel = self.side_panel.as_ref().map_or_else(|| "null".to_owned(), r);
-        format!("{{\"views\":[{}],\"panel\":{panel}}}", views.join(","))
+        let mut out = format!("{{\"views\":[{}],\"panel\":{panel}", views.join(","));
+        for (i, (name, c)) in self.controls.iter().enumerate() {
+            out += if i == 0 { ",\"controls\":{\"" } else { ",\"" };
+            out += name;
+            out += "\":";
+            out += &r(c);
+        }
+        out += if self.controls.is_empty() { "}" } else { "}}" };
+        out
     }
 }
 
@@ -328,7 +352,9 @@ impl RotlabApp {
             return waiting.to_owned();
         }
         if !self.deck.is_playing() {
-            return state.to_owned();
+            // While the walk moves to a step, the address is the step's (written once, not at
+            // every frame of the move: browsers limit how often a page may replace it).
+            return self.deck.heading().unwrap_or(state).to_owned();
         }
         let mut address = HashState::new();
         self.deck.write_keys(&mut address);
@@ -349,6 +375,12 @@ impl RotlabApp {
         self.page.write(&mut state);
         self.study.write_keys(&mut state);
         state.to_hash_string()
+    }
+
+    /// Whether a transition to a step is under way (a deck's, or the walk's within a scene):
+    /// the coming frames move the view, so its state is not yet the step's.
+    pub fn is_moving(&self) -> bool {
+        self.deck.is_moving()
     }
 
     /// Where the last frame put the scene, its views and the side panel.
@@ -483,8 +515,9 @@ impl RotlabApp {
             self.deck.stop_moving();
         }
         match self.deck.frame(now) {
-            Some((view, false)) => self.show_moving(&view),
-            Some((step, true)) => self.apply_step_view(&step, now),
+            Some((step, true)) if self.deck.is_playing() => self.apply_step_view(&step, now),
+            // The lecture walk's last frame is its step's view; nothing else of the page changes.
+            Some((view, _)) => self.show_moving(&view),
             None => return,
         }
         ui.ctx().request_repaint();
@@ -572,6 +605,7 @@ impl RotlabApp {
         match command {
             Command::SwitchScene(i) => self.switch_scene(i),
             Command::ShowStep(i, k) => {
+                self.deck.stop_moving();
                 if self.lecture.show_step(i, k) {
                     self.left_scene();
                 }
@@ -645,6 +679,8 @@ impl RotlabApp {
     /// What a scene change closes: the help, the embed snippet and an exercise are about the
     /// scene being left.
     fn left_scene(&mut self) {
+        // A walk's move between the last scene's steps ends with it.
+        self.deck.stop_moving();
         self.help.open = false;
         self.share.snippet = None;
         self.study.exercise = None;
@@ -653,10 +689,17 @@ impl RotlabApp {
     /// One step of the lecture (PageDown / PageUp, presenter arrows, the step bar); the ends of
     /// the lecture say so.
     fn walk(&mut self, delta: i32, now: f64) {
-        match self.lecture.walk(delta) {
+        let before = self.state_string();
+        // On the way to a step, the walk goes on from that step (the views between are at none).
+        match self.lecture.walk(delta, self.deck.is_moving()) {
             lecture::Walked::Moved { left } => {
                 if left {
                     self.left_scene();
+                } else {
+                    // Within a scene the step is reached as a deck's is: by a transition from
+                    // the view as it was (the coming frames draw it). Into another scene, a cut.
+                    let step = self.state_string();
+                    self.deck.glide(&before, step, crate::spec::deck::DEFAULT_TRANSITION_MS, now);
                 }
                 self.new_entry = true;
             }

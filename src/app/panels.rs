@@ -32,6 +32,7 @@ impl RotlabApp {
             help_open: self.help.open,
             can_export: self.export.is_available(),
             commands: &mut self.commands,
+            controls: &mut self.layout.controls,
         };
         top_bar::top_bar(ui, narrow, cx);
         if self.presenter.panel_hidden {
@@ -72,6 +73,7 @@ impl RotlabApp {
                 playing: self.deck.deck(),
                 can_pick: self.host.can_pick_file(),
                 commands: &mut self.commands,
+                controls: &mut self.layout.controls,
             };
             self.deck_editor.window(ui, cx);
         }
@@ -134,7 +136,7 @@ impl RotlabApp {
     /// The caption under the views: a deck step's own, else the scene's (its step's); while a
     /// question is open, a line saying where it went.
     pub(super) fn caption(&mut self) -> Cow<'static, str> {
-        let scene = self.lecture.scene().caption();
+        let scene = self.lecture.caption(self.walk_moving());
         let caption = self.study.caption(scene);
         if caption != scene {
             return Cow::Borrowed(caption);
@@ -148,7 +150,13 @@ impl RotlabApp {
     /// The step bar: a deck's while one plays, else the lecture's walk (`within`: only through
     /// this scene's own steps, for an embed).
     fn step_bar(&mut self, within: bool) -> Option<steps::StepBar> {
-        self.deck.step_bar().or_else(|| self.lecture.step_bar(within))
+        let moving = self.walk_moving();
+        self.deck.step_bar().or_else(|| self.lecture.step_bar(within, moving))
+    }
+
+    /// The lecture walk (no deck playing) is on its way to a step.
+    fn walk_moving(&self) -> bool {
+        self.deck.is_moving() && !self.deck.is_playing()
     }
 
     /// The scene's side panel, or while a question is open a line saying where it went.
@@ -177,8 +185,10 @@ impl RotlabApp {
         if self.guide.route_open {
             // Over the whole lecture's list the bar says which scene its steps are of.
             let tab = self.lecture.info().tab;
-            let bar =
-                self.lecture.step_bar(false).map(|b| steps::StepBar { label: format!("{tab}: {}", b.label), ..b });
+            let bar = self
+                .lecture
+                .step_bar(false, self.walk_moving())
+                .map(|b| steps::StepBar { label: format!("{tab}: {}", b.label), ..b });
             let touch = ui.ctx().content_rect().width() < NARROW;
             let current = self.lecture.current();
             let asked =

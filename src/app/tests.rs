@@ -6,12 +6,35 @@ use crate::app::harness;
 mod walk_tests {
     use super::*;
 
-    /// Presses `key` in `app` once (a frame at `time`) and returns the state.
+    /// Presses `key` in `app` once (a frame at `time`) and returns the state once the step's
+    /// transition has ended (a frame 0.9 s later).
     fn press(ctx: &egui::Context, app: &mut RotlabApp, key: egui::Key, time: f64) -> String {
         let ev =
             egui::Event::Key { key, physical_key: None, pressed: true, repeat: false, modifiers: Default::default() };
         harness::run(ctx, app, egui::RawInput { events: vec![ev], time: Some(time), ..Default::default() });
+        harness::run(ctx, app, egui::RawInput { time: Some(time + 0.9), ..Default::default() });
+        assert!(!app.is_moving(), "a step's transition outlasted its 0.8 s");
         app.state_string()
+    }
+
+    /// One step model: from a fresh start, PageDown shows `rotlab deck builtin`'s steps, view
+    /// for view (each reached within its scene by a transition, into a scene by a cut).
+    #[test]
+    fn walking_a_fresh_lecture_shows_the_builtin_deck_step_for_step() {
+        let deck = scenes::deck::builtin();
+        let ctx = egui::Context::default();
+        let mut app = RotlabApp::with_host(&ctx, Box::new(StaticHost(deck.steps[0].state.clone())), None, Orbit::Fixed);
+        harness::run(&ctx, &mut app, egui::RawInput { time: Some(0.0), ..Default::default() });
+        assert_eq!(app.state_string(), deck.steps[0].state, "step 1 ({})", deck.steps[0].id);
+        for (i, step) in deck.steps.iter().enumerate().skip(1) {
+            let seen = press(&ctx, &mut app, egui::Key::PageDown, i as f64);
+            assert_eq!(seen, step.state, "step {} ({}) of the built-in deck", i + 1, step.id);
+        }
+        // And back again, step for step.
+        for (i, step) in deck.steps.iter().enumerate().rev().skip(1) {
+            let seen = press(&ctx, &mut app, egui::Key::PageUp, (2 * deck.steps.len() - i) as f64);
+            assert_eq!(seen, step.state, "PageUp to step {} ({})", i + 1, step.id);
+        }
     }
 
     #[test]
@@ -22,7 +45,7 @@ mod walk_tests {
         let mut time = 0.0;
         let mut walked: Vec<(usize, Option<usize>)> = Vec::new();
         for _ in 0..200 {
-            time += 0.5;
+            time += 1.0;
             press(&ctx, &mut app, egui::Key::PageDown, time);
             let here = (app.lecture.current(), app.lecture.scene().current_step());
             if walked.last() == Some(&here) {

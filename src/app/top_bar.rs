@@ -20,6 +20,8 @@ pub(super) struct TopBarCx<'a> {
     /// Export PNG is offered (the app has a GPU of its own).
     pub can_export: bool,
     pub commands: &'a mut Vec<Command>,
+    /// The bar's named controls, for the layout ([`super::mark`]).
+    pub controls: &'a mut super::Controls,
 }
 
 /// How the top bar fits its one row.
@@ -147,12 +149,13 @@ fn actions(ui: &mut Ui, cx: &mut TopBarCx) {
 /// "Menu", holding the actions (`guide`: "Start here" and help too). One call of egui's
 /// generic `menu_button`, so its code is in the wasm once (9 KB a copy).
 fn menu(ui: &mut Ui, cx: &mut TopBarCx, guide: bool) {
-    ui.menu_button("Menu", |ui| {
+    let menu = ui.menu_button("Menu", |ui| {
         if guide {
             guide_actions(ui, cx);
         }
         more_actions(ui, cx);
     });
+    super::mark(cx.controls, menu.response, "Menu");
 }
 
 /// "Start here" and help: where a student begins, kept in the bar beside the tabs.
@@ -191,7 +194,7 @@ fn more_actions(ui: &mut Ui, cx: &mut TopBarCx) {
     if ui.button("Embed").on_hover_text("An <iframe> snippet for this view").clicked() {
         cx.commands.push(Command::OpenSnippet);
     }
-    ui.toggle_value(cx.deck_editor, "Deck")
+    super::mark(cx.controls, ui.toggle_value(cx.deck_editor, "Deck"), "Deck")
         .on_hover_text("Make a deck of your own views: captions, notes, order; share it as a link or a file");
     if cx.can_export && ui.button("Export PNG").on_hover_text("This view as an image, at a size you choose").clicked() {
         cx.commands.push(Command::OpenExport);

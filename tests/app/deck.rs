@@ -279,9 +279,12 @@ fn click(h: &mut Harness, out: &egui::FullOutput, label: &str) -> egui::FullOutp
     click_frames(h, out, label).1
 }
 
-/// As [`click`], also returning the frame of the release (where a click acts).
+/// As [`click`], also returning the frame of the release (where a click acts). A control the
+/// layout publishes by that name (`data-rotlab-layout`'s `controls`, as the page's tests find
+/// it) is pressed there; any other label where it was drawn.
 fn click_frames(h: &mut Harness, out: &egui::FullOutput, label: &str) -> (egui::FullOutput, egui::FullOutput) {
-    let at = text_at(out, label).unwrap_or_else(|| panic!("no {label:?} drawn: {:?}", texts(out)));
+    let marked = h.app.layout().controls.iter().find(|(n, _)| *n == label).map(|(_, r)| r.center());
+    let at = marked.or_else(|| text_at(out, label)).unwrap_or_else(|| panic!("no {label:?} drawn: {:?}", texts(out)));
     let release = h.click(at);
     (release, h.frames(2))
 }
@@ -308,9 +311,13 @@ fn a_lecturer_authors_a_three_step_deck_in_the_app_and_its_link_plays_the_same_d
     out = h.frames(2);
     out = click(&mut h, &out, "Add this view as a step");
     assert!(says(&out, "3. slerp · "), "{:?}", texts(&out));
-    // A caption for the selected step (the third), then it moves up one place.
-    let field = text_at(&out, "Caption (in place of the scene's own)").expect("the caption field's label");
-    h.click(field + egui::vec2(0.0, 24.0));
+    // A caption for the selected step (the third), then it moves up one place; the editor's
+    // controls are in the layout by name (the menu's "Deck" while the menu is open).
+    let named: Vec<&str> = h.app.layout().controls.iter().map(|(n, _)| *n).collect();
+    for want in ["Menu", "Add this view as a step", "Caption", "Up", "Copy deck link"] {
+        assert!(named.contains(&want), "{want:?} is not in the layout's controls: {named:?}");
+    }
+    click(&mut h, &out, "Caption");
     h.run(vec![egui::Event::Text("Quaternions have no such pose.".into())]);
     out = h.frames(2);
     out = click(&mut h, &out, "Up");

@@ -62,6 +62,16 @@ impl Rig {
         self.shapes = out.shapes;
     }
 
+    /// Frames until a transition the last input started (a step's) has ended.
+    pub fn settle(&mut self) {
+        for _ in 0..100 {
+            if !self.app.is_moving() {
+                break;
+            }
+            self.frame(Vec::new());
+        }
+    }
+
     pub fn idle(&mut self, frames: usize) {
         for _ in 0..frames {
             self.frame(Vec::new());
@@ -128,6 +138,7 @@ impl Rig {
         self.frame(vec![button(true)]);
         self.frame(vec![button(false)]);
         self.idle(2);
+        self.settle();
     }
 
     /// A finger from `from` to `to` in `steps` moves (as a phone's browser reports it: the
@@ -164,6 +175,7 @@ impl Rig {
             modifiers: Default::default(),
         }]);
         self.idle(2);
+        self.settle();
     }
 
     /// The text that starts with `prefix`, if one is in sight.

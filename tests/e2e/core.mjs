@@ -2,7 +2,8 @@
 // webkit.test.mjs): what may differ between engines. Load and the first frame on the expected
 // backend (and only that bundle downloaded), every scene of dist/scenes.json draws, a deep link
 // opens its view, a rotation typed into a text field, an orbit drag and wheel zoom change the
-// picture, PageDown steps and Back returns, an embed's rotlab:set / rotlab:state round trip, and
+// picture, PageDown steps and Back returns, a deck link plays (the browser inflates it), an
+// embed's rotlab:set / rotlab:state round trip, and
 // the "cannot draw" card. "Draws" is checked on pixels of a screenshot (common.mjs), as in
 // e2e.test.mjs.
 //
@@ -16,6 +17,7 @@ import { after, before, describe, test as nodeTest } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
+import zlib from 'node:zlib';
 import { PNG } from 'pngjs';
 import {
   ARTIFACTS,
@@ -431,6 +433,38 @@ export function coreSuite({ label, backend, why, open, pinch = false, touch = fa
       }, 10_000, 'Back to the state before the step');
       log(`PageDown: ${s0} -> ${s1}; Back: ${back.state}`);
       await noProblems('PageDown and Back');
+    });
+
+    // The page's deck reader is the browser's own (DecompressionStream('deflate-raw'),
+    // JSON.parse): a link made from the spec alone plays, PageDown moves on, PageUp comes back.
+    test('a deck link plays: the browser reads it, PageDown and PageUp walk its steps', async () => {
+      assert.ok(started, 'the app did not start');
+      const deck = {
+        rotlab_deck: 1,
+        title: 'Two views',
+        steps: [
+          { id: 'rings', state: GIMBAL_FREE, caption: 'Three rings.' },
+          { id: 'slerp', state: 'scene=slerp' },
+        ],
+      };
+      const value = `1.${zlib.deflateRawSync(Buffer.from(JSON.stringify(deck))).toString('base64url')}`;
+      const atStep = (id, scene, what) =>
+        pollUntil(async () => {
+          const d = await signals(tab);
+          return { ok: d.rotlabStep === id && parseState(d.rotlabState ?? '').get('scene') === scene, step: d.rotlabStep, state: d.rotlabState, hash: d.hash };
+        }, 15_000, what);
+      await tab.evaluate((v) => {
+        location.hash = `deck=${v}&step=rings`;
+      }, value);
+      const first = await atStep('rings', 'gimbal', 'the deck at its first step');
+      assert.equal(parseState(first.hash.slice(1)).get('deck'), value, `the address bar carries the deck: ${first.hash}`);
+      await tab.press('Escape');
+      await tab.press('PageDown');
+      await atStep('slerp', 'slerp', 'PageDown to the second step');
+      await tab.press('PageUp');
+      const back = await atStep('rings', 'gimbal', 'PageUp to the first step');
+      log(`deck link (${value.length} characters): rings -> slerp -> ${back.state}`);
+      await noProblems('a deck link');
     });
 
     test('an embed answers rotlab:set with rotlab:state, and its parent page sees it', async () => {

@@ -503,6 +503,90 @@ describe('webgpu', () => {
     }
   });
 
+  // The editor driven through the page's own controls, found by name in data-rotlab-layout's
+  // `controls` (no coordinates in the test): three views added, a caption typed, a step moved
+  // up, the deck link copied, and that link opened in a fresh page plays the same deck.
+  test('a lecturer authors a three-step deck with the page\'s controls, and its copied link plays it in a fresh page', async () => {
+    const start = 'scene=gimbal&seq=xyz&rot=euler:xyz:30,40,20';
+    const { page, watcher, done } = await openPage(browser, 'deck-author', `${server.url}index.html#${start}`, {
+      viewport: { width: 1280, height: 720 },
+      permissions: ['clipboard-read', 'clipboard-write'],
+    });
+    const controls = async () => JSON.parse((await dataset(page)).rotlabLayout || '{}').controls || {};
+    // Clicks the control named `name` once the page shows it.
+    const press = async (name) => {
+      const r = await pollUntil(async () => {
+        const c = (await controls())[name];
+        return { ok: !!c, at: c, shown: Object.keys(await controls()) };
+      }, 10_000, `the control ${JSON.stringify(name)}`);
+      const [x, y, w, h] = r.at;
+      const box = await canvasBox(page);
+      await page.mouse.click(box.x + x + w / 2, box.y + y + h / 2);
+      await settle(page, 150);
+    };
+    const view = async (state) => {
+      await page.evaluate((s) => { location.hash = s; }, state);
+      const want = parseState(state);
+      await pollUntil(async () => {
+        const seen = parseState((await dataset(page)).rotlabState || '');
+        return { ok: ['scene', 'rot'].every((k) => !want.get(k) || seen.get(k) === want.get(k)) };
+      }, 10_000, `the view ${state}`);
+    };
+    let second = null;
+    try {
+      await waitReady(page, 'deck author');
+      // The bar's "Deck", or "Menu" then "Deck" where the bar folds.
+      if (!(await controls()).Deck) await press('Menu');
+      await press('Deck');
+      await press('Add this view as a step');
+      await view('scene=gimbal&seq=xyz&rot=euler:xyz:30,90,20');
+      await press('Add this view as a step');
+      await view('scene=slerp');
+      await press('Add this view as a step');
+      // A caption for the step just added (the third, selected), then it moves up one place.
+      await press('Caption');
+      await page.keyboard.type('Quaternions have no such pose.');
+      await settle(page, 150);
+      await press('Up');
+      await page.evaluate(() => navigator.clipboard.writeText(''));
+      await press('Copy deck link');
+      const copied = await pollUntil(async () => {
+        const text = await page.evaluate(() => navigator.clipboard.readText());
+        return { ok: /#deck=1\./.test(text), text };
+      }, 10_000, 'the deck link on the clipboard');
+      const value = copied.text.split('#deck=')[1];
+      const deck = JSON.parse(zlib.inflateRawSync(Buffer.from(value.slice(2), 'base64url')).toString('utf8'));
+      log(`authored deck: ${copied.text.length} characters; ${JSON.stringify(deck.steps.map((s) => [s.id, s.state, s.caption ?? null]))}`);
+      assert.deepEqual(deck.steps.map((s) => s.id), ['gimbal', 'slerp', 'gimbal-2'], JSON.stringify(deck));
+      assert.equal(deck.steps[1].caption, 'Quaternions have no such pose.');
+      assert.match(deck.steps[0].state, /rot=euler:xyz:30,40,20/);
+      assert.match(deck.steps[2].state, /rot=euler:xyz:30,90,20/);
+      const draft = await page.evaluate(() => localStorage.getItem('rotlab-deck-draft'));
+      assert.ok(draft && JSON.parse(draft).steps.length === 3, `the draft is not kept: ${draft}`);
+      await page.screenshot({ path: path.join(ARTIFACTS, 'deck-author.png') });
+
+      // The link in a fresh page (another context: nothing shared but the link).
+      second = await openPage(browser, 'deck-author-fresh', copied.text.replace(/^[^#]*/, `${server.url}index.html`));
+      await waitReady(second.page, 'the authored deck');
+      const at = (id) => pollUntil(async () => {
+        const d = await dataset(second.page);
+        return { ok: d.rotlabStep === id, step: d.rotlabStep, state: d.rotlabState };
+      }, 15_000, `the fresh page at step ${id}`);
+      let d = await at('gimbal');
+      assert.match(d.state, /^scene=gimbal/);
+      await second.page.keyboard.press('PageDown');
+      d = await at('slerp');
+      assert.match(d.state, /^scene=slerp/);
+      await second.page.keyboard.press('PageDown');
+      d = await at('gimbal-2');
+      assert.deepEqual(watcher.problems, [], `console errors:\n${watcher.problems.join('\n')}`);
+      assert.deepEqual(second.watcher.problems, [], `console errors:\n${second.watcher.problems.join('\n')}`);
+    } finally {
+      if (second) await second.done();
+      await done();
+    }
+  });
+
   // `rotlab deck export --to revealjs` of the example deck, beside the build's reveal.js: its own
   // keys walk the slides (each an embed of the deck at its step), and a clicker's PageDown
   // pressed while an embed has focus reaches reveal.js (web/figure.js forwards it). The export

@@ -107,7 +107,8 @@ static KEYS: &[Key<Hypersphere>] = &[
             let a = state::choice(v, &["none", "left", "right"])?;
             state::set(&mut s.act, Act::ALL.into_iter().find(|x| x.name() == a).unwrap_or(Act::None))
         },
-        write: |s| (s.act != Act::None).then(|| s.act.name().to_owned()),
+        // Step 5's alone (it acts nowhere else): the other steps' views do not carry it.
+        write: |s| (s.step == 5 && s.act != Act::None).then(|| s.act.name().to_owned()),
     },
     Key {
         name: "play",
