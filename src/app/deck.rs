@@ -6,9 +6,13 @@
 //! The lecture's own walk (no deck playing) moves between a scene's steps the same way
 //! ([`DeckPlayer::glide`]): one step model, whether the steps are a deck's or the scenes'.
 
+use egui::Ui;
+
 use super::host::DeckFetch;
+use crate::scenes;
 use crate::spec::deck::{Deck, between};
 use crate::spec::hash::HashState;
+use crate::ui::viewport::ViewCameras;
 
 /// Where a key asked the deck to go.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -262,4 +266,117 @@ fn step_view(deck: &Deck, i: usize) -> String {
 /// Smooth start and stop (smoothstep), `s` in 0..1.
 fn ease(s: f64) -> f64 {
     s * s * (3.0 - 2.0 * s)
+}
+
+/// The app's side of the deck: reading a deck's file or link for the editor, a frame of the
+/// player (a transition, a parent's `rotlab:goto`), and a step's view applied.
+impl super::RotlabApp {
+    /// One frame of a deck's transition: the scene's keys and the cameras as the move has
+    /// them now (no notes: the ends were checked when the deck was read).
+    pub(super) fn show_moving(&mut self, view: &str) {
+        let state = HashState::parse(view);
+        let (scene, _) = scenes::from_state(&state);
+        let cameras = ViewCameras::from_keys(&state, &mut Vec::new());
+        if self.lecture.open(scene, cameras, &state, &mut Vec::new()) {
+            self.left_scene();
+        }
+    }
+
+    /// A deck file picked or dropped on the window opens in the deck editor. (The page takes
+    /// drops itself, web/deck.js, as the browser reads a dropped file only asynchronously.)
+    pub(super) fn deck_files(&mut self, ctx: &egui::Context) {
+        #[cfg(not(target_arch = "wasm32"))]
+        let mut files: Vec<(String, Option<String>)> = ctx.input(|i| {
+            let name = |f: &egui::DroppedFileHandle| f.path().file_name().map(|n| n.to_string_lossy().into_owned());
+            let text = |f: &egui::DroppedFileHandle| f.bytes().ok().and_then(|b| String::from_utf8(b).ok());
+            i.raw.dropped_files.iter().map(|f| (name(f).unwrap_or_default(), text(f))).collect()
+        });
+        #[cfg(target_arch = "wasm32")]
+        let mut files: Vec<(String, Option<String>)> = {
+            let _ = ctx;
+            Vec::new()
+        };
+        files.extend(self.host.take_picked_file().map(|(name, text)| (name, Some(text))));
+        for (name, text) in files {
+            let json = text.as_deref().and_then(|t| self.host.parse_json(t));
+            self.deck_editor.open_file(if name.is_empty() { "the file" } else { &name }, json);
+            self.deck_editor.window_open = true;
+        }
+    }
+
+    /// The deck editor's link, once the host has made it (Copy, Play).
+    pub(super) fn deck_link(&mut self, ctx: &egui::Context) {
+        if self.deck_editor.pending_link.is_none() {
+            return;
+        }
+        match self.host.deck_link(&self.deck_editor.draft.to_link_json()) {
+            Some(value) => {
+                let page = self.host.page_url();
+                if let Some(c) = self.deck_editor.link_made(ctx, &value, page) {
+                    self.commands.push(c);
+                    ctx.request_repaint();
+                }
+            }
+            // The host asks for a repaint when it is made; this is its backstop.
+            None => ctx.request_repaint_after(std::time::Duration::from_millis(100)),
+        }
+    }
+
+    /// The deck's part of a frame: a parent page's `rotlab:goto`, and the transition under way
+    /// (a press or drag in the view stops it where it is: the student takes over).
+    pub(super) fn deck_frame(&mut self, ui: &Ui, now: f64) {
+        if let Some(text) = self.deck.waiting().map(str::to_owned) {
+            self.apply_state(&text, now);
+            if self.deck.waiting().is_some() {
+                // The host asks for a repaint when the read ends; this is its backstop.
+                ui.ctx().request_repaint_after(std::time::Duration::from_millis(100));
+                return;
+            }
+        }
+        if let Some(step) = self.host.take_goto() {
+            let current = self.state_string();
+            match self.deck.go_to(&step, &current, now) {
+                Ok(cut) => self.deck_moved(cut, now),
+                Err(e) => self.host.warn(&e),
+            }
+        }
+        if self.deck.is_moving() && ui.input(|i| i.pointer.any_pressed() || i.pointer.is_decidedly_dragging()) {
+            self.deck.stop_moving();
+        }
+        match self.deck.frame(now) {
+            Some((step, true)) if self.deck.is_playing() => self.apply_step_view(&step, now),
+            // The lecture walk's last frame is its step's view; nothing else of the page changes.
+            Some((view, _)) => self.show_moving(&view),
+            None => return,
+        }
+        ui.ctx().request_repaint();
+    }
+
+    /// After the deck moved to a step: a cut shows its view now (a transition runs from the
+    /// next frame); either is a new history entry.
+    pub(super) fn deck_moved(&mut self, cut: Option<String>, now: f64) {
+        if let Some(view) = cut {
+            self.apply_step_view(&view, now);
+        }
+        self.new_entry = true;
+    }
+
+    /// A deck step's view applied whole, with the page's own keys (an embed stays an embed).
+    pub(super) fn apply_step_view(&mut self, view: &str, now: f64) {
+        let mut state = HashState::parse(view);
+        self.page.write(&mut state);
+        self.apply_view(state, now, Vec::new());
+    }
+
+    /// A deck key (PageDown, Home, …): on through the deck, or a note at its ends.
+    pub(super) fn deck_go(&mut self, go: Go, now: f64) {
+        if !self.deck.is_playing() {
+            return;
+        }
+        let current = self.state_string();
+        match self.deck.go(go, &current, now) {
+            Ok(cut) => self.deck_moved(cut, now),
+            Err(end) => self.notes.say(end, now, 4.0),
+        }
+    }
 }

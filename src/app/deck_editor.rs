@@ -214,7 +214,12 @@ impl DeckEditor {
     /// The editor's window, while open.
     pub(super) fn window(&mut self, ui: &mut Ui, cx: EditorCx<'_>) {
         let mut open = self.window_open;
-        egui::Window::new("Deck").open(&mut open).default_width(360.0).show(ui.ctx(), |ui| self.body(ui, cx));
+        egui::Window::new("Deck")
+            .open(&mut open)
+            .default_width(360.0)
+            // Its height follows what it holds (a note said after a copy included).
+            .resizable([true, false])
+            .show(ui.ctx(), |ui| self.body(ui, cx));
         self.window_open &= open;
     }
 
@@ -246,7 +251,12 @@ impl DeckEditor {
         ui.separator();
         ui.horizontal_wrapped(|ui| self.share_ui(ui, cx));
         if let Some(note) = &self.note {
-            ui.label(note);
+            let r = ui.label(note).rect;
+            // A new note: the window grows to hold it from the next frame, which is asked for
+            // (else it waits for the next input). A window the screen cannot grow asks nothing.
+            if !ui.clip_rect().contains_rect(r) && r.bottom() <= ui.ctx().content_rect().bottom() {
+                ui.ctx().request_repaint();
+            }
         }
     }
 

@@ -6,7 +6,7 @@
 //! |---|---|
 //! | `host` | what the app knows of the page, window or render it lives in ([`Host`]) |
 //! | `keys` | the page's URL keys (`embed`, `controls`, `backend`) |
-//! | `lecture` | the scenes (built once, kept) with their cameras, and the walk through their steps |
+//! | `lecture` | the scenes (built once, kept) with their cameras, and the walk through their steps (the built-in deck) |
 //! | `deck` | the deck player: a lecturer's own steps, their transitions, captions and keys |
 //! | `deck_editor` | the deck editor: steps made from views, their words and order, the link and file |
 //! | `steps` | the step bar |
@@ -20,6 +20,7 @@
 //! | `guide` | "Start here" and the glossary |
 //! | `notes` | notes over the view and the screen reader's mirror |
 //! | `panels` | how the frame is laid out: the side panel and caption, or an embed's strip |
+//! | `layout` | where the last frame put things, and controls marked by name (`data-rotlab-layout`) |
 //! | `style` | egui's look for rotlab |
 
 use eframe::egui_wgpu;
@@ -42,6 +43,7 @@ pub mod harness;
 mod help;
 mod host;
 mod keys;
+mod layout;
 mod lecture;
 mod notes;
 mod panels;
@@ -54,6 +56,8 @@ mod top_bar;
 
 pub use help::{HELP_KEYS, HELP_WINDOW_ID};
 pub use host::{DeckFetch, Host, Published, StaticHost};
+pub use layout::Layout;
+pub(crate) use layout::{Controls, mark};
 
 /// A change that reaches beyond the room that asked for it. Rooms send them while they draw;
 /// the app applies them after the frame's widgets have run ([`RotlabApp::apply`]), before the
@@ -131,62 +135,6 @@ pub struct RotlabApp {
     start_time: Option<f64>,
     /// Where the last frame put things.
     layout: Layout,
-}
-
-/// Where the last frame put the scene, its views and the side panel (points): for layout tests
-/// and the page's `data-rotlab-layout`.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Layout {
-    /// The scene's area: its views, plots and readouts.
-    pub scene: egui::Rect,
-    /// The 3-D views, in view order.
-    pub views: Vec<egui::Rect>,
-    /// The side panel beside it (an embed's strip of controls under it), where there is one.
-    pub side_panel: Option<egui::Rect>,
-    /// Named controls drawn this frame ([`mark`]: the top bar's menu and deck toggle, the deck
-    /// editor's), where they can be pressed.
-    pub controls: Controls,
-}
-
-impl Default for Layout {
-    fn default() -> Self {
-        Self { scene: egui::Rect::NOTHING, views: Vec::new(), side_panel: None, controls: Vec::new() }
-    }
-}
-
-/// Named controls and where they can be pressed (see [`Layout::controls`]).
-pub(crate) type Controls = Vec<(&'static str, egui::Rect)>;
-
-/// Publishes `r` as the control `name` in `data-rotlab-layout` (its rectangle as clipped), so
-/// tests and course pages find it by name, not by guessing where.
-pub(crate) fn mark(controls: &mut Controls, r: egui::Response, name: &'static str) -> egui::Response {
-    if r.interact_rect.is_positive() {
-        controls.push((name, r.interact_rect));
-    }
-    r
-}
-
-impl Layout {
-    /// The spec's `data-rotlab-layout`: `{"views": [[x, y, w, h], …], "panel": [x, y, w, h] |
-    /// null}`, in CSS pixels (points times the page's zoom factor), rounded to tenths; with
-    /// `"controls": {"NAME": [x, y, w, h], …}` beside them where controls were marked.
-    pub fn to_json(&self, zoom: f32) -> String {
-        let r = |r: &egui::Rect| {
-            let v = [r.min.x, r.min.y, r.width(), r.height()].map(|x| (f64::from(x * zoom) * 10.0).round() / 10.0);
-            format!("[{},{},{},{}]", v[0], v[1], v[2], v[3])
-        };
-        let views: Vec<String> = self.views.iter().map(r).collect();
-        let panel = self.side_panel.as_ref().map_or_else(|| "null".to_owned(), r);
-        let mut out = format!("{{\"views\":[{}],\"panel\":{panel}", views.join(","));
-        for (i, (name, c)) in self.controls.iter().enumerate() {
-            out += if i == 0 { ",\"controls\":{\"" } else { ",\"" };
-            out += name;
-            out += "\":";
-            out += &r(c);
-        }
-        out += if self.controls.is_empty() { "}" } else { "}}" };
-        out
-    }
 }
 
 fn backend_name(info: &wgpu::AdapterInfo) -> String {
@@ -334,17 +282,6 @@ impl RotlabApp {
         }
     }
 
-    /// One frame of a deck's transition: the scene's keys and the cameras as the move has
-    /// them now (no notes: the ends were checked when the deck was read).
-    fn show_moving(&mut self, view: &str) {
-        let state = HashState::parse(view);
-        let (scene, _) = scenes::from_state(&state);
-        let cameras = ViewCameras::from_keys(&state, &mut Vec::new());
-        if self.lecture.open(scene, cameras, &state, &mut Vec::new()) {
-            self.left_scene();
-        }
-    }
-
     /// The address bar's hash: the view's state, or while a deck plays its link and step with
     /// the page's own keys.
     fn address(&self, state: &str) -> String {
@@ -451,92 +388,6 @@ impl RotlabApp {
         }
         self.announce(ui.ctx(), now);
         self.host.frame_done(self.frames);
-    }
-
-    /// A deck file picked or dropped on the window opens in the deck editor. (The page takes
-    /// drops itself, web/deck.js, as the browser reads a dropped file only asynchronously.)
-    fn deck_files(&mut self, ctx: &egui::Context) {
-        #[cfg(not(target_arch = "wasm32"))]
-        let mut files: Vec<(String, Option<String>)> = ctx.input(|i| {
-            let name = |f: &egui::DroppedFileHandle| f.path().file_name().map(|n| n.to_string_lossy().into_owned());
-            let text = |f: &egui::DroppedFileHandle| f.bytes().ok().and_then(|b| String::from_utf8(b).ok());
-            i.raw.dropped_files.iter().map(|f| (name(f).unwrap_or_default(), text(f))).collect()
-        });
-        #[cfg(target_arch = "wasm32")]
-        let mut files: Vec<(String, Option<String>)> = {
-            let _ = ctx;
-            Vec::new()
-        };
-        files.extend(self.host.take_picked_file().map(|(name, text)| (name, Some(text))));
-        for (name, text) in files {
-            let json = text.as_deref().and_then(|t| self.host.parse_json(t));
-            self.deck_editor.open_file(if name.is_empty() { "the file" } else { &name }, json);
-            self.deck_editor.window_open = true;
-        }
-    }
-
-    /// The deck editor's link, once the host has made it (Copy, Play).
-    fn deck_link(&mut self, ctx: &egui::Context) {
-        if self.deck_editor.pending_link.is_none() {
-            return;
-        }
-        match self.host.deck_link(&self.deck_editor.draft.to_link_json()) {
-            Some(value) => {
-                let page = self.host.page_url();
-                if let Some(c) = self.deck_editor.link_made(ctx, &value, page) {
-                    self.commands.push(c);
-                    ctx.request_repaint();
-                }
-            }
-            // The host asks for a repaint when it is made; this is its backstop.
-            None => ctx.request_repaint_after(std::time::Duration::from_millis(100)),
-        }
-    }
-
-    /// The deck's part of a frame: a parent page's `rotlab:goto`, and the transition under way
-    /// (a press or drag in the view stops it where it is: the student takes over).
-    fn deck_frame(&mut self, ui: &Ui, now: f64) {
-        if let Some(text) = self.deck.waiting().map(str::to_owned) {
-            self.apply_state(&text, now);
-            if self.deck.waiting().is_some() {
-                // The host asks for a repaint when the read ends; this is its backstop.
-                ui.ctx().request_repaint_after(std::time::Duration::from_millis(100));
-                return;
-            }
-        }
-        if let Some(step) = self.host.take_goto() {
-            let current = self.state_string();
-            match self.deck.go_to(&step, &current, now) {
-                Ok(cut) => self.deck_moved(cut, now),
-                Err(e) => self.host.warn(&e),
-            }
-        }
-        if self.deck.is_moving() && ui.input(|i| i.pointer.any_pressed() || i.pointer.is_decidedly_dragging()) {
-            self.deck.stop_moving();
-        }
-        match self.deck.frame(now) {
-            Some((step, true)) if self.deck.is_playing() => self.apply_step_view(&step, now),
-            // The lecture walk's last frame is its step's view; nothing else of the page changes.
-            Some((view, _)) => self.show_moving(&view),
-            None => return,
-        }
-        ui.ctx().request_repaint();
-    }
-
-    /// After the deck moved to a step: a cut shows its view now (a transition runs from the
-    /// next frame); either is a new history entry.
-    fn deck_moved(&mut self, cut: Option<String>, now: f64) {
-        if let Some(view) = cut {
-            self.apply_step_view(&view, now);
-        }
-        self.new_entry = true;
-    }
-
-    /// A deck step's view applied whole, with the page's own keys (an embed stays an embed).
-    fn apply_step_view(&mut self, view: &str, now: f64) {
-        let mut state = HashState::parse(view);
-        self.page.write(&mut state);
-        self.apply_view(state, now, Vec::new());
     }
 
     /// The scene's area: its views, an embed's title over them, and the notes.
@@ -709,70 +560,6 @@ impl RotlabApp {
             lecture::Walked::Start => {
                 self.notes.say("The start of the lecture: this is the first step of the first scene.", now, 4.0);
             }
-        }
-    }
-
-    /// A deck key (PageDown, Home, …): on through the deck, or a note at its ends.
-    fn deck_go(&mut self, go: deck::Go, now: f64) {
-        if !self.deck.is_playing() {
-            return;
-        }
-        let current = self.state_string();
-        match self.deck.go(go, &current, now) {
-            Ok(cut) => self.deck_moved(cut, now),
-            Err(end) => self.notes.say(end, now, 4.0),
-        }
-    }
-
-    /// Opens an exercise's own link (a new seed, the reveal, the graded one) as the page is set
-    /// up now: an embed stays an embed with its controls and backend, a lock stays on.
-    fn open_exercise_link(&mut self, link: &str, graded: Option<u64>, now: f64) {
-        self.apply_state(&study::link_as_set_up(link, &self.page, graded), now);
-        self.new_entry = true;
-    }
-
-    /// Does what the exercise card asked.
-    fn exercise_action(&mut self, action: exercises::Action, now: f64) {
-        use exercises::Action;
-        let Some(s) = self.study.exercise.as_mut() else { return };
-        let link = study::action_link(s, &action);
-        match action {
-            Action::Check(answer) => self.submit_answer(&answer, now),
-            Action::CheckView => {
-                let state = self.state_string();
-                self.submit_answer(&state, now);
-            }
-            Action::Hint => {
-                s.hint(&mut self.study.progress);
-                self.study.save(self.host.as_mut());
-            }
-            Action::Reveal => {
-                s.reveal(&mut self.study.progress);
-                self.study.save(self.host.as_mut());
-            }
-            Action::Another | Action::Graded => {}
-            Action::Close => self.study.exercise = None,
-        }
-        if let Some((link, graded)) = link {
-            self.open_exercise_link(&link, graded, now);
-        }
-    }
-
-    /// Checks an answer to the open exercise, saves the progress and tells a course page; a
-    /// question just answered right shows its solution in the scene (only the scene's keys
-    /// move: an embed stays an embed).
-    fn submit_answer(&mut self, answer: &str, now: f64) {
-        if let Some(reveal) = self.study.submit(answer, now, self.host.as_mut()) {
-            self.lecture.scene().read_state(&HashState::parse(&reveal), &mut Vec::new());
-            self.new_entry = true;
-        }
-    }
-
-    /// Opens exercise `id` of this scene with a fresh seed (from the list in the panel).
-    fn start_exercise(&mut self, id: &str, now: f64) {
-        let seed = crate::exercise::next_seed((now * 1000.0) as u64 ^ self.frames);
-        if let Ok(p) = crate::exercise::problem(id, seed) {
-            self.open_exercise_link(&p.link, None, now);
         }
     }
 

@@ -186,3 +186,58 @@ pub(super) fn action_link(s: &Session, action: &Action) -> Option<(String, Optio
         _ => None,
     }
 }
+
+/// The app's side of an exercise: opening one, what its card asked, an answer checked.
+impl super::RotlabApp {
+    /// Opens an exercise's own link (a new seed, the reveal, the graded one) as the page is set
+    /// up now: an embed stays an embed with its controls and backend, a lock stays on.
+    pub(super) fn open_exercise_link(&mut self, link: &str, graded: Option<u64>, now: f64) {
+        self.apply_state(&link_as_set_up(link, &self.page, graded), now);
+        self.new_entry = true;
+    }
+
+    /// Does what the exercise card asked.
+    pub(super) fn exercise_action(&mut self, action: exercises::Action, now: f64) {
+        use exercises::Action;
+        let Some(s) = self.study.exercise.as_mut() else { return };
+        let link = action_link(s, &action);
+        match action {
+            Action::Check(answer) => self.submit_answer(&answer, now),
+            Action::CheckView => {
+                let state = self.state_string();
+                self.submit_answer(&state, now);
+            }
+            Action::Hint => {
+                s.hint(&mut self.study.progress);
+                self.study.save(self.host.as_mut());
+            }
+            Action::Reveal => {
+                s.reveal(&mut self.study.progress);
+                self.study.save(self.host.as_mut());
+            }
+            Action::Another | Action::Graded => {}
+            Action::Close => self.study.exercise = None,
+        }
+        if let Some((link, graded)) = link {
+            self.open_exercise_link(&link, graded, now);
+        }
+    }
+
+    /// Checks an answer to the open exercise, saves the progress and tells a course page; a
+    /// question just answered right shows its solution in the scene (only the scene's keys
+    /// move: an embed stays an embed).
+    pub(super) fn submit_answer(&mut self, answer: &str, now: f64) {
+        if let Some(reveal) = self.study.submit(answer, now, self.host.as_mut()) {
+            self.lecture.scene().read_state(&HashState::parse(&reveal), &mut Vec::new());
+            self.new_entry = true;
+        }
+    }
+
+    /// Opens exercise `id` of this scene with a fresh seed (from the list in the panel).
+    pub(super) fn start_exercise(&mut self, id: &str, now: f64) {
+        let seed = crate::exercise::next_seed((now * 1000.0) as u64 ^ self.frames);
+        if let Ok(p) = crate::exercise::problem(id, seed) {
+            self.open_exercise_link(&p.link, None, now);
+        }
+    }
+}

@@ -25,6 +25,7 @@ import {
   DIST,
   SUBPATH,
   diffFraction,
+  framesQuiet,
   launch,
   layoutView,
   parseState,
@@ -361,8 +362,12 @@ for (const device of DEVICES) {
     // A phone has no PageDown: the step bar's buttons walk the lecture exactly as the keys do.
     test('the step bar walks as PageDown and PageUp do', async () => {
       const state = () => page.evaluate(() => document.body.dataset.rotlabState || '');
-      const changedFrom = (s, timeout = 30_000) =>
-        page.waitForFunction((s0) => (document.body.dataset.rotlabState || '') !== s0, s, { timeout, polling: 100 });
+      // A changed state, once the step's transition (0.8 s within a scene) has ended: the frames
+      // stop when the view is the step's.
+      const changedFrom = async (s, timeout = 30_000) => {
+        await page.waitForFunction((s0) => (document.body.dataset.rotlabState || '') !== s0, s, { timeout, polling: 100 });
+        await framesQuiet(page);
+      };
       await openState(page, GIMBAL);
       const s0 = await state();
       const { next, previous, rows } = device.steps;
