@@ -199,6 +199,11 @@ impl DeckPlayer {
         self.moving.is_some()
     }
 
+    /// Whether the lecture's own walk (no deck playing) is on its way to a step.
+    pub(super) fn is_walking(&self) -> bool {
+        self.moving.is_some() && self.playing.is_none()
+    }
+
     /// Where the transition under way is heading (its last view), if one runs.
     pub(super) fn heading(&self) -> Option<&str> {
         self.moving.as_ref().map(|m| m.target.as_str())

@@ -542,7 +542,7 @@ impl RotlabApp {
     fn walk(&mut self, delta: i32, now: f64) {
         let before = self.state_string();
         // On the way to a step, the walk goes on from that step (the views between are at none).
-        match self.lecture.walk(delta, self.deck.is_moving()) {
+        match self.lecture.walk(delta, self.deck.is_walking()) {
             lecture::Walked::Moved { left } => {
                 if left {
                     self.left_scene();

@@ -136,7 +136,7 @@ impl RotlabApp {
     /// The caption under the views: a deck step's own, else the scene's (its step's); while a
     /// question is open, a line saying where it went.
     pub(super) fn caption(&mut self) -> Cow<'static, str> {
-        let scene = self.lecture.caption(self.walk_moving());
+        let scene = self.lecture.caption(self.deck.is_walking());
         let caption = self.study.caption(scene);
         if caption != scene {
             return Cow::Borrowed(caption);
@@ -150,13 +150,8 @@ impl RotlabApp {
     /// The step bar: a deck's while one plays, else the lecture's walk (`within`: only through
     /// this scene's own steps, for an embed).
     fn step_bar(&mut self, within: bool) -> Option<steps::StepBar> {
-        let moving = self.walk_moving();
+        let moving = self.deck.is_walking();
         self.deck.step_bar().or_else(|| self.lecture.step_bar(within, moving))
-    }
-
-    /// The lecture walk (no deck playing) is on its way to a step.
-    fn walk_moving(&self) -> bool {
-        self.deck.is_moving() && !self.deck.is_playing()
     }
 
     /// The scene's side panel, or while a question is open a line saying where it went.
@@ -187,7 +182,7 @@ impl RotlabApp {
             let tab = self.lecture.info().tab;
             let bar = self
                 .lecture
-                .step_bar(false, self.walk_moving())
+                .step_bar(false, self.deck.is_walking())
                 .map(|b| steps::StepBar { label: format!("{tab}: {}", b.label), ..b });
             let touch = ui.ctx().content_rect().width() < NARROW;
             let current = self.lecture.current();
