@@ -8,7 +8,11 @@
 #   clippy   cargo clippy --all-targets -- -D warnings
 #   test     cargo test --no-fail-fast (math, naga shader validation, lavapipe golden renders),
 #            with ROTLAB_REQUIRE_GPU=1: no GPU adapter fails the golden tests instead of skipping
-#   wasm     bash web/build.sh (dist/), beside clippy and test (its log printed after them)
+#   wasm     bash web/build.sh (dist/), beside clippy, test, desktop and fuzz (its log printed
+#            after them)
+#   desktop  xvfb-run: target/debug/rotlab must keep its window up for 8 s; screenshot; with no
+#            GPU adapter it must exit 1 with a clear message
+#   fuzz     bash tests/fuzz.sh: libFuzzer, each target ROTLAB_FUZZ_SECONDS (30) s; any crash fails
 #   e2e      tests/e2e: first the loader's policy (web/policy.js) as table tests, no browser
 #            (policy.test.mjs); then against dist/: headless Chromium, WebGPU and WebGL2 (e2e.test.mjs,
 #            embeds.test.mjs), touch at phone and tablet sizes (touch.test.mjs), exercises answered through the page
@@ -16,9 +20,6 @@
 #            WebGL2 headed under Xvfb (firefox.test.mjs), and in WebKitGTK's MiniBrowser, WebGL2
 #            under Xvfb (webkit.test.mjs); prints each engine's version, backend and test count,
 #            and each file's wall time
-#   desktop  xvfb-run: target/debug/rotlab must keep its window up for 8 s; screenshot; with no
-#            GPU adapter it must exit 1 with a clear message
-#   fuzz     bash tests/fuzz.sh: libFuzzer, each target ROTLAB_FUZZ_SECONDS (30) s; any crash fails
 #   actions  actionlint on .github/workflows (go-installs actionlint v1.7.12 if missing)
 #
 # ROTLAB_SKIP=e2e,desktop skips suites (comma or space separated) for quick local runs.
@@ -172,10 +173,11 @@ TARGET_DIR="${TARGET_DIR:-${CARGO_TARGET_DIR:-$ROOT/target}}"
 skip_note() { record "$1" SKIP 0 "ROTLAB_SKIP"; }
 
 if wanted fmt; then run_suite fmt cargo fmt --all --check; else skip_note fmt; fi
-# The wasm build runs beside clippy and test: its crates build one codegen unit each and its
-# link is one long LTO, so a core is often idle there, and cargo locks each profile's directory
-# on its own (target/debug vs the wasm32 target's), so neither waits for the other except
-# web/build.sh's native `rotlab scenes --json` at its end. Its output is printed after test's.
+# The wasm build runs beside clippy, test, desktop and fuzz: its crates build one codegen unit
+# each and its links are long LTOs, so a core is often idle there, and cargo locks each
+# profile's directory on its own (target/debug vs the wasm32 target's), so neither waits for the
+# other except web/build.sh's native `rotlab scenes --json` at its end. Its output is printed
+# after fuzz's.
 wasm_pid=""
 if wanted wasm; then
   wasm_t0=$SECONDS
@@ -186,15 +188,72 @@ fi
 if wanted clippy; then run_suite clippy cargo clippy --all-targets -- -D warnings; else skip_note clippy; fi
 # Lavapipe is installed above, so a missing adapter is a failure here, not a skip.
 if wanted test; then run_suite test env ROTLAB_REQUIRE_GPU=1 cargo test --no-fail-fast; else skip_note test; fi
+desktop_suite() {
+  local bin="$TARGET_DIR/debug/rotlab" shot="$ARTIFACTS/desktop.png" rc colours
+  cargo build --bin rotlab
+  rm -f "$shot"
+  # Exit 124 from timeout = the window was still up at 20 s and got killed: that is a pass.
+  set +e
+  # shellcheck disable=SC2016 # expanded by the inner bash
+  xvfb-run -a -s "-screen 0 1280x800x24" bash -c '
+    timeout -k 5 20 "$1" &
+    pid=$!
+    sleep 8
+    if kill -0 "$pid" 2>/dev/null; then
+      echo "rotlab is up after 8 s; screenshot"
+      import -window root "$2" || echo "screenshot failed"
+    else
+      echo "rotlab exited within 8 s"
+    fi
+    wait "$pid"
+  ' desktop-smoke "$bin" "$shot"
+  rc=$?
+  set -e
+  if [[ $rc -ne 124 ]]; then
+    echo "FAIL: rotlab exited with status $rc (timeout's 124 = window stayed up was expected)"
+    return 1
+  fi
+  [[ -f "$shot" ]] || { echo "FAIL: no screenshot"; return 1; }
+  colours="$(convert "$shot" -format '%k' info:)"
+  echo "screenshot ${shot#"$ROOT"/}: $colours distinct colours"
+  if [[ "$colours" -lt 16 ]]; then
+    echo "FAIL: the screen looks blank ($colours colours)"
+    return 1
+  fi
+
+  # Fault: no GPU adapter (a backend this build lacks, and Vulkan with no driver). The app must
+  # exit 1 with a message that says what to install, within seconds, and never panic.
+  local out
+  for env_case in "WGPU_BACKEND=dx12" "WGPU_BACKEND=vulkan VK_ICD_FILENAMES=/nonexistent/icd.json"; do
+    set +e
+    # shellcheck disable=SC2086 # env_case is a list of VAR=value words
+    out="$(env $env_case xvfb-run -a -s "-screen 0 640x480x24" timeout -k 5 30 "$bin" 2>&1)"
+    rc=$?
+    set -e
+    echo "no adapter ($env_case): exit $rc; $(grep '^rotlab:' <<<"$out" | head -1)"
+    if [[ $rc -ne 1 ]] || grep -q 'panicked' <<<"$out" || ! grep -q 'apt-get install mesa-vulkan-drivers' <<<"$out"; then
+      echo "FAIL: with no adapter ($env_case) rotlab should say what to install and exit 1:"
+      echo "$out" | tail -20
+      return 1
+    fi
+  done
+}
+
+# desktop and fuzz next, while the wasm build ends: after test its last minutes are LTO links,
+# one core each, and posters; these two need only the dev build that test made. The e2e suite
+# waits for all of them (its browsers want both cores).
+if wanted desktop; then run_suite desktop desktop_suite; else skip_note desktop; fi
+# Stable, into target/ beside the suites above, whose dependencies it reuses (see tests/fuzz.sh).
+if wanted fuzz; then run_suite fuzz bash tests/fuzz.sh; else skip_note fuzz; fi
 if [[ -n "$wasm_pid" ]]; then
-  say "wasm: bash web/build.sh (ran beside clippy and test; its log follows)"
+  say "wasm: bash web/build.sh (ran beside clippy, test, desktop and fuzz; its log follows)"
   set +e
   wait "$wasm_pid"
   wasm_rc=$?
   set -e
   cat "$LOGS/wasm.log"
   if [[ $wasm_rc -eq 0 ]]; then
-    record wasm PASS $((SECONDS - wasm_t0)) "beside clippy and test"
+    record wasm PASS $((SECONDS - wasm_t0)) "beside clippy, test, desktop and fuzz"
   else
     record wasm FAIL $((SECONDS - wasm_t0)) "exit $wasm_rc; log: ${LOGS#"$ROOT"/}/wasm.log"
   fi
@@ -255,60 +314,6 @@ if wanted e2e; then
 else
   skip_note e2e
 fi
-
-desktop_suite() {
-  local bin="$TARGET_DIR/debug/rotlab" shot="$ARTIFACTS/desktop.png" rc colours
-  cargo build --bin rotlab
-  rm -f "$shot"
-  # Exit 124 from timeout = the window was still up at 20 s and got killed: that is a pass.
-  set +e
-  # shellcheck disable=SC2016 # expanded by the inner bash
-  xvfb-run -a -s "-screen 0 1280x800x24" bash -c '
-    timeout -k 5 20 "$1" &
-    pid=$!
-    sleep 8
-    if kill -0 "$pid" 2>/dev/null; then
-      echo "rotlab is up after 8 s; screenshot"
-      import -window root "$2" || echo "screenshot failed"
-    else
-      echo "rotlab exited within 8 s"
-    fi
-    wait "$pid"
-  ' desktop-smoke "$bin" "$shot"
-  rc=$?
-  set -e
-  if [[ $rc -ne 124 ]]; then
-    echo "FAIL: rotlab exited with status $rc (timeout's 124 = window stayed up was expected)"
-    return 1
-  fi
-  [[ -f "$shot" ]] || { echo "FAIL: no screenshot"; return 1; }
-  colours="$(convert "$shot" -format '%k' info:)"
-  echo "screenshot ${shot#"$ROOT"/}: $colours distinct colours"
-  if [[ "$colours" -lt 16 ]]; then
-    echo "FAIL: the screen looks blank ($colours colours)"
-    return 1
-  fi
-
-  # Fault: no GPU adapter (a backend this build lacks, and Vulkan with no driver). The app must
-  # exit 1 with a message that says what to install, within seconds, and never panic.
-  local out
-  for env_case in "WGPU_BACKEND=dx12" "WGPU_BACKEND=vulkan VK_ICD_FILENAMES=/nonexistent/icd.json"; do
-    set +e
-    # shellcheck disable=SC2086 # env_case is a list of VAR=value words
-    out="$(env $env_case xvfb-run -a -s "-screen 0 640x480x24" timeout -k 5 30 "$bin" 2>&1)"
-    rc=$?
-    set -e
-    echo "no adapter ($env_case): exit $rc; $(grep '^rotlab:' <<<"$out" | head -1)"
-    if [[ $rc -ne 1 ]] || grep -q 'panicked' <<<"$out" || ! grep -q 'apt-get install mesa-vulkan-drivers' <<<"$out"; then
-      echo "FAIL: with no adapter ($env_case) rotlab should say what to install and exit 1:"
-      echo "$out" | tail -20
-      return 1
-    fi
-  done
-}
-if wanted desktop; then run_suite desktop desktop_suite; else skip_note desktop; fi
-# Stable, into target/ beside the suites above, whose dependencies it reuses (see tests/fuzz.sh).
-if wanted fuzz; then run_suite fuzz bash tests/fuzz.sh; else skip_note fuzz; fi
 
 # GitHub workflow lint. actionlint is a Go module: `go install` it (go from PATH or /usr/local/go)
 # into $(go env GOPATH)/bin when no actionlint of that version is found. shellcheck/pyflakes

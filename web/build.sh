@@ -188,6 +188,15 @@ declare -A BUNDLE_SIMD=(["$B_WEBGPU"]=1 ["$B_WEBGL"]=1 ["$B_NOSIMD"]=0)
 WASM_RUSTFLAGS_VAR=CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS
 [[ -z "${RUSTFLAGS:-}${CARGO_ENCODED_RUSTFLAGS:-}" ]] ||
   die "unset RUSTFLAGS / CARGO_ENCODED_RUSTFLAGS (they would drop the per-bundle SIMD flag); use $WASM_RUSTFLAGS_VAR"
+# The published bundles' size flags (unstable rustc options, taken on stable with RUSTC_BOOTSTRAP=1
+# for these builds alone): web/size-flags.sh says what each saves and why it is safe.
+# shellcheck source=web/size-flags.sh
+source "$ROOT/web/size-flags.sh"
+size_env=()
+if [[ $serve -eq 0 ]]; then
+  wasm_size_flags_check || die "the published bundles need the size flags (web/size-flags.sh)"
+  size_env=(RUSTC_BOOTSTRAP=1)
+fi
 has_simd() { # wasm file: does its target_features section list +simd128?
   LC_ALL=C grep -qaP '\+\x07simd128' "$1"
 }
@@ -197,9 +206,10 @@ build_bundle() { # name: cargo build, then wasm-bindgen into $BINDGEN_DIR-<name>
   local -a features
   read -r -a features <<<"${BUNDLE_FEATURES[$name]}"
   if [[ ${BUNDLE_SIMD[$name]} -eq 1 ]]; then rustflags="${rustflags:+$rustflags }-Ctarget-feature=+simd128"; fi
+  [[ $serve -eq 1 ]] || rustflags="${rustflags:+$rustflags }${WASM_SIZE_RUSTFLAGS[*]}"
   # The cdylib only here (Cargo.toml's [lib] is an rlib): native builds link no shared library.
-  log "$name: $WASM_RUSTFLAGS_VAR='$rustflags' cargo rustc --lib --crate-type cdylib --target $TARGET --profile $PROFILE ${features[*]}"
-  env "$WASM_RUSTFLAGS_VAR=$rustflags" cargo rustc --lib --crate-type cdylib --target "$TARGET" --profile "$PROFILE" "${features[@]}"
+  log "$name: ${size_env[*]}${size_env:+ }$WASM_RUSTFLAGS_VAR='$rustflags' cargo rustc --lib --crate-type cdylib --target $TARGET --profile $PROFILE ${features[*]}"
+  env "${size_env[@]}" "$WASM_RUSTFLAGS_VAR=$rustflags" cargo rustc --lib --crate-type cdylib --target "$TARGET" --profile "$PROFILE" "${features[@]}"
   log "$name: cargo build took $((SECONDS - t0)) s"
   # All bundles share the uplifted $WASM_IN: take it now, before the next build overwrites it.
   [[ -f "$WASM_IN" ]] || die "cargo did not produce $WASM_IN"
@@ -446,9 +456,17 @@ fi
 # browser inflates and parses a deck, web/deck.js) and the editor (+5.8 KB; the browser deflates
 # its links) were paid for by the exercises' JSON leaving serde_json for the deck's small tree
 # (-13.1 KB; the browser parses the saved progress) and one copy of egui's menu code (-0.8 KB).
-BUDGET_WEBGPU=1253000
-BUDGET_WEBGL=1887000
-BUDGET_NOSIMD=2113000
+# Lowered on 2026-12-25 by the published bundles' size flags (web/size-flags.sh: no panic
+# locations, derived Debug shallow; -48.8 KB gzip on WebGPU, ~-100 KB on the two WebGL2 paths)
+# and three small sorts without std's sort code (-1.5 KB): 1.203 / 1.784 / 2.021 MB, plus ~1 KB
+# room. Issue 32's goals are printed beside them (GOAL_*: gzip and brotli, 0 = none): the two
+# WebGL2 paths are inside theirs, the WebGPU path not yet.
+BUDGET_WEBGPU=1203700
+BUDGET_WEBGL=1785000
+BUDGET_NOSIMD=2022200
+GOAL_WEBGPU_GZ=1150000 GOAL_WEBGPU_BR=900000
+GOAL_WEBGL_GZ=0 GOAL_WEBGL_BR=1450000
+GOAL_NOSIMD_GZ=0 GOAL_NOSIMD_BR=1550000
 # Files without precompressed copies (the WebP/PNG posters) are served as they are.
 gz_size() { if [[ -f "$1.gz" ]]; then stat -c %s "$1.gz"; else stat -c %s "$1"; fi; }
 br_size() { if [[ -f "$1.br" ]]; then stat -c %s "$1.br"; else stat -c %s "$1"; fi; }
@@ -465,16 +483,25 @@ size_line() { # label, files...
   }'
 }
 over=()
-budget_line() { # label, budget bytes (gzip), files...
-  local label="$1" budget="$2" gz=0 br=0 f verdict
-  shift 2
+budget_line() { # label, budget bytes (gzip), goal gzip, goal brotli (0: none), files...
+  local label="$1" budget="$2" goal_gz="$3" goal_br="$4" gz=0 br=0 f verdict goal=""
+  shift 4
   for f in "$@"; do
     gz=$((gz + $(gz_size "$f")))
     br=$((br + $(br_size "$f")))
   done
   if [[ $gz -le $budget ]]; then verdict="ok, $((budget - gz)) bytes to spare"; else verdict="OVER by $((gz - budget)) bytes"; over+=("$label"); fi
-  awk -v l="$label" -v g="$gz" -v b="$budget" -v br="$br" -v v="$verdict" 'BEGIN {
-    printf "[web/build] %-30s %5.3f MB gzip (brotli %5.3f MB), budget %5.3f MB: %s\n", l, g / 1e6, br / 1e6, b / 1e6, v
+  goal_part() { # size, goal, unit
+    [[ $2 -gt 0 ]] || return 0
+    if [[ $1 -le $2 ]]; then printf '%s %.3f MB met' "$3" "$(awk -v g="$2" 'BEGIN { print g / 1e6 }')"
+    else printf '%s %.3f MB: %d bytes to go' "$3" "$(awk -v g="$2" 'BEGIN { print g / 1e6 }')" $(($1 - $2)); fi
+  }
+  local a b
+  a="$(goal_part "$gz" "$goal_gz" gzip)"
+  b="$(goal_part "$br" "$goal_br" brotli)"
+  goal="${a}${a:+${b:+; }}${b}"
+  awk -v l="$label" -v g="$gz" -v b="$budget" -v br="$br" -v v="$verdict" -v goal="$goal" 'BEGIN {
+    printf "[web/build] %-30s %5.3f MB gzip (brotli %5.3f MB), budget %5.3f MB: %s; goal %s\n", l, g / 1e6, br / 1e6, b / 1e6, v, goal
   }'
 }
 mapfile -t all_files < <(find "$DIST" -type f ! -name '*.gz' ! -name '*.br' | sort)
@@ -485,8 +512,8 @@ for b in "${BUNDLES[@]}"; do
 done
 size_line "dist/ total (without .gz/.br)" "${all_files[@]}"
 log "dist/ with .gz/.br: $(du -sb "$DIST" | cut -f1) bytes"
-budget_line "WebGPU path (js+wasm)" "$BUDGET_WEBGPU" "$DIST/$B_WEBGPU.js" "$DIST/${B_WEBGPU}_bg.wasm"
-budget_line "WebGL2 path (js+wasm)" "$BUDGET_WEBGL" "$DIST/$B_WEBGL.js" "$DIST/${B_WEBGL}_bg.wasm"
-budget_line "no-SIMD path (js+wasm)" "$BUDGET_NOSIMD" "$DIST/$B_NOSIMD.js" "$DIST/${B_NOSIMD}_bg.wasm"
+budget_line "WebGPU path (js+wasm)" "$BUDGET_WEBGPU" "$GOAL_WEBGPU_GZ" "$GOAL_WEBGPU_BR" "$DIST/$B_WEBGPU.js" "$DIST/${B_WEBGPU}_bg.wasm"
+budget_line "WebGL2 path (js+wasm)" "$BUDGET_WEBGL" "$GOAL_WEBGL_GZ" "$GOAL_WEBGL_BR" "$DIST/$B_WEBGL.js" "$DIST/${B_WEBGL}_bg.wasm"
+budget_line "no-SIMD path (js+wasm)" "$BUDGET_NOSIMD" "$GOAL_NOSIMD_GZ" "$GOAL_NOSIMD_BR" "$DIST/$B_NOSIMD.js" "$DIST/${B_NOSIMD}_bg.wasm"
 [[ ${#over[@]} -eq 0 ]] || die "page-weight budget exceeded: ${over[*]} (see above; the budgets are in web/build.sh)"
 log "built in $((SECONDS - t_start)) s"

@@ -70,7 +70,7 @@ pub fn symmetric_eigen4(a: [[f64; 4]; 4]) -> ([f64; 4], [DVec4; 4]) {
         }
     }
     let mut idx = [0usize, 1, 2, 3];
-    idx.sort_by(|&i, &j| m[j][j].total_cmp(&m[i][i]));
+    super::sort_few_descending(&mut idx, |i| m[i][i]);
     let vals = idx.map(|i| m[i][i]);
     let vecs = idx.map(|i| DVec4::new(v[0][i], v[1][i], v[2][i], v[3][i]).normalize_or_zero());
     (vals, vecs)

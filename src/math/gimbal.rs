@@ -60,7 +60,7 @@ pub fn singular_values(m: DMat3) -> [f64; 3] {
     let q = (a.x + b.y + c.z) / 3.0;
     let eig = if p1 < 1e-300 {
         let mut e = [a.x, b.y, c.z];
-        e.sort_by(|x, y| y.total_cmp(x));
+        super::sort_few_descending(&mut e, |x| x);
         e
     } else {
         let p2 = (a.x - q).powi(2) + (b.y - q).powi(2) + (c.z - q).powi(2) + 2.0 * p1;

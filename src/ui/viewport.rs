@@ -695,8 +695,9 @@ impl View {
         let view_size = DVec2::new(f64::from(self.rect.width()), f64::from(self.rect.height()));
         let inner = self.rect.shrink(3.0);
         // Reference labels (shells, axis names) give way to the others.
-        let mut order: Vec<&Label> = self.labels.iter().collect();
-        order.sort_by_key(|l| l.priority);
+        // (Two levels: the primary ones first, each level in the order pushed.)
+        let order = self.labels.iter().filter(|l| l.priority == Priority::Primary);
+        let order: Vec<&Label> = order.chain(self.labels.iter().filter(|l| l.priority != Priority::Primary)).collect();
         // Text the scene or the app draws over the view (titles, captions) is no place for a label.
         let clear: Vec<Rect> = kept_clear(ui.ctx())
             .into_iter()

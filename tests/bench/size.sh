@@ -2,7 +2,7 @@
 # What of the page's WebGPU bundle is rotlab's own (issue 32), measured in one run:
 #   bash tests/bench/size.sh
 # Builds the floor app (tests/bench/floor: an empty eframe + wgpu app, a label and a slider, no
-# fonts) and rotlab's WebGPU bundle with the same profile (wasm-release), SIMD and log level, runs
+# fonts) and rotlab's WebGPU bundle with the same profile (wasm-release), SIMD, size flags and log level, runs
 # wasm-bindgen on both, and prints js + wasm raw / gzip -9 / brotli -q 11 for each and rotlab's
 # share over the floor; then rotlab's own largest items (twiggy, on a build that keeps the name
 # section), by crate (tests/bench/wasm_crates.py) and by rotlab module.
@@ -18,7 +18,12 @@ TARGET="${CARGO_TARGET_DIR:-$ROOT/target}"
 OUT="$TARGET/rotlab-size"
 ART="$ROOT/tests/artifacts/bench"
 mkdir -p "$OUT" "$ART"
-export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS='-Ctarget-feature=+simd128'
+# The published bundles' flags (web/size-flags.sh), for the floor too: both built alike.
+# shellcheck source=web/size-flags.sh
+source "$ROOT/web/size-flags.sh"
+wasm_size_flags_check
+export RUSTC_BOOTSTRAP=1
+export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS="-Ctarget-feature=+simd128 ${WASM_SIZE_RUSTFLAGS[*]}"
 FLAGS=(--lib --target wasm32-unknown-unknown --profile wasm-release --no-default-features)
 WASM_DIR="$TARGET/wasm32-unknown-unknown/wasm-release"
 

@@ -7,6 +7,7 @@
 // ROTLAB_E2E_READY_TIMEOUT_MS (default 120000), ROTLAB_E2E_CSP=0 to serve without the CSP header.
 
 import assert from 'node:assert/strict';
+import crypto from 'node:crypto';
 import fs from 'node:fs';
 import http from 'node:http';
 import path from 'node:path';
@@ -90,12 +91,25 @@ export function startServer(root, prefix, { inject = {}, csp = CSP } = {}) {
       const tags = wanted.map((n) => `<script src="__inject/${n}.js"></script>`).join('');
       body = Buffer.from(body.toString('utf8').replace(/<head>/i, (h) => `${h}${tags}`));
     }
+    // Revalidated on every use, as a static host with validators serves: the browser asks each
+    // time (so `served` sees every load) and a 304 lets it reuse what it cached, the compiled
+    // wasm included (V8 keeps a module's code beside its HTTP cache entry), as a course page of
+    // many embeds gets on a real host.
+    const etag = `"${crypto.createHash('sha1').update(body).digest('base64url')}"`;
     const headers = {
       'Content-Type': MIME[path.extname(file)] || 'application/octet-stream',
-      'Content-Length': body.length,
       'X-Content-Type-Options': 'nosniff',
+      'Cache-Control': 'no-cache',
+      ETag: etag,
     };
     if (csp) headers['Content-Security-Policy'] = csp;
+    if (req.headers['if-none-match'] === etag) {
+      served.push({ path: url.pathname, status: 304 });
+      res.writeHead(304, headers);
+      res.end();
+      return;
+    }
+    headers['Content-Length'] = body.length;
     served.push({ path: url.pathname, status: 200 });
     res.writeHead(200, headers);
     res.end(req.method === 'HEAD' ? undefined : body);
