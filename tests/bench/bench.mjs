@@ -13,7 +13,8 @@
 //                ROTLAB_DIST_BASE (the baseline, required) and ROTLAB_DIST, loads interleaved
 //                base, new, base, new … (ROTLAB_BENCH_LOADS each), after ROTLAB_BENCH_WARMUP (1)
 //                discarded load of each; prints both medians (min, max) and new / base. Not in
-//                the default set (it needs the baseline).
+//                the default set (it needs the baseline). The baseline may be tests/bench/size.sh's
+//                floor app (its command is printed there), with ROTLAB_BENCH_MODES=webgpu.
 //   idle         appReady + 1 s, then 5 s with nothing moving: repaints (dataset.frames) and
 //                the page's CPU time (CDP Performance.getMetrics TaskDuration); then the same
 //                for an animating link: frames/s
@@ -63,10 +64,15 @@ const SELF = 'node tests/bench/bench.mjs';
 
 // The e2e flags (shared/notes/platform.md), and performance.memory with real numbers.
 const BASE_ARGS = [...E2E_ARGS, '--enable-precise-memory-info'];
-const MODES = {
+const ALL_MODES = {
   webgpu: WEBGPU_ARGS,
   webgl2: [],
 };
+// ROTLAB_BENCH_MODES=webgpu (comma-separated) runs only those backends: the floor app of
+// tests/bench/size.sh, a first-frame-pair baseline, has no WebGL2.
+const MODES = Object.fromEntries(
+  Object.entries(ALL_MODES).filter(([m]) => (process.env.ROTLAB_BENCH_MODES || 'webgpu,webgl2').split(',').includes(m)),
+);
 
 const err = (...a) => console.error('[bench]', ...a);
 const row = (section, metric, value, command) => console.log(['ROW', section, metric, value, command].join('\t'));
@@ -527,11 +533,12 @@ async function main() {
   for (const s of sections) if (!known.includes(s)) throw new Error(`unknown section ${s} (${known.join(', ')})`);
   const pair = sections.includes('first-frame-pair');
   if (pair && !DIST_BASE) throw new Error('first-frame-pair needs ROTLAB_DIST_BASE (the baseline dist/)');
-  for (const d of pair ? [DIST, DIST_BASE] : [DIST]) {
-    for (const f of ['index.html', 'rotlab.js', 'rotlab_bg.wasm']) {
-      if (!fs.existsSync(path.join(d, f))) throw new Error(`${d}/${f} is missing: build with bash web/build.sh`);
-    }
+  if (!Object.keys(MODES).length) throw new Error(`ROTLAB_BENCH_MODES names no backend of ${Object.keys(ALL_MODES).join(', ')}`);
+  for (const f of ['index.html', 'rotlab.js', 'rotlab_bg.wasm']) {
+    if (!fs.existsSync(path.join(DIST, f))) throw new Error(`${DIST}/${f} is missing: build with bash web/build.sh`);
   }
+  // The baseline is any page keeping the start-up contract (an older dist/, or size.sh's floor).
+  if (pair && !fs.existsSync(path.join(DIST_BASE, 'index.html'))) throw new Error(`${DIST_BASE}/index.html is missing`);
   const server = await serve(DIST, sections.includes('many-embeds') ? { 'web/six-embeds.html': manyEmbedsPage(6) } : {});
   const base = `http://127.0.0.1:${server.address().port}/`;
   const baseServer = pair ? await serve(DIST_BASE) : null;

@@ -44,6 +44,20 @@ bindgen() { # wasm, name, dir, extra flags
 }
 bindgen "$WASM_DIR/rotlab_floor.wasm" floor "$OUT/floor" --remove-name-section
 bindgen "$WASM_DIR/rotlab.wasm" rotlab "$OUT/rotlab" --remove-name-section
+# The floor's page, for the first-frame comparison (issue 32 item 5; printed at the end): a canvas
+# filling the window and a module that starts the app, as index.html + web/loader.js do for rotlab.
+cat >"$OUT/floor/index.html" <<'HTML'
+<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><title>floor</title>
+<style>html, body { margin: 0; height: 100%; overflow: hidden } canvas { width: 100%; height: 100%; display: block }</style>
+<script type="module" src="start.js"></script></head>
+<body><canvas id="floor-canvas"></canvas></body></html>
+HTML
+cat >"$OUT/floor/start.js" <<'JS'
+import init, { start } from './floor.js';
+await init({ module_or_path: new URL('floor_bg.wasm', import.meta.url) });
+await start(document.getElementById('floor-canvas'));
+JS
 bindgen "$WASM_DIR/rotlab.wasm" rotlab "$OUT/rotlab-names"
 
 sizes() { # dir, name → "raw gz br" of js + wasm
@@ -68,10 +82,13 @@ read -r r_raw r_gz r_br < <(sizes "$OUT/rotlab" rotlab)
   echo
   echo "rotlab's largest own items (twiggy top, shallow bytes of the wasm, name section kept):"
   python3 - "$OUT/twiggy-top.csv" <<'PY'
-import csv, sys
-rows = [r for r in csv.DictReader(open(sys.argv[1])) if "rotlab::" in r["Name"]]
+import csv, re, sys
+# v0 symbol names (the size flags' RUSTC_BOOTSTRAP makes them rustc's default) carry crate
+# disambiguators, `rotlab[0123456789abcdef]::`: left out here.
+name = lambda r: re.sub(r"\[[0-9a-f]{16}\]", "", r["Name"])
+rows = [r for r in csv.DictReader(open(sys.argv[1])) if name(r).lstrip("<").startswith("rotlab::")]
 for r in rows[:15]:
-    print(f"  {int(r['ShallowSize']):>8}  {r['Name'][:110]}")
+    print(f"  {int(r['ShallowSize']):>8}  {name(r)[:110]}")
 PY
   echo
   echo "rotlab's code by module (shallow bytes, twiggy top):"
@@ -79,8 +96,9 @@ PY
 import csv, re, sys, collections
 by = collections.Counter()
 for row in csv.DictReader(open(sys.argv[1])):
-    m = re.search(r"rotlab::(\w+)(::(\w+))?", row["Name"])
-    if m and row["Name"].lstrip("<").startswith("rotlab::"):
+    n = re.sub(r"\[[0-9a-f]{16}\]", "", row["Name"])
+    m = re.search(r"rotlab::(\w+)(::(\w+))?", n)
+    if m and n.lstrip("<").startswith("rotlab::"):
         by["rotlab::" + m.group(1) + ("::" + m.group(3) if m.group(3) else "")] += int(row["ShallowSize"])
 for k, v in by.most_common(15):
     print(f"  {v:>8}  {k}")
@@ -89,3 +107,6 @@ for k, v in by.most_common(15):
   python3 tests/bench/wasm_crates.py "$NAMES_WASM" >"$OUT/crates.md"
   sed -n 1,25p "$OUT/crates.md"
 } | tee "$ART/size.txt"
+echo
+echo "First frame, rotlab against this floor (five interleaved loads each, WebGPU; the floor has no WebGL2):"
+echo "  ROTLAB_DIST_BASE=${OUT#"$ROOT"/}/floor ROTLAB_BENCH_MODES=webgpu node tests/bench/bench.mjs first-frame-pair"

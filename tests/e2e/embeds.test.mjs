@@ -97,14 +97,20 @@ after(async () => {
 const openPage = (browser, name, ...rest) => kit.openPage(browser, `embeds-${name}`, ...rest);
 
 // Test 1: the whole lecture on one page (web/many-embeds.html, 30 embeds), scrolled through
-// twice. Every embed must show a picture each time it is in view (its skeleton or a poster at
-// once, then live), go live, and on the second pass show the poster it kept and come back live in
-// the state it had; no more than the cap may be live at once (sampled by the page every 50 ms:
+// twice (on WebGL2 the second time over the first 12, see `revisit`). Every embed must show a
+// picture each time it is in view (its skeleton or a poster at once, then live), go live, and on
+// the second pass show the poster it kept and come back live in the state it had; no more than the cap may be live at once (sampled by the page every 50 ms:
 // the embeds are same-origin, so the parent reads their `data-rotlab-live`); the browser must
 // never lose a WebGL context ("Too many active WebGL contexts" is a console problem, see
 // chromium.mjs). The time from scrolling to the first picture goes to embeds-timings.json (the
 // benchmark's, never an assert).
 const CAP = { webgpu: 8, webgl2: 6 };
+// The second pass on WebGL2 goes back over the first 12 embeds, in order (all released by then):
+// release and restore are the same code as on WebGPU, whose test goes over all 30, and what is
+// WebGL2's own (its kept posters, its contexts given back and never lost) shows on 12 as on 30,
+// in half a minute less of the test command (issue 33). In order, because a jump past embeds
+// waits for slots that those out of sight have not yet given back (7 s a visit, measured).
+const revisit = (backend, i) => backend === 'webgpu' || i < 12;
 
 
 // Mean luminance (0..255, Rec. 709 weights) of box `box` of a screenshot.
@@ -157,6 +163,7 @@ async function manyEmbeds(browser, backend) {
     for (const pass of [1, 2]) {
       const seen = [];
       for (let i = 0; i < iframes.length; i++) {
+        if (pass === 2 && !revisit(backend, i)) continue;
         const el = iframes[i];
         const ts = Date.now();
         await el.evaluate((e) => e.scrollIntoView({ block: 'center' }));
@@ -1195,7 +1202,7 @@ describe('webgl2', () => {
     if (browser) await browser.close();
   });
 
-  test('30 embeds on WebGL2, scrolled through twice: a picture each time, at most 6 live, no context lost', async () => {
+  test('30 embeds on WebGL2, scrolled through, then back over 12: a picture each time, at most 6 live, no context lost', async () => {
     await manyEmbeds(browser, 'webgl2');
   });
 
