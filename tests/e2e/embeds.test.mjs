@@ -220,7 +220,7 @@ async function manyEmbeds(browser, backend) {
           await sleep(400); // the poster's fade
           lightLuminance = meanLuminance(await screenshot(page), await el.boundingBox());
         }
-        if (i === 14) {
+        if (i === 14 || (pass === 2 && !revisit(backend, 14) && i === 11)) {
           await screenshot(page, `many-${backend}-pass${pass}-mid.png`);
         }
       }
