@@ -192,10 +192,11 @@ WASM_RUSTFLAGS_VAR=CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS
 # for these builds alone): web/size-flags.sh says what each saves and why it is safe.
 # shellcheck source=web/size-flags.sh
 source "$ROOT/web/size-flags.sh"
-size_env=()
+size_env=() size_flags=""
 if [[ $serve -eq 0 ]]; then
   wasm_size_flags_check || die "the published bundles need the size flags (web/size-flags.sh)"
   size_env=(RUSTC_BOOTSTRAP=1)
+  size_flags="${WASM_SIZE_RUSTFLAGS[*]}"
 fi
 has_simd() { # wasm file: does its target_features section list +simd128?
   LC_ALL=C grep -qaP '\+\x07simd128' "$1"
@@ -206,7 +207,7 @@ build_bundle() { # name: cargo build, then wasm-bindgen into $BINDGEN_DIR-<name>
   local -a features
   read -r -a features <<<"${BUNDLE_FEATURES[$name]}"
   if [[ ${BUNDLE_SIMD[$name]} -eq 1 ]]; then rustflags="${rustflags:+$rustflags }-Ctarget-feature=+simd128"; fi
-  [[ $serve -eq 1 ]] || rustflags="${rustflags:+$rustflags }${WASM_SIZE_RUSTFLAGS[*]}"
+  [[ -z $size_flags ]] || rustflags="${rustflags:+$rustflags }$size_flags"
   # The cdylib only here (Cargo.toml's [lib] is an rlib): native builds link no shared library.
   log "$name: ${size_env[*]}${size_env:+ }$WASM_RUSTFLAGS_VAR='$rustflags' cargo rustc --lib --crate-type cdylib --target $TARGET --profile $PROFILE ${features[*]}"
   env "${size_env[@]}" "$WASM_RUSTFLAGS_VAR=$rustflags" cargo rustc --lib --crate-type cdylib --target "$TARGET" --profile "$PROFILE" "${features[@]}"
@@ -484,25 +485,22 @@ size_line() { # label, files...
 }
 over=()
 budget_line() { # label, budget bytes (gzip), goal gzip, goal brotli (0: none), files...
-  local label="$1" budget="$2" goal_gz="$3" goal_br="$4" gz=0 br=0 f verdict goal=""
+  local label="$1" budget="$2" goal_gz="$3" goal_br="$4" gz=0 br=0 f verdict
   shift 4
   for f in "$@"; do
     gz=$((gz + $(gz_size "$f")))
     br=$((br + $(br_size "$f")))
   done
   if [[ $gz -le $budget ]]; then verdict="ok, $((budget - gz)) bytes to spare"; else verdict="OVER by $((gz - budget)) bytes"; over+=("$label"); fi
-  goal_part() { # size, goal, unit
-    [[ $2 -gt 0 ]] || return 0
-    if [[ $1 -le $2 ]]; then printf '%s %.3f MB met' "$3" "$(awk -v g="$2" 'BEGIN { print g / 1e6 }')"
-    else printf '%s %.3f MB: %d bytes to go' "$3" "$(awk -v g="$2" 'BEGIN { print g / 1e6 }')" $(($1 - $2)); fi
-  }
-  local a b
-  a="$(goal_part "$gz" "$goal_gz" gzip)"
-  b="$(goal_part "$br" "$goal_br" brotli)"
-  goal="${a}${a:+${b:+; }}${b}"
-  awk -v l="$label" -v g="$gz" -v b="$budget" -v br="$br" -v v="$verdict" -v goal="$goal" 'BEGIN {
-    printf "[web/build] %-30s %5.3f MB gzip (brotli %5.3f MB), budget %5.3f MB: %s; goal %s\n", l, g / 1e6, br / 1e6, b / 1e6, v, goal
-  }'
+  awk -v l="$label" -v g="$gz" -v b="$budget" -v br="$br" -v v="$verdict" -v gg="$goal_gz" -v gb="$goal_br" '
+    function goal(size, at, unit) {
+      if (at <= 0) return ""
+      return sprintf("%s %.3f MB", unit, at / 1e6) (size <= at ? " met" : sprintf(": %d bytes to go", size - at))
+    }
+    BEGIN {
+      a = goal(g, gg, "gzip"); c = goal(br, gb, "brotli")
+      printf "[web/build] %-30s %5.3f MB gzip (brotli %5.3f MB), budget %5.3f MB: %s; goal %s\n", l, g / 1e6, br / 1e6, b / 1e6, v, a (a != "" && c != "" ? "; " : "") c
+    }'
 }
 mapfile -t all_files < <(find "$DIST" -type f ! -name '*.gz' ! -name '*.br' | sort)
 for b in "${BUNDLES[@]}"; do

@@ -80,29 +80,25 @@ read -r r_raw r_gz r_br < <(sizes "$OUT/rotlab" rotlab)
   printf '| rotlab | %d | %d | %d |\n' "$r_raw" "$r_gz" "$r_br"
   printf "| rotlab's own (rotlab − floor) | %d | %d | %d |\n" $((r_raw - f_raw)) $((r_gz - f_gz)) $((r_br - f_br))
   echo
-  echo "rotlab's largest own items (twiggy top, shallow bytes of the wasm, name section kept):"
   python3 - "$OUT/twiggy-top.csv" <<'PY'
-import csv, re, sys
+import collections, csv, re, sys
 # v0 symbol names (the size flags' RUSTC_BOOTSTRAP makes them rustc's default) carry crate
 # disambiguators, `rotlab[0123456789abcdef]::`: left out here.
-name = lambda r: re.sub(r"\[[0-9a-f]{16}\]", "", r["Name"])
-rows = [r for r in csv.DictReader(open(sys.argv[1])) if name(r).lstrip("<").startswith("rotlab::")]
-for r in rows[:15]:
-    print(f"  {int(r['ShallowSize']):>8}  {name(r)[:110]}")
-PY
-  echo
-  echo "rotlab's code by module (shallow bytes, twiggy top):"
-  python3 -c '
-import csv, re, sys, collections
+rows = [(re.sub(r"\[[0-9a-f]{16}\]", "", r["Name"]), int(r["ShallowSize"])) for r in csv.DictReader(open(sys.argv[1]))]
+own = [(n, size) for n, size in rows if n.lstrip("<").startswith("rotlab::")]
+print("rotlab's largest own items (twiggy top, shallow bytes of the wasm, name section kept):")
+for n, size in own[:15]:
+    print(f"  {size:>8}  {n[:110]}")
+print()
+print("rotlab's code by module (shallow bytes, twiggy top):")
 by = collections.Counter()
-for row in csv.DictReader(open(sys.argv[1])):
-    n = re.sub(r"\[[0-9a-f]{16}\]", "", row["Name"])
+for n, size in own:
     m = re.search(r"rotlab::(\w+)(::(\w+))?", n)
-    if m and n.lstrip("<").startswith("rotlab::"):
-        by["rotlab::" + m.group(1) + ("::" + m.group(3) if m.group(3) else "")] += int(row["ShallowSize"])
+    if m:
+        by["rotlab::" + m.group(1) + ("::" + m.group(3) if m.group(3) else "")] += size
 for k, v in by.most_common(15):
     print(f"  {v:>8}  {k}")
-' "$OUT/twiggy-top.csv"
+PY
   echo
   python3 tests/bench/wasm_crates.py "$NAMES_WASM" >"$OUT/crates.md"
   sed -n 1,25p "$OUT/crates.md"
